@@ -1,0 +1,13 @@
+# The model engine: the pipeline on the CPU, one file per stage, in order.
+add_library(pipelens_model STATIC
+  shading.cpp
+  stage1_vertex.cpp
+  stage2_clip.cpp
+  stage3_viewport.cpp
+  stage4_raster.cpp
+  stage5_interpolate.cpp
+  stage6_fragment.cpp
+  stage7_output.cpp
+  model_engine.cpp
+)
+target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_scene Threads::Threads)

@@ -1,0 +1,49 @@
+#include "model/stage1_vertex.h"
+
+#include <cmath>
+
+#include "model/shading.h"
+
+namespace pl {
+
+glm::vec4 mulColumns(const glm::mat4& m, const glm::vec4& v) {
+    glm::vec4 acc = m[0] * v.x;
+    for (int c = 1; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) acc[r] = std::fma(m[c][r], v[c], acc[r]);
+    return acc;
+}
+
+glm::vec3 mulColumns(const glm::mat3& m, const glm::vec3& v) {
+    glm::vec3 acc = m[0] * v.x;
+    for (int c = 1; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) acc[r] = std::fma(m[c][r], v[c], acc[r]);
+    return acc;
+}
+
+VertexOutput runVertexShader(const VertexInput& in, const FrameUniforms& frame, const MeshUniforms& mesh,
+                             const RenderSettings& settings) {
+    VertexOutput out;
+    // Object → world, world → view → clip (the same association as lit.vert).
+    glm::vec4 posWorld4 = mulColumns(mesh.worldFromObject, glm::vec4(in.posObject, 1.0f));
+    glm::vec4 posView4 = mulColumns(frame.viewFromWorld, posWorld4);
+    out.gl_Position = mulColumns(frame.clipFromView, posView4);
+    out.posView = glm::vec3(posView4);
+
+    glm::vec3 posWorld = glm::vec3(posWorld4);
+    glm::vec3 normalWorld = mulColumns(mesh.normalWorldFromObject, in.normalObject);
+    glm::vec3 shadedColor{0.0f};
+    if (settings.shadingRate == ShadingRate::PerVertex) {
+        glm::vec3 n = shading::safeNormalize(normalWorld, glm::vec3(0.0f, 0.0f, 1.0f));
+        glm::vec3 v = shading::safeNormalize(frame.eyeWorld - posWorld, n);
+        shadedColor = shading::shadePoint(frame, mesh.material, posWorld, n, v,
+                                          shading::albedoAt(mesh.material, in.uv, glm::vec3(in.color)), nullptr);
+    }
+    setVarying<3>(out.varyings, Varying::PosWorld, posWorld);
+    setVarying<3>(out.varyings, Varying::NormalWorld, normalWorld);
+    setVarying<4>(out.varyings, Varying::Color, in.color);
+    setVarying<2>(out.varyings, Varying::Uv, in.uv);
+    setVarying<3>(out.varyings, Varying::ShadedColor, shadedColor);
+    return out;
+}
+
+}  // namespace pl

@@ -1,0 +1,48 @@
+// Stage 1 — the vertex shader (the CPU twin of shaders/lit.vert).
+//   posWorld = worldFromObject · (posObject, 1)
+//   gl_Position = clipFromView · (viewFromWorld · posWorld)
+//   normalWorld = normalWorldFromObject · normalObject   (inverse-transpose)
+// With per-vertex shading (Gouraud) it also evaluates the shading equation.
+#pragma once
+#include <glm/glm.hpp>
+
+#include "render_settings.h"
+#include "trace/trace.h"
+#include "uniforms.h"
+
+namespace pl {
+
+struct VertexInput {
+    glm::vec3 posObject;
+    glm::vec3 normalObject;
+    glm::vec4 color;
+    glm::vec2 uv;
+};
+
+struct VertexOutput {
+    glm::vec4 gl_Position;   // clip space
+    glm::vec3 posView;       // for the trace only
+    VaryingValues varyings;  // laid out as kVaryingOffset says
+};
+
+// mat · vec as the GPU evaluates it: column by column, each step a fused
+// multiply-add (llvmpipe contracts GLSL's mul+add into FMA on CPUs that have it).
+glm::vec4 mulColumns(const glm::mat4& m, const glm::vec4& v);
+glm::vec3 mulColumns(const glm::mat3& m, const glm::vec3& v);
+
+VertexOutput runVertexShader(const VertexInput& in, const FrameUniforms& frame, const MeshUniforms& mesh,
+                             const RenderSettings& settings);
+
+// Readable access to one varying inside a VaryingValues block.
+template <int N>
+glm::vec<N, float> getVarying(const VaryingValues& values, Varying v) {
+    glm::vec<N, float> out;
+    for (int i = 0; i < N; ++i) out[i] = values[kVaryingOffset[int(v)] + i];
+    return out;
+}
+template <int N>
+void setVarying(VaryingValues& values, Varying v, const glm::vec<N, float>& x) {
+    for (int i = 0; i < N; ++i) values[kVaryingOffset[int(v)] + i] = x[i];
+}
+
+}  // namespace pl

@@ -1,0 +1,82 @@
+#include "model/stage4_raster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pl {
+
+int64_t snapToSubpixel(float windowCoord, int subpixelBits) {
+    // The −0.5 is done in float, as llvmpipe does, before scaling (exact: a power of two).
+    float fromCentre = windowCoord - 0.5f;
+    return int64_t(std::nearbyint(double(fromCentre) * double(int64_t(1) << subpixelBits)));
+}
+
+TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings) {
+    TriangleSetup s;
+    for (int i = 0; i < 3; ++i) {
+        s.posWindowXY[i] = glm::dvec2(posWindow[i].x, posWindow[i].y);
+        s.snapped[i] = {snapToSubpixel(posWindow[i].x), snapToSubpixel(posWindow[i].y)};
+    }
+    // 2·area = (v1 − v0) × (v2 − v0), positive for counter-clockwise (eq. 14.8).
+    const auto& p0 = s.snapped[0];
+    const auto& p1 = s.snapped[1];
+    const auto& p2 = s.snapped[2];
+    s.doubleArea = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
+    if (s.doubleArea == 0) {
+        s.fate = PrimitiveFate::ZeroArea;
+        return s;
+    }
+    // glFrontFace(GL_CCW) is the default: counter-clockwise is front.
+    s.frontFacing = s.doubleArea > 0;
+    if (settings.cull == CullMode::Back && !s.frontFacing) s.fate = PrimitiveFate::CulledBack;
+    if (settings.cull == CullMode::Front && s.frontFacing) s.fate = PrimitiveFate::CulledFront;
+    if (s.fate != PrimitiveFate::Rasterized) return s;
+
+    // Walk the edges counter-clockwise whatever the winding: coverage does not
+    // depend on it (measured on llvmpipe: both windings behave the same).
+    s.ccw = s.frontFacing ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, 2, 1};
+    for (int k = 0; k < 3; ++k) {
+        const auto& a = s.snapped[s.ccw[k]];
+        const auto& b = s.snapped[s.ccw[(k + 1) % 3]];
+        int64_t dx = b[0] - a[0], dy = b[1] - a[1];
+        // Counter-clockwise, the interior is to the left of a→b. A left edge runs
+        // downwards (dy < 0); a bottom edge runs rightwards (dy = 0, dx > 0).
+        bool inclusive = dy < 0 || (dy == 0 && dx > 0);
+        s.edgeBias[k] = inclusive ? 1 : 0;
+    }
+
+    // Pixels whose centre (i·256 in snapped units) can lie inside, clamped to the frame.
+    const int64_t step = int64_t(1) << kSubpixelBits;
+    int64_t minX = std::min({p0[0], p1[0], p2[0]}), maxX = std::max({p0[0], p1[0], p2[0]});
+    int64_t minY = std::min({p0[1], p1[1], p2[1]}), maxY = std::max({p0[1], p1[1], p2[1]});
+    auto ceilDiv = [step](int64_t v) { return v >= 0 ? (v + step - 1) / step : -((-v) / step); };
+    auto floorDiv = [step](int64_t v) { return v >= 0 ? v / step : -((-v + step - 1) / step); };
+    s.xMin = int(std::max<int64_t>(ceilDiv(minX), 0));
+    s.xMax = int(std::min<int64_t>(floorDiv(maxX), settings.width - 1));
+    s.yMin = int(std::max<int64_t>(ceilDiv(minY), 0));
+    s.yMax = int(std::min<int64_t>(floorDiv(maxY), settings.height - 1));
+
+    const glm::dvec2& w0 = s.posWindowXY[0];
+    const glm::dvec2& w1 = s.posWindowXY[1];
+    const glm::dvec2& w2 = s.posWindowXY[2];
+    double areaWindow = (w1.x - w0.x) * (w2.y - w0.y) - (w2.x - w0.x) * (w1.y - w0.y);
+    if (areaWindow == 0.0) {
+        // A sliver that is flat before snapping but not after: weigh by the snapped positions.
+        for (int i = 0; i < 3; ++i)
+            s.posWindowXY[i] = glm::dvec2(double(s.snapped[i][0]) / step + 0.5, double(s.snapped[i][1]) / step + 0.5);
+        areaWindow = double(s.doubleArea) / double(step * step);
+    }
+    s.invDoubleAreaWindow = 1.0 / areaWindow;
+    return s;
+}
+
+glm::dvec3 screenBarycentrics(const TriangleSetup& s, int x, int y) {
+    // Pixel centres are at half-integers (GL 4.6, chapter 14).
+    glm::dvec2 p(x + 0.5, y + 0.5);
+    auto cross = [](glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; };
+    glm::dvec2 d0 = s.posWindowXY[0] - p, d1 = s.posWindowXY[1] - p, d2 = s.posWindowXY[2] - p;
+    // Each weight is the area of the sub-triangle opposite its vertex.
+    return glm::dvec3(cross(d1, d2), cross(d2, d0), cross(d0, d1)) * s.invDoubleAreaWindow;
+}
+
+}  // namespace pl

@@ -1,0 +1,82 @@
+// Stage 4 — rasterization: triangle setup and coverage (GL 4.6 §14.6).
+//
+// Setup, as llvmpipe does it (lp_setup_tri.c):
+//   - window positions are snapped to a grid of 1/2^8 pixel (GL_SUBPIXEL_BITS = 8),
+//     measured from the centre of pixel (0, 0):  X = round_half_even((x − 0.5) · 256),
+//     so pixel centres are at integer multiples of 256 and edge ties are exact;
+//   - the signed area (eq. 14.8) and the facing come from the snapped positions;
+//     zero area after snapping drops the triangle.
+// Coverage: a pixel is covered when its centre is inside all three edges,
+//   E_ab(p) = (X_b − X_a)(Y_p − Y_a) − (Y_b − Y_a)(X_p − X_a) > 0   (edges counter-clockwise)
+// and a centre exactly on an edge (E = 0) belongs to the triangle only when
+// that edge is a left edge or a bottom horizontal edge. This is the rule
+// llvmpipe shows in GL window coordinates (y up), measured in REFERENCE.md and
+// in tests/gl_fill_rule_test.cpp; it makes a shared edge's pixels belong to
+// exactly one of its two triangles (§14.6.1).
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "render_settings.h"
+#include "trace/trace.h"
+
+namespace pl {
+
+constexpr int kSubpixelBits = 8;
+
+// X = round_half_even((x − 0.5) · 2^bits): nearbyint rounds half to even in the
+// default rounding mode.
+int64_t snapToSubpixel(float windowCoord, int subpixelBits = kSubpixelBits);
+
+struct TriangleSetup {
+    std::array<glm::dvec2, 3> posWindowXY{};           // unsnapped, for barycentrics
+    std::array<std::array<int64_t, 2>, 3> snapped{};  // as in PrimitiveRecord
+    int64_t doubleArea = 0;                           // snapped, signed (eq. 14.8 × 2)
+    bool frontFacing = true;                          // CCW in window space is front
+    PrimitiveFate fate = PrimitiveFate::Rasterized;
+    // Coverage, with the vertices reordered counter-clockwise:
+    std::array<int, 3> ccw{0, 1, 2};
+    std::array<int64_t, 3> edgeBias{};  // 1 where a centre on the edge counts (left/bottom)
+    int xMin = 0, xMax = -1, yMin = 0, yMax = -1;    // pixel bounds, inclusive
+    double invDoubleAreaWindow = 0.0;                 // 1 / (2 · area) from unsnapped positions
+};
+
+// Snap, measure, decide facing and culling; fills the bounds clamped to the frame.
+TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings);
+
+// Window-space (screen) barycentrics of the centre of pixel (x, y): the a, b, c
+// of eq. 14.9/14.10, from the unsnapped positions.
+glm::dvec3 screenBarycentrics(const TriangleSetup& setup, int x, int y);
+
+// Visit every covered pixel, rows bottom to top, left to right:
+// visit(x, y) for each pixel whose centre the fill rule gives this triangle.
+template <class Visit>
+void rasterizeTriangle(const TriangleSetup& setup, Visit&& visit) {
+    if (setup.fate != PrimitiveFate::Rasterized || setup.xMin > setup.xMax || setup.yMin > setup.yMax) return;
+    const int64_t step = int64_t(1) << kSubpixelBits;  // one pixel in subpixels
+    // Edge k runs from vertex ccw[k] to ccw[(k+1)%3]. E(p) at the first pixel
+    // centre of the bounds, then stepped: +dE/dx per pixel right, +dE/dy per row up.
+    int64_t rowStart[3], stepX[3], stepY[3];
+    for (int k = 0; k < 3; ++k) {
+        const auto& a = setup.snapped[setup.ccw[k]];
+        const auto& b = setup.snapped[setup.ccw[(k + 1) % 3]];
+        int64_t dx = b[0] - a[0], dy = b[1] - a[1];
+        int64_t px = int64_t(setup.xMin) * step, py = int64_t(setup.yMin) * step;
+        rowStart[k] = dx * (py - a[1]) - dy * (px - a[0]) + setup.edgeBias[k];
+        stepX[k] = -dy * step;
+        stepY[k] = dx * step;
+    }
+    for (int y = setup.yMin; y <= setup.yMax; ++y) {
+        int64_t e0 = rowStart[0], e1 = rowStart[1], e2 = rowStart[2];
+        for (int x = setup.xMin; x <= setup.xMax; ++x) {
+            // Covered iff every biased edge value is positive.
+            if ((e0 > 0) & (e1 > 0) & (e2 > 0)) visit(x, y);
+            e0 += stepX[0]; e1 += stepX[1]; e2 += stepX[2];
+        }
+        rowStart[0] += stepY[0]; rowStart[1] += stepY[1]; rowStart[2] += stepY[2];
+    }
+}
+
+}  // namespace pl

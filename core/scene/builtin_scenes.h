@@ -1,0 +1,22 @@
+// The scenes pipelens knows without a file, by id.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+#include "util/error.h"
+
+namespace pl {
+
+struct BuiltinSceneInfo {
+    std::string id;
+    std::string description;
+};
+std::vector<BuiltinSceneInfo> builtinScenes();
+std::optional<Scene> makeBuiltinScene(const std::string& id);
+
+// An id from builtinScenes(), or a path to a .gltf/.glb file.
+Expected<Scene> loadScene(const std::string& idOrPath);
+
+}  // namespace pl

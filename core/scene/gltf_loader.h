@@ -1,0 +1,18 @@
+// glTF 2.0 files through tinygltf, checked: every index and accessor is bounds-
+// checked here (tinygltf 2.7 accepts some out-of-range ones silently), external
+// buffers must sit inside the file's own folder.
+#pragma once
+#include <string>
+
+#include "scene/scene.h"
+#include "util/error.h"
+
+namespace pl {
+
+// Meshes (triangles with POSITION, optional NORMAL, COLOR_0, TEXCOORD_0), node
+// transforms of the default scene, the first camera if any, KHR_lights_punctual
+// point lights if any. No camera: framed from the bounds; no lights: a default
+// rig. Both are said in Scene::notes.
+Expected<Scene> loadGltf(const std::string& path);
+
+}  // namespace pl

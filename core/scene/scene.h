@@ -1,0 +1,90 @@
+// The scene a lesson draws: meshes, one material per mesh, point lights, the
+// ambient term A and a camera. Plain data; both engines read it unchanged.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace pl {
+
+// The material of the shading equation (DESIGN.md):
+//   L_o = A + Σ β(Y,X) · (l·n) · f(v,l),  f = C_d ρ/π + specular lobe.
+// An optional checkerboard replaces C_d by a soft-edged checker of C_d and
+// checkerCd2 in uv space (the perspective lessons need a pattern to see).
+struct Material {
+    glm::vec3 Cd{0.8f, 0.8f, 0.8f};  // diffuse colour C_d
+    glm::vec3 Cs{0.5f, 0.5f, 0.5f};  // specular colour C_s
+    float rho = 1.0f;                // albedo ρ of the Lambert lobe ρ/π
+    float alpha = 16.0f;             // shininess α (Blinn-Phong uses 4α)
+    float checkerCount = 0.0f;       // checker squares per uv unit; 0 = no checker
+    glm::vec3 checkerCd2{0.1f, 0.1f, 0.1f};
+};
+
+// A point light Y with power φ = colour · intensity (DESIGN.md: β = φ/(4π|Y−X|²)).
+struct PointLight {
+    std::string name;
+    glm::vec3 positionWorld{0.0f};
+    glm::vec3 color{1.0f};
+    float intensity = 10.0f;
+};
+
+// A triangle mesh in object space with the transform that places it in the world.
+// Every attribute array has one entry per vertex; indices are triangles.
+struct Mesh {
+    std::string name;
+    std::vector<glm::vec3> posObject;
+    std::vector<glm::vec3> normalObject;
+    std::vector<glm::vec4> color;
+    std::vector<glm::vec2> uv;
+    std::vector<uint32_t> indices;
+    glm::mat4 worldFromObject{1.0f};
+    Material material;
+
+    size_t vertexCount() const { return posObject.size(); }
+    size_t triangleCount() const { return indices.size() / 3; }
+};
+
+// A perspective camera (GL conventions: looks down −z in view space).
+struct Camera {
+    glm::vec3 eyeWorld{0.0f, 0.0f, 5.0f};
+    glm::vec3 targetWorld{0.0f};
+    glm::vec3 upWorld{0.0f, 1.0f, 0.0f};
+    float fovYRadians = 0.8726646f;  // 50°
+    float zNear = 0.1f;
+    float zFar = 100.0f;
+
+    glm::mat4 viewFromWorld() const;
+    glm::mat4 clipFromView(float aspect) const;
+};
+
+struct Scene {
+    std::string id;      // "sphere", "lessons/05-...", or the file path
+    std::string source;  // where it came from, for messages
+    std::vector<Mesh> meshes;
+    std::vector<PointLight> lights;
+    glm::vec3 ambient{0.03f};  // A
+    Camera camera;
+    glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+    // What the loader decided on the user's behalf ("no lights: default rig added").
+    std::vector<std::string> notes;
+
+    size_t triangleCount() const;
+};
+
+// Axis-aligned bounds of every mesh, in world space.
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    bool empty = true;
+};
+Bounds worldBounds(const Scene& scene);
+
+// Place the camera so the whole scene is in view, looking from +z and a little above.
+void frameCameraOnBounds(Scene& scene);
+
+// Two white-ish lights above and to the sides of the bounds, so an unlit glTF shows.
+void addDefaultLightRig(Scene& scene);
+
+}  // namespace pl

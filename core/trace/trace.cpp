@@ -1,0 +1,24 @@
+#include "trace/trace.h"
+
+namespace pl {
+
+const char* primitiveFateName(PrimitiveFate fate) {
+    switch (fate) {
+        case PrimitiveFate::Rasterized: return "rasterized";
+        case PrimitiveFate::ClippedAway: return "clipped away: outside the clip volume";
+        case PrimitiveFate::NonFinite: return "dropped: NaN or Inf position";
+        case PrimitiveFate::ZeroArea: return "culled: zero area after snapping";
+        case PrimitiveFate::CulledBack: return "culled: back-facing";
+        case PrimitiveFate::CulledFront: return "culled: front-facing";
+    }
+    return "?";
+}
+
+std::vector<const FragmentRecord*> Trace::fragmentsAt(int x, int y) const {
+    std::vector<const FragmentRecord*> out;
+    for (const FragmentRecord& f : fragments)
+        if (f.x == x && f.y == y) out.push_back(&f);
+    return out;
+}
+
+}  // namespace pl

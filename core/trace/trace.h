@@ -1,0 +1,182 @@
+// The trace: what a frame did, stage by stage. Both engines fill this one type
+// (the model from its own stages, the GL engine from transform feedback and the
+// fragment probe), so the front end and the tests can hold one against the other.
+//
+// Records are plain values: ids and indices, never pointers into live objects.
+// One record type per stage, in pipeline order.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render_settings.h"
+
+namespace pl {
+
+// How much to record. Off must cost nothing: the stages test one flag.
+enum class Granularity : uint8_t { Off, Pixel, Frame };
+
+struct TraceRequest {
+    Granularity granularity = Granularity::Off;
+    // The picked pixel in GL window coordinates (origin bottom-left), for Pixel.
+    int pixelX = -1;
+    int pixelY = -1;
+
+    static TraceRequest off() { return {}; }
+    static TraceRequest frame() { return {Granularity::Frame, -1, -1}; }
+    static TraceRequest pixel(int x, int y) { return {Granularity::Pixel, x, y}; }
+    bool any() const { return granularity != Granularity::Off; }
+    bool wantsPixel(int x, int y) const {
+        return granularity == Granularity::Frame ||
+               (granularity == Granularity::Pixel && x == pixelX && y == pixelY);
+    }
+};
+
+using VaryingValues = std::array<float, kVaryingFloats>;
+
+// Stage 1, vertex shader: one record per mesh vertex.
+struct VertexRecord {
+    uint32_t mesh = 0;
+    uint32_t index = 0;  // within the mesh
+    glm::vec3 posObject{0.0f};
+    glm::vec3 posWorld{0.0f};
+    glm::vec3 posView{0.0f};
+    glm::vec4 posClip{0.0f};   // gl_Position
+    glm::vec3 posNdc{0.0f};    // posClip.xyz / posClip.w (only meaningful for w > 0)
+    glm::vec3 posWindow{0.0f}; // §13.8 viewport transform of posNdc
+    VaryingValues varyings{};
+};
+
+// Why a primitive produced no fragments, or that it was rasterized.
+enum class PrimitiveFate : uint8_t {
+    Rasterized,
+    ClippedAway,     // wholly outside the clip volume (§13.7)
+    NonFinite,       // a NaN or Inf coordinate: dropped, as llvmpipe does
+    ZeroArea,        // zero signed area after snapping to the subpixel grid
+    CulledBack,      // back-facing with back-face culling on (§14.6.1)
+    CulledFront,
+};
+const char* primitiveFateName(PrimitiveFate fate);
+
+// A vertex of a triangle after clipping: either one of the source triangle's
+// vertices or a new one on a clip plane, c = Σ weight_i · c_i (§13.7).
+struct ClippedVertex {
+    glm::vec4 posClip{0.0f};
+    glm::vec3 posWindow{0.0f};
+    float invW = 0.0f;             // 1 / w_c, as gl_FragCoord.w carries it
+    glm::vec3 clipWeights{0.0f};   // weights of the source vertices 0,1,2
+    int sourceVertex = -1;         // 0,1,2 when it is a source vertex, else −1
+    VaryingValues varyings{};
+};
+
+// Stages 2–4, clip + divide/viewport + triangle setup: one record per triangle
+// that reaches the rasterizer (a clipped polygon becomes a fan of them), and one
+// per source triangle that was dropped before it.
+struct PrimitiveRecord {
+    uint32_t mesh = 0;
+    uint32_t triangle = 0;          // index within the mesh: gl_PrimitiveID
+    std::array<uint32_t, 3> vertexRecords{};  // indices into Trace::vertices
+    uint32_t clipPlanesCrossed = 0; // bit i set when the triangle crossed plane i (see clip stage)
+    uint8_t fanIndex = 0;           // which triangle of the clipped polygon's fan
+    uint8_t fanCount = 1;
+    std::array<ClippedVertex, 3> v{};
+    // Window positions snapped to the subpixel grid, relative to the centre of
+    // pixel (0,0): X = round_half_even((x − 0.5) · 2^subpixelBits).
+    std::array<std::array<int64_t, 2>, 3> snapped{};
+    int subpixelBits = 8;
+    int64_t doubleAreaSnapped = 0;  // 2 · signed area in subpixel² units (eq. 14.8)
+    bool frontFacing = true;
+    PrimitiveFate fate = PrimitiveFate::Rasterized;
+    uint32_t fragmentCount = 0;     // fragments it produced (in the whole frame)
+};
+
+enum class DepthResult : uint8_t { Passed, Failed, Disabled };
+
+// Stage 6, fragment shader: the shading equation's terms for one light.
+struct LightTermRecord {
+    glm::vec3 positionWorld{0.0f};  // Y
+    glm::vec3 phi{0.0f};            // φ = colour · intensity
+    glm::vec3 l{0.0f};              // unit vector from X towards Y
+    float distance = 0.0f;          // |Y − X|
+    glm::vec3 beta{0.0f};           // β = φ / (4π |Y − X|²)
+    float nDotL = 0.0f;
+    glm::vec3 h{0.0f};              // normalize(l + v)
+    glm::vec3 r{0.0f};              // reflect(−l, n)
+    float specularCosine = 0.0f;    // r·v, n·h or h·v by BRDF, clamped at 0
+    glm::vec3 diffuse{0.0f};        // β · C_d ρ/π · (n·l)
+    glm::vec3 specular{0.0f};       // β · C_s · cos^k · (n·l)
+};
+
+struct ShadingRecord {
+    glm::vec3 positionWorld{0.0f};  // X
+    glm::vec3 normal{0.0f};         // n (normalised)
+    glm::vec3 view{0.0f};           // v, unit vector from X to the eye
+    glm::vec3 albedo{0.0f};         // C_d after the checker, if any
+    glm::vec3 ambient{0.0f};        // A
+    uint32_t lightBegin = 0;        // into Trace::lightTerms
+    uint32_t lightCount = 0;
+    glm::vec4 color{0.0f};          // L_o before conversion to unorm8
+};
+
+// Stages 5–7: one record per fragment, in the order they were produced.
+struct FragmentRecord {
+    uint32_t primitive = 0;     // index into Trace::primitives
+    int x = 0, y = 0;           // pixel, GL window coordinates (origin bottom-left)
+    glm::vec4 fragCoord{0.0f};  // gl_FragCoord = (x_w, y_w, z_w, 1/w_c), §15.2.2
+    glm::vec3 baryScreen{0.0f};       // a, b, c of eq. 14.10 (window space)
+    glm::vec3 baryPerspective{0.0f};  // the weights eq. 14.9 gives each vertex value
+    VaryingValues varyings{};         // interpolated by each varying's qualifier
+    uint32_t depth24 = 0;             // round_half_even(z_w · (2^24 − 1))
+    uint32_t depth24Before = 0;       // what the depth buffer held before the test
+    DepthResult depthTest = DepthResult::Passed;
+    ShadingRecord shading;
+    std::array<uint8_t, 4> rgba8{};   // colour after unorm conversion (§2.3.5.2)
+};
+
+struct Trace {
+    std::string engine;  // "model" or "gl"
+    TraceRequest request;
+    int width = 0, height = 0;
+    glm::mat4 viewFromWorld{1.0f};
+    glm::mat4 clipFromView{1.0f};
+    std::vector<glm::mat4> worldFromObject;  // per mesh
+    std::vector<uint32_t> meshVertexBase;    // first VertexRecord of each mesh
+    std::vector<VertexRecord> vertices;
+    std::vector<PrimitiveRecord> primitives;
+    std::vector<FragmentRecord> fragments;
+    std::vector<LightTermRecord> lightTerms;
+    std::vector<std::string> notes;          // e.g. "GL: depth-test results inferred"
+
+    // Counters, kept whatever the granularity.
+    struct Counts {
+        uint64_t trianglesSubmitted = 0;
+        uint64_t trianglesRasterized = 0;  // after clipping (fan pieces counted)
+        uint64_t clippedAway = 0, nonFinite = 0, zeroArea = 0, culled = 0;
+        uint64_t fragmentsShaded = 0;
+        uint64_t fragmentsPassedDepth = 0;
+    } counts;
+
+    void clear() { *this = Trace{}; }
+    std::vector<const FragmentRecord*> fragmentsAt(int x, int y) const;
+};
+
+// The finished image: RGBA8 and the 24-bit depth buffer, row 0 at the bottom (GL order).
+struct Frame {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba8;     // width · height · 4
+    std::vector<uint32_t> depth24;  // width · height
+    std::vector<uint8_t> coverage;  // 1 where any fragment passed the depth test
+
+    void resize(int w, int h) {
+        width = w; height = h;
+        rgba8.assign(size_t(w) * h * 4, 0);
+        depth24.assign(size_t(w) * h, 0xFFFFFFu);
+        coverage.assign(size_t(w) * h, 0);
+    }
+    const uint8_t* pixel(int x, int y) const { return &rgba8[(size_t(y) * width + x) * 4]; }
+};
+
+}  // namespace pl

@@ -1,0 +1,32 @@
+#include "uniforms.h"
+
+#include <algorithm>
+
+namespace pl {
+
+FrameUniforms makeFrameUniforms(const Scene& scene, const RenderSettings& settings) {
+    FrameUniforms u;
+    u.viewFromWorld = scene.camera.viewFromWorld();
+    u.clipFromView = scene.camera.clipFromView(float(settings.width) / float(settings.height));
+    u.eyeWorld = scene.camera.eyeWorld;
+    u.ambient = scene.ambient;
+    u.lightCount = std::min<int>(int(scene.lights.size()), kMaxLights);
+    for (int i = 0; i < u.lightCount; ++i) {
+        u.lightPositionWorld[i] = scene.lights[i].positionWorld;
+        u.lightPhi[i] = scene.lights[i].color * scene.lights[i].intensity;
+    }
+    u.brdf = settings.brdf;
+    return u;
+}
+
+MeshUniforms makeMeshUniforms(const Mesh& mesh) {
+    MeshUniforms u;
+    u.worldFromObject = mesh.worldFromObject;
+    // Normals transform by the inverse-transpose so they stay perpendicular to
+    // surfaces under non-uniform scale.
+    u.normalWorldFromObject = glm::transpose(glm::inverse(glm::mat3(mesh.worldFromObject)));
+    u.material = mesh.material;
+    return u;
+}
+
+}  // namespace pl

@@ -1,0 +1,36 @@
+// The uniforms of one draw, worked out once from the scene and settings and
+// handed to both engines, so the CPU shaders and the GLSL see the same values.
+// Names match the uniform names in shaders/*.glsl.
+#pragma once
+#include <array>
+
+#include <glm/glm.hpp>
+
+#include "render_settings.h"
+#include "scene/scene.h"
+
+namespace pl {
+
+constexpr int kMaxLights = 8;
+
+struct FrameUniforms {
+    glm::mat4 viewFromWorld{1.0f};
+    glm::mat4 clipFromView{1.0f};
+    glm::vec3 eyeWorld{0.0f};
+    glm::vec3 ambient{0.0f};  // A
+    int lightCount = 0;
+    std::array<glm::vec3, kMaxLights> lightPositionWorld{};
+    std::array<glm::vec3, kMaxLights> lightPhi{};  // φ = colour · intensity
+    Brdf brdf = Brdf::BlinnPhong;
+};
+
+struct MeshUniforms {
+    glm::mat4 worldFromObject{1.0f};
+    glm::mat3 normalWorldFromObject{1.0f};  // inverse-transpose of the upper 3×3
+    Material material;
+};
+
+FrameUniforms makeFrameUniforms(const Scene& scene, const RenderSettings& settings);
+MeshUniforms makeMeshUniforms(const Mesh& mesh);
+
+}  // namespace pl

@@ -1,0 +1,28 @@
+// lit.frag — the fragment shader (core/model/stage6_fragment.cpp is its CPU twin).
+// Per-fragment shading with the BRDF chosen by the uniform brdf; with GOURAUD
+// the colour was computed per vertex and arrives interpolated in shadedColor.
+// Prepended as for lit.vert, and PROBE plus probe.glsl when a pixel is probed.
+
+QUALIFIER_posWorld in vec3 posWorld;
+QUALIFIER_normalWorld in vec3 normalWorld;
+QUALIFIER_color in vec4 color;
+QUALIFIER_uv in vec2 uv;
+QUALIFIER_shadedColor in vec3 shadedColor;
+
+layout(location = 0) out vec4 fragColor;
+
+void main() {
+    PROBE_BEGIN();
+#ifdef GOURAUD
+    vec3 radiance = shadedColor;
+#else
+    vec3 v0 = eyeWorld - posWorld;
+    vec3 n = safeNormalize(normalWorld, safeNormalize(v0, vec3(0.0, 0.0, 1.0)));
+    vec3 v = safeNormalize(v0, n);
+    vec3 albedo = albedoAt(uv, color.rgb);
+    PROBE_SURFACE(posWorld, n, v, albedo);
+    vec3 radiance = shadePoint(posWorld, n, v, albedo);
+#endif
+    fragColor = vec4(radiance, 1.0);
+    PROBE_END(fragColor);
+}

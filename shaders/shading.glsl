@@ -1,0 +1,114 @@
+// shading.glsl — the shading equation of the course notes, shared by lit.vert
+// (per-vertex, Gouraud) and lit.frag (per-fragment). core/model/shading.cpp has
+// the same functions under the same names; keep the two line for line alike.
+//
+//   L_o(X, v) = A + Σ_{Y ∈ lights} β(Y, X) · (l·n) · f(v, l)
+//   β(Y, X)   = φ / (4π |Y − X|²),  φ = lightColor · lightIntensity
+//   f         = C_d ρ/π + C_s · cos^k     (the specular lobe by BRDF)
+// Both terms are 0 where l·n ≤ 0 or v·n ≤ 0 (light or eye behind the surface).
+
+const float PI = 3.14159265358979;
+// |Y − X|² is clamped so a light on the surface gives a large, finite β
+// instead of Inf (REFERENCE.md: known failure modes).
+const float MIN_DISTANCE2 = 1.0e-8;
+
+const int BRDF_LAMBERT = 0;
+const int BRDF_PHONG = 1;
+const int BRDF_BLINN_PHONG = 2;        // (n·h)^(4α), the usual form
+const int BRDF_BLINN_PHONG_NOTES = 3;  // (h·v)^(4α), as the course notes write it
+
+const int MAX_LIGHTS = 8;
+uniform int lightCount;
+uniform vec3 lightPositionWorld[MAX_LIGHTS];
+uniform vec3 lightPhi[MAX_LIGHTS];
+uniform vec3 ambient;  // A
+uniform vec3 eyeWorld;
+uniform int brdf;
+uniform vec3 Cd;
+uniform vec3 Cs;
+uniform float rho;
+uniform float alpha;
+uniform float checkerCount;
+uniform vec3 checkerCd2;
+
+// β(Y, X) = φ / (4π |Y − X|²)
+vec3 beta(vec3 phi, float distance2) {
+    return phi / (4.0 * PI * max(distance2, MIN_DISTANCE2));
+}
+
+// Lambert: f = ρ/π
+float lambertBrdf(float rho_) {
+    return rho_ / PI;
+}
+
+// The cosine the specular lobe raises to a power: r·v (Phong), n·h or h·v
+// (Blinn-Phong), clamped at 0.
+float specularCosine(int brdf_, vec3 n, vec3 l, vec3 v, vec3 h, vec3 r) {
+    if (brdf_ == BRDF_PHONG) return max(dot(r, v), 0.0);
+    if (brdf_ == BRDF_BLINN_PHONG) return max(dot(n, h), 0.0);
+    if (brdf_ == BRDF_BLINN_PHONG_NOTES) return max(dot(h, v), 0.0);
+    return 0.0;
+}
+
+// Phong raises to α, Blinn-Phong to 4α (so the two highlights are about the same size).
+float specularExponent(int brdf_, float alpha_) {
+    return brdf_ == BRDF_PHONG ? alpha_ : 4.0 * alpha_;
+}
+
+// cos^k with 0^0 = 1 and 0^k = 0 spelled out: GLSL leaves pow(0, y) undefined.
+float specularPower(float cosine, float k) {
+    if (k == 0.0) return 1.0;
+    return cosine > 0.0 ? pow(cosine, k) : 0.0;
+}
+
+// A checkerboard of C_d and checkerCd2 with soft edges: triangle waves in u and v
+// whose product changes sign at the squares' edges, smoothed over ±0.2 so that a
+// 1e-6 difference in uv between two engines moves the colour by far less than 1/255.
+vec3 albedoAt(vec2 uv, vec3 vertexColor) {
+    vec3 albedo = Cd * vertexColor;
+    if (checkerCount > 0.0) {
+        vec2 wave = abs(fract(uv * checkerCount) - 0.5) * 4.0 - 1.0;
+        float t = smoothstep(-0.2, 0.2, wave.x * wave.y);
+        albedo = mix(checkerCd2 * vertexColor, albedo, t);
+    }
+    return albedo;
+}
+
+// A zero-length normal (interpolated between opposite normals) has no direction;
+// it is taken to face the viewer rather than turned into NaN.
+vec3 safeNormalize(vec3 x, vec3 fallback) {
+    float len2 = dot(x, x);
+    return len2 > 0.0 ? x * inversesqrt(len2) : fallback;
+}
+
+#ifndef PROBE_LIGHT
+#define PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular)
+#endif
+
+// L_o(X, v) for a point X with unit normal n, unit view vector v and albedo C_d.
+vec3 shadePoint(vec3 X, vec3 n, vec3 v, vec3 albedo) {
+    vec3 radiance = ambient;
+    for (int i = 0; i < lightCount; ++i) {
+        vec3 toLight = lightPositionWorld[i] - X;
+        float distance2 = dot(toLight, toLight);
+        float dist = sqrt(distance2);
+        vec3 l = safeNormalize(toLight, n);
+        vec3 b = beta(lightPhi[i], distance2);
+        float nDotL = dot(n, l);
+        float nDotV = dot(n, v);
+        // h is undefined where l = −v; n stands in for it there.
+        vec3 h = safeNormalize(l + v, n);
+        vec3 r = reflect(-l, n);
+        float cosine = specularCosine(brdf, n, l, v, h, r);
+        vec3 diffuse = vec3(0.0);
+        vec3 specular = vec3(0.0);
+        if (nDotL > 0.0 && nDotV > 0.0) {
+            diffuse = b * albedo * lambertBrdf(rho) * nDotL;
+            if (brdf != BRDF_LAMBERT)
+                specular = b * Cs * specularPower(cosine, specularExponent(brdf, alpha)) * nDotL;
+        }
+        PROBE_LIGHT(i, lightPositionWorld[i], lightPhi[i], l, dist, b, nDotL, h, r, cosine, diffuse, specular);
+        radiance += diffuse + specular;
+    }
+    return radiance;
+}

@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Model-engine unit tests: context-free, one file per stage.
+add_executable(test_model
+  model_vertex_test.cpp
+  model_clip_test.cpp
+  model_raster_test.cpp
+  model_interpolate_test.cpp
+  model_shading_test.cpp
+  model_output_test.cpp
+)
+target_link_libraries(test_model PRIVATE pipelens_model GTest::gtest_main)
+gtest_discover_tests(test_model PROPERTIES LABELS model)
+
+# Scene tests: procedural meshes, built-in scenes, the glTF loader.
+add_executable(test_scene
+  scene_procedural_test.cpp
+  scene_gltf_test.cpp
+)
+target_link_libraries(test_scene PRIVATE pipelens_scene GTest::gtest_main)
+target_compile_definitions(test_scene PRIVATE
+  PIPELENS_GLTF_SAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/gltf-samples"
+  PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_scene PROPERTIES LABELS scene)
+
+# GL tests: need an OSMesa context; they skip cleanly where none can be made.
+add_executable(test_gl
+  gl_engine_test.cpp
+  gl_fill_rule_test.cpp
+)
+target_link_libraries(test_gl PRIVATE pipelens_gl pipelens_model GTest::gtest_main)
+gtest_discover_tests(test_gl PROPERTIES LABELS gl)
+
+# Model against GL on whole scenes.
+add_executable(test_agreement
+  agreement_test.cpp
+)
+target_link_libraries(test_agreement PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
+gtest_discover_tests(test_agreement PROPERTIES LABELS gl)
+
+# The command line, run as a user would.
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:pipelens>)
+set_tests_properties(cli PROPERTIES LABELS cli)
