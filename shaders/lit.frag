@@ -1,7 +1,8 @@
 // lit.frag — the fragment shader (core/model/stage6_fragment.cpp is its CPU twin).
 // Per-fragment shading with the BRDF chosen by the uniform brdf; with GOURAUD
 // the colour was computed per vertex and arrives interpolated in shadedColor.
-// Prepended as for lit.vert, and PROBE plus probe.glsl when a pixel is probed.
+// Prepended as for lit.vert; probe.glsl's hooks record values only when PROBE is
+// defined (a pixel is probed) and are empty macros otherwise.
 
 QUALIFIER_posWorld in vec3 posWorld;
 QUALIFIER_normalWorld in vec3 normalWorld;

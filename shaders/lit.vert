@@ -2,7 +2,7 @@
 // object → world → view → clip; normals by the inverse-transpose.
 // Prepended by the program builder: #version 450 core, the qualifier macros
 // QUALIFIER_<varying> (smooth | noperspective | flat), GOURAUD when shading
-// per vertex, and shading.glsl.
+// per vertex, then probe.glsl and shading.glsl.
 
 layout(location = 0) in vec3 inPosObject;
 layout(location = 1) in vec3 inNormalObject;
@@ -34,4 +34,5 @@ void main() {
     shadedColor = vec3(0.0);
 #endif
     gl_Position = clipFromView * (viewFromWorld * posWorld4);
+    PROBE_VERTEX();
 }

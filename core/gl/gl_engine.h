@@ -1,20 +1,19 @@
 // The GL engine: the real GLSL in shaders/ on OpenGL (OSMesa llvmpipe headless,
 // or the app's own context). It fills the same Trace as the model engine:
 // vertices from transform feedback, and for a picked pixel the values the
-// fragment shader computed, from a probe buffer written only at that pixel.
-// No ImGui here; no other module makes gl* calls.
+// fragment shader computed, from a probe buffer written only at that pixel
+// (shaders/probe.glsl). No ImGui here; no other module makes gl* calls.
 #pragma once
 #include <memory>
 #include <string>
 
 #include "engine.h"
+#include "gl/gl_context.h"
 #include "render_settings.h"
 #include "scene/scene.h"
 #include "util/error.h"
 
 namespace pl {
-
-using GlProcLoader = void* (*)(const char* name);
 
 class GlEngine {
 public:
@@ -26,14 +25,24 @@ public:
                                                                       const std::string& shaderDir);
     ~GlEngine();
 
-    // Draw the scene at settings.width × settings.height; fills frame (RGBA8 +
-    // depth24) and trace (vertices always when request.any(); fragments for the
-    // picked pixel when request is Pixel; Frame granularity records vertices and
-    // primitives but fragments only for request.pixelX/Y if set).
+    // Draw the scene at settings.width × settings.height into an off-screen
+    // framebuffer (RGBA8 colour, 24-bit depth) and read it back into frame
+    // (rgba8, depth24, coverage: 1 where a fragment passed the depth test,
+    // counted exactly with the stencil buffer).
+    // trace, when request.any(): every vertex from transform feedback, counts.
+    // Fragments for request.pixelX/Y when the request is Pixel, or Frame with a
+    // pixel set: every fragment that reached it (depth-test losers included),
+    // in draw order, with its primitive and light terms. Primitives are only
+    // those seen at that pixel. What GL cannot show is said in trace.notes.
+    // A shader that fails to compile returns an Error naming file and line.
     Expected<RenderResult> render(const Scene& scene, const RenderSettings& settings,
                                   const TraceRequest& request);
 
-    std::string rendererName() const;  // GL_RENDERER / GL_VERSION
+    // Forget the built programs, so edited shader files are read again.
+    void reloadShaders();
+
+    std::string rendererName() const;  // GL_RENDERER
+    std::string versionName() const;   // GL_VERSION
 
     struct Impl;
 private:

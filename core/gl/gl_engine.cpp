@@ -1,0 +1,385 @@
+// GlEngine::render: one frame of the lit shaders on GL, in this order —
+//   1. draw every mesh into the off-screen framebuffer (with the fragment probe
+//      compiled in when a pixel is traced) and read colour, depth, stencil back;
+//   2. when tracing, a transform-feedback pass over every vertex (rasterizer
+//      discarded) for the vertex records;
+//   3. when probing, turn the probe buffer into fragment records (gl_probe.cpp).
+#include "gl/gl_engine.h"
+
+#include <glad/gl.h>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+
+#include "gl/gl_objects.h"
+#include "gl/gl_probe.h"
+#include "gl/gl_program.h"
+#include "uniforms.h"
+
+namespace pl {
+
+using gl::Buffer;
+using gl::Program;
+using gl::VertexArray;
+
+struct GlEngine::Impl {
+    // Declared first so it is destroyed last: the GL objects below are deleted
+    // in their destructors, with this context current.
+    std::unique_ptr<GlContext> context;
+    gl::LitProgramCache programs;
+    gl::Framebuffer framebuffer;
+    std::unique_ptr<gl::ProbeBuffers> probe;
+
+    Impl(std::unique_ptr<GlContext> c, const std::string& shaderDir)
+        : context(std::move(c)), programs(shaderDir) {}
+    ~Impl() { context->makeCurrent(); }
+};
+
+namespace {
+
+// The vertex arrays of one mesh, at attribute locations 0–3 of lit.vert.
+struct MeshArrays {
+    VertexArray vao;
+    Buffer position, normal, color, uv, elements;
+    GLsizei count = 0;     // indices, or vertices when not indexed
+    bool indexed = false;
+};
+
+template <class T>
+void uploadAttribute(GLuint location, const Buffer& buffer, const std::vector<T>& values, int components) {
+    if (values.empty()) {
+        // A mesh without this attribute: the array stays disabled and the
+        // shader reads GL's current generic value, (0, 0, 0, 1) (§10.2).
+        glDisableVertexAttribArray(location);
+        return;
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, buffer.id);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(T)), values.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, sizeof(T), nullptr);
+    glEnableVertexAttribArray(location);
+}
+
+// `order` empty: the mesh's own vertices plus its index buffer. Otherwise the
+// vertices listed in `order`, one after the other (de-indexed triangles).
+template <class T>
+std::vector<T> gather(const std::vector<T>& values, const std::vector<uint32_t>* order) {
+    if (!order || values.empty()) return values;
+    std::vector<T> out;
+    out.reserve(order->size());
+    for (uint32_t i : *order) out.push_back(values[i]);
+    return out;
+}
+
+void uploadMesh(MeshArrays& arrays, const Mesh& mesh, bool deIndex) {
+    glBindVertexArray(arrays.vao.id);
+    const std::vector<uint32_t>* order = deIndex ? &mesh.indices : nullptr;
+    uploadAttribute(0, arrays.position, gather(mesh.posObject, order), 3);
+    uploadAttribute(1, arrays.normal, gather(mesh.normalObject, order), 3);
+    uploadAttribute(2, arrays.color, gather(mesh.color, order), 4);
+    uploadAttribute(3, arrays.uv, gather(mesh.uv, order), 2);
+    if (deIndex) {
+        arrays.count = GLsizei(mesh.indices.size());
+        arrays.indexed = false;
+    } else {
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, arrays.elements.id);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * 4), mesh.indices.data(),
+                     GL_STATIC_DRAW);
+        arrays.count = GLsizei(mesh.indices.size());
+        arrays.indexed = true;
+    }
+    glBindVertexArray(0);
+}
+
+// Bad input is an Error, not undefined behaviour in the driver.
+Status validateScene(const Scene& scene, const RenderSettings& settings) {
+    const std::string where = scene.source.empty() ? scene.id : scene.source;
+    if (settings.width < 1 || settings.height < 1)
+        return Error{"render settings", "size " + std::to_string(settings.width) + "×" +
+                                            std::to_string(settings.height) + " is empty",
+                     "give a width and height of at least 1"};
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    if (settings.width > maxSize || settings.height > maxSize)
+        return Error{"render settings", "size exceeds GL_MAX_RENDERBUFFER_SIZE " + std::to_string(maxSize), ""};
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        const std::string name = where + ": mesh " + std::to_string(m) + " (" + mesh.name + ")";
+        const size_t n = mesh.vertexCount();
+        auto sized = [&](size_t count, const char* field) -> Status {
+            if (count != 0 && count != n)
+                return Error{name, std::string(field) + " has " + std::to_string(count) + " entries for " +
+                                       std::to_string(n) + " vertices", "give one per vertex, or none"};
+            return Status::success();
+        };
+        for (Status s : {sized(mesh.normalObject.size(), "normalObject"), sized(mesh.color.size(), "color"),
+                         sized(mesh.uv.size(), "uv")})
+            if (!s) return s;
+        if (mesh.indices.size() % 3 != 0)
+            return Error{name, "index count " + std::to_string(mesh.indices.size()) + " is not a multiple of 3",
+                         "indices list whole triangles"};
+        for (uint32_t i : mesh.indices)
+            if (i >= n)
+                return Error{name, "index " + std::to_string(i) + " is out of range (" + std::to_string(n) +
+                                       " vertices)", ""};
+    }
+    return Status::success();
+}
+
+void setFrameUniforms(Program& p, const FrameUniforms& u) {
+    glUniformMatrix4fv(p.uniform("viewFromWorld"), 1, GL_FALSE, glm::value_ptr(u.viewFromWorld));
+    glUniformMatrix4fv(p.uniform("clipFromView"), 1, GL_FALSE, glm::value_ptr(u.clipFromView));
+    glUniform3fv(p.uniform("eyeWorld"), 1, glm::value_ptr(u.eyeWorld));
+    glUniform3fv(p.uniform("ambient"), 1, glm::value_ptr(u.ambient));
+    glUniform1i(p.uniform("lightCount"), u.lightCount);
+    if (u.lightCount > 0) {
+        glUniform3fv(p.uniform("lightPositionWorld"), u.lightCount, glm::value_ptr(u.lightPositionWorld[0]));
+        glUniform3fv(p.uniform("lightPhi"), u.lightCount, glm::value_ptr(u.lightPhi[0]));
+    }
+    // The BRDF_* constants of shading.glsl are the Brdf enum's values.
+    glUniform1i(p.uniform("brdf"), int(u.brdf));
+}
+
+void setMeshUniforms(Program& p, const MeshUniforms& u) {
+    glUniformMatrix4fv(p.uniform("worldFromObject"), 1, GL_FALSE, glm::value_ptr(u.worldFromObject));
+    glUniformMatrix3fv(p.uniform("normalWorldFromObject"), 1, GL_FALSE, glm::value_ptr(u.normalWorldFromObject));
+    glUniform3fv(p.uniform("Cd"), 1, glm::value_ptr(u.material.Cd));
+    glUniform3fv(p.uniform("Cs"), 1, glm::value_ptr(u.material.Cs));
+    glUniform1f(p.uniform("rho"), u.material.rho);
+    glUniform1f(p.uniform("alpha"), u.material.alpha);
+    glUniform1f(p.uniform("checkerCount"), u.material.checkerCount);
+    glUniform3fv(p.uniform("checkerCd2"), 1, glm::value_ptr(u.material.checkerCd2));
+}
+
+// The fixed-function state both engines share (RenderSettings).
+void setPipelineState(const Scene& scene, const RenderSettings& settings) {
+    glViewport(0, 0, settings.width, settings.height);
+    glDepthRange(settings.depthRangeNear, settings.depthRangeFar);  // §13.8
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    if (settings.depthTest) glEnable(GL_DEPTH_TEST); else glDisable(GL_DEPTH_TEST);
+    if (settings.cull == CullMode::None) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(settings.cull == CullMode::Back ? GL_BACK : GL_FRONT);
+    }
+    glFrontFace(GL_CCW);  // §14.6.1: counter-clockwise is front
+    glProvokingVertex(settings.provoking == ProvokingVertex::Last ? GL_LAST_VERTEX_CONVENTION
+                                                                  : GL_FIRST_VERTEX_CONVENTION);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_RASTERIZER_DISCARD);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    // The stencil buffer counts, per pixel, the fragments that passed the depth
+    // test (zpass → increment): the exact coverage, whatever depth they wrote.
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glStencilMask(0xFF);
+    glClearColor(scene.clearColor.r, scene.clearColor.g, scene.clearColor.b, scene.clearColor.a);
+    glClearDepth(1.0);
+    glClearStencil(0);
+}
+
+void readFrame(Frame& frame, int width, int height) {
+    frame.resize(width, height);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, frame.rgba8.data());
+    // As GL_UNSIGNED_INT a 24-bit depth d reads as (d << 8) | (d >> 16)
+    // (REFERENCE.md, measured), so d = value >> 8.
+    std::vector<uint32_t> depth(size_t(width) * height);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
+    for (size_t i = 0; i < depth.size(); ++i) frame.depth24[i] = depth[i] >> 8;
+    std::vector<uint8_t> stencil(size_t(width) * height);
+    glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
+    for (size_t i = 0; i < stencil.size(); ++i) frame.coverage[i] = stencil[i] > 0 ? 1 : 0;
+}
+
+// §13.8 viewport transform for a viewport at (0, 0): done in float with a
+// fused multiply-add, as llvmpipe's vertex stage does (REFERENCE.md), from
+// NDC = xyz · (1/w) with 1/w a true division.
+void fillVertexSpaces(VertexRecord& v, const glm::mat4& viewFromWorld, const RenderSettings& s) {
+    v.posView = glm::vec3(viewFromWorld * glm::vec4(v.posWorld, 1.0f));
+    const float invW = 1.0f / v.posClip.w;
+    v.posNdc = glm::vec3(v.posClip) * invW;
+    const glm::vec3 scale(float(s.width) / 2.0f, float(s.height) / 2.0f,
+                          (s.depthRangeFar - s.depthRangeNear) / 2.0f);
+    const glm::vec3 translate(float(s.width) / 2.0f, float(s.height) / 2.0f,
+                              (s.depthRangeNear + s.depthRangeFar) / 2.0f);
+    for (int c = 0; c < 3; ++c) v.posWindow[c] = std::fma(v.posNdc[c], scale[c], translate[c]);
+}
+
+}  // namespace
+
+GlEngine::GlEngine(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+GlEngine::~GlEngine() = default;
+
+Expected<std::unique_ptr<GlEngine>> GlEngine::createHeadless(const std::string& shaderDir) {
+    Expected<std::unique_ptr<GlContext>> context = GlContext::createHeadless();
+    if (!context) return context.error();
+    return std::unique_ptr<GlEngine>(new GlEngine(std::make_unique<Impl>(std::move(*context), shaderDir)));
+}
+
+Expected<std::unique_ptr<GlEngine>> GlEngine::createInCurrentContext(GlProcLoader load,
+                                                                     const std::string& shaderDir) {
+    Expected<std::unique_ptr<GlContext>> context = GlContext::adoptCurrent(load);
+    if (!context) return context.error();
+    return std::unique_ptr<GlEngine>(new GlEngine(std::make_unique<Impl>(std::move(*context), shaderDir)));
+}
+
+std::string GlEngine::rendererName() const { return impl_->context->renderer(); }
+std::string GlEngine::versionName() const { return impl_->context->version(); }
+
+void GlEngine::reloadShaders() {
+    if (impl_->context->makeCurrent()) impl_->programs.clear();
+}
+
+Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings& settings,
+                                        const TraceRequest& request) {
+    Impl& impl = *impl_;
+    if (Status s = impl.context->makeCurrent(); !s) return *s.error;
+    if (Status s = validateScene(scene, settings); !s) return *s.error;
+
+    const bool probing = request.granularity == Granularity::Pixel ||
+                         (request.granularity == Granularity::Frame && request.pixelX >= 0 && request.pixelY >= 0);
+    Expected<Program*> built = impl.programs.get(settings, probing);
+    if (!built) return built.error();
+    Program& program = **built;
+
+    RenderResult result;
+    Trace& trace = result.trace;
+    const FrameUniforms frameUniforms = makeFrameUniforms(scene, settings);
+    trace.engine = "gl";
+    trace.settings = settings;
+    trace.request = request;
+    trace.width = settings.width;
+    trace.height = settings.height;
+    trace.viewFromWorld = frameUniforms.viewFromWorld;
+    trace.clipFromView = frameUniforms.clipFromView;
+
+    // Mesh vertex arrays, and the running vertex / triangle bases.
+    std::vector<std::unique_ptr<MeshArrays>> arrays;
+    std::vector<uint32_t> primitiveBase;
+    uint32_t vertexTotal = 0, triangleTotal = 0;
+    for (const Mesh& mesh : scene.meshes) {
+        arrays.push_back(std::make_unique<MeshArrays>());
+        // The probe needs gl_VertexID % 3 to name a triangle's corner
+        // (probe.glsl), so it draws the triangles de-indexed: the same vertices
+        // in the same order, hence the same rasterization and gl_PrimitiveID.
+        uploadMesh(*arrays.back(), mesh, probing);
+        trace.meshVertexBase.push_back(vertexTotal);
+        trace.worldFromObject.push_back(mesh.worldFromObject);
+        primitiveBase.push_back(triangleTotal);
+        vertexTotal += uint32_t(mesh.vertexCount());
+        triangleTotal += uint32_t(mesh.triangleCount());
+    }
+    trace.counts.trianglesSubmitted = triangleTotal;
+
+    // 1. Draw.
+    if (!impl.framebuffer.bind(settings.width, settings.height, GL_RGBA8))
+        return Error{"GL", "the off-screen framebuffer (RGBA8 + DEPTH24_STENCIL8) is incomplete", ""};
+    setPipelineState(scene, settings);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glUseProgram(program.id());
+    setFrameUniforms(program, frameUniforms);
+    if (probing) {
+        if (!impl.probe) impl.probe = std::make_unique<gl::ProbeBuffers>();
+        impl.probe->reset(triangleTotal);
+        glUniform2i(program.uniform("probePixel"), request.pixelX, request.pixelY);
+    }
+    GLuint samplesPassed = 0;
+    glGenQueries(1, &samplesPassed);
+    glBeginQuery(GL_SAMPLES_PASSED, samplesPassed);
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        setMeshUniforms(program, makeMeshUniforms(scene.meshes[m]));
+        if (probing) {
+            glUniform1i(program.uniform("probeMesh"), int(m));
+            glUniform1ui(program.uniform("probePrimitiveBase"), primitiveBase[m]);
+        }
+        const MeshArrays& a = *arrays[m];
+        glBindVertexArray(a.vao.id);
+        if (a.indexed) glDrawElements(GL_TRIANGLES, a.count, GL_UNSIGNED_INT, nullptr);
+        else glDrawArrays(GL_TRIANGLES, 0, a.count);
+    }
+    glEndQuery(GL_SAMPLES_PASSED);
+    GLuint64 passed = 0;
+    glGetQueryObjectui64v(samplesPassed, GL_QUERY_RESULT, &passed);
+    glDeleteQueries(1, &samplesPassed);
+    trace.counts.fragmentsPassedDepth = passed;  // one sample a pixel: fragments
+    readFrame(result.frame, settings.width, settings.height);
+
+    // 2. Transform feedback: every vertex of every mesh once, as points, with
+    // the rasterizer off; the program captures gl_Position and the varyings.
+    if (request.any() && vertexTotal > 0) {
+        const GLsizeiptr stride = gl::kXfbFloatsPerVertex * sizeof(float);
+        Buffer captured;
+        glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, captured.id);
+        glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, stride * vertexTotal, nullptr, GL_STREAM_READ);
+        glEnable(GL_RASTERIZER_DISCARD);
+        for (size_t m = 0; m < scene.meshes.size(); ++m) {
+            const Mesh& mesh = scene.meshes[m];
+            if (mesh.vertexCount() == 0) continue;
+            // The mesh's own vertex arrays (not the probe's de-indexed copy).
+            MeshArrays own;
+            uploadMesh(own, mesh, false);
+            setMeshUniforms(program, makeMeshUniforms(mesh));
+            glBindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, captured.id, stride * trace.meshVertexBase[m],
+                              stride * GLsizeiptr(mesh.vertexCount()));
+            glBindVertexArray(own.vao.id);
+            glBeginTransformFeedback(GL_POINTS);
+            glDrawArrays(GL_POINTS, 0, GLsizei(mesh.vertexCount()));
+            glEndTransformFeedback();
+        }
+        glDisable(GL_RASTERIZER_DISCARD);
+        std::vector<float> values(size_t(gl::kXfbFloatsPerVertex) * vertexTotal);
+        glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, captured.id);
+        glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, stride * vertexTotal, values.data());
+        glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
+
+        trace.vertices.reserve(vertexTotal);
+        for (size_t m = 0; m < scene.meshes.size(); ++m) {
+            const Mesh& mesh = scene.meshes[m];
+            for (size_t i = 0; i < mesh.vertexCount(); ++i) {
+                const float* x = &values[(trace.meshVertexBase[m] + i) * gl::kXfbFloatsPerVertex];
+                VertexRecord v;
+                v.mesh = uint32_t(m);
+                v.index = uint32_t(i);
+                v.posObject = mesh.posObject[i];
+                v.posClip = glm::vec4(x[0], x[1], x[2], x[3]);
+                for (int k = 0; k < kVaryingFloats; ++k) v.varyings[k] = x[4 + k];
+                const int w = kVaryingOffset[int(Varying::PosWorld)];
+                v.posWorld = glm::vec3(x[4 + w], x[4 + w + 1], x[4 + w + 2]);
+                fillVertexSpaces(v, frameUniforms.viewFromWorld, settings);
+                trace.vertices.push_back(v);
+            }
+        }
+        trace.notes.push_back("GL: posView, posNdc and posWindow are computed on the CPU from the captured "
+                              "posWorld and gl_Position (window: float fma, as llvmpipe)");
+    }
+
+    // 3. The probed pixel's fragments.
+    if (probing) {
+        gl::ProbeContext context;
+        context.scene = &scene;
+        context.settings = &settings;
+        context.frame = &result.frame;
+        context.primitiveBase = primitiveBase;
+        context.pixelX = request.pixelX;
+        context.pixelY = request.pixelY;
+        if (request.pixelX >= 0 && request.pixelY >= 0 && request.pixelX < settings.width &&
+            request.pixelY < settings.height)
+            gl::addProbeRecords(impl.probe->read(), context, trace);
+        else
+            trace.notes.push_back("GL probe: pixel (" + std::to_string(request.pixelX) + ", " +
+                                  std::to_string(request.pixelY) + ") is outside the frame");
+    }
+
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glDisable(GL_STENCIL_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return result;
+}
+
+}  // namespace pl

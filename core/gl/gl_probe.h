@@ -1,0 +1,76 @@
+// Internal to core/gl: the fragment probe's buffers (shaders/probe.glsl) and the
+// conversion of what they hold into Trace records.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glad/gl.h>
+#include <glm/glm.hpp>
+
+#include "gl/gl_program.h"
+#include "scene/scene.h"
+#include "trace/trace.h"
+
+namespace pl::gl {
+
+// C++ mirrors of the std430 structs in probe.glsl. Every member is a vec4 or
+// ivec4, so std430 lays them out back to back with no padding.
+struct ProbeLightRaw {
+    glm::vec4 Y, phi, l, beta, h, r, scalars, diffuse, specular;
+};
+struct ProbeFragmentRaw {
+    glm::vec4 fragCoord;
+    glm::ivec4 ids;     // (gl_PrimitiveID, gl_FrontFacing, mesh, surface recorded)
+    glm::ivec4 counts;  // (lightCount, 0, 0, 0)
+    glm::vec4 varyings[kVaryingCount];
+    glm::vec4 baryScreen, baryPerspective;
+    glm::vec4 surface[5];  // X, n, v, albedo, ambient
+    glm::vec4 color;
+    ProbeLightRaw lights[8];
+};
+static_assert(sizeof(ProbeLightRaw) == 9 * 16, "std430 mirror of ProbeLight");
+static_assert(sizeof(ProbeFragmentRaw) == 16 * 16 + 8 * 9 * 16, "std430 mirror of ProbeFragment");
+
+struct ProbeReadback {
+    uint32_t reached = 0;  // fragments that reached the pixel (may exceed the slots)
+    std::vector<ProbeFragmentRaw> fragments;
+    std::vector<uint32_t> fragmentsPerPrimitive;  // over the whole frame
+};
+
+// The two shader storage buffers of probe.glsl, at bindings 0 and 1.
+class ProbeBuffers {
+public:
+    ProbeBuffers();
+    ~ProbeBuffers();
+    ProbeBuffers(const ProbeBuffers&) = delete;
+    ProbeBuffers& operator=(const ProbeBuffers&) = delete;
+    // Zeroes both buffers (one counter per triangle of the frame) and binds them.
+    void reset(size_t triangles);
+    ProbeReadback read() const;
+
+private:
+    GLuint fragments_ = 0, counts_ = 0;
+    size_t triangles_ = 0;
+};
+
+// §2.3.5.2 eq. 2.3 as llvmpipe does it (REFERENCE.md): clamp to [0, 1], scale
+// by 255 in float, round half to even; NaN → 0.
+uint8_t unorm8FromFloat(float c);
+// REFERENCE.md: llvmpipe stores Z24 as round_half_even(float(z · 16777215)).
+uint32_t depth24FromFloat(float z);
+
+// What the frame drew, for turning probe slots into records.
+struct ProbeContext {
+    const Scene* scene = nullptr;
+    const RenderSettings* settings = nullptr;
+    const Frame* frame = nullptr;
+    std::vector<uint32_t> primitiveBase;  // first triangle of each mesh in fragmentsPerPrimitive
+    int pixelX = 0, pixelY = 0;
+};
+
+// Adds the probed pixel's fragments (in draw order), their primitives and light
+// terms to `trace`; trace.vertices must already hold the transform-feedback
+// vertices. Also sets counts.fragmentsShaded and per-primitive fragmentCount.
+void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Trace& trace);
+
+}  // namespace pl::gl
