@@ -1,14 +1,21 @@
 # core: the pipeline as libraries. Nothing here includes ImGui; only gl/ includes GL.
 add_library(pipelens_base STATIC
   render_settings.cpp
-  uniforms.cpp
   data_paths.cpp
   trace/trace.cpp
+  compare/frame_compare.cpp
+  trace/trace_json.cpp
+  util/png.cpp
 )
 target_include_directories(pipelens_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pipelens_base PUBLIC glm::glm)
+target_link_libraries(pipelens_base PUBLIC glm::glm PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB)
 target_compile_definitions(pipelens_base PRIVATE PIPELENS_SOURCE_DATA_DIR="${PIPELENS_SOURCE_DATA_DIR}")
 
 add_subdirectory(scene)
+
+# The uniforms both engines draw with, worked out from a scene.
+add_library(pipelens_uniforms STATIC uniforms.cpp)
+target_link_libraries(pipelens_uniforms PUBLIC pipelens_scene)
+
 add_subdirectory(model)
 add_subdirectory(gl)

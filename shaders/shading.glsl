@@ -61,13 +61,15 @@ float specularPower(float cosine, float k) {
     return cosine > 0.0 ? pow(cosine, k) : 0.0;
 }
 
-// A checkerboard of C_d and checkerCd2 with soft edges: triangle waves in u and v
-// whose product changes sign at the squares' edges, smoothed over ±0.2 so that a
-// 1e-6 difference in uv between two engines moves the colour by far less than 1/255.
+// A checkerboard of C_d and checkerCd2, checkerCount squares per uv unit, with
+// soft edges: triangle waves in u and v (+1 at the centre of a C_d square, −1 at
+// the next, 0 on the edges between) whose product changes sign at every edge,
+// smoothed over ±0.2 so that a 1e-6 difference in uv between two engines moves
+// the colour by far less than 1/255.
 vec3 albedoAt(vec2 uv, vec3 vertexColor) {
     vec3 albedo = Cd * vertexColor;
     if (checkerCount > 0.0) {
-        vec2 wave = abs(fract(uv * checkerCount) - 0.5) * 4.0 - 1.0;
+        vec2 wave = 1.0 - 4.0 * abs(fract(uv * checkerCount * 0.5 + 0.25) - 0.5);
         float t = smoothstep(-0.2, 0.2, wave.x * wave.y);
         albedo = mix(checkerCd2 * vertexColor, albedo, t);
     }

@@ -10,4 +10,4 @@ add_library(pipelens_model STATIC
   stage7_output.cpp
   model_engine.cpp
 )
-target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_scene Threads::Threads)
+target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_uniforms Threads::Threads)

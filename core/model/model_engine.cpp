@@ -139,7 +139,9 @@ void drawTriangle(FrameState& st, uint32_t meshIndex, const MeshUniforms& mesh, 
     // Stages 4–7 for each triangle of the polygon's fan.
     const int fanCount = polygon.count - 2;
     for (int k = 0; k < fanCount; ++k) {
-        std::array<int, 3> corner = fanTriangle(k, settings.provoking);
+        // An unclipped triangle keeps its vertex order; a clipped polygon is a fan.
+        std::array<int, 3> corner = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
+                                                                    : fanTriangle(k, settings.provoking);
         std::array<ClippedVertex, 3> tri{polygon.v[corner[0]], polygon.v[corner[1]], polygon.v[corner[2]]};
         TriangleSetup setup = setupTriangle({tri[0].posWindow, tri[1].posWindow, tri[2].posWindow}, settings);
         ++trace.counts.trianglesRasterized;
@@ -181,6 +183,7 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
 
     trace.engine = "model";
     trace.request = request;
+    trace.settings = settings;
     trace.width = settings.width;
     trace.height = settings.height;
     FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), frame, trace};

@@ -42,10 +42,10 @@ glm::vec3 reflect(glm::vec3 i, glm::vec3 n) { return i - 2.0f * glm::dot(n, i) *
 glm::vec3 albedoAt(const Material& material, glm::vec2 uv, glm::vec3 vertexColor) {
     glm::vec3 albedo = material.Cd * vertexColor;
     if (material.checkerCount > 0.0f) {
-        // Triangle waves in u and v whose product changes sign at the squares'
-        // edges, smoothed over ±0.2 (see shading.glsl for why).
-        glm::vec2 wave{std::abs(fract(uv.x * material.checkerCount) - 0.5f) * 4.0f - 1.0f,
-                       std::abs(fract(uv.y * material.checkerCount) - 0.5f) * 4.0f - 1.0f};
+        // Triangle waves in u and v, +1 at the centre of a C_d square and 0 on its
+        // edges; their product's sign is the checker, smoothed over ±0.2 (see shading.glsl).
+        auto wave1 = [&](float s) { return 1.0f - 4.0f * std::abs(fract(s * material.checkerCount * 0.5f + 0.25f) - 0.5f); };
+        glm::vec2 wave{wave1(uv.x), wave1(uv.y)};
         float t = smoothstep(-0.2f, 0.2f, wave.x * wave.y);
         albedo = glm::mix(material.checkerCd2 * vertexColor, albedo, t);
     }

@@ -139,6 +139,7 @@ struct FragmentRecord {
 struct Trace {
     std::string engine;  // "model" or "gl"
     TraceRequest request;
+    RenderSettings settings;  // what the frame was drawn with (qualifiers, BRDF, …)
     int width = 0, height = 0;
     glm::mat4 viewFromWorld{1.0f};
     glm::mat4 clipFromView{1.0f};

@@ -1,0 +1,7 @@
+# app: the command line (and, later, the Dear ImGui front end). No pipeline math here.
+add_executable(pipelens
+  main.cpp
+  cli_options.cpp
+  cli_commands.cpp
+)
+target_link_libraries(pipelens PRIVATE pipelens_model pipelens_gl pipelens_scene)

@@ -1,0 +1,230 @@
+#include "cli_commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "compare/frame_compare.h"
+#include "data_paths.h"
+#include "gl/gl_engine.h"
+#include "model/model_engine.h"
+#include "scene/builtin_scenes.h"
+#include "trace/trace_json.h"
+#include "util/png.h"
+
+namespace pl::cli {
+
+namespace {
+
+constexpr const char* kDefaultScene = "sphere";
+
+int fail(const Error& e) {
+    std::cerr << "pipelens: " << e.message() << "\n";
+    return 1;
+}
+
+const char* kMethodHelp =
+    "  --size WxH              frame size (default 640x480)\n"
+    "  --interpolation Q       every varying's qualifier: smooth | noperspective | flat\n"
+    "  --qualifier NAME=Q      one varying's qualifier (posWorld, normalWorld, color, uv, shadedColor)\n"
+    "  --brdf B                lambert | phong | blinn-phong | blinn-phong-notes\n"
+    "  --shading S             per-fragment | per-vertex (Gouraud)\n"
+    "  --cull C                none | back | front\n"
+    "  --provoking P           last (GL default) | first\n"
+    "  --threads N             model-engine threads, 0 = all cores\n";
+
+Expected<Scene> sceneFrom(const Options& o) {
+    if (o.positional.empty()) return Error{"SCENE", "no scene given", "give an id from 'pipelens list' or a .gltf/.glb path"};
+    if (o.positional.size() > 1) return Error{o.positional[1], "unexpected argument", "give one scene"};
+    return loadScene(o.positional[0]);
+}
+
+Expected<RenderResult> renderWith(EngineChoice engine, const Scene& scene, const RenderSettings& settings,
+                                  const TraceRequest& request, std::unique_ptr<GlEngine>& gl) {
+    if (engine == EngineChoice::Model) return renderModel(scene, settings, request);
+    if (!gl) {
+        auto made = GlEngine::createHeadless(shaderDir());
+        if (!made) return made.error();
+        gl = std::move(*made);
+    }
+    return gl->render(scene, settings, request);
+}
+
+// Image coordinates (x right, y down, as a viewer shows them) to GL window coordinates.
+Expected<std::pair<int, int>> windowPixel(const Options& o) {
+    if (!o.pixel) return Error{"--pixel", "no pixel given", "e.g. --pixel 320,240 (x from the left, y from the top)"};
+    auto [x, y] = *o.pixel;
+    if (x < 0 || y < 0 || x >= o.settings.width || y >= o.settings.height)
+        return Error{"--pixel", std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                                    std::to_string(o.settings.width) + "x" + std::to_string(o.settings.height) + " frame",
+                     "x in 0.." + std::to_string(o.settings.width - 1) + ", y in 0.." + std::to_string(o.settings.height - 1)};
+    return std::make_pair(x, o.settings.height - 1 - y);
+}
+
+nlohmann::json inspectJson(const Options& o, const Scene& scene, int wx, int wy, std::unique_ptr<GlEngine>& gl,
+                           Error* error) {
+    auto history = [&](EngineChoice e) -> nlohmann::json {
+        auto r = renderWith(e, scene, o.settings, TraceRequest::pixel(wx, wy), gl);
+        if (!r) {
+            *error = r.error();
+            return nullptr;
+        }
+        return pixelHistoryJson(scene, *r, wx, wy);
+    };
+    nlohmann::json out;
+    if (o.engine == EngineChoice::Both) {
+        nlohmann::json model = history(EngineChoice::Model);
+        if (model.is_null()) return nullptr;
+        nlohmann::json glJson = history(EngineChoice::Gl);
+        if (glJson.is_null()) return nullptr;
+        out = compareJson(model, glJson);
+    } else {
+        out = history(o.engine);
+        if (out.is_null()) return nullptr;
+    }
+    out["scene"] = scene.id;
+    out["pixel"] = {o.pixel->first, o.pixel->second};
+    out["size"] = {o.settings.width, o.settings.height};
+    return out;
+}
+
+}  // namespace
+
+int printHelp(const std::string& command) {
+    if (command == "render") {
+        std::cout << "pipelens render SCENE --out FILE.png [--engine model|gl] [options]\n"
+                     "Draws SCENE (an id from 'pipelens list' or a .gltf/.glb path) and writes a PNG.\n" << kMethodHelp;
+    } else if (command == "inspect") {
+        std::cout << "pipelens inspect SCENE --pixel X,Y [--engine model|gl|both] [--json] [--out FILE] [options]\n"
+                     "The whole history of one pixel: every fragment that reached it (depth-test losers\n"
+                     "included), its vertices, barycentrics, varyings and shading terms.\n"
+                     "X,Y count from the image's top-left; each fragment's \"window\" is its GL window\n"
+                     "position (origin bottom-left, pixel centres at +0.5, z in [0,1]).\n" << kMethodHelp;
+    } else if (command == "compare") {
+        std::cout << "pipelens compare SCENE [--out DIFF.png] [options]\n"
+                     "Model against GL over the whole frame: pixels covered by one and not the other,\n"
+                     "colour max and mean |delta| in 1/255 steps, and a difference image.\n"
+                     "Exit code 0 whatever the differences; 1 on bad input.\n" << kMethodHelp;
+    } else if (command == "list") {
+        std::cout << "pipelens list\nWhat pipelens can open, one per line, the id first.\n";
+    } else {
+        std::cout << "pipelens — the OpenGL pipeline, run in the open\n\n"
+                     "  pipelens                 the main job: with no display, renders the default scene in\n"
+                     "                           both engines, inspects one fragment and says where the files went\n"
+                     "  pipelens list            scenes (and lessons) by id\n"
+                     "  pipelens render SCENE    draw to a PNG\n"
+                     "  pipelens inspect SCENE   one pixel's whole history, as JSON\n"
+                     "  pipelens compare SCENE   model against GL over the frame\n\n"
+                     "'pipelens COMMAND --help' for each.\n";
+    }
+    return 0;
+}
+
+int runList(const Options&) {
+    for (const BuiltinSceneInfo& s : builtinScenes()) std::cout << s.id << "\tscene\t" << s.description << "\n";
+    return 0;
+}
+
+int runRender(const Options& o) {
+    if (o.out.empty()) return fail(Error{"--out", "no output file given", "e.g. --out sphere.png"});
+    if (o.engine == EngineChoice::Both) return fail(Error{"--engine", "render draws with one engine", "use model or gl"});
+    auto scene = sceneFrom(o);
+    if (!scene) return fail(scene.error());
+    std::unique_ptr<GlEngine> gl;
+    auto r = renderWith(o.engine, *scene, o.settings, TraceRequest::off(), gl);
+    if (!r) return fail(r.error());
+    if (Status s = writePngBottomUp(o.out, r->frame.width, r->frame.height, r->frame.rgba8); !s) return fail(*s.error);
+    std::cout << "wrote " << o.out << " (" << r->frame.width << "x" << r->frame.height << ", "
+              << (o.engine == EngineChoice::Gl ? "gl" : "model") << " engine)\n";
+    return 0;
+}
+
+int runInspect(const Options& o) {
+    auto scene = sceneFrom(o);
+    if (!scene) return fail(scene.error());
+    if (Status s = validateSettings(o.settings); !s) return fail(*s.error);
+    auto wp = windowPixel(o);
+    if (!wp) return fail(wp.error());
+    std::unique_ptr<GlEngine> gl;
+    Error error;
+    nlohmann::json j = inspectJson(o, *scene, wp->first, wp->second, gl, &error);
+    if (j.is_null()) return fail(error);
+    std::string text = j.dump(2) + "\n";
+    if (!o.out.empty()) {
+        std::ofstream f(o.out);
+        if (!(f << text)) return fail(Error{o.out, "could not write the file", "check the folder exists"});
+        std::cout << "wrote " << o.out << "\n";
+    } else {
+        std::cout << text;
+    }
+    return 0;
+}
+
+int runCompare(const Options& o) {
+    auto scene = sceneFrom(o);
+    if (!scene) return fail(scene.error());
+    std::unique_ptr<GlEngine> gl;
+    auto model = renderWith(EngineChoice::Model, *scene, o.settings, TraceRequest::off(), gl);
+    if (!model) return fail(model.error());
+    auto glResult = renderWith(EngineChoice::Gl, *scene, o.settings, TraceRequest::off(), gl);
+    if (!glResult) return fail(glResult.error());
+    FrameComparison c = compareFrames(model->frame, glResult->frame);
+    if (o.json) {
+        nlohmann::json j{{"scene", scene->id}, {"size", {c.width, c.height}}, {"covered_both", c.coveredBoth},
+                         {"covered_only_model", c.coveredOnlyA}, {"covered_only_gl", c.coveredOnlyB},
+                         {"max_delta", c.maxDelta}, {"mean_delta", c.meanDelta},
+                         {"within_1", c.within(1)}, {"within_2", c.within(2)}};
+        std::cout << j.dump(2) << "\n";
+    } else {
+        std::cout << scene->id << " at " << c.width << "x" << c.height << ", model against gl\n"
+                  << describeComparison(c, "model", "gl");
+    }
+    if (!o.out.empty()) {
+        if (Status s = writePngBottomUp(o.out, c.width, c.height, c.diffImage); !s) return fail(*s.error);
+        std::cout << "wrote the difference image to " << o.out
+                  << " (grey: equal, yellow: colour differs, red: only model covered, blue: only gl)\n";
+    }
+    return 0;
+}
+
+int runTour(const Options& given) {
+    Options o = given;
+    std::string sceneId = o.positional.empty() ? kDefaultScene : o.positional[0];
+    auto scene = loadScene(sceneId);
+    if (!scene) return fail(scene.error());
+    std::filesystem::path dir = o.out.empty() ? std::filesystem::path("out") : std::filesystem::path(o.out);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return fail(Error{dir.string(), "could not create the output folder: " + ec.message(), ""});
+
+    std::unique_ptr<GlEngine> gl;
+    const int px = o.settings.width / 2 + o.settings.width / 10, py = o.settings.height / 2 - o.settings.height / 10;
+    o.pixel = std::make_pair(px, py);
+    o.engine = EngineChoice::Both;
+    auto wp = windowPixel(o);
+    if (!wp) return fail(wp.error());
+
+    std::cout << "pipelens: no display here, so the headless tour of '" << scene->id << "' ("
+              << o.settings.width << "x" << o.settings.height << ")\n";
+    for (EngineChoice e : {EngineChoice::Model, EngineChoice::Gl}) {
+        auto r = renderWith(e, *scene, o.settings, TraceRequest::off(), gl);
+        if (!r) return fail(r.error());
+        std::string file = (dir / (scene->id + (e == EngineChoice::Model ? "-model.png" : "-gl.png"))).string();
+        if (Status s = writePngBottomUp(file, r->frame.width, r->frame.height, r->frame.rgba8); !s) return fail(*s.error);
+        std::cout << "  rendered  " << file << "\n";
+    }
+    Error error;
+    nlohmann::json j = inspectJson(o, *scene, wp->first, wp->second, gl, &error);
+    if (j.is_null()) return fail(error);
+    std::string inspectFile = (dir / (scene->id + "-pixel.json")).string();
+    std::ofstream(inspectFile) << j.dump(2) << "\n";
+    std::cout << "  inspected pixel " << px << "," << py << " (from the top-left) in both engines: " << inspectFile
+              << "\n    " << j["model"]["fragments"].size() << " fragment(s) reached it; largest model-gl difference "
+              << j["max_abs_difference"].get<double>() << "\n";
+    std::cout << "Open the PNGs in an image viewer; 'pipelens --help' lists the commands.\n";
+    return 0;
+}
+
+}  // namespace pl::cli

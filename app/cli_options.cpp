@@ -1,0 +1,102 @@
+#include "cli_options.h"
+
+#include <cstdlib>
+
+namespace pl::cli {
+
+Expected<std::pair<int, int>> parsePair(const std::string& text, char separator, const std::string& option) {
+    size_t cut = text.find(separator);
+    auto bad = [&]() {
+        return Error{option, "'" + text + "' is not of the form A" + std::string(1, separator) + "B",
+                     std::string("give two whole numbers, e.g. ") + (separator == 'x' ? "640x480" : "320,240")};
+    };
+    if (cut == std::string::npos || cut == 0 || cut + 1 >= text.size()) return bad();
+    char* end = nullptr;
+    std::string a = text.substr(0, cut), b = text.substr(cut + 1);
+    long x = std::strtol(a.c_str(), &end, 10);
+    if (*end != '\0') return bad();
+    long y = std::strtol(b.c_str(), &end, 10);
+    if (*end != '\0') return bad();
+    if (x < -1000000 || x > 1000000 || y < -1000000 || y > 1000000) return bad();
+    return std::make_pair(int(x), int(y));
+}
+
+Expected<Options> parseOptions(const std::vector<std::string>& args) {
+    Options o;
+    size_t i = 0;
+    if (i < args.size() && args[i].rfind("-", 0) != 0) o.command = args[i++];
+    auto value = [&](const std::string& name) -> Expected<std::string> {
+        if (i + 1 >= args.size()) return Error{name, "needs a value", "see pipelens " + o.command + " --help"};
+        return args[++i];
+    };
+    for (; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--help" || a == "-h") { o.help = true; continue; }
+        if (a == "--json") { o.json = true; continue; }
+        if (a.rfind("--", 0) != 0) { o.positional.push_back(a); continue; }
+        auto v = value(a);
+        if (!v) return v.error();
+        const std::string& s = *v;
+        if (a == "--engine") {
+            o.engineGiven = true;
+            if (s == "model") o.engine = EngineChoice::Model;
+            else if (s == "gl") o.engine = EngineChoice::Gl;
+            else if (s == "both") o.engine = EngineChoice::Both;
+            else return Error{"--engine", "unknown engine '" + s + "'", "use model, gl or both"};
+        } else if (a == "--size") {
+            auto p = parsePair(s, 'x', "--size");
+            if (!p) return p.error();
+            o.settings.width = p->first;
+            o.settings.height = p->second;
+        } else if (a == "--pixel") {
+            auto p = parsePair(s, ',', "--pixel");
+            if (!p) return p.error();
+            o.pixel = *p;
+        } else if (a == "--out") {
+            o.out = s;
+        } else if (a == "--interpolation") {
+            auto q = parseQualifier(s);
+            if (!q) return Error{"--interpolation", "unknown qualifier '" + s + "'", "use smooth, noperspective or flat"};
+            // The shaded colour of Gouraud shading follows it too.
+            o.settings.setAllQualifiers(*q);
+        } else if (a == "--qualifier") {
+            // NAME=QUALIFIER for one varying.
+            size_t eq = s.find('=');
+            std::string name = s.substr(0, eq), qual = eq == std::string::npos ? "" : s.substr(eq + 1);
+            auto q = parseQualifier(qual);
+            int found = -1;
+            for (int vi = 0; vi < kVaryingCount; ++vi)
+                if (name == varyingName(Varying(vi))) found = vi;
+            if (found < 0 || !q)
+                return Error{"--qualifier", "'" + s + "' is not VARYING=QUALIFIER",
+                             "varyings: posWorld, normalWorld, color, uv, shadedColor; qualifiers: smooth, noperspective, flat"};
+            o.settings.qualifiers[found] = *q;
+        } else if (a == "--brdf") {
+            auto b = parseBrdf(s);
+            if (!b) return Error{"--brdf", "unknown BRDF '" + s + "'", "use lambert, phong, blinn-phong or blinn-phong-notes"};
+            o.settings.brdf = *b;
+        } else if (a == "--shading") {
+            auto r = parseShadingRate(s);
+            if (!r) return Error{"--shading", "unknown shading rate '" + s + "'", "use per-fragment or per-vertex"};
+            o.settings.shadingRate = *r;
+        } else if (a == "--cull") {
+            auto c = parseCullMode(s);
+            if (!c) return Error{"--cull", "unknown cull mode '" + s + "'", "use none, back or front"};
+            o.settings.cull = *c;
+        } else if (a == "--provoking") {
+            if (s == "last") o.settings.provoking = ProvokingVertex::Last;
+            else if (s == "first") o.settings.provoking = ProvokingVertex::First;
+            else return Error{"--provoking", "unknown provoking vertex '" + s + "'", "use first or last"};
+        } else if (a == "--threads") {
+            char* end = nullptr;
+            long n = std::strtol(s.c_str(), &end, 10);
+            if (*end != '\0' || n < 0 || n > 256) return Error{"--threads", "'" + s + "' is not a thread count", "use 0 (all cores) to 256"};
+            o.settings.threads = int(n);
+        } else {
+            return Error{a, "unknown option", "see pipelens " + (o.command.empty() ? std::string("--help") : o.command + " --help")};
+        }
+    }
+    return o;
+}
+
+}  // namespace pl::cli

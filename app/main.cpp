@@ -1,0 +1,27 @@
+// pipelens — the OpenGL pipeline, run in the open. Entry point: dispatches to
+// the command-line commands (and, with a display, the front end).
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_commands.h"
+
+int main(int argc, char** argv) {
+    using namespace pl::cli;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    auto options = parseOptions(args);
+    if (!options) {
+        std::cerr << "pipelens: " << options.error().message() << "\n";
+        return 2;
+    }
+    const Options& o = *options;
+    if (o.help) return printHelp(o.command);
+    if (o.command.empty() || o.command == "tour") return runTour(o);
+    if (o.command == "list") return runList(o);
+    if (o.command == "render") return runRender(o);
+    if (o.command == "inspect") return runInspect(o);
+    if (o.command == "compare") return runCompare(o);
+    if (o.command == "help") return printHelp(o.positional.empty() ? "" : o.positional[0]);
+    std::cerr << "pipelens: unknown command '" << o.command << "' (see pipelens --help)\n";
+    return 2;
+}

@@ -1,0 +1,202 @@
+// The model against OpenGL (llvmpipe through OSMesa) on whole scenes: the model
+// is only worth showing if it is what the GPU does. Bounds from the core issue:
+//   - zero coverage mismatches;
+//   - colour |Δ| ≤ 1/255 on ≥ 99.9% of covered pixels, ≤ 2/255 on all;
+//   - probed values (varyings, β per light, shading terms) within 1e-5
+//     absolute for values of order one, 1e-5 relative for larger ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "compare/frame_compare.h"
+#include "data_paths.h"
+#include "gl/gl_engine.h"
+#include "model/model_engine.h"
+#include "model/stage1_vertex.h"
+#include "scene/builtin_scenes.h"
+
+using namespace pl;
+
+namespace {
+
+GlEngine* sharedGl() {
+    static std::unique_ptr<GlEngine> gl;
+    static bool tried = false;
+    if (!tried) {
+        tried = true;
+        auto made = GlEngine::createHeadless(shaderDir());
+        if (made) gl = std::move(*made);
+        else std::fprintf(stderr, "no GL: %s\n", made.error().message().c_str());
+    }
+    return gl.get();
+}
+
+struct Case {
+    std::string name;
+    std::string scene;
+    RenderSettings settings;
+    // A camera override to force clipping (eye moved into or beside the object).
+    bool moveCameraClose = false;
+};
+
+std::vector<Case> cases() {
+    std::vector<Case> out;
+    for (const char* scene : {"sphere", "checker-plane"}) {
+        Case c{scene, scene, RenderSettings{}};
+        out.push_back(c);
+        c.name = std::string(scene) + "_noperspective";
+        c.settings.setAllQualifiers(Qualifier::NoPerspective);
+        out.push_back(c);
+        c.name = std::string(scene) + "_flat";
+        c.settings.setAllQualifiers(Qualifier::Flat);
+        out.push_back(c);
+        c.name = std::string(scene) + "_gouraud";
+        c.settings = RenderSettings{};
+        c.settings.shadingRate = ShadingRate::PerVertex;
+        out.push_back(c);
+        c.name = std::string(scene) + "_phong_cullback";
+        c.settings = RenderSettings{};
+        c.settings.brdf = Brdf::Phong;
+        c.settings.cull = CullMode::Back;
+        out.push_back(c);
+        c.name = std::string(scene) + "_notes_firstvertex";
+        c.settings = RenderSettings{};
+        c.settings.brdf = Brdf::BlinnPhongNotes;
+        c.settings.provoking = ProvokingVertex::First;
+        c.settings.setAllQualifiers(Qualifier::Flat);
+        out.push_back(c);
+    }
+    Case clipped{"sphere_clipped_by_near_and_sides", "sphere", RenderSettings{}, true};
+    out.push_back(clipped);
+    Case clippedNoPersp = clipped;
+    clippedNoPersp.name = "sphere_clipped_noperspective";
+    clippedNoPersp.settings.setAllQualifiers(Qualifier::NoPerspective);
+    out.push_back(clippedNoPersp);
+    return out;
+}
+
+Scene sceneFor(const Case& c) {
+    auto scene = loadScene(c.scene);
+    EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message());
+    Scene s = scene.ok() ? *scene : Scene{};
+    if (c.moveCameraClose && !s.meshes.empty()) {
+        // Put the eye just outside the bounds, off-centre, with a near plane that cuts
+        // into the object: triangles cross the near, left and bottom planes.
+        Bounds b = worldBounds(s);
+        glm::vec3 centre = 0.5f * (b.min + b.max);
+        float radius = 0.5f * glm::length(b.max - b.min);
+        s.camera.targetWorld = centre + glm::vec3(0.3f * radius, 0.2f * radius, 0.0f);
+        s.camera.eyeWorld = centre + glm::vec3(0.0f, 0.0f, 0.75f * radius);
+        s.camera.zNear = 0.4f * radius;
+        s.camera.zFar = 10.0f * radius;
+    }
+    return s;
+}
+
+// |a − b| within 1e-5, relative when the values are larger than one.
+bool close(double a, double b) {
+    double scale = std::max({1.0, std::abs(a), std::abs(b)});
+    return std::abs(a - b) <= 1e-5 * scale;
+}
+
+class Agreement : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Agreement, FramesMatch) {
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+    const Case& c = GetParam();
+    Scene scene = sceneFor(c);
+    auto model = renderModel(scene, c.settings, TraceRequest::off());
+    ASSERT_TRUE(model.ok()) << model.error().message();
+    auto glr = gl->render(scene, c.settings, TraceRequest::off());
+    ASSERT_TRUE(glr.ok()) << glr.error().message();
+    FrameComparison cmp = compareFrames(model->frame, glr->frame);
+    ASSERT_GT(cmp.coveredBoth, 1000u) << "the scene should cover a good part of the frame";
+    EXPECT_EQ(cmp.coveredOnlyA, 0u) << "pixels only the model covered";
+    EXPECT_EQ(cmp.coveredOnlyB, 0u) << "pixels only GL covered";
+    EXPECT_GE(double(cmp.within(1)), 0.999 * double(cmp.coveredBoth)) << describeComparison(cmp, "model", "gl");
+    EXPECT_LE(cmp.maxDelta, 2) << describeComparison(cmp, "model", "gl");
+}
+
+TEST_P(Agreement, ProbedValuesMatch) {
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+    const Case& c = GetParam();
+    Scene scene = sceneFor(c);
+    auto model = renderModel(scene, c.settings, TraceRequest::off());
+    ASSERT_TRUE(model.ok());
+    // Probe a spread of covered pixels: a 7×7 grid, keeping those the model covered.
+    int probed = 0;
+    for (int gy = 1; gy <= 7; ++gy)
+        for (int gx = 1; gx <= 7; ++gx) {
+            int x = c.settings.width * gx / 8, y = c.settings.height * gy / 8;
+            if (!model->frame.coverage[size_t(y) * c.settings.width + x]) continue;
+            auto m = renderModel(scene, c.settings, TraceRequest::pixel(x, y));
+            auto g = gl->render(scene, c.settings, TraceRequest::pixel(x, y));
+            ASSERT_TRUE(m.ok() && g.ok());
+            auto fm = m->trace.fragmentsAt(x, y);
+            auto fg = g->trace.fragmentsAt(x, y);
+            ASSERT_EQ(fm.size(), fg.size()) << "fragments at " << x << "," << y;
+            for (size_t i = 0; i < fm.size(); ++i) {
+                const FragmentRecord& a = *fm[i];
+                const FragmentRecord& b = *fg[i];
+                EXPECT_EQ(a.depthTest, b.depthTest) << x << "," << y;
+                for (int k = 0; k < kVaryingFloats; ++k)
+                    EXPECT_TRUE(close(a.varyings[k], b.varyings[k]))
+                        << "varying float " << k << " at " << x << "," << y << ": " << a.varyings[k] << " vs " << b.varyings[k];
+                for (int k = 0; k < 4; ++k) EXPECT_TRUE(close(a.shading.color[k], b.shading.color[k])) << x << "," << y;
+                ASSERT_EQ(a.shading.lightCount, b.shading.lightCount);
+                for (uint32_t l = 0; l < a.shading.lightCount; ++l) {
+                    const LightTermRecord& la = m->trace.lightTerms[a.shading.lightBegin + l];
+                    const LightTermRecord& lb = g->trace.lightTerms[b.shading.lightBegin + l];
+                    for (int k = 0; k < 3; ++k) {
+                        EXPECT_TRUE(close(la.beta[k], lb.beta[k])) << "beta " << la.beta[k] << " vs " << lb.beta[k];
+                        EXPECT_TRUE(close(la.l[k], lb.l[k]));
+                        EXPECT_TRUE(close(la.diffuse[k], lb.diffuse[k])) << la.diffuse[k] << " vs " << lb.diffuse[k];
+                        EXPECT_TRUE(close(la.specular[k], lb.specular[k])) << la.specular[k] << " vs " << lb.specular[k];
+                    }
+                    EXPECT_TRUE(close(la.distance, lb.distance));
+                    EXPECT_TRUE(close(la.nDotL, lb.nDotL));
+                }
+                ++probed;
+            }
+        }
+    EXPECT_GT(probed, 5);
+}
+
+INSTANTIATE_TEST_SUITE_P(StarterScenes, Agreement, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                             std::string n = info.param.name;
+                             for (char& ch : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
+
+// The vertex stage: transform feedback's gl_Position against the model's, to the bit
+// where possible — the snapped positions depend on it.
+TEST(AgreementVertices, ClipPositionsMatchTransformFeedback) {
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+    for (const char* id : {"sphere", "checker-plane"}) {
+        auto scene = loadScene(id);
+        ASSERT_TRUE(scene.ok());
+        RenderSettings settings;
+        auto m = renderModel(*scene, settings, TraceRequest::frame());
+        auto g = gl->render(*scene, settings, TraceRequest::frame());
+        ASSERT_TRUE(m.ok() && g.ok());
+        ASSERT_EQ(m->trace.vertices.size(), g->trace.vertices.size());
+        size_t bitExact = 0;
+        double worst = 0.0;
+        for (size_t i = 0; i < m->trace.vertices.size(); ++i) {
+            glm::vec4 a = m->trace.vertices[i].posClip, b = g->trace.vertices[i].posClip;
+            if (a == b) ++bitExact;
+            for (int k = 0; k < 4; ++k) worst = std::max(worst, double(std::abs(a[k] - b[k])) / std::max(1.0f, std::abs(b[k])));
+        }
+        std::printf("%s: %zu of %zu clip positions bit-exact, worst relative difference %.3g\n", id, bitExact,
+                    m->trace.vertices.size(), worst);
+        EXPECT_LT(worst, 1e-6);
+    }
+}
+
+}  // namespace

@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# The command line as a user runs it: exit codes, messages, and the files it writes.
+set -u
+bin="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+check() {  # check NAME EXPECTED_EXIT COMMAND...  (stdout+stderr in $tmp/out)
+    local name="$1" want="$2"; shift 2
+    "$@" >"$tmp/out" 2>&1
+    local got=$?
+    if [ "$want" = "0" ] && [ "$got" != "0" ] || [ "$want" != "0" ] && [ "$got" = "0" ]; then
+        echo "FAIL $name: exit $got (wanted $want)"; sed 's/^/  | /' "$tmp/out"; fails=$((fails+1))
+    else
+        echo "ok   $name"
+    fi
+}
+contains() {  # contains NAME TEXT
+    if grep -q -- "$2" "$tmp/out"; then echo "ok   $1"; else echo "FAIL $1: output lacks '$2'"; sed 's/^/  | /' "$tmp/out"; fails=$((fails+1)); fi
+}
+
+check "help" 0 "$bin" --help
+contains "help names inspect" "inspect"
+check "list" 0 "$bin" list
+contains "list has sphere first on its line" "^sphere"
+contains "list has checker-plane" "^checker-plane"
+
+check "render model" 0 "$bin" render sphere --engine model --size 160x120 --out "$tmp/m.png"
+[ -s "$tmp/m.png" ] && echo "ok   model png written" || { echo "FAIL model png missing"; fails=$((fails+1)); }
+check "render gl" 0 "$bin" render sphere --engine gl --size 160x120 --out "$tmp/g.png"
+[ -s "$tmp/g.png" ] && echo "ok   gl png written" || { echo "FAIL gl png missing"; fails=$((fails+1)); }
+
+check "inspect both" 0 "$bin" inspect sphere --pixel 80,60 --engine both --size 160x120 --json --out "$tmp/i.json"
+python3 - "$tmp/i.json" <<'PY' && echo "ok   inspect json has the contract fields" || { echo "FAIL inspect json"; fails=$((fails+1)); }
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["pixel"] == [80, 60]
+for engine in ("model", "gl"):
+    e = j[engine]
+    assert len(e["color"]) == 4
+    f = e["fragments"][0]
+    for k in ("primitive", "window", "depth_test", "barycentric", "vertices", "varyings", "material", "shading"):
+        assert k in f, k
+    assert len(f["vertices"]) == 3 and all(set(v) >= {"object", "clip", "window"} for v in f["vertices"])
+    assert set(f["barycentric"]) >= {"screen", "perspective"}
+    assert set(f["varyings"]["uv"]) >= {"qualifier", "value", "vertex_values"}
+    assert set(f["material"]) >= {"Cd", "Cs", "rho", "alpha"}
+    for k in ("position", "normal", "view", "ambient", "lights", "color"):
+        assert k in f["shading"], k
+    for k in ("position", "phi", "l", "distance", "beta", "n_dot_l", "h", "diffuse", "specular"):
+        assert k in f["shading"]["lights"][0], k
+    # pixel 80,60 from the top-left is GL window pixel (80, 119 − 60 = 59): centre +0.5
+    assert abs(f["window"][0] - 80.5) < 1e-6 and abs(f["window"][1] - 59.5) < 1e-6, f["window"]
+assert "difference" in j and j["max_abs_difference"] < 1e-3
+PY
+
+check "compare" 0 "$bin" compare sphere --size 160x120 --out "$tmp/d.png"
+contains "compare reports coverage" "only model: 0"
+check "bad scene" 1 "$bin" render no-such-scene --out "$tmp/x.png"
+contains "bad scene names it" "no-such-scene"
+check "bad size" 2 "$bin" render sphere --size 64 --out "$tmp/x.png"
+contains "bad size names the option" "\-\-size"
+check "absurd size" 1 "$bin" render sphere --size 100000x3 --out "$tmp/x.png"
+check "pixel outside" 1 "$bin" inspect sphere --pixel 700,10 --json
+contains "pixel outside says the range" "outside"
+check "bad gltf" 1 "$bin" render "$tmp/missing.gltf" --out "$tmp/x.png"
+contains "missing gltf named" "missing.gltf"
+printf '{ not json' > "$tmp/bad.gltf"
+check "malformed gltf" 1 "$bin" render "$tmp/bad.gltf" --out "$tmp/x.png"
+contains "malformed gltf named" "bad.gltf"
+check "unknown option" 2 "$bin" render sphere --frobnicate 1
+check "unknown command" 2 "$bin" frobnicate
+
+if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
+echo "all CLI checks passed"
