@@ -61,16 +61,20 @@ float specularPower(float cosine, float k) {
     return cosine > 0.0 ? pow(cosine, k) : 0.0;
 }
 
-// A checkerboard of C_d and checkerCd2, checkerCount squares per uv unit, with
-// soft edges: triangle waves in u and v (+1 at the centre of a C_d square, −1 at
-// the next, 0 on the edges between) whose product changes sign at every edge,
-// smoothed over ±0.2 so that a 1e-6 difference in uv between two engines moves
-// the colour by far less than 1/255.
+// A checkerboard of C_d and checkerCd2, checkerCount squares per uv unit.
+// A triangle wave in u (and one in v) is +1 at the centre of a C_d square, −1 at
+// the centre of the next and 0 on the edge between; its sign, softened over the
+// outer 8% of each square, picks the colour. The soft edge is what lets two
+// engines whose uv differ by 1e-6 agree to far less than 1/255.
+float checkerSign(float s) {
+    float wave = 1.0 - 4.0 * abs(fract(s * checkerCount * 0.5 + 0.25) - 0.5);
+    return clamp(wave * 12.5, -1.0, 1.0);
+}
+
 vec3 albedoAt(vec2 uv, vec3 vertexColor) {
     vec3 albedo = Cd * vertexColor;
     if (checkerCount > 0.0) {
-        vec2 wave = 1.0 - 4.0 * abs(fract(uv * checkerCount * 0.5 + 0.25) - 0.5);
-        float t = smoothstep(-0.2, 0.2, wave.x * wave.y);
+        float t = 0.5 + 0.5 * checkerSign(uv.x) * checkerSign(uv.y);
         albedo = mix(checkerCd2 * vertexColor, albedo, t);
     }
     return albedo;

@@ -30,23 +30,20 @@ float specularPower(float cosine, float k) {
 
 float fract(float x) { return x - std::floor(x); }
 
-// GLSL 4.50 §8.3: t = clamp((x − e0)/(e1 − e0), 0, 1); t·t·(3 − 2t).
-float smoothstep(float edge0, float edge1, float x) {
-    float t = std::min(std::max((x - edge0) / (edge1 - edge0), 0.0f), 1.0f);
-    return t * t * (3.0f - 2.0f * t);
-}
-
 // GLSL 4.50 §8.5: I − 2·dot(N, I)·N.
 glm::vec3 reflect(glm::vec3 i, glm::vec3 n) { return i - 2.0f * glm::dot(n, i) * n; }
+
+float checkerSign(const Material& material, float s) {
+    float wave = 1.0f - 4.0f * std::abs(fract(s * material.checkerCount * 0.5f + 0.25f) - 0.5f);
+    return std::min(std::max(wave * 12.5f, -1.0f), 1.0f);
+}
 
 glm::vec3 albedoAt(const Material& material, glm::vec2 uv, glm::vec3 vertexColor) {
     glm::vec3 albedo = material.Cd * vertexColor;
     if (material.checkerCount > 0.0f) {
-        // Triangle waves in u and v, +1 at the centre of a C_d square and 0 on its
-        // edges; their product's sign is the checker, smoothed over ±0.2 (see shading.glsl).
-        auto wave1 = [&](float s) { return 1.0f - 4.0f * std::abs(fract(s * material.checkerCount * 0.5f + 0.25f) - 0.5f); };
-        glm::vec2 wave{wave1(uv.x), wave1(uv.y)};
-        float t = smoothstep(-0.2f, 0.2f, wave.x * wave.y);
+        // The sign of a triangle wave in u times one in v picks the square's colour;
+        // softened at the edges (see shading.glsl for why).
+        float t = 0.5f + 0.5f * checkerSign(material, uv.x) * checkerSign(material, uv.y);
         albedo = glm::mix(material.checkerCd2 * vertexColor, albedo, t);
     }
     return albedo;

@@ -26,11 +26,11 @@ float lambertBrdf(float rho);
 float specularCosine(Brdf brdf, glm::vec3 n, glm::vec3 l, glm::vec3 v, glm::vec3 h, glm::vec3 r);
 float specularExponent(Brdf brdf, float alpha);
 float specularPower(float cosine, float k);
+float checkerSign(const Material& material, float s);
 glm::vec3 albedoAt(const Material& material, glm::vec2 uv, glm::vec3 vertexColor);
 glm::vec3 safeNormalize(glm::vec3 x, glm::vec3 fallback);
 
 // GLSL built-ins whose exact definition matters for agreement with the GPU.
-float smoothstep(float edge0, float edge1, float x);
 glm::vec3 reflect(glm::vec3 i, glm::vec3 n);
 float fract(float x);
 
