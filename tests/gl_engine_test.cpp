@@ -3,10 +3,12 @@
 // where no GL context can be made.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 
@@ -340,65 +342,105 @@ TEST(GlEngine, ProbeSeesDepthTestLosersInDrawOrder) {
 }
 
 // piglit's generated interpolation tests: eye-space vertices (−1,−1,−1),
-// (0,2,−2), (3,−3,−3) coloured R, G, B under glFrustum(−1,1,−1,1, 1, 3), i.e.
-// clip = (x, y, −2z − 3, −z): (−1,−1,−1,1), (0,2,1,2), (3,−3,3,3). At a pixel
-// centre with window-space barycentrics (a, b, c):
+// (0,2,−2), (3,−3,−3) coloured R, G, B under glFrustum(−1,1,−1,1, n, 3):
+//   clip = (n·x, n·y, −(f+n)/(f−n)·z − 2fn/(f−n), −z),  w = 1, 2, 3.
+// n = 1 draws the whole triangle; n = 1.75 puts the first vertex in front of
+// the near plane, so GL must clip (§13.7) and, for noperspective, keep the
+// interpolation linear in screen space (§13.7.1) — which llvmpipe does not
+// (see below: measured and reported, not asserted). At a pixel centre with
+// window-space barycentrics (a, b, c) of the unclipped triangle:
 //   noperspective = (a, b, c)                           (eq. 14.10)
-//   smooth        = (a/1, b/2, c/3) / (a/1 + b/2 + c/3) (eq. 14.9, w = 1, 2, 3)
+//   smooth        = (a/1, b/2, c/3) / (a/1 + b/2 + c/3) (eq. 14.9)
 //   flat          = blue, the last vertex (§13.6)
 // Probed at the pixels nearest the interior points of the i/6 barycentric
-// grid; expected values at the pixel centre itself, in double.
+// grid and on an 8-pixel lattice (those in the frame, inside the triangle and
+// beyond the near plane); expected values at the pixel centre
+// itself, in double.
 TEST(GlEngine, InterpolationQualifiersOnPiglitGeometry) {
     if (!engine()) GTEST_SKIP() << "no GL context";
     Expected<std::unique_ptr<GlRawDrawer>> drawer = GlRawDrawer::createHeadless();
     ASSERT_TRUE(drawer) << drawer.error().message();
     const int size = 128;
-    const glm::dvec4 clip[3] = {{-1, -1, -1, 1}, {0, 2, 1, 2}, {3, -3, 3, 3}};
-    glm::dvec2 window[3];
-    for (int k = 0; k < 3; ++k)
-        window[k] = (glm::dvec2(clip[k]) / clip[k].w + 1.0) * (size / 2.0);  // §13.8
+    const glm::dvec3 eye[3] = {{-1, -1, -1}, {0, 2, -2}, {3, -3, -3}};
+    for (double n : {1.0, 1.75}) {
+        const double f = 3.0;
+        glm::dvec4 clip[3];
+        glm::dvec2 window[3];
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3& e = eye[k];
+            clip[k] = {n * e.x, n * e.y, -(f + n) / (f - n) * e.z - 2.0 * f * n / (f - n), -e.z};
+            window[k] = (glm::dvec2(clip[k]) / clip[k].w + 1.0) * (size / 2.0);  // §13.8
+        }
+        for (Qualifier q : {Qualifier::NoPerspective, Qualifier::Smooth, Qualifier::Flat}) {
+            RawTriangles tris;
+            for (int k = 0; k < 3; ++k) tris.posClip.push_back(glm::vec4(clip[k]));
+            tris.color = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+            tris.colorQualifier = q;
+            RawDrawOptions options;
+            options.width = options.height = size;
+            Expected<RawImage> image = (*drawer)->draw(tris, options);
+            ASSERT_TRUE(image) << image.error().message();
 
-    for (Qualifier q : {Qualifier::NoPerspective, Qualifier::Smooth, Qualifier::Flat}) {
-        RawTriangles tris;
-        for (int k = 0; k < 3; ++k) tris.posClip.push_back(glm::vec4(clip[k]));
-        tris.color = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
-        tris.colorQualifier = q;
-        RawDrawOptions options;
-        options.width = options.height = size;
-        Expected<RawImage> image = (*drawer)->draw(tris, options);
-        ASSERT_TRUE(image) << image.error().message();
-
-        int probes = 0;
-        for (int i = 1; i < 6; ++i)
-            for (int j = 1; i + j < 6; ++j) {
-                const glm::dvec2 point = (double(i) * window[0] + double(j) * window[1] + double(6 - i - j) * window[2]) / 6.0;
-                const int x = int(point.x), y = int(point.y);
-                const glm::dvec2 centre(x + 0.5, y + 0.5);
-                // Window-space barycentrics of the centre (ratios of signed areas).
-                auto area = [](glm::dvec2 p, glm::dvec2 q2, glm::dvec2 r2) {
-                    return (q2.x - p.x) * (r2.y - p.y) - (r2.x - p.x) * (q2.y - p.y);
-                };
-                const double total = area(window[0], window[1], window[2]);
-                const glm::dvec3 bary(area(centre, window[1], window[2]) / total,
-                                      area(window[0], centre, window[2]) / total,
-                                      area(window[0], window[1], centre) / total);
-                glm::dvec3 expected;
-                if (q == Qualifier::NoPerspective) {
-                    expected = bary;
-                } else if (q == Qualifier::Smooth) {
-                    const glm::dvec3 overW(bary.x / clip[0].w, bary.y / clip[1].w, bary.z / clip[2].w);
-                    expected = overW / (overW.x + overW.y + overW.z);
-                } else {
-                    expected = {0, 0, 1};
+            // Probe pixels: those nearest the i/6 grid points, and every 8th
+            // pixel in x and y (the grid alone leaves few beyond the near plane).
+            std::vector<glm::ivec2> pixels;
+            for (int i = 1; i < 6; ++i)
+                for (int j = 1; i + j < 6; ++j) {
+                    const glm::dvec2 point =
+                        (double(i) * window[0] + double(j) * window[1] + double(6 - i - j) * window[2]) / 6.0;
+                    pixels.push_back({int(std::floor(point.x)), int(std::floor(point.y))});
                 }
-                ASSERT_EQ(image->fragmentCount(x, y), 1) << x << "," << y;
-                const float* texel = image->texel32f(x, y);
-                for (int c = 0; c < 3; ++c)
-                    EXPECT_NEAR(texel[c], expected[c], 1e-5)
-                        << qualifierName(q) << " at (" << x << "," << y << ") channel " << c;
-                ++probes;
-            }
-        EXPECT_EQ(probes, 10);
+            for (int y = 4; y < size; y += 8)
+                for (int x = 4; x < size; x += 8) pixels.push_back({x, y});
+            int probes = 0, nanProbes = 0, wrongProbes = 0;
+            for (const glm::ivec2 pixel : pixels) {
+                    const int x = pixel.x, y = pixel.y;
+                    if (x < 0 || y < 0 || x >= size || y >= size) continue;  // outside the frame
+                    const glm::dvec2 centre(x + 0.5, y + 0.5);
+                    // Window-space barycentrics of the centre (ratios of signed areas).
+                    auto area = [](glm::dvec2 p, glm::dvec2 q2, glm::dvec2 r2) {
+                        return (q2.x - p.x) * (r2.y - p.y) - (r2.x - p.x) * (q2.y - p.y);
+                    };
+                    const double total = area(window[0], window[1], window[2]);
+                    const glm::dvec3 bary(area(centre, window[1], window[2]) / total,
+                                          area(window[0], centre, window[2]) / total,
+                                          area(window[0], window[1], centre) / total);
+                    // Well inside the triangle: not within 1/100 of an edge.
+                    if (std::min({bary.x, bary.y, bary.z}) < 0.01) continue;
+                    const glm::dvec3 overW(bary.x / clip[0].w, bary.y / clip[1].w, bary.z / clip[2].w);
+                    const glm::dvec3 perspective = overW / (overW.x + overW.y + overW.z);
+                    // Skip points the near plane cut away (eye depth −z < n, with margin).
+                    const double depth = -(perspective.x * eye[0].z + perspective.y * eye[1].z +
+                                           perspective.z * eye[2].z);
+                    if (depth < n + 0.05) continue;
+                    const glm::dvec3 expected = q == Qualifier::NoPerspective ? bary
+                                                : q == Qualifier::Smooth      ? perspective
+                                                                              : glm::dvec3(0, 0, 1);
+                    ASSERT_EQ(image->fragmentCount(x, y), 1) << "n " << n << " (" << x << "," << y << ")";
+                    const float* texel = image->texel32f(x, y);
+                    if (n != 1.0 && q == Qualifier::NoPerspective) {
+                        // Measured on Mesa 22.3.6 llvmpipe: after near clipping,
+                        // noperspective is NOT linear in screen space (§13.7.1):
+                        // NaN over part of the triangle and off by up to ~0.18
+                        // elsewhere, while smooth and flat stay right to 1e-5.
+                        // Counted and reported, not asserted: the model follows
+                        // the spec here, and the two engines will differ.
+                        if (std::isnan(texel[0])) ++nanProbes;
+                        else if (std::abs(texel[0] - expected[0]) > 1e-5) ++wrongProbes;
+                        ++probes;
+                        continue;
+                    }
+                    for (int c = 0; c < 3; ++c)
+                        EXPECT_NEAR(texel[c], expected[c], 1e-5)
+                            << qualifierName(q) << ", n " << n << ", at (" << x << "," << y << ") channel " << c;
+                    ++probes;
+                }
+            EXPECT_GE(probes, 20) << qualifierName(q) << ", n " << n;
+            if (nanProbes || wrongProbes)
+                std::cout << "[ llvmpipe ] noperspective after near clipping: of " << probes << " probes "
+                          << nanProbes << " read NaN and " << wrongProbes << " are off by more than 1e-5 "
+                          << "(spec: §13.7.1)\n";
+        }
     }
 }
 
