@@ -20,7 +20,7 @@ add_executable(test_scene
 )
 target_link_libraries(test_scene PRIVATE pipelens_scene GTest::gtest_main)
 target_compile_definitions(test_scene PRIVATE
-  PIPELENS_GLTF_SAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/gltf-samples"
+  PIPELENS_GLTF_SAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/data/gltf"
   PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_scene PROPERTIES LABELS scene)
 

@@ -1,0 +1,12 @@
+# core/scene: the scene a lesson draws — plain data, procedural meshes, the
+# built-in scenes, and the checked glTF loader. No GL, no ImGui.
+add_library(pipelens_scene STATIC
+  scene.cpp
+  procedural.cpp
+  builtin_scenes.cpp
+  gltf_loader.cpp
+)
+target_link_libraries(pipelens_scene
+  PUBLIC pipelens_base glm::glm
+  # tinygltf and its JSON parser stay private: nothing in scene/*.h exposes them.
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -1,0 +1,208 @@
+// The scenes pipelens knows by name. Every number here is chosen for a lesson:
+// lights are placed and powered for β = φ/(4π d²) of order 1 at the surface
+// (DESIGN.md), and each camera keeps the whole object inside the view frustum of
+// a 640×480 (4:3) frame, so that what a lesson shows is not an artefact of
+// clipping unless the lesson is about clipping.
+#include "scene/builtin_scenes.h"
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/gltf_loader.h"
+#include "scene/procedural.h"
+
+namespace pl {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+PointLight light(const char* name, glm::vec3 positionWorld, glm::vec3 color, float intensity) {
+    PointLight result;
+    result.name = name;
+    result.positionWorld = positionWorld;
+    result.color = color;
+    result.intensity = intensity;
+    return result;
+}
+
+Scene startScene(const std::string& id) {
+    Scene scene;
+    scene.id = id;
+    scene.source = "builtin:" + id;
+    scene.ambient = glm::vec3(0.03f);
+    return scene;
+}
+
+// A smooth sphere under a warm key and a cool fill: the Blinn-Phong lesson.
+Scene sphereScene() {
+    Scene scene = startScene("sphere");
+    Mesh sphere = makeUvSphere(1.0f, 64);  // 65 × 33 vertices, 64 · 62 = 3968 triangles
+    sphere.name = "sphere";
+    sphere.material.Cd = glm::vec3(0.8f, 0.8f, 0.8f);
+    sphere.material.Cs = glm::vec3(0.4f, 0.4f, 0.4f);
+    sphere.material.rho = 1.0f;
+    sphere.material.alpha = 16.0f;  // Blinn-Phong exponent 4α = 64: a tight highlight
+    scene.meshes.push_back(std::move(sphere));
+
+    // Key at (3, 3, 3): 3√3 − 1 ≈ 4.20 from the nearest surface point, d² ≈ 17.6;
+    //   φ = 550 gives β = 550 / (4π · 17.6) ≈ 2.5 there (times the warm colour).
+    // Fill at (−3.5, 1, 2): |Y| ≈ 4.15, d ≈ 3.15, d² ≈ 9.9; φ = 150 gives β ≈ 1.2.
+    scene.lights.push_back(light("warm key", {3.0f, 3.0f, 3.0f}, {1.0f, 0.8f, 0.6f}, 550.0f));
+    scene.lights.push_back(light("cool fill", {-3.5f, 1.0f, 2.0f}, {0.5f, 0.7f, 1.0f}, 150.0f));
+
+    // Eye 3.64 from the centre: the sphere subtends asin(1/3.64) ≈ 16° of the 25°
+    // half-angle, about 64% of the frame's height. Every surface point is between
+    // 2.64 and 4.64 from the eye, inside [near, far] = [1, 10].
+    scene.camera.eyeWorld = {0.0f, 1.0f, 3.5f};
+    scene.camera.targetWorld = {0.0f, 0.0f, 0.0f};
+    scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
+    scene.camera.zNear = 1.0f;
+    scene.camera.zFar = 10.0f;
+    return scene;
+}
+
+// A checkerboard seen at a grazing angle: where linear (noperspective) and
+// perspective-correct (smooth) interpolation of uv visibly disagree.
+Scene checkerPlaneScene() {
+    Scene scene = startScene("checker-plane");
+    // One cell: two big triangles, so the affine error is as large as it gets.
+    Mesh plane = makePlane(4.0f, 1, 1.0f);
+    plane.name = "checker plane";
+    // The checker of shading.glsl has 2 squares per period and checkerCount periods
+    // per uv unit: 4 gives an 8 × 8 board over uv 0..1.
+    plane.material.checkerCount = 4.0f;
+    plane.material.Cd = glm::vec3(0.9f);
+    plane.material.checkerCd2 = glm::vec3(0.1f);
+    plane.material.Cs = glm::vec3(0.05f);  // a faint highlight that does not hide the pattern
+    plane.material.alpha = 8.0f;
+    // Turned 45° about y, a corner points at the eye: the diamond fills a 4:3
+    // frame better than a square would and spans a depth ratio of about 3.5
+    // (w from 2.19 at the near corner to 7.55 at the far one).
+    plane.worldFromObject = glm::rotate(glm::mat4(1.0f), 0.25f * kPi, glm::vec3(0.0f, 1.0f, 0.0f));
+    scene.meshes.push_back(std::move(plane));
+
+    // Eye 1.6 above the plane, 4.6 in front: looks down about 18° at the centre.
+    // The corners (0, 0, ±2.83) and (±2.83, 0, 0) land at NDC y = −0.94 and 0.24,
+    // x = ±0.93, all within ±0.95: no part of the plane needs clipping.
+    scene.camera.eyeWorld = {0.0f, 1.6f, 4.6f};
+    scene.camera.targetWorld = {0.0f, 0.0f, -0.2f};
+    scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
+    scene.camera.zNear = 1.0f;   // the nearest corner is at w = 2.19
+    scene.camera.zFar = 12.0f;   // the farthest at w = 7.55
+
+    // One light 3 above the plane, a little towards the eye: β = φ/(4π d²) with
+    // φ = 300 is 2.65 below it (d = 3) and 1.19 at the far corner (d² = 20.1).
+    scene.lights.push_back(light("overhead", {0.0f, 3.0f, 0.5f}, {1.0f, 1.0f, 0.95f}, 300.0f));
+    return scene;
+}
+
+// A flat-shaded cube turned to show three faces: one normal per face.
+Scene cubeScene() {
+    Scene scene = startScene("cube");
+    Mesh cube = makeCube(1.5f);
+    cube.material.Cd = glm::vec3(0.8f, 0.5f, 0.3f);
+    cube.material.Cs = glm::vec3(0.3f);
+    cube.material.alpha = 16.0f;
+    cube.worldFromObject = glm::rotate(glm::mat4(1.0f), 30.0f * kPi / 180.0f, glm::vec3(0.0f, 1.0f, 0.0f));
+    scene.meshes.push_back(std::move(cube));
+
+    // Key at (3, 4, 3): |Y| ≈ 5.83, about 4.8 from the nearest face, d² ≈ 23;
+    //   φ = 700 gives β ≈ 2.4. Fill at (−4, 1, 2): d ≈ 3.6, d² ≈ 13; φ = 200, β ≈ 1.2.
+    scene.lights.push_back(light("warm key", {3.0f, 4.0f, 3.0f}, {1.0f, 0.85f, 0.7f}, 700.0f));
+    scene.lights.push_back(light("cool fill", {-4.0f, 1.0f, 2.0f}, {0.6f, 0.75f, 1.0f}, 200.0f));
+
+    // The cube's corners are within 0.75√3 ≈ 1.30 of the centre; the eye is 4.74
+    // away, so the cube subtends asin(1.30/4.74) ≈ 16° of the 25° half-angle,
+    // and every point is between 3.44 and 6.04 from the eye, inside [1, 10].
+    scene.camera.eyeWorld = {0.0f, 1.5f, 4.5f};
+    scene.camera.targetWorld = {0.0f, 0.0f, 0.0f};
+    scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
+    scene.camera.zNear = 1.0f;
+    scene.camera.zFar = 10.0f;
+    return scene;
+}
+
+// One big triangle with red, green and blue corners: interpolation at its plainest.
+Scene triangleScene() {
+    Scene scene = startScene("triangle");
+    Mesh triangle;
+    triangle.name = "triangle";
+    // CCW seen from +z: (b − a) × (c − a) = (3, 0, 0) × (1.5, 2.7, 0) = (0, 0, 8.1).
+    triangle.posObject = {{-1.5f, -1.2f, 0.0f}, {1.5f, -1.2f, 0.0f}, {0.0f, 1.5f, 0.0f}};
+    triangle.normalObject.assign(3, glm::vec3(0.0f, 0.0f, 1.0f));
+    triangle.color = {{1.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f, 1.0f}};
+    triangle.uv = {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.5f, 1.0f}};
+    triangle.indices = {0, 1, 2};
+    // White C_d and no specular, so the albedo C_d · colour is the vertex colour itself.
+    triangle.material.Cd = glm::vec3(1.0f);
+    triangle.material.Cs = glm::vec3(0.0f);
+    triangle.material.rho = 1.0f;
+    scene.meshes.push_back(std::move(triangle));
+
+    // A light at the eye, 3.5 in front: φ = 4π² · 3.5² ≈ 484 makes β = π at the
+    // centre, so β · ρ/π · (l·n) = 1 there and the corners show nearly pure R, G, B.
+    scene.lights.push_back(light("headlight", {0.0f, 0.0f, 3.5f}, {1.0f, 1.0f, 1.0f}, 484.0f));
+
+    // At z = 0 the view is 3.5 · tan 25° = 1.63 high (half) and 2.18 wide (half,
+    // 4:3): the triangle (|x| ≤ 1.5, −1.2 ≤ y ≤ 1.5) fits whole.
+    scene.camera.eyeWorld = {0.0f, 0.0f, 3.5f};
+    scene.camera.targetWorld = {0.0f, 0.0f, 0.0f};
+    scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
+    scene.camera.zNear = 1.0f;
+    scene.camera.zFar = 10.0f;
+    return scene;
+}
+
+struct BuiltinEntry {
+    BuiltinSceneInfo info;
+    std::function<Scene()> make;
+};
+
+const std::vector<BuiltinEntry>& registry() {
+    static const std::vector<BuiltinEntry> entries = {
+        {{"sphere", "UV sphere (64 segments) under a warm key and a cool fill light, Blinn-Phong"},
+         sphereScene},
+        {{"checker-plane", "checkerboard plane at a grazing angle: linear vs perspective-correct"},
+         checkerPlaneScene},
+        {{"cube", "flat-shaded cube showing three faces, two lights"}, cubeScene},
+        {{"triangle", "one triangle with red, green and blue vertices"}, triangleScene},
+    };
+    return entries;
+}
+
+bool endsWithNoCase(const std::string& text, const std::string& suffix) {
+    if (text.size() < suffix.size()) return false;
+    return std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(), [](char a, char b) {
+        return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    });
+}
+
+}  // namespace
+
+std::vector<BuiltinSceneInfo> builtinScenes() {
+    std::vector<BuiltinSceneInfo> infos;
+    for (const BuiltinEntry& entry : registry()) infos.push_back(entry.info);
+    return infos;
+}
+
+std::optional<Scene> makeBuiltinScene(const std::string& id) {
+    for (const BuiltinEntry& entry : registry())
+        if (entry.info.id == id) return entry.make();
+    return std::nullopt;
+}
+
+Expected<Scene> loadScene(const std::string& idOrPath) {
+    if (std::optional<Scene> builtin = makeBuiltinScene(idOrPath)) return std::move(*builtin);
+    if (endsWithNoCase(idOrPath, ".gltf") || endsWithNoCase(idOrPath, ".glb")) return loadGltf(idOrPath);
+
+    std::string ids;
+    for (const BuiltinEntry& entry : registry()) ids += (ids.empty() ? "" : ", ") + entry.info.id;
+    return Error{idOrPath, "unknown scene: neither a built-in scene id nor a .gltf/.glb file",
+                 "built-in scenes: " + ids + "; or give the path of a .gltf or .glb file"};
+}
+
+}  // namespace pl
