@@ -72,9 +72,9 @@ Scene checkerPlaneScene() {
     // One cell: two big triangles, so the affine error is as large as it gets.
     Mesh plane = makePlane(4.0f, 1, 1.0f);
     plane.name = "checker plane";
-    // The checker of shading.glsl has 2 squares per period and checkerCount periods
-    // per uv unit: 4 gives an 8 × 8 board over uv 0..1.
-    plane.material.checkerCount = 4.0f;
+    // checkerCount squares per uv unit (shading.glsl, checkerSign): an 8 × 8 board
+    // over uv 0..1, squares of 0.5 × 0.5 world units.
+    plane.material.checkerCount = 8.0f;
     plane.material.Cd = glm::vec3(0.9f);
     plane.material.checkerCd2 = glm::vec3(0.1f);
     plane.material.Cs = glm::vec3(0.05f);  // a faint highlight that does not hide the pattern
