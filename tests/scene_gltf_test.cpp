@@ -221,6 +221,23 @@ TEST(GltfGood, PunctualLightsAndAnInfiniteFarCamera) {
     EXPECT_TRUE(hasNote(scene, "infinite"));
 }
 
+TEST(GltfGood, StripsAndFansBecomeCcwTriangleLists) {
+    for (const char* file : {"good/QuadStrip.gltf", "good/QuadFan.gltf"}) {
+        SCOPED_TRACE(file);
+        Scene scene = loadOk(sample(file));
+        ASSERT_EQ(scene.meshes.size(), 1u);
+        const Mesh& quad = scene.meshes[0];
+        // 4 vertices make n − 2 = 2 triangles, each CCW from +z: (b − a) × (c − a) · ẑ > 0.
+        ASSERT_EQ(quad.triangleCount(), 2u);
+        for (size_t t = 0; t < 6; t += 3) {
+            glm::vec3 a = quad.posObject[quad.indices[t]], b = quad.posObject[quad.indices[t + 1]],
+                      c = quad.posObject[quad.indices[t + 2]];
+            EXPECT_NEAR(glm::cross(b - a, c - a).z, 1.0f, 1e-6f);  // area ½ each, so |cross| = 1
+        }
+        EXPECT_TRUE(hasNote(scene, "converted to a triangle list"));
+    }
+}
+
 TEST(GltfGood, LoadSceneTakesAPath) {
     Expected<Scene> scene = loadScene(sample("Box.gltf"));
     ASSERT_TRUE(scene.ok()) << scene.error().message();
@@ -256,6 +273,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"accessor_bufferview_out_of_range.gltf", "accessors[1].bufferView", "bufferView 7 does not exist"},
         BadCase{"index_out_of_range.gltf", "meshes[0].primitives[0].indices", "index 3"},
         BadCase{"count_too_large.gltf", "accessors[1].count", "count 100"},
+        BadCase{"count_negative.gltf", "accessors[1].count", "at least 1, not -3"},
         BadCase{"accessors_object.gltf", ": accessors", "must be an array"},
         BadCase{"unknown_extension_required.gltf", "extensionsRequired[0]", "KHR_draco_mesh_compression"},
         BadCase{"uri_escapes_folder.gltf", "buffers[0].uri", "\"../secret.bin\" leaves"},

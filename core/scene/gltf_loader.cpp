@@ -192,6 +192,43 @@ Status precheckJson(const std::string& path, const json& root) {
                              std::string("must be an object, but is ") + (*it)[i].type_name(), ""};
     }
 
+    // The accessor and bufferView fields whose type tinygltf reports without saying
+    // which accessor or view it was ("'count' property is not a positive integer").
+    auto requireInteger = [&](const json& object, const std::string& field, const char* key,
+                              long long minimum) -> Status {
+        auto it = object.find(key);
+        if (it == object.end()) return Error{path + ": " + field + "." + key, "is missing", ""};
+        if (!it->is_number_integer() || it->get<long long>() < minimum)
+            return Error{path + ": " + field + "." + key,
+                         "must be an integer of at least " + std::to_string(minimum) + ", not " + it->dump(), ""};
+        return Status::success();
+    };
+    static const std::set<std::string> kAccessorTypes = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
+    if (auto it = root.find("accessors"); it != root.end()) {
+        for (size_t i = 0; i < it->size(); ++i) {
+            const json& accessor = (*it)[i];
+            std::string field = indexed("accessors", i);
+            for (auto [key, minimum] : {std::pair{"componentType", 5120LL}, std::pair{"count", 1LL}}) {
+                Status status = requireInteger(accessor, field, key, minimum);
+                if (!status) return status;
+            }
+            auto type = accessor.find("type");
+            if (type == accessor.end() || !type->is_string() || !kAccessorTypes.count(type->get<std::string>()))
+                return Error{path + ": " + field + ".type",
+                             (type == accessor.end() ? std::string("is missing") : "is " + type->dump()) +
+                                 "; it must be one of SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3, MAT4",
+                             ""};
+        }
+    }
+    if (auto it = root.find("bufferViews"); it != root.end()) {
+        for (size_t i = 0; i < it->size(); ++i) {
+            for (auto [key, minimum] : {std::pair{"buffer", 0LL}, std::pair{"byteLength", 1LL}}) {
+                Status status = requireInteger((*it)[i], indexed("bufferViews", i), key, minimum);
+                if (!status) return status;
+            }
+        }
+    }
+
     // A required extension changes what the data means (compressed geometry,
     // quantised positions, ...). Drawing the file without it would be wrong.
     if (auto it = root.find("extensionsRequired"); it != root.end()) {

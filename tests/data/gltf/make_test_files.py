@@ -90,6 +90,18 @@ doc["nodes"] += [
 doc["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.6, "znear": 0.05}}]
 write_json("good/TriangleLit.gltf", doc)
 
+# A unit quad as a TRIANGLE_STRIP (mode 5) and as a TRIANGLE_FAN (mode 6), no
+# indices; both must become 2 triangles, CCW seen from +z.
+for name, mode, corners in (("QuadStrip", 5, [(0, 0), (1, 0), (0, 1), (1, 1)]),
+                            ("QuadFan", 6, [(0, 0), (1, 0), (1, 1), (0, 1)])):
+    data = b"".join(struct.pack("<3f", x, y, 0) for x, y in corners)
+    doc = triangle(data=data)
+    doc["meshes"][0]["primitives"][0] = {"attributes": {"POSITION": 0}, "mode": mode}
+    doc["bufferViews"] = [{"buffer": 0, "byteOffset": 0, "byteLength": 48}]
+    doc["accessors"] = [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                         "min": [0, 0, 0], "max": [1, 1, 0]}]
+    write_json("good/%s.gltf" % name, doc)
+
 # ---- bad/ ------------------------------------------------------------------
 
 # A missing comma after "scene": 0, on line 3.
@@ -140,6 +152,9 @@ doc["accessors"][1]["sparse"] = {"count": 1,
                                  "indices": {"bufferView": 2, "componentType": 5123},
                                  "values": {"bufferView": 3}}
 write_json("bad/sparse_index_out_of_range.gltf", doc)
+
+doc = triangle(); doc["accessors"][1]["count"] = -3
+write_json("bad/count_negative.gltf", doc)
 
 doc = triangle(); doc["meshes"][0]["primitives"][0]["mode"] = 1  # LINES only
 write_json("bad/lines_only.gltf", doc)
