@@ -178,7 +178,7 @@ INSTANTIATE_TEST_SUITE_P(StarterScenes, Agreement, ::testing::ValuesIn(cases()),
 TEST(AgreementVertices, ClipPositionsMatchTransformFeedback) {
     GlEngine* gl = sharedGl();
     if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
-    for (const char* id : {"sphere", "checker-plane"}) {
+    for (const char* id : {"sphere", "checker-plane", "cube"}) {
         auto scene = loadScene(id);
         ASSERT_TRUE(scene.ok());
         RenderSettings settings;
@@ -195,7 +195,8 @@ TEST(AgreementVertices, ClipPositionsMatchTransformFeedback) {
         }
         std::printf("%s: %zu of %zu clip positions bit-exact, worst relative difference %.3g\n", id, bitExact,
                     m->trace.vertices.size(), worst);
-        EXPECT_LT(worst, 1e-6);
+        // The snapped positions, hence coverage, depend on these bits.
+        EXPECT_EQ(bitExact, m->trace.vertices.size()) << "worst relative difference " << worst;
     }
 }
 

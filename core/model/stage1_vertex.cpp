@@ -7,16 +7,14 @@
 namespace pl {
 
 glm::vec4 mulColumns(const glm::mat4& m, const glm::vec4& v) {
-    glm::vec4 acc = m[0] * v.x;
-    for (int c = 1; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) acc[r] = std::fma(m[c][r], v[c], acc[r]);
+    glm::vec4 acc;
+    for (int r = 0; r < 4; ++r) acc[r] = ((m[0][r] * v.x + m[1][r] * v.y) + m[2][r] * v.z) + m[3][r] * v.w;
     return acc;
 }
 
 glm::vec3 mulColumns(const glm::mat3& m, const glm::vec3& v) {
-    glm::vec3 acc = m[0] * v.x;
-    for (int c = 1; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) acc[r] = std::fma(m[c][r], v[c], acc[r]);
+    glm::vec3 acc;
+    for (int r = 0; r < 3; ++r) acc[r] = (m[0][r] * v.x + m[1][r] * v.y) + m[2][r] * v.z;
     return acc;
 }
 

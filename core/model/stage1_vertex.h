@@ -25,8 +25,9 @@ struct VertexOutput {
     VaryingValues varyings;  // laid out as kVaryingOffset says
 };
 
-// mat · vec as the GPU evaluates it: column by column, each step a fused
-// multiply-add (llvmpipe contracts GLSL's mul+add into FMA on CPUs that have it).
+// mat · vec as llvmpipe evaluates it: column by column, products summed left to
+// right, each operation rounded to float — no fused multiply-add. Measured:
+// this order gives transform feedback's gl_Position to the bit (agreement_test).
 glm::vec4 mulColumns(const glm::mat4& m, const glm::vec4& v);
 glm::vec3 mulColumns(const glm::mat3& m, const glm::vec3& v);
 
