@@ -3,5 +3,6 @@ add_executable(pipelens
   main.cpp
   cli_options.cpp
   cli_commands.cpp
+  cli_scenes.cpp
 )
 target_link_libraries(pipelens PRIVATE pipelens_model pipelens_gl pipelens_scene)

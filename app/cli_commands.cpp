@@ -1,4 +1,5 @@
 #include "cli_commands.h"
+#include "cli_scenes.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -35,10 +36,10 @@ const char* kMethodHelp =
     "  --provoking P           last (GL default) | first\n"
     "  --threads N             model-engine threads, 0 = all cores\n";
 
-Expected<Scene> sceneFrom(const Options& o) {
+Expected<ResolvedScene> sceneFrom(const Options& o) {
     if (o.positional.empty()) return Error{"SCENE", "no scene given", "give an id from 'pipelens list' or a .gltf/.glb path"};
     if (o.positional.size() > 1) return Error{o.positional[1], "unexpected argument", "give one scene"};
-    return loadScene(o.positional[0]);
+    return resolveScene(o.positional[0], o);
 }
 
 Expected<RenderResult> renderWith(EngineChoice engine, const Scene& scene, const RenderSettings& settings,
@@ -50,6 +51,14 @@ Expected<RenderResult> renderWith(EngineChoice engine, const Scene& scene, const
         gl = std::move(*made);
     }
     return gl->render(scene, settings, request);
+}
+
+// The options with a resolved scene's settings (and picked pixel, if none was given).
+Options withScene(const Options& given, const ResolvedScene& r) {
+    Options o = given;
+    o.settings = r.settings;
+    if (!o.pixel && r.pick) o.pixel = r.pick;
+    return o;
 }
 
 // Image coordinates (x right, y down, as a viewer shows them) to GL window coordinates.
@@ -122,18 +131,13 @@ int printHelp(const std::string& command) {
     return 0;
 }
 
-int runList(const Options&) {
-    for (const BuiltinSceneInfo& s : builtinScenes()) std::cout << s.id << "\tscene\t" << s.description << "\n";
-    return 0;
-}
-
 int runRender(const Options& o) {
     if (o.out.empty()) return fail(Error{"--out", "no output file given", "e.g. --out sphere.png"});
     if (o.engine == EngineChoice::Both) return fail(Error{"--engine", "render draws with one engine", "use model or gl"});
-    auto scene = sceneFrom(o);
-    if (!scene) return fail(scene.error());
+    auto resolved = sceneFrom(o);
+    if (!resolved) return fail(resolved.error());
     std::unique_ptr<GlEngine> gl;
-    auto r = renderWith(o.engine, *scene, o.settings, TraceRequest::off(), gl);
+    auto r = renderWith(o.engine, resolved->scene, resolved->settings, TraceRequest::off(), gl);
     if (!r) return fail(r.error());
     if (Status s = writePngBottomUp(o.out, r->frame.width, r->frame.height, r->frame.rgba8); !s) return fail(*s.error);
     std::cout << "wrote " << o.out << " (" << r->frame.width << "x" << r->frame.height << ", "
@@ -141,9 +145,11 @@ int runRender(const Options& o) {
     return 0;
 }
 
-int runInspect(const Options& o) {
-    auto scene = sceneFrom(o);
-    if (!scene) return fail(scene.error());
+int runInspect(const Options& given) {
+    auto resolved = sceneFrom(given);
+    if (!resolved) return fail(resolved.error());
+    Options o = withScene(given, *resolved);
+    const Scene* scene = &resolved->scene;
     if (Status s = validateSettings(o.settings); !s) return fail(*s.error);
     auto wp = windowPixel(o);
     if (!wp) return fail(wp.error());
@@ -162,9 +168,11 @@ int runInspect(const Options& o) {
     return 0;
 }
 
-int runCompare(const Options& o) {
-    auto scene = sceneFrom(o);
-    if (!scene) return fail(scene.error());
+int runCompare(const Options& given) {
+    auto resolved = sceneFrom(given);
+    if (!resolved) return fail(resolved.error());
+    Options o = withScene(given, *resolved);
+    const Scene* scene = &resolved->scene;
     std::unique_ptr<GlEngine> gl;
     auto model = renderWith(EngineChoice::Model, *scene, o.settings, TraceRequest::off(), gl);
     if (!model) return fail(model.error());
@@ -192,16 +200,19 @@ int runCompare(const Options& o) {
 int runTour(const Options& given) {
     Options o = given;
     std::string sceneId = o.positional.empty() ? kDefaultScene : o.positional[0];
-    auto scene = loadScene(sceneId);
-    if (!scene) return fail(scene.error());
+    auto resolved = resolveScene(sceneId, given);
+    if (!resolved) return fail(resolved.error());
+    o = withScene(given, *resolved);
+    const Scene* scene = &resolved->scene;
     std::filesystem::path dir = o.out.empty() ? std::filesystem::path("out") : std::filesystem::path(o.out);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) return fail(Error{dir.string(), "could not create the output folder: " + ec.message(), ""});
 
     std::unique_ptr<GlEngine> gl;
-    const int px = o.settings.width / 2 + o.settings.width / 10, py = o.settings.height / 2 - o.settings.height / 10;
-    o.pixel = std::make_pair(px, py);
+    // A lesson's picked pixel, or one on the lit side of the default sphere.
+    if (!o.pixel) o.pixel = std::make_pair(o.settings.width / 2 + o.settings.width / 10, o.settings.height / 2 - o.settings.height / 10);
+    const auto [px, py] = *o.pixel;
     o.engine = EngineChoice::Both;
     auto wp = windowPixel(o);
     if (!wp) return fail(wp.error());

@@ -1,5 +1,6 @@
 #include "cli_options.h"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace pl::cli {
@@ -21,6 +22,61 @@ Expected<std::pair<int, int>> parsePair(const std::string& text, char separator,
     return std::make_pair(int(x), int(y));
 }
 
+bool isMethodFlag(const std::string& a) {
+    return a == "--size" || a == "--interpolation" || a == "--qualifier" || a == "--brdf" || a == "--shading" ||
+           a == "--cull" || a == "--provoking" || a == "--threads";
+}
+
+Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<std::string, std::string>>& flags) {
+    for (const auto& [a, s] : flags) {
+        if (a == "--size") {
+            auto p = parsePair(s, 'x', "--size");
+            if (!p) return p.error();
+            settings.width = p->first;
+            settings.height = p->second;
+        } else if (a == "--interpolation") {
+            auto q = parseQualifier(s);
+            if (!q) return Error{"--interpolation", "unknown qualifier '" + s + "'", "use smooth, noperspective or flat"};
+            settings.setAllQualifiers(*q);
+        } else if (a == "--qualifier") {
+            // NAME=QUALIFIER for one varying.
+            size_t eq = s.find('=');
+            std::string name = s.substr(0, eq), qual = eq == std::string::npos ? "" : s.substr(eq + 1);
+            auto q = parseQualifier(qual);
+            int found = -1;
+            for (int vi = 0; vi < kVaryingCount; ++vi)
+                if (name == varyingName(Varying(vi))) found = vi;
+            if (found < 0 || !q)
+                return Error{"--qualifier", "'" + s + "' is not VARYING=QUALIFIER",
+                             "varyings: posWorld, normalWorld, color, uv, shadedColor; qualifiers: smooth, noperspective, flat"};
+            settings.qualifiers[found] = *q;
+        } else if (a == "--brdf") {
+            auto b = parseBrdf(s);
+            if (!b) return Error{"--brdf", "unknown BRDF '" + s + "'", "use lambert, phong, blinn-phong or blinn-phong-notes"};
+            settings.brdf = *b;
+        } else if (a == "--shading") {
+            auto r = parseShadingRate(s);
+            if (!r) return Error{"--shading", "unknown shading rate '" + s + "'", "use per-fragment or per-vertex"};
+            settings.shadingRate = *r;
+        } else if (a == "--cull") {
+            auto c = parseCullMode(s);
+            if (!c) return Error{"--cull", "unknown cull mode '" + s + "'", "use none, back or front"};
+            settings.cull = *c;
+        } else if (a == "--provoking") {
+            if (s == "last") settings.provoking = ProvokingVertex::Last;
+            else if (s == "first") settings.provoking = ProvokingVertex::First;
+            else return Error{"--provoking", "unknown provoking vertex '" + s + "'", "use first or last"};
+        } else if (a == "--threads") {
+            char* end = nullptr;
+            long n = std::strtol(s.c_str(), &end, 10);
+            if (*end != '\0' || n < 0 || n > 256)
+                return Error{"--threads", "'" + s + "' is not a thread count", "use 0 (all cores) to 256"};
+            settings.threads = int(n);
+        }
+    }
+    return Status::success();
+}
+
 Expected<Options> parseOptions(const std::vector<std::string>& args) {
     Options o;
     size_t i = 0;
@@ -33,69 +89,45 @@ Expected<Options> parseOptions(const std::vector<std::string>& args) {
         const std::string& a = args[i];
         if (a == "--help" || a == "-h") { o.help = true; continue; }
         if (a == "--json") { o.json = true; continue; }
+        if (a == "--perf") { o.perf = true; continue; }
         if (a.rfind("--", 0) != 0) { o.positional.push_back(a); continue; }
         auto v = value(a);
         if (!v) return v.error();
         const std::string& s = *v;
-        if (a == "--engine") {
+        if (isMethodFlag(a)) {
+            o.methodFlags.emplace_back(a, s);
+        } else if (a == "--engine") {
             o.engineGiven = true;
             if (s == "model") o.engine = EngineChoice::Model;
             else if (s == "gl") o.engine = EngineChoice::Gl;
             else if (s == "both") o.engine = EngineChoice::Both;
             else return Error{"--engine", "unknown engine '" + s + "'", "use model, gl or both"};
-        } else if (a == "--size") {
-            auto p = parsePair(s, 'x', "--size");
-            if (!p) return p.error();
-            o.settings.width = p->first;
-            o.settings.height = p->second;
         } else if (a == "--pixel") {
             auto p = parsePair(s, ',', "--pixel");
             if (!p) return p.error();
             o.pixel = *p;
         } else if (a == "--out") {
             o.out = s;
-        } else if (a == "--interpolation") {
-            auto q = parseQualifier(s);
-            if (!q) return Error{"--interpolation", "unknown qualifier '" + s + "'", "use smooth, noperspective or flat"};
-            // The shaded colour of Gouraud shading follows it too.
-            o.settings.setAllQualifiers(*q);
-        } else if (a == "--qualifier") {
-            // NAME=QUALIFIER for one varying.
-            size_t eq = s.find('=');
-            std::string name = s.substr(0, eq), qual = eq == std::string::npos ? "" : s.substr(eq + 1);
-            auto q = parseQualifier(qual);
-            int found = -1;
-            for (int vi = 0; vi < kVaryingCount; ++vi)
-                if (name == varyingName(Varying(vi))) found = vi;
-            if (found < 0 || !q)
-                return Error{"--qualifier", "'" + s + "' is not VARYING=QUALIFIER",
-                             "varyings: posWorld, normalWorld, color, uv, shadedColor; qualifiers: smooth, noperspective, flat"};
-            o.settings.qualifiers[found] = *q;
-        } else if (a == "--brdf") {
-            auto b = parseBrdf(s);
-            if (!b) return Error{"--brdf", "unknown BRDF '" + s + "'", "use lambert, phong, blinn-phong or blinn-phong-notes"};
-            o.settings.brdf = *b;
-        } else if (a == "--shading") {
-            auto r = parseShadingRate(s);
-            if (!r) return Error{"--shading", "unknown shading rate '" + s + "'", "use per-fragment or per-vertex"};
-            o.settings.shadingRate = *r;
-        } else if (a == "--cull") {
-            auto c = parseCullMode(s);
-            if (!c) return Error{"--cull", "unknown cull mode '" + s + "'", "use none, back or front"};
-            o.settings.cull = *c;
-        } else if (a == "--provoking") {
-            if (s == "last") o.settings.provoking = ProvokingVertex::Last;
-            else if (s == "first") o.settings.provoking = ProvokingVertex::First;
-            else return Error{"--provoking", "unknown provoking vertex '" + s + "'", "use first or last"};
-        } else if (a == "--threads") {
+        } else if (a == "--csv") {
+            o.csv = s;
+        } else if (a == "--chart") {
+            o.chart = s;
+        } else if (a == "--budget") {
+            char* end = nullptr;
+            double b = std::strtod(s.c_str(), &end);
+            if (*end != '\0' || !(b > 0.0) || !std::isfinite(b))
+                return Error{"--budget", "'" + s + "' is not a positive error budget", "e.g. --budget 0.5"};
+            o.budget = b;
+        } else if (a == "--runs") {
             char* end = nullptr;
             long n = std::strtol(s.c_str(), &end, 10);
-            if (*end != '\0' || n < 0 || n > 256) return Error{"--threads", "'" + s + "' is not a thread count", "use 0 (all cores) to 256"};
-            o.settings.threads = int(n);
+            if (*end != '\0' || n < 1 || n > 1000) return Error{"--runs", "'" + s + "' is not a run count", "use 1..1000"};
+            o.runs = int(n);
         } else {
             return Error{a, "unknown option", "see pipelens " + (o.command.empty() ? std::string("--help") : o.command + " --help")};
         }
     }
+    if (Status st = applyMethodFlags(o.settings, o.methodFlags); !st) return *st.error;
     return o;
 }
 

@@ -16,14 +16,28 @@ enum class EngineChoice { Model, Gl, Both };
 struct Options {
     std::string command;
     std::vector<std::string> positional;  // e.g. the scene
+    // Settings from the defaults plus the method flags; a lesson's own settings
+    // take the place of the defaults through applyMethodFlags(lesson.settings, …).
     RenderSettings settings;
+    std::vector<std::pair<std::string, std::string>> methodFlags;  // as given, in order
     EngineChoice engine = EngineChoice::Model;
     bool engineGiven = false;
     std::optional<std::pair<int, int>> pixel;  // image coordinates: x from the left, y from the top
     std::string out;
     bool json = false;
     bool help = false;
+    // bench
+    std::string csv;
+    std::string chart;
+    std::optional<double> budget;
+    bool perf = false;
+    int runs = 0;  // 0: the command's default
 };
+
+// Apply method flags (--size, --interpolation, --brdf, …) to settings. Returns an
+// Error naming the flag for a bad value; settings may be partly changed then.
+Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<std::string, std::string>>& flags);
+bool isMethodFlag(const std::string& flag);
 
 // argv[1] is the command (or absent); the rest are options and positionals.
 Expected<Options> parseOptions(const std::vector<std::string>& args);

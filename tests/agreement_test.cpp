@@ -20,17 +20,29 @@ using namespace pl;
 
 namespace {
 
-GlEngine* sharedGl() {
+// One GL engine for the whole run, destroyed before exit: tearing an OSMesa
+// context down during static destruction crashes inside Mesa.
+std::unique_ptr<GlEngine>& sharedGlSlot() {
     static std::unique_ptr<GlEngine> gl;
+    return gl;
+}
+
+GlEngine* sharedGl() {
     static bool tried = false;
     if (!tried) {
         tried = true;
         auto made = GlEngine::createHeadless(shaderDir());
-        if (made) gl = std::move(*made);
+        if (made) sharedGlSlot() = std::move(*made);
         else std::fprintf(stderr, "no GL: %s\n", made.error().message().c_str());
     }
-    return gl.get();
+    return sharedGlSlot().get();
 }
+
+class ReleaseGl : public ::testing::Environment {
+public:
+    void TearDown() override { sharedGlSlot().reset(); }
+};
+const auto* const kReleaseGl = ::testing::AddGlobalTestEnvironment(new ReleaseGl);
 
 struct Case {
     std::string name;

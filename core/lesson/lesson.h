@@ -1,0 +1,71 @@
+// A lesson: data, not code (lessons/NN-slug/lesson.json + lesson.md + scene data).
+// Loading validates everything and reports a bad lesson with file, field and reason.
+// The format is documented in lessons/README.md.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "render_settings.h"
+#include "scene/scene.h"
+#include "util/error.h"
+
+namespace pl {
+
+// A value the learner may change, with its range: `path` names what it sets
+// ("lights[0].intensity", "lights[1].position", "material.alpha", "ambient",
+// "camera.eye", "settings.brdf", "settings.qualifiers.uv", "scene.segments" …).
+struct LessonParameter {
+    std::string path;
+    std::string label;
+    std::string kind;           // "float", "vec3", "color", "choice", "int"
+    double min = 0.0, max = 1.0, step = 0.0;
+    std::vector<std::string> choices;  // for "choice"
+};
+
+// A "try this" task: what to set, and what the learner should see — in words,
+// and as a check a test can run.
+struct LessonTask {
+    std::string title;
+    std::string instruction;        // "Move the light twice as far away."
+    std::string expectation;        // "β at the picked fragment drops to a quarter."
+    nlohmann::json set;             // {path: value, …} applied on top of the lesson
+    nlohmann::json check;           // machine-checkable form of the expectation (lessons/README.md)
+};
+
+struct Lesson {
+    std::string id;          // the folder name, "05-point-lights"
+    std::string folder;      // absolute path
+    std::string title;
+    std::string textMarkdown;  // lesson.md, equations included
+    Scene scene;               // built and with the lesson's camera, lights, material applied
+    RenderSettings settings;
+    std::vector<std::string> panels;   // which panels open: "scene", "stepper", "vertices", "raster",
+                                       // "fragment", "interpolation", "parameters", "lesson", "chart"
+    std::string stepperStage = "vertex";  // where the stepper starts
+    int stepperElement = 0;
+    std::optional<std::pair<int, int>> pick;  // picked pixel, image coordinates (top-left origin)
+    std::vector<LessonParameter> parameters;
+    std::vector<LessonTask> tasks;
+    nlohmann::json raw;        // the lesson file as read, for tools
+};
+
+struct LessonInfo {
+    std::string id;
+    std::string title;
+};
+
+// Lessons in lessonDir() (or `dir`), sorted by id. Folders that fail to load are
+// skipped here; `check` reports them.
+std::vector<LessonInfo> listLessons(const std::string& dir);
+
+// Load and validate lessons/ID (an id, or a path to a lesson folder or lesson.json).
+Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& lessonsDir);
+
+// Set one parameter by path (as LessonParameter::path) on a scene and settings.
+// Out-of-range or malformed values are an Error naming the path; nothing changes then.
+Status applyParameter(Scene& scene, RenderSettings& settings, const std::string& path, const nlohmann::json& value);
+
+}  // namespace pl
