@@ -1,7 +1,9 @@
 #include "model/model_engine.h"
 
+#include <algorithm>
 #include <string>
 
+#include "model/parallel.h"
 #include "model/stage1_vertex.h"
 #include "model/stage2_clip.h"
 #include "model/stage3_viewport.h"
@@ -24,74 +26,58 @@ Status validateSettings(const RenderSettings& s) {
 
 namespace {
 
-// Everything one frame's stages share; the recorder's choices are made here.
+// The frame is rasterized tile by tile; each tile is one job for one thread and
+// sees its triangles in submission order, so every pixel's depth test runs in
+// GL's order whatever the thread count (as llvmpipe does with its 64×64 tiles).
+constexpr int kTileSize = 64;
+// Triangles per job of the clip/setup stages (ordered chunks, merged in order).
+constexpr int kTrianglesPerJob = 512;
+constexpr int kVerticesPerJob = 1024;
+
+// A triangle after clipping and setup, ready for stages 4–7.
+struct RasterTriangle {
+    uint32_t mesh = 0;
+    int primitiveRecord = -1;  // into Trace::primitives, or −1 when not recorded
+    std::array<ClippedVertex, 3> v;
+    TriangleSetup setup;
+};
+
+// What one clip/setup job produced, in submission order.
+struct AssemblyOutput {
+    std::vector<RasterTriangle> triangles;
+    std::vector<PrimitiveRecord> primitives;  // RasterTriangle::primitiveRecord indexes these, locally
+    Trace::Counts counts;
+    std::vector<std::string> notes;
+};
+
+// What one worker recorded while shading its tiles.
+struct FragmentSink {
+    std::vector<FragmentRecord> fragments;
+    std::vector<LightTermRecord> lightTerms;
+    uint64_t shaded = 0, passed = 0;
+};
+
 struct FrameState {
     const RenderSettings& settings;
     const TraceRequest& request;
     FrameUniforms frameUniforms;
     Viewport viewport;
+    std::vector<MeshUniforms> meshUniforms;
     Frame& frame;
-    Trace& trace;
 };
 
 bool boundsContain(const TriangleSetup& s, int x, int y) {
     return x >= s.xMin && x <= s.xMax && y >= s.yMin && y <= s.yMax;
 }
 
-// Stages 5–7 for one covered pixel.
-void shadeFragment(FrameState& st, const MeshUniforms& mesh, const std::array<ClippedVertex, 3>& tri,
-                   const TriangleSetup& setup, int primitiveRecord, int x, int y) {
-    const RenderSettings& settings = st.settings;
-    glm::dvec3 baryScreen = screenBarycentrics(setup, x, y);
-    InterpolatedFragment in = interpolateFragment(tri, baryScreen, settings);
-    uint32_t depth24 = depth24FromWindowZ(in.zWindow);
-    size_t pixel = size_t(y) * st.frame.width + x;
-    uint32_t stored = st.frame.depth24[pixel];
-    bool passed = !settings.depthTest || depthTestLess(depth24, stored);
-    bool record = st.request.wantsPixel(x, y) && primitiveRecord >= 0;
-    // Early depth test: lit.frag has no side effects, so a fragment that fails
-    // is not shaded at all unless the trace wants to show it.
-    if (!passed && !record) return;
-
-    FragmentRecord rec;
-    LightTermRecord lights[kMaxLights];
-    glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, mesh.material, settings,
-                                        record ? &rec.shading : nullptr, lights);
-    std::array<uint8_t, 4> rgba8 = unorm8FromColor(color);
-    ++st.trace.counts.fragmentsShaded;
-    if (passed) {
-        if (settings.depthTest) st.frame.depth24[pixel] = depth24;
-        for (int c = 0; c < 4; ++c) st.frame.rgba8[pixel * 4 + c] = rgba8[c];
-        st.frame.coverage[pixel] = 1;
-        ++st.trace.counts.fragmentsPassedDepth;
-    }
-    if (record) {
-        rec.primitive = uint32_t(primitiveRecord);
-        rec.x = x;
-        rec.y = y;
-        rec.fragCoord = glm::vec4(float(x) + 0.5f, float(y) + 0.5f, in.zWindow, in.invW);
-        rec.baryScreen = glm::vec3(baryScreen);
-        rec.baryPerspective = in.baryPerspective;
-        rec.varyings = in.varyings;
-        rec.depth24 = depth24;
-        rec.depth24Before = stored;
-        rec.depthTest = !settings.depthTest ? DepthResult::Disabled : passed ? DepthResult::Passed : DepthResult::Failed;
-        rec.rgba8 = rgba8;
-        rec.shading.lightBegin = uint32_t(st.trace.lightTerms.size());
-        rec.shading.lightCount = settings.shadingRate == ShadingRate::PerFragment ? uint32_t(st.frameUniforms.lightCount) : 0;
-        for (uint32_t i = 0; i < rec.shading.lightCount; ++i) st.trace.lightTerms.push_back(lights[i]);
-        st.trace.fragments.push_back(rec);
-        ++st.trace.primitives[size_t(primitiveRecord)].fragmentCount;
-    }
-}
-
-// Stages 2–7 for one source triangle.
-void drawTriangle(FrameState& st, uint32_t meshIndex, const MeshUniforms& mesh, uint32_t triangle,
-                  const std::array<uint32_t, 3>& vertexRecords, const std::array<const VertexOutput*, 3>& vs) {
-    Trace& trace = st.trace;
+// Stages 2–4 (setup) for one source triangle: clip, divide + viewport, and
+// triangle setup of each triangle of the clipped polygon's fan.
+void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangle,
+                      const std::array<uint32_t, 3>& vertexRecords, const std::array<const VertexOutput*, 3>& vs,
+                      AssemblyOutput& out) {
     const RenderSettings& settings = st.settings;
     const bool recordAll = st.request.granularity == Granularity::Frame;
-    ++trace.counts.trianglesSubmitted;
+    ++out.counts.trianglesSubmitted;
 
     PrimitiveRecord base;
     base.mesh = meshIndex;
@@ -111,14 +97,14 @@ void drawTriangle(FrameState& st, uint32_t meshIndex, const MeshUniforms& mesh, 
     ClipOutcome outcome = clipTriangle(source, settings, polygon);
     base.clipPlanesCrossed = polygon.planesCrossed;
     auto recordDropped = [&](PrimitiveFate fate) {
-        if (fate == PrimitiveFate::NonFinite) ++trace.counts.nonFinite;
-        if (fate == PrimitiveFate::ClippedAway) ++trace.counts.clippedAway;
+        if (fate == PrimitiveFate::NonFinite) ++out.counts.nonFinite;
+        if (fate == PrimitiveFate::ClippedAway) ++out.counts.clippedAway;
         if (recordAll) {
             PrimitiveRecord rec = base;
             rec.fate = fate;
             rec.fanCount = 0;
             for (int i = 0; i < 3; ++i) rec.v[i] = source[i];
-            trace.primitives.push_back(rec);
+            out.primitives.push_back(rec);
         }
     };
     if (outcome == ClipOutcome::NonFinite) return recordDropped(PrimitiveFate::NonFinite);
@@ -136,36 +122,224 @@ void drawTriangle(FrameState& st, uint32_t meshIndex, const MeshUniforms& mesh, 
             return recordDropped(PrimitiveFate::NonFinite);
     }
 
-    // Stages 4–7 for each triangle of the polygon's fan.
+    // Stage 4, setup: each triangle of the polygon's fan.
     const int fanCount = polygon.count - 2;
     for (int k = 0; k < fanCount; ++k) {
         // An unclipped triangle keeps its vertex order; a clipped polygon is a fan.
         std::array<int, 3> corner = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
                                                                     : fanTriangle(k, settings.provoking);
-        std::array<ClippedVertex, 3> tri{polygon.v[corner[0]], polygon.v[corner[1]], polygon.v[corner[2]]};
-        TriangleSetup setup = setupTriangle({tri[0].posWindow, tri[1].posWindow, tri[2].posWindow}, settings);
-        ++trace.counts.trianglesRasterized;
-        if (setup.fate == PrimitiveFate::ZeroArea) ++trace.counts.zeroArea;
-        if (setup.fate == PrimitiveFate::CulledBack || setup.fate == PrimitiveFate::CulledFront) ++trace.counts.culled;
+        RasterTriangle rt;
+        rt.mesh = meshIndex;
+        rt.v = {polygon.v[corner[0]], polygon.v[corner[1]], polygon.v[corner[2]]};
+        rt.setup = setupTriangle({rt.v[0].posWindow, rt.v[1].posWindow, rt.v[2].posWindow}, settings);
+        ++out.counts.trianglesRasterized;
+        if (rt.setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
+        if (rt.setup.fate == PrimitiveFate::CulledBack || rt.setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
 
-        int primitiveRecord = -1;
         bool wanted = recordAll || (st.request.granularity == Granularity::Pixel &&
-                                    boundsContain(setup, st.request.pixelX, st.request.pixelY));
+                                    boundsContain(rt.setup, st.request.pixelX, st.request.pixelY));
         if (wanted) {
             PrimitiveRecord rec = base;
             rec.fanIndex = uint8_t(k);
             rec.fanCount = uint8_t(fanCount);
-            rec.v = tri;
-            rec.snapped = setup.snapped;
+            rec.v = rt.v;
+            rec.snapped = rt.setup.snapped;
             rec.subpixelBits = kSubpixelBits;
-            rec.doubleAreaSnapped = setup.doubleArea;
-            rec.frontFacing = setup.frontFacing;
-            rec.fate = setup.fate;
-            primitiveRecord = int(trace.primitives.size());
-            trace.primitives.push_back(rec);
+            rec.doubleAreaSnapped = rt.setup.doubleArea;
+            rec.frontFacing = rt.setup.frontFacing;
+            rec.fate = rt.setup.fate;
+            rt.primitiveRecord = int(out.primitives.size());
+            out.primitives.push_back(rec);
         }
-        if (setup.fate != PrimitiveFate::Rasterized) continue;
-        rasterizeTriangle(setup, [&](int x, int y) { shadeFragment(st, mesh, tri, setup, primitiveRecord, x, y); });
+        if (rt.setup.fate == PrimitiveFate::Rasterized) out.triangles.push_back(rt);
+    }
+}
+
+// Stages 5–7 for one covered pixel.
+void shadeFragment(const FrameState& st, const RasterTriangle& rt, int x, int y, FragmentSink& sink) {
+    const RenderSettings& settings = st.settings;
+    glm::dvec3 baryScreen = screenBarycentrics(rt.setup, x, y);
+    InterpolatedFragment in = interpolateFragment(rt.v, baryScreen, settings);
+    uint32_t depth24 = depth24FromWindowZ(in.zWindow);
+    Frame& frame = st.frame;
+    size_t pixel = size_t(y) * frame.width + x;
+    uint32_t stored = frame.depth24[pixel];
+    bool passed = !settings.depthTest || depthTestLess(depth24, stored);
+    bool record = rt.primitiveRecord >= 0 && st.request.wantsPixel(x, y);
+    // Early depth test: lit.frag has no side effects, so a fragment that fails
+    // is not shaded at all unless the trace wants to show it.
+    if (!passed && !record) return;
+
+    FragmentRecord rec;
+    LightTermRecord lights[kMaxLights];
+    const Material& material = st.meshUniforms[rt.mesh].material;
+    glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, material, settings,
+                                        record ? &rec.shading : nullptr, lights);
+    std::array<uint8_t, 4> rgba8 = unorm8FromColor(color);
+    ++sink.shaded;
+    if (passed) {
+        if (settings.depthTest) frame.depth24[pixel] = depth24;
+        for (int c = 0; c < 4; ++c) frame.rgba8[pixel * 4 + c] = rgba8[c];
+        frame.coverage[pixel] = 1;
+        ++sink.passed;
+    }
+    if (record) {
+        rec.primitive = uint32_t(rt.primitiveRecord);
+        rec.x = x;
+        rec.y = y;
+        rec.fragCoord = glm::vec4(float(x) + 0.5f, float(y) + 0.5f, in.zWindow, in.invW);
+        rec.baryScreen = glm::vec3(baryScreen);
+        rec.baryPerspective = in.baryPerspective;
+        rec.varyings = in.varyings;
+        rec.depth24 = depth24;
+        rec.depth24Before = stored;
+        rec.depthTest = !settings.depthTest ? DepthResult::Disabled : passed ? DepthResult::Passed : DepthResult::Failed;
+        rec.rgba8 = rgba8;
+        rec.shading.lightBegin = uint32_t(sink.lightTerms.size());
+        rec.shading.lightCount = settings.shadingRate == ShadingRate::PerFragment ? uint32_t(st.frameUniforms.lightCount) : 0;
+        for (uint32_t i = 0; i < rec.shading.lightCount; ++i) sink.lightTerms.push_back(lights[i]);
+        sink.fragments.push_back(rec);
+    }
+}
+
+// Stage 1 for every mesh; the vertex records when the trace wants them.
+std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const FrameState& st, int threads,
+                                                      Trace& trace) {
+    std::vector<std::vector<VertexOutput>> outputs(scene.meshes.size());
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        const size_t n = mesh.vertexCount();
+        outputs[m].resize(n);
+        const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
+        parallelFor(jobs, threads, [&](int job, int) {
+            size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
+            for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
+                // An attribute the mesh lacks reads GL's default (0, 0, 0, 1) for
+                // that array, as an unbound vertex attribute does.
+                VertexInput in{mesh.posObject[i], i < mesh.normalObject.size() ? mesh.normalObject[i] : glm::vec3(0.0f),
+                               i < mesh.color.size() ? mesh.color[i] : glm::vec4(0, 0, 0, 1),
+                               i < mesh.uv.size() ? mesh.uv[i] : glm::vec2(0.0f)};
+                outputs[m][i] = runVertexShader(in, st.frameUniforms, st.meshUniforms[m], st.settings);
+            }
+        });
+        trace.worldFromObject.push_back(mesh.worldFromObject);
+        trace.meshVertexBase.push_back(uint32_t(trace.vertices.size()));
+        if (!st.request.any()) continue;
+        for (size_t i = 0; i < n; ++i) {
+            VertexRecord rec;
+            rec.mesh = uint32_t(m);
+            rec.index = uint32_t(i);
+            rec.posObject = mesh.posObject[i];
+            rec.posWorld = getVarying<3>(outputs[m][i].varyings, Varying::PosWorld);
+            rec.posView = outputs[m][i].posView;
+            rec.posClip = outputs[m][i].gl_Position;
+            WindowPosition w = windowFromClip(rec.posClip, st.viewport);
+            rec.posNdc = w.posNdc;
+            rec.posWindow = w.posWindow;
+            rec.varyings = outputs[m][i].varyings;
+            trace.vertices.push_back(rec);
+        }
+    }
+    return outputs;
+}
+
+// Stages 2–4 (setup) for every triangle, in ordered chunks; returns the triangles
+// to rasterize in submission order and appends records and counts to the trace.
+std::vector<RasterTriangle> runAssembly(const Scene& scene, const FrameState& st, int threads,
+                                        const std::vector<std::vector<VertexOutput>>& vertexOutputs, Trace& trace) {
+    struct Job {
+        uint32_t mesh, firstTriangle, endTriangle;
+    };
+    std::vector<Job> jobs;
+    for (uint32_t m = 0; m < scene.meshes.size(); ++m)
+        for (uint32_t t = 0; t < scene.meshes[m].triangleCount(); t += kTrianglesPerJob)
+            jobs.push_back({m, t, std::min<uint32_t>(t + kTrianglesPerJob, uint32_t(scene.meshes[m].triangleCount()))});
+    std::vector<AssemblyOutput> outputs(jobs.size());
+    parallelFor(int(jobs.size()), threads, [&](int j, int) {
+        const Job& job = jobs[j];
+        const Mesh& mesh = scene.meshes[job.mesh];
+        const std::vector<VertexOutput>& vs = vertexOutputs[job.mesh];
+        const uint32_t base = trace.meshVertexBase[job.mesh];
+        for (uint32_t t = job.firstTriangle; t < job.endTriangle; ++t) {
+            std::array<uint32_t, 3> idx{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
+            if (idx[0] >= vs.size() || idx[1] >= vs.size() || idx[2] >= vs.size()) {
+                outputs[j].notes.push_back("mesh " + std::to_string(job.mesh) + " triangle " + std::to_string(t) +
+                                           ": index out of range, skipped");
+                continue;
+            }
+            assembleTriangle(st, job.mesh, t, {base + idx[0], base + idx[1], base + idx[2]},
+                             {&vs[idx[0]], &vs[idx[1]], &vs[idx[2]]}, outputs[j]);
+        }
+    });
+    // Merge in order; primitive record indices become global.
+    std::vector<RasterTriangle> triangles;
+    for (AssemblyOutput& out : outputs) {
+        const int offset = int(trace.primitives.size());
+        for (RasterTriangle& rt : out.triangles) {
+            if (rt.primitiveRecord >= 0) rt.primitiveRecord += offset;
+            triangles.push_back(std::move(rt));
+        }
+        trace.primitives.insert(trace.primitives.end(), out.primitives.begin(), out.primitives.end());
+        trace.notes.insert(trace.notes.end(), out.notes.begin(), out.notes.end());
+        Trace::Counts& c = trace.counts;
+        c.trianglesSubmitted += out.counts.trianglesSubmitted;
+        c.trianglesRasterized += out.counts.trianglesRasterized;
+        c.clippedAway += out.counts.clippedAway;
+        c.nonFinite += out.counts.nonFinite;
+        c.zeroArea += out.counts.zeroArea;
+        c.culled += out.counts.culled;
+    }
+    return triangles;
+}
+
+// Stages 4–7 tile by tile. Each tile lists the triangles whose bounds touch it,
+// in submission order, and is shaded by one worker.
+void runRasterStage(const FrameState& st, int threads, const std::vector<RasterTriangle>& triangles, Trace& trace) {
+    const int tilesX = (st.settings.width + kTileSize - 1) / kTileSize;
+    const int tilesY = (st.settings.height + kTileSize - 1) / kTileSize;
+    std::vector<std::vector<uint32_t>> bins(size_t(tilesX) * tilesY);
+    for (uint32_t i = 0; i < triangles.size(); ++i) {
+        const TriangleSetup& s = triangles[i].setup;
+        for (int ty = s.yMin / kTileSize; ty <= s.yMax / kTileSize; ++ty)
+            for (int tx = s.xMin / kTileSize; tx <= s.xMax / kTileSize; ++tx) bins[size_t(ty) * tilesX + tx].push_back(i);
+    }
+    std::vector<FragmentSink> sinks(size_t(std::max(1, threads)));
+    std::vector<std::vector<size_t>> tileFragmentRanges;
+    parallelFor(int(bins.size()), threads, [&](int tile, int worker) {
+        const int tx = tile % tilesX, ty = tile / tilesX;
+        PixelRect rect{tx * kTileSize, ty * kTileSize, std::min(st.settings.width, (tx + 1) * kTileSize) - 1,
+                       std::min(st.settings.height, (ty + 1) * kTileSize) - 1};
+        FragmentSink& sink = sinks[size_t(worker)];
+        for (uint32_t i : bins[size_t(tile)]) {
+            const RasterTriangle& rt = triangles[i];
+            rasterizeTriangle(rt.setup, rect, [&](int x, int y) { shadeFragment(st, rt, x, y, sink); });
+        }
+    });
+
+    // Gather the records: in primitive order, and within a primitive rows bottom
+    // to top, left to right — the order a one-thread, one-tile scan produces.
+    struct Key {
+        uint64_t order;
+        uint32_t sink, index;
+    };
+    std::vector<Key> keys;
+    for (uint32_t s = 0; s < sinks.size(); ++s) {
+        trace.counts.fragmentsShaded += sinks[s].shaded;
+        trace.counts.fragmentsPassedDepth += sinks[s].passed;
+        for (uint32_t i = 0; i < sinks[s].fragments.size(); ++i) {
+            const FragmentRecord& f = sinks[s].fragments[i];
+            keys.push_back({(uint64_t(f.primitive) << 32) | (uint64_t(f.y) << 16) | uint64_t(f.x), s, i});
+        }
+    }
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.order < b.order; });
+    trace.fragments.reserve(keys.size());
+    for (const Key& k : keys) {
+        FragmentRecord f = sinks[k.sink].fragments[k.index];
+        const LightTermRecord* lights = sinks[k.sink].lightTerms.data() + f.shading.lightBegin;
+        f.shading.lightBegin = uint32_t(trace.lightTerms.size());
+        trace.lightTerms.insert(trace.lightTerms.end(), lights, lights + f.shading.lightCount);
+        ++trace.primitives[f.primitive].fragmentCount;
+        trace.fragments.push_back(f);
     }
 }
 
@@ -186,58 +360,20 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     trace.settings = settings;
     trace.width = settings.width;
     trace.height = settings.height;
-    FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), frame, trace};
+    FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame};
+    for (const Mesh& mesh : scene.meshes) st.meshUniforms.push_back(makeMeshUniforms(mesh));
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;
     if (int(scene.lights.size()) > kMaxLights)
         trace.notes.push_back("only the first " + std::to_string(kMaxLights) + " lights are used");
 
-    std::vector<VertexOutput> vertexOutputs;
-    for (uint32_t m = 0; m < scene.meshes.size(); ++m) {
-        const Mesh& mesh = scene.meshes[m];
-        MeshUniforms meshUniforms = makeMeshUniforms(mesh);
-        trace.worldFromObject.push_back(mesh.worldFromObject);
-        trace.meshVertexBase.push_back(uint32_t(trace.vertices.size()));
-
-        // Stage 1: the vertex shader, once per vertex.
-        const size_t n = mesh.vertexCount();
-        vertexOutputs.resize(n);
-        for (size_t i = 0; i < n; ++i) {
-            VertexInput in{mesh.posObject[i], i < mesh.normalObject.size() ? mesh.normalObject[i] : glm::vec3(0, 0, 1),
-                           i < mesh.color.size() ? mesh.color[i] : glm::vec4(1.0f),
-                           i < mesh.uv.size() ? mesh.uv[i] : glm::vec2(0.0f)};
-            vertexOutputs[i] = runVertexShader(in, st.frameUniforms, meshUniforms, settings);
-        }
-        if (request.any()) {
-            for (size_t i = 0; i < n; ++i) {
-                VertexRecord rec;
-                rec.mesh = m;
-                rec.index = uint32_t(i);
-                rec.posObject = mesh.posObject[i];
-                rec.posWorld = getVarying<3>(vertexOutputs[i].varyings, Varying::PosWorld);
-                rec.posView = vertexOutputs[i].posView;
-                rec.posClip = vertexOutputs[i].gl_Position;
-                WindowPosition w = windowFromClip(rec.posClip, st.viewport);
-                rec.posNdc = w.posNdc;
-                rec.posWindow = w.posWindow;
-                rec.varyings = vertexOutputs[i].varyings;
-                trace.vertices.push_back(rec);
-            }
-        }
-
-        // Stages 2–7, triangle by triangle in submission order (the depth test's order).
-        const uint32_t base = trace.meshVertexBase.back();
-        for (uint32_t t = 0; t < mesh.triangleCount(); ++t) {
-            std::array<uint32_t, 3> idx{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-            if (idx[0] >= n || idx[1] >= n || idx[2] >= n) {
-                trace.notes.push_back("mesh " + std::to_string(m) + " triangle " + std::to_string(t) +
-                                      ": index out of range, skipped");
-                continue;
-            }
-            drawTriangle(st, m, meshUniforms, t, {base + idx[0], base + idx[1], base + idx[2]},
-                         {&vertexOutputs[idx[0]], &vertexOutputs[idx[1]], &vertexOutputs[idx[2]]});
-        }
-    }
+    const int threads = resolveThreadCount(settings.threads);
+    // Stage 1: the vertex shader, once per vertex.
+    std::vector<std::vector<VertexOutput>> vertexOutputs = runVertexStage(scene, st, threads, trace);
+    // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
+    std::vector<RasterTriangle> triangles = runAssembly(scene, st, threads, vertexOutputs, trace);
+    // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
+    runRasterStage(st, threads, triangles, trace);
     return result;
 }
 

@@ -14,6 +14,7 @@
 // in tests/gl_fill_rule_test.cpp; it makes a shared edge's pixels belong to
 // exactly one of its two triangles (§14.6.1).
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -50,33 +51,48 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
 // of eq. 14.9/14.10, from the unsnapped positions.
 glm::dvec3 screenBarycentrics(const TriangleSetup& setup, int x, int y);
 
-// Visit every covered pixel, rows bottom to top, left to right:
+// A rectangle of pixels, inclusive: a tile of the frame, or the whole frame.
+struct PixelRect {
+    int xMin, yMin, xMax, yMax;
+};
+
+// Visit every covered pixel inside `rect`, rows bottom to top, left to right:
 // visit(x, y) for each pixel whose centre the fill rule gives this triangle.
+// The edge functions are exact integers, so a pixel's coverage does not depend
+// on which rectangle (tile) it was visited from.
 template <class Visit>
-void rasterizeTriangle(const TriangleSetup& setup, Visit&& visit) {
-    if (setup.fate != PrimitiveFate::Rasterized || setup.xMin > setup.xMax || setup.yMin > setup.yMax) return;
+void rasterizeTriangle(const TriangleSetup& setup, const PixelRect& rect, Visit&& visit) {
+    const int x0 = std::max(setup.xMin, rect.xMin), x1 = std::min(setup.xMax, rect.xMax);
+    const int y0 = std::max(setup.yMin, rect.yMin), y1 = std::min(setup.yMax, rect.yMax);
+    if (setup.fate != PrimitiveFate::Rasterized || x0 > x1 || y0 > y1) return;
     const int64_t step = int64_t(1) << kSubpixelBits;  // one pixel in subpixels
     // Edge k runs from vertex ccw[k] to ccw[(k+1)%3]. E(p) at the first pixel
-    // centre of the bounds, then stepped: +dE/dx per pixel right, +dE/dy per row up.
+    // centre of the rectangle, then stepped: +dE/dx per pixel right, +dE/dy per row up.
     int64_t rowStart[3], stepX[3], stepY[3];
     for (int k = 0; k < 3; ++k) {
         const auto& a = setup.snapped[setup.ccw[k]];
         const auto& b = setup.snapped[setup.ccw[(k + 1) % 3]];
         int64_t dx = b[0] - a[0], dy = b[1] - a[1];
-        int64_t px = int64_t(setup.xMin) * step, py = int64_t(setup.yMin) * step;
+        int64_t px = int64_t(x0) * step, py = int64_t(y0) * step;
         rowStart[k] = dx * (py - a[1]) - dy * (px - a[0]) + setup.edgeBias[k];
         stepX[k] = -dy * step;
         stepY[k] = dx * step;
     }
-    for (int y = setup.yMin; y <= setup.yMax; ++y) {
+    for (int y = y0; y <= y1; ++y) {
         int64_t e0 = rowStart[0], e1 = rowStart[1], e2 = rowStart[2];
-        for (int x = setup.xMin; x <= setup.xMax; ++x) {
+        for (int x = x0; x <= x1; ++x) {
             // Covered iff every biased edge value is positive.
             if ((e0 > 0) & (e1 > 0) & (e2 > 0)) visit(x, y);
             e0 += stepX[0]; e1 += stepX[1]; e2 += stepX[2];
         }
         rowStart[0] += stepY[0]; rowStart[1] += stepY[1]; rowStart[2] += stepY[2];
     }
+}
+
+// Every covered pixel of the triangle (its bounds are already clamped to the frame).
+template <class Visit>
+void rasterizeTriangle(const TriangleSetup& setup, Visit&& visit) {
+    rasterizeTriangle(setup, PixelRect{setup.xMin, setup.yMin, setup.xMax, setup.yMax}, visit);
 }
 
 }  // namespace pl
