@@ -9,8 +9,9 @@ add_executable(test_model
   model_interpolate_test.cpp
   model_shading_test.cpp
   model_output_test.cpp
+  model_engine_test.cpp
 )
-target_link_libraries(test_model PRIVATE pipelens_model GTest::gtest_main)
+target_link_libraries(test_model PRIVATE pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_model PROPERTIES LABELS model)
 
 # Scene tests: procedural meshes, built-in scenes, the glTF loader.

@@ -52,6 +52,7 @@ struct AssemblyOutput {
 
 // What one worker recorded while shading its tiles.
 struct FragmentSink {
+    std::vector<FragmentSummary> summaries;
     std::vector<FragmentRecord> fragments;
     std::vector<LightTermRecord> lightTerms;
     uint64_t shaded = 0, passed = 0;
@@ -144,7 +145,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
             rec.fanCount = uint8_t(fanCount);
             rec.v = rt.v;
             rec.snapped = rt.setup.snapped;
-            rec.subpixelBits = kSubpixelBits;
+            rec.subpixelBits = rt.setup.subpixelBits;
             rec.doubleAreaSnapped = rt.setup.doubleArea;
             rec.frontFacing = rt.setup.frontFacing;
             rec.fate = rt.setup.fate;
@@ -158,17 +159,23 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
 // Stages 5–7 for one covered pixel.
 void shadeFragment(const FrameState& st, const RasterTriangle& rt, int x, int y, FragmentSink& sink) {
     const RenderSettings& settings = st.settings;
-    glm::dvec3 baryScreen = screenBarycentrics(rt.setup, x, y);
-    InterpolatedFragment in = interpolateFragment(rt.v, baryScreen, settings);
+    InterpolatedFragment in = interpolateFragment(rt.v, rt.setup, x, y, settings);
+    const glm::dvec3& baryScreen = in.baryScreen;
     uint32_t depth24 = depth24FromWindowZ(in.zWindow);
     Frame& frame = st.frame;
     size_t pixel = size_t(y) * frame.width + x;
     uint32_t stored = frame.depth24[pixel];
     bool passed = !settings.depthTest || depthTestLess(depth24, stored);
     bool record = rt.primitiveRecord >= 0 && st.request.wantsPixel(x, y);
+    const bool summarize = st.request.wantsFrame();
     // Early depth test: lit.frag has no side effects, so a fragment that fails
     // is not shaded at all unless the trace wants to show it.
-    if (!passed && !record) return;
+    if (!passed && !record) {
+        if (summarize)
+            sink.summaries.push_back({uint32_t(rt.primitiveRecord), uint16_t(x), uint16_t(y), depth24, {0, 0, 0, 0},
+                                      DepthResult::Failed, false});
+        return;
+    }
 
     FragmentRecord rec;
     LightTermRecord lights[kMaxLights];
@@ -183,6 +190,11 @@ void shadeFragment(const FrameState& st, const RasterTriangle& rt, int x, int y,
         frame.coverage[pixel] = 1;
         ++sink.passed;
     }
+    const DepthResult depthResult = !settings.depthTest ? DepthResult::Disabled
+                                    : passed            ? DepthResult::Passed
+                                                        : DepthResult::Failed;
+    if (summarize)
+        sink.summaries.push_back({uint32_t(rt.primitiveRecord), uint16_t(x), uint16_t(y), depth24, rgba8, depthResult, true});
     if (record) {
         rec.primitive = uint32_t(rt.primitiveRecord);
         rec.x = x;
@@ -193,7 +205,7 @@ void shadeFragment(const FrameState& st, const RasterTriangle& rt, int x, int y,
         rec.varyings = in.varyings;
         rec.depth24 = depth24;
         rec.depth24Before = stored;
-        rec.depthTest = !settings.depthTest ? DepthResult::Disabled : passed ? DepthResult::Passed : DepthResult::Failed;
+        rec.depthTest = depthResult;
         rec.rgba8 = rgba8;
         rec.shading.lightBegin = uint32_t(sink.lightTerms.size());
         rec.shading.lightCount = settings.shadingRate == ShadingRate::PerFragment ? uint32_t(st.frameUniforms.lightCount) : 0;
@@ -318,28 +330,46 @@ void runRasterStage(const FrameState& st, int threads, const std::vector<RasterT
 
     // Gather the records: in primitive order, and within a primitive rows bottom
     // to top, left to right — the order a one-thread, one-tile scan produces.
+    auto order = [](uint32_t primitive, int x, int y) {
+        return (uint64_t(primitive) << 32) | (uint64_t(y) << 16) | uint64_t(x);
+    };
     struct Key {
         uint64_t order;
         uint32_t sink, index;
+        bool operator<(const Key& o) const { return order < o.order; }
     };
-    std::vector<Key> keys;
+    std::vector<Key> full, summary;
+    size_t summaryCount = 0;
     for (uint32_t s = 0; s < sinks.size(); ++s) {
         trace.counts.fragmentsShaded += sinks[s].shaded;
         trace.counts.fragmentsPassedDepth += sinks[s].passed;
         for (uint32_t i = 0; i < sinks[s].fragments.size(); ++i) {
             const FragmentRecord& f = sinks[s].fragments[i];
-            keys.push_back({(uint64_t(f.primitive) << 32) | (uint64_t(f.y) << 16) | uint64_t(f.x), s, i});
+            full.push_back({order(f.primitive, f.x, f.y), s, i});
         }
+        summaryCount += sinks[s].summaries.size();
     }
-    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.order < b.order; });
-    trace.fragments.reserve(keys.size());
-    for (const Key& k : keys) {
+    summary.reserve(summaryCount);
+    for (uint32_t s = 0; s < sinks.size(); ++s)
+        for (uint32_t i = 0; i < sinks[s].summaries.size(); ++i) {
+            const FragmentSummary& f = sinks[s].summaries[i];
+            summary.push_back({order(f.primitive, f.x, f.y), s, i});
+        }
+    std::sort(full.begin(), full.end());
+    std::sort(summary.begin(), summary.end());
+    for (const Key& k : full) {
         FragmentRecord f = sinks[k.sink].fragments[k.index];
         const LightTermRecord* lights = sinks[k.sink].lightTerms.data() + f.shading.lightBegin;
         f.shading.lightBegin = uint32_t(trace.lightTerms.size());
         trace.lightTerms.insert(trace.lightTerms.end(), lights, lights + f.shading.lightCount);
-        ++trace.primitives[f.primitive].fragmentCount;
         trace.fragments.push_back(f);
+        if (!st.request.wantsFrame()) ++trace.primitives[f.primitive].fragmentCount;
+    }
+    trace.frameFragments.reserve(summary.size());
+    for (const Key& k : summary) {
+        const FragmentSummary& f = sinks[k.sink].summaries[k.index];
+        ++trace.primitives[f.primitive].fragmentCount;
+        trace.frameFragments.push_back(f);
     }
 }
 

@@ -19,20 +19,24 @@ namespace pl {
 // How much to record. Off must cost nothing: the stages test one flag.
 enum class Granularity : uint8_t { Off, Pixel, Frame };
 
+// Off: nothing but the frame. Pixel: vertices, the primitives whose bounds hold
+// the pixel, and full FragmentRecords for every fragment that reached it.
+// Frame: every vertex and primitive, a FragmentSummary for every fragment of the
+// frame (what the stepper needs), and full records for the picked pixel if one is set.
 struct TraceRequest {
     Granularity granularity = Granularity::Off;
-    // The picked pixel in GL window coordinates (origin bottom-left), for Pixel.
+    // The picked pixel in GL window coordinates (origin bottom-left); −1 for none.
     int pixelX = -1;
     int pixelY = -1;
 
     static TraceRequest off() { return {}; }
     static TraceRequest frame() { return {Granularity::Frame, -1, -1}; }
+    static TraceRequest frame(int pickX, int pickY) { return {Granularity::Frame, pickX, pickY}; }
     static TraceRequest pixel(int x, int y) { return {Granularity::Pixel, x, y}; }
     bool any() const { return granularity != Granularity::Off; }
-    bool wantsPixel(int x, int y) const {
-        return granularity == Granularity::Frame ||
-               (granularity == Granularity::Pixel && x == pixelX && y == pixelY);
-    }
+    bool wantsFrame() const { return granularity == Granularity::Frame; }
+    // Full fragment records are kept for the picked pixel only.
+    bool wantsPixel(int x, int y) const { return granularity != Granularity::Off && x == pixelX && y == pixelY; }
 };
 
 using VaryingValues = std::array<float, kVaryingFloats>;
@@ -90,7 +94,7 @@ struct PrimitiveRecord {
     int64_t doubleAreaSnapped = 0;  // 2 · signed area in subpixel² units (eq. 14.8)
     bool frontFacing = true;
     PrimitiveFate fate = PrimitiveFate::Rasterized;
-    uint32_t fragmentCount = 0;     // fragments it produced (in the whole frame)
+    uint32_t fragmentCount = 0;     // fragments it produced: in the frame (Frame), at the pixel (Pixel)
 };
 
 enum class DepthResult : uint8_t { Passed, Failed, Disabled };
@@ -136,6 +140,18 @@ struct FragmentRecord {
     std::array<uint8_t, 4> rgba8{};   // colour after unorm conversion (§2.3.5.2)
 };
 
+// Frame granularity: one per fragment of the frame, small enough to keep them
+// all (20 bytes; a full FragmentRecord with its light terms is ~450). Fragments
+// that failed an early depth test were not shaded: rgba8 is then 0 and shaded false.
+struct FragmentSummary {
+    uint32_t primitive = 0;       // index into Trace::primitives
+    uint16_t x = 0, y = 0;        // pixel, GL window coordinates
+    uint32_t depth24 = 0;
+    std::array<uint8_t, 4> rgba8{};
+    DepthResult depthTest = DepthResult::Passed;
+    bool shaded = true;
+};
+
 struct Trace {
     std::string engine;  // "model" or "gl"
     TraceRequest request;
@@ -147,7 +163,8 @@ struct Trace {
     std::vector<uint32_t> meshVertexBase;    // first VertexRecord of each mesh
     std::vector<VertexRecord> vertices;
     std::vector<PrimitiveRecord> primitives;
-    std::vector<FragmentRecord> fragments;
+    std::vector<FragmentRecord> fragments;        // full records: the picked pixel's fragments
+    std::vector<FragmentSummary> frameFragments;  // Frame granularity: every fragment, in primitive order
     std::vector<LightTermRecord> lightTerms;
     std::vector<std::string> notes;          // e.g. "GL: depth-test results inferred"
 

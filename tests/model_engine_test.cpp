@@ -1,0 +1,122 @@
+// The model engine as a whole: recording changes nothing in the image, the
+// frame-wide summaries account for every fragment, and the output does not
+// depend on the thread count (tiles are shaded in submission order).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "model/model_engine.h"
+#include "scene/builtin_scenes.h"
+
+using namespace pl;
+
+namespace {
+Scene scene(const char* id) {
+    auto s = loadScene(id);
+    EXPECT_TRUE(s.ok());
+    return *s;
+}
+RenderSettings sized(int w, int h, int threads) {
+    RenderSettings s;
+    s.width = w;
+    s.height = h;
+    s.threads = threads;
+    return s;
+}
+}  // namespace
+
+TEST(ModelEngine, ResultDoesNotDependOnThreadCount) {
+    for (const char* id : {"sphere", "checker-plane", "cube"}) {
+        Scene sc = scene(id);
+        auto one = renderModel(sc, sized(400, 300, 1), TraceRequest::frame(200, 150));
+        auto two = renderModel(sc, sized(400, 300, 2), TraceRequest::frame(200, 150));
+        auto five = renderModel(sc, sized(400, 300, 5), TraceRequest::frame(200, 150));
+        ASSERT_TRUE(one.ok() && two.ok() && five.ok());
+        EXPECT_EQ(one->frame.rgba8, two->frame.rgba8) << id;
+        EXPECT_EQ(one->frame.depth24, two->frame.depth24) << id;
+        EXPECT_EQ(one->frame.rgba8, five->frame.rgba8) << id;
+        ASSERT_EQ(one->trace.frameFragments.size(), two->trace.frameFragments.size());
+        for (size_t i = 0; i < one->trace.frameFragments.size(); ++i) {
+            const FragmentSummary& a = one->trace.frameFragments[i];
+            const FragmentSummary& b = two->trace.frameFragments[i];
+            ASSERT_TRUE(a.primitive == b.primitive && a.x == b.x && a.y == b.y && a.depth24 == b.depth24 &&
+                        a.rgba8 == b.rgba8)
+                << id << " fragment " << i;
+        }
+        ASSERT_EQ(one->trace.fragments.size(), two->trace.fragments.size());
+        for (size_t i = 0; i < one->trace.fragments.size(); ++i)
+            EXPECT_EQ(std::memcmp(&one->trace.fragments[i].varyings, &two->trace.fragments[i].varyings,
+                                  sizeof(VaryingValues)), 0);
+    }
+}
+
+TEST(ModelEngine, RecordingDoesNotChangeTheImage) {
+    Scene sc = scene("sphere");
+    auto off = renderModel(sc, sized(320, 240, 2), TraceRequest::off());
+    auto pixel = renderModel(sc, sized(320, 240, 2), TraceRequest::pixel(160, 120));
+    auto frame = renderModel(sc, sized(320, 240, 2), TraceRequest::frame());
+    EXPECT_EQ(off->frame.rgba8, pixel->frame.rgba8);
+    EXPECT_EQ(off->frame.rgba8, frame->frame.rgba8);
+    EXPECT_EQ(off->frame.depth24, frame->frame.depth24);
+    EXPECT_TRUE(off->trace.fragments.empty() && off->trace.frameFragments.empty() && off->trace.vertices.empty());
+}
+
+TEST(ModelEngine, FrameSummariesAccountForEveryFragment) {
+    Scene sc = scene("sphere");
+    RenderSettings s = sized(320, 240, 2);
+    auto r = renderModel(sc, s, TraceRequest::frame());
+    ASSERT_TRUE(r.ok());
+    const Trace& t = r->trace;
+    // Replaying the summaries in order with GL_LESS must give the depth buffer,
+    // and the last passing fragment's colour must be the pixel's colour.
+    std::vector<uint32_t> depth(size_t(s.width) * s.height, 0xFFFFFFu);
+    std::vector<std::array<uint8_t, 4>> color(depth.size(), {0, 0, 0, 255});
+    uint64_t passed = 0;
+    for (const FragmentSummary& f : t.frameFragments) {
+        size_t p = size_t(f.y) * s.width + f.x;
+        bool pass = f.depth24 < depth[p];
+        ASSERT_EQ(pass, f.depthTest == DepthResult::Passed) << f.x << "," << f.y;
+        if (pass) {
+            depth[p] = f.depth24;
+            color[p] = f.rgba8;
+            ++passed;
+        }
+    }
+    EXPECT_EQ(passed, t.counts.fragmentsPassedDepth);
+    EXPECT_EQ(depth, r->frame.depth24);
+    for (size_t p = 0; p < depth.size(); ++p) {
+        if (r->frame.coverage[p]) {
+            ASSERT_EQ(0, std::memcmp(color[p].data(), &r->frame.rgba8[p * 4], 4)) << p;
+        }
+    }
+    // Per-primitive counts add up to the summaries.
+    uint64_t sum = 0;
+    for (const PrimitiveRecord& prim : t.primitives) sum += prim.fragmentCount;
+    EXPECT_EQ(sum, t.frameFragments.size());
+    // A closed sphere seen from outside: about half its fragments lose the depth test.
+    EXPECT_GT(t.frameFragments.size(), passed + passed / 2);
+}
+
+TEST(ModelEngine, PixelTraceHoldsEveryFragmentAtThePixelFrontToBack) {
+    // The centre of the sphere's disc: a front face and a back face reach it.
+    Scene sc = scene("sphere");
+    RenderSettings s = sized(320, 240, 2);
+    auto r = renderModel(sc, s, TraceRequest::pixel(160, 120));
+    ASSERT_TRUE(r.ok());
+    auto at = r->trace.fragmentsAt(160, 120);
+    ASSERT_EQ(at.size(), 2u);
+    int passed = 0;
+    for (const FragmentRecord* f : at) passed += f->depthTest == DepthResult::Passed;
+    EXPECT_GE(passed, 1);
+    // The nearer one has the smaller depth and its colour is the pixel's.
+    const FragmentRecord* nearer = at[0]->depth24 < at[1]->depth24 ? at[0] : at[1];
+    EXPECT_EQ(nearer->depthTest, DepthResult::Passed);
+    EXPECT_EQ(0, std::memcmp(nearer->rgba8.data(), r->frame.pixel(160, 120), 4));
+    EXPECT_EQ(nearer->shading.lightCount, 2u);
+}
+
+TEST(ModelEngine, RejectsAbsurdSizes) {
+    Scene sc = scene("triangle");
+    EXPECT_FALSE(renderModel(sc, sized(0, 10, 1), TraceRequest::off()).ok());
+    EXPECT_FALSE(renderModel(sc, sized(100000, 10, 1), TraceRequest::off()).ok());
+}
