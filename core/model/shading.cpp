@@ -66,9 +66,12 @@ glm::vec3 shadePoint(const FrameUniforms& frame, const Material& material, glm::
         glm::vec3 b = beta(frame.lightPhi[i], distance2);
         float nDotL = glm::dot(n, l);
         float nDotV = glm::dot(n, v);
-        // h is undefined where l = −v; n stands in for it there.
-        glm::vec3 h = safeNormalize(l + v, n);
-        glm::vec3 r = reflect(-l, n);
+        // h is undefined where l = −v; n stands in for it there. h and r are only
+        // worked out where the BRDF (or the trace) uses them.
+        const bool wantH = lights || frame.brdf == Brdf::BlinnPhong || frame.brdf == Brdf::BlinnPhongNotes;
+        const bool wantR = lights || frame.brdf == Brdf::Phong;
+        glm::vec3 h = wantH ? safeNormalize(l + v, n) : glm::vec3(0.0f);
+        glm::vec3 r = wantR ? reflect(-l, n) : glm::vec3(0.0f);
         float cosine = specularCosine(frame.brdf, n, l, v, h, r);
         glm::vec3 diffuse{0.0f};
         glm::vec3 specular{0.0f};
