@@ -42,6 +42,27 @@ std::optional<CullMode> parseCullMode(const std::string& text);
 // GL 4.6 §13.6, Table 13.2: which vertex a flat varying comes from.
 enum class ProvokingVertex : uint8_t { Last, First };
 
+// How a smooth varying is carried across a triangle (model only; GL always does
+// eq. 14.9 per fragment). REFERENCE.md, "Perspective correction":
+//   PerspectiveCorrect: eq. 14.9 at every fragment (one divide per pixel);
+//   Affine:             eq. 14.10 for smooth varyings too (no divide: wrong under perspective);
+//   SpanSubdivided:     eq. 14.9 at span anchors, the pixel centres of x0 = ⌊x/N⌋·N and
+//                       x0 + N on the fragment's row, linear in between (Quake's trade-off).
+enum class InterpolationMethod : uint8_t { PerspectiveCorrect, Affine, SpanSubdivided };
+// The arithmetic of stages 4–5 (barycentrics and interpolation): double, or float
+// as a GPU would. Coverage is integer either way.
+enum class Precision : uint8_t { Double, Float };
+
+inline const char* interpolationMethodName(InterpolationMethod m) {
+    switch (m) {
+        case InterpolationMethod::PerspectiveCorrect: return "perspective";
+        case InterpolationMethod::Affine: return "affine";
+        case InterpolationMethod::SpanSubdivided: return "span";
+    }
+    return "?";
+}
+inline const char* precisionName(Precision p) { return p == Precision::Float ? "float" : "double"; }
+
 struct RenderSettings {
     int width = 640;
     int height = 480;
@@ -57,6 +78,13 @@ struct RenderSettings {
 
     // Model-engine worker threads; 0 = one per core. Output never depends on it.
     int threads = 0;
+
+    // Model-only methods, for the speed/accuracy study (core/study). The defaults
+    // are what llvmpipe does, which the agreement tests hold the model to.
+    InterpolationMethod interpolation = InterpolationMethod::PerspectiveCorrect;
+    int spanLength = 16;                 // N of SpanSubdivided, in pixels (≥ 1)
+    Precision precision = Precision::Double;
+    int subpixelBits = 8;                // coverage grid 1/2^bits px (GL_SUBPIXEL_BITS; 4..16)
 
     Qualifier qualifier(Varying v) const { return qualifiers[static_cast<int>(v)]; }
     void setAllQualifiers(Qualifier q) { qualifiers.fill(q); }

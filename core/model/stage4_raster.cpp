@@ -13,9 +13,10 @@ int64_t snapToSubpixel(float windowCoord, int subpixelBits) {
 
 TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings) {
     TriangleSetup s;
+    s.subpixelBits = std::clamp(settings.subpixelBits, kMinSubpixelBits, kMaxSubpixelBits);
     for (int i = 0; i < 3; ++i) {
         s.posWindowXY[i] = glm::dvec2(posWindow[i].x, posWindow[i].y);
-        s.snapped[i] = {snapToSubpixel(posWindow[i].x), snapToSubpixel(posWindow[i].y)};
+        s.snapped[i] = {snapToSubpixel(posWindow[i].x, s.subpixelBits), snapToSubpixel(posWindow[i].y, s.subpixelBits)};
     }
     // 2·area = (v1 − v0) × (v2 − v0), positive for counter-clockwise (eq. 14.8).
     const auto& p0 = s.snapped[0];
@@ -45,8 +46,8 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
         s.edgeBias[k] = inclusive ? 1 : 0;
     }
 
-    // Pixels whose centre (i·256 in snapped units) can lie inside, clamped to the frame.
-    const int64_t step = int64_t(1) << kSubpixelBits;
+    // Pixels whose centre (i·2^bits in snapped units) can lie inside, clamped to the frame.
+    const int64_t step = int64_t(1) << s.subpixelBits;
     int64_t minX = std::min({p0[0], p1[0], p2[0]}), maxX = std::max({p0[0], p1[0], p2[0]});
     int64_t minY = std::min({p0[1], p1[1], p2[1]}), maxY = std::max({p0[1], p1[1], p2[1]});
     auto ceilDiv = [step](int64_t v) { return v >= 0 ? (v + step - 1) / step : -((-v) / step); };
@@ -77,6 +78,15 @@ glm::dvec3 screenBarycentrics(const TriangleSetup& s, int x, int y) {
     glm::dvec2 d0 = s.posWindowXY[0] - p, d1 = s.posWindowXY[1] - p, d2 = s.posWindowXY[2] - p;
     // Each weight is the area of the sub-triangle opposite its vertex.
     return glm::dvec3(cross(d1, d2), cross(d2, d0), cross(d0, d1)) * s.invDoubleAreaWindow;
+}
+
+glm::vec3 screenBarycentricsFloat(const TriangleSetup& s, int x, int y) {
+    // The same areas with every operation rounded to float, as a GPU's setup would.
+    glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+    auto cross = [](glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; };
+    glm::vec2 d0 = glm::vec2(s.posWindowXY[0]) - p, d1 = glm::vec2(s.posWindowXY[1]) - p,
+              d2 = glm::vec2(s.posWindowXY[2]) - p;
+    return glm::vec3(cross(d1, d2), cross(d2, d0), cross(d0, d1)) * float(s.invDoubleAreaWindow);
 }
 
 }  // namespace pl

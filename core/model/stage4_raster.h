@@ -4,6 +4,7 @@
 //   - window positions are snapped to a grid of 1/2^8 pixel (GL_SUBPIXEL_BITS = 8),
 //     measured from the centre of pixel (0, 0):  X = round_half_even((x − 0.5) · 256),
 //     so pixel centres are at integer multiples of 256 and edge ties are exact;
+//     RenderSettings::subpixelBits picks another grid (4..16 bits) for the study;
 //   - the signed area (eq. 14.8) and the facing come from the snapped positions;
 //     zero area after snapping drops the triangle.
 // Coverage: a pixel is covered when its centre is inside all three edges,
@@ -25,7 +26,9 @@
 
 namespace pl {
 
-constexpr int kSubpixelBits = 8;
+constexpr int kSubpixelBits = 8;  // llvmpipe's FIXED_ORDER, the default
+constexpr int kMinSubpixelBits = 4;  // GL's minimum SUBPIXEL_BITS (§14.5)
+constexpr int kMaxSubpixelBits = 16;  // 8192 px · 2^16 · 2^17 still fits the int64 edge products
 
 // X = round_half_even((x − 0.5) · 2^bits): nearbyint rounds half to even in the
 // default rounding mode.
@@ -34,6 +37,7 @@ int64_t snapToSubpixel(float windowCoord, int subpixelBits = kSubpixelBits);
 struct TriangleSetup {
     std::array<glm::dvec2, 3> posWindowXY{};           // unsnapped, for barycentrics
     std::array<std::array<int64_t, 2>, 3> snapped{};  // as in PrimitiveRecord
+    int subpixelBits = kSubpixelBits;                 // the grid snapped to: 1/2^bits px
     int64_t doubleArea = 0;                           // snapped, signed (eq. 14.8 × 2)
     bool frontFacing = true;                          // CCW in window space is front
     PrimitiveFate fate = PrimitiveFate::Rasterized;
@@ -48,8 +52,10 @@ struct TriangleSetup {
 TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings);
 
 // Window-space (screen) barycentrics of the centre of pixel (x, y): the a, b, c
-// of eq. 14.9/14.10, from the unsnapped positions.
+// of eq. 14.9/14.10, from the unsnapped positions. In double (the default), or
+// with every operation in float (RenderSettings::precision).
 glm::dvec3 screenBarycentrics(const TriangleSetup& setup, int x, int y);
+glm::vec3 screenBarycentricsFloat(const TriangleSetup& setup, int x, int y);
 
 // A rectangle of pixels, inclusive: a tile of the frame, or the whole frame.
 struct PixelRect {
@@ -65,7 +71,7 @@ void rasterizeTriangle(const TriangleSetup& setup, const PixelRect& rect, Visit&
     const int x0 = std::max(setup.xMin, rect.xMin), x1 = std::min(setup.xMax, rect.xMax);
     const int y0 = std::max(setup.yMin, rect.yMin), y1 = std::min(setup.yMax, rect.yMax);
     if (setup.fate != PrimitiveFate::Rasterized || x0 > x1 || y0 > y1) return;
-    const int64_t step = int64_t(1) << kSubpixelBits;  // one pixel in subpixels
+    const int64_t step = int64_t(1) << setup.subpixelBits;  // one pixel in subpixels
     // Edge k runs from vertex ccw[k] to ccw[(k+1)%3]. E(p) at the first pixel
     // centre of the rectangle, then stepped: +dE/dx per pixel right, +dE/dy per row up.
     int64_t rowStart[3], stepX[3], stepY[3];

@@ -6,11 +6,21 @@
 //   noperspective, and depth z_w, eq. 14.10:   f = a·f_a + b·f_b + c·f_c
 //   flat: the provoking vertex's value (§13.6; last vertex by default).
 // gl_FragCoord.w = 1/w_c is itself linear in window space (a/w_a + b/w_b + c/w_c).
+//
+// The model can trade the per-pixel divide of eq. 14.9 for speed
+// (RenderSettings::interpolation, REFERENCE.md "Perspective correction"):
+//   Affine: smooth varyings weighted by a, b, c as if noperspective (eq. 14.10);
+//   SpanSubdivided(N): eq. 14.9's weights at the span anchors — the centres of
+//     pixels x0 = ⌊x/N⌋·N and x0 + N on the fragment's row, from the plane
+//     equations even where an anchor lies outside the triangle — and linear in
+//     between: weights(x) = (1 − t)·weights(x0) + t·weights(x0 + N), t = (x − x0)/N.
+// and do the arithmetic in double (default) or float (RenderSettings::precision).
 #pragma once
 #include <array>
 
 #include <glm/glm.hpp>
 
+#include "model/stage4_raster.h"
 #include "render_settings.h"
 #include "trace/trace.h"
 
@@ -18,7 +28,9 @@ namespace pl {
 
 struct InterpolatedFragment {
     VaryingValues varyings{};
-    glm::vec3 baryPerspective{0.0f};  // a/w_a, b/w_b, c/w_c normalised to sum to 1
+    glm::dvec3 baryScreen{0.0};       // a, b, c at the fragment centre (eq. 14.10)
+    glm::vec3 baryPerspective{0.0f};  // the weights smooth varyings got: eq. 14.9's a/w_a, b/w_b, c/w_c
+                                      // normalised to sum to 1, or the method's stand-in for them
     float zWindow = 0.0f;             // clamped to the depth range, as llvmpipe does
     float invW = 0.0f;                // gl_FragCoord.w
 };
@@ -26,7 +38,13 @@ struct InterpolatedFragment {
 // Index (0..2) within a rasterized triangle of its provoking vertex.
 int provokingIndex(ProvokingVertex provoking);
 
+// At the given screen barycentrics. Honours Affine and the precision; a span
+// needs to know the pixel, so SpanSubdivided is taken per pixel here.
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const glm::dvec3& baryScreen,
                                          const RenderSettings& settings);
+
+// At the centre of pixel (x, y) of a set-up triangle, by every method.
+InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x,
+                                         int y, const RenderSettings& settings);
 
 }  // namespace pl
