@@ -1,6 +1,8 @@
 #include "model/model_engine.h"
 
 #include <algorithm>
+#include <cstring>
+#include <optional>
 #include <string>
 
 #include "model/parallel.h"
@@ -177,11 +179,18 @@ void shadeFragment(const FrameState& st, const RasterTriangle& rt, int x, int y,
         return;
     }
 
-    FragmentRecord rec;
-    LightTermRecord lights[kMaxLights];
+    // The records are built only for the picked pixel: constructing them costs
+    // more than shading when it is not needed.
+    struct Scratch {
+        FragmentRecord fragment;
+        std::array<LightTermRecord, kMaxLights> lights;
+    };
+    std::optional<Scratch> scratch;
+    if (record) scratch.emplace();
+    FragmentRecord* rec = record ? &scratch->fragment : nullptr;
     const Material& material = st.meshUniforms[rt.mesh].material;
     glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, material, settings,
-                                        record ? &rec.shading : nullptr, lights);
+                                        record ? &rec->shading : nullptr, record ? scratch->lights.data() : nullptr);
     std::array<uint8_t, 4> rgba8 = unorm8FromColor(color);
     ++sink.shaded;
     if (passed) {
@@ -196,21 +205,22 @@ void shadeFragment(const FrameState& st, const RasterTriangle& rt, int x, int y,
     if (summarize)
         sink.summaries.push_back({uint32_t(rt.primitiveRecord), uint16_t(x), uint16_t(y), depth24, rgba8, depthResult, true});
     if (record) {
-        rec.primitive = uint32_t(rt.primitiveRecord);
-        rec.x = x;
-        rec.y = y;
-        rec.fragCoord = glm::vec4(float(x) + 0.5f, float(y) + 0.5f, in.zWindow, in.invW);
-        rec.baryScreen = glm::vec3(baryScreen);
-        rec.baryPerspective = in.baryPerspective;
-        rec.varyings = in.varyings;
-        rec.depth24 = depth24;
-        rec.depth24Before = stored;
-        rec.depthTest = depthResult;
-        rec.rgba8 = rgba8;
-        rec.shading.lightBegin = uint32_t(sink.lightTerms.size());
-        rec.shading.lightCount = settings.shadingRate == ShadingRate::PerFragment ? uint32_t(st.frameUniforms.lightCount) : 0;
-        for (uint32_t i = 0; i < rec.shading.lightCount; ++i) sink.lightTerms.push_back(lights[i]);
-        sink.fragments.push_back(rec);
+        rec->primitive = uint32_t(rt.primitiveRecord);
+        rec->x = x;
+        rec->y = y;
+        rec->fragCoord = glm::vec4(float(x) + 0.5f, float(y) + 0.5f, in.zWindow, in.invW);
+        rec->baryScreen = glm::vec3(baryScreen);
+        rec->baryPerspective = in.baryPerspective;
+        rec->varyings = in.varyings;
+        rec->depth24 = depth24;
+        rec->depth24Before = stored;
+        rec->depthTest = depthResult;
+        rec->rgba8 = rgba8;
+        rec->shading.lightBegin = uint32_t(sink.lightTerms.size());
+        rec->shading.lightCount =
+            settings.shadingRate == ShadingRate::PerFragment ? uint32_t(st.frameUniforms.lightCount) : 0;
+        for (uint32_t i = 0; i < rec->shading.lightCount; ++i) sink.lightTerms.push_back(scratch->lights[i]);
+        sink.fragments.push_back(*rec);
     }
 }
 
@@ -382,8 +392,7 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     Trace& trace = result.trace;
     frame.resize(settings.width, settings.height);
     std::array<uint8_t, 4> clear = unorm8FromColor(scene.clearColor);
-    for (size_t i = 0; i < frame.rgba8.size(); i += 4)
-        for (int c = 0; c < 4; ++c) frame.rgba8[i + c] = clear[c];
+    for (size_t i = 0; i < frame.rgba8.size(); i += 4) std::memcpy(&frame.rgba8[i], clear.data(), 4);
 
     trace.engine = "model";
     trace.request = request;

@@ -157,6 +157,19 @@ Scene triangleScene() {
     return scene;
 }
 
+// The sphere scene tessellated to ~10k triangles: the performance yardstick
+// (102 segments × 100 ring triangles = 10 200 triangles).
+Scene sphere10kScene() {
+    Scene scene = sphereScene();
+    scene.id = "sphere-10k";
+    scene.source = "builtin:sphere-10k";
+    Mesh fine = makeUvSphere(1.0f, 102);
+    fine.name = "sphere";
+    fine.material = scene.meshes[0].material;
+    scene.meshes[0] = std::move(fine);
+    return scene;
+}
+
 struct BuiltinEntry {
     BuiltinSceneInfo info;
     std::function<Scene()> make;
@@ -168,6 +181,7 @@ const std::vector<BuiltinEntry>& registry() {
          sphereScene},
         {{"checker-plane", "checkerboard plane at a grazing angle: linear vs perspective-correct"},
          checkerPlaneScene},
+        {{"sphere-10k", "the sphere scene with 10 200 triangles (the performance yardstick)"}, sphere10kScene},
         {{"cube", "flat-shaded cube showing three faces, two lights"}, cubeScene},
         {{"triangle", "one triangle with red, green and blue vertices"}, triangleScene},
     };
