@@ -5,4 +5,4 @@ add_executable(pipelens
   cli_commands.cpp
   cli_scenes.cpp
 )
-target_link_libraries(pipelens PRIVATE pipelens_model pipelens_gl pipelens_scene)
+target_link_libraries(pipelens PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_lesson_check)

@@ -118,6 +118,10 @@ int printHelp(const std::string& command) {
                      "Exit code 0 whatever the differences; 1 on bad input.\n" << kMethodHelp;
     } else if (command == "list") {
         std::cout << "pipelens list\nWhat pipelens can open, one per line, the id first.\n";
+    } else if (command == "check") {
+        std::cout << "pipelens check LESSON\nValidates a lesson (an id from 'pipelens list', or a lesson folder): its file,\n"
+                     "its text's equations and quoted numbers, and every task's check (model engine).\n"
+                     "Exit 0 with one line 'OK ...'; 1 with the file, field and reason.\n";
     } else {
         std::cout << "pipelens — the OpenGL pipeline, run in the open\n\n"
                      "  pipelens                 the main job: with no display, renders the default scene in\n"
@@ -125,7 +129,8 @@ int printHelp(const std::string& command) {
                      "  pipelens list            scenes (and lessons) by id\n"
                      "  pipelens render SCENE    draw to a PNG\n"
                      "  pipelens inspect SCENE   one pixel's whole history, as JSON\n"
-                     "  pipelens compare SCENE   model against GL over the frame\n\n"
+                     "  pipelens compare SCENE   model against GL over the frame\n"
+                     "  pipelens check LESSON    validate a lesson and run its task checks\n\n"
                      "'pipelens COMMAND --help' for each.\n";
     }
     return 0;

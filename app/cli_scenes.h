@@ -14,8 +14,12 @@ struct ResolvedScene {
     std::optional<std::pair<int, int>> pick;   // a lesson's picked pixel, image coordinates
 };
 
-// SCENE is a built-in id, a lesson id, or a .gltf/.glb path.
+// SCENE is a built-in id, a lesson id (lessons/NN-slug, or a lesson folder), or a .gltf/.glb path.
 Expected<ResolvedScene> resolveScene(const std::string& sceneArg, const Options& o);
 
 int runList(const Options& o);
+
+// pipelens check LESSON: validate the lesson, its text's equations and quoted
+// numbers, and run every task's check with the model engine.
+int runCheck(const Options& o);
 }  // namespace pl::cli

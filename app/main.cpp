@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli_commands.h"
+#include "cli_scenes.h"  // runCheck
 
 int main(int argc, char** argv) {
     using namespace pl::cli;
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     if (o.help) return printHelp(o.command);
     if (o.command.empty() || o.command == "tour") return runTour(o);
     if (o.command == "list") return runList(o);
+    if (o.command == "check") return runCheck(o);
     if (o.command == "render") return runRender(o);
     if (o.command == "inspect") return runInspect(o);
     if (o.command == "compare") return runCompare(o);

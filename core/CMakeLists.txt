@@ -12,6 +12,7 @@ target_link_libraries(pipelens_base PUBLIC glm::glm PUBLIC nlohmann_json::nlohma
 target_compile_definitions(pipelens_base PRIVATE PIPELENS_SOURCE_DATA_DIR="${PIPELENS_SOURCE_DATA_DIR}")
 
 add_subdirectory(scene)
+add_subdirectory(lesson)
 
 # The uniforms both engines draw with, worked out from a scene.
 add_library(pipelens_uniforms STATIC uniforms.cpp)

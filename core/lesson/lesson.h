@@ -50,6 +50,15 @@ struct Lesson {
     std::vector<LessonParameter> parameters;
     std::vector<LessonTask> tasks;
     nlohmann::json raw;        // the lesson file as read, for tools
+
+    // Additions (issue 4): the shader files it names (in shaders/), and the file
+    // paths messages are reported against.
+    std::string vertexShader = "lit.vert";
+    std::string fragmentShader = "lit.frag";
+    std::string lessonFile;    // folder + "/lesson.json"
+    std::string textFile;      // folder + "/lesson.md"
+
+    const LessonParameter* parameter(const std::string& path) const;
 };
 
 struct LessonInfo {
@@ -61,11 +70,29 @@ struct LessonInfo {
 // skipped here; `check` reports them.
 std::vector<LessonInfo> listLessons(const std::string& dir);
 
+// Every folder in dir holding a lesson.json (loadable or not), sorted: for `check`
+// and the tests.
+std::vector<std::string> lessonFolders(const std::string& dir);
+
 // Load and validate lessons/ID (an id, or a path to a lesson folder or lesson.json).
 Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& lessonsDir);
 
 // Set one parameter by path (as LessonParameter::path) on a scene and settings.
 // Out-of-range or malformed values are an Error naming the path; nothing changes then.
+// The range checked here is what the path can take at all (an intensity ≥ 0,
+// segments ≥ 3); applyLessonParameter adds the lesson's own range.
 Status applyParameter(Scene& scene, RenderSettings& settings, const std::string& path, const nlohmann::json& value);
+
+// As applyParameter, and the path must be one of the lesson's parameters and the
+// value inside its min..max (or one of its choices).
+Status applyLessonParameter(const Lesson& lesson, Scene& scene, RenderSettings& settings,
+                            const std::string& path, const nlohmann::json& value);
+
+// A task's `set` ({path: value, …}) through applyLessonParameter; all or nothing.
+Status applyTaskSet(const Lesson& lesson, Scene& scene, RenderSettings& settings, const nlohmann::json& set);
+
+// The current value at a parameter path, as JSON (number, [x,y,z] or string);
+// null for an unknown path.
+nlohmann::json parameterValue(const Scene& scene, const RenderSettings& settings, const std::string& path);
 
 }  // namespace pl

@@ -1,0 +1,308 @@
+// The words a lesson file and a lesson text may use: the quantities a task's
+// check measures, the tests it applies, and the equations the text may quote —
+// each equation written once here, as the code (core/model/shading.cpp,
+// shaders/shading.glsl, the model stages) evaluates it.
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+#include "lesson/lesson_check.h"
+
+namespace pl {
+
+using nlohmann::json;
+
+namespace {
+
+struct FieldInfo {
+    const char* name;
+    int components;
+};
+const FieldInfo kLightFields[] = {{"beta", 3}, {"phi", 3}, {"l", 3}, {"h", 3}, {"r", 3}, {"diffuse", 3},
+                                  {"specular", 3}, {"position", 3}, {"distance", 1}, {"nDotL", 1},
+                                  {"specularCosine", 1}};
+const FieldInfo kFragmentFields[] = {{"color", 4}, {"albedo", 3}, {"normal", 3}, {"view", 3}, {"position", 3},
+                                     {"ambient", 3}, {"rgba8", 4}, {"depth24", 1}, {"fragCoord", 4},
+                                     {"baryScreen", 3}, {"baryPerspective", 3}};
+const char* const kPixelFields[] = {"fragments", "covered"};
+const char* const kFrameFields[] = {"covered", "trianglesSubmitted", "trianglesRasterized", "clippedAway",
+                                    "zeroArea", "culled", "fragmentsShaded", "fragmentsPassedDepth", "meanLuminance"};
+const char* const kDifferenceFields[] = {"max", "mean", "pixels"};
+const char* const kStats[] = {"min", "max", "mean", "range"};
+const char* const kVaryings[] = {"posWorld", "normalWorld", "color", "uv", "shadedColor"};
+const int kVaryingSizes[] = {3, 3, 4, 2, 3};
+
+const char* kQuantityHint =
+    "fragment.<field>[.x|.y|.z|.w], pixel.fragments|covered, frame.covered|trianglesRasterized|culled|zeroArea|"
+    "clippedAway|fragmentsShaded|meanLuminance, frame.min|max|mean|range:<fragment field>, "
+    "difference.max|mean|pixels, light[i].covered (lessons/README.md)";
+
+// "light[3]." → 3 and the rest; −1 when the text does not start so.
+int lightIndex(const std::string& s, std::string& rest) {
+    if (s.rfind("light[", 0) != 0) return -1;
+    size_t close = s.find(']');
+    if (close == std::string::npos || close == 6 || close + 1 >= s.size() || s[close + 1] != '.') return -1;
+    std::string digits = s.substr(6, close - 6);
+    if (digits.size() != 1 || !std::isdigit(static_cast<unsigned char>(digits[0]))) return -1;
+    rest = s.substr(close + 2);
+    return digits[0] - '0';
+}
+
+int componentIndex(const std::string& c) {
+    if (c == "x" || c == "r") return 0;
+    if (c == "y" || c == "g") return 1;
+    if (c == "z" || c == "b") return 2;
+    if (c == "w" || c == "a") return 3;
+    return -1;
+}
+
+// A fragment field ("light[0].beta.x", "varying.uv", "color.r") into spec.
+bool parseFragmentField(const std::string& text, QuantitySpec& spec) {
+    std::string s = text;
+    // A trailing .x/.y/.z/.w (or .r/.g/.b/.a) picks one component.
+    size_t dot = s.rfind('.');
+    if (dot != std::string::npos && componentIndex(s.substr(dot + 1)) >= 0) {
+        std::string head = s.substr(0, dot);
+        QuantitySpec probe;
+        if (parseFragmentField(head, probe) && probe.components > 1) {
+            spec = probe;
+            spec.component = componentIndex(s.substr(dot + 1));
+            return spec.component < spec.components;
+        }
+    }
+    std::string rest;
+    int light = lightIndex(s, rest);
+    if (light >= 0) {
+        for (const FieldInfo& f : kLightFields)
+            if (rest == f.name) {
+                spec.light = light;
+                spec.field = std::string("light.") + f.name;
+                spec.components = f.components;
+                return true;
+            }
+        return false;
+    }
+    if (s.rfind("varying.", 0) == 0) {
+        for (int i = 0; i < 5; ++i)
+            if (s.substr(8) == kVaryings[i]) {
+                spec.field = s;
+                spec.components = kVaryingSizes[i];
+                return true;
+            }
+        return false;
+    }
+    for (const FieldInfo& f : kFragmentFields)
+        if (s == f.name) {
+            spec.field = f.name;
+            spec.components = f.components;
+            return true;
+        }
+    return false;
+}
+
+template <size_t N>
+bool among(const std::string& s, const char* const (&names)[N]) {
+    return std::find_if(std::begin(names), std::end(names), [&](const char* n) { return s == n; }) != std::end(names);
+}
+
+std::string trim(const std::string& s) {
+    size_t a = s.find_first_not_of(" \t\r");
+    if (a == std::string::npos) return "";
+    size_t b = s.find_last_not_of(" \t\r");
+    return s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+Expected<QuantitySpec> parseQuantity(const std::string& q) {
+    QuantitySpec spec;
+    auto bad = [&]() { return Error{q, "unknown quantity", kQuantityHint}; };
+    std::string rest;
+    if (q.rfind("fragment.", 0) == 0) {
+        spec.scope = QuantitySpec::Scope::Fragment;
+        if (!parseFragmentField(q.substr(9), spec)) return bad();
+        return spec;
+    }
+    if (q.rfind("pixel.", 0) == 0) {
+        spec.scope = QuantitySpec::Scope::Pixel;
+        spec.field = q.substr(6);
+        if (!among(spec.field, kPixelFields)) return bad();
+        return spec;
+    }
+    if (q.rfind("difference.", 0) == 0) {
+        spec.scope = QuantitySpec::Scope::Difference;
+        spec.field = q.substr(11);
+        if (!among(spec.field, kDifferenceFields)) return bad();
+        return spec;
+    }
+    if (q.rfind("frame.", 0) == 0) {
+        std::string f = q.substr(6);
+        size_t colon = f.find(':');
+        if (colon != std::string::npos) {
+            spec.scope = QuantitySpec::Scope::FrameStat;
+            spec.stat = f.substr(0, colon);
+            if (!among(spec.stat, kStats)) return bad();
+            if (!parseFragmentField(f.substr(colon + 1), spec)) return bad();
+            return spec;
+        }
+        spec.scope = QuantitySpec::Scope::Frame;
+        spec.field = f;
+        if (!among(f, kFrameFields)) return bad();
+        return spec;
+    }
+    int light = lightIndex(q, rest);
+    if (light >= 0 && rest == "covered") {
+        spec.scope = QuantitySpec::Scope::LightCovered;
+        spec.light = light;
+        spec.field = "covered";
+        return spec;
+    }
+    return bad();
+}
+
+Status validateCheck(const json& check, const std::string& where) {
+    auto err = [&](const std::string& field, const std::string& what, const std::string& hint = "") {
+        return Status(Error{where + (field.empty() ? "" : "." + field), what, hint});
+    };
+    if (!check.is_object()) return err("", "must be an object {quantity, test, …}", "see lessons/README.md");
+    static const std::vector<std::string> keys = {"quantity", "test", "value", "tolerance", "against", "pixel"};
+    for (auto it = check.begin(); it != check.end(); ++it)
+        if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
+            return err(it.key(), "unknown field", "known fields: quantity, test, value, tolerance, against, pixel");
+    if (!check.contains("quantity") || !check["quantity"].is_string()) return err("quantity", "missing or not a string", kQuantityHint);
+    auto spec = parseQuantity(check["quantity"].get<std::string>());
+    if (!spec) return err("quantity", "'" + check["quantity"].get<std::string>() + "' is not a quantity", kQuantityHint);
+    static const std::vector<std::string> tests = {"ratio", "equal", "greater", "less", "at-least", "at-most", "near"};
+    if (!check.contains("test") || !check["test"].is_string() ||
+        std::find(tests.begin(), tests.end(), check["test"].get<std::string>()) == tests.end())
+        return err("test", "must be one of ratio, equal, greater, less, at-least, at-most, near");
+    const std::string test = check["test"];
+    bool needsValue = test == "ratio" || test == "at-least" || test == "at-most" || test == "near";
+    if (needsValue && (!check.contains("value") || !check["value"].is_number()))
+        return err("value", "a '" + test + "' test needs a number value");
+    if (!needsValue && check.contains("value")) return err("value", "a '" + test + "' test compares with the lesson as loaded; it takes no value");
+    if (check.contains("tolerance") && (!check["tolerance"].is_number() || check["tolerance"].get<double>() < 0.0))
+        return err("tolerance", "must be a number ≥ 0");
+    bool difference = spec->scope == QuantitySpec::Scope::Difference;
+    if (difference && (!check.contains("against") || !check["against"].is_object() || check["against"].empty()))
+        return err("against", "a difference.* quantity needs against: {path: value, …}, the second picture");
+    if (!difference && check.contains("against")) return err("against", "only difference.* quantities use against");
+    if (check.contains("pixel")) {
+        const json& p = check["pixel"];
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number_integer() || !p[1].is_number_integer() ||
+            p[0].get<int>() < 0 || p[1].get<int>() < 0)
+            return err("pixel", "must be [x, y], whole numbers ≥ 0 (image coordinates)");
+    }
+    return {};
+}
+
+const std::vector<EquationInfo>& equations() {
+    static const std::vector<EquationInfo> list = {
+        // Vertex stage (stage1_vertex.cpp, lit.vert).
+        {"clip", "p_clip = clipFromView · viewFromWorld · worldFromObject · p_object", true, "stage1_vertex.cpp, lit.vert"},
+        {"normal", "n_world = (worldFromObject₃ₓ₃)⁻ᵀ · n_object", true, "uniforms.cpp normalWorldFromObject, lit.vert"},
+        {"projection-w", "w_clip = −z_view", true, "Camera::clipFromView (perspectiveRH_NO)"},
+        // Clipping, the divide and the viewport (stage2_clip.cpp, stage3_viewport.cpp; GL 4.6 §13.7, §13.8).
+        {"clip-volume", "−w_c ≤ x_c, y_c, z_c ≤ w_c", true, "stage2_clip.cpp"},
+        {"ndc", "(x_d, y_d, z_d) = (x_c, y_c, z_c) / w_c", true, "stage3_viewport.cpp"},
+        {"viewport", "x_w = (W/2) x_d + W/2,   y_w = (H/2) y_d + H/2,   z_w = ((f − n)/2) z_d + (n + f)/2", true,
+         "stage3_viewport.cpp"},
+        // Rasterization (stage4_raster.cpp; §14.6.1).
+        {"snap", "X = round_half_even((x_w − 0.5) · 256)", true, "stage4_raster.cpp (8 subpixel bits)"},
+        {"edge", "E_ab(p) = (b_x − a_x)(p_y − a_y) − (b_y − a_y)(p_x − a_x)", true, "stage4_raster.cpp"},
+        {"area", "a = ½ Σ (x_i y_{i+1} − x_{i+1} y_i)", true, "stage4_raster.cpp (eq. 14.8)"},
+        {"fill-rule", "covered ⇔ every E > 0, or E = 0 on a left or bottom edge", true, "stage4_raster.cpp"},
+        // Interpolation (stage5_interpolate.cpp; eq. 14.9, 14.10, §13.6).
+        {"smooth", "f = (a f_a/w_a + b f_b/w_b + c f_c/w_c) / (a/w_a + b/w_b + c/w_c)", true,
+         "stage5_interpolate.cpp (eq. 14.9)"},
+        {"noperspective", "f = a f_a + b f_b + c f_c", true, "stage5_interpolate.cpp (eq. 14.10)"},
+        {"flat", "f = f_provoking   (the last vertex unless glProvokingVertex(GL_FIRST_VERTEX_CONVENTION))", true,
+         "stage5_interpolate.cpp (§13.6)"},
+        {"fragcoord", "gl_FragCoord = (x_w, y_w, z_w, 1/w_c)", true, "stage5_interpolate.cpp (§15.2.2)"},
+        // The shading equation (shading.cpp, shading.glsl).
+        {"shading", "L_o(X, v) = A + Σ_Y β(Y, X) · (l·n) · f(v, l)", true, "shading.cpp shadePoint"},
+        {"beta", "β(Y, X) = φ / (4π |Y − X|²),   φ = lightColor · lightIntensity", true, "shading.cpp beta"},
+        {"lambert", "f_d = C_d · ρ/π", true, "shading.cpp lambertBrdf, albedoAt"},
+        {"cut", "f = 0 where l·n ≤ 0 or v·n ≤ 0", true, "shading.cpp shadePoint"},
+        {"phong", "f_s = C_s (r·v)^α,   r = reflect(−l, n) = 2(n·l) n − l", true, "shading.cpp specularCosine (Phong)"},
+        {"blinn-phong", "f_s = C_s (n·h)^(4α),   h = normalize(l + v)", true, "shading.cpp specularCosine (BlinnPhong)"},
+        {"blinn-phong-notes", "f_s = C_s (h·v)^(4α)", true, "shading.cpp specularCosine (BlinnPhongNotes)"},
+        {"complete", "L_o = A + Σ_Y β (l·n) (C_d ρ/π + C_s cos^k)", true, "shading.cpp shadePoint"},
+        {"complete-notes", "L_o = A + Σ_Y β (C_d (l·n) ρ/π + C_s (h·v)^(4α))", false,
+         "the course notes' literal form: the code multiplies the specular lobe by l·n too"},
+        {"gouraud", "L_o at each vertex (lit.vert), then f = smooth interpolation of L_o", true,
+         "stage1_vertex.cpp + stage6_fragment.cpp (per-vertex), lit.vert GOURAUD"},
+        // Output (stage7_output.cpp; §2.3.5.2).
+        {"depth24", "d = round_half_even(z_w · (2²⁴ − 1))", true, "stage7_output.cpp"},
+        {"unorm8", "c₈ = round_half_even(clamp(c, 0, 1) · 255)", true, "stage7_output.cpp"},
+    };
+    return list;
+}
+
+Expected<std::vector<TextTag>> textTags(const std::string& markdown, const std::string& file) {
+    std::vector<TextTag> tags;
+    std::istringstream in(markdown);
+    std::string line;
+    int number = 0;
+    static const std::regex eqTag(R"(\[eq:([A-Za-z0-9-]*)\])");
+    static const std::regex valueTag(R"(<!--\s*value\s+(\S+)\s*=\s*(-?[0-9.eE+-]+)\s*(±|\+-)\s*([0-9.eE+-]+)\s*-->)");
+    while (std::getline(in, line)) {
+        ++number;
+        std::smatch m;
+        if (std::regex_search(line, m, eqTag)) {
+            TextTag t;
+            t.line = number;
+            t.kind = "eq";
+            t.name = m[1].str();
+            std::string before = m.prefix().str();
+            // Inside an indented block or a list the equation follows the indentation.
+            t.text = trim(before);
+            if (!t.text.empty() && t.text.back() == '`') t.text = trim(t.text.substr(0, t.text.size() - 1));
+            if (!t.text.empty() && t.text.front() == '`') t.text = trim(t.text.substr(1));
+            tags.push_back(t);
+        }
+        if (line.find("<!--") != std::string::npos && line.find("value") != std::string::npos) {
+            if (!std::regex_search(line, m, valueTag))
+                return Error{file + ":" + std::to_string(number), "malformed value tag",
+                             "write <!-- value QUANTITY = NUMBER ± TOLERANCE -->"};
+            TextTag t;
+            t.line = number;
+            t.kind = "value";
+            t.name = m[1].str();
+            t.text = m[2].str();
+            try {
+                t.number = std::stod(m[2].str());
+                t.tolerance = std::stod(m[4].str());
+            } catch (...) {
+                return Error{file + ":" + std::to_string(number), "value tag: not a number", m[0].str()};
+            }
+            if (auto spec = parseQuantity(t.name); !spec)
+                return Error{file + ":" + std::to_string(number), "value tag: '" + t.name + "' is not a quantity", kQuantityHint};
+            tags.push_back(t);
+        }
+    }
+    return tags;
+}
+
+Status checkEquationTags(const std::string& markdown, const std::string& file) {
+    auto tags = textTags(markdown, file);
+    if (!tags) return tags.error();
+    for (const TextTag& t : *tags) {
+        if (t.kind != "eq") continue;
+        const std::string where = file + ":" + std::to_string(t.line);
+        auto it = std::find_if(equations().begin(), equations().end(),
+                               [&](const EquationInfo& e) { return t.name == e.name; });
+        if (it == equations().end()) {
+            std::string names;
+            for (const EquationInfo& e : equations()) names += (names.empty() ? "" : ", ") + std::string(e.name);
+            return Error{where, "[eq:" + t.name + "] is not an equation the code knows", "known: " + names};
+        }
+        if (t.text != it->text)
+            return Error{where, "[eq:" + t.name + "] reads '" + t.text + "'",
+                         "the code evaluates '" + std::string(it->text) + "' (" + it->where + ")"};
+    }
+    return {};
+}
+
+}  // namespace pl
