@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <optional>
 #include <string>
 
 #include "model/parallel.h"
@@ -67,6 +66,7 @@ struct FrameState {
     Viewport viewport;
     std::vector<MeshUniforms> meshUniforms;
     Frame& frame;
+    uint32_t varyingMask;  // the varyings the fragment shader reads
 };
 
 bool boundsContain(const TriangleSetup& s, int x, int y) {
@@ -158,70 +158,68 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     }
 }
 
+// The full record of one fragment at the picked pixel: every varying, every
+// shading term. Only the picked pixel pays for it.
+void recordFragment(const FrameState& st, const RasterTriangle& rt, int x, int y, uint32_t depth24,
+                    uint32_t stored, DepthResult depthResult, FragmentSink& sink) {
+    const RenderSettings& settings = st.settings;
+    InterpolatedFragment in = interpolateFragment(rt.v, rt.setup, x, y, settings, kAllVaryings);
+    FragmentRecord rec;
+    std::array<LightTermRecord, kMaxLights> lights;
+    glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings,
+                                        &rec.shading, lights.data());
+    rec.primitive = uint32_t(rt.primitiveRecord);
+    rec.x = x;
+    rec.y = y;
+    rec.fragCoord = glm::vec4(float(x) + 0.5f, float(y) + 0.5f, in.zWindow, in.invW);
+    rec.baryScreen = glm::vec3(in.baryScreen);
+    rec.baryPerspective = in.baryPerspective;
+    rec.varyings = in.varyings;
+    rec.depth24 = depth24;
+    rec.depth24Before = stored;
+    rec.depthTest = depthResult;
+    rec.rgba8 = unorm8FromColor(color);
+    rec.shading.lightBegin = uint32_t(sink.lightTerms.size());
+    rec.shading.lightCount = settings.shadingRate == ShadingRate::PerFragment ? uint32_t(st.frameUniforms.lightCount) : 0;
+    for (uint32_t i = 0; i < rec.shading.lightCount; ++i) sink.lightTerms.push_back(lights[i]);
+    sink.fragments.push_back(rec);
+}
+
 // Stages 5–7 for one covered pixel.
 void shadeFragment(const FrameState& st, const RasterTriangle& rt, int x, int y, FragmentSink& sink) {
     const RenderSettings& settings = st.settings;
-    InterpolatedFragment in = interpolateFragment(rt.v, rt.setup, x, y, settings);
-    const glm::dvec3& baryScreen = in.baryScreen;
-    uint32_t depth24 = depth24FromWindowZ(in.zWindow);
+    // Early depth test (§14.9 allows it: lit.frag writes no depth and has no side
+    // effects): only z is interpolated for a fragment that fails.
+    uint32_t depth24 = depth24FromWindowZ(windowDepthAt(rt.v, rt.setup, x, y, settings));
     Frame& frame = st.frame;
     size_t pixel = size_t(y) * frame.width + x;
     uint32_t stored = frame.depth24[pixel];
     bool passed = !settings.depthTest || depthTestLess(depth24, stored);
-    bool record = rt.primitiveRecord >= 0 && st.request.wantsPixel(x, y);
+    const DepthResult depthResult = !settings.depthTest ? DepthResult::Disabled
+                                    : passed            ? DepthResult::Passed
+                                                        : DepthResult::Failed;
     const bool summarize = st.request.wantsFrame();
-    // Early depth test: lit.frag has no side effects, so a fragment that fails
-    // is not shaded at all unless the trace wants to show it.
-    if (!passed && !record) {
+    if (rt.primitiveRecord >= 0 && st.request.wantsPixel(x, y))
+        recordFragment(st, rt, x, y, depth24, stored, depthResult, sink);
+    if (!passed) {
         if (summarize)
             sink.summaries.push_back({uint32_t(rt.primitiveRecord), uint16_t(x), uint16_t(y), depth24, {0, 0, 0, 0},
                                       DepthResult::Failed, false});
         return;
     }
 
-    // The records are built only for the picked pixel: constructing them costs
-    // more than shading when it is not needed.
-    struct Scratch {
-        FragmentRecord fragment;
-        std::array<LightTermRecord, kMaxLights> lights;
-    };
-    std::optional<Scratch> scratch;
-    if (record) scratch.emplace();
-    FragmentRecord* rec = record ? &scratch->fragment : nullptr;
-    const Material& material = st.meshUniforms[rt.mesh].material;
-    glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, material, settings,
-                                        record ? &rec->shading : nullptr, record ? scratch->lights.data() : nullptr);
+    // Only the varyings the fragment shader reads.
+    InterpolatedFragment in = interpolateFragment(rt.v, rt.setup, x, y, settings, st.varyingMask);
+    glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings,
+                                        nullptr, nullptr);
     std::array<uint8_t, 4> rgba8 = unorm8FromColor(color);
     ++sink.shaded;
-    if (passed) {
-        if (settings.depthTest) frame.depth24[pixel] = depth24;
-        for (int c = 0; c < 4; ++c) frame.rgba8[pixel * 4 + c] = rgba8[c];
-        frame.coverage[pixel] = 1;
-        ++sink.passed;
-    }
-    const DepthResult depthResult = !settings.depthTest ? DepthResult::Disabled
-                                    : passed            ? DepthResult::Passed
-                                                        : DepthResult::Failed;
+    if (settings.depthTest) frame.depth24[pixel] = depth24;
+    std::memcpy(&frame.rgba8[pixel * 4], rgba8.data(), 4);
+    frame.coverage[pixel] = 1;
+    ++sink.passed;
     if (summarize)
         sink.summaries.push_back({uint32_t(rt.primitiveRecord), uint16_t(x), uint16_t(y), depth24, rgba8, depthResult, true});
-    if (record) {
-        rec->primitive = uint32_t(rt.primitiveRecord);
-        rec->x = x;
-        rec->y = y;
-        rec->fragCoord = glm::vec4(float(x) + 0.5f, float(y) + 0.5f, in.zWindow, in.invW);
-        rec->baryScreen = glm::vec3(baryScreen);
-        rec->baryPerspective = in.baryPerspective;
-        rec->varyings = in.varyings;
-        rec->depth24 = depth24;
-        rec->depth24Before = stored;
-        rec->depthTest = depthResult;
-        rec->rgba8 = rgba8;
-        rec->shading.lightBegin = uint32_t(sink.lightTerms.size());
-        rec->shading.lightCount =
-            settings.shadingRate == ShadingRate::PerFragment ? uint32_t(st.frameUniforms.lightCount) : 0;
-        for (uint32_t i = 0; i < rec->shading.lightCount; ++i) sink.lightTerms.push_back(scratch->lights[i]);
-        sink.fragments.push_back(*rec);
-    }
 }
 
 // Stage 1 for every mesh; the vertex records when the trace wants them.
@@ -399,7 +397,8 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     trace.settings = settings;
     trace.width = settings.width;
     trace.height = settings.height;
-    FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame};
+    FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame,
+                  varyingsReadByFragmentShader(settings)};
     for (const Mesh& mesh : scene.meshes) st.meshUniforms.push_back(makeMeshUniforms(mesh));
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;

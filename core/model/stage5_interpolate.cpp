@@ -28,23 +28,29 @@ Vec3<T> baryAt(const TriangleSetup& setup, int x, int y) {
     else return screenBarycentrics(setup, x, y);
 }
 
-// Depth, then every varying by its qualifier; smooth varyings take `smoothWeights`.
+// Depth is linear in window space (eq. 14.10), then clamped to the depth range.
+template <class T>
+float depthAt(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen, const RenderSettings& settings) {
+    T z = baryScreen[0] * T(v[0].posWindow.z) + baryScreen[1] * T(v[1].posWindow.z) + baryScreen[2] * T(v[2].posWindow.z);
+    T zLow = std::min(settings.depthRangeNear, settings.depthRangeFar);
+    T zHigh = std::max(settings.depthRangeNear, settings.depthRangeFar);
+    return float(std::clamp(z, zLow, zHigh));
+}
+
+// Depth, then every varying in the mask by its qualifier; smooth varyings take `smoothWeights`.
 template <class T>
 InterpolatedFragment finish(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen,
-                            const Vec3<T>& smoothWeights, T invW, const RenderSettings& settings) {
+                            const Vec3<T>& smoothWeights, T invW, const RenderSettings& settings,
+                            uint32_t varyingMask = kAllVaryings) {
     InterpolatedFragment out;
     out.baryScreen = glm::dvec3(baryScreen);
     out.baryPerspective = glm::vec3(smoothWeights);
     out.invW = float(invW);
-
-    // Depth is linear in window space (eq. 14.10), then clamped to the depth range.
-    T z = baryScreen[0] * T(v[0].posWindow.z) + baryScreen[1] * T(v[1].posWindow.z) + baryScreen[2] * T(v[2].posWindow.z);
-    T zLow = std::min(settings.depthRangeNear, settings.depthRangeFar);
-    T zHigh = std::max(settings.depthRangeNear, settings.depthRangeFar);
-    out.zWindow = float(std::clamp(z, zLow, zHigh));
+    out.zWindow = depthAt(v, baryScreen, settings);
 
     const int provoking = provokingIndex(settings.provoking);
     for (int vi = 0; vi < kVaryingCount; ++vi) {
+        if (!(varyingMask & (1u << vi))) continue;
         Qualifier q = settings.qualifiers[vi];
         const Vec3<T>& weights = q == Qualifier::Smooth ? smoothWeights : baryScreen;
         for (int c = 0; c < kVaryingComponents[vi]; ++c) {
@@ -63,15 +69,15 @@ InterpolatedFragment finish(const std::array<ClippedVertex, 3>& v, const Vec3<T>
 // Perspective-correct or affine at given barycentrics.
 template <class T>
 InterpolatedFragment atBarycentrics(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen,
-                                    const RenderSettings& settings) {
+                                    const RenderSettings& settings, uint32_t varyingMask = kAllVaryings) {
     if (settings.interpolation == InterpolationMethod::Affine) {
         // 1/w is still linear (gl_FragCoord.w), but nothing is divided by it.
         T invW = baryScreen[0] * T(v[0].invW) + baryScreen[1] * T(v[1].invW) + baryScreen[2] * T(v[2].invW);
-        return finish(v, baryScreen, baryScreen, invW, settings);
+        return finish(v, baryScreen, baryScreen, invW, settings, varyingMask);
     }
     T invW;
     Vec3<T> perspective = perspectiveWeights(v, baryScreen, invW);
-    return finish(v, baryScreen, perspective, invW, settings);
+    return finish(v, baryScreen, perspective, invW, settings, varyingMask);
 }
 
 // The two anchors of one span, memoised per thread: a row's fragments arrive
@@ -98,7 +104,7 @@ struct SpanAnchors {
 
 template <class T>
 InterpolatedFragment spanSubdivided(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
-                                    const RenderSettings& settings) {
+                                    const RenderSettings& settings, uint32_t varyingMask) {
     thread_local SpanAnchors cache;
     const int n = std::max(1, settings.spanLength);
     // Anchors at absolute multiples of N (x ≥ 0 inside the frame): the same
@@ -115,16 +121,27 @@ InterpolatedFragment spanSubdivided(const std::array<ClippedVertex, 3>& v, const
     }
     const Vec3<T> baryScreen = baryAt<T>(setup, x, y);
     // No usable anchor: this pixel is done perspective-correct instead.
-    if (!cache.divisible) return atBarycentrics(v, baryScreen, settings);
+    if (!cache.divisible) return atBarycentrics(v, baryScreen, settings, varyingMask);
 
     const Vec3<T> w0(cache.weights0), w1(cache.weights1);
     const T t = T(x - x0) / T(n);
     Vec3<T> smooth = w0 + (w1 - w0) * t;
     T invW = baryScreen[0] * T(v[0].invW) + baryScreen[1] * T(v[1].invW) + baryScreen[2] * T(v[2].invW);
-    return finish(v, baryScreen, smooth, invW, settings);
+    return finish(v, baryScreen, smooth, invW, settings, varyingMask);
 }
 
 }  // namespace
+
+uint32_t varyingsReadByFragmentShader(const RenderSettings& settings) {
+    const uint32_t shaded = 1u << int(Varying::ShadedColor);
+    return settings.shadingRate == ShadingRate::PerVertex ? shaded : kAllVaryings & ~shaded;
+}
+
+float windowDepthAt(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
+                    const RenderSettings& settings) {
+    if (settings.precision == Precision::Float) return depthAt(v, screenBarycentricsFloat(setup, x, y), settings);
+    return depthAt(v, screenBarycentrics(setup, x, y), settings);
+}
 
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const glm::dvec3& baryScreen,
                                          const RenderSettings& settings) {
@@ -133,13 +150,13 @@ InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, 
 }
 
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x,
-                                         int y, const RenderSettings& settings) {
+                                         int y, const RenderSettings& settings, uint32_t varyingMask) {
     const bool span = settings.interpolation == InterpolationMethod::SpanSubdivided;
     if (settings.precision == Precision::Float)
-        return span ? spanSubdivided<float>(v, setup, x, y, settings)
-                    : atBarycentrics(v, screenBarycentricsFloat(setup, x, y), settings);
-    return span ? spanSubdivided<double>(v, setup, x, y, settings)
-                : atBarycentrics(v, screenBarycentrics(setup, x, y), settings);
+        return span ? spanSubdivided<float>(v, setup, x, y, settings, varyingMask)
+                    : atBarycentrics(v, screenBarycentricsFloat(setup, x, y), settings, varyingMask);
+    return span ? spanSubdivided<double>(v, setup, x, y, settings, varyingMask)
+                : atBarycentrics(v, screenBarycentrics(setup, x, y), settings, varyingMask);
 }
 
 }  // namespace pl

@@ -43,8 +43,19 @@ int provokingIndex(ProvokingVertex provoking);
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const glm::dvec3& baryScreen,
                                          const RenderSettings& settings);
 
+// Which varyings to interpolate: bit i for Varying i. The fragment shader reads
+// only some — per-fragment shading never reads shadedColor, Gouraud reads only
+// it — and the others are left 0 unless the trace is to show them.
+constexpr uint32_t kAllVaryings = (1u << kVaryingCount) - 1;
+uint32_t varyingsReadByFragmentShader(const RenderSettings& settings);
+
 // At the centre of pixel (x, y) of a set-up triangle, by every method.
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x,
-                                         int y, const RenderSettings& settings);
+                                         int y, const RenderSettings& settings, uint32_t varyingMask = kAllVaryings);
+
+// z_w at the centre of pixel (x, y), bit for bit what interpolateFragment gives:
+// an early depth test needs nothing else.
+float windowDepthAt(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
+                    const RenderSettings& settings);
 
 }  // namespace pl
