@@ -6,3 +6,7 @@ add_executable(pipelens
   cli_scenes.cpp
 )
 target_link_libraries(pipelens PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_lesson_check)
+
+# pipelens bench: the speed/accuracy study (issue 5) and --perf (issue 6).
+target_sources(pipelens PRIVATE bench.cpp bench_study.cpp bench_perf.cpp)
+target_link_libraries(pipelens PRIVATE pipelens_study)

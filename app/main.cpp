@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "bench.h"
 #include "cli_commands.h"
 #include "cli_scenes.h"  // runCheck
 
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
     if (o.command == "render") return runRender(o);
     if (o.command == "inspect") return runInspect(o);
     if (o.command == "compare") return runCompare(o);
+    if (o.command == "bench") return runBench(o);
     if (o.command == "help") return printHelp(o.positional.empty() ? "" : o.positional[0]);
     std::cerr << "pipelens: unknown command '" << o.command << "' (see pipelens --help)\n";
     return 2;

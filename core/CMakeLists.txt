@@ -20,3 +20,4 @@ target_link_libraries(pipelens_uniforms PUBLIC pipelens_scene)
 
 add_subdirectory(model)
 add_subdirectory(gl)
+add_subdirectory(study)

@@ -1,0 +1,176 @@
+// pipelens bench [SCENE|all]: the speed/accuracy study (core/study). Prints one
+// table per study (method, median/min/max ms, ratio to the peer, error), writes
+// the CSV and one chart per study and sweep (SVG and PNG), and with --budget E
+// the cheapest method per scene whose error stays within E.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "bench.h"
+#include "data_paths.h"
+#include "gl/gl_engine.h"
+#include "study/chart.h"
+#include "study/study.h"
+
+namespace pl::cli {
+
+namespace {
+
+using namespace pl::study;
+
+// FILE.svg → FILE-<suffix>.svg (and .png beside it).
+std::string withSuffix(const std::string& path, const std::string& suffix, const std::string& ext) {
+    size_t dot = path.find_last_of('.');
+    size_t slash = path.find_last_of('/');
+    std::string stem = (dot == std::string::npos || (slash != std::string::npos && dot < slash)) ? path : path.substr(0, dot);
+    return stem + "-" + suffix + ext;
+}
+
+void printStudy(const StudyResult& r) {
+    std::printf("\n%s on %s — error: %s; ratios to %s\n", r.study.c_str(), r.scene.c_str(), r.errorName.c_str(),
+                r.peer.c_str());
+    std::printf("  %-22s %10s %10s %10s %7s %12s %12s %10s %s\n", "method", "median ms", "min ms", "max ms", "ratio",
+                "error max", "error mean", "silh. px", "pareto");
+    for (const StudyPoint& p : r.points)
+        std::printf("  %-22s %10.2f %10.2f %10.2f %7.2f %12.4g %12.4g %10llu %s\n", p.method.name.c_str(),
+                    p.time.medianMs, p.time.minMs, p.time.maxMs, p.ratioToPeer, p.errorMax, p.errorMean,
+                    (unsigned long long)p.silhouette, p.pareto ? "*" : "");
+    for (const std::string& n : r.notes) std::printf("  note: %s\n", n.c_str());
+}
+
+void printSweep(const SweepResult& s) {
+    std::printf("\nsweep %s on %s — %s against %s\n", s.name.c_str(), s.scene.c_str(), s.errorName.c_str(),
+                s.parameterName.c_str());
+    for (const SweepResult::Series& series : s.series) {
+        std::printf("  %-26s", series.method.c_str());
+        for (auto [x, y] : series.points) std::printf(" %g:%.4g", x, y);
+        std::printf("\n");
+    }
+    for (const std::string& n : s.notes) std::printf("  note: %s\n", n.c_str());
+}
+
+Status writeCsv(const std::string& path, const std::vector<StudyResult>& studies) {
+    std::ofstream out(path);
+    if (!out) return Error{path, "could not write the CSV file", "check that the folder exists and is writable"};
+    out << "study,scene,method,engine,segments,interpolation,span,precision,subpixel_bits,shading,threads,runs,"
+           "median_ms,min_ms,max_ms,peer,ratio_to_peer,error_name,error,error_max,error_mean,pixels_measured,"
+           "silhouette_px,pareto\n";
+    for (const StudyResult& r : studies)
+        for (const StudyPoint& p : r.points) {
+            const RenderSettings& s = p.method.settings;
+            out << r.study << ',' << r.scene << ',' << p.method.name << ',' << p.method.engine << ','
+                << p.method.segments << ',' << interpolationMethodName(s.interpolation) << ',' << s.spanLength << ','
+                << precisionName(s.precision) << ',' << s.subpixelBits << ',' << shadingRateName(s.shadingRate) << ','
+                << s.threads << ',' << p.time.runs << ',' << p.time.medianMs << ',' << p.time.minMs << ','
+                << p.time.maxMs << ',' << r.peer << ',' << p.ratioToPeer << ",\"" << r.errorName << "\"," << p.error
+                << ',' << p.errorMax << ',' << p.errorMean << ',' << p.pixelsMeasured << ',' << p.silhouette << ','
+                << (p.pareto ? 1 : 0) << '\n';
+        }
+    if (!out) return Error{path, "could not write the CSV file", "check the disk"};
+    return Status::success();
+}
+
+Status writeSweepCsv(const std::string& path, const std::vector<SweepResult>& sweeps) {
+    std::ofstream out(path);
+    if (!out) return Error{path, "could not write the CSV file", "check that the folder exists and is writable"};
+    out << "sweep,scene,series,parameter_name,parameter,error_name,error\n";
+    for (const SweepResult& s : sweeps)
+        for (const SweepResult::Series& series : s.series)
+            for (auto [x, y] : series.points)
+                out << s.name << ',' << s.scene << ",\"" << series.method << "\",\"" << s.parameterName << "\"," << x
+                    << ",\"" << s.errorName << "\"," << y << '\n';
+    return out ? Status::success() : Status(Error{path, "could not write the CSV file", "check the disk"});
+}
+
+}  // namespace
+
+int runBenchStudy(const Options& o) {
+    std::vector<std::string> scenes;
+    std::string which = o.positional.empty() ? "all" : o.positional[0];
+    if (which == "all") scenes = studyScenes();
+    else if (hasReference(which)) scenes = {which};
+    else {
+        std::cerr << "pipelens bench: " << which
+                  << ": the study has an exact reference only for checker-plane and sphere (use one of them or all)\n";
+        return 2;
+    }
+
+    StudyOptions options;
+    options.runs = o.runs > 0 ? o.runs : 5;
+    options.width = o.settings.width;
+    options.height = o.settings.height;
+    options.threads = o.settings.threads;
+    std::unique_ptr<GlEngine> gl;
+    if (auto made = GlEngine::createHeadless(shaderDir())) {
+        gl = std::move(*made);
+        options.gl = [&gl](const Scene& scene, const RenderSettings& s, const TraceRequest& r) { return gl->render(scene, s, r); };
+        std::printf("GL engine: %s\n", gl->rendererName().c_str());
+    } else {
+        std::cerr << "pipelens bench: no GL engine (" << made.error().message() << "): GL points left out\n";
+    }
+    std::printf("frame %dx%d, model threads %d (0 = one per core), %d timed runs after one warm-up, same process\n",
+                options.width, options.height, options.threads, options.runs);
+
+    std::vector<StudyResult> studies;
+    std::vector<SweepResult> sweeps;
+    for (const std::string& scene : scenes) {
+        auto r = runStudies(scene, options);
+        if (!r) {
+            std::cerr << "pipelens bench: " << r.error().message() << "\n";
+            return 1;
+        }
+        for (const StudyResult& s : *r) printStudy(s);
+        studies.insert(studies.end(), r->begin(), r->end());
+        if (!o.chart.empty() || !o.csv.empty()) {
+            auto w = runSweeps(scene, options);
+            if (!w) {
+                std::cerr << "pipelens bench: " << w.error().message() << "\n";
+                return 1;
+            }
+            for (const SweepResult& s : *w) printSweep(s);
+            sweeps.insert(sweeps.end(), w->begin(), w->end());
+        }
+    }
+
+    if (o.budget) {
+        std::printf("\nbudget %g (texels of 256 for checker-plane, 1/255 steps for sphere):\n", *o.budget);
+        for (const std::string& scene : scenes) {
+            BudgetChoice c = cheapestWithin(studies, scene, *o.budget);
+            if (c.choice)
+                std::printf("  %-14s %-20s %.2f ms, %s %.4g\n", scene.c_str(), c.choice->method.name.c_str(),
+                            c.choice->time.medianMs, c.errorName.c_str(), c.choice->error);
+            else
+                std::printf("  %-14s no model method has %s within %g\n", scene.c_str(), c.errorName.c_str(), *o.budget);
+        }
+    }
+
+    int status = 0;
+    auto report = [&](const Status& s, const std::string& what) {
+        if (!s) {
+            std::cerr << "pipelens bench: " << s.error->message() << "\n";
+            status = 1;
+        } else {
+            std::printf("wrote %s\n", what.c_str());
+        }
+    };
+    if (!o.csv.empty()) {
+        report(writeCsv(o.csv, studies), o.csv);
+        if (!sweeps.empty()) report(writeSweepCsv(withSuffix(o.csv, "sweeps", ".csv"), sweeps), withSuffix(o.csv, "sweeps", ".csv"));
+    }
+    if (!o.chart.empty()) {
+        for (const StudyResult& r : studies) {
+            std::string tag = r.study + "-" + r.scene;
+            for (const char* ext : {".svg", ".png"})
+                report(writeChart(studyChart(r), withSuffix(o.chart, tag, ext)), withSuffix(o.chart, tag, ext));
+        }
+        for (const SweepResult& s : sweeps) {
+            std::string tag = "sweep-" + s.name + "-" + s.scene;
+            for (const char* ext : {".svg", ".png"})
+                report(writeChart(sweepChart(s), withSuffix(o.chart, tag, ext)), withSuffix(o.chart, tag, ext));
+        }
+    }
+    return status;
+}
+
+}  // namespace pl::cli
