@@ -7,6 +7,44 @@ add_executable(pipelens
 )
 target_link_libraries(pipelens PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_lesson_check)
 
+# The Dear ImGui front end (app/gui): panels over a const trace and a selection,
+# a GLFW window, and a headless OSMesa runner for --screenshot / --dump-inspector.
+# ImGui's OpenGL3 backend is compiled here against the glad loader
+# (IMGUI_IMPL_OPENGL_LOADER_CUSTOM; STACK.md), taking the place of the copy in
+# libimgui.a, so the same backend draws under GLFW and under OSMesa.
+find_package(glfw3 3.3 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(PIPELENS_IMGUI_OPENGL3 /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
+add_library(pipelens_gui STATIC
+  gui/session.cpp
+  gui/inspector_view.cpp
+  gui/gui_app.cpp
+  gui/gui_window.cpp
+  gui/panels/panel_common.cpp
+  gui/panels/scene_view_panel.cpp
+  gui/panels/stepper_panel.cpp
+  gui/panels/vertex_table_panel.cpp
+  gui/panels/raster_panel.cpp
+  gui/panels/fragment_inspector_panel.cpp
+  gui/panels/interpolation_panel.cpp
+  gui/panels/parameters_panel.cpp
+  gui/panels/lesson_panel.cpp
+  gui/backend/gui_gl.cpp
+  gui/backend/fonts.cpp
+  gui/backend/osmesa_surface.cpp
+  ${PIPELENS_IMGUI_OPENGL3}
+)
+set_source_files_properties(${PIPELENS_IMGUI_OPENGL3} PROPERTIES
+  COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+  COMPILE_OPTIONS "-include;glad/gl.h;-w")
+target_include_directories(pipelens_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE /usr/include/imgui/backends)
+target_compile_definitions(pipelens_gui PUBLIC PIPELENS_HAVE_LESSON)
+target_link_libraries(pipelens_gui
+  PUBLIC pipelens_model pipelens_gl pipelens_lesson PkgConfig::IMGUI
+  PRIVATE pipelens_glad glfw PkgConfig::OSMESA)
+target_sources(pipelens PRIVATE gui/gui_run.cpp)
+target_link_libraries(pipelens PRIVATE pipelens_gui)
+
 # pipelens bench: the speed/accuracy study (issue 5) and --perf (issue 6).
 target_sources(pipelens PRIVATE bench.cpp bench_study.cpp bench_perf.cpp)
 target_link_libraries(pipelens PRIVATE pipelens_study)

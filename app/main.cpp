@@ -7,10 +7,13 @@
 #include "bench.h"
 #include "cli_commands.h"
 #include "cli_scenes.h"  // runCheck
+#include "gui/gui_run.h"
 
 int main(int argc, char** argv) {
     using namespace pl::cli;
     std::vector<std::string> args(argv + 1, argv + argc);
+    // The front end parses its own options (--pick, --stage, --screenshot, …).
+    if (!args.empty() && args[0] == "gui") return pl::gui::runGui(std::vector<std::string>(args.begin() + 1, args.end()));
     auto options = parseOptions(args);
     if (!options) {
         std::cerr << "pipelens: " << options.error().message() << "\n";
@@ -18,6 +21,9 @@ int main(int argc, char** argv) {
     }
     const Options& o = *options;
     if (o.help) return printHelp(o.command);
+    // No command: the window when there is a display; else the headless tour,
+    // whose first line says there is no display.
+    if (o.command.empty() && pl::gui::displayAvailable()) return pl::gui::runGui(args);
     if (o.command.empty() || o.command == "tour") return runTour(o);
     if (o.command == "list") return runList(o);
     if (o.command == "check") return runCheck(o);

@@ -3,6 +3,7 @@ add_library(pipelens_base STATIC
   render_settings.cpp
   data_paths.cpp
   trace/trace.cpp
+  trace/trace_steps.cpp
   compare/frame_compare.cpp
   trace/trace_json.cpp
   util/png.cpp

@@ -1,0 +1,40 @@
+// The front end's few GL calls besides the ImGui OpenGL3 backend: images the
+// panels show as ImGui textures, and finishing a frame before it is read.
+// Panels see only an ImTextureID. (STYLE.md: no gl* in UI code.)
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <imgui.h>
+
+namespace pl::gui {
+
+// An RGBA8 image as a GL texture, row 0 at the bottom (Frame order): draw it
+// with uv (0,1)–(1,0) so the top row shows at the top.
+class GuiTexture {
+public:
+    GuiTexture() = default;
+    ~GuiTexture();
+    GuiTexture(const GuiTexture&) = delete;
+    GuiTexture& operator=(const GuiTexture&) = delete;
+
+    void upload(int width, int height, const std::vector<uint8_t>& rgba8);
+    // Delete the GL texture (the context must be current).
+    void release();
+    ImTextureID id() const { return (ImTextureID)(intptr_t)texture_; }
+    bool valid() const { return texture_ != 0 && width_ > 0; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    unsigned texture_ = 0;
+    int width_ = 0, height_ = 0;
+};
+
+// Load glad's table for the current context through `load` (e.g. glfwGetProcAddress).
+bool loadGl(void* (*load)(const char*));
+// glFinish + read the default framebuffer's pixels (RGBA8, row 0 at the bottom).
+std::vector<uint8_t> readDefaultFramebuffer(int width, int height);
+void clearDefaultFramebuffer(int width, int height, float r, float g, float b);
+
+}  // namespace pl::gui

@@ -1,0 +1,426 @@
+#include "gui/gui_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "gui/panels/panels.h"
+
+namespace pl::gui {
+
+namespace {
+// imgui_impl_glfw 1.86 fills io.KeysDown by GLFW key code; F1 is GLFW_KEY_F1.
+constexpr int kKeyF1 = 290;
+
+double average(std::vector<double>& history, double value) {
+    history.push_back(value);
+    if (history.size() > 120) history.erase(history.begin());
+    double sum = 0;
+    for (double v : history) sum += v;
+    return sum / double(history.size());
+}
+
+std::array<uint8_t, 4> clearRgba8(const Scene& scene) {
+    std::array<uint8_t, 4> c{};
+    for (int i = 0; i < 4; ++i) c[size_t(i)] = uint8_t(std::clamp(scene.clearColor[i], 0.0f, 1.0f) * 255.0f + 0.5f);
+    return c;
+}
+
+void applyStyle(bool presentation, float scale) {
+    ImGuiStyle style;
+    if (presentation) {
+        // High contrast for a projector: black ground, white type, strong borders.
+        ImGui::StyleColorsDark(&style);
+        style.Colors[ImGuiCol_WindowBg] = ImVec4(0, 0, 0, 1);
+        style.Colors[ImGuiCol_ChildBg] = ImVec4(0, 0, 0, 1);
+        style.Colors[ImGuiCol_Text] = ImVec4(1, 1, 1, 1);
+        style.Colors[ImGuiCol_Border] = ImVec4(1, 1, 1, 0.8f);
+        style.Colors[ImGuiCol_Button] = ImVec4(0.15f, 0.3f, 0.7f, 1);
+        style.Colors[ImGuiCol_Header] = ImVec4(0.15f, 0.3f, 0.7f, 1);
+        style.Colors[ImGuiCol_TableRowBgAlt] = ImVec4(0.12f, 0.12f, 0.12f, 1);
+        style.WindowBorderSize = 2.0f;
+        style.FrameBorderSize = 1.0f;
+    } else {
+        ImGui::StyleColorsDark(&style);
+    }
+    style.ScaleAllSizes(scale);
+    ImGui::GetStyle() = style;
+}
+}  // namespace
+
+std::optional<Tab> parseTab(const std::string& t) {
+    if (t == "fragment" || t == "inspector") return Tab::Fragment;
+    if (t == "vertices" || t == "vertex") return Tab::Vertices;
+    if (t == "raster" || t == "rasterizer") return Tab::Raster;
+    if (t == "interpolation") return Tab::Interpolation;
+    if (t == "parameters") return Tab::Parameters;
+    if (t == "lesson") return Tab::Lesson;
+    return std::nullopt;
+}
+
+GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
+    : session_(session), fonts_(std::move(fonts)), start_(std::move(start)) {
+    presentation_ = start_.presentation;
+    scale_ = start_.scale;
+    if (start_.tab) tab_ = *start_.tab;
+    else if (start_.stage && (*start_.stage == PipelineStage::Vertex)) tab_ = Tab::Vertices;
+    else if (start_.stage && (*start_.stage == PipelineStage::Raster)) tab_ = Tab::Raster;
+    if (start_.pickImage) {
+        const int h = session_.settings().height;
+        sel_.pick = Pick{start_.pickImage->first, h - 1 - start_.pickImage->second};
+    }
+    if (start_.stage) sel_.stepping = true;
+    applyStyle(presentation_, scale_);
+    appliedPresentation_ = presentation_;
+}
+
+GuiApp::~GuiApp() = default;
+
+void GuiApp::releaseGl() {
+    for (GuiTexture* t : {&glTex_, &modelTex_, &partialTex_, &diffTex_, &linearTex_, &perspectiveTex_, &heatTex_})
+        t->release();
+}
+
+void GuiApp::recordRenderTime(double ms) {
+    times_.lastRenderMs = ms;
+    times_.averageRenderMs = average(renderHistory_, ms);
+}
+
+void GuiApp::dropFiles(const std::vector<std::string>& paths) {
+    for (const std::string& p : paths) {
+        std::string lower = p;
+        std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+        bool gltf = lower.size() > 5 && (lower.rfind(".gltf") == lower.size() - 5 || lower.rfind(".glb") == lower.size() - 4);
+        if (!gltf) {
+            message_ = p + ": not a .gltf or .glb file (the scene is unchanged)";
+            continue;
+        }
+        Status s = session_.loadSceneFile(p);
+        message_ = s ? "loaded " + p : s.error->message() + " — the previous scene stays";
+        if (s) {
+            sel_.pick.reset();
+            sel_.step = Step{};
+        }
+        return;
+    }
+}
+
+// Once the first frame is rendered: put the stepper where --stage asked,
+// following the pick (its fragment, its primitive, that primitive's vertex).
+void GuiApp::applyStart() {
+    if (startApplied_) return;
+    if (start_.stage && !session_.modelHasFrameTrace()) return;
+    startApplied_ = true;
+    if (!start_.stage) return;
+    const Trace& t = session_.model().trace;
+    PipelineStage st = *start_.stage;
+    Step step = firstStep(t, st);
+    if (start_.element >= 0) {
+        step.element = start_.element;
+    } else if (sel_.pick) {
+        if (auto fi = firstFragmentAt(t, sel_.pick->x, sel_.pick->y)) {
+            // The fragment the pixel shows (the last to pass the depth test), else the first.
+            uint32_t shown = *fi;
+            for (uint32_t i = *fi; i < t.frameFragments.size(); ++i)
+                if (t.frameFragments[i].x == sel_.pick->x && t.frameFragments[i].y == sel_.pick->y &&
+                    t.frameFragments[i].depthTest != DepthResult::Failed)
+                    shown = i;
+            const FragmentSummary& f = t.frameFragments[shown];
+            switch (stepElementOf(st)) {
+                case StepElement::Fragment: step.element = int(shown); break;
+                case StepElement::Primitive: step.element = int(f.primitive); break;
+                case StepElement::Vertex: step.element = int(t.primitives[f.primitive].vertexRecords[0]); break;
+            }
+        }
+    }
+    sel_.step = clampStep(t, step);
+}
+
+void GuiApp::handleKeys() {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    auto pressed = [](ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); };
+    const Trace& t = session_.model().trace;
+    const bool canStep = sel_.stepping && session_.modelHasFrameTrace();
+    if (canStep) {
+        if (pressed(ImGuiKey_RightArrow)) sel_.step = nextStep(t, sel_.step);
+        if (pressed(ImGuiKey_LeftArrow)) sel_.step = previousStep(t, sel_.step);
+        if (pressed(ImGuiKey_UpArrow) && int(sel_.step.stage) + 1 < kPipelineStageCount)
+            sel_.step = firstStep(t, PipelineStage(int(sel_.step.stage) + 1));
+        if (pressed(ImGuiKey_DownArrow) && int(sel_.step.stage) > 0)
+            sel_.step = firstStep(t, PipelineStage(int(sel_.step.stage) - 1));
+        if (pressed(ImGuiKey_Home)) sel_.step = stepAt(t, 0);
+        if (pressed(ImGuiKey_End)) sel_.step = lastStep(t);
+    }
+    if (pressed(ImGuiKey_Space)) {
+        if (!sel_.stepping) sel_.stepping = true;
+        sel_.playing = !sel_.playing;
+    }
+    if (pressed(ImGuiKey_Escape)) {
+        if (help_) help_ = false;
+        else sel_.pick.reset();
+    }
+    if (ImGui::IsKeyPressed(kKeyF1)) help_ = !help_;
+    for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
+        ImWchar c = io.InputQueueCharacters[i];
+        switch (c) {
+            case '?': case 'h': help_ = !help_; break;
+            case 's': case 'S': sel_.stepping = !sel_.stepping; sel_.playing = false; break;
+            case 'p': case 'P': presentation_ = !presentation_; break;
+            case '+': case '=': sel_.stepsPerSecond = std::min(20000.0f, sel_.stepsPerSecond * 2.0f); break;
+            case '-': sel_.stepsPerSecond = std::max(1.0f, sel_.stepsPerSecond * 0.5f); break;
+            case '1': sel_.view = SceneView::SideBySide; break;
+            case '2': sel_.view = SceneView::Gl; break;
+            case '3': sel_.view = SceneView::Model; break;
+            case '4': sel_.view = SceneView::Difference; break;
+            default: break;
+        }
+    }
+}
+
+void GuiApp::uploadTextures() {
+    if (session_.generation() != uploadedGeneration_) {
+        const RenderResult& m = session_.model();
+        modelTex_.upload(m.frame.width, m.frame.height, m.frame.rgba8);
+        if (const RenderResult* g = session_.gl()) glTex_.upload(g->frame.width, g->frame.height, g->frame.rgba8);
+        const FrameComparison& d = session_.difference();
+        if (d.width > 0) diffTex_.upload(d.width, d.height, d.diffImage);
+        if (const InterpolationComparison* c = session_.interpolation()) {
+            linearTex_.upload(c->linear.width, c->linear.height, c->linear.rgba8);
+            perspectiveTex_.upload(c->perspective.width, c->perspective.height, c->perspective.rgba8);
+            heatTex_.upload(c->linear.width, c->linear.height, c->heatRgba8);
+        }
+        uploadedGeneration_ = session_.generation();
+        uploadedStep_.reset();
+    }
+    if (sel_.stepping && session_.modelHasFrameTrace() && (!uploadedStep_ || *uploadedStep_ != sel_.step)) {
+        Frame partial = partialFrame(session_.model().trace, sel_.step, clearRgba8(session_.scene()));
+        partialTex_.upload(partial.width, partial.height, partial.rgba8);
+        uploadedStep_ = sel_.step;
+    }
+}
+
+const InspectorView& GuiApp::inspectorView() {
+    const bool runs = session_.haveQualifierRuns();
+    if (inspectorGeneration_ != session_.generation() || inspectorPick_.has_value() != sel_.pick.has_value() ||
+        (sel_.pick && *inspectorPick_ != *sel_.pick) || inspectorRuns_ != runs) {
+        InspectorInputs in;
+        in.scene = &session_.scene();
+        in.model = &session_.model();
+        in.gl = session_.gl();
+        if (runs)
+            for (int q = 0; q < 3; ++q) in.underQualifier[q] = &session_.qualifierRuns()[size_t(q)].trace;
+        if (sel_.pick) {
+            in.windowX = sel_.pick->x;
+            in.windowY = sel_.pick->y;
+        }
+        inspector_ = buildInspectorView(in);
+        inspectorGeneration_ = session_.generation();
+        inspectorPick_ = sel_.pick;
+        inspectorRuns_ = runs;
+    }
+    return inspector_;
+}
+
+void GuiApp::frame(float dt) {
+    auto t0 = std::chrono::steady_clock::now();
+    if (presentation_ != appliedPresentation_) {
+        applyStyle(presentation_, scale_);
+        appliedPresentation_ = presentation_;
+    }
+    ImGui::GetIO().FontGlobalScale = scale_;
+    if (presentation_ && fonts_.large) ImGui::PushFont(fonts_.large);
+    handleKeys();
+
+    // Play: advance by speed · dt steps (several per frame at high speed).
+    if (sel_.stepping && sel_.playing && session_.modelHasFrameTrace()) {
+        playAccumulator_ += double(dt) * sel_.stepsPerSecond;
+        const Trace& t = session_.model().trace;
+        size_t n = size_t(playAccumulator_);
+        playAccumulator_ -= double(n);
+        if (n > 0) {
+            size_t i = std::min(stepIndex(t, sel_.step) + n, stepCount(t) - 1);
+            sel_.step = stepAt(t, i);
+            if (i + 1 == stepCount(t)) sel_.playing = false;
+        }
+    }
+    session_.setWantInterpolation(tab_ == Tab::Interpolation && !presentation_);
+    session_.update(sel_);
+    applyStart();
+    uploadTextures();
+    drawMenuBar();
+    drawLayout();
+    drawHelpOverlay(&help_, PanelStyle{presentation_, scale_});
+    if (presentation_ && fonts_.large) ImGui::PopFont();
+    times_.lastUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    times_.averageUiMs = average(uiHistory_, times_.lastUiMs);
+    ++times_.frames;
+}
+
+void GuiApp::drawMenuBar() {
+    if (!ImGui::BeginMainMenuBar()) return;
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "pipelens");
+    ImGui::TextDisabled("%s", session_.label().c_str());
+    if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("presentation mode (P)", nullptr, &presentation_);
+        ImGui::SetNextItemWidth(120);
+        ImGui::SliderFloat("UI scale", &scale_, 0.75f, 2.0f, "%.2f");
+        ImGui::MenuItem("keyboard shortcuts (F1, ?)", nullptr, &help_);
+        ImGui::EndMenu();
+    }
+    ImGui::SetNextItemWidth(110);
+    ImGui::SliderFloat("scale", &scale_, 0.75f, 2.0f, "UI %.2f×");
+    if (ImGui::Button(presentation_ ? "presentation: on" : "presentation")) presentation_ = !presentation_;
+    if (ImGui::Button("help (F1)")) help_ = !help_;
+    const Timings& tm = session_.timings();
+    ImGui::TextDisabled("UI %.1f ms (avg %.1f) · draw %.1f ms · last model %.0f ms, GL %.0f ms", times_.lastUiMs,
+                        times_.averageUiMs, times_.averageRenderMs, tm.modelMs, tm.glMs);
+    ImGui::EndMainMenuBar();
+}
+
+void GuiApp::drawTabs(bool presentation) {
+    const PanelStyle style{presentation, scale_};
+    if (!ImGui::BeginTabBar("panels")) return;
+    auto tab = [&](Tab which, const char* label) {
+        ImGuiTabItemFlags flags = forceTab_ && tab_ == which ? ImGuiTabItemFlags_SetSelected : 0;
+        bool open = ImGui::BeginTabItem(label, nullptr, flags);
+        if (open) tab_ = which;
+        return open;
+    };
+    const Trace& trace = session_.model().trace;
+    std::optional<uint32_t> primitive;
+    if (sel_.stepping && session_.modelHasFrameTrace()) primitive = stepPrimitive(trace, sel_.step);
+    const InspectorView& view = inspectorView();
+    if (!primitive && !view.fragments.empty()) {
+        int k = std::clamp(sel_.fragmentAtPick, 0, int(view.fragments.size()) - 1);
+        primitive = view.fragments[size_t(k)].primitive;
+    }
+    if (tab(Tab::Fragment, "Fragment inspector")) {
+        ImGui::BeginChild("frag");
+        drawFragmentInspectorPanel({&view, sel_.pick.has_value(), style}, sel_);
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+    }
+    if (!presentation && tab(Tab::Vertices, "Vertices")) {
+        VertexTableInputs in;
+        in.trace = &trace;
+        in.style = style;
+        if (sel_.stepping && session_.modelHasFrameTrace() && stepElementOf(sel_.step.stage) == StepElement::Vertex &&
+            sel_.step.element >= 0)
+            in.highlighted.push_back(uint32_t(sel_.step.element));
+        else if (primitive && *primitive < trace.primitives.size())
+            for (uint32_t r : trace.primitives[*primitive].vertexRecords) in.highlighted.push_back(r);
+        drawVertexTablePanel(in);
+        ImGui::EndTabItem();
+    }
+    if (tab(Tab::Raster, "Rasterizer")) {
+        ImGui::BeginChild("raster");
+        std::optional<Pick> pixel = sel_.pick;
+        if (sel_.stepping && session_.modelHasFrameTrace() && stepElementOf(sel_.step.stage) == StepElement::Fragment &&
+            sel_.step.element >= 0) {
+            const FragmentSummary& f = trace.frameFragments[size_t(sel_.step.element)];
+            pixel = Pick{f.x, f.y};
+        }
+        drawRasterPanel({&trace, &session_.model().frame, primitive, pixel, style});
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+    }
+    if (!presentation && tab(Tab::Interpolation, "Interpolation")) {
+        ImGui::BeginChild("interp");
+        InterpolationInputs in;
+        in.comparison = session_.interpolation();
+        in.linear = &linearTex_;
+        in.perspective = &perspectiveTex_;
+        in.heat = &heatTex_;
+        in.runs = &session_.qualifierRuns();
+        in.haveRuns = session_.haveQualifierRuns();
+        in.pick = sel_.pick;
+        in.style = style;
+        drawInterpolationPanel(in, sel_);
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+    }
+    if (!presentation && tab(Tab::Parameters, "Parameters")) {
+        ImGui::BeginChild("params");
+        ParameterInputs in;
+        // The panel edits copies; a change is handed to the session, which re-renders.
+        Scene scene = session_.scene();
+        RenderSettings settings = session_.settings();
+        in.scene = &scene;
+        in.settings = &settings;
+        in.lesson = session_.lesson();
+        in.message = &message_;
+        in.style = style;
+        if (drawParametersPanel(in)) {
+            session_.editScene() = std::move(scene);
+            session_.editSettings() = settings;
+        }
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+    }
+    if (tab(Tab::Lesson, "Lesson")) {
+        ImGui::BeginChild("lesson");
+        LessonInputs in;
+        in.title = start_.lessonTitle;
+        in.markdown = start_.lessonText;
+        in.sceneNotes = &session_.scene().notes;
+        in.headingFont = fonts_.large;
+        in.style = style;
+        drawLessonPanel(in);
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+    }
+    forceTab_ = false;
+    ImGui::EndTabBar();
+}
+
+void GuiApp::drawLayout() {
+    ImGuiIO& io = ImGui::GetIO();
+    const float top = ImGui::GetFrameHeight();
+    const float W = io.DisplaySize.x, H = io.DisplaySize.y - top;
+    const bool pres = presentation_;
+    const float leftW = std::floor(W * (pres ? 0.6f : 0.5f));
+    const float sceneH = std::floor(H * (pres ? 0.66f : 0.62f));
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    const PanelStyle style{pres, scale_};
+
+    ImGui::SetNextWindowPos(ImVec2(0, top));
+    ImGui::SetNextWindowSize(ImVec2(leftW, sceneH));
+    if (ImGui::Begin("Scene view", nullptr, fixed)) {
+        SceneViewInputs in;
+        const RenderResult& m = session_.model();
+        in.width = m.frame.width;
+        in.height = m.frame.height;
+        in.gl = session_.gl() ? &glTex_ : nullptr;
+        in.model = sel_.stepping && session_.modelHasFrameTrace() ? &partialTex_ : &modelTex_;
+        in.difference = &diffTex_;
+        in.modelTrace = &m.trace;
+        in.comparison = session_.gl() ? &session_.difference() : nullptr;
+        in.glUnavailable = session_.glError();
+        in.style = style;
+        drawSceneViewPanel(in, sel_);
+        if (!session_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", session_.error().c_str());
+        if (!message_.empty()) {
+            ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s", message_.c_str());
+            ImGui::SameLine();
+            if (ImGui::SmallButton("ok")) message_.clear();
+        }
+    }
+    ImGui::End();
+
+    ImGui::SetNextWindowPos(ImVec2(0, top + sceneH));
+    ImGui::SetNextWindowSize(ImVec2(leftW, H - sceneH));
+    if (ImGui::Begin("Pipeline stepper", nullptr, fixed)) {
+        drawStepperPanel({&session_.model().trace, session_.modelHasFrameTrace(), style}, sel_);
+    }
+    ImGui::End();
+
+    ImGui::SetNextWindowPos(ImVec2(leftW, top));
+    ImGui::SetNextWindowSize(ImVec2(W - leftW, H));
+    if (ImGui::Begin("Inspect", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) drawTabs(pres);
+    ImGui::End();
+}
+
+}  // namespace pl::gui

@@ -1,0 +1,96 @@
+// The front end, independent of where it is shown: one call per frame lays out
+// the panels, handles the keys, and hands each panel what it shows. The GLFW
+// window (gui_window.cpp) and the headless OSMesa runner (gui_headless.cpp)
+// both drive it between ImGui::NewFrame and ImGui::Render.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gui/backend/fonts.h"
+#include "gui/backend/gui_gl.h"
+#include "gui/inspector_view.h"
+#include "gui/session.h"
+#include "trace/trace_steps.h"
+
+namespace pl::gui {
+
+enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Lesson };
+std::optional<Tab> parseTab(const std::string& text);
+
+struct GuiStart {
+    std::optional<std::pair<int, int>> pickImage;  // image coordinates (top-left origin)
+    std::optional<PipelineStage> stage;            // start stepping at this stage
+    int element = -1;                              // and this element (−1: follow the pick)
+    std::optional<Tab> tab;
+    bool presentation = false;
+    float scale = 1.0f;
+    std::string lessonTitle, lessonText;           // shown in the lesson panel
+};
+
+struct FrameTimes {
+    double lastUiMs = 0;       // building the UI (panels, textures, any re-render)
+    double averageUiMs = 0;    // over the last 120 frames
+    double lastRenderMs = 0;   // set by the runner: ImGui draw + swap/finish
+    double averageRenderMs = 0;
+    int frames = 0;
+};
+
+class GuiApp {
+public:
+    GuiApp(Session& session, UiFonts fonts, GuiStart start);
+    ~GuiApp();
+
+    // Build this frame's UI (ImGui::NewFrame has been called). dt in seconds.
+    void frame(float dt);
+    void recordRenderTime(double ms);
+    // Files dropped on the window: the first .gltf/.glb is loaded.
+    void dropFiles(const std::vector<std::string>& paths);
+    // Delete the GL textures (call with the context current, before it goes).
+    void releaseGl();
+
+    bool quitRequested() const { return quit_; }
+    const Selection& selection() const { return sel_; }
+    const FrameTimes& times() const { return times_; }
+    // What the fragment inspector shows now (the --dump-inspector text).
+    const InspectorView& inspectorView();
+    float uiScale() const { return scale_; }
+
+private:
+    void handleKeys();
+    void applyStart();
+    void uploadTextures();
+    void drawMenuBar();
+    void drawLayout();
+    void drawTabs(bool presentation);
+
+    Session& session_;
+    UiFonts fonts_;
+    GuiStart start_;
+    bool startApplied_ = false;
+    Selection sel_;
+    bool presentation_ = false, appliedPresentation_ = false;
+    float scale_ = 1.0f;
+    bool help_ = false;
+    bool quit_ = false;
+    Tab tab_ = Tab::Fragment;
+    bool forceTab_ = true;
+    double playAccumulator_ = 0;
+    std::string message_;  // a dropped file's error, a rejected parameter
+
+    GuiTexture glTex_, modelTex_, partialTex_, diffTex_, linearTex_, perspectiveTex_, heatTex_;
+    uint64_t uploadedGeneration_ = ~uint64_t(0);
+    std::optional<Step> uploadedStep_;
+
+    InspectorView inspector_;
+    uint64_t inspectorGeneration_ = ~uint64_t(0);
+    std::optional<Pick> inspectorPick_;
+    bool inspectorRuns_ = false;
+
+    FrameTimes times_;
+    std::vector<double> uiHistory_, renderHistory_;
+};
+
+}  // namespace pl::gui

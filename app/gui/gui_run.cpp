@@ -1,0 +1,282 @@
+#include "gui/gui_run.h"
+
+#include <cfloat>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "cli_options.h"
+#include "cli_scenes.h"
+#include "data_paths.h"
+#include "gl/gl_engine.h"
+#include "gui/backend/fonts.h"
+#include "gui/backend/gui_gl.h"
+#include "gui/backend/osmesa_surface.h"
+#include "gui/gui_app.h"
+#include "gui/gui_window.h"
+#include "model/model_engine.h"
+#include "util/png.h"
+
+namespace pl::gui {
+
+namespace {
+
+constexpr const char* kDefaultScene = "sphere";
+
+struct GuiOptions {
+    cli::Options cli;
+    std::string scene;
+    GuiStart start;
+    std::string screenshot, dumpInspector;
+    int windowW = 1280, windowH = 720;
+    int frames = 0;  // 0: run until closed (window); headless default 4
+    bool printTimes = false;
+};
+
+int fail(const std::string& message) {
+    std::cerr << "pipelens gui: " << message << "\n";
+    return 1;
+}
+
+Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
+    GuiOptions o;
+    std::vector<std::string> rest{"gui"};
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> std::optional<std::string> {
+            if (i + 1 >= args.size()) return std::nullopt;
+            return args[++i];
+        };
+        auto need = [&](const std::string& what) { return Error{a, "needs a value", what}; };
+        if (a == "--pick") {
+            auto v = value();
+            if (!v) return need("e.g. --pick 380,200 (x from the left, y from the top)");
+            auto p = cli::parsePair(*v, ',', "--pick");
+            if (!p) return p.error();
+            o.start.pickImage = *p;
+        } else if (a == "--stage") {
+            auto v = value();
+            if (!v) return need("vertex, clip, viewport, raster, interpolate, fragment or output");
+            auto s = parsePipelineStage(*v);
+            if (!s) return Error{"--stage", "unknown stage '" + *v + "'", "use vertex, clip, viewport, raster, interpolate, fragment or output"};
+            o.start.stage = *s;
+        } else if (a == "--element") {
+            auto v = value();
+            if (!v) return need("an element index, e.g. --element 12");
+            o.start.element = std::atoi(v->c_str());
+        } else if (a == "--tab") {
+            auto v = value();
+            auto t = v ? parseTab(*v) : std::nullopt;
+            if (!t) return Error{"--tab", "unknown tab", "use fragment, vertices, raster, interpolation, parameters or lesson"};
+            o.start.tab = *t;
+        } else if (a == "--screenshot") {
+            auto v = value();
+            if (!v) return need("e.g. --screenshot out.png");
+            o.screenshot = *v;
+        } else if (a == "--dump-inspector") {
+            auto v = value();
+            if (!v) return need("e.g. --dump-inspector inspector.json");
+            o.dumpInspector = *v;
+        } else if (a == "--window") {
+            auto v = value();
+            if (!v) return need("e.g. --window 1600x900");
+            auto p = cli::parsePair(*v, 'x', "--window");
+            if (!p) return p.error();
+            if (p->first < 1280 || p->second < 720 || p->first > 8192 || p->second > 8192)
+                return Error{"--window", *v + " is too small or too large", "use at least 1280x720"};
+            o.windowW = p->first;
+            o.windowH = p->second;
+        } else if (a == "--frames") {
+            auto v = value();
+            if (!v) return need("e.g. --frames 100");
+            o.frames = std::max(1, std::atoi(v->c_str()));
+        } else if (a == "--scale") {
+            auto v = value();
+            if (!v) return need("e.g. --scale 1.5");
+            o.start.scale = std::clamp(float(std::atof(v->c_str())), 0.75f, 2.0f);
+        } else if (a == "--presentation") {
+            o.start.presentation = true;
+        } else if (a == "--print-times") {
+            o.printTimes = true;
+        } else {
+            rest.push_back(a);
+        }
+    }
+    auto parsed = cli::parseOptions(rest);
+    if (!parsed) return parsed.error();
+    o.cli = *parsed;
+    if (o.cli.positional.size() > 1) return Error{o.cli.positional[1], "unexpected argument", "give one lesson or scene"};
+    o.scene = o.cli.positional.empty() ? kDefaultScene : o.cli.positional[0];
+    return o;
+}
+
+// ImGui's context, fonts and the OpenGL3 backend, for either runner.
+UiFonts startImGui() {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
+    UiFonts fonts = loadUiFonts();
+    if (!fonts.message.empty()) std::cerr << "pipelens gui: " << fonts.message << "\n";
+    return fonts;
+}
+
+void writeTimes(const GuiApp& app, const Session& s, int w, int h) {
+    const FrameTimes& t = app.times();
+    std::cout << "frame times at " << w << "x" << h << " over " << t.frames << " frames: UI build avg "
+              << t.averageUiMs << " ms (last " << t.lastUiMs << "), ImGui draw + present avg " << t.averageRenderMs
+              << " ms; last model render " << s.timings().modelMs << " ms, GL " << s.timings().glMs
+              << " ms, qualifier re-runs " << s.timings().qualifierMs << " ms\n";
+}
+
+Status writeInspectorDump(GuiApp& app, const GuiOptions& o, const Session& session) {
+    const Selection& sel = app.selection();
+    int ix = -1, iy = -1;
+    if (sel.pick) {
+        ix = sel.pick->x;
+        iy = session.settings().height - 1 - sel.pick->y;
+    }
+    nlohmann::json j = inspectorViewJson(app.inspectorView(), ix, iy);
+    j["scene"] = session.scene().id;
+    j["size"] = {session.settings().width, session.settings().height};
+    j["stepping"] = sel.stepping;
+    if (sel.stepping) j["step"] = {{"stage", pipelineStageId(sel.step.stage)}, {"element", sel.step.element}};
+    std::ofstream f(o.dumpInspector);
+    if (!(f << j.dump(2) << "\n")) return Error{o.dumpInspector, "could not write the file", "check the folder exists"};
+    return Status::success();
+}
+
+// A few frames with no display: OSMesa draws both the engine and the UI.
+int runHeadless(GuiOptions& o, cli::ResolvedScene resolved) {
+    std::string why;
+    auto surface = OsmesaSurface::create(o.windowW, o.windowH, why);
+    if (!surface) return fail(why);
+    if (!loadGl(OsmesaSurface::procLoader())) return fail("could not load GL entry points for the OSMesa context");
+    auto made = GlEngine::createInCurrentContext(OsmesaSurface::procLoader(), shaderDir());
+    std::unique_ptr<GlEngine> gl;
+    std::string glError;
+    if (made) gl = std::move(*made);
+    else glError = made.error().message();
+    int code = 0;
+    {
+        Session session(std::move(gl), glError);
+        session.setScene(std::move(resolved.scene), resolved.settings, o.scene);
+        UiFonts fonts = startImGui();
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(float(o.windowW), float(o.windowH));
+        ImGui_ImplOpenGL3_Init("#version 330");
+        {
+            GuiApp app(session, fonts, o.start);
+            const int frames = o.frames > 0 ? o.frames : 4;
+            for (int i = 0; i < frames; ++i) {
+                io.DeltaTime = 1.0f / 60.0f;
+                io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+                ImGui_ImplOpenGL3_NewFrame();
+                ImGui::NewFrame();
+                app.frame(io.DeltaTime);
+                ImGui::Render();
+                auto t0 = std::chrono::steady_clock::now();
+                clearDefaultFramebuffer(o.windowW, o.windowH, 0.08f, 0.08f, 0.1f);
+                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+                std::vector<uint8_t> pixels;
+                if (i + 1 == frames && !o.screenshot.empty()) pixels = readDefaultFramebuffer(o.windowW, o.windowH);
+                else readDefaultFramebuffer(1, 1);  // glFinish: count the drawing in the time
+                app.recordRenderTime(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                if (!pixels.empty()) {
+                    if (Status s = writePngBottomUp(o.screenshot, o.windowW, o.windowH, pixels); !s) {
+                        std::cerr << "pipelens gui: " << s.error->message() << "\n";
+                        code = 1;
+                    } else {
+                        std::cout << "wrote " << o.screenshot << " (" << o.windowW << "x" << o.windowH << ")\n";
+                    }
+                }
+            }
+            if (!o.dumpInspector.empty()) {
+                if (Status s = writeInspectorDump(app, o, session); !s) {
+                    std::cerr << "pipelens gui: " << s.error->message() << "\n";
+                    code = 1;
+                } else {
+                    std::cout << "wrote " << o.dumpInspector << "\n";
+                }
+            }
+            if (o.printTimes) writeTimes(app, session, o.windowW, o.windowH);
+            app.releaseGl();
+        }
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui::DestroyContext();
+        // The engine's GL objects go while the context is still current.
+        session.releaseGl();
+    }
+    surface.reset();
+    return code;
+}
+
+}  // namespace
+
+void printGuiHelp() {
+    std::cout << "pipelens gui [LESSON|SCENE] [options]\n"
+                 "The window: scene view (GL | model | difference), pipeline stepper, vertex table,\n"
+                 "rasterizer close-up, fragment inspector, interpolation comparison, parameters, lesson.\n"
+                 "Needs a display (DISPLAY or WAYLAND_DISPLAY); with --screenshot or --dump-inspector it\n"
+                 "renders a few frames headless through OSMesa instead.\n"
+                 "  --pick X,Y              pick a pixel of the 640x480 frame (x from the left, y from the top)\n"
+                 "  --stage S               start stepping at vertex|clip|viewport|raster|interpolate|fragment|output\n"
+                 "  --element N             the element of that stage (default: the pick's)\n"
+                 "  --tab T                 fragment|vertices|raster|interpolation|parameters|lesson\n"
+                 "  --screenshot FILE.png   render headless and write the UI as a PNG\n"
+                 "  --dump-inspector FILE   write what the fragment inspector shows, as JSON\n"
+                 "  --window WxH            window size (default 1280x720, at least that)\n"
+                 "  --frames N              quit after N frames;  --print-times  print frame times\n"
+                 "  --presentation          large type, high contrast, fewer panels;  --scale F  UI scale\n"
+                 "  and the method flags of 'pipelens render --help' (--brdf, --interpolation, …)\n";
+}
+
+bool displayAvailable() {
+    const char* x = std::getenv("DISPLAY");
+    const char* w = std::getenv("WAYLAND_DISPLAY");
+    if (!(x && *x) && !(w && *w)) return false;
+    return windowSystemAvailable();
+}
+
+int runGui(const std::vector<std::string>& args) {
+    for (const std::string& a : args)
+        if (a == "--help" || a == "-h") {
+            printGuiHelp();
+            return 0;
+        }
+    auto parsed = parseGuiOptions(args);
+    if (!parsed) return fail(parsed.error().message());
+    GuiOptions& o = *parsed;
+    const bool headless = !o.screenshot.empty() || !o.dumpInspector.empty();
+    if (!headless && !displayAvailable()) {
+        std::cerr << "pipelens gui: no display (DISPLAY/WAYLAND_DISPLAY unset or unusable); use the headless "
+                     "commands — pipelens render|inspect|compare SCENE, or pipelens gui SCENE --screenshot out.png\n";
+        return 1;
+    }
+    auto resolved = cli::resolveScene(o.scene, o.cli);
+    if (!resolved) return fail(resolved.error().message());
+    if (Status s = validateSettings(resolved->settings); !s) return fail(s.error->message());
+    if (!o.start.pickImage && resolved->pick) o.start.pickImage = resolved->pick;
+    if (o.start.pickImage) {
+        auto [x, y] = *o.start.pickImage;
+        if (x < 0 || y < 0 || x >= resolved->settings.width || y >= resolved->settings.height)
+            return fail("--pick " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                        std::to_string(resolved->settings.width) + "x" + std::to_string(resolved->settings.height) + " frame");
+    }
+    if (headless) return runHeadless(o, std::move(*resolved));
+    WindowOptions w;
+    w.width = o.windowW;
+    w.height = o.windowH;
+    w.frames = o.frames;
+    w.printTimes = o.printTimes;
+    w.label = o.scene;
+    return runWindow(w, std::move(resolved->scene), resolved->settings, o.start);
+}
+
+}  // namespace pl::gui

@@ -1,0 +1,137 @@
+#include "gui/gui_window.h"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "data_paths.h"
+#include "gl/gl_engine.h"
+#include "gui/backend/fonts.h"
+#include "gui/backend/gui_gl.h"
+#include "gui/session.h"
+
+namespace pl::gui {
+
+namespace {
+std::vector<std::string> gDropped;  // filled by the drop callback, drained each frame
+
+void onDrop(GLFWwindow*, int count, const char** paths) {
+    for (int i = 0; i < count; ++i) gDropped.emplace_back(paths[i]);
+}
+
+void onGlfwError(int, const char*) {}
+
+GlProcLoader glfwLoader() { return reinterpret_cast<GlProcLoader>(&glfwGetProcAddress); }
+}  // namespace
+
+bool windowSystemAvailable() {
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit()) return false;
+    glfwTerminate();
+    return true;
+}
+
+int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiStart start) {
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit()) {
+        std::cerr << "pipelens gui: GLFW could not initialise the window system\n";
+        return 1;
+    }
+    // GL 4.5 core: the GL engine's shaders are GLSL 4.50 and draw in this context.
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(o.width, o.height, ("pipelens — " + o.label).c_str(), nullptr, nullptr);
+    if (!window) {
+        std::cerr << "pipelens gui: could not open a GL 4.5 core window (the headless commands still work: "
+                     "pipelens gui SCENE --screenshot out.png)\n";
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+    glfwSetDropCallback(window, onDrop);
+    if (!loadGl(glfwLoader())) {
+        std::cerr << "pipelens gui: could not load GL entry points\n";
+        glfwDestroyWindow(window);
+        glfwTerminate();
+        return 1;
+    }
+    std::unique_ptr<GlEngine> gl;
+    std::string glError;
+    auto made = GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
+    if (made) gl = std::move(*made);
+    else glError = made.error().message();
+
+    {
+        Session session(std::move(gl), glError);
+        session.setScene(std::move(scene), settings, o.label);
+        UiFonts fonts;
+        {
+            IMGUI_CHECKVERSION();
+            ImGui::CreateContext();
+            ImGui::GetIO().IniFilename = nullptr;
+            fonts = loadUiFonts();
+            if (!fonts.message.empty()) std::cerr << "pipelens gui: " << fonts.message << "\n";
+        }
+        // install_callbacks = true; the drop callback above is ours (ImGui installs none for drops).
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 330");
+        {
+            GuiApp app(session, fonts, start);
+            auto last = std::chrono::steady_clock::now();
+            int frame = 0;
+            while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
+                // Idle: wait for input (the UI redraws only when something happens);
+                // playing: redraw continuously.
+                if (app.selection().playing || frame < 3) glfwPollEvents();
+                else glfwWaitEventsTimeout(0.25);
+                if (!gDropped.empty()) {
+                    app.dropFiles(gDropped);
+                    gDropped.clear();
+                }
+                auto now = std::chrono::steady_clock::now();
+                float dt = std::chrono::duration<float>(now - last).count();
+                last = now;
+                ImGui_ImplOpenGL3_NewFrame();
+                ImGui_ImplGlfw_NewFrame();
+                ImGui::NewFrame();
+                app.frame(dt);
+                ImGui::Render();
+                auto t0 = std::chrono::steady_clock::now();
+                int fw = 0, fh = 0;
+                glfwGetFramebufferSize(window, &fw, &fh);
+                clearDefaultFramebuffer(fw, fh, 0.08f, 0.08f, 0.1f);
+                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+                glfwSwapBuffers(window);
+                app.recordRenderTime(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                if (o.frames > 0 && ++frame >= o.frames) break;
+                if (o.frames == 0) ++frame;
+            }
+            if (o.printTimes) {
+                const FrameTimes& t = app.times();
+                std::cout << "frame times at " << o.width << "x" << o.height << " over " << t.frames
+                          << " frames: UI build avg " << t.averageUiMs << " ms, ImGui draw + swap avg "
+                          << t.averageRenderMs << " ms; last model render " << session.timings().modelMs
+                          << " ms, GL " << session.timings().glMs << " ms\n";
+            }
+            app.releaseGl();
+        }
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        session.releaseGl();  // while the window's context is current
+    }
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 0;
+}
+
+}  // namespace pl::gui

@@ -1,0 +1,223 @@
+#include "gui/inspector_view.h"
+
+#include <cstdio>
+
+namespace pl::gui {
+
+namespace {
+
+template <int N, class T>
+std::vector<double> vals(const glm::vec<N, T>& v) {
+    std::vector<double> out;
+    for (int i = 0; i < N; ++i) out.push_back(double(v[i]));
+    return out;
+}
+
+std::vector<double> varyingVals(const VaryingValues& values, int vi) {
+    std::vector<double> out;
+    for (int c = 0; c < kVaryingComponents[vi]; ++c) out.push_back(double(values[kVaryingOffset[vi] + c]));
+    return out;
+}
+
+const char* depthName(DepthResult r) {
+    switch (r) {
+        case DepthResult::Passed: return "passed";
+        case DepthResult::Failed: return "failed";
+        case DepthResult::Disabled: return "disabled";
+    }
+    return "?";
+}
+
+std::string fmt(double v, int precision = 4) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", precision, v);
+    return buf;
+}
+
+const char* specularForm(Brdf b) {
+    switch (b) {
+        case Brdf::Lambert: return "0 (Lambert has no specular lobe)";
+        case Brdf::Phong: return "(r·v)^α";
+        case Brdf::BlinnPhong: return "(n·h)^(4α)";
+        case Brdf::BlinnPhongNotes: return "(h·v)^(4α)  (the notes' form; usual is (n·h))";
+    }
+    return "?";
+}
+
+}  // namespace
+
+std::string formatValues(const std::vector<double>& v, int precision) {
+    if (v.size() == 1) return fmt(v[0], precision);
+    std::string s = "(";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt(v[i], precision);
+    return s + ")";
+}
+
+InspectorView buildInspectorView(const InspectorInputs& in) {
+    InspectorView view;
+    view.windowX = in.windowX;
+    view.windowY = in.windowY;
+    if (!in.model) return view;
+    const Trace& trace = in.model->trace;
+    const Frame& frame = in.model->frame;
+    if (in.windowX < 0 || in.windowY < 0 || in.windowX >= frame.width || in.windowY >= frame.height) return view;
+    view.havePixel = true;
+    const uint8_t* p = frame.pixel(in.windowX, in.windowY);
+    view.modelColor = {p[0], p[1], p[2], p[3]};
+    std::vector<const FragmentRecord*> glFragments;
+    if (in.gl && in.gl->frame.width == frame.width && in.gl->frame.height == frame.height) {
+        view.haveGl = true;
+        const uint8_t* g = in.gl->frame.pixel(in.windowX, in.windowY);
+        view.glColor = {g[0], g[1], g[2], g[3]};
+        glFragments = in.gl->trace.fragmentsAt(in.windowX, in.windowY);
+        for (const std::string& n : in.gl->trace.notes) view.notes.push_back("GL: " + n);
+    }
+    std::vector<const FragmentRecord*> alternatives[3];
+    for (int q = 0; q < 3; ++q)
+        if (in.underQualifier[q]) alternatives[q] = in.underQualifier[q]->fragmentsAt(in.windowX, in.windowY);
+
+    std::vector<const FragmentRecord*> fragments = trace.fragmentsAt(in.windowX, in.windowY);
+    for (size_t k = 0; k < fragments.size(); ++k) {
+        const FragmentRecord& f = *fragments[k];
+        const PrimitiveRecord& prim = trace.primitives.at(f.primitive);
+        InspectorFragment out;
+        out.order = int(k);
+        out.traceIndex = uint32_t(&f - trace.fragments.data());
+        out.primitive = f.primitive;
+        out.mesh = prim.mesh;
+        out.triangle = prim.triangle;
+        out.depthTest = depthName(f.depthTest);
+        auto row = [&](std::string section, std::string label, std::string role, std::string key,
+                       std::vector<double> values, std::string text = "") {
+            out.rows.push_back({std::move(section), std::move(label), std::move(role), std::move(key),
+                                std::move(values), std::move(text), false});
+        };
+
+        // Where the fragment is and how it fared in the depth test.
+        row("fragment", "gl_FragCoord.xyz", "built-in", "window", {f.fragCoord.x, f.fragCoord.y, f.fragCoord.z},
+            "pixel centre (x + 0.5, y + 0.5), z_w = depth");
+        row("fragment", "gl_FragCoord.w = 1/w_c", "built-in", "inv_w", {f.fragCoord.w});
+        row("fragment", "depth24", "result", "depth24", {double(f.depth24)}, "round(z_w · (2²⁴ − 1))");
+        row("fragment", "depth before", "result", "depth24_before", {double(f.depth24Before)});
+        row("fragment", "depth test (GL_LESS)", "test", "", {},
+            std::string(depthName(f.depthTest)) + ": " + std::to_string(f.depth24) +
+                (f.depthTest == DepthResult::Passed ? " < " : f.depthTest == DepthResult::Failed ? " ≥ " : " ? ") +
+                std::to_string(f.depth24Before));
+
+        // Barycentrics: window-space a,b,c, and the weights eq. 14.9 gives.
+        row("barycentrics", "screen (a, b, c)", "built-in", "barycentric.screen", vals(f.baryScreen),
+            "linear in window space (eq. 14.10)");
+        row("barycentrics", "perspective", "built-in", "barycentric.perspective", vals(f.baryPerspective),
+            "(a/w_a, b/w_b, c/w_c) / Σ (eq. 14.9)");
+
+        // Each varying under each qualifier; the frame's own qualifier marked.
+        const Qualifier qs[3] = {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat};
+        for (int vi = 0; vi < kVaryingCount; ++vi) {
+            const std::string name = varyingName(Varying(vi));
+            std::string atVertices = "vertices: " + formatValues(varyingVals(prim.v[0].varyings, vi), 3) + ", " +
+                                     formatValues(varyingVals(prim.v[1].varyings, vi), 3) + ", " +
+                                     formatValues(varyingVals(prim.v[2].varyings, vi), 3);
+            for (int q = 0; q < 3; ++q) {
+                const bool drawn = trace.settings.qualifiers[size_t(vi)] == qs[q];
+                InspectorRow r{"varyings", name + " (" + qualifierName(qs[q]) + ")", "varying", "", {}, "", drawn};
+                if (drawn) {
+                    r.key = "varyings." + name + ".value";
+                    r.values = varyingVals(f.varyings, vi);
+                    r.text = "drawn with this qualifier; " + atVertices;
+                } else if (k < alternatives[q].size()) {
+                    r.key = std::string("under.") + qualifierName(qs[q]) + ".varyings." + name + ".value";
+                    r.values = varyingVals(alternatives[q][k]->varyings, vi);
+                    r.text = "if it were declared " + std::string(qualifierName(qs[q]));
+                } else {
+                    r.text = "(not recorded)";
+                }
+                out.rows.push_back(std::move(r));
+            }
+        }
+
+        // The material and the frame's uniforms.
+        if (in.scene && prim.mesh < in.scene->meshes.size()) {
+            const Material& m = in.scene->meshes[prim.mesh].material;
+            row("uniforms", "C_d", "uniform", "material.Cd", vals(m.Cd), "diffuse colour");
+            row("uniforms", "C_s", "uniform", "material.Cs", vals(m.Cs), "specular colour");
+            row("uniforms", "ρ", "uniform", "material.rho", {m.rho}, "albedo of the Lambert lobe ρ/π");
+            row("uniforms", "α", "uniform", "material.alpha", {m.alpha}, "shininess");
+        }
+        const ShadingRecord& s = f.shading;
+        row("uniforms", "A", "uniform", "shading.ambient", vals(s.ambient), "ambient term");
+
+        // The shading equation at X, term by term.
+        row("shading", "X", "varying", "shading.position", vals(s.positionWorld), "posWorld, interpolated");
+        row("shading", "n", "shader", "shading.normal", vals(s.normal), "normalize(normalWorld)");
+        row("shading", "v", "shader", "shading.view", vals(s.view), "normalize(eye − X)");
+        row("shading", "C_d at X", "shader", "shading.albedo", vals(s.albedo), "C_d, after the checker if any");
+        const Brdf brdf = trace.settings.brdf;
+        for (uint32_t i = 0; i < s.lightCount && s.lightBegin + i < trace.lightTerms.size(); ++i) {
+            const LightTermRecord& l = trace.lightTerms[s.lightBegin + i];
+            const std::string sec = "light " + std::to_string(i);
+            const std::string key = "shading.lights[" + std::to_string(i) + "].";
+            row(sec, "Y", "uniform", key + "position", vals(l.positionWorld), "light position");
+            row(sec, "φ", "uniform", key + "phi", vals(l.phi), "φ = colour · intensity");
+            row(sec, "|Y − X|", "shader", key + "distance", {l.distance});
+            row(sec, "β", "shader", key + "beta", vals(l.beta),
+                "β = φ / (4π |Y − X|²) = " + formatValues(vals(l.phi), 3) + " / (4π · " + fmt(l.distance, 4) + "²)");
+            row(sec, "l", "shader", key + "l", vals(l.l), "normalize(Y − X)");
+            row(sec, "h", "shader", key + "h", vals(l.h), "normalize(l + v)");
+            row(sec, "n·l", "shader", key + "n_dot_l", {l.nDotL}, "clamped at 0");
+            row(sec, "specular cosine", "shader", key + "specular_cosine", {l.specularCosine},
+                std::string("lobe ") + specularForm(brdf));
+            row(sec, "diffuse", "shader", key + "diffuse", vals(l.diffuse),
+                "β · C_d ρ/π · (n·l) = " + formatValues(vals(l.beta), 4) + " · " + formatValues(vals(s.albedo), 3) +
+                    " · ρ/π · " + fmt(l.nDotL, 4));
+            row(sec, "specular", "shader", key + "specular", vals(l.specular),
+                "β · C_s · " + std::string(specularForm(brdf)) + " · (n·l), cosine " + fmt(l.specularCosine, 4));
+        }
+        row("result", "L_o", "result", "shading.color", vals(s.color),
+            "L_o = A + Σ_lights (diffuse + specular), before unorm8");
+        row("result", "colour (unorm8)", "result", "rgba8",
+            {double(f.rgba8[0]), double(f.rgba8[1]), double(f.rgba8[2]), double(f.rgba8[3])},
+            "round(clamp(L_o) · 255)");
+        if (k < glFragments.size()) {
+            const FragmentRecord& g = *glFragments[k];
+            row("result", "GL: L_o", "gl", "gl.shading.color", vals(g.shading.color), "the real GLSL, same pixel");
+            row("result", "GL − model: L_o", "gl", "",
+                vals(g.shading.color - s.color), "difference");
+            row("result", "GL: colour (unorm8)", "gl", "gl.rgba8",
+                {double(g.rgba8[0]), double(g.rgba8[1]), double(g.rgba8[2]), double(g.rgba8[3])});
+        } else if (view.haveGl) {
+            row("result", "GL", "gl", "", {});
+            out.rows.back().text = "GL recorded no fragment " + std::to_string(k) + " at this pixel";
+        }
+        view.fragments.push_back(std::move(out));
+    }
+    for (const std::string& n : trace.notes) view.notes.push_back("model: " + n);
+    return view;
+}
+
+nlohmann::json inspectorViewJson(const InspectorView& view, int imageX, int imageY) {
+    nlohmann::json j;
+    j["pixel"] = {imageX, imageY};
+    j["window_pixel"] = {view.windowX, view.windowY};
+    j["model_color"] = view.modelColor;
+    if (view.haveGl) j["gl_color"] = view.glColor;
+    nlohmann::json fragments = nlohmann::json::array();
+    for (const InspectorFragment& f : view.fragments) {
+        nlohmann::json fj{{"order", f.order}, {"trace_index", f.traceIndex}, {"primitive", f.primitive},
+                          {"mesh", f.mesh}, {"triangle", f.triangle}, {"depth_test", f.depthTest}};
+        nlohmann::json rows = nlohmann::json::array();
+        for (const InspectorRow& r : f.rows) {
+            nlohmann::json rj{{"section", r.section}, {"label", r.label}, {"role", r.role}, {"values", r.values}};
+            if (!r.key.empty()) rj["key"] = r.key;
+            if (!r.text.empty()) rj["text"] = r.text;
+            if (r.marked) rj["marked"] = true;
+            rows.push_back(rj);
+        }
+        fj["rows"] = rows;
+        fragments.push_back(fj);
+    }
+    j["fragments"] = fragments;
+    j["notes"] = view.notes;
+    return j;
+}
+
+}  // namespace pl::gui

@@ -1,0 +1,96 @@
+// Fragment inspector: every fragment that reached the picked pixel, in the order
+// they arrived (depth-test losers too), each with its barycentrics, its
+// varyings under all three qualifiers, and the shading equation with the
+// values plugged in, beside the GL engine's value for the same pixel.
+#include "gui/panels/panels.h"
+
+namespace pl::gui {
+
+namespace {
+void colorSwatch(const char* id, const std::array<int, 4>& c) {
+    ImGui::ColorButton(id, ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f), ImGuiColorEditFlags_NoTooltip,
+                       ImVec2(ImGui::GetTextLineHeight() * 1.6f, ImGui::GetTextLineHeight()));
+}
+}  // namespace
+
+void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
+    if (!in.havePick || !in.view || !in.view->havePixel) {
+        ImGui::TextWrapped("Click a pixel in the scene view: every fragment that reached it is listed here, with "
+                           "the shading equation written out with its values.");
+        return;
+    }
+    const InspectorView& v = *in.view;
+    ImGui::Text("pixel (%d, %d) in GL window coordinates;", v.windowX, v.windowY);
+    ImGui::SameLine();
+    ImGui::Text("model");
+    ImGui::SameLine();
+    colorSwatch("##m", v.modelColor);
+    ImGui::SameLine();
+    ImGui::Text("(%d %d %d)", v.modelColor[0], v.modelColor[1], v.modelColor[2]);
+    if (v.haveGl) {
+        ImGui::SameLine();
+        ImGui::Text("  GL");
+        ImGui::SameLine();
+        colorSwatch("##g", v.glColor);
+        ImGui::SameLine();
+        ImGui::Text("(%d %d %d)  Δ (%d %d %d)", v.glColor[0], v.glColor[1], v.glColor[2], v.glColor[0] - v.modelColor[0],
+                    v.glColor[1] - v.modelColor[1], v.glColor[2] - v.modelColor[2]);
+    }
+    if (v.fragments.empty()) {
+        ImGui::TextWrapped("No fragment reached this pixel: it shows the clear colour.");
+        return;
+    }
+    ImGui::Text("%zu fragment(s) reached it, in arrival order:", v.fragments.size());
+    ImGui::SameLine();
+    ImGui::TextColored(roleColor("uniform", in.style), "uniform");
+    ImGui::SameLine();
+    ImGui::TextColored(roleColor("varying", in.style), "varying");
+    ImGui::SameLine();
+    ImGui::TextColored(roleColor("shader", in.style), "computed in the shader");
+    ImGui::SameLine();
+    ImGui::TextColored(roleColor("gl", in.style), "GL engine");
+
+    for (size_t k = 0; k < v.fragments.size(); ++k) {
+        const InspectorFragment& f = v.fragments[k];
+        char title[160];
+        std::snprintf(title, sizeof title, "fragment %d: primitive %u (mesh %u, triangle %u), depth test %s###frag%zu",
+                      f.order, f.primitive, f.mesh, f.triangle, f.depthTest.c_str(), k);
+        ImGui::SetNextItemOpen(int(k) == sel.fragmentAtPick, ImGuiCond_Always);
+        if (!ImGui::CollapsingHeader(title)) continue;
+        sel.fragmentAtPick = int(k);
+        std::string section;
+        bool open = false;
+        for (size_t i = 0; i <= f.rows.size(); ++i) {
+            if (i == f.rows.size() || f.rows[i].section != section) {
+                if (open) ImGui::EndTable();
+                open = false;
+                if (i == f.rows.size()) break;
+                section = f.rows[i].section;
+                ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%s", section.c_str());
+                open = ImGui::BeginTable(section.c_str(), 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                                                  ImGuiTableFlags_SizingStretchProp);
+                if (open) {
+                    ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch, 2.0f);
+                    ImGui::TableSetupColumn("kind", ImGuiTableColumnFlags_WidthStretch, 0.8f);
+                    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 2.6f);
+                    ImGui::TableSetupColumn("how", ImGuiTableColumnFlags_WidthStretch, 3.0f);
+                }
+            }
+            if (!open) continue;
+            const InspectorRow& r = f.rows[i];
+            ImGui::TableNextRow();
+            if (r.marked) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(40, 90, 40, 255));
+            ImGui::TableSetColumnIndex(0);
+            ImGui::TextColored(roleColor(r.role, in.style), "%s%s", r.label.c_str(), r.marked ? "  ✓" : "");
+            ImGui::TableSetColumnIndex(1);
+            ImGui::TextDisabled("%s", r.role.c_str());
+            ImGui::TableSetColumnIndex(2);
+            if (!r.values.empty()) ImGui::TextUnformatted(formatValues(r.values).c_str());
+            ImGui::TableSetColumnIndex(3);
+            if (!r.text.empty()) ImGui::TextWrapped("%s", r.text.c_str());
+        }
+    }
+    for (const std::string& n : v.notes) ImGui::TextDisabled("%s", n.c_str());
+}
+
+}  // namespace pl::gui

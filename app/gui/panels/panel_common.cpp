@@ -1,0 +1,96 @@
+#include "gui/panels/panels.h"
+
+#include <algorithm>
+
+namespace pl::gui {
+
+ImVec4 roleColor(const std::string& role, const PanelStyle& style) {
+    const bool hc = style.highContrast;
+    if (role == "uniform") return hc ? ImVec4(0.55f, 0.8f, 1.0f, 1) : ImVec4(0.45f, 0.7f, 1.0f, 1);
+    if (role == "varying") return hc ? ImVec4(0.5f, 1.0f, 0.5f, 1) : ImVec4(0.45f, 0.9f, 0.45f, 1);
+    if (role == "built-in") return ImVec4(0.8f, 0.7f, 1.0f, 1);
+    if (role == "gl") return ImVec4(1.0f, 0.6f, 0.3f, 1);
+    if (role == "result" || role == "test") return ImVec4(1.0f, 0.9f, 0.4f, 1);
+    return hc ? ImVec4(1, 1, 1, 1) : ImVec4(0.9f, 0.9f, 0.9f, 1);
+}
+
+ImagePlacement drawFrameImage(const GuiTexture& texture, int width, int height, ImVec2 size) {
+    ImagePlacement p;
+    p.topLeft = ImGui::GetCursorScreenPos();
+    p.size = size;
+    p.width = width;
+    p.height = height;
+    if (texture.valid()) {
+        // Frames keep row 0 at the bottom (GL order): flip with the texture coordinates.
+        ImGui::Image(texture.id(), size, ImVec2(0, 1), ImVec2(1, 0));
+    } else {
+        ImGui::Dummy(size);
+        ImGui::GetWindowDrawList()->AddRect(p.topLeft, ImVec2(p.topLeft.x + size.x, p.topLeft.y + size.y),
+                                            IM_COL32(120, 120, 120, 255));
+    }
+    return p;
+}
+
+std::optional<Pick> clickedPixel(const ImagePlacement& image) {
+    if (!ImGui::IsItemHovered() || !ImGui::IsMouseClicked(ImGuiMouseButton_Left)) return std::nullopt;
+    ImVec2 m = ImGui::GetMousePos();
+    float u = (m.x - image.topLeft.x) / image.size.x, v = (m.y - image.topLeft.y) / image.size.y;
+    int x = std::clamp(int(u * float(image.width)), 0, image.width - 1);
+    int yFromTop = std::clamp(int(v * float(image.height)), 0, image.height - 1);
+    return Pick{x, image.height - 1 - yFromTop};
+}
+
+void drawPickMarker(const ImagePlacement& image, const Pick& pick) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    ImVec2 a = image.toScreen(float(pick.x), float(pick.y + 1));
+    ImVec2 b = image.toScreen(float(pick.x + 1), float(pick.y));
+    ImVec2 c((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+    float r = std::max(6.0f, (b.x - a.x) * 2.0f);
+    dl->AddCircle(c, r, IM_COL32(0, 0, 0, 255), 0, 3.5f);
+    dl->AddCircle(c, r, IM_COL32(255, 60, 200, 255), 0, 2.0f);
+    dl->AddLine(ImVec2(c.x - r - 6, c.y), ImVec2(c.x - r + 2, c.y), IM_COL32(255, 60, 200, 255), 2.0f);
+    dl->AddLine(ImVec2(c.x + r - 2, c.y), ImVec2(c.x + r + 6, c.y), IM_COL32(255, 60, 200, 255), 2.0f);
+    dl->AddLine(ImVec2(c.x, c.y - r - 6), ImVec2(c.x, c.y - r + 2), IM_COL32(255, 60, 200, 255), 2.0f);
+    dl->AddLine(ImVec2(c.x, c.y + r - 2), ImVec2(c.x, c.y + r + 6), IM_COL32(255, 60, 200, 255), 2.0f);
+}
+
+const std::vector<Shortcut>& shortcuts() {
+    static const std::vector<Shortcut> list = {
+        {"→ / ←", "next / previous element (vertex k, primitive k, fragment k)"},
+        {"↑ / ↓", "next / previous stage"},
+        {"Home / End", "first step / last step (the finished frame)"},
+        {"Space", "play / pause the stepper"},
+        {"+ / −", "faster / slower"},
+        {"S", "start or stop stepping (records the whole frame)"},
+        {"1 2 3 4", "scene view: side by side, GL, model, difference"},
+        {"P", "presentation mode (large type, high contrast, fewer panels)"},
+        {"Esc", "clear the pick"},
+        {"F1 or ?", "this help"},
+        {"click", "pick a pixel in the scene view"},
+        {"drop a file", "load a .gltf / .glb"},
+    };
+    return list;
+}
+
+void drawHelpOverlay(bool* open, const PanelStyle&) {
+    if (!*open) return;
+    ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.95f);
+    if (ImGui::Begin("Keyboard shortcuts", open, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+            for (const Shortcut& s : shortcuts()) {
+                ImGui::TableNextRow();
+                ImGui::TableSetColumnIndex(0);
+                ImGui::TextColored(ImVec4(1, 0.85f, 0.3f, 1), "%s", s.keys);
+                ImGui::TableSetColumnIndex(1);
+                ImGui::TextUnformatted(s.what);
+            }
+            ImGui::EndTable();
+        }
+        ImGui::TextDisabled("F1 or ? closes this.");
+    }
+    ImGui::End();
+}
+
+}  // namespace pl::gui

@@ -1,0 +1,138 @@
+// The panels. Each draws what it is given — a const trace or frame, textures,
+// the current selection — and changes only the selection (or, for the
+// parameters panel, the scene and settings it is handed). None runs an engine
+// or computes pipeline math: values come from the trace or from core.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "compare/frame_compare.h"
+#include "gui/backend/gui_gl.h"
+#include "gui/inspector_view.h"
+#include "gui/session.h"
+#include "render_settings.h"
+#include "scene/scene.h"
+#include "trace/trace.h"
+#include "trace/trace_steps.h"
+
+namespace pl {
+struct Lesson;
+}
+
+namespace pl::gui {
+
+// Colours the panels share: roles of values, and the pick marker.
+struct PanelStyle {
+    bool highContrast = false;
+    float scale = 1.0f;  // 1 = 16 px type
+};
+ImVec4 roleColor(const std::string& role, const PanelStyle& style);
+
+// Where a Frame-sized image sits on screen, for picking and overlays.
+struct ImagePlacement {
+    ImVec2 topLeft{0, 0}, size{0, 0};
+    int width = 0, height = 0;  // the frame's size in pixels
+    // GL window coordinates (y up, pixel centres at +0.5) to the screen.
+    ImVec2 toScreen(float xWindow, float yWindow) const {
+        return ImVec2(topLeft.x + xWindow / float(width) * size.x, topLeft.y + (1.0f - yWindow / float(height)) * size.y);
+    }
+};
+// Draw a frame texture (row 0 at the bottom) at `size`; returns its placement.
+ImagePlacement drawFrameImage(const GuiTexture& texture, int width, int height, ImVec2 size);
+// The pixel under the mouse if the last image was clicked, in GL window coordinates.
+std::optional<Pick> clickedPixel(const ImagePlacement& image);
+void drawPickMarker(const ImagePlacement& image, const Pick& pick);
+
+// Scene view: GL and model side by side, one of them, or the difference.
+struct SceneViewInputs {
+    const GuiTexture* gl = nullptr;
+    const GuiTexture* model = nullptr;  // the partial frame while stepping
+    const GuiTexture* difference = nullptr;
+    int width = 0, height = 0;
+    const Trace* modelTrace = nullptr;  // overlays: the current vertex / primitive / fragment
+    const FrameComparison* comparison = nullptr;
+    std::string glUnavailable;          // why there is no GL image, if not
+    PanelStyle style;
+};
+void drawSceneViewPanel(const SceneViewInputs& in, Selection& selection);
+
+// Pipeline stepper: stages in order, element by element.
+struct StepperInputs {
+    const Trace* trace = nullptr;  // the model's trace; Frame granularity while stepping
+    bool haveFrameTrace = false;
+    PanelStyle style;
+};
+void drawStepperPanel(const StepperInputs& in, Selection& selection);
+
+// Vertex table: object → world → view → clip → NDC → window, with the matrices.
+struct VertexTableInputs {
+    const Trace* trace = nullptr;
+    std::vector<uint32_t> highlighted;  // vertex records to mark (current vertex, picked triangle)
+    int scrollTo = -1;
+    PanelStyle style;
+};
+void drawVertexTablePanel(const VertexTableInputs& in);
+
+// Rasterizer close-up around one pixel and one primitive.
+struct RasterInputs {
+    const Trace* trace = nullptr;
+    const Frame* frame = nullptr;           // the model's image, for context colours
+    std::optional<uint32_t> primitive;      // the primitive being looked at
+    std::optional<Pick> pixel;              // the pixel whose edge functions are shown
+    PanelStyle style;
+};
+void drawRasterPanel(const RasterInputs& in);
+
+// Fragment inspector: every fragment at the pick, the shading equation filled in.
+struct InspectorInputsUi {
+    const InspectorView* view = nullptr;
+    bool havePick = false;
+    PanelStyle style;
+};
+void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& selection);
+
+// Interpolation comparison: linear against perspective-correct.
+struct InterpolationInputs {
+    const InterpolationComparison* comparison = nullptr;
+    const GuiTexture* linear = nullptr;
+    const GuiTexture* perspective = nullptr;
+    const GuiTexture* heat = nullptr;
+    const std::array<QualifierRun, 3>* runs = nullptr;  // smooth, noperspective, flat at the pick
+    bool haveRuns = false;
+    std::optional<Pick> pick;
+    PanelStyle style;
+};
+void drawInterpolationPanel(const InterpolationInputs& in, Selection& selection);
+
+// Parameters: returns true when the scene or settings changed (both engines re-render).
+struct ParameterInputs {
+    Scene* scene = nullptr;
+    RenderSettings* settings = nullptr;
+    const Lesson* lesson = nullptr;
+    std::string* message = nullptr;  // where a rejected lesson value is explained
+    PanelStyle style;
+};
+bool drawParametersPanel(const ParameterInputs& in);
+
+// Lesson text (markdown-ish: headings, paragraphs, lists, equations kept as written).
+struct LessonInputs {
+    std::string title;
+    std::string markdown;
+    const std::vector<std::string>* sceneNotes = nullptr;
+    ImFont* headingFont = nullptr;
+    PanelStyle style;
+};
+void drawLessonPanel(const LessonInputs& in);
+
+// The keyboard shortcuts, as a help overlay.
+struct Shortcut {
+    const char* keys;
+    const char* what;
+};
+const std::vector<Shortcut>& shortcuts();
+void drawHelpOverlay(bool* open, const PanelStyle& style);
+
+}  // namespace pl::gui

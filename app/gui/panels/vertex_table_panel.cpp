@@ -1,0 +1,76 @@
+// Vertex table: each vertex through the spaces of the vertex stage —
+// object → world → view → clip → NDC → window — with the matrices that take it
+// from one to the next. Values are the trace's VertexRecords.
+#include "gui/panels/panels.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace pl::gui {
+
+namespace {
+void matrixText(const char* name, const glm::mat4& m) {
+    ImGui::BeginGroup();
+    ImGui::TextColored(ImVec4(0.45f, 0.7f, 1.0f, 1), "%s (uniform)", name);
+    for (int r = 0; r < 4; ++r)
+        ImGui::Text("%8.3f %8.3f %8.3f %8.3f", m[0][r], m[1][r], m[2][r], m[3][r]);  // GLM is column-major
+    ImGui::EndGroup();
+}
+}  // namespace
+
+void drawVertexTablePanel(const VertexTableInputs& in) {
+    if (!in.trace || in.trace->vertices.empty()) {
+        ImGui::TextWrapped("No vertices recorded: pick a pixel, or start stepping, to record the frame's vertices.");
+        return;
+    }
+    const Trace& t = *in.trace;
+    if (ImGui::CollapsingHeader("matrices", ImGuiTreeNodeFlags_DefaultOpen)) {
+        uint32_t mesh = 0;
+        if (!in.highlighted.empty() && in.highlighted[0] < t.vertices.size()) mesh = t.vertices[in.highlighted[0]].mesh;
+        if (mesh < t.worldFromObject.size()) matrixText("worldFromObject", t.worldFromObject[mesh]);
+        ImGui::SameLine(0, 24);
+        matrixText("viewFromWorld", t.viewFromWorld);
+        ImGui::SameLine(0, 24);
+        matrixText("clipFromView", t.clipFromView);
+        ImGui::Text("NDC = clip.xyz / clip.w;   window: x_w = (x_ndc + 1)·%d/2,  y_w = (y_ndc + 1)·%d/2,  "
+                    "z_w = (f − n)/2 · z_ndc + (n + f)/2 with n = %.2f, f = %.2f (§13.8)",
+                    t.width, t.height, t.settings.depthRangeNear, t.settings.depthRangeFar);
+    }
+    const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV |
+                                  ImGuiTableFlags_Resizable | ImGuiTableFlags_SizingFixedFit;
+    if (!ImGui::BeginTable("vertices", 7, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
+    ImGui::TableSetupScrollFreeze(0, 1);
+    const char* heads[] = {"#", "object", "world", "view", "clip", "NDC", "window"};
+    for (const char* h : heads) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    auto v3 = [](const glm::vec3& v) { ImGui::Text("%.3f %.3f %.3f", v.x, v.y, v.z); };
+    auto marked = [&](size_t i) { return std::find(in.highlighted.begin(), in.highlighted.end(), uint32_t(i)) != in.highlighted.end(); };
+    // The highlighted vertices first, then the rest in order (clipped to what is visible).
+    std::vector<uint32_t> order(in.highlighted.begin(), in.highlighted.end());
+    ImGuiListClipper clipper;
+    const int rest = int(t.vertices.size());
+    clipper.Begin(int(order.size()) + rest);
+    while (clipper.Step()) {
+        for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+            size_t i = row < int(order.size()) ? order[size_t(row)] : size_t(row - int(order.size()));
+            if (i >= t.vertices.size()) continue;
+            const VertexRecord& v = t.vertices[i];
+            ImGui::TableNextRow();
+            if (row < int(order.size()) || marked(i))
+                ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(120, 90, 10, 200));
+            ImGui::TableSetColumnIndex(0);
+            ImGui::Text("%zu%s", i, row < int(order.size()) ? " ◀" : "");
+            ImGui::TableSetColumnIndex(1); v3(v.posObject);
+            ImGui::TableSetColumnIndex(2); v3(v.posWorld);
+            ImGui::TableSetColumnIndex(3); v3(v.posView);
+            ImGui::TableSetColumnIndex(4); ImGui::Text("%.3f %.3f %.3f %.3f", v.posClip.x, v.posClip.y, v.posClip.z, v.posClip.w);
+            ImGui::TableSetColumnIndex(5);
+            if (v.posClip.w > 0.0f) v3(v.posNdc); else ImGui::TextDisabled("w ≤ 0: behind the eye");
+            ImGui::TableSetColumnIndex(6);
+            if (v.posClip.w > 0.0f) v3(v.posWindow); else ImGui::TextDisabled("—");
+        }
+    }
+    ImGui::EndTable();
+}
+
+}  // namespace pl::gui

@@ -1,0 +1,141 @@
+// The front end's state: what is drawn (scene + settings), what is selected
+// (pick, step), and what the engines returned for them. The engines run here,
+// and only when an input changed; panels read the results as const values.
+//
+// What the model records follows what is on screen: the whole frame when the
+// stepper is stepping, one pixel (the pick) otherwise, nothing without a pick.
+#pragma once
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compare/frame_compare.h"
+#include "engine.h"
+#include "render_settings.h"
+#include "scene/scene.h"
+#include "trace/trace_steps.h"
+#include "util/error.h"
+
+namespace pl {
+class GlEngine;
+struct Lesson;
+}
+
+namespace pl::gui {
+
+// A picked pixel in GL window coordinates (origin bottom-left).
+struct Pick {
+    int x = 0, y = 0;
+    bool operator==(const Pick& o) const { return x == o.x && y == o.y; }
+    bool operator!=(const Pick& o) const { return !(*this == o); }
+};
+
+enum class SceneView : int { SideBySide, Gl, Model, Difference };
+
+// What the user has selected. Panels change it; Session::update reacts.
+struct Selection {
+    std::optional<Pick> pick;
+    bool stepping = false;   // the stepper is walking a recorded frame
+    Step step;
+    bool playing = false;
+    float stepsPerSecond = 60.0f;
+    int fragmentAtPick = 0;  // which of the fragments at the pick the close-ups follow
+    SceneView view = SceneView::SideBySide;
+};
+
+// The picked pixel's fragments with every varying under one qualifier.
+struct QualifierRun {
+    Qualifier qualifier = Qualifier::Smooth;
+    Trace trace;  // Pixel granularity at the pick
+};
+
+// Linear (noperspective) against perspective-correct (smooth) for the whole frame.
+struct InterpolationComparison {
+    Frame linear, perspective;
+    std::vector<uint8_t> heatRgba8;  // row 0 at the bottom; colour scale heatColor()
+    std::vector<uint8_t> stepsDiff;  // per pixel max channel |Δ| in 1/255 steps
+    int maxSteps = 0;
+    double meanSteps = 0.0;          // over pixels either covered
+    uint64_t pixelsDiffering = 0;
+};
+// The heat map's colour for a difference of `steps` colour steps, saturating at `scaleMax`.
+std::array<uint8_t, 4> heatColor(int steps, int scaleMax);
+
+struct Timings {
+    double modelMs = 0, glMs = 0, qualifierMs = 0, interpolationMs = 0;
+};
+
+class Session {
+public:
+    // gl may be null (no GL engine: the GL side shows the reason).
+    Session(std::unique_ptr<GlEngine> gl, std::string glError);
+    ~Session();
+
+    // Inputs. Each marks what it invalidates.
+    void setScene(Scene scene, RenderSettings settings, std::string label);
+    // Load a .gltf/.glb (or builtin id); on failure the old scene stays and the
+    // loader's message is returned.
+    Status loadSceneFile(const std::string& path);
+    Scene& editScene() { inputsChanged_ = true; return scene_; }
+    RenderSettings& editSettings() { inputsChanged_ = true; return settings_; }
+    void markInputsChanged() { inputsChanged_ = true; }
+    void setLesson(std::shared_ptr<const Lesson> lesson) { lesson_ = std::move(lesson); }
+    // Whether the interpolation comparison is on screen (it costs two renders).
+    void setWantInterpolation(bool want) { wantInterpolation_ = want; }
+
+    // Re-run what the inputs and selection invalidated. Returns true if anything ran.
+    bool update(Selection& selection);
+
+    const Scene& scene() const { return scene_; }
+    const RenderSettings& settings() const { return settings_; }
+    const std::string& label() const { return label_; }
+    const Lesson* lesson() const { return lesson_.get(); }
+    const RenderResult& model() const { return model_; }
+    const RenderResult* gl() const { return gl_ ? &glResult_ : nullptr; }
+    const std::string& glError() const { return glError_; }
+    const std::string& error() const { return error_; }  // the last render error, if any
+    const FrameComparison& difference() const { return difference_; }
+    const std::array<QualifierRun, 3>& qualifierRuns() const { return qualifierRuns_; }
+    bool haveQualifierRuns() const { return haveQualifierRuns_; }
+    const InterpolationComparison* interpolation() const {
+        return haveInterpolation_ ? &interpolation_ : nullptr;
+    }
+    bool modelHasFrameTrace() const { return model_.trace.request.granularity == Granularity::Frame; }
+    const Timings& timings() const { return timings_; }
+    // Bumped whenever a frame image changed (textures re-upload on change).
+    uint64_t generation() const { return generation_; }
+    std::string glRenderer() const;
+
+    // Release the GL engine while its context is still current (before the window
+    // or the OSMesa context goes).
+    void releaseGl();
+
+private:
+    std::unique_ptr<GlEngine> gl_;
+    std::string glError_;
+    std::shared_ptr<const Lesson> lesson_;
+    Scene scene_;
+    RenderSettings settings_;
+    std::string label_;
+    bool inputsChanged_ = true;
+    bool wantInterpolation_ = false;
+
+    // What the current results were computed for.
+    std::optional<Pick> renderedPick_;
+    bool renderedStepping_ = false;
+    bool haveRender_ = false;
+    bool haveQualifierRuns_ = false, haveInterpolation_ = false;
+
+    RenderResult model_, glResult_;
+    FrameComparison difference_;
+    std::array<QualifierRun, 3> qualifierRuns_;
+    InterpolationComparison interpolation_;
+    std::string error_;
+    Timings timings_;
+    uint64_t generation_ = 0;
+};
+
+}  // namespace pl::gui
