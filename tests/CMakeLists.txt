@@ -43,3 +43,22 @@ gtest_discover_tests(test_agreement PROPERTIES LABELS gl)
 # The command line, run as a user would.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:pipelens>)
 set_tests_properties(cli PROPERTIES LABELS cli)
+
+# Lessons: loading and validation (tests/data/lessons/bad), parameters, checks and
+# equations; and every lesson in lessons/ held model against GL (GL parts skip
+# without an OSMesa context).
+add_executable(test_lesson
+  lesson_load_test.cpp
+  lesson_lessons_test.cpp
+)
+target_link_libraries(test_lesson PRIVATE pipelens_lesson_check pipelens_gl pipelens_model GTest::gtest_main)
+target_compile_definitions(test_lesson PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_lesson PROPERTIES LABELS lesson DISCOVERY_TIMEOUT 60)
+
+# The speed/accuracy study (core/study): references, methods, readout, charts.
+add_executable(test_study
+  study_reference_test.cpp
+  study_method_test.cpp
+)
+target_link_libraries(test_study PRIVATE pipelens_study GTest::gtest_main)
+gtest_discover_tests(test_study PROPERTIES LABELS study)

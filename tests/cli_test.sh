@@ -71,5 +71,24 @@ contains "malformed gltf named" "bad.gltf"
 check "unknown option" 2 "$bin" render sphere --frobnicate 1
 check "unknown command" 2 "$bin" frobnicate
 
+# Lessons: listed by id beside the scenes, checked one at a time, usable as a SCENE.
+check "list lessons" 0 "$bin" list
+contains "list has lesson 05 first on its line" "^05-point-lights	lesson	"
+contains "list has lesson 01" "^01-vertex-shader	lesson"
+check "check lesson" 0 "$bin" check 05-point-lights
+contains "check says OK" "^OK 05-point-lights"
+check "check unknown lesson" 1 "$bin" check 99-nothing
+contains "check unknown names it" "99-nothing"
+badlesson="$(dirname "$0")/data/lessons/bad/light_intensity_negative"
+check "check bad lesson" 1 "$bin" check "$badlesson"
+contains "check bad names file and field" "lesson.json: lights\[1\].intensity: must be a number ≥ 0"
+check "lesson as scene" 0 "$bin" inspect 05-point-lights --engine model --json --out "$tmp/l.json"
+python3 - "$tmp/l.json" <<'PY' && echo "ok   lesson pick is the default pixel" || { echo "FAIL lesson pick"; fails=$((fails+1)); }
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["pixel"] == [380, 200], j["pixel"]
+PY
+check "lesson with flags on top" 0 "$bin" render 09-perspective-correct --interpolation noperspective --size 160x120 --engine model --out "$tmp/p.png"
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

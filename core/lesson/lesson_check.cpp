@@ -108,7 +108,7 @@ Expected<std::vector<double>> measureQuantity(const std::string& quantity, const
         auto r = renderModel(scene, settings, TraceRequest::off());
         if (!r) return r.error();
         const Trace::Counts& c = r->trace.counts;
-        if (q.field == "covered" || q.field == "meanLuminance") {
+        if (q.field == "covered" || q.field == "meanLuminance" || q.field == "overdraw") {
             uint64_t covered = 0;
             double luminance = 0.0;
             for (size_t i = 0; i < r->frame.coverage.size(); ++i) {
@@ -119,6 +119,8 @@ Expected<std::vector<double>> measureQuantity(const std::string& quantity, const
                 luminance += (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / 255.0;
             }
             if (q.field == "covered") return std::vector<double>{double(covered)};
+            // Fragments shaded beyond one per covered pixel (0 for a flat mesh drawn once).
+            if (q.field == "overdraw") return std::vector<double>{double(c.fragmentsShaded) - double(covered)};
             return std::vector<double>{covered ? luminance / double(covered) : 0.0};
         }
         double v = q.field == "trianglesSubmitted"    ? double(c.trianglesSubmitted)

@@ -27,7 +27,7 @@ const FieldInfo kFragmentFields[] = {{"color", 4}, {"albedo", 3}, {"normal", 3},
                                      {"baryScreen", 3}, {"baryPerspective", 3}};
 const char* const kPixelFields[] = {"fragments", "covered"};
 const char* const kFrameFields[] = {"covered", "trianglesSubmitted", "trianglesRasterized", "clippedAway",
-                                    "zeroArea", "culled", "fragmentsShaded", "fragmentsPassedDepth", "meanLuminance"};
+                                    "zeroArea", "culled", "fragmentsShaded", "fragmentsPassedDepth", "meanLuminance", "overdraw"};
 const char* const kDifferenceFields[] = {"max", "mean", "pixels"};
 const char* const kStats[] = {"min", "max", "mean", "range"};
 const char* const kVaryings[] = {"posWorld", "normalWorld", "color", "uv", "shadedColor"};
@@ -35,7 +35,7 @@ const int kVaryingSizes[] = {3, 3, 4, 2, 3};
 
 const char* kQuantityHint =
     "fragment.<field>[.x|.y|.z|.w], pixel.fragments|covered, frame.covered|trianglesRasterized|culled|zeroArea|"
-    "clippedAway|fragmentsShaded|meanLuminance, frame.min|max|mean|range:<fragment field>, "
+    "clippedAway|fragmentsShaded|overdraw|meanLuminance, frame.min|max|mean|range:<fragment field>, "
     "difference.max|mean|pixels, light[i].covered (lessons/README.md)";
 
 // "light[3]." → 3 and the rest; −1 when the text does not start so.
@@ -140,6 +140,9 @@ Expected<QuantitySpec> parseQuantity(const std::string& q) {
         std::string f = q.substr(6);
         size_t colon = f.find(':');
         if (colon != std::string::npos) {
+            // Needs full fragment records over the whole frame, which the model
+            // engine's Frame traces no longer carry (summaries only, issue 5).
+            return Error{q, "frame statistics of fragment fields are not available", "measure at a pixel: fragment.<field> with \"pixel\": [x, y]"};
             spec.scope = QuantitySpec::Scope::FrameStat;
             spec.stat = f.substr(0, colon);
             if (!among(spec.stat, kStats)) return bad();
