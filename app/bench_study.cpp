@@ -135,7 +135,10 @@ int runBenchStudy(const Options& o) {
 
     if (o.budget) {
         std::printf("\nbudget %g (texels of 256 for checker-plane, 1/255 steps for sphere):\n", *o.budget);
-        for (const std::string& scene : scenes) {
+        std::vector<std::string> budgetScenes;
+        for (const StudyResult& r : studies)
+            if (r.study == mainStudyOf(r.scene)) budgetScenes.push_back(r.scene);
+        for (const std::string& scene : budgetScenes) {
             BudgetChoice c = cheapestWithin(studies, scene, *o.budget);
             if (c.choice)
                 std::printf("  %-14s %-20s %.2f ms, %s %.4g\n", scene.c_str(), c.choice->method.name.c_str(),

@@ -21,6 +21,23 @@ namespace {
 constexpr double kTexelsPerUv = 256.0;  // the 256-texel texture the uv error is counted in
 const char* kPlane = "checker-plane";
 const char* kSphere = "sphere";
+// The checker-plane with the camera rolled 30° about its view axis. Unrolled,
+// every row of the frame is a line of constant depth on the floor, 1/w is
+// constant along it and span subdivision is exact (Doom's floors); rolled, depth
+// changes along the rows and the spans show their error.
+const char* kPlaneRolled = "checker-plane-rolled";
+constexpr double kRollDegrees = 30.0;
+
+bool isPlane(const std::string& id) { return id == kPlane || id == kPlaneRolled; }
+
+void rollCamera(Camera& camera, double degrees) {
+    glm::dvec3 f = glm::normalize(glm::dvec3(camera.targetWorld) - glm::dvec3(camera.eyeWorld));
+    glm::dvec3 up(camera.upWorld);
+    glm::dvec3 s = glm::normalize(glm::cross(f, up));
+    glm::dvec3 u = glm::cross(s, f);
+    double a = degrees * 3.14159265358979323846 / 180.0;
+    camera.upWorld = glm::vec3(std::cos(a) * u + std::sin(a) * s);
+}
 
 Method modelMethod(const std::string& name, RenderSettings s, int segments = 0) {
     return Method{name, "model", s, segments};
@@ -114,8 +131,9 @@ Expected<RenderResult> renderWith(const Method& m, const Scene& scene, const Stu
 }
 
 Expected<Scene> sceneFor(const std::string& id, int segments) {
-    auto scene = loadScene(id);
+    auto scene = loadScene(id == kPlaneRolled ? std::string(kPlane) : id);
     if (!scene) return scene.error();
+    if (id == kPlaneRolled) rollCamera(scene->camera, kRollDegrees);
     if (segments > 0) return withSphereSegments(*scene, segments);
     return std::move(*scene);
 }
@@ -129,7 +147,7 @@ Expected<StudyResult> measure(const std::string& study, const std::string& scene
     r.study = study;
     r.scene = sceneId;
     r.peer = peer;
-    const bool plane = sceneId == kPlane;
+    const bool plane = isPlane(sceneId);
     r.errorName = primary == Primary::Silhouette ? "silhouette difference (pixels)"
                   : plane                        ? "max uv error (texels of 256)"
                                                  : "max colour error (1/255)";
@@ -189,7 +207,7 @@ Method glMethod(const std::string& name, RenderSettings s, int segments = 0) { r
 
 std::vector<std::string> studyScenes() { return {kPlane, kSphere}; }
 bool hasReference(const std::string& id) { return id == kPlane || id == kSphere; }
-std::string mainStudyOf(const std::string& id) { return id == kPlane ? "interpolation" : "shading"; }
+std::string mainStudyOf(const std::string& id) { return isPlane(id) ? "interpolation" : "shading"; }
 
 Timing timeRuns(int runs, const std::function<void()>& render) {
     using Clock = std::chrono::steady_clock;
@@ -258,6 +276,7 @@ Expected<std::vector<StudyResult>> runStudies(const std::string& sceneId, const 
                                          })));
         interp.push_back(glMethod("gl", base));
         if (Status s = add(measure("interpolation", kPlane, interp, "perspective", kMax, o)); !s) return *s.error;
+        if (Status s = add(measure("interpolation", kPlaneRolled, interp, "perspective", kMax, o)); !s) return *s.error;
 
         std::vector<Method> prec{modelMethod("double", base), modelMethod("float", with(precisionFloat)),
                                  modelMethod("span-16-float", with([](RenderSettings& s) {
@@ -318,7 +337,8 @@ Expected<std::vector<SweepResult>> runSweeps(const std::string& sceneId, const S
         auto scene = loadScene(kPlane);
         if (!scene) return scene.error();
         // Affine at grazing angles: the eye 4.9 from the target, at an elevation θ above the plane.
-        SweepResult grazing{"grazing", kPlane, "camera elevation (degrees)", "max uv error (texels of 256)", false, {}, {}};
+        SweepResult grazing{"grazing", kPlaneRolled, "camera elevation (degrees)", "max uv error (texels of 256)", false, {}, {}};
+        grazing.notes.push_back("camera rolled 30 degrees, so that depth varies along the rows");
         struct M { const char* name; InterpolationMethod m; int n; };
         for (M m : {M{"perspective", InterpolationMethod::PerspectiveCorrect, 1}, M{"span-4", InterpolationMethod::SpanSubdivided, 4},
                     M{"span-16", InterpolationMethod::SpanSubdivided, 16}, M{"affine", InterpolationMethod::Affine, 1}}) {
@@ -327,6 +347,8 @@ Expected<std::vector<SweepResult>> runSweeps(const std::string& sceneId, const S
                 Scene s = *scene;
                 double th = deg * 3.14159265358979 / 180.0;
                 s.camera.eyeWorld = s.camera.targetWorld + glm::vec3(0.0f, float(4.9 * std::sin(th)), float(4.9 * std::cos(th)));
+                s.camera.upWorld = glm::vec3(0.0f, 1.0f, 0.0f);
+                rollCamera(s.camera, kRollDegrees);
                 RenderSettings rs = base;
                 rs.interpolation = m.m;
                 rs.spanLength = m.n;
