@@ -136,3 +136,17 @@ TEST(ClipStage, FanKeepsTheProvokingCornerInPlace) {
     EXPECT_EQ(fanTriangle(1, ProvokingVertex::Last), (std::array<int, 3>{2, 3, 0}));
     EXPECT_EQ(fanTriangle(1, ProvokingVertex::First), (std::array<int, 3>{0, 2, 3}));
 }
+
+TEST(ClipStage, NoperspectiveOnAnEdgeAlongAClipPlaneStaysFinite) {
+    // A triangle far wider than the view: the right plane makes two new vertices
+    // with x/w = 1, and the top plane then cuts the edge between them, whose
+    // screen x does not change. t must come from y there (a 0/0 in x would be NaN).
+    RenderSettings settings;
+    settings.setAllQualifiers(Qualifier::NoPerspective);
+    auto tri = triangle({-0.5f, -0.5f, 0, 1}, {6, -0.5f, 0, 2}, {6, 12, 0, 2});
+    ClippedPolygon poly;
+    ASSERT_EQ(clipTriangle(tri, settings, poly), ClipOutcome::Clipped);
+    ASSERT_GE(poly.count, 3);
+    for (int i = 0; i < poly.count; ++i)
+        for (float value : poly.v[i].varyings) EXPECT_TRUE(std::isfinite(value)) << "vertex " << i;
+}

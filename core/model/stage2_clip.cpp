@@ -33,13 +33,17 @@ ClippedVertex interpolate(float t, const ClippedVertex& out, const ClippedVertex
     dst.sourceVertex = -1;
 
     // §13.7.1: noperspective outputs must be linear in window space, so their t
-    // is measured along the projected segment (in x, or y if x does not change).
+    // is measured along the projected segment: in x, or in y if x does not change
+    // on screen. (Mesa 22.3's clipper only asks whether clip-space x changes; on
+    // an edge lying along an x clip plane both ends have x/w = ±1, its divide is
+    // 0/0 and the varying becomes NaN. The model takes y there, as the spec asks.)
     float tScreen = t;
     for (int k = 0; k < 2; ++k) {
         if (in.posClip[k] != out.posClip[k]) {
             float inCoord = in.posClip[k] / in.posClip.w;
             float outCoord = out.posClip[k] / out.posClip.w;
             float dstCoord = dst.posClip[k] / dst.posClip.w;
+            if (inCoord == outCoord) continue;
             tScreen = (dstCoord - outCoord) / (inCoord - outCoord);
             break;
         }
