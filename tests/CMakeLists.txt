@@ -62,3 +62,11 @@ add_executable(test_study
 )
 target_link_libraries(test_study PRIVATE pipelens_study GTest::gtest_main)
 gtest_discover_tests(test_study PROPERTIES LABELS study)
+
+# Stability sweeps (issue 5): degenerate and extreme inputs, fixed seeds, bounded counts.
+add_executable(test_stability
+  stability_geometry_test.cpp
+  stability_shading_test.cpp
+)
+target_link_libraries(test_stability PRIVATE pipelens_study GTest::gtest_main)
+gtest_discover_tests(test_stability PROPERTIES LABELS stability)
