@@ -63,6 +63,15 @@ add_executable(test_study
 target_link_libraries(test_study PRIVATE pipelens_study GTest::gtest_main)
 gtest_discover_tests(test_study PROPERTIES LABELS study)
 
+# The front end's core and view models: the stepper's steps, partial frames and
+# edge tests (trace_steps), the fragment inspector's rows. Context-free.
+add_executable(test_gui
+  trace_steps_test.cpp
+  gui_inspector_test.cpp
+)
+target_link_libraries(test_gui PRIVATE pipelens_gui pipelens_model pipelens_scene GTest::gtest_main)
+gtest_discover_tests(test_gui PROPERTIES LABELS gui)
+
 # Stability sweeps (issue 5): degenerate and extreme inputs, fixed seeds, bounded counts.
 add_executable(test_stability
   stability_geometry_test.cpp

@@ -90,5 +90,46 @@ assert j["pixel"] == [380, 200], j["pixel"]
 PY
 check "lesson with flags on top" 0 "$bin" render 09-perspective-correct --interpolation noperspective --size 160x120 --engine model --out "$tmp/p.png"
 
+# The front end. No display: one line, a pointer to the headless commands, non-zero exit.
+check "gui without a display" 1 env -u DISPLAY -u WAYLAND_DISPLAY "$bin" gui sphere
+contains "gui says there is no display" "no display"
+contains "gui points to the headless commands" "pipelens render"
+check "no command without a display runs the tour" 0 env -u DISPLAY -u WAYLAND_DISPLAY "$bin" --out "$tmp/tour" --size 160x120
+contains "the tour says there is no display" "no display"
+# Headless: the UI through OSMesa to a PNG, and the inspector's contents as JSON,
+# whose numbers must be the trace's (as `inspect --json` prints them).
+check "gui screenshot" 0 "$bin" gui sphere --pick 380,200 --stage fragment --screenshot "$tmp/gui.png" --dump-inspector "$tmp/gui.json"
+check "inspect for the gui pick" 0 "$bin" inspect sphere --pixel 380,200 --engine both --json --out "$tmp/gi.json"
+check "inspect noperspective for the gui pick" 0 "$bin" inspect sphere --pixel 380,200 --engine model --interpolation noperspective --json --out "$tmp/gn.json"
+python3 - "$tmp/gui.png" "$tmp/gui.json" "$tmp/gi.json" "$tmp/gn.json" <<'PY' && echo "ok   gui inspector dump equals the trace" || { echo "FAIL gui inspector dump"; fails=$((fails+1)); }
+import json, re, struct, sys
+png = open(sys.argv[1], "rb").read()
+assert png[:8] == b"\x89PNG\r\n\x1a\n"
+w, h = struct.unpack(">II", png[16:24])
+assert (w, h) == (1280, 720), (w, h)
+dump, both, linear = (json.load(open(p)) for p in sys.argv[2:5])
+assert dump["pixel"] == [380, 200] and dump["step"]["stage"] == "fragment", dump.get("step")
+assert dump["model_color"][:3] == both["model"]["color"][:3]
+assert dump["gl_color"][:3] == both["gl"]["color"][:3]
+def at(obj, path):
+    for part in re.findall(r"[^.\[\]]+|\[\d+\]", path):
+        obj = obj[int(part[1:-1])] if part.startswith("[") else obj[part]
+    return obj if isinstance(obj, list) else [obj]
+assert len(dump["fragments"]) == len(both["model"]["fragments"]) > 0
+checked = 0
+for k, frag in enumerate(dump["fragments"]):
+    for row in frag["rows"]:
+        key = row.get("key")
+        if not key: continue
+        if key.startswith("gl."): src, key = both["gl"]["fragments"][k], key[3:]
+        elif key.startswith("under.noperspective."): src, key = linear["fragments"][k], key[len("under.noperspective."):]
+        elif key.startswith("under."): continue
+        else: src = both["model"]["fragments"][k]
+        want = at(src, key)
+        assert [float(v) for v in want] == [float(v) for v in row["values"]], (key, want, row["values"])
+        checked += 1
+assert checked > 40, checked
+PY
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -61,6 +61,7 @@ std::optional<Tab> parseTab(const std::string& t) {
 
 GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     : session_(session), fonts_(std::move(fonts)), start_(std::move(start)) {
+    if (start_.lesson) session_.setLesson(start_.lesson);
     presentation_ = start_.presentation;
     scale_ = start_.scale;
     if (start_.tab) tab_ = *start_.tab;

@@ -28,6 +28,7 @@ struct GuiStart {
     bool presentation = false;
     float scale = 1.0f;
     std::string lessonTitle, lessonText;           // shown in the lesson panel
+    std::shared_ptr<const Lesson> lesson;          // its parameters, when a lesson is open
 };
 
 struct FrameTimes {

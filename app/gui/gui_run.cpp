@@ -20,6 +20,7 @@
 #include "gui/backend/osmesa_surface.h"
 #include "gui/gui_app.h"
 #include "gui/gui_window.h"
+#include "lesson/lesson.h"
 #include "model/model_engine.h"
 #include "util/png.h"
 
@@ -112,7 +113,17 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
     if (!parsed) return parsed.error();
     o.cli = *parsed;
     if (o.cli.positional.size() > 1) return Error{o.cli.positional[1], "unexpected argument", "give one lesson or scene"};
-    o.scene = o.cli.positional.empty() ? kDefaultScene : o.cli.positional[0];
+    if (!o.cli.positional.empty()) {
+        o.scene = o.cli.positional[0];
+    } else {
+        // The default: the first lesson that loads, else the sphere.
+        o.scene = kDefaultScene;
+        for (const LessonInfo& l : listLessons(lessonDir()))
+            if (loadLesson(l.id, lessonDir())) {
+                o.scene = l.id;
+                break;
+            }
+    }
     return o;
 }
 
@@ -263,6 +274,12 @@ int runGui(const std::vector<std::string>& args) {
     if (!resolved) return fail(resolved.error().message());
     if (Status s = validateSettings(resolved->settings); !s) return fail(s.error->message());
     if (!o.start.pickImage && resolved->pick) o.start.pickImage = resolved->pick;
+    if (auto lesson = loadLesson(o.scene, lessonDir())) {
+        o.start.lessonTitle = lesson->title;
+        o.start.lessonText = lesson->textMarkdown;
+        if (!o.start.tab) o.start.tab = Tab::Lesson;
+        o.start.lesson = std::make_shared<const Lesson>(std::move(*lesson));
+    }
     if (o.start.pickImage) {
         auto [x, y] = *o.start.pickImage;
         if (x < 0 || y < 0 || x >= resolved->settings.width || y >= resolved->settings.height)
