@@ -91,6 +91,11 @@ ErrorStats sphereError(const Frame& frame, const ReferenceImage& ref) {
     for (int y = 0; y < ref.height; ++y)
         for (int x = 0; x < ref.width; ++x) {
             if (!frame.coverage[size_t(y) * ref.width + x] || !ref.coveredAt(x, y)) continue;
+            // Colour only inside the silhouette: a pixel next to the reference's edge is the
+            // silhouette metric's business (there the polygon and the sphere are different points).
+            bool interior = x > 0 && y > 0 && x + 1 < ref.width && y + 1 < ref.height && ref.coveredAt(x - 1, y) &&
+                            ref.coveredAt(x + 1, y) && ref.coveredAt(x, y - 1) && ref.coveredAt(x, y + 1);
+            if (!interior) continue;
             const uint8_t* px = frame.pixel(x, y);
             double worst = 0;
             for (int c = 0; c < 3; ++c) {
@@ -150,7 +155,7 @@ Expected<StudyResult> measure(const std::string& study, const std::string& scene
     const bool plane = isPlane(sceneId);
     r.errorName = primary == Primary::Silhouette ? "silhouette difference (pixels)"
                   : plane                        ? "max uv error (texels of 256)"
-                                                 : "max colour error (1/255)";
+                                                 : "max colour error inside the silhouette (1/255)";
     if (!o.gl) r.notes.push_back("no GL engine: the GL point is missing");
     for (const Method& m : methods) {
         if (m.engine == "gl" && !o.gl) continue;

@@ -12,7 +12,10 @@
 // Errors: plane — |uv − uv_exact| in texels of a 256-texel texture over uv 0..1
 // (1 texel = 1/256 uv = 1/32 of a checker square); sphere — the largest channel
 // |rgba8 − 255·clamp(L_exact)| in 1/255 steps (the unorm rounding alone gives
-// up to 0.5); silhouette — pixels covered by exactly one of frame and reference.
+// up to 0.5) over pixels whose four neighbours the reference also covers;
+// silhouette — pixels covered by exactly one of frame and reference. The plane is
+// also studied with the camera rolled 30° ("checker-plane-rolled"): unrolled,
+// each row is a line of constant depth on the floor and spans are exact.
 #pragma once
 #include <cstdint>
 #include <functional>
