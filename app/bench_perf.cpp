@@ -1,13 +1,131 @@
-// Placeholder for `pipelens bench --perf` (issue 6, the lead replaces this file).
-#include <iostream>
-
+// pipelens bench --perf (issue 6): the model engine's frame time against the GL
+// engine's (llvmpipe), in one process, as ratios; recording off, one pixel, whole frame.
 #include "bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "cli_scenes.h"
+#include "data_paths.h"
+#include "gl/gl_engine.h"
+#include "lesson/lesson.h"
+#include "model/model_engine.h"
+#include "model/parallel.h"
+#include "scene/builtin_scenes.h"
+#include "trace/trace.h"
 
 namespace pl::cli {
 
-int runBenchPerf(const Options&) {
-    std::cerr << "pipelens bench --perf: not built yet\n";
-    return 3;
+namespace {
+
+struct Timing {
+    double median = 0, min = 0, max = 0;  // milliseconds
+};
+
+// One warm-up, then `runs` timed runs of the whole frame (readback included for GL).
+template <class Render>
+Timing timeFrames(int runs, Render&& render) {
+    render();
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) {
+        auto start = std::chrono::steady_clock::now();
+        render();
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    return {ms[ms.size() / 2], ms.front(), ms.back()};
+}
+
+std::vector<std::string> sceneIds(const Options& o) {
+    if (!o.positional.empty() && o.positional[0] != "all") return o.positional;
+    std::vector<std::string> ids;
+    for (const BuiltinSceneInfo& s : builtinScenes()) ids.push_back(s.id);
+    for (const LessonInfo& l : listLessons(lessonDir())) ids.push_back(l.id);
+    return ids;
+}
+
+}  // namespace
+
+int runBenchPerf(const Options& given) {
+    Options o = given;
+    // The issue's yardstick is 1280×720 unless a size is given.
+    bool sizeGiven = false;
+    for (const auto& f : o.methodFlags) sizeGiven |= f.first == "--size";
+    const int runs = o.runs > 0 ? o.runs : 7;
+    auto glMade = GlEngine::createHeadless(shaderDir());
+    if (!glMade) {
+        std::cerr << "pipelens: " << glMade.error().message() << "\n";
+        return 1;
+    }
+    std::unique_ptr<GlEngine> gl = std::move(*glMade);
+
+    std::string csv =
+        "scene,triangles,width,height,threads,fragments,gl_median_ms,gl_min_ms,gl_max_ms,model_median_ms,model_min_ms,"
+        "model_max_ms,model_over_gl,pixel_median_ms,pixel_over_off,frame_median_ms,frame_over_off,"
+        "frame_bytes_per_fragment\n";
+    std::printf("%-26s %7s %9s %9s %7s %9s %7s %9s %7s\n", "scene", "tris", "gl ms", "model ms", "m/gl", "pixel ms",
+                "px/off", "frame ms", "fr/off");
+    for (const std::string& id : sceneIds(o)) {
+        auto resolved = resolveScene(id, o);
+        if (!resolved) {
+            std::cerr << "pipelens: " << resolved.error().message() << "\n";
+            return 1;
+        }
+        RenderSettings settings = resolved->settings;
+        if (!sizeGiven) {
+            settings.width = 1280;
+            settings.height = 720;
+        }
+        const Scene& scene = resolved->scene;
+        const int px = settings.width / 2, py = settings.height / 2;
+        size_t fragments = 0;
+        bool failed = false;
+        auto model = [&](const TraceRequest& request) {
+            return timeFrames(runs, [&] {
+                auto r = renderModel(scene, settings, request);
+                if (!r) failed = true;
+                else if (request.wantsFrame()) fragments = r->trace.frameFragments.size();
+            });
+        };
+        Timing glTime = timeFrames(runs, [&] {
+            if (!gl->render(scene, settings, TraceRequest::off())) failed = true;
+        });
+        Timing off = model(TraceRequest::off());
+        Timing pixel = model(TraceRequest::pixel(px, py));
+        Timing frame = model(TraceRequest::frame(px, py));
+        if (failed) {
+            std::cerr << "pipelens: " << id << ": a render failed\n";
+            return 1;
+        }
+        const double bytes = sizeof(FragmentSummary);
+        char row[512];
+        std::snprintf(row, sizeof row, "%s,%zu,%d,%d,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.0f\n",
+                      id.c_str(), scene.triangleCount(), settings.width, settings.height,
+                      resolveThreadCount(settings.threads), fragments, glTime.median, glTime.min, glTime.max,
+                      off.median, off.min, off.max, off.median / glTime.median, pixel.median,
+                      pixel.median / off.median, frame.median, frame.median / off.median, bytes);
+        csv += row;
+        std::printf("%-26s %7zu %9.2f %9.2f %7.2f %9.2f %7.2f %9.2f %7.2f\n", id.c_str(), scene.triangleCount(),
+                    glTime.median, off.median, off.median / glTime.median, pixel.median, pixel.median / off.median,
+                    frame.median, frame.median / off.median);
+    }
+    std::printf("medians of %d runs after a warm-up; m/gl = model (recording off) over GL (llvmpipe), same process\n",
+                runs);
+    if (!o.csv.empty()) {
+        std::ofstream f(o.csv);
+        if (!(f << csv)) {
+            std::cerr << "pipelens: " << o.csv << ": could not write the CSV file\n";
+            return 1;
+        }
+        std::printf("wrote %s\n", o.csv.c_str());
+    }
+    gl.reset();
+    return 0;
 }
 
 }  // namespace pl::cli

@@ -137,16 +137,27 @@ TEST(ClipStage, FanKeepsTheProvokingCornerInPlace) {
     EXPECT_EQ(fanTriangle(1, ProvokingVertex::First), (std::array<int, 3>{0, 2, 3}));
 }
 
-TEST(ClipStage, NoperspectiveOnAnEdgeAlongAClipPlaneStaysFinite) {
-    // A triangle far wider than the view: the right plane makes two new vertices
-    // with x/w = 1, and the top plane then cuts the edge between them, whose
-    // screen x does not change. t must come from y there (a 0/0 in x would be NaN).
+TEST(ClipStage, NoperspectiveOnAnEdgeAlongAClipPlaneIsFlaggedAsLlvmpipeDoesIt) {
+    // The right plane (−x + w ≥ 0) cuts A→B at t = 1/3: (4/3, 0, 0, 4/3), and C→A
+    // at t = 1/5: (1.6, 3.2, 0, 1.6) — both exactly x/w = 1 in float. The top plane
+    // then cuts the edge between them, whose clip-space x changes but whose screen
+    // x does not. Mesa's clipper measures the screen-space t in x there: 0/0.
+    // The model keeps that rule (it is what the GPU draws: tests/gl_engine_test.cpp
+    // measured NaN there) and flags it.
     RenderSettings settings;
     settings.setAllQualifiers(Qualifier::NoPerspective);
-    auto tri = triangle({-0.5f, -0.5f, 0, 1}, {6, -0.5f, 0, 2}, {6, 12, 0, 2});
+    auto tri = triangle({0, 0, 0, 1}, {4, 0, 0, 2}, {8, 16, 0, 4});
     ClippedPolygon poly;
     ASSERT_EQ(clipTriangle(tri, settings, poly), ClipOutcome::Clipped);
-    ASSERT_GE(poly.count, 3);
+    EXPECT_TRUE(poly.noperspectiveDivideByZero);
+    bool nonFinite = false;
     for (int i = 0; i < poly.count; ++i)
-        for (float value : poly.v[i].varyings) EXPECT_TRUE(std::isfinite(value)) << "vertex " << i;
+        for (float value : poly.v[i].varyings) nonFinite |= !std::isfinite(value);
+    EXPECT_TRUE(nonFinite);
+    // Smooth varyings use the clip-space t and stay finite on the same triangle.
+    settings.setAllQualifiers(Qualifier::Smooth);
+    ASSERT_EQ(clipTriangle(tri, settings, poly), ClipOutcome::Clipped);
+    EXPECT_FALSE(poly.noperspectiveDivideByZero);
+    for (int i = 0; i < poly.count; ++i)
+        for (float value : poly.v[i].varyings) EXPECT_TRUE(std::isfinite(value));
 }

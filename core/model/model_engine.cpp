@@ -99,6 +99,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     ClippedPolygon polygon;
     ClipOutcome outcome = clipTriangle(source, settings, polygon);
     base.clipPlanesCrossed = polygon.planesCrossed;
+    if (polygon.noperspectiveDivideByZero) ++out.counts.noperspectiveClipDivideByZero;
     auto recordDropped = [&](PrimitiveFate fate) {
         if (fate == PrimitiveFate::NonFinite) ++out.counts.nonFinite;
         if (fate == PrimitiveFate::ClippedAway) ++out.counts.clippedAway;
@@ -305,6 +306,7 @@ std::vector<RasterTriangle> runAssembly(const Scene& scene, const FrameState& st
         c.trianglesSubmitted += out.counts.trianglesSubmitted;
         c.trianglesRasterized += out.counts.trianglesRasterized;
         c.clippedAway += out.counts.clippedAway;
+        c.noperspectiveClipDivideByZero += out.counts.noperspectiveClipDivideByZero;
         c.nonFinite += out.counts.nonFinite;
         c.zeroArea += out.counts.zeroArea;
         c.culled += out.counts.culled;
@@ -412,6 +414,10 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     std::vector<RasterTriangle> triangles = runAssembly(scene, st, threads, vertexOutputs, trace);
     // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
     runRasterStage(st, threads, triangles, trace);
+    if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
+        trace.notes.push_back(std::to_string(n) + " clipped triangle(s) have NaN noperspective varyings at new vertices: "
+                              "an edge along an x clip plane makes Mesa's screen-space t 0/0 (stage2_clip.cpp); "
+                              "llvmpipe draws the same");
     return result;
 }
 

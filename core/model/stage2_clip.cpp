@@ -26,24 +26,26 @@ bool isFinite(const glm::vec4& c) {
 float lerp(float t, float out, float in) { return out + t * (in - out); }
 
 // The new vertex on the segment from `out` towards `in` at parameter t.
-ClippedVertex interpolate(float t, const ClippedVertex& out, const ClippedVertex& in, const RenderSettings& settings) {
+ClippedVertex interpolate(float t, const ClippedVertex& out, const ClippedVertex& in, const RenderSettings& settings,
+                          bool& degenerate) {
     ClippedVertex dst;
     for (int i = 0; i < 4; ++i) dst.posClip[i] = lerp(t, out.posClip[i], in.posClip[i]);
     for (int i = 0; i < 3; ++i) dst.clipWeights[i] = lerp(t, out.clipWeights[i], in.clipWeights[i]);
     dst.sourceVertex = -1;
 
     // §13.7.1: noperspective outputs must be linear in window space, so their t
-    // is measured along the projected segment: in x, or in y if x does not change
-    // on screen. (Mesa 22.3's clipper only asks whether clip-space x changes; on
-    // an edge lying along an x clip plane both ends have x/w = ±1, its divide is
-    // 0/0 and the varying becomes NaN. The model takes y there, as the spec asks.)
+    // is measured along the projected segment, in x (or in y when clip-space x
+    // does not change). This is Mesa 22.3's rule, kept as it is: on an edge lying
+    // along an x clip plane both ends have x/w = ±1 although clip-space x differs,
+    // the divide is 0/0, and llvmpipe's varying becomes NaN — so does the model's,
+    // and `degenerate` says it happened (the spec would measure t in y there).
     float tScreen = t;
     for (int k = 0; k < 2; ++k) {
         if (in.posClip[k] != out.posClip[k]) {
             float inCoord = in.posClip[k] / in.posClip.w;
             float outCoord = out.posClip[k] / out.posClip.w;
             float dstCoord = dst.posClip[k] / dst.posClip.w;
-            if (inCoord == outCoord) continue;
+            if (inCoord == outCoord) degenerate = true;
             tScreen = (dstCoord - outCoord) / (inCoord - outCoord);
             break;
         }
@@ -84,6 +86,7 @@ std::array<int, 3> fanTriangle(int k, ProvokingVertex provoking) {
 ClipOutcome clipTriangle(const std::array<ClippedVertex, 3>& v, const RenderSettings& settings, ClippedPolygon& out) {
     out.count = 0;
     out.planesCrossed = 0;
+    out.noperspectiveDivideByZero = false;
     // llvmpipe drops a triangle with a NaN or Inf coordinate (REFERENCE.md, measured).
     for (const ClippedVertex& cv : v)
         if (!isFinite(cv.posClip)) return ClipOutcome::NonFinite;
@@ -109,6 +112,7 @@ ClipOutcome clipTriangle(const std::array<ClippedVertex, 3>& v, const RenderSett
                 for (int c = 0; c < kVaryingComponents[vi]; ++c)
                     bufA[i].varyings[kVaryingOffset[vi] + c] = v[provoking].varyings[kVaryingOffset[vi] + c];
     }
+    bool degenerateT = false;
     ClippedVertex* in = bufA.data();
     ClippedVertex* outList = bufB.data();
     int n = 3;
@@ -134,11 +138,11 @@ ClipOutcome clipTriangle(const std::array<ClippedVertex, 3>& v, const RenderSett
                 // small and the new vertex lands on the plane as exactly as float allows.
                 float denom = d - dPrev;
                 if (d < 0.0f) {  // leaving the half-space
-                    outList[outCount++] = -d < dPrev ? interpolate(d / denom, in[i], prev, settings)
-                                                     : interpolate(-dPrev / denom, prev, in[i], settings);
+                    outList[outCount++] = -d < dPrev ? interpolate(d / denom, in[i], prev, settings, degenerateT)
+                                                     : interpolate(-dPrev / denom, prev, in[i], settings, degenerateT);
                 } else {         // coming back in
-                    outList[outCount++] = -dPrev < d ? interpolate(-dPrev / denom, prev, in[i], settings)
-                                                     : interpolate(d / denom, in[i], prev, settings);
+                    outList[outCount++] = -dPrev < d ? interpolate(-dPrev / denom, prev, in[i], settings, degenerateT)
+                                                     : interpolate(d / denom, in[i], prev, settings, degenerateT);
                 }
             }
             dPrev = d;
@@ -147,6 +151,8 @@ ClipOutcome clipTriangle(const std::array<ClippedVertex, 3>& v, const RenderSett
         n = outCount;
     }
     if (n < 3) return ClipOutcome::Outside;
+    // Only noperspective varyings use the screen-space t.
+    for (Qualifier q : settings.qualifiers) out.noperspectiveDivideByZero |= degenerateT && q == Qualifier::NoPerspective;
     out.count = n;
     for (int i = 0; i < n; ++i) out.v[i] = in[i];
     return ClipOutcome::Clipped;

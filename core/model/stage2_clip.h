@@ -34,6 +34,9 @@ struct ClippedPolygon {
     int count = 0;
     std::array<ClippedVertex, kMaxClippedVertices> v{};
     uint32_t planesCrossed = 0;  // bit per ClipPlane the input straddled or lay outside
+    // A new vertex's screen-space t was 0/0 or x/0 (see interpolate in the .cpp):
+    // its noperspective varyings are NaN or Inf, as llvmpipe's are.
+    bool noperspectiveDivideByZero = false;
 };
 
 enum class ClipOutcome : uint8_t { Inside, Clipped, Outside, NonFinite };

@@ -173,6 +173,9 @@ struct Trace {
         uint64_t trianglesSubmitted = 0;
         uint64_t trianglesRasterized = 0;  // after clipping (fan pieces counted)
         uint64_t clippedAway = 0, nonFinite = 0, zeroArea = 0, culled = 0;
+        // Clipped triangles whose noperspective varyings llvmpipe's clipper (and
+        // so the model) makes NaN: an edge along an x clip plane (stage2_clip.cpp).
+        uint64_t noperspectiveClipDivideByZero = 0;
         uint64_t fragmentsShaded = 0;
         uint64_t fragmentsPassedDepth = 0;
     } counts;
