@@ -131,5 +131,18 @@ for k, frag in enumerate(dump["fragments"]):
 assert checked > 40, checked
 PY
 
+# Dropping a file on the window (--drop does the same headless): a bad glTF shows
+# the loader's message and the old scene stays; a good one replaces it.
+printf '{"asset": {"version": "2.0"}, "meshes": []}' > "$tmp/bad.gltf"
+check "gui drop bad gltf" 0 "$bin" gui sphere --drop "$tmp/bad.gltf" --dump-inspector "$tmp/drop.json"
+python3 - "$tmp/drop.json" "$tmp/bad.gltf" <<'PY' && echo "ok   bad drop keeps the scene and shows why" || { echo "FAIL bad drop"; fails=$((fails+1)); }
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["scene"] == "sphere", j["scene"]
+assert sys.argv[2] in j["message"] and "previous scene stays" in j["message"], j["message"]
+PY
+check "gui drop good gltf" 0 "$bin" gui sphere --drop "$(dirname "$0")/data/gltf/Box.gltf" --dump-inspector "$tmp/drop2.json"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['scene'].endswith('Box.gltf'), j['scene']" "$tmp/drop2.json" \
+  && echo "ok   good drop loads the file" || { echo "FAIL good drop"; fails=$((fails+1)); }
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -67,11 +67,14 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     if (start_.tab) tab_ = *start_.tab;
     else if (start_.stage && (*start_.stage == PipelineStage::Vertex)) tab_ = Tab::Vertices;
     else if (start_.stage && (*start_.stage == PipelineStage::Raster)) tab_ = Tab::Raster;
+    forcedTab_ = tab_;
     if (start_.pickImage) {
         const int h = session_.settings().height;
         sel_.pick = Pick{start_.pickImage->first, h - 1 - start_.pickImage->second};
     }
     if (start_.stage) sel_.stepping = true;
+    sel_.playing = start_.play && sel_.stepping;
+    sel_.stepsPerSecond = start_.speed;
     applyStyle(presentation_, scale_);
     appliedPresentation_ = presentation_;
 }
@@ -284,7 +287,8 @@ void GuiApp::drawTabs(bool presentation) {
     const PanelStyle style{presentation, scale_};
     if (!ImGui::BeginTabBar("panels")) return;
     auto tab = [&](Tab which, const char* label) {
-        ImGuiTabItemFlags flags = forceTab_ && tab_ == which ? ImGuiTabItemFlags_SetSelected : 0;
+        // The tab asked for at start (or by a key) is forced for the first frames.
+        ImGuiTabItemFlags flags = forceTab_ > 0 && forcedTab_ == which ? ImGuiTabItemFlags_SetSelected : 0;
         bool open = ImGui::BeginTabItem(label, nullptr, flags);
         if (open) tab_ = which;
         return open;
@@ -372,7 +376,7 @@ void GuiApp::drawTabs(bool presentation) {
         ImGui::EndChild();
         ImGui::EndTabItem();
     }
-    forceTab_ = false;
+    if (forceTab_ > 0) --forceTab_;
     ImGui::EndTabBar();
 }
 

@@ -26,6 +26,8 @@ struct GuiStart {
     int element = -1;                              // and this element (−1: follow the pick)
     std::optional<Tab> tab;
     bool presentation = false;
+    bool play = false;                             // start the stepper playing
+    float speed = 60.0f;                           // steps per second
     float scale = 1.0f;
     std::string lessonTitle, lessonText;           // shown in the lesson panel
     std::shared_ptr<const Lesson> lesson;          // its parameters, when a lesson is open
@@ -58,6 +60,7 @@ public:
     // What the fragment inspector shows now (the --dump-inspector text).
     const InspectorView& inspectorView();
     float uiScale() const { return scale_; }
+    const std::string& message() const { return message_; }
 
 private:
     void handleKeys();
@@ -77,7 +80,8 @@ private:
     bool help_ = false;
     bool quit_ = false;
     Tab tab_ = Tab::Fragment;
-    bool forceTab_ = true;
+    Tab forcedTab_ = Tab::Fragment;
+    int forceTab_ = 2;  // frames left to force forcedTab_
     double playAccumulator_ = 0;
     std::string message_;  // a dropped file's error, a rejected parameter
 

@@ -38,6 +38,7 @@ struct GuiOptions {
     int windowW = 1280, windowH = 720;
     int frames = 0;  // 0: run until closed (window); headless default 4
     bool printTimes = false;
+    std::vector<std::string> drop;  // files to handle as if dropped (headless tests)
 };
 
 int fail(const std::string& message) {
@@ -103,6 +104,16 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
             o.start.scale = std::clamp(float(std::atof(v->c_str())), 0.75f, 2.0f);
         } else if (a == "--presentation") {
             o.start.presentation = true;
+        } else if (a == "--drop") {
+            auto v = value();
+            if (!v) return need("a .gltf/.glb file, as if dropped on the window");
+            o.drop.push_back(*v);
+        } else if (a == "--play") {
+            o.start.play = true;
+        } else if (a == "--speed") {
+            auto v = value();
+            if (!v) return need("steps per second, e.g. --speed 2000");
+            o.start.speed = std::clamp(float(std::atof(v->c_str())), 1.0f, 20000.0f);
         } else if (a == "--print-times") {
             o.printTimes = true;
         } else {
@@ -157,6 +168,7 @@ Status writeInspectorDump(GuiApp& app, const GuiOptions& o, const Session& sessi
     j["scene"] = session.scene().id;
     j["size"] = {session.settings().width, session.settings().height};
     j["stepping"] = sel.stepping;
+    j["message"] = app.message();
     if (sel.stepping) j["step"] = {{"stage", pipelineStageId(sel.step.stage)}, {"element", sel.step.element}};
     std::ofstream f(o.dumpInspector);
     if (!(f << j.dump(2) << "\n")) return Error{o.dumpInspector, "could not write the file", "check the folder exists"};
@@ -184,6 +196,7 @@ int runHeadless(GuiOptions& o, cli::ResolvedScene resolved) {
         ImGui_ImplOpenGL3_Init("#version 330");
         {
             GuiApp app(session, fonts, o.start);
+            if (!o.drop.empty()) app.dropFiles(o.drop);
             const int frames = o.frames > 0 ? o.frames : 4;
             for (int i = 0; i < frames; ++i) {
                 io.DeltaTime = 1.0f / 60.0f;
@@ -243,6 +256,7 @@ void printGuiHelp() {
                  "  --screenshot FILE.png   render headless and write the UI as a PNG\n"
                  "  --dump-inspector FILE   write what the fragment inspector shows, as JSON\n"
                  "  --window WxH            window size (default 1280x720, at least that)\n"
+                 "  --play, --speed N       start the stepper playing at N steps/s\n"
                  "  --frames N              quit after N frames;  --print-times  print frame times\n"
                  "  --presentation          large type, high contrast, fewer panels;  --scale F  UI scale\n"
                  "  and the method flags of 'pipelens render --help' (--brdf, --interpolation, …)\n";

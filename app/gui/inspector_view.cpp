@@ -1,5 +1,6 @@
 #include "gui/inspector_view.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace pl::gui {
@@ -47,6 +48,14 @@ const char* specularForm(Brdf b) {
 }  // namespace
 
 std::string formatValues(const std::vector<double>& v, int precision) {
+    // Codes (depth24, unorm8 colours) are integers: shown without decimals.
+    bool codes = !v.empty();
+    bool large = false;
+    for (double x : v) {
+        codes = codes && x == std::floor(x) && std::fabs(x) < 1e10;
+        large = large || std::fabs(x) >= 2.0;
+    }
+    if (codes && large) precision = 0;
     if (v.size() == 1) return fmt(v[0], precision);
     std::string s = "(";
     for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt(v[i], precision);

@@ -15,10 +15,23 @@ void drawLessonPanel(const LessonInputs& in) {
     }
     std::istringstream lines(in.markdown);
     std::string line, paragraph;
-    bool block = false;
+    bool block = false, bullet = false;
+    // Markdown emphasis and code marks are dropped; the words stay.
+    auto plain = [](std::string s) {
+        for (const char* mark : {"**", "`"})
+            for (size_t at; (at = s.find(mark)) != std::string::npos;) s.erase(at, std::string(mark).size());
+        return s;
+    };
     auto flush = [&] {
-        if (!paragraph.empty()) ImGui::TextWrapped("%s", paragraph.c_str());
+        if (!paragraph.empty()) {
+            if (bullet) {
+                ImGui::Bullet();
+                ImGui::SameLine();
+            }
+            ImGui::TextWrapped("%s", plain(paragraph).c_str());
+        }
         paragraph.clear();
+        bullet = false;
     };
     while (std::getline(lines, line)) {
         if (line.rfind("```", 0) == 0 || line.rfind("$$", 0) == 0) {
@@ -28,7 +41,9 @@ void drawLessonPanel(const LessonInputs& in) {
         }
         if (block) {
             // Equations and code keep their lines, set off in colour.
-            ImGui::TextColored(ImVec4(0.6f, 0.85f, 1.0f, 1), "    %s", line.c_str());
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.85f, 1.0f, 1));
+            ImGui::TextWrapped("    %s", line.c_str());
+            ImGui::PopStyleColor();
             continue;
         }
         if (line.empty()) { flush(); ImGui::Spacing(); continue; }
@@ -43,17 +58,17 @@ void drawLessonPanel(const LessonInputs& in) {
         }
         if (line.rfind("- ", 0) == 0 || line.rfind("* ", 0) == 0) {
             flush();
-            ImGui::Bullet();
-            ImGui::SameLine();
-            ImGui::TextWrapped("%s", line.substr(2).c_str());
+            bullet = true;
+            paragraph = line.substr(2);
             continue;
         }
-        if (line.rfind("    ", 0) == 0) {
+        if (line.rfind("    ", 0) == 0 && !bullet) {
             flush();
             ImGui::TextColored(ImVec4(0.6f, 0.85f, 1.0f, 1), "%s", line.c_str());
             continue;
         }
-        paragraph += (paragraph.empty() ? "" : " ") + line;
+        size_t first = line.find_first_not_of(' ');
+        paragraph += (paragraph.empty() ? "" : " ") + line.substr(first == std::string::npos ? 0 : first);
     }
     flush();
     if (in.sceneNotes && !in.sceneNotes->empty()) {

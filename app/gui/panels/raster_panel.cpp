@@ -28,7 +28,7 @@ void drawRasterPanel(const RasterInputs& in) {
 
     // The grid: (2r+1)² pixels, each a square cell; y grows upwards as in GL.
     const int r = 6;
-    const float availW = ImGui::GetContentRegionAvail().x * 0.55f;
+    const float availW = ImGui::GetContentRegionAvail().x * 0.45f;
     const float cell = std::clamp(availW / float(2 * r + 1), 12.0f, 44.0f);
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float side = cell * float(2 * r + 1);
