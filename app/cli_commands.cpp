@@ -34,7 +34,11 @@ const char* kMethodHelp =
     "  --shading S             per-fragment | per-vertex (Gouraud)\n"
     "  --cull C                none | back | front\n"
     "  --provoking P           last (GL default) | first\n"
-    "  --threads N             model-engine threads, 0 = all cores\n";
+    "  --threads N             model-engine threads, 0 = all cores\n"
+    "  --method M              model only: perspective (default) | affine | span\n"
+    "  --span N                model only: pixels between perspective divides with --method span (16)\n"
+    "  --precision P           model only: double (default) | float arithmetic in raster/interpolation\n"
+    "  --subpixel-bits B       model only: coverage grid 1/2^B px, 4..16 (8 = llvmpipe)\n";
 
 Expected<ResolvedScene> sceneFrom(const Options& o) {
     if (o.positional.empty()) return Error{"SCENE", "no scene given", "give an id from 'pipelens list' or a .gltf/.glb path"};

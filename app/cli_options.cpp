@@ -24,7 +24,8 @@ Expected<std::pair<int, int>> parsePair(const std::string& text, char separator,
 
 bool isMethodFlag(const std::string& a) {
     return a == "--size" || a == "--interpolation" || a == "--qualifier" || a == "--brdf" || a == "--shading" ||
-           a == "--cull" || a == "--provoking" || a == "--threads";
+           a == "--cull" || a == "--provoking" || a == "--threads" || a == "--method" || a == "--span" ||
+           a == "--precision" || a == "--subpixel-bits";
 }
 
 Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<std::string, std::string>>& flags) {
@@ -66,6 +67,21 @@ Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<st
             if (s == "last") settings.provoking = ProvokingVertex::Last;
             else if (s == "first") settings.provoking = ProvokingVertex::First;
             else return Error{"--provoking", "unknown provoking vertex '" + s + "'", "use first or last"};
+        } else if (a == "--method") {
+            // Model only: how smooth varyings are carried (the speed/accuracy study).
+            if (s == "perspective") settings.interpolation = InterpolationMethod::PerspectiveCorrect;
+            else if (s == "affine") settings.interpolation = InterpolationMethod::Affine;
+            else if (s == "span") settings.interpolation = InterpolationMethod::SpanSubdivided;
+            else return Error{"--method", "unknown method '" + s + "'", "use perspective, affine or span (with --span N)"};
+        } else if (a == "--span" || a == "--subpixel-bits") {
+            char* end = nullptr;
+            long n = std::strtol(s.c_str(), &end, 10);
+            if (*end != '\0' || s.empty()) return Error{a, "'" + s + "' is not a whole number", ""};
+            (a == "--span" ? settings.spanLength : settings.subpixelBits) = int(n);
+        } else if (a == "--precision") {
+            if (s == "double") settings.precision = Precision::Double;
+            else if (s == "float") settings.precision = Precision::Float;
+            else return Error{"--precision", "unknown precision '" + s + "'", "use double or float"};
         } else if (a == "--threads") {
             char* end = nullptr;
             long n = std::strtol(s.c_str(), &end, 10);

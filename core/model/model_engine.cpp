@@ -22,6 +22,12 @@ Status validateSettings(const RenderSettings& s) {
                                    " is out of range", "use 1..8192 on each side, e.g. 640x480"};
     if (!(s.depthRangeNear >= 0.0f && s.depthRangeNear <= 1.0f && s.depthRangeFar >= 0.0f && s.depthRangeFar <= 1.0f))
         return Error{"depth range", "glDepthRange values must lie in [0, 1]", ""};
+    if (s.spanLength < 1 || s.spanLength > 4096)
+        return Error{"--span", "span length " + std::to_string(s.spanLength) + " is out of range", "use 1..4096 pixels"};
+    if (s.subpixelBits < kMinSubpixelBits || s.subpixelBits > kMaxSubpixelBits)
+        return Error{"--subpixel-bits", std::to_string(s.subpixelBits) + " subpixel bits is out of range",
+                     "use " + std::to_string(kMinSubpixelBits) + ".." + std::to_string(kMaxSubpixelBits)};
+    if (s.threads < 0 || s.threads > 256) return Error{"--threads", "thread count out of range", "use 0 (all cores) to 256"};
     return Status::success();
 }
 
@@ -325,62 +331,45 @@ void runRasterStage(const FrameState& st, int threads, const std::vector<RasterT
         for (int ty = s.yMin / kTileSize; ty <= s.yMax / kTileSize; ++ty)
             for (int tx = s.xMin / kTileSize; tx <= s.xMax / kTileSize; ++tx) bins[size_t(ty) * tilesX + tx].push_back(i);
     }
-    std::vector<FragmentSink> sinks(size_t(std::max(1, threads)));
-    std::vector<std::vector<size_t>> tileFragmentRanges;
-    parallelFor(int(bins.size()), threads, [&](int tile, int worker) {
+    // One sink per tile: a tile's records come out in primitive order already.
+    std::vector<FragmentSink> sinks(bins.size());
+    parallelFor(int(bins.size()), threads, [&](int tile, int) {
         const int tx = tile % tilesX, ty = tile / tilesX;
         PixelRect rect{tx * kTileSize, ty * kTileSize, std::min(st.settings.width, (tx + 1) * kTileSize) - 1,
                        std::min(st.settings.height, (ty + 1) * kTileSize) - 1};
-        FragmentSink& sink = sinks[size_t(worker)];
+        FragmentSink& sink = sinks[size_t(tile)];
         for (uint32_t i : bins[size_t(tile)]) {
             const RasterTriangle& rt = triangles[i];
             rasterizeTriangle(rt.setup, rect, [&](int x, int y) { shadeFragment(st, rt, x, y, sink); });
         }
     });
 
-    // Gather the records: in primitive order, and within a primitive rows bottom
-    // to top, left to right — the order a one-thread, one-tile scan produces.
-    auto order = [](uint32_t primitive, int x, int y) {
-        return (uint64_t(primitive) << 32) | (uint64_t(y) << 16) | uint64_t(x);
-    };
-    struct Key {
-        uint64_t order;
-        uint32_t sink, index;
-        bool operator<(const Key& o) const { return order < o.order; }
-    };
-    std::vector<Key> full, summary;
-    size_t summaryCount = 0;
-    for (uint32_t s = 0; s < sinks.size(); ++s) {
-        trace.counts.fragmentsShaded += sinks[s].shaded;
-        trace.counts.fragmentsPassedDepth += sinks[s].passed;
-        for (uint32_t i = 0; i < sinks[s].fragments.size(); ++i) {
-            const FragmentRecord& f = sinks[s].fragments[i];
-            full.push_back({order(f.primitive, f.x, f.y), s, i});
+    // Gather the records in primitive order; within a primitive, tile by tile
+    // (tiles in rows, bottom to top) and rows bottom to top within a tile — the
+    // order llvmpipe's tiled rasterizer produces them in. A counting sort by
+    // primitive keeps that order and costs one pass.
+    for (const FragmentSink& sink : sinks) {
+        trace.counts.fragmentsShaded += sink.shaded;
+        trace.counts.fragmentsPassedDepth += sink.passed;
+    }
+    if (st.request.wantsFrame()) {
+        for (const FragmentSink& sink : sinks)
+            for (const FragmentSummary& f : sink.summaries) ++trace.primitives[f.primitive].fragmentCount;
+        std::vector<size_t> next(trace.primitives.size() + 1, 0);
+        for (size_t p = 0; p < trace.primitives.size(); ++p) next[p + 1] = next[p] + trace.primitives[p].fragmentCount;
+        trace.frameFragments.resize(next.back());
+        for (const FragmentSink& sink : sinks)
+            for (const FragmentSummary& f : sink.summaries) trace.frameFragments[next[f.primitive]++] = f;
+    }
+    // The picked pixel lies in one tile, whose records are in primitive order.
+    for (const FragmentSink& sink : sinks)
+        for (FragmentRecord f : sink.fragments) {
+            const LightTermRecord* lights = sink.lightTerms.data() + f.shading.lightBegin;
+            f.shading.lightBegin = uint32_t(trace.lightTerms.size());
+            trace.lightTerms.insert(trace.lightTerms.end(), lights, lights + f.shading.lightCount);
+            trace.fragments.push_back(f);
+            if (!st.request.wantsFrame()) ++trace.primitives[f.primitive].fragmentCount;
         }
-        summaryCount += sinks[s].summaries.size();
-    }
-    summary.reserve(summaryCount);
-    for (uint32_t s = 0; s < sinks.size(); ++s)
-        for (uint32_t i = 0; i < sinks[s].summaries.size(); ++i) {
-            const FragmentSummary& f = sinks[s].summaries[i];
-            summary.push_back({order(f.primitive, f.x, f.y), s, i});
-        }
-    std::sort(full.begin(), full.end());
-    std::sort(summary.begin(), summary.end());
-    for (const Key& k : full) {
-        FragmentRecord f = sinks[k.sink].fragments[k.index];
-        const LightTermRecord* lights = sinks[k.sink].lightTerms.data() + f.shading.lightBegin;
-        f.shading.lightBegin = uint32_t(trace.lightTerms.size());
-        trace.lightTerms.insert(trace.lightTerms.end(), lights, lights + f.shading.lightCount);
-        trace.fragments.push_back(f);
-        if (!st.request.wantsFrame()) ++trace.primitives[f.primitive].fragmentCount;
-    }
-    trace.frameFragments.reserve(summary.size());
-    for (const Key& k : summary) {
-        const FragmentSummary& f = sinks[k.sink].summaries[k.index];
-        ++trace.primitives[f.primitive].fragmentCount;
-        trace.frameFragments.push_back(f);
-    }
 }
 
 }  // namespace

@@ -163,8 +163,10 @@ struct Trace {
     std::vector<uint32_t> meshVertexBase;    // first VertexRecord of each mesh
     std::vector<VertexRecord> vertices;
     std::vector<PrimitiveRecord> primitives;
-    std::vector<FragmentRecord> fragments;        // full records: the picked pixel's fragments
-    std::vector<FragmentSummary> frameFragments;  // Frame granularity: every fragment, in primitive order
+    std::vector<FragmentRecord> fragments;        // full records: the picked pixel's fragments, in draw order
+    // Frame granularity: every fragment, in primitive order; within a primitive tile by
+    // tile (64×64, in rows from the bottom), rows bottom to top within a tile.
+    std::vector<FragmentSummary> frameFragments;
     std::vector<LightTermRecord> lightTerms;
     std::vector<std::string> notes;          // e.g. "GL: depth-test results inferred"
 
