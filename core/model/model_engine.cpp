@@ -55,6 +55,9 @@ struct AssemblyOutput {
     std::vector<PrimitiveRecord> primitives;  // RasterTriangle::primitiveRecord indexes these, locally
     Trace::Counts counts;
     std::vector<std::string> notes;
+    // Reused from triangle to triangle.
+    std::array<ClippedVertex, 3> scratchSource;
+    ClippedPolygon scratchPolygon;
 };
 
 // What one worker recorded while shading its tiles.
@@ -88,13 +91,9 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     const bool recordAll = st.request.granularity == Granularity::Frame;
     ++out.counts.trianglesSubmitted;
 
-    PrimitiveRecord base;
-    base.mesh = meshIndex;
-    base.triangle = triangle;
-    base.vertexRecords = vertexRecords;
-
-    // Stage 2: clip in homogeneous space.
-    std::array<ClippedVertex, 3> source;
+    // Stage 2: clip in homogeneous space. The polygon is the job's scratch space:
+    // a new one per triangle would be a kilobyte to clear each time.
+    std::array<ClippedVertex, 3>& source = out.scratchSource;
     for (int i = 0; i < 3; ++i) {
         source[i].posClip = vs[i]->gl_Position;
         source[i].varyings = vs[i]->varyings;
@@ -102,15 +101,23 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         source[i].clipWeights[i] = 1.0f;
         source[i].sourceVertex = i;
     }
-    ClippedPolygon polygon;
+    ClippedPolygon& polygon = out.scratchPolygon;
     ClipOutcome outcome = clipTriangle(source, settings, polygon);
-    base.clipPlanesCrossed = polygon.planesCrossed;
+    // What a PrimitiveRecord of this triangle starts from (built only when recorded).
+    auto baseRecord = [&] {
+        PrimitiveRecord base;
+        base.mesh = meshIndex;
+        base.triangle = triangle;
+        base.vertexRecords = vertexRecords;
+        base.clipPlanesCrossed = polygon.planesCrossed;
+        return base;
+    };
     if (polygon.noperspectiveDivideByZero) ++out.counts.noperspectiveClipDivideByZero;
     auto recordDropped = [&](PrimitiveFate fate) {
         if (fate == PrimitiveFate::NonFinite) ++out.counts.nonFinite;
         if (fate == PrimitiveFate::ClippedAway) ++out.counts.clippedAway;
         if (recordAll) {
-            PrimitiveRecord rec = base;
+            PrimitiveRecord rec = baseRecord();
             rec.fate = fate;
             rec.fanCount = 0;
             for (int i = 0; i < 3; ++i) rec.v[i] = source[i];
@@ -138,7 +145,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         // An unclipped triangle keeps its vertex order; a clipped polygon is a fan.
         std::array<int, 3> corner = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
                                                                     : fanTriangle(k, settings.provoking);
-        RasterTriangle rt;
+        RasterTriangle& rt = out.triangles.emplace_back();
         rt.mesh = meshIndex;
         rt.v = {polygon.v[corner[0]], polygon.v[corner[1]], polygon.v[corner[2]]};
         rt.setup = setupTriangle({rt.v[0].posWindow, rt.v[1].posWindow, rt.v[2].posWindow}, settings);
@@ -149,7 +156,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         bool wanted = recordAll || (st.request.granularity == Granularity::Pixel &&
                                     boundsContain(rt.setup, st.request.pixelX, st.request.pixelY));
         if (wanted) {
-            PrimitiveRecord rec = base;
+            PrimitiveRecord rec = baseRecord();
             rec.fanIndex = uint8_t(k);
             rec.fanCount = uint8_t(fanCount);
             rec.v = rt.v;
@@ -161,7 +168,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
             rt.primitiveRecord = int(out.primitives.size());
             out.primitives.push_back(rec);
         }
-        if (rt.setup.fate == PrimitiveFate::Rasterized) out.triangles.push_back(rt);
+        if (rt.setup.fate != PrimitiveFate::Rasterized) out.triangles.pop_back();
     }
 }
 
@@ -270,10 +277,12 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
     return outputs;
 }
 
-// Stages 2–4 (setup) for every triangle, in ordered chunks; returns the triangles
-// to rasterize in submission order and appends records and counts to the trace.
-std::vector<RasterTriangle> runAssembly(const Scene& scene, const FrameState& st, int threads,
-                                        const std::vector<std::vector<VertexOutput>>& vertexOutputs, Trace& trace) {
+// Stages 2–4 (setup) for every triangle, in ordered chunks. Fills `outputs` (which
+// own the triangles) and returns the triangles to rasterize in submission order;
+// appends records and counts to the trace.
+std::vector<const RasterTriangle*> runAssembly(const Scene& scene, const FrameState& st, int threads,
+                                               const std::vector<std::vector<VertexOutput>>& vertexOutputs,
+                                               std::vector<AssemblyOutput>& outputs, Trace& trace) {
     struct Job {
         uint32_t mesh, firstTriangle, endTriangle;
     };
@@ -281,12 +290,13 @@ std::vector<RasterTriangle> runAssembly(const Scene& scene, const FrameState& st
     for (uint32_t m = 0; m < scene.meshes.size(); ++m)
         for (uint32_t t = 0; t < scene.meshes[m].triangleCount(); t += kTrianglesPerJob)
             jobs.push_back({m, t, std::min<uint32_t>(t + kTrianglesPerJob, uint32_t(scene.meshes[m].triangleCount()))});
-    std::vector<AssemblyOutput> outputs(jobs.size());
+    outputs.assign(jobs.size(), AssemblyOutput{});
     parallelFor(int(jobs.size()), threads, [&](int j, int) {
         const Job& job = jobs[j];
         const Mesh& mesh = scene.meshes[job.mesh];
         const std::vector<VertexOutput>& vs = vertexOutputs[job.mesh];
         const uint32_t base = trace.meshVertexBase[job.mesh];
+        outputs[j].triangles.reserve(job.endTriangle - job.firstTriangle);
         for (uint32_t t = job.firstTriangle; t < job.endTriangle; ++t) {
             std::array<uint32_t, 3> idx{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
             if (idx[0] >= vs.size() || idx[1] >= vs.size() || idx[2] >= vs.size()) {
@@ -298,13 +308,17 @@ std::vector<RasterTriangle> runAssembly(const Scene& scene, const FrameState& st
                              {&vs[idx[0]], &vs[idx[1]], &vs[idx[2]]}, outputs[j]);
         }
     });
-    // Merge in order; primitive record indices become global.
-    std::vector<RasterTriangle> triangles;
+    // Merge in order; primitive record indices become global. The triangles stay
+    // where the jobs made them (copying ~0.5 KB a triangle costs more than it saves).
+    std::vector<const RasterTriangle*> triangles;
+    size_t total = 0;
+    for (const AssemblyOutput& out : outputs) total += out.triangles.size();
+    triangles.reserve(total);
     for (AssemblyOutput& out : outputs) {
         const int offset = int(trace.primitives.size());
         for (RasterTriangle& rt : out.triangles) {
             if (rt.primitiveRecord >= 0) rt.primitiveRecord += offset;
-            triangles.push_back(std::move(rt));
+            triangles.push_back(&rt);
         }
         trace.primitives.insert(trace.primitives.end(), out.primitives.begin(), out.primitives.end());
         trace.notes.insert(trace.notes.end(), out.notes.begin(), out.notes.end());
@@ -322,12 +336,13 @@ std::vector<RasterTriangle> runAssembly(const Scene& scene, const FrameState& st
 
 // Stages 4–7 tile by tile. Each tile lists the triangles whose bounds touch it,
 // in submission order, and is shaded by one worker.
-void runRasterStage(const FrameState& st, int threads, const std::vector<RasterTriangle>& triangles, Trace& trace) {
+void runRasterStage(const FrameState& st, int threads, const std::vector<const RasterTriangle*>& triangles,
+                    Trace& trace) {
     const int tilesX = (st.settings.width + kTileSize - 1) / kTileSize;
     const int tilesY = (st.settings.height + kTileSize - 1) / kTileSize;
     std::vector<std::vector<uint32_t>> bins(size_t(tilesX) * tilesY);
     for (uint32_t i = 0; i < triangles.size(); ++i) {
-        const TriangleSetup& s = triangles[i].setup;
+        const TriangleSetup& s = triangles[i]->setup;
         for (int ty = s.yMin / kTileSize; ty <= s.yMax / kTileSize; ++ty)
             for (int tx = s.xMin / kTileSize; tx <= s.xMax / kTileSize; ++tx) bins[size_t(ty) * tilesX + tx].push_back(i);
     }
@@ -339,7 +354,7 @@ void runRasterStage(const FrameState& st, int threads, const std::vector<RasterT
                        std::min(st.settings.height, (ty + 1) * kTileSize) - 1};
         FragmentSink& sink = sinks[size_t(tile)];
         for (uint32_t i : bins[size_t(tile)]) {
-            const RasterTriangle& rt = triangles[i];
+            const RasterTriangle& rt = *triangles[i];
             rasterizeTriangle(rt.setup, rect, [&](int x, int y) { shadeFragment(st, rt, x, y, sink); });
         }
     });
@@ -400,7 +415,8 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     // Stage 1: the vertex shader, once per vertex.
     std::vector<std::vector<VertexOutput>> vertexOutputs = runVertexStage(scene, st, threads, trace);
     // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
-    std::vector<RasterTriangle> triangles = runAssembly(scene, st, threads, vertexOutputs, trace);
+    std::vector<AssemblyOutput> assembled;
+    std::vector<const RasterTriangle*> triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
     // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
     runRasterStage(st, threads, triangles, trace);
     if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
