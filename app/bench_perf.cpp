@@ -3,11 +3,14 @@
 #include "bench.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "cli_scenes.h"
@@ -27,18 +30,32 @@ struct Timing {
     double median = 0, min = 0, max = 0;  // milliseconds
 };
 
-// One warm-up, then `runs` timed runs of the whole frame (readback included for GL).
-template <class Render>
-Timing timeFrames(int runs, Render&& render) {
-    render();
-    std::vector<double> ms;
-    for (int i = 0; i < runs; ++i) {
-        auto start = std::chrono::steady_clock::now();
-        render();
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    }
+Timing summarize(std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
     return {ms[ms.size() / 2], ms.front(), ms.back()};
+}
+
+template <class Render>
+double timeOnce(Render&& render) {
+    // llvmpipe's worker threads keep spinning for a while after a frame; on two
+    // cores they would be timed as part of whatever runs next. Let them settle.
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    auto start = std::chrono::steady_clock::now();
+    render();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// One warm-up of each, then `runs` rounds that time every variant once, in turn:
+// on a shared machine whose speed drifts, interleaving keeps the ratios honest.
+template <size_t N>
+std::array<Timing, N> timeInterleaved(int runs, const std::array<std::function<void()>, N>& variants) {
+    for (const auto& v : variants) v();
+    std::array<std::vector<double>, N> ms;
+    for (int r = 0; r < runs; ++r)
+        for (size_t i = 0; i < N; ++i) ms[i].push_back(timeOnce(variants[i]));
+    std::array<Timing, N> out;
+    for (size_t i = 0; i < N; ++i) out[i] = summarize(ms[i]);
+    return out;
 }
 
 std::vector<std::string> sceneIds(const Options& o) {
@@ -85,19 +102,22 @@ int runBenchPerf(const Options& given) {
         const int px = settings.width / 2, py = settings.height / 2;
         size_t fragments = 0;
         bool failed = false;
-        auto model = [&](const TraceRequest& request) {
-            return timeFrames(runs, [&] {
+        auto model = [&](TraceRequest request) {
+            return [&, request] {
                 auto r = renderModel(scene, settings, request);
                 if (!r) failed = true;
                 else if (request.wantsFrame()) fragments = r->trace.frameFragments.size();
-            });
+            };
         };
-        Timing glTime = timeFrames(runs, [&] {
-            if (!gl->render(scene, settings, TraceRequest::off())) failed = true;
-        });
-        Timing off = model(TraceRequest::off());
-        Timing pixel = model(TraceRequest::pixel(px, py));
-        Timing frame = model(TraceRequest::frame(px, py));
+        std::array<Timing, 4> t = timeInterleaved<4>(
+            runs, {[&] {
+                       if (!gl->render(scene, settings, TraceRequest::off())) failed = true;
+                   },
+                   model(TraceRequest::off()), model(TraceRequest::pixel(px, py)), model(TraceRequest::frame(px, py))});
+        const Timing& glTime = t[0];
+        const Timing& off = t[1];
+        const Timing& pixel = t[2];
+        const Timing& frame = t[3];
         if (failed) {
             std::cerr << "pipelens: " << id << ": a render failed\n";
             return 1;
@@ -114,7 +134,8 @@ int runBenchPerf(const Options& given) {
                     glTime.median, off.median, off.median / glTime.median, pixel.median, pixel.median / off.median,
                     frame.median, frame.median / off.median);
     }
-    std::printf("medians of %d runs after a warm-up; m/gl = model (recording off) over GL (llvmpipe), same process\n",
+    std::printf("medians of %d interleaved runs after a warm-up; m/gl = model (recording off) over GL (llvmpipe), "
+                "same process; px/off, fr/off = model recording one pixel / the whole frame over recording off\n",
                 runs);
     if (!o.csv.empty()) {
         std::ofstream f(o.csv);

@@ -1,5 +1,7 @@
 // pipelens — the OpenGL pipeline, run in the open. Entry point: dispatches to
 // the command-line commands (and, with a display, the front end).
+#include <malloc.h>
+
 #include <iostream>
 #include <string>
 #include <vector>
@@ -11,6 +13,12 @@
 
 int main(int argc, char** argv) {
     using namespace pl::cli;
+    // Every re-render allocates frame-sized buffers (and the GL engine its
+    // read-backs). Keep freed ones in the heap instead of returning them to the
+    // kernel, or each render pays tens of thousands of fresh-page faults —
+    // measured: it made the model's frame time depend on what ran before it.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
     std::vector<std::string> args(argv + 1, argv + argc);
     // The front end parses its own options (--pick, --stage, --screenshot, …).
     if (!args.empty() && args[0] == "gui") return pl::gui::runGui(std::vector<std::string>(args.begin() + 1, args.end()));
