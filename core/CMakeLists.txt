@@ -1,6 +1,7 @@
 # core: the pipeline as libraries. Nothing here includes ImGui; only gl/ includes GL.
 add_library(pipelens_base STATIC
   render_settings.cpp
+  framebuffer_formats.cpp
   data_paths.cpp
   trace/trace.cpp
   trace/trace_steps.cpp

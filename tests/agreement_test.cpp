@@ -12,6 +12,7 @@
 #include "compare/frame_compare.h"
 #include "data_paths.h"
 #include "gl/gl_engine.h"
+#include "shared_gl_engine.h"
 #include "model/model_engine.h"
 #include "model/stage1_vertex.h"
 #include "scene/builtin_scenes.h"
@@ -20,29 +21,7 @@ using namespace pl;
 
 namespace {
 
-// One GL engine for the whole run, destroyed before exit: tearing an OSMesa
-// context down during static destruction crashes inside Mesa.
-std::unique_ptr<GlEngine>& sharedGlSlot() {
-    static std::unique_ptr<GlEngine> gl;
-    return gl;
-}
-
-GlEngine* sharedGl() {
-    static bool tried = false;
-    if (!tried) {
-        tried = true;
-        auto made = GlEngine::createHeadless(shaderDir());
-        if (made) sharedGlSlot() = std::move(*made);
-        else std::fprintf(stderr, "no GL: %s\n", made.error().message().c_str());
-    }
-    return sharedGlSlot().get();
-}
-
-class ReleaseGl : public ::testing::Environment {
-public:
-    void TearDown() override { sharedGlSlot().reset(); }
-};
-const auto* const kReleaseGl = ::testing::AddGlobalTestEnvironment(new ReleaseGl);
+using testing_support::sharedGl;
 
 struct Case {
     std::string name;

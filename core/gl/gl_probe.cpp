@@ -10,6 +10,8 @@
 #include <map>
 #include <string>
 
+#include "framebuffer_formats.h"
+
 namespace pl::gl {
 
 namespace {
@@ -18,20 +20,6 @@ constexpr size_t kSlotsBytes = kHeaderBytes + sizeof(ProbeFragmentRaw) * kProbeC
 
 glm::vec3 xyz(const glm::vec4& v) { return glm::vec3(v); }
 }  // namespace
-
-uint8_t unorm8FromFloat(float c) {
-    // !(c > 0) is true for NaN too, which llvmpipe writes as 0.
-    if (!(c > 0.0f)) return 0;
-    float clamped = std::min(c, 1.0f);
-    // std::nearbyint rounds half to even in the default rounding mode.
-    return uint8_t(std::nearbyint(clamped * 255.0f));
-}
-
-uint32_t depth24FromFloat(float z) {
-    if (!(z > 0.0f)) return 0;
-    float clamped = std::min(z, 1.0f);
-    return uint32_t(std::nearbyint(clamped * 16777215.0f));
-}
 
 ProbeBuffers::ProbeBuffers() {
     glGenBuffers(1, &fragments_);
@@ -147,7 +135,7 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
         for (int v = 0; v < kVaryingCount; ++v)
             for (int c = 0; c < kVaryingComponents[v]; ++c)
                 r.varyings[kVaryingOffset[v] + c] = f->varyings[v][c];
-        r.depth24 = depth24FromFloat(f->fragCoord.z);
+        r.depth24 = depth24FromWindowZ(f->fragCoord.z);
         r.depth24Before = depthBuffer;
         if (!settings.depthTest) {
             r.depthTest = DepthResult::Disabled;

@@ -53,11 +53,6 @@ private:
     size_t triangles_ = 0;
 };
 
-// §2.3.5.2 eq. 2.3 as llvmpipe does it (REFERENCE.md): clamp to [0, 1], scale
-// by 255 in float, round half to even; NaN → 0.
-uint8_t unorm8FromFloat(float c);
-// REFERENCE.md: llvmpipe stores Z24 as round_half_even(float(z · 16777215)).
-uint32_t depth24FromFloat(float z);
 
 // What the frame drew, for turning probe slots into records.
 struct ProbeContext {

@@ -7,7 +7,6 @@ add_library(pipelens_model STATIC
   stage4_raster.cpp
   stage5_interpolate.cpp
   stage6_fragment.cpp
-  stage7_output.cpp
   model_engine.cpp
 )
 target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_uniforms Threads::Threads)

@@ -1,17 +1,17 @@
-#include "model/stage7_output.h"
+#include "framebuffer_formats.h"
 
 #include <cmath>
 
 namespace pl {
 
 uint32_t depth24FromWindowZ(float zWindow) {
+    // Written so NaN fails the first test (and becomes 0).
     float z = zWindow > 0.0f ? (zWindow < 1.0f ? zWindow : 1.0f) : 0.0f;
-    float scaled = z * float(kDepth24Max);
-    return uint32_t(std::nearbyint(scaled));
+    // std::nearbyint rounds half to even in the default rounding mode.
+    return uint32_t(std::nearbyint(z * float(kDepth24Max)));
 }
 
 uint8_t unorm8FromFloat(float c) {
-    // Written so NaN fails the first test.
     if (!(c > 0.0f)) return 0;
     if (c >= 1.0f) return 255;
     return uint8_t(std::nearbyint(c * 255.0f));
