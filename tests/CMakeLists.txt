@@ -29,6 +29,7 @@ gtest_discover_tests(test_scene PROPERTIES LABELS scene)
 add_executable(test_gl
   gl_engine_test.cpp
   gl_fill_rule_test.cpp
+  gl_model_raster_test.cpp
 )
 target_link_libraries(test_gl PRIVATE pipelens_gl pipelens_model GTest::gtest_main)
 gtest_discover_tests(test_gl PROPERTIES LABELS gl)
