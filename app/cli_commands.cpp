@@ -40,10 +40,18 @@ const char* kMethodHelp =
     "  --precision P           model only: double (default) | float arithmetic in raster/interpolation\n"
     "  --subpixel-bits B       model only: coverage grid 1/2^B px, 4..16 (8 = llvmpipe)\n";
 
+// What the loader decided on the user's behalf ("no lights: default rig added"),
+// on stderr so that JSON on stdout stays clean.
+void printSceneNotes(const Scene& scene) {
+    for (const std::string& note : scene.notes) std::cerr << "note: " << scene.id << ": " << note << "\n";
+}
+
 Expected<ResolvedScene> sceneFrom(const Options& o) {
     if (o.positional.empty()) return Error{"SCENE", "no scene given", "give an id from 'pipelens list' or a .gltf/.glb path"};
     if (o.positional.size() > 1) return Error{o.positional[1], "unexpected argument", "give one scene"};
-    return resolveScene(o.positional[0], o);
+    auto resolved = resolveScene(o.positional[0], o);
+    if (resolved) printSceneNotes(resolved->scene);
+    return resolved;
 }
 
 Expected<RenderResult> renderWith(EngineChoice engine, const Scene& scene, const RenderSettings& settings,
@@ -98,6 +106,7 @@ nlohmann::json inspectJson(const Options& o, const Scene& scene, int wx, int wy,
         if (out.is_null()) return nullptr;
     }
     out["scene"] = scene.id;
+    if (!scene.notes.empty()) out["scene_notes"] = scene.notes;
     out["pixel"] = {o.pixel->first, o.pixel->second};
     out["size"] = {o.settings.width, o.settings.height};
     return out;
