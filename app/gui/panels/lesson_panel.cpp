@@ -16,8 +16,14 @@ void drawLessonPanel(const LessonInputs& in) {
     std::istringstream lines(in.markdown);
     std::string line, paragraph;
     bool block = false, bullet = false;
-    // Markdown emphasis and code marks are dropped; the words stay.
+    // Markdown emphasis and code marks are dropped; the words stay. HTML comments
+    // (the lesson's machine-checked <!-- value … --> tags, lessons/README.md) are
+    // for the tests, not the reader.
     auto plain = [](std::string s) {
+        for (size_t open; (open = s.find("<!--")) != std::string::npos;) {
+            size_t close = s.find("-->", open);
+            s.erase(open, close == std::string::npos ? std::string::npos : close + 3 - open);
+        }
         for (const char* mark : {"**", "`"})
             for (size_t at; (at = s.find(mark)) != std::string::npos;) s.erase(at, std::string(mark).size());
         return s;
