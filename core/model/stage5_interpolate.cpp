@@ -37,6 +37,23 @@ float depthAt(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen, 
     return float(std::clamp(z, zLow, zHigh));
 }
 
+// One varying of N components by its qualifier: the provoking vertex's value
+// (flat), or the vertex values weighted by eq. 14.9's weights (smooth) or by the
+// window-space barycentrics (noperspective, eq. 14.10).
+template <class T, int N>
+void blendVarying(const std::array<ClippedVertex, 3>& v, int offset, Qualifier q, int provoking,
+                  const Vec3<T>& smoothWeights, const Vec3<T>& baryScreen, VaryingValues& out) {
+    if (q == Qualifier::Flat) {
+        for (int c = 0; c < N; ++c) out[offset + c] = v[provoking].varyings[offset + c];
+        return;
+    }
+    const Vec3<T>& w = q == Qualifier::Smooth ? smoothWeights : baryScreen;
+    for (int c = 0; c < N; ++c) {
+        const int k = offset + c;
+        out[k] = float(w[0] * T(v[0].varyings[k]) + w[1] * T(v[1].varyings[k]) + w[2] * T(v[2].varyings[k]));
+    }
+}
+
 // Depth, then every varying in the mask by its qualifier; smooth varyings take `smoothWeights`.
 template <class T>
 InterpolatedFragment finish(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen,
@@ -51,16 +68,14 @@ InterpolatedFragment finish(const std::array<ClippedVertex, 3>& v, const Vec3<T>
     const int provoking = provokingIndex(settings.provoking);
     for (int vi = 0; vi < kVaryingCount; ++vi) {
         if (!(varyingMask & (1u << vi))) continue;
-        Qualifier q = settings.qualifiers[vi];
-        const Vec3<T>& weights = q == Qualifier::Smooth ? smoothWeights : baryScreen;
-        for (int c = 0; c < kVaryingComponents[vi]; ++c) {
-            int k = kVaryingOffset[vi] + c;
-            if (q == Qualifier::Flat) {
-                out.varyings[k] = v[provoking].varyings[k];
-            } else {
-                out.varyings[k] = float(weights[0] * T(v[0].varyings[k]) + weights[1] * T(v[1].varyings[k]) +
-                                        weights[2] * T(v[2].varyings[k]));
-            }
+        const Qualifier q = settings.qualifiers[vi];
+        const int offset = kVaryingOffset[vi];
+        // The component count as a template argument lets the compiler unroll
+        // the weighted sums (this loop runs for every fragment).
+        switch (kVaryingComponents[vi]) {
+            case 2: blendVarying<T, 2>(v, offset, q, provoking, smoothWeights, baryScreen, out.varyings); break;
+            case 3: blendVarying<T, 3>(v, offset, q, provoking, smoothWeights, baryScreen, out.varyings); break;
+            default: blendVarying<T, 4>(v, offset, q, provoking, smoothWeights, baryScreen, out.varyings); break;
         }
     }
     return out;
