@@ -29,6 +29,7 @@ add_library(pipelens_gui STATIC
   gui/panels/interpolation_panel.cpp
   gui/panels/parameters_panel.cpp
   gui/panels/lesson_panel.cpp
+  gui/panels/chart_panel.cpp
   gui/backend/gui_gl.cpp
   gui/backend/fonts.cpp
   gui/backend/osmesa_surface.cpp
@@ -40,7 +41,7 @@ set_source_files_properties(${PIPELENS_IMGUI_OPENGL3} PROPERTIES
 target_include_directories(pipelens_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE /usr/include/imgui/backends)
 target_compile_definitions(pipelens_gui PUBLIC PIPELENS_HAVE_LESSON)
 target_link_libraries(pipelens_gui
-  PUBLIC pipelens_model pipelens_gl pipelens_lesson PkgConfig::IMGUI
+  PUBLIC pipelens_model pipelens_gl pipelens_lesson pipelens_study PkgConfig::IMGUI
   PRIVATE pipelens_glad glfw PkgConfig::OSMESA)
 target_sources(pipelens PRIVATE gui/gui_run.cpp)
 target_link_libraries(pipelens PRIVATE pipelens_gui)

@@ -131,6 +131,33 @@ for k, frag in enumerate(dump["fragments"]):
 assert checked > 40, checked
 PY
 
+# The chart tab: the study run as if its button were pressed. Its errors must be
+# the ones `bench` measures at the same size (errors do not depend on timing), and
+# its budget choice the cheapest model point within the budget, worked out here.
+check "gui chart screenshot" 0 "$bin" gui sphere --tab chart --run-study --budget 4 --screenshot "$tmp/chart.png" --dump-chart "$tmp/chart.json"
+check "bench at the chart's size" 0 "$bin" bench sphere --size 320x240 --runs 1 --csv "$tmp/chart.csv"
+python3 - "$tmp/chart.png" "$tmp/chart.json" "$tmp/chart.csv" <<'PY' && echo "ok   gui chart dump equals the study" || { echo "FAIL gui chart dump"; fails=$((fails+1)); }
+import csv, json, struct, sys
+png = open(sys.argv[1], "rb").read()
+assert png[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", png[16:24]) == (1280, 720)
+dump = json.load(open(sys.argv[2]))
+assert dump["ran"] and dump["error"] == "" and dump["size"] == [320, 240], dump.get("error")
+assert dump["study"] == "shading" and dump["budget"] == 4
+bench = {r["method"]: r for r in csv.DictReader(open(sys.argv[3])) if r["study"] == "shading"}
+names = [p["method"] for p in dump["points"]]
+assert sorted(names) == sorted(bench), (names, list(bench))
+for p in dump["points"]:
+    # The CSV has six significant digits (the stream's default precision).
+    want = float(bench[p["method"]]["error"])
+    assert float("%.6g" % p["error"]) == want, (p["method"], p["error"], want)
+within = [p for p in dump["points"] if p["engine"] == "model" and p["error"] <= 4]
+best = min(within, key=lambda p: (p["median_ms"], p["segments"]))
+assert dump["choice"] == best["method"], (dump["choice"], best["method"])
+PY
+check "gui chart on a scene without a reference" 0 "$bin" gui cube --tab chart --run-study --dump-chart "$tmp/nochart.json"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert 'exact reference only' in j['error'] and 'points' not in j, j" "$tmp/nochart.json" \
+  && echo "ok   chart says why a scene has no study" || { echo "FAIL chart without a reference"; fails=$((fails+1)); }
+
 # Dropping a file on the window (--drop does the same headless): a bad glTF shows
 # the loader's message and the old scene stays; a good one replaces it.
 printf '{"asset": {"version": "2.0"}, "meshes": []}' > "$tmp/bad.gltf"

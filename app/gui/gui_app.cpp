@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "gui/panels/panels.h"
+#include "study/chart.h"
 
 namespace pl::gui {
 
@@ -55,6 +56,7 @@ std::optional<Tab> parseTab(const std::string& t) {
     if (t == "raster" || t == "rasterizer") return Tab::Raster;
     if (t == "interpolation") return Tab::Interpolation;
     if (t == "parameters") return Tab::Parameters;
+    if (t == "chart") return Tab::Chart;
     if (t == "lesson") return Tab::Lesson;
     return std::nullopt;
 }
@@ -75,6 +77,8 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     if (start_.stage) sel_.stepping = true;
     sel_.playing = start_.play && sel_.stepping;
     sel_.stepsPerSecond = start_.speed;
+    budget_ = start_.budget;
+    studyRequested_ = start_.runStudy;
     applyStyle(presentation_, scale_);
     appliedPresentation_ = presentation_;
 }
@@ -82,7 +86,7 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
 GuiApp::~GuiApp() = default;
 
 void GuiApp::releaseGl() {
-    for (GuiTexture* t : {&glTex_, &modelTex_, &partialTex_, &diffTex_, &linearTex_, &perspectiveTex_, &heatTex_})
+    for (GuiTexture* t : {&chartTex_, &glTex_, &modelTex_, &partialTex_, &diffTex_, &linearTex_, &perspectiveTex_, &heatTex_})
         t->release();
 }
 
@@ -183,7 +187,27 @@ void GuiApp::handleKeys() {
     }
 }
 
+const study::StudyResult* GuiApp::shownStudy() const {
+    const StudyRun* run = session_.study();
+    if (!run || run->results.empty()) return nullptr;
+    return &run->results[size_t(std::clamp(studyIndex_, 0, int(run->results.size()) - 1))];
+}
+
+study::BudgetChoice GuiApp::budgetChoice() const {
+    const study::StudyResult* shown = shownStudy();
+    if (!shown) return study::BudgetChoice{};
+    return study::cheapestWithin(session_.study()->results, shown->scene, double(budget_));
+}
+
 void GuiApp::uploadTextures() {
+    // The chart: redrawn by core (chartPixels) only when another study or run is shown.
+    if (const study::StudyResult* shown = shownStudy();
+        shown && (session_.study()->serial != chartSerial_ || studyIndex_ != chartIndex_)) {
+        constexpr int kChartW = 720, kChartH = 450;
+        chartTex_.upload(kChartW, kChartH, study::chartPixels(study::studyChart(*shown), kChartW, kChartH));
+        chartSerial_ = session_.study()->serial;
+        chartIndex_ = studyIndex_;
+    }
     if (session_.generation() != uploadedGeneration_) {
         const RenderResult& m = session_.model();
         modelTex_.upload(m.frame.width, m.frame.height, m.frame.rgba8);
@@ -251,6 +275,12 @@ void GuiApp::frame(float dt) {
     }
     session_.setWantInterpolation(tab_ == Tab::Interpolation && !presentation_);
     session_.update(sel_);
+    if (studyRequested_) {
+        // Pressed last frame (or --run-study): the study blocks this one frame.
+        session_.runStudy();
+        studyRequested_ = false;
+        if (const StudyRun* run = session_.study()) studyIndex_ = std::clamp(studyIndex_, 0, std::max(0, int(run->results.size()) - 1));
+    }
     applyStart();
     uploadTextures();
     drawMenuBar();
@@ -361,6 +391,21 @@ void GuiApp::drawTabs(bool presentation) {
             session_.editScene() = std::move(scene);
             session_.editSettings() = settings;
         }
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+    }
+    if (!presentation && tab(Tab::Chart, "Chart")) {
+        ImGui::BeginChild("chart");
+        const study::BudgetChoice choice = budgetChoice();
+        ChartInputs in;
+        in.run = session_.study();
+        in.stale = session_.studyStale();
+        in.chart = &chartTex_;
+        in.choice = &choice;
+        in.studyIndex = &studyIndex_;
+        in.budget = &budget_;
+        in.style = style;
+        if (drawChartPanel(in)) studyRequested_ = true;
         ImGui::EndChild();
         ImGui::EndTabItem();
     }

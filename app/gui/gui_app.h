@@ -17,7 +17,7 @@
 
 namespace pl::gui {
 
-enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Lesson };
+enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson };
 std::optional<Tab> parseTab(const std::string& text);
 
 struct GuiStart {
@@ -31,6 +31,8 @@ struct GuiStart {
     float scale = 1.0f;
     std::string lessonTitle, lessonText;           // shown in the lesson panel
     std::shared_ptr<const Lesson> lesson;          // its parameters, when a lesson is open
+    bool runStudy = false;                         // run the chart's study on the first frame
+    float budget = 4.0f;                           // the chart's error budget
 };
 
 struct FrameTimes {
@@ -61,6 +63,10 @@ public:
     const InspectorView& inspectorView();
     float uiScale() const { return scale_; }
     const std::string& message() const { return message_; }
+    // What the chart panel shows: the study shown and core's answer for the budget.
+    const study::StudyResult* shownStudy() const;
+    study::BudgetChoice budgetChoice() const;
+    float budget() const { return budget_; }
 
 private:
     void handleKeys();
@@ -84,6 +90,13 @@ private:
     int forceTab_ = 2;  // frames left to force forcedTab_
     double playAccumulator_ = 0;
     std::string message_;  // a dropped file's error, a rejected parameter
+
+    // The chart panel: which study of the run is shown, the budget, core's chart as a texture.
+    int studyIndex_ = 0;
+    float budget_ = 4.0f;
+    bool studyRequested_ = false;
+    GuiTexture chartTex_;
+    int chartSerial_ = -1, chartIndex_ = -1;
 
     GuiTexture glTex_, modelTex_, partialTex_, diffTex_, linearTex_, perspectiveTex_, heatTex_;
     uint64_t uploadedGeneration_ = ~uint64_t(0);

@@ -34,7 +34,7 @@ struct GuiOptions {
     cli::Options cli;
     std::string scene;
     GuiStart start;
-    std::string screenshot, dumpInspector;
+    std::string screenshot, dumpInspector, dumpChart;
     int windowW = 1280, windowH = 720;
     int frames = 0;  // 0: run until closed (window); headless default 4
     bool printTimes = false;
@@ -75,7 +75,7 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
         } else if (a == "--tab") {
             auto v = value();
             auto t = v ? parseTab(*v) : std::nullopt;
-            if (!t) return Error{"--tab", "unknown tab", "use fragment, vertices, raster, interpolation, parameters or lesson"};
+            if (!t) return Error{"--tab", "unknown tab", "use fragment, vertices, raster, interpolation, parameters, chart or lesson"};
             o.start.tab = *t;
         } else if (a == "--screenshot") {
             auto v = value();
@@ -85,6 +85,12 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
             auto v = value();
             if (!v) return need("e.g. --dump-inspector inspector.json");
             o.dumpInspector = *v;
+        } else if (a == "--dump-chart") {
+            auto v = value();
+            if (!v) return need("e.g. --dump-chart chart.json");
+            o.dumpChart = *v;
+        } else if (a == "--run-study") {
+            o.start.runStudy = true;
         } else if (a == "--window") {
             auto v = value();
             if (!v) return need("e.g. --window 1600x900");
@@ -123,6 +129,7 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
     auto parsed = cli::parseOptions(rest);
     if (!parsed) return parsed.error();
     o.cli = *parsed;
+    if (o.cli.budget) o.start.budget = float(*o.cli.budget);
     if (o.cli.positional.size() > 1) return Error{o.cli.positional[1], "unexpected argument", "give one lesson or scene"};
     if (!o.cli.positional.empty()) {
         o.scene = o.cli.positional[0];
@@ -172,6 +179,35 @@ Status writeInspectorDump(GuiApp& app, const GuiOptions& o, const Session& sessi
     if (sel.stepping) j["step"] = {{"stage", pipelineStageId(sel.step.stage)}, {"element", sel.step.element}};
     std::ofstream f(o.dumpInspector);
     if (!(f << j.dump(2) << "\n")) return Error{o.dumpInspector, "could not write the file", "check the folder exists"};
+    return Status::success();
+}
+
+// What the chart panel shows, as JSON: the study's points and core's budget choice.
+Status writeChartDump(const GuiApp& app, const std::string& path, const Session& session) {
+    nlohmann::json j;
+    j["scene"] = session.scene().id;
+    j["budget"] = app.budget();
+    const StudyRun* run = session.study();
+    j["ran"] = run != nullptr;
+    if (run) {
+        j["reference"] = run->kind;
+        j["size"] = {run->width, run->height};
+        j["runs"] = run->runs;
+        j["error"] = run->error;
+    }
+    if (const study::StudyResult* shown = app.shownStudy()) {
+        j["study"] = shown->study;
+        j["study_scene"] = shown->scene;
+        j["error_name"] = shown->errorName;
+        j["points"] = nlohmann::json::array();
+        for (const study::StudyPoint& p : shown->points)
+            j["points"].push_back({{"method", p.method.name}, {"engine", p.method.engine}, {"segments", p.method.segments},
+                                   {"median_ms", p.time.medianMs}, {"error", p.error}, {"pareto", p.pareto}});
+        study::BudgetChoice c = app.budgetChoice();
+        j["choice"] = c.choice ? nlohmann::json(c.choice->method.name) : nlohmann::json(nullptr);
+    }
+    std::ofstream f(path);
+    if (!(f << j.dump(2) << "\n")) return Error{path, "could not write the file", "check the folder exists"};
     return Status::success();
 }
 
@@ -229,6 +265,14 @@ int runHeadless(GuiOptions& o, cli::ResolvedScene resolved) {
                     std::cout << "wrote " << o.dumpInspector << "\n";
                 }
             }
+            if (!o.dumpChart.empty()) {
+                if (Status s = writeChartDump(app, o.dumpChart, session); !s) {
+                    std::cerr << "pipelens gui: " << s.error->message() << "\n";
+                    code = 1;
+                } else {
+                    std::cout << "wrote " << o.dumpChart << "\n";
+                }
+            }
             if (o.printTimes) writeTimes(app, session, o.windowW, o.windowH);
             app.releaseGl();
         }
@@ -246,13 +290,16 @@ int runHeadless(GuiOptions& o, cli::ResolvedScene resolved) {
 void printGuiHelp() {
     std::cout << "pipelens gui [LESSON|SCENE] [options]\n"
                  "The window: scene view (GL | model | difference), pipeline stepper, vertex table,\n"
-                 "rasterizer close-up, fragment inspector, interpolation comparison, parameters, lesson.\n"
+                 "rasterizer close-up, fragment inspector, interpolation comparison, parameters, chart, lesson.\n"
                  "Needs a display (DISPLAY or WAYLAND_DISPLAY); with --screenshot or --dump-inspector it\n"
                  "renders a few frames headless through OSMesa instead.\n"
                  "  --pick X,Y              pick a pixel of the 640x480 frame (x from the left, y from the top)\n"
                  "  --stage S               start stepping at vertex|clip|viewport|raster|interpolate|fragment|output\n"
                  "  --element N             the element of that stage (default: the pick's)\n"
-                 "  --tab T                 fragment|vertices|raster|interpolation|parameters|lesson\n"
+                 "  --tab T                 fragment|vertices|raster|interpolation|parameters|chart|lesson\n"
+                 "  --run-study             run the chart's speed/accuracy study on the first frame\n"
+                 "  --budget E              the chart's error budget (default 4)\n"
+                 "  --dump-chart FILE       write what the chart panel shows (study points, budget choice), as JSON\n"
                  "  --screenshot FILE.png   render headless and write the UI as a PNG\n"
                  "  --dump-inspector FILE   write what the fragment inspector shows, as JSON\n"
                  "  --window WxH            window size (default 1280x720, at least that)\n"
@@ -278,7 +325,7 @@ int runGui(const std::vector<std::string>& args) {
     auto parsed = parseGuiOptions(args);
     if (!parsed) return fail(parsed.error().message());
     GuiOptions& o = *parsed;
-    const bool headless = !o.screenshot.empty() || !o.dumpInspector.empty();
+    const bool headless = !o.screenshot.empty() || !o.dumpInspector.empty() || !o.dumpChart.empty();
     if (!headless && !displayAvailable()) {
         std::cerr << "pipelens gui: no display (DISPLAY/WAYLAND_DISPLAY unset or unusable); use the headless "
                      "commands — pipelens render|inspect|compare SCENE, or pipelens gui SCENE --screenshot out.png\n";

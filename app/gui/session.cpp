@@ -59,12 +59,45 @@ Status Session::loadSceneFile(const std::string& path) {
     return Status::success();
 }
 
+void Session::runStudy() {
+    auto t0 = std::chrono::steady_clock::now();
+    StudyRun run;
+    run.serial = ++studySerial_;
+    run.width = kStudyWidth;
+    run.height = kStudyHeight;
+    run.runs = kStudyRuns;
+    studyGeneration_ = studyInputs_;
+    auto kind = study::studyKindOf(scene_);
+    if (!kind) {
+        run.error = "the study has an exact reference only for the checker-plane and for a scene of one UV sphere "
+                    "(the sphere, lesson 10); this scene has none";
+        study_ = std::move(run);
+        return;
+    }
+    run.kind = *kind;
+    study::StudyOptions o;
+    o.runs = kStudyRuns;
+    o.width = kStudyWidth;
+    o.height = kStudyHeight;
+    o.threads = settings_.threads;
+    o.scene = scene_;
+    o.settings = settings_;
+    o.mainStudyOnly = true;  // the chart shows the scene's main study; bench has the rest
+    if (gl_) o.gl = [this](const Scene& sc, const RenderSettings& s, const TraceRequest& r) { return gl_->render(sc, s, r); };
+    auto r = study::runStudies(*kind, o);
+    if (r) run.results = std::move(*r);
+    else run.error = r.error().message();
+    run.seconds = msSince(t0) / 1000.0;
+    study_ = std::move(run);
+}
+
 bool Session::update(Selection& sel) {
     const bool pickChanged = sel.pick.has_value() != renderedPick_.has_value() || (sel.pick && *sel.pick != *renderedPick_);
     const bool steppingChanged = sel.stepping != renderedStepping_;
     const bool modelNeeded = inputsChanged_ || !haveRender_ || steppingChanged || pickChanged;
     const bool glNeeded = inputsChanged_ || !haveRender_ || pickChanged;
     const bool inputs = inputsChanged_;
+    if (inputs) ++studyInputs_;
     if (!modelNeeded && !glNeeded && haveQualifierRuns_ == sel.pick.has_value() &&
         (!wantInterpolation_ || haveInterpolation_))
         return false;

@@ -16,6 +16,7 @@
 #include "engine.h"
 #include "render_settings.h"
 #include "scene/scene.h"
+#include "study/study.h"
 #include "trace/trace_steps.h"
 #include "util/error.h"
 
@@ -64,6 +65,18 @@ struct InterpolationComparison {
 // The heat map's colour for a difference of `steps` colour steps, saturating at `scaleMax`.
 std::array<uint8_t, 4> heatColor(int steps, int scaleMax);
 
+// The speed/accuracy study of the current scene (core/study), for the chart
+// panel. It times whole frames, so it runs only when asked, at a small size.
+struct StudyRun {
+    std::string kind;                         // the reference used: "sphere" or "checker-plane"
+    std::vector<study::StudyResult> results;  // the scene's main study (interpolation or shading)
+    std::string error;                        // why there is no result, if none
+    int width = 0, height = 0, runs = 0;
+    double seconds = 0;                       // how long the study took
+    int serial = 0;                           // 1 for the first study run, then 2, … (charts redraw on change)
+};
+constexpr int kStudyWidth = 320, kStudyHeight = 240, kStudyRuns = 3;
+
 struct Timings {
     double modelMs = 0, glMs = 0, qualifierMs = 0, interpolationMs = 0;
 };
@@ -85,6 +98,13 @@ public:
     void setLesson(std::shared_ptr<const Lesson> lesson) { lesson_ = std::move(lesson); }
     // Whether the interpolation comparison is on screen (it costs two renders).
     void setWantInterpolation(bool want) { wantInterpolation_ = want; }
+
+    // Run the study for the scene and settings as they are now (blocks for a few
+    // seconds: 320x240, three timed runs per method, the GL engine as one more point).
+    void runStudy();
+    // The last study, if one ran; stale() says the scene or settings changed since.
+    const StudyRun* study() const { return study_ ? &*study_ : nullptr; }
+    bool studyStale() const { return studyInputs_ != studyGeneration_; }
 
     // Re-run what the inputs and selection invalidated. Returns true if anything ran.
     bool update(Selection& selection);
@@ -136,6 +156,9 @@ private:
     std::string error_;
     Timings timings_;
     uint64_t generation_ = 0;
+    std::optional<StudyRun> study_;
+    int studySerial_ = 0;
+    uint64_t studyInputs_ = 0, studyGeneration_ = 0;  // input changes seen / at the last study
 };
 
 }  // namespace pl::gui

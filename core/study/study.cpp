@@ -44,7 +44,7 @@ Method modelMethod(const std::string& name, RenderSettings s, int segments = 0) 
 }
 
 RenderSettings baseSettings(const StudyOptions& o) {
-    RenderSettings s;
+    RenderSettings s = o.settings.value_or(RenderSettings{});
     s.width = o.width;
     s.height = o.height;
     s.threads = o.threads;
@@ -135,8 +135,9 @@ Expected<RenderResult> renderWith(const Method& m, const Scene& scene, const Stu
     return renderModel(scene, m.settings, request);
 }
 
-Expected<Scene> sceneFor(const std::string& id, int segments) {
-    auto scene = loadScene(id == kPlaneRolled ? std::string(kPlane) : id);
+Expected<Scene> sceneFor(const std::string& id, int segments, const StudyOptions& o) {
+    // A given scene stands in for the built-in one (the rolled plane is derived from it).
+    auto scene = o.scene ? Expected<Scene>(*o.scene) : loadScene(id == kPlaneRolled ? std::string(kPlane) : id);
     if (!scene) return scene.error();
     if (id == kPlaneRolled) rollCamera(scene->camera, kRollDegrees);
     if (segments > 0) return withSphereSegments(*scene, segments);
@@ -159,7 +160,7 @@ Expected<StudyResult> measure(const std::string& study, const std::string& scene
     if (!o.gl) r.notes.push_back("no GL engine: the GL point is missing");
     for (const Method& m : methods) {
         if (m.engine == "gl" && !o.gl) continue;
-        auto scene = sceneFor(sceneId, m.segments);
+        auto scene = sceneFor(sceneId, m.segments, o);
         if (!scene) return scene.error();
         StudyPoint p;
         p.method = m;
@@ -212,6 +213,14 @@ Method glMethod(const std::string& name, RenderSettings s, int segments = 0) { r
 
 std::vector<std::string> studyScenes() { return {kPlane, kSphere}; }
 bool hasReference(const std::string& id) { return id == kPlane || id == kSphere; }
+std::optional<std::string> studyKindOf(const Scene& scene) {
+    if (scene.id == kPlane || scene.id == kSphere) return scene.id;
+    // The sphere reference needs one mesh that is a UV sphere about its object
+    // origin (sphereColourReference takes the centre and radius from it); the
+    // lesson loader names such a mesh "uv-sphere".
+    if (scene.meshes.size() == 1 && scene.meshes[0].name == "uv-sphere") return std::string(kSphere);
+    return std::nullopt;
+}
 std::string mainStudyOf(const std::string& id) { return isPlane(id) ? "interpolation" : "shading"; }
 
 Timing timeRuns(int runs, const std::function<void()>& render) {
@@ -255,6 +264,9 @@ void markParetoFront(std::vector<StudyPoint>& points) {
 Expected<std::vector<StudyResult>> runStudies(const std::string& sceneId, const StudyOptions& o) {
     if (!hasReference(sceneId))
         return Error{sceneId, "the study has no exact reference for this scene", "use checker-plane, sphere or all"};
+    if (o.scene && studyKindOf(*o.scene) != sceneId)
+        return Error{o.scene->id, "the study cannot measure this scene as " + sceneId,
+                     "the sphere reference needs one uv-sphere mesh; the plane reference the checker-plane"};
     std::vector<StudyResult> out;
     const RenderSettings base = baseSettings(o);
     auto add = [&](Expected<StudyResult> r) -> Status {
@@ -282,6 +294,7 @@ Expected<std::vector<StudyResult>> runStudies(const std::string& sceneId, const 
         interp.push_back(glMethod("gl", base));
         if (Status s = add(measure("interpolation", kPlane, interp, "perspective", kMax, o)); !s) return *s.error;
         if (Status s = add(measure("interpolation", kPlaneRolled, interp, "perspective", kMax, o)); !s) return *s.error;
+        if (o.mainStudyOnly) return out;
 
         std::vector<Method> prec{modelMethod("double", base), modelMethod("float", with(precisionFloat)),
                                  modelMethod("span-16-float", with([](RenderSettings& s) {
@@ -293,14 +306,20 @@ Expected<std::vector<StudyResult>> runStudies(const std::string& sceneId, const 
         if (Status s = add(measure("precision", kPlane, prec, "double", kMax, o)); !s) return *s.error;
     } else {
         std::vector<Method> shade;
-        for (int seg : {8, 16, 32, 64, 128, 256}) {
-            shade.push_back(modelMethod("per-fragment-" + std::to_string(seg), base, seg));
-            shade.push_back(modelMethod("per-vertex-" + std::to_string(seg),
-                                        with([](RenderSettings& s) { s.shadingRate = ShadingRate::PerVertex; }), seg));
-        }
-        shade.push_back(glMethod("gl-per-fragment-64", base, 64));
-        shade.push_back(glMethod("gl-per-vertex-64", with([](RenderSettings& s) { s.shadingRate = ShadingRate::PerVertex; }), 64));
-        if (Status s = add(measure("shading", kSphere, shade, "per-fragment-64", kMax, o)); !s) return *s.error;
+        const std::vector<int> segments = o.sphereSegments.empty() ? std::vector<int>{8, 16, 32, 64, 128, 256} : o.sphereSegments;
+        const std::vector<ShadingRate> rates = o.shadingRates.empty() ? std::vector<ShadingRate>{ShadingRate::PerFragment, ShadingRate::PerVertex} : o.shadingRates;
+        auto rated = [&](ShadingRate r) { return with([r](RenderSettings& s) { s.shadingRate = r; }); };
+        auto rateName = [](ShadingRate r) { return std::string(r == ShadingRate::PerVertex ? "per-vertex-" : "per-fragment-"); };
+        for (int seg : segments)
+            for (ShadingRate r : rates) shade.push_back(modelMethod(rateName(r) + std::to_string(seg), rated(r), seg));
+        for (ShadingRate r : rates) shade.push_back(glMethod("gl-" + rateName(r) + "64", rated(r), 64));
+        // The ratios are to per-fragment shading at 64 segments when it is measured,
+        // else to the first method.
+        std::string peer = shade.front().name;
+        for (const Method& m : shade)
+            if (m.name == "per-fragment-64") peer = m.name;
+        if (Status s = add(measure("shading", kSphere, shade, peer, kMax, o)); !s) return *s.error;
+        if (o.mainStudyOnly) return out;
 
         std::vector<Method> prec{modelMethod("double", base), modelMethod("float", with(precisionFloat)),
                                  glMethod("gl", base)};
@@ -394,7 +413,7 @@ Expected<std::vector<SweepResult>> runSweeps(const std::string& sceneId, const S
             SweepResult::Series series{shadingRateName(rate), {}};
             SweepResult::Series mean{std::string("mean, ") + shadingRateName(rate), {}};
             for (int seg : {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256}) {
-                auto scene = sceneFor(kSphere, seg);
+                auto scene = sceneFor(kSphere, seg, o);
                 if (!scene) return scene.error();
                 RenderSettings rs = base;
                 rs.shadingRate = rate;

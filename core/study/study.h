@@ -84,11 +84,27 @@ struct StudyOptions {
     int threads = 0;          // model threads (RenderSettings::threads)
     Renderer gl;              // empty: no GL point
     int glProbeStep = 24;     // GL plane uv: probe every N-th pixel in x and y
+
+    // Study a given scene instead of the built-in one of that id: a lesson's
+    // uv-sphere, or the front end's current scene. `settings` is then the
+    // methods' starting point (its BRDF, qualifiers …; width, height and threads
+    // come from above). See studyKindOf for which scenes qualify.
+    std::optional<Scene> scene;
+    std::optional<RenderSettings> settings;
+    // The shading study's tessellations (empty: 8, 16, 32, 64, 128, 256) and
+    // shading rates (empty: per-fragment and per-vertex). Fewer keep it fast.
+    std::vector<int> sphereSegments;
+    std::vector<ShadingRate> shadingRates;
+    bool mainStudyOnly = false;  // only mainStudyOf(id): skip precision and subpixel
 };
 
 // The scenes the study has an exact reference for.
 std::vector<std::string> studyScenes();
 bool hasReference(const std::string& sceneId);
+// Which reference a scene can be measured with: "checker-plane" or "sphere" for
+// those built-in scenes, "sphere" for any scene of one procedural uv-sphere (a
+// lesson's {"kind": "uv-sphere"}); empty when the study has no exact reference.
+std::optional<std::string> studyKindOf(const Scene& scene);
 
 // Every study of one scene, timed and measured.
 Expected<std::vector<StudyResult>> runStudies(const std::string& sceneId, const StudyOptions& options);

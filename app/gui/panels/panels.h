@@ -107,6 +107,21 @@ struct InterpolationInputs {
 };
 void drawInterpolationPanel(const InterpolationInputs& in, Selection& selection);
 
+// Chart: the speed/accuracy study of the scene — core's chart (error against
+// time per frame, Pareto front ringed) as a texture, the table of methods, and
+// the cheapest within the budget the slider sets.
+struct ChartInputs {
+    const StudyRun* run = nullptr;      // null: no study yet
+    bool stale = false;                 // the scene or settings changed since it ran
+    const GuiTexture* chart = nullptr;  // chartPixels of the selected study
+    const study::BudgetChoice* choice = nullptr;
+    int* studyIndex = nullptr;          // which of run->results is shown
+    float* budget = nullptr;
+    PanelStyle style;
+};
+// Returns true when the user asked to run the study.
+bool drawChartPanel(const ChartInputs& in);
+
 // Parameters: returns true when the scene or settings changed (both engines re-render).
 struct ParameterInputs {
     Scene* scene = nullptr;
