@@ -221,6 +221,36 @@ TEST(LessonChecks, QuantityGrammar) {
     EXPECT_FALSE(parseQuantity("fragment.light[0].distance.x").ok()) << "a scalar has no components";
     EXPECT_FALSE(parseQuantity("fragment.varying.uv.z").ok()) << "uv has two components";
     EXPECT_FALSE(parseQuantity("frame.median:color").ok());
+    EXPECT_TRUE(parseQuantity("study.segments").ok());
+    EXPECT_FALSE(parseQuantity("study.time").ok());
+}
+
+TEST(LessonChecks, AStudyQuantityNeedsABudgetAndOnlyItTakesOne) {
+    using nlohmann::json;
+    EXPECT_TRUE(validateCheck(json{{"quantity", "study.segments"}, {"test", "near"}, {"value", 128}, {"budget", 16}}, "t").ok());
+    Status noBudget = validateCheck(json{{"quantity", "study.segments"}, {"test", "near"}, {"value", 128}}, "t");
+    ASSERT_FALSE(noBudget.ok());
+    EXPECT_NE(noBudget.error->message().find("t.budget"), std::string::npos) << noBudget.error->message();
+    EXPECT_FALSE(validateCheck(json{{"quantity", "study.segments"}, {"test", "near"}, {"value", 1}, {"budget", 0}}, "t").ok());
+    Status stray = validateCheck(json{{"quantity", "pixel.covered"}, {"test", "near"}, {"value", 1}, {"budget", 4}}, "t");
+    ASSERT_FALSE(stray.ok());
+    EXPECT_NE(stray.error->message().find("only study"), std::string::npos) << stray.error->message();
+}
+
+TEST(LessonChecks, StudySegmentsIsZeroWhenNoMeshMeetsTheBudget) {
+    auto lesson = loadLesson("10-per-vertex-shading", lessonDir());
+    ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+    // The unorm8 rounding alone is up to half a step from the exact colour, so no
+    // tessellation can keep every pixel within 0.1 of a step.
+    auto none = measureQuantity("study.segments", lesson->scene, lesson->settings, std::nullopt, nullptr, nullptr, 0.1);
+    ASSERT_TRUE(none.ok()) << none.error().message();
+    EXPECT_EQ(*none, std::vector<double>{0.0});
+    // The study's sphere reference needs a uv-sphere scene; the rasterization lesson is a plane.
+    auto other = loadLesson("03-rasterization", lessonDir());
+    ASSERT_TRUE(other.ok());
+    auto wrong = measureQuantity("study.segments", other->scene, other->settings, std::nullopt, nullptr, nullptr, 16.0);
+    ASSERT_FALSE(wrong.ok());
+    EXPECT_NE(wrong.error().message().find("uv-sphere"), std::string::npos) << wrong.error().message();
 }
 
 // ---- The equations in the lesson texts are the ones the code evaluates -----

@@ -10,4 +10,4 @@ target_link_libraries(pipelens_lesson PUBLIC pipelens_scene nlohmann_json::nlohm
 add_library(pipelens_lesson_check STATIC
   lesson_check.cpp
 )
-target_link_libraries(pipelens_lesson_check PUBLIC pipelens_lesson pipelens_model)
+target_link_libraries(pipelens_lesson_check PUBLIC pipelens_lesson pipelens_model pipelens_study)

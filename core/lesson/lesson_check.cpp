@@ -8,6 +8,7 @@
 #include "compare/frame_compare.h"
 #include "lesson/lesson_check.h"
 #include "model/model_engine.h"
+#include "study/study.h"
 
 namespace pl {
 
@@ -80,10 +81,36 @@ std::string formatValues(const std::vector<double>& v) {
 
 Expected<std::vector<double>> measureQuantity(const std::string& quantity, const Scene& scene,
                                               const RenderSettings& settings, std::optional<std::pair<int, int>> pick,
-                                              const Scene* againstScene, const RenderSettings* againstSettings) {
+                                              const Scene* againstScene, const RenderSettings* againstSettings,
+                                              std::optional<double> budget) {
     auto spec = parseQuantity(quantity);
     if (!spec) return spec.error();
     const QuantitySpec& q = *spec;
+    if (q.scope == Scope::Study) {
+        // "Model no more than the scene needs": the shading study of this scene
+        // (core/study) at the state's shading rate over a few tessellations, and
+        // the one cheapestWithin picks — per-vertex time grows with the triangle
+        // count, so for a budget the coarser meshes miss that is the coarsest
+        // tessellation whose largest colour error is within the budget.
+        if (!budget) return Error{quantity, "needs a budget", "add \"budget\": E (1/255 steps) to the check"};
+        if (study::studyKindOf(scene) != std::optional<std::string>("sphere"))
+            return Error{quantity, "needs a scene of one uv-sphere", "use {\"kind\": \"uv-sphere\"} as the lesson scene"};
+        study::StudyOptions o;
+        o.runs = kStudyCheckRuns;
+        o.width = kStudyCheckWidth;
+        o.height = kStudyCheckHeight;
+        o.threads = settings.threads;
+        o.scene = scene;
+        o.settings = settings;
+        o.sphereSegments.assign(std::begin(kStudyCheckSegments), std::end(kStudyCheckSegments));
+        o.shadingRates = {settings.shadingRate};
+        o.mainStudyOnly = true;
+        auto results = study::runStudies("sphere", o);
+        if (!results) return results.error();
+        study::BudgetChoice c = study::cheapestWithin(*results, "sphere", *budget);
+        // 0: no tessellation tried keeps the error within the budget.
+        return std::vector<double>{c.choice ? double(c.choice->method.segments) : 0.0};
+    }
     if (q.scope == Scope::Fragment || q.scope == Scope::Pixel) {
         if (!pick) return Error{quantity, "needs a picked pixel", "give the lesson a pick or the check a pixel"};
         if (pick->first >= settings.width || pick->second >= settings.height)
@@ -204,8 +231,10 @@ Expected<CheckOutcome> runTaskCheck(const Lesson& lesson, size_t index) {
             if (Status s = applyParameter(againstScene, againstSettings, it.key(), it.value()); !s)
                 return Error{where + ".against", s.error->message(), ""};
 
+    std::optional<double> budget;
+    if (check.contains("budget")) budget = check["budget"].get<double>();
     auto measure = [&](const Scene& s, const RenderSettings& r) {
-        return measureQuantity(quantity, s, r, pick, &againstScene, &againstSettings);
+        return measureQuantity(quantity, s, r, pick, &againstScene, &againstSettings, budget);
     };
     CheckOutcome out;
     auto value = measure(scene, settings);
@@ -220,7 +249,7 @@ Expected<CheckOutcome> runTaskCheck(const Lesson& lesson, size_t index) {
         if (check.contains("against"))
             for (auto it = check["against"].begin(); it != check["against"].end(); ++it)
                 (void)applyParameter(baseAgainst, baseAgainstSettings, it.key(), it.value());
-        auto base = measureQuantity(quantity, lesson.scene, lesson.settings, pick, &baseAgainst, &baseAgainstSettings);
+        auto base = measureQuantity(quantity, lesson.scene, lesson.settings, pick, &baseAgainst, &baseAgainstSettings, budget);
         if (!base) return Error{where, "baseline: " + base.error().message(), ""};
         out.baseline = *base;
         if (out.baseline.size() != out.value.size()) return Error{where, "baseline and task measure different sizes", ""};

@@ -7,6 +7,7 @@
 //             frame.max:light[0].specularCosine   a fragment field over the frame
 //             difference.max             |Δ| (1/255) between the task and `against`
 //             light[0].covered           1 if the pixel light 0 projects to is covered
+//             study.segments             the tessellation core/study's cheapestWithin picks for `budget`
 //   test      ratio | equal | greater | less   (the task against the lesson as loaded)
 //             at-least | at-most | near        (the task against `value`)
 // Two libraries share this header: validateCheck, equations() and the text tags
@@ -27,7 +28,7 @@ namespace pl {
 
 // A quantity name, parsed (the grammar is in lessons/README.md).
 struct QuantitySpec {
-    enum class Scope { Fragment, Pixel, Frame, FrameStat, Difference, LightCovered };
+    enum class Scope { Fragment, Pixel, Frame, FrameStat, Difference, LightCovered, Study };
     Scope scope = Scope::Fragment;
     std::string field;     // fragment: "light.beta", "color", "varying.uv" …; pixel/frame/difference: the name
     int light = -1;        // light[i]
@@ -49,11 +50,18 @@ struct CheckOutcome {
 };
 
 // Measure a quantity on a scene and settings (the model engine). `pick` is the
-// picked pixel in image coordinates; `against` the second state for difference.*.
+// picked pixel in image coordinates; `against` the second state for difference.*;
+// `budget` the error budget of study.* (1/255 colour steps).
 Expected<std::vector<double>> measureQuantity(const std::string& quantity, const Scene& scene,
                                               const RenderSettings& settings,
                                               std::optional<std::pair<int, int>> pick,
-                                              const Scene* againstScene, const RenderSettings* againstSettings);
+                                              const Scene* againstScene, const RenderSettings* againstSettings,
+                                              std::optional<double> budget = std::nullopt);
+
+// study.segments, in the open: the segments tried and the frame the error is
+// measured on (small, so a check takes about a second).
+constexpr int kStudyCheckSegments[] = {8, 16, 32, 64, 128, 256};
+constexpr int kStudyCheckWidth = 320, kStudyCheckHeight = 240, kStudyCheckRuns = 3;
 
 // Run task `index` of the lesson: apply its set, measure, compare.
 Expected<CheckOutcome> runTaskCheck(const Lesson& lesson, size_t index);

@@ -36,7 +36,7 @@ const int kVaryingSizes[] = {3, 3, 4, 2, 3};
 const char* kQuantityHint =
     "fragment.<field>[.x|.y|.z|.w], pixel.fragments|covered, frame.covered|trianglesRasterized|culled|zeroArea|"
     "clippedAway|fragmentsShaded|overdraw|meanLuminance, frame.min|max|mean|range:<fragment field>, "
-    "difference.max|mean|pixels, light[i].covered (lessons/README.md)";
+    "difference.max|mean|pixels, light[i].covered, study.segments (lessons/README.md)";
 
 // "light[3]." → 3 and the rest; −1 when the text does not start so.
 int lightIndex(const std::string& s, std::string& rest) {
@@ -154,6 +154,11 @@ Expected<QuantitySpec> parseQuantity(const std::string& q) {
         if (!among(f, kFrameFields)) return bad();
         return spec;
     }
+    if (q == "study.segments") {
+        spec.scope = QuantitySpec::Scope::Study;
+        spec.field = "segments";
+        return spec;
+    }
     int light = lightIndex(q, rest);
     if (light >= 0 && rest == "covered") {
         spec.scope = QuantitySpec::Scope::LightCovered;
@@ -169,10 +174,10 @@ Status validateCheck(const json& check, const std::string& where) {
         return Status(Error{where + (field.empty() ? "" : "." + field), what, hint});
     };
     if (!check.is_object()) return err("", "must be an object {quantity, test, …}", "see lessons/README.md");
-    static const std::vector<std::string> keys = {"quantity", "test", "value", "tolerance", "against", "pixel"};
+    static const std::vector<std::string> keys = {"quantity", "test", "value", "tolerance", "against", "pixel", "budget"};
     for (auto it = check.begin(); it != check.end(); ++it)
         if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-            return err(it.key(), "unknown field", "known fields: quantity, test, value, tolerance, against, pixel");
+            return err(it.key(), "unknown field", "known fields: quantity, test, value, tolerance, against, pixel, budget");
     if (!check.contains("quantity") || !check["quantity"].is_string()) return err("quantity", "missing or not a string", kQuantityHint);
     auto spec = parseQuantity(check["quantity"].get<std::string>());
     if (!spec) return err("quantity", "'" + check["quantity"].get<std::string>() + "' is not a quantity", kQuantityHint);
@@ -191,6 +196,10 @@ Status validateCheck(const json& check, const std::string& where) {
     if (difference && (!check.contains("against") || !check["against"].is_object() || check["against"].empty()))
         return err("against", "a difference.* quantity needs against: {path: value, …}, the second picture");
     if (!difference && check.contains("against")) return err("against", "only difference.* quantities use against");
+    bool study = spec->scope == QuantitySpec::Scope::Study;
+    if (study && (!check.contains("budget") || !check["budget"].is_number() || !(check["budget"].get<double>() > 0.0)))
+        return err("budget", "a study.* quantity needs a budget: the largest colour error allowed, in 1/255 steps (> 0)");
+    if (!study && check.contains("budget")) return err("budget", "only study.* quantities use a budget");
     if (check.contains("pixel")) {
         const json& p = check["pixel"];
         if (!p.is_array() || p.size() != 2 || !p[0].is_number_integer() || !p[1].is_number_integer() ||
