@@ -1,5 +1,8 @@
 // pipelens bench --perf (issue 6): the model engine's frame time against the GL
 // engine's (llvmpipe), in one process, as ratios; recording off, one pixel, whole frame.
+// With --scaling: how both engines' frame times grow with the triangle count
+// (the sphere re-tessellated, 1k … 1M triangles) and with the pixel count
+// (320×240 … 1920×1080), as a table, a CSV and two charts (study/chart.h).
 #include "bench.h"
 
 #include <algorithm>
@@ -20,6 +23,8 @@
 #include "model/model_engine.h"
 #include "model/parallel.h"
 #include "scene/builtin_scenes.h"
+#include "study/chart.h"
+#include "study/study.h"
 #include "trace/trace.h"
 
 namespace pl::cli {
@@ -66,6 +71,122 @@ std::vector<std::string> sceneIds(const Options& o) {
     return ids;
 }
 
+// FILE.svg → FILE-<suffix>.svg (same extension: writeChart picks SVG or PNG by it).
+std::string withSuffix(const std::string& path, const std::string& suffix) {
+    size_t dot = path.find_last_of('.');
+    size_t slash = path.find_last_of('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + "-" + suffix;
+    return path.substr(0, dot) + "-" + suffix + path.substr(dot);
+}
+
+// One measured point of a scaling sweep.
+struct ScalingPoint {
+    std::string sweep;  // "triangles" or "pixels"
+    size_t triangles = 0;
+    int width = 0, height = 0;
+    Timing gl, model;   // recording off
+};
+
+// Segments of the UV sphere for about 1k, 10k, 100k and 1M triangles: makeUvSphere
+// makes s × s/2 quads of two triangles, less one triangle of each quad at the two
+// poles, so s² − 2s triangles (960, 9 800, 99 224, 998 000).
+constexpr int kScalingSegments[] = {32, 100, 316, 1000};
+constexpr std::pair<int, int> kScalingSizes[] = {{320, 240}, {640, 480}, {1280, 720}, {1920, 1080}};
+
+int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
+    // Few runs by default: the 1M-triangle frame takes the model most of a second.
+    const int runs = o.runs > 0 ? o.runs : 3;
+    auto resolved = resolveScene("sphere", o);
+    if (!resolved) {
+        std::cerr << "pipelens: " << resolved.error().message() << "\n";
+        return 1;
+    }
+    RenderSettings base = resolved->settings;
+    if (!sizeGiven) {
+        base.width = 1280;
+        base.height = 720;
+    }
+    std::vector<ScalingPoint> points;
+    auto measure = [&](const std::string& sweep, const Scene& scene, const RenderSettings& settings) -> bool {
+        bool failed = false;
+        std::array<Timing, 2> t = timeInterleaved<2>(
+            runs, {[&] { failed |= !gl.render(scene, settings, TraceRequest::off()); },
+                   [&] { failed |= !renderModel(scene, settings, TraceRequest::off()); }});
+        if (failed) {
+            std::cerr << "pipelens: the sphere at " << scene.triangleCount() << " triangles, " << settings.width << "x"
+                      << settings.height << ": a render failed\n";
+            return false;
+        }
+        points.push_back({sweep, scene.triangleCount(), settings.width, settings.height, t[0], t[1]});
+        const ScalingPoint& p = points.back();
+        std::printf("%-10s %9zu %5dx%-5d %10.2f %10.2f %7.2f\n", sweep.c_str(), p.triangles, p.width, p.height,
+                    p.gl.median, p.model.median, p.model.median / p.gl.median);
+        std::fflush(stdout);
+        return true;
+    };
+    std::printf("%-10s %9s %11s %10s %10s %7s\n", "sweep", "tris", "size", "gl ms", "model ms", "m/gl");
+    for (int segments : kScalingSegments)
+        if (!measure("triangles", study::withSphereSegments(resolved->scene, segments), base)) return 1;
+    for (auto [w, h] : kScalingSizes) {
+        RenderSettings s = base;
+        s.width = w;
+        s.height = h;
+        if (!measure("pixels", resolved->scene, s)) return 1;
+    }
+    std::printf("medians of %d interleaved runs after a warm-up, recording off; triangles at %dx%d, pixels with the "
+                "sphere scene's %zu triangles\n",
+                runs, base.width, base.height, resolved->scene.triangleCount());
+
+    if (!o.csv.empty()) {
+        std::ofstream f(o.csv);
+        f << "sweep,triangles,width,height,pixels,gl_median_ms,gl_min_ms,gl_max_ms,model_median_ms,model_min_ms,"
+             "model_max_ms,model_over_gl\n";
+        for (const ScalingPoint& p : points)
+            f << p.sweep << ',' << p.triangles << ',' << p.width << ',' << p.height << ',' << size_t(p.width) * p.height
+              << ',' << p.gl.median << ',' << p.gl.min << ',' << p.gl.max << ',' << p.model.median << ','
+              << p.model.min << ',' << p.model.max << ',' << p.model.median / p.gl.median << '\n';
+        if (!f) {
+            std::cerr << "pipelens: " << o.csv << ": could not write the CSV file\n";
+            return 1;
+        }
+        std::printf("wrote %s\n", o.csv.c_str());
+    }
+    if (!o.chart.empty()) {
+        // Log–log: a cost proportional to the triangle (or pixel) count is a line of slope 1.
+        for (const char* sweep : {"triangles", "pixels"}) {
+            study::Chart chart;
+            const bool tris = std::string(sweep) == "triangles";
+            chart.title = tris ? "frame time against triangle count (UV sphere, " + std::to_string(base.width) + "x" +
+                                     std::to_string(base.height) + ")"
+                               : "frame time against pixel count (sphere scene)";
+            chart.xLabel = tris ? "triangles" : "pixels";
+            chart.yLabel = "frame time, median (ms)";
+            for (const char* engine : {"model", "gl (llvmpipe)"}) {
+                study::ChartSeries series;
+                series.name = engine;
+                series.joined = true;
+                for (const ScalingPoint& p : points) {
+                    if (p.sweep != sweep) continue;
+                    double x = tris ? double(p.triangles) : double(p.width) * p.height;
+                    series.points.push_back({x, engine[0] == 'm' ? p.model.median : p.gl.median});
+                    series.labels.push_back(tris ? std::to_string(p.triangles)
+                                                 : std::to_string(p.width) + "x" + std::to_string(p.height));
+                }
+                chart.series.push_back(std::move(series));
+            }
+            chart.notes.push_back("medians of " + std::to_string(runs) + " interleaved runs, recording off, model threads " +
+                                  std::to_string(resolveThreadCount(base.threads)));
+            const std::string path = withSuffix(o.chart, sweep);
+            if (Status s = study::writeChart(chart, path); !s) {
+                std::cerr << "pipelens: " << s.error->message() << "\n";
+                return 1;
+            }
+            std::printf("wrote %s\n", path.c_str());
+        }
+    }
+    return 0;
+}
+
 }  // namespace
 
 int runBenchPerf(const Options& given) {
@@ -80,6 +201,16 @@ int runBenchPerf(const Options& given) {
         return 1;
     }
     std::unique_ptr<GlEngine> gl = std::move(*glMade);
+    if (o.scaling) {
+        if (!o.positional.empty()) {
+            std::cerr << "pipelens: bench --perf --scaling measures the UV sphere; it takes no scene (got '"
+                      << o.positional[0] << "')\n";
+            return 2;
+        }
+        int code = runScaling(o, *gl, sizeGiven);
+        gl.reset();
+        return code;
+    }
 
     std::string csv =
         "scene,triangles,width,height,threads,fragments,gl_median_ms,gl_min_ms,gl_max_ms,model_median_ms,model_min_ms,"

@@ -31,6 +31,7 @@ struct Options {
     std::string chart;
     std::optional<double> budget;
     bool perf = false;
+    bool scaling = false;  // bench --perf --scaling: frame time against triangles and pixels
     int runs = 0;  // 0: the command's default
 };
 

@@ -158,6 +158,28 @@ check "gui chart on a scene without a reference" 0 "$bin" gui cube --tab chart -
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert 'exact reference only' in j['error'] and 'points' not in j, j" "$tmp/nochart.json" \
   && echo "ok   chart says why a scene has no study" || { echo "FAIL chart without a reference"; fails=$((fails+1)); }
 
+# bench --perf --scaling: both engines against the triangle count (the sphere at
+# s segments has s² − 2s triangles) and the pixel count, with two charts.
+check "bench scaling" 0 "$bin" bench --perf --scaling --runs 1 --csv "$tmp/scaling.csv" --chart "$tmp/scaling.svg"
+python3 - "$tmp/scaling.csv" "$tmp/scaling-triangles.svg" "$tmp/scaling-pixels.svg" <<'PY' && echo "ok   scaling csv and charts" || { echo "FAIL scaling"; fails=$((fails+1)); }
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+tris = [r for r in rows if r["sweep"] == "triangles"]
+assert [int(r["triangles"]) for r in tris] == [s * s - 2 * s for s in (32, 100, 316, 1000)], [r["triangles"] for r in tris]
+assert all((r["width"], r["height"]) == ("1280", "720") for r in tris)
+pix = [r for r in rows if r["sweep"] == "pixels"]
+assert [(int(r["width"]), int(r["height"])) for r in pix] == [(320, 240), (640, 480), (1280, 720), (1920, 1080)]
+assert all(int(r["pixels"]) == int(r["width"]) * int(r["height"]) for r in pix)
+for r in rows:
+    assert float(r["gl_median_ms"]) > 0 and float(r["model_median_ms"]) > 0, r
+    assert abs(float(r["model_over_gl"]) - float(r["model_median_ms"]) / float(r["gl_median_ms"])) < 1e-3 * float(r["model_over_gl"]) + 1e-6
+for svg in sys.argv[2:]:
+    text = open(svg).read()
+    assert text.lstrip().startswith("<") and "<svg" in text and "gl (llvmpipe)" in text, svg
+PY
+check "scaling needs --perf" 2 "$bin" bench --scaling
+contains "scaling says it is a mode of --perf" "a mode of --perf"
+
 # Dropping a file on the window (--drop does the same headless): a bad glTF shows
 # the loader's message and the old scene stays; a good one replaces it.
 printf '{"asset": {"version": "2.0"}, "meshes": []}' > "$tmp/bad.gltf"
