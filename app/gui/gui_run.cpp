@@ -1,5 +1,6 @@
 #include "gui/gui_run.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <chrono>
 #include <cstdlib>
@@ -338,7 +339,24 @@ int runGui(const std::vector<std::string>& args) {
     if (auto lesson = loadLesson(o.scene, lessonDir())) {
         o.start.lessonTitle = lesson->title;
         o.start.lessonText = lesson->textMarkdown;
-        if (!o.start.tab) o.start.tab = Tab::Lesson;
+        // The lesson says which panels open: its text first if listed (or if it
+        // lists none), else the first listed tab.
+        if (!o.start.tab) {
+            const auto& panels = lesson->panels;
+            if (panels.empty() || std::find(panels.begin(), panels.end(), "lesson") != panels.end()) {
+                o.start.tab = Tab::Lesson;
+            } else {
+                for (const std::string& p : panels)
+                    if (auto t = parseTab(p); t && !o.start.tab) o.start.tab = t;
+            }
+        }
+        // …and where the stepper starts, when it names a stage.
+        if (!o.start.stage && lesson->raw.contains("stepper")) {
+            if (auto stage = parsePipelineStage(lesson->stepperStage)) {
+                o.start.stage = stage;
+                o.start.element = lesson->stepperElement;
+            }
+        }
         o.start.lesson = std::make_shared<const Lesson>(std::move(*lesson));
     }
     if (o.start.pickImage) {
