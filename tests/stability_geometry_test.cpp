@@ -156,8 +156,9 @@ TEST(StabilityGeometry, ClosedFansAreWatertightAtEverySubpixelPrecision) {
                 for (int x = 0; x < 64; ++x) {
                     int c = n[size_t(y) * 64 + x];
                     ASSERT_LE(c, 1) << "double hit at " << x << "," << y << " bits " << bits << " fan " << fan;
-                    if (std::hypot(x + 0.5 - 32, y + 0.5 - 32) < inner)
+                    if (std::hypot(x + 0.5 - 32, y + 0.5 - 32) < inner) {
                         ASSERT_EQ(c, 1) << "hole at " << x << "," << y << " bits " << bits << " fan " << fan;
+                    }
                 }
         }
     }
@@ -236,7 +237,9 @@ TEST(StabilityGeometry, FarFromTheOriginErrorGrowsButStaysFinite) {
                 if (ref.coveredAt(x, y)) worst = std::max(worst, 256.0 * glm::length(glm::dvec2(uv) - glm::dvec2(ref.at(x, y).x, ref.at(x, y).y)));
             }
         std::printf("far from origin: D = %g, max uv error %.4g texels\n", d, worst);
-        if (d == 1e3) EXPECT_LT(worst, 0.05);
+        if (d == 1e3) {
+            EXPECT_LT(worst, 0.05);
+        }
         EXPECT_GE(worst, previous * 0.5);  // it grows (allowing noise), never turns NaN
         previous = worst;
     }
@@ -263,7 +266,11 @@ TEST(StabilityGeometry, ZFightingOnsetAsNearGoesToZero) {
         for (int p = 0; p < 64 * 64; ++p) wrong += r->frame.rgba8[p * 4 + 0] > r->frame.rgba8[p * 4 + 1];
         double fraction = wrong / 4096.0;
         std::printf("  near %-8g back surface shows on %5.1f%% of pixels\n", n, 100 * fraction);
-        if (n >= 10 * nStar) EXPECT_EQ(wrong, 0) << n;
-        if (n <= nStar / 10) EXPECT_GT(fraction, 0.5) << n;
+        if (n >= 10 * nStar) {
+            EXPECT_EQ(wrong, 0) << n;
+        }
+        if (n <= nStar / 10) {
+            EXPECT_GT(fraction, 0.5) << n;
+        }
     }
 }
