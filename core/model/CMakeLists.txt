@@ -11,6 +11,7 @@ add_library(pipelens_model STATIC
 )
 target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_uniforms Threads::Threads)
 # The per-fragment stages are the hot loop of every re-render in the front end:
-# -O3 measured 8% fewer instructions than -O2 on the sphere (callgrind). Numerics
+# -O3 measured 8% fewer instructions than -O2 on the sphere (callgrind), and
+# -fno-math-errno lets sqrt be one instruction (errno is never read). Numerics
 # are unchanged: -ffp-contract=off still forbids fused multiply-adds.
-target_compile_options(pipelens_model PRIVATE -O3)
+target_compile_options(pipelens_model PRIVATE -O3 -fno-math-errno)
