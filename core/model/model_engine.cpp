@@ -60,7 +60,7 @@ struct AssemblyOutput {
     ClippedPolygon scratchPolygon;
 };
 
-// What one worker recorded while shading its tiles.
+// What one tile recorded while it was shaded.
 struct FragmentSink {
     std::vector<FragmentSummary> summaries;
     std::vector<FragmentRecord> fragments;
