@@ -10,6 +10,7 @@
 #include "compare/frame_compare.h"
 #include "data_paths.h"
 #include "gl/gl_engine.h"
+#include "gui/gui_run.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
 #include "trace/trace_json.h"
@@ -252,6 +253,11 @@ int runTour(const Options& given) {
     std::cout << "  inspected pixel " << px << "," << py << " (from the top-left) in both engines: " << inspectFile
               << "\n    " << j["model"]["fragments"].size() << " fragment(s) reached it; largest model-gl difference "
               << j["max_abs_difference"].get<double>() << "\n";
+    // The front end itself, drawn headless through OSMesa with the same pick.
+    const std::string uiFile = (dir / (scene->id + "-ui.png")).string();
+    const std::string pickArg = std::to_string(px) + "," + std::to_string(py);
+    if (pl::gui::runGui({sceneId, "--pick", pickArg, "--screenshot", uiFile}) == 0)
+        std::cout << "  the front end, drawn headless (what the window shows on a display): " << uiFile << "\n";
     std::cout << "Open the PNGs in an image viewer; 'pipelens --help' lists the commands.\n";
     return 0;
 }
