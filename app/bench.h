@@ -4,7 +4,7 @@
 #include "cli_options.h"
 
 namespace pl::cli {
-// pipelens bench [SCENE|all] [--csv FILE] [--chart FILE.svg] [--budget E] [--runs N] [--perf [--scaling]]
+// pipelens bench [SCENE|all] [--csv FILE] [--chart FILE.svg] [--budget E] [--runs N] [--sweeps] [--perf [--scaling]]
 int runBench(const Options& o);
 // The study: every method timed and measured against the exact reference.
 int runBenchStudy(const Options& o);

@@ -2,6 +2,9 @@
 // table per study (method, median/min/max ms, ratio to the peer, error), writes
 // the CSV and one chart per study and sweep (SVG and PNG), and with --budget E
 // the cheapest method per scene whose error stays within E.
+// `bench all` with --csv or --chart adds the degradation sweeps (study/sweeps.h:
+// z-fighting onset, shininess 0…10^4, Gouraud with a highlight inside a triangle);
+// --sweeps runs only the sweeps (no timed studies), which is quick.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,6 +15,7 @@
 #include "gl/gl_engine.h"
 #include "study/chart.h"
 #include "study/study.h"
+#include "study/sweeps.h"
 
 namespace pl::cli {
 
@@ -47,6 +51,7 @@ void printSweep(const SweepResult& s) {
         for (auto [x, y] : series.points) std::printf(" %g:%.4g", x, y);
         std::printf("\n");
     }
+    for (const auto& [label, x] : s.markers) std::printf("  marked: %s (at %g)\n", label.c_str(), x);
     for (const std::string& n : s.notes) std::printf("  note: %s\n", n.c_str());
 }
 
@@ -75,11 +80,15 @@ Status writeSweepCsv(const std::string& path, const std::vector<SweepResult>& sw
     std::ofstream out(path);
     if (!out) return Error{path, "could not write the CSV file", "check that the folder exists and is writable"};
     out << "sweep,scene,series,parameter_name,parameter,error_name,error\n";
-    for (const SweepResult& s : sweeps)
+    for (const SweepResult& s : sweeps) {
         for (const SweepResult::Series& series : s.series)
             for (auto [x, y] : series.points)
                 out << s.name << ',' << s.scene << ",\"" << series.method << "\",\"" << s.parameterName << "\"," << x
                     << ",\"" << s.errorName << "\"," << y << '\n';
+        // A marker (the predicted z-fighting onset) is a parameter value without an error.
+        for (const auto& [label, x] : s.markers)
+            out << s.name << ',' << s.scene << ",\"" << label << "\",\"" << s.parameterName << "\"," << x << ",marker,\n";
+    }
     return out ? Status::success() : Status(Error{path, "could not write the CSV file", "check the disk"});
 }
 
@@ -115,14 +124,16 @@ int runBenchStudy(const Options& o) {
     std::vector<StudyResult> studies;
     std::vector<SweepResult> sweeps;
     for (const std::string& scene : scenes) {
-        auto r = runStudies(scene, options);
-        if (!r) {
-            std::cerr << "pipelens bench: " << r.error().message() << "\n";
-            return 1;
+        if (!o.sweeps) {
+            auto r = runStudies(scene, options);
+            if (!r) {
+                std::cerr << "pipelens bench: " << r.error().message() << "\n";
+                return 1;
+            }
+            for (const StudyResult& s : *r) printStudy(s);
+            studies.insert(studies.end(), r->begin(), r->end());
         }
-        for (const StudyResult& s : *r) printStudy(s);
-        studies.insert(studies.end(), r->begin(), r->end());
-        if (!o.chart.empty() || !o.csv.empty()) {
+        if (o.sweeps || !o.chart.empty() || !o.csv.empty()) {
             auto w = runSweeps(scene, options);
             if (!w) {
                 std::cerr << "pipelens bench: " << w.error().message() << "\n";
@@ -132,8 +143,18 @@ int runBenchStudy(const Options& o) {
             sweeps.insert(sweeps.end(), w->begin(), w->end());
         }
     }
+    // The sweeps that belong to no study scene: their own small frames (64×64, 160×120).
+    if (which == "all" && (o.sweeps || !o.chart.empty() || !o.csv.empty())) {
+        auto w = runDegradationSweeps(options);
+        if (!w) {
+            std::cerr << "pipelens bench: " << w.error().message() << "\n";
+            return 1;
+        }
+        for (const SweepResult& s : *w) printSweep(s);
+        sweeps.insert(sweeps.end(), w->begin(), w->end());
+    }
 
-    if (o.budget) {
+    if (o.budget && !o.sweeps) {
         std::printf("\nbudget %g (texels of 256 for checker-plane, 1/255 steps for sphere):\n", *o.budget);
         std::vector<std::string> budgetScenes;
         for (const StudyResult& r : studies)
@@ -158,7 +179,7 @@ int runBenchStudy(const Options& o) {
         }
     };
     if (!o.csv.empty()) {
-        report(writeCsv(o.csv, studies), o.csv);
+        if (!o.sweeps) report(writeCsv(o.csv, studies), o.csv);
         if (!sweeps.empty()) report(writeSweepCsv(withSuffix(o.csv, "sweeps", ".csv"), sweeps), withSuffix(o.csv, "sweeps", ".csv"));
     }
     if (!o.chart.empty()) {

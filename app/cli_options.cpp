@@ -107,6 +107,7 @@ Expected<Options> parseOptions(const std::vector<std::string>& args) {
         if (a == "--json") { o.json = true; continue; }
         if (a == "--perf") { o.perf = true; continue; }
         if (a == "--scaling") { o.scaling = true; continue; }
+        if (a == "--sweeps") { o.sweeps = true; continue; }
         if (a.rfind("--", 0) != 0) { o.positional.push_back(a); continue; }
         auto v = value(a);
         if (!v) return v.error();

@@ -32,6 +32,7 @@ struct Options {
     std::optional<double> budget;
     bool perf = false;
     bool scaling = false;  // bench --perf --scaling: frame time against triangles and pixels
+    bool sweeps = false;   // bench --sweeps: only the error-against-parameter sweeps, no timed studies
     int runs = 0;  // 0: the command's default
 };
 

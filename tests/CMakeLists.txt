@@ -60,6 +60,7 @@ gtest_discover_tests(test_lesson PROPERTIES LABELS lesson DISCOVERY_TIMEOUT 60)
 add_executable(test_study
   study_reference_test.cpp
   study_method_test.cpp
+  study_sweeps_test.cpp
 )
 target_link_libraries(test_study PRIVATE pipelens_study GTest::gtest_main)
 gtest_discover_tests(test_study PROPERTIES LABELS study)

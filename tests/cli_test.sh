@@ -180,6 +180,26 @@ PY
 check "scaling needs --perf" 2 "$bin" bench --scaling
 contains "scaling says it is a mode of --perf" "a mode of --perf"
 
+# bench --sweeps: only the error-against-parameter sweeps, one chart each (the three
+# degradation sweeps among them), the z-fighting onset marked in the CSV.
+check "bench sweeps" 0 "$bin" bench all --sweeps --csv "$tmp/sw.csv" --chart "$tmp/sw.svg"
+python3 - "$tmp" <<'PY' && echo "ok   sweep csv and charts" || { echo "FAIL sweeps"; fails=$((fails+1)); }
+import csv, math, os, sys
+t = sys.argv[1]
+rows = list(csv.DictReader(open(os.path.join(t, "sw-sweeps.csv"))))
+names = {r["sweep"] for r in rows}
+assert {"z-fighting", "shininess", "gouraud-highlight", "grazing", "tessellation"} <= names, names
+marker = [r for r in rows if r["sweep"] == "z-fighting" and r["error_name"] == "marker"]
+assert len(marker) == 1 and abs(float(marker[0]["parameter"]) - 1.4931e-4) < 1e-7, marker
+for r in rows:
+    if r["error_name"] != "marker":
+        assert math.isfinite(float(r["error"])), r
+for tag in ("z-fighting-two-squares", "shininess-sphere", "gouraud-highlight-one-triangle"):
+    for ext in (".svg", ".png"):
+        assert os.path.getsize(os.path.join(t, "sw-sweep-" + tag + ext)) > 0, tag
+assert not os.path.exists(os.path.join(t, "sw.csv"))  # no timed studies, no study CSV
+PY
+
 # Dropping a file on the window (--drop does the same headless): a bad glTF shows
 # the loader's message and the old scene stays; a good one replaces it.
 printf '{"asset": {"version": "2.0"}, "meshes": []}' > "$tmp/bad.gltf"
@@ -193,5 +213,32 @@ PY
 check "gui drop good gltf" 0 "$bin" gui sphere --drop "$(dirname "$0")/data/gltf/Box.gltf" --dump-inspector "$tmp/drop2.json"
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['scene'].endswith('Box.gltf'), j['scene']" "$tmp/drop2.json" \
   && echo "ok   good drop loads the file" || { echo "FAIL good drop"; fails=$((fails+1)); }
+# A lesson's "try this" task, applied headless as the Lesson tab's apply button
+# does: lesson 05's "Twice as far" quarters β of the key light at the pick. The
+# expected ratio comes from the two dumps, not from the code.
+check "gui lesson as loaded" 0 "$bin" gui 05-point-lights --dump-inspector "$tmp/task0.json"
+check "gui --apply-task 1" 0 "$bin" gui 05-point-lights --apply-task 1 --dump-inspector "$tmp/task1.json"
+python3 - "$tmp/task0.json" "$tmp/task1.json" <<'PY' && echo "ok   twice as far: beta drops to a quarter" || { echo "FAIL apply-task beta ratio"; fails=$((fails+1)); }
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["applied_task"] is None and b["applied_task"] == 1, (a["applied_task"], b["applied_task"])
+assert a["pixel"] == b["pixel"], "the pick stays"
+def shown(j):  # the fragment the pixel shows: the last to pass the depth test
+    passed = [f for f in j["fragments"] if f["depth_test"] != "failed"]
+    assert passed, "no fragment at the pick"
+    return passed[-1]
+def beta(f):
+    rows = [r for r in f["rows"] if r.get("key") == "shading.lights[0].beta"]
+    assert len(rows) == 1, rows
+    return rows[0]["values"]
+fa, fb = shown(a), shown(b)
+assert fa["primitive"] == fb["primitive"], "the same surface point"
+for x, y in zip(beta(fa), beta(fb)):
+    assert x > 0 and abs(y / x - 0.25) < 0.001, (x, y, y / x)
+PY
+check "gui --apply-task out of range" 1 "$bin" gui 05-point-lights --apply-task 9 --dump-inspector "$tmp/task9.json"
+contains "apply-task says how many tasks" "task(s)"
+check "gui --apply-task needs a lesson" 1 "$bin" gui sphere --apply-task 1 --dump-inspector "$tmp/taskx.json"
+contains "apply-task on a scene says it needs a lesson" "needs a lesson"
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

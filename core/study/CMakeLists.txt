@@ -5,5 +5,6 @@ add_library(pipelens_study STATIC
   readout.cpp
   study.cpp
   chart.cpp
+  sweeps.cpp
 )
 target_link_libraries(pipelens_study PUBLIC pipelens_model pipelens_scene PRIVATE PkgConfig::STB)

@@ -185,8 +185,26 @@ Chart sweepChart(const SweepResult& s) {
     c.xLabel = s.parameterName;
     c.yLabel = s.errorName;
     c.logX = s.logParameter;
-    for (const SweepResult::Series& series : s.series) c.series.push_back({series.method, series.points, {}, {}, true});
+    c.logY = s.logError;
     c.notes = s.notes;
+    double yMin = INFINITY, yMax = -INFINITY;
+    for (const SweepResult::Series& series : s.series) {
+        ChartSeries cs{series.method, {}, {}, {}, true};
+        for (auto [x, y] : series.points) {
+            // A parameter of 0 (α = 0) has no place on a log axis: say its value instead
+            // of switching the whole axis to linear.
+            if (s.logParameter && x <= 0) {
+                c.notes.push_back(series.method + " at " + s.parameterName + " = " + fmt(x) + ": " + fmt(y));
+                continue;
+            }
+            cs.points.push_back({x, y});
+            if (std::isfinite(y) && (!s.logError || y > 0)) yMin = std::min(yMin, y), yMax = std::max(yMax, y);
+        }
+        c.series.push_back(std::move(cs));
+    }
+    // A marker is a two-point line over the data's error range.
+    if (std::isfinite(yMin))
+        for (const auto& [label, x] : s.markers) c.series.push_back({label, {{x, yMin}, {x, yMax}}, {}, {}, true});
     return c;
 }
 

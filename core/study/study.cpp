@@ -361,7 +361,7 @@ Expected<std::vector<SweepResult>> runSweeps(const std::string& sceneId, const S
         auto scene = loadScene(kPlane);
         if (!scene) return scene.error();
         // Affine at grazing angles: the eye 4.9 from the target, at an elevation θ above the plane.
-        SweepResult grazing{"grazing", kPlaneRolled, "camera elevation (degrees)", "max uv error (texels of 256)", false, {}, {}};
+        SweepResult grazing = sweepOf("grazing", kPlaneRolled, "camera elevation (degrees)", "max uv error (texels of 256)", false);
         grazing.notes.push_back("camera rolled 30 degrees, so that depth varies along the rows");
         struct M { const char* name; InterpolationMethod m; int n; };
         for (M m : {M{"perspective", InterpolationMethod::PerspectiveCorrect, 1}, M{"span-4", InterpolationMethod::SpanSubdivided, 4},
@@ -383,7 +383,7 @@ Expected<std::vector<SweepResult>> runSweeps(const std::string& sceneId, const S
         out.push_back(grazing);
 
         // Far from the origin: plane, eye, target and light moved by (D, 0, D).
-        SweepResult far{"far-from-origin", kPlane, "offset D (world units)", "max uv error (texels of 256)", true, {}, {}};
+        SweepResult far = sweepOf("far-from-origin", kPlane, "offset D (world units)", "max uv error (texels of 256)", true);
         for (Precision prec : {Precision::Double, Precision::Float}) {
             SweepResult::Series series{std::string("perspective-") + precisionName(prec), {}};
             SweepResult::Series sil{std::string("silhouette px, ") + precisionName(prec), {}};
@@ -408,7 +408,7 @@ Expected<std::vector<SweepResult>> runSweeps(const std::string& sceneId, const S
     } else {
         // Gouraud against per-fragment as the tessellation grows: the highlight
         // inside a triangle is what per-vertex shading misses.
-        SweepResult tess{"tessellation", kSphere, "segments", "max colour error (1/255)", true, {}, {}};
+        SweepResult tess = sweepOf("tessellation", kSphere, "segments", "max colour error (1/255)", true);
         for (ShadingRate rate : {ShadingRate::PerFragment, ShadingRate::PerVertex}) {
             SweepResult::Series series{shadingRateName(rate), {}};
             SweepResult::Series mean{std::string("mean, ") + shadingRateName(rate), {}};

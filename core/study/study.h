@@ -67,6 +67,7 @@ struct StudyResult {
 };
 
 // Error against a driving parameter (where a method degrades rather than fails).
+// Made with sweepOf(name, scene, parameter, error, logParameter).
 struct SweepResult {
     std::string name, scene, parameterName, errorName;
     bool logParameter = true;
@@ -76,7 +77,20 @@ struct SweepResult {
     };
     std::vector<Series> series;
     std::vector<std::string> notes;
+    bool logError = true;  // false: a linear error axis (a fraction 0…1)
+    // Vertical lines at a parameter value, e.g. a predicted onset: (label, x).
+    std::vector<std::pair<std::string, double>> markers;
 };
+inline SweepResult sweepOf(std::string name, std::string scene, std::string parameterName, std::string errorName,
+                           bool logParameter) {
+    SweepResult s;
+    s.name = std::move(name);
+    s.scene = std::move(scene);
+    s.parameterName = std::move(parameterName);
+    s.errorName = std::move(errorName);
+    s.logParameter = logParameter;
+    return s;
+}
 
 struct StudyOptions {
     int runs = 5;             // timed runs after one warm-up
