@@ -4,8 +4,6 @@
 #include "gui/panels/panels.h"
 
 #ifdef PIPELENS_HAVE_LESSON
-#include <map>
-
 #include "lesson/lesson.h"
 #endif
 
@@ -38,35 +36,37 @@ bool drawParametersPanel(const ParameterInputs& in) {
     if (in.lesson && !in.lesson->parameters.empty() && ImGui::CollapsingHeader("lesson parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (const LessonParameter& p : in.lesson->parameters) {
             ImGui::TextDisabled("%s", p.path.c_str());
-            // The current value is whatever the widgets last set; lesson ranges bound them.
+            // The widget starts from the scene's own value (core's parameterValue);
+            // a change goes through the lesson's range check (applyLessonParameter).
             ImGui::PushID(p.path.c_str());
-            static std::map<std::string, nlohmann::json> values;
-            nlohmann::json& v = values[p.path];
+            const nlohmann::json current = parameterValue(scene, s, p.path);
+            nlohmann::json v;
             bool edited = false;
             if (p.kind == "float") {
-                float f = v.is_number() ? v.get<float>() : float(p.min);
+                float f = current.is_number() ? current.get<float>() : float(p.min);
                 if (ImGui::SliderFloat(p.label.c_str(), &f, float(p.min), float(p.max))) { v = f; edited = true; }
             } else if (p.kind == "int") {
-                int i = v.is_number() ? v.get<int>() : int(p.min);
+                int i = current.is_number() ? current.get<int>() : int(p.min);
                 if (ImGui::SliderInt(p.label.c_str(), &i, int(p.min), int(p.max))) { v = i; edited = true; }
             } else if (p.kind == "vec3" || p.kind == "color") {
                 float f[3] = {0, 0, 0};
-                if (v.is_array()) for (int c = 0; c < 3; ++c) f[c] = v[c].get<float>();
-                bool e = p.kind == "color" ? ImGui::ColorEdit3(p.label.c_str(), f)
+                if (current.is_array() && current.size() == 3)
+                    for (int c = 0; c < 3; ++c) f[c] = current[size_t(c)].get<float>();
+                bool e = p.kind == "color" ? ImGui::ColorEdit3(p.label.c_str(), f, ImGuiColorEditFlags_Float)
                                            : ImGui::SliderFloat3(p.label.c_str(), f, float(p.min), float(p.max));
                 if (e) { v = {f[0], f[1], f[2]}; edited = true; }
             } else if (p.kind == "choice") {
-                std::string cur = v.is_string() ? v.get<std::string>() : (p.choices.empty() ? "" : p.choices[0]);
+                std::string cur = current.is_string() ? current.get<std::string>() : std::string();
                 if (ImGui::BeginCombo(p.label.c_str(), cur.c_str())) {
                     for (const std::string& c : p.choices)
-                        if (ImGui::Selectable(c.c_str(), c == cur)) { v = c; edited = true; }
+                        if (ImGui::Selectable(c.c_str(), c == cur)) { v = c; edited = c != cur; }
                     ImGui::EndCombo();
                 }
             }
             if (edited) {
-                Status st = applyParameter(scene, s, p.path, v);
+                Status st = applyLessonParameter(*in.lesson, scene, s, p.path, v);
                 if (!st && in.message) *in.message = st.error->message();
-                else changed = true;
+                else if (st) changed = true;
             }
             ImGui::PopID();
         }
