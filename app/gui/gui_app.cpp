@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "gui/panels/panels.h"
+#include "lesson/lesson.h"
 #include "study/chart.h"
 
 namespace pl::gui {
@@ -81,9 +82,36 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     studyRequested_ = start_.runStudy;
     applyStyle(presentation_, scale_);
     appliedPresentation_ = presentation_;
+    loadedScene_ = session_.scene();
+    loadedSettings_ = session_.settings();
+    if (start_.applyTask >= 0)
+        if (Status s = applyTask(start_.applyTask); !s) message_ = s.error->message();
 }
 
 GuiApp::~GuiApp() = default;
+
+Status GuiApp::applyTask(int index) {
+    const Lesson* lesson = session_.lesson();
+    if (!lesson) return Error{"task " + std::to_string(index + 1), "no lesson is open", "open a lesson to try its tasks"};
+    if (index < 0 || index >= int(lesson->tasks.size()))
+        return Error{"task " + std::to_string(index + 1), "no such task",
+                     "the lesson has " + std::to_string(lesson->tasks.size()) + " task(s)"};
+    Scene scene = loadedScene_;
+    RenderSettings settings = loadedSettings_;
+    if (Status s = applyTaskSet(*lesson, scene, settings, lesson->tasks[size_t(index)].set); !s) return s;
+    session_.editScene() = std::move(scene);
+    session_.editSettings() = settings;
+    appliedTask_ = index;
+    modified_ = true;
+    return Status::success();
+}
+
+void GuiApp::resetToLesson() {
+    session_.editScene() = loadedScene_;
+    session_.editSettings() = loadedSettings_;
+    appliedTask_ = -1;
+    modified_ = false;
+}
 
 void GuiApp::releaseGl() {
     for (GuiTexture* t : {&chartTex_, &glTex_, &modelTex_, &partialTex_, &diffTex_, &linearTex_, &perspectiveTex_, &heatTex_})
@@ -390,6 +418,7 @@ void GuiApp::drawTabs(bool presentation) {
         if (drawParametersPanel(in)) {
             session_.editScene() = std::move(scene);
             session_.editSettings() = settings;
+            modified_ = true;
         }
         ImGui::EndChild();
         ImGui::EndTabItem();
@@ -415,9 +444,15 @@ void GuiApp::drawTabs(bool presentation) {
         in.title = start_.lessonTitle;
         in.markdown = start_.lessonText;
         in.sceneNotes = &session_.scene().notes;
+        in.lesson = session_.lesson();
+        in.appliedTask = appliedTask_;
+        in.modified = modified_;
         in.headingFont = fonts_.large;
         in.style = style;
-        drawLessonPanel(in);
+        const LessonAction action = drawLessonPanel(in);
+        if (action.reset) resetToLesson();
+        if (action.applyTask >= 0)
+            if (Status s = applyTask(action.applyTask); !s) message_ = s.error->message();
         ImGui::EndChild();
         ImGui::EndTabItem();
     }

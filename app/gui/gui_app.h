@@ -33,6 +33,7 @@ struct GuiStart {
     std::shared_ptr<const Lesson> lesson;          // its parameters, when a lesson is open
     bool runStudy = false;                         // run the chart's study on the first frame
     float budget = 4.0f;                           // the chart's error budget
+    int applyTask = -1;                            // apply this lesson task on the first frame (--apply-task)
 };
 
 struct FrameTimes {
@@ -67,6 +68,13 @@ public:
     const study::StudyResult* shownStudy() const;
     study::BudgetChoice budgetChoice() const;
     float budget() const { return budget_; }
+    // The lesson's task `index`: its set (applyTaskSet) on top of the lesson as
+    // loaded; the pick stays. An error (no lesson, no such task, a value out of
+    // range) changes nothing.
+    Status applyTask(int index);
+    // Back to the scene and settings as loaded.
+    void resetToLesson();
+    int appliedTask() const { return appliedTask_; }
 
 private:
     void handleKeys();
@@ -90,6 +98,13 @@ private:
     int forceTab_ = 2;  // frames left to force forcedTab_
     double playAccumulator_ = 0;
     std::string message_;  // a dropped file's error, a rejected parameter
+
+    // The scene and settings as loaded (the lesson's, with the command line's
+    // flags), for the lesson panel's tasks and reset.
+    Scene loadedScene_;
+    RenderSettings loadedSettings_;
+    int appliedTask_ = -1;
+    bool modified_ = false;
 
     // The chart panel: which study of the run is shown, the budget, core's chart as a texture.
     int studyIndex_ = 0;

@@ -90,6 +90,14 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
             auto v = value();
             if (!v) return need("e.g. --dump-chart chart.json");
             o.dumpChart = *v;
+        } else if (a == "--apply-task") {
+            auto v = value();
+            if (!v) return need("a task of the lesson, numbered as in the Lesson tab: --apply-task 1");
+            char* end = nullptr;
+            long n = std::strtol(v->c_str(), &end, 10);
+            if (end == v->c_str() || *end != '\0' || n < 1)
+                return Error{"--apply-task", "'" + *v + "' is not a task number", "tasks are numbered from 1, as in the Lesson tab"};
+            o.start.applyTask = int(n - 1);
         } else if (a == "--run-study") {
             o.start.runStudy = true;
         } else if (a == "--window") {
@@ -177,6 +185,8 @@ Status writeInspectorDump(GuiApp& app, const GuiOptions& o, const Session& sessi
     j["size"] = {session.settings().width, session.settings().height};
     j["stepping"] = sel.stepping;
     j["message"] = app.message();
+    // The lesson task applied (numbered from 1, as in the Lesson tab), or null.
+    j["applied_task"] = app.appliedTask() >= 0 ? nlohmann::json(app.appliedTask() + 1) : nlohmann::json(nullptr);
     if (sel.stepping) j["step"] = {{"stage", pipelineStageId(sel.step.stage)}, {"element", sel.step.element}};
     std::ofstream f(o.dumpInspector);
     if (!(f << j.dump(2) << "\n")) return Error{o.dumpInspector, "could not write the file", "check the folder exists"};
@@ -298,6 +308,7 @@ void printGuiHelp() {
                  "  --stage S               start stepping at vertex|clip|viewport|raster|interpolate|fragment|output\n"
                  "  --element N             the element of that stage (default: the pick's)\n"
                  "  --tab T                 fragment|vertices|raster|interpolation|parameters|chart|lesson\n"
+                 "  --apply-task N          apply the lesson's task N (1 = the first in the Lesson tab) on top of the lesson\n"
                  "  --run-study             run the chart's speed/accuracy study on the first frame\n"
                  "  --budget E              the chart's error budget (default 4)\n"
                  "  --dump-chart FILE       write what the chart panel shows (study points, budget choice), as JSON\n"
@@ -357,7 +368,12 @@ int runGui(const std::vector<std::string>& args) {
                 o.start.element = lesson->stepperElement;
             }
         }
+        if (o.start.applyTask >= int(lesson->tasks.size()))
+            return fail("--apply-task " + std::to_string(o.start.applyTask + 1) + ": the lesson " + lesson->id + " has " +
+                        std::to_string(lesson->tasks.size()) + " task(s)");
         o.start.lesson = std::make_shared<const Lesson>(std::move(*lesson));
+    } else if (o.start.applyTask >= 0) {
+        return fail("--apply-task needs a lesson (" + o.scene + " is a scene without tasks)");
     }
     if (o.start.pickImage) {
         auto [x, y] = *o.start.pickImage;

@@ -4,9 +4,12 @@
 
 #include <sstream>
 
+#include "lesson/lesson.h"
+
 namespace pl::gui {
 
-void drawLessonPanel(const LessonInputs& in) {
+LessonAction drawLessonPanel(const LessonInputs& in) {
+    LessonAction action;
     if (!in.title.empty()) {
         if (in.headingFont) ImGui::PushFont(in.headingFont);
         ImGui::TextWrapped("%s", in.title.c_str());
@@ -77,10 +80,36 @@ void drawLessonPanel(const LessonInputs& in) {
         paragraph += (paragraph.empty() ? "" : " ") + line.substr(first == std::string::npos ? 0 : first);
     }
     flush();
+    if (in.lesson && !in.lesson->tasks.empty()) {
+        ImGui::Separator();
+        if (in.headingFont) ImGui::PushFont(in.headingFont);
+        ImGui::TextUnformatted("Tasks");
+        if (in.headingFont) ImGui::PopFont();
+        ImGui::TextWrapped("Each task sets its values on top of the lesson as loaded; the engines re-render and "
+                           "the pick stays. Reset goes back to the lesson.");
+        ImGui::BeginDisabled(!in.modified);
+        if (ImGui::Button("reset to the lesson")) action.reset = true;
+        ImGui::EndDisabled();
+        for (size_t i = 0; i < in.lesson->tasks.size(); ++i) {
+            const LessonTask& t = in.lesson->tasks[i];
+            ImGui::PushID(int(i));
+            ImGui::Spacing();
+            const bool applied = int(i) == in.appliedTask;
+            ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%zu. %s%s", i + 1, t.title.c_str(), applied ? "  (applied)" : "");
+            ImGui::TextWrapped("%s", plain(t.instruction).c_str());
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.85f, 1.0f, 1));
+            ImGui::TextWrapped("expect: %s", plain(t.expectation).c_str());
+            ImGui::PopStyleColor();
+            if (ImGui::SmallButton(applied ? "apply again" : "apply")) action.applyTask = int(i);
+            if (!t.set.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("sets %s", t.set.dump().c_str());
+            ImGui::PopID();
+        }
+    }
     if (in.sceneNotes && !in.sceneNotes->empty()) {
         ImGui::Separator();
         for (const std::string& n : *in.sceneNotes) ImGui::TextDisabled("scene: %s", n.c_str());
     }
+    return action;
 }
 
 }  // namespace pl::gui

@@ -133,14 +133,24 @@ struct ParameterInputs {
 bool drawParametersPanel(const ParameterInputs& in);
 
 // Lesson text (markdown-ish: headings, paragraphs, lists, equations kept as written).
+// Below the text, the lesson's "try this" tasks: each with an apply button (its
+// `set` on top of the lesson as loaded) and one reset back to the lesson.
 struct LessonInputs {
     std::string title;
     std::string markdown;
     const std::vector<std::string>* sceneNotes = nullptr;
+    const Lesson* lesson = nullptr;  // its tasks, when a lesson is open
+    int appliedTask = -1;            // the task now applied, −1 for none
+    bool modified = false;           // the scene or settings differ from the lesson as loaded
     ImFont* headingFont = nullptr;
     PanelStyle style;
 };
-void drawLessonPanel(const LessonInputs& in);
+// What the user asked for in the lesson panel.
+struct LessonAction {
+    int applyTask = -1;  // apply this task's set
+    bool reset = false;  // back to the lesson as loaded
+};
+LessonAction drawLessonPanel(const LessonInputs& in);
 
 // The keyboard shortcuts, as a help overlay.
 struct Shortcut {
