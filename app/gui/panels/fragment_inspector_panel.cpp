@@ -4,6 +4,8 @@
 // values plugged in, beside the GL engine's value for the same pixel.
 #include "gui/panels/panels.h"
 
+#include <algorithm>
+
 namespace pl::gui {
 
 namespace {
@@ -28,8 +30,8 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
     ImGui::SameLine();
     ImGui::Text("(%d %d %d)", v.modelColor[0], v.modelColor[1], v.modelColor[2]);
     if (v.haveGl) {
-        ImGui::SameLine();
-        ImGui::Text("  GL");
+        // The GL colour on a line of its own: beside the model's it runs past a 1280-wide window.
+        ImGui::Text("GL");
         ImGui::SameLine();
         colorSwatch("##g", v.glColor);
         ImGui::SameLine();
@@ -40,7 +42,8 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
         ImGui::TextWrapped("No fragment reached this pixel: it shows the clear colour.");
         return;
     }
-    ImGui::Text("%zu fragment(s) reached it, in arrival order:", v.fragments.size());
+    ImGui::Text("%zu fragment(s) reached it, in arrival order.", v.fragments.size());
+    ImGui::TextDisabled("colours:");
     ImGui::SameLine();
     ImGui::TextColored(roleColor("uniform", in.style), "uniform");
     ImGui::SameLine();
@@ -58,6 +61,14 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
         ImGui::SetNextItemOpen(int(k) == sel.fragmentAtPick, ImGuiCond_Always);
         if (!ImGui::CollapsingHeader(title)) continue;
         sel.fragmentAtPick = int(k);
+        // The label and kind columns as wide as their longest entry (every section alike),
+        // so "normalWorld (noperspective)  ✓" is never clipped; values and equations wrap.
+        float labelW = 0, roleW = ImGui::CalcTextSize("kind").x;
+        for (const InspectorRow& r : f.rows) {
+            labelW = std::max(labelW, ImGui::CalcTextSize((r.label + (r.marked ? "  ✓" : "")).c_str()).x);
+            roleW = std::max(roleW, ImGui::CalcTextSize(r.role.c_str()).x);
+        }
+        labelW = std::min(labelW, ImGui::GetContentRegionAvail().x * 0.4f);
         std::string section;
         bool open = false;
         for (size_t i = 0; i <= f.rows.size(); ++i) {
@@ -70,9 +81,9 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
                 open = ImGui::BeginTable(section.c_str(), 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                                                   ImGuiTableFlags_SizingStretchProp);
                 if (open) {
-                    ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch, 2.0f);
-                    ImGui::TableSetupColumn("kind", ImGuiTableColumnFlags_WidthStretch, 0.8f);
-                    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 2.6f);
+                    ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed, labelW);
+                    ImGui::TableSetupColumn("kind", ImGuiTableColumnFlags_WidthFixed, roleW);
+                    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 2.0f);
                     ImGui::TableSetupColumn("how", ImGuiTableColumnFlags_WidthStretch, 3.0f);
                 }
             }
@@ -85,7 +96,7 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
             ImGui::TableSetColumnIndex(1);
             ImGui::TextDisabled("%s", r.role.c_str());
             ImGui::TableSetColumnIndex(2);
-            if (!r.values.empty()) ImGui::TextUnformatted(formatValues(r.values).c_str());
+            if (!r.values.empty()) ImGui::TextWrapped("%s", formatValues(r.values).c_str());
             ImGui::TableSetColumnIndex(3);
             if (!r.text.empty()) ImGui::TextWrapped("%s", r.text.c_str());
         }

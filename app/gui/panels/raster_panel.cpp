@@ -78,8 +78,11 @@ void drawRasterPanel(const RasterInputs& in) {
     dl->AddRect(a, b, IM_COL32(255, 60, 200, 255), 0, 0, 3);
     dl->PopClipRect();
 
+    // Beside the grid: the pixel and the verdict, wrapped at the panel's edge. Below
+    // it, at the panel's full width: the edge table and the neighbouring triangles.
     ImGui::SameLine();
     ImGui::BeginGroup();
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::Text("pixel (%d, %d) from the top-left, centre (%.1f, %.1f) in GL window coordinates", centre.x,
                 t.height - 1 - centre.y, centre.x + 0.5, centre.y + 0.5);
     if (!test) {
@@ -88,6 +91,17 @@ void drawRasterPanel(const RasterInputs& in) {
         ImGui::TextWrapped("E_k(p) = (X_b − X_a)(Y_p − Y_a) − (Y_b − Y_a)(X_p − X_a), exact integers on the "
                            "1/%d-pixel grid (%d subpixel bits); edges counter-clockwise.",
                            1 << prim.subpixelBits, prim.subpixelBits);
+        ImGui::TextColored(test->covered ? ImVec4(0.5f, 1, 0.5f, 1) : ImVec4(1, 0.5f, 0.5f, 1), "%s",
+                           test->covered ? "COVERED" : "NOT COVERED");
+        ImGui::TextWrapped("%s", test->reason.c_str());
+        ImGui::TextDisabled("snapped vertices (subpixels): (%lld, %lld) (%lld, %lld) (%lld, %lld); 2·area %lld",
+                            (long long)prim.snapped[0][0], (long long)prim.snapped[0][1], (long long)prim.snapped[1][0],
+                            (long long)prim.snapped[1][1], (long long)prim.snapped[2][0], (long long)prim.snapped[2][1],
+                            (long long)prim.doubleAreaSnapped);
+    }
+    ImGui::PopTextWrapPos();
+    ImGui::EndGroup();
+    if (test) {
         if (ImGui::BeginTable("edges", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
             for (const char* h : {"edge", "kind", "E at centre", "E = 0 counts?", "inside"}) ImGui::TableSetupColumn(h);
             ImGui::TableHeadersRow();
@@ -102,17 +116,10 @@ void drawRasterPanel(const RasterInputs& in) {
             }
             ImGui::EndTable();
         }
-        ImGui::TextColored(test->covered ? ImVec4(0.5f, 1, 0.5f, 1) : ImVec4(1, 0.5f, 0.5f, 1), "%s",
-                           test->covered ? "COVERED" : "NOT COVERED");
-        ImGui::TextWrapped("%s", test->reason.c_str());
-        ImGui::TextDisabled("snapped vertices (subpixels): (%lld, %lld) (%lld, %lld) (%lld, %lld); 2·area %lld",
-                            (long long)prim.snapped[0][0], (long long)prim.snapped[0][1], (long long)prim.snapped[1][0],
-                            (long long)prim.snapped[1][1], (long long)prim.snapped[2][0], (long long)prim.snapped[2][1],
-                            (long long)prim.doubleAreaSnapped);
     }
     // Every recorded primitive whose snapped bounds hold this pixel centre: which got it, which did not, and why.
     ImGui::Separator();
-    ImGui::TextUnformatted("Triangles around this pixel centre (the fill rule gives it to exactly one of two that share an edge):");
+    ImGui::TextWrapped("Triangles around this pixel centre (the fill rule gives it to exactly one of two that share an edge):");
     int listed = 0;
     for (size_t i = 0; i < t.primitives.size() && listed < 12; ++i) {
         const PrimitiveRecord& p = t.primitives[i];
@@ -126,10 +133,10 @@ void drawRasterPanel(const RasterInputs& in) {
         bool touches = e->covered || e->value[0] == 0 || e->value[1] == 0 || e->value[2] == 0;
         if (!touches) continue;
         ++listed;
-        ImGui::BulletText("primitive %zu (triangle %u): %s", i, p.triangle, e->reason.c_str());
+        ImGui::Bullet();
+        ImGui::TextWrapped("primitive %zu (triangle %u): %s", i, p.triangle, e->reason.c_str());
     }
     if (listed == 0) ImGui::TextDisabled("(none recorded covers or touches it)");
-    ImGui::EndGroup();
 }
 
 }  // namespace pl::gui
