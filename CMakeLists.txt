@@ -29,3 +29,4 @@ enable_testing()
 add_subdirectory(core)
 add_subdirectory(app)
 add_subdirectory(tests)
+add_subdirectory(bench)  # Google Benchmark frame timings; built, not run by ctest

@@ -1,0 +1,7 @@
+# bench/: Google Benchmark timings of whole frames, model engine against GL engine,
+# for comparing changes (build/bench/pipelens_benchmarks --benchmark_filter=…).
+# Not a test: ctest does not run it (timings belong in a report, not an assertion),
+# but it builds with everything else so that it cannot rot.
+find_package(benchmark REQUIRED)
+add_executable(pipelens_benchmarks pipelens_benchmarks.cpp)
+target_link_libraries(pipelens_benchmarks PRIVATE pipelens_model pipelens_gl pipelens_scene benchmark::benchmark)

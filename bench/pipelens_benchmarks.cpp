@@ -1,0 +1,123 @@
+// Frame-time benchmarks (Google Benchmark): the model engine's whole frame on the
+// built-in scenes at two sizes with each kind of recording, and the GL engine
+// (llvmpipe) on the same frames. Names read  engine/scene/WxH/recording, e.g.
+//   build/bench/pipelens_benchmarks --benchmark_filter='model/sphere/1280x720'
+//   build/bench/pipelens_benchmarks --benchmark_filter='/640x480/off$'   (model and GL side by side)
+// Times are wall clock (UseRealTime): the model renders on a pool of threads, so
+// the calling thread's CPU time would hide most of the work. items_per_second is
+// pixels per second. `pipelens bench --perf` is the one-shot table of the same
+// comparison; this is the tool for before/after a change, with repetitions and
+// statistics (--benchmark_repetitions=N).
+#include <malloc.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "data_paths.h"
+#include "gl/gl_engine.h"
+#include "model/model_engine.h"
+#include "scene/builtin_scenes.h"
+
+namespace {
+
+using namespace pl;
+
+struct Size {
+    int width, height;
+};
+constexpr Size kSizes[] = {{640, 480}, {1280, 720}};
+const char* const kScenes[] = {"sphere", "checker-plane", "sphere-10k"};
+
+struct Recording {
+    const char* name;
+    TraceRequest (*request)(int width, int height);
+};
+// off: one branch per fragment; pixel: the full record of the centre pixel;
+// frame: a FragmentSummary for every fragment (and the centre pixel's record).
+const Recording kRecordings[] = {
+    {"off", [](int, int) { return TraceRequest::off(); }},
+    {"pixel", [](int w, int h) { return TraceRequest::pixel(w / 2, h / 2); }},
+    {"frame", [](int w, int h) { return TraceRequest::frame(w / 2, h / 2); }},
+};
+
+RenderSettings settingsFor(Size s) {
+    RenderSettings r;
+    r.width = s.width;
+    r.height = s.height;
+    return r;  // threads 0: one per core, as the app renders
+}
+
+void modelFrame(benchmark::State& state, const Scene& scene, Size size, Recording recording) {
+    const RenderSettings settings = settingsFor(size);
+    const TraceRequest request = recording.request(size.width, size.height);
+    for (auto _ : state) {
+        auto r = renderModel(scene, settings, request);
+        if (!r) {
+            state.SkipWithError(r.error().message().c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(r->frame.rgba8.data());
+    }
+    state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
+}
+
+void glFrame(benchmark::State& state, GlEngine* gl, const Scene& scene, Size size) {
+    const RenderSettings settings = settingsFor(size);
+    for (auto _ : state) {
+        auto r = gl->render(scene, settings, TraceRequest::off());  // draw + read back
+        if (!r) {
+            state.SkipWithError(r.error().message().c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(r->frame.rgba8.data());
+    }
+    state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
+}
+
+std::string sizeName(Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // As app/main.cpp: keep freed frame buffers in the heap, or every frame pays
+    // fresh-page faults and the time depends on what ran before.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+
+    // One GL engine for the whole run, destroyed at the end of main: tearing an
+    // OSMesa context down during static destruction crashes inside Mesa.
+    std::unique_ptr<GlEngine> gl;
+    if (auto made = GlEngine::createHeadless(shaderDir())) gl = std::move(*made);
+    else std::fprintf(stderr, "no GL engine (%s): GL benchmarks left out\n", made.error().message().c_str());
+
+    for (const char* id : kScenes) {
+        auto loaded = loadScene(id);
+        if (!loaded) {
+            std::fprintf(stderr, "%s: %s\n", id, loaded.error().message().c_str());
+            return 1;
+        }
+        // Registered benchmarks keep a copy of the scene (the lambda owns it).
+        const Scene scene = std::move(*loaded);
+        for (Size size : kSizes) {
+            for (const Recording& rec : kRecordings)
+                benchmark::RegisterBenchmark(("model/" + std::string(id) + "/" + sizeName(size) + "/" + rec.name).c_str(),
+                                             [scene, size, rec](benchmark::State& st) { modelFrame(st, scene, size, rec); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+            if (gl)
+                benchmark::RegisterBenchmark(("gl/" + std::string(id) + "/" + sizeName(size) + "/off").c_str(),
+                                             [g = gl.get(), scene, size](benchmark::State& st) { glFrame(st, g, scene, size); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+        }
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    gl.reset();
+    return 0;
+}
