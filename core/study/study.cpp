@@ -219,6 +219,10 @@ std::optional<std::string> studyKindOf(const Scene& scene) {
     // origin (sphereColourReference takes the centre and radius from it); the
     // lesson loader names such a mesh "uv-sphere".
     if (scene.meshes.size() == 1 && scene.meshes[0].name == "uv-sphere") return std::string(kSphere);
+    // The plane reference needs one one-cell plane (planePatchFromMesh): a lesson's
+    // procedural "plane" with cells = 1.
+    if (scene.meshes.size() == 1 && scene.meshes[0].name == "plane" && scene.meshes[0].vertexCount() == 4)
+        return std::string(kPlane);
     return std::nullopt;
 }
 std::string mainStudyOf(const std::string& id) { return isPlane(id) ? "interpolation" : "shading"; }
