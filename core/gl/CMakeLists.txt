@@ -28,4 +28,6 @@ add_library(pipelens_gl STATIC
 target_include_directories(pipelens_gl PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(pipelens_gl
   PUBLIC pipelens_base pipelens_uniforms
+  # The trace's NDC and window positions use the model's §13.8 stage (GL does not return them).
+  PRIVATE pipelens_model
   PRIVATE pipelens_glad PkgConfig::OSMESA)

@@ -14,6 +14,7 @@
 #include "gl/gl_objects.h"
 #include "gl/gl_probe.h"
 #include "gl/gl_program.h"
+#include "model/stage3_viewport.h"
 #include "uniforms.h"
 
 namespace pl {
@@ -196,18 +197,14 @@ void readFrame(Frame& frame, int width, int height) {
     for (size_t i = 0; i < stencil.size(); ++i) frame.coverage[i] = stencil[i] > 0 ? 1 : 0;
 }
 
-// §13.8 viewport transform for a viewport at (0, 0): done in float with a
-// fused multiply-add, as llvmpipe's vertex stage does (REFERENCE.md), from
-// NDC = xyz · (1/w) with 1/w a true division.
-void fillVertexSpaces(VertexRecord& v, const glm::mat4& viewFromWorld, const RenderSettings& s) {
+// posView from the captured posWorld; NDC and window positions by the model's
+// own §13.8 stage (stage3_viewport: true-division 1/w, float FMA, as llvmpipe's
+// vertex stage does), since GL does not hand them back.
+void fillVertexSpaces(VertexRecord& v, const glm::mat4& viewFromWorld, const Viewport& viewport) {
     v.posView = glm::vec3(viewFromWorld * glm::vec4(v.posWorld, 1.0f));
-    const float invW = 1.0f / v.posClip.w;
-    v.posNdc = glm::vec3(v.posClip) * invW;
-    const glm::vec3 scale(float(s.width) / 2.0f, float(s.height) / 2.0f,
-                          (s.depthRangeFar - s.depthRangeNear) / 2.0f);
-    const glm::vec3 translate(float(s.width) / 2.0f, float(s.height) / 2.0f,
-                              (s.depthRangeNear + s.depthRangeFar) / 2.0f);
-    for (int c = 0; c < 3; ++c) v.posWindow[c] = std::fma(v.posNdc[c], scale[c], translate[c]);
+    WindowPosition w = windowFromClip(v.posClip, viewport);
+    v.posNdc = w.posNdc;
+    v.posWindow = w.posWindow;
 }
 
 }  // namespace
@@ -338,6 +335,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
         glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
 
         trace.vertices.reserve(vertexTotal);
+        const Viewport viewport = makeViewport(settings);
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
             const Mesh& mesh = scene.meshes[m];
             for (size_t i = 0; i < mesh.vertexCount(); ++i) {
@@ -350,7 +348,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
                 for (int k = 0; k < kVaryingFloats; ++k) v.varyings[k] = x[4 + k];
                 const int w = kVaryingOffset[int(Varying::PosWorld)];
                 v.posWorld = glm::vec3(x[4 + w], x[4 + w + 1], x[4 + w + 2]);
-                fillVertexSpaces(v, frameUniforms.viewFromWorld, settings);
+                fillVertexSpaces(v, frameUniforms.viewFromWorld, viewport);
                 trace.vertices.push_back(v);
             }
         }
