@@ -98,16 +98,7 @@ TEST_P(Agreement, FramesMatch) {
     if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
     const Case& c = GetParam();
     Scene scene = sceneFor(c);
-    auto model = renderModel(scene, c.settings, TraceRequest::off());
-    ASSERT_TRUE(model.ok()) << model.error().message();
-    auto glr = gl->render(scene, c.settings, TraceRequest::off());
-    ASSERT_TRUE(glr.ok()) << glr.error().message();
-    FrameComparison cmp = compareFrames(model->frame, glr->frame);
-    ASSERT_GT(cmp.coveredBoth, 1000u) << "the scene should cover a good part of the frame";
-    EXPECT_EQ(cmp.coveredOnlyA, 0u) << "pixels only the model covered";
-    EXPECT_EQ(cmp.coveredOnlyB, 0u) << "pixels only GL covered";
-    EXPECT_GE(double(cmp.within(1)), 0.999 * double(cmp.coveredBoth)) << describeComparison(cmp, "model", "gl");
-    EXPECT_LE(cmp.maxDelta, 2) << describeComparison(cmp, "model", "gl");
+    testing_support::expectFramesAgree(c.name, scene, c.settings, *gl);
 }
 
 TEST_P(Agreement, ProbedValuesMatch) {

@@ -52,19 +52,7 @@ TEST_P(EveryLesson, ModelAndGlAgree) {
     if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
     auto lesson = loadLesson(GetParam(), lessonDir());
     ASSERT_TRUE(lesson.ok()) << lesson.error().message();
-    auto model = renderModel(lesson->scene, lesson->settings, TraceRequest::off());
-    ASSERT_TRUE(model.ok()) << model.error().message();
-    auto glr = gl->render(lesson->scene, lesson->settings, TraceRequest::off());
-    ASSERT_TRUE(glr.ok()) << glr.error().message();
-    FrameComparison c = compareFrames(model->frame, glr->frame);
-    double share1 = c.coveredBoth ? double(c.within(1)) / double(c.coveredBoth) : 0.0;
-    std::printf("%s: covered %llu, max |delta| %d/255, share within 1/255 %.6f\n", GetParam().c_str(),
-                (unsigned long long)c.coveredBoth, c.maxDelta, share1);
-    ASSERT_GT(c.coveredBoth, 1000u) << "the lesson's scene should cover a good part of the frame";
-    EXPECT_EQ(c.coveredOnlyA, 0u) << "pixels only the model covered";
-    EXPECT_EQ(c.coveredOnlyB, 0u) << "pixels only GL covered";
-    EXPECT_GE(double(c.within(1)), 0.999 * double(c.coveredBoth)) << describeComparison(c, "model", "gl");
-    EXPECT_LE(c.maxDelta, 2) << describeComparison(c, "model", "gl");
+    testing_support::expectFramesAgree(GetParam(), lesson->scene, lesson->settings, *gl);
 }
 
 TEST_P(EveryLesson, PickedFragmentAgrees) {
