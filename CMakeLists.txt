@@ -10,6 +10,10 @@ endif()
 # The model must compute what llvmpipe computes: no fast-math, no contraction of
 # a*b+c into an FMA except where the stage code asks for std::fma explicitly.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+# core/model/lanes.h passes 8-lane vectors between inline functions; GCC warns
+# that their calling convention differs between SSE and AVX builds, which only
+# matters across a library boundary compiled both ways (never the case here).
+add_compile_options(-Wno-psabi)
 
 # Every dependency comes from a Debian package (README.md lists them); nothing is
 # downloaded at build time.

@@ -199,41 +199,54 @@ void recordFragment(const FrameState& st, const RasterTriangle& rt, int x, int y
     sink.fragments.push_back(rec);
 }
 
-// Stages 5–7 for one covered pixel.
-void shadeFragment(const FrameState& st, const RasterTriangle& rt, int x, int y, FragmentSink& sink) {
+// Stages 5–7 for up to eight covered pixels of one triangle, one lane each
+// (core/model/lanes.h), the way a GPU shades a group of fragments.
+void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLanes& f, FragmentSink& sink) {
     const RenderSettings& settings = st.settings;
-    // Early depth test (§14.9 allows it: lit.frag writes no depth and has no side
-    // effects): only z is interpolated for a fragment that fails.
-    uint32_t depth24 = depth24FromWindowZ(windowDepthAt(rt.v, rt.setup, x, y, settings));
     Frame& frame = st.frame;
-    size_t pixel = size_t(y) * frame.width + x;
-    uint32_t stored = frame.depth24[pixel];
-    bool passed = !settings.depthTest || depthTestLess(depth24, stored);
-    const DepthResult depthResult = !settings.depthTest ? DepthResult::Disabled
-                                    : passed            ? DepthResult::Passed
-                                                        : DepthResult::Failed;
     const bool summarize = st.request.wantsFrame();
-    if (rt.primitiveRecord >= 0 && st.request.wantsPixel(x, y))
-        recordFragment(st, rt, x, y, depth24, stored, depthResult, sink);
-    if (!passed) {
-        if (summarize)
+    // Early depth test (§14.9 allows it: lit.frag writes no depth and has no side
+    // effects): only z is interpolated until a lane has passed.
+    interpolateDepthLanes(rt.v, rt.setup, settings, f);
+    std::array<bool, kLanes> passed{};
+    std::array<size_t, kLanes> summary{};
+    bool anyPassed = false;
+    for (int i = 0; i < f.count; ++i) {
+        const int x = f.x[i], y = f.y[i];
+        const size_t pixel = size_t(y) * frame.width + x;
+        const uint32_t depth24 = depth24FromWindowZ(f.zWindow[i]);
+        const uint32_t stored = frame.depth24[pixel];
+        passed[i] = !settings.depthTest || depthTestLess(depth24, stored);
+        anyPassed |= passed[i];
+        const DepthResult depthResult = !settings.depthTest ? DepthResult::Disabled
+                                        : passed[i]         ? DepthResult::Passed
+                                                            : DepthResult::Failed;
+        if (rt.primitiveRecord >= 0 && st.request.wantsPixel(x, y))
+            recordFragment(st, rt, x, y, depth24, stored, depthResult, sink);
+        if (passed[i] && settings.depthTest) frame.depth24[pixel] = depth24;
+        if (summarize) {
+            // The colour is filled in once the lanes are shaded.
+            summary[i] = sink.summaries.size();
             sink.summaries.push_back({uint32_t(rt.primitiveRecord), uint16_t(x), uint16_t(y), depth24, {0, 0, 0, 0},
-                                      DepthResult::Failed, false});
-        return;
+                                      depthResult, passed[i]});
+        }
     }
+    if (!anyPassed) return;
 
     // Only the varyings the fragment shader reads.
-    InterpolatedFragment in = interpolateFragment(rt.v, rt.setup, x, y, settings, st.varyingMask);
-    glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings,
-                                        nullptr, nullptr);
-    std::array<uint8_t, 4> rgba8 = unorm8FromColor(color);
-    ++sink.shaded;
-    if (settings.depthTest) frame.depth24[pixel] = depth24;
-    std::memcpy(&frame.rgba8[pixel * 4], rgba8.data(), 4);
-    frame.coverage[pixel] = 1;
-    ++sink.passed;
-    if (summarize)
-        sink.summaries.push_back({uint32_t(rt.primitiveRecord), uint16_t(x), uint16_t(y), depth24, rgba8, depthResult, true});
+    interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
+    Vec3<FloatLanes> radiance;
+    runFragmentShaderLanes(f.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings, radiance);
+    for (int i = 0; i < f.count; ++i) {
+        if (!passed[i]) continue;
+        const size_t pixel = size_t(f.y[i]) * frame.width + f.x[i];
+        std::array<uint8_t, 4> rgba8 = unorm8FromColor(glm::vec4(radiance.x[i], radiance.y[i], radiance.z[i], 1.0f));
+        std::memcpy(&frame.rgba8[pixel * 4], rgba8.data(), 4);
+        frame.coverage[pixel] = 1;
+        ++sink.shaded;
+        ++sink.passed;
+        if (summarize) sink.summaries[summary[i]].rgba8 = rgba8;
+    }
 }
 
 // Stage 1 for every mesh; the vertex records when the trace wants them.
@@ -353,9 +366,20 @@ void runRasterStage(const FrameState& st, int threads, const std::vector<const R
         PixelRect rect{tx * kTileSize, ty * kTileSize, std::min(st.settings.width, (tx + 1) * kTileSize) - 1,
                        std::min(st.settings.height, (ty + 1) * kTileSize) - 1};
         FragmentSink& sink = sinks[size_t(tile)];
+        FragmentLanes lanes;
         for (uint32_t i : bins[size_t(tile)]) {
             const RasterTriangle& rt = *triangles[i];
-            rasterizeTriangle(rt.setup, rect, [&](int x, int y) { shadeFragment(st, rt, x, y, sink); });
+            // Covered pixels are gathered eight at a time, in raster order.
+            rasterizeTriangle(rt.setup, rect, [&](int x, int y) {
+                lanes.x[lanes.count] = x;
+                lanes.y[lanes.count] = y;
+                if (++lanes.count == kLanes) {
+                    shadeFragments(st, rt, lanes, sink);
+                    lanes.count = 0;
+                }
+            });
+            if (lanes.count > 0) shadeFragments(st, rt, lanes, sink);
+            lanes.count = 0;
         }
     });
 

@@ -72,21 +72,13 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
 }
 
 glm::dvec3 screenBarycentrics(const TriangleSetup& s, int x, int y) {
-    // Pixel centres are at half-integers (GL 4.6, chapter 14).
-    glm::dvec2 p(x + 0.5, y + 0.5);
-    auto cross = [](glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; };
-    glm::dvec2 d0 = s.posWindowXY[0] - p, d1 = s.posWindowXY[1] - p, d2 = s.posWindowXY[2] - p;
-    // Each weight is the area of the sub-triangle opposite its vertex.
-    return glm::dvec3(cross(d1, d2), cross(d2, d0), cross(d0, d1)) * s.invDoubleAreaWindow;
+    Vec3<double> b = screenBarycentricsAt(s, x + 0.5, y + 0.5);
+    return {b.x, b.y, b.z};
 }
 
 glm::vec3 screenBarycentricsFloat(const TriangleSetup& s, int x, int y) {
-    // The same areas with every operation rounded to float, as a GPU's setup would.
-    glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
-    auto cross = [](glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; };
-    glm::vec2 d0 = glm::vec2(s.posWindowXY[0]) - p, d1 = glm::vec2(s.posWindowXY[1]) - p,
-              d2 = glm::vec2(s.posWindowXY[2]) - p;
-    return glm::vec3(cross(d1, d2), cross(d2, d0), cross(d0, d1)) * float(s.invDoubleAreaWindow);
+    Vec3<float> b = screenBarycentricsAt(s, float(x) + 0.5f, float(y) + 0.5f);
+    return {b.x, b.y, b.z};
 }
 
 }  // namespace pl

@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include "model/lanes.h"
 #include "render_settings.h"
 #include "trace/trace.h"
 
@@ -51,9 +52,25 @@ struct TriangleSetup {
 // Snap, measure, decide facing and culling; fills the bounds clamped to the frame.
 TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings);
 
-// Window-space (screen) barycentrics of the centre of pixel (x, y): the a, b, c
-// of eq. 14.9/14.10, from the unsnapped positions. In double (the default), or
-// with every operation in float (RenderSettings::precision).
+// Window-space (screen) barycentrics of a point p: the a, b, c of eq. 14.9/14.10,
+// from the unsnapped positions. Each weight is the area of the sub-triangle
+// opposite its vertex. T is double (the default) or float (every operation
+// rounded to float, as a GPU's setup would: RenderSettings::precision), for one
+// point or for eight (DoubleLanes, FloatLanes: core/model/lanes.h).
+template <class T>
+Vec3<T> screenBarycentricsAt(const TriangleSetup& s, T px, T py) {
+    using E = typename ElementOf<T>::type;
+    T dx[3], dy[3];
+    for (int i = 0; i < 3; ++i) {
+        dx[i] = E(s.posWindowXY[i].x) - px;
+        dy[i] = E(s.posWindowXY[i].y) - py;
+    }
+    auto cross = [&](int a, int b) { return dx[a] * dy[b] - dy[a] * dx[b]; };
+    const E invDoubleArea = E(s.invDoubleAreaWindow);
+    return {cross(1, 2) * invDoubleArea, cross(2, 0) * invDoubleArea, cross(0, 1) * invDoubleArea};
+}
+
+// At the centre of pixel (x, y): pixel centres are at half-integers (GL 4.6, chapter 14).
 glm::dvec3 screenBarycentrics(const TriangleSetup& setup, int x, int y);
 glm::vec3 screenBarycentricsFloat(const TriangleSetup& setup, int x, int y);
 

@@ -9,90 +9,44 @@ int provokingIndex(ProvokingVertex provoking) { return provoking == ProvokingVer
 
 namespace {
 
-// T is the arithmetic of the study's precision setting: double or float.
+// T is the arithmetic of the study's precision setting, double or float, for one
+// fragment, or DoubleLanes / FloatLanes for eight (core/model/lanes.h).
 template <class T>
-using Vec3 = glm::vec<3, T, glm::defaultp>;
+using E = typename ElementOf<T>::type;
 
-// Eq. 14.9's weights: (a/w_a, b/w_b, c/w_c) over their sum, which is 1/w at the
-// point (returned in invW).
+// A per-triangle value (a vertex's 1/w, z or varying) in every lane.
 template <class T>
-Vec3<T> perspectiveWeights(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen, T& invW) {
-    Vec3<T> overW(baryScreen[0] * T(v[0].invW), baryScreen[1] * T(v[1].invW), baryScreen[2] * T(v[2].invW));
-    invW = overW[0] + overW[1] + overW[2];
-    return overW / invW;
+T uniform(float x) {
+    return splat<T>(E<T>(x));
+}
+
+// gl_FragCoord.w = 1/w, linear in window space: a/w_a + b/w_b + c/w_c.
+template <class T>
+T invWAt(const std::array<ClippedVertex, 3>& v, const Vec3<T>& bary) {
+    return bary.x * uniform<T>(v[0].invW) + bary.y * uniform<T>(v[1].invW) + bary.z * uniform<T>(v[2].invW);
+}
+
+// Eq. 14.9's weights: (a/w_a, b/w_b, c/w_c) over their sum, which is 1/w at the point.
+template <class T>
+Vec3<T> perspectiveWeights(const std::array<ClippedVertex, 3>& v, const Vec3<T>& bary, T invW) {
+    return {bary.x * uniform<T>(v[0].invW) / invW, bary.y * uniform<T>(v[1].invW) / invW,
+            bary.z * uniform<T>(v[2].invW) / invW};
 }
 
 template <class T>
 Vec3<T> baryAt(const TriangleSetup& setup, int x, int y) {
-    if constexpr (std::is_same_v<T, float>) return screenBarycentricsFloat(setup, x, y);
-    else return screenBarycentrics(setup, x, y);
+    if constexpr (std::is_same_v<T, float>) return screenBarycentricsAt(setup, float(x) + 0.5f, float(y) + 0.5f);
+    else return screenBarycentricsAt(setup, x + 0.5, y + 0.5);
 }
 
 // Depth is linear in window space (eq. 14.10), then clamped to the depth range.
 template <class T>
-float depthAt(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen, const RenderSettings& settings) {
-    T z = baryScreen[0] * T(v[0].posWindow.z) + baryScreen[1] * T(v[1].posWindow.z) + baryScreen[2] * T(v[2].posWindow.z);
-    T zLow = std::min(settings.depthRangeNear, settings.depthRangeFar);
-    T zHigh = std::max(settings.depthRangeNear, settings.depthRangeFar);
-    return float(std::clamp(z, zLow, zHigh));
-}
-
-// One varying of N components by its qualifier: the provoking vertex's value
-// (flat), or the vertex values weighted by eq. 14.9's weights (smooth) or by the
-// window-space barycentrics (noperspective, eq. 14.10).
-template <class T, int N>
-void blendVarying(const std::array<ClippedVertex, 3>& v, int offset, Qualifier q, int provoking,
-                  const Vec3<T>& smoothWeights, const Vec3<T>& baryScreen, VaryingValues& out) {
-    if (q == Qualifier::Flat) {
-        for (int c = 0; c < N; ++c) out[offset + c] = v[provoking].varyings[offset + c];
-        return;
-    }
-    const Vec3<T>& w = q == Qualifier::Smooth ? smoothWeights : baryScreen;
-    for (int c = 0; c < N; ++c) {
-        const int k = offset + c;
-        out[k] = float(w[0] * T(v[0].varyings[k]) + w[1] * T(v[1].varyings[k]) + w[2] * T(v[2].varyings[k]));
-    }
-}
-
-// Depth, then every varying in the mask by its qualifier; smooth varyings take `smoothWeights`.
-template <class T>
-InterpolatedFragment finish(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen,
-                            const Vec3<T>& smoothWeights, T invW, const RenderSettings& settings,
-                            uint32_t varyingMask = kAllVaryings) {
-    InterpolatedFragment out;
-    out.baryScreen = glm::dvec3(baryScreen);
-    out.baryPerspective = glm::vec3(smoothWeights);
-    out.invW = float(invW);
-    out.zWindow = depthAt(v, baryScreen, settings);
-
-    const int provoking = provokingIndex(settings.provoking);
-    for (int vi = 0; vi < kVaryingCount; ++vi) {
-        if (!(varyingMask & (1u << vi))) continue;
-        const Qualifier q = settings.qualifiers[vi];
-        const int offset = kVaryingOffset[vi];
-        // The component count as a template argument lets the compiler unroll
-        // the weighted sums (this loop runs for every fragment).
-        switch (kVaryingComponents[vi]) {
-            case 2: blendVarying<T, 2>(v, offset, q, provoking, smoothWeights, baryScreen, out.varyings); break;
-            case 3: blendVarying<T, 3>(v, offset, q, provoking, smoothWeights, baryScreen, out.varyings); break;
-            default: blendVarying<T, 4>(v, offset, q, provoking, smoothWeights, baryScreen, out.varyings); break;
-        }
-    }
-    return out;
-}
-
-// Perspective-correct or affine at given barycentrics.
-template <class T>
-InterpolatedFragment atBarycentrics(const std::array<ClippedVertex, 3>& v, const Vec3<T>& baryScreen,
-                                    const RenderSettings& settings, uint32_t varyingMask = kAllVaryings) {
-    if (settings.interpolation == InterpolationMethod::Affine) {
-        // 1/w is still linear (gl_FragCoord.w), but nothing is divided by it.
-        T invW = baryScreen[0] * T(v[0].invW) + baryScreen[1] * T(v[1].invW) + baryScreen[2] * T(v[2].invW);
-        return finish(v, baryScreen, baryScreen, invW, settings, varyingMask);
-    }
-    T invW;
-    Vec3<T> perspective = perspectiveWeights(v, baryScreen, invW);
-    return finish(v, baryScreen, perspective, invW, settings, varyingMask);
+FloatOf<T> depthAt(const std::array<ClippedVertex, 3>& v, const Vec3<T>& bary, const RenderSettings& settings) {
+    T z = bary.x * uniform<T>(v[0].posWindow.z) + bary.y * uniform<T>(v[1].posWindow.z) +
+          bary.z * uniform<T>(v[2].posWindow.z);
+    T zLow = uniform<T>(std::min(settings.depthRangeNear, settings.depthRangeFar));
+    T zHigh = uniform<T>(std::max(settings.depthRangeNear, settings.depthRangeFar));
+    return toFloat(clampOf(z, zLow, zHigh));
 }
 
 // The two anchors of one span, memoised per thread: a row's fragments arrive
@@ -107,7 +61,7 @@ struct SpanAnchors {
     int y = 0, x0 = 0, n = 0;
     Precision precision = Precision::Double;
     bool divisible = false;  // both anchors have 1/w > 0
-    glm::dvec3 weights0{0.0}, weights1{0.0};
+    Vec3<double> weights0{}, weights1{};
 
     bool matches(const std::array<ClippedVertex, 3>& v, const TriangleSetup& s, int y_, int x0_, int n_,
                  Precision p) const {
@@ -117,32 +71,123 @@ struct SpanAnchors {
     }
 };
 
+// SpanSubdivided's weights for one fragment (T = double or float): eq. 14.9 at
+// the span's anchors, linear in between; eq. 14.9 itself where an anchor is
+// beyond the plane's horizon.
 template <class T>
-InterpolatedFragment spanSubdivided(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
-                                    const RenderSettings& settings, uint32_t varyingMask) {
+Vec3<T> spanWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
+                    const Vec3<T>& bary, T invW, const RenderSettings& settings) {
     thread_local SpanAnchors cache;
     const int n = std::max(1, settings.spanLength);
     // Anchors at absolute multiples of N (x ≥ 0 inside the frame): the same
     // spans for every triangle, as a scanline renderer walking the frame has.
     const int x0 = x - x % n;
     if (!cache.matches(v, setup, y, x0, n, settings.precision)) {
-        T invW0, invW1;
-        Vec3<T> w0 = perspectiveWeights(v, baryAt<T>(setup, x0, y), invW0);
-        Vec3<T> w1 = perspectiveWeights(v, baryAt<T>(setup, x0 + n, y), invW1);
+        Vec3<T> b0 = baryAt<T>(setup, x0, y), b1 = baryAt<T>(setup, x0 + n, y);
+        T invW0 = invWAt(v, b0), invW1 = invWAt(v, b1);
+        Vec3<T> w0 = perspectiveWeights(v, b0, invW0), w1 = perspectiveWeights(v, b1, invW1);
         cache = SpanAnchors{true, setup.posWindowXY, setup.invDoubleAreaWindow, {v[0].invW, v[1].invW, v[2].invW},
                             y, x0, n, settings.precision,
                             // An anchor beyond the plane's horizon (1/w ≤ 0) cannot be divided at.
-                            invW0 > T(0) && invW1 > T(0), glm::dvec3(w0), glm::dvec3(w1)};
+                            invW0 > T(0) && invW1 > T(0),
+                            {double(w0.x), double(w0.y), double(w0.z)}, {double(w1.x), double(w1.y), double(w1.z)}};
     }
-    const Vec3<T> baryScreen = baryAt<T>(setup, x, y);
-    // No usable anchor: this pixel is done perspective-correct instead.
-    if (!cache.divisible) return atBarycentrics(v, baryScreen, settings, varyingMask);
-
-    const Vec3<T> w0(cache.weights0), w1(cache.weights1);
+    if (!cache.divisible) return perspectiveWeights(v, bary, invW);
+    const Vec3<T> w0{T(cache.weights0.x), T(cache.weights0.y), T(cache.weights0.z)};
+    const Vec3<T> w1{T(cache.weights1.x), T(cache.weights1.y), T(cache.weights1.z)};
     const T t = T(x - x0) / T(n);
-    Vec3<T> smooth = w0 + (w1 - w0) * t;
-    T invW = baryScreen[0] * T(v[0].invW) + baryScreen[1] * T(v[1].invW) + baryScreen[2] * T(v[2].invW);
-    return finish(v, baryScreen, smooth, invW, settings, varyingMask);
+    return w0 + (w1 - w0) * t;
+}
+
+// The weights smooth varyings get, by the interpolation method.
+template <class T>
+Vec3<T> smoothWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
+                      const std::array<int, kLanes>& x, const std::array<int, kLanes>& y, const Vec3<T>& bary,
+                      T invW, const RenderSettings& settings) {
+    switch (settings.interpolation) {
+        case InterpolationMethod::Affine: return bary;  // 1/w is still linear, but nothing is divided by it
+        case InterpolationMethod::PerspectiveCorrect: return perspectiveWeights(v, bary, invW);
+        case InterpolationMethod::SpanSubdivided: break;
+    }
+    if constexpr (!isLanes<T>) {
+        return spanWeights(v, setup, x[0], y[0], bary, invW, settings);
+    } else {
+        // A span needs the pixel's place on its row: lane by lane.
+        Vec3<T> w;
+        for (int i = 0; i < kLanes; ++i) {
+            Vec3<E<T>> one = spanWeights<E<T>>(v, setup, x[i], y[i], {bary.x[i], bary.y[i], bary.z[i]}, invW[i],
+                                               settings);
+            w.x[i] = one.x, w.y[i] = one.y, w.z[i] = one.z;
+        }
+        return w;
+    }
+}
+
+// Every varying in the mask by its qualifier: the provoking vertex's value
+// (flat), or the vertex values weighted by `smooth` (smooth) or by the
+// window-space barycentrics (noperspective, eq. 14.10). out[k] is component k.
+template <class T, class Out>
+void blendVaryings(const std::array<ClippedVertex, 3>& v, const Vec3<T>& smooth, const Vec3<T>& bary,
+                   const RenderSettings& settings, uint32_t varyingMask, Out& out) {
+    const int provoking = provokingIndex(settings.provoking);
+    for (int vi = 0; vi < kVaryingCount; ++vi) {
+        if (!(varyingMask & (1u << vi))) continue;
+        const Qualifier q = settings.qualifiers[vi];
+        const Vec3<T>& w = q == Qualifier::Smooth ? smooth : bary;
+        for (int k = kVaryingOffset[vi]; k < kVaryingOffset[vi] + kVaryingComponents[vi]; ++k) {
+            if (q == Qualifier::Flat) out[k] = splat<FloatOf<T>>(v[provoking].varyings[k]);
+            else out[k] = toFloat(w.x * uniform<T>(v[0].varyings[k]) + w.y * uniform<T>(v[1].varyings[k]) +
+                                  w.z * uniform<T>(v[2].varyings[k]));
+        }
+    }
+}
+
+// One fragment at given barycentrics (x, y: the pixel, for a span).
+template <class T>
+InterpolatedFragment interpolateOne(const std::array<ClippedVertex, 3>& v, const TriangleSetup* setup, int x, int y,
+                                    const Vec3<T>& bary, const RenderSettings& settings, uint32_t varyingMask) {
+    InterpolatedFragment out;
+    const T invW = invWAt(v, bary);
+    const Vec3<T> smooth = setup ? smoothWeights(v, *setup, {x}, {y}, bary, invW, settings)
+                           : settings.interpolation == InterpolationMethod::Affine ? bary
+                                                                                  : perspectiveWeights(v, bary, invW);
+    out.baryScreen = glm::dvec3(bary.x, bary.y, bary.z);
+    out.baryPerspective = glm::vec3(smooth.x, smooth.y, smooth.z);
+    out.invW = float(invW);
+    out.zWindow = depthAt(v, bary, settings);
+    blendVaryings(v, smooth, bary, settings, varyingMask, out.varyings);
+    return out;
+}
+
+// The lanes' barycentrics in the setting's precision.
+template <class T>
+Vec3<T> laneBarycentrics(const FragmentLanes& f) {
+    if constexpr (std::is_same_v<T, DoubleLanes>) return f.baryScreen;
+    else return {toFloat(f.baryScreen.x), toFloat(f.baryScreen.y), toFloat(f.baryScreen.z)};
+}
+
+template <class T>
+void depthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, const RenderSettings& settings,
+                FragmentLanes& f) {
+    T px, py;
+    for (int i = 0; i < kLanes; ++i) {
+        const int lane = std::min(i, f.count - 1);
+        px[i] = E<T>(f.x[lane]) + E<T>(0.5);
+        py[i] = E<T>(f.y[lane]) + E<T>(0.5);
+    }
+    Vec3<T> bary = screenBarycentricsAt(setup, px, py);
+    f.zWindow = depthAt(v, bary, settings);
+    f.baryScreen = {__builtin_convertvector(bary.x, DoubleLanes), __builtin_convertvector(bary.y, DoubleLanes),
+                    __builtin_convertvector(bary.z, DoubleLanes)};
+}
+
+template <class T>
+void varyingLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, const RenderSettings& settings,
+                  uint32_t varyingMask, FragmentLanes& f) {
+    const Vec3<T> bary = laneBarycentrics<T>(f);
+    const T invW = invWAt(v, bary);
+    const Vec3<T> smooth = smoothWeights(v, setup, f.x, f.y, bary, invW, settings);
+    blendVaryings(v, smooth, bary, settings, varyingMask, f.varyings);
 }
 
 }  // namespace
@@ -154,24 +199,36 @@ uint32_t varyingsReadByFragmentShader(const RenderSettings& settings) {
 
 float windowDepthAt(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
                     const RenderSettings& settings) {
-    if (settings.precision == Precision::Float) return depthAt(v, screenBarycentricsFloat(setup, x, y), settings);
-    return depthAt(v, screenBarycentrics(setup, x, y), settings);
+    if (settings.precision == Precision::Float) return depthAt(v, baryAt<float>(setup, x, y), settings);
+    return depthAt(v, baryAt<double>(setup, x, y), settings);
 }
 
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const glm::dvec3& baryScreen,
                                          const RenderSettings& settings) {
-    if (settings.precision == Precision::Float) return atBarycentrics(v, glm::vec3(baryScreen), settings);
-    return atBarycentrics(v, baryScreen, settings);
+    if (settings.precision == Precision::Float)
+        return interpolateOne(v, nullptr, 0, 0, Vec3<float>{float(baryScreen.x), float(baryScreen.y), float(baryScreen.z)},
+                              settings, kAllVaryings);
+    return interpolateOne(v, nullptr, 0, 0, Vec3<double>{baryScreen.x, baryScreen.y, baryScreen.z}, settings,
+                          kAllVaryings);
 }
 
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x,
                                          int y, const RenderSettings& settings, uint32_t varyingMask) {
-    const bool span = settings.interpolation == InterpolationMethod::SpanSubdivided;
     if (settings.precision == Precision::Float)
-        return span ? spanSubdivided<float>(v, setup, x, y, settings, varyingMask)
-                    : atBarycentrics(v, screenBarycentricsFloat(setup, x, y), settings, varyingMask);
-    return span ? spanSubdivided<double>(v, setup, x, y, settings, varyingMask)
-                : atBarycentrics(v, screenBarycentrics(setup, x, y), settings, varyingMask);
+        return interpolateOne(v, &setup, x, y, baryAt<float>(setup, x, y), settings, varyingMask);
+    return interpolateOne(v, &setup, x, y, baryAt<double>(setup, x, y), settings, varyingMask);
+}
+
+void interpolateDepthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
+                           const RenderSettings& settings, FragmentLanes& f) {
+    if (settings.precision == Precision::Float) depthLanes<FloatLanes>(v, setup, settings, f);
+    else depthLanes<DoubleLanes>(v, setup, settings, f);
+}
+
+void interpolateVaryingsLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
+                              const RenderSettings& settings, uint32_t varyingMask, FragmentLanes& f) {
+    if (settings.precision == Precision::Float) varyingLanes<FloatLanes>(v, setup, settings, varyingMask, f);
+    else varyingLanes<DoubleLanes>(v, setup, settings, varyingMask, f);
 }
 
 }  // namespace pl

@@ -20,6 +20,7 @@
 
 #include <glm/glm.hpp>
 
+#include "model/lanes.h"
 #include "model/stage4_raster.h"
 #include "render_settings.h"
 #include "trace/trace.h"
@@ -57,5 +58,23 @@ InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, 
 // an early depth test needs nothing else.
 float windowDepthAt(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
                     const RenderSettings& settings);
+
+// Eight pixels of one triangle at once, one per lane (core/model/lanes.h), by
+// the same code as one: lane i holds bit for bit what interpolateFragment gives
+// for pixel (x[i], y[i]). Lanes past `count` repeat the last pixel.
+using VaryingLanes = std::array<FloatLanes, kVaryingFloats>;
+struct FragmentLanes {
+    int count = 0;
+    std::array<int, kLanes> x{}, y{};  // GL window coordinates
+    Vec3<DoubleLanes> baryScreen{};    // a, b, c (float-rounded values with Precision::Float)
+    FloatLanes zWindow{};
+    VaryingLanes varyings{};           // varyings[k]: component k in every lane
+};
+// The barycentrics and z_w: all the early depth test needs.
+void interpolateDepthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
+                           const RenderSettings& settings, FragmentLanes& f);
+// Then the varyings in `varyingMask`, from f.baryScreen.
+void interpolateVaryingsLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
+                              const RenderSettings& settings, uint32_t varyingMask, FragmentLanes& f);
 
 }  // namespace pl

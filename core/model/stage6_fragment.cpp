@@ -1,39 +1,61 @@
 #include "model/stage6_fragment.h"
 
 #include "model/shading.h"
-#include "model/stage1_vertex.h"
 
 namespace pl {
 
-glm::vec4 runFragmentShader(const VaryingValues& in, const FrameUniforms& frame, const Material& material,
-                            const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights) {
-    if (settings.shadingRate == ShadingRate::PerVertex) {
-        glm::vec3 radiance = getVarying<3>(in, Varying::ShadedColor);
-        if (record) record->color = glm::vec4(radiance, 1.0f);
-        return glm::vec4(radiance, 1.0f);
-    }
-    glm::vec3 posWorld = getVarying<3>(in, Varying::PosWorld);
-    glm::vec3 normalWorld = getVarying<3>(in, Varying::NormalWorld);
-    glm::vec4 color = getVarying<4>(in, Varying::Color);
-    glm::vec2 uv = getVarying<2>(in, Varying::Uv);
+namespace {
+
+// One varying's components, at offset kVaryingOffset[v].
+template <class F>
+Vec3<F> varying3(const std::array<F, kVaryingFloats>& in, Varying v) {
+    const int k = kVaryingOffset[int(v)];
+    return {in[k], in[k + 1], in[k + 2]};
+}
+
+// lit.frag's main(), for one fragment (F = float) or eight (F = FloatLanes).
+template <class F>
+Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniforms& frame, const Material& material,
+                     const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights) {
+    if (settings.shadingRate == ShadingRate::PerVertex) return varying3(in, Varying::ShadedColor);
+    Vec3<F> posWorld = varying3(in, Varying::PosWorld);
+    Vec3<F> normalWorld = varying3(in, Varying::NormalWorld);
+    Vec3<F> color = varying3(in, Varying::Color);  // .rgb
+    const int uv = kVaryingOffset[int(Varying::Uv)];
 
     // n, v and C_d at X, as lit.frag computes them.
-    glm::vec3 v0 = frame.eyeWorld - posWorld;
-    glm::vec3 n = shading::safeNormalize(normalWorld, shading::safeNormalize(v0, glm::vec3(0.0f, 0.0f, 1.0f)));
-    glm::vec3 v = shading::safeNormalize(v0, n);
-    glm::vec3 albedo = shading::albedoAt(material, uv, glm::vec3(color));
-    glm::vec3 radiance = shading::shadePoint(frame, material, posWorld, n, v, albedo, record ? lights : nullptr);
-    glm::vec4 fragColor(radiance, 1.0f);
-    if (record) {
-        record->positionWorld = posWorld;
-        record->normal = n;
-        record->view = v;
-        record->albedo = albedo;
-        record->ambient = frame.ambient;
-        record->lightCount = uint32_t(frame.lightCount);
-        record->color = fragColor;
+    Vec3<F> v0 = splat3<F>(frame.eyeWorld) - posWorld;
+    Vec3<F> n = shading::safeNormalize(normalWorld, shading::safeNormalize(v0, splat3<F>(glm::vec3(0.0f, 0.0f, 1.0f))));
+    Vec3<F> v = shading::safeNormalize(v0, n);
+    Vec3<F> albedo = shading::albedoAt(material, in[uv], in[uv + 1], color);
+    Vec3<F> radiance = shading::shadePoint(frame, material, posWorld, n, v, albedo, lights);
+    if constexpr (!isLanes<F>) {
+        if (record) {
+            auto g = [](Vec3<float> a) { return glm::vec3(a.x, a.y, a.z); };
+            record->positionWorld = g(posWorld);
+            record->normal = g(n);
+            record->view = g(v);
+            record->albedo = g(albedo);
+            record->ambient = frame.ambient;
+            record->lightCount = uint32_t(frame.lightCount);
+        }
     }
+    return radiance;
+}
+
+}  // namespace
+
+glm::vec4 runFragmentShader(const VaryingValues& in, const FrameUniforms& frame, const Material& material,
+                            const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights) {
+    Vec3<float> radiance = fragmentMain<float>(in, frame, material, settings, record, record ? lights : nullptr);
+    glm::vec4 fragColor(radiance.x, radiance.y, radiance.z, 1.0f);
+    if (record) record->color = fragColor;
     return fragColor;
+}
+
+void runFragmentShaderLanes(const VaryingLanes& in, const FrameUniforms& frame, const Material& material,
+                            const RenderSettings& settings, Vec3<FloatLanes>& radiance) {
+    radiance = fragmentMain<FloatLanes>(in, frame, material, settings, nullptr, nullptr);
 }
 
 }  // namespace pl

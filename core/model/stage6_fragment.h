@@ -1,9 +1,15 @@
 // Stage 6 — the fragment shader (the CPU twin of shaders/lit.frag): the
 // shading equation at the fragment from its interpolated inputs, or the
 // interpolated per-vertex colour with Gouraud shading.
+// Like the GPU, the frame runs it on eight fragments at once (core/model/lanes.h);
+// the one-fragment form is the same code with F = float.
 #pragma once
+#include <array>
+
 #include <glm/glm.hpp>
 
+#include "model/lanes.h"
+#include "model/stage5_interpolate.h"
 #include "render_settings.h"
 #include "trace/trace.h"
 #include "uniforms.h"
@@ -14,5 +20,10 @@ namespace pl {
 // it and to lights[0 .. frame.lightCount) (which must have room).
 glm::vec4 runFragmentShader(const VaryingValues& in, const FrameUniforms& frame, const Material& material,
                             const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights);
+
+// Eight fragments: in[k] holds varying component k of every lane. fragColor's
+// alpha is 1 in every lane; its rgb goes to `radiance`.
+void runFragmentShaderLanes(const VaryingLanes& in, const FrameUniforms& frame, const Material& material,
+                            const RenderSettings& settings, Vec3<FloatLanes>& radiance);
 
 }  // namespace pl

@@ -1,0 +1,156 @@
+// Eight fragments at once. A GPU runs the fragment shader on groups of
+// fragments in lock step, one SIMD lane each (llvmpipe: 8 lanes of AVX); the
+// model's stages 5–6 do the same, so they run at a comparable speed.
+//
+// The shader code is written once, as a template on its number type F:
+//   float       one fragment (the picked pixel's trace, Gouraud's vertices, tests);
+//   FloatLanes  eight fragments, one per lane (the frame).
+// Every operation is elementwise and IEEE-rounded the same way in each lane, so
+// lane i gives bit for bit what the scalar code gives for fragment i.
+// A branch of the GLSL on a per-fragment value becomes select(mask, a, b) on a
+// lane mask, as the GPU does it; a branch on a uniform stays an `if`.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+
+namespace pl {
+
+constexpr int kLanes = 8;
+
+template <class T>
+using Lanes [[gnu::vector_size(sizeof(T) * kLanes)]] = T;  // GCC/Clang vector extension
+using FloatLanes = Lanes<float>;
+using DoubleLanes = Lanes<double>;
+
+// What a comparison of lanes gives: −1 in a lane where it holds, 0 elsewhere.
+using FloatMask = Lanes<int32_t>;
+using DoubleMask = Lanes<int64_t>;
+
+template <class F>
+constexpr bool isLanes = std::is_same_v<F, FloatLanes> || std::is_same_v<F, DoubleLanes>;
+template <class M>
+constexpr bool isMask = std::is_same_v<M, FloatMask> || std::is_same_v<M, DoubleMask>;
+
+// The element type: float for float and for FloatLanes.
+template <class F>
+struct ElementOf {
+    using type = std::remove_cv_t<std::remove_reference_t<decltype(std::declval<F&>()[0])>>;
+};
+template <>
+struct ElementOf<float> {
+    using type = float;
+};
+template <>
+struct ElementOf<double> {
+    using type = double;
+};
+
+// The same value in every lane (a scalar stays itself).
+template <class F>
+inline F splat(typename ElementOf<F>::type x) {
+    if constexpr (isLanes<F>) return F{} + x;
+    else return x;
+}
+
+// A comparison gives bool for scalars and a lane mask (−1 true, 0 false) for lanes.
+inline float select(bool mask, float a, float b) { return mask ? a : b; }
+inline double select(bool mask, double a, double b) { return mask ? a : b; }
+template <class M, class F, class = std::enable_if_t<isLanes<F>>>
+inline F select(M mask, F a, F b) {
+    return mask ? a : b;
+}
+inline bool anyLane(bool mask) { return mask; }
+template <class M, class = std::enable_if_t<isMask<M>>>
+inline bool anyLane(M mask) {
+    for (int i = 0; i < kLanes; ++i)
+        if (mask[i]) return true;
+    return false;
+}
+
+// std::max and std::min exactly ((a < b) ? b : a and (b < a) ? b : a), NaN cases included.
+template <class F>
+inline F maxOf(F a, F b) {
+    return select(a < b, b, a);
+}
+template <class F>
+inline F minOf(F a, F b) {
+    return select(b < a, b, a);
+}
+// std::clamp(x, lo, hi).
+template <class F>
+inline F clampOf(F x, F lo, F hi) {
+    return select(x < lo, lo, select(hi < x, hi, x));
+}
+
+// Elementwise library functions: one lane at a time, which the compiler turns
+// into one vector instruction where the target has it (sqrt, floor, abs).
+template <class F, class Fn>
+inline F eachLane(F x, Fn fn) {
+    if constexpr (isLanes<F>) {
+        for (int i = 0; i < kLanes; ++i) x[i] = fn(x[i]);
+        return x;
+    } else {
+        return fn(x);
+    }
+}
+template <class F>
+inline F sqrtOf(F x) {
+    return eachLane(x, [](auto e) { return std::sqrt(e); });
+}
+template <class F>
+inline F floorOf(F x) {
+    return eachLane(x, [](auto e) { return std::floor(e); });
+}
+template <class F>
+inline F absOf(F x) {
+    return eachLane(x, [](auto e) { return std::abs(e); });
+}
+
+// Lanes of doubles to lanes of floats (round to nearest, as float(x) does).
+inline float toFloat(double x) { return float(x); }
+inline float toFloat(float x) { return x; }
+inline FloatLanes toFloat(DoubleLanes x) { return __builtin_convertvector(x, FloatLanes); }
+inline FloatLanes toFloat(FloatLanes x) { return x; }
+
+// The float type that goes with a number type: float for double, FloatLanes for DoubleLanes.
+template <class T>
+using FloatOf = decltype(toFloat(std::declval<T>()));
+
+// A 3-vector of any number type, with the GLSL operations the shader needs.
+// For F = float this is glm::vec3's arithmetic, in the same order.
+template <class F>
+struct Vec3 {
+    F x, y, z;
+};
+template <class F>
+inline Vec3<F> operator+(Vec3<F> a, Vec3<F> b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class F>
+inline Vec3<F> operator-(Vec3<F> a, Vec3<F> b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class F>
+inline Vec3<F> operator-(Vec3<F> a) { return {-a.x, -a.y, -a.z}; }
+template <class F>
+inline Vec3<F> operator*(Vec3<F> a, Vec3<F> b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+template <class F>
+inline Vec3<F> operator*(Vec3<F> a, F s) { return {a.x * s, a.y * s, a.z * s}; }
+template <class F>
+inline Vec3<F> operator*(F s, Vec3<F> a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class F>
+inline Vec3<F> operator/(Vec3<F> a, F s) { return {a.x / s, a.y / s, a.z / s}; }
+// Lanes times a uniform scalar.
+template <class F, class = std::enable_if_t<isLanes<F>>>
+inline Vec3<F> operator*(Vec3<F> a, typename ElementOf<F>::type s) { return a * splat<F>(s); }
+// glm::dot's order: (x·x' + y·y') + z·z'.
+template <class F>
+inline F dot(Vec3<F> a, Vec3<F> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class M, class F>
+inline Vec3<F> select(M mask, Vec3<F> a, Vec3<F> b) {
+    return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
+}
+// A uniform vector (one value for every fragment) in every lane.
+template <class F, class V>
+inline Vec3<F> splat3(const V& v) {
+    return {splat<F>(v.x), splat<F>(v.y), splat<F>(v.z)};
+}
+
+}  // namespace pl
