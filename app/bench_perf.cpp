@@ -52,12 +52,18 @@ double timeOnce(Render&& render) {
 
 // One warm-up of each, then `runs` rounds that time every variant once, in turn:
 // on a shared machine whose speed drifts, interleaving keeps the ratios honest.
+// Each round starts one variant later than the one before, so no variant is
+// always the one timed right after the GL engine (measured: the first place
+// in the round was up to 20% slower).
 template <size_t N>
 std::array<Timing, N> timeInterleaved(int runs, const std::array<std::function<void()>, N>& variants) {
     for (const auto& v : variants) v();
     std::array<std::vector<double>, N> ms;
     for (int r = 0; r < runs; ++r)
-        for (size_t i = 0; i < N; ++i) ms[i].push_back(timeOnce(variants[i]));
+        for (size_t k = 0; k < N; ++k) {
+            const size_t i = (size_t(r) + k) % N;
+            ms[i].push_back(timeOnce(variants[i]));
+        }
     std::array<Timing, N> out;
     for (size_t i = 0; i < N; ++i) out[i] = summarize(ms[i]);
     return out;

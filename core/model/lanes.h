@@ -56,7 +56,7 @@ inline F splat(typename ElementOf<F>::type x) {
 // A comparison gives bool for scalars and a lane mask (−1 true, 0 false) for lanes.
 inline float select(bool mask, float a, float b) { return mask ? a : b; }
 inline double select(bool mask, double a, double b) { return mask ? a : b; }
-template <class M, class F, class = std::enable_if_t<isLanes<F>>>
+template <class M, class F, class = std::enable_if_t<isLanes<F> || isMask<F>>>
 inline F select(M mask, F a, F b) {
     return mask ? a : b;
 }

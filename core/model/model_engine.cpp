@@ -208,13 +208,14 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // Early depth test (§14.9 allows it: lit.frag writes no depth and has no side
     // effects): only z is interpolated until a lane has passed.
     interpolateDepthLanes(rt.v, rt.setup, settings, f);
+    const IntLanes fragmentDepth24 = depth24Lanes(f.zWindow);
     std::array<bool, kLanes> passed{};
     std::array<size_t, kLanes> summary{};
     bool anyPassed = false;
     for (int i = 0; i < f.count; ++i) {
         const int x = f.x[i], y = f.y[i];
         const size_t pixel = size_t(y) * frame.width + x;
-        const uint32_t depth24 = depth24FromWindowZ(f.zWindow[i]);
+        const uint32_t depth24 = uint32_t(fragmentDepth24[i]);
         const uint32_t stored = frame.depth24[pixel];
         passed[i] = !settings.depthTest || depthTestLess(depth24, stored);
         anyPassed |= passed[i];
@@ -237,10 +238,12 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
     Vec3<FloatLanes> radiance;
     runFragmentShaderLanes(f.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings, radiance);
+    const IntLanes r = unorm8Lanes(radiance.x), g = unorm8Lanes(radiance.y), b = unorm8Lanes(radiance.z);
     for (int i = 0; i < f.count; ++i) {
         if (!passed[i]) continue;
         const size_t pixel = size_t(f.y[i]) * frame.width + f.x[i];
-        std::array<uint8_t, 4> rgba8 = unorm8FromColor(glm::vec4(radiance.x[i], radiance.y[i], radiance.z[i], 1.0f));
+        // fragColor.a is 1: unorm8 255.
+        const std::array<uint8_t, 4> rgba8{uint8_t(r[i]), uint8_t(g[i]), uint8_t(b[i]), 255};
         std::memcpy(&frame.rgba8[pixel * 4], rgba8.data(), 4);
         frame.coverage[pixel] = 1;
         ++sink.shaded;

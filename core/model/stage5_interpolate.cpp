@@ -101,9 +101,8 @@ Vec3<T> spanWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup& 
 
 // The weights smooth varyings get, by the interpolation method.
 template <class T>
-Vec3<T> smoothWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
-                      const std::array<int, kLanes>& x, const std::array<int, kLanes>& y, const Vec3<T>& bary,
-                      T invW, const RenderSettings& settings) {
+Vec3<T> smoothWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, const Lanes<int32_t>& x,
+                      const Lanes<int32_t>& y, const Vec3<T>& bary, T invW, const RenderSettings& settings) {
     switch (settings.interpolation) {
         case InterpolationMethod::Affine: return bary;  // 1/w is still linear, but nothing is divided by it
         case InterpolationMethod::PerspectiveCorrect: return perspectiveWeights(v, bary, invW);
@@ -148,7 +147,7 @@ InterpolatedFragment interpolateOne(const std::array<ClippedVertex, 3>& v, const
                                     const Vec3<T>& bary, const RenderSettings& settings, uint32_t varyingMask) {
     InterpolatedFragment out;
     const T invW = invWAt(v, bary);
-    const Vec3<T> smooth = setup ? smoothWeights(v, *setup, {x}, {y}, bary, invW, settings)
+    const Vec3<T> smooth = setup ? smoothWeights(v, *setup, Lanes<int32_t>{x}, Lanes<int32_t>{y}, bary, invW, settings)
                            : settings.interpolation == InterpolationMethod::Affine ? bary
                                                                                   : perspectiveWeights(v, bary, invW);
     out.baryScreen = glm::dvec3(bary.x, bary.y, bary.z);
@@ -169,12 +168,9 @@ Vec3<T> laneBarycentrics(const FragmentLanes& f) {
 template <class T>
 void depthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, const RenderSettings& settings,
                 FragmentLanes& f) {
-    T px, py;
-    for (int i = 0; i < kLanes; ++i) {
-        const int lane = std::min(i, f.count - 1);
-        px[i] = E<T>(f.x[lane]) + E<T>(0.5);
-        py[i] = E<T>(f.y[lane]) + E<T>(0.5);
-    }
+    for (int i = f.count; i < kLanes; ++i) f.x[i] = f.x[f.count - 1], f.y[i] = f.y[f.count - 1];
+    // Pixel centres are at half-integers (GL 4.6, chapter 14).
+    const T px = __builtin_convertvector(f.x, T) + E<T>(0.5), py = __builtin_convertvector(f.y, T) + E<T>(0.5);
     Vec3<T> bary = screenBarycentricsAt(setup, px, py);
     f.zWindow = depthAt(v, bary, settings);
     f.baryScreen = {__builtin_convertvector(bary.x, DoubleLanes), __builtin_convertvector(bary.y, DoubleLanes),

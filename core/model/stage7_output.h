@@ -1,15 +1,39 @@
 // Stage 7 — per-fragment operations: the depth test and the conversion of the
 // colour to the framebuffer's unsigned normalised format (GL 4.6 §17.3, §2.3.5.2).
 // The conversions themselves (24-bit depth, unorm8 with llvmpipe's rounding) are
-// in core/framebuffer_formats.h, shared with the GL engine's probe.
+// in core/framebuffer_formats.h, shared with the GL engine's probe; the lane
+// forms below give, lane by lane, exactly what those give.
 #pragma once
 #include <cstdint>
 
 #include "framebuffer_formats.h"
+#include "model/lanes.h"
 
 namespace pl {
 
 // glDepthFunc(GL_LESS), the default: the fragment passes if nearer than what is stored.
 inline bool depthTestLess(uint32_t fragmentDepth24, uint32_t storedDepth24) { return fragmentDepth24 < storedDepth24; }
+
+using IntLanes = Lanes<int32_t>;
+
+// Round half to even, lane by lane. rint rounds as nearbyint does (both follow
+// the rounding mode, to nearest even by default); it may also raise the inexact
+// flag, which nothing reads, and so compiles to one vector instruction.
+inline IntLanes roundHalfEven(FloatLanes x) {
+    return __builtin_convertvector(eachLane(x, [](float e) { return std::rint(e); }), IntLanes);
+}
+
+// depth24FromWindowZ, eight at once.
+inline IntLanes depth24Lanes(FloatLanes zWindow) {
+    // NaN fails the first test (and becomes 0).
+    FloatLanes z = select(zWindow > 0.0f, select(zWindow < 1.0f, zWindow, splat<FloatLanes>(1.0f)), FloatLanes{});
+    return roundHalfEven(z * float(kDepth24Max));
+}
+
+// unorm8FromFloat, eight at once.
+inline IntLanes unorm8Lanes(FloatLanes c) {
+    IntLanes scaled = roundHalfEven(c * 255.0f);
+    return select(c > 0.0f, select(c >= 1.0f, IntLanes{} + 255, scaled), IntLanes{});
+}
 
 }  // namespace pl
