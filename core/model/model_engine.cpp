@@ -76,6 +76,7 @@ struct FrameState {
     std::vector<MeshUniforms> meshUniforms;
     Frame& frame;
     uint32_t varyingMask;  // the varyings the fragment shader reads
+    std::array<uint8_t, 4> clearRgba8;  // glClear's colour, written tile by tile
 };
 
 bool boundsContain(const TriangleSetup& s, int x, int y) {
@@ -369,6 +370,12 @@ void runRasterStage(const FrameState& st, int threads, const std::vector<const R
         PixelRect rect{tx * kTileSize, ty * kTileSize, std::min(st.settings.width, (tx + 1) * kTileSize) - 1,
                        std::min(st.settings.height, (ty + 1) * kTileSize) - 1};
         FragmentSink& sink = sinks[size_t(tile)];
+        // glClear, for this tile (llvmpipe also clears tile by tile).
+        const std::array<uint8_t, 4> clear = st.clearRgba8;
+        for (int y = rect.yMin; y <= rect.yMax; ++y) {
+            uint8_t* row = &st.frame.rgba8[(size_t(y) * st.frame.width + rect.xMin) * 4];
+            for (int x = 0; x <= rect.xMax - rect.xMin; ++x) std::memcpy(row + 4 * x, clear.data(), 4);
+        }
         FragmentLanes lanes;
         for (uint32_t i : bins[size_t(tile)]) {
             const RasterTriangle& rt = *triangles[i];
@@ -422,8 +429,6 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     Frame& frame = result.frame;
     Trace& trace = result.trace;
     frame.resize(settings.width, settings.height);
-    std::array<uint8_t, 4> clear = unorm8FromColor(scene.clearColor);
-    for (size_t i = 0; i < frame.rgba8.size(); i += 4) std::memcpy(&frame.rgba8[i], clear.data(), 4);
 
     trace.engine = "model";
     trace.request = request;
@@ -431,7 +436,7 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     trace.width = settings.width;
     trace.height = settings.height;
     FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame,
-                  varyingsReadByFragmentShader(settings)};
+                  varyingsReadByFragmentShader(settings), unorm8FromColor(scene.clearColor)};
     for (const Mesh& mesh : scene.meshes) st.meshUniforms.push_back(makeMeshUniforms(mesh));
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;
