@@ -62,11 +62,11 @@ Vec3<T> screenBarycentricsAt(const TriangleSetup& s, T px, T py) {
     using E = typename ElementOf<T>::type;
     T dx[3], dy[3];
     for (int i = 0; i < 3; ++i) {
-        dx[i] = E(s.posWindowXY[i].x) - px;
-        dy[i] = E(s.posWindowXY[i].y) - py;
+        dx[i] = splat<T>(E(s.posWindowXY[i].x)) - px;
+        dy[i] = splat<T>(E(s.posWindowXY[i].y)) - py;
     }
     auto cross = [&](int a, int b) { return dx[a] * dy[b] - dy[a] * dx[b]; };
-    const E invDoubleArea = E(s.invDoubleAreaWindow);
+    const T invDoubleArea = splat<T>(E(s.invDoubleAreaWindow));
     return {cross(1, 2) * invDoubleArea, cross(2, 0) * invDoubleArea, cross(0, 1) * invDoubleArea};
 }
 

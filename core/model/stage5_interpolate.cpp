@@ -170,7 +170,8 @@ void depthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setu
                 FragmentLanes& f) {
     for (int i = f.count; i < kLanes; ++i) f.x[i] = f.x[f.count - 1], f.y[i] = f.y[f.count - 1];
     // Pixel centres are at half-integers (GL 4.6, chapter 14).
-    const T px = __builtin_convertvector(f.x, T) + E<T>(0.5), py = __builtin_convertvector(f.y, T) + E<T>(0.5);
+    const T half = splat<T>(E<T>(0.5));
+    const T px = __builtin_convertvector(f.x, T) + half, py = __builtin_convertvector(f.y, T) + half;
     Vec3<T> bary = screenBarycentricsAt(setup, px, py);
     f.zWindow = depthAt(v, bary, settings);
     f.baryScreen = {__builtin_convertvector(bary.x, DoubleLanes), __builtin_convertvector(bary.y, DoubleLanes),
