@@ -102,10 +102,20 @@ void rasterizeTriangle(const TriangleSetup& setup, const PixelRect& rect, Visit&
         stepY[k] = dx * step;
     }
     for (int y = y0; y <= y1; ++y) {
-        int64_t e0 = rowStart[0], e1 = rowStart[1], e2 = rowStart[2];
-        for (int x = x0; x <= x1; ++x) {
+        // A triangle is convex, so a row's covered pixels are one run. An edge
+        // whose value grows to the right (stepX > 0) says where the run can
+        // start: E(x0 + n) = rowStart + n·stepX > 0 first at n = ⌊−rowStart/stepX⌋ + 1.
+        int64_t skip = 0;
+        for (int k = 0; k < 3; ++k)
+            if (stepX[k] > 0 && rowStart[k] <= 0) skip = std::max(skip, -rowStart[k] / stepX[k] + 1);
+        skip = std::min<int64_t>(skip, int64_t(x1 - x0) + 1);
+        int64_t e0 = rowStart[0] + skip * stepX[0], e1 = rowStart[1] + skip * stepX[1], e2 = rowStart[2] + skip * stepX[2];
+        // From there every such edge stays positive; the run ends at the first
+        // pixel another edge excludes, and nothing further right can be covered.
+        for (int x = x0 + int(skip); x <= x1; ++x) {
             // Covered iff every biased edge value is positive.
-            if ((e0 > 0) & (e1 > 0) & (e2 > 0)) visit(x, y);
+            if (!((e0 > 0) & (e1 > 0) & (e2 > 0))) break;
+            visit(x, y);
             e0 += stepX[0]; e1 += stepX[1]; e2 += stepX[2];
         }
         rowStart[0] += stepY[0]; rowStart[1] += stepY[1]; rowStart[2] += stepY[2];
