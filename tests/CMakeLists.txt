@@ -9,6 +9,7 @@ add_executable(test_model
   model_interpolate_test.cpp
   model_shading_test.cpp
   model_output_test.cpp
+  model_lanes_test.cpp
   model_engine_test.cpp
 )
 target_link_libraries(test_model PRIVATE pipelens_model pipelens_scene GTest::gtest_main)

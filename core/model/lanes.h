@@ -6,7 +6,9 @@
 //   float       one fragment (the picked pixel's trace, Gouraud's vertices, tests);
 //   FloatLanes  eight fragments, one per lane (the frame).
 // Every operation is elementwise and IEEE-rounded the same way in each lane, so
-// lane i gives bit for bit what the scalar code gives for fragment i.
+// lane i gives bit for bit what the scalar code gives for fragment i (a NaN
+// may come out as another NaN: which one an operation on two NaNs returns
+// depends on operand order, and GL gives NaN payloads no meaning).
 // A branch of the GLSL on a per-fragment value becomes select(mask, a, b) on a
 // lane mask, as the GPU does it; a branch on a uniform stays an `if`.
 #pragma once
