@@ -172,8 +172,10 @@ TEST(Lanes, InterpolationMatchesOneFragmentAtATime) {
             FragmentLanes f;
             f.count = int(std::min<size_t>(kLanes, pixels.size() - first));
             for (int i = 0; i < f.count; ++i) f.x[i] = pixels[first + i].first, f.y[i] = pixels[first + i].second;
-            interpolateDepthLanes(v, setup, settings, f);
-            interpolateVaryingsLanes(v, setup, settings, kAllVaryings, f);
+            // The frame keeps only what interpolation reads of each vertex.
+            const TriangleVertices compact = interpolationVertices(v);
+            interpolateDepthLanes(compact, setup, settings, f);
+            interpolateVaryingsLanes(compact, setup, settings, kAllVaryings, f);
             for (int i = 0; i < f.count; ++i) {
                 InterpolatedFragment one = interpolateFragment(v, setup, f.x[i], f.y[i], settings);
                 ASSERT_EQ(bits(f.zWindow[i]), bits(one.zWindow)) << "triangle " << t;

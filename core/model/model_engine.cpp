@@ -45,7 +45,7 @@ constexpr int kVerticesPerJob = 1024;
 struct RasterTriangle {
     uint32_t mesh = 0;
     int primitiveRecord = -1;  // into Trace::primitives, or −1 when not recorded
-    std::array<ClippedVertex, 3> v;
+    TriangleVertices v;  // what interpolation reads of the three vertices
     TriangleSetup setup;
 };
 
@@ -148,8 +148,9 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
                                                                     : fanTriangle(k, settings.provoking);
         RasterTriangle& rt = out.triangles.emplace_back();
         rt.mesh = meshIndex;
-        rt.v = {polygon.v[corner[0]], polygon.v[corner[1]], polygon.v[corner[2]]};
-        rt.setup = setupTriangle({rt.v[0].posWindow, rt.v[1].posWindow, rt.v[2].posWindow}, settings);
+        const ClippedVertex &a = polygon.v[corner[0]], &b = polygon.v[corner[1]], &c = polygon.v[corner[2]];
+        rt.v = interpolationVertices(a, b, c);
+        rt.setup = setupTriangle({a.posWindow, b.posWindow, c.posWindow}, settings);
         ++out.counts.trianglesRasterized;
         if (rt.setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
         if (rt.setup.fate == PrimitiveFate::CulledBack || rt.setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
@@ -160,7 +161,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
             PrimitiveRecord rec = baseRecord();
             rec.fanIndex = uint8_t(k);
             rec.fanCount = uint8_t(fanCount);
-            rec.v = rt.v;
+            rec.v = {a, b, c};
             rec.snapped = rt.setup.snapped;
             rec.subpixelBits = rt.setup.subpixelBits;
             rec.doubleAreaSnapped = rt.setup.doubleArea;

@@ -22,13 +22,13 @@ T uniform(float x) {
 
 // gl_FragCoord.w = 1/w, linear in window space: a/w_a + b/w_b + c/w_c.
 template <class T>
-T invWAt(const std::array<ClippedVertex, 3>& v, const Vec3<T>& bary) {
+T invWAt(const TriangleVertices& v, const Vec3<T>& bary) {
     return bary.x * uniform<T>(v[0].invW) + bary.y * uniform<T>(v[1].invW) + bary.z * uniform<T>(v[2].invW);
 }
 
 // Eq. 14.9's weights: (a/w_a, b/w_b, c/w_c) over their sum, which is 1/w at the point.
 template <class T>
-Vec3<T> perspectiveWeights(const std::array<ClippedVertex, 3>& v, const Vec3<T>& bary, T invW) {
+Vec3<T> perspectiveWeights(const TriangleVertices& v, const Vec3<T>& bary, T invW) {
     return {bary.x * uniform<T>(v[0].invW) / invW, bary.y * uniform<T>(v[1].invW) / invW,
             bary.z * uniform<T>(v[2].invW) / invW};
 }
@@ -41,9 +41,9 @@ Vec3<T> baryAt(const TriangleSetup& setup, int x, int y) {
 
 // Depth is linear in window space (eq. 14.10), then clamped to the depth range.
 template <class T>
-FloatOf<T> depthAt(const std::array<ClippedVertex, 3>& v, const Vec3<T>& bary, const RenderSettings& settings) {
-    T z = bary.x * uniform<T>(v[0].posWindow.z) + bary.y * uniform<T>(v[1].posWindow.z) +
-          bary.z * uniform<T>(v[2].posWindow.z);
+FloatOf<T> depthAt(const TriangleVertices& v, const Vec3<T>& bary, const RenderSettings& settings) {
+    T z = bary.x * uniform<T>(v[0].zWindow) + bary.y * uniform<T>(v[1].zWindow) +
+          bary.z * uniform<T>(v[2].zWindow);
     T zLow = uniform<T>(std::min(settings.depthRangeNear, settings.depthRangeFar));
     T zHigh = uniform<T>(std::max(settings.depthRangeNear, settings.depthRangeFar));
     return toFloat(clampOf(z, zLow, zHigh));
@@ -63,7 +63,7 @@ struct SpanAnchors {
     bool divisible = false;  // both anchors have 1/w > 0
     Vec3<double> weights0{}, weights1{};
 
-    bool matches(const std::array<ClippedVertex, 3>& v, const TriangleSetup& s, int y_, int x0_, int n_,
+    bool matches(const TriangleVertices& v, const TriangleSetup& s, int y_, int x0_, int n_,
                  Precision p) const {
         return valid && y == y_ && x0 == x0_ && n == n_ && precision == p &&
                invDoubleAreaWindow == s.invDoubleAreaWindow && posWindowXY == s.posWindowXY &&
@@ -75,7 +75,7 @@ struct SpanAnchors {
 // the span's anchors, linear in between; eq. 14.9 itself where an anchor is
 // beyond the plane's horizon.
 template <class T>
-Vec3<T> spanWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
+Vec3<T> spanWeights(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
                     const Vec3<T>& bary, T invW, const RenderSettings& settings) {
     thread_local SpanAnchors cache;
     const int n = std::max(1, settings.spanLength);
@@ -101,7 +101,7 @@ Vec3<T> spanWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup& 
 
 // The weights smooth varyings get, by the interpolation method.
 template <class T>
-Vec3<T> smoothWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, const Lanes<int32_t>& x,
+Vec3<T> smoothWeights(const TriangleVertices& v, const TriangleSetup& setup, const Lanes<int32_t>& x,
                       const Lanes<int32_t>& y, const Vec3<T>& bary, T invW, const RenderSettings& settings) {
     switch (settings.interpolation) {
         case InterpolationMethod::Affine: return bary;  // 1/w is still linear, but nothing is divided by it
@@ -126,7 +126,7 @@ Vec3<T> smoothWeights(const std::array<ClippedVertex, 3>& v, const TriangleSetup
 // (flat), or the vertex values weighted by `smooth` (smooth) or by the
 // window-space barycentrics (noperspective, eq. 14.10). out[k] is component k.
 template <class T, class Out>
-void blendVaryings(const std::array<ClippedVertex, 3>& v, const Vec3<T>& smooth, const Vec3<T>& bary,
+void blendVaryings(const TriangleVertices& v, const Vec3<T>& smooth, const Vec3<T>& bary,
                    const RenderSettings& settings, uint32_t varyingMask, Out& out) {
     const int provoking = provokingIndex(settings.provoking);
     for (int vi = 0; vi < kVaryingCount; ++vi) {
@@ -143,7 +143,7 @@ void blendVaryings(const std::array<ClippedVertex, 3>& v, const Vec3<T>& smooth,
 
 // One fragment at given barycentrics (x, y: the pixel, for a span).
 template <class T>
-InterpolatedFragment interpolateOne(const std::array<ClippedVertex, 3>& v, const TriangleSetup* setup, int x, int y,
+InterpolatedFragment interpolateOne(const TriangleVertices& v, const TriangleSetup* setup, int x, int y,
                                     const Vec3<T>& bary, const RenderSettings& settings, uint32_t varyingMask) {
     InterpolatedFragment out;
     const T invW = invWAt(v, bary);
@@ -166,7 +166,7 @@ Vec3<T> laneBarycentrics(const FragmentLanes& f) {
 }
 
 template <class T>
-void depthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, const RenderSettings& settings,
+void depthLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                 FragmentLanes& f) {
     for (int i = f.count; i < kLanes; ++i) f.x[i] = f.x[f.count - 1], f.y[i] = f.y[f.count - 1];
     // Pixel centres are at half-integers (GL 4.6, chapter 14).
@@ -179,7 +179,7 @@ void depthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setu
 }
 
 template <class T>
-void varyingLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, const RenderSettings& settings,
+void varyingLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                   uint32_t varyingMask, FragmentLanes& f) {
     const Vec3<T> bary = laneBarycentrics<T>(f);
     const T invW = invWAt(v, bary);
@@ -194,14 +194,21 @@ uint32_t varyingsReadByFragmentShader(const RenderSettings& settings) {
     return settings.shadingRate == ShadingRate::PerVertex ? shaded : kAllVaryings & ~shaded;
 }
 
-float windowDepthAt(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
+TriangleVertices interpolationVertices(const ClippedVertex& a, const ClippedVertex& b, const ClippedVertex& c) {
+    auto one = [](const ClippedVertex& cv) { return InterpolationVertex{cv.posWindow.z, cv.invW, cv.varyings}; };
+    return {one(a), one(b), one(c)};
+}
+
+float windowDepthAt(const std::array<ClippedVertex, 3>& cv, const TriangleSetup& setup, int x, int y,
                     const RenderSettings& settings) {
+    const TriangleVertices v = interpolationVertices(cv);
     if (settings.precision == Precision::Float) return depthAt(v, baryAt<float>(setup, x, y), settings);
     return depthAt(v, baryAt<double>(setup, x, y), settings);
 }
 
-InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const glm::dvec3& baryScreen,
+InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& cv, const glm::dvec3& baryScreen,
                                          const RenderSettings& settings) {
+    const TriangleVertices v = interpolationVertices(cv);
     if (settings.precision == Precision::Float)
         return interpolateOne(v, nullptr, 0, 0, Vec3<float>{float(baryScreen.x), float(baryScreen.y), float(baryScreen.z)},
                               settings, kAllVaryings);
@@ -211,18 +218,23 @@ InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, 
 
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x,
                                          int y, const RenderSettings& settings, uint32_t varyingMask) {
+    return interpolateFragment(interpolationVertices(v), setup, x, y, settings, varyingMask);
+}
+
+InterpolatedFragment interpolateFragment(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
+                                         const RenderSettings& settings, uint32_t varyingMask) {
     if (settings.precision == Precision::Float)
         return interpolateOne(v, &setup, x, y, baryAt<float>(setup, x, y), settings, varyingMask);
     return interpolateOne(v, &setup, x, y, baryAt<double>(setup, x, y), settings, varyingMask);
 }
 
-void interpolateDepthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
+void interpolateDepthLanes(const TriangleVertices& v, const TriangleSetup& setup,
                            const RenderSettings& settings, FragmentLanes& f) {
     if (settings.precision == Precision::Float) depthLanes<FloatLanes>(v, setup, settings, f);
     else depthLanes<DoubleLanes>(v, setup, settings, f);
 }
 
-void interpolateVaryingsLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
+void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup,
                               const RenderSettings& settings, uint32_t varyingMask, FragmentLanes& f) {
     if (settings.precision == Precision::Float) varyingLanes<FloatLanes>(v, setup, settings, varyingMask, f);
     else varyingLanes<DoubleLanes>(v, setup, settings, varyingMask, f);

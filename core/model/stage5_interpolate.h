@@ -36,6 +36,21 @@ struct InterpolatedFragment {
     float invW = 0.0f;                // gl_FragCoord.w
 };
 
+// What interpolation needs of one vertex of a rasterized triangle: a
+// ClippedVertex without its clip-space history (posClip, clip weights), which
+// the trace keeps and the fragments never read. 68 bytes instead of 108: the
+// frame holds one triple of these per triangle between setup and raster.
+struct InterpolationVertex {
+    float zWindow = 0.0f;  // z_w, for the depth
+    float invW = 0.0f;     // 1/w_c
+    VaryingValues varyings{};
+};
+using TriangleVertices = std::array<InterpolationVertex, 3>;
+TriangleVertices interpolationVertices(const ClippedVertex& a, const ClippedVertex& b, const ClippedVertex& c);
+inline TriangleVertices interpolationVertices(const std::array<ClippedVertex, 3>& v) {
+    return interpolationVertices(v[0], v[1], v[2]);
+}
+
 // Index (0..2) within a rasterized triangle of its provoking vertex.
 int provokingIndex(ProvokingVertex provoking);
 
@@ -54,6 +69,9 @@ uint32_t varyingsReadByFragmentShader(const RenderSettings& settings);
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x,
                                          int y, const RenderSettings& settings, uint32_t varyingMask = kAllVaryings);
 
+InterpolatedFragment interpolateFragment(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
+                                         const RenderSettings& settings, uint32_t varyingMask = kAllVaryings);
+
 // z_w at the centre of pixel (x, y), bit for bit what interpolateFragment gives:
 // an early depth test needs nothing else.
 float windowDepthAt(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
@@ -71,10 +89,10 @@ struct FragmentLanes {
     VaryingLanes varyings{};           // varyings[k]: component k in every lane
 };
 // The barycentrics and z_w: all the early depth test needs.
-void interpolateDepthLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
-                           const RenderSettings& settings, FragmentLanes& f);
+void interpolateDepthLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
+                           FragmentLanes& f);
 // Then the varyings in `varyingMask`, from f.baryScreen.
-void interpolateVaryingsLanes(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup,
-                              const RenderSettings& settings, uint32_t varyingMask, FragmentLanes& f);
+void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
+                              uint32_t varyingMask, FragmentLanes& f);
 
 }  // namespace pl
