@@ -4,4 +4,4 @@
 # but it builds with everything else so that it cannot rot.
 find_package(benchmark REQUIRED)
 add_executable(pipelens_benchmarks pipelens_benchmarks.cpp)
-target_link_libraries(pipelens_benchmarks PRIVATE pipelens_model pipelens_gl pipelens_scene benchmark::benchmark)
+target_link_libraries(pipelens_benchmarks PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_study benchmark::benchmark)

@@ -20,6 +20,7 @@
 #include "gl/gl_engine.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
+#include "study/study.h"
 
 namespace {
 
@@ -111,6 +112,23 @@ int main(int argc, char** argv) {
                     ->UseRealTime();
             if (gl)
                 benchmark::RegisterBenchmark(("gl/" + std::string(id) + "/" + sizeName(size) + "/off").c_str(),
+                                             [g = gl.get(), scene, size](benchmark::State& st) { glFrame(st, g, scene, size); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+        }
+    }
+    // The triangle-count end of `bench --perf --scaling`: the sphere scene
+    // re-tessellated to about 100k and 1M triangles, recording off, 1280×720.
+    if (auto sphere = loadScene("sphere")) {
+        for (auto [name, segments] : {std::pair<const char*, int>{"sphere-100k", 316}, {"sphere-1m", 1000}}) {
+            const Scene scene = study::withSphereSegments(*sphere, segments);
+            const Size size{1280, 720};
+            benchmark::RegisterBenchmark(("model/" + std::string(name) + "/1280x720/off").c_str(),
+                                         [scene, size](benchmark::State& st) { modelFrame(st, scene, size, kRecordings[0]); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+            if (gl)
+                benchmark::RegisterBenchmark(("gl/" + std::string(name) + "/1280x720/off").c_str(),
                                              [g = gl.get(), scene, size](benchmark::State& st) { glFrame(st, g, scene, size); })
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();

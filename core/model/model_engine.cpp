@@ -149,31 +149,32 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         // An unclipped triangle keeps its vertex order; a clipped polygon is a fan.
         std::array<int, 3> corner = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
                                                                     : fanTriangle(k, settings.provoking);
-        RasterTriangle& rt = out.triangles.emplace_back();
-        rt.mesh = meshIndex;
         const ClippedVertex &a = polygon.v[corner[0]], &b = polygon.v[corner[1]], &c = polygon.v[corner[2]];
-        rt.v = interpolationVertices(a, b, c);
-        rt.setup = setupTriangle({a.posWindow, b.posWindow, c.posWindow}, settings);
+        const TriangleSetup setup = setupTriangle({a.posWindow, b.posWindow, c.posWindow}, settings);
         ++out.counts.trianglesRasterized;
-        if (rt.setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
-        if (rt.setup.fate == PrimitiveFate::CulledBack || rt.setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
+        if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
+        if (setup.fate == PrimitiveFate::CulledBack || setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
 
+        int primitiveRecord = -1;
         bool wanted = recordAll || (st.request.granularity == Granularity::Pixel &&
-                                    boundsContain(rt.setup, st.request.pixelX, st.request.pixelY));
+                                    boundsContain(setup, st.request.pixelX, st.request.pixelY));
         if (wanted) {
             PrimitiveRecord rec = baseRecord();
             rec.fanIndex = uint8_t(k);
             rec.fanCount = uint8_t(fanCount);
             rec.v = {a, b, c};
-            rec.snapped = rt.setup.snapped;
-            rec.subpixelBits = rt.setup.subpixelBits;
-            rec.doubleAreaSnapped = rt.setup.doubleArea;
-            rec.frontFacing = rt.setup.frontFacing;
-            rec.fate = rt.setup.fate;
-            rt.primitiveRecord = int(out.primitives.size());
+            rec.snapped = setup.snapped;
+            rec.subpixelBits = setup.subpixelBits;
+            rec.doubleAreaSnapped = setup.doubleArea;
+            rec.frontFacing = setup.frontFacing;
+            rec.fate = setup.fate;
+            primitiveRecord = int(out.primitives.size());
             out.primitives.push_back(rec);
         }
-        if (rt.setup.fate != PrimitiveFate::Rasterized) out.triangles.pop_back();
+        // Only a triangle whose bounds hold a pixel centre can cover one: the
+        // rest (most of a million-triangle mesh) are not kept for the raster stage.
+        if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax)
+            out.triangles.push_back({meshIndex, primitiveRecord, interpolationVertices(a, b, c), setup});
     }
 }
 
