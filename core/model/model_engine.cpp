@@ -86,6 +86,42 @@ bool boundsContain(const TriangleSetup& s, int x, int y) {
     return x >= s.xMin && x <= s.xMax && y >= s.yMin && y <= s.yMax;
 }
 
+// Stage 4, setup, for one triangle (of a clipped polygon's fan, or a whole
+// unclipped triangle): counts, its PrimitiveRecord when the trace wants it, and
+// a RasterTriangle when it can cover a pixel. `clippedVertices()` gives the three
+// vertices as the trace records them; it is only called for a record.
+template <class ClippedVertices>
+void emitTriangle(const FrameState& st, const PrimitiveRecord& base, int k, int fanCount,
+                  const std::array<glm::vec3, 3>& posWindow, const TriangleVertices& vertices,
+                  ClippedVertices&& clippedVertices, AssemblyOutput& out) {
+    const TriangleSetup setup = setupTriangle(posWindow, st.settings);
+    ++out.counts.trianglesRasterized;
+    if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
+    if (setup.fate == PrimitiveFate::CulledBack || setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
+
+    int primitiveRecord = -1;
+    bool wanted = st.request.granularity == Granularity::Frame ||
+                  (st.request.granularity == Granularity::Pixel &&
+                   boundsContain(setup, st.request.pixelX, st.request.pixelY));
+    if (wanted) {
+        PrimitiveRecord rec = base;
+        rec.fanIndex = uint8_t(k);
+        rec.fanCount = uint8_t(fanCount);
+        rec.v = clippedVertices();
+        rec.snapped = setup.snapped;
+        rec.subpixelBits = setup.subpixelBits;
+        rec.doubleAreaSnapped = setup.doubleArea;
+        rec.frontFacing = setup.frontFacing;
+        rec.fate = setup.fate;
+        primitiveRecord = int(out.primitives.size());
+        out.primitives.push_back(rec);
+    }
+    // Only a triangle whose bounds hold a pixel centre can cover one: the
+    // rest (most of a million-triangle mesh) are not kept for the raster stage.
+    if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax)
+        out.triangles.push_back({base.mesh, primitiveRecord, vertices, setup});
+}
+
 // Stages 2–4 (setup) for one source triangle: clip, divide + viewport, and
 // triangle setup of each triangle of the clipped polygon's fan.
 void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangle,
@@ -94,34 +130,65 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     const RenderSettings& settings = st.settings;
     const bool recordAll = st.request.granularity == Granularity::Frame;
     ++out.counts.trianglesSubmitted;
+    // What a PrimitiveRecord of this triangle starts from.
+    PrimitiveRecord base;
+    base.mesh = meshIndex;
+    base.triangle = triangle;
+    base.vertexRecords = vertexRecords;
+
+    // A source vertex as a ClippedVertex: its own weight 1 (§13.7).
+    auto sourceVertex = [&](int i) {
+        ClippedVertex cv;
+        cv.posClip = vs[i]->gl_Position;
+        cv.varyings = vs[i]->varyings;
+        cv.clipWeights[i] = 1.0f;
+        cv.sourceVertex = i;
+        return cv;
+    };
+
+    // Most triangles lie inside every clip plane, and stage 2 passes those on
+    // unchanged: their vertex outputs go straight to the divide and viewport
+    // (stage 3) and to setup, without being copied into a polygon first.
+    if (classifyTriangle(vs[0]->gl_Position, vs[1]->gl_Position, vs[2]->gl_Position, base.clipPlanesCrossed) ==
+        ClipOutcome::Inside) {
+        std::array<WindowPosition, 3> w;
+        bool finite = true;
+        for (int i = 0; i < 3; ++i) {
+            w[i] = windowFromClip(vs[i]->gl_Position, st.viewport);
+            finite &= std::isfinite(w[i].posWindow.x) && std::isfinite(w[i].posWindow.y) && std::isfinite(w[i].posWindow.z);
+        }
+        // (A vertex at w = 0 inside every plane is (0,0,0,0); the general path below drops it.)
+        if (finite) {
+            TriangleVertices vertices;
+            for (int i = 0; i < 3; ++i) vertices[i] = {w[i].posWindow.z, w[i].invW, vs[i]->varyings};
+            emitTriangle(st, base, 0, 1, {w[0].posWindow, w[1].posWindow, w[2].posWindow}, vertices,
+                         [&] {
+                             std::array<ClippedVertex, 3> v;
+                             for (int i = 0; i < 3; ++i) {
+                                 v[i] = sourceVertex(i);
+                                 v[i].posWindow = w[i].posWindow;
+                                 v[i].invW = w[i].invW;
+                             }
+                             return v;
+                         },
+                         out);
+            return;
+        }
+    }
 
     // Stage 2: clip in homogeneous space. The polygon is the job's scratch space:
     // a new one per triangle would be a kilobyte to clear each time.
     std::array<ClippedVertex, 3>& source = out.scratchSource;
-    for (int i = 0; i < 3; ++i) {
-        source[i].posClip = vs[i]->gl_Position;
-        source[i].varyings = vs[i]->varyings;
-        source[i].clipWeights = glm::vec3(0.0f);
-        source[i].clipWeights[i] = 1.0f;
-        source[i].sourceVertex = i;
-    }
+    for (int i = 0; i < 3; ++i) source[i] = sourceVertex(i);
     ClippedPolygon& polygon = out.scratchPolygon;
     ClipOutcome outcome = clipTriangle(source, settings, polygon);
-    // What a PrimitiveRecord of this triangle starts from (built only when recorded).
-    auto baseRecord = [&] {
-        PrimitiveRecord base;
-        base.mesh = meshIndex;
-        base.triangle = triangle;
-        base.vertexRecords = vertexRecords;
-        base.clipPlanesCrossed = polygon.planesCrossed;
-        return base;
-    };
+    base.clipPlanesCrossed = polygon.planesCrossed;
     if (polygon.noperspectiveDivideByZero) ++out.counts.noperspectiveClipDivideByZero;
     auto recordDropped = [&](PrimitiveFate fate) {
         if (fate == PrimitiveFate::NonFinite) ++out.counts.nonFinite;
         if (fate == PrimitiveFate::ClippedAway) ++out.counts.clippedAway;
         if (recordAll) {
-            PrimitiveRecord rec = baseRecord();
+            PrimitiveRecord rec = base;
             rec.fate = fate;
             rec.fanCount = 0;
             for (int i = 0; i < 3; ++i) rec.v[i] = source[i];
@@ -150,31 +217,8 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         std::array<int, 3> corner = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
                                                                     : fanTriangle(k, settings.provoking);
         const ClippedVertex &a = polygon.v[corner[0]], &b = polygon.v[corner[1]], &c = polygon.v[corner[2]];
-        const TriangleSetup setup = setupTriangle({a.posWindow, b.posWindow, c.posWindow}, settings);
-        ++out.counts.trianglesRasterized;
-        if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
-        if (setup.fate == PrimitiveFate::CulledBack || setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
-
-        int primitiveRecord = -1;
-        bool wanted = recordAll || (st.request.granularity == Granularity::Pixel &&
-                                    boundsContain(setup, st.request.pixelX, st.request.pixelY));
-        if (wanted) {
-            PrimitiveRecord rec = baseRecord();
-            rec.fanIndex = uint8_t(k);
-            rec.fanCount = uint8_t(fanCount);
-            rec.v = {a, b, c};
-            rec.snapped = setup.snapped;
-            rec.subpixelBits = setup.subpixelBits;
-            rec.doubleAreaSnapped = setup.doubleArea;
-            rec.frontFacing = setup.frontFacing;
-            rec.fate = setup.fate;
-            primitiveRecord = int(out.primitives.size());
-            out.primitives.push_back(rec);
-        }
-        // Only a triangle whose bounds hold a pixel centre can cover one: the
-        // rest (most of a million-triangle mesh) are not kept for the raster stage.
-        if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax)
-            out.triangles.push_back({meshIndex, primitiveRecord, interpolationVertices(a, b, c), setup});
+        emitTriangle(st, base, k, fanCount, {a.posWindow, b.posWindow, c.posWindow}, interpolationVertices(a, b, c),
+                     [&] { return std::array<ClippedVertex, 3>{a, b, c}; }, out);
     }
 }
 

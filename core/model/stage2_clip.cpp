@@ -83,23 +83,27 @@ std::array<int, 3> fanTriangle(int k, ProvokingVertex provoking) {
     return {i - 1, i, 0};
 }
 
-ClipOutcome clipTriangle(const std::array<ClippedVertex, 3>& v, const RenderSettings& settings, ClippedPolygon& out) {
-    out.count = 0;
-    out.planesCrossed = 0;
-    out.noperspectiveDivideByZero = false;
+ClipOutcome classifyTriangle(const glm::vec4& c0, const glm::vec4& c1, const glm::vec4& c2, uint32_t& planesCrossed) {
+    planesCrossed = 0;
     // llvmpipe drops a triangle with a NaN or Inf coordinate (REFERENCE.md, measured).
-    for (const ClippedVertex& cv : v)
-        if (!isFinite(cv.posClip)) return ClipOutcome::NonFinite;
-
-    uint32_t m0 = clipMask(v[0].posClip), m1 = clipMask(v[1].posClip), m2 = clipMask(v[2].posClip);
-    out.planesCrossed = m0 | m1 | m2;
-    if (out.planesCrossed == 0) {
-        out.count = 3;
-        for (int i = 0; i < 3; ++i) out.v[i] = v[i];
-        return ClipOutcome::Inside;
-    }
+    if (!isFinite(c0) || !isFinite(c1) || !isFinite(c2)) return ClipOutcome::NonFinite;
+    uint32_t m0 = clipMask(c0), m1 = clipMask(c1), m2 = clipMask(c2);
+    planesCrossed = m0 | m1 | m2;
+    if (planesCrossed == 0) return ClipOutcome::Inside;
     // Every vertex outside one same plane: nothing of it can be inside.
     if ((m0 & m1 & m2) != 0) return ClipOutcome::Outside;
+    return ClipOutcome::Clipped;
+}
+
+ClipOutcome clipTriangle(const std::array<ClippedVertex, 3>& v, const RenderSettings& settings, ClippedPolygon& out) {
+    out.count = 0;
+    out.noperspectiveDivideByZero = false;
+    const ClipOutcome outcome = classifyTriangle(v[0].posClip, v[1].posClip, v[2].posClip, out.planesCrossed);
+    if (outcome == ClipOutcome::Inside) {
+        out.count = 3;
+        for (int i = 0; i < 3; ++i) out.v[i] = v[i];
+    }
+    if (outcome != ClipOutcome::Clipped) return outcome;
 
     // Give every vertex the provoking vertex's flat values first, so new vertices
     // inherit them whichever end they are interpolated from.

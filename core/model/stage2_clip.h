@@ -44,6 +44,13 @@ enum class ClipOutcome : uint8_t { Inside, Clipped, Outside, NonFinite };
 // The clip outcode of a vertex: bit i set when it lies outside plane i.
 uint32_t clipMask(const glm::vec4& posClip);
 
+// What clipping will do with a triangle, from its three clip positions alone:
+// NonFinite (a NaN or Inf coordinate), Outside (all three outside one plane),
+// Inside (inside every plane: passes unchanged), or Clipped (it must be cut).
+// `planesCrossed` gets a bit per plane any vertex lies outside. clipTriangle
+// starts with this; the engine uses it to pass inside triangles on untouched.
+ClipOutcome classifyTriangle(const glm::vec4& c0, const glm::vec4& c1, const glm::vec4& c2, uint32_t& planesCrossed);
+
 // Clip the triangle (v[0], v[1], v[2]) — posClip, varyings and sourceVertex set —
 // against the six planes. Varyings of new vertices are interpolated with t for
 // smooth, with t measured in screen space for noperspective (§13.7.1), and flat
