@@ -224,6 +224,7 @@ int runBenchPerf(const Options& given) {
         "frame_bytes_per_fragment\n";
     std::printf("%-26s %7s %9s %9s %7s %9s %7s %9s %7s\n", "scene", "tris", "gl ms", "model ms", "m/gl", "pixel ms",
                 "px/off", "frame ms", "fr/off");
+    int scenes = 0, offWithin = 0, pixelWithin = 0, frameWithin = 0;
     for (const std::string& id : sceneIds(o)) {
         auto resolved = resolveScene(id, o);
         if (!resolved) {
@@ -270,10 +271,18 @@ int runBenchPerf(const Options& given) {
         std::printf("%-26s %7zu %9.2f %9.2f %7.2f %9.2f %7.2f %9.2f %7.2f\n", id.c_str(), scene.triangleCount(),
                     glTime.median, off.median, off.median / glTime.median, pixel.median, pixel.median / off.median,
                     frame.median, frame.median / off.median);
+        ++scenes;
+        offWithin += off.median <= glTime.median;
+        pixelWithin += pixel.median <= 1.05 * off.median;
+        frameWithin += frame.median <= 3.0 * off.median;
     }
     std::printf("medians of %d interleaved runs after a warm-up; m/gl = model (recording off) over GL (llvmpipe), "
                 "same process; px/off, fr/off = model recording one pixel / the whole frame over recording off\n",
                 runs);
+    // Issue 6's targets, counted over the scenes above.
+    std::printf("within the targets: m/gl <= 1.0 on %d of %d scenes, px/off <= 1.05 on %d, fr/off <= 3 on %d "
+                "(%zu bytes per recorded fragment)\n",
+                offWithin, scenes, pixelWithin, frameWithin, sizeof(FragmentSummary));
     if (!o.csv.empty()) {
         std::ofstream f(o.csv);
         if (!(f << csv)) {
