@@ -313,7 +313,9 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         if (passed[i]) write(i, {uint8_t(r[i]), uint8_t(g[i]), uint8_t(b[i]), 255});
 }
 
-// Stage 1 for every mesh; the vertex records when the trace wants them.
+// Stage 1 for every mesh; the vertex records when the trace wants them (made in
+// the same jobs: a picked pixel's trace holds every vertex, and building 10k
+// records on one thread cost more than the 5% a one-pixel trace may add).
 std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const FrameState& st, int threads,
                                                       Trace& trace) {
     std::vector<std::vector<VertexOutput>> outputs(scene.meshes.size());
@@ -321,6 +323,10 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
         const Mesh& mesh = scene.meshes[m];
         const size_t n = mesh.vertexCount();
         outputs[m].resize(n);
+        trace.worldFromObject.push_back(mesh.worldFromObject);
+        const size_t recordBase = trace.vertices.size();
+        trace.meshVertexBase.push_back(uint32_t(recordBase));
+        if (st.request.any()) trace.vertices.resize(recordBase + n);
         const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
         parallelFor(jobs, threads, [&](int job, int) {
             size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
@@ -330,26 +336,21 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
                 VertexInput in{mesh.posObject[i], i < mesh.normalObject.size() ? mesh.normalObject[i] : glm::vec3(0.0f),
                                i < mesh.color.size() ? mesh.color[i] : glm::vec4(0, 0, 0, 1),
                                i < mesh.uv.size() ? mesh.uv[i] : glm::vec2(0.0f)};
-                outputs[m][i] = runVertexShader(in, st.frameUniforms, st.meshUniforms[m], st.settings);
+                const VertexOutput& out = outputs[m][i] = runVertexShader(in, st.frameUniforms, st.meshUniforms[m], st.settings);
+                if (!st.request.any()) continue;
+                VertexRecord& rec = trace.vertices[recordBase + i];
+                rec.mesh = uint32_t(m);
+                rec.index = uint32_t(i);
+                rec.posObject = mesh.posObject[i];
+                rec.posWorld = getVarying<3>(out.varyings, Varying::PosWorld);
+                rec.posView = out.posView;
+                rec.posClip = out.gl_Position;
+                WindowPosition w = windowFromClip(rec.posClip, st.viewport);
+                rec.posNdc = w.posNdc;
+                rec.posWindow = w.posWindow;
+                rec.varyings = out.varyings;
             }
         });
-        trace.worldFromObject.push_back(mesh.worldFromObject);
-        trace.meshVertexBase.push_back(uint32_t(trace.vertices.size()));
-        if (!st.request.any()) continue;
-        for (size_t i = 0; i < n; ++i) {
-            VertexRecord rec;
-            rec.mesh = uint32_t(m);
-            rec.index = uint32_t(i);
-            rec.posObject = mesh.posObject[i];
-            rec.posWorld = getVarying<3>(outputs[m][i].varyings, Varying::PosWorld);
-            rec.posView = outputs[m][i].posView;
-            rec.posClip = outputs[m][i].gl_Position;
-            WindowPosition w = windowFromClip(rec.posClip, st.viewport);
-            rec.posNdc = w.posNdc;
-            rec.posWindow = w.posWindow;
-            rec.varyings = outputs[m][i].varyings;
-            trace.vertices.push_back(rec);
-        }
     }
     return outputs;
 }
