@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <thread>
 
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
@@ -47,6 +48,24 @@ TEST(ModelEngine, ResultDoesNotDependOnThreadCount) {
         for (size_t i = 0; i < one->trace.fragments.size(); ++i)
             EXPECT_EQ(std::memcmp(&one->trace.fragments[i].varyings, &two->trace.fragments[i].varyings,
                                   sizeof(VaryingValues)), 0);
+    }
+}
+
+// The worker threads are shared: a render that finds them busy (the front end
+// and a study rendering at once) runs on its own thread, with the same result.
+TEST(ModelEngine, RendersOnTwoThreadsAtOnceGiveTheSameFrames) {
+    Scene sc = scene("sphere");
+    auto alone = renderModel(sc, sized(320, 240, 2), TraceRequest::off());
+    ASSERT_TRUE(alone.ok());
+    std::vector<Frame> frames(8);
+    std::thread other([&] {
+        for (int i = 0; i < 4; ++i) frames[i] = renderModel(sc, sized(320, 240, 2), TraceRequest::off())->frame;
+    });
+    for (int i = 4; i < 8; ++i) frames[i] = renderModel(sc, sized(320, 240, 2), TraceRequest::off())->frame;
+    other.join();
+    for (const Frame& f : frames) {
+        EXPECT_EQ(f.rgba8, alone->frame.rgba8);
+        EXPECT_EQ(f.depth24, alone->frame.depth24);
     }
 }
 

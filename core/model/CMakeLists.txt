@@ -7,6 +7,7 @@ add_library(pipelens_model STATIC
   stage4_raster.cpp
   stage5_interpolate.cpp
   stage6_fragment.cpp
+  parallel.cpp
   model_engine.cpp
 )
 target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_uniforms Threads::Threads)

@@ -486,6 +486,7 @@ void runRasterStage(const FrameState& st, int threads, const std::vector<const R
 
 Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request) {
     if (Status s = validateSettings(settings); !s) return *s.error;
+    const int threads = resolveThreadCount(settings.threads);
     RenderResult result;
     Frame& frame = result.frame;
     Trace& trace = result.trace;
@@ -504,7 +505,6 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     if (int(scene.lights.size()) > kMaxLights)
         trace.notes.push_back("only the first " + std::to_string(kMaxLights) + " lights are used");
 
-    const int threads = resolveThreadCount(settings.threads);
     // Stage 1: the vertex shader, once per vertex.
     std::vector<std::vector<VertexOutput>> vertexOutputs = runVertexStage(scene, st, threads, trace);
     // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.

@@ -3,20 +3,23 @@
 #pragma once
 #include <algorithm>
 #include <atomic>
-#include <thread>
-#include <vector>
+#include <functional>
 
 namespace pl {
 
 // Threads to use for a setting of 0 (one per core) or N.
-inline int resolveThreadCount(int requested) {
-    if (requested > 0) return requested;
-    unsigned cores = std::thread::hardware_concurrency();
-    return cores == 0 ? 1 : int(cores);
-}
+int resolveThreadCount(int requested);
 
 // Run job(index, worker) for index in [0, count), handing indices out one at a
-// time to `threads` workers (worker in [0, threads)). Returns when all are done.
+// time to `threads` workers (worker in [0, threads)); the calling thread is
+// worker 0. Returns when all are done.
+//
+// The other workers are threads kept from call to call (parallel.cpp): a frame
+// makes three of these calls, and starting a thread for each cost more than the
+// work of a small scene (measured, cube at 1280×720 after 40 ms idle: 5.96 ms
+// with a new thread per call, 4.74 ms with kept threads; 5.77 ms on one thread).
+void parallelForJobs(int count, int threads, const std::function<void(int, int)>& job);
+
 template <class Job>
 void parallelFor(int count, int threads, Job&& job) {
     threads = std::max(1, std::min(threads, count));
@@ -24,14 +27,7 @@ void parallelFor(int count, int threads, Job&& job) {
         for (int i = 0; i < count; ++i) job(i, 0);
         return;
     }
-    std::atomic<int> next{0};
-    auto work = [&](int worker) {
-        for (int i = next.fetch_add(1); i < count; i = next.fetch_add(1)) job(i, worker);
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
-    work(0);
-    for (std::thread& t : pool) t.join();
+    parallelForJobs(count, threads, job);
 }
 
 }  // namespace pl
