@@ -49,8 +49,9 @@ struct ElementOf<double> {
 };
 
 // The same value in every lane (a scalar stays itself). Code on DoubleLanes
-// splats its scalar operands explicitly: GCC 12 builds `lanes * scalar` for
-// 64-byte vectors through the stack (measured: 14% of the sphere's frame).
+// splats its scalar operands explicitly: for 64-byte vectors GCC 12 builds
+// `lanes * scalar` through stores to the stack and a reload (seen in the
+// profile of the barycentrics). F{} + x would turn −0 into +0.
 template <class F>
 inline F splat(typename ElementOf<F>::type x) {
     if constexpr (isLanes<F>) {
