@@ -53,8 +53,8 @@ double timeOnce(Render&& render) {
 // One warm-up of each, then `runs` rounds that time every variant once, in turn:
 // on a shared machine whose speed drifts, interleaving keeps the ratios honest.
 // Each round starts one variant later than the one before, so no variant is
-// always the one timed right after the GL engine (measured: the first place
-// in the round was up to 20% slower).
+// always the one timed right after the GL engine (before this, recording one
+// pixel often came out 10–20% faster than recording none, which does less).
 template <size_t N>
 std::array<Timing, N> timeInterleaved(int runs, const std::array<std::function<void()>, N>& variants) {
     for (const auto& v : variants) v();
