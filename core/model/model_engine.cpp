@@ -40,9 +40,6 @@ constexpr int kTileSize = 64;
 // Triangles per job of the clip/setup stages (ordered chunks, merged in order).
 constexpr int kTrianglesPerJob = 512;
 constexpr int kVerticesPerJob = 1024;
-// Up to this many passing fragments in a group of eight are shaded one at a
-// time (see shadeFragments).
-constexpr int kShadeOneByOneUpTo = 2;
 
 // A triangle after clipping and setup, ready for stages 4–7.
 struct RasterTriangle {
@@ -283,34 +280,23 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         }
     }
     if (passedCount == 0) return;
-    const Material& material = st.meshUniforms[rt.mesh].material;
-    auto write = [&](int i, const std::array<uint8_t, 4>& rgba8) {
+
+    // Only the varyings the fragment shader reads.
+    interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
+    Vec3<FloatLanes> radiance;
+    runFragmentShaderLanes(f.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings, radiance);
+    const IntLanes r = unorm8Lanes(radiance.x), g = unorm8Lanes(radiance.y), b = unorm8Lanes(radiance.z);
+    for (int i = 0; i < f.count; ++i) {
+        if (!passed[i]) continue;
         const size_t pixel = size_t(f.y[i]) * frame.width + f.x[i];
+        // fragColor.a is 1: unorm8 255.
+        const std::array<uint8_t, 4> rgba8{uint8_t(r[i]), uint8_t(g[i]), uint8_t(b[i]), 255};
         std::memcpy(&frame.rgba8[pixel * 4], rgba8.data(), 4);
         frame.coverage[pixel] = 1;
         ++sink.shaded;
         ++sink.passed;
         if (summarize) sink.summaries[summary[i]].rgba8 = rgba8;
-    };
-    // One or two fragments (a tiny triangle, a triangle's last pixels) cost less
-    // one at a time than eight lanes wide; the results are the same bits.
-    if (passedCount <= kShadeOneByOneUpTo) {
-        for (int i = 0; i < f.count; ++i) {
-            if (!passed[i]) continue;
-            InterpolatedFragment in = interpolateFragment(rt.v, rt.setup, f.x[i], f.y[i], settings, st.varyingMask);
-            write(i, unorm8FromColor(runFragmentShader(in.varyings, st.frameUniforms, material, settings, nullptr, nullptr)));
-        }
-        return;
     }
-
-    // Only the varyings the fragment shader reads.
-    interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
-    Vec3<FloatLanes> radiance;
-    runFragmentShaderLanes(f.varyings, st.frameUniforms, material, settings, radiance);
-    const IntLanes r = unorm8Lanes(radiance.x), g = unorm8Lanes(radiance.y), b = unorm8Lanes(radiance.z);
-    for (int i = 0; i < f.count; ++i)
-        // fragColor.a is 1: unorm8 255.
-        if (passed[i]) write(i, {uint8_t(r[i]), uint8_t(g[i]), uint8_t(b[i]), 255});
 }
 
 // Stage 1 for every mesh; the vertex records when the trace wants them (made in
