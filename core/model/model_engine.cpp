@@ -114,7 +114,7 @@ void emitTriangle(const FrameState& st, const PrimitiveRecord& base, int k, int 
         out.primitives.push_back(rec);
     }
     // Only a triangle whose bounds hold a pixel centre can cover one: the
-    // rest (most of a million-triangle mesh) are not kept for the raster stage.
+    // rest (slivers between pixel centres, triangles off screen) are not kept.
     if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax)
         out.triangles.push_back({base.mesh, primitiveRecord, vertices, setup});
 }
