@@ -158,11 +158,12 @@ InterpolatedFragment interpolateOne(const TriangleVertices& v, const TriangleSet
     return out;
 }
 
-// The lanes' barycentrics in the setting's precision.
-template <class T>
-Vec3<T> laneBarycentrics(const FragmentLanes& f) {
-    if constexpr (std::is_same_v<T, DoubleLanes>) return f.baryScreen;
-    else return {toFloat(f.baryScreen.x), toFloat(f.baryScreen.y), toFloat(f.baryScreen.z)};
+// The lanes' barycentrics in the setting's precision. The double ones are
+// handed on by reference: returned by value, GCC copied them in 16-byte halves
+// that the next 32-byte reads waited for (measured: checker-plane 5.30 → 5.04 ms).
+const Vec3<DoubleLanes>& laneBarycentrics(const FragmentLanes& f, DoubleLanes) { return f.baryScreen; }
+Vec3<FloatLanes> laneBarycentrics(const FragmentLanes& f, FloatLanes) {
+    return {toFloat(f.baryScreen.x), toFloat(f.baryScreen.y), toFloat(f.baryScreen.z)};
 }
 
 template <class T>
@@ -181,7 +182,7 @@ void depthLanes(const TriangleVertices& v, const TriangleSetup& setup, const Ren
 template <class T>
 void varyingLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                   uint32_t varyingMask, FragmentLanes& f) {
-    const Vec3<T> bary = laneBarycentrics<T>(f);
+    const auto& bary = laneBarycentrics(f, T{});
     const T invW = invWAt(v, bary);
     const Vec3<T> smooth = smoothWeights(v, setup, f.x, f.y, bary, invW, settings);
     blendVaryings(v, smooth, bary, settings, varyingMask, f.varyings);
