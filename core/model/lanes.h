@@ -25,9 +25,11 @@ using Lanes [[gnu::vector_size(sizeof(T) * kLanes)]] = T;  // GCC/Clang vector e
 using FloatLanes = Lanes<float>;
 using DoubleLanes = Lanes<double>;
 
-// What a comparison of lanes gives: −1 in a lane where it holds, 0 elsewhere.
-using FloatMask = Lanes<int32_t>;
-using DoubleMask = Lanes<int64_t>;
+// Integer lanes: pixel coordinates, framebuffer codes, and what a comparison of
+// FloatLanes gives (−1 in a lane where it holds, 0 elsewhere).
+using IntLanes = Lanes<int32_t>;
+using FloatMask = IntLanes;
+using DoubleMask = Lanes<int64_t>;  // what a comparison of DoubleLanes gives
 
 template <class F>
 constexpr bool isLanes = std::is_same_v<F, FloatLanes> || std::is_same_v<F, DoubleLanes>;

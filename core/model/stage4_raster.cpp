@@ -72,12 +72,12 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
 }
 
 glm::dvec3 screenBarycentrics(const TriangleSetup& s, int x, int y) {
-    Vec3<double> b = screenBarycentricsAt(s, x + 0.5, y + 0.5);
+    Vec3<double> b = screenBarycentricsAtPixel<double>(s, x, y);
     return {b.x, b.y, b.z};
 }
 
 glm::vec3 screenBarycentricsFloat(const TriangleSetup& s, int x, int y) {
-    Vec3<float> b = screenBarycentricsAt(s, float(x) + 0.5f, float(y) + 0.5f);
+    Vec3<float> b = screenBarycentricsAtPixel<float>(s, x, y);
     return {b.x, b.y, b.z};
 }
 

@@ -70,7 +70,18 @@ Vec3<T> screenBarycentricsAt(const TriangleSetup& s, T px, T py) {
     return {cross(1, 2) * invDoubleArea, cross(2, 0) * invDoubleArea, cross(0, 1) * invDoubleArea};
 }
 
-// At the centre of pixel (x, y): pixel centres are at half-integers (GL 4.6, chapter 14).
+// At the centre of pixel (x, y): pixel centres are at half-integers (GL 4.6,
+// chapter 14). One pixel (I = int) or eight (I = IntLanes, T = DoubleLanes or FloatLanes).
+template <class T, class I>
+Vec3<T> screenBarycentricsAtPixel(const TriangleSetup& s, I x, I y) {
+    using E = typename ElementOf<T>::type;
+    if constexpr (isLanes<T>) {
+        const T half = splat<T>(E(0.5));
+        return screenBarycentricsAt(s, __builtin_convertvector(x, T) + half, __builtin_convertvector(y, T) + half);
+    } else {
+        return screenBarycentricsAt(s, E(x) + E(0.5), E(y) + E(0.5));
+    }
+}
 glm::dvec3 screenBarycentrics(const TriangleSetup& setup, int x, int y);
 glm::vec3 screenBarycentricsFloat(const TriangleSetup& setup, int x, int y);
 

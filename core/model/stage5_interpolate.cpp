@@ -33,12 +33,6 @@ Vec3<T> perspectiveWeights(const TriangleVertices& v, const Vec3<T>& bary, T inv
             bary.z * uniform<T>(v[2].invW) / invW};
 }
 
-template <class T>
-Vec3<T> baryAt(const TriangleSetup& setup, int x, int y) {
-    if constexpr (std::is_same_v<T, float>) return screenBarycentricsAt(setup, float(x) + 0.5f, float(y) + 0.5f);
-    else return screenBarycentricsAt(setup, x + 0.5, y + 0.5);
-}
-
 // Depth is linear in window space (eq. 14.10), then clamped to the depth range.
 template <class T>
 FloatOf<T> depthAt(const TriangleVertices& v, const Vec3<T>& bary, const RenderSettings& settings) {
@@ -83,7 +77,7 @@ Vec3<T> spanWeights(const TriangleVertices& v, const TriangleSetup& setup, int x
     // spans for every triangle, as a scanline renderer walking the frame has.
     const int x0 = x - x % n;
     if (!cache.matches(v, setup, y, x0, n, settings.precision)) {
-        Vec3<T> b0 = baryAt<T>(setup, x0, y), b1 = baryAt<T>(setup, x0 + n, y);
+        Vec3<T> b0 = screenBarycentricsAtPixel<T>(setup, x0, y), b1 = screenBarycentricsAtPixel<T>(setup, x0 + n, y);
         T invW0 = invWAt(v, b0), invW1 = invWAt(v, b1);
         Vec3<T> w0 = perspectiveWeights(v, b0, invW0), w1 = perspectiveWeights(v, b1, invW1);
         cache = SpanAnchors{true, setup.posWindowXY, setup.invDoubleAreaWindow, {v[0].invW, v[1].invW, v[2].invW},
@@ -100,21 +94,24 @@ Vec3<T> spanWeights(const TriangleVertices& v, const TriangleSetup& setup, int x
 }
 
 // The weights smooth varyings get, by the interpolation method.
+// A span needs the pixel's place on its row: without a set-up triangle and a
+// pixel (`setup` null), SpanSubdivided is taken perspective-correct.
 template <class T>
-Vec3<T> smoothWeights(const TriangleVertices& v, const TriangleSetup& setup, const Lanes<int32_t>& x,
-                      const Lanes<int32_t>& y, const Vec3<T>& bary, T invW, const RenderSettings& settings) {
+Vec3<T> smoothWeights(const TriangleVertices& v, const TriangleSetup* setup, const IntLanes& x, const IntLanes& y,
+                      const Vec3<T>& bary, T invW, const RenderSettings& settings) {
     switch (settings.interpolation) {
         case InterpolationMethod::Affine: return bary;  // 1/w is still linear, but nothing is divided by it
         case InterpolationMethod::PerspectiveCorrect: return perspectiveWeights(v, bary, invW);
         case InterpolationMethod::SpanSubdivided: break;
     }
+    if (!setup) return perspectiveWeights(v, bary, invW);
     if constexpr (!isLanes<T>) {
-        return spanWeights(v, setup, x[0], y[0], bary, invW, settings);
+        return spanWeights(v, *setup, x[0], y[0], bary, invW, settings);
     } else {
-        // A span needs the pixel's place on its row: lane by lane.
+        // Lane by lane: each has its own place on its row.
         Vec3<T> w;
         for (int i = 0; i < kLanes; ++i) {
-            Vec3<E<T>> one = spanWeights<E<T>>(v, setup, x[i], y[i], {bary.x[i], bary.y[i], bary.z[i]}, invW[i],
+            Vec3<E<T>> one = spanWeights<E<T>>(v, *setup, x[i], y[i], {bary.x[i], bary.y[i], bary.z[i]}, invW[i],
                                                settings);
             w.x[i] = one.x, w.y[i] = one.y, w.z[i] = one.z;
         }
@@ -147,9 +144,7 @@ InterpolatedFragment interpolateOne(const TriangleVertices& v, const TriangleSet
                                     const Vec3<T>& bary, const RenderSettings& settings, uint32_t varyingMask) {
     InterpolatedFragment out;
     const T invW = invWAt(v, bary);
-    const Vec3<T> smooth = setup ? smoothWeights(v, *setup, Lanes<int32_t>{x}, Lanes<int32_t>{y}, bary, invW, settings)
-                           : settings.interpolation == InterpolationMethod::Affine ? bary
-                                                                                  : perspectiveWeights(v, bary, invW);
+    const Vec3<T> smooth = smoothWeights(v, setup, IntLanes{x}, IntLanes{y}, bary, invW, settings);
     out.baryScreen = glm::dvec3(bary.x, bary.y, bary.z);
     out.baryPerspective = glm::vec3(smooth.x, smooth.y, smooth.z);
     out.invW = float(invW);
@@ -170,10 +165,7 @@ template <class T>
 void depthLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                 FragmentLanes& f) {
     for (int i = f.count; i < kLanes; ++i) f.x[i] = f.x[f.count - 1], f.y[i] = f.y[f.count - 1];
-    // Pixel centres are at half-integers (GL 4.6, chapter 14).
-    const T half = splat<T>(E<T>(0.5));
-    const T px = __builtin_convertvector(f.x, T) + half, py = __builtin_convertvector(f.y, T) + half;
-    Vec3<T> bary = screenBarycentricsAt(setup, px, py);
+    const Vec3<T> bary = screenBarycentricsAtPixel<T>(setup, f.x, f.y);
     f.zWindow = depthAt(v, bary, settings);
     f.baryScreen = {__builtin_convertvector(bary.x, DoubleLanes), __builtin_convertvector(bary.y, DoubleLanes),
                     __builtin_convertvector(bary.z, DoubleLanes)};
@@ -184,7 +176,7 @@ void varyingLanes(const TriangleVertices& v, const TriangleSetup& setup, const R
                   uint32_t varyingMask, FragmentLanes& f) {
     const auto& bary = laneBarycentrics(f, T{});
     const T invW = invWAt(v, bary);
-    const Vec3<T> smooth = smoothWeights(v, setup, f.x, f.y, bary, invW, settings);
+    const Vec3<T> smooth = smoothWeights(v, &setup, f.x, f.y, bary, invW, settings);
     blendVaryings(v, smooth, bary, settings, varyingMask, f.varyings);
 }
 
@@ -203,8 +195,8 @@ TriangleVertices interpolationVertices(const ClippedVertex& a, const ClippedVert
 float windowDepthAt(const std::array<ClippedVertex, 3>& cv, const TriangleSetup& setup, int x, int y,
                     const RenderSettings& settings) {
     const TriangleVertices v = interpolationVertices(cv);
-    if (settings.precision == Precision::Float) return depthAt(v, baryAt<float>(setup, x, y), settings);
-    return depthAt(v, baryAt<double>(setup, x, y), settings);
+    if (settings.precision == Precision::Float) return depthAt(v, screenBarycentricsAtPixel<float>(setup, x, y), settings);
+    return depthAt(v, screenBarycentricsAtPixel<double>(setup, x, y), settings);
 }
 
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& cv, const glm::dvec3& baryScreen,
@@ -225,8 +217,8 @@ InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, 
 InterpolatedFragment interpolateFragment(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
                                          const RenderSettings& settings, uint32_t varyingMask) {
     if (settings.precision == Precision::Float)
-        return interpolateOne(v, &setup, x, y, baryAt<float>(setup, x, y), settings, varyingMask);
-    return interpolateOne(v, &setup, x, y, baryAt<double>(setup, x, y), settings, varyingMask);
+        return interpolateOne(v, &setup, x, y, screenBarycentricsAtPixel<float>(setup, x, y), settings, varyingMask);
+    return interpolateOne(v, &setup, x, y, screenBarycentricsAtPixel<double>(setup, x, y), settings, varyingMask);
 }
 
 void interpolateDepthLanes(const TriangleVertices& v, const TriangleSetup& setup,

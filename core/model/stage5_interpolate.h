@@ -83,7 +83,7 @@ float windowDepthAt(const std::array<ClippedVertex, 3>& v, const TriangleSetup& 
 using VaryingLanes = std::array<FloatLanes, kVaryingFloats>;
 struct FragmentLanes {
     int count = 0;
-    Lanes<int32_t> x{}, y{};           // GL window coordinates
+    IntLanes x{}, y{};                 // GL window coordinates
     Vec3<DoubleLanes> baryScreen{};    // a, b, c (float-rounded values with Precision::Float)
     FloatLanes zWindow{};
     VaryingLanes varyings{};           // varyings[k]: component k in every lane

@@ -14,8 +14,6 @@ namespace pl {
 // glDepthFunc(GL_LESS), the default: the fragment passes if nearer than what is stored.
 inline bool depthTestLess(uint32_t fragmentDepth24, uint32_t storedDepth24) { return fragmentDepth24 < storedDepth24; }
 
-using IntLanes = Lanes<int32_t>;
-
 // Round half to even, lane by lane. rint rounds as nearbyint does (both follow
 // the rounding mode, to nearest even by default); it may also raise the inexact
 // flag, which nothing reads, and so compiles to one vector instruction.
