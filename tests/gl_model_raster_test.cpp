@@ -20,21 +20,12 @@ namespace {
 std::vector<int> modelCoverage(const std::array<glm::vec4, 3>& posClip, const RenderSettings& settings) {
     std::vector<int> count(size_t(settings.width) * settings.height, 0);
     std::array<ClippedVertex, 3> source;
-    for (int i = 0; i < 3; ++i) {
-        source[i].posClip = posClip[i];
-        source[i].clipWeights = glm::vec3(0.0f);
-        source[i].clipWeights[i] = 1.0f;
-        source[i].sourceVertex = i;
-    }
+    for (int i = 0; i < 3; ++i) source[i] = sourceVertexOf(posClip[i], VaryingValues{}, i);
     ClippedPolygon polygon;
     ClipOutcome outcome = clipTriangle(source, settings, polygon);
     if (outcome == ClipOutcome::Outside || outcome == ClipOutcome::NonFinite) return count;
     Viewport viewport = makeViewport(settings);
-    for (int i = 0; i < polygon.count; ++i) {
-        WindowPosition w = polygon.v[i].sourceVertex >= 0 ? windowFromClip(polygon.v[i].posClip, viewport)
-                                                          : windowFromClipForClippedVertex(polygon.v[i].posClip, viewport);
-        polygon.v[i].posWindow = w.posWindow;
-    }
+    for (int i = 0; i < polygon.count; ++i) placeInWindow(polygon.v[i], viewport);
     for (int k = 0; k + 2 < polygon.count; ++k) {
         std::array<int, 3> c = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
                                                               : fanTriangle(k, settings.provoking);

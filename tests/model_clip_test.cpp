@@ -14,10 +14,7 @@ std::array<ClippedVertex, 3> triangle(glm::vec4 a, glm::vec4 b, glm::vec4 c) {
     std::array<ClippedVertex, 3> v;
     glm::vec4 p[3] = {a, b, c};
     for (int i = 0; i < 3; ++i) {
-        v[i].posClip = p[i];
-        v[i].clipWeights = glm::vec3(0.0f);
-        v[i].clipWeights[i] = 1.0f;
-        v[i].sourceVertex = i;
+        v[i] = sourceVertexOf(p[i], VaryingValues{}, i);
         // uv.x carries a marker: 0, 1, 2 by vertex.
         setVarying<2>(v[i].varyings, Varying::Uv, glm::vec2(float(i), 0.0f));
     }

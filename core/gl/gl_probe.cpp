@@ -11,6 +11,7 @@
 #include <string>
 
 #include "framebuffer_formats.h"
+#include "model/stage2_clip.h"
 
 namespace pl::gl {
 
@@ -103,13 +104,9 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
             p.vertexRecords[k] = trace.meshVertexBase[mesh] + vertex;
             const VertexRecord& v = trace.vertices[p.vertexRecords[k]];
             ClippedVertex& c = p.v[k];
-            c.posClip = v.posClip;
+            c = sourceVertexOf(v.posClip, v.varyings, k);
             c.posWindow = v.posWindow;
             c.invW = 1.0f / v.posClip.w;
-            c.clipWeights = glm::vec3(0.0f);
-            c.clipWeights[k] = 1.0f;
-            c.sourceVertex = k;
-            c.varyings = v.varyings;
         }
         p.frontFacing = f->ids.y != 0;
         p.fate = PrimitiveFate::Rasterized;  // it produced a fragment here

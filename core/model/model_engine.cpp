@@ -133,15 +133,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     base.triangle = triangle;
     base.vertexRecords = vertexRecords;
 
-    // A source vertex as a ClippedVertex: its own weight 1 (§13.7).
-    auto sourceVertex = [&](int i) {
-        ClippedVertex cv;
-        cv.posClip = vs[i]->gl_Position;
-        cv.varyings = vs[i]->varyings;
-        cv.clipWeights[i] = 1.0f;
-        cv.sourceVertex = i;
-        return cv;
-    };
+    auto sourceVertex = [&](int i) { return sourceVertexOf(vs[i]->gl_Position, vs[i]->varyings, i); };
 
     // Most triangles lie inside every clip plane, and stage 2 passes those on
     // unchanged: their vertex outputs go straight to the divide and viewport
@@ -152,7 +144,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         bool finite = true;
         for (int i = 0; i < 3; ++i) {
             w[i] = windowFromClip(vs[i]->gl_Position, st.viewport);
-            finite &= std::isfinite(w[i].posWindow.x) && std::isfinite(w[i].posWindow.y) && std::isfinite(w[i].posWindow.z);
+            finite &= isFinite(w[i]);
         }
         // (A vertex at w = 0 inside every plane is (0,0,0,0); the general path below drops it.)
         if (finite) {
@@ -196,16 +188,8 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     if (outcome == ClipOutcome::Outside) return recordDropped(PrimitiveFate::ClippedAway);
 
     // Stage 3: divide and viewport, for every vertex of the (clipped) polygon.
-    for (int i = 0; i < polygon.count; ++i) {
-        ClippedVertex& cv = polygon.v[i];
-        WindowPosition w = cv.sourceVertex >= 0 ? windowFromClip(cv.posClip, st.viewport)
-                                                : windowFromClipForClippedVertex(cv.posClip, st.viewport);
-        cv.posWindow = w.posWindow;
-        cv.invW = w.invW;
-        // w = 0 at a vertex inside every plane, i.e. (0,0,0,0): nothing can be drawn.
-        if (!std::isfinite(w.posWindow.x) || !std::isfinite(w.posWindow.y) || !std::isfinite(w.posWindow.z))
-            return recordDropped(PrimitiveFate::NonFinite);
-    }
+    for (int i = 0; i < polygon.count; ++i)
+        if (!placeInWindow(polygon.v[i], st.viewport)) return recordDropped(PrimitiveFate::NonFinite);
 
     // Stage 4, setup: each triangle of the polygon's fan.
     const int fanCount = polygon.count - 2;
@@ -317,12 +301,8 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
         parallelFor(jobs, threads, [&](int job, int) {
             size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
             for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
-                // An attribute the mesh lacks reads GL's default (0, 0, 0, 1) for
-                // that array, as an unbound vertex attribute does.
-                VertexInput in{mesh.posObject[i], i < mesh.normalObject.size() ? mesh.normalObject[i] : glm::vec3(0.0f),
-                               i < mesh.color.size() ? mesh.color[i] : glm::vec4(0, 0, 0, 1),
-                               i < mesh.uv.size() ? mesh.uv[i] : glm::vec2(0.0f)};
-                const VertexOutput& out = outputs[m][i] = runVertexShader(in, st.frameUniforms, st.meshUniforms[m], st.settings);
+                const VertexOutput& out = outputs[m][i] =
+                    runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings);
                 if (!st.request.any()) continue;
                 VertexRecord& rec = trace.vertices[recordBase + i];
                 rec.mesh = uint32_t(m);

@@ -44,4 +44,10 @@ VertexOutput runVertexShader(const VertexInput& in, const FrameUniforms& frame, 
     return out;
 }
 
+VertexInput vertexInputOf(const Mesh& mesh, size_t i) {
+    return {mesh.posObject[i], i < mesh.normalObject.size() ? mesh.normalObject[i] : glm::vec3(0.0f),
+            i < mesh.color.size() ? mesh.color[i] : glm::vec4(0, 0, 0, 1),
+            i < mesh.uv.size() ? mesh.uv[i] : glm::vec2(0.0f)};
+}
+
 }  // namespace pl

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "render_settings.h"
+#include "scene/scene.h"
 #include "trace/trace.h"
 #include "uniforms.h"
 
@@ -18,6 +19,10 @@ struct VertexInput {
     glm::vec4 color;
     glm::vec2 uv;
 };
+
+// Vertex i of the mesh as lit.vert's inputs. An attribute the mesh lacks reads
+// GL's default for that array, (0, 0, 0, 1), as an unbound vertex attribute does.
+VertexInput vertexInputOf(const Mesh& mesh, size_t i);
 
 struct VertexOutput {
     glm::vec4 gl_Position;   // clip space

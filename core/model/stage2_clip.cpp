@@ -83,6 +83,15 @@ std::array<int, 3> fanTriangle(int k, ProvokingVertex provoking) {
     return {i - 1, i, 0};
 }
 
+ClippedVertex sourceVertexOf(const glm::vec4& posClip, const VaryingValues& varyings, int index) {
+    ClippedVertex cv;
+    cv.posClip = posClip;
+    cv.varyings = varyings;
+    cv.clipWeights[index] = 1.0f;
+    cv.sourceVertex = index;
+    return cv;
+}
+
 ClipOutcome classifyTriangle(const glm::vec4& c0, const glm::vec4& c1, const glm::vec4& c2, uint32_t& planesCrossed) {
     planesCrossed = 0;
     // llvmpipe drops a triangle with a NaN or Inf coordinate (REFERENCE.md, measured).

@@ -44,6 +44,9 @@ enum class ClipOutcome : uint8_t { Inside, Clipped, Outside, NonFinite };
 // The clip outcode of a vertex: bit i set when it lies outside plane i.
 uint32_t clipMask(const glm::vec4& posClip);
 
+// Vertex `index` (0..2) of the triangle to clip: its own clip weight 1 (§13.7).
+ClippedVertex sourceVertexOf(const glm::vec4& posClip, const VaryingValues& varyings, int index);
+
 // What clipping will do with a triangle, from its three clip positions alone:
 // NonFinite (a NaN or Inf coordinate), Outside (all three outside one plane),
 // Inside (inside every plane: passes unchanged), or Clipped (it must be cut).

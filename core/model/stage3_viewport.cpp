@@ -28,4 +28,16 @@ WindowPosition windowFromClipForClippedVertex(const glm::vec4& posClip, const Vi
     return out;
 }
 
+bool isFinite(const WindowPosition& w) {
+    return std::isfinite(w.posWindow.x) && std::isfinite(w.posWindow.y) && std::isfinite(w.posWindow.z);
+}
+
+bool placeInWindow(ClippedVertex& cv, const Viewport& viewport) {
+    WindowPosition w = cv.sourceVertex >= 0 ? windowFromClip(cv.posClip, viewport)
+                                            : windowFromClipForClippedVertex(cv.posClip, viewport);
+    cv.posWindow = w.posWindow;
+    cv.invW = w.invW;
+    return isFinite(w);
+}
+
 }  // namespace pl

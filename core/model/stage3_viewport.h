@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "render_settings.h"
+#include "trace/trace.h"
 
 namespace pl {
 
@@ -31,5 +32,14 @@ WindowPosition windowFromClip(const glm::vec4& posClip, const Viewport& viewport
 // x · (1/w) · scale + translate with separately rounded operations; the model
 // does the same so the new vertices snap to the same subpixel.
 WindowPosition windowFromClipForClippedVertex(const glm::vec4& posClip, const Viewport& viewport);
+
+// False for a vertex at w = 0 inside every plane, i.e. (0,0,0,0): its divide
+// gives NaN, and nothing can be drawn from it.
+bool isFinite(const WindowPosition& w);
+
+// Divide and viewport for a vertex of a (clipped) polygon, by the rule of
+// whoever made it (the shader or the clipper); sets posWindow and invW and
+// returns isFinite.
+bool placeInWindow(ClippedVertex& cv, const Viewport& viewport);
 
 }  // namespace pl

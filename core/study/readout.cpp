@@ -27,12 +27,7 @@ VaryingImage readVaryings(const Scene& scene, const RenderSettings& settings) {
         MeshUniforms meshUniforms = makeMeshUniforms(mesh);
         // Stage 1.
         std::vector<VertexOutput> vs(mesh.vertexCount());
-        for (size_t i = 0; i < vs.size(); ++i) {
-            VertexInput in{mesh.posObject[i], i < mesh.normalObject.size() ? mesh.normalObject[i] : glm::vec3(0.0f),
-                           i < mesh.color.size() ? mesh.color[i] : glm::vec4(0, 0, 0, 1),
-                           i < mesh.uv.size() ? mesh.uv[i] : glm::vec2(0.0f)};
-            vs[i] = runVertexShader(in, frame, meshUniforms, settings);
-        }
+        for (size_t i = 0; i < vs.size(); ++i) vs[i] = runVertexShader(vertexInputOf(mesh, i), frame, meshUniforms, settings);
         for (size_t t = 0; t < mesh.triangleCount(); ++t) {
             // Stage 2.
             std::array<ClippedVertex, 3> source;
@@ -40,11 +35,7 @@ VaryingImage readVaryings(const Scene& scene, const RenderSettings& settings) {
             for (int k = 0; k < 3; ++k) {
                 uint32_t index = mesh.indices[3 * t + k];
                 if (index >= vs.size()) { inRange = false; break; }
-                source[k].posClip = vs[index].gl_Position;
-                source[k].varyings = vs[index].varyings;
-                source[k].clipWeights = glm::vec3(0.0f);
-                source[k].clipWeights[k] = 1.0f;
-                source[k].sourceVertex = k;
+                source[k] = sourceVertexOf(vs[index].gl_Position, vs[index].varyings, k);
             }
             if (!inRange) continue;
             ClippedPolygon polygon;
@@ -52,15 +43,7 @@ VaryingImage readVaryings(const Scene& scene, const RenderSettings& settings) {
             if (outcome == ClipOutcome::NonFinite || outcome == ClipOutcome::Outside) continue;
             // Stage 3.
             bool finite = true;
-            for (int k = 0; k < polygon.count; ++k) {
-                ClippedVertex& cv = polygon.v[k];
-                WindowPosition w = cv.sourceVertex >= 0 ? windowFromClip(cv.posClip, viewport)
-                                                        : windowFromClipForClippedVertex(cv.posClip, viewport);
-                cv.posWindow = w.posWindow;
-                cv.invW = w.invW;
-                finite = finite && std::isfinite(w.posWindow.x) && std::isfinite(w.posWindow.y) &&
-                         std::isfinite(w.posWindow.z);
-            }
+            for (int k = 0; k < polygon.count; ++k) finite = placeInWindow(polygon.v[k], viewport) && finite;
             if (!finite) continue;
             // Stages 4–5 and the depth test, for each triangle of the fan.
             for (int f = 0; f < polygon.count - 2; ++f) {
