@@ -11,6 +11,7 @@
 
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
+#include "scene/procedural.h"
 #include "study/readout.h"
 #include "study/reference.h"
 
@@ -22,12 +23,7 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 
 Mesh meshOf(const std::vector<glm::vec3>& pos, const std::vector<uint32_t>& idx, glm::vec3 cd = glm::vec3(0.8f)) {
-    Mesh m;
-    m.posObject = pos;
-    m.normalObject.assign(pos.size(), glm::vec3(0, 0, 1));
-    m.color.assign(pos.size(), glm::vec4(1));
-    m.uv.assign(pos.size(), glm::vec2(0.5f));
-    m.indices = idx;
+    Mesh m = makeTriangles(pos, idx);
     m.material.Cd = cd;
     return m;
 }
@@ -218,11 +214,7 @@ TEST(StabilityGeometry, FarFromTheOriginErrorGrowsButStaysFinite) {
     double previous = 0;
     for (double d : {1e3, 1e5, 1e7}) {
         Scene s = *base;
-        glm::vec3 offset(float(d), 0, float(d));
-        s.meshes[0].worldFromObject = glm::translate(glm::mat4(1.0f), offset) * s.meshes[0].worldFromObject;
-        s.camera.eyeWorld += offset;
-        s.camera.targetWorld += offset;
-        for (PointLight& l : s.lights) l.positionWorld += offset;
+        translateScene(s, glm::vec3(float(d), 0, float(d)));
         RenderSettings rs;
         rs.width = 160;
         rs.height = 120;

@@ -168,4 +168,14 @@ Mesh makeUvSphere(float radius, int segments) {
     return mesh;
 }
 
+Mesh makeTriangles(const std::vector<glm::vec3>& posObject, const std::vector<uint32_t>& indices) {
+    Mesh m;
+    m.posObject = posObject;
+    m.normalObject.assign(posObject.size(), glm::vec3(0, 0, 1));
+    m.color.assign(posObject.size(), glm::vec4(1));
+    m.uv.assign(posObject.size(), glm::vec2(0.5f));
+    m.indices = indices;
+    return m;
+}
+
 }  // namespace pl

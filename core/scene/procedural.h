@@ -12,5 +12,8 @@ Mesh makeCube(float size);
 // A UV sphere: `segments` around the axis (longitude), segments/2 rings (latitude),
 // smooth normals, uv = (longitude, latitude) in [0,1]. segments >= 3.
 Mesh makeUvSphere(float radius, int segments);
+// Triangles placed by hand (sweeps, tests): the given positions and indices,
+// every vertex with normal +z, colour white and uv (0.5, 0.5); the default material.
+Mesh makeTriangles(const std::vector<glm::vec3>& posObject, const std::vector<uint32_t>& indices);
 
 }  // namespace pl

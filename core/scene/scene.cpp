@@ -144,4 +144,11 @@ void addDefaultLightRig(Scene& scene) {
                           ", powers chosen for β ≈ 2 and 1 at the centre");
 }
 
+void translateScene(Scene& scene, glm::vec3 offset) {
+    for (Mesh& mesh : scene.meshes) mesh.worldFromObject = glm::translate(glm::mat4(1.0f), offset) * mesh.worldFromObject;
+    scene.camera.eyeWorld += offset;
+    scene.camera.targetWorld += offset;
+    for (PointLight& light : scene.lights) light.positionWorld += offset;
+}
+
 }  // namespace pl

@@ -87,4 +87,8 @@ void frameCameraOnBounds(Scene& scene);
 // Two white-ish lights above and to the sides of the bounds, so an unlit glTF shows.
 void addDefaultLightRig(Scene& scene);
 
+// The whole scene moved by `offset` in world space: every mesh, the camera (eye
+// and target) and every light, so the picture stays the same in exact arithmetic.
+void translateScene(Scene& scene, glm::vec3 offset);
+
 }  // namespace pl

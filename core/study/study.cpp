@@ -393,11 +393,7 @@ Expected<std::vector<SweepResult>> runSweeps(const std::string& sceneId, const S
             SweepResult::Series sil{std::string("silhouette px, ") + precisionName(prec), {}};
             for (double d : {1.0, 1e3, 1e4, 1e5, 1e6, 1e7}) {
                 Scene s = *scene;
-                glm::vec3 offset(float(d), 0.0f, float(d));
-                s.meshes[0].worldFromObject = glm::translate(glm::mat4(1.0f), offset) * s.meshes[0].worldFromObject;
-                s.camera.eyeWorld += offset;
-                s.camera.targetWorld += offset;
-                for (PointLight& l : s.lights) l.positionWorld += offset;
+                translateScene(s, glm::vec3(float(d), 0.0f, float(d)));
                 RenderSettings rs = base;
                 rs.precision = prec;
                 ErrorStats e = planeError(readVaryings(s, rs), planeUvReference(s, rs.width, rs.height));

@@ -6,6 +6,7 @@
 
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
+#include "scene/procedural.h"
 #include "study/reference.h"
 
 namespace pl::study {
@@ -27,12 +28,7 @@ Camera eyeAtOriginLookingDownZ(double zNear, double zFar) {
 }
 
 Mesh flatMesh(const std::vector<glm::vec3>& pos, const std::vector<uint32_t>& idx, const Material& material) {
-    Mesh m;
-    m.posObject = pos;
-    m.normalObject.assign(pos.size(), glm::vec3(0, 0, 1));
-    m.color.assign(pos.size(), glm::vec4(1));
-    m.uv.assign(pos.size(), glm::vec2(0.5f));
-    m.indices = idx;
+    Mesh m = makeTriangles(pos, idx);
     m.material = material;
     return m;
 }
