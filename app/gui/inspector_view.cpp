@@ -20,15 +20,6 @@ std::vector<double> varyingVals(const VaryingValues& values, int vi) {
     return out;
 }
 
-const char* depthName(DepthResult r) {
-    switch (r) {
-        case DepthResult::Passed: return "passed";
-        case DepthResult::Failed: return "failed";
-        case DepthResult::Disabled: return "disabled";
-    }
-    return "?";
-}
-
 std::string fmt(double v, int precision = 4) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", precision, v);
@@ -95,7 +86,7 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
         out.primitive = f.primitive;
         out.mesh = prim.mesh;
         out.triangle = prim.triangle;
-        out.depthTest = depthName(f.depthTest);
+        out.depthTest = depthResultName(f.depthTest);
         auto row = [&](std::string section, std::string label, std::string role, std::string key,
                        std::vector<double> values, std::string text = "") {
             out.rows.push_back({std::move(section), std::move(label), std::move(role), std::move(key),
@@ -109,7 +100,7 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
         row("fragment", "depth24", "result", "depth24", {double(f.depth24)}, "round(z_w · (2²⁴ − 1))");
         row("fragment", "depth before", "result", "depth24_before", {double(f.depth24Before)});
         row("fragment", "depth test (GL_LESS)", "test", "", {},
-            std::string(depthName(f.depthTest)) + ": " + std::to_string(f.depth24) +
+            std::string(depthResultName(f.depthTest)) + ": " + std::to_string(f.depth24) +
                 (f.depthTest == DepthResult::Passed ? " < " : f.depthTest == DepthResult::Failed ? " ≥ " : " ? ") +
                 std::to_string(f.depth24Before));
 

@@ -21,4 +21,13 @@ std::vector<const FragmentRecord*> Trace::fragmentsAt(int x, int y) const {
     return out;
 }
 
+const char* depthResultName(DepthResult result) {
+    switch (result) {
+        case DepthResult::Passed: return "passed";
+        case DepthResult::Failed: return "failed";
+        case DepthResult::Disabled: return "disabled";
+    }
+    return "?";
+}
+
 }  // namespace pl

@@ -98,6 +98,7 @@ struct PrimitiveRecord {
 };
 
 enum class DepthResult : uint8_t { Passed, Failed, Disabled };
+const char* depthResultName(DepthResult result);  // "passed", "failed", "disabled"
 
 // Stage 6, fragment shader: the shading equation's terms for one light.
 struct LightTermRecord {

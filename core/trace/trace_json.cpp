@@ -21,15 +21,6 @@ json varyingValue(const VaryingValues& values, int vi) {
     return a;
 }
 
-const char* depthResultName(DepthResult r) {
-    switch (r) {
-        case DepthResult::Passed: return "passed";
-        case DepthResult::Failed: return "failed";
-        case DepthResult::Disabled: return "disabled";
-    }
-    return "?";
-}
-
 // The object-space position of a (possibly clipped) vertex: the clip weights
 // combine the source vertices, and object → clip is linear, so they apply to
 // object positions too.
