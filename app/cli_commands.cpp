@@ -85,6 +85,24 @@ Expected<std::pair<int, int>> windowPixel(const Options& o) {
     return std::make_pair(x, o.settings.height - 1 - y);
 }
 
+// The command that draws this record again: the scene as given, and every
+// setting the record depends on spelled out (a lesson's own settings included).
+std::string reproducingCommand(const Options& o) {
+    const RenderSettings& s = o.settings;
+    std::string c = "pipelens inspect " + (o.positional.empty() ? std::string(kDefaultScene) : o.positional[0]);
+    c += " --pixel " + std::to_string(o.pixel->first) + "," + std::to_string(o.pixel->second);
+    c += " --engine both --json --size " + std::to_string(s.width) + "x" + std::to_string(s.height);
+    c += std::string(" --brdf ") + brdfName(s.brdf) + " --shading " + shadingRateName(s.shadingRate);
+    for (int vi = 0; vi < kVaryingCount; ++vi)
+        c += std::string(" --qualifier ") + varyingName(Varying(vi)) + "=" + qualifierName(s.qualifiers[vi]);
+    c += std::string(" --cull ") + cullModeName(s.cull) + " --provoking " +
+         (s.provoking == ProvokingVertex::Last ? "last" : "first");
+    c += std::string(" --method ") + interpolationMethodName(s.interpolation) + " --span " +
+         std::to_string(s.spanLength) + " --precision " + precisionName(s.precision) + " --subpixel-bits " +
+         std::to_string(s.subpixelBits);
+    return c;
+}
+
 nlohmann::json inspectJson(const Options& o, const Scene& scene, int wx, int wy, std::unique_ptr<GlEngine>& gl,
                            Error* error) {
     auto history = [&](EngineChoice e) -> nlohmann::json {
@@ -110,6 +128,9 @@ nlohmann::json inspectJson(const Options& o, const Scene& scene, int wx, int wy,
     if (!scene.notes.empty()) out["scene_notes"] = scene.notes;
     out["pixel"] = {o.pixel->first, o.pixel->second};
     out["size"] = {o.settings.width, o.settings.height};
+    out["format_version"] = kInspectFormatVersion;
+    out["settings"] = settingsJson(o.settings);
+    out["command"] = reproducingCommand(o);
     return out;
 }
 
@@ -128,7 +149,9 @@ int printHelp(const std::string& command) {
     } else if (command == "compare") {
         std::cout << "pipelens compare SCENE [--out DIFF.png] [options]\n"
                      "Model against GL over the whole frame: pixels covered by one and not the other,\n"
-                     "colour max and mean |delta| in 1/255 steps, and a difference image.\n"
+                     "colour max and mean |delta| in 1/255 steps, depth24 mismatches (count, max steps),\n"
+                     "depth-test verdict flips (pixels where the engines kept different triangles), and a\n"
+                     "difference image. --json prints the same as JSON.\n"
                      "Exit code 0 whatever the differences; 1 on bad input.\n" << kMethodHelp;
     } else if (command == "list") {
         std::cout << "pipelens list\nWhat pipelens can open, one per line, the id first.\n";
@@ -198,11 +221,22 @@ int runCompare(const Options& given) {
     auto glResult = renderWith(EngineChoice::Gl, *scene, o.settings, TraceRequest::off(), gl);
     if (!glResult) return fail(glResult.error());
     FrameComparison c = compareFrames(model->frame, glResult->frame);
+    if (c.depthMismatches == 0) {
+        c.flipsKnown = true;  // equal stored depths everywhere: the same fragment won each pixel
+    } else {
+        // Which surface won where the depths differ needs every fragment of the model's frame.
+        auto traced = renderWith(EngineChoice::Model, *scene, o.settings, TraceRequest::frame(), gl);
+        if (!traced) return fail(traced.error());
+        c = compareFrames(traced->frame, glResult->frame, &traced->trace);
+    }
     if (o.json) {
         nlohmann::json j{{"scene", scene->id}, {"size", {c.width, c.height}}, {"covered_both", c.coveredBoth},
                          {"covered_only_model", c.coveredOnlyA}, {"covered_only_gl", c.coveredOnlyB},
                          {"max_delta", c.maxDelta}, {"mean_delta", c.meanDelta},
-                         {"within_1", c.within(1)}, {"within_2", c.within(2)}};
+                         {"within_1", c.within(1)}, {"within_2", c.within(2)},
+                         {"depth24_mismatches", c.depthMismatches}, {"depth24_max_steps", c.maxDepthSteps},
+                         {"depth_flips", c.depthFlips}, {"identical", c.identical()},
+                         {"settings", settingsJson(o.settings)}};
         std::cout << j.dump(2) << "\n";
     } else {
         std::cout << scene->id << " at " << c.width << "x" << c.height << ", model against gl\n"
@@ -211,7 +245,8 @@ int runCompare(const Options& given) {
     if (!o.out.empty()) {
         if (Status s = writePngBottomUp(o.out, c.width, c.height, c.diffImage); !s) return fail(*s.error);
         std::cout << "wrote the difference image to " << o.out
-                  << " (grey: equal, yellow: colour differs, red: only model covered, blue: only gl)\n";
+                  << " (grey: equal, yellow: colour differs, cyan: depth24 differs, magenta: a different\n"
+                     "  triangle won the depth test, red: only model covered, blue: only gl)\n";
     }
     return 0;
 }

@@ -82,3 +82,10 @@ add_executable(test_stability
 )
 target_link_libraries(test_stability PRIVATE pipelens_study GTest::gtest_main)
 gtest_discover_tests(test_stability PROPERTIES LABELS stability)
+
+# Frame and record comparison: every difference reported (compare, inspect --engine both).
+add_executable(test_compare
+  compare_test.cpp
+)
+target_link_libraries(test_compare PRIVATE pipelens_base GTest::gtest_main)
+gtest_discover_tests(test_compare PROPERTIES LABELS compare)

@@ -52,10 +52,38 @@ for engine in ("model", "gl"):
     # pixel 80,60 from the top-left is GL window pixel (80, 119 − 60 = 59): centre +0.5
     assert abs(f["window"][0] - 80.5) < 1e-6 and abs(f["window"][1] - 59.5) < 1e-6, f["window"]
 assert "difference" in j and j["max_abs_difference"] < 1e-3
+# agree must say exactly whether coverage, verdicts, depth24 and rgba8 are the same
+m, g = j["model"], j["gl"]
+same = (m["covered"] == g["covered"] and m["color"] == g["color"] and m["depth24"] == g["depth24"]
+        and len(m["fragments"]) == len(g["fragments"])
+        and all(a[k] == b[k] for a, b in zip(m["fragments"], g["fragments"])
+                for k in ("depth_test", "depth24", "depth24_before", "rgba8")))
+assert j["agree"] == same, (j["agree"], j["disagreements"])
+assert j["agree"] == (len(j["disagreements"]) == 0)
+assert j["format_version"] == 2 and j["settings"]["size"] == [160, 120] and j["settings"]["brdf"] == "blinn-phong"
+assert set(j["settings"]) >= {"shading", "qualifiers", "cull", "provoking", "method", "precision", "subpixel_bits"}
+# every field of both records, integers as integers
+d = j["difference"]["fragments"][0]
+assert isinstance(d["depth24"], int) and isinstance(d["rgba8"][0], int)
+for k in ("window", "barycentric", "varyings", "shading", "depth_test", "primitive"):
+    assert k in d, k
+open(sys.argv[1] + ".cmd", "w").write(j["command"])
+PY
+cmd=$(cat "$tmp/i.json.cmd")
+check "inspect's command reproduces the record" 0 "$bin" ${cmd#pipelens } --out "$tmp/again.json"
+python3 - "$tmp/i.json" "$tmp/again.json" <<'PY' && echo "ok   same records again" || { echo "FAIL reproduced record differs"; fails=$((fails+1)); }
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+assert a["model"] == b["model"] and a["gl"] == b["gl"]
 PY
 
 check "compare" 0 "$bin" compare sphere --size 160x120 --out "$tmp/d.png"
 contains "compare reports coverage" "only model: 0"
+contains "compare reports depth24" "depth24 over pixels covered by both: [0-9]* differ, max [0-9]* steps"
+contains "compare reports verdict flips" "depth-test verdict flips (a different triangle won the pixel): 0"
+check "compare json" 0 "$bin" compare sphere --size 160x120 --json
+contains "compare json has depth mismatches" '"depth24_mismatches"'
+contains "compare json has flips" '"depth_flips": 0'
 check "bad scene" 1 "$bin" render no-such-scene --out "$tmp/x.png"
 contains "bad scene names it" "no-such-scene"
 check "bad size" 2 "$bin" render sphere --size 64 --out "$tmp/x.png"

@@ -179,6 +179,7 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
     const bool anyFragment = trace.fragments.size() > firstFragment;
 
     if (anyFragment) {
+        trace.setupObserved = false;
         trace.notes.push_back("GL: depth-test results are inferred by replaying GL_LESS in draw order over "
                               "the probed depths; GL does not report them per fragment");
         trace.notes.push_back("GL: primitives hold the source triangle's vertices from transform feedback; "

@@ -170,6 +170,9 @@ struct Trace {
     std::vector<FragmentSummary> frameFragments;
     std::vector<LightTermRecord> lightTerms;
     std::vector<std::string> notes;          // e.g. "GL: depth-test results inferred"
+    // Whether primitives carry what clipping and setup made (fan pieces, snapped
+    // positions, area). The GL engine sees only the source triangles.
+    bool setupObserved = true;
 
     // Counters, kept whatever the granularity.
     struct Counts {

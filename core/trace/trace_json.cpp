@@ -1,6 +1,10 @@
 #include "trace/trace_json.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace pl {
 
@@ -41,8 +45,11 @@ json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int
     json out;
     out["engine"] = trace.engine;
     out["window_pixel"] = {x, y};
+    out["format_version"] = kInspectFormatVersion;
+    out["settings"] = settingsJson(trace.settings);
     if (x >= 0 && y >= 0 && x < frame.width && y < frame.height) {
         const uint8_t* p = frame.pixel(x, y);
+        out["covered"] = frame.coverage[size_t(y) * frame.width + x] != 0;
         out["color"] = {p[0], p[1], p[2], p[3]};
         out["depth24"] = frame.depth24[size_t(y) * frame.width + x];
     }
@@ -50,9 +57,12 @@ json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int
     for (const FragmentRecord* f : trace.fragmentsAt(x, y)) {
         json j;
         const PrimitiveRecord& prim = trace.primitives.at(f->primitive);
-        j["primitive"] = {{"mesh", prim.mesh}, {"triangle", prim.triangle}, {"fan_index", prim.fanIndex},
-                          {"fan_count", prim.fanCount}, {"front_facing", prim.frontFacing},
-                          {"double_area_subpixels", prim.doubleAreaSnapped}};
+        j["primitive"] = {{"mesh", prim.mesh}, {"triangle", prim.triangle}, {"front_facing", prim.frontFacing}};
+        // What clipping and setup made of the triangle; null where the engine cannot see it.
+        const bool setup = trace.setupObserved;
+        j["primitive"]["fan_index"] = setup ? json(prim.fanIndex) : json(nullptr);
+        j["primitive"]["fan_count"] = setup ? json(prim.fanCount) : json(nullptr);
+        j["primitive"]["double_area_subpixels"] = setup ? json(prim.doubleAreaSnapped) : json(nullptr);
         j["window"] = {f->fragCoord.x, f->fragCoord.y, f->fragCoord.z};
         j["inv_w"] = f->fragCoord.w;
         j["depth24"] = f->depth24;
@@ -104,58 +114,149 @@ json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int
     return out;
 }
 
-namespace {
-// Integer codes (depth, unorm colour, areas) are reported apart from the
-// floating-point differences, which the agreement bound is about.
-bool isCodeField(const std::string& key) {
-    return key == "depth24" || key == "depth24_before" || key == "rgba8" || key == "double_area_subpixels" ||
-           key == "mesh" || key == "triangle" || key == "fan_index" || key == "fan_count";
+json settingsJson(const RenderSettings& s) {
+    json qualifiers = json::object();
+    for (int vi = 0; vi < kVaryingCount; ++vi) qualifiers[varyingName(Varying(vi))] = qualifierName(s.qualifiers[vi]);
+    return {{"size", {s.width, s.height}},
+            {"brdf", brdfName(s.brdf)},
+            {"shading", shadingRateName(s.shadingRate)},
+            {"qualifiers", qualifiers},
+            {"cull", cullModeName(s.cull)},
+            {"provoking", s.provoking == ProvokingVertex::Last ? "last" : "first"},
+            {"depth_test", s.depthTest},
+            {"depth_range", {s.depthRangeNear, s.depthRangeFar}},
+            {"method", interpolationMethodName(s.interpolation)},
+            {"span", s.spanLength},
+            {"precision", precisionName(s.precision)},
+            {"subpixel_bits", s.subpixelBits}};
 }
 
-json differenceOf(const json& a, const json& b, double& maxAbs) {
+namespace {
+
+// What the field-by-field difference found, besides the difference itself.
+struct DifferenceExtent {
+    double maxAbsFloat = 0.0;        // over floating-point fields (the agreement bound is about these)
+    std::map<std::string, int64_t> maxInteger;  // per integer field name: largest |gl − model|
+};
+
+// gl − model for one field. Integers (depth codes, unorm colour, ids, areas)
+// stay integers; floats are floats. Arrays and objects go field by field over
+// the keys of both; a field only one side has, or a non-number that differs
+// (a verdict, a qualifier, a flag, null for a non-finite value), becomes
+// {"model": a, "gl": b}; an equal non-number becomes null.
+json differenceOf(const json& a, const json& b, const std::string& key, DifferenceExtent& extent) {
     if (a.is_number() && b.is_number()) {
-        double d = b.get<double>() - a.get<double>();
-        maxAbs = std::max(maxAbs, std::abs(d));
+        if (a.is_number_integer() && b.is_number_integer()) {
+            const int64_t d = b.get<int64_t>() - a.get<int64_t>();
+            int64_t& m = extent.maxInteger[key];
+            m = std::max(m, d < 0 ? -d : d);
+            return d;
+        }
+        const double d = b.get<double>() - a.get<double>();
+        extent.maxAbsFloat = std::max(extent.maxAbsFloat, std::abs(d));
         return d;
     }
-    if (a.is_array() && b.is_array()) {
+    if (a.is_array() && b.is_array() && a.size() == b.size()) {
         json out = json::array();
-        for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) out.push_back(differenceOf(a[i], b[i], maxAbs));
+        for (size_t i = 0; i < a.size(); ++i) out.push_back(differenceOf(a[i], b[i], key, extent));
         return out;
     }
     if (a.is_object() && b.is_object()) {
         json out = json::object();
         for (auto it = a.begin(); it != a.end(); ++it)
-            if (b.contains(it.key()) && !isCodeField(it.key())) {
-                json d = differenceOf(it.value(), b[it.key()], maxAbs);
-                if (!d.is_null()) out[it.key()] = d;
-            }
-        return out.empty() ? json(nullptr) : out;
+            out[it.key()] = b.contains(it.key()) ? differenceOf(it.value(), b[it.key()], it.key(), extent)
+                                                 : json{{"model", it.value()}, {"gl", nullptr}};
+        for (auto it = b.begin(); it != b.end(); ++it)
+            if (!a.contains(it.key())) out[it.key()] = json{{"model", nullptr}, {"gl", it.value()}};
+        return out;
     }
-    return nullptr;
+    if (a == b) return nullptr;
+    return json{{"model", a}, {"gl", b}};
 }
+
+std::pair<uint64_t, uint64_t> sourceTriangleOf(const json& fragment) {
+    const json& p = fragment["primitive"];
+    return {p["mesh"].get<uint64_t>(), p["triangle"].get<uint64_t>()};
+}
+
+std::string codes(const json& v) {
+    std::string text;
+    for (const json& c : v) text += (text.empty() ? "" : " ") + c.dump();
+    return text;
+}
+
+// The fields whose disagreement makes the engines disagree about a fragment:
+// the depth verdict, the stored depth code and the unorm colour.
+void disagreementsOf(const json& a, const json& b, const std::string& what, json& reasons) {
+    if (a["depth_test"] != b["depth_test"])
+        reasons.push_back(what + ": depth test " + a["depth_test"].get<std::string>() + " (model) against " +
+                          b["depth_test"].get<std::string>() + " (gl)");
+    for (const char* key : {"depth24", "depth24_before"})
+        if (a[key] != b[key])
+            reasons.push_back(what + ": " + key + " " + a[key].dump() + " (model) against " + b[key].dump() + " (gl)");
+    if (a["rgba8"] != b["rgba8"])
+        reasons.push_back(what + ": rgba8 " + codes(a["rgba8"]) + " (model) against " + codes(b["rgba8"]) + " (gl)");
+}
+
 }  // namespace
 
 json compareJson(const json& model, const json& gl) {
-    double maxAbs = 0.0;
-    json fragmentsDiff = json::array();
+    DifferenceExtent extent;
+    json reasons = json::array();
     const json& fm = model["fragments"];
     const json& fg = gl["fragments"];
-    for (size_t i = 0; i < std::min(fm.size(), fg.size()); ++i) {
-        json a = fm[i], b = fg[i];
-        // Raw depth and colour codes are compared separately below; the rest numerically.
-        fragmentsDiff.push_back(differenceOf(a, b, maxAbs));
+
+    // Fragments are paired by source triangle, in draw order: GL sees the
+    // source triangle only, and a fragment one engine has and the other lacks
+    // must not shift every pairing after it.
+    json pairs = json::array();
+    std::vector<bool> glUsed(fg.size(), false);
+    json onlyModel = json::array(), onlyGl = json::array();
+    size_t searchFrom = 0;
+    for (size_t i = 0; i < fm.size(); ++i) {
+        size_t j = searchFrom;
+        while (j < fg.size() && (glUsed[j] || sourceTriangleOf(fg[j]) != sourceTriangleOf(fm[i]))) ++j;
+        if (j == fg.size()) {
+            onlyModel.push_back(i);
+            continue;
+        }
+        glUsed[j] = true;
+        searchFrom = j + 1;
+        json d = differenceOf(fm[i], fg[j], "", extent);
+        d["model_index"] = i;
+        d["gl_index"] = j;
+        pairs.push_back(d);
+        disagreementsOf(fm[i], fg[j], "fragment " + std::to_string(i), reasons);
     }
+    for (size_t j = 0; j < fg.size(); ++j)
+        if (!glUsed[j]) onlyGl.push_back(j);
+    for (const json& i : onlyModel)
+        reasons.push_back("fragment " + i.dump() + " of the model has no GL fragment from the same triangle");
+    for (const json& j : onlyGl)
+        reasons.push_back("GL fragment " + j.dump() + " has no model fragment from the same triangle");
+
+    json difference;
+    difference["fragments"] = pairs;
+    difference["fragment_count"] = {{"model", fm.size()}, {"gl", fg.size()}};
+    difference["unpaired_fragments"] = {{"model", onlyModel}, {"gl", onlyGl}};
+    // The framebuffer at the pixel, after every fragment.
+    for (const char* key : {"covered", "color", "depth24"}) {
+        if (!model.contains(key) && !gl.contains(key)) continue;
+        const json a = model.value(key, json()), b = gl.value(key, json());
+        difference[key] = differenceOf(a, b, std::string("pixel_") + key, extent);
+        if (a != b) reasons.push_back(std::string("framebuffer ") + key + ": " + a.dump() + " (model) against " +
+                                      b.dump() + " (gl)");
+    }
+
     json out;
+    out["format_version"] = kInspectFormatVersion;
     out["model"] = model;
     out["gl"] = gl;
-    out["difference"] = {{"fragments", fragmentsDiff}};
-    if (model.contains("color") && gl.contains("color")) {
-        double ignored = 0.0;
-        out["difference"]["color"] = differenceOf(model["color"], gl["color"], ignored);
-    }
-    out["difference"]["fragment_count"] = {{"model", fm.size()}, {"gl", fg.size()}};
-    out["max_abs_difference"] = maxAbs;
+    out["difference"] = difference;
+    out["max_abs_difference"] = extent.maxAbsFloat;
+    out["max_integer_difference"] = extent.maxInteger;
+    out["agree"] = reasons.empty();
+    out["disagreements"] = reasons;
     return out;
 }
 

@@ -12,9 +12,21 @@ namespace pl {
 // result: the final colour and every fragment that reached the pixel.
 nlohmann::json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int y);
 
-// Two engines' histories side by side: {"model":…, "gl":…, "difference":…}
-// where "difference" has the same shape with gl − model at every number that
-// both have, and "max_abs_difference" the largest of them.
+// Bumped whenever a field of the inspect JSON changes meaning or shape.
+// 2: settings, covered, agree/disagreements, integer differences, fragments paired by triangle.
+constexpr int kInspectFormatVersion = 2;
+
+// The settings a frame was drawn with, so a saved record can be reproduced.
+nlohmann::json settingsJson(const RenderSettings& settings);
+
+// Two engines' histories side by side: {"model":…, "gl":…, "difference":…}.
+// Fragments are paired by source triangle in draw order; "difference" holds,
+// for each pair, every field of both records: gl − model for numbers (integers
+// as integers), {"model":…, "gl":…} for anything else that differs, null where
+// equal. "agree" is false whenever the pixel's coverage, a fragment's depth
+// verdict, depth24 or rgba8, or the framebuffer's colour or depth differ, with
+// each reason in "disagreements"; "max_abs_difference" is over float fields
+// and "max_integer_difference" per integer field.
 nlohmann::json compareJson(const nlohmann::json& model, const nlohmann::json& gl);
 
 }  // namespace pl
