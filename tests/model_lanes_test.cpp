@@ -174,12 +174,12 @@ TEST(Lanes, InterpolationMatchesOneFragmentAtATime) {
             for (int i = 0; i < f.count; ++i) f.x[i] = pixels[first + i].first, f.y[i] = pixels[first + i].second;
             // The frame keeps only what interpolation reads of each vertex.
             const TriangleVertices compact = interpolationVertices(v);
-            interpolateDepthLanes(compact, setup, settings, f);
+            interpolateDepthLanes(setup, f);
             interpolateVaryingsLanes(compact, setup, settings, kAllVaryings, f);
             for (int i = 0; i < f.count; ++i) {
                 InterpolatedFragment one = interpolateFragment(v, setup, f.x[i], f.y[i], settings);
                 ASSERT_EQ(bits(f.zWindow[i]), bits(one.zWindow)) << "triangle " << t;
-                ASSERT_EQ(bits(windowDepthAt(v, setup, f.x[i], f.y[i], settings)), bits(one.zWindow));
+                ASSERT_EQ(bits(windowDepthAt(setup, f.x[i], f.y[i])), bits(one.zWindow));
                 for (int k = 0; k < kVaryingFloats; ++k)
                     ASSERT_EQ(bits(f.varyings[k][i]), bits(one.varyings[k])) << "triangle " << t << " component " << k;
             }

@@ -119,6 +119,18 @@ inline F absOf(F x) {
     return eachLane(x, [](auto e) { return std::abs(e); });
 }
 
+// a·b + c rounded once (a fused multiply-add), lane by lane: one vfmadd
+// instruction on a CPU with FMA (x86-64-v3), a library call per lane otherwise.
+template <class F>
+inline F fmaOf(F a, F b, F c) {
+    if constexpr (isLanes<F>) {
+        for (int i = 0; i < kLanes; ++i) a[i] = std::fma(a[i], b[i], c[i]);
+        return a;
+    } else {
+        return std::fma(a, b, c);
+    }
+}
+
 // Lanes of doubles to lanes of floats (round to nearest, as float(x) does).
 inline float toFloat(double x) { return float(x); }
 inline float toFloat(float x) { return x; }

@@ -149,7 +149,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         // (A vertex at w = 0 inside every plane is (0,0,0,0); the general path below drops it.)
         if (finite) {
             TriangleVertices vertices;
-            for (int i = 0; i < 3; ++i) vertices[i] = {w[i].posWindow.z, w[i].invW, vs[i]->varyings};
+            for (int i = 0; i < 3; ++i) vertices[i] = {w[i].invW, vs[i]->varyings};
             emitTriangle(st, base, 0, 1, {w[0].posWindow, w[1].posWindow, w[2].posWindow}, vertices,
                          [&] {
                              std::array<ClippedVertex, 3> v;
@@ -238,7 +238,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     const bool summarize = st.request.wantsFrame();
     // Early depth test (§14.9 allows it: lit.frag writes no depth and has no side
     // effects): only z is interpolated until a lane has passed.
-    interpolateDepthLanes(rt.v, rt.setup, settings, f);
+    interpolateDepthLanes(rt.setup, f);
     const IntLanes fragmentDepth24 = depth24Lanes(f.zWindow);
     std::array<bool, kLanes> passed{};
     std::array<size_t, kLanes> summary{};

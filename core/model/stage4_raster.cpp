@@ -11,6 +11,29 @@ int64_t snapToSubpixel(float windowCoord, int subpixelBits) {
     return int64_t(std::nearbyint(double(fromCentre) * double(int64_t(1) << subpixelBits)));
 }
 
+DepthPlane llvmpipeDepthPlane(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
+    // Float throughout, no FMA (the file is built with -ffp-contract=off): as
+    // llvmpipe's setup code, whose multiplies and subtractions LLVM keeps apart.
+    const float dx01 = p0.x - p1.x, dy01 = p0.y - p1.y;
+    const float dx20 = p2.x - p0.x, dy20 = p2.y - p0.y;
+    const float oneOverArea = 1.0f / (dx01 * dy20 - dy01 * dx20);
+    const float dx20ooa = dx20 * oneOverArea, dy20ooa = dy20 * oneOverArea;
+    const float dx01ooa = dx01 * oneOverArea, dy01ooa = dy01 * oneOverArea;
+    const float dz01 = p0.z - p1.z, dz20 = p2.z - p0.z;
+    DepthPlane plane;
+    plane.dzdx = dz01 * dy20ooa - dz20 * dy01ooa;
+    plane.dzdy = dz20 * dx01ooa - dz01 * dx20ooa;
+    // From p0 back to the centre of pixel (0, 0), at window (½, ½).
+    const float x0FromCentre = p0.x - 0.5f, y0FromCentre = p0.y - 0.5f;
+    plane.a0 = p0.z - (plane.dzdx * x0FromCentre + plane.dzdy * y0FromCentre);
+    return plane;
+}
+
+std::array<int, 3> llvmpipeSetupOrder(bool counterClockwise, ProvokingVertex provoking) {
+    if (!counterClockwise) return {0, 1, 2};
+    return provoking == ProvokingVertex::First ? std::array<int, 3>{0, 2, 1} : std::array<int, 3>{1, 0, 2};
+}
+
 TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings) {
     TriangleSetup s;
     s.subpixelBits = std::clamp(settings.subpixelBits, kMinSubpixelBits, kMaxSubpixelBits);
@@ -68,6 +91,10 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
         areaWindow = double(s.doubleArea) / double(step * step);
     }
     s.invDoubleAreaWindow = 1.0 / areaWindow;
+
+    // The winding llvmpipe orders by is the snapped area's, as here.
+    const std::array<int, 3> o = llvmpipeSetupOrder(s.frontFacing, settings.provoking);
+    s.depthPlane = llvmpipeDepthPlane(posWindow[o[0]], posWindow[o[1]], posWindow[o[2]]);
     return s;
 }
 

@@ -35,6 +35,32 @@ constexpr int kMaxSubpixelBits = 16;  // 8192 px · 2^16 · 2^17 still fits the 
 // default rounding mode.
 int64_t snapToSubpixel(float windowCoord, int subpixelBits = kSubpixelBits);
 
+// Depth as llvmpipe computes it (Mesa 22.3, measured bit for bit: docs/depth.md).
+// Its setup (lp_state_setup.c) fits a plane to the three window positions, in
+// float, every operation rounded on its own, relative to the first vertex p0 of
+// its own vertex order (see llvmpipeSetupOrder):
+//   dx01 = x0 − x1, dy01 = y0 − y1, dx20 = x2 − x0, dy20 = y2 − y0
+//   ooa  = 1 / (dx01·dy20 − dy01·dx20)                  (one over twice the area)
+//   dzdx = (z0 − z1)·(dy20·ooa) − (z2 − z0)·(dy01·ooa)
+//   dzdy = (z2 − z0)·(dx01·ooa) − (z0 − z1)·(dx20·ooa)
+//   a0   = z0 − (dzdx·(x0 − ½) + dzdy·(y0 − ½))          (z at the centre of pixel (0, 0))
+// and its fragment shader (lp_bld_interp.c) evaluates it from the pixel's
+// integer coordinates with two fused multiply-adds (llvm.fmuladd, fused on a
+// CPU with FMA): z = fma(dzdy, y, fma(dzdx, x, a0)).
+struct DepthPlane {
+    float a0 = 0.0f;    // z at the centre of pixel (0, 0)
+    float dzdx = 0.0f;  // per pixel to the right
+    float dzdy = 0.0f;  // per pixel up
+};
+DepthPlane llvmpipeDepthPlane(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2);
+
+// The order llvmpipe's setup takes a triangle's vertices in (lp_setup_tri.c):
+// as given when it runs clockwise in GL window coordinates (y up: its own
+// "counter-clockwise"), otherwise with two swapped so that it does — v1 and v0
+// with the last-vertex convention, v2 and v1 with the first. The plane's
+// rounding depends on which vertex is p0 and on the order of the other two.
+std::array<int, 3> llvmpipeSetupOrder(bool counterClockwise, ProvokingVertex provoking);
+
 struct TriangleSetup {
     std::array<glm::dvec2, 3> posWindowXY{};           // unsnapped, for barycentrics
     std::array<std::array<int64_t, 2>, 3> snapped{};  // as in PrimitiveRecord
@@ -47,6 +73,7 @@ struct TriangleSetup {
     std::array<int64_t, 3> edgeBias{};  // 1 where a centre on the edge counts (left/bottom)
     int xMin = 0, xMax = -1, yMin = 0, yMax = -1;    // pixel bounds, inclusive
     double invDoubleAreaWindow = 0.0;                 // 1 / (2 · area) from unsnapped positions
+    DepthPlane depthPlane{};                          // z_w over the window, as llvmpipe fits it
 };
 
 // Snap, measure, decide facing and culling; fills the bounds clamped to the frame.

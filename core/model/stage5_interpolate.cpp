@@ -33,14 +33,28 @@ Vec3<T> perspectiveWeights(const TriangleVertices& v, const Vec3<T>& bary, T inv
             bary.z * uniform<T>(v[2].invW) / invW};
 }
 
-// Depth is linear in window space (eq. 14.10), then clamped to the depth range.
+// gl_FragCoord.z at pixels (x, y): llvmpipe's plane equation for z (stage 4's
+// DepthPlane), evaluated from the pixels' integer coordinates as lp_bld_interp
+// does — fma(dzdy, y, fma(dzdx, x, a0)) — and then held to at most 1, as its
+// shader sees it (lp_bld_interp.c clamps only the top: the plane, referred to
+// pixel (0, 0), can overshoot). The depth test then clamps to [0, 1]
+// (depth24FromWindowZ); it does not clamp to glDepthRange's [n, f]: with depth
+// clipping on, the clipper has already kept z_w within it (lp_state_fs.c).
+// One pixel (F = float, I = int) or eight (FloatLanes, IntLanes).
+template <class F, class I>
+F depthAtPixels(const DepthPlane& plane, I x, I y) {
+    F xf, yf;
+    if constexpr (isLanes<F>) xf = __builtin_convertvector(x, F), yf = __builtin_convertvector(y, F);
+    else xf = F(x), yf = F(y);
+    const F z = fmaOf(splat<F>(plane.dzdy), yf, fmaOf(splat<F>(plane.dzdx), xf, splat<F>(plane.a0)));
+    return minOf(z, splat<F>(1.0f));
+}
+
+// Without a pixel (given barycentrics): eq. 14.10, z = a·z_a + b·z_b + c·z_c.
 template <class T>
-FloatOf<T> depthAt(const TriangleVertices& v, const Vec3<T>& bary, const RenderSettings& settings) {
-    T z = bary.x * uniform<T>(v[0].zWindow) + bary.y * uniform<T>(v[1].zWindow) +
-          bary.z * uniform<T>(v[2].zWindow);
-    T zLow = uniform<T>(std::min(settings.depthRangeNear, settings.depthRangeFar));
-    T zHigh = uniform<T>(std::max(settings.depthRangeNear, settings.depthRangeFar));
-    return toFloat(clampOf(z, zLow, zHigh));
+float depthFromBarycentrics(const std::array<ClippedVertex, 3>& v, const Vec3<T>& bary) {
+    T z = bary.x * T(v[0].posWindow.z) + bary.y * T(v[1].posWindow.z) + bary.z * T(v[2].posWindow.z);
+    return std::min(float(z), 1.0f);
 }
 
 // The two anchors of one span, memoised per thread: a row's fragments arrive
@@ -139,6 +153,7 @@ void blendVaryings(const TriangleVertices& v, const Vec3<T>& smooth, const Vec3<
 }
 
 // One fragment at given barycentrics (x, y: the pixel, for a span).
+// The depth is the caller's: it depends on whether there is a pixel.
 template <class T>
 InterpolatedFragment interpolateOne(const TriangleVertices& v, const TriangleSetup* setup, int x, int y,
                                     const Vec3<T>& bary, const RenderSettings& settings, uint32_t varyingMask) {
@@ -148,7 +163,6 @@ InterpolatedFragment interpolateOne(const TriangleVertices& v, const TriangleSet
     out.baryScreen = glm::dvec3(bary.x, bary.y, bary.z);
     out.baryPerspective = glm::vec3(smooth.x, smooth.y, smooth.z);
     out.invW = float(invW);
-    out.zWindow = depthAt(v, bary, settings);
     blendVaryings(v, smooth, bary, settings, varyingMask, out.varyings);
     return out;
 }
@@ -162,18 +176,11 @@ Vec3<FloatLanes> laneBarycentrics(const FragmentLanes& f, FloatLanes) {
 }
 
 template <class T>
-void depthLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
-                FragmentLanes& f) {
-    for (int i = f.count; i < kLanes; ++i) f.x[i] = f.x[f.count - 1], f.y[i] = f.y[f.count - 1];
-    const Vec3<T> bary = screenBarycentricsAtPixel<T>(setup, f.x, f.y);
-    f.zWindow = depthAt(v, bary, settings);
-    f.baryScreen = {__builtin_convertvector(bary.x, DoubleLanes), __builtin_convertvector(bary.y, DoubleLanes),
-                    __builtin_convertvector(bary.z, DoubleLanes)};
-}
-
-template <class T>
 void varyingLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                   uint32_t varyingMask, FragmentLanes& f) {
+    const Vec3<T> b = screenBarycentricsAtPixel<T>(setup, f.x, f.y);
+    f.baryScreen = {__builtin_convertvector(b.x, DoubleLanes), __builtin_convertvector(b.y, DoubleLanes),
+                    __builtin_convertvector(b.z, DoubleLanes)};
     const auto& bary = laneBarycentrics(f, T{});
     const T invW = invWAt(v, bary);
     const Vec3<T> smooth = smoothWeights(v, &setup, f.x, f.y, bary, invW, settings);
@@ -188,25 +195,26 @@ uint32_t varyingsReadByFragmentShader(const RenderSettings& settings) {
 }
 
 TriangleVertices interpolationVertices(const ClippedVertex& a, const ClippedVertex& b, const ClippedVertex& c) {
-    auto one = [](const ClippedVertex& cv) { return InterpolationVertex{cv.posWindow.z, cv.invW, cv.varyings}; };
+    auto one = [](const ClippedVertex& cv) { return InterpolationVertex{cv.invW, cv.varyings}; };
     return {one(a), one(b), one(c)};
 }
 
-float windowDepthAt(const std::array<ClippedVertex, 3>& cv, const TriangleSetup& setup, int x, int y,
-                    const RenderSettings& settings) {
-    const TriangleVertices v = interpolationVertices(cv);
-    if (settings.precision == Precision::Float) return depthAt(v, screenBarycentricsAtPixel<float>(setup, x, y), settings);
-    return depthAt(v, screenBarycentricsAtPixel<double>(setup, x, y), settings);
-}
+float windowDepthAt(const TriangleSetup& setup, int x, int y) { return depthAtPixels<float>(setup.depthPlane, x, y); }
 
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& cv, const glm::dvec3& baryScreen,
                                          const RenderSettings& settings) {
     const TriangleVertices v = interpolationVertices(cv);
-    if (settings.precision == Precision::Float)
-        return interpolateOne(v, nullptr, 0, 0, Vec3<float>{float(baryScreen.x), float(baryScreen.y), float(baryScreen.z)},
-                              settings, kAllVaryings);
-    return interpolateOne(v, nullptr, 0, 0, Vec3<double>{baryScreen.x, baryScreen.y, baryScreen.z}, settings,
-                          kAllVaryings);
+    InterpolatedFragment out;
+    if (settings.precision == Precision::Float) {
+        const Vec3<float> bary{float(baryScreen.x), float(baryScreen.y), float(baryScreen.z)};
+        out = interpolateOne(v, nullptr, 0, 0, bary, settings, kAllVaryings);
+        out.zWindow = depthFromBarycentrics(cv, bary);
+    } else {
+        const Vec3<double> bary{baryScreen.x, baryScreen.y, baryScreen.z};
+        out = interpolateOne(v, nullptr, 0, 0, bary, settings, kAllVaryings);
+        out.zWindow = depthFromBarycentrics(cv, bary);
+    }
+    return out;
 }
 
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x,
@@ -216,15 +224,17 @@ InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, 
 
 InterpolatedFragment interpolateFragment(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
                                          const RenderSettings& settings, uint32_t varyingMask) {
-    if (settings.precision == Precision::Float)
-        return interpolateOne(v, &setup, x, y, screenBarycentricsAtPixel<float>(setup, x, y), settings, varyingMask);
-    return interpolateOne(v, &setup, x, y, screenBarycentricsAtPixel<double>(setup, x, y), settings, varyingMask);
+    InterpolatedFragment out =
+        settings.precision == Precision::Float
+            ? interpolateOne(v, &setup, x, y, screenBarycentricsAtPixel<float>(setup, x, y), settings, varyingMask)
+            : interpolateOne(v, &setup, x, y, screenBarycentricsAtPixel<double>(setup, x, y), settings, varyingMask);
+    out.zWindow = windowDepthAt(setup, x, y);
+    return out;
 }
 
-void interpolateDepthLanes(const TriangleVertices& v, const TriangleSetup& setup,
-                           const RenderSettings& settings, FragmentLanes& f) {
-    if (settings.precision == Precision::Float) depthLanes<FloatLanes>(v, setup, settings, f);
-    else depthLanes<DoubleLanes>(v, setup, settings, f);
+void interpolateDepthLanes(const TriangleSetup& setup, FragmentLanes& f) {
+    for (int i = f.count; i < kLanes; ++i) f.x[i] = f.x[f.count - 1], f.y[i] = f.y[f.count - 1];
+    f.zWindow = depthAtPixels<FloatLanes>(setup.depthPlane, f.x, f.y);
 }
 
 void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup,

@@ -3,8 +3,12 @@
 // clip-space w of each vertex:
 //   smooth (perspective-correct), eq. 14.9:
 //       f = (a·f_a/w_a + b·f_b/w_b + c·f_c/w_c) / (a/w_a + b/w_b + c/w_c)
-//   noperspective, and depth z_w, eq. 14.10:   f = a·f_a + b·f_b + c·f_c
+//   noperspective, eq. 14.10:   f = a·f_a + b·f_b + c·f_c
 //   flat: the provoking vertex's value (§13.6; last vertex by default).
+// Depth z_w is linear in window space too (eq. 14.10), but is taken from the
+// plane equation llvmpipe fits at setup (stage 4's DepthPlane) and evaluated
+// as its fragment shader does, so that every fragment's 24-bit depth, and so
+// every depth-test verdict, is llvmpipe's own (docs/depth.md).
 // gl_FragCoord.w = 1/w_c is itself linear in window space (a/w_a + b/w_b + c/w_c).
 //
 // The model can trade the per-pixel divide of eq. 14.9 for speed
@@ -32,16 +36,17 @@ struct InterpolatedFragment {
     glm::dvec3 baryScreen{0.0};       // a, b, c at the fragment centre (eq. 14.10)
     glm::vec3 baryPerspective{0.0f};  // the weights smooth varyings got: eq. 14.9's a/w_a, b/w_b, c/w_c
                                       // normalised to sum to 1, or the method's stand-in for them
-    float zWindow = 0.0f;             // clamped to the depth range, as llvmpipe does
+    float zWindow = 0.0f;             // gl_FragCoord.z as llvmpipe's shader has it: at most 1 (the depth
+                                      // test clamps it to [0, 1]: depth24FromWindowZ)
     float invW = 0.0f;                // gl_FragCoord.w
 };
 
 // What interpolation needs of one vertex of a rasterized triangle: a
 // ClippedVertex without its clip-space history (posClip, clip weights), which
-// the trace keeps and the fragments never read. 68 bytes instead of 108: the
-// frame holds one triple of these per triangle between setup and raster.
+// the trace keeps and the fragments never read, nor its window position (the
+// setup holds what depth needs of it). 64 bytes instead of 108: the frame holds
+// one triple of these per triangle between setup and raster.
 struct InterpolationVertex {
-    float zWindow = 0.0f;  // z_w, for the depth
     float invW = 0.0f;     // 1/w_c
     VaryingValues varyings{};
 };
@@ -55,7 +60,8 @@ inline TriangleVertices interpolationVertices(const std::array<ClippedVertex, 3>
 int provokingIndex(ProvokingVertex provoking);
 
 // At the given screen barycentrics. Honours Affine and the precision; a span
-// needs to know the pixel, so SpanSubdivided is taken per pixel here.
+// needs to know the pixel, so SpanSubdivided is taken per pixel here. With no
+// pixel there is no llvmpipe plane to evaluate: z_w is eq. 14.10's, held to at most 1.
 InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, const glm::dvec3& baryScreen,
                                          const RenderSettings& settings);
 
@@ -72,10 +78,10 @@ InterpolatedFragment interpolateFragment(const std::array<ClippedVertex, 3>& v, 
 InterpolatedFragment interpolateFragment(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
                                          const RenderSettings& settings, uint32_t varyingMask = kAllVaryings);
 
-// z_w at the centre of pixel (x, y), bit for bit what interpolateFragment gives:
-// an early depth test needs nothing else.
-float windowDepthAt(const std::array<ClippedVertex, 3>& v, const TriangleSetup& setup, int x, int y,
-                    const RenderSettings& settings);
+// z_w at pixel (x, y) (gl_FragCoord.z), bit for bit what interpolateFragment
+// gives: an early depth test needs nothing else. The same whatever the
+// interpolation method and precision: those are the study's, depth is llvmpipe's.
+float windowDepthAt(const TriangleSetup& setup, int x, int y);
 
 // Eight pixels of one triangle at once, one per lane (core/model/lanes.h), by
 // the same code as one: lane i holds bit for bit what interpolateFragment gives
@@ -88,10 +94,9 @@ struct FragmentLanes {
     FloatLanes zWindow{};
     VaryingLanes varyings{};           // varyings[k]: component k in every lane
 };
-// The barycentrics and z_w: all the early depth test needs.
-void interpolateDepthLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
-                           FragmentLanes& f);
-// Then the varyings in `varyingMask`, from f.baryScreen.
+// z_w (windowDepthAt) in every lane: all the early depth test needs.
+void interpolateDepthLanes(const TriangleSetup& setup, FragmentLanes& f);
+// Then the barycentrics (f.baryScreen) and the varyings in `varyingMask`.
 void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                               uint32_t varyingMask, FragmentLanes& f);
 

@@ -1,0 +1,152 @@
+// The model's 24-bit depth against llvmpipe's, fragment by fragment, on random
+// clip-space triangles drawn raw (core/gl/gl_raw_draw.h): stages 2–5 and 7 of
+// the model (clip, divide + viewport, setup with llvmpipe's depth plane, its
+// evaluation at the pixel, the conversion to 24 bits) must give the depth
+// buffer's value bit for bit — GL_LESS then gives the same verdict everywhere.
+// Each draw holds several overlapping triangles; with GL_LESS from a buffer
+// cleared to 1.0 the buffer ends with the least depth of each pixel's
+// fragments whatever their order, which is what the model side computes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "framebuffer_formats.h"
+#include "gl/gl_raw_draw.h"
+#include "model/stage2_clip.h"
+#include "model/stage3_viewport.h"
+#include "model/stage4_raster.h"
+#include "model/stage5_interpolate.h"
+
+using namespace pl;
+
+namespace {
+
+// The least 24-bit depth of the model's fragments at each pixel (kDepth24Max
+// where none), and how many fragments there were.
+struct ModelDepth {
+    std::vector<uint32_t> depth24;
+    std::vector<int> fragments;
+};
+
+void drawModel(const std::array<glm::vec4, 3>& posClip, const RenderSettings& settings, ModelDepth& out) {
+    std::array<ClippedVertex, 3> source;
+    for (int i = 0; i < 3; ++i) source[i] = sourceVertexOf(posClip[i], VaryingValues{}, i);
+    ClippedPolygon polygon;
+    const ClipOutcome outcome = clipTriangle(source, settings, polygon);
+    if (outcome == ClipOutcome::Outside || outcome == ClipOutcome::NonFinite) return;
+    const Viewport viewport = makeViewport(settings);
+    for (int i = 0; i < polygon.count; ++i)
+        if (!placeInWindow(polygon.v[i], viewport)) return;
+    for (int k = 0; k + 2 < polygon.count; ++k) {
+        const std::array<int, 3> c =
+            outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2} : fanTriangle(k, settings.provoking);
+        const TriangleSetup setup =
+            setupTriangle({polygon.v[c[0]].posWindow, polygon.v[c[1]].posWindow, polygon.v[c[2]].posWindow}, settings);
+        rasterizeTriangle(setup, [&](int x, int y) {
+            const size_t p = size_t(y) * settings.width + x;
+            out.depth24[p] = std::min(out.depth24[p], depth24FromWindowZ(windowDepthAt(setup, x, y)));
+            ++out.fragments[p];
+        });
+    }
+}
+
+struct Config {
+    const char* name;
+    int width, height;
+    float extent;  // triangle size, in NDC units (the frame is 2 across)
+    float depthNear, depthFar;
+    ProvokingVertex provoking;
+    bool nearlyCoplanar;  // each draw: layers of one plane 1e-4 apart in clip z
+};
+
+// Fragments compared and mismatched, over every draw of a configuration.
+struct Tally {
+    long long fragments = 0, mismatches = 0, coverageDiffers = 0;
+    int worstSteps = 0;
+};
+
+Tally run(GlRawDrawer& drawer, const Config& cfg, int draws, int trianglesPerDraw, uint32_t seed) {
+    RenderSettings settings;
+    settings.width = cfg.width;
+    settings.height = cfg.height;
+    settings.depthRangeNear = cfg.depthNear;
+    settings.depthRangeFar = cfg.depthFar;
+    settings.provoking = cfg.provoking;
+    RawDrawOptions options;
+    options.width = cfg.width;
+    options.height = cfg.height;
+    options.depthTest = true;
+    options.depthRangeNear = cfg.depthNear;
+    options.depthRangeFar = cfg.depthFar;
+    options.provoking = cfg.provoking;
+    std::mt19937 rng(seed);
+    // Centres beyond the frame and z beyond [−w, w], so triangles are clipped too.
+    std::uniform_real_distribution<float> centre(-1.2f, 1.2f), offset(-1.0f, 1.0f), z(-1.15f, 1.15f), w(0.3f, 2.0f);
+    Tally tally;
+    for (int d = 0; d < draws; ++d) {
+        RawTriangles tris;
+        ModelDepth model{std::vector<uint32_t>(size_t(cfg.width) * cfg.height, kDepth24Max),
+                         std::vector<int>(size_t(cfg.width) * cfg.height, 0)};
+        for (int t = 0; t < trianglesPerDraw; ++t) {
+            std::array<glm::vec4, 3> p;
+            const float cx = centre(rng), cy = centre(rng);
+            if (cfg.nearlyCoplanar) {
+                // The same triangle, shifted 1e-4 in clip z per layer (w = 1): the
+                // layers' depths are a few 24-bit steps apart.
+                static std::array<glm::vec4, 3> base;
+                if (t == 0)
+                    for (glm::vec4& v : base) v = {cx + cfg.extent * offset(rng), cy + cfg.extent * offset(rng), 0.8f * z(rng), 1.0f};
+                for (int i = 0; i < 3; ++i) p[i] = base[i] + glm::vec4(0.0f, 0.0f, 1e-4f * float(t), 0.0f);
+            } else {
+                for (glm::vec4& v : p) {
+                    const float vw = w(rng);
+                    v = {(cx + cfg.extent * offset(rng)) * vw, (cy + cfg.extent * offset(rng)) * vw, z(rng) * vw, vw};
+                }
+            }
+            tris.posClip.insert(tris.posClip.end(), p.begin(), p.end());
+            drawModel(p, settings, model);
+        }
+        auto image = drawer.draw(tris, options);
+        EXPECT_TRUE(image) << image.error().message();
+        if (!image) return tally;
+        for (size_t i = 0; i < model.depth24.size(); ++i) {
+            // The stencil counts only fragments that passed the depth test: not
+            // one at depth 1.0 (2^24 − 1 is not less than the cleared buffer).
+            const bool modelPassed = model.fragments[i] > 0 && model.depth24[i] < kDepth24Max;
+            if ((image->fragments[i] > 0) != modelPassed) ++tally.coverageDiffers;
+            if (image->fragments[i] == 0 || model.fragments[i] == 0) continue;
+            ++tally.fragments;
+            const int steps = std::abs(int(image->depth24[i]) - int(model.depth24[i]));
+            tally.mismatches += steps != 0;
+            tally.worstSteps = std::max(tally.worstSteps, steps);
+        }
+    }
+    return tally;
+}
+
+}  // namespace
+
+TEST(DepthAgainstGl, EveryFragmentOfRandomTrianglesIsBitExact) {
+    auto drawer = GlRawDrawer::createHeadless();
+    if (!drawer) GTEST_SKIP() << drawer.error().message();
+    const Config configs[] = {
+        {"large, last vertex", 320, 240, 1.0f, 0.0f, 1.0f, ProvokingVertex::Last, false},
+        {"large, first vertex", 320, 240, 1.0f, 0.0f, 1.0f, ProvokingVertex::First, false},
+        {"small, far from the origin of a 2048 frame", 2048, 2048, 0.01f, 0.0f, 1.0f, ProvokingVertex::Last, false},
+        {"depth range 0.9..0.1", 320, 240, 0.5f, 0.9f, 0.1f, ProvokingVertex::Last, false},
+        {"depth range 0.2..0.6, first vertex", 320, 240, 0.5f, 0.2f, 0.6f, ProvokingVertex::First, false},
+        {"nearly coplanar layers 1e-4 apart", 320, 240, 0.8f, 0.0f, 1.0f, ProvokingVertex::Last, true},
+    };
+    uint32_t seed = 20261215;
+    for (const Config& cfg : configs) {
+        const bool big = cfg.width > 1000;
+        const Tally t = run(**drawer, cfg, big ? 3 : 25, big ? 1500 : 8, seed++);
+        std::printf("%s: %lld fragments, %lld depth24 mismatches (worst %d steps), %lld pixels of differing coverage\n",
+                    cfg.name, t.fragments, t.mismatches, t.worstSteps, t.coverageDiffers);
+        EXPECT_GT(t.fragments, 10000) << cfg.name;
+        EXPECT_EQ(t.mismatches, 0) << cfg.name << ": worst " << t.worstSteps << " steps";
+        EXPECT_EQ(t.coverageDiffers, 0) << cfg.name;
+    }
+}
