@@ -83,3 +83,14 @@ add_executable(test_stability
 )
 target_link_libraries(test_stability PRIVATE pipelens_study GTest::gtest_main)
 gtest_discover_tests(test_stability PROPERTIES LABELS stability)
+
+# The corpus (issue 10): every real model in ../shared (gltf-real, gltf-samples),
+# every built-in scene, every lesson and the depth-stress scene at far/near
+# 10^2 … 10^7, both engines: same coverage, equal 24-bit depth, colour within 1/255.
+# The models are read in place; without ../shared those cases skip and say why.
+add_executable(test_corpus
+  corpus_test.cpp
+)
+target_link_libraries(test_corpus PRIVATE pipelens_lesson pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
+target_compile_definitions(test_corpus PRIVATE PIPELENS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+gtest_discover_tests(test_corpus PROPERTIES LABELS corpus DISCOVERY_TIMEOUT 60)

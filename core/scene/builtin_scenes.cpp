@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <functional>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -170,6 +171,40 @@ Scene sphere10kScene() {
     return scene;
 }
 
+// The depth test at its limit (issue 10): four nearly coplanar plates, 1e-4
+// apart along their normal and each turned ±1e-4 rad the other way, so they
+// cross one another along lines — z-fighting everywhere, decided by single
+// 24-bit steps. A different colour per plate makes a flipped verdict visible
+// (a full colour step, where the engines disagree). far/near = 10^6, as in a
+// CAD model; tests move the near plane for ratios 10^2 … 10^7 (with n = 10^-5
+// at distance ≈ 3, neighbouring plates are ~10^-3 steps apart: ties).
+Scene depthStressScene() {
+    Scene scene = startScene("depth-stress");
+    const glm::vec3 colours[4] = {{0.9f, 0.2f, 0.2f}, {0.2f, 0.8f, 0.3f}, {0.25f, 0.35f, 0.9f}, {0.9f, 0.8f, 0.2f}};
+    for (int k = 0; k < 4; ++k) {
+        Mesh plate = makePlane(2.0f, 8);  // 128 triangles in the xz-plane, normal +y
+        plate.name = "plate " + std::to_string(k);
+        plate.material.Cd = colours[k];
+        plate.material.Cs = glm::vec3(0.1f);
+        plate.material.alpha = 8.0f;
+        const float turn = (k % 2 ? 1.0f : -1.0f) * 1e-4f * float(k + 1);
+        const glm::vec3 axis = k < 2 ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 0.0f, 1.0f);
+        plate.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1e-4f * float(k), 0.0f)) *
+                                glm::rotate(glm::mat4(1.0f), turn, axis);
+        scene.meshes.push_back(std::move(plate));
+    }
+    // One light 2 above the centre: φ = 150 gives β = 150 / (4π · 4) ≈ 3 there.
+    scene.lights.push_back(light("overhead", {0.3f, 2.0f, 0.5f}, {1.0f, 1.0f, 1.0f}, 150.0f));
+    // Looking down 22° from 3.2 away: the 2 × 2 plates span about half the frame's
+    // height (3.2 · tan 25° = 1.5 half-height) and their depth varies across it.
+    scene.camera.eyeWorld = {0.0f, 1.2f, 3.0f};
+    scene.camera.targetWorld = {0.0f, 0.0f, 0.0f};
+    scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
+    scene.camera.zFar = 10.0f;
+    scene.camera.zNear = 1e-5f;
+    return scene;
+}
+
 struct BuiltinEntry {
     BuiltinSceneInfo info;
     std::function<Scene()> make;
@@ -184,6 +219,8 @@ const std::vector<BuiltinEntry>& registry() {
         {{"sphere-10k", "the sphere scene with 10 200 triangles (the performance yardstick)"}, sphere10kScene},
         {{"cube", "flat-shaded cube showing three faces, two lights"}, cubeScene},
         {{"triangle", "one triangle with red, green and blue vertices"}, triangleScene},
+        {{"depth-stress", "four nearly coplanar plates 1e-4 apart, far/near 10^6: the depth test at its limit"},
+         depthStressScene},
     };
     return entries;
 }

@@ -1,0 +1,182 @@
+// The two engines on real models and on the depth test at its limit (issue 10):
+// every glTF model in ../shared/gltf-real (one folder each) and
+// ../shared/gltf-samples, every built-in scene, every lesson, and the
+// depth-stress scene at far/near ratios 10^2 … 10^7, each rendered by the model
+// and by GL (llvmpipe) and held to:
+//   - the same coverage;
+//   - the same 24-bit depth wherever both cover a pixel (the depth buffers,
+//     compared value for value), hence no depth-test verdict flip;
+//   - colour within 1/255.
+// The models are used where they lie (CI copies shared/ beside a clean clone);
+// without them those cases skip and say so. Features the loader ignores
+// (textures, instancing) do not matter: both engines draw the same Scene.
+// Each case prints one line: pixels and fragments compared, depth24
+// mismatches, verdict flips, max colour difference.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "compare/frame_compare.h"
+#include "data_paths.h"
+#include "lesson/lesson.h"
+#include "model/model_engine.h"
+#include "scene/builtin_scenes.h"
+#include "shared_gl_engine.h"
+
+using namespace pl;
+namespace fs = std::filesystem;
+
+namespace {
+
+using testing_support::sharedGl;
+
+struct Case {
+    std::string name;
+    std::string gltfPath;  // a model file, or
+    std::string builtin;   // a built-in scene id, or
+    std::string lesson;    // a lesson id
+    float farOverNear = 0.0f;  // > 0: the camera's near plane moved to far / this
+    std::string missing;   // why the case cannot run (the shared models are absent)
+};
+
+std::string testName(std::string n) {
+    for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return n;
+}
+
+// The first .gltf or .glb in a folder (sorted, so the choice is stable).
+std::string modelIn(const fs::path& folder) {
+    std::vector<std::string> found;
+    for (const auto& e : fs::directory_iterator(folder)) {
+        const std::string ext = e.path().extension().string();
+        if (e.is_regular_file() && (ext == ".gltf" || ext == ".glb")) found.push_back(e.path().string());
+    }
+    std::sort(found.begin(), found.end());
+    return found.empty() ? "" : found.front();
+}
+
+std::vector<Case> cases() {
+    std::vector<Case> out;
+    const fs::path shared = fs::path(PIPELENS_SHARED_DIR);
+    const fs::path real = shared / "gltf-real", samples = shared / "gltf-samples";
+    if (fs::is_directory(real) && fs::is_directory(samples)) {
+        std::vector<fs::path> folders;
+        for (const auto& e : fs::directory_iterator(real))
+            if (e.is_directory()) folders.push_back(e.path());
+        std::sort(folders.begin(), folders.end());
+        for (const fs::path& f : folders) {
+            Case c;
+            c.name = "real_" + testName(f.filename().string());
+            c.gltfPath = modelIn(f);
+            if (c.gltfPath.empty()) c.missing = f.string() + " holds no .gltf or .glb";
+            out.push_back(c);
+        }
+        std::vector<fs::path> files;
+        for (const auto& e : fs::directory_iterator(samples)) {
+            const std::string ext = e.path().extension().string();
+            if (ext == ".gltf" || ext == ".glb") files.push_back(e.path());
+        }
+        std::sort(files.begin(), files.end());
+        for (const fs::path& f : files) {
+            Case c;
+            c.name = "sample_" + testName(f.stem().string());
+            c.gltfPath = f.string();
+            out.push_back(c);
+        }
+    } else {
+        Case c;
+        c.name = "shared_models";
+        c.missing = "no " + real.string() + " and " + samples.string() +
+                    ": copy shared/ beside the source tree to run the real-model corpus";
+        out.push_back(c);
+    }
+    for (const BuiltinSceneInfo& info : builtinScenes()) {
+        Case c;
+        c.name = "builtin_" + testName(info.id);
+        c.builtin = info.id;
+        out.push_back(c);
+    }
+    for (float ratio : {1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f}) {
+        Case c;
+        c.builtin = "depth-stress";
+        c.farOverNear = ratio;
+        c.name = "depth_stress_far_over_near_1e" + std::to_string(int(std::lround(std::log10(ratio))));
+        out.push_back(c);
+    }
+    for (const std::string& folder : lessonFolders(lessonDir())) {
+        Case c;
+        c.lesson = fs::path(folder).filename().string();
+        c.name = "lesson_" + testName(c.lesson);
+        out.push_back(c);
+    }
+    return out;
+}
+
+class Corpus : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Corpus, EnginesAgreeOnCoverageDepthAndColour) {
+    const Case& c = GetParam();
+    if (!c.missing.empty()) GTEST_SKIP() << c.missing;
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+
+    Scene scene;
+    RenderSettings settings;  // 640×480, depth test on
+    if (!c.lesson.empty()) {
+        auto lesson = loadLesson(c.lesson, lessonDir());
+        ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+        scene = lesson->scene;
+        settings = lesson->settings;
+    } else {
+        auto loaded = loadScene(c.gltfPath.empty() ? c.builtin : c.gltfPath);
+        ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+        scene = *loaded;
+    }
+    if (c.farOverNear > 0.0f) scene.camera.zNear = scene.camera.zFar / c.farOverNear;
+
+    // The model's frame trace counts every fragment that reached the depth test.
+    auto model = renderModel(scene, settings, TraceRequest::frame());
+    ASSERT_TRUE(model.ok()) << model.error().message();
+    auto glr = gl->render(scene, settings, TraceRequest::off());
+    ASSERT_TRUE(glr.ok()) << glr.error().message();
+    const Frame &m = model->frame, &g = glr->frame;
+    const FrameComparison cmp = compareFrames(m, g);
+
+    std::vector<uint32_t> fragmentsAt(m.depth24.size(), 0);
+    for (const FragmentSummary& f : model->trace.frameFragments) ++fragmentsAt[size_t(f.y) * m.width + f.x];
+    uint64_t pixels = 0, fragments = 0, depthMismatches = 0, flips = 0;
+    uint32_t worstSteps = 0;
+    for (size_t p = 0; p < m.depth24.size(); ++p) {
+        if (!m.coverage[p] || !g.coverage[p]) continue;
+        ++pixels;
+        fragments += fragmentsAt[p];
+        if (m.depth24[p] == g.depth24[p]) continue;
+        ++depthMismatches;
+        worstSteps = std::max(worstSteps, uint32_t(std::abs(int64_t(m.depth24[p]) - int64_t(g.depth24[p]))));
+        // A different surface kept: its colour shows it.
+        int delta = 0;
+        for (int k = 0; k < 3; ++k) delta = std::max(delta, std::abs(int(m.rgba8[p * 4 + k]) - int(g.rgba8[p * 4 + k])));
+        flips += delta > 1;
+    }
+    std::printf("%s: %llu pixels (%llu fragments) compared; depth24 mismatches %llu (worst %u steps), verdict flips "
+                "%llu, max colour |delta| %d/255; coverage only model %llu, only gl %llu\n",
+                c.name.c_str(), (unsigned long long)pixels, (unsigned long long)fragments,
+                (unsigned long long)depthMismatches, worstSteps, (unsigned long long)flips, cmp.maxDelta,
+                (unsigned long long)cmp.coveredOnlyA, (unsigned long long)cmp.coveredOnlyB);
+    EXPECT_GT(pixels, 100u) << "the scene should cover part of the frame";
+    EXPECT_EQ(cmp.coveredOnlyA, 0u) << "pixels only the model covered";
+    EXPECT_EQ(cmp.coveredOnlyB, 0u) << "pixels only GL covered";
+    EXPECT_EQ(depthMismatches, 0u) << "pixels whose 24-bit depth differs (worst " << worstSteps << " steps)";
+    EXPECT_EQ(flips, 0u) << "pixels where the depth test kept another surface";
+    EXPECT_LE(cmp.maxDelta, 1) << describeComparison(cmp, "model", "gl");
+}
+
+INSTANTIATE_TEST_SUITE_P(Everything, Corpus, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+}  // namespace
