@@ -33,7 +33,7 @@ add_executable(test_gl
   gl_model_raster_test.cpp
   gl_depth_test.cpp
 )
-target_link_libraries(test_gl PRIVATE pipelens_gl pipelens_model GTest::gtest_main)
+target_link_libraries(test_gl PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_gl PROPERTIES LABELS gl)
 
 # Model against GL on whole scenes.

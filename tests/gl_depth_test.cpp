@@ -18,6 +18,8 @@
 #include "model/stage3_viewport.h"
 #include "model/stage4_raster.h"
 #include "model/stage5_interpolate.h"
+#include "scene/builtin_scenes.h"
+#include "shared_gl_engine.h"
 
 using namespace pl;
 
@@ -149,4 +151,34 @@ TEST(DepthAgainstGl, EveryFragmentOfRandomTrianglesIsBitExact) {
         EXPECT_EQ(t.mismatches, 0) << cfg.name << ": worst " << t.worstSteps << " steps";
         EXPECT_EQ(t.coverageDiffers, 0) << cfg.name;
     }
+}
+
+// gl_FragCoord.z as the fragment shader sees it (the GL probe records it) and
+// the depth each fragment brings to the test, for every fragment at a grid of
+// pixels: the model's trace and GL's, bit for bit. Occluded fragments count too.
+TEST(DepthAgainstGl, FragCoordZOfEveryProbedFragmentIsBitExact) {
+    GlEngine* gl = testing_support::sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+    int fragments = 0;
+    for (const char* id : {"sphere", "cube", "depth-stress"}) {
+        auto scene = loadScene(id);
+        ASSERT_TRUE(scene.ok()) << scene.error().message();
+        RenderSettings settings;
+        for (int gy = 1; gy < 8; ++gy)
+            for (int gx = 1; gx < 8; ++gx) {
+                const int x = settings.width * gx / 8, y = settings.height * gy / 8;
+                auto m = renderModel(*scene, settings, TraceRequest::pixel(x, y));
+                auto g = gl->render(*scene, settings, TraceRequest::pixel(x, y));
+                ASSERT_TRUE(m.ok() && g.ok());
+                const auto fm = m->trace.fragmentsAt(x, y), fg = g->trace.fragmentsAt(x, y);
+                ASSERT_EQ(fm.size(), fg.size()) << id << " at " << x << "," << y;
+                for (size_t i = 0; i < fm.size(); ++i, ++fragments) {
+                    EXPECT_EQ(fm[i]->fragCoord.z, fg[i]->fragCoord.z) << id << " at " << x << "," << y;
+                    EXPECT_EQ(fm[i]->depth24, fg[i]->depth24) << id << " at " << x << "," << y;
+                    EXPECT_EQ(fm[i]->depthTest, fg[i]->depthTest) << id << " at " << x << "," << y;
+                }
+            }
+    }
+    std::printf("%d probed fragments\n", fragments);
+    EXPECT_GT(fragments, 60);  // 82 when written: the scenes cover about a third of the grid
 }
