@@ -14,7 +14,7 @@ namespace {
 template <class T>
 using E = typename ElementOf<T>::type;
 
-// A per-triangle value (a vertex's 1/w, z or varying) in every lane.
+// A per-triangle value (a vertex's 1/w or a varying) in every lane.
 template <class T>
 T uniform(float x) {
     return splat<T>(E<T>(x));

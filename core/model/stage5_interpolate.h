@@ -94,9 +94,11 @@ struct FragmentLanes {
     FloatLanes zWindow{};
     VaryingLanes varyings{};           // varyings[k]: component k in every lane
 };
-// z_w (windowDepthAt) in every lane: all the early depth test needs.
+// z_w (windowDepthAt) in every lane: all the early depth test needs. Fills the
+// lanes past `count` with the last pixel.
 void interpolateDepthLanes(const TriangleSetup& setup, FragmentLanes& f);
-// Then the barycentrics (f.baryScreen) and the varyings in `varyingMask`.
+// Then (after interpolateDepthLanes) the barycentrics (f.baryScreen) and the
+// varyings in `varyingMask`.
 void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                               uint32_t varyingMask, FragmentLanes& f);
 
