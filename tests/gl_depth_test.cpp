@@ -3,7 +3,8 @@
 // the model (clip, divide + viewport, setup with llvmpipe's depth plane, its
 // evaluation at the pixel, the conversion to 24 bits) must give the depth
 // buffer's value bit for bit — GL_LESS then gives the same verdict everywhere.
-// Each draw holds several overlapping triangles; with GL_LESS from a buffer
+// Clipped triangles (beyond the frame, the near and far planes, behind the eye)
+// and culling are included. Each draw holds several overlapping triangles; with GL_LESS from a buffer
 // cleared to 1.0 the buffer ends with the least depth of each pixel's
 // fragments whatever their order, which is what the model side computes.
 #include <gtest/gtest.h>
@@ -61,6 +62,8 @@ struct Config {
     float depthNear, depthFar;
     ProvokingVertex provoking;
     bool nearlyCoplanar;  // each draw: layers of one plane 1e-4 apart in clip z
+    CullMode cull = CullMode::None;
+    bool behindEye = false;  // every fourth triangle has a vertex with w < 0
 };
 
 // Fragments compared and mismatched, over every draw of a configuration.
@@ -76,7 +79,9 @@ Tally run(GlRawDrawer& drawer, const Config& cfg, int draws, int trianglesPerDra
     settings.depthRangeNear = cfg.depthNear;
     settings.depthRangeFar = cfg.depthFar;
     settings.provoking = cfg.provoking;
+    settings.cull = cfg.cull;
     RawDrawOptions options;
+    options.cull = cfg.cull;
     options.width = cfg.width;
     options.height = cfg.height;
     options.depthTest = true;
@@ -106,6 +111,7 @@ Tally run(GlRawDrawer& drawer, const Config& cfg, int draws, int trianglesPerDra
                     const float vw = w(rng);
                     v = {(cx + cfg.extent * offset(rng)) * vw, (cy + cfg.extent * offset(rng)) * vw, z(rng) * vw, vw};
                 }
+                if (cfg.behindEye && t % 4 == 0) p[1].w = -p[1].w;
             }
             tris.posClip.insert(tris.posClip.end(), p.begin(), p.end());
             drawModel(p, settings, model);
@@ -137,9 +143,14 @@ TEST(DepthAgainstGl, EveryFragmentOfRandomTrianglesIsBitExact) {
         {"large, last vertex", 320, 240, 1.0f, 0.0f, 1.0f, ProvokingVertex::Last, false},
         {"large, first vertex", 320, 240, 1.0f, 0.0f, 1.0f, ProvokingVertex::First, false},
         {"small, far from the origin of a 2048 frame", 2048, 2048, 0.01f, 0.0f, 1.0f, ProvokingVertex::Last, false},
+        {"odd frame 641x479", 641, 479, 0.6f, 0.0f, 1.0f, ProvokingVertex::Last, false},
         {"depth range 0.9..0.1", 320, 240, 0.5f, 0.9f, 0.1f, ProvokingVertex::Last, false},
         {"depth range 0.2..0.6, first vertex", 320, 240, 0.5f, 0.2f, 0.6f, ProvokingVertex::First, false},
         {"nearly coplanar layers 1e-4 apart", 320, 240, 0.8f, 0.0f, 1.0f, ProvokingVertex::Last, true},
+        {"back faces culled, vertices behind the eye", 320, 240, 1.0f, 0.0f, 1.0f, ProvokingVertex::Last, false,
+         CullMode::Back, true},
+        {"front faces culled, first vertex, behind the eye", 320, 240, 1.0f, 0.0f, 1.0f, ProvokingVertex::First,
+         false, CullMode::Front, true},
     };
     uint32_t seed = 20261215;
     for (const Config& cfg : configs) {
