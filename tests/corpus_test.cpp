@@ -11,20 +11,25 @@
 // without them those cases skip and say so. Features the loader ignores
 // (textures, instancing) do not matter: both engines draw the same Scene.
 // Each case prints one line: pixels and fragments compared, depth24
-// mismatches, verdict flips, max colour difference.
+// mismatches, verdict flips, max colour difference. Then random scenes, for
+// what no file here has: random meshes and placements, far/near up to 10^7.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "compare/frame_compare.h"
 #include "data_paths.h"
 #include "lesson/lesson.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
+#include "scene/procedural.h"
 #include "shared_gl_engine.h"
 
 using namespace pl;
@@ -178,5 +183,68 @@ TEST_P(Corpus, EnginesAgreeOnCoverageDepthAndColour) {
 
 INSTANTIATE_TEST_SUITE_P(Everything, Corpus, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// Random scenes (fixed seed): one to five meshes — random triangles through a
+// 4-unit cube, or UV spheres — each turned and moved at random, a camera with
+// far/near between 10 and 10^7 (every seventh with a near plane that cuts the
+// meshes), frame sizes that are not powers of two, each cull mode and both
+// provoking conventions. The same three bounds as above.
+TEST(CorpusRandomScenes, EnginesAgreeOnCoverageDepthAndColour) {
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+    std::mt19937 rng(20261215);
+    std::uniform_real_distribution<float> signedUnit(-1.0f, 1.0f), unit(0.0f, 1.0f);
+    uint64_t pixels = 0, depthMismatches = 0, coverageMismatches = 0;
+    int maxDelta = 0;
+    for (int s = 0; s < 40; ++s) {
+        Scene scene = *makeBuiltinScene("sphere");  // its lights and material defaults
+        scene.meshes.clear();
+        for (int m = 0; m < 1 + s % 5; ++m) {
+            std::vector<glm::vec3> pos;
+            std::vector<uint32_t> indices;
+            for (int t = 0; t < 20 + 3 * s; ++t)
+                for (int k = 0; k < 3; ++k) {
+                    pos.push_back(2.0f * glm::vec3(signedUnit(rng), signedUnit(rng), signedUnit(rng)));
+                    indices.push_back(uint32_t(indices.size()));
+                }
+            Mesh mesh = s % 3 == 0 ? makeUvSphere(0.5f + unit(rng), 8 + s % 30) : makeTriangles(pos, indices);
+            mesh.material.Cd = {unit(rng), unit(rng), unit(rng)};
+            const glm::vec3 axis = glm::normalize(glm::vec3(signedUnit(rng), signedUnit(rng), signedUnit(rng)) + 0.01f);
+            mesh.worldFromObject =
+                glm::translate(glm::mat4(1.0f), glm::vec3(signedUnit(rng), signedUnit(rng), 1e-3f * signedUnit(rng))) *
+                glm::rotate(glm::mat4(1.0f), 3.0f * signedUnit(rng), axis);
+            scene.meshes.push_back(std::move(mesh));
+        }
+        scene.camera.eyeWorld = {3.0f * signedUnit(rng), 3.0f * signedUnit(rng), 4.0f + signedUnit(rng)};
+        scene.camera.zFar = 10.0f + 100.0f * unit(rng);
+        scene.camera.zNear = scene.camera.zFar / std::pow(10.0f, 1.0f + 6.0f * unit(rng));
+        if (s % 7 == 0) scene.camera.zNear = 3.0f;
+        RenderSettings settings;
+        settings.width = 320 + 37 * (s % 5);
+        settings.height = 240 + 13 * (s % 4);
+        settings.cull = s % 3 == 0 ? CullMode::None : s % 3 == 1 ? CullMode::Back : CullMode::Front;
+        settings.provoking = s % 2 ? ProvokingVertex::First : ProvokingVertex::Last;
+        auto model = renderModel(scene, settings, TraceRequest::off());
+        auto glr = gl->render(scene, settings, TraceRequest::off());
+        ASSERT_TRUE(model.ok() && glr.ok());
+        const Frame &m = model->frame, &g = glr->frame;
+        const FrameComparison cmp = compareFrames(m, g);
+        coverageMismatches += cmp.coveredOnlyA + cmp.coveredOnlyB;
+        maxDelta = std::max(maxDelta, cmp.maxDelta);
+        for (size_t p = 0; p < m.depth24.size(); ++p) {
+            if (!m.coverage[p] || !g.coverage[p]) continue;
+            ++pixels;
+            depthMismatches += m.depth24[p] != g.depth24[p];
+        }
+    }
+    std::printf("40 random scenes: %llu pixels compared; depth24 mismatches %llu, coverage mismatches %llu, max colour "
+                "|delta| %d/255\n",
+                (unsigned long long)pixels, (unsigned long long)depthMismatches,
+                (unsigned long long)coverageMismatches, maxDelta);
+    EXPECT_GT(pixels, 100000u);
+    EXPECT_EQ(coverageMismatches, 0u);
+    EXPECT_EQ(depthMismatches, 0u);
+    EXPECT_LE(maxDelta, 1);
+}
 
 }  // namespace
