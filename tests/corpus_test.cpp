@@ -48,6 +48,9 @@ struct Case {
     std::string missing;   // why the case cannot run (the shared models are absent)
 };
 
+// What gtest prints for a case (instead of its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 std::string testName(std::string n) {
     for (char& ch : n)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
