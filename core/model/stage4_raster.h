@@ -40,7 +40,7 @@ int64_t snapToSubpixel(float windowCoord, int subpixelBits = kSubpixelBits);
 // float, every operation rounded on its own, relative to the first vertex p0 of
 // its own vertex order (see llvmpipeSetupOrder):
 //   dx01 = x0 − x1, dy01 = y0 − y1, dx20 = x2 − x0, dy20 = y2 − y0
-//   ooa  = 1 / (dx01·dy20 − dy01·dx20)                  (one over twice the area)
+//   ooa  = 1 / (dx01·dy20 − dy01·dx20)                  (one over twice the signed area)
 //   dzdx = (z0 − z1)·(dy20·ooa) − (z2 − z0)·(dy01·ooa)
 //   dzdy = (z2 − z0)·(dx01·ooa) − (z0 − z1)·(dx20·ooa)
 //   a0   = z0 − (dzdx·(x0 − ½) + dzdy·(y0 − ½))          (z at the centre of pixel (0, 0))
