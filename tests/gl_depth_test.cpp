@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -192,4 +193,55 @@ TEST(DepthAgainstGl, FragCoordZOfEveryProbedFragmentIsBitExact) {
     }
     std::printf("%d probed fragments\n", fragments);
     EXPECT_GT(fragments, 60);  // 82 when written: the scenes cover about a third of the grid
+}
+
+// Slivers whose three vertices are collinear in float but not once snapped to
+// the 1/256 grid: (0, 0), (d/512) and (2d/512) from a pixel centre. Their float
+// area is exactly 0, so llvmpipe's plane is NaN; they still cover the pixel
+// centre at their first vertex (measured with the depth test off), and that
+// fragment fails GL_LESS even against the cleared buffer (its min(z, 1) gives
+// 1). The model must cover the same pixels and reject the same fragments.
+TEST(DepthAgainstGl, SliversWithZeroFloatAreaFailTheDepthTestAsOnLlvmpipe) {
+    auto drawer = GlRawDrawer::createHeadless();
+    if (!drawer) GTEST_SKIP() << drawer.error().message();
+    RenderSettings settings;
+    settings.width = settings.height = 64;
+    const Viewport viewport = makeViewport(settings);
+    const int directions[][2] = {{3, 1}, {1, 3}, {-3, 1}, {3, -1}, {-1, -3}, {5, 1}, {1, 5}, {-5, 3}};
+    const int orders[][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    int nanPlanes = 0, modelFragments = 0;
+    for (const auto& d : directions)
+        for (const auto& order : orders)
+            for (float z : {0.3f, 0.7f}) {
+                const glm::vec3 corner[3] = {{20.5f, 30.5f, z},
+                                             {20.5f + d[0] / 512.0f, 30.5f + d[1] / 512.0f, z + 0.1f},
+                                             {20.5f + 2 * d[0] / 512.0f, 30.5f + 2 * d[1] / 512.0f, z + 0.2f}};
+                RawTriangles tris;
+                std::array<glm::vec3, 3> posWindow;
+                for (int i = 0; i < 3; ++i) {
+                    const glm::vec3& c = corner[order[i]];
+                    tris.posClip.push_back(windowToClip(c.x, c.y, 64, 64, 2.0f * c.z - 1.0f));
+                    posWindow[i] = windowFromClip(tris.posClip.back(), viewport).posWindow;
+                }
+                const TriangleSetup setup = setupTriangle(posWindow, settings);
+                nanPlanes += std::isnan(setup.depthPlane.dzdx);
+                std::vector<int> covered(64 * 64, 0), passes(64 * 64, 0);
+                rasterizeTriangle(setup, [&](int x, int y) {
+                    ++covered[size_t(y) * 64 + x];
+                    passes[size_t(y) * 64 + x] += depth24FromWindowZ(windowDepthAt(setup, x, y)) < kDepth24Max;
+                    ++modelFragments;
+                });
+                RawDrawOptions options;
+                options.width = options.height = 64;
+                for (bool depthTest : {false, true}) {
+                    options.depthTest = depthTest;
+                    auto image = (*drawer)->draw(tris, options);
+                    ASSERT_TRUE(image) << image.error().message();
+                    for (size_t p = 0; p < covered.size(); ++p)
+                        ASSERT_EQ(int(image->fragments[p]), depthTest ? passes[p] : covered[p])
+                            << "direction " << d[0] << "," << d[1] << ", depth test " << depthTest;
+                }
+            }
+    EXPECT_EQ(nanPlanes, 96);  // every one is such a sliver
+    EXPECT_GT(modelFragments, 0);
 }

@@ -37,17 +37,21 @@ Vec3<T> perspectiveWeights(const TriangleVertices& v, const Vec3<T>& bary, T inv
 // DepthPlane), evaluated from the pixels' integer coordinates as lp_bld_interp
 // does — fma(dzdy, y, fma(dzdx, x, a0)) — and then held to at most 1, as its
 // shader sees it (lp_bld_interp.c clamps only the top: the plane, referred to
-// pixel (0, 0), can overshoot). The depth test then clamps to [0, 1]
-// (depth24FromWindowZ); it does not clamp to glDepthRange's [n, f]: with depth
-// clipping on, the clipper has already kept z_w within it (lp_state_fs.c).
-// One pixel (F = float, I = int) or eight (FloatLanes, IntLanes).
+// pixel (0, 0), can overshoot). That min is x86's minps(z, 1), which gives its
+// second operand when z is NaN — a plane fitted to a sliver whose float area is
+// 0 though its snapped area is not — so such a fragment gets z = 1 and fails
+// GL_LESS, as on llvmpipe (tests/gl_depth_test.cpp). The depth test then
+// clamps to [0, 1] (depth24FromWindowZ); it does not clamp to glDepthRange's
+// [n, f]: with depth clipping on, the clipper has already kept z_w within it
+// (lp_state_fs.c). One pixel (F = float, I = int) or eight (FloatLanes, IntLanes).
 template <class F, class I>
 F depthAtPixels(const DepthPlane& plane, I x, I y) {
     F xf, yf;
     if constexpr (isLanes<F>) xf = __builtin_convertvector(x, F), yf = __builtin_convertvector(y, F);
     else xf = F(x), yf = F(y);
     const F z = fmaOf(splat<F>(plane.dzdy), yf, fmaOf(splat<F>(plane.dzdx), xf, splat<F>(plane.a0)));
-    return minOf(z, splat<F>(1.0f));
+    const F one = splat<F>(1.0f);
+    return select(z < one, z, one);  // minps(z, 1): NaN gives 1
 }
 
 // Without a pixel (given barycentrics): eq. 14.10, z = a·z_a + b·z_b + c·z_c.
