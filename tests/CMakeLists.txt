@@ -31,8 +31,9 @@ add_executable(test_gl
   gl_engine_test.cpp
   gl_fill_rule_test.cpp
   gl_model_raster_test.cpp
+  gl_depth_test.cpp
 )
-target_link_libraries(test_gl PRIVATE pipelens_gl pipelens_model GTest::gtest_main)
+target_link_libraries(test_gl PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_gl PROPERTIES LABELS gl)
 
 # Model against GL on whole scenes.
@@ -89,3 +90,14 @@ add_executable(test_compare
 )
 target_link_libraries(test_compare PRIVATE pipelens_base GTest::gtest_main)
 gtest_discover_tests(test_compare PROPERTIES LABELS compare)
+
+# The corpus (issue 10): every real model in ../shared (gltf-real, gltf-samples),
+# every built-in scene, every lesson and the depth-stress scene at far/near
+# 10^2 … 10^7, both engines: same coverage, equal 24-bit depth, colour within 1/255.
+# The models are read in place; without ../shared those cases skip and say why.
+add_executable(test_corpus
+  corpus_test.cpp
+)
+target_link_libraries(test_corpus PRIVATE pipelens_lesson pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
+target_compile_definitions(test_corpus PRIVATE PIPELENS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+gtest_discover_tests(test_corpus PROPERTIES LABELS corpus DISCOVERY_TIMEOUT 60)
