@@ -153,34 +153,26 @@ TEST_P(Corpus, EnginesAgreeOnCoverageDepthAndColour) {
     auto glr = gl->render(scene, settings, TraceRequest::off());
     ASSERT_TRUE(glr.ok()) << glr.error().message();
     const Frame &m = model->frame, &g = glr->frame;
-    const FrameComparison cmp = compareFrames(m, g);
+    // With the frame trace, a pixel whose depths differ is also checked for a flip:
+    // GL's stored depth matched to the model's fragments there (frame_compare.h).
+    const FrameComparison cmp = compareFrames(m, g, &model->trace);
 
     std::vector<uint32_t> fragmentsAt(m.depth24.size(), 0);
     for (const FragmentSummary& f : model->trace.frameFragments) ++fragmentsAt[size_t(f.y) * m.width + f.x];
-    uint64_t pixels = 0, fragments = 0, depthMismatches = 0, flips = 0;
-    uint32_t worstSteps = 0;
-    for (size_t p = 0; p < m.depth24.size(); ++p) {
-        if (!m.coverage[p] || !g.coverage[p]) continue;
-        ++pixels;
-        fragments += fragmentsAt[p];
-        if (m.depth24[p] == g.depth24[p]) continue;
-        ++depthMismatches;
-        worstSteps = std::max(worstSteps, uint32_t(std::abs(int64_t(m.depth24[p]) - int64_t(g.depth24[p]))));
-        // A different surface kept: its colour shows it.
-        int delta = 0;
-        for (int k = 0; k < 3; ++k) delta = std::max(delta, std::abs(int(m.rgba8[p * 4 + k]) - int(g.rgba8[p * 4 + k])));
-        flips += delta > 1;
-    }
+    uint64_t fragments = 0;
+    for (size_t p = 0; p < m.depth24.size(); ++p)
+        if (m.coverage[p] && g.coverage[p]) fragments += fragmentsAt[p];
     std::printf("%s: %llu pixels (%llu fragments) compared; depth24 mismatches %llu (worst %u steps), verdict flips "
                 "%llu, max colour |delta| %d/255; coverage only model %llu, only gl %llu\n",
-                c.name.c_str(), (unsigned long long)pixels, (unsigned long long)fragments,
-                (unsigned long long)depthMismatches, worstSteps, (unsigned long long)flips, cmp.maxDelta,
-                (unsigned long long)cmp.coveredOnlyA, (unsigned long long)cmp.coveredOnlyB);
-    EXPECT_GT(pixels, 100u) << "the scene should cover part of the frame";
+                c.name.c_str(), (unsigned long long)cmp.coveredBoth, (unsigned long long)fragments,
+                (unsigned long long)cmp.depthMismatches, cmp.maxDepthSteps, (unsigned long long)cmp.depthFlips,
+                cmp.maxDelta, (unsigned long long)cmp.coveredOnlyA, (unsigned long long)cmp.coveredOnlyB);
+    EXPECT_GT(cmp.coveredBoth, 100u) << "the scene should cover part of the frame";
     EXPECT_EQ(cmp.coveredOnlyA, 0u) << "pixels only the model covered";
     EXPECT_EQ(cmp.coveredOnlyB, 0u) << "pixels only GL covered";
-    EXPECT_EQ(depthMismatches, 0u) << "pixels whose 24-bit depth differs (worst " << worstSteps << " steps)";
-    EXPECT_EQ(flips, 0u) << "pixels where the depth test kept another surface";
+    EXPECT_EQ(cmp.depthMismatches, 0u) << "pixels whose 24-bit depth differs (worst " << cmp.maxDepthSteps << " steps)";
+    EXPECT_TRUE(cmp.flipsKnown);
+    EXPECT_EQ(cmp.depthFlips, 0u) << "pixels where the depth test kept another surface";
     EXPECT_LE(cmp.maxDelta, 1) << describeComparison(cmp, "model", "gl");
 }
 
@@ -234,11 +226,8 @@ TEST(CorpusRandomScenes, EnginesAgreeOnCoverageDepthAndColour) {
         const FrameComparison cmp = compareFrames(m, g);
         coverageMismatches += cmp.coveredOnlyA + cmp.coveredOnlyB;
         maxDelta = std::max(maxDelta, cmp.maxDelta);
-        for (size_t p = 0; p < m.depth24.size(); ++p) {
-            if (!m.coverage[p] || !g.coverage[p]) continue;
-            ++pixels;
-            depthMismatches += m.depth24[p] != g.depth24[p];
-        }
+        pixels += cmp.coveredBoth;
+        depthMismatches += cmp.depthMismatches;
     }
     std::printf("40 random scenes: %llu pixels compared; depth24 mismatches %llu, coverage mismatches %llu, max colour "
                 "|delta| %d/255\n",
