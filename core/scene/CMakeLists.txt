@@ -5,6 +5,12 @@ add_library(pipelens_scene STATIC
   procedural.cpp
   builtin_scenes.cpp
   gltf_loader.cpp
+  gltf_file.cpp
+  gltf_json_shape.cpp
+  gltf_accessors.cpp
+  gltf_nodes.cpp
+  gltf_materials.cpp
+  gltf_lights_cameras.cpp
 )
 target_link_libraries(pipelens_scene
   PUBLIC pipelens_base glm::glm

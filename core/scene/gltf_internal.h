@@ -1,0 +1,157 @@
+// The glTF loader's parts, shared between its files (private to core/scene; only
+// gltf_loader.h is public). In the order a file goes through them:
+//   gltf_file.cpp          pass 1 and 2: the file, the .glb container, URIs and the
+//                          folder fence tinygltf reads through
+//   gltf_json_shape.cpp    pass 1: the JSON's shape, which tinygltf does not check
+//   gltf_accessors.cpp     pass 3: accessors read with every byte range checked
+//   gltf_nodes.cpp         pass 3: the node hierarchy and each primitive it draws
+//   gltf_materials.cpp     pass 3: materials (and images, which are skipped)
+//   gltf_lights_cameras.cpp pass 3: KHR_lights_punctual lights and the camera
+//   gltf_loader.cpp        the passes in order, and the scene's finishing touches
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
+
+#include "scene/scene.h"
+#include "util/error.h"
+
+namespace pl::gltf {
+
+using json = nlohmann::json;
+
+// Limits that keep a hostile or absurd file from exhausting memory. A stepped CPU
+// pipeline has no use for more; a file beyond them is refused with a hint.
+constexpr size_t kMaxFileBytes = size_t(512) << 20;      // 512 MiB
+constexpr size_t kMaxAccessorElements = size_t(1) << 22;  // 4 M vertices or indices
+constexpr size_t kMaxTotalVertices = size_t(1) << 23;     // over all mesh instances
+constexpr size_t kMaxLights = 8;  // MAX_LIGHTS in shaders/shading.glsl
+constexpr float kPi = 3.14159265358979f;
+
+inline std::string indexed(const std::string& name, size_t index) {
+    return name + "[" + std::to_string(index) + "]";
+}
+
+// A number for a message: 0.01, 100, 1.33 — not std::to_string's 0.010000.
+inline std::string number(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", x);
+    return text;
+}
+
+// ---- gltf_file.cpp ----------------------------------------------------------
+
+Expected<std::vector<unsigned char>> readWholeFile(const std::string& path);
+// The JSON chunk of a .glb (glTF 2.0 §4.4).
+Expected<std::string> glbJsonChunk(const std::string& path, const std::vector<unsigned char>& bytes);
+// 1-based line of a byte offset, for "file.gltf:12".
+size_t lineOfOffset(const std::string& text, size_t offset);
+// Why a buffer or image URI may not be read, or "" if it may.
+std::string uriRefusal(const std::string& uri);
+// tinygltf's messages end in newlines and may hold several lines; make one line.
+std::string oneLine(std::string text);
+
+// The folder tinygltf may read from, and the paths it was refused.
+struct FolderFence {
+    std::string folder;  // canonical
+    std::vector<std::string> refused;
+    bool contains(const std::string& candidate) const;
+};
+// tinygltf's file-system callbacks, each given the FolderFence as user data.
+tinygltf::FsCallbacks fenceCallbacks(FolderFence& fence);
+
+// ---- gltf_json_shape.cpp ----------------------------------------------------
+
+// The checks tinygltf does not make on the JSON's shape.
+Status precheckJson(const std::string& path, const json& root);
+
+// ---- gltf_accessors.cpp -----------------------------------------------------
+
+const char* componentTypeName(int componentType);
+
+// What a use of an accessor accepts.
+struct AccessorRule {
+    std::vector<int> types;           // TINYGLTF_TYPE_*
+    std::vector<int> componentTypes;  // TINYGLTF_COMPONENT_TYPE_*
+};
+extern const AccessorRule kFloatVec3;
+extern const AccessorRule kColor;
+extern const AccessorRule kTexcoord;
+extern const AccessorRule kIndices;
+
+// An accessor's data after checks: count elements of `components` values each,
+// unconverted (integers as integers), sparse substitution applied.
+struct AccessorData {
+    size_t count = 0;
+    int components = 0;
+    int componentType = 0;
+    bool normalized = false;
+    std::vector<double> raw;  // count · components
+
+    // Element i, component c, as a float: normalised integers mapped to [0,1].
+    float value(size_t i, int c) const;
+};
+
+// ---- gltf_materials.cpp -----------------------------------------------------
+
+// tinygltf's image callback: images are not decoded (no lesson uses textures).
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+               void*);
+
+// ---- the builder: pass 3, one method group per file -------------------------
+
+class SceneBuilder {
+public:
+    SceneBuilder(const std::string& path, const tinygltf::Model& model, Scene& scene)
+        : path_(path), model_(model), scene_(scene) {}
+
+    Status build();  // gltf_loader.cpp
+
+private:
+    Error errorAt(const std::string& field, std::string what, std::string hint = "") const {
+        return Error{path_ + ": " + field, std::move(what), std::move(hint)};
+    }
+    void noteOnce(const std::string& note);
+
+    // gltf_accessors.cpp. The bytes [offset, offset + length) of a bufferView,
+    // checked against its buffer.
+    Expected<const unsigned char*> bufferViewBytes(int viewIndex, const std::string& referrer,
+                                                   size_t* viewLength) const;
+    Expected<AccessorData> readAccessor(int index, const std::string& usedAs, const AccessorRule& rule) const;
+    Status applySparse(size_t index, const tinygltf::Accessor& accessor, AccessorData& data) const;
+
+    // gltf_nodes.cpp
+    Status visitNodes(const std::vector<int>& roots, const std::string& rootsField);
+    Status addPrimitive(size_t meshIndex, size_t primitiveIndex, size_t nodeIndex, const glm::mat4& worldFromObject);
+    Status readAttributes(const tinygltf::Primitive& primitive, const std::string& field, Mesh& mesh,
+                          bool& hasNormals);
+    Status applyMorphTargets(const tinygltf::Primitive& primitive, const std::vector<double>& weights,
+                             const std::string& field, bool hasNormals, Mesh& mesh);
+    Expected<std::vector<uint32_t>> vertexOrder(const tinygltf::Primitive& primitive, const std::string& field,
+                                                size_t vertexCount) const;
+    Status toTriangleList(int mode, std::vector<uint32_t> order, const tinygltf::Primitive& primitive,
+                          const std::string& field, Mesh& mesh);
+
+    // gltf_materials.cpp
+    Expected<Material> mapMaterial(int materialIndex, const std::string& referrer);
+
+    // gltf_lights_cameras.cpp
+    void addLight(size_t nodeIndex, const glm::mat4& worldFromNode);
+    Status takeCamera(size_t nodeIndex, const glm::mat4& worldFromNode);
+    void finishCamera();
+
+    const std::string& path_;
+    const tinygltf::Model& model_;
+    Scene& scene_;
+    size_t totalVertices_ = 0;
+    bool haveCamera_ = false;
+    double cameraZFar_ = 0.0;  // 0: infinite in the file
+};
+
+}  // namespace pl::gltf

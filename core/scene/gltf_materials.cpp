@@ -1,0 +1,62 @@
+// Pass 3 of the glTF loader: materials (pbrMetallicRoughness factors onto the
+// notes' Blinn-Phong material), and images, which are not decoded.
+#include <algorithm>
+
+#include <glm/glm.hpp>
+
+#include "scene/gltf_internal.h"
+
+namespace pl::gltf {
+
+// Images are not drawn (no lesson uses textures yet); skipping their decoding
+// keeps a missing or odd image from failing a load that does not need it.
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+               void*) {
+    return true;
+}
+
+// pbrMetallicRoughness onto the notes' material (DESIGN.md):
+//   C_d = baseColorFactor.rgb — the diffuse colour. A metal's diffuse is really
+//         ~0, but with point lights only and no environment, a black metal reads
+//         as a bug to a learner, so metallic does not darken C_d.
+//   C_s = F0 · (1 − roughness), F0 = mix(0.04, base, metallic) — the reflectance
+//         at normal incidence (0.04 for dielectrics); a fully rough surface gets
+//         no highlight, since the notes' unnormalised lobe that wide would only
+//         brighten the whole surface.
+//   α   = (2/r⁴ − 2)/4, r = roughness clamped to ≥ 0.05 — the usual match of a
+//         Blinn-Phong exponent n = 2/r⁴ − 2 to a GGX roughness r, divided by 4
+//         because our Blinn-Phong raises to 4α; clamped to 1..128.
+//   ρ   = 1.
+Expected<Material> SceneBuilder::mapMaterial(int materialIndex, const std::string& referrer) {
+    // No material: the spec's default, base colour 1, metallic 1, roughness 1.
+    tinygltf::Material fallback;
+    const tinygltf::Material* source = &fallback;
+    if (materialIndex >= 0) {
+        if (size_t(materialIndex) >= model_.materials.size())
+            return errorAt(referrer, "material " + std::to_string(materialIndex) + " does not exist (the file has " +
+                                         std::to_string(model_.materials.size()) + " materials)");
+        source = &model_.materials[size_t(materialIndex)];
+    }
+    const tinygltf::PbrMetallicRoughness& pbr = source->pbrMetallicRoughness;
+    glm::vec3 base(1.0f);
+    if (pbr.baseColorFactor.size() >= 3)
+        base = glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
+    float metallic = std::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
+    float roughness = std::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
+
+    Material material;
+    material.Cd = base;
+    glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base, metallic);
+    material.Cs = f0 * (1.0f - roughness);
+    float r = std::max(roughness, 0.05f);
+    material.alpha = std::clamp((2.0f / (r * r * r * r) - 2.0f) / 4.0f, 1.0f, 128.0f);
+    material.rho = 1.0f;
+
+    noteOnce("materials: C_d = baseColorFactor, C_s = mix(0.04, base, metallic)·(1 − roughness), "
+             "α from roughness (n = 2/r⁴ − 2 = 4α)");
+    if (pbr.baseColorTexture.index >= 0 || source->normalTexture.index >= 0)
+        noteOnce("materials: textures ignored (factors only)");
+    return material;
+}
+
+}  // namespace pl::gltf

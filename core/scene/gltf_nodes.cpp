@@ -1,0 +1,314 @@
+// Pass 3 of the glTF loader: the node hierarchy (glTF 2.0 §3.5), each node's
+// transform, and each triangle primitive it draws (§3.7.2) turned into one Mesh
+// with its world transform baked in.
+#include <algorithm>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "scene/gltf_internal.h"
+
+namespace pl::gltf {
+
+namespace {
+
+// A node's local transform (§3.5.3): its matrix, or T · R · S.
+Expected<glm::mat4> localTransform(const tinygltf::Node& node, const std::string& path, const std::string& field) {
+    if (!node.matrix.empty()) {
+        if (node.matrix.size() != 16)
+            return Error{path + ": " + field + ".matrix", "has " + std::to_string(node.matrix.size()) +
+                                                              " numbers; it must have 16", ""};
+        // glTF stores matrices column-major, as GLM does.
+        glm::dmat4 m = glm::make_mat4(node.matrix.data());
+        return glm::mat4(m);
+    }
+    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    if (!node.translation.empty()) {
+        if (node.translation.size() != 3)
+            return Error{path + ": " + field + ".translation", "must have 3 numbers", ""};
+        t = glm::translate(glm::mat4(1.0f), glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
+    }
+    if (!node.rotation.empty()) {
+        if (node.rotation.size() != 4)
+            return Error{path + ": " + field + ".rotation", "must have 4 numbers (x, y, z, w)", ""};
+        // glTF writes (x, y, z, w); glm::quat's constructor takes (w, x, y, z).
+        glm::quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2]));
+        // Normalise: exporters round (0.707 for √½), and a non-unit quaternion scales.
+        float length = glm::length(q);
+        if (!(length > 0.0f) || !std::isfinite(length))
+            return Error{path + ": " + field + ".rotation", "is not a rotation (zero or non-finite)", ""};
+        r = glm::mat4_cast(q / length);
+    }
+    if (!node.scale.empty()) {
+        if (node.scale.size() != 3) return Error{path + ": " + field + ".scale", "must have 3 numbers", ""};
+        s = glm::scale(glm::mat4(1.0f), glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
+    }
+    return t * r * s;
+}
+
+}  // namespace
+
+
+// The scene's node trees, depth first from each root, parent before children, so
+// that "the first camera" means the first one met in that order. A glTF hierarchy
+// must be a set of disjoint trees (§3.5.2); a node met twice would mean a cycle or
+// two parents, and is refused rather than followed forever.
+Status SceneBuilder::visitNodes(const std::vector<int>& roots, const std::string& rootsField) {
+    struct Pending {
+        int node;
+        glm::mat4 worldFromParent;
+        std::string referrer;  // the field that named this node, for messages
+    };
+    std::vector<bool> visited(model_.nodes.size(), false);
+    std::vector<Pending> stack;
+    for (size_t i = roots.size(); i-- > 0;)
+        stack.push_back({roots[i], glm::mat4(1.0f), indexed(rootsField, i)});
+
+    while (!stack.empty()) {
+        Pending item = std::move(stack.back());
+        stack.pop_back();
+        if (item.node < 0 || size_t(item.node) >= model_.nodes.size())
+            return errorAt(item.referrer, "node " + std::to_string(item.node) + " does not exist (the file has " +
+                                              std::to_string(model_.nodes.size()) + " nodes)");
+        const size_t nodeIndex = size_t(item.node);
+        const std::string field = indexed("nodes", nodeIndex);
+        if (visited[nodeIndex])
+            return errorAt(item.referrer, "node " + std::to_string(nodeIndex) +
+                                              " is reached a second time; glTF node hierarchies must be trees",
+                           "a node may have one parent and may not be its own ancestor");
+        visited[nodeIndex] = true;
+        const tinygltf::Node& node = model_.nodes[nodeIndex];
+
+        Expected<glm::mat4> local = localTransform(node, path_, field);
+        if (!local) return local.error();
+        // world = parent's world · local: the child's coordinates are in its parent's frame.
+        const glm::mat4 worldFromNode = item.worldFromParent * *local;
+
+        if (node.mesh >= 0) {
+            if (size_t(node.mesh) >= model_.meshes.size())
+                return errorAt(field + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist (the file has " +
+                                                    std::to_string(model_.meshes.size()) + " meshes)");
+            if (node.skin >= 0) noteOnce("skins: ignored; skinned meshes are drawn in their bind pose");
+            for (size_t p = 0; p < model_.meshes[size_t(node.mesh)].primitives.size(); ++p) {
+                Status added = addPrimitive(size_t(node.mesh), p, nodeIndex, worldFromNode);
+                if (!added) return added;
+            }
+        } else if (node.mesh < -1) {
+            return errorAt(field + ".mesh", "is negative");
+        }
+        if (node.camera >= 0) {
+            Status camera = takeCamera(nodeIndex, worldFromNode);
+            if (!camera) return camera;
+        }
+        addLight(nodeIndex, worldFromNode);
+
+        for (size_t c = node.children.size(); c-- > 0;)
+            stack.push_back({node.children[c], worldFromNode, field + "." + indexed("children", c)});
+    }
+    return Status::success();
+}
+
+
+// One primitive of one node: a Mesh of its own (the world transform is per mesh).
+Status SceneBuilder::addPrimitive(size_t meshIndex, size_t primitiveIndex, size_t nodeIndex,
+                                  const glm::mat4& worldFromObject) {
+    const tinygltf::Mesh& gltfMesh = model_.meshes[meshIndex];
+    const tinygltf::Primitive& primitive = gltfMesh.primitives[primitiveIndex];
+    const std::string field = indexed("meshes", meshIndex) + "." + indexed("primitives", primitiveIndex);
+
+    // Points and lines draw nothing in a triangle pipeline.
+    int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        scene_.notes.push_back(field + ": mode " + std::to_string(mode) +
+                               " (points or lines) skipped; only triangles are drawn");
+        return Status::success();
+    }
+
+    Mesh mesh;
+    mesh.name = (gltfMesh.name.empty() ? indexed("meshes", meshIndex) : gltfMesh.name) + " #" +
+                std::to_string(primitiveIndex) + " @ " +
+                (model_.nodes[nodeIndex].name.empty() ? indexed("nodes", nodeIndex) : model_.nodes[nodeIndex].name);
+    mesh.worldFromObject = worldFromObject;
+
+    bool hasNormals = false;
+    if (Status read = readAttributes(primitive, field, mesh, hasNormals); !read) return read;
+    if (!primitive.targets.empty()) {
+        // The node's weights, or the mesh's default weights.
+        const std::vector<double>& weights =
+            !model_.nodes[nodeIndex].weights.empty() ? model_.nodes[nodeIndex].weights : gltfMesh.weights;
+        if (Status morphed = applyMorphTargets(primitive, weights, field, hasNormals, mesh); !morphed) return morphed;
+    }
+
+    Expected<std::vector<uint32_t>> order = vertexOrder(primitive, field, mesh.vertexCount());
+    if (!order) return order.error();
+    if (Status listed = toTriangleList(mode, std::move(*order), primitive, field, mesh); !listed) return listed;
+
+    // Missing normals: area-weighted smooth normals. The face normal
+    // (b − a) × (c − a) has length 2·area, so summing it unnormalised weights each
+    // face by its area; a vertex on no face of positive area faces +z.
+    if (!hasNormals) {
+        mesh.normalObject.assign(mesh.vertexCount(), glm::vec3(0.0f));
+        for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+            uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+            glm::vec3 faceNormal = glm::cross(mesh.posObject[b] - mesh.posObject[a], mesh.posObject[c] - mesh.posObject[a]);
+            mesh.normalObject[a] += faceNormal;
+            mesh.normalObject[b] += faceNormal;
+            mesh.normalObject[c] += faceNormal;
+        }
+        scene_.notes.push_back(field + ": no NORMAL; area-weighted smooth normals computed");
+    }
+    if (!hasNormals || !primitive.targets.empty()) {
+        for (glm::vec3& n : mesh.normalObject) {
+            float length = glm::length(n);
+            n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+        }
+    }
+
+    Expected<Material> material = mapMaterial(primitive.material, field + ".material");
+    if (!material) return material.error();
+    mesh.material = *material;
+    scene_.meshes.push_back(std::move(mesh));
+    return Status::success();
+}
+
+// POSITION (required, §3.7.2.1: it sets the vertex count), NORMAL, COLOR_0 and
+// TEXCOORD_0, each with one value per vertex; absent colours are white, absent
+// texture coordinates 0.
+Status SceneBuilder::readAttributes(const tinygltf::Primitive& primitive, const std::string& field, Mesh& mesh,
+                                    bool& hasNormals) {
+    auto attribute = [&](const char* name) {
+        auto it = primitive.attributes.find(name);
+        return it == primitive.attributes.end() ? -2 : it->second;  // −2: absent
+    };
+    const std::string attributes = field + ".attributes.";
+
+    int positionIndex = attribute("POSITION");
+    if (positionIndex == -2) return errorAt(attributes + "POSITION", "is missing; a primitive needs positions");
+    Expected<AccessorData> positions = readAccessor(positionIndex, attributes + "POSITION", kFloatVec3);
+    if (!positions) return positions.error();
+    const size_t vertexCount = positions->count;
+    if (totalVertices_ + vertexCount > kMaxTotalVertices)
+        return errorAt(field, "the scene has more than " + std::to_string(kMaxTotalVertices) +
+                                  " vertices over all mesh instances", "use a smaller model");
+    totalVertices_ += vertexCount;
+
+    // Every other attribute must have one value per vertex.
+    auto readPerVertex = [&](const char* name, const AccessorRule& rule) -> Expected<AccessorData> {
+        Expected<AccessorData> data = readAccessor(attribute(name), attributes + name, rule);
+        if (data && data->count != vertexCount)
+            return errorAt(indexed("accessors", size_t(attribute(name))) + ".count",
+                           "is " + std::to_string(data->count) + ", but " + attributes + name +
+                               " must match POSITION's count " + std::to_string(vertexCount));
+        return data;
+    };
+
+    mesh.posObject.resize(vertexCount);
+    for (size_t i = 0; i < vertexCount; ++i)
+        mesh.posObject[i] = {positions->value(i, 0), positions->value(i, 1), positions->value(i, 2)};
+
+    hasNormals = attribute("NORMAL") != -2;
+    if (hasNormals) {
+        Expected<AccessorData> normals = readPerVertex("NORMAL", kFloatVec3);
+        if (!normals) return normals.error();
+        mesh.normalObject.resize(vertexCount);
+        for (size_t i = 0; i < vertexCount; ++i)
+            mesh.normalObject[i] = {normals->value(i, 0), normals->value(i, 1), normals->value(i, 2)};
+    }
+
+    mesh.color.assign(vertexCount, glm::vec4(1.0f));
+    if (attribute("COLOR_0") != -2) {
+        Expected<AccessorData> colors = readPerVertex("COLOR_0", kColor);
+        if (!colors) return colors.error();
+        for (size_t i = 0; i < vertexCount; ++i)
+            mesh.color[i] = {colors->value(i, 0), colors->value(i, 1), colors->value(i, 2),
+                             colors->components == 4 ? colors->value(i, 3) : 1.0f};
+        if (colors->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !colors->normalized)
+            noteOnce(attributes + "COLOR_0: integer colours without normalized: true, read as normalised");
+    }
+    mesh.uv.assign(vertexCount, glm::vec2(0.0f));
+    if (attribute("TEXCOORD_0") != -2) {
+        Expected<AccessorData> uvs = readPerVertex("TEXCOORD_0", kTexcoord);
+        if (!uvs) return uvs.error();
+        for (size_t i = 0; i < vertexCount; ++i) mesh.uv[i] = {uvs->value(i, 0), uvs->value(i, 1)};
+    }
+    return Status::success();
+}
+
+// Morph targets (§3.7.2.2): p = p₀ + Σ wᵢ · Δpᵢ at the given weights (normals
+// likewise, renormalised by the caller).
+Status SceneBuilder::applyMorphTargets(const tinygltf::Primitive& primitive, const std::vector<double>& weights,
+                                       const std::string& field, bool hasNormals, Mesh& mesh) {
+    const size_t vertexCount = mesh.vertexCount();
+    for (size_t t = 0; t < primitive.targets.size() && t < weights.size(); ++t) {
+        float w = float(weights[t]);
+        if (w == 0.0f) continue;
+        for (const char* name : {"POSITION", "NORMAL"}) {
+            auto it = primitive.targets[t].find(name);
+            if (it == primitive.targets[t].end()) continue;
+            if (std::string(name) == "NORMAL" && !hasNormals) continue;
+            std::string targetField = field + "." + indexed("targets", t) + "." + name;
+            Expected<AccessorData> delta = readAccessor(it->second, targetField, kFloatVec3);
+            if (!delta) return delta.error();
+            if (delta->count != vertexCount)
+                return errorAt(targetField, "has " + std::to_string(delta->count) + " values, but POSITION has " +
+                                                std::to_string(vertexCount));
+            auto& out = std::string(name) == "POSITION" ? mesh.posObject : mesh.normalObject;
+            for (size_t i = 0; i < vertexCount; ++i)
+                out[i] += w * glm::vec3(delta->value(i, 0), delta->value(i, 1), delta->value(i, 2));
+        }
+    }
+    noteOnce(field + ": morph targets applied at their default weights (no animation)");
+    return Status::success();
+}
+
+// Vertex order: the index accessor, every index below the vertex count, or
+// 0, 1, …, n−1 when there is none.
+Expected<std::vector<uint32_t>> SceneBuilder::vertexOrder(const tinygltf::Primitive& primitive,
+                                                          const std::string& field, size_t vertexCount) const {
+    std::vector<uint32_t> order;
+    if (primitive.indices < 0) {
+        order.resize(vertexCount);
+        for (size_t k = 0; k < vertexCount; ++k) order[k] = uint32_t(k);
+        return order;
+    }
+    Expected<AccessorData> indices = readAccessor(primitive.indices, field + ".indices", kIndices);
+    if (!indices) return indices.error();
+    order.resize(indices->count);
+    for (size_t k = 0; k < indices->count; ++k) {
+        double index = indices->raw[k];
+        if (index >= double(vertexCount))
+            return errorAt(field + ".indices", "index " + std::to_string(uint64_t(index)) + " (entry " +
+                                                   std::to_string(k) + " of " +
+                                                   indexed("accessors", size_t(primitive.indices)) +
+                                                   ") is not below the vertex count " + std::to_string(vertexCount));
+        order[k] = uint32_t(index);
+    }
+    return order;
+}
+
+// To a triangle list (§3.7.2.1, "Mode"): strips p_i = (v_i, v_{i+1+i%2},
+// v_{i+2−i%2}), which keeps every triangle's winding; fans p_i = (v_{i+1}, v_{i+2}, v_0).
+Status SceneBuilder::toTriangleList(int mode, std::vector<uint32_t> order, const tinygltf::Primitive& primitive,
+                                    const std::string& field, Mesh& mesh) {
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+        if (order.size() % 3 != 0)
+            return errorAt(primitive.indices >= 0 ? field + ".indices" : field + ".attributes.POSITION",
+                           "has " + std::to_string(order.size()) + " vertices, not a multiple of 3 for TRIANGLES");
+        mesh.indices = std::move(order);
+        return Status::success();
+    }
+    if (order.size() < 3)
+        return errorAt(field, "a triangle strip or fan needs at least 3 vertices, not " + std::to_string(order.size()));
+    for (size_t i = 0; i + 2 < order.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
+            mesh.indices.insert(mesh.indices.end(), {order[i], order[i + 1 + i % 2], order[i + 2 - i % 2]});
+        else
+            mesh.indices.insert(mesh.indices.end(), {order[i + 1], order[i + 2], order[0]});
+    }
+    scene_.notes.push_back(field + ": triangle " + (mode == TINYGLTF_MODE_TRIANGLE_STRIP ? "strip" : "fan") +
+                           " converted to a triangle list");
+    return Status::success();
+}
+
+}  // namespace pl::gltf
