@@ -8,6 +8,9 @@ add_library(pipelens_base STATIC
   compare/frame_compare.cpp
   trace/trace_json.cpp
   util/png.cpp
+  util/file_fence.cpp
+  util/json_depth.cpp
+  util/safe_text.cpp
 )
 target_include_directories(pipelens_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipelens_base PUBLIC glm::glm PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB)

@@ -19,11 +19,19 @@ gtest_discover_tests(test_model PROPERTIES LABELS model)
 add_executable(test_scene
   scene_procedural_test.cpp
   scene_gltf_test.cpp
+  scene_gltf_limits_test.cpp
+  util_text_test.cpp
 )
-target_link_libraries(test_scene PRIVATE pipelens_scene GTest::gtest_main)
+# The model engine draws the non-finite-position files (scene_gltf_limits_test).
+target_link_libraries(test_scene PRIVATE pipelens_scene pipelens_model GTest::gtest_main)
+# gltf_load_rss: one load in a fresh process, for the peak-memory bounds.
+add_executable(gltf_load_rss gltf_load_rss.cpp)
+target_link_libraries(gltf_load_rss PRIVATE pipelens_scene)
+add_dependencies(test_scene gltf_load_rss)
 target_compile_definitions(test_scene PRIVATE
   PIPELENS_GLTF_SAMPLES="${CMAKE_CURRENT_SOURCE_DIR}/data/gltf"
-  PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PIPELENS_GLTF_LOAD_RSS="$<TARGET_FILE:gltf_load_rss>")
 gtest_discover_tests(test_scene PROPERTIES LABELS scene)
 
 # GL tests: need an OSMesa context; they skip cleanly where none can be made.

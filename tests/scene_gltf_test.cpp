@@ -314,7 +314,9 @@ TEST(GltfFence, SymlinkOutOfTheFolderIsRefused) {
     Expected<Scene> scene = loadGltf(path);
     ASSERT_FALSE(scene.ok());
     EXPECT_EQ(scene.error().where.rfind(path, 0), 0u) << scene.error().message();
-    EXPECT_NE(scene.error().message().find("outside the glTF file's folder"), std::string::npos)
+    EXPECT_NE(scene.error().where.find("buffers[0].uri"), std::string::npos) << scene.error().message();
+    EXPECT_NE(scene.error().message().find("resolves to " + fs::canonical(root / "outside.bin").string() + ", outside"),
+              std::string::npos)
         << scene.error().message();
     fs::remove_all(root);
 }

@@ -19,6 +19,9 @@
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_loader.h"
 #include "scene/procedural.h"
+#include "util/file_fence.h"
+#include "util/json_depth.h"
+#include "util/safe_text.h"
 
 namespace pl {
 
@@ -32,6 +35,8 @@ constexpr float kPi = 3.14159265358979f;
 constexpr int kMaxLights = 8;
 constexpr int kMaxSegments = 1024;
 constexpr int kMaxCells = 1024;
+// The largest lesson.json and lesson.md read (the biggest lesson today is 4 KB).
+constexpr size_t kMaxLessonFileBytes = size_t(1) << 20;  // 1 MiB
 
 const std::vector<std::string> kPanels = {"scene",  "stepper",       "vertices",   "raster", "fragment",
                                           "interpolation", "parameters", "lesson", "chart"};
@@ -42,7 +47,8 @@ const std::vector<std::string> kStages = {"vertex",      "clip",     "viewport",
 struct Where {
     std::string file;
     Error at(const std::string& field, const std::string& what, const std::string& hint = "") const {
-        return Error{field.empty() ? file : file + ": " + field, what, hint};
+        return Error{escapeForMessage(field.empty() ? file : file + ": " + field), escapeForMessage(what),
+                     escapeForMessage(hint)};
     }
 };
 
@@ -382,8 +388,12 @@ Expected<Scene> sceneFrom(const json& j, const Where& w, const std::string& fold
         if (ext != ".gltf" && ext != ".glb") return w.at("scene.file", "'" + *file + "' is not a .gltf or .glb file");
         std::string full = (fs::path(folder) / rel).string();
         std::error_code ec;
-        if (!fs::is_regular_file(full, ec)) return w.at("scene.file", "'" + *file + "' does not exist in " + folder);
-        auto loaded = loadGltf(full);
+        if (!fs::exists(fs::symlink_status(full, ec)))
+            return w.at("scene.file", "'" + *file + "' does not exist in " + folder);
+        // Through the same fence as the lesson's own files: inside the lesson's
+        // folder after links are resolved (a link, or a linked folder, may not
+        // lead out of it), a regular file.
+        auto loaded = loadGltf(full, folder);
         if (!loaded) return w.at("scene.file", loaded.error().message());
         scene = std::move(*loaded);
     } else {
@@ -477,7 +487,7 @@ Status applyLights(const json& j, Scene& scene, const Where& w) {
         if (Status s = onlyKeys(l, {"name", "position", "color", "intensity"}, w, f); !s) return s;
         PointLight light;
         light.name = "light " + std::to_string(i);
-        if (l.contains("name")) { auto n = text(l["name"], f + ".name", w); if (!n) return n.error(); light.name = *n; }
+        if (l.contains("name")) { auto n = text(l["name"], f + ".name", w); if (!n) return n.error(); light.name = escapeForMessage(*n, 256); }
         if (!l.contains("position")) return w.at(f + ".position", "missing", "where the light is, [x, y, z] in world space");
         auto p = vec3(l["position"], f + ".position", w);
         if (!p) return p.error();
@@ -575,7 +585,7 @@ Expected<LessonParameter> parameterFrom(const json& j, const std::string& f, con
     if (!j.contains("label")) return w.at(f + ".label", "missing", "what the slider is called on screen");
     auto label = text(j["label"], f + ".label", w);
     if (!label) return label.error();
-    p.label = *label;
+    p.label = escapeForMessage(*label, 256);
     p.kind = info->kind;
     if (j.contains("kind")) {
         auto kind = oneOf(j["kind"], f + ".kind", w, {"float", "int", "vec3", "color", "choice"});
@@ -634,7 +644,8 @@ Expected<LessonTask> taskFrom(const json& j, const std::string& f, const Where& 
         if (!j.contains(key)) return w.at(f + "." + key, "missing");
         auto s = text(j[key], f + "." + key, w);
         if (!s) return s.error();
-        (std::string(key) == "title" ? t.title : std::string(key) == "instruction" ? t.instruction : t.expectation) = *s;
+        (std::string(key) == "title" ? t.title : std::string(key) == "instruction" ? t.instruction : t.expectation) =
+            escapeForMessage(*s);
     }
     if (!j.contains("set")) return w.at(f + ".set", "missing", "{path: value, …}; {} to change nothing");
     if (!j["set"].is_object()) return w.at(f + ".set", "must be an object {path: value, …}");
@@ -645,19 +656,27 @@ Expected<LessonTask> taskFrom(const json& j, const std::string& f, const Where& 
     return t;
 }
 
-Expected<json> readJson(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return Error{path, "cannot be read", "is it there?"};
-    std::stringstream text;
-    text << in.rdbuf();
+// A lesson file's text through the file fence: a regular file inside the
+// lesson's folder (after links are resolved), at most 1 MiB.
+Expected<std::string> readLessonFile(const std::string& path, const std::string& folder, const char* role) {
+    return readFenced(path, FileFence{folder, kMaxLessonFileBytes, role});
+}
+
+// lesson.json: fenced, its nesting depth checked before nlohmann's recursive
+// parser sees it, then parsed.
+Expected<json> readJson(const std::string& path, const std::string& folder) {
+    Expected<std::string> text = readLessonFile(path, folder, "lesson file");
+    if (!text) return text.error();
+    if (Status depth = checkJsonDepth(*text, escapeForMessage(path)); !depth) return *depth.error;
     try {
-        return json::parse(text.str());
+        return json::parse(*text);
     } catch (const json::parse_error& e) {
-        // nlohmann's byte offset to a line number.
-        std::string s = text.str();
-        size_t upto = std::min(s.size(), size_t(e.byte));
-        int line = 1 + int(std::count(s.begin(), s.begin() + long(upto), '\n'));
-        return Error{path + ":" + std::to_string(line), std::string("not valid JSON: ") + e.what(), ""};
+        // nlohmann's byte offset to a line number; its message quotes the file's
+        // bytes ("last read: ..."), so it is escaped.
+        size_t upto = std::min(text->size(), size_t(e.byte));
+        int line = 1 + int(std::count(text->begin(), text->begin() + long(upto), '\n'));
+        return Error{escapeForMessage(path) + ":" + std::to_string(line),
+                     escapeForMessage(std::string("not valid JSON: ") + e.what()), ""};
     }
 }
 
@@ -759,7 +778,12 @@ std::vector<std::string> lessonFolders(const std::string& dir) {
     std::vector<std::string> out;
     std::error_code ec;
     for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-        if (e.is_directory(ec) && fs::is_regular_file(e.path() / "lesson.json", ec)) out.push_back(e.path().string());
+        // Any lesson.json, even one that is not a regular file (a FIFO, a link to a
+        // device), so that `check` reports it; loading refuses it through the fence.
+        std::error_code entryError;
+        if (e.is_directory(ec) && fs::symlink_status(e.path() / "lesson.json", entryError).type() != fs::file_type::not_found &&
+            !entryError)
+            out.push_back(e.path().string());
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -769,9 +793,9 @@ std::vector<LessonInfo> listLessons(const std::string& dir) {
     std::vector<LessonInfo> out;
     for (const std::string& folder : lessonFolders(dir)) {
         // Only the title is needed: a full load builds scenes, which `list` need not.
-        auto j = readJson(folder + "/lesson.json");
+        auto j = readJson(folder + "/lesson.json", folder);
         if (!j || !j->is_object() || !j->contains("title") || !(*j)["title"].is_string()) continue;
-        out.push_back({fs::path(folder).filename().string(), (*j)["title"].get<std::string>()});
+        out.push_back({fs::path(folder).filename().string(), escapeForMessage((*j)["title"].get<std::string>(), 256)});
     }
     return out;
 }
@@ -780,7 +804,8 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
     // An id in lessonsDir, a folder, or a lesson.json.
     std::error_code ec;
     fs::path folder;
-    if (fs::is_regular_file(idOrPath, ec) && fs::path(idOrPath).filename() == "lesson.json") folder = fs::path(idOrPath).parent_path();
+    if (fs::exists(idOrPath, ec) && !fs::is_directory(idOrPath, ec) && fs::path(idOrPath).filename() == "lesson.json")
+        folder = fs::path(idOrPath).parent_path();
     else if (fs::is_directory(idOrPath, ec) && idOrPath.find('/') != std::string::npos) folder = idOrPath;
     else if (idOrPath.find('/') == std::string::npos && !idOrPath.empty() && fs::is_directory(fs::path(lessonsDir) / idOrPath, ec))
         folder = fs::path(lessonsDir) / idOrPath;
@@ -797,10 +822,11 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
     lesson.id = folder.filename().string();
     lesson.lessonFile = (folder / "lesson.json").string();
     Where w{lesson.lessonFile};
-    auto parsed = readJson(lesson.lessonFile);
+    auto parsed = readJson(lesson.lessonFile, lesson.folder);
     if (!parsed) return parsed.error();
-    const json& j = *parsed;
-    lesson.raw = j;
+    // Moved, not copied: the lesson keeps the file as read, for tools.
+    lesson.raw = std::move(*parsed);
+    const json& j = lesson.raw;
     if (!j.is_object()) return w.at("", "must hold a JSON object", "see lessons/README.md");
     if (Status s = onlyKeys(j, {"title", "text", "scene", "shaders", "camera", "lights", "ambient", "material",
                                 "settings", "panels", "stepper", "pick", "parameters", "tasks", "comment"},
@@ -811,7 +837,7 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
     if (!j.contains("title")) return w.at("title", "missing", "the lesson's title, shown in lists");
     auto title = text(j["title"], "title", w);
     if (!title) return title.error();
-    lesson.title = *title;
+    lesson.title = escapeForMessage(*title, 256);
 
     // The text, with its equation tags checked against the equations the code evaluates.
     std::string textName = "lesson.md";
@@ -824,11 +850,12 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
     }
     lesson.textFile = (folder / textName).string();
     {
-        std::ifstream in(lesson.textFile);
-        if (!in) return w.at("text", "'" + textName + "' is missing from " + lesson.folder, "write the lesson text there");
-        std::stringstream s;
-        s << in.rdbuf();
-        lesson.textMarkdown = s.str();
+        std::error_code missing;
+        if (!fs::exists(fs::symlink_status(lesson.textFile, missing)))
+            return w.at("text", "'" + textName + "' is missing from " + lesson.folder, "write the lesson text there");
+        Expected<std::string> markdown = readLessonFile(lesson.textFile, lesson.folder, "lesson text");
+        if (!markdown) return markdown.error();
+        lesson.textMarkdown = std::move(*markdown);
         if (lesson.textMarkdown.find_first_not_of(" \t\r\n") == std::string::npos)
             return Error{lesson.textFile, "is empty", "write the lesson text"};
         if (Status st = checkEquationTags(lesson.textMarkdown, lesson.textFile); !st) return *st.error;
@@ -945,6 +972,8 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
             lesson.tasks.push_back(*t);
         }
     }
+    // Notes repeated per mesh (or by the framing and the loader) once each, with a count.
+    lesson.scene.notes = collapseRepeats(lesson.scene.notes);
     return lesson;
 }
 

@@ -4,9 +4,10 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 
 #include "scene/gltf_internal.h"
+#include "util/file_fence.h"
+#include "util/safe_text.h"
 
 namespace pl::gltf {
 
@@ -33,42 +34,64 @@ std::string percentDecode(const std::string& uri) {
 
 }  // namespace
 
-Expected<std::vector<unsigned char>> readWholeFile(const std::string& path) {
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        return Error{path, "file not found", "check the path; it is relative to the working directory"};
-    if (!fs::is_regular_file(path, ec)) return Error{path, "not a regular file", ""};
-    auto size = fs::file_size(path, ec);
-    if (ec) return Error{path, "cannot read the file size: " + ec.message(), ""};
-    if (size > kMaxFileBytes) return Error{path, "file is larger than 512 MiB", "use a smaller model"};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path, "cannot open the file", "check its permissions"};
-    std::vector<unsigned char> bytes(static_cast<size_t>(size));
-    if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)))
-        return Error{path, "cannot read the file", ""};
-    return bytes;
+Expected<std::string> readGltfFile(const std::string& path, const std::string& allowedFolder) {
+    return readFenced(path, FileFence{allowedFolder, kMaxFileBytes, "glTF file"});
 }
 
-// The JSON chunk of a .glb (glTF 2.0 §4.4): a 12-byte header "glTF", version 2,
-// total length; then chunk 0, which must be JSON: its length and type, then text.
-Expected<std::string> glbJsonChunk(const std::string& path, const std::vector<unsigned char>& bytes) {
+// A .glb (glTF 2.0 §4.4): a 12-byte header (magic "glTF", version 2, length of
+// the whole file), then chunks of [length, type, data]: chunk 0 is JSON, an
+// optional chunk 1 is BIN, later chunks are ignored. Every length is checked here
+// against the file's real size, so tinygltf only ever sees a consistent file
+// (tinygltf 2.7 checks the BIN chunk's length without its 8-byte header, and
+// reads past the end of a file whose BIN chunk claims the last 8 bytes).
+Expected<GlbChunks> glbChunks(const std::string& path, const std::string& file) {
     const uint32_t kMagic = 0x46546C67;      // "glTF"
     const uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
-    if (bytes.size() < 20 || readU32le(bytes.data()) != kMagic)
+    const uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
+    const auto* bytes = reinterpret_cast<const unsigned char*>(file.data());
+    const uint64_t size = file.size();
+    if (size < 12 || readU32le(bytes) != kMagic)
         return Error{path, "not a binary glTF (.glb) file: the header is not \"glTF\"",
                      "a text glTF file must end in .gltf"};
-    if (readU32le(bytes.data() + 4) != 2)
-        return Error{path + ": header.version", "is " + std::to_string(readU32le(bytes.data() + 4)) +
+    if (readU32le(bytes + 4) != 2)
+        return Error{path + ": header.version", "is " + std::to_string(readU32le(bytes + 4)) +
                                                     "; only glTF 2 is supported", ""};
-    uint32_t chunkLength = readU32le(bytes.data() + 12);
-    if (readU32le(bytes.data() + 16) != kJsonChunk)
-        return Error{path + ": chunk 0", "the first chunk is not JSON", ""};
-    if (chunkLength > bytes.size() - 20)
-        return Error{path + ": chunk 0", "the JSON chunk claims " + std::to_string(chunkLength) +
-                                             " bytes but the file holds only " +
-                                             std::to_string(bytes.size() - 20) + " after the header",
+    const uint64_t length = readU32le(bytes + 8);
+    if (length != size)
+        return Error{path + ": header.length", "says the file is " + std::to_string(length) + " bytes, but it is " +
+                                                   std::to_string(size),
+                     length > size ? "the file is truncated" : "the file has bytes after its last chunk"};
+    if (size < 20)
+        return Error{path + ": chunk 0", "the file ends inside the JSON chunk's header (" + std::to_string(size) +
+                                             " bytes; a .glb needs at least 20)",
                      "the file is truncated"};
-    return std::string(reinterpret_cast<const char*>(bytes.data()) + 20, chunkLength);
+    GlbChunks chunks;
+    const uint64_t jsonLength = readU32le(bytes + 12);
+    if (readU32le(bytes + 16) != kJsonChunk)
+        return Error{path + ": chunk 0", "the first chunk is not JSON", ""};
+    if (jsonLength > size - 20)
+        return Error{path + ": chunk 0 (JSON)", "claims " + std::to_string(jsonLength) + " bytes, but only " +
+                                                    std::to_string(size - 20) + " follow its header",
+                     "the file is truncated"};
+    chunks.json.assign(file, 20, size_t(jsonLength));
+    uint64_t next = 20 + jsonLength;
+    if (next == size) return chunks;  // no BIN chunk
+    if (size - next < 8)
+        return Error{path + ": chunk 1", "the file ends " + std::to_string(size - next) +
+                                             " bytes after the JSON chunk, inside the next chunk's 8-byte header",
+                     "the file is truncated"};
+    const uint64_t binLength = readU32le(bytes + next);
+    if (readU32le(bytes + next + 4) != kBinChunk) return chunks;  // not BIN: an extension's chunk, ignored
+    if (binLength > size - next - 8)
+        return Error{path + ": chunk 1 (BIN)", "claims " + std::to_string(binLength) + " bytes, but only " +
+                                                   std::to_string(size - next - 8) + " follow its header",
+                     "the file is truncated"};
+    if (binLength == 0 || binLength % 4 != 0)
+        return Error{path + ": chunk 1 (BIN)", "is " + std::to_string(binLength) +
+                                                   " bytes; glTF requires a positive multiple of 4",
+                     "re-export the file"};
+    chunks.binLength = size_t(binLength);
+    return chunks;
 }
 
 // 1-based line of a byte offset, for "file.gltf:12".
@@ -107,17 +130,40 @@ std::string uriRefusal(const std::string& uri) {
     return "";
 }
 
+// Each external buffer (buffers[i].uri, not a data URI) before tinygltf looks for
+// it: there, through the fence, and as long as byteLength says. tinygltf's own
+// messages name neither the buffer nor the path it tried.
+Status checkExternalBuffers(const std::string& path, const json& root, const std::string& folder) {
+    auto buffers = root.find("buffers");
+    if (buffers == root.end()) return Status::success();
+    for (size_t i = 0; i < buffers->size(); ++i) {
+        const json& buffer = (*buffers)[i];
+        auto uri = buffer.find("uri");
+        if (uri == buffer.end() || uri->get<std::string>().rfind("data:", 0) == 0) continue;
+        const std::string field = path + ": " + indexed("buffers", i) + ".uri";
+        const std::string tried = (fs::path(folder) / percentDecode(uri->get<std::string>())).string();
+        std::error_code ec;
+        if (!fs::exists(fs::symlink_status(tried, ec)))
+            return Error{field, "\"" + uri->get<std::string>() + "\" was not found (tried " + tried + ")",
+                         "put the buffer file beside the glTF file, or fix the uri"};
+        Expected<FencedFile> opened = openFenced(tried, FileFence{folder, kMaxExternalBytes, "glTF buffer"});
+        if (!opened) return Error{field, opened.error().message(), ""};
+        const uint64_t byteLength = buffer.at("byteLength").get<uint64_t>();
+        if (opened->size < byteLength)
+            return Error{path + ": " + indexed("buffers", i) + ".byteLength",
+                         "is " + std::to_string(byteLength) + ", but " + tried + " holds only " +
+                             std::to_string(opened->size) + " bytes",
+                         "the buffer file is truncated, or byteLength is wrong"};
+    }
+    return Status::success();
+}
+
 // ---------------------------------------------------------------------------
 // Pass 2: tinygltf, fenced in to the file's folder.
 
 bool FolderFence::contains(const std::string& candidate) const {
-    std::error_code ec;
-    fs::path resolved = fs::weakly_canonical(fs::absolute(candidate, ec), ec);
-    if (ec) return false;
-    // Inside means: the folder's components are a prefix of the candidate's.
-    fs::path root(folder);
-    auto [folderEnd, candidateIt] = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
-    return folderEnd == root.end() && candidateIt != resolved.end();
+    std::string resolved = resolvedFolder(candidate);  // realpath, links resolved
+    return !resolved.empty() && isInsideFolder(resolved, folder);
 }
 
 namespace {
@@ -144,12 +190,18 @@ bool fenceReadWholeFile(std::vector<unsigned char>* out, std::string* err, const
         if (err) *err += "refused to read " + path + ": outside the glTF file's folder";
         return false;
     }
-    Expected<std::vector<unsigned char>> bytes = readWholeFile(path);
+    // Every buffer and image together at most kMaxExternalBytes: a small file
+    // could otherwise name one large file a thousand times.
+    size_t left = kMaxExternalBytes - std::min(fence->bytesRead, kMaxExternalBytes);
+    Expected<std::string> bytes =
+        readFenced(path, FileFence{fence->folder, left, "glTF buffer or image (of the " +
+                                                          byteSizeText(kMaxExternalBytes) + " all of them may take)"});
     if (!bytes) {
         if (err) *err += bytes.error().message();
         return false;
     }
-    *out = std::move(*bytes);
+    fence->bytesRead += bytes->size();
+    out->assign(bytes->begin(), bytes->end());
     return true;
 }
 

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,20 @@ using json = nlohmann::json;
 
 // Limits that keep a hostile or absurd file from exhausting memory. A stepped CPU
 // pipeline has no use for more; a file beyond them is refused with a hint.
-constexpr size_t kMaxFileBytes = size_t(512) << 20;      // 512 MiB
+constexpr size_t kMaxFileBytes = size_t(256) << 20;      // the .gltf or .glb: 256 MiB
+constexpr size_t kMaxExternalBytes = size_t(512) << 20;  // its buffers and images together: 512 MiB
 constexpr size_t kMaxAccessorElements = size_t(1) << 22;  // 4 M vertices or indices
-constexpr size_t kMaxTotalVertices = size_t(1) << 23;     // over all mesh instances
+// Over all mesh instances, checked before building (SceneBuilder::checkTotals).
+// A Mesh vertex takes 48 bytes and an index 4, so the largest scene is about
+// 4 M · 48 + 6 M · 4 ≈ 226 MB of mesh data; 2 M triangles is twice the largest
+// benchmark scene (sphere-1m). 65,536 instances keeps per-Mesh overhead small.
+constexpr size_t kMaxTotalVertices = size_t(1) << 22;     // 4,194,304
+constexpr size_t kMaxTotalTriangles = size_t(1) << 21;    // 2,097,152
+constexpr size_t kMaxTotalIndices = 3 * kMaxTotalTriangles;  // as read, before strips become lists
+constexpr size_t kMaxMeshInstances = size_t(1) << 16;     // 65,536 Mesh objects
+// Names from the file (meshes, nodes, lights) are kept to this many bytes: a
+// mesh name is copied into every Mesh made from it.
+constexpr size_t kMaxNameBytes = 128;
 constexpr size_t kMaxLights = 8;  // MAX_LIGHTS in shaders/shading.glsl
 constexpr float kPi = 3.14159265358979f;
 
@@ -47,9 +59,14 @@ inline std::string number(double x) {
 
 // ---- gltf_file.cpp ----------------------------------------------------------
 
-Expected<std::vector<unsigned char>> readWholeFile(const std::string& path);
-// The JSON chunk of a .glb (glTF 2.0 §4.4).
-Expected<std::string> glbJsonChunk(const std::string& path, const std::vector<unsigned char>& bytes);
+// The glTF file itself, through the file fence (allowedFolder "" : anywhere).
+Expected<std::string> readGltfFile(const std::string& path, const std::string& allowedFolder);
+// A .glb's chunks, every length checked against the file (glTF 2.0 §4.4).
+struct GlbChunks {
+    std::string json;      // chunk 0
+    size_t binLength = 0;  // chunk 1 (BIN), 0 if absent
+};
+Expected<GlbChunks> glbChunks(const std::string& path, const std::string& file);
 // 1-based line of a byte offset, for "file.gltf:12".
 size_t lineOfOffset(const std::string& text, size_t offset);
 // Why a buffer or image URI may not be read, or "" if it may.
@@ -57,10 +74,14 @@ std::string uriRefusal(const std::string& uri);
 // tinygltf's messages end in newlines and may hold several lines; make one line.
 std::string oneLine(std::string text);
 
+// Each external buffer is there, inside the folder, and as long as byteLength.
+Status checkExternalBuffers(const std::string& path, const json& root, const std::string& folder);
+
 // The folder tinygltf may read from, and the paths it was refused.
 struct FolderFence {
     std::string folder;  // canonical
     std::vector<std::string> refused;
+    size_t bytesRead = 0;  // buffers and images so far
     bool contains(const std::string& candidate) const;
 };
 // tinygltf's file-system callbacks, each given the FolderFence as user data.
@@ -118,6 +139,11 @@ private:
         return Error{path_ + ": " + field, std::move(what), std::move(hint)};
     }
     void noteOnce(const std::string& note);
+    // A name from the file, shortened to kMaxNameBytes (with a note) and escaped.
+    std::string nameOf(const std::string& name, const std::string& field);
+    // Triangles that use a vertex whose world position is not framable (scene.h)
+    // are removed from mesh.indices, and counted.
+    void dropUnframableTriangles(Mesh& mesh);
 
     // gltf_accessors.cpp. The bytes [offset, offset + length) of a bufferView,
     // checked against its buffer.
@@ -127,6 +153,7 @@ private:
     Status applySparse(size_t index, const tinygltf::Accessor& accessor, AccessorData& data) const;
 
     // gltf_nodes.cpp
+    Status checkTotals(const std::vector<int>& roots) const;
     Status visitNodes(const std::vector<int>& roots, const std::string& rootsField);
     Status addPrimitive(size_t meshIndex, size_t primitiveIndex, size_t nodeIndex, const glm::mat4& worldFromObject);
     Status readAttributes(const tinygltf::Primitive& primitive, const std::string& field, Mesh& mesh,
@@ -150,6 +177,10 @@ private:
     const tinygltf::Model& model_;
     Scene& scene_;
     size_t totalVertices_ = 0;
+    size_t droppedVertices_ = 0;   // not framable: non-finite or beyond ±kMaxFramedCoordinate
+    size_t droppedTriangles_ = 0;  // that used one
+    std::string firstDropped_;     // the first primitive with such a vertex, for the note
+    std::set<std::string> noted_;  // noteOnce's notes, for a lookup that does not grow with the notes
     bool haveCamera_ = false;
     double cameraZFar_ = 0.0;  // 0: infinite in the file
 };

@@ -63,6 +63,14 @@ Status precheckJson(const std::string& path, const json& root) {
                              ""};
         }
     }
+    // byteLength ≥ 1 (glTF 2.0 §5.10): tinygltf 2.7 indexes byte 0 of an empty
+    // .glb buffer and fails with "vector::_M_range_check".
+    if (auto it = root.find("buffers"); it != root.end()) {
+        for (size_t i = 0; i < it->size(); ++i) {
+            Status status = requireInteger((*it)[i], indexed("buffers", i), "byteLength", 1);
+            if (!status) return status;
+        }
+    }
     if (auto it = root.find("bufferViews"); it != root.end()) {
         for (size_t i = 0; i < it->size(); ++i) {
             for (auto [key, minimum] : {std::pair{"buffer", 0LL}, std::pair{"byteLength", 1LL}}) {

@@ -32,6 +32,9 @@
 #include <filesystem>
 
 #include "scene/gltf_internal.h"
+#include "util/file_fence.h"
+#include "util/json_depth.h"
+#include "util/safe_text.h"
 
 namespace pl {
 
@@ -40,8 +43,14 @@ namespace gltf {
 namespace fs = std::filesystem;
 
 void SceneBuilder::noteOnce(const std::string& note) {
-    if (std::find(scene_.notes.begin(), scene_.notes.end(), note) == scene_.notes.end())
-        scene_.notes.push_back(note);
+    if (noted_.insert(note).second) scene_.notes.push_back(note);
+}
+
+std::string SceneBuilder::nameOf(const std::string& name, const std::string& field) {
+    if (name.size() > kMaxNameBytes)
+        noteOnce(field + ": " + std::to_string(name.size()) + " bytes long; names are kept to their first " +
+                 std::to_string(kMaxNameBytes));
+    return escapeForMessage(name, kMaxNameBytes);
 }
 
 Status SceneBuilder::build() {
@@ -72,11 +81,22 @@ Status SceneBuilder::build() {
         scene_.notes.push_back("scene: the file has no scenes; every root node drawn");
     }
 
+    // Limits first, from the counts alone; then the build.
+    if (Status totals = checkTotals(roots); !totals) return totals;
     Status visited = visitNodes(roots, rootsField);
     if (!visited) return visited;
+    if (droppedTriangles_ > 0 && scene_.triangleCount() == 0)
+        return errorAt(firstDropped_ + ".attributes.POSITION",
+                       "every triangle uses a position that is not finite (or beyond ±1e18) in world space",
+                       "the file's positions are corrupt; re-export it");
     if (scene_.meshes.empty() || scene_.triangleCount() == 0)
         return Error{path_, "nothing to draw: the scene has no triangle primitives",
                      "pipelens draws triangle meshes; check the file's default scene"};
+    if (droppedVertices_ > 0)
+        scene_.notes.push_back("positions: " + std::to_string(droppedVertices_) +
+                               " vertices not finite or beyond ±1e18 in world space (first in " + firstDropped_ +
+                               ") left out of the bounds, the framing and the default lights; the " +
+                               std::to_string(droppedTriangles_) + " triangles using them are not drawn");
 
     if (!model_.animations.empty()) noteOnce("animations: ignored; the static pose is drawn");
     if (haveCamera_) {
@@ -95,7 +115,7 @@ Status SceneBuilder::build() {
 
 namespace {
 
-Expected<Scene> loadGltfChecked(const std::string& path) {
+Expected<Scene> loadGltfChecked(const std::string& path, const std::string& allowedFolder) {
     // Which parser: by extension, as the user named the file.
     std::string extension = fs::path(path).extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
@@ -104,48 +124,54 @@ Expected<Scene> loadGltfChecked(const std::string& path) {
     if (!binary && extension != ".gltf")
         return Error{path, "not a glTF file name", "the file must end in .gltf or .glb"};
 
-    // Pass 1.
-    Expected<std::vector<unsigned char>> bytes = readWholeFile(path);
-    if (!bytes) return bytes.error();
+    // Pass 1: the file through the fence, the .glb container's lengths, the JSON's
+    // depth (before any recursive parser sees it), syntax and shape.
+    Expected<std::string> file = readGltfFile(path, allowedFolder);
+    if (!file) return file.error();
     std::string jsonText;
     if (binary) {
-        Expected<std::string> chunk = glbJsonChunk(path, *bytes);
-        if (!chunk) return chunk.error();
-        jsonText = std::move(*chunk);
-    } else {
-        jsonText.assign(bytes->begin(), bytes->end());
+        Expected<GlbChunks> chunks = glbChunks(path, *file);
+        if (!chunks) return chunks.error();
+        jsonText = std::move(chunks->json);
     }
-    json root;
-    try {
-        root = json::parse(jsonText);
-    } catch (const json::parse_error& e) {
-        // e.what() is "[json.exception.parse_error.101] parse error at line …": keep
-        // the part after the bracket.
-        std::string what = e.what();
-        if (size_t bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
-        return Error{path + ":" + std::to_string(lineOfOffset(jsonText, e.byte == 0 ? 0 : e.byte - 1)),
-                     "bad JSON: " + what, "fix the JSON syntax; python3 -m json.tool FILE shows where"};
-    }
-    Status shape = precheckJson(path, root);
-    if (!shape) return *shape.error;
+    const std::string& text = binary ? jsonText : *file;
+    if (Status depth = checkJsonDepth(text, path); !depth) return *depth.error;
 
-    // Pass 2.
     std::error_code ec;
     fs::path folder = fs::path(path).parent_path();
     if (folder.empty()) folder = ".";
     FolderFence fence;
-    fence.folder = fs::weakly_canonical(fs::absolute(folder, ec), ec).string();
-    if (ec) return Error{path, "cannot resolve the file's folder: " + ec.message(), ""};
+    fence.folder = resolvedFolder(folder.string());
+    if (fence.folder.empty()) return Error{path, "cannot resolve the file's folder " + folder.string(), ""};
+    {
+        json root;  // scoped: freed before tinygltf builds its own copy
+        try {
+            root = json::parse(text);
+        } catch (const json::parse_error& e) {
+            // e.what() is "[json.exception.parse_error.101] parse error at line …": keep
+            // the part after the bracket.
+            std::string what = e.what();
+            if (size_t bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+            return Error{path + ":" + std::to_string(lineOfOffset(text, e.byte == 0 ? 0 : e.byte - 1)),
+                         "bad JSON: " + what, "fix the JSON syntax; python3 -m json.tool FILE shows where"};
+        }
+        Status shape = precheckJson(path, root);
+        if (!shape) return *shape.error;
+        Status buffers = checkExternalBuffers(path, root, fence.folder);
+        if (!buffers) return *buffers.error;
+    }
 
+    // Pass 2.
     tinygltf::TinyGLTF parser;
     parser.SetFsCallbacks(fenceCallbacks(fence));
     parser.SetImageLoader(&skipImage, nullptr);
     tinygltf::Model model;
     std::string err, warn;
-    bool loaded = binary ? parser.LoadBinaryFromMemory(&model, &err, &warn, bytes->data(),
-                                                       static_cast<unsigned int>(bytes->size()), folder.string())
-                         : parser.LoadASCIIFromString(&model, &err, &warn, jsonText.data(),
-                                                      static_cast<unsigned int>(jsonText.size()), folder.string());
+    bool loaded = binary ? parser.LoadBinaryFromMemory(&model, &err, &warn,
+                                                       reinterpret_cast<const unsigned char*>(file->data()),
+                                                       static_cast<unsigned int>(file->size()), folder.string())
+                         : parser.LoadASCIIFromString(&model, &err, &warn, file->data(),
+                                                      static_cast<unsigned int>(file->size()), folder.string());
     if (!loaded) {
         if (!fence.refused.empty()) {
             std::error_code ignored;
@@ -156,6 +182,7 @@ Expected<Scene> loadGltfChecked(const std::string& path) {
         }
         return Error{path, oneLine(err.empty() ? "tinygltf could not load the file" : err), ""};
     }
+    file = Expected<std::string>(std::string());  // the bytes are in the model now
 
     // Pass 3.
     Scene scene;
@@ -166,24 +193,44 @@ Expected<Scene> loadGltfChecked(const std::string& path) {
     SceneBuilder builder(path, model, scene);
     Status built = builder.build();
     if (!built) return *built.error;
+    // Notes repeated per primitive once each, with a count; file text in them escaped.
+    scene.notes = collapseRepeats(scene.notes);
+    for (std::string& note : scene.notes) note = escapeForMessage(note);
     return scene;
 }
 
+// Every message from a file is escaped once more at the boundary: whatever
+// quoted file text (a URI, a name, a parser's "last read") reaches the user
+// without control characters.
+Error printable(Error error) {
+    error.where = escapeForMessage(error.where);
+    error.what = escapeForMessage(error.what);
+    error.hint = escapeForMessage(error.hint);
+    return error;
+}
+
+Expected<Scene> loadGltfCaught(const std::string& path, const std::string& allowedFolder) {
+    // tinygltf and nlohmann may throw on inputs we did not foresee (and
+    // allocation may fail); nothing may cross the module boundary.
+    try {
+        Expected<Scene> scene = loadGltfChecked(path, allowedFolder);
+        if (!scene) return printable(scene.error());
+        return scene;
+    } catch (const std::exception& e) {
+        return printable(Error{path, std::string("could not load the file: ") + e.what(), ""});
+    } catch (...) {
+        return printable(Error{path, "could not load the file (unknown exception)", ""});
+    }
+}
 
 }  // namespace
 
 }  // namespace gltf
 
-Expected<Scene> loadGltf(const std::string& path) {
-    // tinygltf and nlohmann may throw on inputs we did not foresee (and
-    // allocation may fail); nothing may cross the module boundary.
-    try {
-        return gltf::loadGltfChecked(path);
-    } catch (const std::exception& e) {
-        return Error{path, std::string("could not load the file: ") + e.what(), ""};
-    } catch (...) {
-        return Error{path, "could not load the file (unknown exception)", ""};
-    }
+Expected<Scene> loadGltf(const std::string& path) { return gltf::loadGltfCaught(path, ""); }
+
+Expected<Scene> loadGltf(const std::string& path, const std::string& allowedFolder) {
+    return gltf::loadGltfCaught(path, allowedFolder);
 }
 
 }  // namespace pl

@@ -1,6 +1,8 @@
 // glTF 2.0 files through tinygltf, checked: every index and accessor is bounds-
-// checked here (tinygltf 2.7 accepts some out-of-range ones silently), external
-// buffers must sit inside the file's own folder.
+// checked here (tinygltf 2.7 accepts some out-of-range ones silently), every file
+// goes through the file fence (util/file_fence.h: regular, size-capped, external
+// buffers inside the file's own folder), the JSON's depth and the scene's totals
+// are checked before anything is built. Messages are safe to print.
 #pragma once
 #include <string>
 
@@ -14,5 +16,9 @@ namespace pl {
 // point lights if any. No camera: framed from the bounds; no lights: a default
 // rig. Both are said in Scene::notes.
 Expected<Scene> loadGltf(const std::string& path);
+
+// The same, the file itself also held to `allowedFolder` (after links are
+// resolved): a lesson's scene file must stay inside the lesson's folder.
+Expected<Scene> loadGltf(const std::string& path, const std::string& allowedFolder);
 
 }  // namespace pl

@@ -1,6 +1,7 @@
 // Pass 3 of the glTF loader: materials (pbrMetallicRoughness factors onto the
 // notes' Blinn-Phong material), and images, which are not decoded.
 #include <algorithm>
+#include <cmath>
 
 #include <glm/glm.hpp>
 
@@ -38,9 +39,26 @@ Expected<Material> SceneBuilder::mapMaterial(int materialIndex, const std::strin
         source = &model_.materials[size_t(materialIndex)];
     }
     const tinygltf::PbrMetallicRoughness& pbr = source->pbrMetallicRoughness;
+    // Each factor checked as the float it becomes (glTF 2.0 §5.22: all in [0, 1]);
+    // std::clamp would pass a NaN through, and 1e39 is Inf as a float.
+    const std::string field = materialIndex >= 0 ? indexed("materials", size_t(materialIndex)) + ".pbrMetallicRoughness"
+                                                 : std::string("default material");
+    auto unitFloat = [&](double value, const std::string& name) -> Status {
+        float x = float(value);
+        if (!std::isfinite(x))
+            return errorAt(field + "." + name, "is " + number(value) + ", not a finite 32-bit float",
+                           "factors are numbers from 0 to 1");
+        if (x < 0.0f || x > 1.0f) noteOnce(field + "." + name + ": " + number(value) + " clamped to [0, 1]");
+        return Status::success();
+    };
     glm::vec3 base(1.0f);
-    if (pbr.baseColorFactor.size() >= 3)
-        base = glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
+    if (pbr.baseColorFactor.size() >= 3) {
+        for (size_t c = 0; c < 3; ++c)
+            if (Status s = unitFloat(pbr.baseColorFactor[c], indexed("baseColorFactor", c)); !s) return *s.error;
+        base = glm::clamp(glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]), 0.0f, 1.0f);
+    }
+    if (Status s = unitFloat(pbr.metallicFactor, "metallicFactor"); !s) return *s.error;
+    if (Status s = unitFloat(pbr.roughnessFactor, "roughnessFactor"); !s) return *s.error;
     float metallic = std::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
     float roughness = std::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
 

@@ -2,6 +2,8 @@
 // transform, and each triangle primitive it draws (§3.7.2) turned into one Mesh
 // with its world transform baked in.
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -13,25 +15,46 @@ namespace pl::gltf {
 
 namespace {
 
+// Numbers of a node's transform, each checked as the float it is stored in: a
+// JSON 1e39 is +Inf as a float.
+Status finiteFloats(const std::vector<double>& values, const std::string& path, const std::string& field) {
+    for (size_t k = 0; k < values.size(); ++k)
+        if (!std::isfinite(float(values[k])))
+            return Error{path + ": " + indexed(field, k), "is " + number(values[k]) + ", not a finite 32-bit float",
+                         "pipelens stores transforms in float; use a smaller value"};
+    return Status::success();
+}
+
 // A node's local transform (§3.5.3): its matrix, or T · R · S.
 Expected<glm::mat4> localTransform(const tinygltf::Node& node, const std::string& path, const std::string& field) {
     if (!node.matrix.empty()) {
         if (node.matrix.size() != 16)
             return Error{path + ": " + field + ".matrix", "has " + std::to_string(node.matrix.size()) +
                                                               " numbers; it must have 16", ""};
+        if (Status finite = finiteFloats(node.matrix, path, field + ".matrix"); !finite) return *finite.error;
         // glTF stores matrices column-major, as GLM does.
-        glm::dmat4 m = glm::make_mat4(node.matrix.data());
-        return glm::mat4(m);
+        glm::mat4 m = glm::mat4(glm::dmat4(glm::make_mat4(node.matrix.data())));
+        // §3.5.3: a node's matrix is affine, its last row (0, 0, 0, 1) — elements
+        // 3, 7, 11, 15 column-major. A projective row would make w ≠ 1 on every
+        // vertex; the bounds and the lights assume w = 1.
+        if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f)
+            return Error{path + ": " + field + ".matrix",
+                         "has the last row (" + number(m[0][3]) + ", " + number(m[1][3]) + ", " + number(m[2][3]) +
+                             ", " + number(m[3][3]) + "); a node matrix must be affine, last row (0, 0, 0, 1)",
+                         "elements 3, 7 and 11 must be 0 and element 15 must be 1 (column-major)"};
+        return m;
     }
     glm::mat4 t(1.0f), r(1.0f), s(1.0f);
     if (!node.translation.empty()) {
         if (node.translation.size() != 3)
             return Error{path + ": " + field + ".translation", "must have 3 numbers", ""};
+        if (Status finite = finiteFloats(node.translation, path, field + ".translation"); !finite) return *finite.error;
         t = glm::translate(glm::mat4(1.0f), glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
     }
     if (!node.rotation.empty()) {
         if (node.rotation.size() != 4)
             return Error{path + ": " + field + ".rotation", "must have 4 numbers (x, y, z, w)", ""};
+        if (Status finite = finiteFloats(node.rotation, path, field + ".rotation"); !finite) return *finite.error;
         // glTF writes (x, y, z, w); glm::quat's constructor takes (w, x, y, z).
         glm::quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2]));
         // Normalise: exporters round (0.707 for √½), and a non-unit quaternion scales.
@@ -42,13 +65,92 @@ Expected<glm::mat4> localTransform(const tinygltf::Node& node, const std::string
     }
     if (!node.scale.empty()) {
         if (node.scale.size() != 3) return Error{path + ": " + field + ".scale", "must have 3 numbers", ""};
+        if (Status finite = finiteFloats(node.scale, path, field + ".scale"); !finite) return *finite.error;
         s = glm::scale(glm::mat4(1.0f), glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
     }
     return t * r * s;
 }
 
+bool allFinite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+// a + b, saturating: counts from a file may be anything up to 2⁶⁴ − 1.
+uint64_t addSaturating(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+
+std::string withCommas(uint64_t n) {
+    std::string digits = std::to_string(n), out;
+    for (size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return out;
+}
+
 }  // namespace
 
+
+// What the scene will hold, counted from the accessors' counts before anything
+// is read or built: mesh instances (one Mesh per primitive per node), vertices,
+// indices and triangles over all of them. Node instancing multiplies: a mesh of
+// 64 primitives on 1,000 nodes is 64,000 meshes. Each total is compared with its
+// limit as it grows, so the walk stops at the primitive that passes it, and the
+// message names that primitive. Structural errors (a missing accessor, a cycle)
+// are left to the build, which reports them in context.
+Status SceneBuilder::checkTotals(const std::vector<int>& roots) const {
+    auto countOf = [&](int accessor) -> uint64_t {
+        return accessor >= 0 && size_t(accessor) < model_.accessors.size() ? model_.accessors[size_t(accessor)].count : 0;
+    };
+    uint64_t instances = 0, vertices = 0, indices = 0, triangles = 0;
+    std::vector<bool> visited(model_.nodes.size(), false);
+    std::vector<int> stack(roots.rbegin(), roots.rend());
+    while (!stack.empty()) {
+        int nodeIndex = stack.back();
+        stack.pop_back();
+        if (nodeIndex < 0 || size_t(nodeIndex) >= model_.nodes.size() || visited[size_t(nodeIndex)]) continue;
+        visited[size_t(nodeIndex)] = true;
+        const tinygltf::Node& node = model_.nodes[size_t(nodeIndex)];
+        for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) stack.push_back(*c);
+        if (node.mesh < 0 || size_t(node.mesh) >= model_.meshes.size()) continue;
+        const tinygltf::Mesh& mesh = model_.meshes[size_t(node.mesh)];
+        for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+            const tinygltf::Primitive& primitive = mesh.primitives[p];
+            int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+                mode != TINYGLTF_MODE_TRIANGLE_FAN)
+                continue;
+            auto position = primitive.attributes.find("POSITION");
+            const uint64_t n = position == primitive.attributes.end() ? 0 : countOf(position->second);
+            const uint64_t order = primitive.indices >= 0 ? countOf(primitive.indices) : n;
+            const uint64_t made = mode == TINYGLTF_MODE_TRIANGLES ? order / 3 : (order >= 3 ? order - 2 : 0);
+            instances = addSaturating(instances, 1);
+            vertices = addSaturating(vertices, n);
+            indices = addSaturating(indices, order);
+            triangles = addSaturating(triangles, made);
+            const std::string field = indexed("meshes", size_t(node.mesh)) + "." + indexed("primitives", p);
+            const std::string on = " (drawn by " + indexed("nodes", size_t(nodeIndex)) + ")";
+            auto over = [&](const std::string& at, const char* what, uint64_t total, size_t limit) {
+                return errorAt(at, "brings the scene to more than " + withCommas(limit) + " " + what +
+                                       " over all mesh instances" + on + ", pipelens' limit",
+                               "use a smaller model, or fewer instances of its meshes");
+            };
+            if (instances > kMaxMeshInstances)
+                return over(field, "primitive instances (meshes drawn by nodes)", instances, kMaxMeshInstances);
+            if (vertices > kMaxTotalVertices)
+                return over(field + ".attributes.POSITION", "vertices", vertices, kMaxTotalVertices);
+            if (indices > kMaxTotalIndices)
+                return over(primitive.indices >= 0 ? field + ".indices" : field + ".attributes.POSITION", "indices",
+                            indices, kMaxTotalIndices);
+            if (triangles > kMaxTotalTriangles)
+                return over(primitive.indices >= 0 ? field + ".indices" : field + ".attributes.POSITION", "triangles",
+                            triangles, kMaxTotalTriangles);
+        }
+    }
+    return Status::success();
+}
 
 // The scene's node trees, depth first from each root, parent before children, so
 // that "the first camera" means the first one met in that order. A glTF hierarchy
@@ -84,6 +186,9 @@ Status SceneBuilder::visitNodes(const std::vector<int>& roots, const std::string
         if (!local) return local.error();
         // world = parent's world · local: the child's coordinates are in its parent's frame.
         const glm::mat4 worldFromNode = item.worldFromParent * *local;
+        if (!allFinite(worldFromNode))
+            return errorAt(field, "its world transform (its ancestors' transforms times its own) is not finite in float",
+                           "the scales along this branch of the hierarchy multiply past 3.4e38");
 
         if (node.mesh >= 0) {
             if (size_t(node.mesh) >= model_.meshes.size())
@@ -126,9 +231,11 @@ Status SceneBuilder::addPrimitive(size_t meshIndex, size_t primitiveIndex, size_
     }
 
     Mesh mesh;
-    mesh.name = (gltfMesh.name.empty() ? indexed("meshes", meshIndex) : gltfMesh.name) + " #" +
-                std::to_string(primitiveIndex) + " @ " +
-                (model_.nodes[nodeIndex].name.empty() ? indexed("nodes", nodeIndex) : model_.nodes[nodeIndex].name);
+    const tinygltf::Node& node = model_.nodes[nodeIndex];
+    mesh.name = (gltfMesh.name.empty() ? indexed("meshes", meshIndex)
+                                       : nameOf(gltfMesh.name, indexed("meshes", meshIndex) + ".name")) +
+                " #" + std::to_string(primitiveIndex) + " @ " +
+                (node.name.empty() ? indexed("nodes", nodeIndex) : nameOf(node.name, indexed("nodes", nodeIndex) + ".name"));
     mesh.worldFromObject = worldFromObject;
 
     bool hasNormals = false;
@@ -143,6 +250,9 @@ Status SceneBuilder::addPrimitive(size_t meshIndex, size_t primitiveIndex, size_
     Expected<std::vector<uint32_t>> order = vertexOrder(primitive, field, mesh.vertexCount());
     if (!order) return order.error();
     if (Status listed = toTriangleList(mode, std::move(*order), primitive, field, mesh); !listed) return listed;
+    const size_t droppedBefore = droppedVertices_;
+    dropUnframableTriangles(mesh);
+    if (droppedVertices_ > droppedBefore && firstDropped_.empty()) firstDropped_ = field;
 
     // Missing normals: area-weighted smooth normals. The face normal
     // (b − a) × (c − a) has length 2·area, so summing it unnormalised weights each
@@ -170,6 +280,33 @@ Status SceneBuilder::addPrimitive(size_t meshIndex, size_t primitiveIndex, size_
     mesh.material = *material;
     scene_.meshes.push_back(std::move(mesh));
     return Status::success();
+}
+
+// Issue 10: a few NaN, Inf or 3e38 positions must not blank the frame. Such a
+// vertex is kept (the vertex table shows it) but the triangles that use it are
+// removed here, so that both engines draw the rest alike, and worldBounds leaves
+// it out of the framing and the default lights by the same test (isFramable).
+void SceneBuilder::dropUnframableTriangles(Mesh& mesh) {
+    std::vector<bool> framable(mesh.vertexCount());
+    size_t unframable = 0;
+    for (size_t i = 0; i < mesh.vertexCount(); ++i) {
+        framable[i] = isFramable(glm::vec3(mesh.worldFromObject * glm::vec4(mesh.posObject[i], 1.0f)));
+        unframable += framable[i] ? 0 : 1;
+    }
+    if (unframable == 0) return;
+    droppedVertices_ += unframable;
+    size_t kept = 0;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+        if (!framable[a] || !framable[b] || !framable[c]) {
+            ++droppedTriangles_;
+            continue;
+        }
+        mesh.indices[kept++] = a;
+        mesh.indices[kept++] = b;
+        mesh.indices[kept++] = c;
+    }
+    mesh.indices.resize(kept);
 }
 
 // POSITION (required, §3.7.2.1: it sets the vertex count), NORMAL, COLOR_0 and

@@ -56,6 +56,12 @@ size_t Scene::triangleCount() const {
     return total;
 }
 
+bool isFramable(glm::vec3 posWorld) {
+    for (int k = 0; k < 3; ++k)
+        if (!(std::fabs(posWorld[k]) <= kMaxFramedCoordinate)) return false;  // NaN fails too
+    return true;
+}
+
 Bounds worldBounds(const Scene& scene) {
     Bounds bounds;
     bounds.min = glm::vec3(std::numeric_limits<float>::max());
@@ -64,6 +70,7 @@ Bounds worldBounds(const Scene& scene) {
         for (const glm::vec3& posObject : mesh.posObject) {
             // Scene transforms are affine (glTF allows nothing else), so w stays 1.
             glm::vec3 posWorld = glm::vec3(mesh.worldFromObject * glm::vec4(posObject, 1.0f));
+            if (!isFramable(posWorld)) continue;
             bounds.min = glm::min(bounds.min, posWorld);
             bounds.max = glm::max(bounds.max, posWorld);
             bounds.empty = false;

@@ -73,7 +73,15 @@ struct Scene {
     size_t triangleCount() const;
 };
 
-// Axis-aligned bounds of every mesh, in world space.
+// The positions framing may use: every coordinate finite and within ±1e18 in
+// world space. Past that the framing's own arithmetic overflows float (a squared
+// diagonal reaches 3·(2·10¹⁸)² ≈ 10³⁷ of float's 3.4·10³⁸), and a vertex at 3e38
+// or Inf would put the camera and the default lights at Inf. The glTF loader
+// drops the triangles that use other positions, with a note.
+constexpr float kMaxFramedCoordinate = 1e18f;
+bool isFramable(glm::vec3 posWorld);
+
+// Axis-aligned bounds of every mesh's framable vertices (isFramable), in world space.
 struct Bounds {
     glm::vec3 min{0.0f};
     glm::vec3 max{0.0f};
