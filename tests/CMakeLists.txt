@@ -59,6 +59,7 @@ set_tests_properties(cli PROPERTIES LABELS cli)
 # without an OSMesa context).
 add_executable(test_lesson
   lesson_load_test.cpp
+  lesson_hostile_test.cpp
   lesson_lessons_test.cpp
 )
 target_link_libraries(test_lesson PRIVATE pipelens_lesson_check pipelens_gl pipelens_model GTest::gtest_main)

@@ -16,6 +16,11 @@
 #include "model/model_engine.h"
 #include "model/stage1_vertex.h"
 #include "scene/builtin_scenes.h"
+#include "scene/gltf_loader.h"
+#include "gltf_writer.h"
+
+#include <filesystem>
+#include <unistd.h>
 
 using namespace pl;
 
@@ -92,6 +97,21 @@ bool close(double a, double b) {
 }
 
 class Agreement : public ::testing::TestWithParam<Case> {};
+
+// Issue 10: a glTF with NaN, +Inf and 3e38 positions drew an all-black frame in
+// both engines. Loaded, its bad triangles are dropped and the rest framed; both
+// engines must draw the same non-blank picture.
+TEST(AgreementNonFinite, GridWithBadCornersIsDrawnAlike) {
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+    namespace fs = std::filesystem;
+    const fs::path path = fs::temp_directory_path() / ("pipelens_nonfinite_" + std::to_string(::getpid()) + ".gltf");
+    pl::testing::GltfWriter::write(path.string(), pl::testing::gridWithBadCorners().gltfText());
+    Expected<Scene> scene = loadGltf(path.string());
+    fs::remove(path);
+    ASSERT_TRUE(scene.ok()) << scene.error().message();
+    testing_support::expectFramesAgree("grid_with_bad_corners", *scene, RenderSettings{}, *gl);
+}
 
 TEST_P(Agreement, FramesMatch) {
     GlEngine* gl = sharedGl();

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -123,5 +124,29 @@ private:
         return out;
     }
 };
+
+// A 4 × 4 grid of quads facing +z (25 vertices, 32 triangles) with three bad
+// vertices at grid corners: (0,0) NaN, (4,0) +Inf, (4,4) 3e38. Each corner is in
+// one quad; a quad's diagonal runs from its (x, y) corner to (x+1, y+1), so both
+// of its triangles use (0,0) and (4,4), and one uses (4,0): 2 + 1 + 2 = 5.
+inline GltfWriter gridWithBadCorners() {
+    GltfWriter gltf;
+    std::vector<glm::vec3> positions;
+    for (int y = 0; y <= 4; ++y)
+        for (int x = 0; x <= 4; ++x) positions.push_back({float(x), float(y), 0.0f});
+    positions[0].x = std::numeric_limits<float>::quiet_NaN();
+    positions[4].y = std::numeric_limits<float>::infinity();
+    positions[24].z = 3e38f;
+    std::vector<uint32_t> indices;
+    for (uint32_t y = 0; y < 4; ++y)
+        for (uint32_t x = 0; x < 4; ++x) {
+            uint32_t a = y * 5 + x, b = a + 1, c = a + 6, d = a + 5;
+            indices.insert(indices.end(), {a, b, c, a, c, d});
+        }
+    int position = gltf.addPositions(positions);
+    int index = gltf.addIndices(indices);
+    gltf.addNode({{"mesh", gltf.addMesh({{position, index}})}});
+    return gltf;
+}
 
 }  // namespace pl::testing

@@ -23,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::GltfWriter;
+using testing::gridWithBadCorners;
 
 // A fresh folder per test, removed afterwards.
 class GltfHostile : public ::testing::Test {
@@ -229,9 +230,11 @@ GltfWriter instancedPrimitives(size_t nodes, size_t primitives, const std::strin
 }
 
 TEST_F(GltfHostile, TotalIndicesAreCappedBeforeBuilding) {
-    // 64 × 99,999 = 6,399,936 indices > 3 · 2²¹ = 6,291,456, in a 530 KB file.
+    // 64 × 99,999 indices asked for in a 540 KB file; the limit 3 · 2²¹ = 6,291,456
+    // is passed at the 63rd accessor (63 × 99,999 = 6,299,937), primitives[62].
     Error error = refusal(write("indices.gltf", sharedIndexBuffer(99999).gltfText()));
-    expectMessage(error, ".indices", "more than 6,291,456 indices over all mesh instances");
+    expectMessage(error, "meshes[0].primitives[62].indices", "6,299,937 indices over all mesh instances");
+    expectMessage(error, ".indices", "limit of 6,291,456");
 }
 
 TEST_F(GltfHostile, TotalTrianglesCountStripsAsTheyExpand) {
@@ -246,7 +249,8 @@ TEST_F(GltfHostile, TotalTrianglesCountStripsAsTheyExpand) {
     gltf.root["meshes"][0]["primitives"][0]["mode"] = 5;  // TRIANGLE_STRIP
     for (int n = 0; n < 30; ++n) gltf.addNode({{"mesh", mesh}});
     Error error = refusal(write("strips.gltf", gltf.gltfText()));
-    expectMessage(error, "meshes[0].primitives[0].attributes.POSITION", "more than 2,097,152 triangles");
+    expectMessage(error, "meshes[0].primitives[0].attributes.POSITION", "2,100,000 triangles over all mesh instances");
+    expectMessage(error, "POSITION", "limit of 2,097,152");
 }
 
 TEST_F(GltfHostile, TotalVerticesAreCapped) {
@@ -256,14 +260,15 @@ TEST_F(GltfHostile, TotalVerticesAreCapped) {
     int mesh = gltf.addMesh({{position, -1}});
     for (int n = 0; n < 70; ++n) gltf.addNode({{"mesh", mesh}});
     expectMessage(refusal(write("vertices.gltf", gltf.gltfText())), "attributes.POSITION",
-                  "more than 4,194,304 vertices");
+                  "4,200,000 vertices over all mesh instances (drawn by nodes[69]), more than pipelens' limit of 4,194,304");
 }
 
 TEST_F(GltfHostile, ManyNodesTimesManyPrimitivesStopAtTheInstanceLimit) {
     // 20,000 nodes × 3,001 primitives = 60 M meshes asked for (2 GB and 22 s
     // before the old after-the-fact check); refused at instance 65,537.
     Error error = refusal(write("instances.gltf", instancedPrimitives(20000, 3001).gltfText()));
-    expectMessage(error, "meshes[0].primitives[", "more than 65,536 primitive instances");
+    expectMessage(error, "meshes[0].primitives[", "65,537 primitive instances");
+    expectMessage(error, "meshes[0]", "limit of 65,536");
     expectMessage(error, "meshes[0]", "drawn by nodes[21]");  // 21 · 3001 + k > 65,536 first on node 21
 }
 
@@ -382,30 +387,6 @@ TEST_F(GltfHostile, NodeMatricesMustBeAffineAndFinite) {
 }
 
 // ------------------------------------------------------------ non-finite positions
-
-// A 4 × 4 grid of quads facing +z (25 vertices, 32 triangles) with three bad
-// vertices at grid corners: (0,0) NaN, (4,0) +Inf, (4,4) 3e38. Each corner is in
-// one quad; a quad's diagonal runs from its (x, y) corner to (x+1, y+1), so both
-// of its triangles use (0,0) and (4,4), and one uses (4,0): 2 + 1 + 2 = 5.
-GltfWriter gridWithBadCorners() {
-    GltfWriter gltf;
-    std::vector<glm::vec3> positions;
-    for (int y = 0; y <= 4; ++y)
-        for (int x = 0; x <= 4; ++x) positions.push_back({float(x), float(y), 0.0f});
-    positions[0].x = std::numeric_limits<float>::quiet_NaN();
-    positions[4].y = std::numeric_limits<float>::infinity();
-    positions[24].z = 3e38f;
-    std::vector<uint32_t> indices;
-    for (uint32_t y = 0; y < 4; ++y)
-        for (uint32_t x = 0; x < 4; ++x) {
-            uint32_t a = y * 5 + x, b = a + 1, c = a + 6, d = a + 5;
-            indices.insert(indices.end(), {a, b, c, a, c, d});
-        }
-    int position = gltf.addPositions(positions);
-    int index = gltf.addIndices(indices);
-    gltf.addNode({{"mesh", gltf.addMesh({{position, index}})}});
-    return gltf;
-}
 
 TEST_F(GltfHostile, NonFinitePositionsAreLeftOutAndTheRestIsDrawn) {
     Expected<Scene> loaded = loadGltf(write("grid.gltf", gridWithBadCorners().gltfText()));

@@ -9,9 +9,11 @@
 //   gltf_lights_cameras.cpp pass 3: KHR_lights_punctual lights and the camera
 //   gltf_loader.cpp        the passes in order, and the scene's finishing touches
 #pragma once
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -40,11 +42,24 @@ constexpr size_t kMaxTotalVertices = size_t(1) << 22;     // 4,194,304
 constexpr size_t kMaxTotalTriangles = size_t(1) << 21;    // 2,097,152
 constexpr size_t kMaxTotalIndices = 3 * kMaxTotalTriangles;  // as read, before strips become lists
 constexpr size_t kMaxMeshInstances = size_t(1) << 16;     // 65,536 Mesh objects
+constexpr size_t kMaxMorphElements = size_t(1) << 24;     // 16,777,216 target values read
 // Names from the file (meshes, nodes, lights) are kept to this many bytes: a
 // mesh name is copied into every Mesh made from it.
 constexpr size_t kMaxNameBytes = 128;
 constexpr size_t kMaxLights = 8;  // MAX_LIGHTS in shaders/shading.glsl
 constexpr float kPi = 3.14159265358979f;
+
+// A number from the file as the float it is stored in. C++ leaves double → float
+// undefined past float's range (clang's -fsanitize=float-cast-overflow reports
+// it), so out-of-range values become ±Inf here, explicitly, and are refused by
+// the finiteness checks that follow.
+inline float toStoredFloat(double x) {
+    constexpr double kFloatMax = double(std::numeric_limits<float>::max());
+    if (std::isnan(x)) return std::numeric_limits<float>::quiet_NaN();
+    if (x > kFloatMax) return std::numeric_limits<float>::infinity();
+    if (x < -kFloatMax) return -std::numeric_limits<float>::infinity();
+    return float(x);
+}
 
 inline std::string indexed(const std::string& name, size_t index) {
     return name + "[" + std::to_string(index) + "]";
@@ -159,7 +174,7 @@ private:
     Status readAttributes(const tinygltf::Primitive& primitive, const std::string& field, Mesh& mesh,
                           bool& hasNormals);
     Status applyMorphTargets(const tinygltf::Primitive& primitive, const std::vector<double>& weights,
-                             const std::string& field, bool hasNormals, Mesh& mesh);
+                             const std::string& weightsField, const std::string& field, bool hasNormals, Mesh& mesh);
     Expected<std::vector<uint32_t>> vertexOrder(const tinygltf::Primitive& primitive, const std::string& field,
                                                 size_t vertexCount) const;
     Status toTriangleList(int mode, std::vector<uint32_t> order, const tinygltf::Primitive& primitive,

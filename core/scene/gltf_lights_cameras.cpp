@@ -45,8 +45,10 @@ void SceneBuilder::addLight(size_t nodeIndex, const glm::mat4& worldFromNode) {
     const std::string lightField = "extensions.KHR_lights_punctual." + indexed("lights", size_t(lightIndex));
     light.name = source.name.empty() ? indexed("lights", size_t(lightIndex)) : nameOf(source.name, lightField + ".name");
     light.positionWorld = glm::vec3(worldFromNode * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    if (source.color.size() >= 3) light.color = glm::vec3(source.color[0], source.color[1], source.color[2]);
-    light.intensity = 4.0f * kPi * float(source.intensity);
+    if (source.color.size() >= 3)
+        light.color = glm::vec3(toStoredFloat(source.color[0]), toStoredFloat(source.color[1]),
+                                toStoredFloat(source.color[2]));
+    light.intensity = 4.0f * kPi * toStoredFloat(source.intensity);
     // Checked as the floats they are stored in (1e39 is Inf as a float).
     if (!isFramable(light.positionWorld)) {
         scene_.notes.push_back(field + ": the light's position is not finite (or beyond ±1e18); light skipped");
@@ -85,9 +87,9 @@ Status SceneBuilder::takeCamera(size_t nodeIndex, const glm::mat4& worldFromNode
     // Checked as stored: Camera holds floats, so 5e-324 is a znear of 0, 1e-50 a
     // yfov of 0, and 3.1415926535 rounds to float π (3.14159274), a tan of −2e7.
     const tinygltf::PerspectiveCamera& p = source.perspective;
-    const float yfov = float(p.yfov), znear = float(p.znear), zfar = float(p.zfar);
+    const float yfov = toStoredFloat(p.yfov), znear = toStoredFloat(p.znear), zfar = toStoredFloat(p.zfar);
     auto asFloat = [](double stored, float x) {
-        return float(stored) == stored ? number(stored) : number(stored) + " (" + number(double(x)) + " as a 32-bit float)";
+        return double(x) == stored ? number(stored) : number(stored) + " (" + number(double(x)) + " as a 32-bit float)";
     };
     if (!(yfov > 0.0f && yfov < kPi))
         return errorAt(field + ".perspective.yfov", "is " + asFloat(p.yfov, yfov) + "; as a float it must be in (0, π)",

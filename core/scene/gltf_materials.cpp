@@ -44,7 +44,7 @@ Expected<Material> SceneBuilder::mapMaterial(int materialIndex, const std::strin
     const std::string field = materialIndex >= 0 ? indexed("materials", size_t(materialIndex)) + ".pbrMetallicRoughness"
                                                  : std::string("default material");
     auto unitFloat = [&](double value, const std::string& name) -> Status {
-        float x = float(value);
+        float x = toStoredFloat(value);
         if (!std::isfinite(x))
             return errorAt(field + "." + name, "is " + number(value) + ", not a finite 32-bit float",
                            "factors are numbers from 0 to 1");

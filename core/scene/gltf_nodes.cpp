@@ -19,7 +19,7 @@ namespace {
 // JSON 1e39 is +Inf as a float.
 Status finiteFloats(const std::vector<double>& values, const std::string& path, const std::string& field) {
     for (size_t k = 0; k < values.size(); ++k)
-        if (!std::isfinite(float(values[k])))
+        if (!std::isfinite(toStoredFloat(values[k])))
             return Error{path + ": " + indexed(field, k), "is " + number(values[k]) + ", not a finite 32-bit float",
                          "pipelens stores transforms in float; use a smaller value"};
     return Status::success();
@@ -104,7 +104,7 @@ Status SceneBuilder::checkTotals(const std::vector<int>& roots) const {
     auto countOf = [&](int accessor) -> uint64_t {
         return accessor >= 0 && size_t(accessor) < model_.accessors.size() ? model_.accessors[size_t(accessor)].count : 0;
     };
-    uint64_t instances = 0, vertices = 0, indices = 0, triangles = 0;
+    uint64_t instances = 0, vertices = 0, indices = 0, triangles = 0, morphElements = 0;
     std::vector<bool> visited(model_.nodes.size(), false);
     std::vector<int> stack(roots.rbegin(), roots.rend());
     while (!stack.empty()) {
@@ -126,6 +126,12 @@ Status SceneBuilder::checkTotals(const std::vector<int>& roots) const {
             const uint64_t n = position == primitive.attributes.end() ? 0 : countOf(position->second);
             const uint64_t order = primitive.indices >= 0 ? countOf(primitive.indices) : n;
             const uint64_t made = mode == TINYGLTF_MODE_TRIANGLES ? order / 3 : (order >= 3 ? order - 2 : 0);
+            // Morph targets are read per instance: each POSITION or NORMAL target
+            // with a weight costs a full read of n elements.
+            const std::vector<double>& weights = !node.weights.empty() ? node.weights : mesh.weights;
+            const uint64_t targets = std::min(primitive.targets.size(), weights.size());
+            morphElements = addSaturating(morphElements, targets > 0 && n > UINT64_MAX / (2 * targets)
+                                                             ? UINT64_MAX : 2 * targets * n);
             instances = addSaturating(instances, 1);
             vertices = addSaturating(vertices, n);
             indices = addSaturating(indices, order);
@@ -133,8 +139,8 @@ Status SceneBuilder::checkTotals(const std::vector<int>& roots) const {
             const std::string field = indexed("meshes", size_t(node.mesh)) + "." + indexed("primitives", p);
             const std::string on = " (drawn by " + indexed("nodes", size_t(nodeIndex)) + ")";
             auto over = [&](const std::string& at, const char* what, uint64_t total, size_t limit) {
-                return errorAt(at, "brings the scene to more than " + withCommas(limit) + " " + what +
-                                       " over all mesh instances" + on + ", pipelens' limit",
+                return errorAt(at, "brings the scene to " + withCommas(total) + " " + what + " over all mesh instances" +
+                                       on + ", more than pipelens' limit of " + withCommas(limit),
                                "use a smaller model, or fewer instances of its meshes");
             };
             if (instances > kMaxMeshInstances)
@@ -144,6 +150,9 @@ Status SceneBuilder::checkTotals(const std::vector<int>& roots) const {
             if (indices > kMaxTotalIndices)
                 return over(primitive.indices >= 0 ? field + ".indices" : field + ".attributes.POSITION", "indices",
                             indices, kMaxTotalIndices);
+            if (morphElements > kMaxMorphElements)
+                return over(field + ".targets", "morph target values (targets with a weight × vertices)",
+                            morphElements, kMaxMorphElements);
             if (triangles > kMaxTotalTriangles)
                 return over(primitive.indices >= 0 ? field + ".indices" : field + ".attributes.POSITION", "triangles",
                             triangles, kMaxTotalTriangles);
@@ -242,9 +251,12 @@ Status SceneBuilder::addPrimitive(size_t meshIndex, size_t primitiveIndex, size_
     if (Status read = readAttributes(primitive, field, mesh, hasNormals); !read) return read;
     if (!primitive.targets.empty()) {
         // The node's weights, or the mesh's default weights.
-        const std::vector<double>& weights =
-            !model_.nodes[nodeIndex].weights.empty() ? model_.nodes[nodeIndex].weights : gltfMesh.weights;
-        if (Status morphed = applyMorphTargets(primitive, weights, field, hasNormals, mesh); !morphed) return morphed;
+        const bool nodeWeights = !node.weights.empty();
+        const std::vector<double>& weights = nodeWeights ? node.weights : gltfMesh.weights;
+        const std::string weightsField = nodeWeights ? indexed("nodes", nodeIndex) + ".weights"
+                                                     : indexed("meshes", meshIndex) + ".weights";
+        if (Status morphed = applyMorphTargets(primitive, weights, weightsField, field, hasNormals, mesh); !morphed)
+            return morphed;
     }
 
     Expected<std::vector<uint32_t>> order = vertexOrder(primitive, field, mesh.vertexCount());
@@ -375,10 +387,13 @@ Status SceneBuilder::readAttributes(const tinygltf::Primitive& primitive, const 
 // Morph targets (§3.7.2.2): p = p₀ + Σ wᵢ · Δpᵢ at the given weights (normals
 // likewise, renormalised by the caller).
 Status SceneBuilder::applyMorphTargets(const tinygltf::Primitive& primitive, const std::vector<double>& weights,
-                                       const std::string& field, bool hasNormals, Mesh& mesh) {
+                                       const std::string& weightsField, const std::string& field, bool hasNormals,
+                                       Mesh& mesh) {
     const size_t vertexCount = mesh.vertexCount();
     for (size_t t = 0; t < primitive.targets.size() && t < weights.size(); ++t) {
-        float w = float(weights[t]);
+        float w = toStoredFloat(weights[t]);
+        if (!std::isfinite(w))
+            return errorAt(indexed(weightsField, t), "is " + number(weights[t]) + ", not a finite 32-bit float");
         if (w == 0.0f) continue;
         for (const char* name : {"POSITION", "NORMAL"}) {
             auto it = primitive.targets[t].find(name);
