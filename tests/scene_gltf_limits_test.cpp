@@ -317,6 +317,15 @@ TEST_F(GltfHostile, PeakMemoryIsBoundedByTheSceneOnAmplificationCases) {
     cases.push_back({"long_name.gltf", instancedPrimitives(2000, 1, std::string(500000, 'n')), true});
     cases.push_back({"nodes_x_primitives_ok.gltf", instancedPrimitives(2000, 30), true});  // 60,000 meshes
     cases.push_back({"nodes_x_primitives_over.gltf", instancedPrimitives(20000, 3001), false});
+    {
+        // At the vertex limit: 69 nodes × 60,000 vertices = 4,140,000 (a 950 KB file).
+        GltfWriter gltf;
+        std::vector<glm::vec3> positions(60000);
+        for (size_t i = 0; i < positions.size(); ++i) positions[i] = {float(i % 300), float(i / 300), 0.0f};
+        int mesh = gltf.addMesh({{gltf.addPositions(positions), -1}});
+        for (int n = 0; n < 69; ++n) gltf.addNode({{"mesh", mesh}, {"translation", {0.0, 0.0, double(n)}}});
+        cases.push_back({"vertex_limit_ok.gltf", gltf, true});
+    }
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
         const std::string path = write(c.name, c.gltf.gltfText());
@@ -384,6 +393,36 @@ TEST_F(GltfHostile, NodeMatricesMustBeAffineAndFinite) {
     std::vector<double> huge = identity;
     huge[0] = 1e39;
     expectMessage(refusal(write("huge.gltf", withMatrix(huge))), "nodes[0].matrix[0]", "not a finite 32-bit float");
+}
+
+TEST_F(GltfHostile, TransformsLightsAndMaterialsAreCheckedAsFloats) {
+    // A translation of 1e39 is +Inf as a float.
+    GltfWriter translated = oneTriangle();
+    translated.root["nodes"][0]["translation"] = {1e39, 0.0, 0.0};
+    expectMessage(refusal(write("translation.gltf", translated.gltfText())), "nodes[0].translation[0]",
+                  "not a finite 32-bit float");
+    // Two scales of 1e20, each a float, multiply past float's range in the world transform.
+    GltfWriter nested = oneTriangle();
+    nested.root["nodes"][0]["scale"] = {1e20, 1e20, 1e20};
+    nested.root["nodes"][0].erase("mesh");
+    nested.addNode({{"mesh", 0}, {"scale", {1e20, 1e20, 1e20}}}, false);
+    nested.root["nodes"][0]["children"] = {1};
+    expectMessage(refusal(write("nested.gltf", nested.gltfText())), "nodes[1]", "world transform");
+    // A base colour of 1e39.
+    GltfWriter material = oneTriangle();
+    material.root["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorFactor", {1e39, 0.5, 0.5, 1.0}}}}}});
+    material.root["meshes"][0]["primitives"][0]["material"] = 0;
+    expectMessage(refusal(write("material.gltf", material.gltfText())),
+                  "materials[0].pbrMetallicRoughness.baseColorFactor[0]", "not a finite 32-bit float");
+    // A light of intensity 1e39 is skipped with a note, and the default rig lights the scene.
+    GltfWriter lit = oneTriangle();
+    lit.root["extensionsUsed"] = {"KHR_lights_punctual"};
+    lit.root["extensions"] = {{"KHR_lights_punctual", {{"lights", json::array({{{"type", "point"}, {"intensity", 1e39}}})}}}};
+    lit.addNode({{"translation", {0.0, 0.0, 2.0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    Expected<Scene> scene = loadGltf(write("light.gltf", lit.gltfText()));
+    ASSERT_TRUE(scene.ok()) << scene.error().message();
+    EXPECT_TRUE(hasNote(*scene, "extensions.KHR_lights_punctual.lights[0].intensity: 1e+39 is not a finite float"));
+    EXPECT_EQ(scene->lights.size(), 2u);  // the default rig
 }
 
 // ------------------------------------------------------------ non-finite positions
