@@ -455,6 +455,23 @@ TEST_F(GltfHostile, NonFinitePositionsAreLeftOutAndTheRestIsDrawn) {
     EXPECT_EQ(result->frame.coverage[size_t(60) * 160 + 80], 1) << "the centre pixel is not covered";
 }
 
+TEST_F(GltfHostile, NonFiniteNormalsAndColoursAreReplacedWithANote) {
+    GltfWriter gltf = oneTriangle();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    int normals = gltf.addPositions({{0, 0, 1}, {nan, 0, 1}, {0, 0, 1}});  // a FLOAT VEC3 accessor
+    int colors = gltf.addPositions({{1, 0, 0}, {0, 1, 0}, {0, 0, std::numeric_limits<float>::infinity()}});
+    gltf.root["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = normals;
+    gltf.root["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = colors;
+    Expected<Scene> scene = loadGltf(write("attributes.gltf", gltf.gltfText()));
+    ASSERT_TRUE(scene.ok()) << scene.error().message();
+    const Mesh& mesh = scene->meshes[0];
+    EXPECT_EQ(mesh.normalObject[1], glm::vec3(0, 0, 1));
+    EXPECT_EQ(mesh.color[2], glm::vec4(1.0f));
+    EXPECT_EQ(mesh.color[0], glm::vec4(1, 0, 0, 1));
+    EXPECT_TRUE(hasNote(*scene, "meshes[0].primitives[0].attributes.NORMAL: 1 values not finite"));
+    EXPECT_TRUE(hasNote(*scene, "meshes[0].primitives[0].attributes.COLOR_0: 1 values not finite"));
+}
+
 TEST_F(GltfHostile, FileCameraIsAimedAtTheFiniteCentre) {
     GltfWriter gltf = gridWithBadCorners();
     gltf.root["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}});

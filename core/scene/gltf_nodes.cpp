@@ -381,6 +381,29 @@ Status SceneBuilder::readAttributes(const tinygltf::Primitive& primitive, const 
         if (!uvs) return uvs.error();
         for (size_t i = 0; i < vertexCount; ++i) mesh.uv[i] = {uvs->value(i, 0), uvs->value(i, 1)};
     }
+
+    // A NaN or Inf normal, colour or texture coordinate would shade its triangles
+    // NaN (8/255 in the model, 0 in GL): each is replaced by the value used when
+    // the attribute is absent (+z before smoothing, white, 0) and counted in a note.
+    auto finite = [](auto v) {
+        for (int k = 0; k < v.length(); ++k)
+            if (!std::isfinite(v[k])) return false;
+        return true;
+    };
+    auto replaceNonFinite = [&](auto& values, auto fallback, const char* name) {
+        size_t replaced = 0;
+        for (auto& v : values)
+            if (!finite(v)) {
+                v = fallback;
+                ++replaced;
+            }
+        if (replaced > 0)
+            scene_.notes.push_back(attributes + name + ": " + std::to_string(replaced) +
+                                   " values not finite, replaced by the default");
+    };
+    if (hasNormals) replaceNonFinite(mesh.normalObject, glm::vec3(0.0f, 0.0f, 1.0f), "NORMAL");
+    replaceNonFinite(mesh.color, glm::vec4(1.0f), "COLOR_0");
+    replaceNonFinite(mesh.uv, glm::vec2(0.0f), "TEXCOORD_0");
     return Status::success();
 }
 
