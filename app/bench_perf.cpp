@@ -1,5 +1,8 @@
-// pipelens bench --perf (issue 6): the model engine's frame time against the GL
-// engine's (llvmpipe), in one process, as ratios; recording off, one pixel, whole frame.
+// pipelens bench --perf (issues 6, 16): the model engine's frame time against two
+// GL peers (llvmpipe), in one process, as ratios: the GL engine as the project uses
+// it (upload, draw with the stencil count, three read-backs) and llvmpipe's draw
+// alone (GlEngine::prepareDraw: buffers uploaded beforehand, draw + glFinish);
+// recording off, one pixel, whole frame.
 // With --scaling: how both engines' frame times grow with the triangle count
 // (the sphere re-tessellated, 1k … 1M triangles) and with the pixel count
 // (320×240 … 1920×1080), as a table, a CSV and two charts (study/chart.h).
@@ -69,6 +72,20 @@ std::array<Timing, N> timeInterleaved(int runs, const std::array<std::function<v
     return out;
 }
 
+// llvmpipe's draw alone, as one timed variant: prepared once (upload, program),
+// then every call is clear + draw + glFinish. Null (message printed) on an error.
+std::function<void()> glDrawAlone(GlEngine& gl, const Scene& scene, const RenderSettings& settings, bool& failed,
+                                  std::unique_ptr<GlEngine::PreparedDraw>& holder) {
+    auto prepared = gl.prepareDraw(scene, settings);
+    if (!prepared) {
+        std::cerr << "pipelens: " << prepared.error().message() << "\n";
+        return nullptr;
+    }
+    holder = std::move(*prepared);
+    GlEngine::PreparedDraw* draw = holder.get();
+    return [draw, &failed] { failed |= !draw->draw(); };
+}
+
 std::vector<std::string> sceneIds(const Options& o) {
     if (!o.positional.empty() && o.positional[0] != "all") return o.positional;
     std::vector<std::string> ids;
@@ -90,7 +107,7 @@ struct ScalingPoint {
     std::string sweep;  // "triangles" or "pixels"
     size_t triangles = 0;
     int width = 0, height = 0;
-    Timing gl, model;   // recording off
+    Timing gl, glDraw, model;   // recording off; glDraw: llvmpipe's draw alone
 };
 
 // Segments of the UV sphere for about 1k, 10k, 100k and 1M triangles: makeUvSphere
@@ -115,22 +132,27 @@ int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
     std::vector<ScalingPoint> points;
     auto measure = [&](const std::string& sweep, const Scene& scene, const RenderSettings& settings) -> bool {
         bool failed = false;
-        std::array<Timing, 2> t = timeInterleaved<2>(
-            runs, {[&] { failed |= !gl.render(scene, settings, TraceRequest::off()); },
+        std::unique_ptr<GlEngine::PreparedDraw> prepared;
+        std::function<void()> drawAlone = glDrawAlone(gl, scene, settings, failed, prepared);
+        if (!drawAlone) return false;
+        std::array<Timing, 3> t = timeInterleaved<3>(
+            runs, {[&] { failed |= !gl.render(scene, settings, TraceRequest::off()); }, drawAlone,
                    [&] { failed |= !renderModel(scene, settings, TraceRequest::off()); }});
         if (failed) {
             std::cerr << "pipelens: the sphere at " << scene.triangleCount() << " triangles, " << settings.width << "x"
                       << settings.height << ": a render failed\n";
             return false;
         }
-        points.push_back({sweep, scene.triangleCount(), settings.width, settings.height, t[0], t[1]});
+        points.push_back({sweep, scene.triangleCount(), settings.width, settings.height, t[0], t[1], t[2]});
         const ScalingPoint& p = points.back();
-        std::printf("%-10s %9zu %5dx%-5d %10.2f %10.2f %7.2f\n", sweep.c_str(), p.triangles, p.width, p.height,
-                    p.gl.median, p.model.median, p.model.median / p.gl.median);
+        std::printf("%-10s %9zu %5dx%-5d %10.2f %10.2f %10.2f %7.2f %7.2f\n", sweep.c_str(), p.triangles, p.width,
+                    p.height, p.gl.median, p.glDraw.median, p.model.median, p.model.median / p.gl.median,
+                    p.model.median / p.glDraw.median);
         std::fflush(stdout);
         return true;
     };
-    std::printf("%-10s %9s %11s %10s %10s %7s\n", "sweep", "tris", "size", "gl ms", "model ms", "m/gl");
+    std::printf("%-10s %9s %11s %10s %10s %10s %7s %7s\n", "sweep", "tris", "size", "gl ms", "draw ms", "model ms",
+                "m/gl", "m/draw");
     for (int segments : kScalingSegments)
         if (!measure("triangles", study::withSphereSegments(resolved->scene, segments), base)) return 1;
     for (auto [w, h] : kScalingSizes) {
@@ -139,18 +161,19 @@ int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
         s.height = h;
         if (!measure("pixels", resolved->scene, s)) return 1;
     }
-    std::printf("medians of %d interleaved runs after a warm-up, recording off; triangles at %dx%d, pixels with the "
-                "sphere scene's %zu triangles\n",
+    std::printf("medians of %d interleaved runs after a warm-up, recording off; draw = llvmpipe's draw alone "
+                "(uploaded, draw + glFinish); triangles at %dx%d, pixels with the sphere scene's %zu triangles\n",
                 runs, base.width, base.height, resolved->scene.triangleCount());
 
     if (!o.csv.empty()) {
         std::ofstream f(o.csv);
         f << "sweep,triangles,width,height,pixels,gl_median_ms,gl_min_ms,gl_max_ms,model_median_ms,model_min_ms,"
-             "model_max_ms,model_over_gl\n";
+             "model_max_ms,model_over_gl,gl_draw_median_ms,gl_draw_min_ms,gl_draw_max_ms,model_over_gl_draw\n";
         for (const ScalingPoint& p : points)
             f << p.sweep << ',' << p.triangles << ',' << p.width << ',' << p.height << ',' << size_t(p.width) * p.height
               << ',' << p.gl.median << ',' << p.gl.min << ',' << p.gl.max << ',' << p.model.median << ','
-              << p.model.min << ',' << p.model.max << ',' << p.model.median / p.gl.median << '\n';
+              << p.model.min << ',' << p.model.max << ',' << p.model.median / p.gl.median << ',' << p.glDraw.median
+              << ',' << p.glDraw.min << ',' << p.glDraw.max << ',' << p.model.median / p.glDraw.median << '\n';
         if (!f) {
             std::cerr << "pipelens: " << o.csv << ": could not write the CSV file\n";
             return 1;
@@ -167,14 +190,18 @@ int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
                                : "frame time against pixel count (sphere scene)";
             chart.xLabel = tris ? "triangles" : "pixels";
             chart.yLabel = "frame time, median (ms)";
-            for (const char* engine : {"model", "gl (llvmpipe)"}) {
+            const std::pair<const char*, Timing ScalingPoint::*> engines[] = {
+                {"model", &ScalingPoint::model},
+                {"gl (llvmpipe)", &ScalingPoint::gl},
+                {"gl draw alone (llvmpipe)", &ScalingPoint::glDraw}};
+            for (auto [engine, timing] : engines) {
                 study::ChartSeries series;
                 series.name = engine;
                 series.joined = true;
                 for (const ScalingPoint& p : points) {
                     if (p.sweep != sweep) continue;
                     double x = tris ? double(p.triangles) : double(p.width) * p.height;
-                    series.points.push_back({x, engine[0] == 'm' ? p.model.median : p.gl.median});
+                    series.points.push_back({x, (p.*timing).median});
                     series.labels.push_back(tris ? std::to_string(p.triangles)
                                                  : std::to_string(p.width) + "x" + std::to_string(p.height));
                 }
@@ -219,12 +246,13 @@ int runBenchPerf(const Options& given) {
     }
 
     std::string csv =
-        "scene,triangles,width,height,threads,fragments,gl_median_ms,gl_min_ms,gl_max_ms,model_median_ms,model_min_ms,"
-        "model_max_ms,model_over_gl,pixel_median_ms,pixel_over_off,frame_median_ms,frame_over_off,"
+        "scene,triangles,width,height,threads,fragments,gl_median_ms,gl_min_ms,gl_max_ms,gl_draw_median_ms,"
+        "gl_draw_min_ms,gl_draw_max_ms,model_median_ms,model_min_ms,model_max_ms,model_over_gl,model_over_gl_draw,"
+        "pixel_median_ms,pixel_over_off,frame_median_ms,frame_over_off,"
         "frame_bytes_per_fragment\n";
-    std::printf("%-26s %7s %9s %9s %7s %9s %7s %9s %7s\n", "scene", "tris", "gl ms", "model ms", "m/gl", "pixel ms",
-                "px/off", "frame ms", "fr/off");
-    int scenes = 0, offWithin = 0, pixelWithin = 0, frameWithin = 0;
+    std::printf("%-26s %7s %9s %9s %9s %7s %7s %9s %7s %9s %7s\n", "scene", "tris", "gl ms", "draw ms", "model ms",
+                "m/gl", "m/draw", "pixel ms", "px/off", "frame ms", "fr/off");
+    int scenes = 0, offWithin = 0, offWithinDraw = 0, pixelWithin = 0, frameWithin = 0;
     for (const std::string& id : sceneIds(o)) {
         auto resolved = resolveScene(id, o);
         if (!resolved) {
@@ -247,42 +275,55 @@ int runBenchPerf(const Options& given) {
                 else if (request.wantsFrame()) fragments = r->trace.frameFragments.size();
             };
         };
-        std::array<Timing, 4> t = timeInterleaved<4>(
+        std::unique_ptr<GlEngine::PreparedDraw> prepared;
+        std::function<void()> drawAlone = glDrawAlone(*gl, scene, settings, failed, prepared);
+        if (!drawAlone) return 1;
+        std::array<Timing, 5> t = timeInterleaved<5>(
             runs, {[&] {
                        if (!gl->render(scene, settings, TraceRequest::off())) failed = true;
                    },
-                   model(TraceRequest::off()), model(TraceRequest::pixel(px, py)), model(TraceRequest::frame(px, py))});
+                   drawAlone, model(TraceRequest::off()), model(TraceRequest::pixel(px, py)),
+                   model(TraceRequest::frame(px, py))});
         const Timing& glTime = t[0];
-        const Timing& off = t[1];
-        const Timing& pixel = t[2];
-        const Timing& frame = t[3];
+        const Timing& glDraw = t[1];
+        const Timing& off = t[2];
+        const Timing& pixel = t[3];
+        const Timing& frame = t[4];
         if (failed) {
             std::cerr << "pipelens: " << id << ": a render failed\n";
             return 1;
         }
         const double bytes = sizeof(FragmentSummary);
         char row[512];
-        std::snprintf(row, sizeof row, "%s,%zu,%d,%d,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.0f\n",
+        std::snprintf(row, sizeof row,
+                      "%s,%zu,%d,%d,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
+                      "%.0f\n",
                       id.c_str(), scene.triangleCount(), settings.width, settings.height,
                       resolveThreadCount(settings.threads), fragments, glTime.median, glTime.min, glTime.max,
-                      off.median, off.min, off.max, off.median / glTime.median, pixel.median,
+                      glDraw.median, glDraw.min, glDraw.max, off.median, off.min, off.max, off.median / glTime.median,
+                      off.median / glDraw.median, pixel.median,
                       pixel.median / off.median, frame.median, frame.median / off.median, bytes);
         csv += row;
-        std::printf("%-26s %7zu %9.2f %9.2f %7.2f %9.2f %7.2f %9.2f %7.2f\n", id.c_str(), scene.triangleCount(),
-                    glTime.median, off.median, off.median / glTime.median, pixel.median, pixel.median / off.median,
-                    frame.median, frame.median / off.median);
+        std::printf("%-26s %7zu %9.2f %9.2f %9.2f %7.2f %7.2f %9.2f %7.2f %9.2f %7.2f\n", id.c_str(),
+                    scene.triangleCount(), glTime.median, glDraw.median, off.median, off.median / glTime.median,
+                    off.median / glDraw.median, pixel.median, pixel.median / off.median, frame.median,
+                    frame.median / off.median);
+        std::fflush(stdout);
         ++scenes;
         offWithin += off.median <= glTime.median;
+        offWithinDraw += off.median <= glDraw.median;
         pixelWithin += pixel.median <= 1.05 * off.median;
         frameWithin += frame.median <= 3.0 * off.median;
     }
-    std::printf("medians of %d interleaved runs after a warm-up; m/gl = model (recording off) over GL (llvmpipe), "
-                "same process; px/off, fr/off = model recording one pixel / the whole frame over recording off\n",
+    std::printf("medians of %d interleaved runs after a warm-up; m/gl = model (recording off) over the GL engine "
+                "(llvmpipe: upload, draw with the stencil count, read-backs), m/draw = over llvmpipe's draw alone "
+                "(uploaded beforehand, draw + glFinish), same process; px/off, fr/off = model recording one pixel / "
+                "the whole frame over recording off\n",
                 runs);
-    // Issue 6's targets, counted over the scenes above.
-    std::printf("within the targets: m/gl <= 1.0 on %d of %d scenes, px/off <= 1.05 on %d, fr/off <= 3 on %d "
-                "(%zu bytes per recorded fragment)\n",
-                offWithin, scenes, pixelWithin, frameWithin, sizeof(FragmentSummary));
+    // Issues 6 and 16's targets, counted over the scenes above.
+    std::printf("within the targets: m/draw <= 1.0 on %d of %d scenes, m/gl <= 1.0 on %d, px/off <= 1.05 on %d, "
+                "fr/off <= 3 on %d (%zu bytes per recorded fragment)\n",
+                offWithinDraw, scenes, offWithin, pixelWithin, frameWithin, sizeof(FragmentSummary));
     if (!o.csv.empty()) {
         std::ofstream f(o.csv);
         if (!(f << csv)) {

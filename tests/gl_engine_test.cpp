@@ -179,6 +179,41 @@ TEST(GlEngine, OneTriangleCoverageColourAndDepth) {
     EXPECT_EQ(f.depth24[size_t(60) * 64 + 60], 0xFFFFFFu);  // cleared to 1.0
 }
 
+// llvmpipe's draw alone (bench --perf's second GL peer) draws the frame render()
+// draws: same program, state and buffers, so the same colour and depth24 bits.
+// The scene: two overlapping quads (the depth test decides), lit, at an odd size.
+TEST(GlEngine, PreparedDrawDrawsWhatRenderDraws) {
+    REQUIRE_GL();
+    Scene scene;
+    scene.camera = squareCamera();
+    scene.ambient = {0.1f, 0.1f, 0.1f};
+    scene.clearColor = {0.25f, 0.0f, 0.5f, 1.0f};
+    PointLight light;
+    light.positionWorld = {1.0f, 2.0f, 4.0f};
+    light.intensity = 30.0f;
+    scene.lights.push_back(light);
+    scene.meshes.push_back(quadMesh(2.0f, 0.0f));
+    scene.meshes.push_back(quadMesh(1.0f, 0.5f));
+    scene.meshes.back().worldFromObject = glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(0.0f, 1.0f, 0.0f));
+    RenderSettings settings = squareSettings(67);
+    Expected<RenderResult> rendered = engine()->render(scene, settings, TraceRequest::off());
+    ASSERT_TRUE(rendered) << rendered.error().message();
+    Expected<std::unique_ptr<GlEngine::PreparedDraw>> prepared = engine()->prepareDraw(scene, settings);
+    ASSERT_TRUE(prepared) << prepared.error().message();
+    Frame drawn;
+    // Twice: the second draw must clear what the first left.
+    for (int pass = 0; pass < 2; ++pass) {
+        Status s = (*prepared)->draw(pass == 1 ? &drawn : nullptr);
+        ASSERT_TRUE(s) << s.error->message();
+    }
+    ASSERT_EQ(drawn.width, 67);
+    EXPECT_EQ(drawn.rgba8, rendered->frame.rgba8);
+    EXPECT_EQ(drawn.depth24, rendered->frame.depth24);
+    // Both quads are drawn: the near one's depth is below the far one's somewhere.
+    const auto [nearest, farthest] = std::minmax_element(drawn.depth24.begin(), drawn.depth24.end());
+    EXPECT_LT(*nearest, *farthest);
+}
+
 // Transform feedback gives gl_Position = clipFromView · viewFromWorld ·
 // worldFromObject · p; here computed in double from the camera's matrices.
 TEST(GlEngine, TransformFeedbackPositionsMatchTheMatrices) {

@@ -380,4 +380,73 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     return result;
 }
 
+// llvmpipe's draw alone (GlEngine::prepareDraw, for bench --perf): render()'s
+// step 1 without the stencil count and the read-backs, with the buffers uploaded
+// once beforehand.
+namespace {
+
+class PreparedDrawOnGl final : public GlEngine::PreparedDraw {
+public:
+    PreparedDrawOnGl(GlEngine::Impl& impl, const Scene& scene, const RenderSettings& settings, Program& program)
+        : impl_(impl), scene_(scene), settings_(settings), program_(program),
+          frameUniforms_(makeFrameUniforms(scene, settings)) {
+        for (const Mesh& mesh : scene.meshes) {
+            arrays_.push_back(std::make_unique<MeshArrays>());
+            uploadMesh(*arrays_.back(), mesh, false);
+            meshUniforms_.push_back(makeMeshUniforms(mesh));
+        }
+    }
+
+    // The mesh buffers are deleted with the engine's context current.
+    ~PreparedDrawOnGl() override { impl_.context->makeCurrent(); }
+
+    Status draw(Frame* readBack) override {
+        if (Status s = impl_.context->makeCurrent(); !s) return s;
+        if (!impl_.framebuffer.bind(settings_.width, settings_.height, GL_RGBA8))
+            return Error{"GL", "the off-screen framebuffer (RGBA8 + DEPTH24_STENCIL8) is incomplete", ""};
+        setPipelineState(scene_, settings_);
+        glDisable(GL_STENCIL_TEST);  // no coverage count
+        // Stencil is cleared with depth: they share one buffer, which llvmpipe
+        // then clears whole instead of masking the stencil bits out.
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glUseProgram(program_.id());
+        setFrameUniforms(program_, frameUniforms_);
+        for (size_t m = 0; m < arrays_.size(); ++m) {
+            setMeshUniforms(program_, meshUniforms_[m]);
+            const MeshArrays& a = *arrays_[m];
+            glBindVertexArray(a.vao.id);
+            if (a.indexed) glDrawElements(GL_TRIANGLES, a.count, GL_UNSIGNED_INT, nullptr);
+            else glDrawArrays(GL_TRIANGLES, 0, a.count);
+        }
+        glFinish();
+        if (readBack) readFrame(*readBack, settings_.width, settings_.height);
+        glBindVertexArray(0);
+        glUseProgram(0);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return Status::success();
+    }
+
+private:
+    GlEngine::Impl& impl_;
+    const Scene& scene_;
+    const RenderSettings settings_;
+    Program& program_;
+    const FrameUniforms frameUniforms_;
+    std::vector<MeshUniforms> meshUniforms_;
+    std::vector<std::unique_ptr<MeshArrays>> arrays_;
+};
+
+}  // namespace
+
+Expected<std::unique_ptr<GlEngine::PreparedDraw>> GlEngine::prepareDraw(const Scene& scene,
+                                                                        const RenderSettings& settings) {
+    Impl& impl = *impl_;
+    if (Status s = impl.context->makeCurrent(); !s) return *s.error;
+    if (Status s = validateScene(scene, settings); !s) return *s.error;
+    Expected<Program*> built = impl.programs.get(settings, false);
+    if (!built) return built.error();
+    std::unique_ptr<PreparedDraw> draw = std::make_unique<PreparedDrawOnGl>(impl, scene, settings, **built);
+    return draw;
+}
+
 }  // namespace pl

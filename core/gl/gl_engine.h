@@ -44,6 +44,21 @@ public:
     std::string rendererName() const;  // GL_RENDERER
     std::string versionName() const;   // GL_VERSION
 
+    // llvmpipe drawing the frame and nothing else, for `bench --perf` (issue 16).
+    // prepareDraw uploads the scene's meshes once and builds the program render()
+    // would use without a probe; each draw() then binds that program, the same
+    // state and buffers, clears, draws every mesh and waits for it (glFinish):
+    // no stencil pass, no read-back, no trace. `readBack` (not part of what is
+    // timed) receives colour and depth24; its coverage is not counted (all 0).
+    // The scene and this engine must outlive the PreparedDraw, and
+    // reloadShaders must not be called while it exists.
+    class PreparedDraw {
+    public:
+        virtual ~PreparedDraw() = default;
+        virtual Status draw(Frame* readBack = nullptr) = 0;
+    };
+    Expected<std::unique_ptr<PreparedDraw>> prepareDraw(const Scene& scene, const RenderSettings& settings);
+
     struct Impl;
 private:
     explicit GlEngine(std::unique_ptr<Impl> impl);
