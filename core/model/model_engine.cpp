@@ -49,9 +49,36 @@ struct RasterTriangle {
     TriangleSetup setup;
 };
 
+// A kept triangle's pixel bounds (inclusive; frame sides are at most 8192),
+// apart from its RasterTriangle: binning reads 8 bytes a triangle, in order,
+// instead of the first cache line of each ~450-byte record (profile, 1M
+// triangles: 87% of the binning loop waited on those reads).
+struct PixelBounds {
+    uint16_t xMin, yMin, xMax, yMax;
+};
+
+// Where a source triangle came from: what its PrimitiveRecords start from. Kept
+// apart from PrimitiveRecord (~420 bytes, cleared when made) so that a frame
+// without a trace does not build one per triangle.
+struct TriangleOrigin {
+    uint32_t mesh = 0, triangle = 0;
+    std::array<uint32_t, 3> vertexRecords{};
+    uint32_t clipPlanesCrossed = 0;
+
+    PrimitiveRecord record() const {
+        PrimitiveRecord rec;
+        rec.mesh = mesh;
+        rec.triangle = triangle;
+        rec.vertexRecords = vertexRecords;
+        rec.clipPlanesCrossed = clipPlanesCrossed;
+        return rec;
+    }
+};
+
 // What one clip/setup job produced, in submission order.
 struct AssemblyOutput {
     std::vector<RasterTriangle> triangles;
+    std::vector<PixelBounds> bounds;  // bounds[i] of triangles[i]
     std::vector<PrimitiveRecord> primitives;  // RasterTriangle::primitiveRecord indexes these, locally
     Trace::Counts counts;
     std::vector<std::string> notes;
@@ -88,7 +115,7 @@ bool boundsContain(const TriangleSetup& s, int x, int y) {
 // a RasterTriangle when it can cover a pixel. `clippedVertices()` gives the three
 // vertices as the trace records them; it is only called for a record.
 template <class ClippedVertices>
-void emitTriangle(const FrameState& st, const PrimitiveRecord& base, int k, int fanCount,
+void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int fanCount,
                   const std::array<glm::vec3, 3>& posWindow, const TriangleVertices& vertices,
                   ClippedVertices&& clippedVertices, AssemblyOutput& out) {
     const TriangleSetup setup = setupTriangle(posWindow, st.settings);
@@ -101,7 +128,7 @@ void emitTriangle(const FrameState& st, const PrimitiveRecord& base, int k, int 
                   (st.request.granularity == Granularity::Pixel &&
                    boundsContain(setup, st.request.pixelX, st.request.pixelY));
     if (wanted) {
-        PrimitiveRecord rec = base;
+        PrimitiveRecord rec = base.record();
         rec.fanIndex = uint8_t(k);
         rec.fanCount = uint8_t(fanCount);
         rec.v = clippedVertices();
@@ -115,8 +142,10 @@ void emitTriangle(const FrameState& st, const PrimitiveRecord& base, int k, int 
     }
     // Only a triangle whose bounds hold a pixel centre can cover one: the
     // rest (slivers between pixel centres, triangles off screen) are not kept.
-    if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax)
+    if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax) {
         out.triangles.push_back({base.mesh, primitiveRecord, vertices, setup});
+        out.bounds.push_back({uint16_t(setup.xMin), uint16_t(setup.yMin), uint16_t(setup.xMax), uint16_t(setup.yMax)});
+    }
 }
 
 // Stages 2–4 (setup) for one source triangle: clip, divide + viewport, and
@@ -128,7 +157,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     const bool recordAll = st.request.granularity == Granularity::Frame;
     ++out.counts.trianglesSubmitted;
     // What a PrimitiveRecord of this triangle starts from.
-    PrimitiveRecord base;
+    TriangleOrigin base;
     base.mesh = meshIndex;
     base.triangle = triangle;
     base.vertexRecords = vertexRecords;
@@ -177,7 +206,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         if (fate == PrimitiveFate::NonFinite) ++out.counts.nonFinite;
         if (fate == PrimitiveFate::ClippedAway) ++out.counts.clippedAway;
         if (recordAll) {
-            PrimitiveRecord rec = base;
+            PrimitiveRecord rec = base.record();
             rec.fate = fate;
             rec.fanCount = 0;
             for (int i = 0; i < 3; ++i) rec.v[i] = source[i];
@@ -321,10 +350,16 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
     return outputs;
 }
 
+// The triangles to rasterize, in submission order, with their bounds.
+struct KeptTriangles {
+    std::vector<const RasterTriangle*> triangles;
+    std::vector<PixelBounds> bounds;
+};
+
 // Stages 2–4 (setup) for every triangle, in ordered chunks. Fills `outputs` (which
 // own the triangles) and returns the triangles to rasterize in submission order;
 // appends records and counts to the trace.
-std::vector<const RasterTriangle*> runAssembly(const Scene& scene, const FrameState& st, int threads,
+KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
                                                const std::vector<std::vector<VertexOutput>>& vertexOutputs,
                                                std::vector<AssemblyOutput>& outputs, Trace& trace) {
     struct Job {
@@ -341,6 +376,7 @@ std::vector<const RasterTriangle*> runAssembly(const Scene& scene, const FrameSt
         const std::vector<VertexOutput>& vs = vertexOutputs[job.mesh];
         const uint32_t base = trace.meshVertexBase[job.mesh];
         outputs[j].triangles.reserve(job.endTriangle - job.firstTriangle);
+        outputs[j].bounds.reserve(job.endTriangle - job.firstTriangle);
         for (uint32_t t = job.firstTriangle; t < job.endTriangle; ++t) {
             std::array<uint32_t, 3> idx{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
             if (idx[0] >= vs.size() || idx[1] >= vs.size() || idx[2] >= vs.size()) {
@@ -354,16 +390,19 @@ std::vector<const RasterTriangle*> runAssembly(const Scene& scene, const FrameSt
     });
     // Merge in order; primitive record indices become global. The triangles stay
     // where the jobs made them (copying ~0.5 KB a triangle costs more than it saves).
-    std::vector<const RasterTriangle*> triangles;
+    KeptTriangles kept;
     size_t total = 0;
     for (const AssemblyOutput& out : outputs) total += out.triangles.size();
-    triangles.reserve(total);
+    kept.triangles.reserve(total);
+    kept.bounds.reserve(total);
     for (AssemblyOutput& out : outputs) {
         const int offset = int(trace.primitives.size());
-        for (RasterTriangle& rt : out.triangles) {
-            if (rt.primitiveRecord >= 0) rt.primitiveRecord += offset;
-            triangles.push_back(&rt);
-        }
+        // Only a recording frame has indices to shift (and reads the records).
+        if (!out.primitives.empty() && offset != 0)
+            for (RasterTriangle& rt : out.triangles)
+                if (rt.primitiveRecord >= 0) rt.primitiveRecord += offset;
+        for (RasterTriangle& rt : out.triangles) kept.triangles.push_back(&rt);
+        kept.bounds.insert(kept.bounds.end(), out.bounds.begin(), out.bounds.end());
         trace.primitives.insert(trace.primitives.end(), out.primitives.begin(), out.primitives.end());
         trace.notes.insert(trace.notes.end(), out.notes.begin(), out.notes.end());
         Trace::Counts& c = trace.counts;
@@ -375,18 +414,26 @@ std::vector<const RasterTriangle*> runAssembly(const Scene& scene, const FrameSt
         c.zeroArea += out.counts.zeroArea;
         c.culled += out.counts.culled;
     }
-    return triangles;
+    return kept;
+}
+
+// How many triangles ahead of the one being rasterized a tile fetches records.
+constexpr size_t kPrefetchAhead = 6;
+
+void prefetchRecord(const RasterTriangle* rt) {
+    const char* p = reinterpret_cast<const char*>(rt);
+    for (size_t offset = 0; offset < sizeof(RasterTriangle); offset += 64) __builtin_prefetch(p + offset);
 }
 
 // Stages 4–7 tile by tile. Each tile lists the triangles whose bounds touch it,
 // in submission order, and is shaded by one worker.
-void runRasterStage(const FrameState& st, int threads, const std::vector<const RasterTriangle*>& triangles,
-                    Trace& trace) {
+void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept, Trace& trace) {
+    const std::vector<const RasterTriangle*>& triangles = kept.triangles;
     const int tilesX = (st.settings.width + kTileSize - 1) / kTileSize;
     const int tilesY = (st.settings.height + kTileSize - 1) / kTileSize;
     std::vector<std::vector<uint32_t>> bins(size_t(tilesX) * tilesY);
     for (uint32_t i = 0; i < triangles.size(); ++i) {
-        const TriangleSetup& s = triangles[i]->setup;
+        const PixelBounds& s = kept.bounds[i];
         for (int ty = s.yMin / kTileSize; ty <= s.yMax / kTileSize; ++ty)
             for (int tx = s.xMin / kTileSize; tx <= s.xMax / kTileSize; ++tx) bins[size_t(ty) * tilesX + tx].push_back(i);
     }
@@ -404,8 +451,13 @@ void runRasterStage(const FrameState& st, int threads, const std::vector<const R
             for (int x = 0; x <= rect.xMax - rect.xMin; ++x) std::memcpy(row + 4 * x, clear.data(), 4);
         }
         FragmentLanes lanes;
-        for (uint32_t i : bins[size_t(tile)]) {
-            const RasterTriangle& rt = *triangles[i];
+        const std::vector<uint32_t>& bin = bins[size_t(tile)];
+        for (size_t k = 0; k < bin.size(); ++k) {
+            // A tile's triangles lie apart in memory, one record each, ~450 bytes:
+            // ask for a later one's now, or each small triangle waits on memory
+            // (profile, 1M triangles: half the tile loop stalled on its first read).
+            if (k + kPrefetchAhead < bin.size()) prefetchRecord(triangles[bin[k + kPrefetchAhead]]);
+            const RasterTriangle& rt = *triangles[bin[k]];
             // Covered pixels are gathered eight at a time, in raster order.
             rasterizeTriangle(rt.setup, rect, [&](int x, int y) {
                 lanes.x[lanes.count] = x;
@@ -475,7 +527,7 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     std::vector<std::vector<VertexOutput>> vertexOutputs = runVertexStage(scene, st, threads, trace);
     // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
     std::vector<AssemblyOutput> assembled;
-    std::vector<const RasterTriangle*> triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
+    KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
     // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
     runRasterStage(st, threads, triangles, trace);
     if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
