@@ -127,6 +127,18 @@ TEST(Lanes, FragmentShaderMatchesOneFragmentAtATime) {
             }
         Vec3<FloatLanes> radiance;
         runFragmentShaderLanes(in, frame, material, settings, radiance);
+        // With some lanes not wanted (past a triangle's last pixel, or failed the
+        // depth test), the wanted ones come out the same.
+        FloatMask wanted{};
+        for (int i = 0; i < kLanes; ++i) wanted[i] = (round >> (i % 4)) % 3 == 0 ? 0 : -1;
+        Vec3<FloatLanes> some;
+        runFragmentShaderLanes(in, frame, material, settings, some, wanted);
+        for (int i = 0; i < kLanes; ++i) {
+            if (!wanted[i]) continue;
+            ASSERT_EQ(bits(some.x[i]), bits(radiance.x[i])) << "round " << round << " lane " << i;
+            ASSERT_EQ(bits(some.y[i]), bits(radiance.y[i]));
+            ASSERT_EQ(bits(some.z[i]), bits(radiance.z[i]));
+        }
         for (int i = 0; i < kLanes; ++i) {
             ShadingRecord record;
             std::array<LightTermRecord, kMaxLights> lights;

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 namespace pl {
 
@@ -66,6 +67,13 @@ inline F splat(typename ElementOf<F>::type x) {
 }
 
 // A comparison gives bool for scalars and a lane mask (−1 true, 0 false) for lanes.
+template <class F>
+using MaskOf = decltype(std::declval<F>() < std::declval<F>());
+// True in every lane (true for a scalar).
+template <class F>
+inline MaskOf<F> allLanes() {
+    return splat<F>(0) == splat<F>(0);
+}
 inline float select(bool mask, float a, float b) { return mask ? a : b; }
 inline double select(bool mask, double a, double b) { return mask ? a : b; }
 template <class M, class F, class = std::enable_if_t<isLanes<F> || isMask<F>>>

@@ -106,6 +106,16 @@ struct FrameState {
     std::array<uint8_t, 4> clearRgba8;  // glClear's colour, written tile by tile
 };
 
+// How many triangles ahead a tile fetches the records it will read.
+constexpr size_t kPrefetchAhead = 6;
+
+// Ask for every cache line of *record (a hint: no effect on any result).
+template <class Record>
+void prefetchRecord(const Record* record) {
+    const char* p = reinterpret_cast<const char*>(record);
+    for (size_t offset = 0; offset < sizeof(Record); offset += 64) __builtin_prefetch(p + offset);
+}
+
 bool boundsContain(const TriangleSetup& s, int x, int y) {
     return x >= s.xMin && x <= s.xMax && y >= s.yMin && y <= s.yMax;
 }
@@ -296,8 +306,12 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
 
     // Only the varyings the fragment shader reads.
     interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
+    // Only lanes that hold a covered pixel and passed are lit.
+    FloatMask wanted{};
+    for (int i = 0; i < f.count; ++i) wanted[i] = passed[i] ? -1 : 0;
     Vec3<FloatLanes> radiance;
-    runFragmentShaderLanes(f.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings, radiance);
+    runFragmentShaderLanes(f.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings, radiance,
+                           wanted);
     const IntLanes r = unorm8Lanes(radiance.x), g = unorm8Lanes(radiance.y), b = unorm8Lanes(radiance.z);
     for (int i = 0; i < f.count; ++i) {
         if (!passed[i]) continue;
@@ -415,14 +429,6 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
         c.culled += out.counts.culled;
     }
     return kept;
-}
-
-// How many triangles ahead of the one being rasterized a tile fetches records.
-constexpr size_t kPrefetchAhead = 6;
-
-void prefetchRecord(const RasterTriangle* rt) {
-    const char* p = reinterpret_cast<const char*>(rt);
-    for (size_t offset = 0; offset < sizeof(RasterTriangle); offset += 64) __builtin_prefetch(p + offset);
 }
 
 // Stages 4–7 tile by tile. Each tile lists the triangles whose bounds touch it,

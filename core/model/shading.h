@@ -102,9 +102,13 @@ Vec3<F> safeNormalize(Vec3<F> x, Vec3<F> fallback) {
 // L_o at X, for unit normal n, unit view vector v and albedo C_d. When F is
 // float and `lights` is non-null, each light's terms are written to
 // lights[0 .. lightCount) (the trace); the result does not depend on it.
+// `wanted`: the lanes whose result is used; the others get the ambient term
+// alone, which spares them pow (a small triangle fills few of its lanes, and a
+// fragment that failed the depth test is not written). The wanted lanes' values
+// do not depend on it.
 template <class F>
 Vec3<F> shadePoint(const FrameUniforms& frame, const Material& material, Vec3<F> X, Vec3<F> n, Vec3<F> v,
-                   Vec3<F> albedo, LightTermRecord* lights = nullptr) {
+                   Vec3<F> albedo, LightTermRecord* lights = nullptr, MaskOf<F> wanted = allLanes<F>()) {
     const Vec3<F> zero = splat3<F>(glm::vec3(0.0f));
     Vec3<F> radiance = splat3<F>(frame.ambient);
     for (int i = 0; i < frame.lightCount; ++i) {
@@ -123,7 +127,7 @@ Vec3<F> shadePoint(const FrameUniforms& frame, const Material& material, Vec3<F>
         Vec3<F> r = wantR ? reflect(-l, n) : zero;
         F cosine = specularCosine(frame.brdf, n, h, v, r);
         // Light or eye behind the surface: the BRDF is zero (DESIGN.md, Lambert).
-        auto lit = (nDotL > 0.0f) & (nDotV > 0.0f);
+        auto lit = (nDotL > 0.0f) & (nDotV > 0.0f) & wanted;
         Vec3<F> diffuse = zero, specular = zero;
         if (anyLane(lit)) {
             diffuse = select(lit, b * albedo * lambertBrdf(material.rho) * nDotL, zero);

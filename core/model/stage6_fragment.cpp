@@ -16,7 +16,8 @@ Vec3<F> varying3(const std::array<F, kVaryingFloats>& in, Varying v) {
 // lit.frag's main(), for one fragment (F = float) or eight (F = FloatLanes).
 template <class F>
 Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniforms& frame, const Material& material,
-                     const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights) {
+                     const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
+                     MaskOf<F> wanted) {
     if (settings.shadingRate == ShadingRate::PerVertex) return varying3(in, Varying::ShadedColor);
     Vec3<F> posWorld = varying3(in, Varying::PosWorld);
     Vec3<F> normalWorld = varying3(in, Varying::NormalWorld);
@@ -28,7 +29,7 @@ Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniform
     Vec3<F> n = shading::safeNormalize(normalWorld, shading::safeNormalize(v0, splat3<F>(glm::vec3(0.0f, 0.0f, 1.0f))));
     Vec3<F> v = shading::safeNormalize(v0, n);
     Vec3<F> albedo = shading::albedoAt(material, in[uv], in[uv + 1], color);
-    Vec3<F> radiance = shading::shadePoint(frame, material, posWorld, n, v, albedo, lights);
+    Vec3<F> radiance = shading::shadePoint(frame, material, posWorld, n, v, albedo, lights, wanted);
     if constexpr (!isLanes<F>) {
         if (record) {
             auto g = [](Vec3<float> a) { return glm::vec3(a.x, a.y, a.z); };
@@ -47,15 +48,15 @@ Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniform
 
 glm::vec4 runFragmentShader(const VaryingValues& in, const FrameUniforms& frame, const Material& material,
                             const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights) {
-    Vec3<float> radiance = fragmentMain<float>(in, frame, material, settings, record, record ? lights : nullptr);
+    Vec3<float> radiance = fragmentMain<float>(in, frame, material, settings, record, record ? lights : nullptr, true);
     glm::vec4 fragColor(radiance.x, radiance.y, radiance.z, 1.0f);
     if (record) record->color = fragColor;
     return fragColor;
 }
 
 void runFragmentShaderLanes(const VaryingLanes& in, const FrameUniforms& frame, const Material& material,
-                            const RenderSettings& settings, Vec3<FloatLanes>& radiance) {
-    radiance = fragmentMain<FloatLanes>(in, frame, material, settings, nullptr, nullptr);
+                            const RenderSettings& settings, Vec3<FloatLanes>& radiance, FloatMask wanted) {
+    radiance = fragmentMain<FloatLanes>(in, frame, material, settings, nullptr, nullptr, wanted);
 }
 
 }  // namespace pl

@@ -22,8 +22,10 @@ glm::vec4 runFragmentShader(const VaryingValues& in, const FrameUniforms& frame,
                             const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights);
 
 // Eight fragments: in[k] holds varying component k of every lane. fragColor's
-// alpha is 1 in every lane; its rgb goes to `radiance`.
+// alpha is 1 in every lane; its rgb goes to `radiance`, exactly in the lanes of
+// `wanted` (the others are not lit: shading::shadePoint).
 void runFragmentShaderLanes(const VaryingLanes& in, const FrameUniforms& frame, const Material& material,
-                            const RenderSettings& settings, Vec3<FloatLanes>& radiance);
+                            const RenderSettings& settings, Vec3<FloatLanes>& radiance,
+                            FloatMask wanted = allLanes<FloatLanes>());
 
 }  // namespace pl
