@@ -201,9 +201,27 @@ assert all(int(r["pixels"]) == int(r["width"]) * int(r["height"]) for r in pix)
 for r in rows:
     assert float(r["gl_median_ms"]) > 0 and float(r["model_median_ms"]) > 0, r
     assert abs(float(r["model_over_gl"]) - float(r["model_median_ms"]) / float(r["gl_median_ms"])) < 1e-3 * float(r["model_over_gl"]) + 1e-6
+    # llvmpipe's draw alone (no stencil count, no read-back) is the second GL peer.
+    assert float(r["gl_draw_median_ms"]) > 0, r
+    assert abs(float(r["model_over_gl_draw"]) - float(r["model_median_ms"]) / float(r["gl_draw_median_ms"])) < 1e-3 * float(r["model_over_gl_draw"]) + 1e-6
 for svg in sys.argv[2:]:
     text = open(svg).read()
-    assert text.lstrip().startswith("<") and "<svg" in text and "gl (llvmpipe)" in text, svg
+    assert text.lstrip().startswith("<") and "<svg" in text and "gl (llvmpipe)" in text and "gl draw alone (llvmpipe)" in text, svg
+PY
+# bench --perf: both GL peers per scene, the engine as used and llvmpipe's draw alone.
+check "bench perf" 0 "$bin" bench triangle --perf --size 160x120 --runs 1 --csv "$tmp/perf.csv"
+contains "bench perf counts the scenes within the draw-alone target" "m/draw <= 1.0 on"
+python3 - "$tmp/perf.csv" <<'PY' && echo "ok   perf csv has both GL peers" || { echo "FAIL perf csv"; fails=$((fails+1)); }
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r["scene"] for r in rows] == ["triangle"], rows
+for r in rows:
+    for peer in ("gl", "gl_draw"):
+        assert float(r[peer + "_median_ms"]) > 0, r
+        assert float(r[peer + "_min_ms"]) <= float(r[peer + "_median_ms"]) <= float(r[peer + "_max_ms"]), r
+    # The CSV rounds to 0.001: the ratio lies within what the rounded times allow.
+    m, d, q = float(r["model_median_ms"]), float(r["gl_draw_median_ms"]), float(r["model_over_gl_draw"])
+    assert (m - 5e-4) / (d + 5e-4) - 5e-4 <= q <= (m + 5e-4) / max(d - 5e-4, 1e-9) + 5e-4, r
 PY
 check "scaling needs --perf" 2 "$bin" bench --scaling
 contains "scaling says it is a mode of --perf" "a mode of --perf"

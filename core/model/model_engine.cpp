@@ -275,6 +275,8 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     const RenderSettings& settings = st.settings;
     Frame& frame = st.frame;
     const bool summarize = st.request.wantsFrame();
+    // Whether this triangle can hold the picked pixel's record (checked once, not per lane).
+    const bool picking = rt.primitiveRecord >= 0 && st.request.granularity != Granularity::Off;
     // Early depth test (§14.9 allows it: lit.frag writes no depth and has no side
     // effects): only z is interpolated until a lane has passed.
     interpolateDepthLanes(rt.setup, f);
@@ -292,7 +294,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         const DepthResult depthResult = !settings.depthTest ? DepthResult::Disabled
                                         : passed[i]         ? DepthResult::Passed
                                                             : DepthResult::Failed;
-        if (rt.primitiveRecord >= 0 && st.request.wantsPixel(x, y))
+        if (picking && st.request.wantsPixel(x, y))
             recordFragment(st, rt, x, y, depth24, stored, depthResult, sink);
         if (passed[i] && settings.depthTest) frame.depth24[pixel] = depth24;
         if (summarize) {
@@ -312,18 +314,21 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     Vec3<FloatLanes> radiance;
     runFragmentShaderLanes(f.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings, radiance,
                            wanted);
-    const IntLanes r = unorm8Lanes(radiance.x), g = unorm8Lanes(radiance.y), b = unorm8Lanes(radiance.z);
+    // The four unorm8 codes of each lane packed as the bytes r, g, b, a in memory
+    // (little-endian); fragColor.a is 1: unorm8 255.
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "rgba8 packing assumes little-endian lanes");
+    const IntLanes rgba = unorm8Lanes(radiance.x) | (unorm8Lanes(radiance.y) << 8) | (unorm8Lanes(radiance.z) << 16) |
+                          int32_t(0xFF000000u);
     for (int i = 0; i < f.count; ++i) {
         if (!passed[i]) continue;
         const size_t pixel = size_t(f.y[i]) * frame.width + f.x[i];
-        // fragColor.a is 1: unorm8 255.
-        const std::array<uint8_t, 4> rgba8{uint8_t(r[i]), uint8_t(g[i]), uint8_t(b[i]), 255};
-        std::memcpy(&frame.rgba8[pixel * 4], rgba8.data(), 4);
+        const int32_t code = rgba[i];
+        std::memcpy(&frame.rgba8[pixel * 4], &code, 4);
         frame.coverage[pixel] = 1;
-        ++sink.shaded;
-        ++sink.passed;
-        if (summarize) sink.summaries[summary[i]].rgba8 = rgba8;
+        if (summarize) std::memcpy(sink.summaries[summary[i]].rgba8.data(), &code, 4);
     }
+    sink.shaded += uint64_t(passedCount);
+    sink.passed += uint64_t(passedCount);
 }
 
 // Stage 1 for every mesh; the vertex records when the trace wants them (made in
