@@ -51,7 +51,7 @@ struct RasterTriangle {
 
 // A kept triangle's pixel bounds (inclusive; frame sides are at most 8192),
 // apart from its RasterTriangle: binning reads 8 bytes a triangle, in order,
-// instead of the first cache line of each ~450-byte record (profile, 1M
+// instead of the first cache line of each ~390-byte record (profile, 1M
 // triangles: 87% of the binning loop waited on those reads).
 struct PixelBounds {
     uint16_t xMin, yMin, xMax, yMax;
@@ -464,7 +464,7 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         FragmentLanes lanes;
         const std::vector<uint32_t>& bin = bins[size_t(tile)];
         for (size_t k = 0; k < bin.size(); ++k) {
-            // A tile's triangles lie apart in memory, one record each, ~450 bytes:
+            // A tile's triangles lie apart in memory, one record each, ~390 bytes:
             // ask for a later one's now, or each small triangle waits on memory
             // (profile, 1M triangles: half the tile loop stalled on its first read).
             if (k + kPrefetchAhead < bin.size()) prefetchRecord(triangles[bin[k + kPrefetchAhead]]);
