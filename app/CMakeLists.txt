@@ -20,6 +20,7 @@ add_library(pipelens_gui STATIC
   gui/inspector_view.cpp
   gui/gui_app.cpp
   gui/gui_window.cpp
+  gui/headless_ui.cpp
   gui/panels/panel_common.cpp
   gui/panels/scene_view_panel.cpp
   gui/panels/stepper_panel.cpp

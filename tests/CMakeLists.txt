@@ -75,6 +75,15 @@ add_executable(test_gui
 target_link_libraries(test_gui PRIVATE pipelens_gui pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_gui PROPERTIES LABELS gui)
 
+# The whole front end headless (OSMesa): presentation toggles, random input, clipping walk.
+add_executable(test_gui_headless
+  gui_headless_test.cpp
+)
+target_link_libraries(test_gui_headless PRIVATE pipelens_gui GTest::gtest_main)
+target_include_directories(test_gui_headless PRIVATE /usr/include/imgui)
+target_compile_definitions(test_gui_headless PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_gui_headless PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+
 # Stability sweeps (issue 5): degenerate and extreme inputs, fixed seeds, bounded counts.
 add_executable(test_stability
   stability_geometry_test.cpp

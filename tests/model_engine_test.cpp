@@ -134,6 +134,49 @@ TEST(ModelEngine, PixelTraceHoldsEveryFragmentAtThePixelFrontToBack) {
     EXPECT_EQ(nearer->shading.lightCount, 2u);
 }
 
+// renderModelPixel (stages 4–7 at one pixel, for the GUI's what-ifs) against the
+// whole frame's Pixel trace: the same records bit for bit, and the same colour at
+// the pixel, on scenes with overlapping, clipped and culled triangles.
+TEST(ModelEngine, PixelOnlyRunEqualsTheFramesPixelTrace) {
+    int fragmentsCompared = 0, losers = 0;
+    for (const char* id : {"sphere", "checker-plane", "cube", "sphere-10k"}) {
+        Scene sc = scene(id);
+        RenderSettings s = sized(320, 240, 2);
+        for (auto [x, y] : {std::pair{160, 120}, {10, 5}, {200, 90}, {319, 239}, {0, 0}, {95, 170}}) {
+            auto full = renderModel(sc, s, TraceRequest::pixel(x, y));
+            auto only = renderModelPixel(sc, s, x, y);
+            ASSERT_TRUE(full.ok() && only.ok()) << id;
+            const Trace &a = full->trace, &b = only->trace;
+            ASSERT_EQ(a.vertices.size(), b.vertices.size()) << id;
+            ASSERT_EQ(a.primitives.size(), b.primitives.size()) << id << " " << x << "," << y;
+            for (size_t p = 0; p < a.primitives.size(); ++p) {
+                EXPECT_EQ(a.primitives[p].triangle, b.primitives[p].triangle);
+                EXPECT_EQ(a.primitives[p].fragmentCount, b.primitives[p].fragmentCount);
+            }
+            ASSERT_EQ(a.fragments.size(), b.fragments.size()) << id << " " << x << "," << y;
+            ASSERT_EQ(a.lightTerms.size(), b.lightTerms.size());
+            for (size_t i = 0; i < a.fragments.size(); ++i) {
+                const FragmentRecord &f = a.fragments[i], &g = b.fragments[i];
+                EXPECT_EQ(f.primitive, g.primitive);
+                EXPECT_EQ(f.depth24, g.depth24);
+                EXPECT_EQ(f.depth24Before, g.depth24Before);
+                EXPECT_EQ(f.depthTest, g.depthTest);
+                EXPECT_EQ(f.rgba8, g.rgba8);
+                EXPECT_EQ(0, std::memcmp(f.varyings.data(), g.varyings.data(), sizeof f.varyings));
+                EXPECT_EQ(0, std::memcmp(&f.fragCoord, &g.fragCoord, sizeof f.fragCoord));
+                EXPECT_EQ(0, std::memcmp(&f.baryPerspective, &g.baryPerspective, sizeof f.baryPerspective));
+                ++fragmentsCompared;
+                losers += f.depthTest == DepthResult::Failed;
+            }
+            EXPECT_EQ(0, std::memcmp(full->frame.pixel(x, y), only->frame.pixel(x, y), 4)) << id << " " << x << "," << y;
+        }
+    }
+    // The comparison saw fragments, depth-test losers among them.
+    EXPECT_GT(fragmentsCompared, 10);
+    EXPECT_GT(losers, 0);
+    EXPECT_FALSE(renderModelPixel(scene("sphere"), sized(64, 48, 1), 64, 0).ok());
+}
+
 TEST(ModelEngine, RejectsAbsurdSizes) {
     Scene sc = scene("triangle");
     EXPECT_FALSE(renderModel(sc, sized(0, 10, 1), TraceRequest::off()).ok());

@@ -62,11 +62,33 @@ std::optional<Tab> parseTab(const std::string& t) {
     return std::nullopt;
 }
 
+void startWithLesson(GuiStart& start, std::shared_ptr<const Lesson> lesson) {
+    start.lessonTitle = lesson->title;
+    start.lessonText = lesson->textMarkdown;
+    if (!start.tab) {
+        const auto& panels = lesson->panels;
+        if (panels.empty() || std::find(panels.begin(), panels.end(), "lesson") != panels.end()) {
+            start.tab = Tab::Lesson;
+        } else {
+            for (const std::string& p : panels)
+                if (auto t = parseTab(p); t && !start.tab) start.tab = t;
+        }
+    }
+    if (!start.stage && lesson->raw.contains("stepper")) {
+        if (auto stage = parsePipelineStage(lesson->stepperStage)) {
+            start.stage = stage;
+            start.element = lesson->stepperElement;
+        }
+    }
+    start.lesson = std::move(lesson);
+}
+
 GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     : session_(session), fonts_(std::move(fonts)), start_(std::move(start)) {
     if (start_.lesson) session_.setLesson(start_.lesson);
-    presentation_ = start_.presentation;
-    scale_ = start_.scale;
+    presentation_ = presentationWanted_ = start_.presentation;
+    requestScale(start_.scale);
+    scale_ = scaleWanted_;
     if (start_.tab) tab_ = *start_.tab;
     else if (start_.stage && (*start_.stage == PipelineStage::Vertex)) tab_ = Tab::Vertices;
     else if (start_.stage && (*start_.stage == PipelineStage::Raster)) tab_ = Tab::Raster;
@@ -81,7 +103,6 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     budget_ = start_.budget;
     studyRequested_ = start_.runStudy;
     applyStyle(presentation_, scale_);
-    appliedPresentation_ = presentation_;
     loadedScene_ = session_.scene();
     loadedSettings_ = session_.settings();
     if (start_.applyTask >= 0)
@@ -89,6 +110,11 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
 }
 
 GuiApp::~GuiApp() = default;
+
+void GuiApp::requestScale(float scale) {
+    // NaN passes through std::clamp, and ImGui asserts on a non-finite font scale.
+    scaleWanted_ = std::isfinite(scale) ? std::clamp(scale, kMinUiScale, kMaxUiScale) : 1.0f;
+}
 
 Status GuiApp::applyTask(int index) {
     const Lesson* lesson = session_.lesson();
@@ -203,7 +229,7 @@ void GuiApp::handleKeys() {
         switch (c) {
             case '?': case 'h': help_ = !help_; break;
             case 's': case 'S': sel_.stepping = !sel_.stepping; sel_.playing = false; break;
-            case 'p': case 'P': presentation_ = !presentation_; break;
+            case 'p': case 'P': presentationWanted_ = !presentationWanted_; break;
             case '+': case '=': sel_.stepsPerSecond = std::min(20000.0f, sel_.stepsPerSecond * 2.0f); break;
             case '-': sel_.stepsPerSecond = std::max(1.0f, sel_.stepsPerSecond * 0.5f); break;
             case '1': sel_.view = SceneView::SideBySide; break;
@@ -258,22 +284,24 @@ void GuiApp::uploadTextures() {
 }
 
 const InspectorView& GuiApp::inspectorView() {
+    // The pick the results are for: while a new pick renders, the last one stays up.
+    const std::optional<Pick>& pick = session_.renderedPick();
     const bool runs = session_.haveQualifierRuns();
-    if (inspectorGeneration_ != session_.generation() || inspectorPick_.has_value() != sel_.pick.has_value() ||
-        (sel_.pick && *inspectorPick_ != *sel_.pick) || inspectorRuns_ != runs) {
+    if (inspectorGeneration_ != session_.generation() || inspectorPick_.has_value() != pick.has_value() ||
+        (pick && *inspectorPick_ != *pick) || inspectorRuns_ != runs) {
         InspectorInputs in;
         in.scene = &session_.scene();
         in.model = &session_.model();
         in.gl = session_.gl();
         if (runs)
             for (int q = 0; q < 3; ++q) in.underQualifier[q] = &session_.qualifierRuns()[size_t(q)].trace;
-        if (sel_.pick) {
-            in.windowX = sel_.pick->x;
-            in.windowY = sel_.pick->y;
+        if (pick) {
+            in.windowX = pick->x;
+            in.windowY = pick->y;
         }
         inspector_ = buildInspectorView(in);
         inspectorGeneration_ = session_.generation();
-        inspectorPick_ = sel_.pick;
+        inspectorPick_ = pick;
         inspectorRuns_ = runs;
     }
     return inspector_;
@@ -281,12 +309,16 @@ const InspectorView& GuiApp::inspectorView() {
 
 void GuiApp::frame(float dt) {
     auto t0 = std::chrono::steady_clock::now();
-    if (presentation_ != appliedPresentation_) {
+    // A frame boundary: mode and scale asked for during the last frame apply now,
+    // before anything is pushed, and stay fixed until this frame ends.
+    if (presentationWanted_ != presentation_ || scaleWanted_ != scale_) {
+        presentation_ = presentationWanted_;
+        scale_ = scaleWanted_;
         applyStyle(presentation_, scale_);
-        appliedPresentation_ = presentation_;
     }
     ImGui::GetIO().FontGlobalScale = scale_;
-    if (presentation_ && fonts_.large) ImGui::PushFont(fonts_.large);
+    ImFont* const pushedFont = presentation_ && fonts_.large ? fonts_.large : nullptr;
+    if (pushedFont) ImGui::PushFont(pushedFont);
     handleKeys();
 
     // Play: advance by speed · dt steps (several per frame at high speed).
@@ -301,7 +333,7 @@ void GuiApp::frame(float dt) {
             if (i + 1 == stepCount(t)) sel_.playing = false;
         }
     }
-    session_.setWantInterpolation(tab_ == Tab::Interpolation && !presentation_);
+    session_.setWantInterpolation(tab_ == Tab::Interpolation);
     session_.update(sel_);
     if (studyRequested_) {
         // Pressed last frame (or --run-study): the study blocks this one frame.
@@ -314,7 +346,7 @@ void GuiApp::frame(float dt) {
     drawMenuBar();
     drawLayout();
     drawHelpOverlay(&help_, PanelStyle{presentation_, scale_});
-    if (presentation_ && fonts_.large) ImGui::PopFont();
+    if (pushedFont) ImGui::PopFont();
     times_.lastUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times_.averageUiMs = average(uiHistory_, times_.lastUiMs);
     ++times_.frames;
@@ -325,15 +357,18 @@ void GuiApp::drawMenuBar() {
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "pipelens");
     ImGui::TextDisabled("%s", session_.label().c_str());
     if (ImGui::BeginMenu("View")) {
-        ImGui::MenuItem("presentation mode (P)", nullptr, &presentation_);
+        bool pres = presentationWanted_;
+        if (ImGui::MenuItem("presentation mode (P)", nullptr, &pres)) presentationWanted_ = pres;
         ImGui::SetNextItemWidth(120);
-        ImGui::SliderFloat("UI scale", &scale_, 0.75f, 2.0f, "%.2f");
+        float scale = scaleWanted_;
+        if (ImGui::SliderFloat("UI scale", &scale, kMinUiScale, kMaxUiScale, "%.2f")) requestScale(scale);
         ImGui::MenuItem("keyboard shortcuts (F1, ?)", nullptr, &help_);
         ImGui::EndMenu();
     }
     ImGui::SetNextItemWidth(110);
-    ImGui::SliderFloat("scale", &scale_, 0.75f, 2.0f, "UI %.2f×");
-    if (ImGui::Button(presentation_ ? "presentation: on" : "presentation")) presentation_ = !presentation_;
+    float scale = scaleWanted_;
+    if (ImGui::SliderFloat("scale", &scale, kMinUiScale, kMaxUiScale, "UI %.2f×")) requestScale(scale);
+    if (ImGui::Button(presentation_ ? "presentation: on" : "presentation")) presentationWanted_ = !presentation_;
     if (ImGui::Button("help (F1)")) help_ = !help_;
     const Timings& tm = session_.timings();
     ImGui::TextDisabled("UI %.1f ms (avg %.1f) · draw %.1f ms · last model %.0f ms, GL %.0f ms", times_.lastUiMs,
@@ -365,7 +400,7 @@ void GuiApp::drawTabs(bool presentation) {
         ImGui::EndChild();
         ImGui::EndTabItem();
     }
-    if (!presentation && tab(Tab::Vertices, "Vertices")) {
+    if (tab(Tab::Vertices, "Vertices")) {
         VertexTableInputs in;
         in.trace = &trace;
         in.style = style;
@@ -389,7 +424,7 @@ void GuiApp::drawTabs(bool presentation) {
         ImGui::EndChild();
         ImGui::EndTabItem();
     }
-    if (!presentation && tab(Tab::Interpolation, "Interpolation")) {
+    if (tab(Tab::Interpolation, "Interpolation")) {
         ImGui::BeginChild("interp");
         InterpolationInputs in;
         in.comparison = session_.interpolation();
@@ -404,7 +439,7 @@ void GuiApp::drawTabs(bool presentation) {
         ImGui::EndChild();
         ImGui::EndTabItem();
     }
-    if (!presentation && tab(Tab::Parameters, "Parameters")) {
+    if (tab(Tab::Parameters, "Parameters")) {
         ImGui::BeginChild("params");
         ParameterInputs in;
         // The panel edits copies; a change is handed to the session, which re-renders.
@@ -423,7 +458,7 @@ void GuiApp::drawTabs(bool presentation) {
         ImGui::EndChild();
         ImGui::EndTabItem();
     }
-    if (!presentation && tab(Tab::Chart, "Chart")) {
+    if (tab(Tab::Chart, "Chart")) {
         ImGui::BeginChild("chart");
         const study::BudgetChoice choice = budgetChoice();
         ChartInputs in;
@@ -462,11 +497,23 @@ void GuiApp::drawTabs(bool presentation) {
 
 void GuiApp::drawLayout() {
     ImGuiIO& io = ImGui::GetIO();
+    const ImGuiStyle& st = ImGui::GetStyle();
     const float top = ImGui::GetFrameHeight();
     const float W = io.DisplaySize.x, H = io.DisplaySize.y - top;
     const bool pres = presentation_;
-    const float leftW = std::floor(W * (pres ? 0.6f : 0.5f));
-    const float sceneH = std::floor(H * (pres ? 0.66f : 0.62f));
+    const float leftW = std::floor(W * (pres ? 0.62f : 0.5f));
+    // The scene view as tall as its two images need at this width (they are
+    // width-bound side by side), the stepper below gets the rest but never less
+    // than its controls and a few lines of description.
+    const RenderResult& shown = session_.model();
+    const float aspect = shown.frame.width > 0 ? float(shown.frame.height) / float(shown.frame.width) : 0.75f;
+    const float imageW = (leftW - 2 * st.WindowPadding.x - st.ItemSpacing.x - st.ScrollbarSize) * 0.5f;
+    const float line = ImGui::GetTextLineHeightWithSpacing();
+    const float sceneNeeds = ImGui::GetFrameHeight() + 2 * st.WindowPadding.y + ImGui::GetFrameHeightWithSpacing() +
+                             line + imageW * aspect + 3.5f * line;
+    const float stepperNeeds = 2 * st.WindowPadding.y + ImGui::GetFrameHeight() + 4 * ImGui::GetFrameHeightWithSpacing() +
+                               3 * line;
+    const float sceneH = std::floor(std::clamp(sceneNeeds, H * 0.4f, std::max(H * 0.4f, H - stepperNeeds)));
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     const PanelStyle style{pres, scale_};
@@ -484,6 +531,7 @@ void GuiApp::drawLayout() {
         in.modelTrace = &m.trace;
         in.comparison = session_.gl() ? &session_.difference() : nullptr;
         in.glUnavailable = session_.glError();
+        in.updating = session_.busy();
         in.style = style;
         drawSceneViewPanel(in, sel_);
         if (!session_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", session_.error().c_str());

@@ -17,6 +17,9 @@
 
 namespace pl::gui {
 
+// The UI scale's range (1 = 16 px type); --scale and the sliders are held to it.
+constexpr float kMinUiScale = 0.75f, kMaxUiScale = 2.0f;
+
 enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson };
 std::optional<Tab> parseTab(const std::string& text);
 
@@ -35,6 +38,11 @@ struct GuiStart {
     float budget = 4.0f;                           // the chart's error budget
     int applyTask = -1;                            // apply this lesson task on the first frame (--apply-task)
 };
+
+// What a lesson says about the window it opens: its text, the tab (its text if
+// its `panels` list it or list none, else the first listed tab; an explicit
+// start.tab stays), where the stepper starts (its `stepper` field), its parameters.
+void startWithLesson(GuiStart& start, std::shared_ptr<const Lesson> lesson);
 
 struct FrameTimes {
     double lastUiMs = 0;       // building the UI (panels, textures, any re-render)
@@ -63,6 +71,16 @@ public:
     // What the fragment inspector shows now (the --dump-inspector text).
     const InspectorView& inspectorView();
     float uiScale() const { return scale_; }
+    bool presentation() const { return presentation_; }
+    // Ask for presentation mode on or off / another UI scale; applied when the next frame starts.
+    void requestPresentation(bool on) { presentationWanted_ = on; }
+    void requestScale(float scale);
+    // Open a tab (as a key or --tab would); the tab shown now.
+    void showTab(Tab tab) {
+        forcedTab_ = tab;
+        forceTab_ = 2;
+    }
+    Tab tab() const { return tab_; }
     const std::string& message() const { return message_; }
     // What the chart panel shows: the study shown and core's answer for the budget.
     const study::StudyResult* shownStudy() const;
@@ -89,8 +107,11 @@ private:
     GuiStart start_;
     bool startApplied_ = false;
     Selection sel_;
-    bool presentation_ = false, appliedPresentation_ = false;
-    float scale_ = 1.0f;
+    // What this frame is drawn with, and what a key, the menu or a button asked
+    // for: a request is applied at the next frame boundary (frame()'s start), so
+    // the font pushed for a frame is the one popped at its end.
+    bool presentation_ = false, presentationWanted_ = false;
+    float scale_ = 1.0f, scaleWanted_ = 1.0f;
     bool help_ = false;
     bool quit_ = false;
     Tab tab_ = Tab::Fragment;

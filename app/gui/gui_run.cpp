@@ -21,6 +21,7 @@
 #include "gui/backend/osmesa_surface.h"
 #include "gui/gui_app.h"
 #include "gui/gui_window.h"
+#include "gui/headless_ui.h"
 #include "lesson/lesson.h"
 #include "model/model_engine.h"
 #include "util/png.h"
@@ -154,17 +155,6 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
     return o;
 }
 
-// ImGui's context, fonts and the OpenGL3 backend, for either runner.
-UiFonts startImGui() {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
-    UiFonts fonts = loadUiFonts();
-    if (!fonts.message.empty()) std::cerr << "pipelens gui: " << fonts.message << "\n";
-    return fonts;
-}
-
 void writeTimes(const GuiApp& app, const Session& s, int w, int h) {
     const FrameTimes& t = app.times();
     std::cout << "frame times at " << w << "x" << h << " over " << t.frames << " frames: UI build avg "
@@ -224,75 +214,40 @@ Status writeChartDump(const GuiApp& app, const std::string& path, const Session&
 
 // A few frames with no display: OSMesa draws both the engine and the UI.
 int runHeadless(GuiOptions& o, cli::ResolvedScene resolved) {
-    std::string why;
-    auto surface = OsmesaSurface::create(o.windowW, o.windowH, why);
-    if (!surface) return fail(why);
-    if (!loadGl(OsmesaSurface::procLoader())) return fail("could not load GL entry points for the OSMesa context");
-    auto made = GlEngine::createInCurrentContext(OsmesaSurface::procLoader(), shaderDir());
-    std::unique_ptr<GlEngine> gl;
-    std::string glError;
-    if (made) gl = std::move(*made);
-    else glError = made.error().message();
+    auto made = HeadlessUi::create(o.windowW, o.windowH, std::move(resolved.scene), resolved.settings, o.scene, o.start);
+    if (!made) return fail(made.error().message());
+    HeadlessUi& ui = **made;
+    GuiApp& app = ui.app();
+    Session& session = ui.session();
     int code = 0;
-    {
-        Session session(std::move(gl), glError);
-        session.setScene(std::move(resolved.scene), resolved.settings, o.scene);
-        UiFonts fonts = startImGui();
-        ImGuiIO& io = ImGui::GetIO();
-        io.DisplaySize = ImVec2(float(o.windowW), float(o.windowH));
-        ImGui_ImplOpenGL3_Init("#version 330");
-        {
-            GuiApp app(session, fonts, o.start);
-            if (!o.drop.empty()) app.dropFiles(o.drop);
-            const int frames = o.frames > 0 ? o.frames : 4;
-            for (int i = 0; i < frames; ++i) {
-                io.DeltaTime = 1.0f / 60.0f;
-                io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
-                ImGui_ImplOpenGL3_NewFrame();
-                ImGui::NewFrame();
-                app.frame(io.DeltaTime);
-                ImGui::Render();
-                auto t0 = std::chrono::steady_clock::now();
-                clearDefaultFramebuffer(o.windowW, o.windowH, 0.08f, 0.08f, 0.1f);
-                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-                std::vector<uint8_t> pixels;
-                if (i + 1 == frames && !o.screenshot.empty()) pixels = readDefaultFramebuffer(o.windowW, o.windowH);
-                else readDefaultFramebuffer(1, 1);  // glFinish: count the drawing in the time
-                app.recordRenderTime(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-                if (!pixels.empty()) {
-                    if (Status s = writePngBottomUp(o.screenshot, o.windowW, o.windowH, pixels); !s) {
-                        std::cerr << "pipelens gui: " << s.error->message() << "\n";
-                        code = 1;
-                    } else {
-                        std::cout << "wrote " << o.screenshot << " (" << o.windowW << "x" << o.windowH << ")\n";
-                    }
-                }
-            }
-            if (!o.dumpInspector.empty()) {
-                if (Status s = writeInspectorDump(app, o, session); !s) {
-                    std::cerr << "pipelens gui: " << s.error->message() << "\n";
-                    code = 1;
-                } else {
-                    std::cout << "wrote " << o.dumpInspector << "\n";
-                }
-            }
-            if (!o.dumpChart.empty()) {
-                if (Status s = writeChartDump(app, o.dumpChart, session); !s) {
-                    std::cerr << "pipelens gui: " << s.error->message() << "\n";
-                    code = 1;
-                } else {
-                    std::cout << "wrote " << o.dumpChart << "\n";
-                }
-            }
-            if (o.printTimes) writeTimes(app, session, o.windowW, o.windowH);
-            app.releaseGl();
+    if (!o.drop.empty()) app.dropFiles(o.drop);
+    const int frames = o.frames > 0 ? o.frames : 4;
+    for (int i = 0; i < frames; ++i) ui.frame();
+    if (!o.screenshot.empty()) {
+        if (Status s = writePngBottomUp(o.screenshot, o.windowW, o.windowH, ui.pixels()); !s) {
+            std::cerr << "pipelens gui: " << s.error->message() << "\n";
+            code = 1;
+        } else {
+            std::cout << "wrote " << o.screenshot << " (" << o.windowW << "x" << o.windowH << ")\n";
         }
-        ImGui_ImplOpenGL3_Shutdown();
-        ImGui::DestroyContext();
-        // The engine's GL objects go while the context is still current.
-        session.releaseGl();
     }
-    surface.reset();
+    if (!o.dumpInspector.empty()) {
+        if (Status s = writeInspectorDump(app, o, session); !s) {
+            std::cerr << "pipelens gui: " << s.error->message() << "\n";
+            code = 1;
+        } else {
+            std::cout << "wrote " << o.dumpInspector << "\n";
+        }
+    }
+    if (!o.dumpChart.empty()) {
+        if (Status s = writeChartDump(app, o.dumpChart, session); !s) {
+            std::cerr << "pipelens gui: " << s.error->message() << "\n";
+            code = 1;
+        } else {
+            std::cout << "wrote " << o.dumpChart << "\n";
+        }
+    }
+    if (o.printTimes) writeTimes(app, session, o.windowW, o.windowH);
     return code;
 }
 
@@ -348,30 +303,10 @@ int runGui(const std::vector<std::string>& args) {
     if (Status s = validateSettings(resolved->settings); !s) return fail(s.error->message());
     if (!o.start.pickImage && resolved->pick) o.start.pickImage = resolved->pick;
     if (auto lesson = loadLesson(o.scene, lessonDir())) {
-        o.start.lessonTitle = lesson->title;
-        o.start.lessonText = lesson->textMarkdown;
-        // The lesson says which panels open: its text first if listed (or if it
-        // lists none), else the first listed tab.
-        if (!o.start.tab) {
-            const auto& panels = lesson->panels;
-            if (panels.empty() || std::find(panels.begin(), panels.end(), "lesson") != panels.end()) {
-                o.start.tab = Tab::Lesson;
-            } else {
-                for (const std::string& p : panels)
-                    if (auto t = parseTab(p); t && !o.start.tab) o.start.tab = t;
-            }
-        }
-        // …and where the stepper starts, when it names a stage.
-        if (!o.start.stage && lesson->raw.contains("stepper")) {
-            if (auto stage = parsePipelineStage(lesson->stepperStage)) {
-                o.start.stage = stage;
-                o.start.element = lesson->stepperElement;
-            }
-        }
         if (o.start.applyTask >= int(lesson->tasks.size()))
             return fail("--apply-task " + std::to_string(o.start.applyTask + 1) + ": the lesson " + lesson->id + " has " +
                         std::to_string(lesson->tasks.size()) + " task(s)");
-        o.start.lesson = std::make_shared<const Lesson>(std::move(*lesson));
+        startWithLesson(o.start, std::make_shared<const Lesson>(std::move(*lesson)));
     } else if (o.start.applyTask >= 0) {
         return fail("--apply-task needs a lesson (" + o.scene + " is a scene without tasks)");
     }

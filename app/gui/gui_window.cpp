@@ -64,14 +64,25 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
         glfwTerminate();
         return 1;
     }
-    std::unique_ptr<GlEngine> gl;
-    std::string glError;
-    auto made = GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
-    if (made) gl = std::move(*made);
-    else glError = made.error().message();
+    // The GL engine draws on the session's worker thread, in the context of a
+    // hidden window of its own: the UI never waits for it, and both contexts
+    // load the same (GLX) entry points into glad's one table.
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    GLFWwindow* engineWindow = glfwCreateWindow(16, 16, "pipelens GL engine", nullptr, nullptr);
+    glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+    GlWorkerContext gl;
+    if (engineWindow) {
+        gl.make = [engineWindow] {
+            glfwMakeContextCurrent(engineWindow);
+            return GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
+        };
+        gl.done = [] { glfwMakeContextCurrent(nullptr); };
+    } else {
+        gl.why = "could not open a second GL 4.5 context for the GL engine";
+    }
 
     {
-        Session session(std::move(gl), glError);
+        Session session(std::move(gl));
         session.setScene(std::move(scene), settings, o.label);
         UiFonts fonts;
         {
@@ -91,7 +102,9 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
                 // playing: redraw continuously.
+                // Rendering on the worker: look for its result every few ms.
                 if (app.selection().playing || frame < 3) glfwPollEvents();
+                else if (session.busy()) glfwWaitEventsTimeout(0.004);
                 else glfwWaitEventsTimeout(0.25);
                 if (!gDropped.empty()) {
                     app.dropFiles(gDropped);
@@ -127,8 +140,9 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
-        session.releaseGl();  // while the window's context is current
+        session.releaseGl();  // the worker ends; its engine goes with its context
     }
+    if (engineWindow) glfwDestroyWindow(engineWindow);
     glfwDestroyWindow(window);
     glfwTerminate();
     return 0;

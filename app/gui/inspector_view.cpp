@@ -70,7 +70,8 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
         const uint8_t* g = in.gl->frame.pixel(in.windowX, in.windowY);
         view.glColor = {g[0], g[1], g[2], g[3]};
         glFragments = in.gl->trace.fragmentsAt(in.windowX, in.windowY);
-        for (const std::string& n : in.gl->trace.notes) view.notes.push_back("GL: " + n);
+        // The GL engine's notes already say "GL: "; others get it.
+        for (const std::string& n : in.gl->trace.notes) view.notes.push_back(n.rfind("GL: ", 0) == 0 ? n : "GL: " + n);
     }
     std::vector<const FragmentRecord*> alternatives[3];
     for (int q = 0; q < 3; ++q)

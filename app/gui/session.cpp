@@ -33,13 +33,81 @@ std::array<uint8_t, 4> heatColor(int steps, int scaleMax) {
     return {240, 40, 30, 255};
 }
 
-Session::Session(std::unique_ptr<GlEngine> gl, std::string glError) : gl_(std::move(gl)), glError_(std::move(glError)) {}
+Session::Session(GlWorkerContext gl) {
+    glError_ = gl.why;
+    worker_ = std::thread([this, gl = std::move(gl)]() mutable { workerMain(std::move(gl)); });
+    // The engine is made before the UI draws: its context and glad's table are set up once.
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [&] { return workerReady_; });
+}
 
-Session::~Session() = default;
+Session::~Session() { releaseGl(); }
 
-void Session::releaseGl() { gl_.reset(); }
+void Session::releaseGl() {
+    if (!worker_.joinable()) return;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    worker_.join();
+    jobRunning_ = false;
+}
 
-std::string Session::glRenderer() const { return gl_ ? gl_->rendererName() : std::string(); }
+void Session::workerMain(GlWorkerContext gl) {
+    if (gl.make) {
+        auto made = gl.make();
+        if (made) {
+            glEngine_ = std::move(*made);
+            glRenderer_ = glEngine_->rendererName();
+        } else {
+            glError_ = made.error().message();
+        }
+    }
+    haveGlEngine_ = glEngine_ != nullptr;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        workerReady_ = true;
+    }
+    wake_.notify_all();
+    for (;;) {
+        std::function<void()> task;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            wake_.wait(lock, [&] { return stop_ || task_; });
+            if (!task_) break;  // stopping, nothing left to do
+            task = std::move(task_);
+            task_ = nullptr;
+        }
+        task();
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            taskRunning_ = false;
+        }
+        wake_.notify_all();
+    }
+    glEngine_.reset();  // its GL objects go on the thread whose context holds them
+    if (gl.done) gl.done();
+}
+
+void Session::post(std::function<void()> task) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        task_ = std::move(task);
+        taskRunning_ = true;
+    }
+    wake_.notify_all();
+}
+
+bool Session::workerIdle() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !taskRunning_;
+}
+
+void Session::waitIdle() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [&] { return !taskRunning_; });
+}
 
 void Session::setScene(Scene scene, RenderSettings settings, std::string label) {
     scene_ = std::move(scene);
@@ -53,6 +121,7 @@ Status Session::loadSceneFile(const std::string& path) {
     if (!loaded) return loaded.error();
     std::string label = loaded->id;
     scene_ = std::move(*loaded);
+    settings_ = RenderSettings{};  // a file's scene starts from the defaults, not the last lesson's
     label_ = std::move(label);
     lesson_.reset();
     inputsChanged_ = true;
@@ -60,6 +129,13 @@ Status Session::loadSceneFile(const std::string& path) {
 }
 
 void Session::runStudy() {
+    // On the worker, where the GL engine lives; the UI waits (the study is asked for).
+    finishPending();
+    post([this] { runStudyOnWorker(); });
+    waitIdle();
+}
+
+void Session::runStudyOnWorker() {
     auto t0 = std::chrono::steady_clock::now();
     StudyRun run;
     run.serial = ++studySerial_;
@@ -83,7 +159,8 @@ void Session::runStudy() {
     o.scene = scene_;
     o.settings = settings_;
     o.mainStudyOnly = true;  // the chart shows the scene's main study; bench has the rest
-    if (gl_) o.gl = [this](const Scene& sc, const RenderSettings& s, const TraceRequest& r) { return gl_->render(sc, s, r); };
+    if (glEngine_)
+        o.gl = [this](const Scene& sc, const RenderSettings& s, const TraceRequest& r) { return glEngine_->render(sc, s, r); };
     auto r = study::runStudies(*kind, o);
     if (r) run.results = std::move(*r);
     else run.error = r.error().message();
@@ -91,109 +168,185 @@ void Session::runStudy() {
     study_ = std::move(run);
 }
 
-bool Session::update(Selection& sel) {
-    const bool pickChanged = sel.pick.has_value() != renderedPick_.has_value() || (sel.pick && *sel.pick != *renderedPick_);
-    const bool steppingChanged = sel.stepping != renderedStepping_;
-    const bool modelNeeded = inputsChanged_ || !haveRender_ || steppingChanged || pickChanged;
-    const bool glNeeded = inputsChanged_ || !haveRender_ || pickChanged;
-    const bool inputs = inputsChanged_;
-    if (inputs) ++studyInputs_;
-    if (!modelNeeded && !glNeeded && haveQualifierRuns_ == sel.pick.has_value() &&
-        (!wantInterpolation_ || haveInterpolation_))
-        return false;
+namespace {
+// Linear (all noperspective) against perspective-correct (all smooth), pixel by pixel.
+InterpolationComparison compareInterpolation(Frame linear, Frame perspective) {
+    InterpolationComparison c;
+    c.linear = std::move(linear);
+    c.perspective = std::move(perspective);
+    const size_t n = size_t(c.linear.width) * c.linear.height;
+    c.stepsDiff.assign(n, 0);
+    double sum = 0;
+    uint64_t counted = 0;
+    for (size_t p = 0; p < n; ++p) {
+        int d = 0;
+        for (int ch = 0; ch < 3; ++ch)
+            d = std::max(d, std::abs(int(c.linear.rgba8[p * 4 + ch]) - int(c.perspective.rgba8[p * 4 + ch])));
+        c.stepsDiff[p] = uint8_t(d);
+        c.maxSteps = std::max(c.maxSteps, d);
+        if (c.linear.coverage[p] || c.perspective.coverage[p]) {
+            sum += d;
+            ++counted;
+        }
+        if (d > 0) ++c.pixelsDiffering;
+    }
+    c.meanSteps = counted ? sum / double(counted) : 0.0;
+    c.heatRgba8.assign(n * 4, 0);
+    for (size_t p = 0; p < n; ++p) {
+        auto col = heatColor(c.stepsDiff[p], std::max(1, c.maxSteps));
+        for (int ch = 0; ch < 4; ++ch) c.heatRgba8[p * 4 + ch] = col[size_t(ch)];
+    }
+    return c;
+}
+}  // namespace
 
+// On the worker: what the job asks for, nothing more.
+Session::Output Session::render(const Job& job) {
+    Output out;
+    const Scene& scene = *job.scene;
     auto pixelRequest = [&] {
-        return sel.pick ? TraceRequest::pixel(sel.pick->x, sel.pick->y) : TraceRequest::off();
+        return job.pick ? TraceRequest::pixel(job.pick->x, job.pick->y) : TraceRequest::off();
     };
-    error_.clear();
-    if (modelNeeded) {
+    if (job.model) {
         auto t0 = std::chrono::steady_clock::now();
         // Stepping: a summary of every fragment, and the picked pixel's full records.
-        TraceRequest request = !sel.stepping ? pixelRequest()
-                               : sel.pick    ? TraceRequest::frame(sel.pick->x, sel.pick->y)
+        TraceRequest request = !job.stepping ? pixelRequest()
+                               : job.pick    ? TraceRequest::frame(job.pick->x, job.pick->y)
                                              : TraceRequest::frame();
-        auto r = renderModel(scene_, settings_, request);
-        timings_.modelMs = msSince(t0);
-        if (r) model_ = std::move(*r);
-        else error_ = "model engine: " + r.error().message();
+        auto r = renderModel(scene, job.settings, request);
+        out.timings.modelMs = msSince(t0);
+        if (r) out.model = std::move(*r);
+        else out.error = "model engine: " + r.error().message();
     }
-    if (glNeeded && gl_) {
+    if (job.gl && glEngine_) {
         auto t0 = std::chrono::steady_clock::now();
-        auto r = gl_->render(scene_, settings_, pixelRequest());
-        timings_.glMs = msSince(t0);
-        if (r) glResult_ = std::move(*r);
-        else error_ += (error_.empty() ? "" : "; ") + std::string("GL engine: ") + r.error().message();
+        auto r = glEngine_->render(scene, job.settings, pixelRequest());
+        out.timings.glMs = msSince(t0);
+        if (r) out.gl = std::move(*r);
+        else out.error += (out.error.empty() ? "" : "; ") + std::string("GL engine: ") + r.error().message();
     }
-    if (modelNeeded || glNeeded) {
-        if (gl_ && glResult_.frame.width == model_.frame.width && glResult_.frame.height == model_.frame.height)
-            difference_ = compareFrames(model_.frame, glResult_.frame);
-        ++generation_;
-    }
-    if (inputs || pickChanged) haveQualifierRuns_ = false;
-    if (inputs) haveInterpolation_ = false;
-
-    // The picked pixel with every varying smooth, noperspective, then flat.
-    if (sel.pick && !haveQualifierRuns_) {
+    if (out.model && out.gl && out.gl->frame.width == out.model->frame.width &&
+        out.gl->frame.height == out.model->frame.height)
+        out.difference = compareFrames(out.model->frame, out.gl->frame);
+    // The picked pixel with every varying smooth, noperspective, then flat: pixel-only runs.
+    if (job.qualifierRuns && job.pick) {
         auto t0 = std::chrono::steady_clock::now();
         const Qualifier qs[3] = {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat};
+        std::array<QualifierRun, 3> runs;
         for (int i = 0; i < 3; ++i) {
-            RenderSettings s = settings_;
+            RenderSettings s = job.settings;
             s.setAllQualifiers(qs[i]);
-            qualifierRuns_[i].qualifier = qs[i];
-            auto r = renderModel(scene_, s, pixelRequest());
-            qualifierRuns_[i].trace = r ? std::move(r->trace) : Trace{};
+            runs[size_t(i)].qualifier = qs[i];
+            auto r = renderModelPixel(scene, s, job.pick->x, job.pick->y);
+            if (r) runs[size_t(i)].trace = std::move(r->trace);
         }
-        haveQualifierRuns_ = true;
-        timings_.qualifierMs = msSince(t0);
+        out.qualifierRuns = std::move(runs);
+        out.timings.qualifierMs = msSince(t0);
     }
-
-    if (wantInterpolation_ && !haveInterpolation_) {
+    if (job.interpolation) {
         auto t0 = std::chrono::steady_clock::now();
-        RenderSettings linear = settings_, perspective = settings_;
+        RenderSettings linear = job.settings, perspective = job.settings;
         linear.setAllQualifiers(Qualifier::NoPerspective);
         perspective.setAllQualifiers(Qualifier::Smooth);
-        auto a = renderModel(scene_, linear, TraceRequest::off());
-        auto b = renderModel(scene_, perspective, TraceRequest::off());
-        if (a && b) {
-            InterpolationComparison& c = interpolation_;
-            c.linear = std::move(a->frame);
-            c.perspective = std::move(b->frame);
-            const size_t n = size_t(c.linear.width) * c.linear.height;
-            c.stepsDiff.assign(n, 0);
-            c.maxSteps = 0;
-            c.pixelsDiffering = 0;
-            double sum = 0;
-            uint64_t counted = 0;
-            for (size_t p = 0; p < n; ++p) {
-                int d = 0;
-                for (int ch = 0; ch < 3; ++ch)
-                    d = std::max(d, std::abs(int(c.linear.rgba8[p * 4 + ch]) - int(c.perspective.rgba8[p * 4 + ch])));
-                c.stepsDiff[p] = uint8_t(d);
-                c.maxSteps = std::max(c.maxSteps, d);
-                if (c.linear.coverage[p] || c.perspective.coverage[p]) {
-                    sum += d;
-                    ++counted;
-                }
-                if (d > 0) ++c.pixelsDiffering;
-            }
-            c.meanSteps = counted ? sum / double(counted) : 0.0;
-            c.heatRgba8.assign(n * 4, 0);
-            for (size_t p = 0; p < n; ++p) {
-                auto col = heatColor(c.stepsDiff[p], std::max(1, c.maxSteps));
-                for (int ch = 0; ch < 4; ++ch) c.heatRgba8[p * 4 + ch] = col[size_t(ch)];
-            }
-            haveInterpolation_ = true;
-            ++generation_;
-        }
-        timings_.interpolationMs = msSince(t0);
+        auto a = renderModel(scene, linear, TraceRequest::off());
+        auto b = renderModel(scene, perspective, TraceRequest::off());
+        if (a && b) out.interpolation = compareInterpolation(std::move(a->frame), std::move(b->frame));
+        out.timings.interpolationMs = msSince(t0);
     }
+    return out;
+}
 
-    if (sel.stepping) sel.step = clampStep(model_.trace, sel.step);
-    renderedPick_ = sel.pick;
-    renderedStepping_ = sel.stepping;
+// UI thread, worker idle: the job's results become the ones shown.
+void Session::takeOutput() {
+    jobRunning_ = false;
+    Output& out = output_;
+    if (out.model) {
+        model_ = std::move(*out.model);
+        renderedStepping_ = job_.stepping;
+    }
+    if (out.gl) glResult_ = std::move(*out.gl);
+    if (out.difference) difference_ = std::move(*out.difference);
+    if (job_.model || job_.gl) {
+        renderedPick_ = job_.pick;
+        haveRender_ = true;
+    }
+    if (out.qualifierRuns) {
+        qualifierRuns_ = std::move(*out.qualifierRuns);
+        haveQualifierRuns_ = true;
+    }
+    if (out.interpolation) {
+        interpolation_ = std::move(*out.interpolation);
+        haveInterpolation_ = true;
+    }
+    error_ = out.error;
+    if (job_.model) timings_.modelMs = out.timings.modelMs;
+    if (job_.gl) timings_.glMs = out.timings.glMs;
+    if (job_.qualifierRuns) timings_.qualifierMs = out.timings.qualifierMs;
+    if (job_.interpolation) timings_.interpolationMs = out.timings.interpolationMs;
+    timings_.latencyMs = msSince(jobStart_);
+    ++generation_;
+    output_ = Output{};
+}
+
+void Session::finishPending() {
+    if (!jobRunning_) return;
+    waitIdle();
+    takeOutput();
+}
+
+bool Session::update(Selection& sel) {
+    bool took = false;
+    if (jobRunning_ && workerIdle()) {
+        takeOutput();
+        took = true;
+    }
+    if (jobRunning_) return took;  // the worker is busy: the last good result stays up
+
+    // What is on screen now against what the results (or the request in flight) are for.
+    const bool pickChanged = sel.pick.has_value() != requestedPick_.has_value() || (sel.pick && *sel.pick != *requestedPick_);
+    const bool steppingChanged = sel.stepping != requestedStepping_;
+    const bool inputs = inputsChanged_;
+    Job job;
+    job.model = inputs || !requestedRender_ || steppingChanged || pickChanged;
+    job.gl = inputs || !requestedRender_ || pickChanged;
+    if (inputs || pickChanged) requestedQualifierRuns_ = false;
+    if (inputs) requestedInterpolation_ = false;
+    job.qualifierRuns = sel.pick && !requestedQualifierRuns_;
+    job.interpolation = wantInterpolation_ && !requestedInterpolation_;
+    if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation) {
+        if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
+        return took;
+    }
+    if (inputs) {
+        ++studyInputs_;
+        // Results for the old inputs are not what-ifs of the new ones.
+        haveQualifierRuns_ = false;
+        haveInterpolation_ = false;
+    } else if (pickChanged) {
+        haveQualifierRuns_ = false;
+    }
+    if (inputs || !sceneSnapshot_) sceneSnapshot_ = std::make_shared<const Scene>(scene_);
+    job.scene = sceneSnapshot_;
+    job.settings = settings_;
+    job.pick = sel.pick;
+    job.stepping = sel.stepping;
     inputsChanged_ = false;
-    haveRender_ = true;
-    return true;
+    requestedRender_ = true;
+    requestedPick_ = sel.pick;
+    requestedStepping_ = sel.stepping;
+    if (job.qualifierRuns) requestedQualifierRuns_ = true;
+    if (job.interpolation) requestedInterpolation_ = true;
+
+    job_ = job;
+    jobRunning_ = true;
+    jobStart_ = std::chrono::steady_clock::now();
+    post([this] { output_ = render(job_); });
+    if (synchronous_) {
+        finishPending();
+        took = true;
+    }
+    if (took && sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
+    return took;
 }
 
 }  // namespace pl::gui

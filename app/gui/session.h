@@ -1,15 +1,24 @@
 // The front end's state: what is drawn (scene + settings), what is selected
-// (pick, step), and what the engines returned for them. The engines run here,
-// and only when an input changed; panels read the results as const values.
+// (pick, step), and what the engines returned for them. The engines run on the
+// session's worker thread (the GL engine in a context of its own there), only
+// when an input changed; the UI thread never waits for them: until a new result
+// arrives it shows the last one (busy() says a newer one is being made).
+// Panels read the results as const values.
 //
 // What the model records follows what is on screen: the whole frame when the
 // stepper is stepping, one pixel (the pick) otherwise, nothing without a pick.
+// The qualifier what-ifs at the pick are pixel-only runs (renderModelPixel); the
+// linear/perspective comparison is rendered only while its tab is open.
 #pragma once
 #include <array>
+#include <chrono>
+#include <condition_variable>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "compare/frame_compare.h"
@@ -79,13 +88,35 @@ constexpr int kStudyWidth = 320, kStudyHeight = 240, kStudyRuns = 3;
 
 struct Timings {
     double modelMs = 0, glMs = 0, qualifierMs = 0, interpolationMs = 0;
+    double latencyMs = 0;  // the last result: from the input change to the result in hand (UI thread)
+};
+
+// How the session gets its GL engine: `make` runs on the worker thread (the
+// engine's context is current there and only there), `done` on the same thread
+// after the engine is gone. An empty `make`: no GL engine, `why` says why.
+struct GlWorkerContext {
+    std::function<Expected<std::unique_ptr<GlEngine>>()> make;
+    std::function<void()> done;
+    std::string why;
 };
 
 class Session {
 public:
-    // gl may be null (no GL engine: the GL side shows the reason).
-    Session(std::unique_ptr<GlEngine> gl, std::string glError);
+    // Starts the worker thread and makes the GL engine there (waits for that).
+    explicit Session(GlWorkerContext gl);
     ~Session();
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
+    // Synchronous: update() waits for the renders it starts (headless runs,
+    // screenshots, tests that read results right after a frame).
+    void setSynchronous(bool on) { synchronous_ = on; }
+    // A newer result is being made; the one shown is the last good one.
+    bool busy() const { return jobRunning_; }
+    // Wait for the render in flight, if any, and take its result.
+    void finishPending();
+    // The pick the shown results were made for.
+    const std::optional<Pick>& renderedPick() const { return renderedPick_; }
 
     // Inputs. Each marks what it invalidates.
     void setScene(Scene scene, RenderSettings settings, std::string label);
@@ -106,7 +137,8 @@ public:
     const StudyRun* study() const { return study_ ? &*study_ : nullptr; }
     bool studyStale() const { return studyInputs_ != studyGeneration_; }
 
-    // Re-run what the inputs and selection invalidated. Returns true if anything ran.
+    // Take a finished result, and start the renders the inputs and selection
+    // now need if the worker is free. Returns true if a result was taken.
     bool update(Selection& selection);
 
     const Scene& scene() const { return scene_; }
@@ -114,7 +146,7 @@ public:
     const std::string& label() const { return label_; }
     const Lesson* lesson() const { return lesson_.get(); }
     const RenderResult& model() const { return model_; }
-    const RenderResult* gl() const { return gl_ ? &glResult_ : nullptr; }
+    const RenderResult* gl() const { return haveGlEngine_ ? &glResult_ : nullptr; }
     const std::string& glError() const { return glError_; }
     const std::string& error() const { return error_; }  // the last render error, if any
     const FrameComparison& difference() const { return difference_; }
@@ -127,15 +159,51 @@ public:
     const Timings& timings() const { return timings_; }
     // Bumped whenever a frame image changed (textures re-upload on change).
     uint64_t generation() const { return generation_; }
-    std::string glRenderer() const;
+    const std::string& glRenderer() const { return glRenderer_; }
 
-    // Release the GL engine while its context is still current (before the window
-    // or the OSMesa context goes).
+    // Stop the worker (its GL engine goes on its own thread, then `done` runs).
     void releaseGl();
 
 private:
-    std::unique_ptr<GlEngine> gl_;
-    std::string glError_;
+    // What one trip to the worker renders, and what it brings back.
+    struct Job {
+        std::shared_ptr<const Scene> scene;
+        RenderSettings settings;
+        std::optional<Pick> pick;
+        bool stepping = false;
+        bool model = false, gl = false, qualifierRuns = false, interpolation = false;
+    };
+    struct Output {
+        std::optional<RenderResult> model, gl;
+        std::optional<FrameComparison> difference;
+        std::optional<std::array<QualifierRun, 3>> qualifierRuns;
+        std::optional<InterpolationComparison> interpolation;
+        std::string error;
+        Timings timings;
+    };
+    void workerMain(GlWorkerContext gl);
+    // Hand a task to the worker (it must be idle) / wait until it is idle.
+    void post(std::function<void()> task);
+    void waitIdle();
+    bool workerIdle();
+    void takeOutput();
+    void runStudyOnWorker();
+    Output render(const Job& job);
+
+    std::thread worker_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::function<void()> task_;  // guarded by mutex_
+    bool taskRunning_ = false, stop_ = false, workerReady_ = false;
+    std::unique_ptr<GlEngine> glEngine_;  // lives on the worker thread
+    bool haveGlEngine_ = false;
+    std::string glError_, glRenderer_;
+    bool synchronous_ = false;
+    bool jobRunning_ = false;  // UI thread: a render job is posted and not yet taken
+    Job job_;                  // the job in flight
+    Output output_;            // written by the worker, read after it is idle
+    std::chrono::steady_clock::time_point jobStart_;
+    std::shared_ptr<const Scene> sceneSnapshot_;
     std::shared_ptr<const Lesson> lesson_;
     Scene scene_;
     RenderSettings settings_;
@@ -143,10 +211,11 @@ private:
     bool inputsChanged_ = true;
     bool wantInterpolation_ = false;
 
-    // What the current results were computed for.
-    std::optional<Pick> renderedPick_;
-    bool renderedStepping_ = false;
-    bool haveRender_ = false;
+    // What the current results were computed for (or are being, once posted).
+    std::optional<Pick> renderedPick_, requestedPick_;
+    bool renderedStepping_ = false, requestedStepping_ = false;
+    bool haveRender_ = false, requestedRender_ = false;
+    bool requestedQualifierRuns_ = false, requestedInterpolation_ = false;
     bool haveQualifierRuns_ = false, haveInterpolation_ = false;
 
     RenderResult model_, glResult_;

@@ -77,6 +77,7 @@ struct FrameState {
     Frame& frame;
     uint32_t varyingMask;  // the varyings the fragment shader reads
     std::array<uint8_t, 4> clearRgba8;  // glClear's colour, written tile by tile
+    bool pixelOnly = false;  // renderModelPixel: keep only triangles whose bounds hold the picked pixel
 };
 
 bool boundsContain(const TriangleSetup& s, int x, int y) {
@@ -115,6 +116,7 @@ void emitTriangle(const FrameState& st, const PrimitiveRecord& base, int k, int 
     }
     // Only a triangle whose bounds hold a pixel centre can cover one: the
     // rest (slivers between pixel centres, triangles off screen) are not kept.
+    if (st.pixelOnly && !boundsContain(setup, st.request.pixelX, st.request.pixelY)) return;
     if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax)
         out.triangles.push_back({base.mesh, primitiveRecord, vertices, setup});
 }
@@ -448,9 +450,40 @@ void runRasterStage(const FrameState& st, int threads, const std::vector<const R
         }
 }
 
+// Stages 4–7 at the picked pixel alone (renderModelPixel): the kept triangles
+// are those whose bounds hold it, in submission order; each is tested for
+// coverage at that one pixel centre and shaded there with the frame's code.
+void runRasterPixel(const FrameState& st, const std::vector<const RasterTriangle*>& triangles, Trace& trace) {
+    const int x = st.request.pixelX, y = st.request.pixelY;
+    const PixelRect rect{x, y, x, y};
+    std::memcpy(&st.frame.rgba8[(size_t(y) * st.frame.width + x) * 4], st.clearRgba8.data(), 4);
+    FragmentSink sink;
+    FragmentLanes lanes;
+    for (const RasterTriangle* rt : triangles) {
+        lanes.count = 0;
+        rasterizeTriangle(rt->setup, rect, [&](int px, int py) {
+            lanes.x[lanes.count] = px;
+            lanes.y[lanes.count] = py;
+            ++lanes.count;
+        });
+        if (lanes.count > 0) shadeFragments(st, *rt, lanes, sink);
+    }
+    trace.counts.fragmentsShaded += sink.shaded;
+    trace.counts.fragmentsPassedDepth += sink.passed;
+    for (FragmentRecord f : sink.fragments) {
+        const LightTermRecord* lights = sink.lightTerms.data() + f.shading.lightBegin;
+        f.shading.lightBegin = uint32_t(trace.lightTerms.size());
+        trace.lightTerms.insert(trace.lightTerms.end(), lights, lights + f.shading.lightCount);
+        trace.fragments.push_back(f);
+        ++trace.primitives[f.primitive].fragmentCount;
+    }
+}
+
 }  // namespace
 
-Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request) {
+namespace {
+Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request,
+                                bool pixelOnly) {
     if (Status s = validateSettings(settings); !s) return *s.error;
     const int threads = resolveThreadCount(settings.threads);
     RenderResult result;
@@ -464,7 +497,7 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     trace.width = settings.width;
     trace.height = settings.height;
     FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame,
-                  varyingsReadByFragmentShader(settings), unorm8FromColor(scene.clearColor)};
+                  varyingsReadByFragmentShader(settings), unorm8FromColor(scene.clearColor), pixelOnly};
     for (const Mesh& mesh : scene.meshes) st.meshUniforms.push_back(makeMeshUniforms(mesh));
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;
@@ -477,12 +510,26 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     std::vector<AssemblyOutput> assembled;
     std::vector<const RasterTriangle*> triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
     // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
-    runRasterStage(st, threads, triangles, trace);
+    if (pixelOnly) runRasterPixel(st, triangles, trace);
+    else runRasterStage(st, threads, triangles, trace);
     if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
         trace.notes.push_back(std::to_string(n) + " clipped triangle(s) have NaN noperspective varyings at new vertices: "
                               "an edge along an x clip plane makes Mesa's screen-space t 0/0 (stage2_clip.cpp); "
                               "llvmpipe draws the same");
     return result;
+}
+
+}  // namespace
+
+Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request) {
+    return runModel(scene, settings, request, false);
+}
+
+Expected<RenderResult> renderModelPixel(const Scene& scene, const RenderSettings& settings, int x, int y) {
+    if (x < 0 || y < 0 || x >= settings.width || y >= settings.height)
+        return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")", "outside the frame",
+                     "pick a pixel of the " + std::to_string(settings.width) + "x" + std::to_string(settings.height) + " frame"};
+    return runModel(scene, settings, TraceRequest::pixel(x, y), true);
 }
 
 }  // namespace pl

@@ -14,7 +14,7 @@ ImVector<ImWchar>& glyphRanges() {
 }  // namespace
 
 const char* equationGlyphs() {
-    return "βπραφθωλμσΣΔ·²³⁴⁻¹₀₁₂ᵢ→←↑↓‖≈∫√∞≤≥≠±×−∈∂⋅°…–—·";
+    return "βπραφθωλμσΣΔ·²³⁴⁻¹₀₁₂ᵢᵀ→←↑↓‖≈∫√∞≤≥≠±×−∈∂⋅°…–—·◀✓";
 }
 
 UiFonts loadUiFonts() {
@@ -30,8 +30,9 @@ UiFonts loadUiFonts() {
     if (ranges.empty()) {
         ImFontGlyphRangesBuilder builder;
         builder.AddRanges(io.Fonts->GetGlyphRangesDefault());  // Latin + Latin-1
-        // Greek, general punctuation (‖ …), super/subscripts, arrows, maths operators.
-        static const ImWchar extra[] = {0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F,
+        // Greek, phonetic modifier letters (ᵀ of M⁻ᵀ, ᵢ), general punctuation (‖ …),
+        // super/subscripts, arrows, maths operators, shapes (◀), dingbats (✓).
+        static const ImWchar extra[] = {0x0370, 0x03FF, 0x1D00, 0x1DBF, 0x2000, 0x206F, 0x2070, 0x209F,
                                         0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0x2700, 0x27BF, 0};
         builder.AddRanges(extra);
         builder.AddText(equationGlyphs());

@@ -55,6 +55,7 @@ struct SceneViewInputs {
     const Trace* modelTrace = nullptr;  // overlays: the current vertex / primitive / fragment
     const FrameComparison* comparison = nullptr;
     std::string glUnavailable;          // why there is no GL image, if not
+    bool updating = false;              // newer images are being rendered; these are the last ones
     PanelStyle style;
 };
 void drawSceneViewPanel(const SceneViewInputs& in, Selection& selection);

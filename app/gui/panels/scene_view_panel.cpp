@@ -63,6 +63,10 @@ void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
         if (i) ImGui::SameLine();
         if (ImGui::RadioButton(views[i], int(sel.view) == i)) sel.view = SceneView(i);
     }
+    if (in.updating) {
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(1, 0.85f, 0.3f, 1), "updating…");
+    }
     ImGui::SameLine();
     if (sel.pick) {
         ImGui::Text("   pick (%d, %d) from the top-left", sel.pick->x, in.height - 1 - sel.pick->y);

@@ -12,6 +12,17 @@ const PipelineStage kStages[] = {PipelineStage::Vertex,      PipelineStage::Clip
                                  PipelineStage::Raster,      PipelineStage::Interpolate, PipelineStage::Fragment,
                                  PipelineStage::Output};
 
+// "1 vertex", "4 vertices", "2 primitives".
+const char* elementNoun(StepElement e, int count) {
+    if (count == 1) return stepElementName(e);
+    switch (e) {
+        case StepElement::Vertex: return "vertices";
+        case StepElement::Primitive: return "primitives";
+        case StepElement::Fragment: return "fragments";
+    }
+    return "";
+}
+
 void describeStep(const Trace& t, Step s) {
     if (s.element < 0) {
         ImGui::TextDisabled("this stage has nothing to step over in this frame");
@@ -83,7 +94,7 @@ void drawStepperPanel(const StepperInputs& in, Selection& sel) {
         std::snprintf(label, sizeof label, "%s##stage%d", pipelineStageName(st), i);
         if (ImGui::Button(label)) sel.step = firstStep(t, st);
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%d %ss", elementCount(t, st), stepElementName(stepElementOf(st)));
+            ImGui::SetTooltip("%d %s", elementCount(t, st), elementNoun(stepElementOf(st), elementCount(t, st)));
         if (current) ImGui::PopStyleColor();
     }
     if (ImGui::Button("|<")) sel.step = stepAt(t, 0);
