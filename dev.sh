@@ -13,7 +13,7 @@ packages=(
   libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev python3-glad fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth imagemagick
+  xvfb xauth imagemagick xdotool
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -5,6 +5,7 @@
 // the test finishing at all; the checks after each run say the UI still works.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cfloat>
 #include <filesystem>
 #include <optional>
@@ -205,40 +206,62 @@ const char* tabName(Tab t) {
     return names[int(t)];
 }
 
-// Issue 13 point 3: at 1280×720 and 1920×1080, UI scales 1 and 2, in both modes,
-// stepping and not, every tab of every lesson: nothing cut off.
-TEST(GuiHeadless, DISABLED_NothingClippedInAnyPanel) {
+// Issue 13 point 3: at 1280×720 and 1920×1080, UI scales 1 and 2 (presentation
+// mode at its own type size, scale 1), stepping and not, every tab: nothing cut off.
+class GuiClipping : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GuiClipping, NothingClippedInAnyPanel) {
     const std::pair<int, int> sizes[] = {{1280, 720}, {1920, 1080}};
+    struct Mode {
+        float scale;
+        bool presentation;
+    };
+    const Mode modes[] = {{1.0f, false}, {2.0f, false}, {1.0f, true}};
     std::set<std::string> problems;
-    for (const LessonInfo& info : listLessons(lessonDir())) {
-        for (auto [w, h] : sizes) {
-            auto ui = makeUi(info.id, w, h);
-            ASSERT_TRUE(ui);
-            for (float scale : {1.0f, 2.0f})
-                for (bool presentation : {false, true})
-                    for (bool stepping : {false, true})
-                        for (Tab tab : kTabs) {
-                            ui->app().requestScale(scale);
-                            ui->app().requestPresentation(presentation);
-                            ui->app().showTab(tab);
-                            if (ui->app().selection().stepping != stepping) ui->frame([](ImGuiIO& io) {
-                                    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
-                                    io.AddInputCharacter('s');
-                                });
-                            // Layout settles over two frames (tables and tabs size from the last frame).
-                            for (int i = 0; i < 3; ++i) ui->frame();
-                            for (const std::string& p : clippedText()) {
-                                std::ostringstream where;
-                                where << info.id << " " << w << "x" << h << " scale " << scale
-                                      << (presentation ? " presentation" : "") << (stepping ? " stepping" : "") << " tab "
-                                      << tabName(tab) << ": " << p;
-                                problems.insert(where.str());
-                            }
-                        }
+    int looked = 0;
+    for (auto [w, h] : sizes) {
+        auto ui = makeUi(GetParam(), w, h);
+        ASSERT_TRUE(ui);
+        for (bool stepping : {false, true}) {
+            if (ui->app().selection().stepping != stepping) ui->frame([](ImGuiIO& io) {
+                    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+                    io.AddInputCharacter('s');
+                });
+            for (Mode mode : modes)
+                for (Tab tab : kTabs) {
+                    ui->app().requestScale(mode.scale);
+                    ui->app().requestPresentation(mode.presentation);
+                    ui->app().showTab(tab);
+                    // Layout settles over two frames (tables and tabs size from the last frame).
+                    for (int i = 0; i < 3; ++i) ui->frame();
+                    ASSERT_EQ(ui->app().tab(), tab);
+                    ASSERT_EQ(ui->app().selection().stepping, stepping);
+                    ++looked;
+                    for (const std::string& p : clippedText()) {
+                        std::ostringstream where;
+                        where << w << "x" << h << " scale " << mode.scale << (mode.presentation ? " presentation" : "")
+                              << (stepping ? " stepping" : "") << " tab " << tabName(tab) << ": " << p;
+                        problems.insert(where.str());
+                    }
+                }
         }
     }
-    for (const std::string& p : problems) ADD_FAILURE() << p;
+    EXPECT_EQ(looked, 2 * 2 * 3 * 7);
+    for (const std::string& p : problems) ADD_FAILURE() << GetParam() << " " << p;
 }
+
+std::vector<std::string> lessonIds() {
+    std::vector<std::string> ids;
+    for (const LessonInfo& l : listLessons(lessonDir())) ids.push_back(l.id);
+    return ids;
+}
+INSTANTIATE_TEST_SUITE_P(EveryLesson, GuiClipping, ::testing::ValuesIn(lessonIds()),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                             std::string n = i.param;
+                             for (char& c : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return "lesson_" + n;
+                         });
 
 }  // namespace
 }  // namespace pl::gui

@@ -23,6 +23,23 @@ double average(std::vector<double>& history, double value) {
     return sum / double(history.size());
 }
 
+// A tab's scrolling area: text wraps at its edge (nothing runs past it).
+void beginPanelChild(const char* id) {
+    ImGui::BeginChild(id);
+    ImGui::PushTextWrapPos(0.0f);
+}
+void endPanelChild() {
+    ImGui::PopTextWrapPos();
+    ImGui::EndChild();
+}
+
+// A fixed window's start: its type size (presentation mode scales with the
+// screen) and text wrapping at its edge.
+void beginWindowContent(float fontScale) {
+    ImGui::SetWindowFontScale(fontScale);
+    ImGui::PushTextWrapPos(0.0f);
+}
+
 std::array<uint8_t, 4> clearRgba8(const Scene& scene) {
     std::array<uint8_t, 4> c{};
     for (int i = 0; i < 4; ++i) c[size_t(i)] = uint8_t(std::clamp(scene.clearColor[i], 0.0f, 1.0f) * 255.0f + 0.5f);
@@ -317,8 +334,9 @@ void GuiApp::frame(float dt) {
         applyStyle(presentation_, scale_);
     }
     ImGui::GetIO().FontGlobalScale = scale_;
-    ImFont* const pushedFont = presentation_ && fonts_.large ? fonts_.large : nullptr;
-    if (pushedFont) ImGui::PushFont(pushedFont);
+    // Presentation type is a fixed share of the screen's height (28 px at 1080
+    // lines): what the back row sees does not depend on the projector's resolution.
+    windowFontScale_ = presentation_ ? std::clamp(ImGui::GetIO().DisplaySize.y / 1080.0f, 0.6f, 2.0f) : 1.0f;
     handleKeys();
 
     // Play: advance by speed · dt steps (several per frame at high speed).
@@ -342,8 +360,18 @@ void GuiApp::frame(float dt) {
         if (const StudyRun* run = session_.study()) studyIndex_ = std::clamp(studyIndex_, 0, std::max(0, int(run->results.size()) - 1));
     }
     applyStart();
+    if (!sel_.stepping || !session_.modelHasFrameTrace() || !startApplied_) {
+        stepTouched_ = haveOpenedStep_ = false;
+    } else if (!haveOpenedStep_) {
+        openedStep_ = sel_.step;
+        haveOpenedStep_ = true;
+    } else if (sel_.playing || sel_.step != openedStep_) {
+        stepTouched_ = true;
+    }
     uploadTextures();
-    drawMenuBar();
+    drawMenuBar();  // in the UI's own type: its controls stay where they are in both modes
+    ImFont* const pushedFont = presentation_ && fonts_.large ? fonts_.large : nullptr;
+    if (pushedFont) ImGui::PushFont(pushedFont);
     drawLayout();
     drawHelpOverlay(&help_, PanelStyle{presentation_, scale_});
     if (pushedFont) ImGui::PopFont();
@@ -354,8 +382,10 @@ void GuiApp::frame(float dt) {
 
 void GuiApp::drawMenuBar() {
     if (!ImGui::BeginMainMenuBar()) return;
+    // Items left to right, each only if it still fits (the bar cannot wrap); the
+    // View menu holds everything the bar drops.
+    auto fits = [](float w) { return ImGui::GetContentRegionAvail().x >= w + ImGui::GetStyle().ItemSpacing.x; };
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "pipelens");
-    ImGui::TextDisabled("%s", session_.label().c_str());
     if (ImGui::BeginMenu("View")) {
         bool pres = presentationWanted_;
         if (ImGui::MenuItem("presentation mode (P)", nullptr, &pres)) presentationWanted_ = pres;
@@ -365,24 +395,49 @@ void GuiApp::drawMenuBar() {
         ImGui::MenuItem("keyboard shortcuts (F1, ?)", nullptr, &help_);
         ImGui::EndMenu();
     }
-    ImGui::SetNextItemWidth(110);
-    float scale = scaleWanted_;
-    if (ImGui::SliderFloat("scale", &scale, kMinUiScale, kMaxUiScale, "UI %.2f×")) requestScale(scale);
-    if (ImGui::Button(presentation_ ? "presentation: on" : "presentation")) presentationWanted_ = !presentation_;
-    if (ImGui::Button("help (F1)")) help_ = !help_;
+    const float sliderW = 110 * scale_;
+    if (fits(sliderW + ImGui::CalcTextSize("scale").x)) {
+        ImGui::SetNextItemWidth(sliderW);
+        float scale = scaleWanted_;
+        if (ImGui::SliderFloat("scale", &scale, kMinUiScale, kMaxUiScale, "UI %.2f×")) requestScale(scale);
+    }
+    const char* presLabel = presentation_ ? "presentation: on" : "presentation";
+    if (fits(buttonWidth(presLabel)) && ImGui::Button(presLabel)) presentationWanted_ = !presentation_;
+    if (fits(buttonWidth("help (F1)")) && ImGui::Button("help (F1)")) help_ = !help_;
+    if (fits(ImGui::CalcTextSize(session_.label().c_str()).x)) ImGui::TextDisabled("%s", session_.label().c_str());
     const Timings& tm = session_.timings();
-    ImGui::TextDisabled("UI %.1f ms (avg %.1f) · draw %.1f ms · last model %.0f ms, GL %.0f ms", times_.lastUiMs,
-                        times_.averageUiMs, times_.averageRenderMs, tm.modelMs, tm.glMs);
+    char timing[160];
+    std::snprintf(timing, sizeof timing, "UI %.1f ms (avg %.1f) · draw %.1f ms · model %.0f ms, GL %.0f ms · last change %.0f ms",
+                  times_.lastUiMs, times_.averageUiMs, times_.averageRenderMs, tm.modelMs, tm.glMs, tm.latencyMs);
+    if (fits(ImGui::CalcTextSize(timing).x)) ImGui::TextDisabled("%s", timing);
     ImGui::EndMainMenuBar();
 }
 
 void GuiApp::drawTabs(bool presentation) {
     const PanelStyle style{presentation, scale_};
+    // Every tab's whole label shows: shorter labels when the full ones do not fit,
+    // and smaller type for the tab row if even those do not.
+    static const char* const kFull[] = {"Fragment inspector", "Vertices", "Rasterizer", "Interpolation", "Parameters",
+                                        "Chart", "Lesson"};
+    static const char* const kShort[] = {"Fragment", "Vertices", "Raster", "Interp.", "Params", "Chart", "Lesson"};
+    auto rowWidth = [](const char* const* labels) {
+        float w = 0;
+        for (int i = 0; i < 7; ++i) w += buttonWidth(labels[i]) + ImGui::GetStyle().ItemInnerSpacing.x;
+        return w;
+    };
+    const float avail = ImGui::GetContentRegionAvail().x - 4;
+    const char* const* labels = rowWidth(kFull) <= avail ? kFull : kShort;
+    // (A tenth to spare: the tab bar's own measure of a label runs a little wider.)
+    const float labelScale = std::min(1.0f, 0.9f * avail / rowWidth(labels));
     if (!ImGui::BeginTabBar("panels")) return;
-    auto tab = [&](Tab which, const char* label) {
+    auto tab = [&](Tab which, const char*) {
         // The tab asked for at start (or by a key) is forced for the first frames.
         ImGuiTabItemFlags flags = forceTab_ > 0 && forcedTab_ == which ? ImGuiTabItemFlags_SetSelected : 0;
+        char label[48];
+        std::snprintf(label, sizeof label, "%s###tab%d", labels[int(which)], int(which));
+        ImGui::SetWindowFontScale(windowFontScale_ * labelScale);
         bool open = ImGui::BeginTabItem(label, nullptr, flags);
+        ImGui::SetWindowFontScale(windowFontScale_);
         if (open) tab_ = which;
         return open;
     };
@@ -395,9 +450,9 @@ void GuiApp::drawTabs(bool presentation) {
         primitive = view.fragments[size_t(k)].primitive;
     }
     if (tab(Tab::Fragment, "Fragment inspector")) {
-        ImGui::BeginChild("frag");
+        beginPanelChild("frag");
         drawFragmentInspectorPanel({&view, sel_.pick.has_value(), style}, sel_);
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
     if (tab(Tab::Vertices, "Vertices")) {
@@ -413,7 +468,7 @@ void GuiApp::drawTabs(bool presentation) {
         ImGui::EndTabItem();
     }
     if (tab(Tab::Raster, "Rasterizer")) {
-        ImGui::BeginChild("raster");
+        beginPanelChild("raster");
         std::optional<Pick> pixel = sel_.pick;
         if (sel_.stepping && session_.modelHasFrameTrace() && stepElementOf(sel_.step.stage) == StepElement::Fragment &&
             sel_.step.element >= 0) {
@@ -421,11 +476,11 @@ void GuiApp::drawTabs(bool presentation) {
             pixel = Pick{f.x, f.y};
         }
         drawRasterPanel({&trace, &session_.model().frame, primitive, pixel, style});
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
     if (tab(Tab::Interpolation, "Interpolation")) {
-        ImGui::BeginChild("interp");
+        beginPanelChild("interp");
         InterpolationInputs in;
         in.comparison = session_.interpolation();
         in.linear = &linearTex_;
@@ -436,11 +491,11 @@ void GuiApp::drawTabs(bool presentation) {
         in.pick = sel_.pick;
         in.style = style;
         drawInterpolationPanel(in, sel_);
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
     if (tab(Tab::Parameters, "Parameters")) {
-        ImGui::BeginChild("params");
+        beginPanelChild("params");
         ParameterInputs in;
         // The panel edits copies; a change is handed to the session, which re-renders.
         Scene scene = session_.scene();
@@ -455,11 +510,11 @@ void GuiApp::drawTabs(bool presentation) {
             session_.editSettings() = settings;
             modified_ = true;
         }
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
     if (tab(Tab::Chart, "Chart")) {
-        ImGui::BeginChild("chart");
+        beginPanelChild("chart");
         const study::BudgetChoice choice = budgetChoice();
         ChartInputs in;
         in.run = session_.study();
@@ -470,11 +525,11 @@ void GuiApp::drawTabs(bool presentation) {
         in.budget = &budget_;
         in.style = style;
         if (drawChartPanel(in)) studyRequested_ = true;
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
     if (tab(Tab::Lesson, "Lesson")) {
-        ImGui::BeginChild("lesson");
+        beginPanelChild("lesson");
         LessonInputs in;
         in.title = start_.lessonTitle;
         in.markdown = start_.lessonText;
@@ -488,7 +543,7 @@ void GuiApp::drawTabs(bool presentation) {
         if (action.reset) resetToLesson();
         if (action.applyTask >= 0)
             if (Status s = applyTask(action.applyTask); !s) message_ = s.error->message();
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
     if (forceTab_ > 0) --forceTab_;
@@ -509,11 +564,11 @@ void GuiApp::drawLayout() {
     const float aspect = shown.frame.width > 0 ? float(shown.frame.height) / float(shown.frame.width) : 0.75f;
     const float imageW = (leftW - 2 * st.WindowPadding.x - st.ItemSpacing.x - st.ScrollbarSize) * 0.5f;
     const float line = ImGui::GetTextLineHeightWithSpacing();
-    const float sceneNeeds = ImGui::GetFrameHeight() + 2 * st.WindowPadding.y + ImGui::GetFrameHeightWithSpacing() +
+    const float sceneNeeds = ImGui::GetFrameHeight() + 2 * st.WindowPadding.y + 2 * ImGui::GetFrameHeightWithSpacing() +
                              line + imageW * aspect + 3.5f * line;
     const float stepperNeeds = 2 * st.WindowPadding.y + ImGui::GetFrameHeight() + 4 * ImGui::GetFrameHeightWithSpacing() +
                                3 * line;
-    const float sceneH = std::floor(std::clamp(sceneNeeds, H * 0.4f, std::max(H * 0.4f, H - stepperNeeds)));
+    const float sceneH = std::floor(std::clamp(sceneNeeds, H * 0.6f, std::max(H * 0.6f, H - stepperNeeds)));
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     const PanelStyle style{pres, scale_};
@@ -521,12 +576,14 @@ void GuiApp::drawLayout() {
     ImGui::SetNextWindowPos(ImVec2(0, top));
     ImGui::SetNextWindowSize(ImVec2(leftW, sceneH));
     if (ImGui::Begin("Scene view", nullptr, fixed)) {
+        beginWindowContent(windowFontScale_);
         SceneViewInputs in;
         const RenderResult& m = session_.model();
         in.width = m.frame.width;
         in.height = m.frame.height;
         in.gl = session_.gl() ? &glTex_ : nullptr;
-        in.model = sel_.stepping && session_.modelHasFrameTrace() ? &partialTex_ : &modelTex_;
+        in.partial = sel_.stepping && session_.modelHasFrameTrace() && stepTouched_;
+        in.model = in.partial ? &partialTex_ : &modelTex_;
         in.difference = &diffTex_;
         in.modelTrace = &m.trace;
         in.comparison = session_.gl() ? &session_.difference() : nullptr;
@@ -540,19 +597,26 @@ void GuiApp::drawLayout() {
             ImGui::SameLine();
             if (ImGui::SmallButton("ok")) message_.clear();
         }
+        ImGui::PopTextWrapPos();
     }
     ImGui::End();
 
     ImGui::SetNextWindowPos(ImVec2(0, top + sceneH));
     ImGui::SetNextWindowSize(ImVec2(leftW, H - sceneH));
     if (ImGui::Begin("Pipeline stepper", nullptr, fixed)) {
+        beginWindowContent(windowFontScale_);
         drawStepperPanel({&session_.model().trace, session_.modelHasFrameTrace(), style}, sel_);
+        ImGui::PopTextWrapPos();
     }
     ImGui::End();
 
     ImGui::SetNextWindowPos(ImVec2(leftW, top));
     ImGui::SetNextWindowSize(ImVec2(W - leftW, H));
-    if (ImGui::Begin("Inspect", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) drawTabs(pres);
+    if (ImGui::Begin("Inspect", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) {
+        beginWindowContent(windowFontScale_);
+        drawTabs(pres);
+        ImGui::PopTextWrapPos();
+    }
     ImGui::End();
 }
 

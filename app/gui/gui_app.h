@@ -112,6 +112,11 @@ private:
     // the font pushed for a frame is the one popped at its end.
     bool presentation_ = false, presentationWanted_ = false;
     float scale_ = 1.0f, scaleWanted_ = 1.0f;
+    float windowFontScale_ = 1.0f;  // presentation type relative to the screen height
+    // Stepping shows the partial frame only once the user moved the step (or
+    // played): until then the model side shows the finished frame.
+    Step openedStep_;
+    bool stepTouched_ = false, haveOpenedStep_ = false;
     bool help_ = false;
     bool quit_ = false;
     Tab tab_ = Tab::Fragment;

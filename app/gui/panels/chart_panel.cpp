@@ -2,6 +2,7 @@
 // runs in the session (core/study) when the button is pressed — it times whole
 // frames, so it never runs every frame; the chart is core's own (study/chart.h)
 // drawn into a texture, the budget's answer is core's cheapestWithin.
+#include <algorithm>
 #include <cstdio>
 
 #include "gui/panels/panels.h"
@@ -33,8 +34,8 @@ bool drawChartPanel(const ChartInputs& in) {
     int& index = *in.studyIndex;
     if (r.results.size() > 1) {
         for (int i = 0; i < int(r.results.size()); ++i) {
-            if (i) ImGui::SameLine();
             std::string label = r.results[size_t(i)].study + " on " + r.results[size_t(i)].scene;
+            if (i) sameLineIfFits(checkboxWidth(label.c_str()));
             if (ImGui::RadioButton(label.c_str(), index == i)) index = i;
         }
     }
@@ -47,9 +48,9 @@ bool drawChartPanel(const ChartInputs& in) {
         ImGui::Image(in.chart->id(), ImVec2(w, h), ImVec2(0, 1), ImVec2(1, 0));
     }
 
-    ImGui::SetNextItemWidth(260 * in.style.scale);
+    ImGui::SetNextItemWidth(std::min(260 * in.style.scale, ImGui::GetContentRegionAvail().x * 0.5f));
     ImGui::SliderFloat("error budget", in.budget, 0.1f, 255.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::CalcTextSize(("(" + result.errorName + ")").c_str()).x);
     ImGui::TextDisabled("(%s)", result.errorName.c_str());
     const study::BudgetChoice& c = *in.choice;
     if (c.choice)
@@ -58,7 +59,8 @@ bool drawChartPanel(const ChartInputs& in) {
     else
         ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "no model method keeps the error within %.2f", c.budget);
 
-    const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+    // Columns share the width; a long method name wraps in its cell.
+    const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
     if (ImGui::BeginTable("methods", 6, flags)) {
         ImGui::TableSetupColumn("method");
         ImGui::TableSetupColumn("median ms");

@@ -5,6 +5,8 @@
 #include "gui/panels/panels.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 namespace pl::gui {
 
@@ -23,12 +25,15 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
     }
     const InspectorView& v = *in.view;
     ImGui::Text("pixel (%d, %d) in GL window coordinates;", v.windowX, v.windowY);
-    ImGui::SameLine();
+    char rgb[48];
+    std::snprintf(rgb, sizeof rgb, "(%d %d %d)", v.modelColor[0], v.modelColor[1], v.modelColor[2]);
+    const float swatchW = ImGui::GetTextLineHeight() * 1.6f + ImGui::GetStyle().ItemSpacing.x;
+    sameLineIfFits(ImGui::CalcTextSize("model").x + swatchW + ImGui::CalcTextSize(rgb).x);
     ImGui::Text("model");
     ImGui::SameLine();
     colorSwatch("##m", v.modelColor);
     ImGui::SameLine();
-    ImGui::Text("(%d %d %d)", v.modelColor[0], v.modelColor[1], v.modelColor[2]);
+    ImGui::TextUnformatted(rgb);
     if (v.haveGl) {
         // The GL colour on a line of its own: beside the model's it runs past a 1280-wide window.
         ImGui::Text("GL");
@@ -44,20 +49,24 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
     }
     ImGui::Text("%zu fragment(s) reached it, in arrival order.", v.fragments.size());
     ImGui::TextDisabled("colours:");
-    ImGui::SameLine();
-    ImGui::TextColored(roleColor("uniform", in.style), "uniform");
-    ImGui::SameLine();
-    ImGui::TextColored(roleColor("varying", in.style), "varying");
-    ImGui::SameLine();
-    ImGui::TextColored(roleColor("shader", in.style), "computed in the shader");
-    ImGui::SameLine();
-    ImGui::TextColored(roleColor("gl", in.style), "GL engine");
+    for (const char* role : {"uniform", "varying", "shader", "gl"}) {
+        const char* text = std::string(role) == "shader" ? "computed in the shader"
+                           : std::string(role) == "gl"   ? "GL engine"
+                                                         : role;
+        sameLineIfFits(ImGui::CalcTextSize(text).x);
+        ImGui::TextColored(roleColor(role, in.style), "%s", text);
+    }
 
     for (size_t k = 0; k < v.fragments.size(); ++k) {
         const InspectorFragment& f = v.fragments[k];
+        // The header's label cannot wrap: the long form while it fits, else the short one.
         char title[160];
         std::snprintf(title, sizeof title, "fragment %d: primitive %u (mesh %u, triangle %u), depth test %s###frag%zu",
                       f.order, f.primitive, f.mesh, f.triangle, f.depthTest.c_str(), k);
+        const float headerRoom = ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() - 3 * ImGui::GetStyle().FramePadding.x;
+        if (ImGui::CalcTextSize(title, nullptr, true).x > headerRoom)
+            std::snprintf(title, sizeof title, "fragment %d: prim. %u, %s###frag%zu", f.order, f.primitive,
+                          f.depthTest.c_str(), k);
         ImGui::SetNextItemOpen(int(k) == sel.fragmentAtPick, ImGuiCond_Always);
         if (!ImGui::CollapsingHeader(title)) continue;
         sel.fragmentAtPick = int(k);
@@ -68,7 +77,10 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
             labelW = std::max(labelW, ImGui::CalcTextSize((r.label + (r.marked ? "  ✓" : "")).c_str()).x);
             roleW = std::max(roleW, ImGui::CalcTextSize(r.role.c_str()).x);
         }
-        labelW = std::min(labelW, ImGui::GetContentRegionAvail().x * 0.4f);
+        // Narrow (large type): two columns, the value above its explanation; the
+        // label's colour still says what kind of value it is.
+        const bool narrow = ImGui::GetContentRegionAvail().x < 30.0f * ImGui::GetFontSize();
+        labelW = std::min(labelW, ImGui::GetContentRegionAvail().x * (narrow ? 0.3f : 0.4f));
         std::string section;
         bool open = false;
         for (size_t i = 0; i <= f.rows.size(); ++i) {
@@ -78,9 +90,12 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
                 if (i == f.rows.size()) break;
                 section = f.rows[i].section;
                 ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%s", section.c_str());
-                open = ImGui::BeginTable(section.c_str(), 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                                                                  ImGuiTableFlags_SizingStretchProp);
-                if (open) {
+                open = ImGui::BeginTable(section.c_str(), narrow ? 2 : 4,
+                                         ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp);
+                if (open && narrow) {
+                    ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed, labelW);
+                    ImGui::TableSetupColumn("value, how", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+                } else if (open) {
                     ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed, labelW);
                     ImGui::TableSetupColumn("kind", ImGuiTableColumnFlags_WidthFixed, roleW);
                     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 2.0f);
@@ -93,12 +108,18 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
             if (r.marked) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(40, 90, 40, 255));
             ImGui::TableSetColumnIndex(0);
             ImGui::TextColored(roleColor(r.role, in.style), "%s%s", r.label.c_str(), r.marked ? "  ✓" : "");
+            if (narrow) {
+                ImGui::TableSetColumnIndex(1);
+                if (!r.values.empty()) textAtSpaces(formatValues(r.values));
+                if (!r.text.empty()) textAtSpaces(r.text, &ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+                continue;
+            }
             ImGui::TableSetColumnIndex(1);
             ImGui::TextDisabled("%s", r.role.c_str());
             ImGui::TableSetColumnIndex(2);
-            if (!r.values.empty()) ImGui::TextWrapped("%s", formatValues(r.values).c_str());
+            if (!r.values.empty()) textAtSpaces(formatValues(r.values));
             ImGui::TableSetColumnIndex(3);
-            if (!r.text.empty()) ImGui::TextWrapped("%s", r.text.c_str());
+            if (!r.text.empty()) textAtSpaces(r.text);
         }
     }
     for (const std::string& n : v.notes) ImGui::TextDisabled("%s", n.c_str());

@@ -21,7 +21,9 @@ void drawInterpolationPanel(const InterpolationInputs& in, Selection& sel) {
     for (int i = 0; i < 3; ++i) {
         if (i) ImGui::SameLine();
         ImGui::BeginGroup();
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + w);  // the caption wraps at its image's width
         ImGui::TextUnformatted(captions[i]);
+        ImGui::PopTextWrapPos();
         ImagePlacement p = drawFrameImage(*texs[i], c.linear.width, c.linear.height, size);
         if (auto pick = clickedPixel(p)) sel.pick = pick;
         if (sel.pick) drawPickMarker(p, *sel.pick);
@@ -66,8 +68,12 @@ void drawInterpolationPanel(const InterpolationInputs& in, Selection& sel) {
         if (fs[i]->depthTest != DepthResult::Failed) k = i;
     if (k >= fl.size()) k = 0;
     ImGui::Text("the picked fragment (fragment %zu at the pixel) under both:", k);
-    if (ImGui::BeginTable("both", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-        for (const char* h : {"varying", "linear (noperspective)", "perspective-correct (smooth)"}) ImGui::TableSetupColumn(h);
+    if (ImGui::BeginTable("both", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
+        float nameW = ImGui::CalcTextSize("colour (unorm8)").x;
+        for (int vi = 0; vi < kVaryingCount; ++vi) nameW = std::max(nameW, ImGui::CalcTextSize(varyingName(Varying(vi))).x);
+        ImGui::TableSetupColumn("varying", ImGuiTableColumnFlags_WidthFixed, nameW);
+        ImGui::TableSetupColumn("linear (noperspective)", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+        ImGui::TableSetupColumn("perspective-correct (smooth)", ImGuiTableColumnFlags_WidthStretch, 1.0f);
         ImGui::TableHeadersRow();
         for (int vi = 0; vi < kVaryingCount; ++vi) {
             ImGui::TableNextRow();
@@ -78,7 +84,7 @@ void drawInterpolationPanel(const InterpolationInputs& in, Selection& sel) {
                 std::vector<double> vals;
                 for (int cpt = 0; cpt < kVaryingComponents[vi]; ++cpt) vals.push_back(f.varyings[kVaryingOffset[vi] + cpt]);
                 ImGui::TableSetColumnIndex(1 + side);
-                ImGui::TextUnformatted(formatValues(vals).c_str());
+                textAtSpaces(formatValues(vals));
             }
         }
         ImGui::TableNextRow();

@@ -14,6 +14,43 @@ ImVec4 roleColor(const std::string& role, const PanelStyle& style) {
     return hc ? ImVec4(1, 1, 1, 1) : ImVec4(0.9f, 0.9f, 0.9f, 1);
 }
 
+void sameLineIfFits(float nextWidth) {
+    const float right = ImGui::GetWindowPos().x + ImGui::GetContentRegionMax().x;  // the cell's edge in a table
+    const float next = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + nextWidth;
+    if (next <= right) ImGui::SameLine();
+}
+
+float buttonWidth(const char* label) {
+    return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
+}
+
+float checkboxWidth(const char* label) {
+    return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
+}
+
+void textAtSpaces(const std::string& text, const ImVec4* color) {
+    const float spaceW = ImGui::CalcTextSize(" ").x;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetContentRegionMax().x;
+    if (color) ImGui::PushStyleColor(ImGuiCol_Text, *color);
+    ImGui::BeginGroup();
+    bool first = true;
+    for (size_t at = 0; at < text.size();) {
+        size_t end = text.find(' ', at);
+        if (end == std::string::npos) end = text.size();
+        if (end > at) {
+            const char* b = text.c_str() + at;
+            const char* e = text.c_str() + end;
+            if (!first && ImGui::GetItemRectMax().x + spaceW + ImGui::CalcTextSize(b, e).x <= right) ImGui::SameLine(0, spaceW);
+            ImGui::TextUnformatted(b, e);  // a word wider than the whole line still wraps (at its punctuation)
+            first = false;
+        }
+        at = end + 1;
+    }
+    if (first) ImGui::TextUnformatted("");
+    ImGui::EndGroup();
+    if (color) ImGui::PopStyleColor();
+}
+
 ImagePlacement drawFrameImage(const GuiTexture& texture, int width, int height, ImVec2 size) {
     ImagePlacement p;
     p.topLeft = ImGui::GetCursorScreenPos();

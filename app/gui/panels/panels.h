@@ -31,6 +31,18 @@ struct PanelStyle {
 };
 ImVec4 roleColor(const std::string& role, const PanelStyle& style);
 
+// Layout helpers that keep everything inside the panel (no text is ever cut off
+// by its window or table column; the clipping walk in tests/gui_headless_test.cpp
+// checks it):
+// SameLine when an item `nextWidth` wide still fits on this line, else a new line.
+void sameLineIfFits(float nextWidth);
+// The width of a button / a checkbox / a radio button with this label.
+float buttonWidth(const char* label);
+float checkboxWidth(const char* label);
+// Text wrapped at its spaces only: ImGui's own wrapping also breaks after '.' and
+// ',', which splits a number ("-2." / "0629"). Null colour: the text colour.
+void textAtSpaces(const std::string& text, const ImVec4* color = nullptr);
+
 // Where a Frame-sized image sits on screen, for picking and overlays.
 struct ImagePlacement {
     ImVec2 topLeft{0, 0}, size{0, 0};
@@ -49,7 +61,8 @@ void drawPickMarker(const ImagePlacement& image, const Pick& pick);
 // Scene view: GL and model side by side, one of them, or the difference.
 struct SceneViewInputs {
     const GuiTexture* gl = nullptr;
-    const GuiTexture* model = nullptr;  // the partial frame while stepping
+    const GuiTexture* model = nullptr;  // the partial frame once stepping has moved
+    bool partial = false;               // `model` is the frame as it stood after the current step
     const GuiTexture* difference = nullptr;
     int width = 0, height = 0;
     const Trace* modelTrace = nullptr;  // overlays: the current vertex / primitive / fragment

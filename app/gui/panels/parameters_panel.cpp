@@ -3,6 +3,11 @@
 // is returned to the caller, which re-renders both engines and keeps the pick.
 #include "gui/panels/panels.h"
 
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <string>
+
 #ifdef PIPELENS_HAVE_LESSON
 #include "lesson/lesson.h"
 #endif
@@ -10,6 +15,15 @@
 namespace pl::gui {
 
 namespace {
+// Drag speed per pixel of mouse movement: 0.5% of the value (so a 100-pixel drag
+// changes it by about half: intensity 300 moves 1.5 a pixel), at least a
+// thousandth of the range; Ctrl held: ten times finer. (ImGui adds Shift ×10, Alt ÷100.)
+float dragSpeed(float value, float range) {
+    float speed = std::max(range / 1000.0f, std::abs(value) * 0.005f);
+    if (ImGui::GetIO().KeyCtrl) speed *= 0.1f;
+    return speed;
+}
+
 template <class E>
 bool enumCombo(const char* label, E& value, std::initializer_list<E> options, const char* (*name)(E)) {
     bool changed = false;
@@ -30,7 +44,22 @@ bool drawParametersPanel(const ParameterInputs& in) {
     Scene& scene = *in.scene;
     RenderSettings& s = *in.settings;
     bool changed = false;
-    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+    // Widgets take what the widest label leaves (labels sit to their right).
+    float labelW = ImGui::CalcTextSize("checker squares / uv").x;
+#ifdef PIPELENS_HAVE_LESSON
+    if (in.lesson)
+        for (const LessonParameter& p : in.lesson->parameters) labelW = std::max(labelW, ImGui::CalcTextSize(p.label.c_str()).x);
+#endif
+    const float availW = ImGui::GetContentRegionAvail().x;
+    // A narrow panel (large type): each label on its own line, its widget at full width below.
+    const bool labelsAbove = availW - labelW < availW * 0.5f;
+    auto label = [labelsAbove](const std::string& text) {
+        if (!labelsAbove) return text;
+        ImGui::TextUnformatted(text.c_str());
+        ImGui::SetNextItemWidth(-FLT_MIN);
+        return "##" + text;
+    };
+    ImGui::PushItemWidth(labelsAbove ? -FLT_MIN : availW - labelW - 2 * ImGui::GetStyle().ItemInnerSpacing.x);
 
 #ifdef PIPELENS_HAVE_LESSON
     if (in.lesson && !in.lesson->parameters.empty() && ImGui::CollapsingHeader("lesson parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -44,20 +73,20 @@ bool drawParametersPanel(const ParameterInputs& in) {
             bool edited = false;
             if (p.kind == "float") {
                 float f = current.is_number() ? current.get<float>() : float(p.min);
-                if (ImGui::SliderFloat(p.label.c_str(), &f, float(p.min), float(p.max))) { v = f; edited = true; }
+                if (ImGui::SliderFloat(label(p.label).c_str(), &f, float(p.min), float(p.max))) { v = f; edited = true; }
             } else if (p.kind == "int") {
                 int i = current.is_number() ? current.get<int>() : int(p.min);
-                if (ImGui::SliderInt(p.label.c_str(), &i, int(p.min), int(p.max))) { v = i; edited = true; }
+                if (ImGui::SliderInt(label(p.label).c_str(), &i, int(p.min), int(p.max))) { v = i; edited = true; }
             } else if (p.kind == "vec3" || p.kind == "color") {
                 float f[3] = {0, 0, 0};
                 if (current.is_array() && current.size() == 3)
                     for (int c = 0; c < 3; ++c) f[c] = current[size_t(c)].get<float>();
-                bool e = p.kind == "color" ? ImGui::ColorEdit3(p.label.c_str(), f, ImGuiColorEditFlags_Float)
-                                           : ImGui::SliderFloat3(p.label.c_str(), f, float(p.min), float(p.max));
+                bool e = p.kind == "color" ? ImGui::ColorEdit3(label(p.label).c_str(), f, ImGuiColorEditFlags_Float)
+                                           : ImGui::SliderFloat3(label(p.label).c_str(), f, float(p.min), float(p.max));
                 if (e) { v = {f[0], f[1], f[2]}; edited = true; }
             } else if (p.kind == "choice") {
                 std::string cur = current.is_string() ? current.get<std::string>() : std::string();
-                if (ImGui::BeginCombo(p.label.c_str(), cur.c_str())) {
+                if (ImGui::BeginCombo(label(p.label).c_str(), cur.c_str())) {
                     for (const std::string& c : p.choices)
                         if (ImGui::Selectable(c.c_str(), c == cur)) { v = c; edited = c != cur; }
                     ImGui::EndCombo();
@@ -78,59 +107,61 @@ bool drawParametersPanel(const ParameterInputs& in) {
             PointLight& l = scene.lights[i];
             ImGui::PushID(int(i));
             ImGui::Text("light %zu %s (uniforms)", i, l.name.c_str());
-            changed |= ImGui::DragFloat3("position Y", &l.positionWorld.x, 0.05f);
-            changed |= ImGui::ColorEdit3("colour", &l.color.x);
-            changed |= ImGui::DragFloat("intensity", &l.intensity, 0.1f, 0.0f, 1000.0f);
+            const float extent = std::max({std::abs(l.positionWorld.x), std::abs(l.positionWorld.y), std::abs(l.positionWorld.z)});
+            changed |= ImGui::DragFloat3(label("position Y").c_str(), &l.positionWorld.x, dragSpeed(extent, 1.0f));
+            changed |= ImGui::ColorEdit3(label("colour").c_str(), &l.color.x);
+            changed |= ImGui::DragFloat(label("intensity").c_str(), &l.intensity, dragSpeed(l.intensity, 1000.0f), 0.0f, 1000.0f);
             ImGui::PopID();
         }
-        changed |= ImGui::ColorEdit3("ambient A", &scene.ambient.x, ImGuiColorEditFlags_Float);
+        changed |= ImGui::ColorEdit3(label("ambient A").c_str(), &scene.ambient.x, ImGuiColorEditFlags_Float);
     }
     if (!scene.meshes.empty() && ImGui::CollapsingHeader("material", ImGuiTreeNodeFlags_DefaultOpen)) {
         static int meshIndex = 0;
         if (meshIndex >= int(scene.meshes.size())) meshIndex = 0;
-        if (scene.meshes.size() > 1) ImGui::SliderInt("mesh", &meshIndex, 0, int(scene.meshes.size()) - 1);
+        if (scene.meshes.size() > 1) ImGui::SliderInt(label("mesh").c_str(), &meshIndex, 0, int(scene.meshes.size()) - 1);
         Material& m = scene.meshes[size_t(meshIndex)].material;
-        changed |= ImGui::ColorEdit3("C_d diffuse", &m.Cd.x, ImGuiColorEditFlags_Float);
-        changed |= ImGui::ColorEdit3("C_s specular", &m.Cs.x, ImGuiColorEditFlags_Float);
-        changed |= ImGui::SliderFloat("ρ albedo", &m.rho, 0.0f, 1.0f);
-        changed |= ImGui::SliderFloat("α shininess", &m.alpha, 1.0f, 256.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
-        changed |= ImGui::SliderFloat("checker squares / uv", &m.checkerCount, 0.0f, 32.0f);
+        changed |= ImGui::ColorEdit3(label("C_d diffuse").c_str(), &m.Cd.x, ImGuiColorEditFlags_Float);
+        changed |= ImGui::ColorEdit3(label("C_s specular").c_str(), &m.Cs.x, ImGuiColorEditFlags_Float);
+        changed |= ImGui::SliderFloat(label("ρ albedo").c_str(), &m.rho, 0.0f, 1.0f);
+        changed |= ImGui::SliderFloat(label("α shininess").c_str(), &m.alpha, 1.0f, 256.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+        changed |= ImGui::SliderFloat(label("checker squares / uv").c_str(), &m.checkerCount, 0.0f, 32.0f);
     }
     if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) {
         Camera& c = scene.camera;
-        changed |= ImGui::DragFloat3("eye", &c.eyeWorld.x, 0.05f);
-        changed |= ImGui::DragFloat3("target", &c.targetWorld.x, 0.05f);
+        const float distance = glm::length(c.eyeWorld - c.targetWorld);
+        changed |= ImGui::DragFloat3(label("eye").c_str(), &c.eyeWorld.x, dragSpeed(distance, 1.0f));
+        changed |= ImGui::DragFloat3(label("target").c_str(), &c.targetWorld.x, dragSpeed(distance, 1.0f));
         float fov = glm::degrees(c.fovYRadians);
-        if (ImGui::SliderFloat("fov y (°)", &fov, 10.0f, 120.0f)) { c.fovYRadians = glm::radians(fov); changed = true; }
-        changed |= ImGui::DragFloat("near", &c.zNear, 0.01f, 0.001f, 10.0f);
-        changed |= ImGui::DragFloat("far", &c.zFar, 1.0f, 1.0f, 10000.0f);
+        if (ImGui::SliderFloat(label("fov y (°)").c_str(), &fov, 10.0f, 120.0f)) { c.fovYRadians = glm::radians(fov); changed = true; }
+        changed |= ImGui::DragFloat(label("near").c_str(), &c.zNear, dragSpeed(c.zNear, 0.01f), 0.001f, 10.0f);
+        changed |= ImGui::DragFloat(label("far").c_str(), &c.zFar, dragSpeed(c.zFar, 10.0f), 1.0f, 10000.0f);
     }
     if (ImGui::CollapsingHeader("shading and interpolation", ImGuiTreeNodeFlags_DefaultOpen)) {
-        changed |= enumCombo("BRDF", s.brdf, {Brdf::Lambert, Brdf::Phong, Brdf::BlinnPhong, Brdf::BlinnPhongNotes}, &brdfName);
-        changed |= enumCombo("shading rate", s.shadingRate, {ShadingRate::PerFragment, ShadingRate::PerVertex}, &shadingRateName);
+        changed |= enumCombo(label("BRDF").c_str(), s.brdf, {Brdf::Lambert, Brdf::Phong, Brdf::BlinnPhong, Brdf::BlinnPhongNotes}, &brdfName);
+        changed |= enumCombo(label("shading rate").c_str(), s.shadingRate, {ShadingRate::PerFragment, ShadingRate::PerVertex}, &shadingRateName);
         Qualifier all = s.qualifiers[0];
-        if (enumCombo("all qualifiers", all, {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}, &qualifierName)) {
+        if (enumCombo(label("all qualifiers").c_str(), all, {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}, &qualifierName)) {
             s.setAllQualifiers(all);
             changed = true;
         }
         for (int vi = 0; vi < kVaryingCount; ++vi) {
             ImGui::PushID(vi);
-            changed |= enumCombo(varyingName(Varying(vi)), s.qualifiers[size_t(vi)],
+            changed |= enumCombo(label(varyingName(Varying(vi))).c_str(), s.qualifiers[size_t(vi)],
                                  {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}, &qualifierName);
             ImGui::PopID();
         }
     }
     if (ImGui::CollapsingHeader("pipeline state and method")) {
-        changed |= enumCombo("cull", s.cull, {CullMode::None, CullMode::Back, CullMode::Front}, &cullModeName);
+        changed |= enumCombo(label("cull").c_str(), s.cull, {CullMode::None, CullMode::Back, CullMode::Front}, &cullModeName);
         bool first = s.provoking == ProvokingVertex::First;
-        if (ImGui::Checkbox("provoking vertex: first (GL default: last)", &first)) {
+        if (ImGui::Checkbox("first vertex provokes (GL: last)", &first)) {
             s.provoking = first ? ProvokingVertex::First : ProvokingVertex::Last;
             changed = true;
         }
         changed |= ImGui::Checkbox("depth test", &s.depthTest);
-        changed |= ImGui::SliderFloat("depth range near", &s.depthRangeNear, 0.0f, 1.0f);
-        changed |= ImGui::SliderFloat("depth range far", &s.depthRangeFar, 0.0f, 1.0f);
-        changed |= ImGui::SliderInt("model threads (0 = all)", &s.threads, 0, 8);
+        changed |= ImGui::SliderFloat(label("depth range near").c_str(), &s.depthRangeNear, 0.0f, 1.0f);
+        changed |= ImGui::SliderFloat(label("depth range far").c_str(), &s.depthRangeFar, 0.0f, 1.0f);
+        changed |= ImGui::SliderInt(label("threads (0 = all)").c_str(), &s.threads, 0, 8);
     }
     ImGui::PopItemWidth();
     return changed;

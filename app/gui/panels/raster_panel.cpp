@@ -102,7 +102,7 @@ void drawRasterPanel(const RasterInputs& in) {
     ImGui::PopTextWrapPos();
     ImGui::EndGroup();
     if (test) {
-        if (ImGui::BeginTable("edges", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
+        if (ImGui::BeginTable("edges", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
             for (const char* h : {"edge", "kind", "E at centre", "E = 0 counts?", "inside"}) ImGui::TableSetupColumn(h);
             ImGui::TableHeadersRow();
             for (int k = 0; k < 3; ++k) {

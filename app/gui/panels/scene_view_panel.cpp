@@ -4,6 +4,9 @@
 #include "gui/panels/panels.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <string>
 
 namespace pl::gui {
 
@@ -59,26 +62,39 @@ void drawStepOverlay(const ImagePlacement& image, const Trace& trace, Step step)
 
 void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
     const char* views[] = {"GL | model", "GL", "model", "difference"};
-    for (int i = 0; i < 4; ++i) {
-        if (i) ImGui::SameLine();
-        if (ImGui::RadioButton(views[i], int(sel.view) == i)) sel.view = SceneView(i);
+    // Radio buttons while they fit on one line, else a drop-down (large type).
+    float radiosW = 0;
+    for (const char* v : views) radiosW += checkboxWidth(v) + ImGui::GetStyle().ItemSpacing.x;
+    if (radiosW <= ImGui::GetContentRegionAvail().x) {
+        for (int i = 0; i < 4; ++i) {
+            if (i) ImGui::SameLine();
+            if (ImGui::RadioButton(views[i], int(sel.view) == i)) sel.view = SceneView(i);
+        }
+    } else {
+        ImGui::SetNextItemWidth(ImGui::CalcTextSize("GL | model").x + ImGui::GetFrameHeight() * 2);
+        int view = int(sel.view);
+        if (ImGui::Combo("##view", &view, views, 4)) sel.view = SceneView(view);
     }
     if (in.updating) {
-        ImGui::SameLine();
+        sameLineIfFits(ImGui::CalcTextSize("updating…").x);
         ImGui::TextColored(ImVec4(1, 0.85f, 0.3f, 1), "updating…");
     }
-    ImGui::SameLine();
+    char pickText[64];
+    if (sel.pick) std::snprintf(pickText, sizeof pickText, "pick (%d, %d) from the top-left", sel.pick->x, in.height - 1 - sel.pick->y);
+    else std::snprintf(pickText, sizeof pickText, "click a pixel to inspect it");
+    sameLineIfFits(ImGui::CalcTextSize(pickText).x);
     if (sel.pick) {
-        ImGui::Text("   pick (%d, %d) from the top-left", sel.pick->x, in.height - 1 - sel.pick->y);
-        ImGui::SameLine();
+        ImGui::TextUnformatted(pickText);
+        sameLineIfFits(buttonWidth("clear"));
         if (ImGui::SmallButton("clear")) sel.pick.reset();
     } else {
-        ImGui::TextDisabled("   click a pixel to inspect it");
+        ImGui::TextDisabled("%s", pickText);
     }
     if (in.width <= 0 || in.height <= 0) return;
 
     const float avail = ImGui::GetContentRegionAvail().x;
-    const float availH = ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() * 1.2f;
+    // Below the images: the comparison line (wrapped: up to two lines at large type).
+    const float availH = ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() * 3.2f;
     const float aspect = float(in.height) / float(in.width);
     const bool two = sel.view == SceneView::SideBySide;
     float w = two ? (avail - ImGui::GetStyle().ItemSpacing.x) * 0.5f : avail;
@@ -86,8 +102,13 @@ void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
     const ImVec2 size(w, w * aspect);
 
     auto one = [&](const GuiTexture* tex, const char* caption, bool overlay) {
+        // A caption wider than its image gives way to its first word ("GL", "model").
+        std::string shortCaption(caption, std::strcspn(caption, " "));
+        if (ImGui::CalcTextSize(caption).x > size.x) caption = shortCaption.c_str();
         ImGui::BeginGroup();
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size.x);  // the caption wraps at its image's width
         ImGui::TextUnformatted(caption);
+        ImGui::PopTextWrapPos();
         ImagePlacement p = tex ? drawFrameImage(*tex, in.width, in.height, size) : ImagePlacement{};
         if (tex) {
             if (auto pick = clickedPixel(p)) {
@@ -99,11 +120,20 @@ void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
         }
         ImGui::EndGroup();
     };
-    const char* modelCaption = sel.stepping ? "model (CPU) — the frame so far" : "model (CPU)";
+    const char* modelCaption = in.partial      ? "model (CPU) — the frame so far"
+                               : sel.stepping ? "model (CPU) — finished; step to build it"
+                                              : "model (CPU)";
     switch (sel.view) {
         case SceneView::SideBySide:
             if (in.gl && in.gl->valid()) one(in.gl, "GL (the real GLSL)", false);
-            else { ImGui::BeginGroup(); ImGui::TextWrapped("GL: %s", in.glUnavailable.c_str()); ImGui::Dummy(size); ImGui::EndGroup(); }
+            else {
+                ImGui::BeginGroup();
+                ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size.x);
+                ImGui::TextUnformatted(in.glUnavailable.c_str());
+                ImGui::PopTextWrapPos();
+                ImGui::Dummy(size);
+                ImGui::EndGroup();
+            }
             ImGui::SameLine();
             one(in.model, modelCaption, true);
             break;

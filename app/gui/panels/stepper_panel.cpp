@@ -67,7 +67,6 @@ void describeStep(const Trace& t, Step s) {
 void drawStepperPanel(const StepperInputs& in, Selection& sel) {
     if (!sel.stepping) {
         if (ImGui::Button("Step through this frame (S)")) sel.stepping = true;
-        ImGui::SameLine();
         ImGui::TextWrapped("records every vertex, primitive and fragment of the model's frame; the scene view then "
                            "shows the frame as it stood after each step.");
         ImGui::TextDisabled("vertex → clip → divide + viewport → rasterize → interpolate → fragment → depth test + output");
@@ -79,14 +78,14 @@ void drawStepperPanel(const StepperInputs& in, Selection& sel) {
     }
     const Trace& t = *in.trace;
     // The stages in order, the current one highlighted, each with its element count.
+    // The chain wraps before an arrow and its stage when they would not fit.
+    const float arrowW = ImGui::CalcTextSize("→").x + 4;
     for (int i = 0; i < kPipelineStageCount; ++i) {
         PipelineStage st = kStages[i];
         if (i) {
-            ImGui::SameLine(0, 2);
+            sameLineIfFits(arrowW + buttonWidth(pipelineStageName(st)));
             ImGui::TextUnformatted("→");
-            // Wrap the chain when the next stage's button would not fit.
-            float next = ImGui::CalcTextSize(pipelineStageName(st)).x + 2 * ImGui::GetStyle().FramePadding.x + 4;
-            if (ImGui::GetContentRegionAvail().x > next) ImGui::SameLine(0, 2);
+            ImGui::SameLine(0, 2);
         }
         const bool current = sel.step.stage == st;
         if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.85f, 0.55f, 0.1f, 1));
@@ -98,18 +97,19 @@ void drawStepperPanel(const StepperInputs& in, Selection& sel) {
         if (current) ImGui::PopStyleColor();
     }
     if (ImGui::Button("|<")) sel.step = stepAt(t, 0);
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::GetFrameHeight());
     if (ImGui::ArrowButton("##back", ImGuiDir_Left)) sel.step = previousStep(t, sel.step);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("pause"));
     if (ImGui::Button(sel.playing ? "pause" : "play ")) sel.playing = !sel.playing;
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::GetFrameHeight());
     if (ImGui::ArrowButton("##fwd", ImGuiDir_Right)) sel.step = nextStep(t, sel.step);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth(">|"));
     if (ImGui::Button(">|")) sel.step = lastStep(t);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(160 * in.style.scale);
+    const float sliderW = 160 * in.style.scale;
+    sameLineIfFits(sliderW + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("steps/s").x);
+    ImGui::SetNextItemWidth(sliderW);
     ImGui::SliderFloat("steps/s", &sel.stepsPerSecond, 1.0f, 20000.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("stop stepping"));
     if (ImGui::Button("stop stepping")) {
         sel.stepping = false;
         sel.playing = false;

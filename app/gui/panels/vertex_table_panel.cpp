@@ -13,7 +13,7 @@ void matrixText(const char* name, const glm::mat4& m) {
     ImGui::BeginGroup();
     ImGui::TextColored(ImVec4(0.45f, 0.7f, 1.0f, 1), "%s (uniform)", name);
     for (int r = 0; r < 4; ++r)
-        ImGui::Text("%8.3f %8.3f %8.3f %8.3f", m[0][r], m[1][r], m[2][r], m[3][r]);  // GLM is column-major
+        ImGui::Text("%7.3f %7.3f %7.3f %7.3f", m[0][r], m[1][r], m[2][r], m[3][r]);  // GLM is column-major
     ImGui::EndGroup();
 }
 }  // namespace
@@ -27,21 +27,27 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
     if (ImGui::CollapsingHeader("matrices", ImGuiTreeNodeFlags_DefaultOpen)) {
         uint32_t mesh = 0;
         if (!in.highlighted.empty() && in.highlighted[0] < t.vertices.size()) mesh = t.vertices[in.highlighted[0]].mesh;
+        // Side by side while they fit, else one under the other.
+        const float matrixW = ImGui::CalcTextSize("-00.000 -00.000 -00.000 -00.000").x;
         if (mesh < t.worldFromObject.size()) matrixText("worldFromObject", t.worldFromObject[mesh]);
-        ImGui::SameLine(0, 24);
+        sameLineIfFits(matrixW);
         matrixText("viewFromWorld", t.viewFromWorld);
-        ImGui::SameLine(0, 24);
+        sameLineIfFits(matrixW);
         matrixText("clipFromView", t.clipFromView);
         ImGui::Text("NDC = clip.xyz / clip.w;   window: x_w = (x_ndc + 1)·%d/2,  y_w = (y_ndc + 1)·%d/2,  "
                     "z_w = (f − n)/2 · z_ndc + (n + f)/2 with n = %.2f, f = %.2f (§13.8)",
                     t.width, t.height, t.settings.depthRangeNear, t.settings.depthRangeFar);
     }
+    // The columns share the panel's width (clip, with four values, a little more);
+    // a cell's numbers wrap inside it rather than run under the next column.
     const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV |
-                                  ImGuiTableFlags_Resizable | ImGuiTableFlags_SizingFixedFit;
+                                  ImGuiTableFlags_Resizable | ImGuiTableFlags_SizingStretchProp;
     if (!ImGui::BeginTable("vertices", 7, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
+    ImGui::PushTextWrapPos(0.0f);  // the scrolling table is a window of its own
     ImGui::TableSetupScrollFreeze(0, 1);
-    const char* heads[] = {"#", "object", "world", "view", "clip", "NDC", "window"};
-    for (const char* h : heads) ImGui::TableSetupColumn(h);
+    ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("00000 ◀").x);
+    const char* heads[] = {"object", "world", "view", "clip", "NDC", "window"};
+    for (const char* h : heads) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthStretch, h[0] == 'c' ? 4.0f : 3.0f);
     ImGui::TableHeadersRow();
     auto v3 = [](const glm::vec3& v) { ImGui::Text("%.3f %.3f %.3f", v.x, v.y, v.z); };
     auto marked = [&](size_t i) { return std::find(in.highlighted.begin(), in.highlighted.end(), uint32_t(i)) != in.highlighted.end(); };
@@ -65,11 +71,12 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
             ImGui::TableSetColumnIndex(3); v3(v.posView);
             ImGui::TableSetColumnIndex(4); ImGui::Text("%.3f %.3f %.3f %.3f", v.posClip.x, v.posClip.y, v.posClip.z, v.posClip.w);
             ImGui::TableSetColumnIndex(5);
-            if (v.posClip.w > 0.0f) v3(v.posNdc); else ImGui::TextDisabled("w ≤ 0: behind the eye");
+            if (v.posClip.w > 0.0f) v3(v.posNdc); else ImGui::TextDisabled("w ≤ 0: behind");
             ImGui::TableSetColumnIndex(6);
             if (v.posClip.w > 0.0f) v3(v.posWindow); else ImGui::TextDisabled("—");
         }
     }
+    ImGui::PopTextWrapPos();
     ImGui::EndTable();
 }
 
