@@ -5,3 +5,7 @@
 find_package(benchmark REQUIRED)
 add_executable(pipelens_benchmarks pipelens_benchmarks.cpp)
 target_link_libraries(pipelens_benchmarks PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_study benchmark::benchmark)
+
+# The front end's update path (input → changed picture), headless at 1280x720.
+add_executable(pipelens_gui_benchmarks gui_benchmarks.cpp)
+target_link_libraries(pipelens_gui_benchmarks PRIVATE pipelens_gui benchmark::benchmark)

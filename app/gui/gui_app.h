@@ -81,6 +81,11 @@ public:
         forceTab_ = 2;
     }
     Tab tab() const { return tab_; }
+    // Pick a pixel (GL window coordinates), as a click in the scene view would.
+    void pick(Pick p) {
+        sel_.pick = p;
+        sel_.fragmentAtPick = 0;
+    }
     const std::string& message() const { return message_; }
     // What the chart panel shows: the study shown and core's answer for the budget.
     const study::StudyResult* shownStudy() const;

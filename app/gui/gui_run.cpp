@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -163,6 +164,42 @@ void writeTimes(const GuiApp& app, const Session& s, int w, int h) {
               << " ms, qualifier re-runs " << s.timings().qualifierMs << " ms\n";
 }
 
+// Input → changed picture, as in the window (engines on the worker, no frames
+// while it renders, one when the result is ready): a light's intensity nudged by
+// 1% (both views), and a pick one pixel over (the inspector). After the screenshot.
+void writeLatencies(HeadlessUi& ui) {
+    using Clock = std::chrono::steady_clock;
+    Session& session = ui.session();
+    session.setSynchronous(false);
+    auto shown = [&](const std::function<bool()>& done) {
+        auto t0 = Clock::now();
+        for (int frames = 0; frames < 100; ++frames) {
+            ui.frame();
+            session.waitForResult();
+            if (done() && !session.busy()) break;
+        }
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    std::cout << "latency at " << ui.width() << "x" << ui.height() << ":";
+    if (!session.scene().lights.empty()) {
+        const uint64_t before = session.generation();
+        session.editScene().lights[0].intensity *= 1.01f;
+        const double ms = shown([&] { return session.generation() != before; });
+        std::cout << " parameter change → both views " << ms << " ms (model " << session.timings().modelMs << ", GL "
+                  << session.timings().glMs << ", what-ifs " << session.timings().qualifierMs << ");";
+    }
+    if (const auto& p = ui.app().selection().pick) {
+        const Pick next{p->x > 0 ? p->x - 1 : p->x + 1, p->y};
+        ui.app().pick(next);
+        const double ms = shown([&] {
+            const InspectorView& v = ui.app().inspectorView();
+            return v.havePixel && v.windowX == next.x && v.windowY == next.y;
+        });
+        std::cout << " new pick → inspector " << ms << " ms;";
+    }
+    std::cout << " (engines on the worker thread; one UI frame before and one after)\n";
+}
+
 Status writeInspectorDump(GuiApp& app, const GuiOptions& o, const Session& session) {
     const Selection& sel = app.selection();
     int ix = -1, iy = -1;
@@ -247,7 +284,10 @@ int runHeadless(GuiOptions& o, cli::ResolvedScene resolved) {
             std::cout << "wrote " << o.dumpChart << "\n";
         }
     }
-    if (o.printTimes) writeTimes(app, session, o.windowW, o.windowH);
+    if (o.printTimes) {
+        writeTimes(app, session, o.windowW, o.windowH);
+        writeLatencies(ui);
+    }
     return code;
 }
 

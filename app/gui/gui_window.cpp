@@ -83,6 +83,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
 
     {
         Session session(std::move(gl));
+        session.setOnResult([] { glfwPostEmptyEvent(); });
         session.setScene(std::move(scene), settings, o.label);
         UiFonts fonts;
         {
@@ -102,9 +103,9 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
                 // playing: redraw continuously.
-                // Rendering on the worker: look for its result every few ms.
+                // Idle or rendering on the worker: sleep until input arrives or the
+                // worker's result does (it posts an empty event); no redraws in between.
                 if (app.selection().playing || frame < 3) glfwPollEvents();
-                else if (session.busy()) glfwWaitEventsTimeout(0.004);
                 else glfwWaitEventsTimeout(0.25);
                 if (!gDropped.empty()) {
                     app.dropFiles(gDropped);

@@ -85,9 +85,55 @@ void Session::workerMain(GlWorkerContext gl) {
             taskRunning_ = false;
         }
         wake_.notify_all();
+        if (onResult_) onResult_();
+        warmVariants();
     }
     glEngine_.reset();  // its GL objects go on the thread whose context holds them
     if (gl.done) gl.done();
+}
+
+namespace {
+// What names a GL program variant (gl_program.cpp's define set, less the probe).
+std::string variantKey(const RenderSettings& s) {
+    std::string key;
+    for (int v = 0; v < kVaryingCount; ++v) key += qualifierName(s.qualifier(Varying(v)));
+    return key + (s.shadingRate == ShadingRate::PerVertex ? "+gouraud" : "");
+}
+}  // namespace
+
+void Session::warmVariants() {
+    if (!glEngine_ || !warmScene_ || synchronous_) return;
+    const RenderSettings& base = warmSettings_;
+    std::vector<RenderSettings> variants{base};
+    for (int v = 0; v < kVaryingCount; ++v)
+        for (Qualifier q : {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}) {
+            RenderSettings s = base;
+            s.qualifiers[size_t(v)] = q;
+            variants.push_back(s);
+        }
+    for (Qualifier q : {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}) {
+        RenderSettings s = base;
+        s.setAllQualifiers(q);
+        variants.push_back(s);
+    }
+    RenderSettings gouraud = base;
+    gouraud.shadingRate = base.shadingRate == ShadingRate::PerVertex ? ShadingRate::PerFragment : ShadingRate::PerVertex;
+    variants.push_back(gouraud);
+    for (RenderSettings s : variants) {
+        if (!warmed_.insert(variantKey(s)).second) continue;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (task_ || stop_) {
+                warmed_.erase(variantKey(s));  // not built after all
+                return;
+            }
+        }
+        // A 16x16 frame builds the program and llvmpipe's shader for this state
+        // (with the probe and without: the front end draws both ways).
+        s.width = s.height = 16;
+        glEngine_->render(*warmScene_, s, TraceRequest::pixel(8, 8));
+        glEngine_->render(*warmScene_, s, TraceRequest::off());
+    }
 }
 
 void Session::post(std::function<void()> task) {
@@ -219,6 +265,9 @@ Session::Output Session::render(const Job& job) {
         else out.error = "model engine: " + r.error().message();
     }
     if (job.gl && glEngine_) {
+        warmScene_ = job.scene;
+        warmSettings_ = job.settings;
+        warmed_.insert(variantKey(job.settings));
         auto t0 = std::chrono::steady_clock::now();
         auto r = glEngine_->render(scene, job.settings, pixelRequest());
         out.timings.glMs = msSince(t0);
@@ -286,6 +335,12 @@ void Session::takeOutput() {
     timings_.latencyMs = msSince(jobStart_);
     ++generation_;
     output_ = Output{};
+}
+
+bool Session::resultReady() { return jobRunning_ && workerIdle(); }
+
+void Session::waitForResult() {
+    if (jobRunning_) waitIdle();
 }
 
 void Session::finishPending() {

@@ -11,12 +11,14 @@
 // linear/perspective comparison is rendered only while its tab is open.
 #pragma once
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -115,6 +117,12 @@ public:
     bool busy() const { return jobRunning_; }
     // Wait for the render in flight, if any, and take its result.
     void finishPending();
+    // The render in flight is done (update() will take it) / wait until it is.
+    bool resultReady();
+    void waitForResult();
+    // Called on the worker thread when a render is done (the window wakes its
+    // event loop with it: no redraws while waiting, one as soon as it is ready).
+    void setOnResult(std::function<void()> callback) { onResult_ = std::move(callback); }
     // The pick the shown results were made for.
     const std::optional<Pick>& renderedPick() const { return renderedPick_; }
 
@@ -182,6 +190,13 @@ private:
         Timings timings;
     };
     void workerMain(GlWorkerContext gl);
+    // Idle time on the worker: build the GL program variants a click may ask for
+    // next (each varying's other qualifiers, all-one-qualifier, Gouraud), so no
+    // switch waits for a compile. Stops as soon as a task is posted.
+    void warmVariants();
+    std::shared_ptr<const Scene> warmScene_;  // worker: the last job's scene and settings
+    RenderSettings warmSettings_;
+    std::set<std::string> warmed_;            // worker: variants built
     // Hand a task to the worker (it must be idle) / wait until it is idle.
     void post(std::function<void()> task);
     void waitIdle();
@@ -198,7 +213,8 @@ private:
     std::unique_ptr<GlEngine> glEngine_;  // lives on the worker thread
     bool haveGlEngine_ = false;
     std::string glError_, glRenderer_;
-    bool synchronous_ = false;
+    std::atomic<bool> synchronous_{false};  // also read on the worker: no warm-ups then
+    std::function<void()> onResult_;
     bool jobRunning_ = false;  // UI thread: a render job is posted and not yet taken
     Job job_;                  // the job in flight
     Output output_;            // written by the worker, read after it is idle

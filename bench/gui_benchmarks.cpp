@@ -1,0 +1,217 @@
+// The front end's update path, headless at 1280x720 (OSMesa draws the engines and
+// the UI, as under Xvfb): how long from an input to the changed picture, with the
+// engines on the session's worker thread as in the window. Manual times: from the
+// input to the end of the first frame that shows its result (glFinish included).
+// Counters: ui_frame_max_ms, the longest UI frame while waiting (the UI must not
+// block), and frames, how many frames that took.
+//   build/bench/pipelens_gui_benchmarks [--benchmark_filter=…]
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <thread>
+
+#include "data_paths.h"
+#include "gl/gl_engine.h"
+#include "gui/headless_ui.h"
+#include "lesson/lesson.h"
+
+using namespace pl;
+using namespace pl::gui;
+
+namespace {
+
+std::unique_ptr<HeadlessUi> openLesson(const std::string& id, GuiStart start = {}) {
+    auto lesson = loadLesson(id, lessonDir());
+    if (!lesson) return nullptr;
+    Scene scene = lesson->scene;
+    RenderSettings settings = lesson->settings;
+    if (lesson->pick) start.pickImage = lesson->pick;
+    startWithLesson(start, std::make_shared<const Lesson>(std::move(*lesson)));
+    auto ui = HeadlessUi::create(1280, 720, std::move(scene), settings, id, std::move(start));
+    if (!ui) return nullptr;
+    (*ui)->session().setSynchronous(false);
+    return std::move(*ui);
+}
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// As the window does: a frame for the input (it starts the render and shows the
+// last picture marked "updating…"), no frames while the worker renders (the
+// window sleeps until the worker wakes it), a frame when the result is ready.
+void framesUntilShown(HeadlessUi& ui, uint64_t generationBefore, int& frames, double& maxFrameMs) {
+    frames = 0;
+    maxFrameMs = 0;
+    do {
+        maxFrameMs = std::max(maxFrameMs, ui.frame());
+        ++frames;
+        ui.session().waitForResult();
+    } while ((ui.session().generation() == generationBefore || ui.session().busy()) && frames < 1000);
+}
+
+// The last result's engine times (worker thread), for where the time goes.
+void reportEngineTimes(benchmark::State& state, HeadlessUi& ui) {
+    const Timings& t = ui.session().timings();
+    state.counters["model_ms"] = t.modelMs;
+    state.counters["gl_ms"] = t.glMs;
+    state.counters["whatif_ms"] = t.qualifierMs;
+    state.counters["ui_frame_avg_ms"] = ui.app().times().averageUiMs + ui.app().times().averageRenderMs;
+}
+
+void settle(HeadlessUi& ui) {
+    for (int i = 0; i < 3 || ui.session().busy(); ++i) ui.frame();
+}
+
+// A light's intensity changes (a drag step): both views and the inspector re-render.
+void BM_ParameterChange(benchmark::State& state, const char* lesson, Tab tab) {
+    auto ui = openLesson(lesson);
+    if (!ui) return state.SkipWithError("could not open the lesson");
+    ui->app().showTab(tab);
+    settle(*ui);
+    if (ui->session().scene().lights.empty()) return state.SkipWithError("the lesson has no light");
+    double maxFrame = 0, frames = 0;
+    int n = 0;
+    for (auto _ : state) {
+        const uint64_t before = ui->session().generation();
+        auto t0 = Clock::now();
+        ui->session().editScene().lights[0].intensity *= (n++ % 2) ? 1.0f / 1.01f : 1.01f;
+        int f = 0;
+        double m = 0;
+        framesUntilShown(*ui, before, f, m);
+        state.SetIterationTime(msSince(t0) / 1000.0);
+        maxFrame = std::max(maxFrame, m);
+        frames += f;
+    }
+    state.counters["ui_frame_max_ms"] = maxFrame;
+    state.counters["frames"] = frames / double(state.iterations());
+    reportEngineTimes(state, *ui);
+}
+
+// The first switch of uv to noperspective in lesson 09 (a new GL program variant),
+// after the window has been open for `idleSeconds` (0: at once).
+void BM_QualifierSwitch(benchmark::State& state, int idleSeconds) {
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto ui = openLesson("09-perspective-correct");
+        if (!ui) return state.SkipWithError("could not open the lesson");
+        settle(*ui);
+        std::this_thread::sleep_for(std::chrono::seconds(idleSeconds));
+        const uint64_t before = ui->session().generation();
+        state.ResumeTiming();
+        auto t0 = Clock::now();
+        ui->session().editSettings().qualifiers[size_t(Varying::Uv)] = Qualifier::NoPerspective;
+        int f = 0;
+        double m = 0;
+        framesUntilShown(*ui, before, f, m);
+        state.SetIterationTime(msSince(t0) / 1000.0);
+        state.counters["gl_ms"] = ui->session().timings().glMs;
+    }
+}
+
+// A new pick (a click): the inspector shows the new pixel's fragments.
+void BM_NewPick(benchmark::State& state, const char* lesson) {
+    auto ui = openLesson(lesson);
+    if (!ui) return state.SkipWithError("could not open the lesson");
+    ui->app().showTab(Tab::Fragment);
+    settle(*ui);
+    const Pick centre = ui->app().selection().pick.value_or(Pick{320, 240});
+    double maxFrame = 0, frames = 0;
+    int n = 0;
+    for (auto _ : state) {
+        const Pick p{centre.x + (n % 2), centre.y + (n % 3)};
+        ++n;
+        auto t0 = Clock::now();
+        ui->app().pick(p);
+        int f = 0;
+        double m = 0;
+        do {
+            m = std::max(m, ui->frame());
+            ++f;
+            ui->session().waitForResult();
+        } while (!(ui->app().inspectorView().havePixel && ui->app().inspectorView().windowX == p.x &&
+                   ui->app().inspectorView().windowY == p.y && !ui->session().busy()) &&
+                 f < 1000);
+        state.SetIterationTime(msSince(t0) / 1000.0);
+        maxFrame = std::max(maxFrame, m);
+        frames += f;
+    }
+    state.counters["ui_frame_max_ms"] = maxFrame;
+    state.counters["frames"] = frames / double(state.iterations());
+    reportEngineTimes(state, *ui);
+}
+
+// One step of the stepper (→): the partial frame and the overlay change in that frame.
+void BM_Step(benchmark::State& state, const char* lesson) {
+    GuiStart start;
+    start.stage = PipelineStage::Fragment;
+    auto ui = openLesson(lesson, start);
+    if (!ui) return state.SkipWithError("could not open the lesson");
+    settle(*ui);
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        ui->frame([](ImGuiIO& io) {
+            io.MousePos = ImVec2(-1e9f, -1e9f);
+            io.KeysDown[262] = true;  // GLFW_KEY_RIGHT
+        });
+        ui->frame([](ImGuiIO& io) { io.KeysDown[262] = false; });
+        state.SetIterationTime(msSince(t0) / 2000.0);  // per frame: the step shows in the first
+    }
+}
+
+// The GL engine alone on a lesson's scene: untraced, and with the pick's probe
+// (what the front end asks for), for where a parameter change's time goes.
+void BM_GlRender(benchmark::State& state, const char* lessonId, bool probe) {
+    auto lesson = loadLesson(lessonId, lessonDir());
+    auto gl = GlEngine::createHeadless(shaderDir());
+    if (!lesson || !gl) return state.SkipWithError("no lesson or no GL engine");
+    const auto [px, py] = lesson->pick.value_or(std::pair{320, 240});
+    const TraceRequest request = probe ? TraceRequest::pixel(px, lesson->settings.height - 1 - py) : TraceRequest::off();
+    (*gl)->render(lesson->scene, lesson->settings, request);  // compile and warm up
+    for (auto _ : state) {
+        auto r = (*gl)->render(lesson->scene, lesson->settings, request);
+        benchmark::DoNotOptimize(r);
+    }
+}
+
+// The first render after a qualifier switch (a new program variant) against the
+// second: what compiling ahead saves.
+void BM_GlVariantSwitch(benchmark::State& state, bool warmed) {
+    auto lesson = loadLesson("09-perspective-correct", lessonDir());
+    if (!lesson) return state.SkipWithError("no lesson");
+    const auto [px, py] = lesson->pick.value_or(std::pair{320, 240});
+    const TraceRequest request = TraceRequest::pixel(px, lesson->settings.height - 1 - py);
+    RenderSettings switched = lesson->settings;
+    switched.qualifiers[size_t(Varying::Uv)] = Qualifier::NoPerspective;
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto gl = GlEngine::createHeadless(shaderDir());
+        if (!gl) return state.SkipWithError("no GL engine");
+        (*gl)->render(lesson->scene, lesson->settings, request);
+        if (warmed) (*gl)->render(lesson->scene, switched, request);
+        state.ResumeTiming();
+        auto r = (*gl)->render(lesson->scene, switched, request);
+        benchmark::DoNotOptimize(r);
+        state.PauseTiming();
+        gl->reset();
+        state.ResumeTiming();
+    }
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_GlVariantSwitch, first, false)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_GlVariantSwitch, second, true)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_GlRender, lesson05_off, "05-point-lights", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GlRender, lesson05_pixel, "05-point-lights", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ParameterChange, lesson05_fragment_tab, "05-point-lights", Tab::Fragment)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(BM_ParameterChange, lesson09_interpolation_tab, "09-perspective-correct", Tab::Interpolation)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(BM_ParameterChange, lesson10_fragment_tab, "10-per-vertex-shading", Tab::Fragment)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(BM_QualifierSwitch, at_once, 0)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_QualifierSwitch, after_10s_open, 10)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_NewPick, lesson05, "05-point-lights")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(BM_NewPick, lesson09, "09-perspective-correct")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(BM_Step, lesson05, "05-point-lights")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+
+BENCHMARK_MAIN();
