@@ -102,3 +102,62 @@ TEST(GuiInspector, EmptyPixelHasNoFragments) {
 
 }  // namespace
 }  // namespace pl::gui
+
+namespace pl::gui {
+namespace {
+
+// Issue 13: n·l = −0.0002 "clamped at 0" was multiplied in as −0.0002; L_o had no
+// numbers; "−0.0000" showed. A light behind the surface (n·l ≤ 0) makes its
+// terms 0 (shading.h: the BRDF is zero there), and the rows must say so; L_o's
+// line lists every term; no value prints as −0.
+TEST(GuiInspector, UnlitTermsAreZeroAndLoListsEveryTerm) {
+    EXPECT_EQ(formatValues({-0.00001}), "0.0000");
+    EXPECT_EQ(formatValues({-0.5}), "-0.5000");
+    auto scene = makeBuiltinScene("sphere");
+    ASSERT_TRUE(scene.has_value());
+    RenderSettings s;
+    s.width = 160;
+    s.height = 120;
+    int unlitSeen = 0, litSeen = 0;
+    // Across the disc: on the rim facing away from a light, n·l ≤ 0 for it.
+    for (int x = 40; x <= 120; x += 4) {
+        auto model = renderModel(*scene, s, TraceRequest::pixel(x, 60));
+        ASSERT_TRUE(model.ok());
+        InspectorInputs in;
+        in.scene = &*scene;
+        in.model = &*model;
+        in.windowX = x;
+        in.windowY = 60;
+        InspectorView view = buildInspectorView(in);
+        for (size_t k = 0; k < view.fragments.size(); ++k) {
+            const InspectorFragment& f = view.fragments[k];
+            const FragmentRecord& rec = model->trace.fragments[f.traceIndex];
+            const ShadingRecord& sh = rec.shading;
+            const InspectorRow* lo = findRow(f, "shading.color");
+            ASSERT_NE(lo, nullptr);
+            EXPECT_NE(lo->text.find(formatValues({sh.ambient.x, sh.ambient.y, sh.ambient.z})), std::string::npos) << lo->text;
+            for (uint32_t i = 0; i < sh.lightCount; ++i) {
+                const LightTermRecord& l = model->trace.lightTerms[sh.lightBegin + i];
+                const std::string key = "shading.lights[" + std::to_string(i) + "].";
+                const InspectorRow* diffuse = findRow(f, key + "diffuse");
+                ASSERT_NE(diffuse, nullptr);
+                EXPECT_NE(lo->text.find(formatValues({l.diffuse.x, l.diffuse.y, l.diffuse.z})), std::string::npos);
+                if (!(l.nDotL > 0.0f)) {
+                    ++unlitSeen;
+                    // What the shader used: nothing from this light.
+                    EXPECT_EQ(l.diffuse, glm::vec3(0.0f));
+                    EXPECT_NE(diffuse->text.find("0: not lit"), std::string::npos) << diffuse->text;
+                    EXPECT_EQ(diffuse->text.find(formatValues({double(l.nDotL)})), std::string::npos) << diffuse->text;
+                } else {
+                    ++litSeen;
+                }
+            }
+            for (const InspectorRow& r : f.rows) EXPECT_EQ(r.text.find("-0.0000"), std::string::npos) << r.label << ": " << r.text;
+        }
+    }
+    EXPECT_GT(unlitSeen, 0);
+    EXPECT_GT(litSeen, 0);
+}
+
+}  // namespace
+}  // namespace pl::gui

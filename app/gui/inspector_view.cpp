@@ -23,7 +23,11 @@ std::vector<double> varyingVals(const VaryingValues& values, int vi) {
 std::string fmt(double v, int precision = 4) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", precision, v);
-    return buf;
+    // A value that rounds to zero shows as 0, not "−0.0000" (the sign of a tiny
+    // negative is not what the reader should look at).
+    std::string text = buf;
+    if (text[0] == '-' && text.find_first_not_of("0.", 1) == std::string::npos) text.erase(0, 1);
+    return text;
 }
 
 const char* specularForm(Brdf b) {
@@ -164,17 +168,39 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
                 "β = φ / (4π |Y − X|²) = " + formatValues(vals(l.phi), 3) + " / (4π · " + fmt(l.distance, 4) + "²)");
             row(sec, "l", "shader", key + "l", vals(l.l), "normalize(Y − X)");
             row(sec, "h", "shader", key + "h", vals(l.h), "normalize(l + v)");
-            row(sec, "n·l", "shader", key + "n_dot_l", {l.nDotL}, "clamped at 0");
+            // The BRDF is zero where the light is behind the surface (n·l ≤ 0) or the
+            // eye is (n·v ≤ 0; the record does not keep n·v, but then both terms are 0
+            // while n·l > 0): the lines below use the value the shader used, 0.
+            const bool lightBehind = !(l.nDotL > 0.0f);
+            const bool unlit = lightBehind || (l.diffuse == glm::vec3(0.0f) && l.specular == glm::vec3(0.0f) &&
+                                               l.beta != glm::vec3(0.0f) && s.albedo != glm::vec3(0.0f));
+            row(sec, "n·l", "shader", key + "n_dot_l", {l.nDotL},
+                lightBehind ? "≤ 0: the light is behind the surface, so the BRDF is 0 and both terms below are 0"
+                : unlit     ? "> 0, but the eye is behind the surface (n·v ≤ 0): both terms below are 0"
+                            : "> 0: the light reaches the front of the surface");
             row(sec, "specular cosine", "shader", key + "specular_cosine", {l.specularCosine},
                 std::string("lobe ") + specularForm(brdf));
-            row(sec, "diffuse", "shader", key + "diffuse", vals(l.diffuse),
-                "β · C_d ρ/π · (n·l) = " + formatValues(vals(l.beta), 4) + " · " + formatValues(vals(s.albedo), 3) +
-                    " · ρ/π · " + fmt(l.nDotL, 4));
-            row(sec, "specular", "shader", key + "specular", vals(l.specular),
-                "β · C_s · " + std::string(specularForm(brdf)) + " · (n·l), cosine " + fmt(l.specularCosine, 4));
+            if (unlit) {
+                row(sec, "diffuse", "shader", key + "diffuse", vals(l.diffuse), "0: not lit (see n·l)");
+                row(sec, "specular", "shader", key + "specular", vals(l.specular), "0: not lit (see n·l)");
+            } else {
+                row(sec, "diffuse", "shader", key + "diffuse", vals(l.diffuse),
+                    "β · C_d ρ/π · (n·l) = " + formatValues(vals(l.beta), 4) + " · " + formatValues(vals(s.albedo), 3) +
+                        " · " + fmt(double(in.scene && prim.mesh < in.scene->meshes.size()
+                                               ? in.scene->meshes[prim.mesh].material.rho : 0.0f), 3) +
+                        "/π · " + fmt(l.nDotL, 4));
+                row(sec, "specular", "shader", key + "specular", vals(l.specular),
+                    "β · C_s · " + std::string(specularForm(brdf)) + " · (n·l), cosine " + fmt(l.specularCosine, 4));
+            }
         }
-        row("result", "L_o", "result", "shading.color", vals(s.color),
-            "L_o = A + Σ_lights (diffuse + specular), before unorm8");
+        // L_o with every term's numbers, in the order the shader adds them.
+        std::string sum = "L_o = A + Σ_lights (diffuse + specular) = " + formatValues(vals(s.ambient), 4);
+        for (uint32_t i = 0; i < s.lightCount && s.lightBegin + i < trace.lightTerms.size(); ++i) {
+            const LightTermRecord& l = trace.lightTerms[s.lightBegin + i];
+            sum += " + " + formatValues(vals(l.diffuse), 4) + " + " + formatValues(vals(l.specular), 4);
+        }
+        sum += ", before unorm8";
+        row("result", "L_o", "result", "shading.color", vals(s.color), sum);
         row("result", "colour (unorm8)", "result", "rgba8",
             {double(f.rgba8[0]), double(f.rgba8[1]), double(f.rgba8[2]), double(f.rgba8[3])},
             "round(clamp(L_o) · 255)");
