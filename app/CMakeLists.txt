@@ -19,8 +19,10 @@ add_library(pipelens_gui STATIC
   gui/session.cpp
   gui/inspector_view.cpp
   gui/gui_app.cpp
+  gui/gui_app_commands.cpp
   gui/gui_window.cpp
   gui/headless_ui.cpp
+  gui/export.cpp
   gui/panels/panel_common.cpp
   gui/panels/scene_view_panel.cpp
   gui/panels/stepper_panel.cpp
@@ -42,7 +44,7 @@ set_source_files_properties(${PIPELENS_IMGUI_OPENGL3} PROPERTIES
 target_include_directories(pipelens_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE /usr/include/imgui/backends)
 target_compile_definitions(pipelens_gui PUBLIC PIPELENS_HAVE_LESSON)
 target_link_libraries(pipelens_gui
-  PUBLIC pipelens_model pipelens_gl pipelens_lesson pipelens_study PkgConfig::IMGUI
+  PUBLIC pipelens_model pipelens_gl pipelens_lesson pipelens_lesson_check pipelens_study PkgConfig::IMGUI
   PRIVATE pipelens_glad glfw PkgConfig::OSMESA)
 target_sources(pipelens PRIVATE gui/gui_run.cpp)
 target_link_libraries(pipelens PRIVATE pipelens_gui)

@@ -7,7 +7,10 @@
 
 #include <cctype>
 #include <cfloat>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <set>
@@ -21,6 +24,8 @@
 #include "gui/headless_ui.h"
 #include "gui/panels/panels.h"
 #include "lesson/lesson.h"
+#include "lesson/lesson_check.h"
+#include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
 
 namespace pl::gui {
@@ -172,6 +177,116 @@ std::vector<std::string> clippedText() {
                                                                       "' is narrower than its label");
     }
     return found;
+}
+
+// Issue 13 point 4: undo/redo by keyboard, another lesson from the menu, a dropped
+// file replacing the lesson, exports that hold what the window shows.
+TEST(GuiHeadless, DesktopControls) {
+    auto ui = makeUi("05-point-lights", 1280, 720);
+    ASSERT_TRUE(ui);
+    ui->frame();
+    GuiApp& app = ui->app();
+    const Scene loaded = ui->session().scene();
+    const RenderSettings loadedSettings = ui->session().settings();
+    ASSERT_TRUE(app.applyTask(0).ok());
+    ui->frame();
+    const Scene tasked = ui->session().scene();
+    const RenderSettings taskedSettings = ui->session().settings();
+    auto same = [](const Scene& a, const RenderSettings& as, const Scene& b, const RenderSettings& bs) {
+        if (a.lights.size() != b.lights.size() || as.brdf != bs.brdf || as.qualifiers != bs.qualifiers) return false;
+        for (size_t i = 0; i < a.lights.size(); ++i)
+            if (a.lights[i].intensity != b.lights[i].intensity || a.lights[i].positionWorld != b.lights[i].positionWorld)
+                return false;
+        return a.camera.eyeWorld == b.camera.eyeWorld && a.ambient == b.ambient;
+    };
+    ASSERT_FALSE(same(loaded, loadedSettings, tasked, taskedSettings)) << "task 1 of lesson 05 changes nothing";
+    auto key = [&](int glfwKey, bool shift) {
+        ui->frame([&](ImGuiIO& io) {
+            io.KeyCtrl = true;
+            io.KeyShift = shift;
+            io.KeysDown[glfwKey] = true;
+        });
+        ui->frame([&](ImGuiIO& io) {
+            io.KeyCtrl = io.KeyShift = false;
+            io.KeysDown[glfwKey] = false;
+        });
+    };
+    key(GLFW_KEY_Z, false);  // Ctrl+Z
+    EXPECT_TRUE(same(ui->session().scene(), ui->session().settings(), loaded, loadedSettings));
+    EXPECT_EQ(app.redoDepth(), 1u);
+    key(GLFW_KEY_Z, true);  // Ctrl+Shift+Z
+    EXPECT_TRUE(same(ui->session().scene(), ui->session().settings(), tasked, taskedSettings));
+    EXPECT_EQ(app.redoDepth(), 0u);
+
+    // Exports: the files hold what the engines returned.
+    const std::string dir = ::testing::TempDir();
+    ASSERT_TRUE(app.exportViews(dir + "/pl-views").ok());
+    EXPECT_TRUE(std::filesystem::file_size(dir + "/pl-views-model.png") > 100);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/pl-views-gl.png"));
+    ASSERT_TRUE(app.exportInspector(dir + "/pl-inspector.json").ok());
+    ASSERT_TRUE(app.exportFrameTrace(dir + "/pl-trace.json").ok());
+    auto read = [](const std::string& path) {
+        std::ifstream f(path);
+        return nlohmann::json::parse(f);
+    };
+    const nlohmann::json trace = read(dir + "/pl-trace.json");
+    auto whole = renderModel(ui->session().scene(), ui->session().settings(), TraceRequest::frame());
+    ASSERT_TRUE(whole.ok());
+    EXPECT_EQ(trace["fragments"].size(), whole->trace.frameFragments.size());
+    EXPECT_EQ(trace["vertices"].size(), whole->trace.vertices.size());
+    const nlohmann::json inspector = read(dir + "/pl-inspector.json");
+    const auto pick = ui->app().selection().pick;
+    ASSERT_TRUE(pick.has_value());
+    EXPECT_EQ(inspector["pixel"][0], pick->x);
+    EXPECT_EQ(app.exportInspector("/nonexistent-folder/x.json").ok(), false);
+
+    // Another lesson from the menu, then a dropped file: the Lesson tab follows.
+    ASSERT_TRUE(app.openLesson("09-perspective-correct").ok());
+    ui->frame();
+    EXPECT_EQ(ui->session().label(), "09-perspective-correct");
+    ASSERT_NE(ui->session().lesson(), nullptr);
+    const std::string lesson09Title = ui->session().lesson()->title;
+    EXPECT_EQ(app.lessonTitle(), lesson09Title);
+    app.dropFiles({std::string(PIPELENS_TEST_DATA) + "/gltf/Box.gltf"});
+    ui->frame();
+    EXPECT_EQ(ui->session().lesson(), nullptr);
+    EXPECT_NE(app.lessonTitle(), lesson09Title);
+    ASSERT_FALSE(app.recentFiles().empty());
+    EXPECT_NE(app.recentFiles()[0].find("Box.gltf"), std::string::npos);
+}
+
+// Issue 13: the lesson text's quoted values follow the pick. Lesson 05 quotes
+// light 0's distance at its pick (the number written in the text, with its
+// tolerance); another pick on the sphere is another distance.
+TEST(GuiHeadless, QuotedValuesFollowThePick) {
+    GuiStart start;
+    start.tab = Tab::Lesson;
+    auto ui = makeUi("05-point-lights", 1280, 720, start);
+    ASSERT_TRUE(ui);
+    for (int i = 0; i < 3; ++i) ui->frame();
+    const Session& session = ui->session();
+    ASSERT_FALSE(session.quotedQuantities().empty());
+    EXPECT_EQ(session.quotedQuantities()[0], "fragment.light[0].distance");
+    ASSERT_EQ(session.quotedValues().size(), session.quotedQuantities().size());
+    // The text's own number and tolerance for it.
+    const std::string& text = session.lesson()->textMarkdown;
+    const size_t tag = text.find("<!-- value fragment.light[0].distance = ");
+    ASSERT_NE(tag, std::string::npos);
+    double written = 0, tolerance = 0;
+    ASSERT_EQ(std::sscanf(text.c_str() + tag, "<!-- value fragment.light[0].distance = %lf ± %lf", &written, &tolerance), 2);
+    ASSERT_FALSE(session.quotedValues()[0].empty());
+    EXPECT_NEAR(session.quotedValues()[0][0], written, tolerance);
+    // Ten pixels to the left (GL window coordinates), still on the sphere.
+    const Pick lessonPick = *ui->app().selection().pick;
+    ui->app().pick(Pick{lessonPick.x - 10, lessonPick.y});
+    for (int i = 0; i < 2; ++i) ui->frame();
+    ASSERT_FALSE(session.quotedValues()[0].empty());
+    const double moved = session.quotedValues()[0][0];
+    EXPECT_GT(std::abs(moved - written), tolerance);
+    auto direct = measureQuantity("fragment.light[0].distance", session.scene(), session.settings(),
+                                  std::pair{lessonPick.x - 10, session.settings().height - 1 - lessonPick.y}, nullptr, nullptr);
+    ASSERT_TRUE(direct.ok());
+    EXPECT_EQ(moved, (*direct)[0]);
 }
 
 // Issue 13: "⁻ᵀ" of lesson 01 showed as '?'. Every character of every lesson's

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "data_paths.h"
+#include "gui/export.h"
 #include "gui/panels/panels.h"
 #include "lesson/lesson.h"
 #include "study/chart.h"
@@ -133,29 +135,6 @@ void GuiApp::requestScale(float scale) {
     scaleWanted_ = std::isfinite(scale) ? std::clamp(scale, kMinUiScale, kMaxUiScale) : 1.0f;
 }
 
-Status GuiApp::applyTask(int index) {
-    const Lesson* lesson = session_.lesson();
-    if (!lesson) return Error{"task " + std::to_string(index + 1), "no lesson is open", "open a lesson to try its tasks"};
-    if (index < 0 || index >= int(lesson->tasks.size()))
-        return Error{"task " + std::to_string(index + 1), "no such task",
-                     "the lesson has " + std::to_string(lesson->tasks.size()) + " task(s)"};
-    Scene scene = loadedScene_;
-    RenderSettings settings = loadedSettings_;
-    if (Status s = applyTaskSet(*lesson, scene, settings, lesson->tasks[size_t(index)].set); !s) return s;
-    session_.editScene() = std::move(scene);
-    session_.editSettings() = settings;
-    appliedTask_ = index;
-    modified_ = true;
-    return Status::success();
-}
-
-void GuiApp::resetToLesson() {
-    session_.editScene() = loadedScene_;
-    session_.editSettings() = loadedSettings_;
-    appliedTask_ = -1;
-    modified_ = false;
-}
-
 void GuiApp::releaseGl() {
     for (GuiTexture* t : {&chartTex_, &glTex_, &modelTex_, &partialTex_, &diffTex_, &linearTex_, &perspectiveTex_, &heatTex_})
         t->release();
@@ -164,25 +143,6 @@ void GuiApp::releaseGl() {
 void GuiApp::recordRenderTime(double ms) {
     times_.lastRenderMs = ms;
     times_.averageRenderMs = average(renderHistory_, ms);
-}
-
-void GuiApp::dropFiles(const std::vector<std::string>& paths) {
-    for (const std::string& p : paths) {
-        std::string lower = p;
-        std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
-        bool gltf = lower.size() > 5 && (lower.rfind(".gltf") == lower.size() - 5 || lower.rfind(".glb") == lower.size() - 4);
-        if (!gltf) {
-            message_ = p + ": not a .gltf or .glb file (the scene is unchanged)";
-            continue;
-        }
-        Status s = session_.loadSceneFile(p);
-        message_ = s ? "loaded " + p : s.error->message() + " — the previous scene stays";
-        if (s) {
-            sel_.pick.reset();
-            sel_.step = Step{};
-        }
-        return;
-    }
 }
 
 // Once the first frame is rendered: put the stepper where --stage asked,
@@ -241,6 +201,11 @@ void GuiApp::handleKeys() {
         else sel_.pick.reset();
     }
     if (ImGui::IsKeyPressed(kKeyF1)) help_ = !help_;
+    if (io.KeyCtrl && pressed(ImGuiKey_Z)) {
+        if (io.KeyShift) redo();
+        else undo();
+    }
+    if (io.KeyCtrl && pressed(ImGuiKey_Y)) redo();
     for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
         ImWchar c = io.InputQueueCharacters[i];
         switch (c) {
@@ -352,6 +317,7 @@ void GuiApp::frame(float dt) {
         }
     }
     session_.setWantInterpolation(tab_ == Tab::Interpolation);
+    session_.setWantQuotedValues(tab_ == Tab::Lesson);
     session_.update(sel_);
     if (studyRequested_) {
         // Pressed last frame (or --run-study): the study blocks this one frame.
@@ -360,6 +326,7 @@ void GuiApp::frame(float dt) {
         if (const StudyRun* run = session_.study()) studyIndex_ = std::clamp(studyIndex_, 0, std::max(0, int(run->results.size()) - 1));
     }
     applyStart();
+    if (!ImGui::IsAnyItemActive()) undoOpen_ = false;  // a drag ended: the next change is a new undo step
     if (!sel_.stepping || !session_.modelHasFrameTrace() || !startApplied_) {
         stepTouched_ = haveOpenedStep_ = false;
     } else if (!haveOpenedStep_) {
@@ -386,6 +353,7 @@ void GuiApp::drawMenuBar() {
     // View menu holds everything the bar drops.
     auto fits = [](float w) { return ImGui::GetContentRegionAvail().x >= w + ImGui::GetStyle().ItemSpacing.x; };
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "pipelens");
+    drawFileMenu();
     if (ImGui::BeginMenu("View")) {
         bool pres = presentationWanted_;
         if (ImGui::MenuItem("presentation mode (P)", nullptr, &pres)) presentationWanted_ = pres;
@@ -505,7 +473,10 @@ void GuiApp::drawTabs(bool presentation) {
         in.lesson = session_.lesson();
         in.message = &message_;
         in.style = style;
+        in.loadedScene = &loadedScene_;
+        in.loadedSettings = &loadedSettings_;
         if (drawParametersPanel(in)) {
+            rememberForUndo();
             session_.editScene() = std::move(scene);
             session_.editSettings() = settings;
             modified_ = true;
@@ -537,6 +508,7 @@ void GuiApp::drawTabs(bool presentation) {
         in.lesson = session_.lesson();
         in.appliedTask = appliedTask_;
         in.modified = modified_;
+        in.quotedValues = &session_.quotedValues();
         in.headingFont = fonts_.large;
         in.style = style;
         const LessonAction action = drawLessonPanel(in);

@@ -99,8 +99,36 @@ public:
     void resetToLesson();
     int appliedTask() const { return appliedTask_; }
 
+    // Desktop controls. Undo / redo step through the scene and settings as they
+    // were before each change (a drag is one change); Ctrl+Z, Ctrl+Shift+Z (or Ctrl+Y).
+    void undo();
+    void redo();
+    size_t undoDepth() const { return undo_.size(); }
+    size_t redoDepth() const { return redo_.size(); }
+    // Open another lesson in this window (File ▸ open lesson).
+    Status openLesson(const std::string& id);
+    // Write what the window shows: the GL and model views as `prefix`-gl.png and
+    // `prefix`-model.png, the inspector as JSON, the model's frame trace as JSON.
+    Status exportViews(const std::string& prefix);
+    Status exportInspector(const std::string& path);
+    Status exportFrameTrace(const std::string& path);
+    const std::vector<std::string>& recentFiles() const { return recent_; }
+    const std::string& lessonTitle() const { return start_.lessonTitle; }  // what the Lesson tab heads
+
 private:
     void handleKeys();
+    void drawFileMenu();
+    // Before the scene or settings change: keep them for undo (once per drag).
+    void rememberForUndo();
+    struct Snapshot {
+        Scene scene;
+        RenderSettings settings;
+        int appliedTask = -1;
+    };
+    std::vector<Snapshot> undo_, redo_;
+    bool undoOpen_ = false;  // a drag in progress has its snapshot already
+    std::vector<std::string> recent_;  // glTF files opened this session, newest first
+    char openPath_[1024] = {};         // the File menu's path field
     void applyStart();
     void uploadTextures();
     void drawMenuBar();

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "gl/gl_engine.h"
+#include "lesson/lesson.h"
+#include "lesson/lesson_check.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
 
@@ -155,6 +157,21 @@ void Session::waitIdle() {
     wake_.wait(lock, [&] { return !taskRunning_; });
 }
 
+void Session::setLesson(std::shared_ptr<const Lesson> lesson) {
+    lesson_ = std::move(lesson);
+    quotedQuantities_.clear();
+    quotedValues_.clear();
+    requestedQuoted_ = false;
+    if (!lesson_) return;
+    // <!-- value QUANTITY = NUMBER ± TOL --> (lessons/README.md), in text order.
+    const std::string& text = lesson_->textMarkdown;
+    for (size_t at = 0; (at = text.find("<!-- value ", at)) != std::string::npos; at += 11) {
+        size_t begin = at + 11, end = text.find(' ', begin);
+        if (end == std::string::npos) break;
+        quotedQuantities_.push_back(text.substr(begin, end - begin));
+    }
+}
+
 void Session::setScene(Scene scene, RenderSettings settings, std::string label) {
     scene_ = std::move(scene);
     settings_ = settings;
@@ -169,7 +186,7 @@ Status Session::loadSceneFile(const std::string& path) {
     scene_ = std::move(*loaded);
     settings_ = RenderSettings{};  // a file's scene starts from the defaults, not the last lesson's
     label_ = std::move(label);
-    lesson_.reset();
+    setLesson(nullptr);
     inputsChanged_ = true;
     return Status::success();
 }
@@ -292,6 +309,17 @@ Session::Output Session::render(const Job& job) {
         out.qualifierRuns = std::move(runs);
         out.timings.qualifierMs = msSince(t0);
     }
+    if (!job.quoted.empty()) {
+        // Image coordinates (top-left origin), as the lesson's own pick.
+        std::optional<std::pair<int, int>> pick;
+        if (job.pick) pick = std::pair{job.pick->x, job.settings.height - 1 - job.pick->y};
+        std::vector<std::vector<double>> values;
+        for (const std::string& q : job.quoted) {
+            auto v = measureQuantity(q, scene, job.settings, pick, nullptr, nullptr);
+            values.push_back(v ? *v : std::vector<double>{});
+        }
+        out.quoted = std::move(values);
+    }
     if (job.interpolation) {
         auto t0 = std::chrono::steady_clock::now();
         RenderSettings linear = job.settings, perspective = job.settings;
@@ -327,6 +355,7 @@ void Session::takeOutput() {
         interpolation_ = std::move(*out.interpolation);
         haveInterpolation_ = true;
     }
+    if (out.quoted && out.quoted->size() == quotedQuantities_.size()) quotedValues_ = std::move(*out.quoted);
     error_ = out.error;
     if (job_.model) timings_.modelMs = out.timings.modelMs;
     if (job_.gl) timings_.glMs = out.timings.glMs;
@@ -335,6 +364,15 @@ void Session::takeOutput() {
     timings_.latencyMs = msSince(jobStart_);
     ++generation_;
     output_ = Output{};
+}
+
+Expected<RenderResult> Session::frameTrace(const std::optional<Pick>& pick) {
+    finishPending();
+    Expected<RenderResult> out = Error{"frame trace", "not rendered", ""};
+    const TraceRequest request = pick ? TraceRequest::frame(pick->x, pick->y) : TraceRequest::frame();
+    post([&] { out = renderModel(scene_, settings_, request); });
+    waitIdle();
+    return out;
 }
 
 bool Session::resultReady() { return jobRunning_ && workerIdle(); }
@@ -366,9 +404,11 @@ bool Session::update(Selection& sel) {
     job.gl = inputs || !requestedRender_ || pickChanged;
     if (inputs || pickChanged) requestedQualifierRuns_ = false;
     if (inputs) requestedInterpolation_ = false;
+    if (inputs || pickChanged) requestedQuoted_ = false;
+    if (wantQuoted_ && !requestedQuoted_ && !quotedQuantities_.empty()) job.quoted = quotedQuantities_;
     job.qualifierRuns = sel.pick && !requestedQualifierRuns_;
     job.interpolation = wantInterpolation_ && !requestedInterpolation_;
-    if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation) {
+    if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty()) {
         if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
         return took;
     }
@@ -391,6 +431,7 @@ bool Session::update(Selection& sel) {
     requestedStepping_ = sel.stepping;
     if (job.qualifierRuns) requestedQualifierRuns_ = true;
     if (job.interpolation) requestedInterpolation_ = true;
+    if (!job.quoted.empty()) requestedQuoted_ = true;
 
     job_ = job;
     jobRunning_ = true;

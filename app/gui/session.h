@@ -123,6 +123,9 @@ public:
     // Called on the worker thread when a render is done (the window wakes its
     // event loop with it: no redraws while waiting, one as soon as it is ready).
     void setOnResult(std::function<void()> callback) { onResult_ = std::move(callback); }
+    // The model's whole-frame trace of the scene as it is now (with the pick's
+    // records): the one it has when stepping, else rendered now (the UI waits).
+    Expected<RenderResult> frameTrace(const std::optional<Pick>& pick);
     // The pick the shown results were made for.
     const std::optional<Pick>& renderedPick() const { return renderedPick_; }
 
@@ -134,7 +137,14 @@ public:
     Scene& editScene() { inputsChanged_ = true; return scene_; }
     RenderSettings& editSettings() { inputsChanged_ = true; return settings_; }
     void markInputsChanged() { inputsChanged_ = true; }
-    void setLesson(std::shared_ptr<const Lesson> lesson) { lesson_ = std::move(lesson); }
+    void setLesson(std::shared_ptr<const Lesson> lesson);
+    // Whether the lesson text is on screen: its quoted values (<!-- value Q = … -->)
+    // are then measured at the current pick (core's measureQuantity, on the worker).
+    void setWantQuotedValues(bool want) { wantQuoted_ = want; }
+    // The lesson text's quoted quantities in text order, and each one's value at
+    // the current pick (empty: not measured, or it could not be).
+    const std::vector<std::string>& quotedQuantities() const { return quotedQuantities_; }
+    const std::vector<std::vector<double>>& quotedValues() const { return quotedValues_; }
     // Whether the interpolation comparison is on screen (it costs two renders).
     void setWantInterpolation(bool want) { wantInterpolation_ = want; }
 
@@ -180,12 +190,14 @@ private:
         std::optional<Pick> pick;
         bool stepping = false;
         bool model = false, gl = false, qualifierRuns = false, interpolation = false;
+        std::vector<std::string> quoted;  // quantities to measure at the pick
     };
     struct Output {
         std::optional<RenderResult> model, gl;
         std::optional<FrameComparison> difference;
         std::optional<std::array<QualifierRun, 3>> qualifierRuns;
         std::optional<InterpolationComparison> interpolation;
+        std::optional<std::vector<std::vector<double>>> quoted;
         std::string error;
         Timings timings;
     };
@@ -231,7 +243,10 @@ private:
     std::optional<Pick> renderedPick_, requestedPick_;
     bool renderedStepping_ = false, requestedStepping_ = false;
     bool haveRender_ = false, requestedRender_ = false;
-    bool requestedQualifierRuns_ = false, requestedInterpolation_ = false;
+    bool requestedQualifierRuns_ = false, requestedInterpolation_ = false, requestedQuoted_ = false;
+    bool wantQuoted_ = false;
+    std::vector<std::string> quotedQuantities_;
+    std::vector<std::vector<double>> quotedValues_;
     bool haveQualifierRuns_ = false, haveInterpolation_ = false;
 
     RenderResult model_, glResult_;

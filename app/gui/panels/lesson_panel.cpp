@@ -2,6 +2,8 @@
 // has the glyphs). Headings, paragraphs, bullet lists and code/equation blocks.
 #include "gui/panels/panels.h"
 
+#include <cctype>
+#include <cstdio>
 #include <sstream>
 
 #include "lesson/lesson.h"
@@ -22,8 +24,51 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
     // Markdown emphasis and code marks are dropped; the words stay. HTML comments
     // (the lesson's machine-checked <!-- value … --> tags, lessons/README.md) are
     // for the tests, not the reader.
-    auto plain = [](std::string s) {
+    // A quoted number is followed by its tag: the number is shown as measured at
+    // the current pick when that differs (with the lesson's own in brackets).
+    int quoted = 0;
+    auto followPick = [&](std::string& s, size_t tagAt) {
+        const int index = quoted++;
+        if (!in.quotedValues || index >= int(in.quotedValues->size()) || (*in.quotedValues)[size_t(index)].empty()) return;
+        // The number is the nearest of the last few words before the tag ("d = 4.287 away <!-- … -->").
+        auto numeric = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-'; };
+        size_t end = tagAt, begin = tagAt;
+        for (int words = 0; words < 4; ++words) {
+            while (end > 0 && s[end - 1] == ' ') --end;
+            begin = end;
+            while (begin > 0 && s[begin - 1] != ' ') --begin;
+            // Trim what is not the number itself (brackets, a comma, ², a unit).
+            size_t a = begin, b = end;
+            while (a < b && !std::isdigit(static_cast<unsigned char>(s[a])) && s[a] != '-') ++a;
+            while (b > a && !std::isdigit(static_cast<unsigned char>(s[b - 1]))) --b;
+            bool number = a < b;
+            for (size_t i = a; i < b; ++i) number = number && numeric(s[i]);
+            if (number) {
+                begin = a;
+                end = b;
+                break;
+            }
+            end = begin;
+            if (end == 0) return;
+        }
+        if (begin >= end || !std::isdigit(static_cast<unsigned char>(s[end - 1]))) return;
+        const std::string written = s.substr(begin, end - begin);
+        const size_t dot = written.find('.');
+        const int decimals = dot == std::string::npos ? 0 : int(written.size() - dot - 1);
+        char now[64];
+        std::snprintf(now, sizeof now, "%.*f", decimals, (*in.quotedValues)[size_t(index)][0]);
+        if (written != now) s.replace(begin, end - begin, std::string(now) + " (lesson's pick: " + written + ")");
+    };
+    // Markdown emphasis and code marks are dropped; the words stay. HTML comments
+    // (the lesson's machine-checked <!-- value … --> tags, lessons/README.md) are
+    // for the tests, not the reader.
+    auto plain = [&](std::string s) {
         for (size_t open; (open = s.find("<!--")) != std::string::npos;) {
+            if (s.compare(open, 11, "<!-- value ") == 0) {
+                const size_t before = s.size();
+                followPick(s, open);
+                open += s.size() - before;
+            }
             size_t close = s.find("-->", open);
             s.erase(open, close == std::string::npos ? std::string::npos : close + 3 - open);
         }
@@ -51,7 +96,7 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
         if (block) {
             // Equations and code keep their lines, set off in colour.
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.85f, 1.0f, 1));
-            ImGui::TextWrapped("    %s", line.c_str());
+            ImGui::TextWrapped("    %s", plain(line).c_str());
             ImGui::PopStyleColor();
             continue;
         }
@@ -62,7 +107,7 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
             std::string text = n == std::string::npos ? "" : line.substr(n);
             if (!text.empty() && text[0] == ' ') text.erase(0, 1);
             ImGui::Spacing();
-            ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%s", text.c_str());
+            ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%s", plain(text).c_str());
             continue;
         }
         if (line.rfind("- ", 0) == 0 || line.rfind("* ", 0) == 0) {
@@ -73,7 +118,7 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
         }
         if (line.rfind("    ", 0) == 0 && !bullet) {
             flush();
-            ImGui::TextColored(ImVec4(0.6f, 0.85f, 1.0f, 1), "%s", line.c_str());
+            ImGui::TextColored(ImVec4(0.6f, 0.85f, 1.0f, 1), "%s", plain(line).c_str());
             continue;
         }
         size_t first = line.find_first_not_of(' ');

@@ -142,6 +142,9 @@ struct ParameterInputs {
     RenderSettings* settings = nullptr;
     const Lesson* lesson = nullptr;
     std::string* message = nullptr;  // where a rejected lesson value is explained
+    // The scene and settings as loaded: a lesson parameter's "reset" goes back to its value there.
+    const Scene* loadedScene = nullptr;
+    const RenderSettings* loadedSettings = nullptr;
     PanelStyle style;
 };
 bool drawParametersPanel(const ParameterInputs& in);
@@ -156,6 +159,9 @@ struct LessonInputs {
     const Lesson* lesson = nullptr;  // its tasks, when a lesson is open
     int appliedTask = -1;            // the task now applied, −1 for none
     bool modified = false;           // the scene or settings differ from the lesson as loaded
+    // The text's quoted values (<!-- value … --> tags, in text order) measured at
+    // the current pick; a number that differs from the one written is replaced.
+    const std::vector<std::vector<double>>* quotedValues = nullptr;
     ImFont* headingFont = nullptr;
     PanelStyle style;
 };

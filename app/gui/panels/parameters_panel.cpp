@@ -92,6 +92,16 @@ bool drawParametersPanel(const ParameterInputs& in) {
                     ImGui::EndCombo();
                 }
             }
+            // Reset: back to the value the lesson was loaded with.
+            if (in.loadedScene && in.loadedSettings) {
+                const nlohmann::json loaded = parameterValue(*in.loadedScene, *in.loadedSettings, p.path);
+                ImGui::BeginDisabled(loaded == current);
+                if (ImGui::SmallButton("reset")) {
+                    v = loaded;
+                    edited = true;
+                }
+                ImGui::EndDisabled();
+            }
             if (edited) {
                 Status st = applyLessonParameter(*in.lesson, scene, s, p.path, v);
                 if (!st && in.message) *in.message = st.error->message();

@@ -1,0 +1,22 @@
+// What the window shows, written to files (File ▸ export): the views as PNG, the
+// fragment inspector as JSON, the model's whole-frame trace as JSON. Plain data
+// out; no pipeline math.
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine.h"
+#include "util/error.h"
+
+namespace pl::gui {
+
+// The model's Frame-granularity trace: vertices (clip, NDC, window), primitives
+// (fate, fragment count), every fragment's summary (pixel, primitive, depth24,
+// colour, depth test). Pixels in GL window coordinates (origin bottom-left).
+nlohmann::json frameTraceJson(const Trace& trace);
+// Write JSON / a frame as PNG; a failed write (full disk, no folder) is an Error.
+Status writeJsonFile(const std::string& path, const nlohmann::json& j);
+Status writeFramePng(const std::string& path, const Frame& frame);
+
+}  // namespace pl::gui
