@@ -15,6 +15,9 @@
 #include "data_paths.h"
 #include "gl/gl_engine.h"
 #include "gui/headless_ui.h"
+#include "model/model_engine.h"
+#include "scene/builtin_scenes.h"
+#include "study/study.h"
 #include "lesson/lesson.h"
 
 using namespace pl;
@@ -199,8 +202,30 @@ void BM_GlVariantSwitch(benchmark::State& state, bool warmed) {
     }
 }
 
+// The what-if runs: one pixel's fragments (renderModelPixel) against the untraced
+// frame and the frame's Pixel trace, on the sphere re-tessellated to ~1M triangles
+// at 1280x720 (issue 13's target: a one-pixel trace ≤ 0.1× an untraced frame).
+void BM_ModelOnePixel(benchmark::State& state, int mode) {
+    static const Scene scene = [] {
+        auto sphere = loadScene("sphere");
+        return sphere ? study::withSphereSegments(*sphere, 1000) : Scene{};
+    }();
+    RenderSettings s;
+    s.width = 1280;
+    s.height = 720;
+    for (auto _ : state) {
+        auto r = mode == 0   ? renderModel(scene, s, TraceRequest::off())
+                 : mode == 1 ? renderModel(scene, s, TraceRequest::pixel(640, 360))
+                             : renderModelPixel(scene, s, 640, 360);
+        benchmark::DoNotOptimize(r);
+    }
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_frame_off, 0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_frame_pixel_trace, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_pixel_only, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_GlVariantSwitch, first, false)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_GlVariantSwitch, second, true)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_GlRender, lesson05_off, "05-point-lights", false)->Unit(benchmark::kMillisecond);

@@ -118,7 +118,9 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     }
     if (start_.stage) sel_.stepping = true;
     sel_.playing = start_.play && sel_.stepping;
-    sel_.stepsPerSecond = start_.speed;
+    // NaN passes through std::clamp (issue 15): the values the widgets get are finite.
+    sel_.stepsPerSecond = std::isfinite(start_.speed) ? std::clamp(start_.speed, 1.0f, 20000.0f) : 60.0f;
+    if (!std::isfinite(start_.budget) || start_.budget <= 0) start_.budget = 4.0f;
     budget_ = start_.budget;
     studyRequested_ = start_.runStudy;
     applyStyle(presentation_, scale_);
@@ -133,6 +135,7 @@ GuiApp::~GuiApp() = default;
 void GuiApp::requestScale(float scale) {
     // NaN passes through std::clamp, and ImGui asserts on a non-finite font scale.
     scaleWanted_ = std::isfinite(scale) ? std::clamp(scale, kMinUiScale, kMaxUiScale) : 1.0f;
+    if (!std::isfinite(scale)) message_ = "UI scale " + std::to_string(scale) + " is not a finite number: using 1";
 }
 
 void GuiApp::releaseGl() {

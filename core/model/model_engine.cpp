@@ -80,6 +80,14 @@ struct FrameState {
     bool pixelOnly = false;  // renderModelPixel: keep only triangles whose bounds hold the picked pixel
 };
 
+// All three corners more than a pixel left, right, below or above pixel (x, y).
+bool farFromPixel(const std::array<glm::vec3, 3>& p, int x, int y) {
+    auto all = [&](auto&& test) { return test(p[0]) && test(p[1]) && test(p[2]); };
+    const float x0 = float(x) - 1.0f, x1 = float(x) + 2.0f, y0 = float(y) - 1.0f, y1 = float(y) + 2.0f;
+    return all([&](const glm::vec3& v) { return v.x < x0; }) || all([&](const glm::vec3& v) { return v.x > x1; }) ||
+           all([&](const glm::vec3& v) { return v.y < y0; }) || all([&](const glm::vec3& v) { return v.y > y1; });
+}
+
 bool boundsContain(const TriangleSetup& s, int x, int y) {
     return x >= s.xMin && x <= s.xMax && y >= s.yMin && y <= s.yMax;
 }
@@ -92,6 +100,10 @@ template <class ClippedVertices>
 void emitTriangle(const FrameState& st, const PrimitiveRecord& base, int k, int fanCount,
                   const std::array<glm::vec3, 3>& posWindow, const TriangleVertices& vertices,
                   ClippedVertices&& clippedVertices, AssemblyOutput& out) {
+    // renderModelPixel: a triangle whose window positions lie more than a pixel
+    // away from the picked pixel on one side cannot hold its centre (snapping
+    // moves a vertex by at most half a subpixel): skip its setup.
+    if (st.pixelOnly && farFromPixel(posWindow, st.request.pixelX, st.request.pixelY)) return;
     const TriangleSetup setup = setupTriangle(posWindow, st.settings);
     ++out.counts.trianglesRasterized;
     if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
@@ -298,14 +310,16 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
         trace.worldFromObject.push_back(mesh.worldFromObject);
         const size_t recordBase = trace.vertices.size();
         trace.meshVertexBase.push_back(uint32_t(recordBase));
-        if (st.request.any()) trace.vertices.resize(recordBase + n);
+        // renderModelPixel keeps no vertex records: its fragments and primitives are what it is for.
+        const bool records = st.request.any() && !st.pixelOnly;
+        if (records) trace.vertices.resize(recordBase + n);
         const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
         parallelFor(jobs, threads, [&](int job, int) {
             size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
             for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
                 const VertexOutput& out = outputs[m][i] =
                     runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings);
-                if (!st.request.any()) continue;
+                if (!records) continue;
                 VertexRecord& rec = trace.vertices[recordBase + i];
                 rec.mesh = uint32_t(m);
                 rec.index = uint32_t(i);

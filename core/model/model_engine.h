@@ -20,10 +20,10 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
 
 // One pixel's fragments only (window coordinates, origin bottom-left): stages 1–3
 // for the whole scene, but stages 4–7 only for the triangles whose bounds hold
-// the pixel, at that pixel. The trace is renderModel's Pixel trace at (x, y)
-// (the same vertex, primitive and fragment records, bit for bit; the counts are
-// of that pixel only); the frame holds that
-// one pixel, the rest stays zero. For the inspector's what-ifs (other qualifiers).
+// the pixel, at that pixel (a triangle far from it is not even set up). The
+// trace holds renderModel's Pixel trace's primitive and fragment records at
+// (x, y), bit for bit, but no vertex records, and counts of what it did; the
+// frame holds that one pixel, the rest stays zero. For the inspector's what-ifs.
 Expected<RenderResult> renderModelPixel(const Scene& scene, const RenderSettings& settings, int x, int y);
 
 }  // namespace pl
