@@ -217,6 +217,13 @@ TEST(GuiHeadless, DesktopControls) {
     key(GLFW_KEY_Z, true);  // Ctrl+Shift+Z
     EXPECT_TRUE(same(ui->session().scene(), ui->session().settings(), tasked, taskedSettings));
     EXPECT_EQ(app.redoDepth(), 0u);
+    // A tap the window saw but that was over before the frame (ImGui 1.86 would miss it).
+    app.keyPressed(GLFW_KEY_Z, true, false);
+    ui->frame();
+    EXPECT_TRUE(same(ui->session().scene(), ui->session().settings(), loaded, loadedSettings));
+    app.keyPressed(GLFW_KEY_Y, true, false);
+    ui->frame();
+    EXPECT_TRUE(same(ui->session().scene(), ui->session().settings(), tasked, taskedSettings));
 
     // Exports: the files hold what the engines returned.
     const std::string dir = ::testing::TempDir();

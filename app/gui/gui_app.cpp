@@ -179,10 +179,24 @@ void GuiApp::applyStart() {
     sel_.step = clampStep(t, step);
 }
 
+void GuiApp::keyPressed(int keyIndex, bool ctrl, bool shift) { pressedKeys_.push_back({keyIndex, ctrl, shift}); }
+
 void GuiApp::handleKeys() {
     ImGuiIO& io = ImGui::GetIO();
+    std::vector<KeyPress> latched;
+    latched.swap(pressedKeys_);
     if (io.WantTextInput) return;
-    auto pressed = [](ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); };
+    // A key is pressed this frame if ImGui saw it go down, or if the window saw a
+    // press that was released again before the frame began (ImGui 1.86 keeps only
+    // the key's state at NewFrame: a quick tap between two frames is lost).
+    auto pressedWith = [&](ImGuiKey k, bool ctrl, bool shift) {
+        const int index = ImGui::GetKeyIndex(k);
+        if (ImGui::IsKeyPressed(index) && io.KeyCtrl == ctrl && io.KeyShift == shift) return true;
+        for (const KeyPress& p : latched)
+            if (p.keyIndex == index && p.ctrl == ctrl && p.shift == shift) return true;
+        return false;
+    };
+    auto pressed = [&](ImGuiKey k) { return pressedWith(k, false, false) || pressedWith(k, false, true); };
     const Trace& t = session_.model().trace;
     const bool canStep = sel_.stepping && session_.modelHasFrameTrace();
     if (canStep) {
@@ -199,16 +213,14 @@ void GuiApp::handleKeys() {
         if (!sel_.stepping) sel_.stepping = true;
         sel_.playing = !sel_.playing;
     }
-    if (pressed(ImGuiKey_Escape)) {
+    // Escape closes the help, else a menu (ImGui does that), else clears the pick.
+    if (pressed(ImGuiKey_Escape) && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         if (help_) help_ = false;
         else sel_.pick.reset();
     }
     if (ImGui::IsKeyPressed(kKeyF1)) help_ = !help_;
-    if (io.KeyCtrl && pressed(ImGuiKey_Z)) {
-        if (io.KeyShift) redo();
-        else undo();
-    }
-    if (io.KeyCtrl && pressed(ImGuiKey_Y)) redo();
+    if (pressedWith(ImGuiKey_Z, true, false)) undo();
+    if (pressedWith(ImGuiKey_Z, true, true) || pressedWith(ImGuiKey_Y, true, false)) redo();
     for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
         ImWchar c = io.InputQueueCharacters[i];
         switch (c) {

@@ -60,6 +60,9 @@ public:
     // Build this frame's UI (ImGui::NewFrame has been called). dt in seconds.
     void frame(float dt);
     void recordRenderTime(double ms);
+    // A key press seen by the window (GLFW key code and modifiers), for the
+    // shortcuts: handled in the next frame even if released before it.
+    void keyPressed(int keyIndex, bool ctrl, bool shift);
     // Files dropped on the window: the first .gltf/.glb is loaded.
     void dropFiles(const std::vector<std::string>& paths);
     // Delete the GL textures (call with the context current, before it goes).
@@ -117,6 +120,11 @@ public:
 
 private:
     void handleKeys();
+    struct KeyPress {
+        int keyIndex;  // io.KeysDown index (GLFW key code)
+        bool ctrl, shift;
+    };
+    std::vector<KeyPress> pressedKeys_;  // from the window, since the last frame
     void drawFileMenu();
     // Before the scene or settings change: keep them for undo (once per drag).
     void rememberForUndo();

@@ -20,12 +20,20 @@ namespace pl::gui {
 
 namespace {
 std::vector<std::string> gDropped;  // filled by the drop callback, drained each frame
+GuiApp* gApp = nullptr;              // for the key callback, while the window runs
 
 void onDrop(GLFWwindow*, int count, const char** paths) {
     for (int i = 0; i < count; ++i) gDropped.emplace_back(paths[i]);
 }
 
 void onGlfwError(int, const char*) {}
+
+// Installed before ImGui's backend, which calls it after its own: presses reach
+// the app even when released before the next frame.
+void onKey(GLFWwindow*, int key, int, int action, int mods) {
+    if (gApp && action == GLFW_PRESS && key >= 0 && key < 512)
+        gApp->keyPressed(key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0);
+}
 
 GlProcLoader glfwLoader() { return reinterpret_cast<GlProcLoader>(&glfwGetProcAddress); }
 }  // namespace
@@ -58,6 +66,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
     glfwSetDropCallback(window, onDrop);
+    glfwSetKeyCallback(window, onKey);
     if (!loadGl(glfwLoader())) {
         std::cerr << "pipelens gui: could not load GL entry points\n";
         glfwDestroyWindow(window);
@@ -98,6 +107,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
         ImGui_ImplOpenGL3_Init("#version 330");
         {
             GuiApp app(session, fonts, start);
+            gApp = &app;
             auto last = std::chrono::steady_clock::now();
             int frame = 0;
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
@@ -136,6 +146,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                           << t.averageRenderMs << " ms; last model render " << session.timings().modelMs
                           << " ms, GL " << session.timings().glMs << " ms\n";
             }
+            gApp = nullptr;
             app.releaseGl();
         }
         ImGui_ImplOpenGL3_Shutdown();
