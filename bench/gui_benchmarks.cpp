@@ -114,13 +114,19 @@ void BM_QualifierSwitch(benchmark::State& state, int idleSeconds) {
 }
 
 // A new pick (a click): the inspector shows the new pixel's fragments.
-void BM_NewPick(benchmark::State& state, const char* lesson) {
+void BM_NewPick(benchmark::State& state, const char* lesson, bool stepping) {
     auto ui = openLesson(lesson);
     if (!ui) return state.SkipWithError("could not open the lesson");
     ui->app().showTab(Tab::Fragment);
     settle(*ui);
+    // Stepping keeps a whole-frame trace, which a new pick renders again; not
+    // stepping, the pick's records come from a pixel-only run.
+    if (ui->app().selection().stepping != stepping) {
+        ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
+        settle(*ui);
+    }
     const Pick centre = ui->app().selection().pick.value_or(Pick{320, 240});
-    double maxFrame = 0, frames = 0;
+    double maxFrame = 0, frames = 0, withGl = 0;
     int n = 0;
     for (auto _ : state) {
         const Pick p{centre.x + (n % 2), centre.y + (n % 3)};
@@ -128,18 +134,22 @@ void BM_NewPick(benchmark::State& state, const char* lesson) {
         auto t0 = Clock::now();
         ui->app().pick(p);
         int f = 0;
-        double m = 0;
+        double m = 0, modelRows = -1;
         do {
             m = std::max(m, ui->frame());
             ++f;
+            const InspectorView& v = ui->app().inspectorView();
+            if (modelRows < 0 && v.havePixel && v.windowX == p.x && v.windowY == p.y) modelRows = msSince(t0);
+            if (modelRows >= 0 && v.haveGl && !ui->session().busy()) break;
             ui->session().waitForResult();
-        } while (!(ui->app().inspectorView().havePixel && ui->app().inspectorView().windowX == p.x &&
-                   ui->app().inspectorView().windowY == p.y && !ui->session().busy()) &&
-                 f < 1000);
-        state.SetIterationTime(msSince(t0) / 1000.0);
+        } while (f < 1000);
+        // The manual time: the model's rows (the inspector filled); the counter: with GL's rows too.
+        state.SetIterationTime(modelRows / 1000.0);
+        withGl += msSince(t0);
         maxFrame = std::max(maxFrame, m);
         frames += f;
     }
+    state.counters["with_gl_rows_ms"] = withGl / double(state.iterations());
     state.counters["ui_frame_max_ms"] = maxFrame;
     state.counters["frames"] = frames / double(state.iterations());
     reportEngineTimes(state, *ui);
@@ -235,8 +245,9 @@ BENCHMARK_CAPTURE(BM_ParameterChange, lesson09_interpolation_tab, "09-perspectiv
 BENCHMARK_CAPTURE(BM_ParameterChange, lesson10_fragment_tab, "10-per-vertex-shading", Tab::Fragment)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK_CAPTURE(BM_QualifierSwitch, at_once, 0)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_QualifierSwitch, after_10s_open, 10)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_NewPick, lesson05, "05-point-lights")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
-BENCHMARK_CAPTURE(BM_NewPick, lesson09, "09-perspective-correct")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(BM_NewPick, lesson05_stepping, "05-point-lights", true)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(BM_NewPick, lesson05_not_stepping, "05-point-lights", false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK_CAPTURE(BM_NewPick, lesson09_not_stepping, "09-perspective-correct", false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK_CAPTURE(BM_Step, lesson05, "05-point-lights")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 
 BENCHMARK_MAIN();

@@ -296,6 +296,43 @@ TEST(GuiHeadless, QuotedValuesFollowThePick) {
     EXPECT_EQ(moved, (*direct)[0]);
 }
 
+// As the window runs (engines on the worker, results taken when ready): a new pick
+// while not stepping takes the model's records from a pixel-only run merged into
+// the last result — the image and vertex records stay, the pick's fragments are
+// the whole frame's — and the GL engine's probe follows.
+TEST(GuiHeadless, AsynchronousNewPickKeepsTheImage) {
+    auto ui = makeUi("05-point-lights", 1280, 720);
+    ASSERT_TRUE(ui);
+    for (int i = 0; i < 3; ++i) ui->frame();
+    if (ui->app().selection().stepping) ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
+    for (int i = 0; i < 3; ++i) ui->frame();
+    Session& session = ui->session();
+    ASSERT_FALSE(session.modelHasFrameTrace());
+    session.setSynchronous(false);
+    const Pick next{ui->app().selection().pick->x - 7, ui->app().selection().pick->y + 3};
+    ui->app().pick(next);
+    for (int i = 0; i < 50 && (session.busy() || !session.glMatchesPick() || session.renderedPick() != next); ++i) {
+        ui->frame();
+        session.waitForResult();
+    }
+    ui->frame();
+    ASSERT_EQ(session.renderedPick(), next);
+    EXPECT_TRUE(session.glMatchesPick());
+    auto whole = renderModel(session.scene(), session.settings(), TraceRequest::pixel(next.x, next.y));
+    ASSERT_TRUE(whole.ok());
+    const RenderResult& shown = session.model();
+    EXPECT_EQ(shown.frame.rgba8, whole->frame.rgba8);  // the image, not the pixel-only run's blank frame
+    EXPECT_EQ(shown.trace.vertices.size(), whole->trace.vertices.size());
+    auto a = shown.trace.fragmentsAt(next.x, next.y), b = whole->trace.fragmentsAt(next.x, next.y);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(a.empty());
+    for (size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i]->depth24, b[i]->depth24);
+        EXPECT_EQ(a[i]->rgba8, b[i]->rgba8);
+    }
+    EXPECT_TRUE(ui->app().inspectorView().haveGl);
+}
+
 // Issue 13: "⁻ᵀ" of lesson 01 showed as '?'. Every character of every lesson's
 // text, title and tasks, and of the shortcut help, has a glyph in the UI font.
 TEST(GuiHeadless, EveryLessonCharacterHasAGlyph) {

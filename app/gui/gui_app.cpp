@@ -289,7 +289,7 @@ const InspectorView& GuiApp::inspectorView() {
         InspectorInputs in;
         in.scene = &session_.scene();
         in.model = &session_.model();
-        in.gl = session_.gl();
+        in.gl = session_.glMatchesPick() ? session_.gl() : nullptr;  // GL's probe for this pick follows
         if (runs)
             for (int q = 0; q < 3; ++q) in.underQualifier[q] = &session_.qualifierRuns()[size_t(q)].trace;
         if (pick) {

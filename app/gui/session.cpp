@@ -152,6 +152,11 @@ bool Session::workerIdle() {
     return !taskRunning_;
 }
 
+bool Session::waitIdleFor(std::chrono::milliseconds limit) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return wake_.wait_for(lock, limit, [&] { return !taskRunning_; });
+}
+
 void Session::waitIdle() {
     std::unique_lock<std::mutex> lock(mutex_);
     wake_.wait(lock, [&] { return !taskRunning_; });
@@ -276,7 +281,8 @@ Session::Output Session::render(const Job& job) {
         TraceRequest request = !job.stepping ? pixelRequest()
                                : job.pick    ? TraceRequest::frame(job.pick->x, job.pick->y)
                                              : TraceRequest::frame();
-        auto r = renderModel(scene, job.settings, request);
+        auto r = job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
+                                    : renderModel(scene, job.settings, request);
         out.timings.modelMs = msSince(t0);
         if (r) out.model = std::move(*r);
         else out.error = "model engine: " + r.error().message();
@@ -337,11 +343,22 @@ Session::Output Session::render(const Job& job) {
 void Session::takeOutput() {
     jobRunning_ = false;
     Output& out = output_;
-    if (out.model) {
+    if (out.model && job_.modelPixelOnly) {
+        // The new pick's records with the frame, its vertex records and counts as
+        // they were: the inputs did not change, so neither did they.
+        RenderResult& r = *out.model;
+        r.frame = std::move(model_.frame);
+        r.trace.vertices = std::move(model_.trace.vertices);
+        r.trace.counts = model_.trace.counts;
+        model_ = std::move(r);
+    } else if (out.model) {
         model_ = std::move(*out.model);
         renderedStepping_ = job_.stepping;
     }
-    if (out.gl) glResult_ = std::move(*out.gl);
+    if (out.gl) {
+        glResult_ = std::move(*out.gl);
+        glPick_ = job_.pick;
+    }
     if (out.difference) difference_ = std::move(*out.difference);
     if (job_.model || job_.gl) {
         renderedPick_ = job_.pick;
@@ -400,8 +417,16 @@ bool Session::update(Selection& sel) {
     const bool steppingChanged = sel.stepping != requestedStepping_;
     const bool inputs = inputsChanged_;
     Job job;
+    const bool glPickChanged = sel.pick.has_value() != requestedGlPick_.has_value() ||
+                               (sel.pick && *sel.pick != *requestedGlPick_);
     job.model = inputs || !requestedRender_ || steppingChanged || pickChanged;
-    job.gl = inputs || !requestedRender_ || pickChanged;
+    job.gl = inputs || !requestedRender_ || glPickChanged;
+    // A new pick alone (not stepping, window runs): the model's pixel first, on
+    // its own, so the inspector fills at once; the GL probe is the next job.
+    if (job.model && !inputs && requestedRender_ && !steppingChanged && !sel.stepping && sel.pick && !synchronous_) {
+        job.modelPixelOnly = true;
+        job.gl = false;
+    }
     if (inputs || pickChanged) requestedQualifierRuns_ = false;
     if (inputs) requestedInterpolation_ = false;
     if (inputs || pickChanged) requestedQuoted_ = false;
@@ -428,6 +453,7 @@ bool Session::update(Selection& sel) {
     inputsChanged_ = false;
     requestedRender_ = true;
     requestedPick_ = sel.pick;
+    if (job.gl) requestedGlPick_ = sel.pick;
     requestedStepping_ = sel.stepping;
     if (job.qualifierRuns) requestedQualifierRuns_ = true;
     if (job.interpolation) requestedInterpolation_ = true;
@@ -437,7 +463,9 @@ bool Session::update(Selection& sel) {
     jobRunning_ = true;
     jobStart_ = std::chrono::steady_clock::now();
     post([this] { output_ = render(job_); });
-    if (synchronous_) {
+    // A short wait (bounded, so input never waits long): a quick result — a new
+    // pick's pixel-only records, the what-ifs — shows in this very frame.
+    if (synchronous_ || waitIdleFor(std::chrono::milliseconds(4))) {
         finishPending();
         took = true;
     }

@@ -128,6 +128,9 @@ public:
     Expected<RenderResult> frameTrace(const std::optional<Pick>& pick);
     // The pick the shown results were made for.
     const std::optional<Pick>& renderedPick() const { return renderedPick_; }
+    // The GL result is for that pick too (after a new pick the model's records
+    // come first, the GL engine's probe follows in the next result).
+    bool glMatchesPick() const { return glPick_ == renderedPick_; }
 
     // Inputs. Each marks what it invalidates.
     void setScene(Scene scene, RenderSettings settings, std::string label);
@@ -190,6 +193,9 @@ private:
         std::optional<Pick> pick;
         bool stepping = false;
         bool model = false, gl = false, qualifierRuns = false, interpolation = false;
+        // Only the pick moved: the model's images stand, its pick's records come
+        // from a pixel-only run (renderModelPixel) merged into the last trace.
+        bool modelPixelOnly = false;
         std::vector<std::string> quoted;  // quantities to measure at the pick
     };
     struct Output {
@@ -212,6 +218,7 @@ private:
     // Hand a task to the worker (it must be idle) / wait until it is idle.
     void post(std::function<void()> task);
     void waitIdle();
+    bool waitIdleFor(std::chrono::milliseconds limit);  // true: idle within the limit
     bool workerIdle();
     void takeOutput();
     void runStudyOnWorker();
@@ -240,7 +247,7 @@ private:
     bool wantInterpolation_ = false;
 
     // What the current results were computed for (or are being, once posted).
-    std::optional<Pick> renderedPick_, requestedPick_;
+    std::optional<Pick> renderedPick_, requestedPick_, glPick_, requestedGlPick_;
     bool renderedStepping_ = false, requestedStepping_ = false;
     bool haveRender_ = false, requestedRender_ = false;
     bool requestedQualifierRuns_ = false, requestedInterpolation_ = false, requestedQuoted_ = false;
