@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "data_paths.h"
+#include "gui/export.h"
 #include "gui/panels/panels.h"
 #include "lesson/lesson.h"
 #include "study/chart.h"
@@ -21,6 +23,23 @@ double average(std::vector<double>& history, double value) {
     double sum = 0;
     for (double v : history) sum += v;
     return sum / double(history.size());
+}
+
+// A tab's scrolling area: text wraps at its edge (nothing runs past it).
+void beginPanelChild(const char* id) {
+    ImGui::BeginChild(id);
+    ImGui::PushTextWrapPos(0.0f);
+}
+void endPanelChild() {
+    ImGui::PopTextWrapPos();
+    ImGui::EndChild();
+}
+
+// A fixed window's start: its type size (presentation mode scales with the
+// screen) and text wrapping at its edge.
+void beginWindowContent(float fontScale) {
+    ImGui::SetWindowFontScale(fontScale);
+    ImGui::PushTextWrapPos(0.0f);
 }
 
 std::array<uint8_t, 4> clearRgba8(const Scene& scene) {
@@ -62,11 +81,33 @@ std::optional<Tab> parseTab(const std::string& t) {
     return std::nullopt;
 }
 
+void startWithLesson(GuiStart& start, std::shared_ptr<const Lesson> lesson) {
+    start.lessonTitle = lesson->title;
+    start.lessonText = lesson->textMarkdown;
+    if (!start.tab) {
+        const auto& panels = lesson->panels;
+        if (panels.empty() || std::find(panels.begin(), panels.end(), "lesson") != panels.end()) {
+            start.tab = Tab::Lesson;
+        } else {
+            for (const std::string& p : panels)
+                if (auto t = parseTab(p); t && !start.tab) start.tab = t;
+        }
+    }
+    if (!start.stage && lesson->raw.contains("stepper")) {
+        if (auto stage = parsePipelineStage(lesson->stepperStage)) {
+            start.stage = stage;
+            start.element = lesson->stepperElement;
+        }
+    }
+    start.lesson = std::move(lesson);
+}
+
 GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     : session_(session), fonts_(std::move(fonts)), start_(std::move(start)) {
     if (start_.lesson) session_.setLesson(start_.lesson);
-    presentation_ = start_.presentation;
-    scale_ = start_.scale;
+    presentation_ = presentationWanted_ = start_.presentation;
+    requestScale(start_.scale);
+    scale_ = scaleWanted_;
     if (start_.tab) tab_ = *start_.tab;
     else if (start_.stage && (*start_.stage == PipelineStage::Vertex)) tab_ = Tab::Vertices;
     else if (start_.stage && (*start_.stage == PipelineStage::Raster)) tab_ = Tab::Raster;
@@ -77,11 +118,12 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     }
     if (start_.stage) sel_.stepping = true;
     sel_.playing = start_.play && sel_.stepping;
-    sel_.stepsPerSecond = start_.speed;
+    // NaN passes through std::clamp (issue 15): the values the widgets get are finite.
+    sel_.stepsPerSecond = std::isfinite(start_.speed) ? std::clamp(start_.speed, 1.0f, 20000.0f) : 60.0f;
+    if (!std::isfinite(start_.budget) || start_.budget <= 0) start_.budget = 4.0f;
     budget_ = start_.budget;
     studyRequested_ = start_.runStudy;
     applyStyle(presentation_, scale_);
-    appliedPresentation_ = presentation_;
     loadedScene_ = session_.scene();
     loadedSettings_ = session_.settings();
     if (start_.applyTask >= 0)
@@ -90,27 +132,10 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
 
 GuiApp::~GuiApp() = default;
 
-Status GuiApp::applyTask(int index) {
-    const Lesson* lesson = session_.lesson();
-    if (!lesson) return Error{"task " + std::to_string(index + 1), "no lesson is open", "open a lesson to try its tasks"};
-    if (index < 0 || index >= int(lesson->tasks.size()))
-        return Error{"task " + std::to_string(index + 1), "no such task",
-                     "the lesson has " + std::to_string(lesson->tasks.size()) + " task(s)"};
-    Scene scene = loadedScene_;
-    RenderSettings settings = loadedSettings_;
-    if (Status s = applyTaskSet(*lesson, scene, settings, lesson->tasks[size_t(index)].set); !s) return s;
-    session_.editScene() = std::move(scene);
-    session_.editSettings() = settings;
-    appliedTask_ = index;
-    modified_ = true;
-    return Status::success();
-}
-
-void GuiApp::resetToLesson() {
-    session_.editScene() = loadedScene_;
-    session_.editSettings() = loadedSettings_;
-    appliedTask_ = -1;
-    modified_ = false;
+void GuiApp::requestScale(float scale) {
+    // NaN passes through std::clamp, and ImGui asserts on a non-finite font scale.
+    scaleWanted_ = std::isfinite(scale) ? std::clamp(scale, kMinUiScale, kMaxUiScale) : 1.0f;
+    if (!std::isfinite(scale)) message_ = "UI scale " + std::to_string(scale) + " is not a finite number: using 1";
 }
 
 void GuiApp::releaseGl() {
@@ -121,25 +146,6 @@ void GuiApp::releaseGl() {
 void GuiApp::recordRenderTime(double ms) {
     times_.lastRenderMs = ms;
     times_.averageRenderMs = average(renderHistory_, ms);
-}
-
-void GuiApp::dropFiles(const std::vector<std::string>& paths) {
-    for (const std::string& p : paths) {
-        std::string lower = p;
-        std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
-        bool gltf = lower.size() > 5 && (lower.rfind(".gltf") == lower.size() - 5 || lower.rfind(".glb") == lower.size() - 4);
-        if (!gltf) {
-            message_ = p + ": not a .gltf or .glb file (the scene is unchanged)";
-            continue;
-        }
-        Status s = session_.loadSceneFile(p);
-        message_ = s ? "loaded " + p : s.error->message() + " — the previous scene stays";
-        if (s) {
-            sel_.pick.reset();
-            sel_.step = Step{};
-        }
-        return;
-    }
 }
 
 // Once the first frame is rendered: put the stepper where --stage asked,
@@ -173,10 +179,24 @@ void GuiApp::applyStart() {
     sel_.step = clampStep(t, step);
 }
 
+void GuiApp::keyPressed(int keyIndex, bool ctrl, bool shift) { pressedKeys_.push_back({keyIndex, ctrl, shift}); }
+
 void GuiApp::handleKeys() {
     ImGuiIO& io = ImGui::GetIO();
+    std::vector<KeyPress> latched;
+    latched.swap(pressedKeys_);
     if (io.WantTextInput) return;
-    auto pressed = [](ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); };
+    // A key is pressed this frame if ImGui saw it go down, or if the window saw a
+    // press that was released again before the frame began (ImGui 1.86 keeps only
+    // the key's state at NewFrame: a quick tap between two frames is lost).
+    auto pressedWith = [&](ImGuiKey k, bool ctrl, bool shift) {
+        const int index = ImGui::GetKeyIndex(k);
+        if (ImGui::IsKeyPressed(index) && io.KeyCtrl == ctrl && io.KeyShift == shift) return true;
+        for (const KeyPress& p : latched)
+            if (p.keyIndex == index && p.ctrl == ctrl && p.shift == shift) return true;
+        return false;
+    };
+    auto pressed = [&](ImGuiKey k) { return pressedWith(k, false, false) || pressedWith(k, false, true); };
     const Trace& t = session_.model().trace;
     const bool canStep = sel_.stepping && session_.modelHasFrameTrace();
     if (canStep) {
@@ -193,17 +213,20 @@ void GuiApp::handleKeys() {
         if (!sel_.stepping) sel_.stepping = true;
         sel_.playing = !sel_.playing;
     }
-    if (pressed(ImGuiKey_Escape)) {
+    // Escape closes the help, else a menu (ImGui does that), else clears the pick.
+    if (pressed(ImGuiKey_Escape) && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
         if (help_) help_ = false;
         else sel_.pick.reset();
     }
     if (ImGui::IsKeyPressed(kKeyF1)) help_ = !help_;
+    if (pressedWith(ImGuiKey_Z, true, false)) undo();
+    if (pressedWith(ImGuiKey_Z, true, true) || pressedWith(ImGuiKey_Y, true, false)) redo();
     for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
         ImWchar c = io.InputQueueCharacters[i];
         switch (c) {
             case '?': case 'h': help_ = !help_; break;
             case 's': case 'S': sel_.stepping = !sel_.stepping; sel_.playing = false; break;
-            case 'p': case 'P': presentation_ = !presentation_; break;
+            case 'p': case 'P': presentationWanted_ = !presentationWanted_; break;
             case '+': case '=': sel_.stepsPerSecond = std::min(20000.0f, sel_.stepsPerSecond * 2.0f); break;
             case '-': sel_.stepsPerSecond = std::max(1.0f, sel_.stepsPerSecond * 0.5f); break;
             case '1': sel_.view = SceneView::SideBySide; break;
@@ -258,22 +281,24 @@ void GuiApp::uploadTextures() {
 }
 
 const InspectorView& GuiApp::inspectorView() {
+    // The pick the results are for: while a new pick renders, the last one stays up.
+    const std::optional<Pick>& pick = session_.renderedPick();
     const bool runs = session_.haveQualifierRuns();
-    if (inspectorGeneration_ != session_.generation() || inspectorPick_.has_value() != sel_.pick.has_value() ||
-        (sel_.pick && *inspectorPick_ != *sel_.pick) || inspectorRuns_ != runs) {
+    if (inspectorGeneration_ != session_.generation() || inspectorPick_.has_value() != pick.has_value() ||
+        (pick && *inspectorPick_ != *pick) || inspectorRuns_ != runs) {
         InspectorInputs in;
         in.scene = &session_.scene();
         in.model = &session_.model();
-        in.gl = session_.gl();
+        in.gl = session_.glMatchesPick() ? session_.gl() : nullptr;  // GL's probe for this pick follows
         if (runs)
             for (int q = 0; q < 3; ++q) in.underQualifier[q] = &session_.qualifierRuns()[size_t(q)].trace;
-        if (sel_.pick) {
-            in.windowX = sel_.pick->x;
-            in.windowY = sel_.pick->y;
+        if (pick) {
+            in.windowX = pick->x;
+            in.windowY = pick->y;
         }
         inspector_ = buildInspectorView(in);
         inspectorGeneration_ = session_.generation();
-        inspectorPick_ = sel_.pick;
+        inspectorPick_ = pick;
         inspectorRuns_ = runs;
     }
     return inspector_;
@@ -281,12 +306,17 @@ const InspectorView& GuiApp::inspectorView() {
 
 void GuiApp::frame(float dt) {
     auto t0 = std::chrono::steady_clock::now();
-    if (presentation_ != appliedPresentation_) {
+    // A frame boundary: mode and scale asked for during the last frame apply now,
+    // before anything is pushed, and stay fixed until this frame ends.
+    if (presentationWanted_ != presentation_ || scaleWanted_ != scale_) {
+        presentation_ = presentationWanted_;
+        scale_ = scaleWanted_;
         applyStyle(presentation_, scale_);
-        appliedPresentation_ = presentation_;
     }
     ImGui::GetIO().FontGlobalScale = scale_;
-    if (presentation_ && fonts_.large) ImGui::PushFont(fonts_.large);
+    // Presentation type is a fixed share of the screen's height (28 px at 1080
+    // lines): what the back row sees does not depend on the projector's resolution.
+    windowFontScale_ = presentation_ ? std::clamp(ImGui::GetIO().DisplaySize.y / 1080.0f, 0.6f, 2.0f) : 1.0f;
     handleKeys();
 
     // Play: advance by speed · dt steps (several per frame at high speed).
@@ -301,7 +331,8 @@ void GuiApp::frame(float dt) {
             if (i + 1 == stepCount(t)) sel_.playing = false;
         }
     }
-    session_.setWantInterpolation(tab_ == Tab::Interpolation && !presentation_);
+    session_.setWantInterpolation(tab_ == Tab::Interpolation);
+    session_.setWantQuotedValues(tab_ == Tab::Lesson);
     session_.update(sel_);
     if (studyRequested_) {
         // Pressed last frame (or --run-study): the study blocks this one frame.
@@ -310,11 +341,22 @@ void GuiApp::frame(float dt) {
         if (const StudyRun* run = session_.study()) studyIndex_ = std::clamp(studyIndex_, 0, std::max(0, int(run->results.size()) - 1));
     }
     applyStart();
+    if (!ImGui::IsAnyItemActive()) undoOpen_ = false;  // a drag ended: the next change is a new undo step
+    if (!sel_.stepping || !session_.modelHasFrameTrace() || !startApplied_) {
+        stepTouched_ = haveOpenedStep_ = false;
+    } else if (!haveOpenedStep_) {
+        openedStep_ = sel_.step;
+        haveOpenedStep_ = true;
+    } else if (sel_.playing || sel_.step != openedStep_) {
+        stepTouched_ = true;
+    }
     uploadTextures();
-    drawMenuBar();
+    drawMenuBar();  // in the UI's own type: its controls stay where they are in both modes
+    ImFont* const pushedFont = presentation_ && fonts_.large ? fonts_.large : nullptr;
+    if (pushedFont) ImGui::PushFont(pushedFont);
     drawLayout();
     drawHelpOverlay(&help_, PanelStyle{presentation_, scale_});
-    if (presentation_ && fonts_.large) ImGui::PopFont();
+    if (pushedFont) ImGui::PopFont();
     times_.lastUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times_.averageUiMs = average(uiHistory_, times_.lastUiMs);
     ++times_.frames;
@@ -322,32 +364,63 @@ void GuiApp::frame(float dt) {
 
 void GuiApp::drawMenuBar() {
     if (!ImGui::BeginMainMenuBar()) return;
+    // Items left to right, each only if it still fits (the bar cannot wrap); the
+    // View menu holds everything the bar drops.
+    auto fits = [](float w) { return ImGui::GetContentRegionAvail().x >= w + ImGui::GetStyle().ItemSpacing.x; };
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "pipelens");
-    ImGui::TextDisabled("%s", session_.label().c_str());
+    drawFileMenu();
     if (ImGui::BeginMenu("View")) {
-        ImGui::MenuItem("presentation mode (P)", nullptr, &presentation_);
+        bool pres = presentationWanted_;
+        if (ImGui::MenuItem("presentation mode (P)", nullptr, &pres)) presentationWanted_ = pres;
         ImGui::SetNextItemWidth(120);
-        ImGui::SliderFloat("UI scale", &scale_, 0.75f, 2.0f, "%.2f");
+        float scale = scaleWanted_;
+        if (ImGui::SliderFloat("UI scale", &scale, kMinUiScale, kMaxUiScale, "%.2f")) requestScale(scale);
         ImGui::MenuItem("keyboard shortcuts (F1, ?)", nullptr, &help_);
         ImGui::EndMenu();
     }
-    ImGui::SetNextItemWidth(110);
-    ImGui::SliderFloat("scale", &scale_, 0.75f, 2.0f, "UI %.2f×");
-    if (ImGui::Button(presentation_ ? "presentation: on" : "presentation")) presentation_ = !presentation_;
-    if (ImGui::Button("help (F1)")) help_ = !help_;
+    const float sliderW = 110 * scale_;
+    if (fits(sliderW + ImGui::CalcTextSize("scale").x)) {
+        ImGui::SetNextItemWidth(sliderW);
+        float scale = scaleWanted_;
+        if (ImGui::SliderFloat("scale", &scale, kMinUiScale, kMaxUiScale, "UI %.2f×")) requestScale(scale);
+    }
+    const char* presLabel = presentation_ ? "presentation: on" : "presentation";
+    if (fits(buttonWidth(presLabel)) && ImGui::Button(presLabel)) presentationWanted_ = !presentation_;
+    if (fits(buttonWidth("help (F1)")) && ImGui::Button("help (F1)")) help_ = !help_;
+    if (fits(ImGui::CalcTextSize(session_.label().c_str()).x)) ImGui::TextDisabled("%s", session_.label().c_str());
     const Timings& tm = session_.timings();
-    ImGui::TextDisabled("UI %.1f ms (avg %.1f) · draw %.1f ms · last model %.0f ms, GL %.0f ms", times_.lastUiMs,
-                        times_.averageUiMs, times_.averageRenderMs, tm.modelMs, tm.glMs);
+    char timing[160];
+    std::snprintf(timing, sizeof timing, "UI %.1f ms (avg %.1f) · draw %.1f ms · model %.0f ms, GL %.0f ms · last change %.0f ms",
+                  times_.lastUiMs, times_.averageUiMs, times_.averageRenderMs, tm.modelMs, tm.glMs, tm.latencyMs);
+    if (fits(ImGui::CalcTextSize(timing).x)) ImGui::TextDisabled("%s", timing);
     ImGui::EndMainMenuBar();
 }
 
 void GuiApp::drawTabs(bool presentation) {
     const PanelStyle style{presentation, scale_};
+    // Every tab's whole label shows: shorter labels when the full ones do not fit,
+    // and smaller type for the tab row if even those do not.
+    static const char* const kFull[] = {"Fragment inspector", "Vertices", "Rasterizer", "Interpolation", "Parameters",
+                                        "Chart", "Lesson"};
+    static const char* const kShort[] = {"Fragment", "Vertices", "Raster", "Interp.", "Params", "Chart", "Lesson"};
+    auto rowWidth = [](const char* const* labels) {
+        float w = 0;
+        for (int i = 0; i < 7; ++i) w += buttonWidth(labels[i]) + ImGui::GetStyle().ItemInnerSpacing.x;
+        return w;
+    };
+    const float avail = ImGui::GetContentRegionAvail().x - 4;
+    const char* const* labels = rowWidth(kFull) <= avail ? kFull : kShort;
+    // (A tenth to spare: the tab bar's own measure of a label runs a little wider.)
+    const float labelScale = std::min(1.0f, 0.9f * avail / rowWidth(labels));
     if (!ImGui::BeginTabBar("panels")) return;
-    auto tab = [&](Tab which, const char* label) {
+    auto tab = [&](Tab which, const char*) {
         // The tab asked for at start (or by a key) is forced for the first frames.
         ImGuiTabItemFlags flags = forceTab_ > 0 && forcedTab_ == which ? ImGuiTabItemFlags_SetSelected : 0;
+        char label[48];
+        std::snprintf(label, sizeof label, "%s###tab%d", labels[int(which)], int(which));
+        ImGui::SetWindowFontScale(windowFontScale_ * labelScale);
         bool open = ImGui::BeginTabItem(label, nullptr, flags);
+        ImGui::SetWindowFontScale(windowFontScale_);
         if (open) tab_ = which;
         return open;
     };
@@ -360,12 +433,12 @@ void GuiApp::drawTabs(bool presentation) {
         primitive = view.fragments[size_t(k)].primitive;
     }
     if (tab(Tab::Fragment, "Fragment inspector")) {
-        ImGui::BeginChild("frag");
+        beginPanelChild("frag");
         drawFragmentInspectorPanel({&view, sel_.pick.has_value(), style}, sel_);
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
-    if (!presentation && tab(Tab::Vertices, "Vertices")) {
+    if (tab(Tab::Vertices, "Vertices")) {
         VertexTableInputs in;
         in.trace = &trace;
         in.style = style;
@@ -378,7 +451,7 @@ void GuiApp::drawTabs(bool presentation) {
         ImGui::EndTabItem();
     }
     if (tab(Tab::Raster, "Rasterizer")) {
-        ImGui::BeginChild("raster");
+        beginPanelChild("raster");
         std::optional<Pick> pixel = sel_.pick;
         if (sel_.stepping && session_.modelHasFrameTrace() && stepElementOf(sel_.step.stage) == StepElement::Fragment &&
             sel_.step.element >= 0) {
@@ -386,11 +459,11 @@ void GuiApp::drawTabs(bool presentation) {
             pixel = Pick{f.x, f.y};
         }
         drawRasterPanel({&trace, &session_.model().frame, primitive, pixel, style});
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
-    if (!presentation && tab(Tab::Interpolation, "Interpolation")) {
-        ImGui::BeginChild("interp");
+    if (tab(Tab::Interpolation, "Interpolation")) {
+        beginPanelChild("interp");
         InterpolationInputs in;
         in.comparison = session_.interpolation();
         in.linear = &linearTex_;
@@ -401,11 +474,11 @@ void GuiApp::drawTabs(bool presentation) {
         in.pick = sel_.pick;
         in.style = style;
         drawInterpolationPanel(in, sel_);
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
-    if (!presentation && tab(Tab::Parameters, "Parameters")) {
-        ImGui::BeginChild("params");
+    if (tab(Tab::Parameters, "Parameters")) {
+        beginPanelChild("params");
         ParameterInputs in;
         // The panel edits copies; a change is handed to the session, which re-renders.
         Scene scene = session_.scene();
@@ -415,16 +488,19 @@ void GuiApp::drawTabs(bool presentation) {
         in.lesson = session_.lesson();
         in.message = &message_;
         in.style = style;
+        in.loadedScene = &loadedScene_;
+        in.loadedSettings = &loadedSettings_;
         if (drawParametersPanel(in)) {
+            rememberForUndo();
             session_.editScene() = std::move(scene);
             session_.editSettings() = settings;
             modified_ = true;
         }
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
-    if (!presentation && tab(Tab::Chart, "Chart")) {
-        ImGui::BeginChild("chart");
+    if (tab(Tab::Chart, "Chart")) {
+        beginPanelChild("chart");
         const study::BudgetChoice choice = budgetChoice();
         ChartInputs in;
         in.run = session_.study();
@@ -435,11 +511,11 @@ void GuiApp::drawTabs(bool presentation) {
         in.budget = &budget_;
         in.style = style;
         if (drawChartPanel(in)) studyRequested_ = true;
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
     if (tab(Tab::Lesson, "Lesson")) {
-        ImGui::BeginChild("lesson");
+        beginPanelChild("lesson");
         LessonInputs in;
         in.title = start_.lessonTitle;
         in.markdown = start_.lessonText;
@@ -447,13 +523,14 @@ void GuiApp::drawTabs(bool presentation) {
         in.lesson = session_.lesson();
         in.appliedTask = appliedTask_;
         in.modified = modified_;
+        in.quotedValues = &session_.quotedValues();
         in.headingFont = fonts_.large;
         in.style = style;
         const LessonAction action = drawLessonPanel(in);
         if (action.reset) resetToLesson();
         if (action.applyTask >= 0)
             if (Status s = applyTask(action.applyTask); !s) message_ = s.error->message();
-        ImGui::EndChild();
+        endPanelChild();
         ImGui::EndTabItem();
     }
     if (forceTab_ > 0) --forceTab_;
@@ -462,11 +539,23 @@ void GuiApp::drawTabs(bool presentation) {
 
 void GuiApp::drawLayout() {
     ImGuiIO& io = ImGui::GetIO();
+    const ImGuiStyle& st = ImGui::GetStyle();
     const float top = ImGui::GetFrameHeight();
     const float W = io.DisplaySize.x, H = io.DisplaySize.y - top;
     const bool pres = presentation_;
-    const float leftW = std::floor(W * (pres ? 0.6f : 0.5f));
-    const float sceneH = std::floor(H * (pres ? 0.66f : 0.62f));
+    const float leftW = std::floor(W * (pres ? 0.62f : 0.5f));
+    // The scene view as tall as its two images need at this width (they are
+    // width-bound side by side), the stepper below gets the rest but never less
+    // than its controls and a few lines of description.
+    const RenderResult& shown = session_.model();
+    const float aspect = shown.frame.width > 0 ? float(shown.frame.height) / float(shown.frame.width) : 0.75f;
+    const float imageW = (leftW - 2 * st.WindowPadding.x - st.ItemSpacing.x - st.ScrollbarSize) * 0.5f;
+    const float line = ImGui::GetTextLineHeightWithSpacing();
+    const float sceneNeeds = ImGui::GetFrameHeight() + 2 * st.WindowPadding.y + 2 * ImGui::GetFrameHeightWithSpacing() +
+                             line + imageW * aspect + 3.5f * line;
+    const float stepperNeeds = 2 * st.WindowPadding.y + ImGui::GetFrameHeight() + 4 * ImGui::GetFrameHeightWithSpacing() +
+                               3 * line;
+    const float sceneH = std::floor(std::clamp(sceneNeeds, H * 0.6f, std::max(H * 0.6f, H - stepperNeeds)));
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     const PanelStyle style{pres, scale_};
@@ -474,16 +563,19 @@ void GuiApp::drawLayout() {
     ImGui::SetNextWindowPos(ImVec2(0, top));
     ImGui::SetNextWindowSize(ImVec2(leftW, sceneH));
     if (ImGui::Begin("Scene view", nullptr, fixed)) {
+        beginWindowContent(windowFontScale_);
         SceneViewInputs in;
         const RenderResult& m = session_.model();
         in.width = m.frame.width;
         in.height = m.frame.height;
         in.gl = session_.gl() ? &glTex_ : nullptr;
-        in.model = sel_.stepping && session_.modelHasFrameTrace() ? &partialTex_ : &modelTex_;
+        in.partial = sel_.stepping && session_.modelHasFrameTrace() && stepTouched_;
+        in.model = in.partial ? &partialTex_ : &modelTex_;
         in.difference = &diffTex_;
         in.modelTrace = &m.trace;
         in.comparison = session_.gl() ? &session_.difference() : nullptr;
         in.glUnavailable = session_.glError();
+        in.updating = session_.busy();
         in.style = style;
         drawSceneViewPanel(in, sel_);
         if (!session_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", session_.error().c_str());
@@ -492,19 +584,26 @@ void GuiApp::drawLayout() {
             ImGui::SameLine();
             if (ImGui::SmallButton("ok")) message_.clear();
         }
+        ImGui::PopTextWrapPos();
     }
     ImGui::End();
 
     ImGui::SetNextWindowPos(ImVec2(0, top + sceneH));
     ImGui::SetNextWindowSize(ImVec2(leftW, H - sceneH));
     if (ImGui::Begin("Pipeline stepper", nullptr, fixed)) {
+        beginWindowContent(windowFontScale_);
         drawStepperPanel({&session_.model().trace, session_.modelHasFrameTrace(), style}, sel_);
+        ImGui::PopTextWrapPos();
     }
     ImGui::End();
 
     ImGui::SetNextWindowPos(ImVec2(leftW, top));
     ImGui::SetNextWindowSize(ImVec2(W - leftW, H));
-    if (ImGui::Begin("Inspect", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) drawTabs(pres);
+    if (ImGui::Begin("Inspect", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) {
+        beginWindowContent(windowFontScale_);
+        drawTabs(pres);
+        ImGui::PopTextWrapPos();
+    }
     ImGui::End();
 }
 

@@ -17,6 +17,9 @@
 
 namespace pl::gui {
 
+// The UI scale's range (1 = 16 px type); --scale and the sliders are held to it.
+constexpr float kMinUiScale = 0.75f, kMaxUiScale = 2.0f;
+
 enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson };
 std::optional<Tab> parseTab(const std::string& text);
 
@@ -36,6 +39,11 @@ struct GuiStart {
     int applyTask = -1;                            // apply this lesson task on the first frame (--apply-task)
 };
 
+// What a lesson says about the window it opens: its text, the tab (its text if
+// its `panels` list it or list none, else the first listed tab; an explicit
+// start.tab stays), where the stepper starts (its `stepper` field), its parameters.
+void startWithLesson(GuiStart& start, std::shared_ptr<const Lesson> lesson);
+
 struct FrameTimes {
     double lastUiMs = 0;       // building the UI (panels, textures, any re-render)
     double averageUiMs = 0;    // over the last 120 frames
@@ -52,6 +60,9 @@ public:
     // Build this frame's UI (ImGui::NewFrame has been called). dt in seconds.
     void frame(float dt);
     void recordRenderTime(double ms);
+    // A key press seen by the window (GLFW key code and modifiers), for the
+    // shortcuts: handled in the next frame even if released before it.
+    void keyPressed(int keyIndex, bool ctrl, bool shift);
     // Files dropped on the window: the first .gltf/.glb is loaded.
     void dropFiles(const std::vector<std::string>& paths);
     // Delete the GL textures (call with the context current, before it goes).
@@ -63,6 +74,21 @@ public:
     // What the fragment inspector shows now (the --dump-inspector text).
     const InspectorView& inspectorView();
     float uiScale() const { return scale_; }
+    bool presentation() const { return presentation_; }
+    // Ask for presentation mode on or off / another UI scale; applied when the next frame starts.
+    void requestPresentation(bool on) { presentationWanted_ = on; }
+    void requestScale(float scale);
+    // Open a tab (as a key or --tab would); the tab shown now.
+    void showTab(Tab tab) {
+        forcedTab_ = tab;
+        forceTab_ = 2;
+    }
+    Tab tab() const { return tab_; }
+    // Pick a pixel (GL window coordinates), as a click in the scene view would.
+    void pick(Pick p) {
+        sel_.pick = p;
+        sel_.fragmentAtPick = 0;
+    }
     const std::string& message() const { return message_; }
     // What the chart panel shows: the study shown and core's answer for the budget.
     const study::StudyResult* shownStudy() const;
@@ -76,8 +102,41 @@ public:
     void resetToLesson();
     int appliedTask() const { return appliedTask_; }
 
+    // Desktop controls. Undo / redo step through the scene and settings as they
+    // were before each change (a drag is one change); Ctrl+Z, Ctrl+Shift+Z (or Ctrl+Y).
+    void undo();
+    void redo();
+    size_t undoDepth() const { return undo_.size(); }
+    size_t redoDepth() const { return redo_.size(); }
+    // Open another lesson in this window (File ▸ open lesson).
+    Status openLesson(const std::string& id);
+    // Write what the window shows: the GL and model views as `prefix`-gl.png and
+    // `prefix`-model.png, the inspector as JSON, the model's frame trace as JSON.
+    Status exportViews(const std::string& prefix);
+    Status exportInspector(const std::string& path);
+    Status exportFrameTrace(const std::string& path);
+    const std::vector<std::string>& recentFiles() const { return recent_; }
+    const std::string& lessonTitle() const { return start_.lessonTitle; }  // what the Lesson tab heads
+
 private:
     void handleKeys();
+    struct KeyPress {
+        int keyIndex;  // io.KeysDown index (GLFW key code)
+        bool ctrl, shift;
+    };
+    std::vector<KeyPress> pressedKeys_;  // from the window, since the last frame
+    void drawFileMenu();
+    // Before the scene or settings change: keep them for undo (once per drag).
+    void rememberForUndo();
+    struct Snapshot {
+        Scene scene;
+        RenderSettings settings;
+        int appliedTask = -1;
+    };
+    std::vector<Snapshot> undo_, redo_;
+    bool undoOpen_ = false;  // a drag in progress has its snapshot already
+    std::vector<std::string> recent_;  // glTF files opened this session, newest first
+    char openPath_[1024] = {};         // the File menu's path field
     void applyStart();
     void uploadTextures();
     void drawMenuBar();
@@ -89,8 +148,16 @@ private:
     GuiStart start_;
     bool startApplied_ = false;
     Selection sel_;
-    bool presentation_ = false, appliedPresentation_ = false;
-    float scale_ = 1.0f;
+    // What this frame is drawn with, and what a key, the menu or a button asked
+    // for: a request is applied at the next frame boundary (frame()'s start), so
+    // the font pushed for a frame is the one popped at its end.
+    bool presentation_ = false, presentationWanted_ = false;
+    float scale_ = 1.0f, scaleWanted_ = 1.0f;
+    float windowFontScale_ = 1.0f;  // presentation type relative to the screen height
+    // Stepping shows the partial frame only once the user moved the step (or
+    // played): until then the model side shows the finished frame.
+    Step openedStep_;
+    bool stepTouched_ = false, haveOpenedStep_ = false;
     bool help_ = false;
     bool quit_ = false;
     Tab tab_ = Tab::Fragment;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "gui/backend/osmesa_surface.h"
 #include "gui/gui_app.h"
 #include "gui/gui_window.h"
+#include "gui/headless_ui.h"
 #include "lesson/lesson.h"
 #include "model/model_engine.h"
 #include "util/png.h"
@@ -154,23 +156,48 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
     return o;
 }
 
-// ImGui's context, fonts and the OpenGL3 backend, for either runner.
-UiFonts startImGui() {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
-    UiFonts fonts = loadUiFonts();
-    if (!fonts.message.empty()) std::cerr << "pipelens gui: " << fonts.message << "\n";
-    return fonts;
-}
-
 void writeTimes(const GuiApp& app, const Session& s, int w, int h) {
     const FrameTimes& t = app.times();
     std::cout << "frame times at " << w << "x" << h << " over " << t.frames << " frames: UI build avg "
               << t.averageUiMs << " ms (last " << t.lastUiMs << "), ImGui draw + present avg " << t.averageRenderMs
               << " ms; last model render " << s.timings().modelMs << " ms, GL " << s.timings().glMs
               << " ms, qualifier re-runs " << s.timings().qualifierMs << " ms\n";
+}
+
+// Input → changed picture, as in the window (engines on the worker, no frames
+// while it renders, one when the result is ready): a light's intensity nudged by
+// 1% (both views), and a pick one pixel over (the inspector). After the screenshot.
+void writeLatencies(HeadlessUi& ui) {
+    using Clock = std::chrono::steady_clock;
+    Session& session = ui.session();
+    session.setSynchronous(false);
+    auto shown = [&](const std::function<bool()>& done) {
+        auto t0 = Clock::now();
+        for (int frames = 0; frames < 100; ++frames) {
+            ui.frame();
+            session.waitForResult();
+            if (done() && !session.busy()) break;
+        }
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    std::cout << "latency at " << ui.width() << "x" << ui.height() << ":";
+    if (!session.scene().lights.empty()) {
+        const uint64_t before = session.generation();
+        session.editScene().lights[0].intensity *= 1.01f;
+        const double ms = shown([&] { return session.generation() != before; });
+        std::cout << " parameter change → both views " << ms << " ms (model " << session.timings().modelMs << ", GL "
+                  << session.timings().glMs << ", what-ifs " << session.timings().qualifierMs << ");";
+    }
+    if (const auto& p = ui.app().selection().pick) {
+        const Pick next{p->x > 0 ? p->x - 1 : p->x + 1, p->y};
+        ui.app().pick(next);
+        const double ms = shown([&] {
+            const InspectorView& v = ui.app().inspectorView();
+            return v.havePixel && v.windowX == next.x && v.windowY == next.y;
+        });
+        std::cout << " new pick → inspector " << ms << " ms;";
+    }
+    std::cout << " (engines on the worker thread; one UI frame before and one after)\n";
 }
 
 Status writeInspectorDump(GuiApp& app, const GuiOptions& o, const Session& session) {
@@ -224,75 +251,43 @@ Status writeChartDump(const GuiApp& app, const std::string& path, const Session&
 
 // A few frames with no display: OSMesa draws both the engine and the UI.
 int runHeadless(GuiOptions& o, cli::ResolvedScene resolved) {
-    std::string why;
-    auto surface = OsmesaSurface::create(o.windowW, o.windowH, why);
-    if (!surface) return fail(why);
-    if (!loadGl(OsmesaSurface::procLoader())) return fail("could not load GL entry points for the OSMesa context");
-    auto made = GlEngine::createInCurrentContext(OsmesaSurface::procLoader(), shaderDir());
-    std::unique_ptr<GlEngine> gl;
-    std::string glError;
-    if (made) gl = std::move(*made);
-    else glError = made.error().message();
+    auto made = HeadlessUi::create(o.windowW, o.windowH, std::move(resolved.scene), resolved.settings, o.scene, o.start);
+    if (!made) return fail(made.error().message());
+    HeadlessUi& ui = **made;
+    GuiApp& app = ui.app();
+    Session& session = ui.session();
     int code = 0;
-    {
-        Session session(std::move(gl), glError);
-        session.setScene(std::move(resolved.scene), resolved.settings, o.scene);
-        UiFonts fonts = startImGui();
-        ImGuiIO& io = ImGui::GetIO();
-        io.DisplaySize = ImVec2(float(o.windowW), float(o.windowH));
-        ImGui_ImplOpenGL3_Init("#version 330");
-        {
-            GuiApp app(session, fonts, o.start);
-            if (!o.drop.empty()) app.dropFiles(o.drop);
-            const int frames = o.frames > 0 ? o.frames : 4;
-            for (int i = 0; i < frames; ++i) {
-                io.DeltaTime = 1.0f / 60.0f;
-                io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
-                ImGui_ImplOpenGL3_NewFrame();
-                ImGui::NewFrame();
-                app.frame(io.DeltaTime);
-                ImGui::Render();
-                auto t0 = std::chrono::steady_clock::now();
-                clearDefaultFramebuffer(o.windowW, o.windowH, 0.08f, 0.08f, 0.1f);
-                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-                std::vector<uint8_t> pixels;
-                if (i + 1 == frames && !o.screenshot.empty()) pixels = readDefaultFramebuffer(o.windowW, o.windowH);
-                else readDefaultFramebuffer(1, 1);  // glFinish: count the drawing in the time
-                app.recordRenderTime(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-                if (!pixels.empty()) {
-                    if (Status s = writePngBottomUp(o.screenshot, o.windowW, o.windowH, pixels); !s) {
-                        std::cerr << "pipelens gui: " << s.error->message() << "\n";
-                        code = 1;
-                    } else {
-                        std::cout << "wrote " << o.screenshot << " (" << o.windowW << "x" << o.windowH << ")\n";
-                    }
-                }
-            }
-            if (!o.dumpInspector.empty()) {
-                if (Status s = writeInspectorDump(app, o, session); !s) {
-                    std::cerr << "pipelens gui: " << s.error->message() << "\n";
-                    code = 1;
-                } else {
-                    std::cout << "wrote " << o.dumpInspector << "\n";
-                }
-            }
-            if (!o.dumpChart.empty()) {
-                if (Status s = writeChartDump(app, o.dumpChart, session); !s) {
-                    std::cerr << "pipelens gui: " << s.error->message() << "\n";
-                    code = 1;
-                } else {
-                    std::cout << "wrote " << o.dumpChart << "\n";
-                }
-            }
-            if (o.printTimes) writeTimes(app, session, o.windowW, o.windowH);
-            app.releaseGl();
+    if (!o.drop.empty()) app.dropFiles(o.drop);
+    const int frames = o.frames > 0 ? o.frames : 4;
+    for (int i = 0; i < frames; ++i) ui.frame();
+    if (!o.screenshot.empty()) {
+        if (Status s = writePngBottomUp(o.screenshot, o.windowW, o.windowH, ui.pixels()); !s) {
+            std::cerr << "pipelens gui: " << s.error->message() << "\n";
+            code = 1;
+        } else {
+            std::cout << "wrote " << o.screenshot << " (" << o.windowW << "x" << o.windowH << ")\n";
         }
-        ImGui_ImplOpenGL3_Shutdown();
-        ImGui::DestroyContext();
-        // The engine's GL objects go while the context is still current.
-        session.releaseGl();
     }
-    surface.reset();
+    if (!o.dumpInspector.empty()) {
+        if (Status s = writeInspectorDump(app, o, session); !s) {
+            std::cerr << "pipelens gui: " << s.error->message() << "\n";
+            code = 1;
+        } else {
+            std::cout << "wrote " << o.dumpInspector << "\n";
+        }
+    }
+    if (!o.dumpChart.empty()) {
+        if (Status s = writeChartDump(app, o.dumpChart, session); !s) {
+            std::cerr << "pipelens gui: " << s.error->message() << "\n";
+            code = 1;
+        } else {
+            std::cout << "wrote " << o.dumpChart << "\n";
+        }
+    }
+    if (o.printTimes) {
+        writeTimes(app, session, o.windowW, o.windowH);
+        writeLatencies(ui);
+    }
     return code;
 }
 
@@ -348,30 +343,10 @@ int runGui(const std::vector<std::string>& args) {
     if (Status s = validateSettings(resolved->settings); !s) return fail(s.error->message());
     if (!o.start.pickImage && resolved->pick) o.start.pickImage = resolved->pick;
     if (auto lesson = loadLesson(o.scene, lessonDir())) {
-        o.start.lessonTitle = lesson->title;
-        o.start.lessonText = lesson->textMarkdown;
-        // The lesson says which panels open: its text first if listed (or if it
-        // lists none), else the first listed tab.
-        if (!o.start.tab) {
-            const auto& panels = lesson->panels;
-            if (panels.empty() || std::find(panels.begin(), panels.end(), "lesson") != panels.end()) {
-                o.start.tab = Tab::Lesson;
-            } else {
-                for (const std::string& p : panels)
-                    if (auto t = parseTab(p); t && !o.start.tab) o.start.tab = t;
-            }
-        }
-        // …and where the stepper starts, when it names a stage.
-        if (!o.start.stage && lesson->raw.contains("stepper")) {
-            if (auto stage = parsePipelineStage(lesson->stepperStage)) {
-                o.start.stage = stage;
-                o.start.element = lesson->stepperElement;
-            }
-        }
         if (o.start.applyTask >= int(lesson->tasks.size()))
             return fail("--apply-task " + std::to_string(o.start.applyTask + 1) + ": the lesson " + lesson->id + " has " +
                         std::to_string(lesson->tasks.size()) + " task(s)");
-        o.start.lesson = std::make_shared<const Lesson>(std::move(*lesson));
+        startWithLesson(o.start, std::make_shared<const Lesson>(std::move(*lesson)));
     } else if (o.start.applyTask >= 0) {
         return fail("--apply-task needs a lesson (" + o.scene + " is a scene without tasks)");
     }

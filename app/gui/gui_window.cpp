@@ -20,12 +20,20 @@ namespace pl::gui {
 
 namespace {
 std::vector<std::string> gDropped;  // filled by the drop callback, drained each frame
+GuiApp* gApp = nullptr;              // for the key callback, while the window runs
 
 void onDrop(GLFWwindow*, int count, const char** paths) {
     for (int i = 0; i < count; ++i) gDropped.emplace_back(paths[i]);
 }
 
 void onGlfwError(int, const char*) {}
+
+// Installed before ImGui's backend, which calls it after its own: presses reach
+// the app even when released before the next frame.
+void onKey(GLFWwindow*, int key, int, int action, int mods) {
+    if (gApp && action == GLFW_PRESS && key >= 0 && key < 512)
+        gApp->keyPressed(key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0);
+}
 
 GlProcLoader glfwLoader() { return reinterpret_cast<GlProcLoader>(&glfwGetProcAddress); }
 }  // namespace
@@ -58,20 +66,33 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
     glfwSetDropCallback(window, onDrop);
+    glfwSetKeyCallback(window, onKey);
     if (!loadGl(glfwLoader())) {
         std::cerr << "pipelens gui: could not load GL entry points\n";
         glfwDestroyWindow(window);
         glfwTerminate();
         return 1;
     }
-    std::unique_ptr<GlEngine> gl;
-    std::string glError;
-    auto made = GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
-    if (made) gl = std::move(*made);
-    else glError = made.error().message();
+    // The GL engine draws on the session's worker thread, in the context of a
+    // hidden window of its own: the UI never waits for it, and both contexts
+    // load the same (GLX) entry points into glad's one table.
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    GLFWwindow* engineWindow = glfwCreateWindow(16, 16, "pipelens GL engine", nullptr, nullptr);
+    glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+    GlWorkerContext gl;
+    if (engineWindow) {
+        gl.make = [engineWindow] {
+            glfwMakeContextCurrent(engineWindow);
+            return GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
+        };
+        gl.done = [] { glfwMakeContextCurrent(nullptr); };
+    } else {
+        gl.why = "could not open a second GL 4.5 context for the GL engine";
+    }
 
     {
-        Session session(std::move(gl), glError);
+        Session session(std::move(gl));
+        session.setOnResult([] { glfwPostEmptyEvent(); });
         session.setScene(std::move(scene), settings, o.label);
         UiFonts fonts;
         {
@@ -86,11 +107,14 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
         ImGui_ImplOpenGL3_Init("#version 330");
         {
             GuiApp app(session, fonts, start);
+            gApp = &app;
             auto last = std::chrono::steady_clock::now();
             int frame = 0;
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
                 // playing: redraw continuously.
+                // Idle or rendering on the worker: sleep until input arrives or the
+                // worker's result does (it posts an empty event); no redraws in between.
                 if (app.selection().playing || frame < 3) glfwPollEvents();
                 else glfwWaitEventsTimeout(0.25);
                 if (!gDropped.empty()) {
@@ -122,13 +146,15 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                           << t.averageRenderMs << " ms; last model render " << session.timings().modelMs
                           << " ms, GL " << session.timings().glMs << " ms\n";
             }
+            gApp = nullptr;
             app.releaseGl();
         }
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
-        session.releaseGl();  // while the window's context is current
+        session.releaseGl();  // the worker ends; its engine goes with its context
     }
+    if (engineWindow) glfwDestroyWindow(engineWindow);
     glfwDestroyWindow(window);
     glfwTerminate();
     return 0;

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "gl/gl_engine.h"
+#include "lesson/lesson.h"
+#include "lesson/lesson_check.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
 
@@ -33,13 +35,147 @@ std::array<uint8_t, 4> heatColor(int steps, int scaleMax) {
     return {240, 40, 30, 255};
 }
 
-Session::Session(std::unique_ptr<GlEngine> gl, std::string glError) : gl_(std::move(gl)), glError_(std::move(glError)) {}
+Session::Session(GlWorkerContext gl) {
+    glError_ = gl.why;
+    worker_ = std::thread([this, gl = std::move(gl)]() mutable { workerMain(std::move(gl)); });
+    // The engine is made before the UI draws: its context and glad's table are set up once.
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [&] { return workerReady_; });
+}
 
-Session::~Session() = default;
+Session::~Session() { releaseGl(); }
 
-void Session::releaseGl() { gl_.reset(); }
+void Session::releaseGl() {
+    if (!worker_.joinable()) return;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    worker_.join();
+    jobRunning_ = false;
+}
 
-std::string Session::glRenderer() const { return gl_ ? gl_->rendererName() : std::string(); }
+void Session::workerMain(GlWorkerContext gl) {
+    if (gl.make) {
+        auto made = gl.make();
+        if (made) {
+            glEngine_ = std::move(*made);
+            glRenderer_ = glEngine_->rendererName();
+        } else {
+            glError_ = made.error().message();
+        }
+    }
+    haveGlEngine_ = glEngine_ != nullptr;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        workerReady_ = true;
+    }
+    wake_.notify_all();
+    for (;;) {
+        std::function<void()> task;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            wake_.wait(lock, [&] { return stop_ || task_; });
+            if (!task_) break;  // stopping, nothing left to do
+            task = std::move(task_);
+            task_ = nullptr;
+        }
+        task();
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            taskRunning_ = false;
+        }
+        wake_.notify_all();
+        if (onResult_) onResult_();
+        warmVariants();
+    }
+    glEngine_.reset();  // its GL objects go on the thread whose context holds them
+    if (gl.done) gl.done();
+}
+
+namespace {
+// What names a GL program variant (gl_program.cpp's define set, less the probe).
+std::string variantKey(const RenderSettings& s) {
+    std::string key;
+    for (int v = 0; v < kVaryingCount; ++v) key += qualifierName(s.qualifier(Varying(v)));
+    return key + (s.shadingRate == ShadingRate::PerVertex ? "+gouraud" : "");
+}
+}  // namespace
+
+void Session::warmVariants() {
+    if (!glEngine_ || !warmScene_ || synchronous_) return;
+    const RenderSettings& base = warmSettings_;
+    std::vector<RenderSettings> variants{base};
+    for (int v = 0; v < kVaryingCount; ++v)
+        for (Qualifier q : {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}) {
+            RenderSettings s = base;
+            s.qualifiers[size_t(v)] = q;
+            variants.push_back(s);
+        }
+    for (Qualifier q : {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}) {
+        RenderSettings s = base;
+        s.setAllQualifiers(q);
+        variants.push_back(s);
+    }
+    RenderSettings gouraud = base;
+    gouraud.shadingRate = base.shadingRate == ShadingRate::PerVertex ? ShadingRate::PerFragment : ShadingRate::PerVertex;
+    variants.push_back(gouraud);
+    for (RenderSettings s : variants) {
+        if (!warmed_.insert(variantKey(s)).second) continue;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (task_ || stop_) {
+                warmed_.erase(variantKey(s));  // not built after all
+                return;
+            }
+        }
+        // A 16x16 frame builds the program and llvmpipe's shader for this state
+        // (with the probe and without: the front end draws both ways).
+        s.width = s.height = 16;
+        glEngine_->render(*warmScene_, s, TraceRequest::pixel(8, 8));
+        glEngine_->render(*warmScene_, s, TraceRequest::off());
+    }
+}
+
+void Session::post(std::function<void()> task) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        task_ = std::move(task);
+        taskRunning_ = true;
+    }
+    wake_.notify_all();
+}
+
+bool Session::workerIdle() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !taskRunning_;
+}
+
+bool Session::waitIdleFor(std::chrono::milliseconds limit) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return wake_.wait_for(lock, limit, [&] { return !taskRunning_; });
+}
+
+void Session::waitIdle() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [&] { return !taskRunning_; });
+}
+
+void Session::setLesson(std::shared_ptr<const Lesson> lesson) {
+    lesson_ = std::move(lesson);
+    quotedQuantities_.clear();
+    quotedValues_.clear();
+    requestedQuoted_ = false;
+    if (!lesson_) return;
+    // <!-- value QUANTITY = NUMBER ± TOL --> (lessons/README.md), in text order.
+    const std::string& text = lesson_->textMarkdown;
+    for (size_t at = 0; (at = text.find("<!-- value ", at)) != std::string::npos; at += 11) {
+        size_t begin = at + 11, end = text.find(' ', begin);
+        if (end == std::string::npos) break;
+        quotedQuantities_.push_back(text.substr(begin, end - begin));
+    }
+}
 
 void Session::setScene(Scene scene, RenderSettings settings, std::string label) {
     scene_ = std::move(scene);
@@ -53,13 +189,21 @@ Status Session::loadSceneFile(const std::string& path) {
     if (!loaded) return loaded.error();
     std::string label = loaded->id;
     scene_ = std::move(*loaded);
+    settings_ = RenderSettings{};  // a file's scene starts from the defaults, not the last lesson's
     label_ = std::move(label);
-    lesson_.reset();
+    setLesson(nullptr);
     inputsChanged_ = true;
     return Status::success();
 }
 
 void Session::runStudy() {
+    // On the worker, where the GL engine lives; the UI waits (the study is asked for).
+    finishPending();
+    post([this] { runStudyOnWorker(); });
+    waitIdle();
+}
+
+void Session::runStudyOnWorker() {
     auto t0 = std::chrono::steady_clock::now();
     StudyRun run;
     run.serial = ++studySerial_;
@@ -83,7 +227,8 @@ void Session::runStudy() {
     o.scene = scene_;
     o.settings = settings_;
     o.mainStudyOnly = true;  // the chart shows the scene's main study; bench has the rest
-    if (gl_) o.gl = [this](const Scene& sc, const RenderSettings& s, const TraceRequest& r) { return gl_->render(sc, s, r); };
+    if (glEngine_)
+        o.gl = [this](const Scene& sc, const RenderSettings& s, const TraceRequest& r) { return glEngine_->render(sc, s, r); };
     auto r = study::runStudies(*kind, o);
     if (r) run.results = std::move(*r);
     else run.error = r.error().message();
@@ -91,109 +236,241 @@ void Session::runStudy() {
     study_ = std::move(run);
 }
 
-bool Session::update(Selection& sel) {
-    const bool pickChanged = sel.pick.has_value() != renderedPick_.has_value() || (sel.pick && *sel.pick != *renderedPick_);
-    const bool steppingChanged = sel.stepping != renderedStepping_;
-    const bool modelNeeded = inputsChanged_ || !haveRender_ || steppingChanged || pickChanged;
-    const bool glNeeded = inputsChanged_ || !haveRender_ || pickChanged;
-    const bool inputs = inputsChanged_;
-    if (inputs) ++studyInputs_;
-    if (!modelNeeded && !glNeeded && haveQualifierRuns_ == sel.pick.has_value() &&
-        (!wantInterpolation_ || haveInterpolation_))
-        return false;
+namespace {
+// Linear (all noperspective) against perspective-correct (all smooth), pixel by pixel.
+InterpolationComparison compareInterpolation(Frame linear, Frame perspective) {
+    InterpolationComparison c;
+    c.linear = std::move(linear);
+    c.perspective = std::move(perspective);
+    const size_t n = size_t(c.linear.width) * c.linear.height;
+    c.stepsDiff.assign(n, 0);
+    double sum = 0;
+    uint64_t counted = 0;
+    for (size_t p = 0; p < n; ++p) {
+        int d = 0;
+        for (int ch = 0; ch < 3; ++ch)
+            d = std::max(d, std::abs(int(c.linear.rgba8[p * 4 + ch]) - int(c.perspective.rgba8[p * 4 + ch])));
+        c.stepsDiff[p] = uint8_t(d);
+        c.maxSteps = std::max(c.maxSteps, d);
+        if (c.linear.coverage[p] || c.perspective.coverage[p]) {
+            sum += d;
+            ++counted;
+        }
+        if (d > 0) ++c.pixelsDiffering;
+    }
+    c.meanSteps = counted ? sum / double(counted) : 0.0;
+    c.heatRgba8.assign(n * 4, 0);
+    for (size_t p = 0; p < n; ++p) {
+        auto col = heatColor(c.stepsDiff[p], std::max(1, c.maxSteps));
+        for (int ch = 0; ch < 4; ++ch) c.heatRgba8[p * 4 + ch] = col[size_t(ch)];
+    }
+    return c;
+}
+}  // namespace
 
+// On the worker: what the job asks for, nothing more.
+Session::Output Session::render(const Job& job) {
+    Output out;
+    const Scene& scene = *job.scene;
     auto pixelRequest = [&] {
-        return sel.pick ? TraceRequest::pixel(sel.pick->x, sel.pick->y) : TraceRequest::off();
+        return job.pick ? TraceRequest::pixel(job.pick->x, job.pick->y) : TraceRequest::off();
     };
-    error_.clear();
-    if (modelNeeded) {
+    if (job.model) {
         auto t0 = std::chrono::steady_clock::now();
         // Stepping: a summary of every fragment, and the picked pixel's full records.
-        TraceRequest request = !sel.stepping ? pixelRequest()
-                               : sel.pick    ? TraceRequest::frame(sel.pick->x, sel.pick->y)
+        TraceRequest request = !job.stepping ? pixelRequest()
+                               : job.pick    ? TraceRequest::frame(job.pick->x, job.pick->y)
                                              : TraceRequest::frame();
-        auto r = renderModel(scene_, settings_, request);
-        timings_.modelMs = msSince(t0);
-        if (r) model_ = std::move(*r);
-        else error_ = "model engine: " + r.error().message();
+        auto r = job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
+                                    : renderModel(scene, job.settings, request);
+        out.timings.modelMs = msSince(t0);
+        if (r) out.model = std::move(*r);
+        else out.error = "model engine: " + r.error().message();
     }
-    if (glNeeded && gl_) {
+    if (job.gl && glEngine_) {
+        warmScene_ = job.scene;
+        warmSettings_ = job.settings;
+        warmed_.insert(variantKey(job.settings));
         auto t0 = std::chrono::steady_clock::now();
-        auto r = gl_->render(scene_, settings_, pixelRequest());
-        timings_.glMs = msSince(t0);
-        if (r) glResult_ = std::move(*r);
-        else error_ += (error_.empty() ? "" : "; ") + std::string("GL engine: ") + r.error().message();
+        auto r = glEngine_->render(scene, job.settings, pixelRequest());
+        out.timings.glMs = msSince(t0);
+        if (r) out.gl = std::move(*r);
+        else out.error += (out.error.empty() ? "" : "; ") + std::string("GL engine: ") + r.error().message();
     }
-    if (modelNeeded || glNeeded) {
-        if (gl_ && glResult_.frame.width == model_.frame.width && glResult_.frame.height == model_.frame.height)
-            difference_ = compareFrames(model_.frame, glResult_.frame);
-        ++generation_;
-    }
-    if (inputs || pickChanged) haveQualifierRuns_ = false;
-    if (inputs) haveInterpolation_ = false;
-
-    // The picked pixel with every varying smooth, noperspective, then flat.
-    if (sel.pick && !haveQualifierRuns_) {
+    if (out.model && out.gl && out.gl->frame.width == out.model->frame.width &&
+        out.gl->frame.height == out.model->frame.height)
+        out.difference = compareFrames(out.model->frame, out.gl->frame);
+    // The picked pixel with every varying smooth, noperspective, then flat: pixel-only runs.
+    if (job.qualifierRuns && job.pick) {
         auto t0 = std::chrono::steady_clock::now();
         const Qualifier qs[3] = {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat};
+        std::array<QualifierRun, 3> runs;
         for (int i = 0; i < 3; ++i) {
-            RenderSettings s = settings_;
+            RenderSettings s = job.settings;
             s.setAllQualifiers(qs[i]);
-            qualifierRuns_[i].qualifier = qs[i];
-            auto r = renderModel(scene_, s, pixelRequest());
-            qualifierRuns_[i].trace = r ? std::move(r->trace) : Trace{};
+            runs[size_t(i)].qualifier = qs[i];
+            auto r = renderModelPixel(scene, s, job.pick->x, job.pick->y);
+            if (r) runs[size_t(i)].trace = std::move(r->trace);
         }
-        haveQualifierRuns_ = true;
-        timings_.qualifierMs = msSince(t0);
+        out.qualifierRuns = std::move(runs);
+        out.timings.qualifierMs = msSince(t0);
     }
-
-    if (wantInterpolation_ && !haveInterpolation_) {
+    if (!job.quoted.empty()) {
+        // Image coordinates (top-left origin), as the lesson's own pick.
+        std::optional<std::pair<int, int>> pick;
+        if (job.pick) pick = std::pair{job.pick->x, job.settings.height - 1 - job.pick->y};
+        std::vector<std::vector<double>> values;
+        for (const std::string& q : job.quoted) {
+            auto v = measureQuantity(q, scene, job.settings, pick, nullptr, nullptr);
+            values.push_back(v ? *v : std::vector<double>{});
+        }
+        out.quoted = std::move(values);
+    }
+    if (job.interpolation) {
         auto t0 = std::chrono::steady_clock::now();
-        RenderSettings linear = settings_, perspective = settings_;
+        RenderSettings linear = job.settings, perspective = job.settings;
         linear.setAllQualifiers(Qualifier::NoPerspective);
         perspective.setAllQualifiers(Qualifier::Smooth);
-        auto a = renderModel(scene_, linear, TraceRequest::off());
-        auto b = renderModel(scene_, perspective, TraceRequest::off());
-        if (a && b) {
-            InterpolationComparison& c = interpolation_;
-            c.linear = std::move(a->frame);
-            c.perspective = std::move(b->frame);
-            const size_t n = size_t(c.linear.width) * c.linear.height;
-            c.stepsDiff.assign(n, 0);
-            c.maxSteps = 0;
-            c.pixelsDiffering = 0;
-            double sum = 0;
-            uint64_t counted = 0;
-            for (size_t p = 0; p < n; ++p) {
-                int d = 0;
-                for (int ch = 0; ch < 3; ++ch)
-                    d = std::max(d, std::abs(int(c.linear.rgba8[p * 4 + ch]) - int(c.perspective.rgba8[p * 4 + ch])));
-                c.stepsDiff[p] = uint8_t(d);
-                c.maxSteps = std::max(c.maxSteps, d);
-                if (c.linear.coverage[p] || c.perspective.coverage[p]) {
-                    sum += d;
-                    ++counted;
-                }
-                if (d > 0) ++c.pixelsDiffering;
-            }
-            c.meanSteps = counted ? sum / double(counted) : 0.0;
-            c.heatRgba8.assign(n * 4, 0);
-            for (size_t p = 0; p < n; ++p) {
-                auto col = heatColor(c.stepsDiff[p], std::max(1, c.maxSteps));
-                for (int ch = 0; ch < 4; ++ch) c.heatRgba8[p * 4 + ch] = col[size_t(ch)];
-            }
-            haveInterpolation_ = true;
-            ++generation_;
-        }
-        timings_.interpolationMs = msSince(t0);
+        auto a = renderModel(scene, linear, TraceRequest::off());
+        auto b = renderModel(scene, perspective, TraceRequest::off());
+        if (a && b) out.interpolation = compareInterpolation(std::move(a->frame), std::move(b->frame));
+        out.timings.interpolationMs = msSince(t0);
     }
+    return out;
+}
 
-    if (sel.stepping) sel.step = clampStep(model_.trace, sel.step);
-    renderedPick_ = sel.pick;
-    renderedStepping_ = sel.stepping;
+// UI thread, worker idle: the job's results become the ones shown.
+void Session::takeOutput() {
+    jobRunning_ = false;
+    Output& out = output_;
+    if (out.model && job_.modelPixelOnly) {
+        // The new pick's records with the frame, its vertex records and counts as
+        // they were: the inputs did not change, so neither did they.
+        RenderResult& r = *out.model;
+        r.frame = std::move(model_.frame);
+        r.trace.vertices = std::move(model_.trace.vertices);
+        r.trace.counts = model_.trace.counts;
+        model_ = std::move(r);
+    } else if (out.model) {
+        model_ = std::move(*out.model);
+        renderedStepping_ = job_.stepping;
+    }
+    if (out.gl) {
+        glResult_ = std::move(*out.gl);
+        glPick_ = job_.pick;
+    }
+    if (out.difference) difference_ = std::move(*out.difference);
+    if (job_.model || job_.gl) {
+        renderedPick_ = job_.pick;
+        haveRender_ = true;
+    }
+    if (out.qualifierRuns) {
+        qualifierRuns_ = std::move(*out.qualifierRuns);
+        haveQualifierRuns_ = true;
+    }
+    if (out.interpolation) {
+        interpolation_ = std::move(*out.interpolation);
+        haveInterpolation_ = true;
+    }
+    if (out.quoted && out.quoted->size() == quotedQuantities_.size()) quotedValues_ = std::move(*out.quoted);
+    error_ = out.error;
+    if (job_.model) timings_.modelMs = out.timings.modelMs;
+    if (job_.gl) timings_.glMs = out.timings.glMs;
+    if (job_.qualifierRuns) timings_.qualifierMs = out.timings.qualifierMs;
+    if (job_.interpolation) timings_.interpolationMs = out.timings.interpolationMs;
+    timings_.latencyMs = msSince(jobStart_);
+    ++generation_;
+    output_ = Output{};
+}
+
+Expected<RenderResult> Session::frameTrace(const std::optional<Pick>& pick) {
+    finishPending();
+    Expected<RenderResult> out = Error{"frame trace", "not rendered", ""};
+    const TraceRequest request = pick ? TraceRequest::frame(pick->x, pick->y) : TraceRequest::frame();
+    post([&] { out = renderModel(scene_, settings_, request); });
+    waitIdle();
+    return out;
+}
+
+bool Session::resultReady() { return jobRunning_ && workerIdle(); }
+
+void Session::waitForResult() {
+    if (jobRunning_) waitIdle();
+}
+
+void Session::finishPending() {
+    if (!jobRunning_) return;
+    waitIdle();
+    takeOutput();
+}
+
+bool Session::update(Selection& sel) {
+    bool took = false;
+    if (jobRunning_ && workerIdle()) {
+        takeOutput();
+        took = true;
+    }
+    if (jobRunning_) return took;  // the worker is busy: the last good result stays up
+
+    // What is on screen now against what the results (or the request in flight) are for.
+    const bool pickChanged = sel.pick.has_value() != requestedPick_.has_value() || (sel.pick && *sel.pick != *requestedPick_);
+    const bool steppingChanged = sel.stepping != requestedStepping_;
+    const bool inputs = inputsChanged_;
+    Job job;
+    const bool glPickChanged = sel.pick.has_value() != requestedGlPick_.has_value() ||
+                               (sel.pick && *sel.pick != *requestedGlPick_);
+    job.model = inputs || !requestedRender_ || steppingChanged || pickChanged;
+    job.gl = inputs || !requestedRender_ || glPickChanged;
+    // A new pick alone (not stepping, window runs): the model's pixel first, on
+    // its own, so the inspector fills at once; the GL probe is the next job.
+    if (job.model && !inputs && requestedRender_ && !steppingChanged && !sel.stepping && sel.pick && !synchronous_) {
+        job.modelPixelOnly = true;
+        job.gl = false;
+    }
+    if (inputs || pickChanged) requestedQualifierRuns_ = false;
+    if (inputs) requestedInterpolation_ = false;
+    if (inputs || pickChanged) requestedQuoted_ = false;
+    if (wantQuoted_ && !requestedQuoted_ && !quotedQuantities_.empty()) job.quoted = quotedQuantities_;
+    job.qualifierRuns = sel.pick && !requestedQualifierRuns_;
+    job.interpolation = wantInterpolation_ && !requestedInterpolation_;
+    if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty()) {
+        if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
+        return took;
+    }
+    if (inputs) {
+        ++studyInputs_;
+        // Results for the old inputs are not what-ifs of the new ones.
+        haveQualifierRuns_ = false;
+        haveInterpolation_ = false;
+    } else if (pickChanged) {
+        haveQualifierRuns_ = false;
+    }
+    if (inputs || !sceneSnapshot_) sceneSnapshot_ = std::make_shared<const Scene>(scene_);
+    job.scene = sceneSnapshot_;
+    job.settings = settings_;
+    job.pick = sel.pick;
+    job.stepping = sel.stepping;
     inputsChanged_ = false;
-    haveRender_ = true;
-    return true;
+    requestedRender_ = true;
+    requestedPick_ = sel.pick;
+    if (job.gl) requestedGlPick_ = sel.pick;
+    requestedStepping_ = sel.stepping;
+    if (job.qualifierRuns) requestedQualifierRuns_ = true;
+    if (job.interpolation) requestedInterpolation_ = true;
+    if (!job.quoted.empty()) requestedQuoted_ = true;
+
+    job_ = job;
+    jobRunning_ = true;
+    jobStart_ = std::chrono::steady_clock::now();
+    post([this] { output_ = render(job_); });
+    // A short wait (bounded, so input never waits long): a quick result — a new
+    // pick's pixel-only records, the what-ifs — shows in this very frame.
+    if (synchronous_ || waitIdleFor(std::chrono::milliseconds(4))) {
+        finishPending();
+        took = true;
+    }
+    if (took && sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
+    return took;
 }
 
 }  // namespace pl::gui

@@ -104,6 +104,7 @@ struct FrameState {
     Frame& frame;
     uint32_t varyingMask;  // the varyings the fragment shader reads
     std::array<uint8_t, 4> clearRgba8;  // glClear's colour, written tile by tile
+    bool pixelOnly = false;  // renderModelPixel: keep only triangles whose bounds hold the picked pixel
 };
 
 // How many triangles ahead a tile fetches the records it will read.
@@ -114,6 +115,14 @@ template <class Record>
 void prefetchRecord(const Record* record) {
     const char* p = reinterpret_cast<const char*>(record);
     for (size_t offset = 0; offset < sizeof(Record); offset += 64) __builtin_prefetch(p + offset);
+}
+
+// All three corners more than a pixel left, right, below or above pixel (x, y).
+bool farFromPixel(const std::array<glm::vec3, 3>& p, int x, int y) {
+    auto all = [&](auto&& test) { return test(p[0]) && test(p[1]) && test(p[2]); };
+    const float x0 = float(x) - 1.0f, x1 = float(x) + 2.0f, y0 = float(y) - 1.0f, y1 = float(y) + 2.0f;
+    return all([&](const glm::vec3& v) { return v.x < x0; }) || all([&](const glm::vec3& v) { return v.x > x1; }) ||
+           all([&](const glm::vec3& v) { return v.y < y0; }) || all([&](const glm::vec3& v) { return v.y > y1; });
 }
 
 bool boundsContain(const TriangleSetup& s, int x, int y) {
@@ -128,6 +137,10 @@ template <class ClippedVertices>
 void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int fanCount,
                   const std::array<glm::vec3, 3>& posWindow, const TriangleVertices& vertices,
                   ClippedVertices&& clippedVertices, AssemblyOutput& out) {
+    // renderModelPixel: a triangle whose window positions lie more than a pixel
+    // away from the picked pixel on one side cannot hold its centre (snapping
+    // moves a vertex by at most half a subpixel): skip its setup.
+    if (st.pixelOnly && farFromPixel(posWindow, st.request.pixelX, st.request.pixelY)) return;
     const TriangleSetup setup = setupTriangle(posWindow, st.settings);
     ++out.counts.trianglesRasterized;
     if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
@@ -152,6 +165,7 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     }
     // Only a triangle whose bounds hold a pixel centre can cover one: the
     // rest (slivers between pixel centres, triangles off screen) are not kept.
+    if (st.pixelOnly && !boundsContain(setup, st.request.pixelX, st.request.pixelY)) return;
     if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax) {
         out.triangles.push_back({base.mesh, primitiveRecord, vertices, setup});
         out.bounds.push_back({uint16_t(setup.xMin), uint16_t(setup.yMin), uint16_t(setup.xMax), uint16_t(setup.yMax)});
@@ -344,14 +358,16 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
         trace.worldFromObject.push_back(mesh.worldFromObject);
         const size_t recordBase = trace.vertices.size();
         trace.meshVertexBase.push_back(uint32_t(recordBase));
-        if (st.request.any()) trace.vertices.resize(recordBase + n);
+        // renderModelPixel keeps no vertex records: its fragments and primitives are what it is for.
+        const bool records = st.request.any() && !st.pixelOnly;
+        if (records) trace.vertices.resize(recordBase + n);
         const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
         parallelFor(jobs, threads, [&](int job, int) {
             size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
             for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
                 const VertexOutput& out = outputs[m][i] =
                     runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings);
-                if (!st.request.any()) continue;
+                if (!records) continue;
                 VertexRecord& rec = trace.vertices[recordBase + i];
                 rec.mesh = uint32_t(m);
                 rec.index = uint32_t(i);
@@ -511,9 +527,40 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         }
 }
 
+// Stages 4–7 at the picked pixel alone (renderModelPixel): the kept triangles
+// are those whose bounds hold it, in submission order; each is tested for
+// coverage at that one pixel centre and shaded there with the frame's code.
+void runRasterPixel(const FrameState& st, const std::vector<const RasterTriangle*>& triangles, Trace& trace) {
+    const int x = st.request.pixelX, y = st.request.pixelY;
+    const PixelRect rect{x, y, x, y};
+    std::memcpy(&st.frame.rgba8[(size_t(y) * st.frame.width + x) * 4], st.clearRgba8.data(), 4);
+    FragmentSink sink;
+    FragmentLanes lanes;
+    for (const RasterTriangle* rt : triangles) {
+        lanes.count = 0;
+        rasterizeTriangle(rt->setup, rect, [&](int px, int py) {
+            lanes.x[lanes.count] = px;
+            lanes.y[lanes.count] = py;
+            ++lanes.count;
+        });
+        if (lanes.count > 0) shadeFragments(st, *rt, lanes, sink);
+    }
+    trace.counts.fragmentsShaded += sink.shaded;
+    trace.counts.fragmentsPassedDepth += sink.passed;
+    for (FragmentRecord f : sink.fragments) {
+        const LightTermRecord* lights = sink.lightTerms.data() + f.shading.lightBegin;
+        f.shading.lightBegin = uint32_t(trace.lightTerms.size());
+        trace.lightTerms.insert(trace.lightTerms.end(), lights, lights + f.shading.lightCount);
+        trace.fragments.push_back(f);
+        ++trace.primitives[f.primitive].fragmentCount;
+    }
+}
+
 }  // namespace
 
-Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request) {
+namespace {
+Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request,
+                                bool pixelOnly) {
     if (Status s = validateSettings(settings); !s) return *s.error;
     const int threads = resolveThreadCount(settings.threads);
     RenderResult result;
@@ -527,7 +574,7 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     trace.width = settings.width;
     trace.height = settings.height;
     FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame,
-                  varyingsReadByFragmentShader(settings), unorm8FromColor(scene.clearColor)};
+                  varyingsReadByFragmentShader(settings), unorm8FromColor(scene.clearColor), pixelOnly};
     for (const Mesh& mesh : scene.meshes) st.meshUniforms.push_back(makeMeshUniforms(mesh));
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;
@@ -540,12 +587,26 @@ Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& set
     std::vector<AssemblyOutput> assembled;
     KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
     // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
-    runRasterStage(st, threads, triangles, trace);
+    if (pixelOnly) runRasterPixel(st, triangles.triangles, trace);
+    else runRasterStage(st, threads, triangles, trace);
     if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
         trace.notes.push_back(std::to_string(n) + " clipped triangle(s) have NaN noperspective varyings at new vertices: "
                               "an edge along an x clip plane makes Mesa's screen-space t 0/0 (stage2_clip.cpp); "
                               "llvmpipe draws the same");
     return result;
+}
+
+}  // namespace
+
+Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request) {
+    return runModel(scene, settings, request, false);
+}
+
+Expected<RenderResult> renderModelPixel(const Scene& scene, const RenderSettings& settings, int x, int y) {
+    if (x < 0 || y < 0 || x >= settings.width || y >= settings.height)
+        return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")", "outside the frame",
+                     "pick a pixel of the " + std::to_string(settings.width) + "x" + std::to_string(settings.height) + " frame"};
+    return runModel(scene, settings, TraceRequest::pixel(x, y), true);
 }
 
 }  // namespace pl

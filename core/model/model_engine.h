@@ -18,4 +18,12 @@ Status validateSettings(const RenderSettings& settings);
 
 Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request);
 
+// One pixel's fragments only (window coordinates, origin bottom-left): stages 1–3
+// for the whole scene, but stages 4–7 only for the triangles whose bounds hold
+// the pixel, at that pixel (a triangle far from it is not even set up). The
+// trace holds renderModel's Pixel trace's primitive and fragment records at
+// (x, y), bit for bit, but no vertex records, and counts of what it did; the
+// frame holds that one pixel, the rest stays zero. For the inspector's what-ifs.
+Expected<RenderResult> renderModelPixel(const Scene& scene, const RenderSettings& settings, int x, int y);
+
 }  // namespace pl
