@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(pipelens LANGUAGES C CXX)
+project(pipelens VERSION 0.15.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,6 +32,31 @@ endif()
 # without AVX; every unit here is built one way, so the note is noise.
 add_compile_options(-Wno-psabi)
 
+# Sanitizer builds (.ci/run, ./dev.sh fuzz). PIPELENS_SANITIZE: the whole program
+# and test suite with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/).
+# PIPELENS_FUZZ: clang only; the loaders and the libFuzzer targets in fuzz/
+# (build-fuzz/). Every UBSan check is fatal (-fno-sanitize-recover), so a report
+# fails the test that triggered it. GCC's -fsanitize=undefined does not check a
+# double→float conversion that overflows; clang's float-cast-overflow does, so it
+# is added where the compiler is clang.
+option(PIPELENS_SANITIZE "build with -fsanitize=address,undefined" OFF)
+option(PIPELENS_FUZZ "build the libFuzzer targets in fuzz/ (clang; implies sanitizers)" OFF)
+if(PIPELENS_SANITIZE OR PIPELENS_FUZZ)
+  set(sanitizers address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(sanitizers ${sanitizers},float-cast-overflow)
+  endif()
+  if(PIPELENS_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      message(FATAL_ERROR "PIPELENS_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+    endif()
+    # Coverage for libFuzzer everywhere; only the fuzz targets link its main().
+    set(sanitizers ${sanitizers},fuzzer-no-link)
+  endif()
+  add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${sanitizers})
+endif()
+
 # Every dependency comes from a Debian package (README.md lists them); nothing is
 # downloaded at build time.
 find_package(glm REQUIRED)
@@ -42,12 +67,43 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-# Where the running program finds shaders/ and lessons/ (overridable with
-# PIPELENS_DATA_DIR at run time).
+# Where the running program finds shaders/ and lessons/ (core/data_paths.cpp):
+# $PIPELENS_DATA_DIR, else the installed share/pipelens beside bin/, else this
+# source tree.
+include(GNUInstallDirs)
 set(PIPELENS_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(PIPELENS_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/pipelens")
+file(RELATIVE_PATH PIPELENS_INSTALL_DATA_FROM_BIN "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${PIPELENS_INSTALL_DATADIR}")
 
 enable_testing()
 add_subdirectory(core)
+add_subdirectory(fuzz)   # fuzz targets (PIPELENS_FUZZ) and the replay of their regression inputs
+if(PIPELENS_FUZZ)
+  return()  # build-fuzz holds only the loaders and their fuzz targets
+endif()
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(bench)  # Google Benchmark frame timings; built, not run by ctest
+target_compile_definitions(pipelens PRIVATE PIPELENS_VERSION="${PROJECT_VERSION}")
+
+# Install: the program, its shaders and its lessons (cmake --install build --prefix P
+# gives P/bin/pipelens, P/share/pipelens/{shaders,lessons}; tests/install_test.sh).
+install(TARGETS pipelens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY shaders/ DESTINATION ${PIPELENS_INSTALL_DATADIR}/shaders)
+install(DIRECTORY lessons/ DESTINATION ${PIPELENS_INSTALL_DATADIR}/lessons)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# A Debian package (cd build && cpack -G DEB). Its dependencies are worked out by
+# dpkg-shlibdeps from the libraries the program links (libosmesa6, libglfw3,
+# libtinygltf, libstdc++6, …), plus the font the front end loads by path.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME pipelens)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_CONTACT "pipelens maintainers <pipelens@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "the OpenGL pipeline, run in the open: a CPU model and GL side by side")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core")
+include(CPack)

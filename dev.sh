@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
 # Set-up, build and run in one step, on a fresh Debian 12 machine or this one.
-#   ./dev.sh run [ARGS]   the main job: `pipelens ARGS` (the GUI where there is a
-#                         display; headless, it renders and inspects and says where)
-#   ./dev.sh test         every test (ctest), headless
-#   ./dev.sh build        only install what is missing and build
+#   ./dev.sh run [ARGS]      the main job: `pipelens ARGS` (the GUI where there is a
+#                            display; headless, it renders and inspects and says where)
+#   ./dev.sh test            every test (ctest), headless
+#   ./dev.sh build           only install what is missing and build
+#   ./dev.sh asan            the whole test suite again on an AddressSanitizer +
+#                            UndefinedBehaviorSanitizer build (build-asan/)
+#   ./dev.sh fuzz-ci         the fuzz targets' short fixed-seed runs (ctest -L fuzz, build-fuzz/)
+#   ./dev.sh fuzz [SECONDS]  each fuzz target for SECONDS (default 600), its corpus kept in
+#                            build-fuzz/fuzz/long/<target>; crashes are saved there too
+#   ./dev.sh package         the .deb (build/pipelens_<version>_<arch>.deb)
 # Installs missing Debian packages with apt-get (as root, or through sudo).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -14,6 +20,8 @@ packages=(
   libtinygltf-dev nlohmann-json3-dev libstb-dev python3-glad fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth imagemagick
+  clang libclang-rt-14-dev  # the fuzz build: clang with libFuzzer and its sanitizers
+  file dpkg-dev fakeroot    # cpack -G DEB: finding the program's library dependencies
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -27,14 +35,58 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j"$(nproc)"
+# configure_and_build DIR [CMAKE OPTIONS…] [-- TARGETS…]
+configure_and_build() {
+  local dir="$1"; shift
+  local options=() targets=()
+  while (($#)) && [ "$1" != "--" ]; do options+=("$1"); shift; done
+  (($#)) && shift && targets=("$@")
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${options[@]}" >/dev/null
+  if ((${#targets[@]})); then cmake --build "$dir" -j"$(nproc)" --target "${targets[@]}"
+  else cmake --build "$dir" -j"$(nproc)"; fi
+}
+
+# The sanitizers' run-time options, for every program the tests start:
+# halt_on_error (and the build's -fno-sanitize-recover) so the first report fails
+# the test; the leak suppressions are explained in .ci/lsan.supp.
+sanitizer_env() {
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
+}
+
+fuzz_targets=(fuzz_gltf fuzz_glb fuzz_lesson)
+fuzz_build() {
+  CC=clang CXX=clang++ configure_and_build build-fuzz -DPIPELENS_FUZZ=ON -- "${fuzz_targets[@]}"
+}
 
 what="${1:-run}"
 [ $# -gt 0 ] && shift
 case "$what" in
-  run) exec ./build/app/pipelens "$@" ;;
-  test) cd build && exec ctest --output-on-failure -j"$(nproc)" ;;
-  build) ;;
-  *) echo "dev.sh: unknown step '$what' (run, test or build)"; exit 2 ;;
+  run) configure_and_build build; exec ./build/app/pipelens "$@" ;;
+  test) configure_and_build build; cd build && exec ctest --output-on-failure -j"$(nproc)" ;;
+  build) configure_and_build build ;;
+  asan)
+    configure_and_build build-asan -DPIPELENS_SANITIZE=ON
+    sanitizer_env
+    cd build-asan && exec ctest --output-on-failure -j"$(nproc)" ;;
+  fuzz-ci)
+    fuzz_build
+    cd build-fuzz && exec ctest --output-on-failure -j"$(nproc)" -L fuzz ;;
+  fuzz)
+    seconds="${1:-600}"
+    fuzz_build
+    status=0
+    for t in "${fuzz_targets[@]}"; do
+      name="${t#fuzz_}"
+      dict=fuzz/gltf.dict; [ "$name" = lesson ] && dict=fuzz/lesson.dict
+      echo "dev.sh fuzz: $t for $seconds s"
+      fuzz/run_fuzzer.sh "build-fuzz/fuzz/$t" "build-fuzz/fuzz/seeds/$name" "$dict" \
+          "build-fuzz/fuzz/long/$name" seconds "$seconds" || status=1
+    done
+    exit $status ;;
+  package)
+    configure_and_build build
+    cd build && cpack -G DEB ;;
+  *) echo "dev.sh: unknown step '$what' (run, test, build, asan, fuzz-ci, fuzz [SECONDS] or package)"; exit 2 ;;
 esac

@@ -9,7 +9,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -26,6 +26,7 @@
 #include "study/chart.h"
 #include "study/study.h"
 #include "trace/trace.h"
+#include "util/write_file.h"
 
 namespace pl::cli {
 
@@ -144,15 +145,15 @@ int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
                 runs, base.width, base.height, resolved->scene.triangleCount());
 
     if (!o.csv.empty()) {
-        std::ofstream f(o.csv);
+        std::ostringstream f;
         f << "sweep,triangles,width,height,pixels,gl_median_ms,gl_min_ms,gl_max_ms,model_median_ms,model_min_ms,"
              "model_max_ms,model_over_gl\n";
         for (const ScalingPoint& p : points)
             f << p.sweep << ',' << p.triangles << ',' << p.width << ',' << p.height << ',' << size_t(p.width) * p.height
               << ',' << p.gl.median << ',' << p.gl.min << ',' << p.gl.max << ',' << p.model.median << ','
               << p.model.min << ',' << p.model.max << ',' << p.model.median / p.gl.median << '\n';
-        if (!f) {
-            std::cerr << "pipelens: " << o.csv << ": could not write the CSV file\n";
+        if (Status s = writeWholeFile(o.csv, f.str()); !s) {
+            std::cerr << "pipelens: " << s.error->message() << "\n";
             return 1;
         }
         std::printf("wrote %s\n", o.csv.c_str());
@@ -182,12 +183,16 @@ int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
             }
             chart.notes.push_back("medians of " + std::to_string(runs) + " interleaved runs, recording off, model threads " +
                                   std::to_string(resolveThreadCount(base.threads)));
-            const std::string path = withSuffix(o.chart, sweep);
-            if (Status s = study::writeChart(chart, path); !s) {
-                std::cerr << "pipelens: " << s.error->message() << "\n";
-                return 1;
+            // FILE itself holds the triangle sweep; FILE-triangles and FILE-pixels beside it.
+            std::vector<std::string> paths{withSuffix(o.chart, sweep)};
+            if (tris) paths.insert(paths.begin(), o.chart);
+            for (const std::string& path : paths) {
+                if (Status s = study::writeChart(chart, path); !s) {
+                    std::cerr << "pipelens: " << s.error->message() << "\n";
+                    return 1;
+                }
+                std::printf("wrote %s\n", path.c_str());
             }
-            std::printf("wrote %s\n", path.c_str());
         }
     }
     return 0;
@@ -284,9 +289,8 @@ int runBenchPerf(const Options& given) {
                 "(%zu bytes per recorded fragment)\n",
                 offWithin, scenes, pixelWithin, frameWithin, sizeof(FragmentSummary));
     if (!o.csv.empty()) {
-        std::ofstream f(o.csv);
-        if (!(f << csv)) {
-            std::cerr << "pipelens: " << o.csv << ": could not write the CSV file\n";
+        if (Status s = writeWholeFile(o.csv, csv); !s) {
+            std::cerr << "pipelens: " << s.error->message() << "\n";
             return 1;
         }
         std::printf("wrote %s\n", o.csv.c_str());

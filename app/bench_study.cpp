@@ -6,7 +6,7 @@
 // z-fighting onset, shininess 0…10^4, Gouraud with a highlight inside a triangle);
 // --sweeps runs only the sweeps (no timed studies), which is quick.
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 
@@ -16,6 +16,7 @@
 #include "study/chart.h"
 #include "study/study.h"
 #include "study/sweeps.h"
+#include "util/write_file.h"
 
 namespace pl::cli {
 
@@ -56,8 +57,7 @@ void printSweep(const SweepResult& s) {
 }
 
 Status writeCsv(const std::string& path, const std::vector<StudyResult>& studies) {
-    std::ofstream out(path);
-    if (!out) return Error{path, "could not write the CSV file", "check that the folder exists and is writable"};
+    std::ostringstream out;
     out << "study,scene,method,engine,segments,interpolation,span,precision,subpixel_bits,shading,threads,runs,"
            "median_ms,min_ms,max_ms,peer,ratio_to_peer,error_name,error,error_max,error_mean,pixels_measured,"
            "silhouette_px,pareto\n";
@@ -72,13 +72,11 @@ Status writeCsv(const std::string& path, const std::vector<StudyResult>& studies
                 << ',' << p.errorMax << ',' << p.errorMean << ',' << p.pixelsMeasured << ',' << p.silhouette << ','
                 << (p.pareto ? 1 : 0) << '\n';
         }
-    if (!out) return Error{path, "could not write the CSV file", "check the disk"};
-    return Status::success();
+    return writeWholeFile(path, out.str());
 }
 
 Status writeSweepCsv(const std::string& path, const std::vector<SweepResult>& sweeps) {
-    std::ofstream out(path);
-    if (!out) return Error{path, "could not write the CSV file", "check that the folder exists and is writable"};
+    std::ostringstream out;
     out << "sweep,scene,series,parameter_name,parameter,error_name,error\n";
     for (const SweepResult& s : sweeps) {
         for (const SweepResult::Series& series : s.series)
@@ -89,7 +87,7 @@ Status writeSweepCsv(const std::string& path, const std::vector<SweepResult>& sw
         for (const auto& [label, x] : s.markers)
             out << s.name << ',' << s.scene << ",\"" << label << "\",\"" << s.parameterName << "\"," << x << ",marker,\n";
     }
-    return out ? Status::success() : Status(Error{path, "could not write the CSV file", "check the disk"});
+    return writeWholeFile(path, out.str());
 }
 
 }  // namespace
@@ -169,29 +167,44 @@ int runBenchStudy(const Options& o) {
         }
     }
 
+    // A file that cannot be written is an error (exit 1); the files beside it
+    // (FILE-sweeps.csv, FILE-<study>.svg) are then not attempted, so a bad
+    // path gives one message, not a dozen stray files.
     int status = 0;
     auto report = [&](const Status& s, const std::string& what) {
         if (!s) {
             std::cerr << "pipelens bench: " << s.error->message() << "\n";
             status = 1;
-        } else {
-            std::printf("wrote %s\n", what.c_str());
+            return false;
         }
+        std::printf("wrote %s\n", what.c_str());
+        return true;
     };
     if (!o.csv.empty()) {
-        if (!o.sweeps) report(writeCsv(o.csv, studies), o.csv);
-        if (!sweeps.empty()) report(writeSweepCsv(withSuffix(o.csv, "sweeps", ".csv"), sweeps), withSuffix(o.csv, "sweeps", ".csv"));
+        bool ok = o.sweeps || report(writeCsv(o.csv, studies), o.csv);
+        const std::string sweepCsv = withSuffix(o.csv, "sweeps", ".csv");
+        if (ok && !sweeps.empty()) report(writeSweepCsv(sweepCsv, sweeps), sweepCsv);
     }
     if (!o.chart.empty()) {
+        // FILE itself: the first chart (the first scene's first study, or with
+        // --sweeps the first sweep), in FILE's format (.png, else SVG); every
+        // chart is also FILE-<study>.svg/.png beside it.
+        bool ok = true;
+        if (!studies.empty())
+            ok = report(writeChart(studyChart(studies.front()), o.chart),
+                        o.chart + " (" + studies.front().study + "-" + studies.front().scene + ")");
+        else if (!sweeps.empty())
+            ok = report(writeChart(sweepChart(sweeps.front()), o.chart),
+                        o.chart + " (sweep-" + sweeps.front().name + "-" + sweeps.front().scene + ")");
         for (const StudyResult& r : studies) {
             std::string tag = r.study + "-" + r.scene;
             for (const char* ext : {".svg", ".png"})
-                report(writeChart(studyChart(r), withSuffix(o.chart, tag, ext)), withSuffix(o.chart, tag, ext));
+                if (ok) ok = report(writeChart(studyChart(r), withSuffix(o.chart, tag, ext)), withSuffix(o.chart, tag, ext));
         }
         for (const SweepResult& s : sweeps) {
             std::string tag = "sweep-" + s.name + "-" + s.scene;
             for (const char* ext : {".svg", ".png"})
-                report(writeChart(sweepChart(s), withSuffix(o.chart, tag, ext)), withSuffix(o.chart, tag, ext));
+                if (ok) ok = report(writeChart(sweepChart(s), withSuffix(o.chart, tag, ext)), withSuffix(o.chart, tag, ext));
         }
     }
     return status;

@@ -1,9 +1,9 @@
 #include "cli_commands.h"
 #include "cli_scenes.h"
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -15,6 +15,7 @@
 #include "scene/builtin_scenes.h"
 #include "trace/trace_json.h"
 #include "util/png.h"
+#include "util/write_file.h"
 
 namespace pl::cli {
 
@@ -25,6 +26,23 @@ constexpr const char* kDefaultScene = "sphere";
 int fail(const Error& e) {
     std::cerr << "pipelens: " << e.message() << "\n";
     return 1;
+}
+
+// JSON as text. Names from a file need not be valid UTF-8; nlohmann's dump would
+// throw on them, so invalid bytes become U+FFFD instead.
+std::string jsonText(const nlohmann::json& j) {
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+// A file name for the tour made from a scene id, which may be a path
+// ("../scenes/box.gltf"): its last part, with anything but letters, digits,
+// '-', '_' and '.' replaced, so dir / name stays inside dir.
+std::string fileStemFor(const std::string& sceneId) {
+    std::string stem = std::filesystem::path(sceneId).filename().string();
+    for (char& c : stem)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+    if (stem.empty() || stem.find_first_not_of('.') == std::string::npos) stem = "scene";
+    return stem;
 }
 
 const char* kMethodHelp =
@@ -57,6 +75,9 @@ Expected<ResolvedScene> sceneFrom(const Options& o) {
 
 Expected<RenderResult> renderWith(EngineChoice engine, const Scene& scene, const RenderSettings& settings,
                                   const TraceRequest& request, std::unique_ptr<GlEngine>& gl) {
+    // One size cap (kMaxFrameSide) and settings check for both engines: llvmpipe
+    // would otherwise draw a 16384x16384 frame (52 s, 6.7 GB measured).
+    if (Status s = validateSettings(settings); !s) return *s.error;
     if (engine == EngineChoice::Model) return renderModel(scene, settings, request);
     if (!gl) {
         auto made = GlEngine::createHeadless(shaderDir());
@@ -136,15 +157,31 @@ int printHelp(const std::string& command) {
         std::cout << "pipelens check LESSON\nValidates a lesson (an id from 'pipelens list', or a lesson folder): its file,\n"
                      "its text's equations and quoted numbers, and every task's check (model engine).\n"
                      "Exit 0 with one line 'OK ...'; 1 with the file, field and reason.\n";
+    } else if (command == "tour") {
+        std::cout << "pipelens tour [SCENE] [--out FOLDER] [options]\n"
+                     "What 'pipelens' does with no display: renders SCENE (default sphere) in both engines,\n"
+                     "inspects one fragment and draws the front end headless. Every file goes into FOLDER\n"
+                     "(default ./out), named after the scene.\n" << kMethodHelp;
+    } else if (command == "bench") {
+        std::cout << "pipelens bench [SCENE|all] [--csv FILE] [--chart FILE.svg|.png] [--budget E] [--runs N] [--sweeps]\n"
+                     "pipelens bench [SCENE|all] --perf [--scaling] [--csv FILE] [--chart FILE] [--runs N]\n"
+                     "The speed/accuracy study: every method timed against its peer in the same run and\n"
+                     "measured against the exact reference. --chart FILE writes FILE (the first chart) and\n"
+                     "FILE-<study>.svg/.png beside it; --perf times the model engine against GL.\n";
     } else {
         std::cout << "pipelens — the OpenGL pipeline, run in the open\n\n"
-                     "  pipelens                 the main job: with no display, renders the default scene in\n"
-                     "                           both engines, inspects one fragment and says where the files went\n"
+                     "  pipelens                 the main job: the window where there is a display; with none,\n"
+                     "                           the headless tour\n"
+                     "  pipelens gui [SCENE]     the front end (window; headless with --screenshot)\n"
+                     "  pipelens tour [SCENE]    renders in both engines, inspects one fragment, says where the files went\n"
                      "  pipelens list            scenes (and lessons) by id\n"
                      "  pipelens render SCENE    draw to a PNG\n"
                      "  pipelens inspect SCENE   one pixel's whole history, as JSON\n"
                      "  pipelens compare SCENE   model against GL over the frame\n"
-                     "  pipelens check LESSON    validate a lesson and run its task checks\n\n"
+                     "  pipelens check LESSON    validate a lesson and run its task checks\n"
+                     "  pipelens bench [SCENE]   the speed/accuracy study (--perf: model against GL frame times)\n"
+                     "  pipelens help COMMAND    the same as 'pipelens COMMAND --help'\n"
+                     "  pipelens --version       the version, and the GL renderer the GL engine draws with\n\n"
                      "'pipelens COMMAND --help' for each.\n";
     }
     return 0;
@@ -176,13 +213,13 @@ int runInspect(const Options& given) {
     Error error;
     nlohmann::json j = inspectJson(o, *scene, wp->first, wp->second, gl, &error);
     if (j.is_null()) return fail(error);
-    std::string text = j.dump(2) + "\n";
+    std::string text = jsonText(j);
     if (!o.out.empty()) {
-        std::ofstream f(o.out);
-        if (!(f << text)) return fail(Error{o.out, "could not write the file", "check the folder exists"});
+        if (Status s = writeWholeFile(o.out, text); !s) return fail(*s.error);
         std::cout << "wrote " << o.out << "\n";
     } else {
-        std::cout << text;
+        std::cout << text << std::flush;
+        if (!std::cout) return fail(Error{"standard output", "could not write the JSON", "check where the output goes"});
     }
     return 0;
 }
@@ -203,7 +240,7 @@ int runCompare(const Options& given) {
                          {"covered_only_model", c.coveredOnlyA}, {"covered_only_gl", c.coveredOnlyB},
                          {"max_delta", c.maxDelta}, {"mean_delta", c.meanDelta},
                          {"within_1", c.within(1)}, {"within_2", c.within(2)}};
-        std::cout << j.dump(2) << "\n";
+        std::cout << jsonText(j);
     } else {
         std::cout << scene->id << " at " << c.width << "x" << c.height << ", model against gl\n"
                   << describeComparison(c, "model", "gl");
@@ -223,7 +260,10 @@ int runTour(const Options& given) {
     if (!resolved) return fail(resolved.error());
     o = withScene(given, *resolved);
     const Scene* scene = &resolved->scene;
+    // Every file goes into the --out folder (default ./out), named after the
+    // scene's last path part, never beside the scene file.
     std::filesystem::path dir = o.out.empty() ? std::filesystem::path("out") : std::filesystem::path(o.out);
+    const std::string stem = fileStemFor(scene->id);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) return fail(Error{dir.string(), "could not create the output folder: " + ec.message(), ""});
@@ -241,20 +281,20 @@ int runTour(const Options& given) {
     for (EngineChoice e : {EngineChoice::Model, EngineChoice::Gl}) {
         auto r = renderWith(e, *scene, o.settings, TraceRequest::off(), gl);
         if (!r) return fail(r.error());
-        std::string file = (dir / (scene->id + (e == EngineChoice::Model ? "-model.png" : "-gl.png"))).string();
+        std::string file = (dir / (stem + (e == EngineChoice::Model ? "-model.png" : "-gl.png"))).string();
         if (Status s = writePngBottomUp(file, r->frame.width, r->frame.height, r->frame.rgba8); !s) return fail(*s.error);
         std::cout << "  rendered  " << file << "\n";
     }
     Error error;
     nlohmann::json j = inspectJson(o, *scene, wp->first, wp->second, gl, &error);
     if (j.is_null()) return fail(error);
-    std::string inspectFile = (dir / (scene->id + "-pixel.json")).string();
-    std::ofstream(inspectFile) << j.dump(2) << "\n";
+    std::string inspectFile = (dir / (stem + "-pixel.json")).string();
+    if (Status s = writeWholeFile(inspectFile, jsonText(j)); !s) return fail(*s.error);
     std::cout << "  inspected pixel " << px << "," << py << " (from the top-left) in both engines: " << inspectFile
               << "\n    " << j["model"]["fragments"].size() << " fragment(s) reached it; largest model-gl difference "
               << j["max_abs_difference"].get<double>() << "\n";
     // The front end itself, drawn headless through OSMesa with the same pick.
-    const std::string uiFile = (dir / (scene->id + "-ui.png")).string();
+    const std::string uiFile = (dir / (stem + "-ui.png")).string();
     const std::string pickArg = std::to_string(px) + "," + std::to_string(py);
     if (pl::gui::runGui({sceneId, "--pick", pickArg, "--screenshot", uiFile}) == 0)
         std::cout << "  the front end, drawn headless (what the window shows on a display): " << uiFile << "\n";

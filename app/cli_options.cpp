@@ -1,7 +1,11 @@
 #include "cli_options.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+
+#include "model/model_engine.h"  // kMaxFrameSide
+#include "model/stage4_raster.h"  // kMinSubpixelBits, kMaxSubpixelBits
 
 namespace pl::cli {
 
@@ -20,6 +24,29 @@ Expected<std::pair<int, int>> parsePair(const std::string& text, char separator,
     if (*end != '\0') return bad();
     if (x < -1000000 || x > 1000000 || y < -1000000 || y > 1000000) return bad();
     return std::make_pair(int(x), int(y));
+}
+
+Expected<int> parseWholeNumber(const std::string& text, const std::string& option, long long min, long long max) {
+    const std::string range = std::to_string(min) + ".." + std::to_string(max);
+    char* end = nullptr;
+    errno = 0;
+    long long n = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || end == text.c_str() || *end != '\0')
+        return Error{option, "'" + text + "' is not a whole number", "use " + range};
+    // strtoll saturates (ERANGE) past ±9.2e18; anything past the range is refused
+    // here, before it is narrowed to int.
+    if (errno == ERANGE || n < min || n > max) return Error{option, "'" + text + "' is out of range", "use " + range};
+    return int(n);
+}
+
+Expected<double> parseFiniteNumber(const std::string& text, const std::string& option, double min, double max) {
+    char* end = nullptr;
+    double v = std::strtod(text.c_str(), &end);
+    std::string range = std::to_string(min) + " to " + std::to_string(max);
+    if (text.empty() || end == text.c_str() || *end != '\0' || !std::isfinite(v))
+        return Error{option, "'" + text + "' is not a finite number", "use " + range};
+    if (v < min || v > max) return Error{option, "'" + text + "' is out of range", "use " + range};
+    return v;
 }
 
 bool isMethodFlag(const std::string& a) {
@@ -73,21 +100,23 @@ Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<st
             else if (s == "affine") settings.interpolation = InterpolationMethod::Affine;
             else if (s == "span") settings.interpolation = InterpolationMethod::SpanSubdivided;
             else return Error{"--method", "unknown method '" + s + "'", "use perspective, affine or span (with --span N)"};
-        } else if (a == "--span" || a == "--subpixel-bits") {
-            char* end = nullptr;
-            long n = std::strtol(s.c_str(), &end, 10);
-            if (*end != '\0' || s.empty()) return Error{a, "'" + s + "' is not a whole number", ""};
-            (a == "--span" ? settings.spanLength : settings.subpixelBits) = int(n);
+        } else if (a == "--span") {
+            // Ranges as validateSettings (model_engine.cpp) checks them.
+            auto n = parseWholeNumber(s, a, 1, 4096);
+            if (!n) return n.error();
+            settings.spanLength = *n;
+        } else if (a == "--subpixel-bits") {
+            auto n = parseWholeNumber(s, a, kMinSubpixelBits, kMaxSubpixelBits);
+            if (!n) return n.error();
+            settings.subpixelBits = *n;
         } else if (a == "--precision") {
             if (s == "double") settings.precision = Precision::Double;
             else if (s == "float") settings.precision = Precision::Float;
             else return Error{"--precision", "unknown precision '" + s + "'", "use double or float"};
         } else if (a == "--threads") {
-            char* end = nullptr;
-            long n = std::strtol(s.c_str(), &end, 10);
-            if (*end != '\0' || n < 0 || n > 256)
-                return Error{"--threads", "'" + s + "' is not a thread count", "use 0 (all cores) to 256"};
-            settings.threads = int(n);
+            auto n = parseWholeNumber(s, a, 0, 256);  // 0: all cores
+            if (!n) return n.error();
+            settings.threads = *n;
         }
     }
     return Status::success();
@@ -131,16 +160,13 @@ Expected<Options> parseOptions(const std::vector<std::string>& args) {
         } else if (a == "--chart") {
             o.chart = s;
         } else if (a == "--budget") {
-            char* end = nullptr;
-            double b = std::strtod(s.c_str(), &end);
-            if (*end != '\0' || !(b > 0.0) || !std::isfinite(b))
-                return Error{"--budget", "'" + s + "' is not a positive error budget", "e.g. --budget 0.5"};
-            o.budget = b;
+            auto b = parseFiniteNumber(s, a, 0.0, 1e9);
+            if (!b || !(*b > 0.0)) return Error{"--budget", "'" + s + "' is not a positive error budget", "e.g. --budget 0.5"};
+            o.budget = *b;
         } else if (a == "--runs") {
-            char* end = nullptr;
-            long n = std::strtol(s.c_str(), &end, 10);
-            if (*end != '\0' || n < 1 || n > 1000) return Error{"--runs", "'" + s + "' is not a run count", "use 1..1000"};
-            o.runs = int(n);
+            auto n = parseWholeNumber(s, a, 1, 1000);
+            if (!n) return n.error();
+            o.runs = *n;
         } else {
             return Error{a, "unknown option", "see pipelens " + (o.command.empty() ? std::string("--help") : o.command + " --help")};
         }

@@ -46,4 +46,10 @@ Expected<Options> parseOptions(const std::vector<std::string>& args);
 
 Expected<std::pair<int, int>> parsePair(const std::string& text, char separator, const std::string& option);
 
+// A whole number in min..max, or an Error naming the option and the range.
+// Checked before narrowing: 4294967300 is refused, not wrapped to 4.
+Expected<int> parseWholeNumber(const std::string& text, const std::string& option, long long min, long long max);
+// A finite number in min..max (NaN and ±Inf refused: a NaN passes through std::clamp).
+Expected<double> parseFiniteNumber(const std::string& text, const std::string& option, double min, double max);
+
 }  // namespace pl::cli

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench.h"
+#include "gl/gl_context.h"
 #include "cli_commands.h"
 #include "cli_scenes.h"  // runCheck
 #include "gui/gui_run.h"
@@ -20,6 +21,17 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
     std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && (args[0] == "--version" || args[0] == "version")) {
+        std::cout << "pipelens " << PIPELENS_VERSION << "\n";
+        // The renderer the GL engine draws with headless (OSMesa: llvmpipe).
+        auto context = pl::GlContext::createHeadless();
+        if (!context) {
+            std::cout << "GL: none (" << context.error().message() << ")\n";
+            return 0;
+        }
+        std::cout << "GL: " << (*context)->renderer() << ", " << (*context)->version() << "\n";
+        return 0;
+    }
     // The front end parses its own options (--pick, --stage, --screenshot, …).
     if (!args.empty() && args[0] == "gui") return pl::gui::runGui(std::vector<std::string>(args.begin() + 1, args.end()));
     auto options = parseOptions(args);
@@ -39,6 +51,7 @@ int main(int argc, char** argv) {
     if (o.command == "inspect") return runInspect(o);
     if (o.command == "compare") return runCompare(o);
     if (o.command == "bench") return runBench(o);
+    if (o.command == "help" && !o.positional.empty() && o.positional[0] == "gui") return pl::gui::runGui({"--help"});
     if (o.command == "help") return printHelp(o.positional.empty() ? "" : o.positional[0]);
     std::cerr << "pipelens: unknown command '" << o.command << "' (see pipelens --help)\n";
     return 2;

@@ -8,10 +8,12 @@ add_library(pipelens_base STATIC
   compare/frame_compare.cpp
   trace/trace_json.cpp
   util/png.cpp
+  util/write_file.cpp
 )
 target_include_directories(pipelens_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipelens_base PUBLIC glm::glm PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB)
-target_compile_definitions(pipelens_base PRIVATE PIPELENS_SOURCE_DATA_DIR="${PIPELENS_SOURCE_DATA_DIR}")
+target_compile_definitions(pipelens_base PRIVATE PIPELENS_SOURCE_DATA_DIR="${PIPELENS_SOURCE_DATA_DIR}"
+                                               PIPELENS_INSTALL_DATA_FROM_BIN="${PIPELENS_INSTALL_DATA_FROM_BIN}")
 
 add_subdirectory(scene)
 add_subdirectory(lesson)

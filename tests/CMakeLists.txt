@@ -82,3 +82,13 @@ add_executable(test_stability
 )
 target_link_libraries(test_stability PRIVATE pipelens_study GTest::gtest_main)
 gtest_discover_tests(test_stability PROPERTIES LABELS stability)
+
+# The command line against careless input: checked writes (/dev/full), integer
+# ranges, the frame-size cap for both engines, the tour's folder; --version, --help.
+add_test(NAME cli_limits COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_limits_test.sh $<TARGET_FILE:pipelens>)
+set_tests_properties(cli_limits PROPERTIES LABELS cli TIMEOUT 600)
+
+# The install: cmake --install into a temporary prefix, then the installed program
+# lists and renders with its own shaders and lessons (tests/install_test.sh).
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install PROPERTIES LABELS cli TIMEOUT 300)

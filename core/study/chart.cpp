@@ -9,6 +9,7 @@
 #include <stb_easy_font.h>
 
 #include "util/png.h"
+#include "util/write_file.h"
 
 namespace pl::study {
 
@@ -321,11 +322,7 @@ Status writeChart(const Chart& chart, const std::string& path) {
         const int W = 900, H = 580;
         return writePngBottomUp(path, W, H, chartPixels(chart, W, H));
     }
-    std::ofstream out(path);
-    if (!out) return Error{path, "could not write the chart", "check that the folder exists and is writable"};
-    out << chartSvg(chart);
-    if (!out) return Error{path, "could not write the chart", "check the disk"};
-    return Status::success();
+    return writeWholeFile(path, chartSvg(chart));
 }
 
 }  // namespace pl::study
