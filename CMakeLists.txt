@@ -54,6 +54,12 @@ if(PIPELENS_SANITIZE OR PIPELENS_FUZZ)
     set(sanitizers ${sanitizers},fuzzer-no-link)
   endif()
   add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 with -fsanitize=address warns "may be used uninitialized" inside
+    # libstdc++'s <regex> and <functional> (false positives; the GCC manual notes
+    # sanitizers can cause them); without sanitizers the same code is clean.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=${sanitizers})
 endif()
 
