@@ -59,9 +59,10 @@ set(seed_roots_lesson ${CMAKE_SOURCE_DIR}/lessons ${CMAKE_SOURCE_DIR}/tests/data
 set(dict_gltf ${CMAKE_CURRENT_SOURCE_DIR}/gltf.dict)
 set(dict_glb ${CMAKE_CURRENT_SOURCE_DIR}/gltf.dict)
 set(dict_lesson ${CMAKE_CURRENT_SOURCE_DIR}/lesson.dict)
-# Runs per target in the ctest run: about a minute each on this 2-core machine
-# (measured, see .ci/run), fixed -seed so the run is the same every time.
-set(PIPELENS_FUZZ_CI_RUNS 20000 CACHE STRING "libFuzzer -runs for each target's ctest run")
+# Inputs per target in the ctest run, with a fixed -seed so the run is the same
+# every time. Measured on the shared 2-core machine under load: fuzz_gltf 70
+# inputs/s, fuzz_glb 157/s, so 5000 is about 30-70 s per target.
+set(PIPELENS_FUZZ_CI_RUNS 5000 CACHE STRING "libFuzzer -runs for each target's ctest run")
 
 foreach(t IN LISTS PIPELENS_FUZZ_TARGETS)
   pipelens_fuzz_sources(${t} srcs)
