@@ -61,8 +61,11 @@ set(dict_glb ${CMAKE_CURRENT_SOURCE_DIR}/gltf.dict)
 set(dict_lesson ${CMAKE_CURRENT_SOURCE_DIR}/lesson.dict)
 # Inputs per target in the ctest run, with a fixed -seed so the run is the same
 # every time. Measured on the shared 2-core machine under load: fuzz_gltf 70
-# inputs/s, fuzz_glb 157/s, so 5000 is about 30-70 s per target.
-set(PIPELENS_FUZZ_CI_RUNS 5000 CACHE STRING "libFuzzer -runs for each target's ctest run")
+# inputs/s, fuzz_glb 157/s, fuzz_lesson 28/s (a lesson builds its scene), so
+# about 30-70 s per target.
+set(PIPELENS_FUZZ_CI_RUNS_gltf 4000 CACHE STRING "libFuzzer -runs for fuzz_gltf's ctest run")
+set(PIPELENS_FUZZ_CI_RUNS_glb 8000 CACHE STRING "libFuzzer -runs for fuzz_glb's ctest run")
+set(PIPELENS_FUZZ_CI_RUNS_lesson 2000 CACHE STRING "libFuzzer -runs for fuzz_lesson's ctest run")
 
 foreach(t IN LISTS PIPELENS_FUZZ_TARGETS)
   pipelens_fuzz_sources(${t} srcs)
@@ -80,6 +83,6 @@ foreach(t IN LISTS PIPELENS_FUZZ_TARGETS)
   add_dependencies(fuzz_${t} fuzz_${t}_seeds)
   add_test(NAME fuzz_${t}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:fuzz_${t}> ${seeds} ${dict_${t}}
-                   ${CMAKE_CURRENT_BINARY_DIR}/ci/${t} runs ${PIPELENS_FUZZ_CI_RUNS})
+                   ${CMAKE_CURRENT_BINARY_DIR}/ci/${t} runs ${PIPELENS_FUZZ_CI_RUNS_${t}})
   set_tests_properties(fuzz_${t} PROPERTIES LABELS fuzz TIMEOUT 600)
 endforeach()
