@@ -48,10 +48,11 @@ configure_and_build() {
 
 # The sanitizers' run-time options, for every program the tests start:
 # halt_on_error (and the build's -fno-sanitize-recover) so the first report fails
-# the test; the leak suppressions are explained in .ci/lsan.supp.
+# the test, with exit code 86 so that a test expecting "exit 1 on bad input" can
+# tell a report from a refusal; the leak suppressions are explained in .ci/lsan.supp.
 sanitizer_env() {
-  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1"
-  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:exitcode=86:detect_stack_use_after_return=0:strict_string_checks=1"
+  export UBSAN_OPTIONS="halt_on_error=1:exitcode=86:print_stacktrace=1"
   export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
 }
 

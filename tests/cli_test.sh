@@ -9,7 +9,11 @@ check() {  # check NAME EXPECTED_EXIT COMMAND...  (stdout+stderr in $tmp/out)
     local name="$1" want="$2"; shift 2
     "$@" >"$tmp/out" 2>&1
     local got=$?
-    if [ "$want" = "0" ] && [ "$got" != "0" ] || [ "$want" != "0" ] && [ "$got" = "0" ]; then
+    # A signal (128+N) or a sanitizer report (exit 86, dev.sh's sanitizer_env) is
+    # never the right way to refuse input.
+    if [ "$got" -ge 128 ] || [ "$got" = 86 ]; then
+        echo "FAIL $name: crashed (exit $got)"; sed 's/^/  | /' "$tmp/out"; fails=$((fails+1))
+    elif [ "$want" = "0" ] && [ "$got" != "0" ] || [ "$want" != "0" ] && [ "$got" = "0" ]; then
         echo "FAIL $name: exit $got (wanted $want)"; sed 's/^/  | /' "$tmp/out"; fails=$((fails+1))
     else
         echo "ok   $name"
