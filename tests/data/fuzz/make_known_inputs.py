@@ -6,6 +6,8 @@ named for what it is; fuzz_replay_<target> replays the folder it is in.
   gltf/deep_extras_nesting.gltf    "extras" nested 20,000 levels (tinygltf's recursive parse)
   glb/bin_chunk_past_end.glb       BIN chunk length 64 bytes past the end of the file
   glb/buffer_byte_length_zero.glb  a buffer of byteLength 0 ("vector::_M_range_check")
+  glb/json_chunk_fills_file.glb    no BIN chunk header after the JSON chunk (a read past the end
+                                   would be 8 bytes: the header tinygltf looks for)
   lesson/deep_nesting              lesson.json's "comment" nested 100,000 levels
 """
 import json, os, struct
@@ -56,6 +58,11 @@ write("glb/bin_chunk_past_end.glb", glb(triangle_doc(), triangle_bin(), bin_leng
 zero = triangle_doc()
 zero["buffers"][0]["byteLength"] = 0
 write("glb/buffer_byte_length_zero.glb", glb(zero, b""))
+
+doc_only = json.dumps({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 4}]}).encode()
+doc_only += b" " * (-len(doc_only) % 4)
+body = struct.pack("<I4s", len(doc_only), b"JSON") + doc_only
+write("glb/json_chunk_fills_file.glb", struct.pack("<4sII", b"glTF", 2, 12 + len(body)) + body)
 
 depth = 100000
 lesson = '{"title": "deep", "comment": ' + "[" * depth + "]" * depth + ', "scene": {"kind": "builtin", "id": "sphere"}}'
