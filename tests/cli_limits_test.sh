@@ -82,6 +82,14 @@ for f in Box.gltf-model.png Box.gltf-gl.png Box.gltf-pixel.json; do
     [ -s "$tmp/work/run/tourout/$f" ] && echo "ok   tour wrote $f" || { echo "FAIL tour lacks $f"; ls "$tmp/work/run/tourout"; fails=$((fails+1)); }
 done
 
+# A scene path that is not valid UTF-8 (a byte 0xFF) reaches the JSON as the scene
+# id: it must print with U+FFFD in its place, not abort in the JSON writer.
+bad_name="$tmp/bad$(printf '\377')name.gltf"
+cp "$here/data/gltf/Box.gltf" "$bad_name"
+check "inspect a scene whose path is not UTF-8" 0 "$bin" inspect "$bad_name" --pixel 320,240 --engine model --json --out "$tmp/utf.json"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['scene'].endswith('bad\ufffdname.gltf'), j['scene']" "$tmp/utf.json" \
+  && echo "ok   the invalid byte is U+FFFD in the JSON" || { echo "FAIL invalid UTF-8 in the JSON"; fails=$((fails+1)); }
+
 # --version: the version and the renderer GL draws with; --help: every command.
 check "version" 0 "$bin" --version
 contains "version names the program" "^pipelens [0-9][0-9.]*$"
