@@ -58,6 +58,10 @@ contains "subpixel bits says the range" "\-\-subpixel-bits: '4294967300' is out 
 check "span past 32 bits" 2 "$bin" render sphere --method span --span 4294967297 --out "$tmp/x.png"
 contains "span says the range" "\-\-span: '4294967297' is out of range (use 1..4096)"
 check "span past 64 bits" 2 "$bin" render sphere --method span --span 99999999999999999999999 --out "$tmp/x.png"
+check "gui scale NaN refused" 1 "$bin" gui sphere --scale nan --screenshot "$tmp/ui.png"
+contains "gui scale NaN named" "\-\-scale: 'nan' is not a finite number"
+check "gui task past 32 bits refused" 1 "$bin" gui lessons/05-point-lights --apply-task 4294967297 --screenshot "$tmp/ui.png"
+contains "gui task range named" "\-\-apply-task: '4294967297' is out of range"
 check "threads past 32 bits" 2 "$bin" render sphere --threads 4294967296 --out "$tmp/x.png"
 check "runs past 32 bits" 2 "$bin" bench sphere --runs 4294967297
 check "span not a number" 2 "$bin" render sphere --span 12abc --out "$tmp/x.png"

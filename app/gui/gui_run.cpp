@@ -95,11 +95,9 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
         } else if (a == "--apply-task") {
             auto v = value();
             if (!v) return need("a task of the lesson, numbered as in the Lesson tab: --apply-task 1");
-            char* end = nullptr;
-            long n = std::strtol(v->c_str(), &end, 10);
-            if (end == v->c_str() || *end != '\0' || n < 1)
-                return Error{"--apply-task", "'" + *v + "' is not a task number", "tasks are numbered from 1, as in the Lesson tab"};
-            o.start.applyTask = int(n - 1);
+            auto n = cli::parseWholeNumber(*v, "--apply-task", 1, 1000);
+            if (!n) return n.error();
+            o.start.applyTask = *n - 1;
         } else if (a == "--run-study") {
             o.start.runStudy = true;
         } else if (a == "--window") {
@@ -114,11 +112,15 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
         } else if (a == "--frames") {
             auto v = value();
             if (!v) return need("e.g. --frames 100");
-            o.frames = std::max(1, std::atoi(v->c_str()));
+            auto n = cli::parseWholeNumber(*v, "--frames", 1, 1000000);
+            if (!n) return n.error();
+            o.frames = *n;
         } else if (a == "--scale") {
             auto v = value();
             if (!v) return need("e.g. --scale 1.5");
-            o.start.scale = std::clamp(float(std::atof(v->c_str())), 0.75f, 2.0f);
+            auto f = cli::parseFiniteNumber(*v, "--scale", 0.75, 2.0);
+            if (!f) return f.error();
+            o.start.scale = float(*f);
         } else if (a == "--presentation") {
             o.start.presentation = true;
         } else if (a == "--drop") {

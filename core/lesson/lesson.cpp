@@ -677,6 +677,10 @@ Expected<json> readJson(const std::string& path, const std::string& folder) {
         int line = 1 + int(std::count(text->begin(), text->begin() + long(upto), '\n'));
         return Error{escapeForMessage(path) + ":" + std::to_string(line),
                      escapeForMessage(std::string("not valid JSON: ") + e.what()), ""};
+    } catch (const json::exception& e) {
+        // Valid syntax that nlohmann cannot hold, e.g. a number beyond double's range (1e400).
+        return Error{escapeForMessage(path), escapeForMessage(std::string("not readable JSON: ") + e.what()),
+                     "numbers must fit in a double (|x| < 1.8e308)"};
     }
 }
 
