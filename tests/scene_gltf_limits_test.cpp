@@ -305,7 +305,21 @@ LoadCost measureLoad(const std::string& path) {
 // + 32 × the file's size (the text, nlohmann's and tinygltf's parse trees)
 // + 16 MiB (allocator and library slack). The old loader took 2 GB on the name
 // case and 2.1 GB on the shared index buffer.
+// An AddressSanitizer build (./dev.sh asan) adds shadow memory, redzones and a
+// quarantine of freed blocks to every allocation, so its peak says nothing about
+// the loader's: the bound is asserted on the ordinary build only.
+#if defined(__SANITIZE_ADDRESS__)
+#define PIPELENS_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PIPELENS_ASAN 1
+#endif
+#endif
+
 TEST_F(GltfHostile, PeakMemoryIsBoundedByTheSceneOnAmplificationCases) {
+#ifdef PIPELENS_ASAN
+    GTEST_SKIP() << "peak memory is measured on the build without AddressSanitizer (./dev.sh test)";
+#endif
     struct Case {
         const char* name;
         GltfWriter gltf;
