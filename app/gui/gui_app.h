@@ -134,6 +134,7 @@ private:
         int appliedTask = -1;
     };
     std::vector<Snapshot> undo_, redo_;
+    void restoreSnapshot(std::vector<Snapshot>& from, std::vector<Snapshot>& to);
     bool undoOpen_ = false;  // a drag in progress has its snapshot already
     std::vector<std::string> recent_;  // glTF files opened this session, newest first
     char openPath_[1024] = {};         // the File menu's path field

@@ -46,29 +46,23 @@ void GuiApp::rememberForUndo() {
     undoOpen_ = true;
 }
 
-void GuiApp::undo() {
-    if (undo_.empty()) return;
-    redo_.push_back({session_.scene(), session_.settings(), appliedTask_});
-    Snapshot& s = undo_.back();
+// Undo and redo are one move: the current state goes onto `to`, the newest of
+// `from` becomes current.
+void GuiApp::restoreSnapshot(std::vector<Snapshot>& from, std::vector<Snapshot>& to) {
+    if (from.empty()) return;
+    to.push_back({session_.scene(), session_.settings(), appliedTask_});
+    Snapshot& s = from.back();
     session_.editScene() = std::move(s.scene);
     session_.editSettings() = s.settings;
     appliedTask_ = s.appliedTask;
-    undo_.pop_back();
+    from.pop_back();
     undoOpen_ = false;
     modified_ = true;
 }
 
-void GuiApp::redo() {
-    if (redo_.empty()) return;
-    undo_.push_back({session_.scene(), session_.settings(), appliedTask_});
-    Snapshot& s = redo_.back();
-    session_.editScene() = std::move(s.scene);
-    session_.editSettings() = s.settings;
-    appliedTask_ = s.appliedTask;
-    redo_.pop_back();
-    undoOpen_ = false;
-    modified_ = true;
-}
+void GuiApp::undo() { restoreSnapshot(undo_, redo_); }
+
+void GuiApp::redo() { restoreSnapshot(redo_, undo_); }
 
 Status GuiApp::openLesson(const std::string& id) {
     auto lesson = loadLesson(id, lessonDir());
