@@ -259,7 +259,10 @@ int runCompare(const Options& given) {
     if (!glResult) return fail(glResult.error());
     FrameComparison c = compareFrames(model->frame, glResult->frame);
     if (c.depthMismatches == 0) {
-        c.flipsKnown = true;  // equal stored depths everywhere: the same fragment won each pixel
+        // Equal stored depths everywhere: each pixel kept a fragment at the same depth in
+        // both engines. (Two triangles tied at that depth in one engine but not the other
+        // would still hide a flip; the colour count above is where it would show.)
+        c.flipsKnown = true;
     } else {
         // Which surface won where the depths differ needs every fragment of the model's frame.
         auto traced = renderWith(EngineChoice::Model, *scene, o.settings, TraceRequest::frame(), gl);
