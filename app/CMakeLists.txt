@@ -23,6 +23,7 @@ add_library(pipelens_gui STATIC
   gui/gui_window.cpp
   gui/headless_ui.cpp
   gui/export.cpp
+  gui/recent_files.cpp
   gui/panels/panel_common.cpp
   gui/panels/scene_view_panel.cpp
   gui/panels/stepper_panel.cpp

@@ -290,5 +290,12 @@ check "gui --apply-task out of range" 1 "$bin" gui 05-point-lights --apply-task 
 contains "apply-task says how many tasks" "task(s)"
 check "gui --apply-task needs a lesson" 1 "$bin" gui sphere --apply-task 1 --dump-inspector "$tmp/taskx.json"
 contains "apply-task on a scene says it needs a lesson" "needs a lesson"
+mkdir -p "$tmp/config"
+box="$(cd "$(dirname "$0")/../../shared/gltf-samples" 2>/dev/null && pwd)/Box.gltf"
+[ -f "$box" ] || box="$(cd "$(dirname "$0")/data/gltf" && pwd)/$(ls "$(dirname "$0")/data/gltf" | grep -m1 '\.gltf$')"
+check "gui keeps an opened file in the recent list" 0 env PIPELENS_CONFIG_DIR="$tmp/config" "$bin" gui sphere --drop "$box" --screenshot "$tmp/recent.png"
+grep -qxF "$box" "$tmp/config/recent-files" && echo "ok   the recent list names the file" || { echo "FAIL the recent list: $(cat "$tmp/config/recent-files" 2>&1)"; fails=$((fails+1)); }
+check "gui --element refuses a negative number" 1 "$bin" gui sphere --stage raster --element -3 --screenshot "$tmp/el.png"
+check "gui --speed refuses nan" 1 "$bin" gui sphere --play --speed nan --screenshot "$tmp/sp.png"
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

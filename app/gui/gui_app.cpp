@@ -104,6 +104,7 @@ void startWithLesson(GuiStart& start, std::shared_ptr<const Lesson> lesson) {
 
 GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     : session_(session), fonts_(std::move(fonts)), start_(std::move(start)) {
+    recent_ = RecentFiles(start_.recentFilesPath);
     if (start_.lesson) session_.setLesson(start_.lesson);
     presentation_ = presentationWanted_ = start_.presentation;
     requestScale(start_.scale);

@@ -12,6 +12,7 @@
 #include "gui/backend/fonts.h"
 #include "gui/backend/gui_gl.h"
 #include "gui/inspector_view.h"
+#include "gui/recent_files.h"
 #include "gui/session.h"
 #include "trace/trace_steps.h"
 
@@ -37,6 +38,7 @@ struct GuiStart {
     bool runStudy = false;                         // run the chart's study on the first frame
     float budget = 4.0f;                           // the chart's error budget
     int applyTask = -1;                            // apply this lesson task on the first frame (--apply-task)
+    std::string recentFilesPath;                   // File ▸ open recent, kept here ("" : this session only)
 };
 
 // What a lesson says about the window it opens: its text, the tab (its text if
@@ -115,7 +117,7 @@ public:
     Status exportViews(const std::string& prefix);
     Status exportInspector(const std::string& path);
     Status exportFrameTrace(const std::string& path);
-    const std::vector<std::string>& recentFiles() const { return recent_; }
+    const std::vector<std::string>& recentFiles() const { return recent_.paths(); }
     const std::string& lessonTitle() const { return start_.lessonTitle; }  // what the Lesson tab heads
 
 private:
@@ -136,7 +138,7 @@ private:
     std::vector<Snapshot> undo_, redo_;
     void restoreSnapshot(std::vector<Snapshot>& from, std::vector<Snapshot>& to);
     bool undoOpen_ = false;  // a drag in progress has its snapshot already
-    std::vector<std::string> recent_;  // glTF files opened this session, newest first
+    RecentFiles recent_;  // glTF files opened, newest first (kept between sessions: recent_files.h)
     char openPath_[1024] = {};         // the File menu's path field
     void applyStart();
     void uploadTextures();

@@ -137,9 +137,7 @@ void GuiApp::dropFiles(const std::vector<std::string>& paths) {
             modified_ = false;
             undo_.clear();
             redo_.clear();
-            recent_.erase(std::remove(recent_.begin(), recent_.end(), p), recent_.end());
-            recent_.insert(recent_.begin(), p);
-            if (recent_.size() > 8) recent_.resize(8);
+            if (Status saved = recent_.add(p); !saved) message_ += "; " + saved.error->message();
         }
         return;
     }
@@ -153,8 +151,8 @@ void GuiApp::drawFileMenu() {
                 if (Status s = openLesson(l.id); !s) message_ = s.error->message();
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("open recent", !recent_.empty())) {
-        for (const std::string& r : std::vector<std::string>(recent_))
+    if (ImGui::BeginMenu("open recent", !recent_.paths().empty())) {
+        for (const std::string& r : std::vector<std::string>(recent_.paths()))
             if (ImGui::MenuItem(r.c_str())) dropFiles({r});
         ImGui::EndMenu();
     }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -74,7 +75,9 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
         } else if (a == "--element") {
             auto v = value();
             if (!v) return need("an element index, e.g. --element 12");
-            o.start.element = std::atoi(v->c_str());
+            auto n = cli::parseWholeNumber(*v, "--element", 0, std::numeric_limits<int>::max());
+            if (!n) return n.error();
+            o.start.element = *n;
         } else if (a == "--tab") {
             auto v = value();
             auto t = v ? parseTab(*v) : std::nullopt;
@@ -132,7 +135,9 @@ Expected<GuiOptions> parseGuiOptions(const std::vector<std::string>& args) {
         } else if (a == "--speed") {
             auto v = value();
             if (!v) return need("steps per second, e.g. --speed 2000");
-            o.start.speed = std::clamp(float(std::atof(v->c_str())), 1.0f, 20000.0f);
+            auto f = cli::parseFiniteNumber(*v, "--speed", 1.0, 20000.0);
+            if (!f) return f.error();
+            o.start.speed = float(*f);
         } else if (a == "--print-times") {
             o.printTimes = true;
         } else {
@@ -358,6 +363,9 @@ int runGui(const std::vector<std::string>& args) {
             return fail("--pick " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
                         std::to_string(resolved->settings.width) + "x" + std::to_string(resolved->settings.height) + " frame");
     }
+    // A window keeps File ▸ open recent between sessions; a headless run only
+    // when told where (tests), so a screenshot never edits the user's list.
+    if (!headless || std::getenv("PIPELENS_CONFIG_DIR")) o.start.recentFilesPath = defaultRecentFilesPath();
     if (headless) return runHeadless(o, std::move(*resolved));
     WindowOptions w;
     w.width = o.windowW;
