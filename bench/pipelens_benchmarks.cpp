@@ -1,6 +1,7 @@
 // Frame-time benchmarks (Google Benchmark): the model engine's whole frame on the
-// built-in scenes at two sizes with each kind of recording, and the GL engine
-// (llvmpipe) on the same frames. Names read  engine/scene/WxH/recording, e.g.
+// built-in scenes at two sizes with each kind of recording, the same frame
+// through drawWithShaders with the lit shaders' twin (shaders/…), and the GL
+// engine (llvmpipe) on the same frames. Names read  engine/scene/WxH/recording, e.g.
 //   build/bench/pipelens_benchmarks --benchmark_filter='model/sphere/1280x720'
 //   build/bench/pipelens_benchmarks --benchmark_filter='/640x480/off$'   (model and GL side by side)
 // Times are wall clock (UseRealTime): the model renders on a pool of threads, so
@@ -18,6 +19,7 @@
 
 #include "data_paths.h"
 #include "gl/gl_engine.h"
+#include "model/lit_shaders.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
 #include "study/study.h"
@@ -61,6 +63,18 @@ void modelFrame(benchmark::State& state, const Scene& scene, Size size, Recordin
             break;
         }
         benchmark::DoNotOptimize(r->frame.rgba8.data());
+    }
+    state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
+}
+
+// The same frame through drawWithShaders with the lit shaders' C++ twin as its
+// ShaderExecutor (model_shader_draw_test: the same bits): what the generic
+// path costs against the engine's own, recording off.
+void shaderDrawFrame(benchmark::State& state, const Scene& scene, Size size) {
+    const RenderSettings settings = settingsFor(size);
+    for (auto _ : state) {
+        Frame frame = drawSceneWithLitShaders(scene, settings);
+        benchmark::DoNotOptimize(frame.rgba8.data());
     }
     state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
 }
@@ -110,6 +124,10 @@ int main(int argc, char** argv) {
                                              [scene, size, rec](benchmark::State& st) { modelFrame(st, scene, size, rec); })
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
+            benchmark::RegisterBenchmark(("shaders/" + std::string(id) + "/" + sizeName(size) + "/off").c_str(),
+                                         [scene, size](benchmark::State& st) { shaderDrawFrame(st, scene, size); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
             if (gl)
                 benchmark::RegisterBenchmark(("gl/" + std::string(id) + "/" + sizeName(size) + "/off").c_str(),
                                              [g = gl.get(), scene, size](benchmark::State& st) { glFrame(st, g, scene, size); })
@@ -125,6 +143,10 @@ int main(int argc, char** argv) {
             const Size size{1280, 720};
             benchmark::RegisterBenchmark(("model/" + std::string(name) + "/1280x720/off").c_str(),
                                          [scene, size](benchmark::State& st) { modelFrame(st, scene, size, kRecordings[0]); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+            benchmark::RegisterBenchmark(("shaders/" + std::string(name) + "/1280x720/off").c_str(),
+                                         [scene, size](benchmark::State& st) { shaderDrawFrame(st, scene, size); })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
             if (gl)

@@ -15,6 +15,20 @@ add_executable(test_model
 target_link_libraries(test_model PRIVATE pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_model PROPERTIES LABELS model)
 
+# drawWithShaders: the twin of the lit shaders through it gives renderModel's
+# frames bit for bit (model), and hand-written executors against the same GLSL
+# on llvmpipe (gl: skips without an OSMesa context).
+add_executable(test_shader_draw
+  model_shader_draw_test.cpp
+)
+target_link_libraries(test_shader_draw PRIVATE pipelens_lesson pipelens_model pipelens_scene GTest::gtest_main)
+gtest_discover_tests(test_shader_draw PROPERTIES LABELS model)
+add_executable(test_gl_shader_draw
+  gl_shader_draw_test.cpp
+)
+target_link_libraries(test_gl_shader_draw PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
+gtest_discover_tests(test_gl_shader_draw PROPERTIES LABELS gl)
+
 # Scene tests: procedural meshes, built-in scenes, the glTF loader.
 add_executable(test_scene
   scene_procedural_test.cpp

@@ -3,6 +3,7 @@
 #include <glad/gl.h>
 
 #include <array>
+#include <map>
 
 #include "gl/gl_objects.h"
 #include "gl/gl_program.h"
@@ -42,6 +43,7 @@ glm::vec4 windowToClip(double xw, double yw, int width, int height, float z) {
 struct GlRawDrawer::Impl {
     std::unique_ptr<GlContext> context;  // first: destroyed last
     std::array<std::unique_ptr<gl::Program>, 3> programs;  // by Qualifier
+    std::map<std::string, std::unique_ptr<gl::Program>> customPrograms;  // by vertex + fragment source
     gl::Framebuffer framebuffer;
     explicit Impl(std::unique_ptr<GlContext> c) : context(std::move(c)) {}
     ~Impl() { context->makeCurrent(); }
@@ -67,9 +69,16 @@ Expected<RawImage> GlRawDrawer::draw(const RawTriangles& triangles, const RawDra
         return Error{"raw draw", "give one colour per position, or none", ""};
     if (options.width < 1 || options.height < 1) return Error{"raw draw", "empty size", ""};
 
-    auto& program = impl.programs[size_t(triangles.colorQualifier)];
+    const bool custom = !options.vertexShader.empty() || !options.fragmentShader.empty();
+    auto& program = custom ? impl.customPrograms[options.vertexShader + "\n//--\n" + options.fragmentShader]
+                           : impl.programs[size_t(triangles.colorQualifier)];
     if (!program) {
-        Expected<GLuint> id = gl::buildProgram(rawStages(triangles.colorQualifier), {});
+        const std::string version = "#version 450 core\n";
+        Expected<GLuint> id = gl::buildProgram(
+            custom ? std::vector<gl::StageSource>{{GL_VERTEX_SHADER, {{"<version>", version}, {"<test vertex shader>", options.vertexShader}}},
+                                                  {GL_FRAGMENT_SHADER, {{"<version>", version}, {"<test fragment shader>", options.fragmentShader}}}}
+                   : rawStages(triangles.colorQualifier),
+            {});
         if (!id) return id.error();
         program = std::make_unique<gl::Program>(*id);
     }
@@ -91,7 +100,7 @@ Expected<RawImage> GlRawDrawer::draw(const RawTriangles& triangles, const RawDra
     } else {
         glDisable(GL_DEPTH_TEST);
     }
-    glFrontFace(GL_CCW);
+    glFrontFace(options.frontFaceCcw ? GL_CCW : GL_CW);
     if (options.cull == CullMode::None) {
         glDisable(GL_CULL_FACE);
     } else {

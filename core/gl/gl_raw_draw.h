@@ -55,6 +55,11 @@ struct RawDrawOptions {
     bool depthTest = false;  // GL_LESS against a buffer cleared to 1.0
     float depthRangeNear = 0.0f;
     float depthRangeFar = 1.0f;
+    bool frontFaceCcw = true;  // glFrontFace(GL_CCW), else GL_CW
+    // A program of the test's own instead of the pass-through one: GLSL after
+    // "#version 450 core", attributes at location 0 (the clip position) and 1
+    // (the colour), colour output at location 0. Empty: the pass-through program.
+    std::string vertexShader, fragmentShader;
 };
 
 // Row 0 is the bottom row (GL window coordinates, y up).

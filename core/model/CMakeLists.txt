@@ -9,6 +9,8 @@ add_library(pipelens_model STATIC
   stage6_fragment.cpp
   parallel.cpp
   model_engine.cpp
+  shader_draw.cpp
+  lit_shaders.cpp
 )
 target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_uniforms Threads::Threads)
 # The per-fragment stages are the hot loop of every re-render in the front end:

@@ -12,6 +12,7 @@
 #include "model/stage5_interpolate.h"
 #include "model/stage6_fragment.h"
 #include "model/stage7_output.h"
+#include "model/tiles.h"
 #include "uniforms.h"
 
 namespace pl {
@@ -33,11 +34,7 @@ Status validateSettings(const RenderSettings& s) {
 
 namespace {
 
-// The frame is rasterized tile by tile; each tile is one job for one thread and
-// sees its triangles in submission order, so every pixel's depth test runs in
-// GL's order whatever the thread count (as llvmpipe does with its 64×64 tiles).
-constexpr int kTileSize = 64;
-// Triangles per job of the clip/setup stages (ordered chunks, merged in order).
+// The frame is rasterized tile by tile (tiles.h). Triangles per job of the clip/setup stages (ordered chunks, merged in order).
 constexpr int kTrianglesPerJob = 512;
 constexpr int kVerticesPerJob = 1024;
 
@@ -47,14 +44,6 @@ struct RasterTriangle {
     int primitiveRecord = -1;  // into Trace::primitives, or −1 when not recorded
     TriangleVertices v;  // what interpolation reads of the three vertices
     TriangleSetup setup;
-};
-
-// A kept triangle's pixel bounds (inclusive; frame sides are at most 8192),
-// apart from its RasterTriangle: binning reads 8 bytes a triangle, in order,
-// instead of the first cache line of each ~390-byte record (profile, 1M
-// triangles: 87% of the binning loop waited on those reads).
-struct PixelBounds {
-    uint16_t xMin, yMin, xMax, yMax;
 };
 
 // Where a source triangle came from: what its PrimitiveRecords start from. Kept
@@ -168,7 +157,7 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     if (st.pixelOnly && !boundsContain(setup, st.request.pixelX, st.request.pixelY)) return;
     if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax) {
         out.triangles.push_back({base.mesh, primitiveRecord, vertices, setup});
-        out.bounds.push_back({uint16_t(setup.xMin), uint16_t(setup.yMin), uint16_t(setup.xMax), uint16_t(setup.yMax)});
+        out.bounds.push_back(pixelBoundsOf(setup));
     }
 }
 
@@ -456,20 +445,12 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
 // in submission order, and is shaded by one worker.
 void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept, Trace& trace) {
     const std::vector<const RasterTriangle*>& triangles = kept.triangles;
-    const int tilesX = (st.settings.width + kTileSize - 1) / kTileSize;
-    const int tilesY = (st.settings.height + kTileSize - 1) / kTileSize;
-    std::vector<std::vector<uint32_t>> bins(size_t(tilesX) * tilesY);
-    for (uint32_t i = 0; i < triangles.size(); ++i) {
-        const PixelBounds& s = kept.bounds[i];
-        for (int ty = s.yMin / kTileSize; ty <= s.yMax / kTileSize; ++ty)
-            for (int tx = s.xMin / kTileSize; tx <= s.xMax / kTileSize; ++tx) bins[size_t(ty) * tilesX + tx].push_back(i);
-    }
+    const TileGrid grid(st.settings.width, st.settings.height);
+    const std::vector<std::vector<uint32_t>> bins = binByTile(kept.bounds, grid);
     // One sink per tile: a tile's records come out in primitive order already.
     std::vector<FragmentSink> sinks(bins.size());
     parallelFor(int(bins.size()), threads, [&](int tile, int) {
-        const int tx = tile % tilesX, ty = tile / tilesX;
-        PixelRect rect{tx * kTileSize, ty * kTileSize, std::min(st.settings.width, (tx + 1) * kTileSize) - 1,
-                       std::min(st.settings.height, (ty + 1) * kTileSize) - 1};
+        const PixelRect rect = grid.rect(tile);
         FragmentSink& sink = sinks[size_t(tile)];
         // glClear, for this tile (llvmpipe also clears tile by tile).
         const std::array<uint8_t, 4> clear = st.clearRgba8;

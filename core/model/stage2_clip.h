@@ -61,6 +61,86 @@ ClipOutcome classifyTriangle(const glm::vec4& c0, const glm::vec4& c1, const glm
 ClipOutcome clipTriangle(const std::array<ClippedVertex, 3>& v, const RenderSettings& settings,
                          ClippedPolygon& out);
 
+// The core of clipTriangle, for any vertex type (the built-in shaders'
+// ClippedVertex, or a shader draw's vertices with their own varying blocks:
+// core/model/shader_draw.cpp). It works on vertex indices: `list[0..n)` is the
+// polygon (0, 1, 2 to start), `posClip(i)` the clip position of vertex i, and
+// `makeBetween(t, tScreen, out, in, posClip)` makes a new vertex on the segment
+// from vertex `out` towards `in` at parameter t — posClip is already
+// lerp(t, out, in) — and returns its index; tScreen is noperspective's t,
+// measured in screen space (see ClipLerp). Returns the polygon's new count
+// (< 3: nothing left); `degenerateT` is set when a screen-space t divided by 0.
+constexpr int kMaxClipListLength = kMaxClippedVertices + 1;  // room to close the loop
+// A convex polygon crossing a plane gains two vertices there: 3 + 2·6 in all.
+constexpr int kMaxClipVertexPool = 3 + 2 * 6;
+
+// t in screen space for the new vertex dst between `out` and `in` (§13.7.1):
+// measured along the projected segment in x, or in y when clip-space x does not
+// change. Mesa 22.3's rule, kept as it is: on an edge lying along an x clip
+// plane both ends have x/w = ±1 although clip-space x differs, the divide is
+// 0/0, and llvmpipe's varying becomes NaN — so does the model's, and
+// `degenerate` says it happened (the spec would measure t in y there).
+float screenSpaceT(float t, const glm::vec4& out, const glm::vec4& in, const glm::vec4& dst, bool& degenerate);
+
+// dot(plane_i, c) for the six view-volume planes, as a sum of w and ±coordinate.
+inline float planeDistance(const glm::vec4& c, int plane) {
+    switch (plane) {
+        case kClipRight: return -c.x + c.w;
+        case kClipLeft: return c.x + c.w;
+        case kClipTop: return -c.y + c.w;
+        case kClipBottom: return c.y + c.w;
+        case kClipNear: return c.z + c.w;
+        case kClipFar: return -c.z + c.w;
+    }
+    return 0.0f;
+}
+
+template <class PosClip, class MakeBetween>
+int clipPolygonIndices(std::array<int, kMaxClipListLength>& list, int n, uint32_t planesCrossed, PosClip&& posClip,
+                       MakeBetween&& makeBetween, bool& degenerateT) {
+    auto lerp = [](float t, float a, float b) { return a + t * (b - a); };
+    // The new vertex on the segment from `out` towards `in` at parameter t.
+    auto between = [&](float t, int out, int in) {
+        const glm::vec4 a = posClip(out), b = posClip(in);
+        glm::vec4 dst;
+        for (int i = 0; i < 4; ++i) dst[i] = lerp(t, a[i], b[i]);
+        return makeBetween(t, screenSpaceT(t, a, b, dst, degenerateT), out, in, dst);
+    };
+    std::array<int, kMaxClipListLength> next{};
+    for (uint32_t planes = planesCrossed; planes != 0 && n >= 3;) {
+        const int plane = __builtin_ctz(planes);
+        planes &= planes - 1;
+        list[n] = list[0];  // close the loop without rotating the vertex order
+        float dPrev = planeDistance(posClip(list[0]), plane);
+        int outCount = 0;
+        for (int i = 1; i <= n; ++i) {
+            const float d = planeDistance(posClip(list[i]), plane);
+            const int prev = list[i - 1];
+            bool differentSign;
+            if (dPrev >= 0.0f) {
+                next[outCount++] = prev;
+                differentSign = d < 0.0f;
+            } else {
+                differentSign = !(d < 0.0f);
+            }
+            if (differentSign) {
+                // t is measured from the vertex nearer the plane, so that it is
+                // small and the new vertex lands on the plane as exactly as float allows.
+                const float denom = d - dPrev;
+                if (d < 0.0f) {  // leaving the half-space
+                    next[outCount++] = -d < dPrev ? between(d / denom, list[i], prev) : between(-dPrev / denom, prev, list[i]);
+                } else {         // coming back in
+                    next[outCount++] = -dPrev < d ? between(-dPrev / denom, prev, list[i]) : between(d / denom, list[i], prev);
+                }
+            }
+            dPrev = d;
+        }
+        for (int i = 0; i < outCount; ++i) list[i] = next[i];
+        n = outCount;
+    }
+    return n;
+}
+
 // The polygon as triangles: triangle k of count−2 (§13.7: "as if" a fan).
 // Keeps the provoking vertex where GL expects it: last for
 // LAST_VERTEX_CONVENTION, first for FIRST_VERTEX_CONVENTION.

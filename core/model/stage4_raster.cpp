@@ -34,7 +34,8 @@ std::array<int, 3> llvmpipeSetupOrder(bool counterClockwise, ProvokingVertex pro
     return provoking == ProvokingVertex::First ? std::array<int, 3>{0, 2, 1} : std::array<int, 3>{1, 0, 2};
 }
 
-TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings) {
+TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
+                            bool frontFaceCcw) {
     TriangleSetup s;
     s.subpixelBits = std::clamp(settings.subpixelBits, kMinSubpixelBits, kMaxSubpixelBits);
     for (int i = 0; i < 3; ++i) {
@@ -51,14 +52,15 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
         return s;
     }
     // glFrontFace(GL_CCW) is the default: counter-clockwise is front.
-    s.frontFacing = s.doubleArea > 0;
+    const bool counterClockwise = s.doubleArea > 0;
+    s.frontFacing = counterClockwise == frontFaceCcw;
     if (settings.cull == CullMode::Back && !s.frontFacing) s.fate = PrimitiveFate::CulledBack;
     if (settings.cull == CullMode::Front && s.frontFacing) s.fate = PrimitiveFate::CulledFront;
     if (s.fate != PrimitiveFate::Rasterized) return s;
 
     // Walk the edges counter-clockwise whatever the winding: coverage does not
     // depend on it (measured on llvmpipe: both windings behave the same).
-    s.ccw = s.frontFacing ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, 2, 1};
+    s.ccw = counterClockwise ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, 2, 1};
     for (int k = 0; k < 3; ++k) {
         const auto& a = s.snapped[s.ccw[k]];
         const auto& b = s.snapped[s.ccw[(k + 1) % 3]];
@@ -93,7 +95,7 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
     s.invDoubleAreaWindow = 1.0 / areaWindow;
 
     // The winding llvmpipe orders by is the snapped area's, as here.
-    const std::array<int, 3> o = llvmpipeSetupOrder(s.frontFacing, settings.provoking);
+    const std::array<int, 3> o = llvmpipeSetupOrder(counterClockwise, settings.provoking);
     s.depthPlane = llvmpipeDepthPlane(posWindow[o[0]], posWindow[o[1]], posWindow[o[2]]);
     return s;
 }

@@ -66,7 +66,7 @@ struct TriangleSetup {
     std::array<std::array<int64_t, 2>, 3> snapped{};  // as in PrimitiveRecord
     int subpixelBits = kSubpixelBits;                 // the grid snapped to: 1/2^bits px
     int64_t doubleArea = 0;                           // snapped, signed (eq. 14.8 × 2)
-    bool frontFacing = true;                          // CCW in window space is front
+    bool frontFacing = true;                          // CCW in window space is front (glFrontFace's default)
     PrimitiveFate fate = PrimitiveFate::Rasterized;
     // Coverage, with the vertices reordered counter-clockwise:
     std::array<int, 3> ccw{0, 1, 2};
@@ -77,7 +77,11 @@ struct TriangleSetup {
 };
 
 // Snap, measure, decide facing and culling; fills the bounds clamped to the frame.
-TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings);
+// frontFaceCcw is glFrontFace: GL_CCW (the default) or GL_CW. It decides which
+// side is front (culling, gl_FrontFacing) and nothing else: coverage and the
+// depth plane's vertex order follow the winding alone.
+TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
+                            bool frontFaceCcw = true);
 
 // Window-space (screen) barycentrics of a point p: the a, b, c of eq. 14.9/14.10,
 // from the unsnapped positions. Each weight is the area of the sub-triangle

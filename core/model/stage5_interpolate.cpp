@@ -22,15 +22,14 @@ T uniform(float x) {
 
 // gl_FragCoord.w = 1/w, linear in window space: a/w_a + b/w_b + c/w_c.
 template <class T>
-T invWAt(const TriangleVertices& v, const Vec3<T>& bary) {
-    return bary.x * uniform<T>(v[0].invW) + bary.y * uniform<T>(v[1].invW) + bary.z * uniform<T>(v[2].invW);
+T invWAt(const VertexInvW& invW, const Vec3<T>& bary) {
+    return bary.x * uniform<T>(invW[0]) + bary.y * uniform<T>(invW[1]) + bary.z * uniform<T>(invW[2]);
 }
 
 // Eq. 14.9's weights: (a/w_a, b/w_b, c/w_c) over their sum, which is 1/w at the point.
 template <class T>
-Vec3<T> perspectiveWeights(const TriangleVertices& v, const Vec3<T>& bary, T invW) {
-    return {bary.x * uniform<T>(v[0].invW) / invW, bary.y * uniform<T>(v[1].invW) / invW,
-            bary.z * uniform<T>(v[2].invW) / invW};
+Vec3<T> perspectiveWeights(const VertexInvW& v, const Vec3<T>& bary, T invW) {
+    return {bary.x * uniform<T>(v[0]) / invW, bary.y * uniform<T>(v[1]) / invW, bary.z * uniform<T>(v[2]) / invW};
 }
 
 // gl_FragCoord.z at pixels (x, y): llvmpipe's plane equation for z (stage 4's
@@ -75,11 +74,10 @@ struct SpanAnchors {
     bool divisible = false;  // both anchors have 1/w > 0
     Vec3<double> weights0{}, weights1{};
 
-    bool matches(const TriangleVertices& v, const TriangleSetup& s, int y_, int x0_, int n_,
-                 Precision p) const {
+    bool matches(const VertexInvW& v, const TriangleSetup& s, int y_, int x0_, int n_, Precision p) const {
         return valid && y == y_ && x0 == x0_ && n == n_ && precision == p &&
                invDoubleAreaWindow == s.invDoubleAreaWindow && posWindowXY == s.posWindowXY &&
-               invW[0] == v[0].invW && invW[1] == v[1].invW && invW[2] == v[2].invW;
+               invW[0] == v[0] && invW[1] == v[1] && invW[2] == v[2];
     }
 };
 
@@ -87,7 +85,7 @@ struct SpanAnchors {
 // the span's anchors, linear in between; eq. 14.9 itself where an anchor is
 // beyond the plane's horizon.
 template <class T>
-Vec3<T> spanWeights(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
+Vec3<T> spanWeights(const VertexInvW& v, const TriangleSetup& setup, int x, int y,
                     const Vec3<T>& bary, T invW, const RenderSettings& settings) {
     thread_local SpanAnchors cache;
     const int n = std::max(1, settings.spanLength);
@@ -98,7 +96,7 @@ Vec3<T> spanWeights(const TriangleVertices& v, const TriangleSetup& setup, int x
         Vec3<T> b0 = screenBarycentricsAtPixel<T>(setup, x0, y), b1 = screenBarycentricsAtPixel<T>(setup, x0 + n, y);
         T invW0 = invWAt(v, b0), invW1 = invWAt(v, b1);
         Vec3<T> w0 = perspectiveWeights(v, b0, invW0), w1 = perspectiveWeights(v, b1, invW1);
-        cache = SpanAnchors{true, setup.posWindowXY, setup.invDoubleAreaWindow, {v[0].invW, v[1].invW, v[2].invW},
+        cache = SpanAnchors{true, setup.posWindowXY, setup.invDoubleAreaWindow, v,
                             y, x0, n, settings.precision,
                             // An anchor beyond the plane's horizon (1/w ≤ 0) cannot be divided at.
                             invW0 > T(0) && invW1 > T(0),
@@ -115,7 +113,7 @@ Vec3<T> spanWeights(const TriangleVertices& v, const TriangleSetup& setup, int x
 // A span needs the pixel's place on its row: without a set-up triangle and a
 // pixel (`setup` null), SpanSubdivided is taken perspective-correct.
 template <class T>
-Vec3<T> smoothWeights(const TriangleVertices& v, const TriangleSetup* setup, const IntLanes& x, const IntLanes& y,
+Vec3<T> smoothWeights(const VertexInvW& v, const TriangleSetup* setup, const IntLanes& x, const IntLanes& y,
                       const Vec3<T>& bary, T invW, const RenderSettings& settings) {
     switch (settings.interpolation) {
         case InterpolationMethod::Affine: return bary;  // 1/w is still linear, but nothing is divided by it
@@ -137,9 +135,16 @@ Vec3<T> smoothWeights(const TriangleVertices& v, const TriangleSetup* setup, con
     }
 }
 
-// Every varying in the mask by its qualifier: the provoking vertex's value
-// (flat), or the vertex values weighted by `smooth` (smooth) or by the
-// window-space barycentrics (noperspective, eq. 14.10). out[k] is component k.
+// One varying component by its qualifier: the provoking vertex's value (flat),
+// or the three vertex values a, b, c weighted by `w` — eq. 14.9's weights for
+// smooth, the window-space barycentrics for noperspective (eq. 14.10).
+template <class T>
+FloatOf<T> blendComponent(Qualifier q, const Vec3<T>& w, float provokingValue, float a, float b, float c) {
+    if (q == Qualifier::Flat) return splat<FloatOf<T>>(provokingValue);
+    return toFloat(w.x * uniform<T>(a) + w.y * uniform<T>(b) + w.z * uniform<T>(c));
+}
+
+// Every varying in the mask by its qualifier. out[k] is component k.
 template <class T, class Out>
 void blendVaryings(const TriangleVertices& v, const Vec3<T>& smooth, const Vec3<T>& bary,
                    const RenderSettings& settings, uint32_t varyingMask, Out& out) {
@@ -148,13 +153,13 @@ void blendVaryings(const TriangleVertices& v, const Vec3<T>& smooth, const Vec3<
         if (!(varyingMask & (1u << vi))) continue;
         const Qualifier q = settings.qualifiers[vi];
         const Vec3<T>& w = q == Qualifier::Smooth ? smooth : bary;
-        for (int k = kVaryingOffset[vi]; k < kVaryingOffset[vi] + kVaryingComponents[vi]; ++k) {
-            if (q == Qualifier::Flat) out[k] = splat<FloatOf<T>>(v[provoking].varyings[k]);
-            else out[k] = toFloat(w.x * uniform<T>(v[0].varyings[k]) + w.y * uniform<T>(v[1].varyings[k]) +
-                                  w.z * uniform<T>(v[2].varyings[k]));
-        }
+        for (int k = kVaryingOffset[vi]; k < kVaryingOffset[vi] + kVaryingComponents[vi]; ++k)
+            out[k] = blendComponent(q, w, v[provoking].varyings[k], v[0].varyings[k], v[1].varyings[k],
+                                    v[2].varyings[k]);
     }
 }
+
+VertexInvW invWOf(const TriangleVertices& v) { return {v[0].invW, v[1].invW, v[2].invW}; }
 
 // One fragment at given barycentrics (x, y: the pixel, for a span).
 // The depth is the caller's: it depends on whether there is a pixel.
@@ -162,8 +167,8 @@ template <class T>
 InterpolatedFragment interpolateOne(const TriangleVertices& v, const TriangleSetup* setup, int x, int y,
                                     const Vec3<T>& bary, const RenderSettings& settings, uint32_t varyingMask) {
     InterpolatedFragment out;
-    const T invW = invWAt(v, bary);
-    const Vec3<T> smooth = smoothWeights(v, setup, IntLanes{x}, IntLanes{y}, bary, invW, settings);
+    const T invW = invWAt(invWOf(v), bary);
+    const Vec3<T> smooth = smoothWeights(invWOf(v), setup, IntLanes{x}, IntLanes{y}, bary, invW, settings);
     out.baryScreen = glm::dvec3(bary.x, bary.y, bary.z);
     out.baryPerspective = glm::vec3(smooth.x, smooth.y, smooth.z);
     out.invW = float(invW);
@@ -186,9 +191,26 @@ void varyingLanes(const TriangleVertices& v, const TriangleSetup& setup, const R
     f.baryScreen = {__builtin_convertvector(b.x, DoubleLanes), __builtin_convertvector(b.y, DoubleLanes),
                     __builtin_convertvector(b.z, DoubleLanes)};
     const auto& bary = laneBarycentrics(f, T{});
-    const T invW = invWAt(v, bary);
-    const Vec3<T> smooth = smoothWeights(v, &setup, f.x, f.y, bary, invW, settings);
+    const T invW = invWAt(invWOf(v), bary);
+    const Vec3<T> smooth = smoothWeights(invWOf(v), &setup, f.x, f.y, bary, invW, settings);
     blendVaryings(v, smooth, bary, settings, varyingMask, f.varyings);
+}
+
+// Any slots (a shader draw's varyings), by the same weights and blend.
+template <class T>
+void slotLanes(const VertexInvW& invW, const std::array<const float*, 3>& vertexSlots, const Qualifier* qualifiers,
+               int slotCount, const TriangleSetup& setup, const RenderSettings& settings, IntLanes x, IntLanes y,
+               FloatLanes* out, FloatLanes& invWOut) {
+    const Vec3<T> bary = screenBarycentricsAtPixel<T>(setup, x, y);
+    const T invWHere = invWAt(invW, bary);
+    const Vec3<T> smooth = smoothWeights(invW, &setup, x, y, bary, invWHere, settings);
+    invWOut = toFloat(invWHere);
+    const int provoking = provokingIndex(settings.provoking);
+    const float *a = vertexSlots[0], *b = vertexSlots[1], *c = vertexSlots[2], *p = vertexSlots[provoking];
+    for (int k = 0; k < slotCount; ++k) {
+        const Qualifier q = qualifiers[k];
+        out[k] = blendComponent(q, q == Qualifier::Smooth ? smooth : bary, p[k], a[k], b[k], c[k]);
+    }
 }
 
 }  // namespace
@@ -239,6 +261,19 @@ InterpolatedFragment interpolateFragment(const TriangleVertices& v, const Triang
 void interpolateDepthLanes(const TriangleSetup& setup, FragmentLanes& f) {
     for (int i = f.count; i < kLanes; ++i) f.x[i] = f.x[f.count - 1], f.y[i] = f.y[f.count - 1];
     f.zWindow = depthAtPixels<FloatLanes>(setup.depthPlane, f.x, f.y);
+}
+
+FloatLanes windowDepthLanes(const TriangleSetup& setup, IntLanes x, IntLanes y) {
+    return depthAtPixels<FloatLanes>(setup.depthPlane, x, y);
+}
+
+void interpolateSlotsLanes(const VertexInvW& invW, const std::array<const float*, 3>& vertexSlots,
+                           const Qualifier* qualifiers, int slotCount, const TriangleSetup& setup,
+                           const RenderSettings& settings, IntLanes x, IntLanes y, FloatLanes* out,
+                           FloatLanes& invWOut) {
+    if (settings.precision == Precision::Float)
+        slotLanes<FloatLanes>(invW, vertexSlots, qualifiers, slotCount, setup, settings, x, y, out, invWOut);
+    else slotLanes<DoubleLanes>(invW, vertexSlots, qualifiers, slotCount, setup, settings, x, y, out, invWOut);
 }
 
 void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup,

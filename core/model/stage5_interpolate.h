@@ -56,6 +56,9 @@ inline TriangleVertices interpolationVertices(const std::array<ClippedVertex, 3>
     return interpolationVertices(v[0], v[1], v[2]);
 }
 
+// The three vertices' 1/w_c: all eq. 14.9's weights need of them.
+using VertexInvW = std::array<float, 3>;
+
 // Index (0..2) within a rasterized triangle of its provoking vertex.
 int provokingIndex(ProvokingVertex provoking);
 
@@ -101,5 +104,19 @@ void interpolateDepthLanes(const TriangleSetup& setup, FragmentLanes& f);
 // varyings in `varyingMask`.
 void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                               uint32_t varyingMask, FragmentLanes& f);
+
+// Any number of varying slots, for a shader draw (core/model/shader_draw.cpp),
+// whose varyings are a program's, not the lit shader's: vertexSlots[i] points
+// at vertex i's slotCount floats, qualifiers[k] is slot k's (an integer slot is
+// Flat: its bits are copied). Eight pixels at (x, y), every lane (helper lanes
+// too: their derivatives need them), by the same weights and blend as
+// interpolateVaryingsLanes — lane i holds bit for bit what that gives for a
+// slot with the same qualifier. invWOut gets gl_FragCoord.w (1/w, eq. 14.10).
+void interpolateSlotsLanes(const VertexInvW& invW, const std::array<const float*, 3>& vertexSlots,
+                           const Qualifier* qualifiers, int slotCount, const TriangleSetup& setup,
+                           const RenderSettings& settings, IntLanes x, IntLanes y, FloatLanes* out,
+                           FloatLanes& invWOut);
+// windowDepthAt in every lane, for pixels (x, y).
+FloatLanes windowDepthLanes(const TriangleSetup& setup, IntLanes x, IntLanes y);
 
 }  // namespace pl

@@ -84,6 +84,10 @@ public:
     virtual uint32_t colorOutputsWritten() const = 0;  // bit per output location
     virtual bool writesFragDepth() const = 0;
     virtual bool usesDiscard() const = 0;          // the early depth test is allowed only without it
+    // drawWithShaders calls these from several threads at once (parallel.h's
+    // workers, each on its own inputs and outputs): an implementation keeps no
+    // per-call state in the object. Fragment lanes that failed the early depth
+    // test (allowed without discard and gl_FragDepth) arrive as helper lanes.
     // `out` has room for `count` outputs; varyings are resized by the executor.
     virtual void runVertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out) = 0;
     virtual void runFragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out) = 0;

@@ -1,0 +1,70 @@
+#include "model/lit_shaders.h"
+
+#include <cstring>
+
+#include "framebuffer_formats.h"
+#include "model/stage1_vertex.h"
+#include "model/stage6_fragment.h"
+
+namespace pl {
+
+LitShaders::LitShaders(const RenderSettings& settings, const FrameUniforms& frame)
+    : settings_(settings), frame_(frame) {
+    for (int v = 0; v < kVaryingCount; ++v)
+        layout_.slots.push_back({varyingName(Varying(v)), kVaryingOffset[v], kVaryingComponents[v],
+                                 settings.qualifiers[v], false});
+    layout_.floatCount = kVaryingFloats;
+}
+
+void LitShaders::runVertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out) {
+    for (size_t i = 0; i < count; ++i) {
+        const auto& a = in[i].attributes;
+        const VertexInput input{glm::vec3(a[0]), glm::vec3(a[1]), a[2], glm::vec2(a[3])};
+        const VertexOutput v = runVertexShader(input, frame_, mesh_, settings_);
+        out[i].position = v.gl_Position;
+        out[i].varyings.assign(v.varyings.begin(), v.varyings.end());
+    }
+}
+
+void LitShaders::runFragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out) {
+    VaryingLanes varyings;
+    for (int k = 0; k < kVaryingFloats; ++k) varyings[k] = in.varyings[k];
+    Vec3<FloatLanes> radiance;
+    // Only covered lanes are lit (shadePoint's `wanted`): lit.frag takes no
+    // derivatives, so its helper lanes' values are never read.
+    runFragmentShaderLanes(varyings, frame_, mesh_.material, settings_, radiance, in.covered);
+    out.color[0] = {radiance.x, radiance.y, radiance.z, splat<FloatLanes>(1.0f)};
+}
+
+ShaderDrawCall litDrawCallOf(const Mesh& mesh) {
+    ShaderDrawCall call;
+    call.vertices.resize(mesh.vertexCount());
+    for (size_t i = 0; i < call.vertices.size(); ++i) {
+        const VertexInput v = vertexInputOf(mesh, i);
+        ShaderVertexInput& in = call.vertices[i];
+        in.attributes[0] = glm::vec4(v.posObject, 1.0f);
+        in.attributes[1] = glm::vec4(v.normalObject, 1.0f);
+        in.attributes[2] = v.color;
+        in.attributes[3] = glm::vec4(v.uv, 0.0f, 1.0f);
+        in.vertexId = int32_t(i);
+    }
+    call.indices = mesh.indices;
+    // An empty index buffer would mean 0, 1, 2, … to drawWithShaders; a mesh without triangles draws nothing.
+    if (call.indices.empty()) call.vertices.clear();
+    return call;
+}
+
+Frame drawSceneWithLitShaders(const Scene& scene, const RenderSettings& settings) {
+    Frame frame;
+    frame.resize(settings.width, settings.height);
+    const std::array<uint8_t, 4> clear = unorm8FromColor(scene.clearColor);
+    for (size_t p = 0; p < frame.depth24.size(); ++p) std::memcpy(&frame.rgba8[p * 4], clear.data(), 4);
+    LitShaders lit(settings, makeFrameUniforms(scene, settings));
+    for (const Mesh& mesh : scene.meshes) {
+        lit.setMesh(makeMeshUniforms(mesh));
+        drawWithShaders(litDrawCallOf(mesh), lit, ShaderDrawState{}, settings, frame);
+    }
+    return frame;
+}
+
+}  // namespace pl

@@ -1,0 +1,52 @@
+// The frame's 64×64 tiles, shared by the engine (model_engine.cpp) and shader
+// draws (shader_draw.cpp). Stages 4–7 run tile by tile, one tile per job;
+// each tile sees its triangles in submission order, so every pixel's depth
+// test runs in GL's order whatever the thread count (as llvmpipe does with its
+// 64×64 tiles).
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "model/stage4_raster.h"
+
+namespace pl {
+
+constexpr int kTileSize = 64;
+
+// A kept triangle's pixel bounds (inclusive; frame sides are at most 8192),
+// apart from its record: binning reads 8 bytes a triangle, in order, instead of
+// the first cache line of each record (profile, 1M triangles: 87% of the
+// binning loop waited on those reads).
+struct PixelBounds {
+    uint16_t xMin, yMin, xMax, yMax;
+};
+inline PixelBounds pixelBoundsOf(const TriangleSetup& s) {
+    return {uint16_t(s.xMin), uint16_t(s.yMin), uint16_t(s.xMax), uint16_t(s.yMax)};
+}
+
+struct TileGrid {
+    int width, height, tilesX, tilesY;
+    TileGrid(int w, int h) : width(w), height(h), tilesX((w + kTileSize - 1) / kTileSize), tilesY((h + kTileSize - 1) / kTileSize) {}
+    int count() const { return tilesX * tilesY; }
+    // Tile `tile`'s pixels (tiles in rows, bottom to top), clipped to the frame.
+    PixelRect rect(int tile) const {
+        const int tx = tile % tilesX, ty = tile / tilesX;
+        return {tx * kTileSize, ty * kTileSize, std::min(width, (tx + 1) * kTileSize) - 1,
+                std::min(height, (ty + 1) * kTileSize) - 1};
+    }
+};
+
+// For each tile, the triangles (indices into `bounds`) whose bounds touch it, in order.
+inline std::vector<std::vector<uint32_t>> binByTile(const std::vector<PixelBounds>& bounds, const TileGrid& grid) {
+    std::vector<std::vector<uint32_t>> bins(size_t(grid.count()));
+    for (uint32_t i = 0; i < bounds.size(); ++i) {
+        const PixelBounds& s = bounds[i];
+        for (int ty = s.yMin / kTileSize; ty <= s.yMax / kTileSize; ++ty)
+            for (int tx = s.xMin / kTileSize; tx <= s.xMax / kTileSize; ++tx)
+                bins[size_t(ty) * grid.tilesX + tx].push_back(i);
+    }
+    return bins;
+}
+
+}  // namespace pl

@@ -1,0 +1,131 @@
+// drawWithShaders with the C++ twin of the lit shaders (LitShaders) against
+// renderModel: the same stages around the same shader, so every built-in scene
+// and every lesson must give the same frame bit for bit — colour, 24-bit depth
+// and coverage — under every setting the stages take (qualifiers, Gouraud,
+// culling, provoking vertex, the study's methods) and any thread count.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "data_paths.h"
+#include "lesson/lesson.h"
+#include "model/lit_shaders.h"
+#include "model/model_engine.h"
+#include "scene/builtin_scenes.h"
+
+using namespace pl;
+
+namespace {
+
+struct Difference {
+    size_t colour = 0, depth = 0, coverage = 0, covered = 0;
+};
+
+Difference differ(const Frame& a, const Frame& b) {
+    Difference d;
+    for (size_t p = 0; p < a.depth24.size(); ++p) {
+        d.colour += std::memcmp(&a.rgba8[p * 4], &b.rgba8[p * 4], 4) != 0;
+        d.depth += a.depth24[p] != b.depth24[p];
+        d.coverage += a.coverage[p] != b.coverage[p];
+        d.covered += a.coverage[p] != 0;
+    }
+    return d;
+}
+
+// `mustDraw` false: a frame that may be empty (front faces culled on a plane).
+void expectSameFrame(const std::string& name, const Scene& scene, const RenderSettings& settings,
+                     bool mustDraw = true) {
+    auto model = renderModel(scene, settings, TraceRequest::off());
+    ASSERT_TRUE(model.ok()) << model.error().message();
+    const Frame drawn = drawSceneWithLitShaders(scene, settings);
+    ASSERT_EQ(drawn.width, model->frame.width);
+    ASSERT_EQ(drawn.height, model->frame.height);
+    const Difference d = differ(model->frame, drawn);
+    if (mustDraw) EXPECT_GT(d.covered, 0u) << name << ": nothing drawn, the comparison proves nothing";
+    EXPECT_EQ(d.colour, 0u) << name << ": pixels whose colour differs";
+    EXPECT_EQ(d.depth, 0u) << name << ": pixels whose depth differs";
+    EXPECT_EQ(d.coverage, 0u) << name << ": pixels whose coverage differs";
+}
+
+TEST(ShaderDrawTwin, EveryBuiltinSceneSameFrame) {
+    for (const BuiltinSceneInfo& info : builtinScenes()) {
+        std::optional<Scene> scene = makeBuiltinScene(info.id);
+        ASSERT_TRUE(scene) << info.id;
+        RenderSettings settings;
+        settings.width = 320;
+        settings.height = 240;
+        expectSameFrame(info.id, *scene, settings);
+    }
+}
+
+TEST(ShaderDrawTwin, EveryLessonSameFrame) {
+    const std::vector<std::string> folders = lessonFolders(lessonDir());
+    ASSERT_GE(folders.size(), 10u);
+    for (const std::string& folder : folders) {
+        const std::string id = std::filesystem::path(folder).filename().string();
+        auto lesson = loadLesson(id, lessonDir());
+        ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+        expectSameFrame(id, lesson->scene, lesson->settings);
+    }
+}
+
+// Every stage option: a clipped sphere close to the camera (new vertices on
+// every plane), the cube (culling), the checker plane (uv, the depth plane).
+TEST(ShaderDrawTwin, EverySettingSameFrame) {
+    const char* ids[] = {"sphere", "cube", "checker-plane", "depth-stress"};
+    for (const char* id : ids) {
+        std::optional<Scene> scene = makeBuiltinScene(id);
+        if (!scene) continue;
+        for (int variant = 0; variant < 9; ++variant) {
+            RenderSettings s;
+            s.width = 200 + 13 * variant;  // odd sizes too: quads past the frame's edge
+            s.height = 150 + 7 * variant;
+            switch (variant) {
+                case 0: s.setAllQualifiers(Qualifier::NoPerspective); break;
+                case 1: s.setAllQualifiers(Qualifier::Flat); s.provoking = ProvokingVertex::First; break;
+                case 2: s.shadingRate = ShadingRate::PerVertex; s.qualifiers[int(Varying::ShadedColor)] = Qualifier::NoPerspective; break;
+                case 3: s.cull = CullMode::Back; break;
+                case 4: s.cull = CullMode::Front; s.provoking = ProvokingVertex::First; break;
+                case 5: s.precision = Precision::Float; break;
+                case 6: s.interpolation = InterpolationMethod::SpanSubdivided; s.spanLength = 8; break;
+                case 7: s.interpolation = InterpolationMethod::Affine; s.subpixelBits = 4; break;
+                case 8: s.depthTest = false; s.depthRangeNear = 0.25f; s.depthRangeFar = 0.75f; break;
+            }
+            expectSameFrame(std::string(id) + " variant " + std::to_string(variant), *scene, s, variant != 4);
+        }
+    }
+}
+
+TEST(ShaderDrawTwin, CameraInsideTheSceneClipsAndStillMatches) {
+    std::optional<Scene> scene = makeBuiltinScene("sphere");
+    ASSERT_TRUE(scene);
+    // Move the camera into the sphere's surface: triangles cross near and the sides.
+    for (float distance : {0.9f, 1.05f, 1.3f}) {
+        Scene s = *scene;
+        const glm::vec3 dir = glm::normalize(s.camera.eyeWorld - s.camera.targetWorld);
+        s.camera.eyeWorld = s.camera.targetWorld + dir * distance;
+        RenderSettings settings;
+        settings.width = 257;
+        settings.height = 191;
+        settings.qualifiers[int(Varying::Uv)] = Qualifier::NoPerspective;
+        settings.qualifiers[int(Varying::Color)] = Qualifier::Flat;
+        expectSameFrame("sphere at " + std::to_string(distance), s, settings);
+    }
+}
+
+TEST(ShaderDrawTwin, SameFrameForAnyThreadCount) {
+    std::optional<Scene> scene = makeBuiltinScene("sphere");
+    ASSERT_TRUE(scene);
+    RenderSettings settings;
+    settings.width = 300;
+    settings.height = 200;
+    settings.threads = 1;
+    const Frame one = drawSceneWithLitShaders(*scene, settings);
+    for (int threads : {2, 3, 8}) {
+        settings.threads = threads;
+        const Difference d = differ(one, drawSceneWithLitShaders(*scene, settings));
+        EXPECT_EQ(d.colour + d.depth + d.coverage, 0u) << threads << " threads";
+    }
+}
+
+}  // namespace
