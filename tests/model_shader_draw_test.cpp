@@ -107,9 +107,15 @@ TEST(ShaderDrawTwin, CameraInsideTheSceneClipsAndStillMatches) {
         RenderSettings settings;
         settings.width = 257;
         settings.height = 191;
-        settings.qualifiers[int(Varying::Uv)] = Qualifier::NoPerspective;
-        settings.qualifiers[int(Varying::Color)] = Qualifier::Flat;
-        expectSameFrame("sphere at " + std::to_string(distance), s, settings);
+        for (Qualifier q : {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}) {
+            settings.setAllQualifiers(q);
+            for (ShadingRate rate : {ShadingRate::PerFragment, ShadingRate::PerVertex}) {
+                settings.shadingRate = rate;
+                expectSameFrame("sphere at " + std::to_string(distance) + ", " + qualifierName(q) + ", " +
+                                    shadingRateName(rate),
+                                s, settings);
+            }
+        }
     }
 }
 
