@@ -4,15 +4,18 @@
 
 #include "framebuffer_formats.h"
 #include "model/stage1_vertex.h"
+#include "model/stage5_interpolate.h"
 #include "model/stage6_fragment.h"
 
 namespace pl {
 
 LitShaders::LitShaders(const RenderSettings& settings, const FrameUniforms& frame)
     : settings_(settings), frame_(frame) {
+    // lit.frag reads shadedColor with Gouraud shading and everything else without.
+    const uint32_t read = varyingsReadByFragmentShader(settings);
     for (int v = 0; v < kVaryingCount; ++v)
         layout_.slots.push_back({varyingName(Varying(v)), kVaryingOffset[v], kVaryingComponents[v],
-                                 settings.qualifiers[v], false});
+                                 settings.qualifiers[v], false, ((read >> v) & 1) != 0});
     layout_.floatCount = kVaryingFloats;
 }
 

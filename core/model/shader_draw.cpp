@@ -48,6 +48,7 @@ struct DrawState {
     Viewport viewport;
     int floatCount;
     std::vector<Qualifier> slotQualifier;  // per float slot; integer slots are Flat (bits copied)
+    SlotsByQualifier interpolated;         // the slots the fragment shader reads, by qualifier
     std::vector<ShaderVertexOutput> vertices;
 };
 
@@ -190,10 +191,11 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
     }
 
     // Stage 5: every slot by its qualifier, in every lane (helpers too).
-    scratch.varyings.resize(size_t(st.floatCount));
+    // Slots the fragment shader does not read stay 0.
+    if (scratch.varyings.size() != size_t(st.floatCount)) scratch.varyings.assign(size_t(st.floatCount), FloatLanes{});
     std::array<const float*, 3> vertexSlots = t.varyings;
-    interpolateSlotsLanes(t.invW, vertexSlots, st.slotQualifier.data(), st.floatCount, t.setup, settings, in.x, in.y,
-                          scratch.varyings.data(), in.fragCoordW);
+    interpolateSlotsLanes(t.invW, vertexSlots, st.interpolated, t.setup, settings, in.x, in.y, scratch.varyings.data(),
+                          in.fragCoordW);
     in.fragCoordZ = zWindow;
     in.frontFacing = t.setup.frontFacing ? ~IntLanes{} : IntLanes{};
     in.varyings = scratch.varyings.data();
@@ -272,14 +274,20 @@ void drawWithShaders(const ShaderDrawCall& call, ShaderExecutor& shaders, const 
     frameSettings.width = target.width;
     frameSettings.height = target.height;
     if (target.width < 1 || target.height < 1) return;
-    DrawState st{call, shaders, state, frameSettings, target, makeViewport(frameSettings), 0, {}, {}};
+    DrawState st{call, shaders, state, frameSettings, target, makeViewport(frameSettings), 0, {}, {}, {}};
     const VaryingLayout& layout = shaders.varyingLayout();
     st.floatCount = layout.floatCount;
     st.slotQualifier.assign(size_t(layout.floatCount), Qualifier::Smooth);
-    for (const VaryingSlot& slot : layout.slots)
-        for (int c = 0; c < slot.components; ++c)
-            if (slot.offset + c < layout.floatCount)
-                st.slotQualifier[size_t(slot.offset + c)] = slot.isInteger ? Qualifier::Flat : slot.qualifier;
+    for (const VaryingSlot& slot : layout.slots) {
+        const Qualifier q = slot.isInteger ? Qualifier::Flat : slot.qualifier;
+        for (int k = slot.offset; k < slot.offset + slot.components && k < layout.floatCount; ++k) {
+            st.slotQualifier[size_t(k)] = q;
+            if (!slot.readByFragmentShader) continue;
+            (q == Qualifier::Smooth ? st.interpolated.smooth : q == Qualifier::NoPerspective ? st.interpolated.noPerspective
+                                                                                              : st.interpolated.flat)
+                .push_back(k);
+        }
+    }
 
     // Stage 1: the vertex shader, in ordered batches.
     const size_t vertexCount = call.vertices.size();

@@ -198,19 +198,20 @@ void varyingLanes(const TriangleVertices& v, const TriangleSetup& setup, const R
 
 // Any slots (a shader draw's varyings), by the same weights and blend.
 template <class T>
-void slotLanes(const VertexInvW& invW, const std::array<const float*, 3>& vertexSlots, const Qualifier* qualifiers,
-               int slotCount, const TriangleSetup& setup, const RenderSettings& settings, IntLanes x, IntLanes y,
-               FloatLanes* out, FloatLanes& invWOut) {
+void slotLanes(const VertexInvW& invW, const std::array<const float*, 3>& vertexSlots, const SlotsByQualifier& slots,
+               const TriangleSetup& setup, const RenderSettings& settings, IntLanes x, IntLanes y, FloatLanes* out,
+               FloatLanes& invWOut) {
     const Vec3<T> bary = screenBarycentricsAtPixel<T>(setup, x, y);
     const T invWHere = invWAt(invW, bary);
-    const Vec3<T> smooth = smoothWeights(invW, &setup, x, y, bary, invWHere, settings);
     invWOut = toFloat(invWHere);
-    const int provoking = provokingIndex(settings.provoking);
-    const float *a = vertexSlots[0], *b = vertexSlots[1], *c = vertexSlots[2], *p = vertexSlots[provoking];
-    for (int k = 0; k < slotCount; ++k) {
-        const Qualifier q = qualifiers[k];
-        out[k] = blendComponent(q, q == Qualifier::Smooth ? smooth : bary, p[k], a[k], b[k], c[k]);
+    const float *a = vertexSlots[0], *b = vertexSlots[1], *c = vertexSlots[2];
+    if (!slots.smooth.empty()) {
+        const Vec3<T> smooth = smoothWeights(invW, &setup, x, y, bary, invWHere, settings);
+        for (int k : slots.smooth) out[k] = blendComponent(Qualifier::Smooth, smooth, 0.0f, a[k], b[k], c[k]);
     }
+    for (int k : slots.noPerspective) out[k] = blendComponent(Qualifier::NoPerspective, bary, 0.0f, a[k], b[k], c[k]);
+    const float* p = vertexSlots[provokingIndex(settings.provoking)];
+    for (int k : slots.flat) out[k] = splat<FloatLanes>(p[k]);
 }
 
 }  // namespace
@@ -268,12 +269,11 @@ FloatLanes windowDepthLanes(const TriangleSetup& setup, IntLanes x, IntLanes y) 
 }
 
 void interpolateSlotsLanes(const VertexInvW& invW, const std::array<const float*, 3>& vertexSlots,
-                           const Qualifier* qualifiers, int slotCount, const TriangleSetup& setup,
-                           const RenderSettings& settings, IntLanes x, IntLanes y, FloatLanes* out,
-                           FloatLanes& invWOut) {
+                           const SlotsByQualifier& slots, const TriangleSetup& setup, const RenderSettings& settings,
+                           IntLanes x, IntLanes y, FloatLanes* out, FloatLanes& invWOut) {
     if (settings.precision == Precision::Float)
-        slotLanes<FloatLanes>(invW, vertexSlots, qualifiers, slotCount, setup, settings, x, y, out, invWOut);
-    else slotLanes<DoubleLanes>(invW, vertexSlots, qualifiers, slotCount, setup, settings, x, y, out, invWOut);
+        slotLanes<FloatLanes>(invW, vertexSlots, slots, setup, settings, x, y, out, invWOut);
+    else slotLanes<DoubleLanes>(invW, vertexSlots, slots, setup, settings, x, y, out, invWOut);
 }
 
 void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup,

@@ -21,6 +21,7 @@
 // and do the arithmetic in double (default) or float (RenderSettings::precision).
 #pragma once
 #include <array>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -106,16 +107,20 @@ void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& se
                               uint32_t varyingMask, FragmentLanes& f);
 
 // Any number of varying slots, for a shader draw (core/model/shader_draw.cpp),
-// whose varyings are a program's, not the lit shader's: vertexSlots[i] points
-// at vertex i's slotCount floats, qualifiers[k] is slot k's (an integer slot is
-// Flat: its bits are copied). Eight pixels at (x, y), every lane (helper lanes
-// too: their derivatives need them), by the same weights and blend as
-// interpolateVaryingsLanes — lane i holds bit for bit what that gives for a
-// slot with the same qualifier. invWOut gets gl_FragCoord.w (1/w, eq. 14.10).
+// whose varyings are a program's, not the lit shader's. Slots are listed by
+// qualifier (an integer slot is flat: its bits are copied); the lists are made
+// once per draw, so the per-fragment loops do not branch on the qualifier.
+struct SlotsByQualifier {
+    std::vector<int> smooth, noPerspective, flat;
+};
+// vertexSlots[i] points at vertex i's slots. Eight pixels at (x, y), in every
+// lane (helper lanes too: their derivatives need them), by the same weights
+// and blend as interpolateVaryingsLanes — lane i holds bit for bit what that
+// gives for a slot with the same qualifier; out[k] for each listed slot k (the
+// others are left as they are). invWOut gets gl_FragCoord.w (1/w, eq. 14.10).
 void interpolateSlotsLanes(const VertexInvW& invW, const std::array<const float*, 3>& vertexSlots,
-                           const Qualifier* qualifiers, int slotCount, const TriangleSetup& setup,
-                           const RenderSettings& settings, IntLanes x, IntLanes y, FloatLanes* out,
-                           FloatLanes& invWOut);
+                           const SlotsByQualifier& slots, const TriangleSetup& setup, const RenderSettings& settings,
+                           IntLanes x, IntLanes y, FloatLanes* out, FloatLanes& invWOut);
 // windowDepthAt in every lane, for pixels (x, y).
 FloatLanes windowDepthLanes(const TriangleSetup& setup, IntLanes x, IntLanes y);
 

@@ -38,6 +38,9 @@ struct VaryingSlot {
     int components = 1;        // 1..4 (a matrix column, an array element: one slot each)
     Qualifier qualifier = Qualifier::Smooth;
     bool isInteger = false;    // int/uint/bool: bits in the slot, flat
+    // False when the fragment shader never reads it (an inactive input): stage 5
+    // skips it and the fragment shader sees 0 there.
+    bool readByFragmentShader = true;
 };
 struct VaryingLayout {
     std::vector<VaryingSlot> slots;
