@@ -6,6 +6,7 @@ add_library(pipelens_model STATIC
   stage3_viewport.cpp
   stage4_raster.cpp
   stage5_interpolate.cpp
+  stage5_slots.cpp
   stage6_fragment.cpp
   parallel.cpp
   model_engine.cpp
