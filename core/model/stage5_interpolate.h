@@ -21,6 +21,7 @@
 // and do the arithmetic in double (default) or float (RenderSettings::precision).
 #pragma once
 #include <array>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -55,6 +56,9 @@ TriangleVertices interpolationVertices(const ClippedVertex& a, const ClippedVert
 inline TriangleVertices interpolationVertices(const std::array<ClippedVertex, 3>& v) {
     return interpolationVertices(v[0], v[1], v[2]);
 }
+
+// The three vertices' 1/w_c: all eq. 14.9's weights need of them.
+using VertexInvW = std::array<float, 3>;
 
 // Index (0..2) within a rasterized triangle of its provoking vertex.
 int provokingIndex(ProvokingVertex provoking);
@@ -101,5 +105,23 @@ void interpolateDepthLanes(const TriangleSetup& setup, FragmentLanes& f);
 // varyings in `varyingMask`.
 void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                               uint32_t varyingMask, FragmentLanes& f);
+
+// Any number of varying slots, for a shader draw (core/model/shader_draw.cpp),
+// whose varyings are a program's, not the lit shader's. Slots are listed by
+// qualifier (an integer slot is flat: its bits are copied); the lists are made
+// once per draw, so the per-fragment loops do not branch on the qualifier.
+struct SlotsByQualifier {
+    std::vector<int> smooth, noPerspective, flat;
+};
+// vertexSlots[i] points at vertex i's slots. Eight pixels at (x, y), in every
+// lane (helper lanes too: their derivatives need them), by the same weights
+// and blend as interpolateVaryingsLanes — lane i holds bit for bit what that
+// gives for a slot with the same qualifier; out[k] for each listed slot k (the
+// others are left as they are). invWOut gets gl_FragCoord.w (1/w, eq. 14.10).
+void interpolateSlotsLanes(const VertexInvW& invW, const std::array<const float*, 3>& vertexSlots,
+                           const SlotsByQualifier& slots, const TriangleSetup& setup, const RenderSettings& settings,
+                           IntLanes x, IntLanes y, FloatLanes* out, FloatLanes& invWOut);
+// windowDepthAt in every lane, for pixels (x, y).
+FloatLanes windowDepthLanes(const TriangleSetup& setup, IntLanes x, IntLanes y);
 
 }  // namespace pl

@@ -38,6 +38,9 @@ struct VaryingSlot {
     int components = 1;        // 1..4 (a matrix column, an array element: one slot each)
     Qualifier qualifier = Qualifier::Smooth;
     bool isInteger = false;    // int/uint/bool: bits in the slot, flat
+    // False when the fragment shader never reads it (an inactive input): stage 5
+    // skips it and the fragment shader sees 0 there.
+    bool readByFragmentShader = true;
 };
 struct VaryingLayout {
     std::vector<VaryingSlot> slots;
@@ -84,6 +87,10 @@ public:
     virtual uint32_t colorOutputsWritten() const = 0;  // bit per output location
     virtual bool writesFragDepth() const = 0;
     virtual bool usesDiscard() const = 0;          // the early depth test is allowed only without it
+    // drawWithShaders calls these from several threads at once (parallel.h's
+    // workers, each on its own inputs and outputs): an implementation keeps no
+    // per-call state in the object. Fragment lanes that failed the early depth
+    // test (allowed without discard and gl_FragDepth) arrive as helper lanes.
     // `out` has room for `count` outputs; varyings are resized by the executor.
     virtual void runVertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out) = 0;
     virtual void runFragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out) = 0;
