@@ -135,6 +135,7 @@ set_tests_properties(install PROPERTIES LABELS cli TIMEOUT 300)
 add_executable(test_shader_builtins
   shader_builtins_common_test.cpp
   shader_builtins_geometric_test.cpp
+  shader_builtins_matrix_test.cpp
 )
 # pipelens_model: the C++ twin of shading.glsl, which the functions lit.frag calls must match bit for bit.
 target_link_libraries(test_shader_builtins PRIVATE pipelens_shader_builtins pipelens_model GTest::gtest_main)

@@ -5,8 +5,12 @@ add_library(pipelens_shader_builtins STATIC
   angle_trig.cpp
   exponential.cpp
   common.cpp
+  common_bits.cpp
+  packing.cpp
   geometric.cpp
+  matrix.cpp
   relational.cpp
+  integer.cpp
 )
 target_link_libraries(pipelens_shader_builtins PUBLIC pipelens_base glslang::glslang)
 # As the model's per-fragment stages: -fno-math-errno lets sqrt, floor, trunc be

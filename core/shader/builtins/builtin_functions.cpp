@@ -11,8 +11,10 @@ bool evaluateBuiltin(glslang::TOperator op, const BuiltinArgument* args, int arg
     // hold anything, NaN included) are computed with the rest and ignored.
     using namespace detail;
     return evaluateAngleTrig(op, args, argCount, result) || evaluateExponential(op, args, argCount, result) ||
-           evaluateCommon(op, args, argCount, result) || evaluateGeometric(op, args, argCount, result) ||
-           evaluateRelational(op, args, argCount, result);
+           evaluateCommon(op, args, argCount, result) || evaluateCommonBits(op, args, argCount, result) ||
+           evaluatePacking(op, args, argCount, result) || evaluateGeometric(op, args, argCount, result) ||
+           evaluateMatrix(op, args, argCount, result) || evaluateRelational(op, args, argCount, result) ||
+           evaluateInteger(op, args, argCount, result);
 }
 
 }  // namespace pl::shader
