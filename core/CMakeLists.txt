@@ -28,3 +28,7 @@ target_link_libraries(pipelens_uniforms PUBLIC pipelens_scene)
 add_subdirectory(model)
 add_subdirectory(gl)
 add_subdirectory(study)
+# The GLSL interpreter and its built-in function table: glslang is their front end.
+find_package(Threads REQUIRED)
+find_package(glslang REQUIRED)
+add_subdirectory(shader)

@@ -129,3 +129,11 @@ set_tests_properties(cli_limits PROPERTIES LABELS cli TIMEOUT 600)
 # lists and renders with its own shaders and lessons (tests/install_test.sh).
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install PROPERTIES LABELS cli TIMEOUT 300)
+
+# The GLSL interpreter (core/shader): operators, control flow, functions,
+# reflection, recording, and lit.vert/lit.frag against the C++ twin.
+add_executable(test_shader
+  shader_operators_test.cpp
+)
+target_link_libraries(test_shader PRIVATE pipelens_shader pipelens_model GTest::gtest_main)
+gtest_discover_tests(test_shader PROPERTIES LABELS shader)

@@ -1,0 +1,16 @@
+# The GLSL interpreter: glslang's AST lowered to component instructions on
+# eight lanes (docs/shader-interpreter.md). The built-in function table is
+# its own library (builtins/).
+add_library(pipelens_shader STATIC
+  glsl_front_end.cpp
+  lowering.cpp
+  lowering_expressions.cpp
+  reflection.cpp
+  execute.cpp
+  interpreter.cpp
+)
+target_link_libraries(pipelens_shader PUBLIC pipelens_base pipelens_shader_builtins glslang::glslang
+                      glslang::glslang-default-resource-limits)
+target_include_directories(pipelens_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# The instruction loop is the hot path; -fno-math-errno as core/model.
+target_compile_options(pipelens_shader PRIVATE -O3 -fno-math-errno)

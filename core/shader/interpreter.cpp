@@ -1,0 +1,361 @@
+#include "shader/interpreter.h"
+
+#include <atomic>
+#include <cstring>
+
+#include <glslang/Include/Types.h>
+#include <glslang/MachineIndependent/localintermediate.h>
+
+#include "shader/execute.h"
+
+namespace pl::shader {
+
+using namespace glslang;
+
+namespace {
+
+std::atomic<uint64_t> gGenerations{0};
+
+enum Stage { kVertexStage = 0, kFragmentStage = 1 };
+
+// Compatibility-profile names a fragment input takes from the vertex stage
+// (GL 2.1 §2.14.1: gl_Color is the front colour with two-sided lighting off).
+std::string vertexNameOf(const std::string& fragmentInput) {
+    if (fragmentInput == "gl_Color") return "gl_FrontColor";
+    if (fragmentInput == "gl_SecondaryColor") return "gl_FrontSecondaryColor";
+    return fragmentInput;
+}
+
+void writeComponent(ComponentLanes& r, BasicType t, double v) {
+    for (int l = 0; l < kLanes; ++l) {
+        switch (t) {
+            case BasicType::Float: r.f[l] = float(v); break;
+            case BasicType::Double: r.d[l] = v; break;
+            case BasicType::Int: r.i[l] = int32_t(v); break;
+            case BasicType::Uint: r.u[l] = uint32_t(int64_t(v)); break;
+            case BasicType::Bool: r.u[l] = v != 0.0; break;
+        }
+    }
+}
+
+std::string baseName(const std::string& leaf) {
+    size_t bracket = leaf.rfind('[');
+    return bracket == std::string::npos ? leaf : leaf.substr(0, bracket);
+}
+
+}  // namespace
+
+GlslInterpreter::~GlslInterpreter() = default;
+
+Expected<std::unique_ptr<GlslInterpreter>> GlslInterpreter::create(std::vector<SourcePiece> vertex,
+                                                                   std::vector<SourcePiece> fragment,
+                                                                   bool recordable) {
+    Expected<std::unique_ptr<LinkedShaders>> linked = compileAndLink(std::move(vertex), std::move(fragment));
+    if (!linked) return linked.error();
+    std::unique_ptr<GlslInterpreter> self(new GlslInterpreter);
+    self->linked_ = std::move(*linked);
+    Expected<LoweredStage> vs = lowerStage(*self->linked_->vertex(), self->linked_->vertexPieces(), recordable);
+    if (!vs) return vs.error();
+    Expected<LoweredStage> fs = lowerStage(*self->linked_->fragment(), self->linked_->fragmentPieces(), recordable);
+    if (!fs) return fs.error();
+    self->vs_ = std::move(*vs);
+    self->fs_ = std::move(*fs);
+    if (Status s = self->setup(); !s) return *s.error;
+    return self;
+}
+
+Status GlslInterpreter::setup() {
+    auto image = [](const Program& p) {
+        std::vector<ComponentLanes> regs(size_t(p.registerCount));
+        std::memset(static_cast<void*>(regs.data()), 0, regs.size() * sizeof(ComponentLanes));
+        for (const Program::Constant& c : p.constants) regs[size_t(c.reg)] = c.value;
+        return regs;
+    };
+    vsImage_ = image(vs_.program);
+    fsImage_ = image(fs_.program);
+
+    auto addUniform = [&](const GlobalSymbol& g, int stage) {
+        std::vector<ComponentLanes>& img = stage == kVertexStage ? vsImage_ : fsImage_;
+        std::vector<BasicType> types;
+        componentTypes(*g.type, types);
+        if (g.initializer) {  // uniform float x = 1.0; (GLSL 4.50 §4.3.5)
+            for (int i = 0; i < g.components && i < g.initializer->size(); ++i) {
+                const TConstUnion& u = (*g.initializer)[i];
+                double v = u.getType() == EbtInt ? u.getIConst() : u.getType() == EbtUint ? u.getUConst()
+                           : u.getType() == EbtBool ? u.getBConst() : u.getDConst();
+                writeComponent(img[size_t(g.firstRegister + i)], types[size_t(i)], v);
+            }
+        }
+        for (const ReflectedVariable& leaf : leavesOf(g)) {
+            // Compatibility matrices (gl_ModelViewProjectionMatrix …) start as the identity.
+            if (leaf.name.rfind("gl_", 0) == 0 && leaf.shape.columns > 1)
+                for (int c = 0; c < leaf.shape.columns; ++c)
+                    writeComponent(img[size_t(leaf.firstRegister + c * leaf.shape.rows + c)], leaf.shape.type, 1.0);
+            uniformRegisters_.emplace(leaf.name, UniformTarget{stage, leaf.firstRegister});
+            bool known = false;
+            for (const ReflectedVariable& u : uniforms_) known |= u.name == leaf.name;
+            if (!known) uniforms_.push_back(leaf);
+        }
+    };
+
+    for (const GlobalSymbol& g : vs_.globals) {
+        TStorageQualifier storage = g.type->getQualifier().storage;
+        if (storage == EvqUniform) {
+            addUniform(g, kVertexStage);
+            continue;
+        }
+        for (const ReflectedVariable& leaf : leavesOf(g)) {
+            switch (leaf.builtIn) {
+                case EbvPosition: positionRegister_ = leaf.firstRegister; continue;
+                case EbvPointSize: pointSizeRegister_ = leaf.firstRegister; continue;
+                case EbvVertexId: case EbvVertexIndex: vertexIdRegister_ = leaf.firstRegister; continue;
+                case EbvInstanceId: case EbvInstanceIndex: instanceIdRegister_ = leaf.firstRegister; continue;
+                default: break;
+            }
+            if (storage == EvqVaryingIn || storage == EvqIn) attributes_.push_back(leaf);
+            else vsOutputs_.push_back(leaf);
+        }
+    }
+    // Attribute locations: explicit ones kept, gl_Vertex at 0 (it aliases
+    // generic attribute 0, GL 2.1 §2.7), the rest given the lowest free ones
+    // in declaration order; bindAttributeLocation can change them.
+    uint32_t taken = 0;
+    for (ReflectedVariable& a : attributes_) {
+        if (a.builtIn == EbvVertex) a.location = 0;
+        if (a.location >= 0) taken |= ((1u << a.shape.columns) - 1) << a.location;
+    }
+    for (ReflectedVariable& a : attributes_) {
+        if (a.location >= 0) continue;
+        int need = a.shape.columns;
+        for (int l = 0; l + need <= kMaxVertexAttributes; ++l)
+            if (((taken >> l) & ((1u << need) - 1)) == 0) {
+                a.location = l;
+                taken |= ((1u << need) - 1) << l;
+                break;
+            }
+        if (a.location < 0) return Error{a.name, "no free vertex attribute location", "use fewer attributes"};
+    }
+    for (const ReflectedVariable& a : attributes_) attributesRead_ |= ((1u << a.shape.columns) - 1) << a.location;
+
+    int nextOutput = 0;
+    for (const GlobalSymbol& g : fs_.globals) {
+        TStorageQualifier storage = g.type->getQualifier().storage;
+        if (storage == EvqUniform) {
+            addUniform(g, kFragmentStage);
+            continue;
+        }
+        for (ReflectedVariable leaf : leavesOf(g)) {
+            switch (leaf.builtIn) {
+                case EbvFragCoord: fragCoordRegister_ = leaf.firstRegister; continue;
+                case EbvFace: frontFacingRegister_ = leaf.firstRegister; continue;
+                case EbvFragDepth: fragDepthRegister_ = leaf.firstRegister; continue;
+                case EbvFragColor:
+                    leaf.location = 0;
+                    fragColorBroadcast_ = true;
+                    outputs_.push_back(leaf);
+                    continue;
+                case EbvFragData:
+                    leaf.location = int(outputs_.size());  // gl_FragData[n] is draw buffer n
+                    outputs_.push_back(leaf);
+                    continue;
+                default: break;
+            }
+            if (storage == EvqVaryingIn || storage == EvqIn) {
+                fsInputs_.push_back(leaf);
+            } else if (storage == EvqVaryingOut || storage == EvqOut) {
+                if (leaf.location < 0) leaf.location = nextOutput;
+                nextOutput = leaf.location + 1;
+                outputs_.push_back(leaf);
+            }
+        }
+    }
+    for (const ReflectedVariable& o : outputs_)
+        if (o.location >= 0 && o.location < kMaxColorOutputs) colorOutputs_ |= 1u << o.location;
+
+    // Varyings: the fragment inputs in declaration order, one slot per vector or matrix column.
+    for (const ReflectedVariable& in : fsInputs_) {
+        const ReflectedVariable* from = nullptr;
+        for (const ReflectedVariable& out : vsOutputs_)
+            if (out.name == vertexNameOf(in.name)) from = &out;
+        for (int c = 0; c < in.shape.columns; ++c) {
+            VaryingSlot slot;
+            slot.name = in.shape.columns > 1 ? in.name + "[" + std::to_string(c) + "]" : in.name;
+            slot.offset = layout_.floatCount;
+            slot.components = in.shape.rows;
+            slot.qualifier = in.interpolation;
+            slot.isInteger = in.shape.type != BasicType::Float;
+            if (in.shape.type == BasicType::Double)
+                return Error{in.name, "double varyings are not supported by the model", "use float varyings"};
+            layout_.slots.push_back(slot);
+            VaryingCopy copy;
+            copy.vsRegister = from ? from->firstRegister + c * in.shape.rows : -1;
+            copy.fsRegister = in.firstRegister + c * in.shape.rows;
+            copy.components = in.shape.rows;
+            copy.slot = slot.offset;
+            varyingCopies_.push_back(copy);
+            layout_.floatCount += slot.components;
+        }
+    }
+    generation_ = ++gGenerations;
+    return Status::success();
+}
+
+bool GlslInterpreter::bindAttributeLocation(const std::string& name, int location) {
+    for (ReflectedVariable& a : attributes_)
+        if (a.name == name) {
+            if (location < 0 || location + a.shape.columns > kMaxVertexAttributes) return false;
+            a.location = location;
+            attributesRead_ = 0;
+            for (const ReflectedVariable& b : attributes_) attributesRead_ |= ((1u << b.shape.columns) - 1) << b.location;
+            return true;
+        }
+    return false;
+}
+
+int GlslInterpreter::attributeLocation(const std::string& name) const {
+    for (const ReflectedVariable& a : attributes_)
+        if (a.name == name) return a.location;
+    return -1;
+}
+
+bool GlslInterpreter::hasUniform(const std::string& name) const {
+    return uniformRegisters_.count(name) || uniformRegisters_.count(name + "[0]");
+}
+
+template <class T>
+Status GlslInterpreter::setUniformValues(const std::string& name, const T* values, int count) {
+    size_t first = uniforms_.size();
+    for (size_t i = 0; i < uniforms_.size(); ++i)
+        if (uniforms_[i].name == name || uniforms_[i].name == name + "[0]") first = i;
+    if (first == uniforms_.size())
+        return Error{name, "no active uniform of that name", "check the name against the shader's declarations"};
+    const std::string array = baseName(uniforms_[first].name);
+    int used = 0;
+    for (size_t i = first; i < uniforms_.size() && used < count; ++i) {
+        const ReflectedVariable& leaf = uniforms_[i];
+        if (i > first && baseName(leaf.name) != array) break;  // values run on only into the same array
+        int n = leaf.shape.components();
+        auto range = uniformRegisters_.equal_range(leaf.name);
+        for (int c = 0; c < n && used + c < count; ++c)
+            for (auto it = range.first; it != range.second; ++it) {
+                std::vector<ComponentLanes>& img = it->second.stage == kVertexStage ? vsImage_ : fsImage_;
+                writeComponent(img[size_t(it->second.firstRegister + c)], leaf.shape.type, double(values[used + c]));
+            }
+        used += n;
+        if (leaf.name == name && name == array) break;  // a plain (non-array) leaf
+    }
+    generation_ = ++gGenerations;
+    return Status::success();
+}
+
+Status GlslInterpreter::setUniform(const std::string& n, const float* v, int c) { return setUniformValues(n, v, c); }
+Status GlslInterpreter::setUniform(const std::string& n, const double* v, int c) { return setUniformValues(n, v, c); }
+Status GlslInterpreter::setUniform(const std::string& n, const int32_t* v, int c) { return setUniformValues(n, v, c); }
+Status GlslInterpreter::setUniform(const std::string& n, const uint32_t* v, int c) { return setUniformValues(n, v, c); }
+
+// Each thread keeps its own register files (the model shades tiles on several
+// threads), refreshed from the images when the uniforms changed.
+ComponentLanes* GlslInterpreter::registersFor(int stage) {
+    struct Cache {
+        uint64_t generation = 0;
+        int stage = -1;
+        std::vector<ComponentLanes> regs;
+    };
+    thread_local Cache caches[4];
+    thread_local int next = 0;
+    for (Cache& c : caches)
+        if (c.generation == generation_ && c.stage == stage) return c.regs.data();
+    Cache& c = caches[next];
+    next = (next + 1) % 4;
+    c.generation = generation_;
+    c.stage = stage;
+    c.regs = stage == kVertexStage ? vsImage_ : fsImage_;
+    return c.regs.data();
+}
+
+void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out,
+                               const RecordSink* sink) {
+    ComponentLanes* regs = registersFor(kVertexStage);
+    for (size_t base = 0; base < count; base += kLanes) {
+        int n = int(std::min<size_t>(kLanes, count - base));
+        for (const ReflectedVariable& a : attributes_) {
+            int rows = a.shape.rows;
+            for (int col = 0; col < a.shape.columns; ++col)
+                for (int r = 0; r < rows; ++r) {
+                    ComponentLanes& reg = regs[a.firstRegister + col * rows + r];
+                    for (int l = 0; l < kLanes; ++l) {
+                        const glm::vec4& v = in[base + size_t(std::min(l, n - 1))].attributes[size_t(a.location + col)];
+                        if (a.shape.type == BasicType::Float) reg.f[l] = v[r];
+                        else if (a.shape.type == BasicType::Double) reg.d[l] = v[r];
+                        else std::memcpy(&reg.i[l], &v[r], 4);  // integer attributes hold their bits
+                    }
+                }
+        }
+        for (int l = 0; l < kLanes; ++l) {
+            const ShaderVertexInput& v = in[base + size_t(std::min(l, n - 1))];
+            if (vertexIdRegister_ >= 0) regs[vertexIdRegister_].i[l] = v.vertexId;
+            if (instanceIdRegister_ >= 0) regs[instanceIdRegister_].i[l] = v.instanceId;
+        }
+        execute(vs_.program, regs, sink);
+        for (int l = 0; l < n; ++l) {
+            ShaderVertexOutput& o = out[base + size_t(l)];
+            if (positionRegister_ >= 0)
+                for (int c = 0; c < 4; ++c) o.position[c] = regs[positionRegister_ + c].f[l];
+            if (pointSizeRegister_ >= 0) o.pointSize = regs[pointSizeRegister_].f[l];
+            o.varyings.assign(size_t(layout_.floatCount), 0.0f);
+            for (const VaryingCopy& v : varyingCopies_)
+                if (v.vsRegister >= 0)
+                    for (int c = 0; c < v.components; ++c)
+                        std::memcpy(&o.varyings[size_t(v.slot + c)], &regs[v.vsRegister + c].i[l], 4);
+        }
+    }
+}
+
+void GlslInterpreter::fragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out, const RecordSink* sink) {
+    ComponentLanes* regs = registersFor(kFragmentStage);
+    for (const VaryingCopy& v : varyingCopies_)
+        for (int c = 0; c < v.components; ++c) regs[v.fsRegister + c].f = in.varyings[v.slot + c];
+    if (fragCoordRegister_ >= 0) {
+        // gl_FragCoord.xy is the pixel centre (GL 4.6 §15.2.2: no pixel_center_integer).
+        regs[fragCoordRegister_].f = __builtin_convertvector(in.x, FloatLanes) + 0.5f;
+        regs[fragCoordRegister_ + 1].f = __builtin_convertvector(in.y, FloatLanes) + 0.5f;
+        regs[fragCoordRegister_ + 2].f = in.fragCoordZ;
+        regs[fragCoordRegister_ + 3].f = in.fragCoordW;
+    }
+    if (frontFacingRegister_ >= 0) regs[frontFacingRegister_].u = UintLanes(in.frontFacing) & 1u;
+    execute(fs_.program, regs, sink);
+    for (const ReflectedVariable& o : outputs_) {
+        if (o.location < 0 || o.location >= kMaxColorOutputs) continue;
+        auto& color = out.color[size_t(o.location)];
+        for (int c = 0; c < 4; ++c) {
+            if (c < o.shape.rows) color[size_t(c)] = regs[o.firstRegister + c].f;
+            else color[size_t(c)] = FloatLanes{} + (c == 3 ? 1.0f : 0.0f);
+        }
+    }
+    out.discarded = regs[kDiscard].i;
+    if (fragDepthRegister_ >= 0) out.fragDepth = regs[fragDepthRegister_].f;
+}
+
+void GlslInterpreter::runVertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out) {
+    vertices(in, count, out, nullptr);
+}
+void GlslInterpreter::runFragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out) {
+    fragments(in, out, nullptr);
+}
+void GlslInterpreter::runVerticesRecorded(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out,
+                                          int lane, ShaderRecord& record) {
+    // The batch that holds vertex `lane` is run with the recording on.
+    size_t base = size_t(lane) / kLanes * kLanes;
+    if (base > 0) vertices(in, base, out, nullptr);
+    RecordSink sink{lane % kLanes, &record};
+    size_t n = std::min<size_t>(kLanes, count - base);
+    vertices(in + base, n, out + base, &sink);
+    if (base + n < count) vertices(in + base + n, count - base - n, out + base + n, nullptr);
+}
+void GlslInterpreter::runFragmentsRecorded(const ShaderFragmentInput& in, ShaderFragmentOutput& out, int lane,
+                                           ShaderRecord& record) {
+    RecordSink sink{lane, &record};
+    fragments(in, out, &sink);
+}
+
+}  // namespace pl::shader

@@ -1,0 +1,99 @@
+// The GLSL interpreter as a ShaderExecutor: any vertex + fragment pair,
+// compiled by glslang, lowered to component instructions (lowering.h), run
+// eight lanes at a time (execute.h). Uniforms and attribute locations are set
+// by GL's names, as glUniform* and glBindAttribLocation would.
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shader/glsl_front_end.h"
+#include "shader/lowering.h"
+#include "shader/reflection.h"
+#include "shader/shader_executor.h"
+#include "shader/shader_record.h"
+
+namespace pl::shader {
+
+class GlslInterpreter : public ShaderExecutor {
+public:
+    // Compiles, links and lowers the pair. `recordable` keeps Record
+    // instructions in the program (one branch each when not recording).
+    static Expected<std::unique_ptr<GlslInterpreter>> create(std::vector<SourcePiece> vertex,
+                                                             std::vector<SourcePiece> fragment,
+                                                             bool recordable = true);
+    ~GlslInterpreter() override;
+
+    // --- reflection
+    const std::vector<ReflectedVariable>& uniforms() const { return uniforms_; }
+    const std::vector<ReflectedVariable>& attributes() const { return attributes_; }  // location resolved
+    const std::vector<ReflectedVariable>& fragmentOutputs() const { return outputs_; }
+    // Sets an attribute's location (glBindAttribLocation); attributes declared
+    // with layout(location) keep theirs. Returns false for an unknown name.
+    bool bindAttributeLocation(const std::string& name, int location);
+    int attributeLocation(const std::string& name) const;  // −1 if none
+
+    // glUniform*: `count` values from the leaf named `name` on ("arr" is
+    // "arr[0]"; values run on into the following elements of the array).
+    // Values are converted as GL does for the leaf's type (bool: ≠ 0).
+    Status setUniform(const std::string& name, const float* values, int count);
+    Status setUniform(const std::string& name, const double* values, int count);
+    Status setUniform(const std::string& name, const int32_t* values, int count);
+    Status setUniform(const std::string& name, const uint32_t* values, int count);
+    bool hasUniform(const std::string& name) const;
+
+    // --- ShaderExecutor
+    const VaryingLayout& varyingLayout() const override { return layout_; }
+    uint32_t attributesRead() const override { return attributesRead_; }
+    uint32_t colorOutputsWritten() const override { return colorOutputs_; }
+    bool writesFragDepth() const override { return fragDepthRegister_ >= 0; }
+    bool usesDiscard() const override { return fs_.program.usesDiscard; }
+    void runVertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out) override;
+    void runFragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out) override;
+
+    // The same, recording every assignment of lane `lane` into `record`.
+    void runVerticesRecorded(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out, int lane,
+                             ShaderRecord& record);
+    void runFragmentsRecorded(const ShaderFragmentInput& in, ShaderFragmentOutput& out, int lane,
+                              ShaderRecord& record);
+
+    const Program& vertexProgram() const { return vs_.program; }
+    const Program& fragmentProgram() const { return fs_.program; }
+
+private:
+    GlslInterpreter() = default;
+    Status setup();
+    template <class T>
+    Status setUniformValues(const std::string& name, const T* values, int count);
+    ComponentLanes* registersFor(int stage);  // this thread's register file for a stage
+    void vertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out, const struct RecordSink* sink);
+    void fragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out, const struct RecordSink* sink);
+
+    std::unique_ptr<LinkedShaders> linked_;
+    LoweredStage vs_, fs_;
+    // The registers that hold constants and uniforms, copied into each
+    // thread's register file when it first runs or after a uniform changed.
+    std::vector<ComponentLanes> vsImage_, fsImage_;
+    uint64_t generation_ = 0;
+
+    std::vector<ReflectedVariable> uniforms_;  // leaves, both stages (a uniform in both is listed once)
+    struct UniformTarget {
+        int stage;
+        int firstRegister;
+    };
+    std::multimap<std::string, UniformTarget> uniformRegisters_;
+    std::vector<ReflectedVariable> attributes_, outputs_;
+    std::vector<ReflectedVariable> vsOutputs_, fsInputs_;
+    struct VaryingCopy {
+        int vsRegister = -1, fsRegister = 0, components = 1, slot = 0;
+    };
+    std::vector<VaryingCopy> varyingCopies_;
+    VaryingLayout layout_;
+    uint32_t attributesRead_ = 0, colorOutputs_ = 0;
+    bool fragColorBroadcast_ = false;
+    int positionRegister_ = -1, pointSizeRegister_ = -1, vertexIdRegister_ = -1, instanceIdRegister_ = -1;
+    int fragCoordRegister_ = -1, frontFacingRegister_ = -1, fragDepthRegister_ = -1;
+};
+
+}  // namespace pl::shader

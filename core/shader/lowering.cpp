@@ -1,0 +1,609 @@
+// Lowering, part 1: registers and storage, statements and structured control
+// flow with lane masks, inlined calls. Operators are lowering_expressions.cpp.
+#include <cstring>
+
+#include <glslang/MachineIndependent/localintermediate.h>
+
+#include "shader/lowering_internal.h"
+
+namespace pl::shader {
+
+using namespace glslang;
+using namespace lowering;
+
+int componentCount(const TType& t) {
+    if (t.isArray()) {
+        TType element(t, 0);
+        return std::max(t.getOuterArraySize(), 1) * componentCount(element);
+    }
+    if (t.isStruct()) {
+        int n = 0;
+        for (const TTypeLoc& m : *t.getStruct()) n += componentCount(*m.type);
+        return n;
+    }
+    if (t.isMatrix()) return t.getMatrixCols() * t.getMatrixRows();
+    return t.getVectorSize();
+}
+
+BasicType basicTypeOf(const TType& t) {
+    switch (t.getBasicType()) {
+        case EbtFloat: return BasicType::Float;
+        case EbtDouble: return BasicType::Double;
+        case EbtInt: return BasicType::Int;
+        case EbtUint: return BasicType::Uint;
+        case EbtBool: return BasicType::Bool;
+        default: return BasicType::Float;
+    }
+}
+
+void componentTypes(const TType& t, std::vector<BasicType>& out) {
+    if (t.isArray()) {
+        TType element(t, 0);
+        for (int i = 0; i < std::max(t.getOuterArraySize(), 1); ++i) componentTypes(element, out);
+    } else if (t.isStruct()) {
+        for (const TTypeLoc& m : *t.getStruct()) componentTypes(*m.type, out);
+    } else {
+        out.insert(out.end(), size_t(componentCount(t)), basicTypeOf(t));
+    }
+}
+
+namespace lowering {
+
+namespace {
+
+bool supportedBasicType(const TType& t) {
+    if (t.isStruct()) {
+        for (const TTypeLoc& m : *t.getStruct())
+            if (!supportedBasicType(*m.type)) return false;
+        return true;
+    }
+    switch (t.getBasicType()) {
+        case EbtFloat: case EbtDouble: case EbtInt: case EbtUint: case EbtBool: case EbtVoid: return true;
+        default: return false;
+    }
+}
+
+bool isExternallyVisible(const TType& t) {
+    switch (t.getQualifier().storage) {
+        case EvqTemporary: case EvqGlobal: case EvqConst: case EvqConstReadOnly: case EvqIn: case EvqOut:
+        case EvqInOut:
+            return t.getQualifier().builtIn != EbvNone;
+        default: return true;
+    }
+}
+
+}  // namespace
+
+int Lowerer::permanent(int count) {
+    int first = program_.registerCount;
+    program_.registerCount += count;
+    return first;
+}
+
+int Lowerer::temp(int count) {
+    int first = tempTop_;
+    tempTop_ += count;
+    tempMax_ = std::max(tempMax_, tempTop_);
+    return -(first + 1);
+}
+
+int Lowerer::constantBits(BasicType t, uint32_t bits, double d) {
+    uint64_t key = 0;
+    if (t == BasicType::Double) std::memcpy(&key, &d, sizeof key);
+    else key = bits;
+    auto it = constants_.find({int(t), key});
+    if (it != constants_.end()) return it->second;
+    Program::Constant c{permanent(), {}};
+    for (int l = 0; l < kLanes; ++l) {
+        if (t == BasicType::Double) c.value.d[l] = d;
+        else c.value.u[l] = bits;
+    }
+    program_.constants.push_back(c);
+    constants_[{int(t), key}] = c.reg;
+    return c.reg;
+}
+
+int Lowerer::constant(BasicType t, double value) {
+    uint32_t bits = 0;
+    switch (t) {
+        case BasicType::Float: { float f = float(value); std::memcpy(&bits, &f, 4); break; }
+        case BasicType::Int: bits = uint32_t(int32_t(value)); break;
+        case BasicType::Uint: bits = uint32_t(value); break;
+        case BasicType::Bool: bits = value != 0.0; break;
+        case BasicType::Double: break;
+    }
+    return constantBits(t, bits, value);
+}
+
+Value Lowerer::constantValue(const TConstUnionArray& values, const TType& type) {
+    Value v;
+    componentTypes(type, v.types);
+    for (int i = 0; i < int(v.types.size()) && i < values.size(); ++i) {
+        const TConstUnion& u = values[i];
+        uint32_t bits = 0;
+        double d = 0;
+        switch (u.getType()) {  // the constant's own type; converted to the component's
+            case EbtDouble: case EbtFloat: d = u.getDConst(); break;
+            case EbtInt: d = u.getIConst(); break;
+            case EbtUint: d = u.getUConst(); break;
+            case EbtBool: d = u.getBConst() ? 1 : 0; break;
+            default: break;
+        }
+        switch (v.types[size_t(i)]) {
+            case BasicType::Float: { float f = float(d); std::memcpy(&bits, &f, 4); break; }
+            case BasicType::Int: bits = u.getType() == EbtUint ? u.getUConst() : uint32_t(int32_t(d)); break;
+            case BasicType::Uint: bits = u.getType() == EbtInt ? uint32_t(u.getIConst()) : uint32_t(d); break;
+            case BasicType::Bool: bits = d != 0; break;
+            case BasicType::Double: break;
+        }
+        v.regs.push_back(constantBits(v.types[size_t(i)], bits, d));
+    }
+    return v;
+}
+
+void Lowerer::emit(Base op, BasicType t, int d, int a, int b, int c, BasicType from) {
+    Instr in;
+    in.op = opcode(op, t);
+    in.from = from;
+    in.d = d;
+    in.a = a;
+    in.b = b;
+    in.c = c;
+    program_.code.push_back(in);
+}
+
+int Lowerer::symbolRegisters(const TIntermSymbol* s) {
+    auto it = symbolRegs_.find(s->getId());
+    if (it != symbolRegs_.end()) return it->second;
+    const TType& type = s->getType();
+    if (!supportedBasicType(type))
+        throw Unsupported("'" + std::string(s->getName().c_str()) + "': type " +
+                              std::string(type.getCompleteString().c_str()) + " is not supported by the interpreter",
+                          s->getLoc());
+    int n = componentCount(type);
+    int first = permanent(n);
+    symbolRegs_[s->getId()] = first;
+    if (type.getQualifier().storage == EvqConst && !s->getConstArray().empty()) {
+        Value c = constantValue(s->getConstArray(), type);
+        for (int i = 0; i < n; ++i) {
+            Program::Constant k{first + i, {}};
+            for (const Program::Constant& existing : program_.constants)
+                if (existing.reg == c.regs[size_t(i)]) k.value = existing.value;
+            program_.constants.push_back(k);
+        }
+    }
+    if (isExternallyVisible(type)) {
+        GlobalSymbol g;
+        g.name = s->getName().c_str();
+        g.type = &s->getType();
+        g.firstRegister = first;
+        g.components = n;
+        if (!s->getConstArray().empty()) g.initializer = &s->getConstArray();
+        globals_.push_back(g);
+    }
+    return first;
+}
+
+LValue Lowerer::symbolLValue(const TIntermSymbol* s) {
+    LValue lv;
+    int first = symbolRegisters(s);
+    componentTypes(s->getType(), lv.types);
+    for (int i = 0; i < int(lv.types.size()); ++i) lv.locs.push_back(Location{first + i});
+    lv.root = s;
+    return lv;
+}
+
+Value Lowerer::fromLValueOfSymbol(const TIntermSymbol* s) {
+    LValue lv = symbolLValue(s);
+    Value v;
+    v.types = lv.types;
+    for (const Location& l : lv.locs) v.regs.push_back(l.reg);
+    return v;
+}
+
+Value Lowerer::valueOfType(const TType& type, bool permanentRegs) {
+    Value v;
+    componentTypes(type, v.types);
+    int first = permanentRegs ? permanent(v.size()) : temp(v.size());
+    for (int i = 0; i < v.size(); ++i) v.regs.push_back(permanentRegs ? first + i : first - i);
+    return v;
+}
+
+Value Lowerer::load(const LValue& lv) {
+    Value v;
+    v.types = lv.types;
+    for (size_t i = 0; i < lv.locs.size(); ++i) {
+        const Location& l = lv.locs[i];
+        if (l.index < 0) {
+            v.regs.push_back(l.reg);
+        } else {
+            int t = temp();
+            emit(Base::Gather, lv.types[i], t, l.index, l.base + l.reg, l.span - l.reg);
+            v.regs.push_back(t);
+        }
+    }
+    return v;
+}
+
+void Lowerer::store(const LValue& lv, const Value& v, const TSourceLoc& loc, bool masked) {
+    if (v.size() != int(lv.locs.size()))
+        throw Unsupported("assignment of " + std::to_string(v.size()) + " components to " +
+                              std::to_string(lv.locs.size()),
+                          loc);
+    Value src = v;
+    for (size_t i = 0; i < lv.locs.size(); ++i) {
+        BasicType t = lv.types[i];
+        int r = src.regs[i];
+        if (src.types[i] != t) {
+            int c = temp();
+            emit(Base::ConvertFrom, t, c, r, 0, 0, src.types[i]);
+            r = c;
+        }
+        const Location& l = lv.locs[i];
+        if (l.index < 0) emit(masked ? Base::MovMasked : Base::Mov, t, l.reg, r);
+        else emit(Base::Scatter, t, l.base + l.reg, l.index, r, l.span - l.reg);
+    }
+    if (lv.root) record(lv, loc);
+}
+
+void Lowerer::record(const LValue& lv, const TSourceLoc& loc) {
+    if (!recordable_ || !lv.root) return;
+    const TType& type = lv.root->getType();
+    std::string name = lv.root->getName().c_str();
+    if (type.isStruct() || name.find('@') != std::string::npos) return;
+    RecordPoint p;
+    p.name = name;
+    p.shape = ValueShape{basicTypeOf(type), uint8_t(type.isMatrix() ? type.getMatrixCols() : 1),
+                         uint8_t(type.isMatrix() ? type.getMatrixRows() : type.getVectorSize())};
+    p.firstRegister = symbolRegisters(lv.root);
+    p.components = componentCount(type);
+    p.line = loc.line;
+    for (const FunctionContext& f : functions)
+        for (const LoopContext& l : f.loops) p.loopCounters.push_back(l.counter);
+    program_.records.push_back(p);
+    emit(Base::Record, BasicType::Bool, 0, int(program_.records.size()) - 1);
+}
+
+Value Lowerer::toTemps(const Value& v) {
+    Value out;
+    out.types = v.types;
+    int first = temp(v.size());
+    for (int i = 0; i < v.size(); ++i) {
+        emit(Base::Mov, v.types[size_t(i)], first - i, v.regs[size_t(i)]);
+        out.regs.push_back(first - i);
+    }
+    return out;
+}
+
+Value Lowerer::convertTo(const Value& v, BasicType to) {
+    Value out = v;
+    for (int i = 0; i < v.size(); ++i) {
+        if (v.types[size_t(i)] == to) continue;
+        int t = temp();
+        emit(Base::ConvertFrom, to, t, v.regs[size_t(i)], 0, 0, v.types[size_t(i)]);
+        out.regs[size_t(i)] = t;
+        out.types[size_t(i)] = to;
+    }
+    return out;
+}
+
+Value Lowerer::rvalue(TIntermTyped* node) {
+    if (auto* s = node->getAsSymbolNode()) return fromLValueOfSymbol(s);
+    if (auto* c = node->getAsConstantUnion()) return constantValue(c->getConstArray(), c->getType());
+    if (auto* b = node->getAsBinaryNode()) return binary(b);
+    if (auto* u = node->getAsUnaryNode()) return unary(u);
+    if (auto* a = node->getAsAggregate()) return aggregate(a);
+    if (auto* s = node->getAsSelectionNode()) {
+        if (s->getBasicType() != EbtVoid) return ternary(s);
+        selection(s);
+        return {};
+    }
+    throw Unsupported("expression not supported by the interpreter", node->getLoc());
+}
+
+// --- statements -----------------------------------------------------------
+
+void Lowerer::restoreExec(int entry) {
+    const FunctionContext& f = functions.back();
+    emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, kDiscard);
+    emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, f.returned);
+    for (int broken : f.switchBreaks) emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, broken);
+    if (!f.loops.empty()) {
+        emit(Base::MaskAnd, BasicType::Bool, kExec, kExec, f.loops.back().active);
+        emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, f.loops.back().cont);
+    }
+}
+
+void Lowerer::statement(TIntermNode* node) {
+    if (!node) return;
+    int mark = tempTop_;
+    if (auto* agg = node->getAsAggregate(); agg && agg->getOp() == EOpSequence) {
+        for (TIntermNode* child : agg->getSequence()) statement(child);
+    } else if (auto* sel = node->getAsSelectionNode()) {
+        if (sel->getBasicType() == EbtVoid) selection(sel);
+        else ternary(sel);
+    } else if (auto* l = node->getAsLoopNode()) {
+        loop(l);
+    } else if (auto* b = node->getAsBranchNode()) {
+        branch(b);
+    } else if (auto* sw = node->getAsSwitchNode()) {
+        switchStatement(sw);
+    } else if (auto* t = node->getAsTyped()) {
+        rvalue(t);
+    }
+    tempTop_ = mark;
+}
+
+namespace {
+int maskOf(Lowerer& L, const Value& cond) {
+    int m = L.temp();
+    L.emit(Base::MaskFromBool, BasicType::Bool, m, cond.regs.at(0));
+    return m;
+}
+int copyExec(Lowerer& L) {
+    int e = L.temp();
+    L.emit(Base::Mov, BasicType::Int, e, kExec);
+    return e;
+}
+}  // namespace
+
+// if/else (§6.2): both sides run under complementary masks; a side no lane
+// takes is jumped over (so a uniform branch runs one side only).
+void Lowerer::selection(TIntermSelection* node) {
+    Value cond = rvalue(node->getCondition());
+    int m = maskOf(*this, cond);
+    int entry = copyExec(*this);
+    emit(Base::MaskAnd, BasicType::Bool, kExec, entry, m);
+    int skipThen = label();
+    emit(Base::JumpIfNone, BasicType::Bool, 0, kExec);
+    statement(node->getTrueBlock());
+    if (node->getFalseBlock()) {
+        patchTarget(skipThen, label());
+        restoreExec(entry);
+        emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, m);
+        int skipElse = label();
+        emit(Base::JumpIfNone, BasicType::Bool, 0, kExec);
+        statement(node->getFalseBlock());
+        patchTarget(skipElse, label());
+    } else {
+        patchTarget(skipThen, label());
+    }
+    restoreExec(entry);
+}
+
+// for / while / do-while (§6.3): lanes leave the loop one by one (its test,
+// break, return, discard); the loop ends when none is left.
+void Lowerer::loop(TIntermLoop* node) {
+    FunctionContext& f = functions.back();
+    int entry = copyExec(*this);
+    LoopContext lc;
+    lc.active = copyExec(*this);
+    lc.cont = temp();
+    emit(Base::MaskAndNot, BasicType::Bool, lc.cont, kExec, kExec);
+    lc.counter = temp();
+    emit(Base::Mov, BasicType::Int, lc.counter, constant(BasicType::Int, 0));
+    f.loops.push_back(lc);
+    auto savedSwitches = f.switchBreaks;
+    f.switchBreaks.clear();  // a break inside the loop leaves the loop, not an outer switch
+    auto test = [&] {
+        int mark = tempTop_;
+        Value c = rvalue(node->getTest());
+        emit(Base::MaskAnd, BasicType::Bool, lc.active, lc.active, maskOf(*this, c));
+        emit(Base::Mov, BasicType::Int, kExec, lc.active);
+        tempTop_ = mark;
+    };
+    int top = label();
+    if (node->testFirst() && node->getTest()) test();
+    int exitAtTop = label();
+    emit(Base::JumpIfNone, BasicType::Bool, 0, lc.active);
+    statement(node->getBody());
+    // The continue point: lanes that continued rejoin; returned or discarded ones leave.
+    emit(Base::MaskAndNot, BasicType::Bool, lc.active, lc.active, f.returned);
+    emit(Base::MaskAndNot, BasicType::Bool, lc.active, lc.active, kDiscard);
+    emit(Base::Mov, BasicType::Int, kExec, lc.active);
+    emit(Base::MaskAndNot, BasicType::Bool, lc.cont, kExec, kExec);
+    emit(Base::LoopIteration, BasicType::Int, lc.counter);
+    if (node->getTerminal()) statement(node->getTerminal());
+    if (!node->testFirst() && node->getTest()) test();
+    emit(Base::Jump, BasicType::Bool, 0, 0, 0, top);
+    patchTarget(exitAtTop, label());
+    functions.back().loops.pop_back();
+    functions.back().switchBreaks = savedSwitches;
+    restoreExec(entry);
+}
+
+void Lowerer::branch(TIntermBranch* node) {
+    FunctionContext& f = functions.back();
+    switch (node->getFlowOp()) {
+        case EOpKill:
+        case EOpTerminateInvocation:
+            program_.usesDiscard = true;
+            emit(Base::MaskOr, BasicType::Bool, kDiscard, kDiscard, kExec);
+            break;
+        case EOpReturn:
+            if (node->getExpression()) {
+                Value v = rvalue(node->getExpression());
+                LValue result;
+                result.types = f.result.types;
+                for (int r : f.result.regs) result.locs.push_back(Location{r});
+                store(result, v, node->getLoc(), true);
+            }
+            emit(Base::MaskOr, BasicType::Bool, f.returned, f.returned, kExec);
+            break;
+        case EOpBreak:
+            if (!f.switchBreaks.empty()) emit(Base::MaskOr, BasicType::Bool, f.switchBreaks.back(), f.switchBreaks.back(), kExec);
+            else if (!f.loops.empty()) emit(Base::MaskAndNot, BasicType::Bool, f.loops.back().active, f.loops.back().active, kExec);
+            break;
+        case EOpContinue:
+            if (!f.loops.empty()) emit(Base::MaskOr, BasicType::Bool, f.loops.back().cont, f.loops.back().cont, kExec);
+            break;
+        case EOpDemote:
+            throw Unsupported("demote is not supported by the interpreter", node->getLoc());
+        default:
+            throw Unsupported("statement not supported by the interpreter", node->getLoc());
+    }
+    emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, kExec);  // the rest of the block runs for no lane
+}
+
+// switch (§6.2): a lane runs from its matching label (or default) until a
+// break; falling through is running on.
+void Lowerer::switchStatement(TIntermSwitch* node) {
+    FunctionContext& f = functions.back();
+    Value sel = rvalue(node->getCondition()->getAsTyped());
+    BasicType t = sel.types.at(0);
+    int entry = copyExec(*this);
+    int broken = temp();
+    emit(Base::MaskAndNot, BasicType::Bool, broken, kExec, kExec);
+    int matched = temp();
+    emit(Base::MaskAndNot, BasicType::Bool, matched, kExec, kExec);
+    TIntermSequence& body = node->getBody()->getSequence();
+    // Lanes that match no case label take default.
+    int anyCase = temp();
+    emit(Base::MaskAndNot, BasicType::Bool, anyCase, kExec, kExec);
+    auto caseMask = [&](TIntermBranch* label) {
+        Value v = rvalue(label->getExpression());
+        v = convertTo(v, t);
+        int eq = temp();
+        emit(Base::Eq, t, eq, sel.regs[0], v.regs[0]);
+        return maskOf(*this, Value{{eq}, {BasicType::Bool}});
+    };
+    for (TIntermNode* child : body)
+        if (auto* b = child->getAsBranchNode(); b && b->getFlowOp() == EOpCase)
+            emit(Base::MaskOr, BasicType::Bool, anyCase, anyCase, caseMask(b));
+    f.switchBreaks.push_back(broken);
+    for (TIntermNode* child : body) {
+        auto* b = child->getAsBranchNode();
+        if (b && (b->getFlowOp() == EOpCase || b->getFlowOp() == EOpDefault)) {
+            int m;
+            if (b->getFlowOp() == EOpCase) {
+                m = caseMask(b);
+            } else {
+                m = temp();
+                emit(Base::MaskAndNot, BasicType::Bool, m, entry, anyCase);
+            }
+            emit(Base::MaskAnd, BasicType::Bool, m, m, entry);
+            emit(Base::MaskOr, BasicType::Bool, matched, matched, m);
+            restoreExec(matched);
+            continue;
+        }
+        statement(child);
+    }
+    functions.back().switchBreaks.pop_back();
+    restoreExec(entry);
+}
+
+// A user function call, inlined (§6.1.1): arguments are evaluated left to
+// right, `in`/`inout` values copied in, the body runs, `out`/`inout`
+// parameters are copied back in order.
+Value Lowerer::call(TIntermAggregate* node) {
+    std::string name = node->getName().c_str();
+    auto it = functions_.find(name);
+    if (it == functions_.end()) throw Unsupported("call of '" + name + "', which has no body", node->getLoc());
+    if (functions.size() > 64) throw Unsupported("calls nested too deeply (recursion?)", node->getLoc());
+    TIntermAggregate* def = it->second->getAsAggregate();
+    TIntermSequence& params = def->getSequence()[0]->getAsAggregate()->getSequence();
+    TIntermNode* body = def->getSequence().size() > 1 ? def->getSequence()[1] : nullptr;
+    TIntermSequence& args = node->getSequence();
+    std::vector<LValue> outs(args.size());
+    std::vector<Value> ins(args.size());
+    for (size_t i = 0; i < args.size(); ++i) {
+        TStorageQualifier q = params[i]->getAsSymbolNode()->getQualifier().storage;
+        if (q == EvqOut || q == EvqInOut) outs[i] = lvalue(args[i]->getAsTyped());
+        if (q == EvqInOut) ins[i] = toTemps(load(outs[i]));
+        else if (q != EvqOut) ins[i] = toTemps(rvalue(args[i]->getAsTyped()));
+    }
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (ins[i].regs.empty()) continue;
+        LValue p = symbolLValue(params[i]->getAsSymbolNode());
+        p.root = nullptr;
+        store(p, ins[i], node->getLoc(), false);
+    }
+    FunctionContext fc;
+    fc.returned = temp();
+    emit(Base::MaskAndNot, BasicType::Bool, fc.returned, kExec, kExec);
+    if (def->getType().getBasicType() != EbtVoid) fc.result = valueOfType(def->getType(), false);
+    int entry = copyExec(*this);
+    functions.push_back(fc);
+    statement(body);
+    Value result = functions.back().result;
+    functions.pop_back();
+    emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, kDiscard);
+    for (size_t i = 0; i < args.size(); ++i)
+        if (!outs[i].locs.empty()) {
+            LValue p = symbolLValue(params[i]->getAsSymbolNode());
+            store(outs[i], load(p), node->getLoc(), true);
+        }
+    return result;
+}
+
+void Lowerer::run() {
+    TIntermAggregate* root = stage_.getTreeRoot() ? stage_.getTreeRoot()->getAsAggregate() : nullptr;
+    if (!root) throw Unsupported("the shader has no body", TSourceLoc{});
+    std::vector<TIntermNode*> globalCode;
+    for (TIntermNode* child : root->getSequence()) {
+        TIntermAggregate* a = child->getAsAggregate();
+        if (a && a->getOp() == EOpFunction) functions_[a->getName().c_str()] = a;
+        else if (a && a->getOp() == EOpLinkerObjects) {
+            for (TIntermNode* o : a->getSequence())
+                if (auto* s = o->getAsSymbolNode()) symbolRegisters(s);
+        } else {
+            globalCode.push_back(child);  // global initialisers, run before main (§4.3)
+        }
+    }
+    auto main = functions_.find("main(");
+    if (main == functions_.end()) throw Unsupported("no main()", TSourceLoc{});
+    FunctionContext mainContext;
+    mainContext.returned = permanent();
+    emit(Base::MaskAndNot, BasicType::Bool, mainContext.returned, kExec, kExec);
+    functions.push_back(mainContext);
+    for (TIntermNode* n : globalCode) statement(n);
+    TIntermAggregate* def = main->second->getAsAggregate();
+    if (def->getSequence().size() > 1) statement(def->getSequence()[1]);
+    functions.pop_back();
+}
+
+LoweredStage Lowerer::take() {
+    // Temporaries (negative while lowering) go after the permanent registers.
+    const int base = program_.registerCount;
+    auto R = [base](int r) { return r >= 0 ? r : base + (-r - 1); };
+    for (Instr& in : program_.code) {
+        Base b = Base(in.op / 5);
+        switch (b) {
+            case Base::Jump: break;
+            case Base::JumpIfNone: in.a = R(in.a); break;
+            case Base::Builtin: case Base::Record: break;
+            case Base::Gather: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
+            case Base::Scatter: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
+            case Base::Select: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); in.c = R(in.c); break;
+            default: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
+        }
+    }
+    for (BuiltinCall& c : program_.builtinCalls) {
+        for (int& r : c.argFirstRegister) r = R(r);
+        c.resultFirstRegister = R(c.resultFirstRegister);
+    }
+    for (RecordPoint& p : program_.records)
+        for (int& r : p.loopCounters) r = R(r);
+    program_.registerCount = base + tempMax_;
+    LoweredStage out;
+    out.program = std::move(program_);
+    out.globals = std::move(globals_);
+    return out;
+}
+
+}  // namespace lowering
+
+Expected<LoweredStage> lowerStage(TIntermediate& stage, const std::vector<SourcePiece>& pieces, bool recordable) {
+    Lowerer L(stage, recordable);
+    try {
+        L.run();
+    } catch (const Unsupported& e) {
+        std::string where = e.piece >= 0 && size_t(e.piece) < pieces.size() ? pieces[size_t(e.piece)].name
+                                                                          : std::string("<shader>");
+        return Error{where + ":" + std::to_string(e.line), e.what(),
+                     "the model's interpreter cannot run this shader; the GL engine still can"};
+    }
+    return L.take();
+}
+
+}  // namespace pl::shader

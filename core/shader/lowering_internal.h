@@ -1,0 +1,119 @@
+// The lowering's shared state (lowering.cpp: storage, statements, control
+// flow, calls; lowering_expressions.cpp: operators, constructors, indexing).
+#pragma once
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glslang/Include/intermediate.h>
+
+#include "shader/lowering.h"
+
+namespace pl::shader::lowering {
+
+// An unsupported construct: caught by lowerStage and reported with its line.
+struct Unsupported : std::runtime_error {
+    int piece, line;
+    Unsupported(const std::string& what, const glslang::TSourceLoc& loc)
+        : std::runtime_error(what), piece(loc.string), line(loc.line) {}
+};
+
+// A computed value: one register per component, each with its basic type.
+struct Value {
+    std::vector<int> regs;
+    std::vector<BasicType> types;
+    int size() const { return int(regs.size()); }
+};
+
+// Where one component of an l-value lives: a fixed register, or — under a
+// dynamic index — register base + offset + index[lane] (index clamped to span).
+struct Location {
+    int reg = 0;       // fixed register, or the offset within the dynamic span
+    int index = -1;    // register holding the per-lane index, or −1
+    int base = 0;      // first register of the span indexed
+    int span = 0;      // registers in it
+};
+struct LValue {
+    std::vector<Location> locs;
+    std::vector<BasicType> types;
+    const glslang::TIntermSymbol* root = nullptr;  // the variable assigned (for the recording)
+};
+
+struct LoopContext {
+    int active = 0;   // lanes still looping (break removes them)
+    int cont = 0;     // lanes that continued this iteration
+    int counter = 0;  // iteration counter (recording)
+};
+struct FunctionContext {
+    int returned = 0;       // lanes that returned
+    Value result;           // where `return x` writes
+    std::vector<LoopContext> loops;
+    std::vector<int> switchBreaks;  // a switch's "broken" mask register, innermost last
+    std::vector<bool> breakTargetIsSwitch;  // innermost break target: switch (true) or loop
+};
+
+class Lowerer {
+public:
+    Lowerer(glslang::TIntermediate& stage, bool recordable) : stage_(stage), recordable_(recordable) {}
+    void run();
+    LoweredStage take();
+
+    // --- registers
+    int permanent(int count = 1);   // registers kept for the whole program
+    int temp(int count = 1);        // registers reused after the statement (negative until finish())
+    int constant(BasicType t, double value);
+    int constantBits(BasicType t, uint32_t bits, double d);
+    Value constantValue(const glslang::TConstUnionArray& values, const glslang::TType& type);
+    void emit(Base op, BasicType t, int d, int a = 0, int b = 0, int c = 0, BasicType from = BasicType::Float);
+    int label() const { return int(program_.code.size()); }
+    void patchTarget(int at, int target) { program_.code[size_t(at)].c = target; }
+
+    // --- values
+    int symbolRegisters(const glslang::TIntermSymbol* symbol);
+    Value load(const LValue& lv);
+    void store(const LValue& lv, const Value& v, const glslang::TSourceLoc& loc, bool masked = true);
+    Value toTemps(const Value& v);           // contiguous copy
+    Value convertTo(const Value& v, BasicType to);
+    Value rvalue(glslang::TIntermTyped* node);
+    LValue lvalue(glslang::TIntermTyped* node);
+    Value fromLValueOfSymbol(const glslang::TIntermSymbol* s);
+    LValue symbolLValue(const glslang::TIntermSymbol* s);
+    Value valueOfType(const glslang::TType& type, bool permanentRegs);
+
+    // lowering_expressions.cpp
+    Value binary(glslang::TIntermBinary* node);
+    Value unary(glslang::TIntermUnary* node);
+    Value aggregate(glslang::TIntermAggregate* node);
+    Value arithmetic(glslang::TOperator op, const Value& a, const Value& b, const glslang::TType& resultType,
+                     const glslang::TType& aType, const glslang::TType& bType, const glslang::TSourceLoc& loc);
+    Value construct(glslang::TIntermAggregate* node, const std::vector<Value>& args);
+    Value builtin(glslang::TOperator op, std::vector<glslang::TIntermTyped*> args, const glslang::TType& resultType,
+                  const glslang::TSourceLoc& loc, const glslang::TQualifierList* qualifiers);
+    LValue indexed(glslang::TIntermBinary* node);
+    Value ternary(glslang::TIntermSelection* node);
+    Value logical(glslang::TOperator op, glslang::TIntermBinary* node);
+
+    // lowering.cpp: statements
+    void statement(TIntermNode* node);
+    void selection(glslang::TIntermSelection* node);
+    void loop(glslang::TIntermLoop* node);
+    void branch(glslang::TIntermBranch* node);
+    void switchStatement(glslang::TIntermSwitch* node);
+    Value call(glslang::TIntermAggregate* node);
+    void restoreExec(int entry);  // exec = entry minus lanes that left (return, discard, break, continue)
+    void record(const LValue& lv, const glslang::TSourceLoc& loc);
+
+    glslang::TIntermediate& stage_;
+    bool recordable_;
+    Program program_;
+    std::vector<GlobalSymbol> globals_;
+    std::map<long long, int> symbolRegs_;  // symbol id → first register
+    std::map<std::string, TIntermNode*> functions_;  // mangled name → EOpFunction aggregate
+    std::map<std::pair<int, uint64_t>, int> constants_;  // (type, bits) → register
+    std::vector<FunctionContext> functions;  // call stack while inlining
+    std::vector<int> callStack_;            // names being inlined (recursion guard)
+    int tempTop_ = 0, tempMax_ = 0;
+};
+
+}  // namespace pl::shader::lowering

@@ -1,0 +1,89 @@
+// The lowered program: a flat list of component-wise instructions over a
+// register file of ComponentLanes (one scalar component for eight lanes; a
+// vec4 is 4 registers, a mat4 16). Executing a shader is one loop over this
+// list (execute.cpp), not a walk of glslang's tree per fragment.
+//
+// Control flow is structured with lane masks, as a SIMD GPU runs it: register
+// kExec holds the lanes that execute the current instruction (−1/0 per lane);
+// stores to variables are masked by it; branches jump over code only when no
+// lane is active (so a branch that is uniform skips, a divergent one runs
+// both sides under complementary masks). Bool values are 0/1 in `u`.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glslang/Include/intermediate.h>
+
+#include "shader/builtins/builtin_functions.h"
+
+namespace pl::shader {
+
+constexpr int kExec = 0;     // the execution mask
+constexpr int kDiscard = 1;  // lanes that executed `discard`
+constexpr int kFirstFreeRegister = 2;
+
+// An operation before its type: the opcode is base · 5 + BasicType.
+enum class Base : uint16_t {
+    Mov, MovMasked,                        // d = a; d = exec ? a : d
+    Add, Sub, Mul, Div, Mod, Neg,          // arithmetic of type t (Mod: int/uint only)
+    Lt, Le, Gt, Ge, Eq, Ne,                // comparison of type t, bool result
+    BitAnd, BitOr, BitXor, BitNot, Shl, Shr,  // int/uint (bool: logical and/or/xor/not on 0/1)
+    ConvertFrom,                           // d (type t) = a converted from type `from`
+    Select,                                // d = a (bool) ? b : c
+    MaskFromBool,                          // d.i = a.u ? −1 : 0
+    MaskAnd, MaskAndNot, MaskOr,           // d.i = a.i & b.i, a.i & ~b.i, a.i | b.i
+    JumpIfNone,                            // if no lane of a.i is set, go to `target`
+    Jump,                                  // go to `target`
+    Gather,                                // d = regs[b + clamp(a.i, 0, c − 1)] lane by lane
+    Scatter,                               // regs[d + clamp(a.i, 0, c − 1)] = b where exec
+    Builtin,                               // Program::builtinCalls[a]
+    Ddx, Ddy, Fwidth,                      // float: differences across the 2×2 quad; |ddx| + |ddy|
+    Record,                                // Program::records[a]: the chosen lane's value
+    LoopIteration,                         // a.i: the loop's iteration counter for the recording
+    Count
+};
+constexpr uint16_t opcode(Base b, BasicType t) { return uint16_t(uint16_t(b) * 5 + uint16_t(t)); }
+
+struct Instr {
+    uint16_t op = 0;
+    BasicType from = BasicType::Float;  // ConvertFrom: the source type
+    uint8_t pad = 0;
+    int32_t d = 0, a = 0, b = 0, c = 0;
+    int32_t target() const { return c; }  // Jump, JumpIfNone
+};
+
+struct BuiltinCall {
+    glslang::TOperator op = glslang::EOpNull;
+    std::vector<ValueShape> argShapes;
+    std::vector<int> argFirstRegister;  // each argument's components are contiguous
+    ValueShape resultShape;
+    int resultFirstRegister = 0;
+    int line = 0;
+};
+
+// What Record writes: one named variable's component registers after an assignment.
+struct RecordPoint {
+    std::string name;
+    ValueShape shape;      // per element
+    int firstRegister = 0;
+    int components = 0;    // all of the variable (an array: every element)
+    int line = 0;
+    int loopDepth = 0;     // how many loop counters precede (their registers below)
+    std::vector<int> loopCounters;  // registers of the enclosing loops' counters, outermost first
+};
+
+struct Program {
+    std::vector<Instr> code;
+    int registerCount = kFirstFreeRegister;
+    struct Constant {
+        int reg;
+        ComponentLanes value;
+    };
+    std::vector<Constant> constants;  // registers that hold a literal in every lane
+    std::vector<BuiltinCall> builtinCalls;
+    std::vector<RecordPoint> records;
+    bool usesDiscard = false;
+};
+
+}  // namespace pl::shader
