@@ -204,8 +204,9 @@ Value Lowerer::fromLValueOfSymbol(const TIntermSymbol* s) {
 Value Lowerer::valueOfType(const TType& type, bool permanentRegs) {
     Value v;
     componentTypes(type, v.types);
-    int first = permanentRegs ? permanent(v.size()) : temp(v.size());
-    for (int i = 0; i < v.size(); ++i) v.regs.push_back(permanentRegs ? first + i : first - i);
+    const int n = int(v.types.size());
+    int first = permanentRegs ? permanent(n) : temp(n);
+    for (int i = 0; i < n; ++i) v.regs.push_back(permanentRegs ? first + i : first - i);
     return v;
 }
 
@@ -214,7 +215,7 @@ Value Lowerer::load(const LValue& lv) {
     v.types = lv.types;
     for (size_t i = 0; i < lv.locs.size(); ++i) {
         const Location& l = lv.locs[i];
-        if (l.index < 0) {
+        if (l.index == kNoIndex) {
             v.regs.push_back(l.reg);
         } else {
             int t = temp();
@@ -240,7 +241,7 @@ void Lowerer::store(const LValue& lv, const Value& v, const TSourceLoc& loc, boo
             r = c;
         }
         const Location& l = lv.locs[i];
-        if (l.index < 0) emit(masked ? Base::MovMasked : Base::Mov, t, l.reg, r);
+        if (l.index == kNoIndex) emit(masked ? Base::MovMasked : Base::Mov, t, l.reg, r);
         else emit(Base::Scatter, t, l.base + l.reg, l.index, r, l.span - l.reg);
     }
     if (lv.root) record(lv, loc);

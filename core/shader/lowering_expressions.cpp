@@ -126,7 +126,7 @@ LValue Lowerer::indexed(TIntermBinary* node) {
             bool contiguous = true;
             for (int i = 0; i < int(base.locs.size()); ++i) {
                 const Location& l = base.locs[size_t(i)];
-                if (first.index < 0) contiguous &= l.index < 0 && l.reg >= 0 && l.reg == first.reg + i;
+                if (first.index == kNoIndex) contiguous &= l.index == kNoIndex && l.reg >= 0 && l.reg == first.reg + i;
                 else contiguous &= l.index == first.index && l.base == first.base && l.reg == first.reg + i;
             }
             if (!contiguous) {  // a swizzled or temporary base: copy it to registers of its own
@@ -141,7 +141,7 @@ LValue Lowerer::indexed(TIntermBinary* node) {
             const Location& f = base.locs[0];
             for (int j = 0; j < elementSize; ++j) {
                 Location l;
-                if (f.index < 0) {
+                if (f.index == kNoIndex) {
                     l.base = f.reg;
                     l.reg = j;
                     l.span = elements * elementSize;

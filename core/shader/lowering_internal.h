@@ -1,6 +1,7 @@
 // The lowering's shared state (lowering.cpp: storage, statements, control
 // flow, calls; lowering_expressions.cpp: operators, constructors, indexing).
 #pragma once
+#include <climits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -28,9 +29,10 @@ struct Value {
 
 // Where one component of an l-value lives: a fixed register, or — under a
 // dynamic index — register base + offset + index[lane] (index clamped to span).
+constexpr int kNoIndex = INT32_MIN;  // registers are negative while temporary: −1 is one
 struct Location {
     int reg = 0;       // fixed register, or the offset within the dynamic span
-    int index = -1;    // register holding the per-lane index, or −1
+    int index = kNoIndex;  // register holding the per-lane index, or kNoIndex
     int base = 0;      // first register of the span indexed
     int span = 0;      // registers in it
 };
