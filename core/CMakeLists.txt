@@ -26,9 +26,8 @@ add_library(pipelens_uniforms STATIC uniforms.cpp)
 target_link_libraries(pipelens_uniforms PUBLIC pipelens_scene)
 
 add_subdirectory(model)
+add_subdirectory(shader/builtins)
 add_subdirectory(gl)
 add_subdirectory(study)
-# The GLSL interpreter and its built-in function table: glslang is their front end.
-find_package(Threads REQUIRED)
-find_package(glslang REQUIRED)
+# The GLSL interpreter (glslang's AST lowered to lane instructions; calls shader/builtins).
 add_subdirectory(shader)

@@ -138,3 +138,13 @@ add_executable(test_shader
 )
 target_link_libraries(test_shader PRIVATE pipelens_shader pipelens_model GTest::gtest_main)
 gtest_discover_tests(test_shader PROPERTIES LABELS shader)
+
+# The GLSL 4.50 §8 built-in functions on eight lanes (core/shader/builtins):
+# values from the spec's definitions and by hand, one file per section.
+add_executable(test_shader_builtins
+  shader_builtins_common_test.cpp
+  shader_builtins_geometric_test.cpp
+)
+# pipelens_model: the C++ twin of shading.glsl, which the functions lit.frag calls must match bit for bit.
+target_link_libraries(test_shader_builtins PRIVATE pipelens_shader_builtins pipelens_model GTest::gtest_main)
+gtest_discover_tests(test_shader_builtins PROPERTIES LABELS shader)
