@@ -135,6 +135,7 @@ set_tests_properties(install PROPERTIES LABELS cli TIMEOUT 300)
 add_executable(test_shader
   shader_operators_test.cpp
   shader_control_test.cpp
+  shader_lit_test.cpp
 )
 target_link_libraries(test_shader PRIVATE pipelens_shader pipelens_model GTest::gtest_main)
 gtest_discover_tests(test_shader PROPERTIES LABELS shader)
