@@ -9,3 +9,7 @@ target_link_libraries(pipelens_benchmarks PRIVATE pipelens_model pipelens_gl pip
 # The front end's update path (input → changed picture), headless at 1280x720.
 add_executable(pipelens_gui_benchmarks gui_benchmarks.cpp)
 target_link_libraries(pipelens_gui_benchmarks PRIVATE pipelens_gui benchmark::benchmark)
+
+# The GLSL interpreter against the C++ twin on lit.frag / lit.vert, 8-lane batches.
+add_executable(pipelens_shader_benchmarks shader_benchmarks.cpp)
+target_link_libraries(pipelens_shader_benchmarks PRIVATE pipelens_shader pipelens_model benchmark::benchmark)

@@ -7,6 +7,7 @@ add_library(pipelens_shader STATIC
   lowering_expressions.cpp
   reflection.cpp
   execute.cpp
+  compact.cpp
   interpreter.cpp
   lit_program.cpp
 )

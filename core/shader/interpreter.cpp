@@ -6,6 +6,7 @@
 #include <glslang/Include/Types.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 
+#include "shader/compact.h"
 #include "shader/execute.h"
 
 namespace pl::shader {
@@ -60,6 +61,12 @@ Expected<std::unique_ptr<GlslInterpreter>> GlslInterpreter::create(std::vector<S
     if (!fs) return fs.error();
     self->vs_ = std::move(*vs);
     self->fs_ = std::move(*fs);
+    self->vsRecorded_ = self->vs_.program;
+    self->fsRecorded_ = self->fs_.program;
+    compactProgram(self->vsRecorded_, true);
+    compactProgram(self->fsRecorded_, true);
+    compactProgram(self->vs_.program, false);
+    compactProgram(self->fs_.program, false);
     if (Status s = self->setup(); !s) return *s.error;
     return self;
 }
@@ -296,7 +303,7 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
             if (vertexIdRegister_ >= 0) regs[vertexIdRegister_].i[l] = v.vertexId;
             if (instanceIdRegister_ >= 0) regs[instanceIdRegister_].i[l] = v.instanceId;
         }
-        execute(vs_.program, regs, sink);
+        execute(sink ? vsRecorded_ : vs_.program, regs, sink);
         for (int l = 0; l < n; ++l) {
             ShaderVertexOutput& o = out[base + size_t(l)];
             if (positionRegister_ >= 0)
@@ -323,7 +330,7 @@ void GlslInterpreter::fragments(const ShaderFragmentInput& in, ShaderFragmentOut
         regs[fragCoordRegister_ + 3].f = in.fragCoordW;
     }
     if (frontFacingRegister_ >= 0) regs[frontFacingRegister_].u = UintLanes(in.frontFacing) & 1u;
-    execute(fs_.program, regs, sink);
+    execute(sink ? fsRecorded_ : fs_.program, regs, sink);
     for (const ReflectedVariable& o : outputs_) {
         if (o.location < 0 || o.location >= kMaxColorOutputs) continue;
         auto& color = out.color[size_t(o.location)];

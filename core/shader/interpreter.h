@@ -71,7 +71,8 @@ private:
     void fragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out, const struct RecordSink* sink);
 
     std::unique_ptr<LinkedShaders> linked_;
-    LoweredStage vs_, fs_;
+    LoweredStage vs_, fs_;          // what runs unrecorded (no Record instructions)
+    Program vsRecorded_, fsRecorded_;  // the same with the recording's instructions; same registers
     // The registers that hold constants and uniforms, copied into each
     // thread's register file when it first runs or after a uniform changed.
     std::vector<ComponentLanes> vsImage_, fsImage_;

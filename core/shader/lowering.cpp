@@ -172,6 +172,13 @@ int Lowerer::symbolRegisters(const TIntermSymbol* s) {
             program_.constants.push_back(k);
         }
     }
+    TStorageQualifier storage = type.getQualifier().storage;
+    bool global = storage != EvqTemporary && storage != EvqIn && storage != EvqConstReadOnly &&
+                  storage != EvqOut && storage != EvqInOut;
+    if (global && written_.count(s->getId())) {
+        if (writtenGlobalRegister_.size() < size_t(first + n)) writtenGlobalRegister_.resize(size_t(first + n), 0);
+        for (int i = first; i < first + n; ++i) writtenGlobalRegister_[size_t(i)] = 1;
+    }
     if (isExternallyVisible(type)) {
         GlobalSymbol g;
         g.name = s->getName().c_str();
@@ -186,8 +193,12 @@ int Lowerer::symbolRegisters(const TIntermSymbol* s) {
 
 LValue Lowerer::symbolLValue(const TIntermSymbol* s) {
     LValue lv;
-    int first = symbolRegisters(s);
     componentTypes(s->getType(), lv.types);
+    if (auto alias = aliases_.find(s->getId()); alias != aliases_.end()) {
+        for (int r : alias->second) lv.locs.push_back(Location{r});
+        return lv;  // never assigned (that is why it is an alias): no root to record
+    }
+    int first = symbolRegisters(s);
     for (int i = 0; i < int(lv.types.size()); ++i) lv.locs.push_back(Location{first + i});
     lv.root = s;
     return lv;
@@ -511,10 +522,27 @@ Value Lowerer::call(TIntermAggregate* node) {
         TStorageQualifier q = params[i]->getAsSymbolNode()->getQualifier().storage;
         if (q == EvqOut || q == EvqInOut) outs[i] = lvalue(args[i]->getAsTyped());
         if (q == EvqInOut) ins[i] = toTemps(load(outs[i]));
-        else if (q != EvqOut) ins[i] = toTemps(rvalue(args[i]->getAsTyped()));
+        else if (q != EvqOut) ins[i] = rvalue(args[i]->getAsTyped());
     }
+    std::vector<long long> aliased;
     for (size_t i = 0; i < args.size(); ++i) {
         if (ins[i].regs.empty()) continue;
+        const TIntermSymbol* param = params[i]->getAsSymbolNode();
+        TStorageQualifier q = param->getQualifier().storage;
+        // An `in` parameter the callee never assigns can read the argument's own
+        // registers, unless the callee might assign those (a global it writes).
+        bool safe = q != EvqInOut && !written_.count(param->getId()) && !aliases_.count(param->getId());
+        for (size_t c = 0; c < ins[i].regs.size() && safe; ++c) {
+            int r = ins[i].regs[c];
+            safe = ins[i].types[c] == basicTypeOf(param->getType()) || param->getType().isStruct();
+            if (r >= 0 && size_t(r) < writtenGlobalRegister_.size() && writtenGlobalRegister_[size_t(r)]) safe = false;
+        }
+        if (safe) {
+            aliases_[param->getId()] = ins[i].regs;
+            aliased.push_back(param->getId());
+            continue;
+        }
+        ins[i] = toTemps(ins[i]);
         LValue p = symbolLValue(params[i]->getAsSymbolNode());
         p.root = nullptr;
         store(p, ins[i], node->getLoc(), false);
@@ -528,6 +556,7 @@ Value Lowerer::call(TIntermAggregate* node) {
     statement(body);
     Value result = functions.back().result;
     functions.pop_back();
+    for (long long id : aliased) aliases_.erase(id);
     emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, kDiscard);
     for (size_t i = 0; i < args.size(); ++i)
         if (!outs[i].locs.empty()) {
@@ -537,9 +566,53 @@ Value Lowerer::call(TIntermAggregate* node) {
     return result;
 }
 
+namespace {
+// Finds every symbol that is assigned somewhere: the left of an assignment,
+// the operand of ++/--, an out/inout argument (of a user or built-in function).
+class WrittenSymbols : public TIntermTraverser {
+public:
+    std::set<long long> ids;
+    void mark(TIntermTyped* n) {
+        while (n) {
+            if (auto* s = n->getAsSymbolNode()) {
+                ids.insert(s->getId());
+                return;
+            }
+            auto* b = n->getAsBinaryNode();
+            n = b ? b->getLeft() : nullptr;
+        }
+    }
+    bool visitBinary(TVisit, TIntermBinary* node) override {
+        if (node->modifiesState()) mark(node->getLeft());
+        return true;
+    }
+    bool visitUnary(TVisit, TIntermUnary* node) override {
+        switch (node->getOp()) {
+            case EOpPostIncrement: case EOpPostDecrement: case EOpPreIncrement: case EOpPreDecrement:
+                mark(node->getOperand());
+                break;
+            default: break;
+        }
+        return true;
+    }
+    bool visitAggregate(TVisit, TIntermAggregate* node) override {
+        const TQualifierList& q = node->getQualifierList();
+        TIntermSequence& args = node->getSequence();
+        for (size_t i = 0; i < q.size() && i < args.size(); ++i)
+            if (q[i] == EvqOut || q[i] == EvqInOut) mark(args[i]->getAsTyped());
+        if (node->getOp() == EOpFunctionCall && q.empty())  // no list: every argument may be written
+            for (TIntermNode* a : args) mark(a->getAsTyped());
+        return true;
+    }
+};
+}  // namespace
+
 void Lowerer::run() {
     TIntermAggregate* root = stage_.getTreeRoot() ? stage_.getTreeRoot()->getAsAggregate() : nullptr;
     if (!root) throw Unsupported("the shader has no body", TSourceLoc{});
+    WrittenSymbols written;
+    root->traverse(&written);
+    written_ = std::move(written.ids);
     std::vector<TIntermNode*> globalCode;
     for (TIntermNode* child : root->getSequence()) {
         TIntermAggregate* a = child->getAsAggregate();

@@ -449,7 +449,15 @@ Value Lowerer::builtin(TOperator op, std::vector<TIntermTyped*> args, const TTyp
             outs[i] = lvalue(args[i]);
             v = q == EvqInOut ? toTemps(load(outs[i])) : valueOfType(args[i]->getType(), false);
         } else {
-            v = toTemps(rvalue(args[i]));
+            // The table reads an argument's components as consecutive registers:
+            // a value already laid out so (a variable, a temporary vector) is passed as it is.
+            v = rvalue(args[i]);
+            bool consecutive = true;
+            for (int c = 1; c < v.size(); ++c) {
+                int r0 = v.regs[0], r = v.regs[size_t(c)];
+                consecutive &= r0 >= 0 ? r == r0 + c : r == r0 - c;
+            }
+            if (!consecutive) v = toTemps(v);
         }
         callInfo.argShapes.push_back(shapeOf(args[i]->getType()));
         callInfo.argFirstRegister.push_back(v.regs.empty() ? 0 : v.regs[0]);

@@ -3,6 +3,7 @@
 #pragma once
 #include <climits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -111,6 +112,11 @@ public:
     Program program_;
     std::vector<GlobalSymbol> globals_;
     std::map<long long, int> symbolRegs_;  // symbol id → first register
+    // `in` parameters that the callee never writes are bound to the argument's
+    // registers for the call (no copy-in); symbol id → one register per component.
+    std::map<long long, std::vector<int>> aliases_;
+    std::set<long long> written_;          // symbols assigned anywhere (an l-value somewhere)
+    std::vector<char> writtenGlobalRegister_;  // by register: belongs to a global that is assigned
     std::map<std::string, TIntermNode*> functions_;  // mangled name → EOpFunction aggregate
     std::map<std::pair<int, uint64_t>, int> constants_;  // (type, bits) → register
     std::vector<FunctionContext> functions;  // call stack while inlining
