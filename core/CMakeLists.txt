@@ -29,3 +29,5 @@ add_subdirectory(model)
 add_subdirectory(shader/builtins)
 add_subdirectory(gl)
 add_subdirectory(study)
+# The GLSL interpreter (glslang's AST lowered to lane instructions; calls shader/builtins).
+add_subdirectory(shader)
