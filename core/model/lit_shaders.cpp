@@ -61,7 +61,10 @@ Frame drawSceneWithLitShaders(const Scene& scene, const RenderSettings& settings
     Frame frame;
     frame.resize(settings.width, settings.height);
     const std::array<uint8_t, 4> clear = unorm8FromColor(scene.clearColor);
-    for (size_t p = 0; p < frame.depth24.size(); ++p) std::memcpy(&frame.rgba8[p * 4], clear.data(), 4);
+    // glClear's colour: the first row pixel by pixel, then row by row.
+    const size_t row = size_t(settings.width) * 4;
+    for (size_t x = 0; x < row; x += 4) std::memcpy(&frame.rgba8[x], clear.data(), 4);
+    for (int y = 1; y < settings.height; ++y) std::memcpy(&frame.rgba8[y * row], frame.rgba8.data(), row);
     LitShaders lit(settings, makeFrameUniforms(scene, settings));
     for (const Mesh& mesh : scene.meshes) {
         lit.setMesh(makeMeshUniforms(mesh));

@@ -228,32 +228,37 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
 
 // Stages 4–7 of one tile: each triangle's covered pixels are gathered as 2×2
 // quads (aligned to even coordinates: tiles start at multiples of 64), two quads
-// to a call of the fragment shader.
+// to a call of the fragment shader. A triangle is convex, so each row's covered
+// pixels are one run (rasterizeTriangle); a quad's corners are tested against
+// the runs of its two rows.
 void rasterizeTile(DrawState& st, const std::vector<ShaderTriangle*>& triangles, const std::vector<uint32_t>& bin,
                    const PixelRect& rect) {
     TileScratch scratch;
-    std::vector<uint8_t> mask(size_t(kTileSize) * kTileSize, 0);
-    auto at = [&](int x, int y) -> uint8_t& { return mask[size_t(y - rect.yMin) * kTileSize + (x - rect.xMin)]; };
+    struct Run {
+        int x0 = INT_MAX, x1 = INT_MIN;  // covered pixels x0..x1 of a row (empty: x0 > x1)
+        bool holds(int x) const { return x >= x0 && x <= x1; }
+    };
+    std::array<Run, kTileSize> runs;  // by row from rect.yMin (tiles start at even rows: a quad never leaves its tile)
     for (uint32_t index : bin) {
         const ShaderTriangle& t = *triangles[index];
-        int x0 = INT_MAX, x1 = INT_MIN, y0 = INT_MAX, y1 = INT_MIN;
+        int y0 = INT_MAX, y1 = INT_MIN;
         rasterizeTriangle(t.setup, rect, [&](int x, int y) {
-            at(x, y) = 1;
-            x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            Run& r = runs[size_t(y - rect.yMin)];
+            r.x0 = std::min(r.x0, x), r.x1 = std::max(r.x1, x);
+            y0 = std::min(y0, y), y1 = std::max(y1, y);
         });
-        if (x0 > x1) continue;
+        if (y0 > y1) continue;
         Quad quads[2];
         int quadCount = 0;
-        for (int qy = y0 & ~1; qy <= y1; qy += 2)
-            for (int qx = x0 & ~1; qx <= x1; qx += 2) {
-                // A quad's right column or top row may lie past the frame's edge:
-                // never marked, so a helper there.
-                unsigned covered = 0;
-                for (int c = 0; c < 4; ++c) {
-                    uint8_t& m = at(qx + (c & 1), qy + (c >> 1));
-                    covered |= unsigned(m) << c;
-                    m = 0;
-                }
+        for (int qy = y0 & ~1; qy <= y1; qy += 2) {
+            // A quad's top row or right column may lie past the frame's edge or
+            // outside the triangle: helpers there.
+            Run& lower = runs[size_t(qy - rect.yMin)];
+            Run& upper = runs[size_t(qy + 1 - rect.yMin)];
+            const int xFirst = std::min(lower.x0, upper.x0) & ~1, xLast = std::max(lower.x1, upper.x1);
+            for (int qx = xFirst; qx <= xLast; qx += 2) {
+                const unsigned covered = unsigned(lower.holds(qx)) | unsigned(lower.holds(qx + 1)) << 1 |
+                                         unsigned(upper.holds(qx)) << 2 | unsigned(upper.holds(qx + 1)) << 3;
                 if (!covered) continue;
                 quads[quadCount++] = {qx, qy, covered};
                 if (quadCount == 2) {
@@ -261,6 +266,9 @@ void rasterizeTile(DrawState& st, const std::vector<ShaderTriangle*>& triangles,
                     quadCount = 0;
                 }
             }
+            lower = Run{};
+            upper = Run{};
+        }
         if (quadCount) shadeQuads(st, t, quads, quadCount, scratch);
     }
 }
