@@ -40,7 +40,6 @@ struct AssemblyJob {
 };
 
 struct DrawState {
-    const ShaderDrawCall& call;
     ShaderExecutor& shaders;
     const ShaderDrawState& state;
     const RenderSettings& settings;
@@ -207,7 +206,8 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
     shaders.runFragments(in, out);
 
     // Stage 7: discard, the late depth test (gl_FragDepth clamped to [0, 1] by
-    // depth24Lanes, as a fixed-point depth buffer does, §15.2.3), unorm8 colour.
+    // depth24Lanes, as for a fixed-point depth buffer, GL 4.6 §15.2.3; the GL
+    // test WritesFragDepth drives it below 0 and above 1), unorm8 colour.
     const IntLanes lateDepth24 = shaders.writesFragDepth() ? depth24Lanes(out.fragDepth) : depth24;
     using UintLanes = Lanes<uint32_t>;
     const UintLanes rgba = UintLanes(unorm8Lanes(out.color[0][0])) | (UintLanes(unorm8Lanes(out.color[0][1])) << 8) |
@@ -282,7 +282,7 @@ void drawWithShaders(const ShaderDrawCall& call, ShaderExecutor& shaders, const 
     frameSettings.width = target.width;
     frameSettings.height = target.height;
     if (target.width < 1 || target.height < 1) return;
-    DrawState st{call, shaders, state, frameSettings, target, makeViewport(frameSettings), 0, {}, {}, {}};
+    DrawState st{shaders, state, frameSettings, target, makeViewport(frameSettings), 0, {}, {}, {}};
     const VaryingLayout& layout = shaders.varyingLayout();
     st.floatCount = layout.floatCount;
     st.slotQualifier.assign(size_t(layout.floatCount), Qualifier::Smooth);
