@@ -134,4 +134,106 @@ TEST(ShaderDrawTwin, SameFrameForAnyThreadCount) {
     }
 }
 
+// A minimal executor for the state tests below: gl_Position is attribute 0,
+// `slots` flat varyings are attribute 1's x plus the slot number, and colour
+// output 0 is (slot `shownSlot`, 0, 0, 1).
+class FlatSlots final : public ShaderExecutor {
+public:
+    FlatSlots(int slots, int shownSlot) : shown_(shownSlot) {
+        layout_.floatCount = slots;
+        for (int k = 0; k < slots; ++k) layout_.slots.push_back({"v" + std::to_string(k), k, 1, Qualifier::Flat, false});
+    }
+    const VaryingLayout& varyingLayout() const override { return layout_; }
+    uint32_t attributesRead() const override { return 3u; }
+    uint32_t colorOutputsWritten() const override { return 1u; }
+    bool writesFragDepth() const override { return false; }
+    bool usesDiscard() const override { return false; }
+    void runVertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out) override {
+        for (size_t i = 0; i < count; ++i) {
+            out[i].position = in[i].attributes[0];
+            out[i].varyings.resize(size_t(layout_.floatCount));
+            for (int k = 0; k < layout_.floatCount; ++k) out[i].varyings[size_t(k)] = in[i].attributes[1].x + float(k);
+        }
+    }
+    void runFragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out) override {
+        out.color[0] = {in.varyings[shown_], FloatLanes{}, FloatLanes{}, splat<FloatLanes>(1.0f)};
+    }
+
+private:
+    VaryingLayout layout_;
+    int shown_;
+};
+
+// Two triangles covering the whole viewport at clip z = zClip (window z = (zClip + 1)/2),
+// every vertex with attribute 1 = (value, 0, 0, 1).
+ShaderDrawCall fullScreen(float zClip, float value) {
+    ShaderDrawCall call;
+    const glm::vec2 corners[] = {{-1, -1}, {1, -1}, {1, 1}, {-1, -1}, {1, 1}, {-1, 1}};
+    for (glm::vec2 c : corners) {
+        ShaderVertexInput in;
+        in.attributes[0] = glm::vec4(c, zClip, 1.0f);
+        in.attributes[1] = glm::vec4(value, 0.0f, 0.0f, 1.0f);
+        call.vertices.push_back(in);
+    }
+    return call;
+}
+
+TEST(ShaderDrawState, DepthMaskOffTestsButDoesNotWrite) {
+    RenderSettings settings;
+    FlatSlots shader(1, 0);
+    Frame frame;
+    frame.resize(16, 8);  // depth cleared to 2^24 − 1
+    ShaderDrawState noWrite;
+    noWrite.depthWrite = false;
+    // Window z 0.5 passes against the clear but is not stored...
+    drawWithShaders(fullScreen(0.0f, 0.2f), shader, noWrite, settings, frame);
+    for (uint32_t d : frame.depth24) ASSERT_EQ(d, 0xFFFFFFu);
+    // ...so a farther one (window z 0.75) still passes, and this one is stored:
+    // round(0.75 · (2^24 − 1)) = 12582911.
+    drawWithShaders(fullScreen(0.5f, 0.6f), shader, ShaderDrawState{}, settings, frame);
+    for (size_t p = 0; p < frame.depth24.size(); ++p) {
+        ASSERT_EQ(frame.depth24[p], 12582911u);
+        ASSERT_EQ(frame.rgba8[p * 4], 153);  // unorm8(0.6) = round(153.0)
+        ASSERT_EQ(frame.coverage[p], 1);
+    }
+    // A nearer one (window z 0.5, stored 8388608 ≥ 0.5 · (2^24 − 1)) then passes GL_LESS again.
+    drawWithShaders(fullScreen(0.0f, 1.0f), shader, ShaderDrawState{}, settings, frame);
+    EXPECT_EQ(frame.rgba8[0], 255);
+    EXPECT_EQ(frame.depth24[0], 8388608u);  // round(0.5 · 16777215 = 8388607.5) to even
+}
+
+// GL's 128 varying components: the last slot arrives intact (flat: the
+// provoking vertex's value, here every vertex's).
+TEST(ShaderDrawState, AllOneHundredTwentyEightSlots) {
+    RenderSettings settings;
+    FlatSlots shader(128, 127);
+    Frame frame;
+    frame.resize(8, 8);
+    drawWithShaders(fullScreen(0.0f, -127.0f + 0.4f), shader, ShaderDrawState{}, settings, frame);
+    for (size_t p = 0; p < frame.coverage.size(); ++p) {
+        ASSERT_EQ(frame.coverage[p], 1);
+        ASSERT_EQ(frame.rgba8[p * 4], 102);  // unorm8(0.4) = round(102.0)
+    }
+}
+
+// Bad draw calls draw what is whole and valid, and never abort.
+TEST(ShaderDrawState, BadIndicesAreSkipped) {
+    RenderSettings settings;
+    FlatSlots shader(1, 0);
+    Frame frame;
+    frame.resize(8, 8);
+    ShaderDrawCall call = fullScreen(0.0f, 0.5f);
+    call.indices = {0, 1, 99, 3, 4, 5, 0, 1};  // one triangle out of range, a trailing partial one
+    drawWithShaders(call, shader, ShaderDrawState{}, settings, frame);
+    size_t covered = 0;
+    for (uint8_t c : frame.coverage) covered += c;
+    // Only the upper-left triangle (−1,−1), (1,1), (−1,1): pixels with y > x, 28 of 64
+    // (the diagonal's centres lie on its edge, which is not a left or bottom edge of it).
+    EXPECT_EQ(covered, 28u);
+    Frame empty;
+    empty.resize(4, 4);
+    drawWithShaders(ShaderDrawCall{}, shader, ShaderDrawState{}, settings, empty);
+    for (uint8_t c : empty.coverage) EXPECT_EQ(c, 0);
+}
+
 }  // namespace
