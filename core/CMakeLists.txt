@@ -18,6 +18,7 @@ target_link_libraries(pipelens_base PUBLIC glm::glm PUBLIC nlohmann_json::nlohma
 target_compile_definitions(pipelens_base PRIVATE PIPELENS_SOURCE_DATA_DIR="${PIPELENS_SOURCE_DATA_DIR}"
                                                PIPELENS_INSTALL_DATA_FROM_BIN="${PIPELENS_INSTALL_DATA_FROM_BIN}")
 
+add_subdirectory(texture)
 add_subdirectory(scene)
 add_subdirectory(lesson)
 

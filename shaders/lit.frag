@@ -12,6 +12,13 @@ QUALIFIER_shadedColor in vec3 shadedColor;
 
 layout(location = 0) out vec4 fragColor;
 
+// glTF's baseColorTexture (core/texture; the model samples it with
+// core/texture/sampler.cpp): C_d is multiplied by its rgb at uv. The texture is
+// sRGB (GL_SRGB8_ALPHA8), so texture() returns linear values. Sampled only when
+// bound; the condition is uniform, so the quad's derivatives are all there.
+uniform bool hasBaseColorTexture;
+layout(binding = 0) uniform sampler2D baseColorTexture;
+
 void main() {
     PROBE_BEGIN();
 #ifdef GOURAUD
@@ -21,6 +28,7 @@ void main() {
     vec3 n = safeNormalize(normalWorld, safeNormalize(v0, vec3(0.0, 0.0, 1.0)));
     vec3 v = safeNormalize(v0, n);
     vec3 albedo = albedoAt(uv, color.rgb);
+    if (hasBaseColorTexture) albedo *= texture(baseColorTexture, uv).rgb;
     PROBE_SURFACE(posWorld, n, v, albedo);
     vec3 radiance = shadePoint(posWorld, n, v, albedo);
 #endif

@@ -14,6 +14,7 @@
 #include "gl/gl_objects.h"
 #include "gl/gl_probe.h"
 #include "gl/gl_program.h"
+#include "gl/gl_textures.h"
 #include "model/stage3_viewport.h"
 #include "uniforms.h"
 
@@ -29,6 +30,7 @@ struct GlEngine::Impl {
     std::unique_ptr<GlContext> context;
     gl::LitProgramCache programs;
     gl::Framebuffer framebuffer;
+    gl::TextureCache textures;
     std::unique_ptr<gl::ProbeBuffers> probe;
 
     Impl(std::unique_ptr<GlContext> c, const std::string& shaderDir)
@@ -288,8 +290,10 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     GLuint samplesPassed = 0;
     glGenQueries(1, &samplesPassed);
     glBeginQuery(GL_SAMPLES_PASSED, samplesPassed);
+    impl.textures.useScene(scene);
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         setMeshUniforms(program, makeMeshUniforms(scene.meshes[m]));
+        impl.textures.bindForMesh(scene, scene.meshes[m], program.uniform("hasBaseColorTexture"));
         if (probing) {
             glUniform1i(program.uniform("probeMesh"), int(m));
             glUniform1ui(program.uniform("probePrimitiveBase"), primitiveBase[m]);
@@ -411,8 +415,10 @@ public:
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         glUseProgram(program_.id());
         setFrameUniforms(program_, frameUniforms_);
+        impl_.textures.useScene(scene_);
         for (size_t m = 0; m < arrays_.size(); ++m) {
             setMeshUniforms(program_, meshUniforms_[m]);
+            impl_.textures.bindForMesh(scene_, scene_.meshes[m], program_.uniform("hasBaseColorTexture"));
             const MeshArrays& a = *arrays_[m];
             glBindVertexArray(a.vao.id);
             if (a.indexed) glDrawElements(GL_TRIANGLES, a.count, GL_UNSIGNED_INT, nullptr);

@@ -7,10 +7,11 @@ add_library(pipelens_model STATIC
   stage4_raster.cpp
   stage5_interpolate.cpp
   stage6_fragment.cpp
+  stage6_texture.cpp
   parallel.cpp
   model_engine.cpp
 )
-target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_uniforms Threads::Threads)
+target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_uniforms pipelens_texture Threads::Threads)
 # The per-fragment stages are the hot loop of every re-render in the front end:
 # -O3 measured 8% fewer instructions than -O2 on the sphere (callgrind), and
 # -fno-math-errno lets sqrt be one instruction (errno is never read). Numerics

@@ -11,6 +11,7 @@
 #include "model/stage4_raster.h"
 #include "model/stage5_interpolate.h"
 #include "model/stage6_fragment.h"
+#include "model/stage6_texture.h"
 #include "model/stage7_output.h"
 #include "uniforms.h"
 
@@ -105,6 +106,9 @@ struct FrameState {
     uint32_t varyingMask;  // the varyings the fragment shader reads
     std::array<uint8_t, 4> clearRgba8;  // glClear's colour, written tile by tile
     bool pixelOnly = false;  // renderModelPixel: keep only triangles whose bounds hold the picked pixel
+    // Each mesh's base colour texture (lit.frag's hasBaseColorTexture), or null;
+    // null for all with Gouraud shading (lit.vert samples no texture).
+    std::vector<const Texture*> baseColorTextures{};
 };
 
 // How many triangles ahead a tile fetches the records it will read.
@@ -264,8 +268,14 @@ void recordFragment(const FrameState& st, const RasterTriangle& rt, int x, int y
     InterpolatedFragment in = interpolateFragment(rt.v, rt.setup, x, y, settings, kAllVaryings);
     FragmentRecord rec;
     std::array<LightTermRecord, kMaxLights> lights;
+    const Texture* texture = st.baseColorTextures[rt.mesh];
+    glm::vec3 sample(0.0f);
+    if (texture) {
+        const FragmentQuad quad = fragmentQuadAt(rt.v, rt.setup, x, y, settings);
+        sample = glm::vec3(sampleTexture(*texture, getVarying<2>(in.varyings, Varying::Uv), quad.uv));
+    }
     glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings,
-                                        &rec.shading, lights.data());
+                                        &rec.shading, lights.data(), texture ? &sample : nullptr);
     rec.primitive = uint32_t(rt.primitiveRecord);
     rec.x = x;
     rec.y = y;
@@ -326,8 +336,11 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     FloatMask wanted{};
     for (int i = 0; i < f.count; ++i) wanted[i] = passed[i] ? -1 : 0;
     Vec3<FloatLanes> radiance;
+    const Texture* texture = st.baseColorTextures[rt.mesh];
+    Vec3<FloatLanes> sample;
+    if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample);
     runFragmentShaderLanes(f.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings, radiance,
-                           wanted);
+                           wanted, texture ? &sample : nullptr);
     // The four unorm8 codes of each lane packed as the bytes r, g, b, a in memory
     // (little-endian); fragColor.a is 1: unorm8 255.
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "rgba8 packing assumes little-endian lanes");
@@ -575,7 +588,14 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
     trace.height = settings.height;
     FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame,
                   varyingsReadByFragmentShader(settings), unorm8FromColor(scene.clearColor), pixelOnly};
-    for (const Mesh& mesh : scene.meshes) st.meshUniforms.push_back(makeMeshUniforms(mesh));
+    for (const Mesh& mesh : scene.meshes) {
+        st.meshUniforms.push_back(makeMeshUniforms(mesh));
+        const int t = mesh.material.baseColorTexture;
+        const bool textured = settings.shadingRate == ShadingRate::PerFragment && t >= 0 &&
+                              size_t(t) < scene.textures.size() && scene.textures[size_t(t)] &&
+                              !scene.textures[size_t(t)]->levels.empty();
+        st.baseColorTextures.push_back(textured ? scene.textures[size_t(t)].get() : nullptr);
+    }
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;
     if (int(scene.lights.size()) > kMaxLights)

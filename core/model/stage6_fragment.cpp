@@ -17,7 +17,7 @@ Vec3<F> varying3(const std::array<F, kVaryingFloats>& in, Varying v) {
 template <class F>
 Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniforms& frame, const Material& material,
                      const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
-                     MaskOf<F> wanted) {
+                     MaskOf<F> wanted, const Vec3<F>* baseColorSample) {
     if (settings.shadingRate == ShadingRate::PerVertex) return varying3(in, Varying::ShadedColor);
     Vec3<F> posWorld = varying3(in, Varying::PosWorld);
     Vec3<F> normalWorld = varying3(in, Varying::NormalWorld);
@@ -29,6 +29,9 @@ Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniform
     Vec3<F> n = shading::safeNormalize(normalWorld, shading::safeNormalize(v0, splat3<F>(glm::vec3(0.0f, 0.0f, 1.0f))));
     Vec3<F> v = shading::safeNormalize(v0, n);
     Vec3<F> albedo = shading::albedoAt(material, in[uv], in[uv + 1], color);
+    // if (hasBaseColorTexture) albedo *= texture(baseColorTexture, uv).rgb;
+    if (baseColorSample) albedo = {albedo.x * baseColorSample->x, albedo.y * baseColorSample->y,
+                                   albedo.z * baseColorSample->z};
     Vec3<F> radiance = shading::shadePoint(frame, material, posWorld, n, v, albedo, lights, wanted);
     if constexpr (!isLanes<F>) {
         if (record) {
@@ -47,16 +50,21 @@ Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniform
 }  // namespace
 
 glm::vec4 runFragmentShader(const VaryingValues& in, const FrameUniforms& frame, const Material& material,
-                            const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights) {
-    Vec3<float> radiance = fragmentMain<float>(in, frame, material, settings, record, record ? lights : nullptr, true);
+                            const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
+                            const glm::vec3* baseColorSample) {
+    Vec3<float> sample{};
+    if (baseColorSample) sample = {baseColorSample->x, baseColorSample->y, baseColorSample->z};
+    Vec3<float> radiance = fragmentMain<float>(in, frame, material, settings, record, record ? lights : nullptr, true,
+                                               baseColorSample ? &sample : nullptr);
     glm::vec4 fragColor(radiance.x, radiance.y, radiance.z, 1.0f);
     if (record) record->color = fragColor;
     return fragColor;
 }
 
 void runFragmentShaderLanes(const VaryingLanes& in, const FrameUniforms& frame, const Material& material,
-                            const RenderSettings& settings, Vec3<FloatLanes>& radiance, FloatMask wanted) {
-    radiance = fragmentMain<FloatLanes>(in, frame, material, settings, nullptr, nullptr, wanted);
+                            const RenderSettings& settings, Vec3<FloatLanes>& radiance, FloatMask wanted,
+                            const Vec3<FloatLanes>* baseColorSample) {
+    radiance = fragmentMain<FloatLanes>(in, frame, material, settings, nullptr, nullptr, wanted, baseColorSample);
 }
 
 }  // namespace pl

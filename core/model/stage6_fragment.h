@@ -18,14 +18,18 @@ namespace pl {
 
 // Returns fragColor. When `record` is non-null the shading terms are written to
 // it and to lights[0 .. frame.lightCount) (which must have room).
+// `baseColorSample`: texture(baseColorTexture, uv).rgb when the material has a
+// texture (sampled by stage6_texture, which knows the fragment's quad), else null.
 glm::vec4 runFragmentShader(const VaryingValues& in, const FrameUniforms& frame, const Material& material,
-                            const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights);
+                            const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
+                            const glm::vec3* baseColorSample = nullptr);
 
 // Eight fragments: in[k] holds varying component k of every lane. fragColor's
 // alpha is 1 in every lane; its rgb goes to `radiance`, exactly in the lanes of
 // `wanted` (the others are not lit: shading::shadePoint).
 void runFragmentShaderLanes(const VaryingLanes& in, const FrameUniforms& frame, const Material& material,
                             const RenderSettings& settings, Vec3<FloatLanes>& radiance,
-                            FloatMask wanted = allLanes<FloatLanes>());
+                            FloatMask wanted = allLanes<FloatLanes>(),
+                            const Vec3<FloatLanes>* baseColorSample = nullptr);
 
 }  // namespace pl

@@ -10,9 +10,10 @@ add_library(pipelens_scene STATIC
   gltf_accessors.cpp
   gltf_nodes.cpp
   gltf_materials.cpp
+  gltf_textures.cpp
   gltf_lights_cameras.cpp
 )
 target_link_libraries(pipelens_scene
-  PUBLIC pipelens_base glm::glm
+  PUBLIC pipelens_base pipelens_texture glm::glm
   # tinygltf and its JSON parser stay private: nothing in scene/*.h exposes them.
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

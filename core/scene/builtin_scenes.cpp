@@ -14,6 +14,7 @@
 
 #include "scene/gltf_loader.h"
 #include "scene/procedural.h"
+#include "texture/mipmap.h"
 
 namespace pl {
 
@@ -63,6 +64,56 @@ Scene sphereScene() {
     scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
     scene.camera.zNear = 1.0f;
     scene.camera.zFar = 10.0f;
+    return scene;
+}
+
+// A 256×256 sRGB texture made by the program: an 8 × 8 checker of a warm and a
+// cool colour, each square with a thin dark border, so that every mip level
+// differs from the next (the borders fade out level by level) and the level a
+// pixel chose shows.
+std::shared_ptr<const Texture> proceduralCheckerTexture() {
+    TextureImage image;
+    image.width = image.height = 256;
+    image.rgba8.resize(256 * 256 * 4);
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            const bool warm = ((x / 32) + (y / 32)) % 2 == 0;
+            const bool border = x % 32 < 2 || y % 32 < 2;
+            uint8_t* t = &image.rgba8[(size_t(y) * 256 + size_t(x)) * 4];
+            const uint8_t rgb[3] = {uint8_t(warm ? 230 : 40), uint8_t(warm ? 160 : 120), uint8_t(warm ? 60 : 210)};
+            for (int c = 0; c < 3; ++c) t[c] = border ? uint8_t(rgb[c] / 6) : rgb[c];
+            t[3] = 255;
+        }
+    auto texture = std::make_shared<Texture>();
+    texture->name = "procedural checker 256×256";
+    texture->srgb = true;
+    texture->levels = buildMipChain(std::move(image), true);  // LINEAR_MIPMAP_LINEAR, REPEAT: the defaults
+    return texture;
+}
+
+// A textured floor seen from just above it, out to the horizon: uv from 1 texel
+// per pixel near the eye to thousands far away, so every mip level is chosen
+// somewhere, and the quads' derivatives are far from square (a grazing angle).
+Scene texturedPlaneScene() {
+    Scene scene = startScene("textured-plane");
+    scene.textures.push_back(proceduralCheckerTexture());
+    // 16 × 16 cells so no triangle is huge; the texture repeats 12 times over it.
+    Mesh plane = makePlane(60.0f, 16, 12.0f);
+    plane.name = "textured floor";
+    plane.material.Cd = glm::vec3(1.0f);
+    plane.material.Cs = glm::vec3(0.02f);
+    plane.material.alpha = 4.0f;
+    plane.material.baseColorTexture = 0;
+    scene.meshes.push_back(std::move(plane));
+    // Eye 0.6 above the floor looking nearly level: the far edge at 30 units is
+    // seen 1.1° below the horizon.
+    scene.camera.eyeWorld = {0.0f, 0.6f, 12.0f};
+    scene.camera.targetWorld = {0.3f, 0.0f, -8.0f};
+    scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
+    scene.camera.zNear = 0.1f;
+    scene.camera.zFar = 100.0f;
+    scene.ambient = glm::vec3(0.15f);
+    scene.lights.push_back(light("sun-ish", {0.0f, 8.0f, 6.0f}, {1.0f, 1.0f, 0.95f}, 900.0f));
     return scene;
 }
 
@@ -216,6 +267,8 @@ const std::vector<BuiltinEntry>& registry() {
          sphereScene},
         {{"checker-plane", "checkerboard plane at a grazing angle: linear vs perspective-correct"},
          checkerPlaneScene},
+        {{"textured-plane", "a mipmapped procedural texture on a floor out to the horizon: quads, λ, mip levels"},
+         texturedPlaneScene},
         {{"sphere-10k", "the sphere scene with 10 200 triangles (the performance yardstick)"}, sphere10kScene},
         {{"cube", "flat-shaded cube showing three faces, two lights"}, cubeScene},
         {{"triangle", "one triangle with red, green and blue vertices"}, triangleScene},

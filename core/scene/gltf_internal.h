@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@
 #include <tiny_gltf.h>
 
 #include "scene/scene.h"
+#include "texture/texture.h"
 #include "util/error.h"
 
 namespace pl::gltf {
@@ -136,16 +138,33 @@ struct AccessorData {
 
 // ---- gltf_materials.cpp -----------------------------------------------------
 
-// tinygltf's image callback: images are not decoded (no lesson uses textures).
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-               void*);
+// ---- gltf_textures.cpp ------------------------------------------------------
+
+// Over all images of a file: 64 M texels (256 MiB of level-0 RGBA8; the mip chains add a third).
+constexpr size_t kMaxTotalTexels = size_t(1) << 26;
+
+// The images tinygltf handed to decodeGltfImage (pass 2), by image index: the
+// texels, or why there are none. tinygltf's own Image stays empty.
+struct DecodedImages {
+    struct Entry {
+        bool decoded = false;
+        TextureImage image;
+        std::string failure;  // when not decoded: the message, naming the image
+    };
+    std::vector<Entry> images;
+    size_t totalTexels = 0;
+};
+// tinygltf's image callback (user data: DecodedImages). It never fails the load:
+// an image that cannot be decoded is noted where a material uses it.
+bool decodeGltfImage(tinygltf::Image* image, const int imageIndex, std::string* err, std::string* warn, int, int,
+                     const unsigned char* bytes, int size, void* user);
 
 // ---- the builder: pass 3, one method group per file -------------------------
 
 class SceneBuilder {
 public:
-    SceneBuilder(const std::string& path, const tinygltf::Model& model, Scene& scene)
-        : path_(path), model_(model), scene_(scene) {}
+    SceneBuilder(const std::string& path, const tinygltf::Model& model, Scene& scene, DecodedImages& images)
+        : path_(path), model_(model), scene_(scene), images_(images) {}
 
     Status build();  // gltf_loader.cpp
 
@@ -182,6 +201,13 @@ private:
 
     // gltf_materials.cpp
     Expected<Material> mapMaterial(int materialIndex, const std::string& referrer);
+    // The TEXCOORD_n set a material's baseColorTexture reads (0 if none).
+    int baseColorTexCoord(int materialIndex) const;
+
+    // gltf_textures.cpp: scene texture index for a glTF texture, built on first
+    // use (image decoded in pass 2, mip chain, sampler); −1, with a note, when
+    // it cannot be drawn.
+    Expected<int> sceneTexture(int textureIndex, const std::string& referrer);
 
     // gltf_lights_cameras.cpp
     void addLight(size_t nodeIndex, const glm::mat4& worldFromNode);
@@ -191,6 +217,8 @@ private:
     const std::string& path_;
     const tinygltf::Model& model_;
     Scene& scene_;
+    DecodedImages& images_;
+    std::vector<int> sceneTextureOf_;  // by glTF texture index: −2 not yet built, −1 not drawable
     size_t totalVertices_ = 0;
     size_t droppedVertices_ = 0;   // not framable: non-finite or beyond ±kMaxFramedCoordinate
     size_t droppedTriangles_ = 0;  // that used one

@@ -164,7 +164,8 @@ Expected<Scene> loadGltfChecked(const std::string& path, const std::string& allo
     // Pass 2.
     tinygltf::TinyGLTF parser;
     parser.SetFsCallbacks(fenceCallbacks(fence));
-    parser.SetImageLoader(&skipImage, nullptr);
+    DecodedImages images;
+    parser.SetImageLoader(&decodeGltfImage, &images);
     tinygltf::Model model;
     std::string err, warn;
     bool loaded = binary ? parser.LoadBinaryFromMemory(&model, &err, &warn,
@@ -189,8 +190,7 @@ Expected<Scene> loadGltfChecked(const std::string& path, const std::string& allo
     scene.id = path;
     scene.source = path;
     if (!warn.empty()) scene.notes.push_back("tinygltf: " + oneLine(warn));
-    if (!model.images.empty()) scene.notes.push_back("images: not loaded (no lesson uses textures)");
-    SceneBuilder builder(path, model, scene);
+    SceneBuilder builder(path, model, scene, images);
     Status built = builder.build();
     if (!built) return *built.error;
     // Notes repeated per primitive once each, with a count; file text in them escaped.

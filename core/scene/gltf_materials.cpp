@@ -1,5 +1,5 @@
 // Pass 3 of the glTF loader: materials (pbrMetallicRoughness factors onto the
-// notes' Blinn-Phong material), and images, which are not decoded.
+// notes' Blinn-Phong material, and the base colour texture: gltf_textures.cpp).
 #include <algorithm>
 #include <cmath>
 
@@ -8,13 +8,6 @@
 #include "scene/gltf_internal.h"
 
 namespace pl::gltf {
-
-// Images are not drawn (no lesson uses textures yet); skipping their decoding
-// keeps a missing or odd image from failing a load that does not need it.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-               void*) {
-    return true;
-}
 
 // pbrMetallicRoughness onto the notes' material (DESIGN.md):
 //   C_d = baseColorFactor.rgb — the diffuse colour. A metal's diffuse is really
@@ -72,9 +65,23 @@ Expected<Material> SceneBuilder::mapMaterial(int materialIndex, const std::strin
 
     noteOnce("materials: C_d = baseColorFactor, C_s = mix(0.04, base, metallic)·(1 − roughness), "
              "α from roughness (n = 2/r⁴ − 2 = 4α)");
-    if (pbr.baseColorTexture.index >= 0 || source->normalTexture.index >= 0)
-        noteOnce("materials: textures ignored (factors only)");
+    if (pbr.baseColorTexture.index >= 0) {
+        Expected<int> texture = sceneTexture(pbr.baseColorTexture.index, field + ".baseColorTexture");
+        if (!texture) return texture.error();
+        material.baseColorTexture = *texture;
+        if (*texture >= 0) noteOnce("materials: C_d = baseColorFactor · baseColorTexture (sRGB) · COLOR_0");
+    }
+    if (source->normalTexture.index >= 0 || source->emissiveTexture.index >= 0 ||
+        source->occlusionTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0)
+        noteOnce("materials: only baseColorTexture is drawn (normal, emissive, occlusion and "
+                 "metallic-roughness textures are ignored)");
     return material;
+}
+
+int SceneBuilder::baseColorTexCoord(int materialIndex) const {
+    if (materialIndex < 0 || size_t(materialIndex) >= model_.materials.size()) return 0;
+    const tinygltf::TextureInfo& info = model_.materials[size_t(materialIndex)].pbrMetallicRoughness.baseColorTexture;
+    return info.index >= 0 ? info.texCoord : 0;
 }
 
 }  // namespace pl::gltf

@@ -375,11 +375,15 @@ Status SceneBuilder::readAttributes(const tinygltf::Primitive& primitive, const 
         if (colors->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !colors->normalized)
             noteOnce(attributes + "COLOR_0: integer colours without normalized: true, read as normalised");
     }
+    // The uv set the base colour texture names (its texCoord, §5.20.2; 0 without one).
+    const std::string texcoordName = "TEXCOORD_" + std::to_string(baseColorTexCoord(primitive.material));
     mesh.uv.assign(vertexCount, glm::vec2(0.0f));
-    if (attribute("TEXCOORD_0") != -2) {
-        Expected<AccessorData> uvs = readPerVertex("TEXCOORD_0", kTexcoord);
+    if (attribute(texcoordName.c_str()) != -2) {
+        Expected<AccessorData> uvs = readPerVertex(texcoordName.c_str(), kTexcoord);
         if (!uvs) return uvs.error();
         for (size_t i = 0; i < vertexCount; ++i) mesh.uv[i] = {uvs->value(i, 0), uvs->value(i, 1)};
+    } else if (texcoordName != "TEXCOORD_0") {
+        noteOnce(attributes + texcoordName + ": absent, though the base colour texture uses it; uv 0");
     }
 
     // A NaN or Inf normal, colour or texture coordinate would shade its triangles
@@ -403,7 +407,7 @@ Status SceneBuilder::readAttributes(const tinygltf::Primitive& primitive, const 
     };
     if (hasNormals) replaceNonFinite(mesh.normalObject, glm::vec3(0.0f, 0.0f, 1.0f), "NORMAL");
     replaceNonFinite(mesh.color, glm::vec4(1.0f), "COLOR_0");
-    replaceNonFinite(mesh.uv, glm::vec2(0.0f), "TEXCOORD_0");
+    replaceNonFinite(mesh.uv, glm::vec2(0.0f), texcoordName.c_str());
     return Status::success();
 }
 

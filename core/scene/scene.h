@@ -2,10 +2,13 @@
 // ambient term A and a camera. Plain data; both engines read it unchanged.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
+
+#include "texture/texture.h"
 
 namespace pl {
 
@@ -20,6 +23,10 @@ struct Material {
     float alpha = 16.0f;             // shininess α (Blinn-Phong uses 4α)
     float checkerCount = 0.0f;       // checker squares per uv unit; 0 = no checker
     glm::vec3 checkerCd2{0.1f, 0.1f, 0.1f};
+    // glTF's baseColorTexture: C_d is multiplied by its sampled rgb at the
+    // fragment's uv (the mesh's uv holds the TEXCOORD_n it names). An index
+    // into Scene::textures, or −1 for none.
+    int baseColorTexture = -1;
 };
 
 // A point light Y with power φ = colour · intensity (DESIGN.md: β = φ/(4π|Y−X|²)).
@@ -64,6 +71,9 @@ struct Scene {
     std::string source;  // where it came from, for messages
     std::vector<Mesh> meshes;
     std::vector<PointLight> lights;
+    // Textures the materials refer to (Material::baseColorTexture), shared and
+    // never changed once loaded: copying a scene does not copy texels.
+    std::vector<std::shared_ptr<const Texture>> textures;
     glm::vec3 ambient{0.03f};  // A
     Camera camera;
     glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};

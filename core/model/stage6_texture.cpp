@@ -1,0 +1,53 @@
+#include "model/stage6_texture.h"
+
+#include "model/stage1_vertex.h"
+
+namespace pl {
+
+namespace {
+constexpr uint32_t kUvMask = 1u << int(Varying::Uv);
+glm::vec2 uvOf(const InterpolatedFragment& f) { return getVarying<2>(f.varyings, Varying::Uv); }
+}  // namespace
+
+FragmentQuad fragmentQuadAt(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
+                            const RenderSettings& settings) {
+    FragmentQuad q;
+    q.x0 = x & ~1;
+    q.y0 = y & ~1;
+    q.uv.atOrigin = uvOf(interpolateFragment(v, setup, q.x0, q.y0, settings, kUvMask));
+    q.uv.atRight = uvOf(interpolateFragment(v, setup, q.x0 + 1, q.y0, settings, kUvMask));
+    q.uv.atAbove = uvOf(interpolateFragment(v, setup, q.x0, q.y0 + 1, settings, kUvMask));
+    return q;
+}
+
+void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
+                        const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb) {
+    // The three quad pixels of every lane, interpolated eight at a time by the
+    // frame's own code (the same bits as one at a time).
+    FragmentLanes origin, right, above;
+    origin.count = right.count = above.count = f.count;
+    for (int i = 0; i < kLanes; ++i) {
+        const int x0 = f.x[i] & ~1, y0 = f.y[i] & ~1;
+        origin.x[i] = x0, origin.y[i] = y0;
+        right.x[i] = x0 + 1, right.y[i] = y0;
+        above.x[i] = x0, above.y[i] = y0 + 1;
+    }
+    for (FragmentLanes* q : {&origin, &right, &above}) {
+        interpolateDepthLanes(setup, *q);
+        interpolateVaryingsLanes(v, setup, settings, kUvMask, *q);
+    }
+    const int u = kVaryingOffset[int(Varying::Uv)];
+    for (int i = 0; i < kLanes; ++i) {
+        if (i >= f.count) {
+            rgb.x[i] = rgb.y[i] = rgb.z[i] = 0.0f;
+            continue;
+        }
+        QuadUv quad{{origin.varyings[u][i], origin.varyings[u + 1][i]},
+                    {right.varyings[u][i], right.varyings[u + 1][i]},
+                    {above.varyings[u][i], above.varyings[u + 1][i]}};
+        const glm::vec4 c = sampleTexture(texture, {f.varyings[u][i], f.varyings[u + 1][i]}, quad);
+        rgb.x[i] = c.r, rgb.y[i] = c.g, rgb.z[i] = c.b;
+    }
+}
+
+}  // namespace pl

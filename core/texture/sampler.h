@@ -1,0 +1,71 @@
+// The CPU sampler: texture(sampler2D, uv) in a fragment shader, GL 4.6 §8.14,
+// with every choice made the way llvmpipe (Mesa 22.3 gallivm) makes it —
+// measured through OSMesa and recorded with the evidence in docs/textures.md:
+//   - derivatives per 2×2 quad (the pixels (x0, y0), (x0+1, y0), (x0, y0+1),
+//     x0 and y0 even in window coordinates): one λ for the quad's four pixels;
+//   - ρ² = max((∂s/∂x)² + (∂t/∂x)², (∂s/∂y)² + (∂t/∂y)²), s = u·w, t = v·h
+//     (eq. 8.7–8.9 with the exact lengths, no approximation), in float;
+//   - λ = ½·log2(ρ²) with log2 piecewise linear between powers of two
+//     (gallivm's lp_build_fast_log2: ⌊log2 x⌋ − 1 + x/2^⌊log2 x⌋), no bias, no clamp;
+//   - magnified when λ ≤ 0 (c = 0, §8.14.2), otherwise minified;
+//   - *_MIPMAP_NEAREST: level ⌊(e + 1)/2⌋ with e the binary exponent of ρ²
+//     (round(log2 ρ), exact); *_MIPMAP_LINEAR: levels ⌊λ⌋ and ⌊λ⌋+1 blended by
+//     λ − ⌊λ⌋; both clamped to the chain (§8.14.3);
+//   - sRGB texels decoded before filtering by gallivm's polynomial
+//     (c ≤ 15: c/(12.6·255); else 0.3012x³ + 0.6935x² + 0.0030x + 0.0023, x = c/255),
+//     not the exact curve (which differs by up to 1.2e-3);
+//   - filtering in float: the lerps v0 + w·(v1 − v0), s first, then t, then levels.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "texture/texture.h"
+
+namespace pl {
+
+// uv at the three pixels of a 2×2 quad that its derivatives come from.
+struct QuadUv {
+    glm::vec2 atOrigin{0.0f};  // (x0, y0)
+    glm::vec2 atRight{0.0f};   // (x0 + 1, y0)
+    glm::vec2 atAbove{0.0f};   // (x0, y0 + 1)
+};
+
+// The level of detail a quad gets (§8.14.1), for the trace.
+struct TextureLod {
+    glm::vec2 dUvDx{0.0f}, dUvDy{0.0f};  // the quad's differences (ddx, ddy) in uv
+    float rhoSquared = 0.0f;               // ρ², in texels of level 0
+    float lambda = 0.0f;                   // λ (llvmpipe's log2)
+    bool magnified = true;                 // λ ≤ 0: the magnification filter
+    int level0 = 0, level1 = 0;            // the level(s) read
+    float levelWeight = 0.0f;              // weight of level1 (0 unless *_MIPMAP_LINEAR between two)
+};
+TextureLod textureLod(const Texture& texture, const QuadUv& quad);
+
+// One texel the filter read, with its weight in the result.
+struct TexelRead {
+    int level = 0, x = 0, y = 0;
+    float weight = 0.0f;
+    glm::vec4 value{0.0f};  // decoded (linear) rgba
+};
+struct TextureSample {
+    TextureLod lod;
+    glm::vec4 color{0.0f};        // the filtered result, linear rgba
+    std::vector<TexelRead> texels;  // filled only when asked (the picked fragment)
+};
+
+// texture(sampler, uv) at one pixel of the quad (`quad` is its quad's).
+glm::vec4 sampleTexture(const Texture& texture, glm::vec2 uv, const QuadUv& quad);
+// The same, with the story: λ, levels, every texel and weight.
+TextureSample sampleTextureTraced(const Texture& texture, glm::vec2 uv, const QuadUv& quad);
+
+// The decode llvmpipe applies to an sRGB-encoded 8-bit channel (see above), and
+// to a linear one (c/255).
+float linearFromSrgbLlvmpipe(uint8_t code);
+float linearFromUnorm8(uint8_t code);
+// gallivm's lp_build_fast_log2.
+float fastLog2(float x);
+
+}  // namespace pl

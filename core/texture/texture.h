@@ -1,0 +1,57 @@
+// A texture as both engines use it: a mip chain of RGBA8 images built once by
+// the program (mipmap.h), the sampler state of glTF 2.0 §5.26 (wrap modes and
+// filters, as GL's enums), and whether the texels are sRGB-encoded (glTF base
+// colour textures are: §3.9.2). The GL engine uploads every level as it is
+// (glTexImage2D per level, no glGenerateMipmap), the model samples the same
+// bytes (sampler.h), so the two read the same texels.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pl {
+
+// One image: width·height texels of 4 bytes (r, g, b, a); row 0 is t = 0 (for a
+// glTF image, the file's top row: image_decode.h).
+struct TextureImage {
+    int width = 0;
+    int height = 0;
+    std::vector<uint8_t> rgba8;
+
+    const uint8_t* texel(int x, int y) const { return &rgba8[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
+};
+
+// GL's values (glTF uses the same numbers).
+enum class TextureWrap : int {
+    Repeat = 0x2901,          // GL_REPEAT (glTF's default)
+    ClampToEdge = 0x812F,     // GL_CLAMP_TO_EDGE
+    MirroredRepeat = 0x8370,  // GL_MIRRORED_REPEAT
+};
+enum class TextureFilter : int {
+    Nearest = 0x2600,
+    Linear = 0x2601,
+    NearestMipmapNearest = 0x2700,
+    LinearMipmapNearest = 0x2701,
+    NearestMipmapLinear = 0x2702,
+    LinearMipmapLinear = 0x2703,
+};
+const char* textureWrapName(TextureWrap wrap);
+const char* textureFilterName(TextureFilter filter);
+bool isMipmapped(TextureFilter minFilter);
+
+struct SamplerState {
+    TextureWrap wrapS = TextureWrap::Repeat;
+    TextureWrap wrapT = TextureWrap::Repeat;
+    // glTF leaves the filters to the viewer when undefined; ours are trilinear.
+    TextureFilter magFilter = TextureFilter::Linear;
+    TextureFilter minFilter = TextureFilter::LinearMipmapLinear;
+};
+
+struct Texture {
+    std::string name;                 // for messages and the trace: "images[2] (brick.png)"
+    std::vector<TextureImage> levels;  // level 0 first, down to 1×1 (buildMipChain)
+    SamplerState sampler;
+    bool srgb = true;  // texels are sRGB-encoded: decoded to linear before filtering (GL_SRGB8_ALPHA8)
+};
+
+}  // namespace pl
