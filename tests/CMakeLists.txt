@@ -47,6 +47,7 @@ gtest_discover_tests(test_gl PROPERTIES LABELS gl)
 # Model against GL on whole scenes.
 add_executable(test_agreement
   agreement_test.cpp
+  texture_agreement_test.cpp
 )
 target_link_libraries(test_agreement PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_agreement PROPERTIES LABELS gl)
@@ -129,3 +130,8 @@ set_tests_properties(cli_limits PROPERTIES LABELS cli TIMEOUT 600)
 # lists and renders with its own shaders and lessons (tests/install_test.sh).
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install PROPERTIES LABELS cli TIMEOUT 300)
+
+# core/texture alone: decoding, mip chains, the sampler's rules.
+add_executable(test_texture texture_sampler_test.cpp)
+target_link_libraries(test_texture PRIVATE pipelens_texture PkgConfig::STB GTest::gtest_main)
+gtest_discover_tests(test_texture PROPERTIES LABELS model)
