@@ -11,6 +11,7 @@ add_executable(test_model
   model_output_test.cpp
   model_lanes_test.cpp
   model_engine_test.cpp
+  texture_trace_test.cpp
 )
 target_link_libraries(test_model PRIVATE pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_model PROPERTIES LABELS model)

@@ -27,6 +27,9 @@ struct Case {
     bool closeUp = false;   // the eye a few centimetres above the floor: magnified
     int textureSide = 0;    // 0: the scene's 256×256; else a side×(side/2+1) texture (NPOT, non-square)
     int width = 640, height = 480;
+    // Each level one solid colour, alternately dark and light: the colour is
+    // then λ itself (the blend of two levels), so a λ off by 0.01 shows as ~2/255.
+    bool levelColours = false;
 };
 
 std::vector<Case> cases() {
@@ -74,6 +77,14 @@ std::vector<Case> cases() {
         c.minFilter = TextureFilter::NearestMipmapNearest;
         out.push_back(c);
     }
+    for (auto [name, filter] : {std::pair{"lambda_linear_mipmap_linear", TextureFilter::LinearMipmapLinear},
+                                {"lambda_nearest_mipmap_nearest", TextureFilter::NearestMipmapNearest}}) {
+        Case c;
+        c.name = name;
+        c.minFilter = filter;
+        c.levelColours = true;
+        out.push_back(c);
+    }
     Case odd;
     odd.name = "frame_333x217";
     odd.width = 333;
@@ -101,6 +112,14 @@ Scene sceneFor(const Case& c) {
             }
         texture->levels = buildMipChain(std::move(image), true);
     }
+    if (c.levelColours)
+        for (size_t l = 0; l < texture->levels.size(); ++l)
+            for (size_t i = 0; i < texture->levels[l].rgba8.size(); i += 4) {
+                const uint8_t code = l % 2 ? 250 : 20;
+                texture->levels[l].rgba8[i] = code;
+                texture->levels[l].rgba8[i + 1] = uint8_t(40 + 20 * l);
+                texture->levels[l].rgba8[i + 2] = uint8_t(255 - code);
+            }
     scene.textures[0] = texture;
     if (c.closeUp) {
         scene.camera.eyeWorld = {0.1f, 0.05f, 0.3f};
@@ -115,11 +134,16 @@ bool picksNearestTexels(const Case& c) {
            c.minFilter == TextureFilter::NearestMipmapNearest || c.minFilter == TextureFilter::NearestMipmapLinear;
 }
 
-// uv within 2e-3 texels of a texel edge on some level.
-bool onTexelEdge(const Texture& texture, float u, float v) {
-    auto near = [](double t) { return std::abs(t - std::round(t)) < 2e-3; };
+// Where a nearest choice flips on a difference of 1e-6: uv within 2e-3 texels
+// of a texel edge on some level, or ρ² within 0.1% of a switch of the level
+// choice (2^(2k+1) for *_MIPMAP_NEAREST, round(log2 ρ)) or of min/mag (ρ² = 1).
+bool isTie(const Texture& texture, const TextureRecord& t) {
+    auto near = [](double x) { return std::abs(x - std::round(x)) < 2e-3; };
     for (const TextureImage& level : texture.levels)
-        if (near(double(u) * level.width) || near(double(v) * level.height)) return true;
+        if (near(double(t.uv.x) * level.width) || near(double(t.uv.y) * level.height)) return true;
+    const double log2Rho2 = std::log2(double(t.rhoSquared));
+    for (int k = -1; k < 32; ++k)
+        if (std::abs(log2Rho2 - k) < 1.5e-3) return true;  // 2^k · (1 ± 0.1%)
     return false;
 }
 
@@ -149,10 +173,11 @@ TEST_P(TextureAgreement, ModelMatchesLlvmpipe) {
         EXPECT_LE(cmp.maxDelta, 2) << describeComparison(cmp, "model", "gl");
         return;
     }
-    // A nearest filter turns a uv difference of 1e-6 into a whole texel where uv
-    // lies on a texel edge: the model's uv is eq. 14.9 in double, llvmpipe's is
-    // its own float plane evaluation, so the two are not bit-identical
-    // (docs/textures.md). Every pixel beyond 2/255 must be such a tie, and few.
+    // A nearest choice (texel, or level) turns a uv difference of 1e-6 into a
+    // whole step where uv lies on a texel edge or ρ on a level switch: the
+    // model's uv is eq. 14.9 in double, llvmpipe's its own float plane
+    // evaluation, not bit-identical (docs/textures.md). Every pixel beyond 2/255
+    // must be such a tie, and few.
     const Frame &m = model->frame, &g = glr->frame;
     const Texture& texture = *scene.textures[0];
     uint64_t ties = 0;
@@ -165,13 +190,13 @@ TEST_P(TextureAgreement, ModelMatchesLlvmpipe) {
             auto pixel = renderModelPixel(scene, settings, x, y);
             ASSERT_TRUE(pixel.ok() && !pixel->trace.fragments.empty());
             const FragmentRecord& f = pixel->trace.fragments.back();
-            const int uvAt = kVaryingOffset[int(Varying::Uv)];
-            EXPECT_TRUE(onTexelEdge(texture, f.varyings[uvAt], f.varyings[uvAt + 1]))
-                << "pixel (" << x << ", " << y << ") differs by " << delta << "/255 at uv (" << f.varyings[uvAt]
-                << ", " << f.varyings[uvAt + 1] << "), on no texel edge";
+            ASSERT_TRUE(f.texture.sampled);
+            EXPECT_TRUE(isTie(texture, f.texture))
+                << "pixel (" << x << ", " << y << ") differs by " << delta << "/255 at uv (" << f.texture.uv.x
+                << ", " << f.texture.uv.y << "), rho² " << f.texture.rhoSquared << ": no tie";
             ++ties;
         }
-    std::printf("  %llu pixels on texel edges differ by more than 2/255\n", (unsigned long long)ties);
+    std::printf("  %llu pixels at ties differ by more than 2/255\n", (unsigned long long)ties);
     EXPECT_LE(double(ties), 1e-4 * double(cmp.coveredBoth));
 }
 

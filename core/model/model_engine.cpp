@@ -271,8 +271,10 @@ void recordFragment(const FrameState& st, const RasterTriangle& rt, int x, int y
     const Texture* texture = st.baseColorTextures[rt.mesh];
     glm::vec3 sample(0.0f);
     if (texture) {
-        const FragmentQuad quad = fragmentQuadAt(rt.v, rt.setup, x, y, settings);
-        sample = glm::vec3(sampleTexture(*texture, getVarying<2>(in.varyings, Varying::Uv), quad.uv));
+        rec.texture = traceTextureLookup(*texture, rt.v, rt.setup, x, y, getVarying<2>(in.varyings, Varying::Uv),
+                                         settings);
+        rec.texture.texture = uint32_t(st.meshUniforms[rt.mesh].material.baseColorTexture);
+        sample = glm::vec3(rec.texture.result);
     }
     glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings,
                                         &rec.shading, lights.data(), texture ? &sample : nullptr);

@@ -20,6 +20,35 @@ FragmentQuad fragmentQuadAt(const TriangleVertices& v, const TriangleSetup& setu
     return q;
 }
 
+TextureRecord traceTextureLookup(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup, int x,
+                                 int y, glm::vec2 uv, const RenderSettings& settings) {
+    const FragmentQuad quad = fragmentQuadAt(v, setup, x, y, settings);
+    TextureRecord r;
+    r.sampled = true;
+    r.quadOrigin = {quad.x0, quad.y0};
+    r.quadUv = {quad.uv.atOrigin, quad.uv.atRight, quad.uv.atAbove,
+                uvOf(interpolateFragment(v, setup, quad.x0 + 1, quad.y0 + 1, settings, kUvMask))};
+    for (int k = 0; k < 4; ++k) {
+        const int px = quad.x0 + (k & 1), py = quad.y0 + (k >> 1);
+        bool covered = false;
+        rasterizeTriangle(setup, PixelRect{px, py, px, py}, [&](int, int) { covered = true; });
+        r.helper[size_t(k)] = !covered;
+    }
+    r.uv = uv;
+    const TextureSample s = sampleTextureTraced(texture, uv, quad.uv);
+    r.dUvDx = s.lod.dUvDx;
+    r.dUvDy = s.lod.dUvDy;
+    r.rhoSquared = s.lod.rhoSquared;
+    r.lambda = s.lod.lambda;
+    r.magnified = s.lod.magnified;
+    r.level0 = uint32_t(s.lod.level0);
+    r.level1 = uint32_t(s.lod.level1);
+    r.levelWeight = s.lod.levelWeight;
+    for (const TexelRead& t : s.texels) r.texels.push_back({uint32_t(t.level), t.x, t.y, t.weight, t.value});
+    r.result = s.color;
+    return r;
+}
+
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
                         const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb) {
     // The three quad pixels of every lane, interpolated eight at a time by the

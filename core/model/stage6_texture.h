@@ -13,6 +13,7 @@
 #include "model/stage5_interpolate.h"
 #include "render_settings.h"
 #include "texture/sampler.h"
+#include "trace/trace.h"
 
 namespace pl {
 
@@ -23,6 +24,11 @@ struct FragmentQuad {
 };
 FragmentQuad fragmentQuadAt(const TriangleVertices& v, const TriangleSetup& setup, int x, int y,
                             const RenderSettings& settings);
+
+// The picked fragment's lookup with its whole story (trace.h's TextureRecord):
+// the same result as sampleTextureLanes gives for that pixel.
+TextureRecord traceTextureLookup(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup, int x,
+                                 int y, glm::vec2 uv, const RenderSettings& settings);
 
 // The sampled rgb (linear) in every lane of `f` (after its varyings are
 // interpolated), lane i bit for bit what sampleTexture gives for pixel i.

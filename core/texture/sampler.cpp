@@ -163,29 +163,4 @@ TextureSample sampleTextureTraced(const Texture& texture, glm::vec2 uv, const Qu
     return out;
 }
 
-const char* textureWrapName(TextureWrap wrap) {
-    switch (wrap) {
-    case TextureWrap::Repeat: return "REPEAT";
-    case TextureWrap::ClampToEdge: return "CLAMP_TO_EDGE";
-    case TextureWrap::MirroredRepeat: return "MIRRORED_REPEAT";
-    }
-    return "?";
-}
-
-const char* textureFilterName(TextureFilter filter) {
-    switch (filter) {
-    case TextureFilter::Nearest: return "NEAREST";
-    case TextureFilter::Linear: return "LINEAR";
-    case TextureFilter::NearestMipmapNearest: return "NEAREST_MIPMAP_NEAREST";
-    case TextureFilter::LinearMipmapNearest: return "LINEAR_MIPMAP_NEAREST";
-    case TextureFilter::NearestMipmapLinear: return "NEAREST_MIPMAP_LINEAR";
-    case TextureFilter::LinearMipmapLinear: return "LINEAR_MIPMAP_LINEAR";
-    }
-    return "?";
-}
-
-bool isMipmapped(TextureFilter minFilter) {
-    return minFilter != TextureFilter::Nearest && minFilter != TextureFilter::Linear;
-}
-
 }  // namespace pl

@@ -35,9 +35,29 @@ enum class TextureFilter : int {
     NearestMipmapLinear = 0x2702,
     LinearMipmapLinear = 0x2703,
 };
-const char* textureWrapName(TextureWrap wrap);
-const char* textureFilterName(TextureFilter filter);
-bool isMipmapped(TextureFilter minFilter);
+// Header-only, so the trace's JSON (pipelens_base) can name them without linking this library.
+inline const char* textureWrapName(TextureWrap wrap) {
+    switch (wrap) {
+    case TextureWrap::Repeat: return "REPEAT";
+    case TextureWrap::ClampToEdge: return "CLAMP_TO_EDGE";
+    case TextureWrap::MirroredRepeat: return "MIRRORED_REPEAT";
+    }
+    return "?";
+}
+inline const char* textureFilterName(TextureFilter filter) {
+    switch (filter) {
+    case TextureFilter::Nearest: return "NEAREST";
+    case TextureFilter::Linear: return "LINEAR";
+    case TextureFilter::NearestMipmapNearest: return "NEAREST_MIPMAP_NEAREST";
+    case TextureFilter::LinearMipmapNearest: return "LINEAR_MIPMAP_NEAREST";
+    case TextureFilter::NearestMipmapLinear: return "NEAREST_MIPMAP_LINEAR";
+    case TextureFilter::LinearMipmapLinear: return "LINEAR_MIPMAP_LINEAR";
+    }
+    return "?";
+}
+inline bool isMipmapped(TextureFilter minFilter) {
+    return minFilter != TextureFilter::Nearest && minFilter != TextureFilter::Linear;
+}
 
 struct SamplerState {
     TextureWrap wrapS = TextureWrap::Repeat;

@@ -126,6 +126,34 @@ struct ShadingRecord {
     glm::vec4 color{0.0f};          // L_o before conversion to unorm8
 };
 
+// Stage 6, texture(baseColorTexture, uv) at the picked fragment (model engine;
+// core/texture/sampler.h): the 2×2 quad its derivatives come from, which quad
+// pixels were helpers, ρ and λ, the level(s) and every texel read.
+struct TexelRecord {
+    uint32_t level = 0;
+    int32_t x = 0, y = 0;     // texel indices in that level, after the wrap mode
+    float weight = 0.0f;      // its weight in the result (the weights sum to 1)
+    glm::vec4 value{0.0f};    // decoded to linear (sRGB decode as llvmpipe's)
+};
+struct TextureRecord {
+    bool sampled = false;          // false: no texture (or not the model's record)
+    uint32_t texture = 0;          // index into Scene::textures
+    glm::ivec2 quadOrigin{0};      // (x0, y0), both even
+    // uv at (x0, y0), (x0+1, y0), (x0, y0+1), (x0+1, y0+1); a helper is a quad
+    // pixel the triangle does not cover (interpolated all the same).
+    std::array<glm::vec2, 4> quadUv{};
+    std::array<bool, 4> helper{};
+    glm::vec2 uv{0.0f};                    // the fragment's own
+    glm::vec2 dUvDx{0.0f}, dUvDy{0.0f};    // uv(x0+1, y0) − uv(x0, y0), uv(x0, y0+1) − uv(x0, y0)
+    float rhoSquared = 0.0f;               // in texels of level 0
+    float lambda = 0.0f;
+    bool magnified = true;
+    uint32_t level0 = 0, level1 = 0;
+    float levelWeight = 0.0f;              // weight of level1
+    std::vector<TexelRecord> texels;
+    glm::vec4 result{0.0f};                // the filtered rgba (linear)
+};
+
 // Stages 5–7: one record per fragment, in the order they were produced.
 struct FragmentRecord {
     uint32_t primitive = 0;     // index into Trace::primitives
@@ -138,6 +166,7 @@ struct FragmentRecord {
     uint32_t depth24Before = 0;       // what the depth buffer held before the test
     DepthResult depthTest = DepthResult::Passed;
     ShadingRecord shading;
+    TextureRecord texture;
     std::array<uint8_t, 4> rgba8{};   // colour after unorm conversion (§2.3.5.2)
 };
 

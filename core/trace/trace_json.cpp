@@ -39,6 +39,50 @@ glm::vec3 objectPosition(const Trace& trace, const PrimitiveRecord& prim, const 
 
 }  // namespace
 
+// The picked fragment's texture lookup (TextureRecord): "texture" (which one,
+// its sampler, the quad, derivatives, the result), "lod" (ρ, λ, magnified),
+// "mip_levels" (the level(s) read with their sizes and weights) and "texels".
+namespace {
+void addTextureStory(json& j, const Scene& scene, const TextureRecord& t) {
+    const Texture* texture = t.texture < scene.textures.size() ? scene.textures[t.texture].get() : nullptr;
+    json quad = json::array();
+    for (int k = 0; k < 4; ++k)
+        quad.push_back({{"x", t.quadOrigin.x + (k & 1)}, {"y", t.quadOrigin.y + (k >> 1)},
+                        {"uv", vec(t.quadUv[size_t(k)])}, {"helper", t.helper[size_t(k)]}});
+    json tex{{"index", t.texture}, {"uv", vec(t.uv)}, {"quad", quad},
+             {"ddx", vec(t.dUvDx)}, {"ddy", vec(t.dUvDy)}, {"result", vec(t.result)}};
+    if (texture) {
+        tex["name"] = texture->name;
+        tex["srgb"] = texture->srgb;
+        tex["sampler"] = {{"wrap_s", textureWrapName(texture->sampler.wrapS)},
+                          {"wrap_t", textureWrapName(texture->sampler.wrapT)},
+                          {"mag_filter", textureFilterName(texture->sampler.magFilter)},
+                          {"min_filter", textureFilterName(texture->sampler.minFilter)}};
+    }
+    j["texture"] = tex;
+    j["lod"] = {{"rho_squared", t.rhoSquared}, {"rho", std::sqrt(t.rhoSquared)}, {"lambda", t.lambda},
+                {"magnified", t.magnified}};
+    json levels = json::array();
+    auto level = [&](uint32_t l, float weight) {
+        json e{{"level", l}, {"weight", weight}};
+        if (texture && l < texture->levels.size())
+            e["size"] = {texture->levels[l].width, texture->levels[l].height};
+        levels.push_back(e);
+    };
+    if (t.levelWeight > 0.0f && t.level1 != t.level0) {
+        level(t.level0, 1.0f - t.levelWeight);
+        level(t.level1, t.levelWeight);
+    } else {
+        level(t.level0, 1.0f);
+    }
+    j["mip_levels"] = levels;
+    json texels = json::array();
+    for (const TexelRecord& r : t.texels)
+        texels.push_back({{"level", r.level}, {"x", r.x}, {"y", r.y}, {"weight", r.weight}, {"value", vec(r.value)}});
+    j["texels"] = texels;
+}
+}  // namespace
+
 json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int y) {
     const Trace& trace = result.trace;
     const Frame& frame = result.frame;
@@ -106,6 +150,7 @@ json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int
         shading["lights"] = lights;
         shading["color"] = vec(s.color);
         j["shading"] = shading;
+        if (f->texture.sampled) addTextureStory(j, scene, f->texture);
         j["rgba8"] = {f->rgba8[0], f->rgba8[1], f->rgba8[2], f->rgba8[3]};
         fragments.push_back(j);
     }
