@@ -9,6 +9,7 @@
 #include "compare/frame_compare.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
+#include "scene/procedural.h"
 #include "shared_gl_engine.h"
 #include "texture/mipmap.h"
 
@@ -30,6 +31,9 @@ struct Case {
     // Each level one solid colour, alternately dark and light: the colour is
     // then λ itself (the blend of two levels), so a λ off by 0.01 shows as ~2/255.
     bool levelColours = false;
+    // A 60 × 60 floor out to the horizon that passes under the eye (clipped at
+    // the near plane), instead of the scene's runway.
+    bool floorToHorizon = false;
 };
 
 std::vector<Case> cases() {
@@ -85,6 +89,15 @@ std::vector<Case> cases() {
         c.levelColours = true;
         out.push_back(c);
     }
+    for (auto [name, filter] : {std::pair{"floor_linear_mipmap_linear", TextureFilter::LinearMipmapLinear},
+                                {"floor_nearest_mipmap_nearest", TextureFilter::NearestMipmapNearest},
+                                {"floor_nearest", TextureFilter::Nearest}}) {
+        Case c;
+        c.name = name;
+        c.minFilter = filter;
+        c.floorToHorizon = true;
+        out.push_back(c);
+    }
     Case odd;
     odd.name = "frame_333x217";
     odd.width = 333;
@@ -121,6 +134,15 @@ Scene sceneFor(const Case& c) {
                 texture->levels[l].rgba8[i + 2] = uint8_t(255 - code);
             }
     scene.textures[0] = texture;
+    if (c.floorToHorizon) {
+        Mesh floor = makePlane(60.0f, 16, 12.0f);
+        floor.material = scene.meshes[0].material;
+        scene.meshes[0] = floor;
+        scene.camera.eyeWorld = {0.0f, 0.6f, 12.0f};
+        scene.camera.targetWorld = {0.3f, 0.0f, -8.0f};
+        scene.camera.fovYRadians = 0.8726646f;  // 50°
+        scene.camera.zNear = 0.1f;
+    }
     if (c.closeUp) {
         scene.camera.eyeWorld = {0.1f, 0.05f, 0.3f};
         scene.camera.targetWorld = {0.3f, 0.0f, -0.2f};
@@ -165,7 +187,7 @@ TEST_P(TextureAgreement, ModelMatchesLlvmpipe) {
     std::printf("%s: %llu px, max |delta| %d/255, within 1/255 on %.4f%%\n", c.name.c_str(),
                 (unsigned long long)cmp.coveredBoth, cmp.maxDelta,
                 100.0 * double(cmp.within(1)) / double(std::max<uint64_t>(cmp.coveredBoth, 1)));
-    EXPECT_GT(cmp.coveredBoth, uint64_t(c.width) * c.height / 4);
+    EXPECT_GT(cmp.coveredBoth, uint64_t(c.width) * c.height / 10);
     EXPECT_EQ(cmp.coveredOnlyA, 0u);
     EXPECT_EQ(cmp.coveredOnlyB, 0u);
     EXPECT_GE(double(cmp.within(1)), 0.999 * double(cmp.coveredBoth));

@@ -25,8 +25,8 @@ TEST(TextureTrace, PickedFragmentsStoryFollowsFromTheTexels) {
     const Scene scene = *makeBuiltinScene("textured-plane");
     const Texture& texture = *scene.textures[0];
     RenderSettings settings;
-    // A pixel near the bottom (magnified or level 0–1) and one near the horizon (high levels).
-    for (auto [x, y] : {std::pair{320, 60}, {300, 200}, {500, 236}}) {
+    // Pixels near the runway's near end (low levels), the middle and the far end (high levels).
+    for (auto [x, y] : {std::pair{320, 150}, {300, 250}, {330, 330}}) {
         auto result = renderModel(scene, settings, TraceRequest::pixel(x, y));
         ASSERT_TRUE(result.ok()) << result.error().message();
         ASSERT_FALSE(result->trace.fragments.empty()) << x << "," << y;

@@ -155,7 +155,33 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
         row("shading", "X", "varying", "shading.position", vals(s.positionWorld), "posWorld, interpolated");
         row("shading", "n", "shader", "shading.normal", vals(s.normal), "normalize(normalWorld)");
         row("shading", "v", "shader", "shading.view", vals(s.view), "normalize(eye − X)");
-        row("shading", "C_d at X", "shader", "shading.albedo", vals(s.albedo), "C_d, after the checker if any");
+        if (const TextureRecord& t = f.texture; t.sampled) {
+            // texture(baseColorTexture, uv), as the model sampled it (docs/textures.md).
+            std::string helpers;
+            for (int q = 0; q < 4; ++q)
+                helpers += std::string(q ? ", " : "") + (t.helper[size_t(q)] ? "helper" : "covered");
+            row("texture", "quad (x0, y0)", "shader", "texture.quad", {double(t.quadOrigin.x), double(t.quadOrigin.y)},
+                "derivatives from this 2×2 quad; its pixels: " + helpers);
+            row("texture", "uv", "varying", "texture.uv", {t.uv.x, t.uv.y});
+            row("texture", "ddx(uv)", "shader", "texture.ddx", {t.dUvDx.x, t.dUvDx.y}, "uv(x0+1, y0) − uv(x0, y0)");
+            row("texture", "ddy(uv)", "shader", "texture.ddy", {t.dUvDy.x, t.dUvDy.y}, "uv(x0, y0+1) − uv(x0, y0)");
+            row("texture", "ρ²", "shader", "lod.rho_squared", {t.rhoSquared},
+                "max(|ddx·size|², |ddy·size|²), in texels of level 0");
+            row("texture", "λ", "shader", "lod.lambda", {t.lambda},
+                t.magnified ? "½·log2 ρ² ≤ 0: magnified" : "½·log2 ρ² (llvmpipe's piecewise-linear log2): minified");
+            row("texture", "mip levels", "shader", "mip_levels", {double(t.level0), double(t.level1), t.levelWeight},
+                "level0, level1, weight of level1");
+            for (size_t i = 0; i < t.texels.size(); ++i) {
+                const TexelRecord& r = t.texels[i];
+                row("texture", "texel " + std::to_string(i), "shader", "texels[" + std::to_string(i) + "]",
+                    {r.value.r, r.value.g, r.value.b, r.value.a},
+                    "level " + std::to_string(r.level) + " (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
+                        "), weight " + formatValues({r.weight}, 4));
+            }
+            row("texture", "texture(…)", "shader", "texture.result", vals(t.result), "Σ weight · texel (linear rgba)");
+        }
+        row("shading", "C_d at X", "shader", "shading.albedo", vals(s.albedo),
+            f.texture.sampled ? "C_d · texture rgb" : "C_d, after the checker if any");
         const Brdf brdf = trace.settings.brdf;
         for (uint32_t i = 0; i < s.lightCount && s.lightBegin + i < trace.lightTerms.size(); ++i) {
             const LightTermRecord& l = trace.lightTerms[s.lightBegin + i];

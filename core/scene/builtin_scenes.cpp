@@ -91,29 +91,37 @@ std::shared_ptr<const Texture> proceduralCheckerTexture() {
     return texture;
 }
 
-// A textured floor seen from just above it, out to the horizon: uv from 1 texel
-// per pixel near the eye to thousands far away, so every mip level is chosen
-// somewhere, and the quads' derivatives are far from square (a grazing angle).
+// A textured runway seen from just above its near end: uv from about one texel
+// per pixel near the eye to hundreds far away, so every mip level is chosen
+// somewhere and the quads' derivatives are far from square (a grazing angle).
+// The whole strip is in view (no clipping), like every built-in.
 Scene texturedPlaneScene() {
     Scene scene = startScene("textured-plane");
     scene.textures.push_back(proceduralCheckerTexture());
-    // 16 × 16 cells so no triangle is huge; the texture repeats 12 times over it.
+    // 16 × 16 cells so no triangle is huge, squeezed to 2 wide × 60 deep; the
+    // texture repeats 12 times along it, and u is squeezed with x so its
+    // squares stay square.
     Mesh plane = makePlane(60.0f, 16, 12.0f);
-    plane.name = "textured floor";
+    for (glm::vec2& uv : plane.uv) uv.x *= 2.0f / 60.0f;
+    plane.worldFromObject = glm::scale(glm::mat4(1.0f), glm::vec3(2.0f / 60.0f, 1.0f, 1.0f));
+    plane.name = "textured runway";
     plane.material.Cd = glm::vec3(1.0f);
     plane.material.Cs = glm::vec3(0.02f);
     plane.material.alpha = 4.0f;
     plane.material.baseColorTexture = 0;
     scene.meshes.push_back(std::move(plane));
-    // Eye 0.6 above the floor looking nearly level: the far edge at 30 units is
-    // seen 1.1° below the horizon.
-    scene.camera.eyeWorld = {0.0f, 0.6f, 12.0f};
-    scene.camera.targetWorld = {0.3f, 0.0f, -8.0f};
-    scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
-    scene.camera.zNear = 0.1f;
+    // Eye 0.8 above the runway, 4 behind its near end (z = 30), a 24° field of
+    // view aimed 6° down: the near corners (±1, 0, 30) are 11.3° below the eye
+    // and 14° aside (the frame's half-angles are 12° and 15.8°), the far end,
+    // 64 away, 0.7° below it.
+    scene.camera.eyeWorld = {0.0f, 0.8f, 34.0f};
+    scene.camera.targetWorld = {0.0f, -3.61f, -8.0f};
+    scene.camera.fovYRadians = 24.0f * kPi / 180.0f;
+    scene.camera.zNear = 0.5f;
     scene.camera.zFar = 100.0f;
-    scene.ambient = glm::vec3(0.15f);
-    scene.lights.push_back(light("sun-ish", {0.0f, 8.0f, 6.0f}, {1.0f, 1.0f, 0.95f}, 900.0f));
+    scene.ambient = glm::vec3(0.2f);
+    scene.lights.push_back(light("overhead near", {0.0f, 4.0f, 26.0f}, {1.0f, 1.0f, 0.95f}, 600.0f));
+    scene.lights.push_back(light("overhead far", {0.0f, 10.0f, -10.0f}, {1.0f, 1.0f, 0.95f}, 3000.0f));
     return scene;
 }
 
