@@ -21,10 +21,11 @@ add_executable(test_scene
   scene_procedural_test.cpp
   scene_gltf_test.cpp
   scene_gltf_limits_test.cpp
+  scene_gltf_texture_test.cpp
   util_text_test.cpp
 )
 # The model engine draws the non-finite-position files (scene_gltf_limits_test).
-target_link_libraries(test_scene PRIVATE pipelens_scene pipelens_model GTest::gtest_main)
+target_link_libraries(test_scene PRIVATE pipelens_scene pipelens_model PkgConfig::STB GTest::gtest_main)
 # gltf_load_rss: one load in a fresh process, for the peak-memory bounds.
 add_executable(gltf_load_rss gltf_load_rss.cpp)
 target_link_libraries(gltf_load_rss PRIVATE pipelens_scene)

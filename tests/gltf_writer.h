@@ -30,6 +30,15 @@ public:
                                      {"count", positions.size()}, {"type", "VEC3"}});
         return int(root["accessors"].size()) - 1;
     }
+    // A FLOAT VEC2 accessor (texture coordinates) over new bytes in buffer 0.
+    int addVec2(const std::vector<glm::vec2>& values) {
+        int view = addView(values.data(), values.size() * sizeof(glm::vec2));
+        root["accessors"].push_back({{"bufferView", view}, {"componentType", 5126},
+                                     {"count", values.size()}, {"type", "VEC2"}});
+        return int(root["accessors"].size()) - 1;
+    }
+    // Bytes (an image file) as a bufferView of buffer 0.
+    int addBytes(const std::string& bytes) { return addView(bytes.data(), bytes.size()); }
     // An UNSIGNED_INT SCALAR accessor over new bytes in buffer 0.
     int addIndices(const std::vector<uint32_t>& indices) {
         int view = addView(indices.data(), indices.size() * sizeof(uint32_t));
@@ -98,6 +107,8 @@ public:
     nlohmann::json root;
     std::string bin;
 
+    static std::string base64(const std::string& in);
+
 private:
     int addView(const void* data, size_t bytes) {
         while (bin.size() % 4) bin += '\0';
@@ -106,24 +117,25 @@ private:
         root["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
         return int(root["bufferViews"].size()) - 1;
     }
-    static std::string base64(const std::string& in) {
-        static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-        std::string out;
-        size_t i = 0;
-        for (; i + 2 < in.size(); i += 3) {
-            uint32_t v = uint32_t(uint8_t(in[i])) << 16 | uint32_t(uint8_t(in[i + 1])) << 8 | uint8_t(in[i + 2]);
-            for (int s = 18; s >= 0; s -= 6) out += table[(v >> s) & 63];
-        }
-        if (i < in.size()) {
-            uint32_t v = uint32_t(uint8_t(in[i])) << 16 | (i + 1 < in.size() ? uint32_t(uint8_t(in[i + 1])) << 8 : 0);
-            out += table[(v >> 18) & 63];
-            out += table[(v >> 12) & 63];
-            out += i + 1 < in.size() ? table[(v >> 6) & 63] : '=';
-            out += '=';
-        }
-        return out;
-    }
 };
+
+inline std::string GltfWriter::base64(const std::string& in) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    size_t i = 0;
+    for (; i + 2 < in.size(); i += 3) {
+        uint32_t v = uint32_t(uint8_t(in[i])) << 16 | uint32_t(uint8_t(in[i + 1])) << 8 | uint8_t(in[i + 2]);
+        for (int s = 18; s >= 0; s -= 6) out += table[(v >> s) & 63];
+    }
+    if (i < in.size()) {
+        uint32_t v = uint32_t(uint8_t(in[i])) << 16 | (i + 1 < in.size() ? uint32_t(uint8_t(in[i + 1])) << 8 : 0);
+        out += table[(v >> 18) & 63];
+        out += table[(v >> 12) & 63];
+        out += i + 1 < in.size() ? table[(v >> 6) & 63] : '=';
+        out += '=';
+    }
+    return out;
+}
 
 // A 4 × 4 grid of quads facing +z (25 vertices, 32 triangles) with three bad
 // vertices at grid corners: (0,0) NaN, (4,0) +Inf, (4,4) 3e38. Each corner is in
