@@ -1,6 +1,7 @@
 #include "texture/sampler.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace pl {
@@ -27,12 +28,27 @@ float fastLog2(float x) {
 
 namespace {
 
+// The two decodes for every code, made once from the functions above (the same
+// values; a lookup instead of a cubic per channel per texel).
+struct DecodeTables {
+    std::array<float, 256> srgb{}, unorm{};
+    DecodeTables() {
+        for (int c = 0; c < 256; ++c) {
+            srgb[size_t(c)] = linearFromSrgbLlvmpipe(uint8_t(c));
+            unorm[size_t(c)] = linearFromUnorm8(uint8_t(c));
+        }
+    }
+};
+const DecodeTables& decodeTables() {
+    static const DecodeTables tables;
+    return tables;
+}
+
 glm::vec4 decodeTexel(const Texture& texture, const TextureImage& image, int x, int y) {
     const uint8_t* t = image.texel(x, y);
-    if (texture.srgb)
-        return {linearFromSrgbLlvmpipe(t[0]), linearFromSrgbLlvmpipe(t[1]), linearFromSrgbLlvmpipe(t[2]),
-                linearFromUnorm8(t[3])};
-    return {linearFromUnorm8(t[0]), linearFromUnorm8(t[1]), linearFromUnorm8(t[2]), linearFromUnorm8(t[3])};
+    const DecodeTables& d = decodeTables();
+    const std::array<float, 256>& rgb = texture.srgb ? d.srgb : d.unorm;
+    return {rgb[t[0]], rgb[t[1]], rgb[t[2]], d.unorm[t[3]]};
 }
 
 // mirror(a) of §8.14.2, Table 8.20.
