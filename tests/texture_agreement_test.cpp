@@ -245,3 +245,41 @@ TEST(TextureAgreement, TheTextureShowsInBothEngines) {
 }
 
 }  // namespace
+
+namespace {
+
+// The probed fragment's albedo (C_d · texture rgb, shading.albedo) in GL is
+// llvmpipe's texture() value itself: the model's must match it, pixel by pixel,
+// near and far along the runway and under a nearest filter, within 3e-4 (0.08 of
+// a 1/255 step): the engines' uv differ by float rounding, so their quad
+// derivatives differ by ~1e-4 relative, and so λ's blend of two levels (measured
+// worst: 1.1e-4).
+TEST(TextureAgreement, ProbedTextureValuesMatchLlvmpipes) {
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+    for (TextureFilter minFilter : {TextureFilter::LinearMipmapLinear, TextureFilter::NearestMipmapNearest}) {
+        Case c;
+        c.minFilter = minFilter;
+        const Scene scene = sceneFor(c);
+        RenderSettings settings;
+        settings.width = 320;
+        settings.height = 240;
+        int compared = 0;
+        for (int y = 70; y < 170; y += 11)
+            for (int x = 100; x < 220; x += 19) {
+                auto model = renderModel(scene, settings, TraceRequest::pixel(x, y));
+                auto glr = gl->render(scene, settings, TraceRequest::pixel(x, y));
+                ASSERT_TRUE(model.ok() && glr.ok());
+                if (model->trace.fragments.empty() || glr->trace.fragments.empty()) continue;
+                const glm::vec3 m = model->trace.fragments.back().shading.albedo;
+                const glm::vec3 g = glr->trace.fragments.back().shading.albedo;
+                EXPECT_NEAR(m.r, g.r, 3e-4) << x << "," << y;
+                EXPECT_NEAR(m.g, g.g, 3e-4) << x << "," << y;
+                EXPECT_NEAR(m.b, g.b, 3e-4) << x << "," << y;
+                ++compared;
+            }
+        EXPECT_GT(compared, 30);
+    }
+}
+
+}  // namespace
