@@ -159,5 +159,47 @@ TEST(GuiInspector, UnlitTermsAreZeroAndLoListsEveryTerm) {
     EXPECT_GT(litSeen, 0);
 }
 
+// A textured fragment's texture section holds its TextureRecord's numbers, one
+// row per texel, with the JSON path of each.
+TEST(GuiInspector, TextureSectionIsTheTextureRecord) {
+    auto scene = makeBuiltinScene("textured-plane");
+    ASSERT_TRUE(scene.has_value());
+    RenderSettings s;
+    const int x = 320, y = 250;  // on the runway
+    auto model = renderModel(*scene, s, TraceRequest::pixel(x, y));
+    ASSERT_TRUE(model.ok());
+    InspectorInputs in;
+    in.scene = &*scene;
+    in.model = &*model;
+    in.windowX = x;
+    in.windowY = y;
+    InspectorView view = buildInspectorView(in);
+    ASSERT_EQ(view.fragments.size(), 1u);
+    const TextureRecord& t = model->trace.fragmentsAt(x, y)[0]->texture;
+    ASSERT_TRUE(t.sampled);
+    size_t texelRows = 0;
+    bool sawLambda = false, sawResult = false;
+    for (const InspectorRow& r : view.fragments[0].rows) {
+        if (r.section != "texture") continue;
+        if (r.key == "lod.lambda") {
+            sawLambda = true;
+            ASSERT_EQ(r.values.size(), 1u);
+            EXPECT_EQ(float(r.values[0]), t.lambda);
+        }
+        if (r.key == "texture.result") {
+            sawResult = true;
+            for (int c = 0; c < 4; ++c) EXPECT_EQ(float(r.values[size_t(c)]), t.result[c]);
+        }
+        if (r.key.rfind("texels[", 0) == 0) {
+            const TexelRecord& texel = t.texels.at(texelRows++);
+            EXPECT_EQ(float(r.values[0]), texel.value.r);
+            EXPECT_NE(r.text.find("level " + std::to_string(texel.level)), std::string::npos);
+        }
+    }
+    EXPECT_TRUE(sawLambda);
+    EXPECT_TRUE(sawResult);
+    EXPECT_EQ(texelRows, t.texels.size());
+}
+
 }  // namespace
 }  // namespace pl::gui
