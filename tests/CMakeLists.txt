@@ -11,6 +11,7 @@ add_executable(test_model
   model_output_test.cpp
   model_lanes_test.cpp
   model_engine_test.cpp
+  texture_trace_test.cpp
 )
 target_link_libraries(test_model PRIVATE pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_model PROPERTIES LABELS model)
@@ -34,10 +35,11 @@ add_executable(test_scene
   scene_procedural_test.cpp
   scene_gltf_test.cpp
   scene_gltf_limits_test.cpp
+  scene_gltf_texture_test.cpp
   util_text_test.cpp
 )
 # The model engine draws the non-finite-position files (scene_gltf_limits_test).
-target_link_libraries(test_scene PRIVATE pipelens_scene pipelens_model GTest::gtest_main)
+target_link_libraries(test_scene PRIVATE pipelens_scene pipelens_model PkgConfig::STB GTest::gtest_main)
 # gltf_load_rss: one load in a fresh process, for the peak-memory bounds.
 add_executable(gltf_load_rss gltf_load_rss.cpp)
 target_link_libraries(gltf_load_rss PRIVATE pipelens_scene)
@@ -61,6 +63,7 @@ gtest_discover_tests(test_gl PROPERTIES LABELS gl)
 # Model against GL on whole scenes.
 add_executable(test_agreement
   agreement_test.cpp
+  texture_agreement_test.cpp
 )
 target_link_libraries(test_agreement PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_agreement PROPERTIES LABELS gl)
@@ -165,3 +168,8 @@ add_executable(test_shader_builtins
 # pipelens_model: the C++ twin of shading.glsl, which the functions lit.frag calls must match bit for bit.
 target_link_libraries(test_shader_builtins PRIVATE pipelens_shader_builtins pipelens_model GTest::gtest_main)
 gtest_discover_tests(test_shader_builtins PROPERTIES LABELS shader)
+
+# core/texture alone: decoding, mip chains, the sampler's rules.
+add_executable(test_texture texture_sampler_test.cpp)
+target_link_libraries(test_texture PRIVATE pipelens_texture PkgConfig::STB GTest::gtest_main)
+gtest_discover_tests(test_texture PROPERTIES LABELS model)

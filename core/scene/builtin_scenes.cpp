@@ -14,6 +14,7 @@
 
 #include "scene/gltf_loader.h"
 #include "scene/procedural.h"
+#include "texture/mipmap.h"
 
 namespace pl {
 
@@ -63,6 +64,64 @@ Scene sphereScene() {
     scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
     scene.camera.zNear = 1.0f;
     scene.camera.zFar = 10.0f;
+    return scene;
+}
+
+// A 256×256 sRGB texture made by the program: an 8 × 8 checker of a warm and a
+// cool colour, each square with a thin dark border, so that every mip level
+// differs from the next (the borders fade out level by level) and the level a
+// pixel chose shows.
+std::shared_ptr<const Texture> proceduralCheckerTexture() {
+    TextureImage image;
+    image.width = image.height = 256;
+    image.rgba8.resize(256 * 256 * 4);
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            const bool warm = ((x / 32) + (y / 32)) % 2 == 0;
+            const bool border = x % 32 < 2 || y % 32 < 2;
+            uint8_t* t = &image.rgba8[(size_t(y) * 256 + size_t(x)) * 4];
+            const uint8_t rgb[3] = {uint8_t(warm ? 230 : 40), uint8_t(warm ? 160 : 120), uint8_t(warm ? 60 : 210)};
+            for (int c = 0; c < 3; ++c) t[c] = border ? uint8_t(rgb[c] / 6) : rgb[c];
+            t[3] = 255;
+        }
+    auto texture = std::make_shared<Texture>();
+    texture->name = "procedural checker 256×256";
+    texture->srgb = true;
+    texture->levels = buildMipChain(std::move(image), true);  // LINEAR_MIPMAP_LINEAR, REPEAT: the defaults
+    return texture;
+}
+
+// A textured runway seen from just above its near end: uv from about one texel
+// per pixel near the eye to hundreds far away, so every mip level is chosen
+// somewhere and the quads' derivatives are far from square (a grazing angle).
+// The whole strip is in view (no clipping), like every built-in.
+Scene texturedPlaneScene() {
+    Scene scene = startScene("textured-plane");
+    scene.textures.push_back(proceduralCheckerTexture());
+    // 16 × 16 cells so no triangle is huge, squeezed to 2 wide × 60 deep; the
+    // texture repeats 12 times along it, and u is squeezed with x so its
+    // squares stay square.
+    Mesh plane = makePlane(60.0f, 16, 12.0f);
+    for (glm::vec2& uv : plane.uv) uv.x *= 2.0f / 60.0f;
+    plane.worldFromObject = glm::scale(glm::mat4(1.0f), glm::vec3(2.0f / 60.0f, 1.0f, 1.0f));
+    plane.name = "textured runway";
+    plane.material.Cd = glm::vec3(1.0f);
+    plane.material.Cs = glm::vec3(0.02f);
+    plane.material.alpha = 4.0f;
+    plane.material.baseColorTexture = 0;
+    scene.meshes.push_back(std::move(plane));
+    // Eye 0.8 above the runway, 4 behind its near end (z = 30), a 24° field of
+    // view aimed 6° down: the near corners (±1, 0, 30) are 11.3° below the eye
+    // and 14° aside (the frame's half-angles are 12° and 15.8°), the far end,
+    // 64 away, 0.7° below it.
+    scene.camera.eyeWorld = {0.0f, 0.8f, 34.0f};
+    scene.camera.targetWorld = {0.0f, -3.61f, -8.0f};
+    scene.camera.fovYRadians = 24.0f * kPi / 180.0f;
+    scene.camera.zNear = 0.5f;
+    scene.camera.zFar = 100.0f;
+    scene.ambient = glm::vec3(0.2f);
+    scene.lights.push_back(light("overhead near", {0.0f, 4.0f, 26.0f}, {1.0f, 1.0f, 0.95f}, 600.0f));
+    scene.lights.push_back(light("overhead far", {0.0f, 10.0f, -10.0f}, {1.0f, 1.0f, 0.95f}, 3000.0f));
     return scene;
 }
 
@@ -216,6 +275,8 @@ const std::vector<BuiltinEntry>& registry() {
          sphereScene},
         {{"checker-plane", "checkerboard plane at a grazing angle: linear vs perspective-correct"},
          checkerPlaneScene},
+        {{"textured-plane", "a mipmapped procedural texture on a floor out to the horizon: quads, λ, mip levels"},
+         texturedPlaneScene},
         {{"sphere-10k", "the sphere scene with 10 200 triangles (the performance yardstick)"}, sphere10kScene},
         {{"cube", "flat-shaded cube showing three faces, two lights"}, cubeScene},
         {{"triangle", "one triangle with red, green and blue vertices"}, triangleScene},
