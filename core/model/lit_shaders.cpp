@@ -6,6 +6,7 @@
 #include "model/stage1_vertex.h"
 #include "model/stage5_interpolate.h"
 #include "model/stage6_fragment.h"
+#include "model/stage6_texture.h"
 
 namespace pl {
 
@@ -33,9 +34,25 @@ void LitShaders::runFragments(const ShaderFragmentInput& in, ShaderFragmentOutpu
     VaryingLanes varyings;
     for (int k = 0; k < kVaryingFloats; ++k) varyings[k] = in.varyings[k];
     Vec3<FloatLanes> radiance;
-    // Only covered lanes are lit (shadePoint's `wanted`): lit.frag takes no
-    // derivatives, so its helper lanes' values are never read.
-    runFragmentShaderLanes(varyings, frame_, mesh_.material, settings_, radiance, in.covered);
+    // texture(baseColorTexture, uv): the implicit derivatives are taken from
+    // each quad's origin lane (lanes 0 and 4), to its right (1, 5) and above it
+    // (2, 6), helper lanes included — stage6_texture's rule, here read straight
+    // from the quads drawWithShaders hands over.
+    Vec3<FloatLanes> sampled;
+    if (texture_) {
+        const int u = kVaryingOffset[int(Varying::Uv)];
+        auto uvAt = [&](int lane) { return glm::vec2(in.varyings[u][lane], in.varyings[u + 1][lane]); };
+        for (int lane = 0; lane < kLanes; ++lane) {
+            const int origin = lane & ~3;
+            const QuadUv quad{uvAt(origin), uvAt(origin + 1), uvAt(origin + 2)};
+            const glm::vec4 c = sampleTexture(*texture_, uvAt(lane), quad);
+            sampled.x[lane] = c.r, sampled.y[lane] = c.g, sampled.z[lane] = c.b;
+        }
+    }
+    // Only covered lanes are lit (shadePoint's `wanted`): lit.frag's only
+    // derivatives are the texture's, taken above.
+    runFragmentShaderLanes(varyings, frame_, mesh_.material, settings_, radiance, in.covered,
+                           texture_ ? &sampled : nullptr);
     out.color[0] = {radiance.x, radiance.y, radiance.z, splat<FloatLanes>(1.0f)};
 }
 
@@ -67,7 +84,7 @@ Frame drawSceneWithLitShaders(const Scene& scene, const RenderSettings& settings
     for (int y = 1; y < settings.height; ++y) std::memcpy(&frame.rgba8[y * row], frame.rgba8.data(), row);
     LitShaders lit(settings, makeFrameUniforms(scene, settings));
     for (const Mesh& mesh : scene.meshes) {
-        lit.setMesh(makeMeshUniforms(mesh));
+        lit.setMesh(makeMeshUniforms(mesh), baseColorTextureOf(scene, mesh, settings));
         drawWithShaders(litDrawCallOf(mesh), lit, ShaderDrawState{}, settings, frame);
     }
     return frame;

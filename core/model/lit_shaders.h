@@ -6,6 +6,7 @@
 #pragma once
 #include "model/shader_draw.h"
 #include "scene/scene.h"
+#include "texture/sampler.h"
 #include "uniforms.h"
 
 namespace pl {
@@ -13,8 +14,12 @@ namespace pl {
 class LitShaders final : public ShaderExecutor {
 public:
     LitShaders(const RenderSettings& settings, const FrameUniforms& frame);
-    // The mesh's uniforms (model matrices, material) for the next draw.
-    void setMesh(const MeshUniforms& mesh) { mesh_ = mesh; }
+    // The mesh's uniforms (model matrices, material) and its base colour
+    // texture (null: none, or Gouraud shading, where lit.frag samples nothing).
+    void setMesh(const MeshUniforms& mesh, const Texture* baseColorTexture = nullptr) {
+        mesh_ = mesh;
+        texture_ = baseColorTexture;
+    }
 
     const VaryingLayout& varyingLayout() const override { return layout_; }
     uint32_t attributesRead() const override { return 0xFu; }
@@ -28,6 +33,7 @@ private:
     RenderSettings settings_;
     FrameUniforms frame_;
     MeshUniforms mesh_{};
+    const Texture* texture_ = nullptr;
     VaryingLayout layout_;
 };
 

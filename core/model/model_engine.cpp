@@ -573,11 +573,7 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
                   varyingsReadByFragmentShader(settings), unorm8FromColor(scene.clearColor), pixelOnly};
     for (const Mesh& mesh : scene.meshes) {
         st.meshUniforms.push_back(makeMeshUniforms(mesh));
-        const int t = mesh.material.baseColorTexture;
-        const bool textured = settings.shadingRate == ShadingRate::PerFragment && t >= 0 &&
-                              size_t(t) < scene.textures.size() && scene.textures[size_t(t)] &&
-                              !scene.textures[size_t(t)]->levels.empty();
-        st.baseColorTextures.push_back(textured ? scene.textures[size_t(t)].get() : nullptr);
+        st.baseColorTextures.push_back(baseColorTextureOf(scene, mesh, settings));
     }
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;

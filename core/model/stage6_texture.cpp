@@ -49,6 +49,14 @@ TextureRecord traceTextureLookup(const Texture& texture, const TriangleVertices&
     return r;
 }
 
+const Texture* baseColorTextureOf(const Scene& scene, const Mesh& mesh, const RenderSettings& settings) {
+    const int t = mesh.material.baseColorTexture;
+    const bool textured = settings.shadingRate == ShadingRate::PerFragment && t >= 0 &&
+                          size_t(t) < scene.textures.size() && scene.textures[size_t(t)] &&
+                          !scene.textures[size_t(t)]->levels.empty();
+    return textured ? scene.textures[size_t(t)].get() : nullptr;
+}
+
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
                         const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb) {
     // The three quad pixels of every lane, interpolated eight at a time by the

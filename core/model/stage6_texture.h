@@ -12,10 +12,16 @@
 #include "model/lanes.h"
 #include "model/stage5_interpolate.h"
 #include "render_settings.h"
+#include "scene/scene.h"
 #include "texture/sampler.h"
 #include "trace/trace.h"
 
 namespace pl {
+
+// The texture lit.frag samples for `mesh`: its material's base colour texture
+// when it has one with levels, and only when shading per fragment (with
+// Gouraud, lit.frag samples nothing); else null.
+const Texture* baseColorTextureOf(const Scene& scene, const Mesh& mesh, const RenderSettings& settings);
 
 // The quad of pixel (x, y): its origin and uv at the three pixels the derivatives use.
 struct FragmentQuad {
