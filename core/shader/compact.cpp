@@ -11,6 +11,52 @@ bool writesRegister(Base b) {
         default: return true;
     }
 }
+// Fuses runs of one component-wise operation on consecutive registers (a vec3
+// add is three Adds with d, a, b each one register on) into one instruction of
+// n components: one dispatch instead of n. Operands step by 1, or by 0 for a
+// scalar used by every component. A jump target starts a new run.
+std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
+    std::vector<char> target(code.size() + 1, 0);
+    for (const Instr& in : code)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+    std::vector<Instr> out;
+    std::vector<int> newIndex(code.size() + 1);
+    for (size_t i = 0; i < code.size(); ++i) {
+        const Instr& x = code[i];
+        bool fusable = baseOf(x) < Base::JumpIfNone;
+        bool select = baseOf(x) == Base::Select;
+        if (!out.empty() && fusable && !target[i]) {
+            Instr& f = out.back();
+            auto step = [&](int first, int next, uint8_t& stride) {
+                if (f.n == 1) {
+                    int s = next - first;
+                    if (s != 0 && s != 1) return false;
+                    stride = uint8_t(s);
+                    return true;
+                }
+                return next == first + f.n * stride;
+            };
+            Instr g = f;
+            if (f.op == x.op && f.from == x.from && f.n < 255 && x.d == f.d + f.n && step(f.a, x.a, g.sa) &&
+                step(f.b, x.b, g.sb) && (select ? step(f.c, x.c, g.sc) : x.c == f.c)) {
+                g.n = uint8_t(f.n + 1);
+                if (!select) g.sc = 0;
+                f = g;
+                newIndex[i] = int(out.size()) - 1;
+                continue;
+            }
+        }
+        newIndex[i] = int(out.size());
+        Instr y = x;
+        if (!select) y.sc = 0;
+        out.push_back(y);
+    }
+    newIndex[code.size()] = int(out.size());
+    for (Instr& in : out)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) in.c = newIndex[size_t(in.c)];
+    return out;
+}
+
 }  // namespace
 
 void compactProgram(Program& p, bool keepRecording) {
@@ -47,7 +93,7 @@ void compactProgram(Program& p, bool keepRecording) {
         Base b = baseOf(in);
         if (!keepRecording && (b == Base::Record || b == Base::LoopIteration)) keep[i] = 0;
         if ((b == Base::MaskAndNot || b == Base::MaskOr) && in.a != in.b && zero[size_t(in.b)])
-            in = Instr{opcode(Base::Mov, BasicType::Int), BasicType::Float, 0, in.d, in.a, 0, 0};
+            in = Instr{opcode(Base::Mov, BasicType::Int), BasicType::Float, 1, in.d, in.a, 0, 0};
         b = baseOf(in);
         if (b == Base::Mov && in.d == in.a) keep[i] = 0;
         // A cleared mask that is always empty anyway (its only writes are clears).
@@ -70,7 +116,7 @@ void compactProgram(Program& p, bool keepRecording) {
         if (b == Base::Jump || b == Base::JumpIfNone) in.c = newIndex[size_t(in.c)];
         out.push_back(in);
     }
-    p.code = std::move(out);
+    p.code = fuseRuns(out);
 }
 
 }  // namespace pl::shader

@@ -170,84 +170,96 @@ void execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     const int n = int(program.code.size());
     for (int pc = 0; pc < n; ++pc) {
         const Instr& in = code[pc];
+        // A fused instruction (compact.cpp) applies to in.n consecutive
+        // destinations; each operand advances by its stride (0: the same scalar).
+#define EACH(...)                                                      \
+    for (int k = 0; k < in.n; ++k) {                                   \
+        ComponentLanes& d = regs[in.d + k];                            \
+        const ComponentLanes& a = regs[in.a + k * in.sa];              \
+        const ComponentLanes& b = regs[in.b + k * in.sb];              \
+        const ComponentLanes& c = regs[in.c + k * in.sc];              \
+        (void)a, (void)b, (void)c;                                     \
+        __VA_ARGS__;                                                   \
+    }                                                                  \
+    break
         ComponentLanes& d = regs[in.d];
         const ComponentLanes& a = regs[in.a];
         const ComponentLanes& b = regs[in.b];
         switch (in.op) {
             // Moves: 32-bit types copy their 32 bytes, double all 64.
             case K(Base::Mov, kF): case K(Base::Mov, kI): case K(Base::Mov, kU): case K(Base::Mov, kB):
-                d.i = a.i; break;
-            case K(Base::Mov, kD): d.d = a.d; break;
+                EACH(d.i = a.i;);
+            case K(Base::Mov, kD): EACH(d.d = a.d;);
             case K(Base::MovMasked, kF): case K(Base::MovMasked, kI): case K(Base::MovMasked, kU):
             case K(Base::MovMasked, kB):
-                d.i = regs[kExec].i ? a.i : d.i; break;
-            case K(Base::MovMasked, kD): d.d = wide(regs[kExec].i) ? a.d : d.d; break;
+                EACH(d.i = regs[kExec].i ? a.i : d.i;);
+            case K(Base::MovMasked, kD): EACH(d.d = wide(regs[kExec].i) ? a.d : d.d;);
 
-            case K(Base::Add, kF): d.f = a.f + b.f; break;
-            case K(Base::Add, kD): d.d = a.d + b.d; break;
-            case K(Base::Add, kI): d.u = a.u + b.u; break;  // wraps (§4.1.3: modulo 2^32)
-            case K(Base::Add, kU): d.u = a.u + b.u; break;
-            case K(Base::Sub, kF): d.f = a.f - b.f; break;
-            case K(Base::Sub, kD): d.d = a.d - b.d; break;
-            case K(Base::Sub, kI): case K(Base::Sub, kU): d.u = a.u - b.u; break;
-            case K(Base::Mul, kF): d.f = a.f * b.f; break;
-            case K(Base::Mul, kD): d.d = a.d * b.d; break;
-            case K(Base::Mul, kI): case K(Base::Mul, kU): d.u = a.u * b.u; break;
-            case K(Base::Div, kF): d.f = a.f / b.f; break;
-            case K(Base::Div, kD): d.d = a.d / b.d; break;
-            case K(Base::Div, kI): d.i = divInt(a.i, b.i); break;
-            case K(Base::Div, kU): d.u = divUint(a.u, b.u); break;
-            case K(Base::Mod, kI): d.i = modInt(a.i, b.i); break;
-            case K(Base::Mod, kU): d.u = modUint(a.u, b.u); break;
-            case K(Base::Neg, kF): d.f = -a.f; break;
-            case K(Base::Neg, kD): d.d = -a.d; break;
-            case K(Base::Neg, kI): case K(Base::Neg, kU): d.u = 0u - a.u; break;
+            case K(Base::Add, kF): EACH(d.f = a.f + b.f;);
+            case K(Base::Add, kD): EACH(d.d = a.d + b.d;);
+            case K(Base::Add, kI): EACH(d.u = a.u + b.u;);  // wraps (§4.1.3: modulo 2^32)
+            case K(Base::Add, kU): EACH(d.u = a.u + b.u;);
+            case K(Base::Sub, kF): EACH(d.f = a.f - b.f;);
+            case K(Base::Sub, kD): EACH(d.d = a.d - b.d;);
+            case K(Base::Sub, kI): case K(Base::Sub, kU): EACH(d.u = a.u - b.u;);
+            case K(Base::Mul, kF): EACH(d.f = a.f * b.f;);
+            case K(Base::Mul, kD): EACH(d.d = a.d * b.d;);
+            case K(Base::Mul, kI): case K(Base::Mul, kU): EACH(d.u = a.u * b.u;);
+            case K(Base::Div, kF): EACH(d.f = a.f / b.f;);
+            case K(Base::Div, kD): EACH(d.d = a.d / b.d;);
+            case K(Base::Div, kI): EACH(d.i = divInt(a.i, b.i););
+            case K(Base::Div, kU): EACH(d.u = divUint(a.u, b.u););
+            case K(Base::Mod, kI): EACH(d.i = modInt(a.i, b.i););
+            case K(Base::Mod, kU): EACH(d.u = modUint(a.u, b.u););
+            case K(Base::Neg, kF): EACH(d.f = -a.f;);
+            case K(Base::Neg, kD): EACH(d.d = -a.d;);
+            case K(Base::Neg, kI): case K(Base::Neg, kU): EACH(d.u = 0u - a.u;);
 
-            case K(Base::Lt, kF): d.u = boolOf(a.f < b.f); break;
-            case K(Base::Lt, kD): d.u = boolOf(a.d < b.d); break;
-            case K(Base::Lt, kI): d.u = boolOf(a.i < b.i); break;
-            case K(Base::Lt, kU): d.u = boolOf(I(a.u < b.u)); break;
-            case K(Base::Le, kF): d.u = boolOf(a.f <= b.f); break;
-            case K(Base::Le, kD): d.u = boolOf(a.d <= b.d); break;
-            case K(Base::Le, kI): d.u = boolOf(a.i <= b.i); break;
-            case K(Base::Le, kU): d.u = boolOf(I(a.u <= b.u)); break;
-            case K(Base::Gt, kF): d.u = boolOf(a.f > b.f); break;
-            case K(Base::Gt, kD): d.u = boolOf(a.d > b.d); break;
-            case K(Base::Gt, kI): d.u = boolOf(a.i > b.i); break;
-            case K(Base::Gt, kU): d.u = boolOf(I(a.u > b.u)); break;
-            case K(Base::Ge, kF): d.u = boolOf(a.f >= b.f); break;
-            case K(Base::Ge, kD): d.u = boolOf(a.d >= b.d); break;
-            case K(Base::Ge, kI): d.u = boolOf(a.i >= b.i); break;
-            case K(Base::Ge, kU): d.u = boolOf(I(a.u >= b.u)); break;
-            case K(Base::Eq, kF): d.u = boolOf(a.f == b.f); break;
-            case K(Base::Eq, kD): d.u = boolOf(a.d == b.d); break;
-            case K(Base::Eq, kI): case K(Base::Eq, kU): case K(Base::Eq, kB): d.u = boolOf(a.i == b.i); break;
-            case K(Base::Ne, kF): d.u = boolOf(a.f != b.f); break;
-            case K(Base::Ne, kD): d.u = boolOf(a.d != b.d); break;
-            case K(Base::Ne, kI): case K(Base::Ne, kU): case K(Base::Ne, kB): d.u = boolOf(a.i != b.i); break;
+            case K(Base::Lt, kF): EACH(d.u = boolOf(a.f < b.f););
+            case K(Base::Lt, kD): EACH(d.u = boolOf(a.d < b.d););
+            case K(Base::Lt, kI): EACH(d.u = boolOf(a.i < b.i););
+            case K(Base::Lt, kU): EACH(d.u = boolOf(I(a.u < b.u)););
+            case K(Base::Le, kF): EACH(d.u = boolOf(a.f <= b.f););
+            case K(Base::Le, kD): EACH(d.u = boolOf(a.d <= b.d););
+            case K(Base::Le, kI): EACH(d.u = boolOf(a.i <= b.i););
+            case K(Base::Le, kU): EACH(d.u = boolOf(I(a.u <= b.u)););
+            case K(Base::Gt, kF): EACH(d.u = boolOf(a.f > b.f););
+            case K(Base::Gt, kD): EACH(d.u = boolOf(a.d > b.d););
+            case K(Base::Gt, kI): EACH(d.u = boolOf(a.i > b.i););
+            case K(Base::Gt, kU): EACH(d.u = boolOf(I(a.u > b.u)););
+            case K(Base::Ge, kF): EACH(d.u = boolOf(a.f >= b.f););
+            case K(Base::Ge, kD): EACH(d.u = boolOf(a.d >= b.d););
+            case K(Base::Ge, kI): EACH(d.u = boolOf(a.i >= b.i););
+            case K(Base::Ge, kU): EACH(d.u = boolOf(I(a.u >= b.u)););
+            case K(Base::Eq, kF): EACH(d.u = boolOf(a.f == b.f););
+            case K(Base::Eq, kD): EACH(d.u = boolOf(a.d == b.d););
+            case K(Base::Eq, kI): case K(Base::Eq, kU): case K(Base::Eq, kB): EACH(d.u = boolOf(a.i == b.i););
+            case K(Base::Ne, kF): EACH(d.u = boolOf(a.f != b.f););
+            case K(Base::Ne, kD): EACH(d.u = boolOf(a.d != b.d););
+            case K(Base::Ne, kI): case K(Base::Ne, kU): case K(Base::Ne, kB): EACH(d.u = boolOf(a.i != b.i););
 
-            case K(Base::BitAnd, kI): case K(Base::BitAnd, kU): case K(Base::BitAnd, kB): d.u = a.u & b.u; break;
-            case K(Base::BitOr, kI): case K(Base::BitOr, kU): case K(Base::BitOr, kB): d.u = a.u | b.u; break;
-            case K(Base::BitXor, kI): case K(Base::BitXor, kU): case K(Base::BitXor, kB): d.u = a.u ^ b.u; break;
-            case K(Base::BitNot, kI): case K(Base::BitNot, kU): d.u = ~a.u; break;
-            case K(Base::BitNot, kB): d.u = a.u ^ 1u; break;
+            case K(Base::BitAnd, kI): case K(Base::BitAnd, kU): case K(Base::BitAnd, kB): EACH(d.u = a.u & b.u;);
+            case K(Base::BitOr, kI): case K(Base::BitOr, kU): case K(Base::BitOr, kB): EACH(d.u = a.u | b.u;);
+            case K(Base::BitXor, kI): case K(Base::BitXor, kU): case K(Base::BitXor, kB): EACH(d.u = a.u ^ b.u;);
+            case K(Base::BitNot, kI): case K(Base::BitNot, kU): EACH(d.u = ~a.u;);
+            case K(Base::BitNot, kB): EACH(d.u = a.u ^ 1u;);
             // Shift counts are taken modulo 32, as gallivm masks them (GLSL: undefined past 31).
-            case K(Base::Shl, kI): case K(Base::Shl, kU): d.u = a.u << (b.u & 31u); break;
-            case K(Base::Shr, kI): d.i = a.i >> I(b.u & 31u); break;  // arithmetic for int (§5.9)
-            case K(Base::Shr, kU): d.u = a.u >> (b.u & 31u); break;
+            case K(Base::Shl, kI): case K(Base::Shl, kU): EACH(d.u = a.u << (b.u & 31u););
+            case K(Base::Shr, kI): EACH(d.i = a.i >> I(b.u & 31u););  // arithmetic for int (§5.9)
+            case K(Base::Shr, kU): EACH(d.u = a.u >> (b.u & 31u););
 
             case K(Base::ConvertFrom, kF): case K(Base::ConvertFrom, kD): case K(Base::ConvertFrom, kI):
             case K(Base::ConvertFrom, kU): case K(Base::ConvertFrom, kB):
-                convert(d, BasicType(in.op % 5), a, in.from); break;
+                EACH(convert(d, BasicType(in.op % 5), a, in.from););
 
             case K(Base::Select, kF): case K(Base::Select, kI): case K(Base::Select, kU): case K(Base::Select, kB):
-                d.i = (a.u != 0u) ? b.i : regs[in.c].i; break;
-            case K(Base::Select, kD): d.d = wide(I(a.u != 0u)) ? b.d : regs[in.c].d; break;
+                EACH(d.i = (a.u != 0u) ? b.i : c.i;);
+            case K(Base::Select, kD): EACH(d.d = wide(I(a.u != 0u)) ? b.d : c.d;);
 
-            case K(Base::MaskFromBool, kB): d.i = 0 - a.i; break;
-            case K(Base::MaskAnd, kB): d.i = a.i & b.i; break;
-            case K(Base::MaskAndNot, kB): d.i = a.i & ~b.i; break;
-            case K(Base::MaskOr, kB): d.i = a.i | b.i; break;
+            case K(Base::MaskFromBool, kB): EACH(d.i = 0 - a.i;);
+            case K(Base::MaskAnd, kB): EACH(d.i = a.i & b.i;);
+            case K(Base::MaskAndNot, kB): EACH(d.i = a.i & ~b.i;);
+            case K(Base::MaskOr, kB): EACH(d.i = a.i | b.i;);
             case K(Base::JumpIfNone, kB):
                 if (!anyOf(a.i)) pc = in.target() - 1;
                 break;
@@ -298,6 +310,7 @@ void execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             case K(Base::LoopIteration, kI): d.i = d.i + (regs[kExec].i & 1); break;
             default: break;  // the lowering emits no other combination
         }
+#undef EACH
     }
 }
 

@@ -48,8 +48,9 @@ constexpr uint16_t opcode(Base b, BasicType t) { return uint16_t(uint16_t(b) * 5
 struct Instr {
     uint16_t op = 0;
     BasicType from = BasicType::Float;  // ConvertFrom: the source type
-    uint8_t pad = 0;
+    uint8_t n = 1;                      // components: d … d+n−1 (compact.cpp fuses runs)
     int32_t d = 0, a = 0, b = 0, c = 0;
+    uint8_t sa = 1, sb = 1, sc = 1;     // operand strides when n > 1: 1, or 0 for a scalar
     int32_t target() const { return c; }  // Jump, JumpIfNone
 };
 
