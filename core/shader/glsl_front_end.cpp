@@ -20,11 +20,23 @@ void initializeGlslangOnce() {
 }
 
 std::string joinPieces(const std::vector<SourcePiece>& pieces) {
+    // GLSL 4.50 §3.4 "#line L S": the next line is line L of source string S;
+    // before GLSL 3.30 it was line L + 1 (the 1.10–3.20 specs), and glslang
+    // follows the shader's version. So the first line of each piece is line 1
+    // either way, "#line 0" is written for versions below 330.
+    static const std::regex kVersion(R"((?:^|\n)[ \t]*#[ \t]*version[ \t]+(\d+))");
+    std::smatch m;
+    int version = 110;
+    for (const SourcePiece& p : pieces)
+        if (std::regex_search(p.text, m, kVersion)) {
+            version = std::stoi(m[1]);
+            break;
+        }
+    const char* firstLine = version < 330 ? "0" : "1";
     std::string text;
     for (size_t i = 0; i < pieces.size(); ++i) {
-        // GLSL 4.50 §3.4 "#line L S": the next line is line L of source string S.
         // Piece 0 holds #version, which must come first, so it gets no #line.
-        if (i > 0) text += "#line 1 " + std::to_string(i) + "\n";
+        if (i > 0) text += std::string("#line ") + firstLine + " " + std::to_string(i) + "\n";
         text += pieces[i].text;
         if (!text.empty() && text.back() != '\n') text += '\n';
     }

@@ -1,0 +1,166 @@
+// The interpreter's front end and outside view: compile errors with the
+// right piece and line, the compatibility profile of GLSL 1.10 (gl_Vertex,
+// gl_FragColor, gl_ModelViewProjectionMatrix, gl_Color…), reflection names,
+// default-initialised uniforms, and the recording of one lane.
+#include "shader_test_util.h"
+
+using namespace shadertest;
+using namespace pl::shader;
+
+TEST(ShaderFront, CompileErrorNamesThePieceAndLine) {
+    // Line 3 of the second piece ("user.frag"); the pieces are joined with #line.
+    auto made = GlslInterpreter::create({{"test.vert", kPassVertex}},
+                                        {{"<defines>", "#version 130\n"},
+                                         {"user.frag", "out vec4 c;\nvoid main() {\n    c = vec4(undeclared);\n}\n"}});
+    ASSERT_FALSE(made);
+    EXPECT_EQ(made.error().where, "user.frag:3");
+    EXPECT_NE(made.error().what.find("undeclared"), std::string::npos) << made.error().what;
+}
+
+TEST(ShaderFront, LinkErrorIsReported) {
+    auto made = GlslInterpreter::create({{"a.vert", "#version 130\nvoid main() { gl_Position = vec4(0.0); }\n"}},
+                                        {{"a.frag", "#version 130\nout vec4 c;\nvoid f();\nvoid main() { f(); c = vec4(1.0); }\n"}});
+    ASSERT_FALSE(made);
+    EXPECT_NE(made.error().what.find("link"), std::string::npos) << made.error().message();
+}
+
+TEST(ShaderFront, Glsl110CompatibilityBuiltIns) {
+    // piglit's glsl-1.10 tests: gl_Vertex is attribute 0, the matrices are
+    // uniforms (identity until set), gl_FrontColor reaches gl_Color.
+    auto s = build("void main() { gl_FragColor = gl_Color * 2.0; }\n",
+                   "void main() {\n"
+                   "    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n"
+                   "    gl_FrontColor = vec4(gl_Vertex.x, 0.25, 0.5, 1.0);\n"
+                   "}\n");
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->attributeLocation("gl_Vertex"), 0);
+    ASSERT_EQ(s->varyingLayout().slots.size(), 1u);
+    EXPECT_EQ(s->varyingLayout().slots[0].name, "gl_Color");
+    pl::ShaderVertexInput in;
+    in.attributes[0] = {0.5f, -0.5f, 0.0f, 1.0f};
+    pl::ShaderVertexOutput out;
+    s->runVertices(&in, 1, &out);
+    EXPECT_EQ(out.position, glm::vec4(0.5f, -0.5f, 0.0f, 1.0f));  // identity matrix
+    ASSERT_EQ(out.varyings.size(), 4u);
+    EXPECT_EQ(out.varyings[0], 0.5f);
+    EXPECT_EQ(out.varyings[1], 0.25f);
+    float scale[16] = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1};
+    ASSERT_TRUE(s->setUniform("gl_ModelViewProjectionMatrix", scale, 16));
+    s->runVertices(&in, 1, &out);
+    EXPECT_EQ(out.position, glm::vec4(1.0f, -1.0f, 0.0f, 1.0f));
+
+    Fragments f(4);
+    for (int l = 0; l < kLanes; ++l) f.slots[1][l] = 0.25f + float(l);
+    f.run(*s);
+    EXPECT_EQ(s->colorOutputsWritten(), 1u);
+    for (int l = 0; l < kLanes; ++l) EXPECT_EQ(f.color(1, l), 2.0f * (0.25f + float(l)));
+}
+
+TEST(ShaderFront, ReflectionNamesAsGlGivesThem) {
+    auto made = GlslInterpreter::create({{"r.vert", R"(#version 330
+struct S { float a; vec2 b[2]; };
+uniform S s;
+uniform float arr[3];
+uniform mat3 m;
+layout(location = 3) in vec4 pos;
+in vec2 extra;
+flat out int id;
+noperspective out float t;
+void main() { gl_Position = pos + vec4(extra, s.a + s.b[1].y + arr[2] + m[1][1], 0.0); id = 1; t = 0.5; }
+)"}},
+                                        {{"r.frag", R"(#version 330
+flat in int id;
+noperspective in float t;
+layout(location = 1) out vec4 second;
+void main() { second = vec4(float(id), t, 0.0, 1.0); }
+)"}});
+    ASSERT_TRUE(made) << made.error().message();
+    GlslInterpreter& r = **made;
+    std::vector<std::string> names;
+    for (const ReflectedVariable& u : r.uniforms()) names.push_back(u.name);
+    std::vector<std::string> expected{"s.a", "s.b[0]", "s.b[1]", "arr[0]", "arr[1]", "arr[2]", "m"};
+    EXPECT_EQ(names, expected);
+    EXPECT_EQ(r.attributeLocation("pos"), 3);
+    EXPECT_EQ(r.attributeLocation("extra"), 0);  // the lowest free location
+    EXPECT_TRUE(r.bindAttributeLocation("extra", 5));
+    EXPECT_EQ(r.attributeLocation("extra"), 5);
+    EXPECT_EQ(r.attributesRead(), (1u << 3) | (1u << 5));
+    const pl::VaryingLayout& v = r.varyingLayout();
+    ASSERT_EQ(v.slots.size(), 2u);
+    EXPECT_EQ(v.slots[0].qualifier, pl::Qualifier::Flat);
+    EXPECT_TRUE(v.slots[0].isInteger);
+    EXPECT_EQ(v.slots[1].qualifier, pl::Qualifier::NoPerspective);
+    EXPECT_EQ(r.colorOutputsWritten(), 1u << 1);
+    EXPECT_FALSE(r.setUniform("nope", (const float*)nullptr, 0));
+}
+
+TEST(ShaderFront, DefaultInitialisedUniforms) {
+    auto s = build(R"(#version 130
+uniform float x = 1.5;
+uniform vec2 v = vec2(3.0, 4.0);
+out vec4 c;
+void main() { c = vec4(x, v, 0.0); }
+)");
+    ASSERT_TRUE(s);
+    Fragments f(0);
+    f.run(*s);
+    EXPECT_EQ(f.color(0, 0), 1.5f);
+    EXPECT_EQ(f.color(1, 0), 3.0f);
+    EXPECT_EQ(f.color(2, 0), 4.0f);
+    float seven = 7.0f;
+    s->setUniform("x", &seven, 1);
+    f.run(*s);
+    EXPECT_EQ(f.color(0, 0), 7.0f);
+}
+
+TEST(ShaderFront, RecordingOneLaneWithLinesAndLoopIterations) {
+    auto s = build(R"(#version 130
+in float a;
+out vec4 c;
+void main() {
+    float sum = a;
+    for (int i = 0; i < 3; ++i) {
+        sum = sum * 2.0;
+    }
+    if (a > 4.0) sum = -1.0;
+    c = vec4(sum);
+}
+)");
+    ASSERT_TRUE(s);
+    Fragments f(1);
+    for (int l = 0; l < kLanes; ++l) f.slots[0][l] = float(l);
+    ShaderRecord record;
+    s->runFragmentsRecorded(f.in, f.out, 3, record);  // lane 3: a = 3
+    // By hand: sum = 3 (line 5); i = 0, 1, 2 with sum = 6, 12, 24 (line 7) and
+    // i++ (line 6); a > 4 is false in lane 3, so line 9 records nothing; c (line 10).
+    std::vector<std::string> sums;
+    std::vector<double> sumValues;
+    std::vector<std::vector<int>> iterations;
+    for (const ShaderValueRecord& r : record.values)
+        if (r.name == "sum") {
+            sumValues.push_back(r.values.at(0));
+            iterations.push_back(r.loopIterations);
+            EXPECT_EQ(r.type, "float");
+            EXPECT_TRUE(r.line == 5 || r.line == 7) << r.line;
+        }
+    EXPECT_EQ(sumValues, (std::vector<double>{3, 6, 12, 24}));
+    EXPECT_EQ(iterations, (std::vector<std::vector<int>>{{}, {0}, {1}, {2}}));
+    const ShaderValueRecord& last = record.values.back();
+    EXPECT_EQ(last.name, "c");
+    EXPECT_EQ(last.type, "vec4");
+    EXPECT_EQ(last.line, 10);
+    EXPECT_EQ(last.values, (std::vector<double>{24, 24, 24, 24}));
+
+    ShaderRecord lane6;
+    s->runFragmentsRecorded(f.in, f.out, 6, lane6);  // a = 6 > 4: line 9 assigns −1
+    EXPECT_EQ(lane6.values.back().values[0], -1.0);
+    bool sawLine9 = false;
+    for (const ShaderValueRecord& r : lane6.values) sawLine9 |= r.line == 9 && r.values[0] == -1.0;
+    EXPECT_TRUE(sawLine9);
+    // Unrecorded runs give the same colours.
+    Fragments g(1);
+    g.slots = f.slots;
+    g.in.varyings = g.slots.data();
+    g.run(*s);
+    for (int l = 0; l < kLanes; ++l) EXPECT_EQ(g.color(0, l), f.color(0, l));
+}
