@@ -246,3 +246,26 @@ void main() {
         EXPECT_EQ(f.color(2, l), x1 * x1 - x0 * x0 + 3.0f) << l;
     }
 }
+
+TEST(ShaderControl, ALoopThatNeverEndsStopsInBoundedTime) {
+    // Lanes 0–3 leave at once; lanes 4–7 loop for ever (a GPU would hang). The
+    // run stops after kMaxLoopIterations (its outputs are then whatever they
+    // were: undefined, as the GL's would be) and says so.
+    auto s = build(R"(#version 130
+in float a;
+out vec4 c;
+void main() {
+    float x = 0.0;
+    while (a > 3.5) { x += 1.0; }
+    c = vec4(7.0, x, 0.0, 0.0);
+}
+)");
+    ASSERT_TRUE(s);
+    Fragments f = laneNumbers(*s);
+    f.run(*s);
+    EXPECT_EQ(s->stoppedRuns(), 1u);
+    for (int l = 0; l < kLanes; ++l) f.slots[0][l] = 0.0f;  // now every lane leaves: a normal run
+    f.run(*s);
+    EXPECT_EQ(s->stoppedRuns(), 1u);
+    EXPECT_EQ(f.color(0, 5), 7.0f);
+}

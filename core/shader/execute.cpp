@@ -163,7 +163,8 @@ std::string shapeName(ValueShape s) {
     return m;
 }
 
-void execute(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
+bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
+    int64_t backwardJumps = 0;
     regs[kExec].i = I{} - 1;
     regs[kDiscard].i = I{};
     const Instr* code = program.code.data();
@@ -263,7 +264,10 @@ void execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             case K(Base::JumpIfNone, kB):
                 if (!anyOf(a.i)) pc = in.target() - 1;
                 break;
-            case K(Base::Jump, kB): pc = in.target() - 1; break;
+            case K(Base::Jump, kB):
+                if (in.target() <= pc && ++backwardJumps > kMaxLoopIterations) return false;
+                pc = in.target() - 1;
+                break;
 
             case K(Base::Gather, kF): case K(Base::Gather, kI): case K(Base::Gather, kU): case K(Base::Gather, kB):
             case K(Base::Gather, kD): {
@@ -312,6 +316,7 @@ void execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
         }
 #undef EACH
     }
+    return true;
 }
 
 }  // namespace pl::shader

@@ -1,5 +1,7 @@
 // Running a lowered Program on eight lanes: one loop over its instructions.
 #pragma once
+#include <cstdint>
+
 #include "shader/program.h"
 #include "shader/shader_record.h"
 
@@ -12,9 +14,15 @@ struct RecordSink {
     ShaderRecord* record = nullptr;
 };
 
+// A run takes at most this many loop iterations (backward jumps) in all: a
+// shader whose loop never ends for some lane (a GPU would hang or be reset)
+// stops there, in bounded time, with its outputs as they are.
+constexpr int64_t kMaxLoopIterations = int64_t(1) << 22;
+
 // Runs `program` on `regs` (Program::registerCount of them; constants, uniforms
-// and inputs already in place). Starts with every lane in kExec set.
-void execute(const Program& program, ComponentLanes* regs, const RecordSink* sink);
+// and inputs already in place). Starts with every lane in kExec set. Returns
+// false if the run was stopped at kMaxLoopIterations.
+bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sink);
 
 // "float", "vec3", "dmat2x3", "bool" … for the recording and messages.
 std::string shapeName(ValueShape shape);

@@ -303,7 +303,7 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
             if (vertexIdRegister_ >= 0) regs[vertexIdRegister_].i[l] = v.vertexId;
             if (instanceIdRegister_ >= 0) regs[instanceIdRegister_].i[l] = v.instanceId;
         }
-        execute(sink ? vsRecorded_ : vs_.program, regs, sink);
+        if (!execute(sink ? vsRecorded_ : vs_.program, regs, sink)) ++stoppedRuns_;
         for (int l = 0; l < n; ++l) {
             ShaderVertexOutput& o = out[base + size_t(l)];
             if (positionRegister_ >= 0)
@@ -330,7 +330,7 @@ void GlslInterpreter::fragments(const ShaderFragmentInput& in, ShaderFragmentOut
         regs[fragCoordRegister_ + 3].f = in.fragCoordW;
     }
     if (frontFacingRegister_ >= 0) regs[frontFacingRegister_].u = UintLanes(in.frontFacing) & 1u;
-    execute(sink ? fsRecorded_ : fs_.program, regs, sink);
+    if (!execute(sink ? fsRecorded_ : fs_.program, regs, sink)) ++stoppedRuns_;
     for (const ReflectedVariable& o : outputs_) {
         if (o.location < 0 || o.location >= kMaxColorOutputs) continue;
         auto& color = out.color[size_t(o.location)];

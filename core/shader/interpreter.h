@@ -3,6 +3,7 @@
 // eight lanes at a time (execute.h). Uniforms and attribute locations are set
 // by GL's names, as glUniform* and glBindAttribLocation would.
 #pragma once
+#include <atomic>
 #include <map>
 #include <memory>
 #include <string>
@@ -58,6 +59,9 @@ public:
     void runFragmentsRecorded(const ShaderFragmentInput& in, ShaderFragmentOutput& out, int lane,
                               ShaderRecord& record);
 
+    // Runs stopped at kMaxLoopIterations (execute.h) since creation, all threads.
+    uint64_t stoppedRuns() const { return stoppedRuns_.load(); }
+
     const Program& vertexProgram() const { return vs_.program; }
     const Program& fragmentProgram() const { return fs_.program; }
 
@@ -77,6 +81,7 @@ private:
     // thread's register file when it first runs or after a uniform changed.
     std::vector<ComponentLanes> vsImage_, fsImage_;
     uint64_t generation_ = 0;
+    std::atomic<uint64_t> stoppedRuns_{0};
 
     std::vector<ReflectedVariable> uniforms_;  // leaves, both stages (a uniform in both is listed once)
     struct UniformTarget {
