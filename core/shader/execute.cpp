@@ -122,6 +122,12 @@ inline F ddy(F v) {
     return r;
 }
 
+// Operand fields, for the threaded loop (where d, a, b, c name registers).
+inline int dOf(const Instr* p) { return p->d; }
+inline int aOf(const Instr* p) { return p->a; }
+inline int bOf(const Instr* p) { return p->b; }
+inline int cOf(const Instr* p) { return p->c; }
+
 bool anyOf(I mask) {
     for (int l = 0; l < kLanes; ++l)
         if (mask[l]) return true;
@@ -168,155 +174,355 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     regs[kExec].i = I{} - 1;
     regs[kDiscard].i = I{};
     const Instr* code = program.code.data();
-    const int n = int(program.code.size());
-    for (int pc = 0; pc < n; ++pc) {
-        const Instr& in = code[pc];
-        // A fused instruction (compact.cpp) applies to in.n consecutive
-        // destinations; each operand advances by its stride (0: the same scalar).
-#define EACH(...)                                                      \
-    for (int k = 0; k < in.n; ++k) {                                   \
-        ComponentLanes& d = regs[in.d + k];                            \
-        const ComponentLanes& a = regs[in.a + k * in.sa];              \
-        const ComponentLanes& b = regs[in.b + k * in.sb];              \
-        const ComponentLanes& c = regs[in.c + k * in.sc];              \
-        (void)a, (void)b, (void)c;                                     \
-        __VA_ARGS__;                                                   \
-    }                                                                  \
-    break
-        ComponentLanes& d = regs[in.d];
-        const ComponentLanes& a = regs[in.a];
-        const ComponentLanes& b = regs[in.b];
-        switch (in.op) {
+    const Instr* const end = code + program.code.size();
+    // Direct threading (GCC's labels as values): each handler ends with its own
+    // indirect jump to the next one, which the CPU predicts far better than the
+    // one shared jump of a switch. d, a, b are the instruction's registers; a
+    // fused instruction (compact.cpp) applies to in.n consecutive destinations,
+    // each operand advancing by its stride (0: the same scalar).
+    static_assert(uint16_t(Base::Count) * 5 == 180, "one table entry per opcode");
+    static const void* const kTable[] = {
+        &&op_Mov_kF,
+        &&op_Mov_kD,
+        &&op_Mov_kI,
+        &&op_Mov_kU,
+        &&op_Mov_kB,
+        &&op_MovMasked_kF,
+        &&op_MovMasked_kD,
+        &&op_MovMasked_kI,
+        &&op_MovMasked_kU,
+        &&op_MovMasked_kB,
+        &&op_Add_kF,
+        &&op_Add_kD,
+        &&op_Add_kI,
+        &&op_Add_kU,
+        &&op_default,
+        &&op_Sub_kF,
+        &&op_Sub_kD,
+        &&op_Sub_kI,
+        &&op_Sub_kU,
+        &&op_default,
+        &&op_Mul_kF,
+        &&op_Mul_kD,
+        &&op_Mul_kI,
+        &&op_Mul_kU,
+        &&op_default,
+        &&op_Div_kF,
+        &&op_Div_kD,
+        &&op_Div_kI,
+        &&op_Div_kU,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_Mod_kI,
+        &&op_Mod_kU,
+        &&op_default,
+        &&op_Neg_kF,
+        &&op_Neg_kD,
+        &&op_Neg_kI,
+        &&op_Neg_kU,
+        &&op_default,
+        &&op_Lt_kF,
+        &&op_Lt_kD,
+        &&op_Lt_kI,
+        &&op_Lt_kU,
+        &&op_default,
+        &&op_Le_kF,
+        &&op_Le_kD,
+        &&op_Le_kI,
+        &&op_Le_kU,
+        &&op_default,
+        &&op_Gt_kF,
+        &&op_Gt_kD,
+        &&op_Gt_kI,
+        &&op_Gt_kU,
+        &&op_default,
+        &&op_Ge_kF,
+        &&op_Ge_kD,
+        &&op_Ge_kI,
+        &&op_Ge_kU,
+        &&op_default,
+        &&op_Eq_kF,
+        &&op_Eq_kD,
+        &&op_Eq_kI,
+        &&op_Eq_kU,
+        &&op_Eq_kB,
+        &&op_Ne_kF,
+        &&op_Ne_kD,
+        &&op_Ne_kI,
+        &&op_Ne_kU,
+        &&op_Ne_kB,
+        &&op_default,
+        &&op_default,
+        &&op_BitAnd_kI,
+        &&op_BitAnd_kU,
+        &&op_BitAnd_kB,
+        &&op_default,
+        &&op_default,
+        &&op_BitOr_kI,
+        &&op_BitOr_kU,
+        &&op_BitOr_kB,
+        &&op_default,
+        &&op_default,
+        &&op_BitXor_kI,
+        &&op_BitXor_kU,
+        &&op_BitXor_kB,
+        &&op_default,
+        &&op_default,
+        &&op_BitNot_kI,
+        &&op_BitNot_kU,
+        &&op_BitNot_kB,
+        &&op_default,
+        &&op_default,
+        &&op_Shl_kI,
+        &&op_Shl_kU,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_Shr_kI,
+        &&op_Shr_kU,
+        &&op_default,
+        &&op_ConvertFrom_kF,
+        &&op_ConvertFrom_kD,
+        &&op_ConvertFrom_kI,
+        &&op_ConvertFrom_kU,
+        &&op_ConvertFrom_kB,
+        &&op_Select_kF,
+        &&op_Select_kD,
+        &&op_Select_kI,
+        &&op_Select_kU,
+        &&op_Select_kB,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_MaskFromBool_kB,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_MaskAnd_kB,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_MaskAndNot_kB,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_MaskOr_kB,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_JumpIfNone_kB,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_Jump_kB,
+        &&op_Gather_kF,
+        &&op_Gather_kD,
+        &&op_Gather_kI,
+        &&op_Gather_kU,
+        &&op_Gather_kB,
+        &&op_Scatter_kF,
+        &&op_Scatter_kD,
+        &&op_Scatter_kI,
+        &&op_Scatter_kU,
+        &&op_Scatter_kB,
+        &&op_Builtin_kF,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_Ddx_kF,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_Ddy_kF,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_Fwidth_kF,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_default,
+        &&op_Record_kB,
+        &&op_default,
+        &&op_default,
+        &&op_LoopIteration_kI,
+        &&op_default,
+        &&op_default,
+    };
+    const Instr* ip = code;
+    ComponentLanes* D;
+    const ComponentLanes *A, *B, *C;
+#define in (*ip)
+#define DISPATCH()                          \
+    do {                                    \
+        if (ip == end) return true;         \
+        D = regs + dOf(ip);                   \
+        A = regs + aOf(ip);                   \
+        B = regs + bOf(ip);                   \
+        goto *kTable[ip->op];               \
+    } while (0)
+#define NEXT() \
+    do {       \
+        ++ip;  \
+        DISPATCH(); \
+    } while (0)
+#define EACH(...)                                   \
+    for (int k = 0; k < ip->n; ++k) {               \
+        D = regs + dOf(ip) + k;                       \
+        A = regs + aOf(ip) + k * ip->sa;              \
+        B = regs + bOf(ip) + k * ip->sb;              \
+        C = regs + cOf(ip) + k * ip->sc;              \
+        __VA_ARGS__;                                \
+    }                                               \
+    NEXT()
+    DISPATCH();
             // Moves: 32-bit types copy their 32 bytes, double all 64.
-            case K(Base::Mov, kF): case K(Base::Mov, kI): case K(Base::Mov, kU): case K(Base::Mov, kB):
-                EACH(d.i = a.i;);
-            case K(Base::Mov, kD): EACH(d.d = a.d;);
-            case K(Base::MovMasked, kF): case K(Base::MovMasked, kI): case K(Base::MovMasked, kU):
-            case K(Base::MovMasked, kB):
-                EACH(d.i = regs[kExec].i ? a.i : d.i;);
-            case K(Base::MovMasked, kD): EACH(d.d = wide(regs[kExec].i) ? a.d : d.d;);
+            op_Mov_kF: op_Mov_kI: op_Mov_kU: op_Mov_kB:
+                EACH(D->i = A->i;);
+            op_Mov_kD: EACH(D->d = A->d;);
+            op_MovMasked_kF: op_MovMasked_kI: op_MovMasked_kU:
+            op_MovMasked_kB:
+                EACH(D->i = regs[kExec].i ? A->i : D->i;);
+            op_MovMasked_kD: EACH(D->d = wide(regs[kExec].i) ? A->d : D->d;);
 
-            case K(Base::Add, kF): EACH(d.f = a.f + b.f;);
-            case K(Base::Add, kD): EACH(d.d = a.d + b.d;);
-            case K(Base::Add, kI): EACH(d.u = a.u + b.u;);  // wraps (§4.1.3: modulo 2^32)
-            case K(Base::Add, kU): EACH(d.u = a.u + b.u;);
-            case K(Base::Sub, kF): EACH(d.f = a.f - b.f;);
-            case K(Base::Sub, kD): EACH(d.d = a.d - b.d;);
-            case K(Base::Sub, kI): case K(Base::Sub, kU): EACH(d.u = a.u - b.u;);
-            case K(Base::Mul, kF): EACH(d.f = a.f * b.f;);
-            case K(Base::Mul, kD): EACH(d.d = a.d * b.d;);
-            case K(Base::Mul, kI): case K(Base::Mul, kU): EACH(d.u = a.u * b.u;);
-            case K(Base::Div, kF): EACH(d.f = a.f / b.f;);
-            case K(Base::Div, kD): EACH(d.d = a.d / b.d;);
-            case K(Base::Div, kI): EACH(d.i = divInt(a.i, b.i););
-            case K(Base::Div, kU): EACH(d.u = divUint(a.u, b.u););
-            case K(Base::Mod, kI): EACH(d.i = modInt(a.i, b.i););
-            case K(Base::Mod, kU): EACH(d.u = modUint(a.u, b.u););
-            case K(Base::Neg, kF): EACH(d.f = -a.f;);
-            case K(Base::Neg, kD): EACH(d.d = -a.d;);
-            case K(Base::Neg, kI): case K(Base::Neg, kU): EACH(d.u = 0u - a.u;);
+            op_Add_kF: EACH(D->f = A->f + B->f;);
+            op_Add_kD: EACH(D->d = A->d + B->d;);
+            op_Add_kI: EACH(D->u = A->u + B->u;);  // wraps (§4.1.3: modulo 2^32)
+            op_Add_kU: EACH(D->u = A->u + B->u;);
+            op_Sub_kF: EACH(D->f = A->f - B->f;);
+            op_Sub_kD: EACH(D->d = A->d - B->d;);
+            op_Sub_kI: op_Sub_kU: EACH(D->u = A->u - B->u;);
+            op_Mul_kF: EACH(D->f = A->f * B->f;);
+            op_Mul_kD: EACH(D->d = A->d * B->d;);
+            op_Mul_kI: op_Mul_kU: EACH(D->u = A->u * B->u;);
+            op_Div_kF: EACH(D->f = A->f / B->f;);
+            op_Div_kD: EACH(D->d = A->d / B->d;);
+            op_Div_kI: EACH(D->i = divInt(A->i, B->i););
+            op_Div_kU: EACH(D->u = divUint(A->u, B->u););
+            op_Mod_kI: EACH(D->i = modInt(A->i, B->i););
+            op_Mod_kU: EACH(D->u = modUint(A->u, B->u););
+            op_Neg_kF: EACH(D->f = -A->f;);
+            op_Neg_kD: EACH(D->d = -A->d;);
+            op_Neg_kI: op_Neg_kU: EACH(D->u = 0u - A->u;);
 
-            case K(Base::Lt, kF): EACH(d.u = boolOf(a.f < b.f););
-            case K(Base::Lt, kD): EACH(d.u = boolOf(a.d < b.d););
-            case K(Base::Lt, kI): EACH(d.u = boolOf(a.i < b.i););
-            case K(Base::Lt, kU): EACH(d.u = boolOf(I(a.u < b.u)););
-            case K(Base::Le, kF): EACH(d.u = boolOf(a.f <= b.f););
-            case K(Base::Le, kD): EACH(d.u = boolOf(a.d <= b.d););
-            case K(Base::Le, kI): EACH(d.u = boolOf(a.i <= b.i););
-            case K(Base::Le, kU): EACH(d.u = boolOf(I(a.u <= b.u)););
-            case K(Base::Gt, kF): EACH(d.u = boolOf(a.f > b.f););
-            case K(Base::Gt, kD): EACH(d.u = boolOf(a.d > b.d););
-            case K(Base::Gt, kI): EACH(d.u = boolOf(a.i > b.i););
-            case K(Base::Gt, kU): EACH(d.u = boolOf(I(a.u > b.u)););
-            case K(Base::Ge, kF): EACH(d.u = boolOf(a.f >= b.f););
-            case K(Base::Ge, kD): EACH(d.u = boolOf(a.d >= b.d););
-            case K(Base::Ge, kI): EACH(d.u = boolOf(a.i >= b.i););
-            case K(Base::Ge, kU): EACH(d.u = boolOf(I(a.u >= b.u)););
-            case K(Base::Eq, kF): EACH(d.u = boolOf(a.f == b.f););
-            case K(Base::Eq, kD): EACH(d.u = boolOf(a.d == b.d););
-            case K(Base::Eq, kI): case K(Base::Eq, kU): case K(Base::Eq, kB): EACH(d.u = boolOf(a.i == b.i););
-            case K(Base::Ne, kF): EACH(d.u = boolOf(a.f != b.f););
-            case K(Base::Ne, kD): EACH(d.u = boolOf(a.d != b.d););
-            case K(Base::Ne, kI): case K(Base::Ne, kU): case K(Base::Ne, kB): EACH(d.u = boolOf(a.i != b.i););
+            op_Lt_kF: EACH(D->u = boolOf(A->f < B->f););
+            op_Lt_kD: EACH(D->u = boolOf(A->d < B->d););
+            op_Lt_kI: EACH(D->u = boolOf(A->i < B->i););
+            op_Lt_kU: EACH(D->u = boolOf(I(A->u < B->u)););
+            op_Le_kF: EACH(D->u = boolOf(A->f <= B->f););
+            op_Le_kD: EACH(D->u = boolOf(A->d <= B->d););
+            op_Le_kI: EACH(D->u = boolOf(A->i <= B->i););
+            op_Le_kU: EACH(D->u = boolOf(I(A->u <= B->u)););
+            op_Gt_kF: EACH(D->u = boolOf(A->f > B->f););
+            op_Gt_kD: EACH(D->u = boolOf(A->d > B->d););
+            op_Gt_kI: EACH(D->u = boolOf(A->i > B->i););
+            op_Gt_kU: EACH(D->u = boolOf(I(A->u > B->u)););
+            op_Ge_kF: EACH(D->u = boolOf(A->f >= B->f););
+            op_Ge_kD: EACH(D->u = boolOf(A->d >= B->d););
+            op_Ge_kI: EACH(D->u = boolOf(A->i >= B->i););
+            op_Ge_kU: EACH(D->u = boolOf(I(A->u >= B->u)););
+            op_Eq_kF: EACH(D->u = boolOf(A->f == B->f););
+            op_Eq_kD: EACH(D->u = boolOf(A->d == B->d););
+            op_Eq_kI: op_Eq_kU: op_Eq_kB: EACH(D->u = boolOf(A->i == B->i););
+            op_Ne_kF: EACH(D->u = boolOf(A->f != B->f););
+            op_Ne_kD: EACH(D->u = boolOf(A->d != B->d););
+            op_Ne_kI: op_Ne_kU: op_Ne_kB: EACH(D->u = boolOf(A->i != B->i););
 
-            case K(Base::BitAnd, kI): case K(Base::BitAnd, kU): case K(Base::BitAnd, kB): EACH(d.u = a.u & b.u;);
-            case K(Base::BitOr, kI): case K(Base::BitOr, kU): case K(Base::BitOr, kB): EACH(d.u = a.u | b.u;);
-            case K(Base::BitXor, kI): case K(Base::BitXor, kU): case K(Base::BitXor, kB): EACH(d.u = a.u ^ b.u;);
-            case K(Base::BitNot, kI): case K(Base::BitNot, kU): EACH(d.u = ~a.u;);
-            case K(Base::BitNot, kB): EACH(d.u = a.u ^ 1u;);
+            op_BitAnd_kI: op_BitAnd_kU: op_BitAnd_kB: EACH(D->u = A->u & B->u;);
+            op_BitOr_kI: op_BitOr_kU: op_BitOr_kB: EACH(D->u = A->u | B->u;);
+            op_BitXor_kI: op_BitXor_kU: op_BitXor_kB: EACH(D->u = A->u ^ B->u;);
+            op_BitNot_kI: op_BitNot_kU: EACH(D->u = ~A->u;);
+            op_BitNot_kB: EACH(D->u = A->u ^ 1u;);
             // Shift counts are taken modulo 32, as gallivm masks them (GLSL: undefined past 31).
-            case K(Base::Shl, kI): case K(Base::Shl, kU): EACH(d.u = a.u << (b.u & 31u););
-            case K(Base::Shr, kI): EACH(d.i = a.i >> I(b.u & 31u););  // arithmetic for int (§5.9)
-            case K(Base::Shr, kU): EACH(d.u = a.u >> (b.u & 31u););
+            op_Shl_kI: op_Shl_kU: EACH(D->u = A->u << (B->u & 31u););
+            op_Shr_kI: EACH(D->i = A->i >> I(B->u & 31u););  // arithmetic for int (§5.9)
+            op_Shr_kU: EACH(D->u = A->u >> (B->u & 31u););
 
-            case K(Base::ConvertFrom, kF): case K(Base::ConvertFrom, kD): case K(Base::ConvertFrom, kI):
-            case K(Base::ConvertFrom, kU): case K(Base::ConvertFrom, kB):
-                EACH(convert(d, BasicType(in.op % 5), a, in.from););
+            op_ConvertFrom_kF: op_ConvertFrom_kD: op_ConvertFrom_kI:
+            op_ConvertFrom_kU: op_ConvertFrom_kB:
+                EACH(convert(*D, BasicType(in.op % 5), *A, in.from););
 
-            case K(Base::Select, kF): case K(Base::Select, kI): case K(Base::Select, kU): case K(Base::Select, kB):
-                EACH(d.i = (a.u != 0u) ? b.i : c.i;);
-            case K(Base::Select, kD): EACH(d.d = wide(I(a.u != 0u)) ? b.d : c.d;);
+            op_Select_kF: op_Select_kI: op_Select_kU: op_Select_kB:
+                EACH(D->i = (A->u != 0u) ? B->i : C->i;);
+            op_Select_kD: EACH(D->d = wide(I(A->u != 0u)) ? B->d : C->d;);
 
-            case K(Base::MaskFromBool, kB): EACH(d.i = 0 - a.i;);
-            case K(Base::MaskAnd, kB): EACH(d.i = a.i & b.i;);
-            case K(Base::MaskAndNot, kB): EACH(d.i = a.i & ~b.i;);
-            case K(Base::MaskOr, kB): EACH(d.i = a.i | b.i;);
-            case K(Base::JumpIfNone, kB):
-                if (!anyOf(a.i)) pc = in.target() - 1;
-                break;
-            case K(Base::Jump, kB):
-                if (in.target() <= pc && ++backwardJumps > kMaxLoopIterations) return false;
-                pc = in.target() - 1;
-                break;
+            op_MaskFromBool_kB: EACH(D->i = 0 - A->i;);
+            op_MaskAnd_kB: EACH(D->i = A->i & B->i;);
+            op_MaskAndNot_kB: EACH(D->i = A->i & ~B->i;);
+            op_MaskOr_kB: EACH(D->i = A->i | B->i;);
+            op_JumpIfNone_kB:
+                if (!anyOf(A->i)) {
+                    ip = code + in.target();
+                    DISPATCH();
+                }
+                NEXT();
+            op_Jump_kB:
+                if (in.target() <= ip - code && ++backwardJumps > kMaxLoopIterations) return false;
+                ip = code + in.target();
+                DISPATCH();
 
-            case K(Base::Gather, kF): case K(Base::Gather, kI): case K(Base::Gather, kU): case K(Base::Gather, kB):
-            case K(Base::Gather, kD): {
+            op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
+            op_Gather_kD: {
                 ComponentLanes r;
                 for (int l = 0; l < kLanes; ++l) {
-                    int k = std::min(std::max(a.i[l], 0), in.c - 1);
-                    if (in.op == K(Base::Gather, kD)) r.d[l] = regs[in.b + k].d[l];
-                    else r.i[l] = regs[in.b + k].i[l];
+                    int k = std::min(std::max(A->i[l], 0), cOf(ip) - 1);
+                    if (in.op == K(Base::Gather, kD)) r.d[l] = regs[bOf(ip) + k].d[l];
+                    else r.i[l] = regs[bOf(ip) + k].i[l];
                 }
-                d = r;
-                break;
+                *D = r;
+                NEXT();
             }
-            case K(Base::Scatter, kF): case K(Base::Scatter, kI): case K(Base::Scatter, kU):
-            case K(Base::Scatter, kB): case K(Base::Scatter, kD): {
+            op_Scatter_kF: op_Scatter_kI: op_Scatter_kU:
+            op_Scatter_kB: op_Scatter_kD: {
                 const I exec = regs[kExec].i;
                 for (int l = 0; l < kLanes; ++l) {
                     if (!exec[l]) continue;
-                    int k = std::min(std::max(a.i[l], 0), in.c - 1);
-                    if (in.op == K(Base::Scatter, kD)) regs[in.d + k].d[l] = b.d[l];
-                    else regs[in.d + k].i[l] = b.i[l];
+                    int k = std::min(std::max(A->i[l], 0), cOf(ip) - 1);
+                    if (in.op == K(Base::Scatter, kD)) regs[dOf(ip) + k].d[l] = B->d[l];
+                    else regs[dOf(ip) + k].i[l] = B->i[l];
                 }
-                break;
+                NEXT();
             }
-            case K(Base::Builtin, kF): {
-                const BuiltinCall& call = program.builtinCalls[size_t(in.a)];
+            op_Builtin_kF: {
+                const BuiltinCall& call = program.builtinCalls[size_t(aOf(ip))];
                 BuiltinArgument args[8];
                 for (size_t k = 0; k < call.argShapes.size() && k < 8; ++k)
                     args[k] = BuiltinArgument{call.argShapes[k], regs + call.argFirstRegister[k]};
                 evaluateBuiltin(call.op, args, int(call.argShapes.size()),
                                 BuiltinArgument{call.resultShape, regs + call.resultFirstRegister}, regs[kExec].i);
-                break;
+                NEXT();
             }
-            case K(Base::Ddx, kF): d.f = ddx(a.f); break;
-            case K(Base::Ddy, kF): d.f = ddy(a.f); break;
-            case K(Base::Fwidth, kF): {
-                F x = ddx(a.f), y = ddy(a.f);
-                d.f = (x < 0 ? -x : x) + (y < 0 ? -y : y);
-                break;
+            op_Ddx_kF: D->f = ddx(A->f); NEXT();
+            op_Ddy_kF: D->f = ddy(A->f); NEXT();
+            op_Fwidth_kF: {
+                F x = ddx(A->f), y = ddy(A->f);
+                D->f = (x < 0 ? -x : x) + (y < 0 ? -y : y);
+                NEXT();
             }
-            case K(Base::Record, kB):
+            op_Record_kB:
                 if (sink && regs[kExec].i[sink->lane])
-                    record(program, program.records[size_t(in.a)], regs, *sink);
-                break;
-            case K(Base::LoopIteration, kI): d.i = d.i + (regs[kExec].i & 1); break;
-            default: break;  // the lowering emits no other combination
-        }
+                    record(program, program.records[size_t(aOf(ip))], regs, *sink);
+                NEXT();
+            op_LoopIteration_kI: D->i = D->i + (regs[kExec].i & 1); NEXT();
+            op_default: NEXT();  // the lowering emits no other combination
 #undef EACH
-    }
-    return true;
+#undef NEXT
+#undef DISPATCH
+#undef in
 }
 
 }  // namespace pl::shader
