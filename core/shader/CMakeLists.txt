@@ -5,6 +5,7 @@ add_library(pipelens_shader STATIC
   glsl_front_end.cpp
   lowering.cpp
   lowering_expressions.cpp
+  lowering_control.cpp
   reflection.cpp
   execute.cpp
   compact.cpp

@@ -124,4 +124,16 @@ public:
     int tempTop_ = 0, tempMax_ = 0;
 };
 
+// A bool value's lane mask, and a copy of the execution mask, in temporaries.
+inline int maskOf(Lowerer& L, const Value& cond) {
+    int m = L.temp();
+    L.emit(Base::MaskFromBool, BasicType::Bool, m, cond.regs.at(0));
+    return m;
+}
+inline int copyExec(Lowerer& L) {
+    int e = L.temp();
+    L.emit(Base::Mov, BasicType::Int, e, kExec);
+    return e;
+}
+
 }  // namespace pl::shader::lowering
