@@ -140,3 +140,10 @@ add_executable(test_shader_builtins
 # pipelens_model: the C++ twin of shading.glsl, which the functions lit.frag calls must match bit for bit.
 target_link_libraries(test_shader_builtins PRIVATE pipelens_shader_builtins pipelens_model GTest::gtest_main)
 gtest_discover_tests(test_shader_builtins PROPERTIES LABELS shader)
+# The same table against llvmpipe: each function run by the real GLSL (transform
+# feedback) and by the table on the same inputs; skips without an OSMesa context.
+add_executable(test_shader_builtins_gl
+  shader_builtins_llvmpipe_test.cpp
+)
+target_link_libraries(test_shader_builtins_gl PRIVATE pipelens_shader_builtins pipelens_gl pipelens_glad GTest::gtest_main)
+gtest_discover_tests(test_shader_builtins_gl PROPERTIES LABELS "shader;gl")

@@ -192,8 +192,13 @@ TEST(ShaderBuiltinsTrigExp, HandValues) {
     EXPECT_FLOAT_EQ(1.3169578969f, call(glslang::EOpAcosh, {&one}).f(0, 2));  // ln(2 + √3)
     EXPECT_FLOAT_EQ(0.8813735870f, call(glslang::EOpAsinh, {&one}).f(0, 1));  // ln(1 + √2)
     // §8.2: exact cases.
-    Value b = floats({2.0f, 9.0f, 0.25f, 16.0f}), e = floats({10.0f, 0.5f, -1.0f, 0.25f});
+    Value b = floats({2.0f, 9.0f, 0.25f, 16.0f, 0.0f, -1.0f, kNan, -8.0f}), e = floats({10.0f, 0.5f, -1.0f, 0.25f, 0.0f, -1.0f, 1.0f, 3.0f});
     Value p = call(glslang::EOpPow, {&b, &e});
+    // Undefined by the spec, llvmpipe's values: pow(0, 0) = 0, pow(x < 0, y) = NaN, pow(NaN, 1) = 0.
+    EXPECT_SAME_FLOAT(0.0f, p.f(0, 4));
+    EXPECT_TRUE(std::isnan(p.f(0, 5)));
+    EXPECT_SAME_FLOAT(0.0f, p.f(0, 6));
+    EXPECT_TRUE(std::isnan(p.f(0, 7)));
     EXPECT_SAME_FLOAT(1024.0f, p.f(0, 0));
     EXPECT_SAME_FLOAT(3.0f, p.f(0, 1));
     EXPECT_SAME_FLOAT(4.0f, p.f(0, 2));

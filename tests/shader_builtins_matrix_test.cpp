@@ -92,12 +92,13 @@ TEST(ShaderBuiltinsBits, BitCopiesFmaFrexpLdexp) {
     EXPECT_EQ(0x7fc00001u, bitsOf(back.f(0, 1)));  // a NaN's payload is kept
     Value i = ints({0x40400000});
     EXPECT_SAME_FLOAT(3.0f, call(glslang::EOpIntBitsToFloat, {&i}, kFloat).f(0, 0));
-    // fma rounds once: (1 + 2^−23)(1 − 2^−23) − 1 = −2^−46, where separate
-    // rounding gives 1 − 1 = 0.
+    // fma as llvmpipe computes it, the product rounded before the sum:
+    // (1 + 2^−23)(1 − 2^−23) = 1 − 2^−46 rounds to 1, and 1 − 1 = 0 (one
+    // rounding would give −2^−46).
     const float e = std::ldexp(1.0f, -23);
     Value a = floats({1 + e, 2}), b = floats({1 - e, 3}), c = floats({-1, 1});
     Value f = call(glslang::EOpFma, {&a, &b, &c});
-    EXPECT_SAME_FLOAT(-std::ldexp(1.0f, -46), f.f(0, 0));
+    EXPECT_SAME_FLOAT(0.0f, f.f(0, 0));
     EXPECT_SAME_FLOAT(7.0f, f.f(0, 1));
     Value v = floats({8.0f, -0.75f, 0.0f, 1e-40f});
     Value exponent(shapeOf(BasicType::Int));

@@ -32,12 +32,16 @@ bool evaluateExponential(TOperator op, const BuiltinArgument* args, int argCount
     using L = FloatLanes;
     auto unary = [&](float (*fn)(float)) { map1<float, float>(args, result, [fn](L x) { return perLane<float>(x, fn); }); };
     switch (op) {
-        // pow(x, y): undefined by the spec for x < 0 and for x = 0, y ≤ 0; powf
-        // gives NaN for x < 0 and a non-integer y, pow(0, 0) = 1.
+        // pow(x, y): powf where x > 0 (the twin's cos^k). Where the spec leaves
+        // it undefined, llvmpipe's results (measured): x < 0 → NaN (even for a
+        // whole y: pow(−1, −1) is NaN), x = ±0 → 0 (pow(0, 0) too), x NaN → 0.
         case glslang::EOpPow:
             if (argCount != 2) return false;
             map2<float, float, float>(args, result, [](L x, L y) {
-                return perLane<float>(x, y, [](float a, float b) { return std::pow(a, b); });
+                return perLane<float>(x, y, [](float a, float b) {
+                    if (a > 0.0f) return std::pow(a, b);
+                    return a < 0.0f ? NAN : 0.0f;
+                });
             });
             return true;
         case glslang::EOpExp: unary([](float x) { return std::exp(x); }); return true;
