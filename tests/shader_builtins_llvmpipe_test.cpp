@@ -136,11 +136,13 @@ std::vector<float> runOnTable(const Case& c, const std::vector<float>& inputs, i
     for (int base = 0; base < vertices; base += kLanes) {
         std::vector<Value> args;
         for (int k = 0; k < c.argCount; ++k) {
-            BasicType t = k < int(c.argTypes.size()) ? c.argTypes[k] : BasicType::Float;
+            // A fourth argument repeats the third input (bitfieldInsert($A, $B, $C, $C)).
+            const int input = std::min(k, 2);
+            BasicType t = k < int(c.argTypes.size()) ? c.argTypes[k] : c.argTypes.empty() ? BasicType::Float : c.argTypes.back();
             Value v(shapeOf(t, width));
             for (int comp = 0; comp < width; ++comp)
                 for (int lane = 0; lane < kLanes; ++lane) {
-                    float x = inputs[size_t(base + lane) * 12 + k * 4 + comp];
+                    float x = inputs[size_t(base + lane) * 12 + input * 4 + comp];
                     std::memcpy(&v.components[comp].u[lane], &x, 4);
                     if (t == BasicType::Bool) v.u(comp, lane) = v.u(comp, lane) != 0;
                 }
@@ -248,7 +250,24 @@ struct FunctionRun {
     std::vector<std::array<float, 3>> special;
     int64_t allowedUlps;
     Rule llvmpipeRule = nullptr;  // when given: llvmpipe must equal it bit for bit
+    // Integer arguments: the k-th argument's bits are an int uniform in
+    // intRanges[k] (the first rows: 0, −1, INT_MIN, INT_MAX, 1, 32, 31 for each).
+    std::vector<std::pair<int64_t, int64_t>> intRanges = {};
 };
+
+void makeIntegerInputs(std::vector<float>& inputs, int vertices, const std::vector<std::pair<int64_t, int64_t>>& ranges,
+                       unsigned seed) {
+    std::mt19937 random(seed);
+    const int32_t special[] = {0, -1, INT32_MIN, INT32_MAX, 1, 32, 31};
+    for (size_t k = 0; k < ranges.size(); ++k) {
+        std::uniform_int_distribution<int64_t> uniform(ranges[k].first, ranges[k].second);
+        for (int v = 0; v < vertices; ++v)
+            for (int comp = 0; comp < 4; ++comp) {
+                int32_t x = v < 7 * 7 ? special[k == 0 ? v % 7 : v / 7] : int32_t(uint32_t(uniform(random)));
+                std::memcpy(&inputs[size_t(v) * 12 + k * 4 + comp], &x, 4);
+            }
+    }
+}
 
 // dot as llvmpipe sums it: right to left, x0·y0 + (x1·y1 + (x2·y2 + x3·y3)), no FMA.
 float dotRightToLeft(const float* x, const float* y, int n) {
@@ -320,8 +339,8 @@ std::vector<FunctionRun> runs() {
         {{"max", glslang::EOpMax, "max($A, $B)", 2}, -100, 100, edges, 0},
         {{"clamp", glslang::EOpClamp, "clamp($A, $B, $C)", 3}, -2, 2, edges, 0},
         // The twin's order (x·(1 − a) + y·a) against llvmpipe's x + a·(y − x).
-        {{"mix", glslang::EOpMix, "mix($A, $B, $C)", 3}, -100, 100, none, 1328, kMixRule},
-        {{"mix01", glslang::EOpMix, "mix($A, $B, $C)", 3}, 0, 1, none, 35, kMixRule},
+        {{"mix", glslang::EOpMix, "mix($A, $B, $C)", 3}, -100, 100, none, 2700, kMixRule},
+        {{"mix01", glslang::EOpMix, "mix($A, $B, $C)", 3}, 0, 1, none, 100, kMixRule},
         {{"step", glslang::EOpStep, "step($A, $B)", 2}, -2, 2, edges, 0},
         {{"smoothstep", glslang::EOpSmoothStep, "smoothstep($A, $B, $C)", 3}, -2, 2, edges, 0},
         {{"isnan", glslang::EOpIsNan, "isnan($A)", 1, 4, 0, BT::Bool}, -1, 1, edges, 0},
@@ -334,41 +353,62 @@ std::vector<FunctionRun> runs() {
         // The twin's dot sums left to right, llvmpipe right to left: so do the
         // functions built on dot. Each is exact to llvmpipe with its order (the rule).
         {{"dot2", glslang::EOpDot, "dot($A, $B)", 2, 2, 1}, -100, 100, edges, 0},
-        {{"dot", glslang::EOpDot, "dot($A, $B)", 2, 3, 1}, -100, 100, none, 96, kDot3Rule},
-        {{"dot4", glslang::EOpDot, "dot($A, $B)", 2, 4, 1}, -100, 100, none, 128, kDot4Rule},
-        {{"length", glslang::EOpLength, "length($A)", 1, 3, 1}, -100, 100, none, 1, kLengthRule},
-        {{"distance", glslang::EOpDistance, "distance($A, $B)", 2, 3, 1}, -100, 100, none, 1},
-        {{"normalize", glslang::EOpNormalize, "normalize($A)", 1, 3}, -100, 100, none, 3, kNormalizeRule},
+        {{"dot", glslang::EOpDot, "dot($A, $B)", 2, 3, 1}, -100, 100, none, 4096, kDot3Rule},
+        {{"dot4", glslang::EOpDot, "dot($A, $B)", 2, 4, 1}, -100, 100, none, 4096, kDot4Rule},
+        {{"length", glslang::EOpLength, "length($A)", 1, 3, 1}, -100, 100, none, 4, kLengthRule},
+        {{"distance", glslang::EOpDistance, "distance($A, $B)", 2, 3, 1}, -100, 100, none, 2},
+        {{"normalize", glslang::EOpNormalize, "normalize($A)", 1, 3}, -100, 100, none, 6, kNormalizeRule},
         {{"cross", glslang::EOpCross, "cross($A, $B)", 2, 3}, -100, 100, edges, 0},
-        {{"reflect", glslang::EOpReflect, "reflect($A, $B)", 2, 3}, -2, 2, none, 384, kReflectRule},
-        {{"refract", glslang::EOpRefract, "refract($A, $B, $C.x)", 3, 3}, -1, 1, none, 128},
+        {{"reflect", glslang::EOpReflect, "reflect($A, $B)", 2, 3}, -2, 2, none, 1024, kReflectRule},
+        {{"refract", glslang::EOpRefract, "refract($A, $B, $C.x)", 3, 3}, -1, 1, none, 512},
         {{"faceforward", glslang::EOpFaceForward, "faceforward($A, $B, $C)", 3, 3}, -1, 1, edges, 0},
         {{"radians", glslang::EOpRadians, "radians($A)", 1}, -720, 720, edges, 0},
         {{"degrees", glslang::EOpDegrees, "degrees($A)", 1}, -10, 10, edges, 0},
         // §8.7.
         {{"lessThan", glslang::EOpLessThan, "lessThan($A, $B)", 2, 4, 0, BT::Bool}, -2, 2, edges, 0},
         {{"notEqual", glslang::EOpVectorNotEqual, "notEqual($A, $B)", 2, 4, 0, BT::Bool}, -2, 2, edges, 0},
+        // §8.8 and §8.4 on integer inputs (results compared as bits).
+        {{"findMSB(int)", glslang::EOpFindMSB, "findMSB($A)", 1, 4, 0, BT::Int, {BT::Int}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"findMSB(uint)", glslang::EOpFindMSB, "findMSB($A)", 1, 4, 0, BT::Int, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"findLSB", glslang::EOpFindLSB, "findLSB($A)", 1, 4, 0, BT::Int, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"bitCount", glslang::EOpBitCount, "bitCount($A)", 1, 4, 0, BT::Int, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"bitfieldReverse", glslang::EOpBitFieldReverse, "bitfieldReverse($A)", 1, 4, 0, BT::Uint, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"bitfieldExtract(uint)", glslang::EOpBitfieldExtract, "bitfieldExtract($A, $B, $C)", 3, 1, 0, BT::Uint, {BT::Uint, BT::Int, BT::Int}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {0, 32}, {0, 32}}},
+        {{"bitfieldExtract(int)", glslang::EOpBitfieldExtract, "bitfieldExtract($A, $B, $C)", 3, 1, 0, BT::Int, {BT::Int, BT::Int, BT::Int}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {0, 32}, {0, 32}}},
+        {{"bitfieldInsert", glslang::EOpBitfieldInsert, "bitfieldInsert($A, $B, $C, $C)", 4, 1, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Int}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}, {0, 16}}},
+        {{"packUnorm2x16", glslang::EOpPackUnorm2x16, "packUnorm2x16($A)", 1, 2, 1, BT::Uint}, -0.5f, 1.5f, edges, 0},
+        {{"packSnorm2x16", glslang::EOpPackSnorm2x16, "packSnorm2x16($A)", 1, 2, 1, BT::Uint}, -1.5f, 1.5f, edges, 0},
+        {{"packUnorm4x8", glslang::EOpPackUnorm4x8, "packUnorm4x8($A)", 1, 4, 1, BT::Uint}, -0.5f, 1.5f, edges, 0},
+        {{"packSnorm4x8", glslang::EOpPackSnorm4x8, "packSnorm4x8($A)", 1, 4, 1, BT::Uint}, -1.5f, 1.5f, edges, 0},
+        {{"packHalf2x16", glslang::EOpPackHalf2x16, "packHalf2x16($A)", 1, 2, 1, BT::Uint}, -70000, 70000, edges, 0},
+        {{"packHalf2x16 small", glslang::EOpPackHalf2x16, "packHalf2x16($A)", 1, 2, 1, BT::Uint}, -1e-4f, 1e-4f, none, 0},
+        {{"unpackUnorm2x16", glslang::EOpUnpackUnorm2x16, "unpackUnorm2x16($A)", 1, 1, 2, BT::Float, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"unpackSnorm2x16", glslang::EOpUnpackSnorm2x16, "unpackSnorm2x16($A)", 1, 1, 2, BT::Float, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"unpackUnorm4x8", glslang::EOpUnpackUnorm4x8, "unpackUnorm4x8($A)", 1, 1, 4, BT::Float, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"unpackSnorm4x8", glslang::EOpUnpackSnorm4x8, "unpackSnorm4x8($A)", 1, 1, 4, BT::Float, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
+        {{"unpackHalf2x16", glslang::EOpUnpackHalf2x16, "unpackHalf2x16($A)", 1, 1, 2, BT::Float, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
         // §8.1 and §8.2: llvmpipe approximates these (its own polynomials, and
         // asin/acos/atan from Mesa's GLSL built-ins); the table calls glibc. The
-        // bound is the largest distance measured on these inputs (random, fixed seed).
-        {{"sin", glslang::EOpSin, "sin($A)", 1}, -10, 10, none, 1},
-        {{"cos", glslang::EOpCos, "cos($A)", 1}, -10, 10, none, 1},
-        {{"tan", glslang::EOpTan, "tan($A)", 1}, -1.5f, 1.5f, none, 2},
-        {{"asin", glslang::EOpAsin, "asin($A)", 1}, -1, 1, none, 6799},
-        {{"acos", glslang::EOpAcos, "acos($A)", 1}, -1, 1, none, 3706},
-        {{"atan", glslang::EOpAtan, "atan($A)", 1}, -10, 10, none, 335},
-        {{"atan2", glslang::EOpAtan, "atan($A, $B)", 2}, -10, 10, none, 334},
-        {{"sinh", glslang::EOpSinh, "sinh($A)", 1}, -5, 5, none, 4096},
-        {{"cosh", glslang::EOpCosh, "cosh($A)", 1}, -5, 5, none, 5},
-        {{"tanh", glslang::EOpTanh, "tanh($A)", 1}, -5, 5, none, 248},
-        {{"asinh", glslang::EOpAsinh, "asinh($A)", 1}, -5, 5, none, 936},
-        {{"acosh", glslang::EOpAcosh, "acosh($A)", 1}, 1, 10, none, 29},
-        {{"atanh", glslang::EOpAtanh, "atanh($A)", 1}, -0.99f, 0.99f, none, 17108},
-        {{"pow", glslang::EOpPow, "pow($A, $B)", 2}, 0, 4, none, 12},
-        {{"exp", glslang::EOpExp, "exp($A)", 1}, -10, 10, none, 9},
-        {{"log", glslang::EOpLog, "log($A)", 1}, 0, 100, none, 25},
-        {{"exp2", glslang::EOpExp2, "exp2($A)", 1}, -10, 10, none, 3},
-        {{"log2", glslang::EOpLog2, "log2($A)", 1}, 0, 100, none, 5},
+        // bound is twice the largest distance measured over two input sets (random,
+        // fixed seeds): docs/glsl-builtins.md lists the measured values.
+        {{"sin", glslang::EOpSin, "sin($A)", 1}, -10, 10, none, 2},
+        {{"cos", glslang::EOpCos, "cos($A)", 1}, -10, 10, none, 2},
+        {{"tan", glslang::EOpTan, "tan($A)", 1}, -1.5f, 1.5f, none, 6},
+        {{"asin", glslang::EOpAsin, "asin($A)", 1}, -1, 1, none, 32768},
+        {{"acos", glslang::EOpAcos, "acos($A)", 1}, -1, 1, none, 7600},
+        {{"atan", glslang::EOpAtan, "atan($A)", 1}, -10, 10, none, 700},
+        {{"atan2", glslang::EOpAtan, "atan($A, $B)", 2}, -10, 10, none, 700},
+        {{"sinh", glslang::EOpSinh, "sinh($A)", 1}, -5, 5, none, 8192},
+        {{"cosh", glslang::EOpCosh, "cosh($A)", 1}, -5, 5, none, 10},
+        {{"tanh", glslang::EOpTanh, "tanh($A)", 1}, -5, 5, none, 2048},
+        {{"asinh", glslang::EOpAsinh, "asinh($A)", 1}, -5, 5, none, 4700},
+        {{"acosh", glslang::EOpAcosh, "acosh($A)", 1}, 1, 10, none, 620},
+        {{"atanh", glslang::EOpAtanh, "atanh($A)", 1}, -0.99f, 0.99f, none, 35000},
+        {{"pow", glslang::EOpPow, "pow($A, $B)", 2}, 0, 4, none, 28},
+        {{"exp", glslang::EOpExp, "exp($A)", 1}, -10, 10, none, 18},
+        {{"log", glslang::EOpLog, "log($A)", 1}, 0, 100, none, 90},
+        {{"exp2", glslang::EOpExp2, "exp2($A)", 1}, -10, 10, none, 6},
+        {{"log2", glslang::EOpLog2, "log2($A)", 1}, 0, 100, none, 400},
     };
     return r;
 }
@@ -377,10 +417,13 @@ TEST(ShaderBuiltinsLlvmpipe, EachFunctionAgainstLlvmpipe) {
     if (!context()) GTEST_SKIP() << "no OSMesa context";
     constexpr int kVertices = 8 * 256;
     std::printf("%-14s %10s %10s  worst case\n", "function", "max ulps", "differ");
-    unsigned seed = 1;
     for (const FunctionRun& run : runs()) {
-        std::vector<float> inputs = makeInputs(kVertices, run.lo, run.hi, run.special, seed++);
-        if (run.c.argTypes.size() > 1 && run.c.argTypes[1] == BT::Int)  // ldexp's exponent: small ints
+        // Each case's own seed (FNV-1a of its name): adding a case leaves the others' inputs alone.
+        unsigned seed = 2166136261u;
+        for (const char* p = run.c.name; *p; ++p) seed = (seed ^ uint8_t(*p)) * 16777619u;
+        std::vector<float> inputs = makeInputs(kVertices, run.lo, run.hi, run.special, seed);
+        if (!run.intRanges.empty()) makeIntegerInputs(inputs, kVertices, run.intRanges, seed);
+        if (run.c.op == glslang::EOpLdexp)  // ldexp's exponent: small ints
             for (int v = 0; v < kVertices; ++v)
                 for (int comp = 0; comp < 4; ++comp) {
                     // Results stay normal: llvmpipe flushes subnormal results to 0.

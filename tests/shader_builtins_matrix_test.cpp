@@ -155,7 +155,7 @@ TEST(ShaderBuiltinsInteger, Bitfields) {
     EXPECT_EQ(0xfu, ex.u(0, 0));
     EXPECT_EQ(0u, ex.u(0, 1));           // bits = 0 gives 0
     EXPECT_EQ(0xdeadbeefu, ex.u(0, 2));  // the whole word
-    EXPECT_EQ(0u, ex.u(0, 3));           // offset + bits > 32: undefined, 0 here
+    EXPECT_EQ(1u, ex.u(0, 3));           // offset + bits > 32, undefined: llvmpipe's (v >> 28) & 0xff
     Value sv = ints({0xf0, 0x70, -1}), soff = ints({4, 4, 31}), sbits = ints({4, 4, 1});
     Value sex = call(glslang::EOpBitfieldExtract, {&sv, &soff, &sbits});
     EXPECT_EQ(-1, sex.i(0, 0));  // 1111 sign-extends

@@ -3,10 +3,9 @@
 // findLSB, findMSB. Component-wise on int and uint vectors; 32-bit lanes.
 //
 // Where §8.8 leaves the result undefined (offset or bits negative, or
-// offset + bits > 32), these give what NIR's definitions of
-// ubitfield_extract / ibitfield_extract / bitfield_insert give: 0 for the
-// extracts, base for the insert; no shift here is ever by 32 or more (C++
-// leaves that undefined), so a lane holding garbage cannot trap.
+// offset + bits > 32), bitfieldExtract and bitfieldInsert give what llvmpipe
+// gives (measured: tests/shader_builtins_llvmpipe_test.cpp). No shift here is ever by
+// 32 or more (C++ leaves that undefined), so a lane holding garbage cannot trap.
 #include <cstdint>
 
 #include "shader/builtins/builtin_lanes.h"
@@ -15,21 +14,32 @@
 namespace pl::shader::detail {
 namespace {
 
-// The low `bits` bits set, for 0 ≤ bits ≤ 32.
-uint32_t lowMask(int32_t bits) { return bits >= 32 ? 0xffffffffu : (1u << bits) - 1u; }
-bool fieldInRange(int32_t offset, int32_t bits) { return offset >= 0 && bits >= 0 && offset <= 32 && bits <= 32 - offset; }
 
+// bitfieldExtract as llvmpipe computes it (measured, including the undefined
+// cases: offset or bits outside [0, 32], offset + bits > 32). bits = 0 gives 0;
+// otherwise NIR's definitions with every shift count taken mod 32, as x86's
+// shifts take them:
+//   uint: (value >> offset) & mask, mask = bits < 32 ? 2^bits − 1 : ~0
+//   int:  (value << (32 − bits − offset)) >> (32 − bits), the last shift arithmetic
 uint32_t extract(uint32_t value, int32_t offset, int32_t bits, bool isSigned) {
-    if (bits == 0 || !fieldInRange(offset, bits)) return 0;
-    uint32_t field = (value >> offset) & lowMask(bits);  // offset < 32 here, since bits ≥ 1
-    if (isSigned && bits < 32 && (field >> (bits - 1)) & 1u) field |= ~lowMask(bits);  // sign-extend
-    return field;
+    if (bits == 0) return 0;
+    if (!isSigned) return (value >> (uint32_t(offset) & 31u)) & (bits < 32 ? (1u << (uint32_t(bits) & 31u)) - 1u : ~0u);
+    const uint32_t shifted = value << (uint32_t(32 - bits - offset) & 31u);
+    const uint32_t down = uint32_t(32 - bits) & 31u;
+    // An arithmetic right shift, spelled out (C++17 leaves >> of a negative int implementation-defined).
+    const uint32_t logical = shifted >> down;
+    return (shifted & 0x80000000u) && down ? logical | ~(0xffffffffu >> down) : logical;
 }
 
+// bitfieldInsert as llvmpipe computes it (measured, the undefined cases too):
+// bits = 0 keeps base, bits ≥ 32 as an unsigned number (so also bits < 0)
+// gives insert; otherwise mask = (2^bits − 1) << offset, shifts mod 32.
 uint32_t insert(uint32_t base, uint32_t value, int32_t offset, int32_t bits) {
-    if (bits == 0 || !fieldInRange(offset, bits)) return base;
-    const uint32_t mask = lowMask(bits) << offset;
-    return (base & ~mask) | ((value << offset) & mask);
+    if (bits == 0) return base;
+    if (uint32_t(bits) >= 32u) return value;
+    const uint32_t shift = uint32_t(offset) & 31u;
+    const uint32_t mask = ((1u << bits) - 1u) << shift;
+    return (base & ~mask) | ((value << shift) & mask);
 }
 
 uint32_t reverse(uint32_t v) {

@@ -32,13 +32,13 @@ uint32_t packSnorm(float c, float scale, uint32_t mask) {
 float unpackSnorm(int32_t field, float scale) { return clampToRange(float(field) / scale, -1.0f, 1.0f); }
 
 // IEEE binary16 from binary32, round to nearest even (F16C's vcvtps2ph, mode 0);
-// overflow gives ±inf, NaN stays a (quiet) NaN.
+// overflow gives ±inf; a NaN becomes 0x7fff, all mantissa bits set, as llvmpipe's.
 uint32_t halfFromFloat(float f) {
     uint32_t x;
     std::memcpy(&x, &f, 4);
     const uint32_t sign = (x >> 16) & 0x8000u;
     const uint32_t absBits = x & 0x7fffffffu;
-    if (absBits > 0x7f800000u) return sign | 0x7e00u | ((absBits >> 13) & 0x3ffu);  // NaN, quiet
+    if (absBits > 0x7f800000u) return sign | 0x7fffu;  // NaN: llvmpipe gives 0x7fff (measured)
     if (absBits >= 0x477ff000u) return sign | 0x7c00u;  // ≥ 65520 rounds to inf (and inf itself)
     if (absBits < 0x38800000u) {                         // below 2^−14: a subnormal half (or 0)
         // The value in units of 2^−24, rounded to nearest even.
