@@ -136,9 +136,10 @@ add_executable(test_shader_builtins
   shader_builtins_common_test.cpp
   shader_builtins_geometric_test.cpp
   shader_builtins_matrix_test.cpp
+  shader_builtins_glslang_test.cpp
 )
 # pipelens_model: the C++ twin of shading.glsl, which the functions lit.frag calls must match bit for bit.
-target_link_libraries(test_shader_builtins PRIVATE pipelens_shader_builtins pipelens_model GTest::gtest_main)
+target_link_libraries(test_shader_builtins PRIVATE pipelens_shader_builtins pipelens_model glslang::glslang-default-resource-limits GTest::gtest_main)
 gtest_discover_tests(test_shader_builtins PROPERTIES LABELS shader)
 # The same table against llvmpipe: each function run by the real GLSL (transform
 # feedback) and by the table on the same inputs; skips without an OSMesa context.

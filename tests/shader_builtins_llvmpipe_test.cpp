@@ -239,7 +239,8 @@ using BT = BasicType;
 constexpr float kMaxF = 3.4028235e38f;
 
 // Every case: the function, its input range, its special inputs, and the most
-// ulps it may differ from llvmpipe (0: the same bits).
+// ulps it may differ from llvmpipe (0: the same bits; otherwise twice the
+// most measured, as a guard).
 // llvmpipe's own rule for a function where the table keeps the C++ twin's
 // order instead: r[0 … 3] from the inputs a, b, c (4 floats each).
 using Rule = std::function<void(const float* a, const float* b, const float* c, float* r)>;
