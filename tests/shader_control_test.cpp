@@ -269,3 +269,36 @@ void main() {
     EXPECT_EQ(s->stoppedRuns(), 1u);
     EXPECT_EQ(f.color(0, 5), 7.0f);
 }
+
+TEST(ShaderControl, ProceduralPatternWithBuiltinsLoopsAndFunctions) {
+    // A shader written elsewhere in style: a checkerboard from floor/mod, a
+    // toon quantisation in a helper, and a loop of step() sums. Lane l sits
+    // at x = l + 0.25, so every value is worked by hand below.
+    auto s = build(R"(#version 330
+in float a;
+out vec4 c;
+float toon(float v, int levels) { return floor(v * float(levels)) / float(levels); }
+void main() {
+    float x = a + 0.25;
+    float checker = mod(floor(x) + floor(x * 0.5), 2.0);
+    float stairs = 0.0;
+    for (int k = 1; k <= 4; ++k) stairs += step(float(k), x);
+    if (checker > 0.5 && x > 6.0) discard;
+    c = vec4(checker, toon(x / 8.0, 4), stairs, clamp(x, 1.0, 3.0));
+}
+)");
+    ASSERT_TRUE(s);
+    Fragments f = laneNumbers(*s);
+    f.run(*s);
+    for (int l = 0; l < kLanes; ++l) {
+        float x = float(l) + 0.25f;
+        float checker = float((l + l / 2) % 2);
+        bool discarded = checker > 0.5f && x > 6.0f;
+        EXPECT_EQ(f.out.discarded[l], discarded ? -1 : 0) << l;
+        if (discarded) continue;
+        EXPECT_EQ(f.color(0, l), checker) << l;
+        EXPECT_EQ(f.color(1, l), float(int(x / 2.0f)) / 4.0f) << l;  // floor(4·x/8)/4
+        EXPECT_EQ(f.color(2, l), float(std::min(l, 4))) << l;        // k ≤ x for k = 1…min(l, 4)
+        EXPECT_EQ(f.color(3, l), std::min(std::max(x, 1.0f), 3.0f)) << l;
+    }
+}
