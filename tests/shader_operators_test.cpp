@@ -44,7 +44,9 @@ void main() {
     Fragments f(0);
     f.run(*s);
     EXPECT_EQ(f.color(0, 0), -3.0f);   // §5.9: truncation toward zero
-    EXPECT_EQ(f.color(1, 0), -1.0f);   // the sign of the dividend, as C (llvmpipe: LLVM srem)
+    // −7 % 2: llvmpipe takes Mesa's umod of the bits (measured: −7 % 3 = 0,
+    // −6 % 3 = 1, −8 % 3 = 2, −7 % −3 = −7): 4294967289 % 2 = 1 (C would give −1).
+    EXPECT_EQ(f.color(1, 0), 1.0f);
     EXPECT_EQ(f.color(2, 0), -55.0f);  // −56 | 1
     EXPECT_EQ(f.color(3, 0), -4.0f);   // arithmetic shift of a signed int
 }
@@ -66,9 +68,10 @@ void main() {
     s->setUniform("uzero", &uzero, 1);
     Fragments f(0);
     f.run(*s);
-    // llvmpipe (gallivm lp_bld_nir.c do_int_divide / do_int_mod): a zero divisor
-    // is made all ones; signed x/0 is then masked to 0, unsigned x/0 and x%0 are
-    // 0xffffffff; INT_MIN / −1 divides by 1.
+    // llvmpipe (gallivm lp_bld_nir.c do_int_divide / do_int_mod; the same
+    // values measured on Mesa 22.3 through transform feedback): a zero divisor
+    // is made all ones; signed x/0 is then masked to 0, unsigned x/0 and x%0
+    // are 0xffffffff; INT_MIN / −1 divides by 1.
     EXPECT_EQ(f.colorBits(0, 0), 0);
     EXPECT_EQ(uint32_t(f.colorBits(1, 0)), 0xffffffffu);
     EXPECT_EQ(uint32_t(f.colorBits(2, 0)), 0xffffffffu);

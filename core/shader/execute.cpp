@@ -22,11 +22,13 @@ inline U boolOf(I mask) { return U(mask) & 1u; }
 inline U boolOf(DM mask) { return U(__builtin_convertvector(mask, I)) & 1u; }
 inline DM wide(I mask) { return __builtin_convertvector(mask, DM); }
 
-// Integer division and modulo as llvmpipe's gallivm (lp_bld_nir.c,
-// do_int_divide / do_int_mod) computes them, which never traps: a zero
-// divisor becomes −1 (all ones); signed x / 0 then gives 0, unsigned x / 0
-// gives 0xffffffff, x % 0 gives 0xffffffff; INT_MIN / −1 divides by 1
-// (get_signed_divisor) and gives INT_MIN. GLSL leaves all of these undefined.
+// Integer division and modulo as llvmpipe computes them, never trapping
+// (gallivm lp_bld_nir.c do_int_divide / do_int_mod, and measured through
+// transform feedback on Mesa 22.3): a zero divisor becomes all ones; signed
+// x / 0 then gives 0, unsigned x / 0 gives 0xffffffff; INT_MIN / −1 divides by
+// 1 (get_signed_divisor) and gives INT_MIN. `%` on int is Mesa's umod of the
+// bits — −7 % 3 = 4294967289 % 3 = 0 — and x % 0 = 0xffffffff. GLSL leaves
+// negative operands and zero divisors undefined.
 inline I divInt(I a, I b) {
     I zero = b == 0;
     I divisor = b | zero;
@@ -37,13 +39,6 @@ inline I divInt(I a, I b) {
 inline U divUint(U a, U b) {
     U zero = U(b == 0u);
     return (a / (b | zero)) | zero;
-}
-inline I modInt(I a, I b) {
-    I zero = b == 0;
-    I divisor = b | zero;
-    I overflow = (a == INT32_MIN) & (divisor == -1);
-    divisor = overflow ? I{} + 1 : divisor;
-    return (a % divisor) | zero;
 }
 inline U modUint(U a, U b) {
     U zero = U(b == 0u);
@@ -270,7 +265,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             op_Div_kD: EACH(D->d = A->d / B->d;);
             op_Div_kI: EACH(D->i = divInt(A->i, B->i););
             op_Div_kU: EACH(D->u = divUint(A->u, B->u););
-            op_Mod_kI: EACH(D->i = modInt(A->i, B->i););
+            op_Mod_kI: EACH(D->u = modUint(A->u, B->u););  // signed too: umod, as Mesa
             op_Mod_kU: EACH(D->u = modUint(A->u, B->u););
             op_Neg_kF: EACH(D->f = -A->f;);
             op_Neg_kD: EACH(D->d = -A->d;);
