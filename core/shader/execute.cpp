@@ -352,10 +352,14 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             op_Builtin_kF: {
                 const BuiltinCall& call = program.builtinCalls[size_t(aOf(ip))];
                 BuiltinArgument args[8];
-                for (size_t k = 0; k < call.argShapes.size() && k < 8; ++k)
-                    args[k] = BuiltinArgument{call.argShapes[k], regs + call.argFirstRegister[k]};
-                evaluateBuiltin(call.op, args, int(call.argShapes.size()),
-                                BuiltinArgument{call.resultShape, regs + call.resultFirstRegister}, regs[kExec].i);
+                const size_t count = std::min<size_t>(call.argTemplates.size(), 8);
+                for (size_t k = 0; k < count; ++k) {
+                    args[k] = call.argTemplates[k];
+                    args[k].components = regs + call.argFirstRegister[k];
+                }
+                BuiltinArgument result = call.resultTemplate;
+                result.components = regs + call.resultFirstRegister;
+                evaluateBuiltin(call.op, args, int(count), result, regs[kExec].i);
                 NEXT();
             }
             op_Ddx_kF: D->f = ddx(A->f); NEXT();

@@ -469,6 +469,8 @@ Value Lowerer::builtin(TOperator op, std::vector<TIntermTyped*> args, const TTyp
         callInfo.resultShape = shapeOf(resultType);
         callInfo.resultFirstRegister = result.regs[0];
     }
+    for (const ValueShape& shape : callInfo.argShapes) callInfo.argTemplates.push_back(BuiltinArgument{shape, nullptr});
+    callInfo.resultTemplate = BuiltinArgument{callInfo.resultShape, nullptr};
     program_.builtinCalls.push_back(callInfo);
     emit(Base::Builtin, BasicType::Float, 0, int(program_.builtinCalls.size()) - 1);
     for (size_t i = 0; i < args.size(); ++i)

@@ -61,6 +61,12 @@ struct BuiltinCall {
     ValueShape resultShape;
     int resultFirstRegister = 0;
     int line = 0;
+    // The same shapes as whole BuiltinArguments (components null): the loop
+    // copies them whole and sets the pointer, so that no 3-byte ValueShape is
+    // assembled on the stack per call (a store-forwarding stall measured at
+    // 12% of lit.frag's time).
+    std::vector<BuiltinArgument> argTemplates;
+    BuiltinArgument resultTemplate{};
 };
 
 // What Record writes: one named variable's component registers after an assignment.
