@@ -195,3 +195,28 @@ void main() {
     EXPECT_EQ(f.color(2, 0), 11.0f);
     EXPECT_EQ(f.color(3, 0), 9.0f);
 }
+
+TEST(ShaderOperators, DoublesAndUintsKeepTheirOwnArithmetic) {
+    auto s = build(R"(#version 400
+uniform double x; uniform uint u;
+out vec4 c;
+void main() {
+    double tiny = (x + 1.0e-10LF) - x;      // survives in double, 0 in float
+    dvec2 v = dvec2(x) * 3.0LF;
+    uint wrapped = u + 4294967295u;          // u − 1 modulo 2^32
+    c = vec4(float(tiny), float(v.y), float(wrapped), float(u >> 1u));
+}
+)");
+    ASSERT_TRUE(s);
+    double x = 1.0 / 3.0;
+    uint32_t u = 5;
+    ASSERT_TRUE(s->setUniform("x", &x, 1));
+    ASSERT_TRUE(s->setUniform("u", &u, 1));
+    Fragments f(0);
+    f.run(*s);
+    EXPECT_EQ(f.color(0, 0), float((x + 1.0e-10) - x));
+    EXPECT_NE(f.color(0, 0), 0.0f);
+    EXPECT_EQ(f.color(1, 0), float(x * 3.0));
+    EXPECT_EQ(f.color(2, 0), 4.0f);
+    EXPECT_EQ(f.color(3, 0), 2.0f);
+}
