@@ -17,3 +17,9 @@ target_link_libraries(pipelens_shader PUBLIC pipelens_base pipelens_uniforms pip
 target_include_directories(pipelens_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # The instruction loop is the hot path; -fno-math-errno as core/model.
 target_compile_options(pipelens_shader PRIVATE -O3 -fno-math-errno)
+# UBSan's vptr check needs the RTTI of every polymorphic class it sees called;
+# Debian's glslang is built without RTTI (no typeinfo for TIntermNode & co.),
+# so the check is off for this library only; the rest of UBSan stays on.
+if(PIPELENS_SANITIZE OR PIPELENS_FUZZ)
+  target_compile_options(pipelens_shader PRIVATE -fno-sanitize=vptr)
+endif()
