@@ -92,12 +92,13 @@ TEST(ShaderBuiltinsBits, BitCopiesFmaFrexpLdexp) {
     EXPECT_EQ(0x7fc00001u, bitsOf(back.f(0, 1)));  // a NaN's payload is kept
     Value i = ints({0x40400000});
     EXPECT_SAME_FLOAT(3.0f, call(glslang::EOpIntBitsToFloat, {&i}, kFloat).f(0, 0));
-    // fma rounds once: (1 + 2^−23)(1 − 2^−23) − 1 = −2^−46, where separate
-    // rounding gives 1 − 1 = 0.
+    // fma as llvmpipe computes it, the product rounded before the sum:
+    // (1 + 2^−23)(1 − 2^−23) = 1 − 2^−46 rounds to 1, and 1 − 1 = 0 (one
+    // rounding would give −2^−46).
     const float e = std::ldexp(1.0f, -23);
     Value a = floats({1 + e, 2}), b = floats({1 - e, 3}), c = floats({-1, 1});
     Value f = call(glslang::EOpFma, {&a, &b, &c});
-    EXPECT_SAME_FLOAT(-std::ldexp(1.0f, -46), f.f(0, 0));
+    EXPECT_SAME_FLOAT(0.0f, f.f(0, 0));
     EXPECT_SAME_FLOAT(7.0f, f.f(0, 1));
     Value v = floats({8.0f, -0.75f, 0.0f, 1e-40f});
     Value exponent(shapeOf(BasicType::Int));
@@ -154,7 +155,7 @@ TEST(ShaderBuiltinsInteger, Bitfields) {
     EXPECT_EQ(0xfu, ex.u(0, 0));
     EXPECT_EQ(0u, ex.u(0, 1));           // bits = 0 gives 0
     EXPECT_EQ(0xdeadbeefu, ex.u(0, 2));  // the whole word
-    EXPECT_EQ(0u, ex.u(0, 3));           // offset + bits > 32: undefined, 0 here
+    EXPECT_EQ(1u, ex.u(0, 3));           // offset + bits > 32, undefined: llvmpipe's (v >> 28) & 0xff
     Value sv = ints({0xf0, 0x70, -1}), soff = ints({4, 4, 31}), sbits = ints({4, 4, 1});
     Value sex = call(glslang::EOpBitfieldExtract, {&sv, &soff, &sbits});
     EXPECT_EQ(-1, sex.i(0, 0));  // 1111 sign-extends

@@ -44,7 +44,9 @@ void main() {
     Fragments f(0);
     f.run(*s);
     EXPECT_EQ(f.color(0, 0), -3.0f);   // §5.9: truncation toward zero
-    EXPECT_EQ(f.color(1, 0), -1.0f);   // the sign of the dividend, as C (llvmpipe: LLVM srem)
+    // −7 % 2: llvmpipe takes Mesa's umod of the bits (measured: −7 % 3 = 0,
+    // −6 % 3 = 1, −8 % 3 = 2, −7 % −3 = −7): 4294967289 % 2 = 1 (C would give −1).
+    EXPECT_EQ(f.color(1, 0), 1.0f);
     EXPECT_EQ(f.color(2, 0), -55.0f);  // −56 | 1
     EXPECT_EQ(f.color(3, 0), -4.0f);   // arithmetic shift of a signed int
 }
@@ -66,9 +68,10 @@ void main() {
     s->setUniform("uzero", &uzero, 1);
     Fragments f(0);
     f.run(*s);
-    // llvmpipe (gallivm lp_bld_nir.c do_int_divide / do_int_mod): a zero divisor
-    // is made all ones; signed x/0 is then masked to 0, unsigned x/0 and x%0 are
-    // 0xffffffff; INT_MIN / −1 divides by 1.
+    // llvmpipe (gallivm lp_bld_nir.c do_int_divide / do_int_mod; the same
+    // values measured on Mesa 22.3 through transform feedback): a zero divisor
+    // is made all ones; signed x/0 is then masked to 0, unsigned x/0 and x%0
+    // are 0xffffffff; INT_MIN / −1 divides by 1.
     EXPECT_EQ(f.colorBits(0, 0), 0);
     EXPECT_EQ(uint32_t(f.colorBits(1, 0)), 0xffffffffu);
     EXPECT_EQ(uint32_t(f.colorBits(2, 0)), 0xffffffffu);
@@ -191,4 +194,29 @@ void main() {
     EXPECT_EQ(f.color(1, 0), 5.0f);
     EXPECT_EQ(f.color(2, 0), 11.0f);
     EXPECT_EQ(f.color(3, 0), 9.0f);
+}
+
+TEST(ShaderOperators, DoublesAndUintsKeepTheirOwnArithmetic) {
+    auto s = build(R"(#version 400
+uniform double x; uniform uint u;
+out vec4 c;
+void main() {
+    double tiny = (x + 1.0e-10LF) - x;      // survives in double, 0 in float
+    dvec2 v = dvec2(x) * 3.0LF;
+    uint wrapped = u + 4294967295u;          // u − 1 modulo 2^32
+    c = vec4(float(tiny), float(v.y), float(wrapped), float(u >> 1u));
+}
+)");
+    ASSERT_TRUE(s);
+    double x = 1.0 / 3.0;
+    uint32_t u = 5;
+    ASSERT_TRUE(s->setUniform("x", &x, 1));
+    ASSERT_TRUE(s->setUniform("u", &u, 1));
+    Fragments f(0);
+    f.run(*s);
+    EXPECT_EQ(f.color(0, 0), float((x + 1.0e-10) - x));
+    EXPECT_NE(f.color(0, 0), 0.0f);
+    EXPECT_EQ(f.color(1, 0), float(x * 3.0));
+    EXPECT_EQ(f.color(2, 0), 4.0f);
+    EXPECT_EQ(f.color(3, 0), 2.0f);
 }
