@@ -63,6 +63,12 @@ struct Case {
     int resultWidth = 0;    // 0: same as width
     BasicType resultType = BasicType::Float;
     std::vector<BasicType> argTypes = {};  // default: float
+    // Matrices: matrixArg = n gives the table one n×n argument whose column j is
+    // input j; resultMatrix = n means an n×n result, of which column
+    // resultColumn is compared (GLSL: "inverse(mat3($A, $B, $C))[1]").
+    int matrixArg = 0;
+    int resultMatrix = 0;
+    int resultColumn = 0;
 };
 
 // llvmpipe's results for inputs a, b, c (4 floats each, per vertex): the shader
@@ -135,7 +141,16 @@ std::vector<float> runOnTable(const Case& c, const std::vector<float>& inputs, i
     const int width = c.width, resultWidth = c.resultWidth ? c.resultWidth : c.width;
     for (int base = 0; base < vertices; base += kLanes) {
         std::vector<Value> args;
-        for (int k = 0; k < c.argCount; ++k) {
+        if (c.matrixArg) {
+            const int n = c.matrixArg;
+            Value m(shapeOf(BasicType::Float, n, n));
+            for (int column = 0; column < n; ++column)
+                for (int row = 0; row < n; ++row)
+                    for (int lane = 0; lane < kLanes; ++lane)
+                        m.f(column * n + row, lane) = inputs[size_t(base + lane) * 12 + column * 4 + row];
+            args.push_back(std::move(m));
+        }
+        for (int k = 0; k < c.argCount && !c.matrixArg; ++k) {
             // A fourth argument repeats the third input (bitfieldInsert($A, $B, $C, $C)).
             const int input = std::min(k, 2);
             BasicType t = k < int(c.argTypes.size()) ? c.argTypes[k] : c.argTypes.empty() ? BasicType::Float : c.argTypes.back();
@@ -150,11 +165,12 @@ std::vector<float> runOnTable(const Case& c, const std::vector<float>& inputs, i
         }
         std::vector<BuiltinArgument> a;
         for (Value& v : args) a.push_back(v.arg());
-        Value result(shapeOf(c.resultType, resultWidth));
-        EXPECT_TRUE(evaluateBuiltin(c.op, a.data(), c.argCount, result.arg(), allActive())) << c.name;
+        const int n = c.resultMatrix;
+        Value result(n ? shapeOf(BasicType::Float, n, n) : shapeOf(c.resultType, resultWidth));
+        EXPECT_TRUE(evaluateBuiltin(c.op, a.data(), int(a.size()), result.arg(), allActive())) << c.name;
         for (int comp = 0; comp < resultWidth; ++comp)
             for (int lane = 0; lane < kLanes; ++lane) {
-                uint32_t bits = result.u(comp, lane);
+                uint32_t bits = result.u(n * c.resultColumn + comp, lane);
                 std::memcpy(&out[size_t(base + lane) * 4 + comp], &bits, 4);
             }
     }
@@ -368,6 +384,15 @@ std::vector<FunctionRun> runs() {
         // §8.7.
         {{"lessThan", glslang::EOpLessThan, "lessThan($A, $B)", 2, 4, 0, BT::Bool}, -2, 2, edges, 0},
         {{"notEqual", glslang::EOpVectorNotEqual, "notEqual($A, $B)", 2, 4, 0, BT::Bool}, -2, 2, edges, 0},
+        // §8.6 (columns from the inputs; one column of a matrix result at a time).
+        {{"determinant2", glslang::EOpDeterminant, "determinant(mat2($A, $B))", 1, 2, 1, BT::Float, {}, 2}, -10, 10, none, 0},
+        {{"determinant3", glslang::EOpDeterminant, "determinant(mat3($A, $B, $C))", 1, 3, 1, BT::Float, {}, 3}, -10, 10, none, 0},
+        {{"inverse2[0]", glslang::EOpMatrixInverse, "inverse(mat2($A, $B))[0]", 1, 2, 2, BT::Float, {}, 2, 2, 0}, -10, 10, none, 0},
+        {{"inverse2[1]", glslang::EOpMatrixInverse, "inverse(mat2($A, $B))[1]", 1, 2, 2, BT::Float, {}, 2, 2, 1}, -10, 10, none, 0},
+        {{"inverse3[0]", glslang::EOpMatrixInverse, "inverse(mat3($A, $B, $C))[0]", 1, 3, 3, BT::Float, {}, 3, 3, 0}, -10, 10, none, 0},
+        {{"inverse3[2]", glslang::EOpMatrixInverse, "inverse(mat3($A, $B, $C))[2]", 1, 3, 3, BT::Float, {}, 3, 3, 2}, -10, 10, none, 0},
+        {{"transpose3[1]", glslang::EOpTranspose, "transpose(mat3($A, $B, $C))[1]", 1, 3, 3, BT::Float, {}, 3, 3, 1}, -10, 10, none, 0},
+        {{"outerProduct[2]", glslang::EOpOuterProduct, "outerProduct($A, $B)[2]", 2, 3, 3, BT::Float, {}, 0, 3, 2}, -10, 10, none, 0},
         // §8.8 and §8.4 on integer inputs (results compared as bits).
         {{"findMSB(int)", glslang::EOpFindMSB, "findMSB($A)", 1, 4, 0, BT::Int, {BT::Int}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
         {{"findMSB(uint)", glslang::EOpFindMSB, "findMSB($A)", 1, 4, 0, BT::Int, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},

@@ -2,12 +2,12 @@
 // determinant, inverse, on float and double matrices (column-major: column c,
 // row r is component c·rows + r).
 //
-// determinant and inverse are cofactor expansions (2×2: ad − bc; 3×3 along the
-// first row, as Mesa's _determinant_mat3; 4×4 along the first column), each
-// product rounded, no FMA; inverse multiplies the adjugate by 1/determinant,
-// as Mesa's _inverse_mat*. Mesa's 4×4 forms (glm's SubFactor order) round in
-// another order, so 4×4 results may differ from llvmpipe's in the last bits
-// (docs/glsl-builtins.md). A singular matrix gives ±inf or NaN (undefined).
+// determinant and inverse are cofactor expansions along the first column, each
+// product rounded, no FMA, and inverse divides the adjugate by the determinant:
+// for 2×2 and 3×3 that is llvmpipe's order, bit for bit (measured,
+// tests/shader_builtins_llvmpipe_test.cpp); the 4×4 forms follow the same
+// pattern, not measured (docs/glsl-builtins.md). A singular matrix gives ±inf
+// or NaN (undefined by the spec).
 #include "shader/builtins/builtin_lanes.h"
 #include "shader/builtins/sections.h"
 
@@ -26,68 +26,58 @@ Lanes<T> determinant2(const Matrix<T>& m) {
     return m(0, 0) * m(1, 1) - m(1, 0) * m(0, 1);
 }
 
+// The determinant of the 3×3 matrix of columns cs and rows rs of m, expanded
+// along its first column: m(c0, r0)·M0 − m(c0, r1)·M1 + m(c0, r2)·M2, each
+// minor M = m(c1, ·)·m(c2, ·) − m(c2, ·)·m(c1, ·) (llvmpipe's order, measured).
 template <class T>
-Lanes<T> determinant3(const Matrix<T>& m) {
-    // Expansion along the first row: m(c, 0) times its cofactor.
-    Lanes<T> c0 = m(1, 1) * m(2, 2) - m(2, 1) * m(1, 2);
-    Lanes<T> c1 = m(0, 1) * m(2, 2) - m(2, 1) * m(0, 2);
-    Lanes<T> c2 = m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2);
-    return m(0, 0) * c0 - m(1, 0) * c1 + m(2, 0) * c2;
+Lanes<T> determinant3(const Matrix<T>& m, const int cs[3], const int rs[3]) {
+    auto minor = [&](int r0, int r1) { return m(cs[1], r0) * m(cs[2], r1) - m(cs[2], r0) * m(cs[1], r1); };
+    return m(cs[0], rs[0]) * minor(rs[1], rs[2]) - m(cs[0], rs[1]) * minor(rs[0], rs[2]) +
+           m(cs[0], rs[2]) * minor(rs[0], rs[1]);
 }
 
-// cofactor(c, r) of a 4×4 matrix: (−1)^(c+r) times the 3×3 determinant
-// without column c and row r, that one expanded along its first column.
+// cofactor(c, r) of an n×n matrix (n = 3, 4): (−1)^(c+r) times the determinant
+// without column c and row r.
 template <class T>
-Lanes<T> cofactor4(const Matrix<T>& m, int c, int r) {
+Lanes<T> cofactor(const Matrix<T>& m, int n, int c, int r) {
     int cs[3], rs[3];
-    for (int i = 0, n = 0; i < 4; ++i)
-        if (i != c) cs[n++] = i;
-    for (int i = 0, n = 0; i < 4; ++i)
-        if (i != r) rs[n++] = i;
-    auto minor = [&](int r0, int r1) { return m(cs[1], r0) * m(cs[2], r1) - m(cs[2], r0) * m(cs[1], r1); };
-    Lanes<T> d = m(cs[0], rs[0]) * minor(rs[1], rs[2]) - m(cs[0], rs[1]) * minor(rs[0], rs[2]) +
-                 m(cs[0], rs[2]) * minor(rs[0], rs[1]);
+    for (int i = 0, k = 0; i < n; ++i)
+        if (i != c) cs[k++] = i;
+    for (int i = 0, k = 0; i < n; ++i)
+        if (i != r) rs[k++] = i;
+    Lanes<T> d;
+    if (n == 3) d = m(cs[0], rs[0]) * m(cs[1], rs[1]) - m(cs[1], rs[0]) * m(cs[0], rs[1]);
+    else d = determinant3(m, cs, rs);
     return (c + r) % 2 ? -d : d;
 }
 
-// det along column 0: Σ_r m(0, r) · cofactor(0, r).
+// det along column 0: m(0, 0)·C(0, 0) + m(0, 1)·C(0, 1) + …, left to right.
 template <class T>
-Lanes<T> determinant4(const Matrix<T>& m) {
-    Lanes<T> det = m(0, 0) * cofactor4(m, 0, 0);
-    for (int r = 1; r < 4; ++r) det = det + m(0, r) * cofactor4(m, 0, r);
+Lanes<T> determinant(const Matrix<T>& m, int n) {
+    if (n == 2) return determinant2(m);
+    if (n == 3) {
+        const int cs[3] = {0, 1, 2}, rs[3] = {0, 1, 2};
+        return determinant3(m, cs, rs);
+    }
+    Lanes<T> det = m(0, 0) * cofactor(m, 4, 0, 0);
+    for (int r = 1; r < 4; ++r) det = det + m(0, r) * cofactor(m, 4, 0, r);
     return det;
 }
 
+// inverse(c, r) = cofactor(r, c) / det: the adjugate divided by the determinant,
+// element by element (llvmpipe divides; multiplying by 1/det differs in the last bit).
 template <class T>
-void inverse2(const Matrix<T>& m, const BuiltinArgument& result) {
-    const Lanes<T> inv = splatLanes<T>(1) / determinant2(m);
-    out<T>(result, 0) = m(1, 1) * inv;
-    out<T>(result, 1) = -m(0, 1) * inv;
-    out<T>(result, 2) = -m(1, 0) * inv;
-    out<T>(result, 3) = m(0, 0) * inv;
-}
-
-template <class T>
-void inverse3(const Matrix<T>& m, const BuiltinArgument& result) {
-    using L = Lanes<T>;
-    const L inv = splatLanes<T>(1) / determinant3(m);
-    // inverse = adjugate / det; adjugate(c, r) = cofactor(r, c).
-    const L a[9] = {
-        m(1, 1) * m(2, 2) - m(2, 1) * m(1, 2),    -(m(0, 1) * m(2, 2) - m(2, 1) * m(0, 2)),
-        m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2),    -(m(1, 0) * m(2, 2) - m(2, 0) * m(1, 2)),
-        m(0, 0) * m(2, 2) - m(2, 0) * m(0, 2),    -(m(0, 0) * m(1, 2) - m(1, 0) * m(0, 2)),
-        m(1, 0) * m(2, 1) - m(2, 0) * m(1, 1),    -(m(0, 0) * m(2, 1) - m(2, 0) * m(0, 1)),
-        m(0, 0) * m(1, 1) - m(1, 0) * m(0, 1),
-    };
-    for (int k = 0; k < 9; ++k) out<T>(result, k) = a[k] * inv;
-}
-
-// inverse(c, r) = cofactor(r, c) / det (the adjugate is the cofactors transposed).
-template <class T>
-void inverse4(const Matrix<T>& m, const BuiltinArgument& result) {
-    const Lanes<T> inv = splatLanes<T>(1) / determinant4(m);
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) out<T>(result, c * 4 + r) = cofactor4(m, r, c) * inv;
+void inverse(const Matrix<T>& m, int n, const BuiltinArgument& result) {
+    const Lanes<T> det = determinant(m, n);
+    if (n == 2) {
+        out<T>(result, 0) = m(1, 1) / det;
+        out<T>(result, 1) = -m(0, 1) / det;
+        out<T>(result, 2) = -m(1, 0) / det;
+        out<T>(result, 3) = m(0, 0) / det;
+        return;
+    }
+    for (int c = 0; c < n; ++c)
+        for (int r = 0; r < n; ++r) out<T>(result, c * n + r) = cofactor(m, n, r, c) / det;
 }
 
 template <class T>
@@ -113,24 +103,14 @@ bool matrix(TOperator op, const BuiltinArgument* args, int argCount, const Built
             for (int c = 0; c < s.columns; ++c)
                 for (int r = 0; r < s.rows; ++r) out<T>(result, r * s.columns + c) = in<T>(args[0], c * s.rows + r);
             return true;
-        case glslang::EOpDeterminant: {
-            const Matrix<T> m{args[0], s.rows};
-            if (s.columns != s.rows) return false;
-            if (s.rows == 2) out<T>(result, 0) = determinant2(m);
-            else if (s.rows == 3) out<T>(result, 0) = determinant3(m);
-            else if (s.rows == 4) out<T>(result, 0) = determinant4(m);
-            else return false;
+        case glslang::EOpDeterminant:
+            if (s.columns != s.rows || s.rows < 2 || s.rows > 4) return false;
+            out<T>(result, 0) = determinant(Matrix<T>{args[0], s.rows}, s.rows);
             return true;
-        }
-        case glslang::EOpMatrixInverse: {
-            const Matrix<T> m{args[0], s.rows};
-            if (s.columns != s.rows) return false;
-            if (s.rows == 2) inverse2(m, result);
-            else if (s.rows == 3) inverse3(m, result);
-            else if (s.rows == 4) inverse4(m, result);
-            else return false;
+        case glslang::EOpMatrixInverse:
+            if (s.columns != s.rows || s.rows < 2 || s.rows > 4) return false;
+            inverse(Matrix<T>{args[0], s.rows}, s.rows, result);
             return true;
-        }
         default: return false;
     }
 }
