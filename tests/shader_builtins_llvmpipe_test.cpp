@@ -69,6 +69,9 @@ struct Case {
     int matrixArg = 0;
     int resultMatrix = 0;
     int resultColumn = 0;
+    // ≥ 0: compare what the table wrote to this (out) argument instead of the
+    // result (GLSL: a helper of the prelude returns that out parameter).
+    int compareArg = -1;
 };
 
 // llvmpipe's results for inputs a, b, c (4 floats each, per vertex): the shader
@@ -103,6 +106,14 @@ std::vector<float> runOnLlvmpipe(const Case& c, const std::vector<float>& inputs
         "vec4 pad(uvec3 x) { return pad(uintBitsToFloat(x)); }\nvec4 pad(uvec4 x) { return uintBitsToFloat(x); }\n"
         "vec4 pad(bool x) { return pad(uint(x)); }\nvec4 pad(bvec2 x) { return pad(uvec2(x)); }\n"
         "vec4 pad(bvec3 x) { return pad(uvec3(x)); }\nvec4 pad(bvec4 x) { return pad(uvec4(x)); }\n"
+        "vec4 frexpMantissa(vec4 x) { ivec4 e; return frexp(x, e); }\n"
+        "ivec4 frexpExponent(vec4 x) { ivec4 e; frexp(x, e); return e; }\n"
+        "uvec4 carryOf(uvec4 x, uvec4 y) { uvec4 c; uaddCarry(x, y, c); return c; }\n"
+        "uvec4 borrowOf(uvec4 x, uvec4 y) { uvec4 b; usubBorrow(x, y, b); return b; }\n"
+        "uvec4 umulMsb(uvec4 x, uvec4 y) { uvec4 m, l; umulExtended(x, y, m, l); return m; }\n"
+        "uvec4 umulLsb(uvec4 x, uvec4 y) { uvec4 m, l; umulExtended(x, y, m, l); return l; }\n"
+        "ivec4 imulMsb(ivec4 x, ivec4 y) { ivec4 m, l; imulExtended(x, y, m, l); return m; }\n"
+        "ivec4 imulLsb(ivec4 x, ivec4 y) { ivec4 m, l; imulExtended(x, y, m, l); return l; }\n"
         "void main() { r = pad(" + expr + "); gl_Position = vec4(0.0); }\n";
     gl::StageSource vs{GL_VERTEX_SHADER, {{c.name, source}}};
     Expected<GLuint> program = gl::buildProgram({vs}, {"r"});
@@ -170,7 +181,8 @@ std::vector<float> runOnTable(const Case& c, const std::vector<float>& inputs, i
         EXPECT_TRUE(evaluateBuiltin(c.op, a.data(), int(a.size()), result.arg(), allActive())) << c.name;
         for (int comp = 0; comp < resultWidth; ++comp)
             for (int lane = 0; lane < kLanes; ++lane) {
-                uint32_t bits = result.u(n * c.resultColumn + comp, lane);
+                uint32_t bits = c.compareArg >= 0 ? args[size_t(c.compareArg)].u(comp, lane)
+                                                  : result.u(n * c.resultColumn + comp, lane);
                 std::memcpy(&out[size_t(base + lane) * 4 + comp], &bits, 4);
             }
     }
@@ -393,6 +405,16 @@ std::vector<FunctionRun> runs() {
         {{"inverse3[2]", glslang::EOpMatrixInverse, "inverse(mat3($A, $B, $C))[2]", 1, 3, 3, BT::Float, {}, 3, 3, 2}, -10, 10, none, 0},
         {{"transpose3[1]", glslang::EOpTranspose, "transpose(mat3($A, $B, $C))[1]", 1, 3, 3, BT::Float, {}, 3, 3, 1}, -10, 10, none, 0},
         {{"outerProduct[2]", glslang::EOpOuterProduct, "outerProduct($A, $B)[2]", 2, 3, 3, BT::Float, {}, 0, 3, 2}, -10, 10, none, 0},
+        // Out parameters (frexp, carries, extended products), through prelude helpers.
+        {{"frexp", glslang::EOpFrexp, "frexpMantissa($A)", 2, 4, 0, BT::Float, {BT::Float, BT::Int}}, -1e6f, 1e6f, edges, 0},
+        {{"frexp exponent", glslang::EOpFrexp, "frexpExponent($A)", 2, 4, 0, BT::Int, {BT::Float, BT::Int}, 0, 0, 0, 1}, -1e6f, 1e6f, edges, 0},
+        {{"uaddCarry", glslang::EOpAddCarry, "uaddCarry($A, $B, $C)", 3, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"uaddCarry carry", glslang::EOpAddCarry, "carryOf($A, $B)", 3, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint}, 0, 0, 0, 2}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"usubBorrow borrow", glslang::EOpSubBorrow, "borrowOf($A, $B)", 3, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint}, 0, 0, 0, 2}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"umulExtended msb", glslang::EOpUMulExtended, "umulMsb($A, $B)", 4, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint, BT::Uint}, 0, 0, 0, 2}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"umulExtended lsb", glslang::EOpUMulExtended, "umulLsb($A, $B)", 4, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint, BT::Uint}, 0, 0, 0, 3}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"imulExtended msb", glslang::EOpIMulExtended, "imulMsb($A, $B)", 4, 4, 0, BT::Int, {BT::Int, BT::Int, BT::Int, BT::Int}, 0, 0, 0, 2}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"imulExtended lsb", glslang::EOpIMulExtended, "imulLsb($A, $B)", 4, 4, 0, BT::Int, {BT::Int, BT::Int, BT::Int, BT::Int}, 0, 0, 0, 3}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
         // §8.8 and §8.4 on integer inputs (results compared as bits).
         {{"findMSB(int)", glslang::EOpFindMSB, "findMSB($A)", 1, 4, 0, BT::Int, {BT::Int}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
         {{"findMSB(uint)", glslang::EOpFindMSB, "findMSB($A)", 1, 4, 0, BT::Int, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},

@@ -100,7 +100,7 @@ TEST(ShaderBuiltinsBits, BitCopiesFmaFrexpLdexp) {
     Value f = call(glslang::EOpFma, {&a, &b, &c});
     EXPECT_SAME_FLOAT(0.0f, f.f(0, 0));
     EXPECT_SAME_FLOAT(7.0f, f.f(0, 1));
-    Value v = floats({8.0f, -0.75f, 0.0f, 1e-40f});
+    Value v = floats({8.0f, -0.75f, 0.0f, 1e-40f, kInf, -kInf});
     Value exponent(shapeOf(BasicType::Int));
     Value m = call(glslang::EOpFrexp, {&v, &exponent}, kFloat);
     EXPECT_SAME_FLOAT(0.5f, m.f(0, 0));
@@ -112,6 +112,10 @@ TEST(ShaderBuiltinsBits, BitCopiesFmaFrexpLdexp) {
     // 1e−40 is subnormal: 1e−40 = m·2^e with m in [0.5, 1): e = −132.
     EXPECT_EQ(-132, exponent.i(0, 3));
     EXPECT_SAME_FLOAT(std::ldexp(m.f(0, 3), -132), 1e-40f);
+    // ±inf, undefined: llvmpipe's reading of the bits, ±0.5 and exponent 255 − 126.
+    EXPECT_SAME_FLOAT(0.5f, m.f(0, 4));
+    EXPECT_EQ(129, exponent.i(0, 4));
+    EXPECT_SAME_FLOAT(-0.5f, m.f(0, 5));
     Value mant = floats({0.75f, 1.0f, 1.0f}), ex = ints({3, 128, -149});
     Value l = call(glslang::EOpLdexp, {&mant, &ex}, kFloat);
     EXPECT_SAME_FLOAT(6.0f, l.f(0, 0));

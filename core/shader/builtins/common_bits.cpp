@@ -16,15 +16,27 @@ void copyBits(const BuiltinArgument* args, const BuiltinArgument& result) {
     for (int k = 0; k < result.shape.components(); ++k) std::memcpy(&result.components[k], &componentOf(args[0], k), 32);
 }
 
-// frexp(x, out e): x = m·2^e with 0.5 ≤ |m| < 1; frexp(±0) = ±0 with e = 0;
-// ±inf and NaN (undefined by the spec) come back as themselves with e = 0.
+// frexp(x, out e): x = m·2^e with 0.5 ≤ |m| < 1; frexp(±0) = ±0 with e = 0.
+// ±inf and NaN (undefined by the spec) as llvmpipe takes them apart, by the
+// bits (measured for float): e = 255 − 126 = 129, m = x's sign and mantissa
+// with the exponent of 0.5 (inf → ±0.5, the quiet NaN 0x7fc00000 → 0.75).
+// A double's ±inf and NaN come back as themselves with e = 0 (not measured).
 template <class T>
 void frexpLanes(const BuiltinArgument* args, const BuiltinArgument& result) {
     for (int k = 0; k < result.shape.components(); ++k) {
         const Lanes<T>& x = in<T>(args[0], k);
         for (int i = 0; i < kLanes; ++i) {
             int e = 0;
-            T m = std::isfinite(x[i]) ? std::frexp(x[i], &e) : x[i];
+            T m = x[i];
+            if (std::isfinite(x[i])) {
+                m = std::frexp(x[i], &e);
+            } else if constexpr (std::is_same_v<T, float>) {
+                uint32_t bits;
+                std::memcpy(&bits, &x[i], 4);
+                bits = (bits & 0x807fffffu) | 0x3f000000u;
+                std::memcpy(&m, &bits, 4);
+                e = 129;
+            }
             out<T>(result, k)[i] = m;
             out<int32_t>(args[1], k)[i] = e;
         }
