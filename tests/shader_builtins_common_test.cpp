@@ -159,6 +159,9 @@ TEST(ShaderBuiltinsCommon, Doubles) {
     EXPECT_EQ(2.5, mx.d(0, 1));
     EXPECT_EQ(1e300, mx.d(0, 2));
     EXPECT_EQ(2.0, re.d(0, 1));
+    Value small = doubles({-0.3, -0.0, 0.3});
+    Value rs = call(glslang::EOpRoundEven, {&small});
+    for (int lane = 0; lane < 3; ++lane) EXPECT_FALSE(std::signbit(rs.d(0, lane))) << lane;  // llvmpipe's +0
 }
 
 TEST(ShaderBuiltinsCommon, NotOursIsRefused) {

@@ -85,9 +85,11 @@ std::vector<float> runOnLlvmpipe(const Case& c, const std::vector<float>& inputs
         if (t == BasicType::Int) return (c.width == 1 ? "int" : "ivec" + vec) + "(floatBitsToInt(" + v + "))";
         if (t == BasicType::Uint) return (c.width == 1 ? "uint" : "uvec" + vec) + "(floatBitsToUint(" + v + "))";
         if (t == BasicType::Bool) return (c.width == 1 ? "bool" : "bvec" + vec) + "(notEqual(floatBitsToUint(" + v + "), uvec4(0))" + s[c.width] + ")";
+        if (t == BasicType::Double) return (c.width == 1 ? "double" : "dvec" + vec) + "(" + v + ")";
         return v;
     };
-    std::string expr = c.glsl;
+    // A double result (scalar) comes back as its two 32-bit words.
+    std::string expr = c.resultType == BasicType::Double ? "unpackDouble2x32(" + c.glsl + ")" : c.glsl;
     auto replace = [&](const std::string& from, const std::string& to) {
         for (size_t p; (p = expr.find(from)) != std::string::npos;) expr.replace(p, from.size(), to);
     };
@@ -169,7 +171,8 @@ std::vector<float> runOnTable(const Case& c, const std::vector<float>& inputs, i
             for (int comp = 0; comp < width; ++comp)
                 for (int lane = 0; lane < kLanes; ++lane) {
                     float x = inputs[size_t(base + lane) * 12 + input * 4 + comp];
-                    std::memcpy(&v.components[comp].u[lane], &x, 4);
+                    if (t == BasicType::Double) v.d(comp, lane) = double(x);
+                    else std::memcpy(&v.components[comp].u[lane], &x, 4);
                     if (t == BasicType::Bool) v.u(comp, lane) = v.u(comp, lane) != 0;
                 }
             args.push_back(std::move(v));
@@ -179,6 +182,15 @@ std::vector<float> runOnTable(const Case& c, const std::vector<float>& inputs, i
         const int n = c.resultMatrix;
         Value result(n ? shapeOf(BasicType::Float, n, n) : shapeOf(c.resultType, resultWidth));
         EXPECT_TRUE(evaluateBuiltin(c.op, a.data(), int(a.size()), result.arg(), allActive())) << c.name;
+        if (c.resultType == BasicType::Double) {  // the two words of component 0, low first
+            for (int lane = 0; lane < kLanes; ++lane) {
+                uint64_t bits;
+                std::memcpy(&bits, &result.d(0, lane), 8);
+                const uint32_t words[2] = {uint32_t(bits), uint32_t(bits >> 32)};
+                std::memcpy(&out[size_t(base + lane) * 4], words, 8);
+            }
+            continue;
+        }
         for (int comp = 0; comp < resultWidth; ++comp)
             for (int lane = 0; lane < kLanes; ++lane) {
                 uint32_t bits = c.compareArg >= 0 ? args[size_t(c.compareArg)].u(comp, lane)
@@ -240,7 +252,7 @@ Measured measure(const Case& c, const std::vector<float>& inputs, int vertices, 
             std::fclose(f);
         }
     }
-    const int resultWidth = c.resultWidth ? c.resultWidth : c.width;
+    const int resultWidth = c.resultType == BasicType::Double ? 2 : c.resultWidth ? c.resultWidth : c.width;
     for (int v = 0; v < vertices; ++v)
         for (int comp = 0; comp < resultWidth; ++comp) {
             float g = gl[size_t(v) * 4 + comp], t = table[size_t(v) * 4 + comp];
@@ -405,6 +417,16 @@ std::vector<FunctionRun> runs() {
         {{"inverse3[2]", glslang::EOpMatrixInverse, "inverse(mat3($A, $B, $C))[2]", 1, 3, 3, BT::Float, {}, 3, 3, 2}, -10, 10, none, 0},
         {{"transpose3[1]", glslang::EOpTranspose, "transpose(mat3($A, $B, $C))[1]", 1, 3, 3, BT::Float, {}, 3, 3, 1}, -10, 10, none, 0},
         {{"outerProduct[2]", glslang::EOpOuterProduct, "outerProduct($A, $B)[2]", 2, 3, 3, BT::Float, {}, 0, 3, 2}, -10, 10, none, 0},
+        // Doubles (scalar; inputs are floats widened exactly), results as their two words.
+        {{"sqrt(double)", glslang::EOpSqrt, "sqrt($A)", 1, 1, 1, BT::Double, {BT::Double}}, 0, 1000, edges, 0},
+        {{"inversesqrt(double)", glslang::EOpInverseSqrt, "inversesqrt($A)", 1, 1, 1, BT::Double, {BT::Double}}, 0, 1000, edges, 0},
+        {{"floor(double)", glslang::EOpFloor, "floor($A)", 1, 1, 1, BT::Double, {BT::Double}}, -100, 100, edges, 0},
+        {{"fract(double)", glslang::EOpFract, "fract($A)", 1, 1, 1, BT::Double, {BT::Double}}, -100, 100, edges, 0},
+        {{"mod(double)", glslang::EOpMod, "mod($A, $B)", 2, 1, 1, BT::Double, {BT::Double, BT::Double}}, -100, 100, edges, 0},
+        {{"roundEven(double)", glslang::EOpRoundEven, "roundEven($A)", 1, 1, 1, BT::Double, {BT::Double}}, -10, 10, edges, 0},
+        {{"min(double)", glslang::EOpMin, "min($A, $B)", 2, 1, 1, BT::Double, {BT::Double, BT::Double}}, -100, 100, edges, 0},
+        {{"mix(double)", glslang::EOpMix, "mix($A, $B, $C)", 3, 1, 1, BT::Double, {BT::Double, BT::Double, BT::Double}}, 0, 1, none, 0},
+        {{"fma(double)", glslang::EOpFma, "fma($A, $B, $C)", 3, 1, 1, BT::Double, {BT::Double, BT::Double, BT::Double}}, -100, 100, none, 0},
         // Out parameters (frexp, carries, extended products), through prelude helpers.
         {{"frexp", glslang::EOpFrexp, "frexpMantissa($A)", 2, 4, 0, BT::Float, {BT::Float, BT::Int}}, -1e6f, 1e6f, edges, 0},
         {{"frexp exponent", glslang::EOpFrexp, "frexpExponent($A)", 2, 4, 0, BT::Int, {BT::Float, BT::Int}, 0, 0, 0, 1}, -1e6f, 1e6f, edges, 0},
@@ -481,7 +503,9 @@ TEST(ShaderBuiltinsLlvmpipe, EachFunctionAgainstLlvmpipe) {
         const bool bits = run.c.resultType != BT::Float;
         Measured m = measure(run.c, inputs, kVertices, bits);
         std::printf("%-14s %10lld %5d/%-5d %s\n", run.c.name, (long long)m.maxUlps, m.differing, m.values, m.worst.c_str());
-        EXPECT_LE(m.maxUlps, run.allowedUlps) << run.c.name << ": " << m.worst;
+        if (run.allowedUlps >= 0) {
+            EXPECT_LE(m.maxUlps, run.allowedUlps) << run.c.name << ": " << m.worst;
+        }
         if (run.llvmpipeRule) {
             Measured rule = measureRule(run.c, run.llvmpipeRule, inputs, kVertices);
             std::printf("%-14s %10lld %5d/%-5d llvmpipe's own rule %s\n", "  (rule)", (long long)rule.maxUlps,

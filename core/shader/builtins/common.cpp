@@ -37,8 +37,16 @@ template <class T>
 Lanes<T> ceilLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::ceil(e); }); }
 template <class T>
 Lanes<T> truncLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::trunc(e); }); }
+// A double that rounds to zero comes out as +0 in llvmpipe, whatever its sign
+// (measured: roundEven(−0.0) and roundEven(−0.3) give +0); a float keeps it.
 template <class T>
-Lanes<T> roundEvenLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::nearbyint(e); }); }
+Lanes<T> roundEvenLanes(const Lanes<T>& x) {
+    return perLane<T>(x, [](T e) {
+        T r = std::nearbyint(e);
+        if constexpr (std::is_same_v<T, double>) return r == 0 ? 0.0 : r;
+        else return r;
+    });
+}
 
 // sign: 1.0, −1.0 or 0.0 (+0 for ±0); NaN gives 0.
 template <class T>
