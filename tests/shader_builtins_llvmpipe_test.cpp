@@ -427,6 +427,11 @@ std::vector<FunctionRun> runs() {
         {{"min(double)", glslang::EOpMin, "min($A, $B)", 2, 1, 1, BT::Double, {BT::Double, BT::Double}}, -100, 100, edges, 0},
         {{"mix(double)", glslang::EOpMix, "mix($A, $B, $C)", 3, 1, 1, BT::Double, {BT::Double, BT::Double, BT::Double}}, 0, 1, none, 0},
         {{"fma(double)", glslang::EOpFma, "fma($A, $B, $C)", 3, 1, 1, BT::Double, {BT::Double, BT::Double, BT::Double}}, -100, 100, none, 0},
+        {{"dot(dvec3)", glslang::EOpDot, "dot($A, $B)", 2, 3, 1, BT::Double, {BT::Double, BT::Double}}, -100, 100, none, 0},
+        {{"length(dvec3)", glslang::EOpLength, "length($A)", 1, 3, 1, BT::Double, {BT::Double}}, -100, 100, none, 0},
+        {{"ceil(double)", glslang::EOpCeil, "ceil($A)", 1, 1, 1, BT::Double, {BT::Double}}, -10, 10, edges, 0},
+        {{"trunc(double)", glslang::EOpTrunc, "trunc($A)", 1, 1, 1, BT::Double, {BT::Double}}, -10, 10, edges, 0},
+        {{"sign(double)", glslang::EOpSign, "sign($A)", 1, 1, 1, BT::Double, {BT::Double}}, -10, 10, edges, 0},
         // Out parameters (frexp, carries, extended products), through prelude helpers.
         {{"frexp", glslang::EOpFrexp, "frexpMantissa($A)", 2, 4, 0, BT::Float, {BT::Float, BT::Int}}, -1e6f, 1e6f, edges, 0},
         {{"frexp exponent", glslang::EOpFrexp, "frexpExponent($A)", 2, 4, 0, BT::Int, {BT::Float, BT::Int}, 0, 0, 0, 1}, -1e6f, 1e6f, edges, 0},

@@ -114,13 +114,6 @@ inline Lanes<T> splatLanes(T x) {
     return r;
 }
 
-// The bits of a float or double, as unsigned lanes of the same width.
-inline UintLanes bitsOf(FloatLanes x) {
-    UintLanes u;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-}
-
 // A NaN in a lane, for the comparison masks of NaN-aware functions.
 template <class V>
 inline auto isNanMask(const V& x) {

@@ -33,20 +33,23 @@ Lanes<T> minLanes(Lanes<T> a, Lanes<T> b) {
 // to round_even.
 template <class T>
 Lanes<T> floorLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::floor(e); }); }
+// A double that ceil, trunc or roundEven takes to zero comes out as +0 in
+// llvmpipe, whatever its sign (measured: ceil(−0.5), trunc(−0.5),
+// roundEven(−0.3) give +0, so do ceil(−0.0) and roundEven(−0.0), but
+// trunc(−0.0) and floor(−0.0) stay −0); a float keeps the sign.
 template <class T>
-Lanes<T> ceilLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::ceil(e); }); }
-template <class T>
-Lanes<T> truncLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::trunc(e); }); }
-// A double that rounds to zero comes out as +0 in llvmpipe, whatever its sign
-// (measured: roundEven(−0.0) and roundEven(−0.3) give +0); a float keeps it.
-template <class T>
-Lanes<T> roundEvenLanes(const Lanes<T>& x) {
-    return perLane<T>(x, [](T e) {
-        T r = std::nearbyint(e);
-        if constexpr (std::is_same_v<T, double>) return r == 0 ? 0.0 : r;
-        else return r;
-    });
+T positiveZero(T r) {
+    if constexpr (std::is_same_v<T, double>) return r == 0 ? 0.0 : r;
+    else return r;
 }
+template <class T>
+Lanes<T> ceilLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return positiveZero(std::ceil(e)); }); }
+template <class T>
+Lanes<T> truncLanes(const Lanes<T>& x) {
+    return perLane<T>(x, [](T e) { return e == 0 ? e : positiveZero(std::trunc(e)); });
+}
+template <class T>
+Lanes<T> roundEvenLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return positiveZero(std::nearbyint(e)); }); }
 
 // sign: 1.0, −1.0 or 0.0 (+0 for ±0); NaN gives 0.
 template <class T>
