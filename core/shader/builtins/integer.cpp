@@ -24,8 +24,9 @@ namespace {
 uint32_t extract(uint32_t value, int32_t offset, int32_t bits, bool isSigned) {
     if (bits == 0) return 0;
     if (!isSigned) return (value >> (uint32_t(offset) & 31u)) & (bits < 32 ? (1u << (uint32_t(bits) & 31u)) - 1u : ~0u);
-    const uint32_t shifted = value << (uint32_t(32 - bits - offset) & 31u);
-    const uint32_t down = uint32_t(32 - bits) & 31u;
+    // The counts in unsigned arithmetic: 32 − bits − offset overflows an int for extreme inputs.
+    const uint32_t shifted = value << ((32u - uint32_t(bits) - uint32_t(offset)) & 31u);
+    const uint32_t down = (32u - uint32_t(bits)) & 31u;
     // An arithmetic right shift, spelled out (C++17 leaves >> of a negative int implementation-defined).
     const uint32_t logical = shifted >> down;
     return (shifted & 0x80000000u) && down ? logical | ~(0xffffffffu >> down) : logical;
