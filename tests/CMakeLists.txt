@@ -140,6 +140,9 @@ add_executable(test_shader_builtins
 )
 # pipelens_model: the C++ twin of shading.glsl, which the functions lit.frag calls must match bit for bit.
 target_link_libraries(test_shader_builtins PRIVATE pipelens_shader_builtins pipelens_model glslang::glslang-default-resource-limits GTest::gtest_main)
+# Debian's glslang is built without RTTI: UBSan's vptr check (the sanitizer
+# build) would need the typeinfo of glslang's AST node classes and fails to link.
+set_source_files_properties(shader_builtins_glslang_test.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 gtest_discover_tests(test_shader_builtins PROPERTIES LABELS shader)
 # The same table against llvmpipe: each function run by the real GLSL (transform
 # feedback) and by the table on the same inputs; skips without an OSMesa context.
