@@ -63,6 +63,15 @@ struct Case {
     int resultWidth = 0;    // 0: same as width
     BasicType resultType = BasicType::Float;
     std::vector<BasicType> argTypes = {};  // default: float
+    // Matrices: matrixArg = n gives the table one n×n argument whose column j is
+    // input j; resultMatrix = n means an n×n result, of which column
+    // resultColumn is compared (GLSL: "inverse(mat3($A, $B, $C))[1]").
+    int matrixArg = 0;
+    int resultMatrix = 0;
+    int resultColumn = 0;
+    // ≥ 0: compare what the table wrote to this (out) argument instead of the
+    // result (GLSL: a helper of the prelude returns that out parameter).
+    int compareArg = -1;
 };
 
 // llvmpipe's results for inputs a, b, c (4 floats each, per vertex): the shader
@@ -76,9 +85,11 @@ std::vector<float> runOnLlvmpipe(const Case& c, const std::vector<float>& inputs
         if (t == BasicType::Int) return (c.width == 1 ? "int" : "ivec" + vec) + "(floatBitsToInt(" + v + "))";
         if (t == BasicType::Uint) return (c.width == 1 ? "uint" : "uvec" + vec) + "(floatBitsToUint(" + v + "))";
         if (t == BasicType::Bool) return (c.width == 1 ? "bool" : "bvec" + vec) + "(notEqual(floatBitsToUint(" + v + "), uvec4(0))" + s[c.width] + ")";
+        if (t == BasicType::Double) return (c.width == 1 ? "double" : "dvec" + vec) + "(" + v + ")";
         return v;
     };
-    std::string expr = c.glsl;
+    // A double result (scalar) comes back as its two 32-bit words.
+    std::string expr = c.resultType == BasicType::Double ? "unpackDouble2x32(" + c.glsl + ")" : c.glsl;
     auto replace = [&](const std::string& from, const std::string& to) {
         for (size_t p; (p = expr.find(from)) != std::string::npos;) expr.replace(p, from.size(), to);
     };
@@ -97,6 +108,14 @@ std::vector<float> runOnLlvmpipe(const Case& c, const std::vector<float>& inputs
         "vec4 pad(uvec3 x) { return pad(uintBitsToFloat(x)); }\nvec4 pad(uvec4 x) { return uintBitsToFloat(x); }\n"
         "vec4 pad(bool x) { return pad(uint(x)); }\nvec4 pad(bvec2 x) { return pad(uvec2(x)); }\n"
         "vec4 pad(bvec3 x) { return pad(uvec3(x)); }\nvec4 pad(bvec4 x) { return pad(uvec4(x)); }\n"
+        "vec4 frexpMantissa(vec4 x) { ivec4 e; return frexp(x, e); }\n"
+        "ivec4 frexpExponent(vec4 x) { ivec4 e; frexp(x, e); return e; }\n"
+        "uvec4 carryOf(uvec4 x, uvec4 y) { uvec4 c; uaddCarry(x, y, c); return c; }\n"
+        "uvec4 borrowOf(uvec4 x, uvec4 y) { uvec4 b; usubBorrow(x, y, b); return b; }\n"
+        "uvec4 umulMsb(uvec4 x, uvec4 y) { uvec4 m, l; umulExtended(x, y, m, l); return m; }\n"
+        "uvec4 umulLsb(uvec4 x, uvec4 y) { uvec4 m, l; umulExtended(x, y, m, l); return l; }\n"
+        "ivec4 imulMsb(ivec4 x, ivec4 y) { ivec4 m, l; imulExtended(x, y, m, l); return m; }\n"
+        "ivec4 imulLsb(ivec4 x, ivec4 y) { ivec4 m, l; imulExtended(x, y, m, l); return l; }\n"
         "void main() { r = pad(" + expr + "); gl_Position = vec4(0.0); }\n";
     gl::StageSource vs{GL_VERTEX_SHADER, {{c.name, source}}};
     Expected<GLuint> program = gl::buildProgram({vs}, {"r"});
@@ -135,7 +154,16 @@ std::vector<float> runOnTable(const Case& c, const std::vector<float>& inputs, i
     const int width = c.width, resultWidth = c.resultWidth ? c.resultWidth : c.width;
     for (int base = 0; base < vertices; base += kLanes) {
         std::vector<Value> args;
-        for (int k = 0; k < c.argCount; ++k) {
+        if (c.matrixArg) {
+            const int n = c.matrixArg;
+            Value m(shapeOf(BasicType::Float, n, n));
+            for (int column = 0; column < n; ++column)
+                for (int row = 0; row < n; ++row)
+                    for (int lane = 0; lane < kLanes; ++lane)
+                        m.f(column * n + row, lane) = inputs[size_t(base + lane) * 12 + column * 4 + row];
+            args.push_back(std::move(m));
+        }
+        for (int k = 0; k < c.argCount && !c.matrixArg; ++k) {
             // A fourth argument repeats the third input (bitfieldInsert($A, $B, $C, $C)).
             const int input = std::min(k, 2);
             BasicType t = k < int(c.argTypes.size()) ? c.argTypes[k] : c.argTypes.empty() ? BasicType::Float : c.argTypes.back();
@@ -143,18 +171,30 @@ std::vector<float> runOnTable(const Case& c, const std::vector<float>& inputs, i
             for (int comp = 0; comp < width; ++comp)
                 for (int lane = 0; lane < kLanes; ++lane) {
                     float x = inputs[size_t(base + lane) * 12 + input * 4 + comp];
-                    std::memcpy(&v.components[comp].u[lane], &x, 4);
+                    if (t == BasicType::Double) v.d(comp, lane) = double(x);
+                    else std::memcpy(&v.components[comp].u[lane], &x, 4);
                     if (t == BasicType::Bool) v.u(comp, lane) = v.u(comp, lane) != 0;
                 }
             args.push_back(std::move(v));
         }
         std::vector<BuiltinArgument> a;
         for (Value& v : args) a.push_back(v.arg());
-        Value result(shapeOf(c.resultType, resultWidth));
-        EXPECT_TRUE(evaluateBuiltin(c.op, a.data(), c.argCount, result.arg(), allActive())) << c.name;
+        const int n = c.resultMatrix;
+        Value result(n ? shapeOf(BasicType::Float, n, n) : shapeOf(c.resultType, resultWidth));
+        EXPECT_TRUE(evaluateBuiltin(c.op, a.data(), int(a.size()), result.arg(), allActive())) << c.name;
+        if (c.resultType == BasicType::Double) {  // the two words of component 0, low first
+            for (int lane = 0; lane < kLanes; ++lane) {
+                uint64_t bits;
+                std::memcpy(&bits, &result.d(0, lane), 8);
+                const uint32_t words[2] = {uint32_t(bits), uint32_t(bits >> 32)};
+                std::memcpy(&out[size_t(base + lane) * 4], words, 8);
+            }
+            continue;
+        }
         for (int comp = 0; comp < resultWidth; ++comp)
             for (int lane = 0; lane < kLanes; ++lane) {
-                uint32_t bits = result.u(comp, lane);
+                uint32_t bits = c.compareArg >= 0 ? args[size_t(c.compareArg)].u(comp, lane)
+                                                  : result.u(n * c.resultColumn + comp, lane);
                 std::memcpy(&out[size_t(base + lane) * 4 + comp], &bits, 4);
             }
     }
@@ -212,7 +252,7 @@ Measured measure(const Case& c, const std::vector<float>& inputs, int vertices, 
             std::fclose(f);
         }
     }
-    const int resultWidth = c.resultWidth ? c.resultWidth : c.width;
+    const int resultWidth = c.resultType == BasicType::Double ? 2 : c.resultWidth ? c.resultWidth : c.width;
     for (int v = 0; v < vertices; ++v)
         for (int comp = 0; comp < resultWidth; ++comp) {
             float g = gl[size_t(v) * 4 + comp], t = table[size_t(v) * 4 + comp];
@@ -368,6 +408,40 @@ std::vector<FunctionRun> runs() {
         // §8.7.
         {{"lessThan", glslang::EOpLessThan, "lessThan($A, $B)", 2, 4, 0, BT::Bool}, -2, 2, edges, 0},
         {{"notEqual", glslang::EOpVectorNotEqual, "notEqual($A, $B)", 2, 4, 0, BT::Bool}, -2, 2, edges, 0},
+        // §8.6 (columns from the inputs; one column of a matrix result at a time).
+        {{"determinant2", glslang::EOpDeterminant, "determinant(mat2($A, $B))", 1, 2, 1, BT::Float, {}, 2}, -10, 10, none, 0},
+        {{"determinant3", glslang::EOpDeterminant, "determinant(mat3($A, $B, $C))", 1, 3, 1, BT::Float, {}, 3}, -10, 10, none, 0},
+        {{"inverse2[0]", glslang::EOpMatrixInverse, "inverse(mat2($A, $B))[0]", 1, 2, 2, BT::Float, {}, 2, 2, 0}, -10, 10, none, 0},
+        {{"inverse2[1]", glslang::EOpMatrixInverse, "inverse(mat2($A, $B))[1]", 1, 2, 2, BT::Float, {}, 2, 2, 1}, -10, 10, none, 0},
+        {{"inverse3[0]", glslang::EOpMatrixInverse, "inverse(mat3($A, $B, $C))[0]", 1, 3, 3, BT::Float, {}, 3, 3, 0}, -10, 10, none, 0},
+        {{"inverse3[2]", glslang::EOpMatrixInverse, "inverse(mat3($A, $B, $C))[2]", 1, 3, 3, BT::Float, {}, 3, 3, 2}, -10, 10, none, 0},
+        {{"transpose3[1]", glslang::EOpTranspose, "transpose(mat3($A, $B, $C))[1]", 1, 3, 3, BT::Float, {}, 3, 3, 1}, -10, 10, none, 0},
+        {{"outerProduct[2]", glslang::EOpOuterProduct, "outerProduct($A, $B)[2]", 2, 3, 3, BT::Float, {}, 0, 3, 2}, -10, 10, none, 0},
+        // Doubles (scalar; inputs are floats widened exactly), results as their two words.
+        {{"sqrt(double)", glslang::EOpSqrt, "sqrt($A)", 1, 1, 1, BT::Double, {BT::Double}}, 0, 1000, edges, 0},
+        {{"inversesqrt(double)", glslang::EOpInverseSqrt, "inversesqrt($A)", 1, 1, 1, BT::Double, {BT::Double}}, 0, 1000, edges, 0},
+        {{"floor(double)", glslang::EOpFloor, "floor($A)", 1, 1, 1, BT::Double, {BT::Double}}, -100, 100, edges, 0},
+        {{"fract(double)", glslang::EOpFract, "fract($A)", 1, 1, 1, BT::Double, {BT::Double}}, -100, 100, edges, 0},
+        {{"mod(double)", glslang::EOpMod, "mod($A, $B)", 2, 1, 1, BT::Double, {BT::Double, BT::Double}}, -100, 100, edges, 0},
+        {{"roundEven(double)", glslang::EOpRoundEven, "roundEven($A)", 1, 1, 1, BT::Double, {BT::Double}}, -10, 10, edges, 0},
+        {{"min(double)", glslang::EOpMin, "min($A, $B)", 2, 1, 1, BT::Double, {BT::Double, BT::Double}}, -100, 100, edges, 0},
+        {{"mix(double)", glslang::EOpMix, "mix($A, $B, $C)", 3, 1, 1, BT::Double, {BT::Double, BT::Double, BT::Double}}, 0, 1, none, 0},
+        {{"fma(double)", glslang::EOpFma, "fma($A, $B, $C)", 3, 1, 1, BT::Double, {BT::Double, BT::Double, BT::Double}}, -100, 100, none, 0},
+        {{"dot(dvec3)", glslang::EOpDot, "dot($A, $B)", 2, 3, 1, BT::Double, {BT::Double, BT::Double}}, -100, 100, none, 0},
+        {{"length(dvec3)", glslang::EOpLength, "length($A)", 1, 3, 1, BT::Double, {BT::Double}}, -100, 100, none, 0},
+        {{"ceil(double)", glslang::EOpCeil, "ceil($A)", 1, 1, 1, BT::Double, {BT::Double}}, -10, 10, edges, 0},
+        {{"trunc(double)", glslang::EOpTrunc, "trunc($A)", 1, 1, 1, BT::Double, {BT::Double}}, -10, 10, edges, 0},
+        {{"sign(double)", glslang::EOpSign, "sign($A)", 1, 1, 1, BT::Double, {BT::Double}}, -10, 10, edges, 0},
+        // Out parameters (frexp, carries, extended products), through prelude helpers.
+        {{"frexp", glslang::EOpFrexp, "frexpMantissa($A)", 2, 4, 0, BT::Float, {BT::Float, BT::Int}}, -1e6f, 1e6f, edges, 0},
+        {{"frexp exponent", glslang::EOpFrexp, "frexpExponent($A)", 2, 4, 0, BT::Int, {BT::Float, BT::Int}, 0, 0, 0, 1}, -1e6f, 1e6f, edges, 0},
+        {{"uaddCarry", glslang::EOpAddCarry, "uaddCarry($A, $B, $C)", 3, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"uaddCarry carry", glslang::EOpAddCarry, "carryOf($A, $B)", 3, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint}, 0, 0, 0, 2}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"usubBorrow borrow", glslang::EOpSubBorrow, "borrowOf($A, $B)", 3, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint}, 0, 0, 0, 2}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"umulExtended msb", glslang::EOpUMulExtended, "umulMsb($A, $B)", 4, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint, BT::Uint}, 0, 0, 0, 2}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"umulExtended lsb", glslang::EOpUMulExtended, "umulLsb($A, $B)", 4, 4, 0, BT::Uint, {BT::Uint, BT::Uint, BT::Uint, BT::Uint}, 0, 0, 0, 3}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"imulExtended msb", glslang::EOpIMulExtended, "imulMsb($A, $B)", 4, 4, 0, BT::Int, {BT::Int, BT::Int, BT::Int, BT::Int}, 0, 0, 0, 2}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
+        {{"imulExtended lsb", glslang::EOpIMulExtended, "imulLsb($A, $B)", 4, 4, 0, BT::Int, {BT::Int, BT::Int, BT::Int, BT::Int}, 0, 0, 0, 3}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}, {INT32_MIN, INT32_MAX}}},
         // §8.8 and §8.4 on integer inputs (results compared as bits).
         {{"findMSB(int)", glslang::EOpFindMSB, "findMSB($A)", 1, 4, 0, BT::Int, {BT::Int}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
         {{"findMSB(uint)", glslang::EOpFindMSB, "findMSB($A)", 1, 4, 0, BT::Int, {BT::Uint}}, 0, 0, none, 0, nullptr, {{INT32_MIN, INT32_MAX}}},
@@ -434,7 +508,9 @@ TEST(ShaderBuiltinsLlvmpipe, EachFunctionAgainstLlvmpipe) {
         const bool bits = run.c.resultType != BT::Float;
         Measured m = measure(run.c, inputs, kVertices, bits);
         std::printf("%-14s %10lld %5d/%-5d %s\n", run.c.name, (long long)m.maxUlps, m.differing, m.values, m.worst.c_str());
-        EXPECT_LE(m.maxUlps, run.allowedUlps) << run.c.name << ": " << m.worst;
+        if (run.allowedUlps >= 0) {
+            EXPECT_LE(m.maxUlps, run.allowedUlps) << run.c.name << ": " << m.worst;
+        }
         if (run.llvmpipeRule) {
             Measured rule = measureRule(run.c, run.llvmpipeRule, inputs, kVertices);
             std::printf("%-14s %10lld %5d/%-5d llvmpipe's own rule %s\n", "  (rule)", (long long)rule.maxUlps,
