@@ -10,6 +10,14 @@
 #   ./dev.sh fuzz [SECONDS]  each fuzz target for SECONDS (default 600), its corpus kept in
 #                            build-fuzz/fuzz/long/<target>; crashes are saved there too
 #   ./dev.sh package         the .deb (build/pipelens_<version>_<arch>.deb)
+#   ./dev.sh piglit [ARGS]   every selected piglit shader test (spec/glsl-1.10 … 4.50) on both
+#                            engines: build/piglit-full.csv and a summary line (long: ~15,000 files)
+#   ./dev.sh piglit-fetch    only fetch piglit's .shader_test files (also done by test and piglit)
+#
+# piglit's .shader_test files are data, never vendored: `apt-get download piglit`
+# (no root needed) into $PIPELENS_PIGLIT_DIR (default ~/.cache/pipelens/piglit),
+# of which only the .shader_test files are extracted. The tests find them through
+# the CMake cache variable PIPELENS_PIGLIT_ROOT, which this script sets.
 # Installs missing Debian packages with apt-get (as root, or through sudo).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -57,16 +65,52 @@ sanitizer_env() {
   export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
 }
 
-fuzz_targets=(fuzz_gltf fuzz_glb fuzz_lesson)
+fuzz_targets=(fuzz_gltf fuzz_glb fuzz_lesson fuzz_shader_test)
 fuzz_build() {
   CC=clang CXX=clang++ configure_and_build build-fuzz -DPIPELENS_FUZZ=ON -- "${fuzz_targets[@]}"
+}
+
+# The piglit folder holding tests/ and generated_tests/, fetched once (idempotent:
+# a marker file says the extraction finished).
+piglit_cache="${PIPELENS_PIGLIT_DIR:-$HOME/.cache/pipelens/piglit}"
+piglit_root() {
+  local multiarch
+  multiarch="$(gcc -print-multiarch 2>/dev/null || echo x86_64-linux-gnu)"
+  echo "$piglit_cache/usr/lib/$multiarch/piglit"
+}
+fetch_piglit() {
+  [ -f "$piglit_cache/.extracted" ] && [ -d "$(piglit_root)" ] && return 0
+  mkdir -p "$piglit_cache"
+  echo "dev.sh: fetching piglit's .shader_test files into $piglit_cache (apt-get download piglit)"
+  if ! ls "$piglit_cache"/piglit_*.deb >/dev/null 2>&1; then
+    (cd "$piglit_cache" && apt-get download piglit) || {
+      echo "dev.sh: apt-get download piglit failed (is 'apt-get update' needed?); the piglit tests will skip"
+      return 0; }
+  fi
+  local deb
+  deb="$(ls "$piglit_cache"/piglit_*.deb | head -n 1)"
+  dpkg-deb --fsys-tarfile "$deb" | tar -x -C "$piglit_cache" --wildcards '*.shader_test'
+  touch "$piglit_cache/.extracted"
 }
 
 what="${1:-run}"
 [ $# -gt 0 ] && shift
 case "$what" in
   run) configure_and_build build; exec ./build/app/pipelens "$@" ;;
-  test) configure_and_build build; cd build && exec ctest --output-on-failure -j"$(nproc)" ;;
+  test)
+    fetch_piglit
+    configure_and_build build -DPIPELENS_PIGLIT_ROOT="$(piglit_root)"
+    cd build && exec ctest --output-on-failure -j"$(nproc)" ;;
+  piglit-fetch) fetch_piglit; echo "$(piglit_root)" ;;
+  piglit)
+    fetch_piglit
+    configure_and_build build -DPIPELENS_PIGLIT_ROOT="$(piglit_root)" -- pipelens
+    ./build/app/pipelens shader-test --list-selected "$(piglit_root)" > build/piglit-selected.txt
+    status=0
+    ./build/app/pipelens shader-test --files-from build/piglit-selected.txt --csv build/piglit-full.csv "$@" \
+      > build/piglit-full.log || status=$?
+    echo "dev.sh piglit: $(wc -l < build/piglit-selected.txt) files; lines in build/piglit-full.log, rows in build/piglit-full.csv"
+    tail -n 1 build/piglit-full.log; exit $status ;;
   build) configure_and_build build ;;
   asan)
     configure_and_build build-asan -DPIPELENS_SANITIZE=ON
@@ -82,6 +126,7 @@ case "$what" in
     for t in "${fuzz_targets[@]}"; do
       name="${t#fuzz_}"
       dict=fuzz/gltf.dict; [ "$name" = lesson ] && dict=fuzz/lesson.dict
+      [ "$name" = shader_test ] && dict=fuzz/shader_test.dict
       echo "dev.sh fuzz: $t for $seconds s"
       fuzz/run_fuzzer.sh "build-fuzz/fuzz/$t" "build-fuzz/fuzz/seeds/$name" "$dict" \
           "build-fuzz/fuzz/long/$name" seconds "$seconds" || status=1
@@ -90,5 +135,5 @@ case "$what" in
   package)
     configure_and_build build
     cd build && cpack -G DEB ;;
-  *) echo "dev.sh: unknown step '$what' (run, test, build, asan, fuzz-ci, fuzz [SECONDS] or package)"; exit 2 ;;
+  *) echo "dev.sh: unknown step '$what' (run, test, build, asan, fuzz-ci, fuzz [SECONDS], package, piglit or piglit-fetch)"; exit 2 ;;
 esac

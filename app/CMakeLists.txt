@@ -4,6 +4,7 @@ add_executable(pipelens
   cli_options.cpp
   cli_commands.cpp
   cli_scenes.cpp
+  cli_shader_test.cpp
 )
 target_link_libraries(pipelens PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_lesson_check)
 

@@ -203,6 +203,7 @@ int printHelp(const std::string& command) {
                      "  pipelens compare SCENE   model against GL over the frame\n"
                      "  pipelens check LESSON    validate a lesson and run its task checks\n"
                      "  pipelens bench [SCENE]   the speed/accuracy study (--perf: model against GL frame times)\n"
+                     "  pipelens shader-test FILE…  piglit .shader_test files on both engines, a verdict each\n"
                      "  pipelens help COMMAND    the same as 'pipelens COMMAND --help'\n"
                      "  pipelens --version       the version, and the GL renderer the GL engine draws with\n\n"
                      "'pipelens COMMAND --help' for each.\n";

@@ -10,6 +10,7 @@
 #include "gl/gl_context.h"
 #include "cli_commands.h"
 #include "cli_scenes.h"  // runCheck
+#include "cli_shader_test.h"
 #include "gui/gui_run.h"
 
 int main(int argc, char** argv) {
@@ -32,6 +33,9 @@ int main(int argc, char** argv) {
         std::cout << "GL: " << (*context)->renderer() << ", " << (*context)->version() << "\n";
         return 0;
     }
+    // shader-test parses its own options (piglit files, engines, --csv, --list-selected).
+    if (!args.empty() && args[0] == "shader-test")
+        return runShaderTestCommand(std::vector<std::string>(args.begin() + 1, args.end()));
     // The front end parses its own options (--pick, --stage, --screenshot, …).
     if (!args.empty() && args[0] == "gui") return pl::gui::runGui(std::vector<std::string>(args.begin() + 1, args.end()));
     auto options = parseOptions(args);

@@ -26,5 +26,6 @@ add_library(pipelens_uniforms STATIC uniforms.cpp)
 target_link_libraries(pipelens_uniforms PUBLIC pipelens_scene)
 
 add_subdirectory(model)
+add_subdirectory(shader_test)
 add_subdirectory(gl)
 add_subdirectory(study)

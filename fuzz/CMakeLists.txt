@@ -9,16 +9,17 @@
 #    fuzz_gltf, fuzz_glb, fuzz_lesson linked with libFuzzer, their seed corpora
 #    generated from the repo's own files (make_seeds.py), and a short
 #    deterministic run of each as ctest label `fuzz`.
-# The shader-test parser has no fuzz target yet: it does not exist. When it lands,
-# add a fuzz_<parser>.cpp here the same way (write the input to scratchDir(),
-# call the parser), a seed kind in make_seeds.py and a dictionary.
+#  - fuzz_shader_test: the .shader_test parser (core/shader_test), seeds from the
+#    hand-written files in tests/data/shader_test (piglit's own are not vendored).
 
-set(PIPELENS_FUZZ_TARGETS gltf glb lesson)
+set(PIPELENS_FUZZ_TARGETS gltf glb lesson shader_test)
 set(PIPELENS_FUZZ_DATA ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
 
 function(pipelens_fuzz_sources target out)
   if(target STREQUAL "lesson")
     set(${out} fuzz_lesson.cpp fuzz_input.cpp PARENT_SCOPE)
+  elseif(target STREQUAL "shader_test")
+    set(${out} fuzz_shader_test.cpp fuzz_input.cpp PARENT_SCOPE)
   else()
     set(${out} fuzz_gltf.cpp fuzz_input.cpp PARENT_SCOPE)
   endif()
@@ -28,6 +29,8 @@ function(pipelens_fuzz_setup exe target)
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(target STREQUAL "lesson")
     target_link_libraries(${exe} PRIVATE pipelens_lesson)
+  elseif(target STREQUAL "shader_test")
+    target_link_libraries(${exe} PRIVATE pipelens_shader_test)
   else()
     target_compile_definitions(${exe} PRIVATE PIPELENS_FUZZ_TARGET="${target}")
     target_link_libraries(${exe} PRIVATE pipelens_scene)
@@ -59,6 +62,8 @@ set(seed_roots_lesson ${CMAKE_SOURCE_DIR}/lessons ${CMAKE_SOURCE_DIR}/tests/data
 set(dict_gltf ${CMAKE_CURRENT_SOURCE_DIR}/gltf.dict)
 set(dict_glb ${CMAKE_CURRENT_SOURCE_DIR}/gltf.dict)
 set(dict_lesson ${CMAKE_CURRENT_SOURCE_DIR}/lesson.dict)
+set(seed_roots_shader_test ${CMAKE_SOURCE_DIR}/tests/data/shader_test)
+set(dict_shader_test ${CMAKE_CURRENT_SOURCE_DIR}/shader_test.dict)
 # Inputs per target in the ctest run, with a fixed -seed so the run is the same
 # length every time. Measured on this 2-core machine: 40000 gltf inputs in 33 s,
 # 50000 glb in 124 s (the corpus grows larger binary inputs), 15000 lesson in
@@ -68,6 +73,7 @@ set(dict_lesson ${CMAKE_CURRENT_SOURCE_DIR}/lesson.dict)
 set(PIPELENS_FUZZ_CI_RUNS_gltf 60000 CACHE STRING "libFuzzer -runs for fuzz_gltf's ctest run")
 set(PIPELENS_FUZZ_CI_RUNS_glb 25000 CACHE STRING "libFuzzer -runs for fuzz_glb's ctest run")
 set(PIPELENS_FUZZ_CI_RUNS_lesson 30000 CACHE STRING "libFuzzer -runs for fuzz_lesson's ctest run")
+set(PIPELENS_FUZZ_CI_RUNS_shader_test 60000 CACHE STRING "libFuzzer -runs for fuzz_shader_test's ctest run")
 
 foreach(t IN LISTS PIPELENS_FUZZ_TARGETS)
   pipelens_fuzz_sources(${t} srcs)

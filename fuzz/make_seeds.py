@@ -7,6 +7,7 @@
   make_seeds.py lesson OUT FOLDER...           every lesson folder (FOLDER itself or its
                                                subfolders) as lesson.json + the separator
                                                line + its text, the input fuzz_lesson.cpp reads
+  make_seeds.py shader_test OUT FILE_OR_FOLDER...  every .shader_test, copied
 """
 import base64, glob, json, os, shutil, struct, sys
 
@@ -88,6 +89,10 @@ def main():
                     seed += LESSON_SEPARATOR + f.read()
             with open(os.path.join(out, seed_name(d)), "wb") as f:
                 f.write(seed)
+            count += 1
+    elif kind == "shader_test":
+        for p in files(roots, ".shader_test"):
+            shutil.copy(p, os.path.join(out, seed_name(p)))
             count += 1
     else:
         sys.exit("make_seeds.py: unknown kind " + kind)

@@ -44,6 +44,29 @@ add_executable(test_gl
 target_link_libraries(test_gl PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_gl PROPERTIES LABELS gl)
 
+# piglit's .shader_test format: the parser, probes and the model side's draw
+# calls (context-free), and the GL side on hand-written files (tests/data/shader_test).
+add_executable(test_shader_test shader_test_parse_test.cpp)
+target_link_libraries(test_shader_test PRIVATE pipelens_shader_test GTest::gtest_main)
+gtest_discover_tests(test_shader_test PROPERTIES LABELS shadertest)
+add_executable(test_gl_shader_test gl_shader_test_test.cpp)
+target_link_libraries(test_gl_shader_test PRIVATE pipelens_gl GTest::gtest_main)
+target_compile_definitions(test_gl_shader_test PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_gl_shader_test PROPERTIES LABELS "gl;shadertest")
+
+# piglit's own shader tests, a fixed sample (every Nth of the sorted selection)
+# on both engines: tests/piglit_sample_test.py says what is asserted. The files
+# come from Debian's piglit package (./dev.sh piglit-fetch); absent, it skips.
+set(PIPELENS_PIGLIT_ROOT "$ENV{PIPELENS_PIGLIT_ROOT}" CACHE PATH
+    "piglit's folder holding tests/spec and generated_tests/spec (./dev.sh piglit-fetch prints it)")
+set(PIPELENS_PIGLIT_SAMPLE_EVERY 50 CACHE STRING "the piglit sample: every Nth selected file")
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME piglit_sample
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/piglit_sample_test.py $<TARGET_FILE:pipelens>
+                 "${PIPELENS_PIGLIT_ROOT}" ${CMAKE_CURRENT_SOURCE_DIR}/data/shader_test/llvmpipe_exceptions.txt
+                 ${PIPELENS_PIGLIT_SAMPLE_EVERY} ${CMAKE_CURRENT_BINARY_DIR}/piglit)
+set_tests_properties(piglit_sample PROPERTIES LABELS piglit SKIP_RETURN_CODE 77 TIMEOUT 1200)
+
 # Model against GL on whole scenes.
 add_executable(test_agreement
   agreement_test.cpp

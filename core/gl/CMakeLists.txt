@@ -24,10 +24,11 @@ add_library(pipelens_gl STATIC
   gl_engine.cpp
   gl_probe.cpp
   gl_raw_draw.cpp
+  gl_shader_test.cpp
 )
 target_include_directories(pipelens_gl PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(pipelens_gl
-  PUBLIC pipelens_base pipelens_uniforms
+  PUBLIC pipelens_base pipelens_uniforms pipelens_shader_test
   # The trace's NDC and window positions use the model's §13.8 stage (GL does not return them).
   PRIVATE pipelens_model
   PRIVATE pipelens_glad PkgConfig::OSMESA)

@@ -16,9 +16,12 @@ std::string glString(GLenum name) {
 }
 }  // namespace
 
-Expected<std::unique_ptr<GlContext>> GlContext::createHeadless() {
+Expected<std::unique_ptr<GlContext>> GlContext::createHeadless() { return createHeadlessProfile(false); }
+Expected<std::unique_ptr<GlContext>> GlContext::createHeadlessCompatibility() { return createHeadlessProfile(true); }
+
+Expected<std::unique_ptr<GlContext>> GlContext::createHeadlessProfile(bool compatibility) {
     std::string why;
-    osmesa::Context* ctx = osmesa::create(why);
+    osmesa::Context* ctx = osmesa::create(why, compatibility);
     if (!ctx)
         return Error{"OSMesa", why,
                      "headless rendering needs Mesa's OSMesa with llvmpipe (Debian: libosmesa6); "

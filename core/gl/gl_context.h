@@ -22,6 +22,10 @@ class GlContext {
 public:
     // Creates an OSMesa context, GL 4.5 core profile, no window and no display.
     static Expected<std::unique_ptr<GlContext>> createHeadless();
+    // The same with the compatibility profile (GL 4.5 compatibility on
+    // llvmpipe), for piglit's shader tests below GL 3.1; glad's table holds
+    // the core entry points, the caller loads others through procLoader().
+    static Expected<std::unique_ptr<GlContext>> createHeadlessCompatibility();
     // Wraps the caller's current context; `load` is e.g. glfwGetProcAddress.
     // The caller keeps that context current while the engine draws.
     static Expected<std::unique_ptr<GlContext>> adoptCurrent(GlProcLoader load);
@@ -36,9 +40,11 @@ public:
     bool headless() const { return osmesa_ != nullptr; }
     std::string renderer() const { return renderer_; }  // GL_RENDERER
     std::string version() const { return version_; }    // GL_VERSION
+    GlProcLoader procLoader() const { return loader_; }
 
 private:
     GlContext() = default;
+    static Expected<std::unique_ptr<GlContext>> createHeadlessProfile(bool compatibility);
     Status load();
 
     osmesa::Context* osmesa_ = nullptr;  // owned; null when adopted

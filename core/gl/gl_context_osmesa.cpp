@@ -15,20 +15,22 @@ struct Context {
     std::vector<unsigned char> buffer = std::vector<unsigned char>(4);
 };
 
-Context* create(std::string& error) {
+Context* create(std::string& error, bool compatibility) {
     // GL 4.5 core: the version the glad loader is generated for, and what
-    // Mesa 22.3 llvmpipe offers (STACK.md).
+    // Mesa 22.3 llvmpipe offers (STACK.md). Its compatibility profile is 4.5
+    // too (measured: "4.5 (Compatibility Profile) Mesa 22.3.6").
     const int attribs[] = {OSMESA_FORMAT,                OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,            0,
                            OSMESA_STENCIL_BITS,          0,
                            OSMESA_ACCUM_BITS,            0,
-                           OSMESA_PROFILE,               OSMESA_CORE_PROFILE,
+                           OSMESA_PROFILE,               compatibility ? OSMESA_COMPAT_PROFILE : OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 4,
                            OSMESA_CONTEXT_MINOR_VERSION, 5,
                            0};
     OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx) {
-        error = "OSMesaCreateContextAttribs failed to create a GL 4.5 core context";
+        error = std::string("OSMesaCreateContextAttribs failed to create a GL 4.5 ") +
+                (compatibility ? "compatibility" : "core") + " context";
         return nullptr;
     }
     auto* context = new Context;

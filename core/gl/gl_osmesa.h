@@ -9,8 +9,9 @@ namespace pl::osmesa {
 
 struct Context;  // an OSMesa context and the small colour buffer it is bound to
 
-// A GL 4.5 core profile context, or nullptr with `error` filled.
-Context* create(std::string& error);
+// A GL 4.5 context (core profile, or compatibility for piglit's shader tests
+// that use gl_Vertex, gl_FragColor …), or nullptr with `error` filled.
+Context* create(std::string& error, bool compatibility = false);
 void destroy(Context* context);
 bool makeCurrent(Context* context);
 GlProcLoader procLoader();  // OSMesaGetProcAddress
