@@ -36,14 +36,14 @@ TEST(GlShaderTest, FailNamesTheFirstBadPixel) {
     if (!haveGl()) GTEST_SKIP() << "no OSMesa context";
     RunResult r = runGl("fail_probe.shader_test");
     EXPECT_EQ(r.verdict, Verdict::Fail);
-    EXPECT_EQ(r.reason, "line 18: probe at (125,0): expected 0 255 0 255, observed 255 0 0 255 (bytes)");
+    EXPECT_EQ(r.reason, "line 19: probe at (125,0): expected 0 255 0 255, observed 255 0 0 255 (bytes)");
 }
 
 TEST(GlShaderTest, UncoveredSectionAndUnmetVersionSkip) {
     if (!haveGl()) GTEST_SKIP() << "no OSMesa context";
     RunResult r = runGl("skip_geometry.shader_test");
     EXPECT_EQ(r.verdict, Verdict::Skip);
-    EXPECT_EQ(r.reason, "line 6: section [geometry shader]");
+    EXPECT_EQ(r.reason, "line 7: section [geometry shader]");
     r = runGl("skip_version.shader_test");
     EXPECT_EQ(r.verdict, Verdict::Skip);
     EXPECT_EQ(r.reason, "needs GLSL >= 4.60, the engine offers 4.50");
@@ -71,7 +71,7 @@ TEST(GlShaderTest, ToleranceCommandWidensLaterProbes) {
     if (!haveGl()) GTEST_SKIP() << "no OSMesa context";
     RunResult r = runGl("tolerance.shader_test");
     EXPECT_EQ(r.verdict, Verdict::Fail);
-    EXPECT_EQ(r.reason, "line 13: probe at (10,10): expected 0.45 0.4 0.4 1, observed 0.4 0.4 0.4 1");
+    EXPECT_EQ(r.reason, "line 14: probe at (10,10): expected 0.45 0.4 0.4 1, observed 0.4 0.4 0.4 1");
 }
 
 TEST(GlShaderTest, CompileErrorIsAFailNamingTheFileLine) {

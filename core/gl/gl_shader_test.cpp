@@ -58,18 +58,20 @@ GLenum glTypeOf(const std::string& t) {
     if (t == "ushort") return GL_UNSIGNED_SHORT;
     if (t == "int") return GL_INT;
     if (t == "uint") return GL_UNSIGNED_INT;
+    if (t == "double") return GL_DOUBLE;
     return GL_FLOAT;
 }
 size_t glTypeSize(GLenum t) {
     switch (t) {
     case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
     case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_DOUBLE: return 8;
     default: return 4;
     }
 }
 // One number of a [vertex data] row, stored as the column's GL type.
 void appendDatum(std::vector<uint8_t>& out, GLenum type, double v) {
-    uint8_t bytes[4];
+    uint8_t bytes[8];
     switch (type) {
     case GL_BYTE: { int8_t x = int8_t(v); std::memcpy(bytes, &x, 1); break; }
     case GL_UNSIGNED_BYTE: { uint8_t x = uint8_t(v); std::memcpy(bytes, &x, 1); break; }
@@ -77,6 +79,7 @@ void appendDatum(std::vector<uint8_t>& out, GLenum type, double v) {
     case GL_UNSIGNED_SHORT: { uint16_t x = uint16_t(v); std::memcpy(bytes, &x, 2); break; }
     case GL_INT: { int32_t x = int32_t(v); std::memcpy(bytes, &x, 4); break; }
     case GL_UNSIGNED_INT: { uint32_t x = uint32_t(v); std::memcpy(bytes, &x, 4); break; }
+    case GL_DOUBLE: std::memcpy(bytes, &v, 8); break;
     default: { float x = float(v); std::memcpy(bytes, &x, 4); break; }
     }
     out.insert(out.end(), bytes, bytes + glTypeSize(type));
@@ -346,7 +349,8 @@ std::string GlShaderTestEngine::drawArrays(DrawMode mode, int first, int count) 
         // piglit-vbo.cpp's setup: each column at its attribute's location (+ matrix
         // column + array index · columns), float GLSL types through
         // glVertexAttribPointer (not normalized), integer ones through
-        // glVertexAttribIPointer. One buffer per column, tightly packed.
+        // glVertexAttribIPointer, double ones through glVertexAttribLPointer.
+        // One buffer per column, tightly packed.
         glGenVertexArrays(1, &s.dataVao);
         glBindVertexArray(s.dataVao);
         size_t k = 0;
@@ -367,6 +371,7 @@ std::string GlShaderTestEngine::drawArrays(DrawMode mode, int first, int count) 
             glBindBuffer(GL_ARRAY_BUFFER, buffer);
             glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes.size()), bytes.data(), GL_STATIC_DRAW);
             if (c.glslBase == UniformBase::Float) glVertexAttribPointer(index, c.rows, type, GL_FALSE, 0, nullptr);
+            else if (c.glslBase == UniformBase::Double) glVertexAttribLPointer(index, c.rows, GL_DOUBLE, 0, nullptr);
             else glVertexAttribIPointer(index, c.rows, type, 0, nullptr);
             glEnableVertexAttribArray(index);
         }

@@ -66,6 +66,12 @@ ShaderTestEngine::Build ModelShaderTestEngine::begin(const ShaderTest& test) {
     test_ = &test;
     depthTest_ = false;
     if (!seam_.linked()) return {BuildOutcome::Skipped, kModelNotLinkedReason};
+    if (test.vertexData)
+        for (const VertexColumn& c : test.vertexData->columns)
+            if (c.glslBase == UniformBase::Double)
+                return {BuildOutcome::Skipped, "a double vertex attribute (" + c.name +
+                                                   "): ShaderVertexInput (core/shader/shader_executor.h) carries "
+                                                   "four 32-bit values per location"};
     if (std::string unmet = unmetRequirement(test.require, caps_); !unmet.empty())
         return {BuildOutcome::Skipped, unmet};
     ShaderPairSource source = pairSource(test);

@@ -111,7 +111,14 @@ std::vector<std::string> numberTokens(std::string_view s) {
 
 // strtof_hex / strtod_hex / strtol_hex of piglit-util.h: "0x…" is an exact bit
 // pattern; otherwise a decimal (a float is parsed as a double and then
-// rounded, as piglit's strtod_inf does).
+// rounded, as piglit's strtod_inf does). A token parses when its start does;
+// text after the number ("2.0;") ends the list (see numberList).
+thread_local bool gTrailingText = false;  // set by the last parse: the token had text after its number
+bool finishToken(const char* s, const char* end) {
+    if (!end || end == s) return false;
+    gTrailingText = *end != '\0';
+    return true;
+}
 bool parseFloatToken(const std::string& t, float& out) {
     const char* s = t.c_str();
     char* end = nullptr;
@@ -124,7 +131,7 @@ bool parseFloatToken(const std::string& t, float& out) {
     } else {
         out = static_cast<float>(std::strtod(s, &end));
     }
-    return end && *end == '\0' && end != s;
+    return finishToken(s, end);
 }
 bool parseDoubleToken(const std::string& t, double& out) {
     const char* s = t.c_str();
@@ -136,7 +143,7 @@ bool parseDoubleToken(const std::string& t, double& out) {
     } else {
         out = std::strtod(s, &end);
     }
-    return end && *end == '\0' && end != s;
+    return finishToken(s, end);
 }
 bool parseIntToken(const std::string& t, int32_t& out) {
     const char* s = t.c_str();
@@ -151,7 +158,7 @@ bool parseIntToken(const std::string& t, int32_t& out) {
         if (errno == ERANGE || v < INT32_MIN || v > INT32_MAX) return false;
         out = static_cast<int32_t>(v);
     }
-    return end && *end == '\0' && end != s;
+    return finishToken(s, end);
 }
 bool parseUintToken(const std::string& t, uint32_t& out) {
     const char* s = t.c_str();
@@ -161,12 +168,22 @@ bool parseUintToken(const std::string& t, uint32_t& out) {
     unsigned long v = std::strtoul(s, &end, 0);
     if (errno == ERANGE || v > 0xFFFFFFFFul) return false;
     out = static_cast<uint32_t>(v);
-    return end && *end == '\0' && end != s;
+    return finishToken(s, end);
 }
 
-struct LineError {
-    std::string what, hint;
-};
+// The tokens parse_floats would read: all of them, or up to and including the
+// first one with text after its number.
+std::vector<std::string> numberList(std::string_view s) {
+    std::vector<std::string> tokens = numberTokens(s);
+    for (size_t i = 0; i < tokens.size(); ++i) {
+        double ignored;
+        if (parseDoubleToken(tokens[i], ignored) && gTrailingText) {
+            tokens.resize(i + 1);
+            break;
+        }
+    }
+    return tokens;
+}
 
 class Parser {
 public:
@@ -328,20 +345,23 @@ std::optional<VertexColumn> parseColumn(const std::string& header, std::string& 
         glsl.resize(s3);
     }
     static const char* const intTypes[] = {"byte", "ubyte", "short", "ushort", "int", "uint"};
-    bool glInteger = false, known = c.glType == "float";
+    bool glInteger = false, known = c.glType == "float" || c.glType == "double";
     for (const char* t : intTypes)
         if (c.glType == t) glInteger = known = true;
-    if (!known) return why = "GL type '" + c.glType + "' (float, int, uint, byte, ubyte, short, ushort)", std::nullopt;
+    if (!known) return why = "GL type '" + c.glType + "' (float, double, int, uint, byte, ubyte, short, ushort)", std::nullopt;
     auto digit = [](char ch) { return ch >= '1' && ch <= '4' ? ch - '0' : 0; };
     if (!glsl.empty() && std::isdigit(static_cast<unsigned char>(glsl[0]))) {
         // The old form "name/float/3": a component count; the base follows the GL type.
         c.rows = digit(glsl[0]);
         if (glsl.size() != 1 || c.rows == 0) return why = "a component count that is not 1..4", std::nullopt;
-        c.glslBase = c.glType == "float" ? UniformBase::Float
+        c.glslBase = c.glType == "float"    ? UniformBase::Float
+                     : c.glType == "double" ? UniformBase::Double
                      : (c.glType[0] == 'u') ? UniformBase::Uint : UniformBase::Int;
     } else {
         struct Base { const char* prefix; UniformBase base; bool vector; bool matrix; };
-        static const Base bases[] = {{"ivec", UniformBase::Int, true, false},  {"uvec", UniformBase::Uint, true, false},
+        static const Base bases[] = {{"dvec", UniformBase::Double, true, false}, {"dmat", UniformBase::Double, false, true},
+                                     {"double", UniformBase::Double, false, false},
+                                     {"ivec", UniformBase::Int, true, false},  {"uvec", UniformBase::Uint, true, false},
                                      {"vec", UniformBase::Float, true, false}, {"mat", UniformBase::Float, false, true},
                                      {"int", UniformBase::Int, false, false},  {"uint", UniformBase::Uint, false, false},
                                      {"float", UniformBase::Float, false, false}};
@@ -362,8 +382,10 @@ std::optional<VertexColumn> parseColumn(const std::string& header, std::string& 
         } else if (!tail.empty()) {
             return why = "GLSL type '" + glsl + "'", std::nullopt;
         }
-        if (c.glslBase != UniformBase::Float && !glInteger)
-            return why = "an integer GLSL type with GL type float", std::nullopt;
+        if ((c.glslBase == UniformBase::Int || c.glslBase == UniformBase::Uint) && !glInteger)
+            return why = "an integer GLSL type needs an integer GL type", std::nullopt;
+        if ((c.glslBase == UniformBase::Double) != (c.glType == "double"))
+            return why = "a double GLSL type goes with GL type double, and only it (glVertexAttribLPointer)", std::nullopt;
     }
     if (!columnText.empty()) {
         int32_t column = 0;
@@ -381,11 +403,8 @@ std::optional<Error> Parser::vertexDataLine(std::string_view line, int n) {
         test_.vertexData.emplace();
         test_.vertexData->line = n;
         for (const std::string& header : numberTokens(line)) {
-            if (header.find("/half/") != std::string::npos || header.find("/double/") != std::string::npos ||
-                header.find("dvec") != std::string::npos || header.find("dmat") != std::string::npos ||
-                header.find("/double") != std::string::npos) {
-                markUnsupported(n, "a half or double vertex attribute (" + header +
-                                       "): the model's attributes are 32-bit");
+            if (header.find("/half/") != std::string::npos) {
+                markUnsupported(n, "a half-float vertex attribute (" + header + ")");
                 test_.vertexData->columns.clear();
                 return std::nullopt;
             }
@@ -401,7 +420,7 @@ std::optional<Error> Parser::vertexDataLine(std::string_view line, int n) {
     if (!test_.unsupported.empty() && test_.vertexData->columns.empty()) return std::nullopt;
     if (test_.vertexData->values.size() >= kMaxVertexRows)
         return errorAt(n, "more than " + std::to_string(kMaxVertexRows) + " rows of vertex data", "");
-    auto tokens = numberTokens(line);
+    auto tokens = numberList(line);
     std::vector<double> row;
     size_t t = 0;
     for (const VertexColumn& c : test_.vertexData->columns) {
@@ -413,6 +432,10 @@ std::optional<Error> Parser::vertexDataLine(std::string_view line, int n) {
                 float f;
                 if (!parseFloatToken(tokens[t], f)) return errorAt(n, "'" + escapeForMessage(tokens[t], 40) + "' is not a float");
                 row.push_back(f);
+            } else if (c.glType == "double") {
+                double d;
+                if (!parseDoubleToken(tokens[t], d)) return errorAt(n, "'" + escapeForMessage(tokens[t], 40) + "' is not a double");
+                row.push_back(d);
             } else if (c.glType == "uint" || c.glType == "ubyte" || c.glType == "ushort") {
                 uint32_t u;
                 uint32_t max = c.glType == "uint" ? 0xFFFFFFFFu : c.glType == "ushort" ? 0xFFFFu : 0xFFu;
@@ -429,16 +452,16 @@ std::optional<Error> Parser::vertexDataLine(std::string_view line, int n) {
             }
         }
     }
-    if (t != tokens.size()) return errorAt(n, "a vertex data row with more numbers than its columns hold");
     test_.vertexData->values.push_back(std::move(row));
     return std::nullopt;
 }
 
 std::optional<Error> Parser::numbers(std::string_view rest, int wanted, int atMost, Command& c, const char* form) {
-    auto tokens = numberTokens(rest);
-    if (int(tokens.size()) < wanted || int(tokens.size()) > atMost)
+    auto tokens = numberList(rest);
+    if (int(tokens.size()) < wanted)
         return errorAt(c.line, "expected " + std::to_string(wanted) + (atMost > wanted ? " or more" : "") +
                                    " numbers", std::string("the form is: ") + form);
+    if (int(tokens.size()) > atMost) tokens.resize(size_t(atMost));  // parse_floats reads no more
     c.numberCount = int(tokens.size());
     for (size_t i = 0; i < tokens.size(); ++i)
         if (!parseDoubleToken(tokens[i], c.numbers[i]))
@@ -485,7 +508,13 @@ std::optional<Error> Parser::uniformCommand(std::string_view rest, Command& c) {
         }
     }
     size_t count = size_t(v.count());
-    if (tokens.size() - 2 != count)
+    {
+        size_t afterType = rest.find(tokens[0]) + tokens[0].size();
+        std::vector<std::string> values = numberList(rest.substr(rest.find(tokens[1], afterType) + tokens[1].size()));
+        tokens.resize(2);
+        tokens.insert(tokens.end(), values.begin(), values.end());
+    }
+    if (tokens.size() - 2 < count)
         return errorAt(c.line, "uniform " + type + " needs " + std::to_string(count) + " values, the line has " +
                                    std::to_string(tokens.size() - 2));
     for (size_t i = 0; i < count; ++i) {
@@ -507,6 +536,9 @@ std::optional<Error> Parser::testLine(std::string_view raw, int n) {
     if (line.empty() || line[0] == '#') return std::nullopt;
     // A comment after a command ends it (no command here takes a '#').
     line = trim(line.substr(0, line.find('#')));
+    // Once the test is a skip, what follows is not read (it may use commands
+    // this runner does not know the forms of).
+    if (!test_.unsupported.empty()) return std::nullopt;
     if (test_.commands.size() >= kMaxCommands)
         return errorAt(n, "more than " + std::to_string(kMaxCommands) + " commands in [test]");
     Command c;
@@ -565,8 +597,8 @@ std::optional<Error> Parser::testLine(std::string_view raw, int n) {
         if (!rest.empty() && rest[0] != ' ' && rest[0] != '\t' && rest[0] != '(') return unsupported("");
         if (p.all && p.relative) return unsupported("");
         int area = p.all ? 0 : p.rect ? 4 : 2;
-        auto tokens = numberTokens(rest);
-        if (int(tokens.size()) != area + p.components)
+        auto tokens = numberList(rest);
+        if (int(tokens.size()) < area + p.components)
             return errorAt(n, "this probe needs " + std::to_string(area) + " coordinates and " +
                                   std::to_string(p.components) + " colour values",
                            "e.g. probe rgba 10 10 1.0 0.0 0.0 1.0");

@@ -14,7 +14,9 @@
 // naming the section or command and its line, and both engines report skip.
 // What is malformed in the covered subset (a probe with too few numbers, an
 // unknown GL type in a column header, a section never closed) is an Error
-// naming file:line.
+// naming file:line. Numbers are read as shader_runner's parse_floats reads
+// them: one after another until one does not parse, so "2.0;" is 2.0 and
+// values beyond those a command takes are ignored; too few is an error.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -72,8 +74,8 @@ bool wantsCoreProfile(const Requirements& r);
 struct VertexColumn {
     std::string name;       // attribute name, or a location number
     int arrayIndex = 0;     // "name[2]/…"
-    std::string glType;     // byte ubyte short ushort int uint float (half, double: unsupported)
-    UniformBase glslBase = UniformBase::Float;  // Float, Int or Uint (the GLSL type's base)
+    std::string glType;     // byte ubyte short ushort int uint float double (half: unsupported)
+    UniformBase glslBase = UniformBase::Float;  // the GLSL type's base: Float, Double, Int or Uint
     int rows = 1;           // components per attribute (1..4)
     int cols = 1;           // matrix columns (1 for a vector)
     int matrixColumn = 0;   // which column of a matrix this is
@@ -81,7 +83,7 @@ struct VertexColumn {
 struct VertexData {
     std::vector<VertexColumn> columns;
     // Each row: for each column, `rows` numbers as the text gave them,
-    // converted to the column's GL type (exact in a double: at most 32 bits).
+    // converted to the column's GL type (exact in a double: a double, or at most 32 bits).
     std::vector<std::vector<double>> values;
     int line = 0;
 };
