@@ -394,3 +394,24 @@ TEST(ShaderTestModelSide, VertexDataGoesToTheAttributeLocations) {
     // the compatibility matrices start as identities (GLSL 1.10: a compatibility context)
     EXPECT_EQ(uniforms.front().first, "gl_ModelViewMatrix");
 }
+
+TEST(ShaderTestRequire, ComparedAsShaderRunnerDoes) {
+    EngineCapabilities caps;  // GL 4.5, GLSL 4.50
+    caps.limits["GL_MAX_VERTEX_ATTRIBS"] = 16;
+    caps.extensions = {"GL_ARB_a"};
+    auto unmet = [&](const std::string& lines) {
+        return unmetRequirement(parseOk("[require]\n" + lines + "\n").require, caps);
+    };
+    EXPECT_EQ(unmet("GL_MAX_VERTEX_ATTRIBS >= 16"), "");   // 16 ≥ 16
+    EXPECT_EQ(unmet("GL_MAX_VERTEX_ATTRIBS >= 5"), "");    // the driver's 16 ≥ 5
+    EXPECT_EQ(unmet("GL_MAX_VERTEX_ATTRIBS >= 19"), "needs GL_MAX_VERTEX_ATTRIBS >= 19, the engine has 16");
+    EXPECT_EQ(unmet("GL_MAX_VERTEX_ATTRIBS < 8"), "needs GL_MAX_VERTEX_ATTRIBS < 8, the engine has 16");
+    EXPECT_NE(unmet("GL_MAX_VARYING_COMPONENTS >= 4"), "");  // a limit the engine does not state
+    EXPECT_EQ(unmet("GL >= 4.5"), "");
+    EXPECT_EQ(unmet("GL >= 4.6"), "needs GL >= 4.6, the engine offers 4.5");
+    EXPECT_EQ(unmet("GL < 3.0"), "needs GL < 3.0, the engine offers 4.5");
+    EXPECT_EQ(unmet("GLSL >= 4.50"), "");
+    EXPECT_EQ(unmet("GL_ARB_a"), "");
+    EXPECT_EQ(unmet("GL_ARB_b"), "needs GL_ARB_b");
+    EXPECT_EQ(unmet("!GL_ARB_a"), "needs GL_ARB_a to be absent");
+}

@@ -59,7 +59,7 @@ struct Requirements {
         int value = 0;
         int line = 0;
     };
-    std::vector<Limit> limits;        // "GL_MAX_VARYING_COMPONENTS >= 64": value cmp the driver's
+    std::vector<Limit> limits;        // "GL_MAX_VARYING_COMPONENTS >= 64": the driver's value cmp 64
     int width = kDefaultWindowSize, height = kDefaultWindowSize;
     bool depthBuffer = false;         // "depthbuffer": the window has a depth buffer (else none)
 };

@@ -37,8 +37,9 @@ std::string unmetRequirement(const Requirements& r, const EngineCapabilities& ca
     for (const Requirements::Limit& limit : r.limits) {
         auto it = caps.limits.find(limit.name);
         if (it == caps.limits.end()) return "line " + std::to_string(limit.line) + ": limit " + limit.name + " is not known";
-        // process_requirement: the test's value compared to the driver's.
-        if (!compareInts(limit.value, limit.comparison, it->second))
+        // process_requirement: compare(test value, driver value, cmp) holds when
+        // "driver value cmp test value" (shader_runner.c's compare()).
+        if (!compareInts(it->second, limit.comparison, limit.value))
             return "needs " + limit.name + " " + comparisonText(limit.comparison) + " " +
                    std::to_string(limit.value) + ", the engine has " + std::to_string(it->second);
     }
