@@ -290,5 +290,24 @@ check "gui --apply-task out of range" 1 "$bin" gui 05-point-lights --apply-task 
 contains "apply-task says how many tasks" "task(s)"
 check "gui --apply-task needs a lesson" 1 "$bin" gui sphere --apply-task 1 --dump-inspector "$tmp/taskx.json"
 contains "apply-task on a scene says it needs a lesson" "needs a lesson"
+# shader-test: piglit's format on both engines (files in tests/data/shader_test).
+st="$(dirname "$0")/data/shader_test"
+check "shader-test" 0 "$bin" shader-test "$st/pass_solid.shader_test" "$st/fail_probe.shader_test" "$st/skip_geometry.shader_test" --csv "$tmp/st.csv"
+contains "shader-test: gl passes the green window" "pass_solid.shader_test  model=skip  gl=pass"
+contains "shader-test: the model says why it skips" "the model engine's GLSL interpreter is not linked in"
+contains "shader-test: the failing probe is named" "line 19: probe at (125,0)"
+contains "shader-test: summary counts per engine" "summary: 3 files in .* s; model: pass 0 fail 0 skip 3 error 0; gl: pass 1 fail 1 skip 1 error 0; agree 1 of 3"
+python3 - "$tmp/st.csv" <<'PY' && echo "ok   shader-test csv columns" || { echo "FAIL shader-test csv"; fails=$((fails+1)); }
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r["gl"] for r in rows] == ["pass", "fail", "skip"], rows
+assert list(rows[0].keys()) == ["file", "model", "gl", "reason"], rows[0].keys()
+PY
+printf '[require]\nGLSL >= 1.10\n[test]\nprobe rgba 1\n' > "$tmp/bad.shader_test"
+check "shader-test: a bad file is an error" 1 "$bin" shader-test "$tmp/bad.shader_test"
+contains "shader-test: the error names file:line" "bad.shader_test:4: this probe needs"
+check "shader-test: no such file" 1 "$bin" shader-test "$tmp/none.shader_test"
+check "shader-test: bad engine" 2 "$bin" shader-test --engine both2 "$st/pass_solid.shader_test"
+check "shader-test: full disk" 1 "$bin" shader-test --engine gl "$st/pass_solid.shader_test" --csv /dev/full
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"
