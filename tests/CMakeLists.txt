@@ -52,7 +52,7 @@ gtest_discover_tests(test_shader_test PROPERTIES LABELS shadertest)
 add_executable(test_gl_shader_test gl_shader_test_test.cpp)
 target_link_libraries(test_gl_shader_test PRIVATE pipelens_gl GTest::gtest_main)
 target_compile_definitions(test_gl_shader_test PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(test_gl_shader_test PROPERTIES LABELS "gl;shadertest")
+gtest_discover_tests(test_gl_shader_test PROPERTIES LABELS gl)
 
 # piglit's own shader tests, a fixed sample (every Nth of the sorted selection)
 # on both engines: tests/piglit_sample_test.py says what is asserted. The files

@@ -181,8 +181,6 @@ RunResult runShaderTest(const ShaderTest& test, ShaderTestEngine& engine) {
             break;
         case CommandKind::Probe:
             if (!imageValid) image = engine.readColor(), imageValid = true;
-            // probe all: shader_runner skips it once the test has failed.
-            if (c.probe.all && result.verdict != Verdict::Pass) break;
             failure = probeImage(image, c.probe, tolerance);
             break;
         case CommandKind::Tolerance:
