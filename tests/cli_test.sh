@@ -309,5 +309,15 @@ contains "shader-test: the error names file:line" "bad.shader_test:4: this probe
 check "shader-test: no such file" 1 "$bin" shader-test "$tmp/none.shader_test"
 check "shader-test: bad engine" 2 "$bin" shader-test --engine both2 "$st/pass_solid.shader_test"
 check "shader-test: full disk" 1 "$bin" shader-test --engine gl "$st/pass_solid.shader_test" --csv /dev/full
+mkdir -p "$tmp/piglit/tests/spec/glsl-1.10/execution" "$tmp/piglit/generated_tests/spec/glsl-4.20" "$tmp/piglit/tests/spec/glsl-es-3.00" "$tmp/piglit/tests/spec/glsl-1.40-compat"
+cp "$st/pass_solid.shader_test" "$st/skip_geometry.shader_test" "$tmp/piglit/tests/spec/glsl-1.10/execution/"
+cp "$st/vertex_data_uniforms.shader_test" "$tmp/piglit/generated_tests/spec/glsl-4.20/"
+cp "$st/pass_solid.shader_test" "$tmp/piglit/tests/spec/glsl-es-3.00/"
+cp "$st/pass_solid.shader_test" "$tmp/piglit/tests/spec/glsl-1.40-compat/"
+check "shader-test --list-selected" 0 "$bin" shader-test --list-selected "$tmp/piglit"
+contains "selection: glsl-1.10 counts the covered file only" "glsl-1.10: 1 of 2"
+contains "selection: generated_tests too" "glsl-4.20: 1 of 1"
+contains "selection total (no glsl-es, no suffixed folders)" "selected 2 of 3 .shader_test files"
+[ "$(grep -c 'shader_test$' "$tmp/out")" = 2 ] && echo "ok   selection lists two files" || { echo "FAIL selection lists $(grep -c 'shader_test$' "$tmp/out") files"; fails=$((fails+1)); }
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"
