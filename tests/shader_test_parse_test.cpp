@@ -69,6 +69,13 @@ TEST(ShaderTestParse, SectionsAndSourceLines) {
     EXPECT_TRUE(t.unsupported.empty());
 }
 
+TEST(ShaderTestParse, SectionHeaderOnTheLastLineWithoutNewline) {
+    // Found by fuzz_shader_test: the section's text started past the end (std::out_of_range).
+    ShaderTest t = parseOk("[require]\nGLSL >= 1.10\n[vertex shader]");
+    ASSERT_EQ(t.vertex.size(), 1u);
+    EXPECT_EQ(t.vertex[0].text, "");
+}
+
 TEST(ShaderTestParse, VersionIsPutInFrontOnlyWithout) {
     ShaderTest t = parseOk(
         "[require]\nGLSL >= 1.20\n[vertex shader]\nvoid main() {}\n[fragment shader]\n#version 120\nvoid main() {}\n");

@@ -639,7 +639,8 @@ void Parser::closeShader() {
     ShaderSourceText source;
     source.fileName = path_;
     source.firstLine = shaderFirstLine_;
-    source.text = text_.substr(shaderStart_, lineStart_ - shaderStart_);
+    // A section header on the file's last line, without a newline, opens an empty section.
+    source.text = shaderStart_ < lineStart_ ? text_.substr(shaderStart_, lineStart_ - shaderStart_) : "";
     (section_ == Section::Vertex ? test_.vertex : test_.fragment).push_back(std::move(source));
 }
 
