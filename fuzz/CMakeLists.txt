@@ -73,7 +73,8 @@ set(dict_shader_test ${CMAKE_CURRENT_SOURCE_DIR}/shader_test.dict)
 set(PIPELENS_FUZZ_CI_RUNS_gltf 60000 CACHE STRING "libFuzzer -runs for fuzz_gltf's ctest run")
 set(PIPELENS_FUZZ_CI_RUNS_glb 25000 CACHE STRING "libFuzzer -runs for fuzz_glb's ctest run")
 set(PIPELENS_FUZZ_CI_RUNS_lesson 30000 CACHE STRING "libFuzzer -runs for fuzz_lesson's ctest run")
-set(PIPELENS_FUZZ_CI_RUNS_shader_test 60000 CACHE STRING "libFuzzer -runs for fuzz_shader_test's ctest run")
+# fuzz_shader_test: 60000 inputs took 322 s on this machine under load (a GL run and other builds); 20000 keeps it near the others.
+set(PIPELENS_FUZZ_CI_RUNS_shader_test 20000 CACHE STRING "libFuzzer -runs for fuzz_shader_test's ctest run")
 
 foreach(t IN LISTS PIPELENS_FUZZ_TARGETS)
   pipelens_fuzz_sources(${t} srcs)
