@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,6 +19,11 @@
 #include <memory>
 #include <regex>
 #include <sstream>
+
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "gl/gl_shader_test.h"
 #include "shader_test/model_seam_link.h"
@@ -92,6 +98,54 @@ Selection selectTests(const std::string& root) {
         }
     }
     return sel;
+}
+
+// The GL side of one test in a child process, as piglit runs each test in its
+// own process: llvmpipe's compiler is the driver's, and a shader can make it
+// take unbounded memory or time (piglit's glsl-fs-inline-explosion.shader_test
+// grew this program to 23 GB before the kernel killed it). The child gets
+// address-space and CPU-time limits; if it dies, the verdict is error, saying how.
+constexpr rlim_t kGlChildBytes = rlim_t(4) << 30;  // 4 GiB of address space
+constexpr rlim_t kGlChildSeconds = 120;            // CPU seconds
+RunResult runGlIsolated(const ShaderTest& test, GlShaderTestEngine& gl) {
+    int fds[2];
+    if (pipe(fds) != 0) return {Verdict::Error, "pipe() failed: cannot run the GL side in a child process"};
+    std::cout.flush();
+    pid_t child = fork();
+    if (child < 0) {
+        close(fds[0]);
+        close(fds[1]);
+        return {Verdict::Error, "fork() failed: cannot run the GL side in a child process"};
+    }
+    if (child == 0) {
+        close(fds[0]);
+        rlimit memory{kGlChildBytes, kGlChildBytes}, cpu{kGlChildSeconds, kGlChildSeconds};
+        setrlimit(RLIMIT_AS, &memory);
+        setrlimit(RLIMIT_CPU, &cpu);
+        RunResult r = runShaderTest(test, gl);
+        std::string message = std::string(1, char('0' + int(r.verdict))) + r.reason;
+        size_t done = 0;
+        while (done < message.size()) {
+            ssize_t n = write(fds[1], message.data() + done, message.size() - done);
+            if (n <= 0) break;
+            done += size_t(n);
+        }
+        _exit(0);
+    }
+    close(fds[1]);
+    std::string message;
+    char buffer[4096];
+    for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) message.append(buffer, size_t(n));
+    close(fds[0]);
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !message.empty() && message[0] >= '0' && message[0] <= '3')
+        return {Verdict(message[0] - '0'), message.substr(1)};
+    std::string how = WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
+                                          : "exit " + std::to_string(WEXITSTATUS(status));
+    return {Verdict::Error, "the GL side (llvmpipe) died with " + how + " under its limits of " +
+                                std::to_string(kGlChildBytes >> 30) + " GiB and " + std::to_string(kGlChildSeconds) +
+                                " CPU seconds"};
 }
 
 struct Tally {
@@ -189,7 +243,7 @@ int runShaderTestCommand(const std::vector<std::string>& args) {
             m = g = RunResult{Verdict::Error, test.error().message()};
         } else {
             if (model) m = runShaderTest(*test, *model);
-            if (gl) g = runShaderTest(*test, *gl);
+            if (gl) g = runGlIsolated(*test, *gl);
         }
         if (model) ++tally.model[m.verdict];
         if (gl) ++tally.gl[g.verdict];
