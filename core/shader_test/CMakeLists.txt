@@ -3,6 +3,7 @@
 # seam (model_seam.h). No GL here: the GL side is core/gl/gl_shader_test.
 add_library(pipelens_shader_test STATIC
   shader_test.cpp
+  shader_test_lexing.cpp
   shader_test_run.cpp
   model_shader_test.cpp
   model_seam_link.cpp   # where the interpreter is wired in (empty until it is merged)
