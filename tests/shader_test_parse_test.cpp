@@ -253,7 +253,7 @@ TEST(ShaderTestParse, ErrorsNameFileAndLine) {
                   .find("t.shader_test:9: vertex data column 'v/quad/vec2'"),
               std::string::npos);
     EXPECT_NE(parseError("[vertex shader]\nvoid main() {}\n").find("no [require] section"), std::string::npos);
-    EXPECT_NE(parseError(std::string("[require]\nGLSL >= 1.10\n\0", 26)).find("NUL"), std::string::npos);
+    EXPECT_NE(parseError(std::string("[require]\nGLSL >= 1.10\n") + std::string(1, '\0')).find("NUL"), std::string::npos);
     EXPECT_NE(parseError(std::string(kMaxFileBytes + 1, ' ')).find("larger than"), std::string::npos);
 }
 
