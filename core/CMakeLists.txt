@@ -28,6 +28,7 @@ target_link_libraries(pipelens_uniforms PUBLIC pipelens_scene)
 
 add_subdirectory(model)
 add_subdirectory(shader/builtins)
+add_subdirectory(shader_test)
 add_subdirectory(gl)
 add_subdirectory(study)
 # The GLSL interpreter (glslang's AST lowered to lane instructions; calls shader/builtins).

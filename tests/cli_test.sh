@@ -297,5 +297,34 @@ check "gui keeps an opened file in the recent list" 0 env PIPELENS_CONFIG_DIR="$
 grep -qxF "$box" "$tmp/config/recent-files" && echo "ok   the recent list names the file" || { echo "FAIL the recent list: $(cat "$tmp/config/recent-files" 2>&1)"; fails=$((fails+1)); }
 check "gui --element refuses a negative number" 1 "$bin" gui sphere --stage raster --element -3 --screenshot "$tmp/el.png"
 check "gui --speed refuses nan" 1 "$bin" gui sphere --play --speed nan --screenshot "$tmp/sp.png"
+# shader-test: piglit's format on both engines (files in tests/data/shader_test).
+st="$(dirname "$0")/data/shader_test"
+check "shader-test" 0 "$bin" shader-test "$st/pass_solid.shader_test" "$st/fail_probe.shader_test" "$st/skip_geometry.shader_test" --csv "$tmp/st.csv"
+contains "shader-test: gl passes the green window" "pass_solid.shader_test  model=skip  gl=pass"
+contains "shader-test: the model says why it skips" "the model engine's GLSL interpreter is not linked in"
+contains "shader-test: the failing probe is named" "line 19: probe at (125,0)"
+contains "shader-test: summary counts per engine" "summary: 3 files in .* s; model: pass 0 fail 0 skip 3 error 0; gl: pass 1 fail 1 skip 1 error 0; agree 1 of 3"
+python3 - "$tmp/st.csv" <<'PY' && echo "ok   shader-test csv columns" || { echo "FAIL shader-test csv"; fails=$((fails+1)); }
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r["gl"] for r in rows] == ["pass", "fail", "skip"], rows
+assert list(rows[0].keys()) == ["file", "model", "gl", "reason"], rows[0].keys()
+PY
+printf '[require]\nGLSL >= 1.10\n[test]\nprobe rgba 1\n' > "$tmp/bad.shader_test"
+check "shader-test: a bad file is an error" 1 "$bin" shader-test "$tmp/bad.shader_test"
+contains "shader-test: the error names file:line" "bad.shader_test:4: this probe needs"
+check "shader-test: no such file" 1 "$bin" shader-test "$tmp/none.shader_test"
+check "shader-test: bad engine" 2 "$bin" shader-test --engine both2 "$st/pass_solid.shader_test"
+check "shader-test: full disk" 1 "$bin" shader-test --engine gl "$st/pass_solid.shader_test" --csv /dev/full
+mkdir -p "$tmp/piglit/tests/spec/glsl-1.10/execution" "$tmp/piglit/generated_tests/spec/glsl-4.20" "$tmp/piglit/tests/spec/glsl-es-3.00" "$tmp/piglit/tests/spec/glsl-1.40-compat"
+cp "$st/pass_solid.shader_test" "$st/skip_geometry.shader_test" "$tmp/piglit/tests/spec/glsl-1.10/execution/"
+cp "$st/vertex_data_uniforms.shader_test" "$tmp/piglit/generated_tests/spec/glsl-4.20/"
+cp "$st/pass_solid.shader_test" "$tmp/piglit/tests/spec/glsl-es-3.00/"
+cp "$st/pass_solid.shader_test" "$tmp/piglit/tests/spec/glsl-1.40-compat/"
+check "shader-test --list-selected" 0 "$bin" shader-test --list-selected "$tmp/piglit"
+contains "selection: glsl-1.10 counts the covered file only" "glsl-1.10: 1 of 2"
+contains "selection: generated_tests too" "glsl-4.20: 1 of 1"
+contains "selection total (no glsl-es, no suffixed folders)" "selected 2 of 3 .shader_test files"
+[ "$(grep -c 'shader_test$' "$tmp/out")" = 2 ] && echo "ok   selection lists two files" || { echo "FAIL selection lists $(grep -c 'shader_test$' "$tmp/out") files"; fails=$((fails+1)); }
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"
