@@ -5,7 +5,7 @@ add_executable(pipelens
   cli_commands.cpp
   cli_scenes.cpp
 )
-target_link_libraries(pipelens PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_lesson_check)
+target_link_libraries(pipelens PRIVATE pipelens_model pipelens_model_shaders pipelens_gl pipelens_scene pipelens_lesson_check)
 
 # The Dear ImGui front end (app/gui): panels over a const trace and a selection,
 # a GLFW window, and a headless OSMesa runner for --screenshot / --dump-inspector.

@@ -1,7 +1,9 @@
 #include "cli_commands.h"
 #include "cli_scenes.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +14,8 @@
 #include "gl/gl_engine.h"
 #include "gui/gui_run.h"
 #include "model/model_engine.h"
+#include "model/scene_shaders.h"
+#include "shader/lit_program.h"
 #include "scene/builtin_scenes.h"
 #include "trace/trace_json.h"
 #include "util/png.h"
@@ -59,6 +63,13 @@ const char* kMethodHelp =
     "  --precision P           model only: double (default) | float arithmetic in raster/interpolation\n"
     "  --subpixel-bits B       model only: coverage grid 1/2^B px, 4..16 (8 = llvmpipe)\n";
 
+const char* kShaderHelp =
+    "  --vertex FILE --fragment FILE  your own shader pair on both engines instead of lit.vert/lit.frag:\n"
+    "                          each file as written (its own #version); attributes inPosObject, inNormalObject,\n"
+    "                          inColor, inUv at locations 0-3 (or your layout(location)); the uniforms of\n"
+    "                          docs/shader-uniforms.md. The model runs it on the GLSL interpreter; inspect\n"
+    "                          lists every value it assigned at the pixel. A compile error names FILE:LINE.\n";
+
 // What the loader decided on the user's behalf ("no lights: default rig added"),
 // on stderr so that JSON on stdout stays clean.
 void printSceneNotes(const Scene& scene) {
@@ -73,18 +84,142 @@ Expected<ResolvedScene> sceneFrom(const Options& o) {
     return resolved;
 }
 
+// `pair` (may be null): a user's shader pair, run by the model on the
+// interpreter (no trace: `recorded` gets the picked pixel's fragments, when
+// asked) and by GL as its own program.
 Expected<RenderResult> renderWith(EngineChoice engine, const Scene& scene, const RenderSettings& settings,
-                                  const TraceRequest& request, std::unique_ptr<GlEngine>& gl) {
+                                  const TraceRequest& request, std::unique_ptr<GlEngine>& gl,
+                                  const ShaderPairFiles* pair = nullptr,
+                                  std::vector<RecordedFragment>* recorded = nullptr) {
     // One size cap (kMaxFrameSide) and settings check for both engines: llvmpipe
     // would otherwise draw a 16384x16384 frame (52 s, 6.7 GB measured).
     if (Status s = validateSettings(settings); !s) return *s.error;
+    if (engine == EngineChoice::Model && pair) {
+        auto shaders = makeSceneInterpreter(*pair);
+        if (!shaders) return shaders.error();
+        auto frame = drawSceneWithInterpreter(scene, settings, **shaders, request.pixelX, request.pixelY, recorded);
+        if (!frame) return frame.error();
+        RenderResult r;
+        r.frame = std::move(*frame);
+        r.trace.engine = "model";
+        r.trace.settings = settings;
+        r.trace.request = request;
+        r.trace.width = settings.width;
+        r.trace.height = settings.height;
+        return r;
+    }
     if (engine == EngineChoice::Model) return renderModel(scene, settings, request);
     if (!gl) {
         auto made = GlEngine::createHeadless(shaderDir());
         if (!made) return made.error();
         gl = std::move(*made);
+        if (Status s = gl->useShaderPair(pair); !s) return *s.error;
     }
     return gl->render(scene, settings, request);
+}
+
+// One recorded value as JSON: the variable, where it was assigned, its value.
+nlohmann::json recordJson(const shader::ShaderRecord& record, const std::vector<std::string>& pieceNames) {
+    nlohmann::json values = nlohmann::json::array();
+    for (const shader::ShaderValueRecord& v : record.values) {
+        const std::string file = v.piece >= 0 && size_t(v.piece) < pieceNames.size() ? pieceNames[size_t(v.piece)]
+                                                                                      : "<piece " + std::to_string(v.piece) + ">";
+        values.push_back({{"name", v.name}, {"type", v.type}, {"file", file}, {"line", v.line},
+                          {"loop_iterations", v.loopIterations}, {"values", v.values}});
+    }
+    return values;
+}
+
+nlohmann::json recordedFragmentJson(const RecordedFragment& f, const std::vector<std::string>& pieceNames) {
+    return {{"mesh", f.mesh},
+            {"window", {f.x + 0.5, f.y + 0.5, f.fragCoordZ}},
+            {"front_facing", f.frontFacing},
+            {"failed_early_depth", f.failedEarlyDepth},
+            {"discarded", f.discarded},
+            {"color", {f.color.r, f.color.g, f.color.b, f.color.a}},
+            {"shader", recordJson(f.record, pieceNames)}};
+}
+
+// The framebuffer at one pixel (GL window coordinates).
+nlohmann::json pixelJson(const Frame& frame, int wx, int wy) {
+    const uint8_t* p = frame.pixel(wx, wy);
+    const size_t i = size_t(wy) * frame.width + wx;
+    return {{"color", {p[0], p[1], p[2], p[3]}}, {"depth24", frame.depth24[i]}, {"covered", frame.coverage[i] != 0}};
+}
+
+// inspect with a user's pair: the model's fragments at the pixel with every
+// value the interpreter recorded; GL's framebuffer there (GL records nothing
+// of a user's pair: no probe is compiled into it).
+nlohmann::json pairInspectJson(const Options& o, const ResolvedScene& r, int wx, int wy,
+                               std::unique_ptr<GlEngine>& gl, Error* error) {
+    const ShaderPairFiles& pair = *r.shaders;
+    nlohmann::json out;
+    const TraceRequest request = TraceRequest::pixel(wx, wy);
+    nlohmann::json model, glJson;
+    if (o.engine != EngineChoice::Gl) {
+        std::vector<RecordedFragment> recorded;
+        auto m = renderWith(EngineChoice::Model, r.scene, o.settings, request, gl, &pair, &recorded);
+        if (!m) {
+            *error = m.error();
+            return nullptr;
+        }
+        model = pixelJson(m->frame, wx, wy);
+        model["engine"] = "model";
+        nlohmann::json fragments = nlohmann::json::array();
+        for (const RecordedFragment& f : recorded) fragments.push_back(recordedFragmentJson(f, {pair.fragmentName}));
+        model["fragments"] = fragments;
+    }
+    if (o.engine != EngineChoice::Model) {
+        auto g = renderWith(EngineChoice::Gl, r.scene, o.settings, request, gl, &pair);
+        if (!g) {
+            *error = g.error();
+            return nullptr;
+        }
+        glJson = pixelJson(g->frame, wx, wy);
+        glJson["engine"] = "gl";
+        glJson["notes"] = g->trace.notes;
+    }
+    if (o.engine == EngineChoice::Both) {
+        int maxDelta = 0;
+        for (int c = 0; c < 4; ++c)
+            maxDelta = std::max(maxDelta, std::abs(model["color"][c].get<int>() - glJson["color"][c].get<int>()));
+        out["model"] = model;
+        out["gl"] = glJson;
+        out["color_max_delta"] = maxDelta;
+        // The pixel agrees when it is covered alike, at the same depth24, colour within 1/255.
+        out["agree"] = model["covered"] == glJson["covered"] && model["depth24"] == glJson["depth24"] && maxDelta <= 1;
+    } else {
+        out = o.engine == EngineChoice::Gl ? glJson : model;
+    }
+    out["shaders"] = {{"vertex", pair.vertexName}, {"fragment", pair.fragmentName}};
+    return out;
+}
+
+// inspect --shader-record: the lit shaders on the interpreter, recorded at the
+// pixel, each fragment's values put under the model's fragment of the same
+// draw-order position (both list every fragment that reached the pixel).
+Status addLitRecords(const Options& o, const Scene& scene, int wx, int wy, nlohmann::json& modelHistory) {
+    auto shaders = shader::makeLitInterpreter(shaderDir(), o.settings);
+    if (!shaders) return shaders.error();
+    auto fsPieces = shader::litPieces(shaderDir(), o.settings, false);
+    if (!fsPieces) return fsPieces.error();
+    std::vector<std::string> names;
+    for (const shader::SourcePiece& p : *fsPieces) names.push_back(p.name);
+    std::vector<RecordedFragment> recorded;
+    auto frame = drawSceneWithInterpreter(scene, o.settings, **shaders, wx, wy, &recorded);
+    if (!frame) return frame.error();
+    nlohmann::json& fragments = modelHistory["fragments"];
+    if (fragments.size() != recorded.size()) {
+        modelHistory["shader_record_note"] = "the interpreter saw " + std::to_string(recorded.size()) +
+                                             " fragment(s) at the pixel, the model engine " +
+                                             std::to_string(fragments.size()) + "; records listed apart";
+        nlohmann::json apart = nlohmann::json::array();
+        for (const RecordedFragment& f : recorded) apart.push_back(recordedFragmentJson(f, names));
+        modelHistory["shader_records"] = apart;
+        return Status::success();
+    }
+    for (size_t i = 0; i < recorded.size(); ++i) fragments[i]["shader"] = recordJson(recorded[i].record, names);
+    return Status::success();
 }
 
 // The options with a resolved scene's settings (and picked pixel, if none was given).
@@ -132,7 +267,14 @@ nlohmann::json inspectJson(const Options& o, const Scene& scene, int wx, int wy,
             *error = r.error();
             return nullptr;
         }
-        return pixelHistoryJson(scene, *r, wx, wy);
+        nlohmann::json j = pixelHistoryJson(scene, *r, wx, wy);
+        if (e == EngineChoice::Model && o.shaderRecord) {
+            if (Status s = addLitRecords(o, scene, wx, wy, j); !s) {
+                *error = *s.error;
+                return nullptr;
+            }
+        }
+        return j;
     };
     nlohmann::json out;
     if (o.engine == EngineChoice::Both) {
@@ -160,20 +302,23 @@ nlohmann::json inspectJson(const Options& o, const Scene& scene, int wx, int wy,
 int printHelp(const std::string& command) {
     if (command == "render") {
         std::cout << "pipelens render SCENE --out FILE.png [--engine model|gl] [options]\n"
-                     "Draws SCENE (an id from 'pipelens list' or a .gltf/.glb path) and writes a PNG.\n" << kMethodHelp;
+                     "Draws SCENE (an id from 'pipelens list' or a .gltf/.glb path) and writes a PNG.\n" << kMethodHelp << kShaderHelp;
     } else if (command == "inspect") {
         std::cout << "pipelens inspect SCENE --pixel X,Y [--engine model|gl|both] [--json] [--out FILE] [options]\n"
                      "The whole history of one pixel: every fragment that reached it (depth-test losers\n"
                      "included), its vertices, barycentrics, varyings and shading terms.\n"
                      "X,Y count from the image's top-left; each fragment's \"window\" is its GL window\n"
-                     "position (origin bottom-left, pixel centres at +0.5, z in [0,1]).\n" << kMethodHelp;
+                     "position (origin bottom-left, pixel centres at +0.5, z in [0,1]).\n"
+                     "  --shader-record         also run lit.vert/lit.frag on the model's GLSL interpreter and put\n"
+                     "                          each fragment's recorded values (variable, file, line, loop\n"
+                     "                          iteration) under it, as \"shader\"\n" << kMethodHelp << kShaderHelp;
     } else if (command == "compare") {
         std::cout << "pipelens compare SCENE [--out DIFF.png] [options]\n"
                      "Model against GL over the whole frame: pixels covered by one and not the other,\n"
                      "colour max and mean |delta| in 1/255 steps, depth24 mismatches (count, max steps),\n"
                      "depth-test verdict flips (pixels where the engines kept different triangles), and a\n"
                      "difference image. --json prints the same as JSON.\n"
-                     "Exit code 0 whatever the differences; 1 on bad input.\n" << kMethodHelp;
+                     "Exit code 0 whatever the differences; 1 on bad input.\n" << kMethodHelp << kShaderHelp;
     } else if (command == "list") {
         std::cout << "pipelens list\nWhat pipelens can open, one per line, the id first.\n";
     } else if (command == "check") {
@@ -216,7 +361,8 @@ int runRender(const Options& o) {
     auto resolved = sceneFrom(o);
     if (!resolved) return fail(resolved.error());
     std::unique_ptr<GlEngine> gl;
-    auto r = renderWith(o.engine, resolved->scene, resolved->settings, TraceRequest::off(), gl);
+    const ShaderPairFiles* pair = resolved->shaders ? &*resolved->shaders : nullptr;
+    auto r = renderWith(o.engine, resolved->scene, resolved->settings, TraceRequest::off(), gl, pair);
     if (!r) return fail(r.error());
     if (Status s = writePngBottomUp(o.out, r->frame.width, r->frame.height, r->frame.rgba8); !s) return fail(*s.error);
     std::cout << "wrote " << o.out << " (" << r->frame.width << "x" << r->frame.height << ", "
@@ -234,8 +380,15 @@ int runInspect(const Options& given) {
     if (!wp) return fail(wp.error());
     std::unique_ptr<GlEngine> gl;
     Error error;
-    nlohmann::json j = inspectJson(o, *scene, wp->first, wp->second, gl, &error);
+    nlohmann::json j = resolved->shaders ? pairInspectJson(o, *resolved, wp->first, wp->second, gl, &error)
+                                         : inspectJson(o, *scene, wp->first, wp->second, gl, &error);
     if (j.is_null()) return fail(error);
+    if (resolved->shaders) {
+        j["scene"] = scene->id;
+        j["pixel"] = {o.pixel->first, o.pixel->second};
+        j["size"] = {o.settings.width, o.settings.height};
+        j["format_version"] = kInspectFormatVersion;
+    }
     std::string text = jsonText(j);
     if (!o.out.empty()) {
         if (Status s = writeWholeFile(o.out, text); !s) return fail(*s.error);
@@ -253,12 +406,15 @@ int runCompare(const Options& given) {
     Options o = withScene(given, *resolved);
     const Scene* scene = &resolved->scene;
     std::unique_ptr<GlEngine> gl;
-    auto model = renderWith(EngineChoice::Model, *scene, o.settings, TraceRequest::off(), gl);
+    const ShaderPairFiles* pair = resolved->shaders ? &*resolved->shaders : nullptr;
+    auto model = renderWith(EngineChoice::Model, *scene, o.settings, TraceRequest::off(), gl, pair);
     if (!model) return fail(model.error());
-    auto glResult = renderWith(EngineChoice::Gl, *scene, o.settings, TraceRequest::off(), gl);
+    auto glResult = renderWith(EngineChoice::Gl, *scene, o.settings, TraceRequest::off(), gl, pair);
     if (!glResult) return fail(glResult.error());
     FrameComparison c = compareFrames(model->frame, glResult->frame);
-    if (c.depthMismatches == 0) {
+    if (pair) {
+        // The interpreter's draw keeps no frame trace: depth-test flips stay unknown.
+    } else if (c.depthMismatches == 0) {
         // Equal stored depths everywhere: each pixel kept a fragment at the same depth in
         // both engines. (Two triangles tied at that depth in one engine but not the other
         // would still hide a flip; the colour count above is where it would show.)

@@ -134,6 +134,7 @@ Expected<Options> parseOptions(const std::vector<std::string>& args) {
         const std::string& a = args[i];
         if (a == "--help" || a == "-h") { o.help = true; continue; }
         if (a == "--json") { o.json = true; continue; }
+        if (a == "--shader-record") { o.shaderRecord = true; continue; }
         if (a == "--perf") { o.perf = true; continue; }
         if (a == "--scaling") { o.scaling = true; continue; }
         if (a == "--sweeps") { o.sweeps = true; continue; }
@@ -155,6 +156,10 @@ Expected<Options> parseOptions(const std::vector<std::string>& args) {
             o.pixel = *p;
         } else if (a == "--out") {
             o.out = s;
+        } else if (a == "--vertex") {
+            o.vertexShader = s;
+        } else if (a == "--fragment") {
+            o.fragmentShader = s;
         } else if (a == "--csv") {
             o.csv = s;
         } else if (a == "--chart") {

@@ -24,7 +24,10 @@ struct Options {
     bool engineGiven = false;
     std::optional<std::pair<int, int>> pixel;  // image coordinates: x from the left, y from the top
     std::string out;
+    // --vertex FILE --fragment FILE: a shader pair of the user's instead of the lit shaders (issue 11).
+    std::string vertexShader, fragmentShader;
     bool json = false;
+    bool shaderRecord = false;  // inspect --shader-record: the lit shaders on the interpreter, recorded at the pixel
     bool help = false;
     // bench
     std::string csv;

@@ -24,12 +24,14 @@ bool namesLesson(const std::string& arg) {
 
 }  // namespace
 
-Expected<ResolvedScene> resolveScene(const std::string& sceneArg, const Options& o) {
+namespace {
+
+Expected<ResolvedScene> resolveSceneOnly(const std::string& sceneArg, const Options& o) {
     if (!makeBuiltinScene(sceneArg) && namesLesson(sceneArg)) {
         auto lesson = loadLesson(sceneArg, lessonDir());
         if (!lesson) return lesson.error();
         // The lesson's settings take the place of the defaults; the flags go on top.
-        ResolvedScene r{std::move(lesson->scene), lesson->settings, lesson->pick};
+        ResolvedScene r{std::move(lesson->scene), lesson->settings, lesson->pick, lesson->shaders};
         if (Status s = applyMethodFlags(r.settings, o.methodFlags); !s) return *s.error;
         // A pick made for the lesson's frame size may fall outside another --size.
         if (r.pick && (r.pick->first >= r.settings.width || r.pick->second >= r.settings.height)) r.pick.reset();
@@ -37,8 +39,24 @@ Expected<ResolvedScene> resolveScene(const std::string& sceneArg, const Options&
     }
     auto scene = loadScene(sceneArg);
     if (!scene) return scene.error();
-    ResolvedScene r{std::move(*scene), RenderSettings{}, std::nullopt};
+    ResolvedScene r{std::move(*scene), RenderSettings{}, std::nullopt, std::nullopt};
     if (Status s = applyMethodFlags(r.settings, o.methodFlags); !s) return *s.error;
+    return r;
+}
+
+}  // namespace
+
+Expected<ResolvedScene> resolveScene(const std::string& sceneArg, const Options& o) {
+    if (o.vertexShader.empty() != o.fragmentShader.empty())
+        return Error{o.vertexShader.empty() ? "--fragment" : "--vertex", "a shader pair needs both files",
+                     "give --vertex FILE and --fragment FILE"};
+    auto r = resolveSceneOnly(sceneArg, o);
+    if (!r) return r;
+    if (!o.vertexShader.empty()) {
+        auto pair = readShaderPair(o.vertexShader, o.fragmentShader);
+        if (!pair) return pair.error();
+        r->shaders = std::move(*pair);
+    }
     return r;
 }
 

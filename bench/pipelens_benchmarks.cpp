@@ -1,7 +1,9 @@
 // Frame-time benchmarks (Google Benchmark): the model engine's whole frame on the
 // built-in scenes at two sizes with each kind of recording, the same frame
 // through drawWithShaders with the lit shaders' twin (shaders/…), and the GL
-// engine (llvmpipe) on the same frames. Names read  engine/scene/WxH/recording, e.g.
+// engine (llvmpipe) on the same frames; interpreter/…: the same frame with
+// shaders/lit.vert + lit.frag run by the GLSL interpreter through
+// drawWithShaders (issue 11: target ≤ 3× the twin's model/…/off). Names read  engine/scene/WxH/recording, e.g.
 //   build/bench/pipelens_benchmarks --benchmark_filter='model/sphere/1280x720'
 //   build/bench/pipelens_benchmarks --benchmark_filter='/640x480/off$'   (model and GL side by side)
 // Times are wall clock (UseRealTime): the model renders on a pool of threads, so
@@ -21,6 +23,8 @@
 #include "gl/gl_engine.h"
 #include "model/lit_shaders.h"
 #include "model/model_engine.h"
+#include "model/scene_shaders.h"
+#include "shader/lit_program.h"
 #include "scene/builtin_scenes.h"
 #include "study/study.h"
 
@@ -79,6 +83,25 @@ void shaderDrawFrame(benchmark::State& state, const Scene& scene, Size size) {
     state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
 }
 
+// The lit shaders on the GLSL interpreter (compiled once, outside the loop).
+void interpreterFrame(benchmark::State& state, const Scene& scene, Size size) {
+    const RenderSettings settings = settingsFor(size);
+    auto lit = shader::makeLitInterpreter(shaderDir(), settings);
+    if (!lit) {
+        state.SkipWithError(lit.error().message().c_str());
+        return;
+    }
+    for (auto _ : state) {
+        auto frame = drawSceneWithInterpreter(scene, settings, **lit);
+        if (!frame) {
+            state.SkipWithError(frame.error().message().c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(frame->rgba8.data());
+    }
+    state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
+}
+
 void glFrame(benchmark::State& state, GlEngine* gl, const Scene& scene, Size size) {
     const RenderSettings settings = settingsFor(size);
     for (auto _ : state) {
@@ -126,6 +149,10 @@ int main(int argc, char** argv) {
                     ->UseRealTime();
             benchmark::RegisterBenchmark(("shaders/" + std::string(id) + "/" + sizeName(size) + "/off").c_str(),
                                          [scene, size](benchmark::State& st) { shaderDrawFrame(st, scene, size); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+            benchmark::RegisterBenchmark(("interpreter/" + std::string(id) + "/" + sizeName(size) + "/off").c_str(),
+                                         [scene, size](benchmark::State& st) { interpreterFrame(st, scene, size); })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime();
             if (gl)

@@ -12,6 +12,7 @@ add_library(pipelens_base STATIC
   util/json_depth.cpp
   util/safe_text.cpp
   util/write_file.cpp
+  shader_pair.cpp
 )
 target_include_directories(pipelens_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipelens_base PUBLIC glm::glm PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB)

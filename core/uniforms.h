@@ -13,6 +13,13 @@ namespace pl {
 
 constexpr int kMaxLights = 8;
 
+// The vertex attributes a scene's meshes feed, by lit.vert's names at locations
+// 0–3 (glBindAttribLocation in the GL engine, bindAttributeLocation in the
+// interpreter; a shader's own layout(location) wins, as in GL): position
+// (vec3, object space), normal (vec3, object space), colour (vec4), uv (vec2).
+// A mesh without one leaves GL's current value (0, 0, 0, 1) there.
+constexpr const char* kAttributeNames[4] = {"inPosObject", "inNormalObject", "inColor", "inUv"};
+
 struct FrameUniforms {
     glm::mat4 viewFromWorld{1.0f};
     glm::mat4 clipFromView{1.0f};

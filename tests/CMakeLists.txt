@@ -29,6 +29,23 @@ add_executable(test_gl_shader_draw
 target_link_libraries(test_gl_shader_draw PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_gl_shader_draw PROPERTIES LABELS gl)
 
+# Any shader pair through both engines (issue 11): the interpreter running the
+# lit shaders equals the twin bit for bit (model) and records β at a pixel; the
+# toon and pattern shaders of tests/data/shaders and the lit shaders on the
+# interpreter against llvmpipe, compile errors at their line (gl).
+add_executable(test_scene_shaders
+  model_scene_shaders_test.cpp
+)
+target_link_libraries(test_scene_shaders PRIVATE pipelens_lesson pipelens_model_shaders pipelens_scene GTest::gtest_main)
+gtest_discover_tests(test_scene_shaders PROPERTIES LABELS "model;shader")
+add_executable(test_gl_user_shaders
+  gl_user_shaders_test.cpp
+)
+target_link_libraries(test_gl_user_shaders PRIVATE pipelens_gl pipelens_lesson pipelens_model_shaders pipelens_scene
+                      GTest::gtest_main)
+target_compile_definitions(test_gl_user_shaders PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_gl_user_shaders PROPERTIES LABELS "gl;shader")
+
 # Scene tests: procedural meshes, built-in scenes, the glTF loader.
 add_executable(test_scene
   scene_procedural_test.cpp

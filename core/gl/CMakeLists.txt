@@ -24,6 +24,7 @@ add_library(pipelens_gl STATIC
   gl_engine.cpp
   gl_probe.cpp
   gl_raw_draw.cpp
+  gl_user_program.cpp
 )
 target_include_directories(pipelens_gl PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(pipelens_gl

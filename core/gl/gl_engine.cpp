@@ -14,6 +14,7 @@
 #include "gl/gl_objects.h"
 #include "gl/gl_probe.h"
 #include "gl/gl_program.h"
+#include "gl/gl_user_program.h"
 #include "model/stage3_viewport.h"
 #include "uniforms.h"
 
@@ -30,6 +31,7 @@ struct GlEngine::Impl {
     gl::LitProgramCache programs;
     gl::Framebuffer framebuffer;
     std::unique_ptr<gl::ProbeBuffers> probe;
+    std::unique_ptr<Program> userProgram;  // useShaderPair's, drawn instead of the lit program
 
     Impl(std::unique_ptr<GlContext> c, const std::string& shaderDir)
         : context(std::move(c)), programs(shaderDir) {}
@@ -232,15 +234,26 @@ void GlEngine::reloadShaders() {
     if (impl_->context->makeCurrent()) impl_->programs.clear();
 }
 
+Status GlEngine::useShaderPair(const ShaderPairFiles* pair) {
+    if (Status s = impl_->context->makeCurrent(); !s) return s;
+    impl_->userProgram.reset();
+    if (!pair) return Status::success();
+    Expected<GLuint> id = gl::buildUserProgram(*pair);
+    if (!id) return id.error();
+    impl_->userProgram = std::make_unique<Program>(*id);
+    return Status::success();
+}
+
 Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings& settings,
                                         const TraceRequest& request) {
     Impl& impl = *impl_;
     if (Status s = impl.context->makeCurrent(); !s) return *s.error;
     if (Status s = validateScene(scene, settings); !s) return *s.error;
 
-    const bool probing = request.granularity == Granularity::Pixel ||
-                         (request.granularity == Granularity::Frame && request.pixelX >= 0 && request.pixelY >= 0);
-    Expected<Program*> built = impl.programs.get(settings, probing);
+    Program* userProgram = impl.userProgram.get();
+    const bool probing = !userProgram && (request.granularity == Granularity::Pixel ||
+                         (request.granularity == Granularity::Frame && request.pixelX >= 0 && request.pixelY >= 0));
+    Expected<Program*> built = userProgram ? Expected<Program*>(userProgram) : impl.programs.get(settings, probing);
     if (!built) return built.error();
     Program& program = **built;
 
@@ -308,7 +321,10 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
 
     // 2. Transform feedback: every vertex of every mesh once, as points, with
     // the rasterizer off; the program captures gl_Position and the varyings.
-    if (request.any() && vertexTotal > 0) {
+    if (userProgram && request.any())
+        trace.notes.push_back("GL: a user's shader pair is drawn without the probe and transform feedback; "
+                              "the model's interpreter records its values");
+    if (request.any() && vertexTotal > 0 && !userProgram) {
         const GLsizeiptr stride = gl::kXfbFloatsPerVertex * sizeof(float);
         Buffer captured;
         glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, captured.id);

@@ -11,6 +11,7 @@
 #include "gl/gl_context.h"
 #include "render_settings.h"
 #include "scene/scene.h"
+#include "shader_pair.h"
 #include "util/error.h"
 
 namespace pl {
@@ -40,6 +41,13 @@ public:
 
     // Forget the built programs, so edited shader files are read again.
     void reloadShaders();
+
+    // Draw with a user's shader pair instead of the lit shaders (issue 11):
+    // compiled and linked now (an Error names the file and line); the same
+    // uniforms and attribute locations 0–3. nullptr: back to the lit shaders.
+    // With a pair, render() records no probe and no transform feedback (a note
+    // says so): the model's interpreter records the pair's values.
+    Status useShaderPair(const ShaderPairFiles* pair);
 
     std::string rendererName() const;  // GL_RENDERER
     std::string versionName() const;   // GL_VERSION

@@ -865,7 +865,8 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
         if (Status st = checkEquationTags(lesson.textMarkdown, lesson.textFile); !st) return *st.error;
     }
 
-    // The shaders it runs, by name in shaders/.
+    // The shaders it runs: lit.vert + lit.frag (in shaders/), or a pair of its
+    // own, file names in the lesson's folder read through the fence (issue 11).
     if (!j.contains("shaders")) return w.at("shaders", "missing", "{\"vertex\": \"lit.vert\", \"fragment\": \"lit.frag\"}");
     {
         const json& sh = j["shaders"];
@@ -876,14 +877,37 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
             if (!sh.contains(key)) return w.at(f, "missing");
             auto name = text(sh[key], f, w);
             if (!name) return name.error();
-            if (name->find('/') != std::string::npos) return w.at(f, "must be a file name in shaders/");
-            if (!fs::is_regular_file(fs::path(shaderDir()) / *name, ec))
-                return w.at(f, "'" + *name + "' is not in " + shaderDir(), "the shaders there: lit.vert, lit.frag");
+            if (name->empty() || name->find('/') != std::string::npos || *name == "." || *name == "..")
+                return w.at(f, "must be a file name (lit.vert/lit.frag in shaders/, or a file in the lesson's folder)");
             (std::string(key) == "vertex" ? lesson.vertexShader : lesson.fragmentShader) = *name;
         }
-        // The GL engine builds one program (lit.vert + lit.frag); say so rather than run another silently.
-        if (lesson.vertexShader != "lit.vert" || lesson.fragmentShader != "lit.frag")
-            return w.at("shaders", "the engines run lit.vert with lit.frag only", "name those two");
+        const bool litVertex = lesson.vertexShader == "lit.vert", litFragment = lesson.fragmentShader == "lit.frag";
+        // lit.vert and lit.frag are built together (with shading.glsl and the
+        // defines); neither runs with a shader of the lesson's own.
+        if (litVertex != litFragment)
+            return w.at(litVertex ? "shaders.fragment" : "shaders.vertex",
+                        "'" + (litVertex ? lesson.fragmentShader : lesson.vertexShader) + "' cannot run with " +
+                            (litVertex ? "lit.vert" : "lit.frag"),
+                        "name lit.vert and lit.frag, or two files of the lesson's own in its folder");
+        if (litVertex) {
+            for (const std::string& name : {lesson.vertexShader, lesson.fragmentShader})
+                if (!fs::is_regular_file(fs::path(shaderDir()) / name, ec))
+                    return w.at("shaders", "'" + name + "' is not in " + shaderDir(), "set PIPELENS_DATA_DIR");
+        } else {
+            ShaderPairFiles pair;
+            for (const char* key : {"vertex", "fragment"}) {
+                const bool vertex = std::string(key) == "vertex";
+                const std::string path = (fs::path(lesson.folder) / (vertex ? lesson.vertexShader : lesson.fragmentShader)).string();
+                auto source = readFenced(path, FileFence{lesson.folder, kMaxShaderFileBytes, std::string(key) + " shader"});
+                if (!source)
+                    return w.at(std::string("shaders.") + key,
+                                "a pair of the lesson's own (not lit.vert + lit.frag) is read from its folder: " +
+                                    source.error().message());
+                (vertex ? pair.vertexName : pair.fragmentName) = path;
+                (vertex ? pair.vertexText : pair.fragmentText) = std::move(*source);
+            }
+            lesson.shaders = std::move(pair);
+        }
     }
 
     if (!j.contains("scene")) return w.at("scene", "missing", "{\"kind\": \"builtin\", \"id\": \"sphere\"} or a glTF file");

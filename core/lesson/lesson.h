@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shader_pair.h"
 #include "render_settings.h"
 #include "scene/scene.h"
 #include "util/error.h"
@@ -55,6 +56,10 @@ struct Lesson {
     // paths messages are reported against.
     std::string vertexShader = "lit.vert";
     std::string fragmentShader = "lit.frag";
+    // Set when the lesson names a pair of its own (files in its folder, read
+    // through the fence): the CLI's render/inspect/compare draw with it on both
+    // engines. (The GUI and the task checks still draw the lit shaders.)
+    std::optional<ShaderPairFiles> shaders;
     std::string lessonFile;    // folder + "/lesson.json"
     std::string textFile;      // folder + "/lesson.md"
 

@@ -19,3 +19,9 @@ target_link_libraries(pipelens_model PUBLIC pipelens_base pipelens_uniforms Thre
 # -fno-math-errno lets sqrt be one instruction (errno is never read). Numerics
 # are unchanged: -ffp-contract=off still forbids fused multiply-adds.
 target_compile_options(pipelens_model PRIVATE -O3 -fno-math-errno)
+
+# A scene drawn with any GLSL pair on the interpreter (issue 11): the model's
+# stages 1 and 6 as the GLSL itself.
+add_library(pipelens_model_shaders STATIC scene_shaders.cpp)
+target_link_libraries(pipelens_model_shaders PUBLIC pipelens_model pipelens_shader)
+target_include_directories(pipelens_model_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

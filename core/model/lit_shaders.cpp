@@ -57,7 +57,7 @@ ShaderDrawCall litDrawCallOf(const Mesh& mesh) {
     return call;
 }
 
-Frame drawSceneWithLitShaders(const Scene& scene, const RenderSettings& settings) {
+Frame clearedFrame(const Scene& scene, const RenderSettings& settings) {
     Frame frame;
     frame.resize(settings.width, settings.height);
     const std::array<uint8_t, 4> clear = unorm8FromColor(scene.clearColor);
@@ -65,6 +65,11 @@ Frame drawSceneWithLitShaders(const Scene& scene, const RenderSettings& settings
     const size_t row = size_t(settings.width) * 4;
     for (size_t x = 0; x < row; x += 4) std::memcpy(&frame.rgba8[x], clear.data(), 4);
     for (int y = 1; y < settings.height; ++y) std::memcpy(&frame.rgba8[y * row], frame.rgba8.data(), row);
+    return frame;
+}
+
+Frame drawSceneWithLitShaders(const Scene& scene, const RenderSettings& settings) {
+    Frame frame = clearedFrame(scene, settings);
     LitShaders lit(settings, makeFrameUniforms(scene, settings));
     for (const Mesh& mesh : scene.meshes) {
         lit.setMesh(makeMeshUniforms(mesh));

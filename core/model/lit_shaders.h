@@ -35,6 +35,9 @@ private:
 // defaults for attributes the mesh lacks) and its index buffer.
 ShaderDrawCall litDrawCallOf(const Mesh& mesh);
 
+// A frame of the settings' size as glClear leaves it: the scene's clear colour, depth 1.
+Frame clearedFrame(const Scene& scene, const RenderSettings& settings);
+
 // The scene drawn mesh by mesh through drawWithShaders with LitShaders, into a
 // frame cleared to the scene's clear colour and depth 1: what renderModel draws.
 Frame drawSceneWithLitShaders(const Scene& scene, const RenderSettings& settings);

@@ -173,6 +173,12 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
     // nor writes gl_FragDepth: a lane that fails it is a helper from then on
     // (llvmpipe masks it off the same way).
     const bool early = !shaders.writesFragDepth() && !shaders.usesDiscard();
+    // The picked pixel's lane, found before the early test so that a fragment
+    // that fails it is recorded too (as a helper lane: covered 0).
+    int pickedLane = -1;
+    if (st.state.pickedRun)
+        for (int i = 0; i < kLanes; ++i)
+            if (in.covered[i] && in.x[i] == st.state.pickedX && in.y[i] == st.state.pickedY) pickedLane = i;
     const bool depthWrite = settings.depthTest && st.state.depthWrite;
     if (early && settings.depthTest) {
         bool any = false;
@@ -186,7 +192,7 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
             any = true;
             if (depthWrite) frame.depth24[pixel] = uint32_t(depth24[i]);
         }
-        if (!any) return;
+        if (!any && pickedLane < 0) return;
     }
 
     // Stage 5: every slot by its qualifier, in every lane (helpers too).
@@ -203,7 +209,8 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
     ShaderFragmentOutput& out = scratch.out;
     out.discarded = IntLanes{};
     out.color[0] = {};
-    shaders.runFragments(in, out);
+    if (pickedLane >= 0) st.state.pickedRun(in, out, pickedLane);
+    else shaders.runFragments(in, out);
 
     // Stage 7: discard, the late depth test (gl_FragDepth clamped to [0, 1] by
     // depth24Lanes, as for a fixed-point depth buffer, GL 4.6 §15.2.3; the GL

@@ -5,6 +5,7 @@
 // ShaderExecutor).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "render_settings.h"
@@ -20,6 +21,15 @@ namespace pl {
 struct ShaderDrawState {
     bool depthWrite = true;          // glDepthMask
     bool frontFaceCcw = true;        // glFrontFace(GL_CCW)
+    // A picked pixel (GL window coordinates, issue 11 item 3): the calls of the
+    // fragment shader whose lanes hold it go to `pickedRun` instead of
+    // runFragments, with the lane (in.covered 0 there if it failed the early
+    // depth test: it runs as a helper, so its values are still there) — e.g.
+    // the interpreter's runFragmentsRecorded. Every other quad runs as usual,
+    // so the cost is the recorded calls only (one per triangle at the pixel).
+    // One pixel lies in one tile: the calls come from one thread, in draw order.
+    int pickedX = -1, pickedY = -1;
+    std::function<void(const ShaderFragmentInput&, ShaderFragmentOutput&, int lane)> pickedRun;
 };
 
 struct ShaderDrawCall {

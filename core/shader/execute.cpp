@@ -135,6 +135,7 @@ void record(const Program& program, const RecordPoint& point, const ComponentLan
     if (point.components > point.shape.components())
         r.type += "[" + std::to_string(point.components / std::max(1, point.shape.components())) + "]";
     r.line = point.line;
+    r.piece = point.piece;
     for (int counter : point.loopCounters) r.loopIterations.push_back(regs[counter].i[sink.lane]);
     for (int c = 0; c < point.components; ++c) {
         const ComponentLanes& v = regs[point.firstRegister + c];

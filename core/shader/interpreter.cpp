@@ -129,6 +129,7 @@ Status GlslInterpreter::setup() {
     uint32_t taken = 0;
     for (ReflectedVariable& a : attributes_) {
         if (a.builtIn == EbvVertex) a.location = 0;
+        a.locationDeclared = a.location >= 0;
         if (a.location >= 0) taken |= ((1u << a.shape.columns) - 1) << a.location;
     }
     for (ReflectedVariable& a : attributes_) {
@@ -210,6 +211,7 @@ Status GlslInterpreter::setup() {
 bool GlslInterpreter::bindAttributeLocation(const std::string& name, int location) {
     for (ReflectedVariable& a : attributes_)
         if (a.name == name) {
+            if (a.locationDeclared) return true;  // layout(location) wins, as glBindAttribLocation in GL
             if (location < 0 || location + a.shape.columns > kMaxVertexAttributes) return false;
             a.location = location;
             attributesRead_ = 0;

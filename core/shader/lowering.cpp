@@ -270,6 +270,7 @@ void Lowerer::record(const LValue& lv, const TSourceLoc& loc) {
     p.firstRegister = symbolRegisters(lv.root);
     p.components = componentCount(type);
     p.line = loc.line;
+    p.piece = loc.string;
     for (const FunctionContext& f : functions)
         for (const LoopContext& l : f.loops) p.loopCounters.push_back(l.counter);
     program_.records.push_back(p);

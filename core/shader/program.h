@@ -69,6 +69,7 @@ struct RecordPoint {
     int firstRegister = 0;
     int components = 0;    // all of the variable (an array: every element)
     int line = 0;
+    int piece = 0;         // which SourcePiece the line is in
     int loopDepth = 0;     // how many loop counters precede (their registers below)
     std::vector<int> loopCounters;  // registers of the enclosing loops' counters, outermost first
 };

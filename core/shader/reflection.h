@@ -21,6 +21,7 @@ struct ReflectedVariable {
     ValueShape shape;
     int firstRegister = 0;
     int location = -1;           // explicit layout(location), or −1
+    bool locationDeclared = false;  // set by the interpreter for attributes: layout(location) given (GL 4.6 §11.1.1: binding it has no effect)
     Qualifier interpolation = Qualifier::Smooth;
     glslang::TBuiltInVariable builtIn = glslang::EbvNone;
 };

@@ -12,6 +12,7 @@ struct ShaderValueRecord {
     std::string name;                 // the GLSL name ("radiance", "s.a", "arr")
     std::string type;                 // "float", "vec3", "ivec2", "mat4", "bool", "float[3]" …
     int line = 0;                     // source line of the assignment (in its piece)
+    int piece = 0;                    // the SourcePiece (index in the stage's list) holding that line
     std::vector<int> loopIterations;  // iteration (0-based) of each enclosing loop, outermost first
     std::vector<double> values;       // every component, column-major; ints/bools exactly
 };

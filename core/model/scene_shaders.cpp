@@ -1,0 +1,57 @@
+#include "model/scene_shaders.h"
+
+#include "model/lit_shaders.h"
+#include "shader/lit_program.h"
+#include "uniforms.h"
+
+namespace pl {
+
+Expected<std::unique_ptr<shader::GlslInterpreter>> makeSceneInterpreter(const ShaderPairFiles& pair) {
+    // One piece per stage: the file exactly as written, so its #version comes
+    // first and glslang's line numbers are the file's own.
+    auto made = shader::GlslInterpreter::create({{pair.vertexName, pair.vertexText}},
+                                                {{pair.fragmentName, pair.fragmentText}});
+    if (!made) return made.error();
+    bindSceneAttributes(**made);
+    return std::move(*made);
+}
+
+void bindSceneAttributes(shader::GlslInterpreter& shaders) {
+    for (int location = 0; location < 4; ++location)
+        shaders.bindAttributeLocation(kAttributeNames[location], location);  // false: the pair does not declare it
+}
+
+Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSettings& settings,
+                                         shader::GlslInterpreter& shaders, int pickX, int pickY,
+                                         std::vector<RecordedFragment>* picked) {
+    Frame frame = clearedFrame(scene, settings);
+    const FrameUniforms frameUniforms = makeFrameUniforms(scene, settings);
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        // setLitUniforms sets the documented names, each only where the pair
+        // declares it (an inactive uniform has no location in GL either).
+        if (Status s = shader::setLitUniforms(shaders, frameUniforms, makeMeshUniforms(mesh)); !s) return *s.error;
+        ShaderDrawState state;
+        if (picked) {
+            state.pickedX = pickX;
+            state.pickedY = pickY;
+            state.pickedRun = [&shaders, picked, m](const ShaderFragmentInput& in, ShaderFragmentOutput& out, int lane) {
+                RecordedFragment f;
+                f.mesh = m;
+                shaders.runFragmentsRecorded(in, out, lane, f.record);
+                f.x = in.x[lane];
+                f.y = in.y[lane];
+                f.fragCoordZ = in.fragCoordZ[lane];
+                f.frontFacing = in.frontFacing[lane] != 0;
+                f.failedEarlyDepth = in.covered[lane] == 0;
+                f.discarded = out.discarded[lane] != 0;
+                f.color = {out.color[0][0][lane], out.color[0][1][lane], out.color[0][2][lane], out.color[0][3][lane]};
+                picked->push_back(std::move(f));
+            };
+        }
+        drawWithShaders(litDrawCallOf(mesh), shaders, state, settings, frame);
+    }
+    return frame;
+}
+
+}  // namespace pl

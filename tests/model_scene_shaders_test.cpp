@@ -1,0 +1,153 @@
+// The model's stages 1 and 6 as the GLSL itself (issue 11, item 2): the
+// interpreter running shaders/lit.vert + lit.frag through drawWithShaders must
+// give renderModel's frames (the C++ twin) bit for bit — colour, 24-bit depth
+// and coverage — on every built-in scene and every lesson. And item 3: at a
+// picked pixel, the values lit.frag assigns are recorded; the per-light β
+// among them equals the twin's LightTermRecord and φ/(4π|Y−X|²) worked out here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "data_paths.h"
+#include "lesson/lesson.h"
+#include "model/model_engine.h"
+#include "model/scene_shaders.h"
+#include "scene/builtin_scenes.h"
+#include "shader/lit_program.h"
+
+using namespace pl;
+
+namespace {
+
+struct Difference {
+    size_t colour = 0, depth = 0, coverage = 0, covered = 0;
+};
+
+Difference differ(const Frame& a, const Frame& b) {
+    Difference d;
+    for (size_t p = 0; p < a.depth24.size(); ++p) {
+        d.colour += std::memcmp(&a.rgba8[p * 4], &b.rgba8[p * 4], 4) != 0;
+        d.depth += a.depth24[p] != b.depth24[p];
+        d.coverage += a.coverage[p] != b.coverage[p];
+        d.covered += a.coverage[p] != 0;
+    }
+    return d;
+}
+
+void expectInterpreterEqualsTwin(const std::string& name, const Scene& scene, const RenderSettings& settings) {
+    auto twin = renderModel(scene, settings, TraceRequest::off());
+    ASSERT_TRUE(twin.ok()) << twin.error().message();
+    auto lit = shader::makeLitInterpreter(shaderDir(), settings);
+    ASSERT_TRUE(lit.ok()) << lit.error().message();
+    auto drawn = drawSceneWithInterpreter(scene, settings, **lit);
+    ASSERT_TRUE(drawn.ok()) << drawn.error().message();
+    ASSERT_EQ(drawn->width, twin->frame.width);
+    ASSERT_EQ(drawn->height, twin->frame.height);
+    const Difference d = differ(twin->frame, *drawn);
+    EXPECT_GT(d.covered, 0u) << name << ": nothing drawn, the comparison proves nothing";
+    EXPECT_EQ(d.colour, 0u) << name << ": pixels whose colour differs";
+    EXPECT_EQ(d.depth, 0u) << name << ": pixels whose depth differs";
+    EXPECT_EQ(d.coverage, 0u) << name << ": pixels whose coverage differs";
+}
+
+TEST(InterpreterScenes, EveryBuiltinSceneSameFrameAsTwin) {
+    for (const BuiltinSceneInfo& info : builtinScenes()) {
+        std::optional<Scene> scene = makeBuiltinScene(info.id);
+        ASSERT_TRUE(scene) << info.id;
+        RenderSettings settings;
+        settings.width = 320;
+        settings.height = 240;
+        expectInterpreterEqualsTwin(info.id, *scene, settings);
+    }
+}
+
+TEST(InterpreterScenes, EveryLessonSameFrameAsTwin) {
+    const std::vector<std::string> folders = lessonFolders(lessonDir());
+    ASSERT_GE(folders.size(), 10u);
+    for (const std::string& folder : folders) {
+        const std::string id = std::filesystem::path(folder).filename().string();
+        auto lesson = loadLesson(id, lessonDir());
+        ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+        expectInterpreterEqualsTwin(id, lesson->scene, lesson->settings);
+    }
+}
+
+// The defines lit_program passes: Gouraud, other qualifiers and BRDFs.
+TEST(InterpreterScenes, SettingsSameFrameAsTwin) {
+    std::optional<Scene> scene = makeBuiltinScene("sphere");
+    ASSERT_TRUE(scene);
+    for (int variant = 0; variant < 4; ++variant) {
+        RenderSettings s;
+        s.width = 160;
+        s.height = 120;
+        if (variant == 0) s.shadingRate = ShadingRate::PerVertex;
+        if (variant == 1) s.setAllQualifiers(Qualifier::NoPerspective), s.brdf = Brdf::Phong;
+        if (variant == 2) s.setAllQualifiers(Qualifier::Flat), s.brdf = Brdf::Lambert;
+        if (variant == 3) s.cull = CullMode::Back, s.provoking = ProvokingVertex::First;
+        expectInterpreterEqualsTwin("sphere variant " + std::to_string(variant), *scene, s);
+    }
+}
+
+// Item 3: the recording at a pixel of the sphere lit by its lights.
+TEST(InterpreterRecording, BetaAtPixelEqualsTwinAndHandFormula) {
+    std::optional<Scene> scene = makeBuiltinScene("sphere");
+    ASSERT_TRUE(scene);
+    ASSERT_GE(scene->lights.size(), 1u);
+    RenderSettings settings;
+    settings.width = 160;
+    settings.height = 120;
+    const int px = 85, py = 65;  // on the sphere, lit side
+
+    auto twin = renderModel(*scene, settings, TraceRequest::pixel(px, py));
+    ASSERT_TRUE(twin.ok()) << twin.error().message();
+    ASSERT_EQ(twin->trace.fragments.size(), 1u) << "one fragment of the sphere at the pixel";
+    const FragmentRecord& f = twin->trace.fragments[0];
+
+    auto lit = shader::makeLitInterpreter(shaderDir(), settings);
+    ASSERT_TRUE(lit.ok()) << lit.error().message();
+    std::vector<RecordedFragment> recorded;
+    auto frame = drawSceneWithInterpreter(*scene, settings, **lit, px, py, &recorded);
+    ASSERT_TRUE(frame.ok());
+    ASSERT_EQ(recorded.size(), 1u);
+    EXPECT_EQ(recorded[0].x, px);
+    EXPECT_EQ(recorded[0].y, py);
+    EXPECT_FALSE(recorded[0].failedEarlyDepth);
+
+    // Every assignment of b (shading.glsl's β in shadePoint's light loop), one per light.
+    std::vector<const shader::ShaderValueRecord*> betas;
+    for (const shader::ShaderValueRecord& v : recorded[0].record.values)
+        if (v.name == "b") betas.push_back(&v);
+    const size_t lights = std::min<size_t>(scene->lights.size(), kMaxLights);
+    ASSERT_EQ(betas.size(), lights);
+    ASSERT_EQ(f.shading.lightCount, lights);
+    auto pieces = shader::litPieces(shaderDir(), settings, false);
+    ASSERT_TRUE(pieces.ok());
+    for (size_t i = 0; i < lights; ++i) {
+        const shader::ShaderValueRecord& b = *betas[i];
+        EXPECT_EQ(b.type, "vec3");
+        ASSERT_EQ(b.loopIterations.size(), 1u);
+        EXPECT_EQ(b.loopIterations[0], int(i)) << "the light loop's iteration";
+        ASSERT_GE(b.piece, 0);
+        ASSERT_LT(size_t(b.piece), pieces->size());
+        EXPECT_EQ((*pieces)[size_t(b.piece)].name, "shaders/shading.glsl");
+        ASSERT_EQ(b.values.size(), 3u);
+
+        // The twin's record at the same fragment: the same float bits.
+        const LightTermRecord& term = twin->trace.lightTerms.at(f.shading.lightBegin + i);
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(float(b.values[c]), term.beta[c]) << "light " << i << " component " << c;
+
+        // β = φ / (4π |Y − X|²) in double, from the scene's light and the fragment's position.
+        const PointLight& light = scene->lights[i];
+        const glm::dvec3 phi = glm::dvec3(light.color) * double(light.intensity);
+        const glm::dvec3 d = glm::dvec3(light.positionWorld) - glm::dvec3(f.shading.positionWorld);
+        const double distance2 = glm::dot(d, d);
+        for (int c = 0; c < 3; ++c) {
+            const double hand = phi[c] / (4.0 * M_PI * distance2);
+            EXPECT_NEAR(b.values[c], hand, 1e-5 * std::abs(hand) + 1e-12) << "light " << i << " component " << c;
+        }
+    }
+}
+
+}  // namespace
