@@ -297,5 +297,48 @@ check "gui keeps an opened file in the recent list" 0 env PIPELENS_CONFIG_DIR="$
 grep -qxF "$box" "$tmp/config/recent-files" && echo "ok   the recent list names the file" || { echo "FAIL the recent list: $(cat "$tmp/config/recent-files" 2>&1)"; fails=$((fails+1)); }
 check "gui --element refuses a negative number" 1 "$bin" gui sphere --stage raster --element -3 --screenshot "$tmp/el.png"
 check "gui --speed refuses nan" 1 "$bin" gui sphere --play --speed nan --screenshot "$tmp/sp.png"
+# A user's shader pair (issue 11): both engines, errors at FILE:LINE, refusals.
+sh="$(cd "$(dirname "$0")/data/shaders" && pwd)"
+check "render --vertex/--fragment model" 0 "$bin" render sphere --engine model --size 160x120 --vertex "$sh/toon.vert" --fragment "$sh/toon.frag" --out "$tmp/toon-m.png"
+check "render --vertex/--fragment gl" 0 "$bin" render sphere --engine gl --size 160x120 --vertex "$sh/toon.vert" --fragment "$sh/toon.frag" --out "$tmp/toon-g.png"
+check "compare a user's pair" 0 "$bin" compare cube --size 160x120 --vertex "$sh/pattern.vert" --fragment "$sh/pattern.frag" --json
+python3 - "$tmp/out" <<'PY' && echo "ok   pattern pair: same coverage, colour within 1/255" || { echo "FAIL pattern pair compare"; sed 's/^/  | /' "$tmp/out"; fails=$((fails+1)); }
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["covered_both"] > 1000 and j["covered_only_model"] == 0 and j["covered_only_gl"] == 0, j
+assert j["max_delta"] <= 1 and j["depth24_mismatches"] == 0, j
+PY
+check "compile error exits 1" 1 "$bin" render sphere --engine model --size 64x48 --vertex "$sh/toon.vert" --fragment "$sh/broken.frag" --out "$tmp/x.png"
+contains "model's compile error names file and line" "broken.frag:9"
+check "GL compile error exits 1" 1 "$bin" render sphere --engine gl --size 64x48 --vertex "$sh/toon.vert" --fragment "$sh/broken.frag" --out "$tmp/x.png"
+contains "GL's compile error names file and line" "broken.frag:9"
+check "a missing shader file exits 1" 1 "$bin" render sphere --size 64x48 --vertex "$sh/toon.vert" --fragment "$sh/none.frag" --out "$tmp/x.png"
+contains "the missing file is named" "none.frag"
+check "a folder as a shader exits 1" 1 "$bin" render sphere --size 64x48 --vertex "$sh" --fragment "$sh/toon.frag" --out "$tmp/x.png"
+check "--vertex without --fragment exits 1" 1 "$bin" render sphere --size 64x48 --vertex "$sh/toon.vert" --out "$tmp/x.png"
+contains "the missing half is named" "\-\-fragment"
+check "inspect a user's pair" 0 "$bin" inspect sphere --pixel 90,50 --size 160x120 --engine both --json --vertex "$sh/pattern.vert" --fragment "$sh/pattern.frag"
+python3 - "$tmp/out" <<'PY' && echo "ok   inspect lists the pattern shader's recorded values" || { echo "FAIL inspect pair json"; sed 's/^/  | /' "$tmp/out" | head -40; fails=$((fails+1)); }
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["agree"] is True, j.get("color_max_delta")
+f = j["model"]["fragments"][0]
+names = {v["name"] for v in f["shader"]}
+assert {"height", "slope", "sum", "v", "rgb"} <= names, names
+# The octave loop: sum assigned with iterations 0, 1, 2 and 4 (3 is skipped by continue)
+sums = [v for v in f["shader"] if v["name"] == "sum" and v["loop_iterations"]]
+assert [v["loop_iterations"][-1] for v in sums] == [0, 1, 2, 4], [v["loop_iterations"] for v in sums]
+assert all(v["file"].endswith("pattern.frag") and v["line"] > 0 for v in f["shader"])
+PY
+check "inspect --shader-record" 0 "$bin" inspect sphere --pixel 90,50 --size 160x120 --json --shader-record
+python3 - "$tmp/out" <<'PY' && echo "ok   lit.frag's values recorded under the model's fragment" || { echo "FAIL --shader-record"; fails=$((fails+1)); }
+import json, sys
+j = json.load(open(sys.argv[1]))
+f = j["fragments"][0]
+b = [v for v in f["shader"] if v["name"] == "b"]
+assert len(b) == len(f["shading"]["lights"]) and b[0]["file"] == "shaders/shading.glsl", b
+for rec, term in zip(b, f["shading"]["lights"]):
+    assert all(abs(x - y) <= 1e-6 * abs(y) for x, y in zip(rec["values"], term["beta"])), (rec, term["beta"])
+PY
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -86,8 +86,8 @@ TEST(UserShaders, ToonAndPatternAgreeWithGl) {
     std::printf("user shaders: max colour |delta| over every scene %d/255\n", worst);
 }
 
-// The lit shaders on the interpreter against llvmpipe: the bounds the twin is
-// held to (shared_gl_engine.h) on every built-in scene and lesson.
+// The lit shaders on the interpreter against llvmpipe on every built-in scene
+// and lesson: same coverage and depth24, colour within 1/255.
 TEST(UserShaders, LitOnInterpreterAgreesWithGl) {
     GlEngine* gl = sharedGl();
     if (!gl) GTEST_SKIP() << "no GL";
@@ -98,8 +98,7 @@ TEST(UserShaders, LitOnInterpreterAgreesWithGl) {
         EXPECT_EQ(c.coveredOnlyA, 0u) << name;
         EXPECT_EQ(c.coveredOnlyB, 0u) << name;
         EXPECT_EQ(c.depthMismatches, 0u) << name;
-        EXPECT_GE(double(c.within(1)), 0.999 * double(c.coveredBoth)) << name << ": " << describeComparison(c, "model", "gl");
-        EXPECT_LE(c.maxDelta, 2) << name << ": " << describeComparison(c, "model", "gl");
+        EXPECT_LE(c.maxDelta, 1) << name << ": " << describeComparison(c, "model", "gl");
     };
     for (const BuiltinSceneInfo& info : builtinScenes()) {
         std::optional<Scene> scene = makeBuiltinScene(info.id);
@@ -135,6 +134,25 @@ TEST(UserShaders, CompileErrorNamesFileAndLineOnBothEngines) {
     settings.width = 64;
     settings.height = 48;
     EXPECT_TRUE(gl->render(*scene, settings, TraceRequest::off()).ok());
+}
+
+// A lesson naming a pair of its own (tests/data/lessons/own-shaders: the toon
+// files in its folder) is drawn with it on both engines.
+TEST(UserShaders, LessonsOwnPairOnBothEngines) {
+    auto lesson = loadLesson(std::string(PIPELENS_TEST_DATA) + "/lessons/own-shaders", lessonDir());
+    ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+    ASSERT_TRUE(lesson->shaders.has_value());
+    EXPECT_NE(lesson->shaders->fragmentName.find("own-shaders/toon.frag"), std::string::npos);
+    EXPECT_NE(lesson->shaders->fragmentText.find("BANDS"), std::string::npos);
+    auto shaders = makeSceneInterpreter(*lesson->shaders);
+    ASSERT_TRUE(shaders.ok()) << shaders.error().message();
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no GL";
+    PairOnGl onGl(*gl, *lesson->shaders);
+    const FrameComparison c = compareInterpreterWithGl("lesson own-shaders", lesson->scene, lesson->settings, **shaders, *gl);
+    EXPECT_GT(c.coveredBoth, 1000u);
+    EXPECT_EQ(c.coveredOnlyA + c.coveredOnlyB, 0u);
+    EXPECT_LE(c.maxDelta, 1);
 }
 
 TEST(UserShaders, UnreadableFilesNamed) {

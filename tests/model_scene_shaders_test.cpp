@@ -102,52 +102,62 @@ TEST(InterpreterRecording, BetaAtPixelEqualsTwinAndHandFormula) {
 
     auto twin = renderModel(*scene, settings, TraceRequest::pixel(px, py));
     ASSERT_TRUE(twin.ok()) << twin.error().message();
-    ASSERT_EQ(twin->trace.fragments.size(), 1u) << "one fragment of the sphere at the pixel";
-    const FragmentRecord& f = twin->trace.fragments[0];
+    // The sphere's front and back both reach the pixel (no culling); the back
+    // one comes first or second by the mesh's order and fails the depth test
+    // or is overdrawn.
+    ASSERT_EQ(twin->trace.fragments.size(), 2u);
 
     auto lit = shader::makeLitInterpreter(shaderDir(), settings);
     ASSERT_TRUE(lit.ok()) << lit.error().message();
     std::vector<RecordedFragment> recorded;
     auto frame = drawSceneWithInterpreter(*scene, settings, **lit, px, py, &recorded);
     ASSERT_TRUE(frame.ok());
-    ASSERT_EQ(recorded.size(), 1u);
-    EXPECT_EQ(recorded[0].x, px);
-    EXPECT_EQ(recorded[0].y, py);
-    EXPECT_FALSE(recorded[0].failedEarlyDepth);
-
-    // Every assignment of b (shading.glsl's β in shadePoint's light loop), one per light.
-    std::vector<const shader::ShaderValueRecord*> betas;
-    for (const shader::ShaderValueRecord& v : recorded[0].record.values)
-        if (v.name == "b") betas.push_back(&v);
-    const size_t lights = std::min<size_t>(scene->lights.size(), kMaxLights);
-    ASSERT_EQ(betas.size(), lights);
-    ASSERT_EQ(f.shading.lightCount, lights);
+    ASSERT_EQ(recorded.size(), twin->trace.fragments.size()) << "every fragment at the pixel, losers too";
     auto pieces = shader::litPieces(shaderDir(), settings, false);
     ASSERT_TRUE(pieces.ok());
-    for (size_t i = 0; i < lights; ++i) {
-        const shader::ShaderValueRecord& b = *betas[i];
-        EXPECT_EQ(b.type, "vec3");
-        ASSERT_EQ(b.loopIterations.size(), 1u);
-        EXPECT_EQ(b.loopIterations[0], int(i)) << "the light loop's iteration";
-        ASSERT_GE(b.piece, 0);
-        ASSERT_LT(size_t(b.piece), pieces->size());
-        EXPECT_EQ((*pieces)[size_t(b.piece)].name, "shaders/shading.glsl");
-        ASSERT_EQ(b.values.size(), 3u);
+    const size_t lights = std::min<size_t>(scene->lights.size(), kMaxLights);
+    int checked = 0;
+    for (size_t k = 0; k < recorded.size(); ++k) {
+        const FragmentRecord& f = twin->trace.fragments[k];
+        EXPECT_EQ(recorded[k].x, px);
+        EXPECT_EQ(recorded[k].y, py);
+        EXPECT_EQ(recorded[k].failedEarlyDepth, f.depthTest != DepthResult::Passed) << "fragment " << k;
+        if (f.shading.lightCount == 0) continue;  // the twin did not light a loser
+        ASSERT_EQ(f.shading.lightCount, lights);
 
-        // The twin's record at the same fragment: the same float bits.
-        const LightTermRecord& term = twin->trace.lightTerms.at(f.shading.lightBegin + i);
-        for (int c = 0; c < 3; ++c) EXPECT_EQ(float(b.values[c]), term.beta[c]) << "light " << i << " component " << c;
+        // Every assignment of b (shading.glsl's β in shadePoint's light loop), one per light.
+        std::vector<const shader::ShaderValueRecord*> betas;
+        for (const shader::ShaderValueRecord& v : recorded[k].record.values)
+            if (v.name == "b") betas.push_back(&v);
+        ASSERT_EQ(betas.size(), lights);
+        for (size_t i = 0; i < lights; ++i) {
+            const shader::ShaderValueRecord& b = *betas[i];
+            EXPECT_EQ(b.type, "vec3");
+            ASSERT_EQ(b.loopIterations.size(), 1u);
+            EXPECT_EQ(b.loopIterations[0], int(i)) << "the light loop's iteration";
+            ASSERT_GE(b.piece, 0);
+            ASSERT_LT(size_t(b.piece), pieces->size());
+            EXPECT_EQ((*pieces)[size_t(b.piece)].name, "shaders/shading.glsl");
+            ASSERT_EQ(b.values.size(), 3u);
 
-        // β = φ / (4π |Y − X|²) in double, from the scene's light and the fragment's position.
-        const PointLight& light = scene->lights[i];
-        const glm::dvec3 phi = glm::dvec3(light.color) * double(light.intensity);
-        const glm::dvec3 d = glm::dvec3(light.positionWorld) - glm::dvec3(f.shading.positionWorld);
-        const double distance2 = glm::dot(d, d);
-        for (int c = 0; c < 3; ++c) {
-            const double hand = phi[c] / (4.0 * M_PI * distance2);
-            EXPECT_NEAR(b.values[c], hand, 1e-5 * std::abs(hand) + 1e-12) << "light " << i << " component " << c;
+            // The twin's record at the same fragment: the same float bits.
+            const LightTermRecord& term = twin->trace.lightTerms.at(f.shading.lightBegin + i);
+            for (int c = 0; c < 3; ++c)
+                EXPECT_EQ(float(b.values[c]), term.beta[c]) << "fragment " << k << " light " << i << " component " << c;
+
+            // β = φ / (4π |Y − X|²) in double, from the scene's light and the fragment's position.
+            const PointLight& light = scene->lights[i];
+            const glm::dvec3 phi = glm::dvec3(light.color) * double(light.intensity);
+            const glm::dvec3 d = glm::dvec3(light.positionWorld) - glm::dvec3(f.shading.positionWorld);
+            const double distance2 = glm::dot(d, d);
+            for (int c = 0; c < 3; ++c) {
+                const double hand = phi[c] / (4.0 * M_PI * distance2);
+                EXPECT_NEAR(b.values[c], hand, 1e-5 * std::abs(hand)) << "light " << i << " component " << c;
+            }
+            ++checked;
         }
     }
+    EXPECT_GE(checked, int(lights)) << "at least the visible fragment's lights";
 }
 
 }  // namespace
