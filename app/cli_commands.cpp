@@ -448,6 +448,9 @@ int runCompare(const Options& given) {
 }
 
 int runTour(const Options& given) {
+    if (!given.vertexShader.empty() || !given.fragmentShader.empty())
+        return fail(Error{"--vertex/--fragment", "the tour draws the lit shaders",
+                          "use render, inspect or compare with your shader pair"});
     Options o = given;
     std::string sceneId = o.positional.empty() ? kDefaultScene : o.positional[0];
     auto resolved = resolveScene(sceneId, given);

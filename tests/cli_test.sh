@@ -330,6 +330,7 @@ sums = [v for v in f["shader"] if v["name"] == "sum" and v["loop_iterations"]]
 assert [v["loop_iterations"][-1] for v in sums] == [0, 1, 2, 4], [v["loop_iterations"] for v in sums]
 assert all(v["file"].endswith("pattern.frag") and v["line"] > 0 for v in f["shader"])
 PY
+check "the tour refuses a shader pair" 1 "$bin" tour sphere --size 64x48 --out "$tmp/tour2" --vertex "$sh/toon.vert" --fragment "$sh/toon.frag"
 check "inspect --shader-record" 0 "$bin" inspect sphere --pixel 90,50 --size 160x120 --json --shader-record
 python3 - "$tmp/out" <<'PY' && echo "ok   lit.frag's values recorded under the model's fragment" || { echo "FAIL --shader-record"; fails=$((fails+1)); }
 import json, sys
