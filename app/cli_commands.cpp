@@ -157,16 +157,39 @@ nlohmann::json pairInspectJson(const Options& o, const ResolvedScene& r, int wx,
     const TraceRequest request = TraceRequest::pixel(wx, wy);
     nlohmann::json model, glJson;
     if (o.engine != EngineChoice::Gl) {
-        std::vector<RecordedFragment> recorded;
-        auto m = renderWith(EngineChoice::Model, r.scene, o.settings, request, gl, &pair, &recorded);
-        if (!m) {
-            *error = m.error();
+        if (Status s = validateSettings(o.settings); !s) {
+            *error = *s.error;
             return nullptr;
         }
-        model = pixelJson(m->frame, wx, wy);
+        auto shaders = makeSceneInterpreter(pair);
+        if (!shaders) {
+            *error = shaders.error();
+            return nullptr;
+        }
+        std::vector<RecordedFragment> recorded;
+        auto frame = drawSceneWithInterpreter(r.scene, o.settings, **shaders, wx, wy, &recorded);
+        if (!frame) {
+            *error = frame.error();
+            return nullptr;
+        }
+        model = pixelJson(*frame, wx, wy);
         model["engine"] = "model";
         nlohmann::json fragments = nlohmann::json::array();
-        for (const RecordedFragment& f : recorded) fragments.push_back(recordedFragmentJson(f, {pair.fragmentName}));
+        for (const RecordedFragment& f : recorded) {
+            nlohmann::json j = recordedFragmentJson(f, {pair.fragmentName});
+            // The source triangle's three vertices, each through the vertex shader recorded.
+            nlohmann::json vertices = nlohmann::json::array();
+            for (uint32_t v : f.vertices) {
+                auto record = recordVertex(r.scene, o.settings, f.mesh, v, **shaders);
+                if (!record) {
+                    *error = record.error();
+                    return nullptr;
+                }
+                vertices.push_back({{"index", v}, {"shader", recordJson(*record, {pair.vertexName})}});
+            }
+            j["vertices"] = vertices;
+            fragments.push_back(j);
+        }
         model["fragments"] = fragments;
     }
     if (o.engine != EngineChoice::Model) {

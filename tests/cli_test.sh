@@ -329,6 +329,12 @@ assert {"height", "slope", "sum", "v", "rgb"} <= names, names
 sums = [v for v in f["shader"] if v["name"] == "sum" and v["loop_iterations"]]
 assert [v["loop_iterations"][-1] for v in sums] == [0, 1, 2, 4], [v["loop_iterations"] for v in sums]
 assert all(v["file"].endswith("pattern.frag") and v["line"] > 0 for v in f["shader"])
+# The source triangle's vertices, each through pattern.vert recorded
+assert len(f["vertices"]) == 3
+for vert in f["vertices"]:
+    pos = [v for v in vert["shader"] if v["name"] == "posWorld"]
+    assert len(pos) == 1 and pos[0]["type"] == "vec4" and pos[0]["file"].endswith("pattern.vert"), vert["shader"]
+    assert abs(pos[0]["values"][3] - 1.0) < 1e-6
 PY
 check "the tour refuses a shader pair" 1 "$bin" tour sphere --size 64x48 --out "$tmp/tour2" --vertex "$sh/toon.vert" --fragment "$sh/toon.frag"
 check "inspect --shader-record" 0 "$bin" inspect sphere --pixel 90,50 --size 160x120 --json --shader-record

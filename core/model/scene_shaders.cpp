@@ -35,9 +35,11 @@ Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSetting
         if (picked) {
             state.pickedX = pickX;
             state.pickedY = pickY;
-            state.pickedRun = [&shaders, picked, m](const ShaderFragmentInput& in, ShaderFragmentOutput& out, int lane) {
+            state.pickedRun = [&shaders, picked, m](const ShaderFragmentInput& in, ShaderFragmentOutput& out, int lane,
+                                                    const std::array<uint32_t, 3>& sourceVertices) {
                 RecordedFragment f;
                 f.mesh = m;
+                f.vertices = sourceVertices;
                 shaders.runFragmentsRecorded(in, out, lane, f.record);
                 f.x = in.x[lane];
                 f.y = in.y[lane];
@@ -52,6 +54,21 @@ Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSetting
         drawWithShaders(litDrawCallOf(mesh), shaders, state, settings, frame);
     }
     return frame;
+}
+
+Expected<shader::ShaderRecord> recordVertex(const Scene& scene, const RenderSettings& settings, size_t mesh,
+                                            uint32_t vertex, shader::GlslInterpreter& shaders) {
+    if (mesh >= scene.meshes.size() || vertex >= scene.meshes[mesh].vertexCount())
+        return Error{"recordVertex", "no vertex " + std::to_string(vertex) + " in mesh " + std::to_string(mesh), ""};
+    if (Status s = shader::setLitUniforms(shaders, makeFrameUniforms(scene, settings), makeMeshUniforms(scene.meshes[mesh]));
+        !s)
+        return *s.error;
+    const ShaderDrawCall call = litDrawCallOf(scene.meshes[mesh]);
+    if (vertex >= call.vertices.size()) return Error{"recordVertex", "the mesh draws no triangles", ""};
+    ShaderVertexOutput out;
+    shader::ShaderRecord record;
+    shaders.runVerticesRecorded(&call.vertices[vertex], 1, &out, 0, record);
+    return record;
 }
 
 }  // namespace pl

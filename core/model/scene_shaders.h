@@ -32,7 +32,13 @@ struct RecordedFragment {
     bool failedEarlyDepth = false;  // the early depth test rejected it before the shader ran (run as a helper)
     glm::vec4 color{0.0f};         // output 0 as the shader wrote it (before unorm8)
     shader::ShaderRecord record;   // every named variable after each assignment
+    std::array<uint32_t, 3> vertices{};  // the source triangle's vertices in the mesh
 };
+
+// The vertex shader run recorded on one vertex of a mesh (lane 0), with that
+// mesh's uniforms: what a picked vertex shows.
+Expected<shader::ShaderRecord> recordVertex(const Scene& scene, const RenderSettings& settings, size_t mesh,
+                                            uint32_t vertex, shader::GlslInterpreter& shaders);
 
 // The scene mesh by mesh through drawWithShaders with `shaders`, into a frame
 // cleared to the scene's clear colour and depth 1. With `picked`, every

@@ -31,6 +31,7 @@ struct ShaderTriangle {
     // vertex the clipper made), < 0 vertex −(ref + 1) of the draw's outputs.
     std::array<int64_t, 3> ref{};
     std::array<const float*, 3> varyings{};  // resolved once the job's pool stops growing
+    std::array<uint32_t, 3> source{};        // the source triangle's vertices (indices into the call's)
 };
 
 struct AssemblyJob {
@@ -55,12 +56,13 @@ float lerp(float t, float out, float in) { return out + t * (in - out); }
 
 // Stage 4 (setup) of one triangle of a fan or an unclipped triangle.
 void emitTriangle(const DrawState& st, const std::array<glm::vec3, 3>& posWindow, const VertexInvW& invW,
-                  const std::array<int64_t, 3>& ref, AssemblyJob& out) {
+                  const std::array<int64_t, 3>& ref, const std::array<uint32_t, 3>& source, AssemblyJob& out) {
     ShaderTriangle t;
     t.setup = setupTriangle(posWindow, st.settings, st.state.frontFaceCcw);
     if (t.setup.fate != PrimitiveFate::Rasterized || t.setup.xMin > t.setup.xMax || t.setup.yMin > t.setup.yMax) return;
     t.invW = invW;
     t.ref = ref;
+    t.source = source;
     out.bounds.push_back(pixelBoundsOf(t.setup));
     out.triangles.push_back(t);
 }
@@ -83,7 +85,7 @@ void assembleTriangle(const DrawState& st, const std::array<uint32_t, 3>& index,
             posWindow[i] = w.posWindow;
             invW[i] = w.invW;
         }
-        emitTriangle(st, posWindow, invW, {-int64_t(index[0]) - 1, -int64_t(index[1]) - 1, -int64_t(index[2]) - 1},
+        emitTriangle(st, posWindow, invW, {-int64_t(index[0]) - 1, -int64_t(index[1]) - 1, -int64_t(index[2]) - 1}, index,
                      out);
         return;
     }
@@ -137,7 +139,7 @@ void assembleTriangle(const DrawState& st, const std::array<uint32_t, 3>& index,
     for (int k = 0; k < count - 2; ++k) {
         const std::array<int, 3> c = fanTriangle(k, st.settings.provoking);
         emitTriangle(st, {posWindow[c[0]], posWindow[c[1]], posWindow[c[2]]}, {invW[c[0]], invW[c[1]], invW[c[2]]},
-                     {ref[c[0]], ref[c[1]], ref[c[2]]}, out);
+                     {ref[c[0]], ref[c[1]], ref[c[2]]}, index, out);
     }
 }
 
@@ -209,7 +211,7 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
     ShaderFragmentOutput& out = scratch.out;
     out.discarded = IntLanes{};
     out.color[0] = {};
-    if (pickedLane >= 0) st.state.pickedRun(in, out, pickedLane);
+    if (pickedLane >= 0) st.state.pickedRun(in, out, pickedLane, t.source);
     else shaders.runFragments(in, out);
 
     // Stage 7: discard, the late depth test (gl_FragDepth clamped to [0, 1] by

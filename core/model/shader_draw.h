@@ -4,6 +4,7 @@
 // the built-in lit shaders go through the same stages (their C++ twin is one
 // ShaderExecutor).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -25,11 +26,14 @@ struct ShaderDrawState {
     // fragment shader whose lanes hold it go to `pickedRun` instead of
     // runFragments, with the lane (in.covered 0 there if it failed the early
     // depth test: it runs as a helper, so its values are still there) — e.g.
-    // the interpreter's runFragmentsRecorded. Every other quad runs as usual,
+    // the interpreter's runFragmentsRecorded; with the source triangle's three
+    // vertices (indices into the call's). Every other quad runs as usual,
     // so the cost is the recorded calls only (one per triangle at the pixel).
     // One pixel lies in one tile: the calls come from one thread, in draw order.
     int pickedX = -1, pickedY = -1;
-    std::function<void(const ShaderFragmentInput&, ShaderFragmentOutput&, int lane)> pickedRun;
+    std::function<void(const ShaderFragmentInput&, ShaderFragmentOutput&, int lane,
+                       const std::array<uint32_t, 3>& sourceVertices)>
+        pickedRun;
 };
 
 struct ShaderDrawCall {
