@@ -85,19 +85,18 @@ Expected<ResolvedScene> sceneFrom(const Options& o) {
 }
 
 // `pair` (may be null): a user's shader pair, run by the model on the
-// interpreter (no trace: `recorded` gets the picked pixel's fragments, when
-// asked) and by GL as its own program.
+// interpreter (no trace; pairInspectJson records the picked pixel) and by GL
+// as its own program.
 Expected<RenderResult> renderWith(EngineChoice engine, const Scene& scene, const RenderSettings& settings,
                                   const TraceRequest& request, std::unique_ptr<GlEngine>& gl,
-                                  const ShaderPairFiles* pair = nullptr,
-                                  std::vector<RecordedFragment>* recorded = nullptr) {
+                                  const ShaderPairFiles* pair = nullptr) {
     // One size cap (kMaxFrameSide) and settings check for both engines: llvmpipe
     // would otherwise draw a 16384x16384 frame (52 s, 6.7 GB measured).
     if (Status s = validateSettings(settings); !s) return *s.error;
     if (engine == EngineChoice::Model && pair) {
         auto shaders = makeSceneInterpreter(*pair);
         if (!shaders) return shaders.error();
-        auto frame = drawSceneWithInterpreter(scene, settings, **shaders, request.pixelX, request.pixelY, recorded);
+        auto frame = drawSceneWithInterpreter(scene, settings, **shaders);
         if (!frame) return frame.error();
         RenderResult r;
         r.frame = std::move(*frame);
