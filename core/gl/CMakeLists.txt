@@ -26,6 +26,7 @@ add_library(pipelens_gl STATIC
   gl_raw_draw.cpp
   gl_textures.cpp
   gl_shader_test.cpp
+  gl_user_program.cpp
 )
 target_include_directories(pipelens_gl PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(pipelens_gl

@@ -4,7 +4,9 @@
 // the built-in lit shaders go through the same stages (their C++ twin is one
 // ShaderExecutor).
 #pragma once
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "render_settings.h"
@@ -20,6 +22,18 @@ namespace pl {
 struct ShaderDrawState {
     bool depthWrite = true;          // glDepthMask
     bool frontFaceCcw = true;        // glFrontFace(GL_CCW)
+    // A picked pixel (GL window coordinates, issue 11 item 3): the calls of the
+    // fragment shader whose lanes hold it go to `pickedRun` instead of
+    // runFragments, with the lane (in.covered 0 there if it failed the early
+    // depth test: it runs as a helper, so its values are still there) — e.g.
+    // the interpreter's runFragmentsRecorded; with the source triangle's three
+    // vertices (indices into the call's). Every other quad runs as usual,
+    // so the cost is the recorded calls only (one per triangle at the pixel).
+    // One pixel lies in one tile: the calls come from one thread, in draw order.
+    int pickedX = -1, pickedY = -1;
+    std::function<void(const ShaderFragmentInput&, ShaderFragmentOutput&, int lane,
+                       const std::array<uint32_t, 3>& sourceVertices)>
+        pickedRun;
 };
 
 struct ShaderDrawCall {
