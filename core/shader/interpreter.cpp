@@ -1,6 +1,7 @@
 #include "shader/interpreter.h"
 
 #include <atomic>
+#include <array>
 #include <cstring>
 
 #include <glslang/Include/Types.h>
@@ -123,27 +124,11 @@ Status GlslInterpreter::setup() {
             else vsOutputs_.push_back(leaf);
         }
     }
-    // Attribute locations: explicit ones kept, gl_Vertex at 0 (it aliases
-    // generic attribute 0, GL 2.1 §2.7), the rest given the lowest free ones
-    // in declaration order; bindAttributeLocation can change them.
-    uint32_t taken = 0;
     for (ReflectedVariable& a : attributes_) {
         if (a.builtIn == EbvVertex) a.location = 0;
         a.locationDeclared = a.location >= 0;
-        if (a.location >= 0) taken |= ((1u << a.shape.columns) - 1) << a.location;
     }
-    for (ReflectedVariable& a : attributes_) {
-        if (a.location >= 0) continue;
-        int need = a.shape.columns;
-        for (int l = 0; l + need <= kMaxVertexAttributes; ++l)
-            if (((taken >> l) & ((1u << need) - 1)) == 0) {
-                a.location = l;
-                taken |= ((1u << need) - 1) << l;
-                break;
-            }
-        if (a.location < 0) return Error{a.name, "no free vertex attribute location", "use fewer attributes"};
-    }
-    for (const ReflectedVariable& a : attributes_) attributesRead_ |= ((1u << a.shape.columns) - 1) << a.location;
+    if (Status st = assignAttributeLocations(); !st) return st;
 
     int nextOutput = 0;
     for (const GlobalSymbol& g : fs_.globals) {
@@ -180,6 +165,25 @@ Status GlslInterpreter::setup() {
     for (const ReflectedVariable& o : outputs_)
         if (o.location >= 0 && o.location < kMaxColorOutputs) colorOutputs_ |= 1u << o.location;
 
+    // GLSL 1.30 §4.3.7 (unchanged in 4.x): gl_Color redeclared with an
+    // interpolation qualifier needs gl_FrontColor and gl_BackColor, where the
+    // vertex shader writes them, redeclared with the same one, and vice versa;
+    // likewise the secondary colours. glslang's linker does not check it; a GL
+    // linker must (piglit's linker/interpolation-qualifiers tests).
+    const std::pair<TBuiltInVariable, std::array<TBuiltInVariable, 2>> kColorPairs[] = {
+        {EbvColor, {EbvFrontColor, EbvBackColor}},
+        {EbvSecondaryColor, {EbvFrontSecondaryColor, EbvBackSecondaryColor}}};
+    for (const auto& [fsColor, vsColors] : kColorPairs)
+        for (const ReflectedVariable& in : fsInputs_) {
+            if (in.builtIn != fsColor) continue;
+            for (const ReflectedVariable& out : vsOutputs_)
+                if ((out.builtIn == vsColors[0] || out.builtIn == vsColors[1]) && out.interpolation != in.interpolation)
+                    return Error{in.name + " / " + out.name,
+                                 std::string("link failed: ") + out.name + " is " + qualifierName(out.interpolation) +
+                                     " but " + in.name + " is " + qualifierName(in.interpolation),
+                                 "redeclare both with the same interpolation qualifier (GLSL 1.30 §4.3.7)"};
+        }
+
     // Varyings: the fragment inputs in declaration order, one slot per vector or matrix column.
     for (const ReflectedVariable& in : fsInputs_) {
         const ReflectedVariable* from = nullptr;
@@ -208,22 +212,53 @@ Status GlslInterpreter::setup() {
     return Status::success();
 }
 
+namespace {
+// A column takes one location, a dvec3/dvec4 column two (GL 4.6 §11.1.1).
+int locationsOf(const ReflectedVariable& a) {
+    return a.shape.columns * (a.shape.type == BasicType::Double && a.shape.rows > 2 ? 2 : 1);
+}
+}  // namespace
+
+// As a GL linker: layout(location) and gl_Vertex (generic attribute 0, GL 2.1
+// §2.7) first, then glBindAttribLocation's bindings, then the rest given the
+// lowest free locations in declaration order.
+Status GlslInterpreter::assignAttributeLocations() {
+    uint32_t taken = 0;
+    for (ReflectedVariable& a : attributes_) {
+        auto bound = boundLocations_.find(a.name);
+        if (!a.locationDeclared) a.location = bound != boundLocations_.end() ? bound->second : -1;
+        if (a.location >= 0) taken |= ((1u << locationsOf(a)) - 1) << a.location;
+    }
+    for (ReflectedVariable& a : attributes_) {
+        if (a.location >= 0) continue;
+        int need = locationsOf(a);
+        for (int l = 0; l + need <= kMaxVertexAttributes; ++l)
+            if (((taken >> l) & ((1u << need) - 1)) == 0) {
+                a.location = l;
+                taken |= ((1u << need) - 1) << l;
+                break;
+            }
+        if (a.location < 0) return Error{a.name, "no free vertex attribute location", "use fewer attributes"};
+    }
+    attributesRead_ = taken;
+    return {};
+}
+
 bool GlslInterpreter::bindAttributeLocation(const std::string& name, int location) {
     for (ReflectedVariable& a : attributes_)
         if (a.name == name) {
             if (a.locationDeclared) return true;  // layout(location) wins, as glBindAttribLocation in GL
-            if (location < 0 || location + a.shape.columns > kMaxVertexAttributes) return false;
-            a.location = location;
-            attributesRead_ = 0;
-            for (const ReflectedVariable& b : attributes_) attributesRead_ |= ((1u << b.shape.columns) - 1) << b.location;
-            return true;
+            if (location < 0 || location + locationsOf(a) > kMaxVertexAttributes) return false;
+            boundLocations_[name] = location;
+            return assignAttributeLocations().ok();
         }
     return false;
 }
 
 int GlslInterpreter::attributeLocation(const std::string& name) const {
+    // An array is named by its first element too, as glGetAttribLocation does.
     for (const ReflectedVariable& a : attributes_)
-        if (a.name == name) return a.location;
+        if (a.name == name || a.name == name + "[0]") return a.location;
     return -1;
 }
 
@@ -289,13 +324,18 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
         int n = int(std::min<size_t>(kLanes, count - base));
         for (const ReflectedVariable& a : attributes_) {
             int rows = a.shape.rows;
+            const bool isDouble = a.shape.type == BasicType::Double;
+            // A double column of 3 or 4 components takes two locations (shader_executor.h).
+            const int locationsPerColumn = isDouble && rows > 2 ? 2 : 1;
             for (int col = 0; col < a.shape.columns; ++col)
                 for (int r = 0; r < rows; ++r) {
                     ComponentLanes& reg = regs[a.firstRegister + col * rows + r];
+                    const int location = a.location + col * locationsPerColumn + (isDouble ? r / 2 : 0);
+                    if (location >= kMaxVertexAttributes) continue;
                     for (int l = 0; l < kLanes; ++l) {
-                        const glm::vec4& v = in[base + size_t(std::min(l, n - 1))].attributes[size_t(a.location + col)];
+                        const glm::vec4& v = in[base + size_t(std::min(l, n - 1))].attributes[size_t(location)];
                         if (a.shape.type == BasicType::Float) reg.f[l] = v[r];
-                        else if (a.shape.type == BasicType::Double) reg.d[l] = v[r];
+                        else if (isDouble) std::memcpy(&reg.d[l], &v[(r % 2) * 2], 8);  // two slots, low word first
                         else std::memcpy(&reg.i[l], &v[r], 4);  // integer attributes hold their bits
                     }
                 }

@@ -68,6 +68,8 @@ public:
 private:
     GlslInterpreter() = default;
     Status setup();
+    Status assignAttributeLocations();
+    std::map<std::string, int> boundLocations_;  // glBindAttribLocation's, by name
     template <class T>
     Status setUniformValues(const std::string& name, const T* values, int count);
     ComponentLanes* registersFor(int stage);  // this thread's register file for a stage

@@ -49,7 +49,11 @@ struct VaryingLayout {
 
 // One vertex's inputs: each attribute location as four 32-bit values (GL's
 // current attribute value (0, 0, 0, 1) where no array is bound). Integer
-// attributes (glVertexAttribIPointer) hold their bits.
+// attributes (glVertexAttribIPointer) hold their bits. A double attribute
+// (glVertexAttribLPointer) holds each double's bits in two consecutive slots,
+// low word first, so a dvec2 fills one location and a dvec3/dvec4 runs on into
+// the next — GL 4.6 §11.1.1 counts them as two locations; each column of a
+// dmatCx3/dmatCx4 likewise takes two.
 struct ShaderVertexInput {
     std::array<glm::vec4, kMaxVertexAttributes> attributes{};
     int32_t vertexId = 0;      // gl_VertexID

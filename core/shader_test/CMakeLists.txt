@@ -6,6 +6,6 @@ add_library(pipelens_shader_test STATIC
   shader_test_lexing.cpp
   shader_test_run.cpp
   model_shader_test.cpp
-  model_seam_link.cpp   # where the interpreter is wired in (empty until it is merged)
+  model_seam_link.cpp   # where the interpreter is wired in
 )
-target_link_libraries(pipelens_shader_test PUBLIC pipelens_base)
+target_link_libraries(pipelens_shader_test PUBLIC pipelens_base PRIVATE pipelens_shader pipelens_model)

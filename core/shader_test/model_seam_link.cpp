@@ -1,12 +1,94 @@
 #include "shader_test/model_seam_link.h"
 
+#include <regex>
+
+#include "shader/interpreter.h"
+
 namespace pl::shadertest {
+
+namespace {
+
+// The interpreter (core/shader) as the program a shader test runs on the model.
+class InterpretedProgram final : public ModelShaderProgram {
+public:
+    explicit InterpretedProgram(std::unique_ptr<shader::GlslInterpreter> s) : s_(std::move(s)) {}
+
+    const VaryingLayout& varyingLayout() const override { return s_->varyingLayout(); }
+    uint32_t attributesRead() const override { return s_->attributesRead(); }
+    uint32_t colorOutputsWritten() const override { return s_->colorOutputsWritten(); }
+    bool writesFragDepth() const override { return s_->writesFragDepth(); }
+    bool usesDiscard() const override { return s_->usesDiscard(); }
+    void runVertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out) override {
+        s_->runVertices(in, count, out);
+    }
+    void runFragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out) override {
+        s_->runFragments(in, out);
+    }
+    int attributeLocation(const std::string& name) const override { return s_->attributeLocation(name); }
+
+    Status setUniform(const std::string& name, const UniformValue& v) override {
+        // The compatibility matrices arrive whether or not the program reads them.
+        if (name.rfind("gl_", 0) == 0 && !s_->hasUniform(name)) return {};
+        switch (v.base) {
+            case UniformBase::Float: return s_->setUniform(name, v.floats.data(), int(v.floats.size()));
+            case UniformBase::Double: return s_->setUniform(name, v.doubles.data(), int(v.doubles.size()));
+            case UniformBase::Int: return s_->setUniform(name, v.ints.data(), int(v.ints.size()));
+            case UniformBase::Uint: return s_->setUniform(name, v.uints.data(), int(v.uints.size()));
+        }
+        return Error{name, "unknown uniform type", ""};
+    }
+
+private:
+    std::unique_ptr<shader::GlslInterpreter> s_;
+};
+
+// A stage's sources as the interpreter's pieces. Several sources of one stage
+// are separate compilation units in GL; the interpreter takes one unit a
+// stage, so they are joined (each after a #line naming its own piece).
+std::vector<shader::SourcePiece> piecesOf(const std::vector<ShaderSourceText>& sources) {
+    std::vector<shader::SourcePiece> pieces;
+    for (const ShaderSourceText& s : sources) pieces.push_back({s.fileName, s.text});
+    return pieces;
+}
+
+// "file:L: …" with L a line of the text handed to the compiler, rewritten to
+// the line of the .shader_test file (the section's first line, less the
+// #version line the runner put in front).
+Error atFileLine(Error e, const std::vector<ShaderSourceText>& vertex, const std::vector<ShaderSourceText>& fragment) {
+    static const std::regex kWhere(R"(^(.*):(\d+)$)");
+    std::smatch m;
+    if (!std::regex_match(e.where, m, kWhere)) return e;
+    for (const auto* stage : {&vertex, &fragment})
+        for (const ShaderSourceText& s : *stage)
+            if (s.fileName == m[1].str()) {
+                const long line = std::stol(m[2].str()) - s.prependedLines + s.firstLine - 1;
+                e.where = s.fileName + ":" + std::to_string(std::max(1L, line));
+                return e;
+            }
+    return e;
+}
+
+ModelCompileResult compileWithInterpreter(const ShaderPairSource& source) {
+    ModelCompileResult result;
+    auto made = shader::GlslInterpreter::create(piecesOf(source.vertex), piecesOf(source.fragment), false);
+    if (!made) {
+        Error e = atFileLine(made.error(), source.vertex, source.fragment);
+        // compileAndLink says "link failed" for the link step (glsl_front_end.cpp).
+        if (e.what.rfind("link failed", 0) == 0) result.linkError = e;
+        else result.compileError = e;
+        return result;
+    }
+    for (const auto& [name, location] : source.attributeBindings) (*made)->bindAttributeLocation(name, location);
+    result.program = std::make_unique<InterpretedProgram>(std::move(*made));
+    return result;
+}
+
+}  // namespace
 
 ModelShaderSeam linkedModelSeam() {
     ModelShaderSeam seam;
-    // After the interpreter (core/shader) and drawWithShaders are merged:
-    //   seam.compile = <the interpreter's compile-for-model function>;
-    //   seam.draw = drawWithShaders;
+    seam.compile = compileWithInterpreter;
+    seam.draw = drawWithShaders;
     return seam;
 }
 
@@ -16,6 +98,13 @@ EngineCapabilities modelCapabilities() {
     caps.glslVersion = 450;
     caps.limits["GL_MAX_VERTEX_ATTRIBS"] = kMaxVertexAttributes;
     caps.limits["GL_MAX_DRAW_BUFFERS"] = kMaxColorOutputs;
+    // drawWithShaders carries up to 128 varying slots (shader_draw.h), llvmpipe's
+    // GL_MAX_VARYING_COMPONENTS too.
+    caps.limits["GL_MAX_VARYING_COMPONENTS"] = 128;
+    caps.limits["GL_MAX_VARYING_FLOATS"] = 128;
+    // glslang parses arrays of arrays (GLSL 4.30 core) and the interpreter runs
+    // them (tests/shader_control_test.cpp).
+    caps.extensions.insert("GL_ARB_arrays_of_arrays");
     return caps;
 }
 

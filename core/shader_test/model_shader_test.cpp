@@ -66,12 +66,6 @@ ShaderTestEngine::Build ModelShaderTestEngine::begin(const ShaderTest& test) {
     test_ = &test;
     depthTest_ = false;
     if (!seam_.linked()) return {BuildOutcome::Skipped, kModelNotLinkedReason};
-    if (test.vertexData)
-        for (const VertexColumn& c : test.vertexData->columns)
-            if (c.glslBase == UniformBase::Double)
-                return {BuildOutcome::Skipped, "a double vertex attribute (" + c.name +
-                                                   "): ShaderVertexInput (core/shader/shader_executor.h) carries "
-                                                   "four 32-bit values per location"};
     if (std::string unmet = unmetRequirement(test.require, caps_); !unmet.empty())
         return {BuildOutcome::Skipped, unmet};
     ShaderPairSource source = pairSource(test);
@@ -150,8 +144,10 @@ std::string ModelShaderTestEngine::drawArrays(DrawMode mode, int first, int coun
         int location = std::isdigit(static_cast<unsigned char>(c.name[0])) ? std::atoi(c.name.c_str())
                                                                             : program_->attributeLocation(c.name);
         if (location < 0) return "vertex data column '" + c.name + "' is not an active attribute";
-        // piglit-vbo.cpp: index + matrix column + array index · columns.
-        location += c.matrixColumn + c.arrayIndex * c.cols;
+        // piglit-vbo.cpp: index + matrix column + array index · columns; a double
+        // column of 3 or 4 components takes two locations (GL 4.6 §11.1.1).
+        const int perColumn = c.glslBase == UniformBase::Double && c.rows > 2 ? 2 : 1;
+        location += (c.matrixColumn + c.arrayIndex * c.cols) * perColumn;
         if (location >= kMaxVertexAttributes)
             return "vertex data column '" + c.name + "' lands at location " + std::to_string(location);
         locations.push_back(location);
@@ -163,6 +159,16 @@ std::string ModelShaderTestEngine::drawArrays(DrawMode mode, int first, int coun
         for (size_t col = 0; col < data.columns.size(); ++col) {
             const VertexColumn& c = data.columns[col];
             glm::vec4& a = v.attributes[size_t(locations[col])];
+            if (c.glslBase == UniformBase::Double) {
+                // Each double's bits in two slots, low word first (shader_executor.h).
+                for (int n = 0; n < c.rows; ++n, ++k) {
+                    const size_t location = size_t(locations[col] + n / 2);
+                    if (location >= size_t(kMaxVertexAttributes)) continue;
+                    if (n % 2 == 0) v.attributes[location] = glm::vec4(0.0f);
+                    std::memcpy(&v.attributes[location][(n % 2) * 2], &row[k], 8);
+                }
+                continue;
+            }
             if (c.glslBase != UniformBase::Float) a.w = bitsAsFloat(1u);  // an integer attribute's default w is 1
             for (int n = 0; n < c.rows; ++n, ++k) {
                 double value = row[k];
