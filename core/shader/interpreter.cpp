@@ -173,16 +173,23 @@ Status GlslInterpreter::setup() {
     const std::pair<TBuiltInVariable, std::array<TBuiltInVariable, 2>> kColorPairs[] = {
         {EbvColor, {EbvFrontColor, EbvBackColor}},
         {EbvSecondaryColor, {EbvFrontSecondaryColor, EbvBackSecondaryColor}}};
-    for (const auto& [fsColor, vsColors] : kColorPairs)
-        for (const ReflectedVariable& in : fsInputs_) {
-            if (in.builtIn != fsColor) continue;
-            for (const ReflectedVariable& out : vsOutputs_)
-                if ((out.builtIn == vsColors[0] || out.builtIn == vsColors[1]) && out.interpolation != in.interpolation)
-                    return Error{in.name + " / " + out.name,
-                                 std::string("link failed: ") + out.name + " is " + qualifierName(out.interpolation) +
-                                     " but " + in.name + " is " + qualifierName(in.interpolation),
-                                 "redeclare both with the same interpolation qualifier (GLSL 1.30 §4.3.7)"};
-        }
+    // As Mesa's linker: no qualifier is not the same as `smooth` written out.
+    auto qualifierText = [](const ReflectedVariable& v) -> std::string {
+        return v.interpolationDeclared ? qualifierName(v.interpolation) : "unqualified";
+    };
+    for (const auto& [fsColor, vsColors] : kColorPairs) {
+        std::vector<const ReflectedVariable*> used;  // every statically used one of the three
+        for (const ReflectedVariable& in : fsInputs_)
+            if (in.builtIn == fsColor) used.push_back(&in);
+        for (const ReflectedVariable& out : vsOutputs_)
+            if (out.builtIn == vsColors[0] || out.builtIn == vsColors[1]) used.push_back(&out);
+        for (const ReflectedVariable* v : used)
+            if (qualifierText(*v) != qualifierText(*used[0]))
+                return Error{used[0]->name + " / " + v->name,
+                             "link failed: " + v->name + " is " + qualifierText(*v) + " but " + used[0]->name +
+                                 " is " + qualifierText(*used[0]),
+                             "redeclare them with the same interpolation qualifier (GLSL 1.30 §4.3.7)"};
+    }
 
     // Varyings: the fragment inputs in declaration order, one slot per vector or matrix column.
     for (const ReflectedVariable& in : fsInputs_) {

@@ -62,6 +62,7 @@ void flatten(const TType& t, const std::string& name, int& reg, int location, co
     v.firstRegister = reg;
     v.location = location;
     v.interpolation = interpolationOf(q, t);
+    v.interpolationDeclared = q.smooth || q.flat || q.nopersp;
     v.builtIn = builtIn;
     out.push_back(v);
     reg += componentCount(t);

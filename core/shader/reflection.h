@@ -23,6 +23,7 @@ struct ReflectedVariable {
     int location = -1;           // explicit layout(location), or −1
     bool locationDeclared = false;  // set by the interpreter for attributes: layout(location) given (GL 4.6 §11.1.1: binding it has no effect)
     Qualifier interpolation = Qualifier::Smooth;
+    bool interpolationDeclared = false;  // written out (smooth/flat/noperspective), not the default
     glslang::TBuiltInVariable builtIn = glslang::EbvNone;
 };
 
