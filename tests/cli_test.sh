@@ -300,10 +300,10 @@ check "gui --speed refuses nan" 1 "$bin" gui sphere --play --speed nan --screens
 # shader-test: piglit's format on both engines (files in tests/data/shader_test).
 st="$(dirname "$0")/data/shader_test"
 check "shader-test" 0 "$bin" shader-test "$st/pass_solid.shader_test" "$st/fail_probe.shader_test" "$st/skip_geometry.shader_test" --csv "$tmp/st.csv"
-contains "shader-test: gl passes the green window" "pass_solid.shader_test  model=skip  gl=pass"
-contains "shader-test: the model says why it skips" "the model engine's GLSL interpreter is not linked in"
+contains "shader-test: both engines pass the green window" "pass_solid.shader_test  model=pass  gl=pass"
+contains "shader-test: both engines fail the wrong probe, naming it" "fail_probe.shader_test  model=fail  gl=fail"
 contains "shader-test: the failing probe is named" "line 19: probe at (125,0)"
-contains "shader-test: summary counts per engine" "summary: 3 files in .* s; model: pass 0 fail 0 skip 3 error 0; gl: pass 1 fail 1 skip 1 error 0; agree 1 of 3"
+contains "shader-test: summary counts per engine" "summary: 3 files in .* s; model: pass 1 fail 1 skip 1 error 0; gl: pass 1 fail 1 skip 1 error 0; agree 3 of 3"
 python3 - "$tmp/st.csv" <<'PY' && echo "ok   shader-test csv columns" || { echo "FAIL shader-test csv"; fails=$((fails+1)); }
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

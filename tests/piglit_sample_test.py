@@ -12,15 +12,14 @@ same piglit package. Asserted:
     .shader_test under spec/glsl-1.10 … glsl-4.50, so a fail here is this
     runner's fault until shown otherwise; the files in EXCEPTIONS (one per
     line, "path-suffix  reason") are the ones shown otherwise.
-  - the model: once its interpreter is linked in, the same verdict as GL on at
-    least 95% of the sample. Until then every model verdict must be skip with
-    the reason "the model engine's GLSL interpreter is not linked in".
+  - the model (the GLSL interpreter, core/shader, through drawWithShaders): the
+    same verdict as GL on at least 95% of the sample (issue 11's target); the
+    tests where they differ are listed.
 Exit 77 (ctest: skipped) when piglit's files are absent.
 usage: piglit_sample_test.py PIPELENS PIGLIT_ROOT EXCEPTIONS EVERY OUT_DIR
 """
 import csv, os, subprocess, sys
 
-NOT_LINKED = "the model engine's GLSL interpreter is not linked in"
 
 
 def main():
@@ -60,10 +59,10 @@ def main():
         print(f"{len(bad)} of {len(rows)} sampled tests are not pass (or a requirement skip) on llvmpipe:")
         print("\n".join(bad[:50]))
         return 1
-    if all(r["model"] == "skip" and NOT_LINKED in r["reason"] for r in rows):
-        print(f"model: all {len(rows)} skip ({NOT_LINKED}); the ≥95% agreement check starts when it is")
-        return 0
     agree = sum(1 for r in rows if r["model"] == r["gl"])
+    for r in rows:
+        if r["model"] != r["gl"]:
+            print(f"  model={r['model']} gl={r['gl']}  {r['file']}  {r['reason'][:200]}")
     share = agree / len(rows)
     print(f"model agrees with gl on {agree} of {len(rows)} ({100 * share:.1f}%)")
     return 0 if share >= 0.95 else 1

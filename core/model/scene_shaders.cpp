@@ -1,5 +1,7 @@
 #include "model/scene_shaders.h"
 
+#include "model/stage6_texture.h"
+
 #include "model/lit_shaders.h"
 #include "shader/lit_program.h"
 #include "uniforms.h"
@@ -21,6 +23,18 @@ void bindSceneAttributes(shader::GlslInterpreter& shaders) {
         shaders.bindAttributeLocation(kAttributeNames[location], location);  // false: the pair does not declare it
 }
 
+// The mesh's base colour texture on unit 0 with hasBaseColorTexture, as
+// gl_engine's TextureCache::bindForMesh does for GL (lit.frag's binding = 0).
+static void bindBaseColorTexture(shader::GlslInterpreter& shaders, const Scene& scene, const Mesh& mesh,
+                          const RenderSettings& settings) {
+    const Texture* texture = baseColorTextureOf(scene, mesh, settings);
+    shaders.bindTexture(0, texture);
+    if (shaders.hasUniform("hasBaseColorTexture")) {
+        const int32_t on = texture ? 1 : 0;
+        (void)shaders.setUniform("hasBaseColorTexture", &on, 1);
+    }
+}
+
 Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSettings& settings,
                                          shader::GlslInterpreter& shaders, int pickX, int pickY,
                                          std::vector<RecordedFragment>* picked) {
@@ -31,6 +45,7 @@ Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSetting
         // setLitUniforms sets the documented names, each only where the pair
         // declares it (an inactive uniform has no location in GL either).
         if (Status s = shader::setLitUniforms(shaders, frameUniforms, makeMeshUniforms(mesh)); !s) return *s.error;
+        bindBaseColorTexture(shaders, scene, mesh, settings);
         ShaderDrawState state;
         if (picked) {
             state.pickedX = pickX;

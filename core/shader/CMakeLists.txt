@@ -12,7 +12,7 @@ add_library(pipelens_shader STATIC
   interpreter.cpp
   lit_program.cpp
 )
-target_link_libraries(pipelens_shader PUBLIC pipelens_base pipelens_uniforms pipelens_shader_builtins glslang::glslang
+target_link_libraries(pipelens_shader PUBLIC pipelens_base pipelens_uniforms pipelens_texture pipelens_shader_builtins glslang::glslang
                       glslang::glslang-default-resource-limits)
 target_include_directories(pipelens_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # The instruction loop is the hot path; -fno-math-errno as core/model.

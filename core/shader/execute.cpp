@@ -1,5 +1,7 @@
 #include "shader/execute.h"
 
+#include "texture/sampler.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -163,6 +165,29 @@ std::string shapeName(ValueShape s) {
     std::string m = std::string(prefix[t]) + "mat" + std::to_string(s.columns);
     if (s.rows != s.columns) m += "x" + std::to_string(s.rows);
     return m;
+}
+
+// texture(sampler2D, P) (GL 4.6 §8.14) on the core/texture sampler, as the
+// model's twin samples (stage6_texture): the implicit derivatives come from
+// each 2×2 quad's origin lane to its right (+1) and above it (+2). In the
+// vertex stage the lanes are no quads; every lane then is its own quad of one
+// point (ρ = 0), the base level, as GL says for a vertex shader (§11.1.3.5).
+static void sampleTexture2D(const Program& program, const BuiltinArgument* args, BuiltinArgument result) {
+    const ComponentLanes& unit = args[0].components[0];
+    const ComponentLanes* uv = args[1].components;
+    auto uvAt = [&](int lane) { return glm::vec2(uv[0].f[lane], uv[1].f[lane]); };
+    for (int lane = 0; lane < kLanes; ++lane) {
+        const int u = unit.i[lane];
+        const Texture* texture = u >= 0 && u < int(program.textureUnits.size()) ? program.textureUnits[size_t(u)] : nullptr;
+        glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
+        if (texture) {
+            const int origin = program.quadLanes ? lane & ~3 : lane;
+            const QuadUv quad = program.quadLanes ? QuadUv{uvAt(origin), uvAt(origin + 1), uvAt(origin + 2)}
+                                                  : QuadUv{uvAt(lane), uvAt(lane), uvAt(lane)};
+            c = sampleTexture(*texture, uvAt(lane), quad);
+        }
+        for (int k = 0; k < 4 && k < result.shape.components(); ++k) result.components[k].f[lane] = c[k];
+    }
 }
 
 bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
@@ -360,7 +385,8 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 }
                 BuiltinArgument result = call.resultTemplate;
                 result.components = regs + call.resultFirstRegister;
-                evaluateBuiltin(call.op, args, int(count), result, regs[kExec].i);
+                if (call.op == glslang::EOpTexture && count == 2) sampleTexture2D(program, args, result);
+                else evaluateBuiltin(call.op, args, int(count), result, regs[kExec].i);
                 NEXT();
             }
             op_Ddx_kF: D->f = ddx(A->f); NEXT();

@@ -62,6 +62,7 @@ Expected<std::unique_ptr<GlslInterpreter>> GlslInterpreter::create(std::vector<S
     if (!fs) return fs.error();
     self->vs_ = std::move(*vs);
     self->fs_ = std::move(*fs);
+    self->fs_.program.quadLanes = true;
     self->vsRecorded_ = self->vs_.program;
     self->fsRecorded_ = self->fs_.program;
     compactProgram(self->vsRecorded_, true);
@@ -249,6 +250,11 @@ Status GlslInterpreter::assignAttributeLocations() {
     }
     attributesRead_ = taken;
     return {};
+}
+
+void GlslInterpreter::bindTexture(int unit, const Texture* texture) {
+    if (unit < 0 || unit >= int(fs_.program.textureUnits.size())) return;
+    for (Program* p : {&vs_.program, &fs_.program, &vsRecorded_, &fsRecorded_}) p->textureUnits[size_t(unit)] = texture;
 }
 
 bool GlslInterpreter::bindAttributeLocation(const std::string& name, int location) {

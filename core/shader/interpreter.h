@@ -34,6 +34,9 @@ public:
     // with layout(location) keep theirs. Returns false for an unknown name.
     bool bindAttributeLocation(const std::string& name, int location);
     int attributeLocation(const std::string& name) const;  // −1 if none
+    // glBindTexture on texture unit `unit` (0..15) for the sampler2D uniforms
+    // set to it; null unbinds (texture() then gives (0, 0, 0, 1)).
+    void bindTexture(int unit, const Texture* texture);
 
     // glUniform*: `count` values from the leaf named `name` on ("arr" is
     // "arr[0]"; values run on into the following elements of the array).

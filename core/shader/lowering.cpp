@@ -32,6 +32,7 @@ BasicType basicTypeOf(const TType& t) {
         case EbtInt: return BasicType::Int;
         case EbtUint: return BasicType::Uint;
         case EbtBool: return BasicType::Bool;
+        case EbtSampler: return BasicType::Int;  // a sampler holds its texture unit (glUniform1i)
         default: return BasicType::Float;
     }
 }
@@ -59,6 +60,11 @@ bool supportedBasicType(const TType& t) {
     }
     switch (t.getBasicType()) {
         case EbtFloat: case EbtDouble: case EbtInt: case EbtUint: case EbtBool: case EbtVoid: return true;
+        case EbtSampler: {
+            // sampler2D (float, not shadow, not an array): lit.frag's base colour texture.
+            const TSampler& s = t.getSampler();
+            return s.dim == Esd2D && !s.shadow && !s.arrayed && !s.ms && s.type == EbtFloat && !s.isImage();
+        }
         default: return false;
     }
 }

@@ -11,11 +11,16 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <array>
 #include <vector>
 
 #include <glslang/Include/intermediate.h>
 
 #include "shader/builtins/builtin_functions.h"
+
+namespace pl {
+struct Texture;
+}
 
 namespace pl::shader {
 
@@ -83,6 +88,10 @@ struct RecordPoint {
 
 struct Program {
     std::vector<Instr> code;
+    // The textures bound to units 0..15 for texture(sampler2D, P) (null: none
+    // bound, which samples as (0, 0, 0, 1), GL's incomplete texture).
+    std::array<const Texture*, 16> textureUnits{};
+    bool quadLanes = false;  // the fragment stage: lanes are two 2×2 quads (shader_executor.h)
     int registerCount = kFirstFreeRegister;
     struct Constant {
         int reg;
