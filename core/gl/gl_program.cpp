@@ -110,7 +110,7 @@ Expected<GLuint> buildProgram(const std::vector<StageSource>& stages,
             std::string what = mapCompileLog(shaderLog(shader), stage.pieces, &where);
             cleanUp();
             return Error{where, what.empty() ? stageName(stage.stage) + " shader failed to compile" : what,
-                         "fix the shader and reload"};
+                         "fix the shader at that line"};
         }
         glAttachShader(program, shader);
     }

@@ -99,7 +99,7 @@ Expected<std::unique_ptr<LinkedShaders>> compileAndLink(std::vector<SourcePiece>
             std::string where = pieces.empty() ? "" : pieces.back().name;
             std::string what = mapGlslangLog(shader->getInfoLog(), pieces, &where);
             if (what.rfind(where + ": ", 0) == 0) what.erase(0, where.size() + 2);  // Error::message adds it
-            return Error{where, what.empty() ? "shader failed to compile" : what, "fix the shader and reload"};
+            return Error{where, what.empty() ? "shader failed to compile" : what, "fix the shader at that line"};
         }
         linked->program_->addShader(shader.get());
         return std::nullopt;
