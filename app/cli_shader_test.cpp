@@ -106,6 +106,17 @@ Selection selectTests(const std::string& root) {
 // grew this program to 23 GB before the kernel killed it). The child gets
 // address-space and CPU-time limits; if it dies, the verdict is error, saying how.
 constexpr rlim_t kGlChildBytes = rlim_t(4) << 30;  // 4 GiB of address space
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;  // GCC's -fsanitize=address
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;  // clang's
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
 constexpr rlim_t kGlChildSeconds = 120;            // CPU seconds
 RunResult runGlIsolated(const ShaderTest& test, GlShaderTestEngine& gl) {
     int fds[2];
@@ -120,7 +131,10 @@ RunResult runGlIsolated(const ShaderTest& test, GlShaderTestEngine& gl) {
     if (child == 0) {
         close(fds[0]);
         rlimit memory{kGlChildBytes, kGlChildBytes}, cpu{kGlChildSeconds, kGlChildSeconds};
-        setrlimit(RLIMIT_AS, &memory);
+        // AddressSanitizer has reserved terabytes of shadow address space before
+        // the fork; an address-space cap would fail its next mmap. Its builds
+        // keep the CPU limit only (the tests are the ordinary build's to bound).
+        if (!kAddressSanitizer) setrlimit(RLIMIT_AS, &memory);
         setrlimit(RLIMIT_CPU, &cpu);
         RunResult r = runShaderTest(test, gl);
         std::string message = std::string(1, char('0' + int(r.verdict))) + r.reason;

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <deque>
 #include <vector>
 
 #include <glslang/Include/intermediate.h>
@@ -119,7 +120,9 @@ public:
     std::vector<char> writtenGlobalRegister_;  // by register: belongs to a global that is assigned
     std::map<std::string, TIntermNode*> functions_;  // mangled name → EOpFunction aggregate
     std::map<std::pair<int, uint64_t>, int> constants_;  // (type, bits) → register
-    std::vector<FunctionContext> functions;  // call stack while inlining
+    // Call stack while inlining. A deque: a reference to the caller's context
+    // (functions.back()) stays valid while an inlined call pushes its own.
+    std::deque<FunctionContext> functions;
     std::vector<int> callStack_;            // names being inlined (recursion guard)
     int tempTop_ = 0, tempMax_ = 0;
 };
