@@ -6,7 +6,8 @@ add_executable(pipelens
   cli_scenes.cpp
   cli_shader_test.cpp
 )
-target_link_libraries(pipelens PRIVATE pipelens_model pipelens_model_shaders pipelens_gl pipelens_scene pipelens_lesson_check)
+target_link_libraries(pipelens PRIVATE pipelens_model pipelens_model_shaders pipelens_gl pipelens_scene pipelens_lesson_check
+                                       pipelens_shader_test_model)
 
 # The Dear ImGui front end (app/gui): panels over a const trace and a selection,
 # a GLFW window, and a headless OSMesa runner for --screenshot / --dump-inspector.

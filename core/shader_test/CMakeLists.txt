@@ -6,6 +6,11 @@ add_library(pipelens_shader_test STATIC
   shader_test_lexing.cpp
   shader_test_run.cpp
   model_shader_test.cpp
-  model_seam_link.cpp   # where the interpreter is wired in
 )
-target_link_libraries(pipelens_shader_test PUBLIC pipelens_base PRIVATE pipelens_shader pipelens_model)
+target_link_libraries(pipelens_shader_test PUBLIC pipelens_base)
+
+# Where the interpreter is wired in (model_seam_link): a library of its own, so
+# the fuzz build (clang, fuzz targets only) compiles the parser without the
+# interpreter and the model behind it.
+add_library(pipelens_shader_test_model STATIC model_seam_link.cpp)
+target_link_libraries(pipelens_shader_test_model PUBLIC pipelens_shader_test PRIVATE pipelens_shader pipelens_model)
