@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "frame_difference.h"
 #include "data_paths.h"
 #include "lesson/lesson.h"
 #include "model/model_engine.h"
@@ -21,21 +22,6 @@ using namespace pl;
 
 namespace {
 
-struct Difference {
-    size_t colour = 0, depth = 0, coverage = 0, covered = 0;
-};
-
-Difference differ(const Frame& a, const Frame& b) {
-    Difference d;
-    for (size_t p = 0; p < a.depth24.size(); ++p) {
-        d.colour += std::memcmp(&a.rgba8[p * 4], &b.rgba8[p * 4], 4) != 0;
-        d.depth += a.depth24[p] != b.depth24[p];
-        d.coverage += a.coverage[p] != b.coverage[p];
-        d.covered += a.coverage[p] != 0;
-    }
-    return d;
-}
-
 void expectInterpreterEqualsTwin(const std::string& name, const Scene& scene, const RenderSettings& settings) {
     auto twin = renderModel(scene, settings, TraceRequest::off());
     ASSERT_TRUE(twin.ok()) << twin.error().message();
@@ -45,7 +31,7 @@ void expectInterpreterEqualsTwin(const std::string& name, const Scene& scene, co
     ASSERT_TRUE(drawn.ok()) << drawn.error().message();
     ASSERT_EQ(drawn->width, twin->frame.width);
     ASSERT_EQ(drawn->height, twin->frame.height);
-    const Difference d = differ(twin->frame, *drawn);
+    const test::FrameDifference d = test::differ(twin->frame, *drawn);
     EXPECT_GT(d.covered, 0u) << name << ": nothing drawn, the comparison proves nothing";
     EXPECT_EQ(d.colour, 0u) << name << ": pixels whose colour differs";
     EXPECT_EQ(d.depth, 0u) << name << ": pixels whose depth differs";

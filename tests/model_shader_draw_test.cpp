@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "frame_difference.h"
 #include "data_paths.h"
 #include "lesson/lesson.h"
 #include "model/lit_shaders.h"
@@ -17,21 +18,6 @@ using namespace pl;
 
 namespace {
 
-struct Difference {
-    size_t colour = 0, depth = 0, coverage = 0, covered = 0;
-};
-
-Difference differ(const Frame& a, const Frame& b) {
-    Difference d;
-    for (size_t p = 0; p < a.depth24.size(); ++p) {
-        d.colour += std::memcmp(&a.rgba8[p * 4], &b.rgba8[p * 4], 4) != 0;
-        d.depth += a.depth24[p] != b.depth24[p];
-        d.coverage += a.coverage[p] != b.coverage[p];
-        d.covered += a.coverage[p] != 0;
-    }
-    return d;
-}
-
 // `mustDraw` false: a frame that may be empty (front faces culled on a plane).
 void expectSameFrame(const std::string& name, const Scene& scene, const RenderSettings& settings,
                      bool mustDraw = true) {
@@ -40,7 +26,7 @@ void expectSameFrame(const std::string& name, const Scene& scene, const RenderSe
     const Frame drawn = drawSceneWithLitShaders(scene, settings);
     ASSERT_EQ(drawn.width, model->frame.width);
     ASSERT_EQ(drawn.height, model->frame.height);
-    const Difference d = differ(model->frame, drawn);
+    const test::FrameDifference d = test::differ(model->frame, drawn);
     if (mustDraw) EXPECT_GT(d.covered, 0u) << name << ": nothing drawn, the comparison proves nothing";
     EXPECT_EQ(d.colour, 0u) << name << ": pixels whose colour differs";
     EXPECT_EQ(d.depth, 0u) << name << ": pixels whose depth differs";
@@ -129,7 +115,7 @@ TEST(ShaderDrawTwin, SameFrameForAnyThreadCount) {
     const Frame one = drawSceneWithLitShaders(*scene, settings);
     for (int threads : {2, 3, 8}) {
         settings.threads = threads;
-        const Difference d = differ(one, drawSceneWithLitShaders(*scene, settings));
+        const test::FrameDifference d = test::differ(one, drawSceneWithLitShaders(*scene, settings));
         EXPECT_EQ(d.colour + d.depth + d.coverage, 0u) << threads << " threads";
     }
 }
