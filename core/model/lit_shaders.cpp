@@ -43,9 +43,7 @@ void LitShaders::runFragments(const ShaderFragmentInput& in, ShaderFragmentOutpu
         const int u = kVaryingOffset[int(Varying::Uv)];
         auto uvAt = [&](int lane) { return glm::vec2(in.varyings[u][lane], in.varyings[u + 1][lane]); };
         for (int lane = 0; lane < kLanes; ++lane) {
-            const int origin = lane & ~3;
-            const QuadUv quad{uvAt(origin), uvAt(origin + 1), uvAt(origin + 2)};
-            const glm::vec4 c = sampleTexture(*texture_, uvAt(lane), quad);
+            const glm::vec4 c = sampleTexture(*texture_, uvAt(lane), quadUvOfLane(uvAt, lane));
             sampled.x[lane] = c.r, sampled.y[lane] = c.g, sampled.z[lane] = c.b;
         }
     }

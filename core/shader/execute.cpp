@@ -181,9 +181,7 @@ static void sampleTexture2D(const Program& program, const BuiltinArgument* args,
         const Texture* texture = u >= 0 && u < int(program.textureUnits.size()) ? program.textureUnits[size_t(u)] : nullptr;
         glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
         if (texture) {
-            const int origin = program.quadLanes ? lane & ~3 : lane;
-            const QuadUv quad = program.quadLanes ? QuadUv{uvAt(origin), uvAt(origin + 1), uvAt(origin + 2)}
-                                                  : QuadUv{uvAt(lane), uvAt(lane), uvAt(lane)};
+            const QuadUv quad = program.quadLanes ? quadUvOfLane(uvAt, lane) : QuadUv{uvAt(lane), uvAt(lane), uvAt(lane)};
             c = sampleTexture(*texture, uvAt(lane), quad);
         }
         for (int k = 0; k < 4 && k < result.shape.components(); ++k) result.components[k].f[lane] = c[k];

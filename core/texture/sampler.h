@@ -33,6 +33,15 @@ struct QuadUv {
     glm::vec2 atAbove{0.0f};   // (x0, y0 + 1)
 };
 
+// The quad of fragment lane `lane` when eight lanes are two 2×2 quads (lanes
+// 0–3 and 4–7, core/shader/shader_executor.h): uv at the quad's origin lane,
+// the lane to its right (+1) and the one above it (+2). `uvAt(l)` gives lane l's uv.
+template <class UvAt>
+QuadUv quadUvOfLane(UvAt uvAt, int lane) {
+    const int origin = lane & ~3;
+    return QuadUv{uvAt(origin), uvAt(origin + 1), uvAt(origin + 2)};
+}
+
 // The level of detail a quad gets (§8.14.1), for the trace.
 struct TextureLod {
     glm::vec2 dUvDx{0.0f}, dUvDy{0.0f};  // the quad's differences (ddx, ddy) in uv
