@@ -27,7 +27,7 @@ packages=(
   libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev python3-glad fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
-  glslang-dev               # the GLSL front end of the model's shader interpreter (core/shader)
+  glslang-dev glslang-tools # the GLSL front end of the model's shader interpreter (core/shader); glslang-dev's CMake config names /usr/bin/glslangValidator, which glslang-tools ships
   xvfb xauth imagemagick xdotool
   clang libclang-rt-14-dev  # the fuzz build: clang with libFuzzer and its sanitizers
   file dpkg-dev fakeroot    # cpack -G DEB: finding the program's library dependencies
