@@ -27,6 +27,7 @@
 #include "engine.h"
 #include "render_settings.h"
 #include "scene/scene.h"
+#include "shader_pair.h"
 #include "study/study.h"
 #include "trace/trace_steps.h"
 #include "util/error.h"
@@ -141,6 +142,14 @@ public:
     RenderSettings& editSettings() { inputsChanged_ = true; return settings_; }
     void markInputsChanged() { inputsChanged_ = true; }
     void setLesson(std::shared_ptr<const Lesson> lesson);
+    // The shader pair both engines draw (issue 14): nullopt = the course's
+    // lit.vert + lit.frag, with the settings' qualifiers and shading rate. The
+    // Shader tab sets it; the line-by-line view records the pick with it.
+    void setShaderPair(std::optional<ShaderPairFiles> pair) {
+        shaderPair_ = std::move(pair);
+        inputsChanged_ = true;
+    }
+    const std::optional<ShaderPairFiles>& shaderPair() const { return shaderPair_; }
     // Whether the lesson text is on screen: its quoted values (<!-- value Q = … -->)
     // are then measured at the current pick (core's measureQuantity, on the worker).
     void setWantQuotedValues(bool want) { wantQuoted_ = want; }
@@ -240,6 +249,7 @@ private:
     std::chrono::steady_clock::time_point jobStart_;
     std::shared_ptr<const Scene> sceneSnapshot_;
     std::shared_ptr<const Lesson> lesson_;
+    std::optional<ShaderPairFiles> shaderPair_;
     Scene scene_;
     RenderSettings settings_;
     std::string label_;

@@ -27,6 +27,22 @@ struct Material {
     // fragment's uv (the mesh's uv holds the TEXCOORD_n it names). An index
     // into Scene::textures, or −1 for none.
     int baseColorTexture = -1;
+
+    // glTF 2.0 §3.9 (issue 12, item 3). Emission adds to L_o before exposure:
+    // emissive = emissiveFactor · KHR_materials_emissive_strength (× the
+    // emissiveTexture's rgb where one is bound).
+    glm::vec3 emissive{0.0f};
+    // alphaMode: Opaque ignores alpha (written as 1); Mask discards a fragment
+    // whose alpha < alphaCutoff (it never reaches the depth test); Blend blends
+    // it over the framebuffer in the output stage, drawn after opaque meshes.
+    // alpha = baseColorFactor.a · vertex colour a · baseColorTexture a.
+    enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    float baseAlpha = 1.0f;  // baseColorFactor.a
+    // doubleSided: back faces are drawn and lit with the normal flipped;
+    // otherwise a glTF file's back faces are culled (the mesh's own culling).
+    bool doubleSided = false;
 };
 
 // A point light Y with power φ = colour · intensity (DESIGN.md: β = φ/(4π|Y−X|²)).
