@@ -344,9 +344,13 @@ int printHelp(const std::string& command) {
     } else if (command == "list") {
         std::cout << "pipelens list\nWhat pipelens can open, one per line, the id first.\n";
     } else if (command == "check") {
-        std::cout << "pipelens check LESSON\nValidates a lesson (an id from 'pipelens list', or a lesson folder): its file,\n"
+        std::cout << "pipelens check LESSON [--vertex FILE --fragment FILE]\nValidates a lesson (an id from 'pipelens list', or a lesson folder): its file,\n"
                      "its text's equations and quoted numbers, and every task's check (model engine).\n"
-                     "Exit 0 with one line 'OK ...'; 1 with the file, field and reason.\n";
+                     "A task that checks a shader compares your pair (--vertex/--fragment, default the lesson's\n"
+                     "starter pair) with the lesson's reference on both engines: same coverage, colour within\n"
+                     "the task's tolerance; else the first differing pixel (reading order) and what both\n"
+                     "fragment shaders computed there.\n"
+                     "Exit 0 with one line 'OK ...'; 1 with the file, field and reason, or a wrong answer.\n";
     } else if (command == "tour") {
         std::cout << "pipelens tour [SCENE] [--out FOLDER] [options]\n"
                      "What 'pipelens' does with no display: renders SCENE (default sphere) in both engines,\n"

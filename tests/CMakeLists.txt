@@ -226,3 +226,14 @@ add_executable(test_shader_builtins_gl
 )
 target_link_libraries(test_shader_builtins_gl PRIVATE pipelens_shader_builtins pipelens_gl pipelens_glad GTest::gtest_main)
 gtest_discover_tests(test_shader_builtins_gl PROPERTIES LABELS "shader;gl")
+
+# Lessons where the learner writes the shader (issue 14): right and wrong answers
+# (tests/data/student) against lessons 12–14's references on both engines, and
+# predict-then-reveal as data.
+add_executable(test_student_lessons
+  lesson_student_test.cpp
+  lesson_predict_test.cpp
+)
+target_link_libraries(test_student_lessons PRIVATE pipelens_lesson_check pipelens_gl pipelens_model GTest::gtest_main)
+target_compile_definitions(test_student_lessons PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_student_lessons PROPERTIES LABELS lesson DISCOVERY_TIMEOUT 60)

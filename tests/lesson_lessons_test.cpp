@@ -14,6 +14,7 @@
 #include "shared_gl_engine.h"
 #include "lesson/lesson.h"
 #include "lesson/lesson_check.h"
+#include "lesson/shader_check.h"
 #include "model/model_engine.h"
 
 using namespace pl;
@@ -82,6 +83,9 @@ TEST_P(EveryLesson, EveryTaskCheckPasses) {
     auto lesson = loadLesson(GetParam(), lessonDir());
     ASSERT_TRUE(lesson.ok()) << lesson.error().message();
     for (size_t i = 0; i < lesson->tasks.size(); ++i) {
+        // A shader check judges the learner's pair: tests/lesson_student_test.cpp
+        // feeds it right and wrong answers.
+        if (isShaderCheck(lesson->tasks[i])) continue;
         auto outcome = runTaskCheck(*lesson, i);
         ASSERT_TRUE(outcome.ok()) << outcome.error().message();
         EXPECT_TRUE(outcome->passed) << "task " << i << " \"" << lesson->tasks[i].title << "\": " << outcome->detail

@@ -833,7 +833,7 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
     const json& j = lesson.raw;
     if (!j.is_object()) return w.at("", "must hold a JSON object", "see lessons/README.md");
     if (Status s = onlyKeys(j, {"title", "text", "scene", "shaders", "camera", "lights", "ambient", "material",
-                                "settings", "panels", "stepper", "pick", "parameters", "tasks", "comment"},
+                                "settings", "panels", "stepper", "pick", "parameters", "tasks", "predict", "comment"},
                             w, "");
         !s)
         return *s.error;
@@ -997,8 +997,26 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
                  t->check.value("quantity", "").rfind("pixel.", 0) == 0) &&
                 !lesson.pick && !t->check.contains("pixel"))
                 return w.at(f + ".check", "measures at the picked pixel, but the lesson has no pick", "add \"pick\": [x, y]");
+            if (t->check.contains("reference")) {
+                // A shader check: the reference pair from the lesson's folder, and a
+                // starter pair of the lesson's own for the learner to start from.
+                if (!lesson.shaders)
+                    return w.at(f + ".check.reference", "a shader check needs the lesson's own starter pair",
+                                "name two files of the lesson's folder in \"shaders\"");
+                const json& r = t->check["reference"];
+                const std::string vertex = (fs::path(lesson.folder) / r["vertex"].get<std::string>()).string();
+                const std::string fragment = (fs::path(lesson.folder) / r["fragment"].get<std::string>()).string();
+                auto pair = readShaderPair(vertex, fragment, lesson.folder);
+                if (!pair) return w.at(f + ".check.reference", pair.error().message());
+                t->reference = std::move(*pair);
+            }
             lesson.tasks.push_back(*t);
         }
+    }
+    if (j.contains("predict")) {
+        auto predictions = predictionsFrom(j["predict"], w.file + ": predict");
+        if (!predictions) return predictions.error();
+        lesson.predictions = std::move(*predictions);
     }
     // Notes repeated per mesh (or by the framing and the loader) once each, with a count.
     lesson.scene.notes = collapseRepeats(lesson.scene.notes);

@@ -34,6 +34,17 @@ struct LessonTask {
     std::string expectation;        // "β at the picked fragment drops to a quarter."
     nlohmann::json set;             // {path: value, …} applied on top of the lesson
     nlohmann::json check;           // machine-checkable form of the expectation (lessons/README.md)
+    // A shader check (issue 14): check = {"reference": {"vertex", "fragment"}, "test": "match", …};
+    // the reference pair, files in the lesson's folder read at load through the fence.
+    std::optional<ShaderPairFiles> reference;
+};
+
+// "Predict, then reveal" (issue 14): a quantity of the picked fragment the
+// inspector hides until the learner has typed a guess (or pressed reveal).
+struct LessonPrediction {
+    std::string quantity;   // a fragment.* check quantity, "fragment.light[0].beta.r"
+    std::string prompt;     // "What is β of the key light here?"
+    double tolerance = 0.05;  // a guess within this relative error counts as close
 };
 
 struct Lesson {
@@ -50,6 +61,7 @@ struct Lesson {
     std::optional<std::pair<int, int>> pick;  // picked pixel, image coordinates (top-left origin)
     std::vector<LessonParameter> parameters;
     std::vector<LessonTask> tasks;
+    std::vector<LessonPrediction> predictions;  // lesson.json "predict"
     nlohmann::json raw;        // the lesson file as read, for tools
 
     // Additions (issue 4): the shader files it names (in shaders/), and the file
@@ -58,7 +70,7 @@ struct Lesson {
     std::string fragmentShader = "lit.frag";
     // Set when the lesson names a pair of its own (files in its folder, read
     // through the fence): the CLI's render/inspect/compare draw with it on both
-    // engines. (The GUI and the task checks still draw the lit shaders.)
+    // engines; for a lesson whose tasks check the learner's shader it is the starter pair.
     std::optional<ShaderPairFiles> shaders;
     std::string lessonFile;    // folder + "/lesson.json"
     std::string textFile;      // folder + "/lesson.md"

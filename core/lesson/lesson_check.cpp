@@ -210,11 +210,25 @@ Expected<std::vector<double>> measureQuantity(const std::string& quantity, const
     return std::vector<double>{double(c.coveredBoth - c.within(1) + c.coveredOnlyA + c.coveredOnlyB)};
 }
 
+Expected<std::vector<double>> fragmentQuantityAt(const std::string& quantity, const Trace& trace, int windowX, int windowY) {
+    auto spec = parseQuantity(quantity);
+    if (!spec) return spec.error();
+    if (spec->scope != Scope::Fragment) return Error{quantity, "is not a quantity of a fragment", ""};
+    const FragmentRecord* f = visibleFragment(trace, windowX, windowY);
+    if (!f) return Error{quantity, "no fragment is visible at this pixel", "pick a pixel the scene covers"};
+    std::vector<double> v = fragmentField(*spec, trace, *f);
+    if (v.empty()) return Error{quantity, "the fragment has no such light", ""};
+    return v;
+}
+
 Expected<CheckOutcome> runTaskCheck(const Lesson& lesson, size_t index) {
     if (index >= lesson.tasks.size()) return Error{"tasks[" + std::to_string(index) + "]", "no such task", ""};
     const LessonTask& task = lesson.tasks[index];
     const std::string where = lesson.lessonFile + ": tasks[" + std::to_string(index) + "].check";
     const json& check = task.check;
+    if (task.reference)
+        return Error{where, "is a shader check: it compares the learner's pair with the reference",
+                     "run it with runShaderTaskCheck (pipelens check LESSON --vertex F --fragment F)"};
     const std::string quantity = check.at("quantity");
     const std::string test = check.at("test");
     std::optional<std::pair<int, int>> pick = lesson.pick;

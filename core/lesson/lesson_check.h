@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lesson/lesson.h"
+#include "trace/trace.h"
 #include "util/error.h"
 
 namespace pl {
@@ -57,6 +58,11 @@ Expected<std::vector<double>> measureQuantity(const std::string& quantity, const
                                               std::optional<std::pair<int, int>> pick,
                                               const Scene* againstScene, const RenderSettings* againstSettings,
                                               std::optional<double> budget = std::nullopt);
+
+// A fragment.* quantity read from a trace the caller has (the GUI's model
+// result at the pick): the visible fragment at window pixel (x, y), as
+// measureQuantity reads it. Predict, then reveal compares guesses with it.
+Expected<std::vector<double>> fragmentQuantityAt(const std::string& quantity, const Trace& trace, int windowX, int windowY);
 
 // study.segments, in the open: the segments tried and the frame the error is
 // measured on (small, so a check takes about a second).

@@ -174,11 +174,34 @@ Status validateCheck(const json& check, const std::string& where) {
         return Status(Error{where + (field.empty() ? "" : "." + field), what, hint});
     };
     if (!check.is_object()) return err("", "must be an object {quantity, test, …}", "see lessons/README.md");
+    if (check.contains("reference")) {
+        // The learner's shader against the lesson's reference pair (lessons/README.md, "Shader checks").
+        for (auto it = check.begin(); it != check.end(); ++it)
+            if (it.key() != "reference" && it.key() != "test" && it.key() != "tolerance")
+                return err(it.key(), "a reference check takes no such field", "known fields: reference, test, tolerance");
+        const json& r = check["reference"];
+        if (!r.is_object()) return err("reference", "must be {\"vertex\": FILE, \"fragment\": FILE}");
+        for (auto it = r.begin(); it != r.end(); ++it)
+            if (it.key() != "vertex" && it.key() != "fragment") return err("reference." + it.key(), "unknown field", "vertex, fragment");
+        for (const char* key : {"vertex", "fragment"}) {
+            if (!r.contains(key) || !r[key].is_string()) return err(std::string("reference.") + key, "missing or not a string");
+            const std::string name = r[key];
+            if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
+                return err(std::string("reference.") + key, "must be a file name in the lesson's folder");
+        }
+        if (!check.contains("test") || check["test"] != "match")
+            return err("test", "a reference check's test is \"match\"");
+        if (check.contains("tolerance") &&
+            (!check["tolerance"].is_number_integer() || check["tolerance"].get<int>() < 0 || check["tolerance"].get<int>() > 255))
+            return err("tolerance", "must be a whole number of 1/255 steps, 0…255");
+        return {};
+    }
     static const std::vector<std::string> keys = {"quantity", "test", "value", "tolerance", "against", "pixel", "budget"};
     for (auto it = check.begin(); it != check.end(); ++it)
         if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
             return err(it.key(), "unknown field", "known fields: quantity, test, value, tolerance, against, pixel, budget");
-    if (!check.contains("quantity") || !check["quantity"].is_string()) return err("quantity", "missing or not a string", kQuantityHint);
+    if (!check.contains("quantity") || !check["quantity"].is_string())
+        return err("quantity", "missing or not a string", std::string(kQuantityHint) + "; or a shader check: {\"reference\": {vertex, fragment}, \"test\": \"match\"}");
     auto spec = parseQuantity(check["quantity"].get<std::string>());
     if (!spec) return err("quantity", "'" + check["quantity"].get<std::string>() + "' is not a quantity", kQuantityHint);
     static const std::vector<std::string> tests = {"ratio", "equal", "greater", "less", "at-least", "at-most", "near"};
