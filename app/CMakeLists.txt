@@ -22,10 +22,12 @@ add_library(pipelens_gui STATIC
   gui/inspector_view.cpp
   gui/gui_app.cpp
   gui/gui_app_commands.cpp
+  gui/gui_app_student.cpp
   gui/gui_window.cpp
   gui/headless_ui.cpp
   gui/export.cpp
   gui/recent_files.cpp
+  gui/student_work.cpp
   gui/panels/panel_common.cpp
   gui/panels/scene_view_panel.cpp
   gui/panels/stepper_panel.cpp
@@ -36,6 +38,7 @@ add_library(pipelens_gui STATIC
   gui/panels/parameters_panel.cpp
   gui/panels/lesson_panel.cpp
   gui/panels/chart_panel.cpp
+  gui/panels/predict_panel.cpp
   gui/backend/gui_gl.cpp
   gui/backend/fonts.cpp
   gui/backend/osmesa_surface.cpp

@@ -146,6 +146,7 @@ gtest_discover_tests(test_gui PROPERTIES LABELS gui)
 # The whole front end headless (OSMesa): presentation toggles, random input, clipping walk.
 add_executable(test_gui_headless
   gui_headless_test.cpp
+  gui_student_test.cpp
 )
 target_link_libraries(test_gui_headless PRIVATE pipelens_gui GTest::gtest_main)
 target_include_directories(test_gui_headless PRIVATE /usr/include/imgui)

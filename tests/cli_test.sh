@@ -376,5 +376,19 @@ assert len(b) == len(f["shading"]["lights"]) and b[0]["file"] == "shaders/shadin
 for rec, term in zip(b, f["shading"]["lights"]):
     assert all(abs(x - y) <= 1e-6 * abs(y) for x, y in zip(rec["values"], term["beta"])), (rec, term["beta"])
 PY
+# A lesson where the learner writes the shader (issue 14): the starter is a wrong
+# answer (exit 1, the first differing pixel and both fragments' values), a right
+# answer passes on both engines, half a pair is a usage error.
+student="$(dirname "$0")/data/student"
+l12="$(dirname "$0")/../lessons/12-write-lambert"
+check "check a starter pair" 1 "$bin" check 12-write-lambert
+contains "a wrong answer names its first pixel" "first in reading order at image ("
+contains "a wrong answer shows the reference's values" "nDotL = "
+check "check a right answer" 0 "$bin" check 12-write-lambert --vertex "$l12/lit-world.vert" --fragment "$student/lambert-right.frag"
+contains "a right answer on both engines" "GL (llvmpipe): matches the reference"
+check "check a wrong answer" 1 "$bin" check 12-write-lambert --vertex "$l12/lit-world.vert" --fragment "$student/lambert-no-cut.frag"
+check "check half a pair" 2 "$bin" check 12-write-lambert --fragment "$student/lambert-right.frag"
+check "check a pair on a lesson without shader tasks" 1 "$bin" check 05-point-lights --vertex "$l12/lit-world.vert" --fragment "$student/lambert-right.frag"
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -76,7 +76,9 @@ void expectRight(const Lesson& lesson, size_t task, const ShaderPairFiles& pair)
     ASSERT_TRUE(outcome.ok()) << outcome.error().message();
     EXPECT_TRUE(outcome->passed) << outcome->detail;
     EXPECT_FALSE(outcome->model.first);
-    if (auto g = glMatch(lesson, task, pair)) EXPECT_TRUE(g->match) << "GL: " << describeMatch(*g);
+    if (auto g = glMatch(lesson, task, pair)) {
+        EXPECT_TRUE(g->match) << "GL: " << describeMatch(*g);
+    }
 }
 
 ShaderCheckOutcome expectWrong(const Lesson& lesson, size_t task, const ShaderPairFiles& pair) {
@@ -92,7 +94,9 @@ ShaderCheckOutcome expectWrong(const Lesson& lesson, size_t task, const ShaderPa
         EXPECT_FALSE(g->match) << "GL agrees the answer is wrong";
         // The engines agree on which pixel comes first (within a row of each other:
         // a pixel whose |Δ| sits right at the tolerance may fall either side).
-        if (g->first && outcome->model.first) EXPECT_LE(std::abs(g->first->imageY - outcome->model.first->imageY), 1);
+        if (g->first && outcome->model.first) {
+            EXPECT_LE(std::abs(g->first->imageY - outcome->model.first->imageY), 1);
+        }
     }
     return *outcome;
 }
@@ -215,9 +219,16 @@ TEST(StudentLessons, SmoothAndFlatAreWrongForNoperspective) {
     ShaderCheckOutcome o = expectWrong(l, 0, pairOf(l, "uv-flat.vert", "uv-flat.frag"));
     // Flat: the provoking vertex's u, 1 for both triangles (the last of (v00, v01,
     // v11) and of (v00, v11, v10); v10 and v11 have u = 1: procedural.cpp's plane).
-    auto u = lastValue(o.studentStory, "uv", 0);
-    ASSERT_TRUE(u);
-    EXPECT_EQ(*u, 1.0);
+    // u = 1 lies on a square's edge: checkerSign(1) = clamp(12.5 (1 − 4 |fract(4.25) − ½|))
+    // = 0, so t = ½ exactly and the colour is mix(0.1, 0.9, ½) = 0.5 grey, 127.5/255.
+    auto t = lastValue(o.studentStory, "t");
+    ASSERT_TRUE(t);
+    EXPECT_EQ(*t, 0.5);
+    ASSERT_TRUE(o.model.first);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_GE(o.model.first->student[size_t(c)], 127);
+        EXPECT_LE(o.model.first->student[size_t(c)], 128);
+    }
 }
 
 // A pair that does not compile is an error naming its file and line.

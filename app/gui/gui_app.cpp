@@ -319,6 +319,7 @@ void GuiApp::frame(float dt) {
     // lines): what the back row sees does not depend on the projector's resolution.
     windowFontScale_ = presentation_ ? std::clamp(ImGui::GetIO().DisplaySize.y / 1080.0f, 0.6f, 2.0f) : 1.0f;
     handleKeys();
+    updateStudentWork();
 
     // Play: advance by speed · dt steps (several per frame at high speed).
     if (sel_.stepping && sel_.playing && session_.modelHasFrameTrace()) {
@@ -435,7 +436,13 @@ void GuiApp::drawTabs(bool presentation) {
     }
     if (tab(Tab::Fragment, "Fragment inspector")) {
         beginPanelChild("frag");
-        drawFragmentInspectorPanel({&view, sel_.pick.has_value(), style}, sel_);
+        // Predict, then reveal (issue 14): the lesson's questions first, and the
+        // rows that would answer them without values until answered.
+        const PredictAction predicted = drawPredictSection({&predict_, &predictInputs_, sel_.pick.has_value(), style});
+        if (predicted.submit >= 0) submitGuess(predicted.submit, predictInputs_[size_t(predicted.submit)].data());
+        if (predicted.reveal >= 0) revealPrediction(predicted.reveal);
+        const InspectorView masked = predict_.entries().empty() ? InspectorView{} : maskPredicted(view, predict_);
+        drawFragmentInspectorPanel({predict_.entries().empty() ? &view : &masked, sel_.pick.has_value(), style}, sel_);
         endPanelChild();
         ImGui::EndTabItem();
     }
@@ -525,10 +532,15 @@ void GuiApp::drawTabs(bool presentation) {
         in.appliedTask = appliedTask_;
         in.modified = modified_;
         in.quotedValues = &session_.quotedValues();
+        in.shaderCheck = &shaderCheck_.status();
+        if (in.lesson) pairToCheck(session_.shaderPair(), *in.lesson, &in.checkPairName);
         in.headingFont = fonts_.large;
         in.style = style;
         const LessonAction action = drawLessonPanel(in);
         if (action.reset) resetToLesson();
+        if (action.checkTask >= 0)
+            if (Status s = checkTask(action.checkTask); !s) message_ = s.error->message();
+        if (action.pickPixel) pick(*action.pickPixel);
         if (action.applyTask >= 0)
             if (Status s = applyTask(action.applyTask); !s) message_ = s.error->message();
         endPanelChild();

@@ -3,6 +3,7 @@
 // window (gui_window.cpp) and the headless OSMesa runner (gui_headless.cpp)
 // both drive it between ImGui::NewFrame and ImGui::Render.
 #pragma once
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "gui/inspector_view.h"
 #include "gui/recent_files.h"
 #include "gui/session.h"
+#include "gui/student_work.h"
 #include "trace/trace_steps.h"
 
 namespace pl::gui {
@@ -120,6 +122,20 @@ public:
     const std::vector<std::string>& recentFiles() const { return recent_.paths(); }
     const std::string& lessonTitle() const { return start_.lessonTitle; }  // what the Lesson tab heads
 
+    // The learner's work (issue 14; gui_app_student.cpp). A shader task's check:
+    // Session::shaderPair() (the Shader tab's), else the lesson's own pair,
+    // against the task's reference, on a thread of its own; the Lesson tab shows it.
+    Status checkTask(int index);
+    void waitForShaderCheck();
+    const ShaderCheckStatus& shaderCheck() const { return shaderCheck_.status(); }
+    // Predict, then reveal: the lesson's predictions at the current pick, a
+    // guess scored against the model's value there, or a plain reveal.
+    const PredictSession& predictions() const { return predict_; }
+    void submitGuess(int index, const std::string& text);
+    void revealPrediction(int index);
+    // What the inspector panel shows: inspectorView() with predicted values hidden.
+    InspectorView shownInspectorView();
+
 private:
     void handleKeys();
     struct KeyPress {
@@ -191,6 +207,13 @@ private:
     uint64_t inspectorGeneration_ = ~uint64_t(0);
     std::optional<Pick> inspectorPick_;
     bool inspectorRuns_ = false;
+
+    // Issue 14: shader checks and predictions (gui_app_student.cpp).
+    void updateStudentWork();
+    ShaderCheckJob shaderCheck_;
+    PredictSession predict_;
+    const Lesson* predictLesson_ = nullptr;
+    std::vector<std::array<char, 96>> predictInputs_;
 
     FrameTimes times_;
     std::vector<double> uiHistory_, renderHistory_;

@@ -16,6 +16,7 @@
 
 #include "data_paths.h"
 #include "lesson/lesson_check.h"
+#include "lesson/predict.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_loader.h"
 #include "scene/procedural.h"

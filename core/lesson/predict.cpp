@@ -144,10 +144,11 @@ void PredictSession::setPredictions(const std::vector<LessonPrediction>& predict
     for (const LessonPrediction& p : predictions) entries_.push_back(Entry{p, "", std::nullopt, false, std::nullopt, ""});
 }
 
-void PredictSession::setPick(std::optional<std::pair<int, int>> pick) {
-    if (pick == pick_) return;
+bool PredictSession::setPick(std::optional<std::pair<int, int>> pick) {
+    if (pick == pick_) return false;
     pick_ = pick;
     for (Entry& e : entries_) e = Entry{e.prediction, "", std::nullopt, false, std::nullopt, ""};
+    return true;
 }
 
 void PredictSession::submit(size_t i, const std::string& text, const Expected<std::vector<double>>& actual) {

@@ -56,8 +56,9 @@ public:
         std::string error;                       // the last guess could not be read / no value here
     };
     void setPredictions(const std::vector<LessonPrediction>& predictions);
-    // A different pixel (or none): every entry back to hidden, guesses cleared.
-    void setPick(std::optional<std::pair<int, int>> pick);
+    // A different pixel (or none): every entry back to hidden, guesses cleared
+    // (returns true then).
+    bool setPick(std::optional<std::pair<int, int>> pick);
     const std::vector<Entry>& entries() const { return entries_; }
     // The learner's guess for entry i against the actual value (measured by the
     // caller, e.g. fragmentQuantityAt on the trace the inspector shows). A guess

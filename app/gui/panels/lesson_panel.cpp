@@ -10,6 +10,48 @@
 
 namespace pl::gui {
 
+namespace {
+
+// A shader task: "check" runs the learner's pair against the reference (off the
+// UI thread); then the verdict, the first differing pixel with a button that
+// picks it, and what both fragment shaders computed there.
+void drawShaderCheck(const LessonInputs& in, int task, LessonAction& action) {
+    const ShaderCheckStatus* st = in.shaderCheck;
+    const bool running = st && st->running;
+    ImGui::BeginDisabled(running || in.checkPairName.empty());
+    if (ImGui::SmallButton("check")) action.checkTask = task;
+    ImGui::EndDisabled();
+    const ImVec4& grey = ImGui::GetStyle().Colors[ImGuiCol_TextDisabled];
+    textAtSpaces(in.checkPairName.empty() ? "no shader pair to check" : "checks " + in.checkPairName, &grey);
+    if (!st || st->task != task) return;
+    if (st->running) {
+        textAtSpaces("checking " + st->pairName + " against the reference…", &grey);
+        return;
+    }
+    if (!st->error.empty()) {
+        const ImVec4 red(1.0f, 0.45f, 0.4f, 1.0f);
+        textAtSpaces("not yet: " + st->error, &red);
+        return;
+    }
+    if (!st->outcome) return;
+    const ShaderCheckOutcome& o = *st->outcome;
+    const ImVec4 good(0.5f, 0.9f, 0.5f, 1.0f), bad(1.0f, 0.6f, 0.35f, 1.0f);
+    textAtSpaces(std::string(o.passed ? "right: " : "not yet: ") + st->pairName + " " + describeMatch(o.model) +
+                     " (model engine)", o.passed ? &good : &bad);
+    if (!o.model.first) return;
+    const PixelDifference& d = *o.model.first;
+    if (ImGui::SmallButton("pick that pixel")) action.pickPixel = Pick{d.windowX, d.windowY};
+    if (ImGui::TreeNode("both fragments at that pixel")) {
+        textAtSpaces("yours:", &grey);
+        for (const std::string& l : st->studentStory) textAtSpaces(l);
+        textAtSpaces("the reference:", &grey);
+        for (const std::string& l : st->referenceStory) textAtSpaces(l);
+        ImGui::TreePop();
+    }
+}
+
+}  // namespace
+
 LessonAction drawLessonPanel(const LessonInputs& in) {
     LessonAction action;
     if (!in.title.empty()) {
@@ -145,8 +187,12 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.85f, 1.0f, 1));
             ImGui::TextWrapped("expect: %s", plain(t.expectation).c_str());
             ImGui::PopStyleColor();
-            if (ImGui::SmallButton(applied ? "apply again" : "apply")) action.applyTask = int(i);
-            if (!t.set.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("sets %s", t.set.dump().c_str());
+            if (t.reference) {
+                drawShaderCheck(in, int(i), action);
+            } else {
+                if (ImGui::SmallButton(applied ? "apply again" : "apply")) action.applyTask = int(i);
+                if (!t.set.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("sets %s", t.set.dump().c_str());
+            }
             ImGui::PopID();
         }
     }

@@ -3,6 +3,7 @@
 // parameters panel, the scene and settings it is handed). None runs an engine
 // or computes pipeline math: values come from the trace or from core.
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "gui/backend/gui_gl.h"
 #include "gui/inspector_view.h"
 #include "gui/session.h"
+#include "gui/student_work.h"
 #include "render_settings.h"
 #include "scene/scene.h"
 #include "trace/trace.h"
@@ -162,6 +164,9 @@ struct LessonInputs {
     // The text's quoted values (<!-- value … --> tags, in text order) measured at
     // the current pick; a number that differs from the one written is replaced.
     const std::vector<std::vector<double>>* quotedValues = nullptr;
+    // Shader checks (issue 14): the last check's status, and whose pair a check runs on.
+    const ShaderCheckStatus* shaderCheck = nullptr;
+    std::string checkPairName;
     ImFont* headingFont = nullptr;
     PanelStyle style;
 };
@@ -169,8 +174,26 @@ struct LessonInputs {
 struct LessonAction {
     int applyTask = -1;  // apply this task's set
     bool reset = false;  // back to the lesson as loaded
+    int checkTask = -1;  // run this shader task's check
+    std::optional<Pick> pickPixel;  // "pick that pixel": the check's first difference
 };
 LessonAction drawLessonPanel(const LessonInputs& in);
+
+// Predict, then reveal (issue 14): the lesson's questions about the picked
+// fragment, each with a field for the guess, "guess" and "reveal"; once
+// answered, how far off the guess was. Drawn above the fragment inspector,
+// whose rows for a hidden quantity show no value (maskPredicted).
+struct PredictInputs {
+    const PredictSession* predictions = nullptr;
+    std::vector<std::array<char, 96>>* inputs = nullptr;  // one text field per entry
+    bool havePick = false;
+    PanelStyle style;
+};
+struct PredictAction {
+    int submit = -1;  // score the text in inputs[submit]
+    int reveal = -1;
+};
+PredictAction drawPredictSection(const PredictInputs& in);
 
 // The keyboard shortcuts, as a help overlay.
 struct Shortcut {
