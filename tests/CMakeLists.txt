@@ -119,6 +119,7 @@ add_executable(test_lesson
   lesson_load_test.cpp
   lesson_hostile_test.cpp
   lesson_lessons_test.cpp
+  lesson_texture_test.cpp
 )
 target_link_libraries(test_lesson PRIVATE pipelens_lesson_check pipelens_gl pipelens_model GTest::gtest_main)
 target_compile_definitions(test_lesson PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -150,6 +151,7 @@ add_executable(test_gui_headless
 target_link_libraries(test_gui_headless PRIVATE pipelens_gui GTest::gtest_main)
 target_include_directories(test_gui_headless PRIVATE /usr/include/imgui)
 target_compile_definitions(test_gui_headless PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_gui_headless PRIVATE PIPELENS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 gtest_discover_tests(test_gui_headless PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
 # Stability sweeps (issue 5): degenerate and extreme inputs, fixed seeds, bounded counts.

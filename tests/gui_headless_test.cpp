@@ -27,6 +27,7 @@
 #include "lesson/lesson_check.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
+#include "scene/gltf_loader.h"
 
 namespace pl::gui {
 namespace {
@@ -421,6 +422,30 @@ INSTANTIATE_TEST_SUITE_P(EveryLesson, GuiClipping, ::testing::ValuesIn(lessonIds
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return "lesson_" + n;
                          });
+
+// Issue 12 item 4: what a glTF file holds that is not drawn is said once per
+// feature, and the notes are readable in the Lesson tab: wrapped, not clipped.
+TEST(GuiHeadless, GltfSceneNotesAreWrappedInTheLessonTab) {
+    const std::string fox = std::string(PIPELENS_SHARED_DIR) + "/gltf-real/Fox/Fox.gltf";
+    if (!std::filesystem::exists(fox)) GTEST_SKIP() << "no " << fox;
+    auto scene = loadGltf(fox);
+    ASSERT_TRUE(scene.ok()) << scene.error().message();
+    auto count = [&](const std::string& prefix) {
+        int n = 0;
+        for (const std::string& note : scene->notes) n += note.rfind(prefix, 0) == 0 ? 1 : 0;
+        return n;
+    };
+    EXPECT_EQ(count("skins:"), 1);
+    EXPECT_EQ(count("animations:"), 1);
+    for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
+        auto ui = HeadlessUi::create(w, h, *scene, RenderSettings{}, "Fox", GuiStart{});
+        ASSERT_TRUE(ui.ok()) << ui.error().message();
+        (*ui)->app().showTab(Tab::Lesson);
+        for (int i = 0; i < 3; ++i) (*ui)->frame();
+        ASSERT_EQ((*ui)->app().tab(), Tab::Lesson);
+        for (const std::string& p : clippedText()) ADD_FAILURE() << w << "x" << h << " Fox, lesson tab: " << p;
+    }
+}
 
 }  // namespace
 }  // namespace pl::gui

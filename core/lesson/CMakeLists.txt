@@ -3,6 +3,7 @@
 add_library(pipelens_lesson STATIC
   lesson.cpp
   lesson_vocabulary.cpp
+  lesson_texture_paths.cpp
 )
 target_link_libraries(pipelens_lesson PUBLIC pipelens_scene nlohmann_json::nlohmann_json)
 

@@ -16,6 +16,7 @@
 
 #include "data_paths.h"
 #include "lesson/lesson_check.h"
+#include "lesson/lesson_texture_paths.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_loader.h"
 #include "scene/procedural.h"
@@ -193,6 +194,13 @@ std::optional<PathInfo> pathInfo(const std::string& path) {
         else return std::nullopt;
         return p;
     }
+    if (p.group == "texture") {
+        const std::vector<std::string>* choices = textureFieldChoices(p.field);
+        if (!choices) return std::nullopt;
+        p.kind = "choice";
+        p.choices = *choices;
+        return p;
+    }
     if (p.group == "settings") {
         p.kind = "choice";
         if (p.field == "brdf") p.choices = kBrdfChoices;
@@ -216,7 +224,8 @@ std::optional<PathInfo> pathInfo(const std::string& path) {
 const char* kPathHint =
     "paths: ambient, lights[i].intensity|position|color, material.Cd|Cs|rho|alpha|checkerCount|checkerCd2, "
     "camera.eye|target|fovYDegrees|near|far, settings.brdf|shading|cull|provoking|interpolation, "
-    "settings.qualifiers.<varying>, scene.segments (uv-sphere), scene.cells (plane)";
+    "settings.qualifiers.<varying>, scene.segments (uv-sphere), scene.cells (plane), "
+    "texture.minFilter|magFilter|wrapS|wrapT|mipmaps";
 
 // Check a value against a path's kind and range; `min`/`max` narrow the range.
 Status checkValue(const PathInfo& info, const std::string& path, const json& value, double min, double max,
@@ -282,6 +291,7 @@ Status setPath(Scene& scene, RenderSettings& settings, const std::string& path, 
         return Error{path, "the scene has " + std::to_string(scene.lights.size()) + " light(s)",
                      "lights are numbered from 0"};
     if (info->group == "scene") return rebuildProcedural(scene, *info, value.get<int>(), path, apply);
+    if (info->group == "texture") return setTextureField(scene, info->field, value.get<std::string>(), path, apply);
     if (info->group == "camera" && (info->field == "near" || info->field == "far")) {
         float n = info->field == "near" ? value.get<float>() : scene.camera.zNear;
         float f = info->field == "far" ? value.get<float>() : scene.camera.zFar;
@@ -397,7 +407,7 @@ Expected<Scene> sceneFrom(const json& j, const Where& w, const std::string& fold
         if (!loaded) return w.at("scene.file", loaded.error().message());
         scene = std::move(*loaded);
     } else {
-        std::vector<std::string> keys = {"kind", "transform"};
+        std::vector<std::string> keys = {"kind", "transform", "texture"};
         if (*kind == "plane") keys.insert(keys.end(), {"size", "cells", "uvScale"});
         if (*kind == "cube") keys.push_back("size");
         if (*kind == "uv-sphere") keys.insert(keys.end(), {"radius", "segments"});
@@ -438,6 +448,13 @@ Expected<Scene> sceneFrom(const json& j, const Where& w, const std::string& fold
             }
             mesh = makeUvSphere(float(*radius), segments);
             mesh.name = "uv-sphere";
+        }
+        if (j.contains("texture")) {
+            // The program's checker (the textured-plane's), as the base colour texture.
+            auto t = oneOf(j["texture"], "scene.texture", w, {"checker"});
+            if (!t) return t.error();
+            scene.textures.push_back(proceduralCheckerTexture());
+            mesh.material.baseColorTexture = 0;
         }
         scene.id = *kind;
         scene.source = "procedural:" + *kind;
@@ -627,8 +644,9 @@ Expected<LessonParameter> parameterFrom(const json& j, const std::string& f, con
     json current = parameterValue(scene, settings, p.path);
     if (current.is_null())
         return w.at(f + ".path", "'" + p.path + "' does not exist in this scene",
-                    info->group == "lights" ? "the scene has " + std::to_string(scene.lights.size()) + " light(s)"
-                                            : "scene.segments needs a uv-sphere scene, scene.cells a plane");
+                    info->group == "lights"    ? "the scene has " + std::to_string(scene.lights.size()) + " light(s)"
+                    : info->group == "texture" ? "the scene has no texture (a procedural scene can add \"texture\": \"checker\")"
+                                               : "scene.segments needs a uv-sphere scene, scene.cells a plane");
     if (Status s = checkValue(*info, p.path, current, p.min, p.max, p.choices); !s && p.kind != "choice")
         return w.at(f, "the lesson's value " + current.dump() + " is outside min..max");
     else if (!s)
@@ -718,6 +736,7 @@ json parameterValue(const Scene& scene, const RenderSettings& settings, const st
         if (info->field == "fovYDegrees") return c.fovYRadians * 180.0f / kPi;
         return info->field == "near" ? c.zNear : c.zFar;
     }
+    if (info->group == "texture") return textureFieldValue(scene, info->field);
     if (info->group == "scene") {
         if (scene.meshes.size() != 1) return nullptr;
         const Mesh& m = scene.meshes[0];

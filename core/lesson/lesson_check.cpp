@@ -44,6 +44,27 @@ std::vector<double> fragmentField(const QuantitySpec& q, const Trace& trace, con
         const std::string n = q.field.substr(8);
         for (int v = 0; v < kVaryingCount; ++v)
             if (n == varyingName(Varying(v))) push(&f.varyings[size_t(kVaryingOffset[v])], kVaryingComponents[v]);
+    } else if (q.field.rfind("texture.", 0) == 0) {
+        // The texture's story at this fragment; nothing when it samples none.
+        const TextureRecord& t = f.texture;
+        const std::string n = q.field.substr(8);
+        if (n == "sampled") return {t.sampled ? 1.0 : 0.0};
+        if (!t.sampled) return {};
+        int helpers = 0;
+        for (bool h : t.helper) helpers += h ? 1 : 0;
+        if (n == "uv") push(&t.uv.x, 2);
+        else if (n == "dUvDx") push(&t.dUvDx.x, 2);
+        else if (n == "dUvDy") push(&t.dUvDy.x, 2);
+        else if (n == "rho") out.push_back(std::sqrt(double(t.rhoSquared)));
+        else if (n == "rhoSquared") out.push_back(t.rhoSquared);
+        else if (n == "lambda") out.push_back(t.lambda);
+        else if (n == "magnified") out.push_back(t.magnified ? 1.0 : 0.0);
+        else if (n == "level") out.push_back(t.level0);
+        else if (n == "level1") out.push_back(t.level1);
+        else if (n == "levelWeight") out.push_back(t.levelWeight);
+        else if (n == "texels") out.push_back(double(t.texels.size()));
+        else if (n == "helpers") out.push_back(helpers);
+        else push(&t.result.x, 4);
     } else if (q.field == "color") push(&s.color.x, 4);
     else if (q.field == "albedo") push(&s.albedo.x, 3);
     else if (q.field == "normal") push(&s.normal.x, 3);
@@ -128,7 +149,9 @@ Expected<std::vector<double>> measureQuantity(const std::string& quantity, const
             return Error{quantity, "no fragment is visible at pixel " + std::to_string(pick->first) + "," +
                                        std::to_string(pick->second), "pick a pixel the scene covers"};
         std::vector<double> v = fragmentField(q, r->trace, *f);
-        if (v.empty()) return Error{quantity, "the fragment has no such light", ""};
+        if (v.empty())
+            return Error{quantity, q.light >= 0 ? "the fragment has no such light" : "the fragment samples no texture",
+                         q.light >= 0 ? "" : "fragment.texture.* needs a textured mesh at the pixel"};
         return v;
     }
     if (q.scope == Scope::Frame) {

@@ -25,6 +25,12 @@ const FieldInfo kLightFields[] = {{"beta", 3}, {"phi", 3}, {"l", 3}, {"h", 3}, {
 const FieldInfo kFragmentFields[] = {{"color", 4}, {"albedo", 3}, {"normal", 3}, {"view", 3}, {"position", 3},
                                      {"ambient", 3}, {"rgba8", 4}, {"depth24", 1}, {"fragCoord", 4},
                                      {"baryScreen", 3}, {"baryPerspective", 3}};
+// fragment.texture.<field>: the picked fragment's TextureRecord (trace.h), the
+// story of texture(baseColorTexture, uv) — GL 4.6 §8.14.
+const FieldInfo kTextureFields[] = {{"sampled", 1}, {"uv", 2}, {"dUvDx", 2}, {"dUvDy", 2}, {"rho", 1},
+                                    {"rhoSquared", 1}, {"lambda", 1}, {"magnified", 1}, {"level", 1},
+                                    {"level1", 1}, {"levelWeight", 1}, {"texels", 1}, {"helpers", 1},
+                                    {"result", 4}};
 const char* const kPixelFields[] = {"fragments", "covered"};
 const char* const kFrameFields[] = {"covered", "trianglesSubmitted", "trianglesRasterized", "clippedAway",
                                     "zeroArea", "culled", "fragmentsShaded", "fragmentsPassedDepth", "meanLuminance", "overdraw"};
@@ -34,7 +40,8 @@ const char* const kVaryings[] = {"posWorld", "normalWorld", "color", "uv", "shad
 const int kVaryingSizes[] = {3, 3, 4, 2, 3};
 
 const char* kQuantityHint =
-    "fragment.<field>[.x|.y|.z|.w], pixel.fragments|covered, frame.covered|trianglesRasterized|culled|zeroArea|"
+    "fragment.<field>[.x|.y|.z|.w] (fields include texture.uv|dUvDx|dUvDy|rho|lambda|level|level1|levelWeight|"
+    "magnified|texels|helpers|result|sampled), pixel.fragments|covered, frame.covered|trianglesRasterized|culled|zeroArea|"
     "clippedAway|fragmentsShaded|overdraw|meanLuminance, frame.min|max|mean|range:<fragment field>, "
     "difference.max|mean|pixels, light[i].covered, study.segments (lessons/README.md)";
 
@@ -78,6 +85,15 @@ bool parseFragmentField(const std::string& text, QuantitySpec& spec) {
             if (rest == f.name) {
                 spec.light = light;
                 spec.field = std::string("light.") + f.name;
+                spec.components = f.components;
+                return true;
+            }
+        return false;
+    }
+    if (s.rfind("texture.", 0) == 0) {
+        for (const FieldInfo& f : kTextureFields)
+            if (s.substr(8) == f.name) {
+                spec.field = s;
                 spec.components = f.components;
                 return true;
             }
@@ -245,6 +261,23 @@ const std::vector<EquationInfo>& equations() {
          "the course notes' literal form: the code multiplies the specular lobe by l·n too"},
         {"gouraud", "L_o at each vertex (lit.vert), then f = smooth interpolation of L_o", true,
          "stage1_vertex.cpp + stage6_fragment.cpp (per-vertex), lit.vert GOURAUD"},
+        // Texture sampling (core/texture/sampler.cpp, stage6_texture.cpp; GL 4.6 §8.14.1–8.14.3),
+        // with llvmpipe's choices (docs/textures.md).
+        {"texel-coords", "u = w_t · s,   v = h_t · t", true, "sampler.cpp textureLod (§8.14.1: s, t scaled by the level-0 size)"},
+        {"quad-derivative", "∂u/∂x ≈ u(x₀+1, y₀) − u(x₀, y₀),   ∂u/∂y ≈ u(x₀, y₀+1) − u(x₀, y₀)", true,
+         "stage6_texture.cpp (one 2×2 quad, x₀ and y₀ even: one λ for its four pixels, as llvmpipe)"},
+        {"rho", "ρ = max(√((∂u/∂x)² + (∂v/∂x)²), √((∂u/∂y)² + (∂v/∂y)²))", true,
+         "sampler.cpp textureLod (§8.14.1, the exact lengths; as ρ²)"},
+        {"lambda", "λ = log2 ρ", true,
+         "sampler.cpp textureLod (§8.14.1 λ_base, no bias; log2 as llvmpipe approximates it: lambda-llvmpipe)"},
+        {"lambda-llvmpipe", "λ = ½ · fastlog2(ρ²),   fastlog2(x) = ⌊log2 x⌋ − 1 + x / 2^⌊log2 x⌋", true,
+         "sampler.cpp fastLog2 (gallivm's lp_build_fast_log2: exact at powers of two, at most 0.086 below log2)"},
+        {"magnify", "λ ≤ 0: the magnification filter;   λ > 0: the minification filter", true,
+         "sampler.cpp textureLod (§8.14.2, c = 0)"},
+        {"mip-nearest", "level = ⌊(e + 1)/2⌋,   e = ⌊log2 ρ²⌋", true,
+         "sampler.cpp textureLod, *_MIPMAP_NEAREST (round(log2 ρ) as gallivm's lp_build_ilog2_sqrt; §8.14.3)"},
+        {"mip-linear", "levels d = ⌊λ⌋ and d + 1, weighted 1 − f and f,   f = λ − ⌊λ⌋", true,
+         "sampler.cpp textureLod, *_MIPMAP_LINEAR (§8.14.3; clamped to the chain)"},
         // Output (stage7_output.cpp; §2.3.5.2).
         {"depth24", "d = round_half_even(z_w · (2²⁴ − 1))", true, "stage7_output.cpp"},
         {"unorm8", "c₈ = round_half_even(clamp(c, 0, 1) · 255)", true, "stage7_output.cpp"},

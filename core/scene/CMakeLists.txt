@@ -12,6 +12,7 @@ add_library(pipelens_scene STATIC
   gltf_materials.cpp
   gltf_textures.cpp
   gltf_lights_cameras.cpp
+  gltf_unsupported.cpp
 )
 target_link_libraries(pipelens_scene
   PUBLIC pipelens_base pipelens_texture glm::glm

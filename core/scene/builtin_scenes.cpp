@@ -67,30 +67,6 @@ Scene sphereScene() {
     return scene;
 }
 
-// A 256×256 sRGB texture made by the program: an 8 × 8 checker of a warm and a
-// cool colour, each square with a thin dark border, so that every mip level
-// differs from the next (the borders fade out level by level) and the level a
-// pixel chose shows.
-std::shared_ptr<const Texture> proceduralCheckerTexture() {
-    TextureImage image;
-    image.width = image.height = 256;
-    image.rgba8.resize(256 * 256 * 4);
-    for (int y = 0; y < 256; ++y)
-        for (int x = 0; x < 256; ++x) {
-            const bool warm = ((x / 32) + (y / 32)) % 2 == 0;
-            const bool border = x % 32 < 2 || y % 32 < 2;
-            uint8_t* t = &image.rgba8[(size_t(y) * 256 + size_t(x)) * 4];
-            const uint8_t rgb[3] = {uint8_t(warm ? 230 : 40), uint8_t(warm ? 160 : 120), uint8_t(warm ? 60 : 210)};
-            for (int c = 0; c < 3; ++c) t[c] = border ? uint8_t(rgb[c] / 6) : rgb[c];
-            t[3] = 255;
-        }
-    auto texture = std::make_shared<Texture>();
-    texture->name = "procedural checker 256×256";
-    texture->srgb = true;
-    texture->levels = buildMipChain(std::move(image), true);  // LINEAR_MIPMAP_LINEAR, REPEAT: the defaults
-    return texture;
-}
-
 // A textured runway seen from just above its near end: uv from about one texel
 // per pixel near the eye to hundreds far away, so every mip level is chosen
 // somewhere and the quads' derivatives are far from square (a grazing angle).
@@ -294,6 +270,30 @@ bool endsWithNoCase(const std::string& text, const std::string& suffix) {
 }
 
 }  // namespace
+
+// A 256×256 sRGB texture made by the program: an 8 × 8 checker of a warm and a
+// cool colour, each square with a thin dark border, so that every mip level
+// differs from the next (the borders fade out level by level) and the level a
+// pixel chose shows.
+std::shared_ptr<const Texture> proceduralCheckerTexture() {
+    TextureImage image;
+    image.width = image.height = 256;
+    image.rgba8.resize(256 * 256 * 4);
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            const bool warm = ((x / 32) + (y / 32)) % 2 == 0;
+            const bool border = x % 32 < 2 || y % 32 < 2;
+            uint8_t* t = &image.rgba8[(size_t(y) * 256 + size_t(x)) * 4];
+            const uint8_t rgb[3] = {uint8_t(warm ? 230 : 40), uint8_t(warm ? 160 : 120), uint8_t(warm ? 60 : 210)};
+            for (int c = 0; c < 3; ++c) t[c] = border ? uint8_t(rgb[c] / 6) : rgb[c];
+            t[3] = 255;
+        }
+    auto texture = std::make_shared<Texture>();
+    texture->name = "procedural checker 256×256";
+    texture->srgb = true;
+    texture->levels = buildMipChain(std::move(image), true);  // LINEAR_MIPMAP_LINEAR, REPEAT: the defaults
+    return texture;
+}
 
 std::vector<BuiltinSceneInfo> builtinScenes() {
     std::vector<BuiltinSceneInfo> infos;

@@ -16,6 +16,11 @@ struct BuiltinSceneInfo {
 std::vector<BuiltinSceneInfo> builtinScenes();
 std::optional<Scene> makeBuiltinScene(const std::string& id);
 
+// The textured-plane's texture: a 256×256 sRGB checker with its mip chain,
+// sampled LINEAR_MIPMAP_LINEAR with REPEAT (a lesson's procedural scene can
+// ask for it: "texture": "checker").
+std::shared_ptr<const Texture> proceduralCheckerTexture();
+
 // An id from builtinScenes(), or a path to a .gltf/.glb file.
 Expected<Scene> loadScene(const std::string& idOrPath);
 

@@ -7,6 +7,7 @@
 //   gltf_nodes.cpp         pass 3: the node hierarchy and each primitive it draws
 //   gltf_materials.cpp     pass 3: materials (and images, which are skipped)
 //   gltf_lights_cameras.cpp pass 3: KHR_lights_punctual lights and the camera
+//   gltf_unsupported.cpp   pass 3: what the file holds that is not drawn, one note a feature
 //   gltf_loader.cpp        the passes in order, and the scene's finishing touches
 #pragma once
 #include <cmath>
@@ -213,6 +214,9 @@ private:
     void addLight(size_t nodeIndex, const glm::mat4& worldFromNode);
     Status takeCamera(size_t nodeIndex, const glm::mat4& worldFromNode);
     void finishCamera();
+
+    // gltf_unsupported.cpp: one note per feature the file uses and pipelens does not draw.
+    void noteUnsupported();
 
     const std::string& path_;
     const tinygltf::Model& model_;

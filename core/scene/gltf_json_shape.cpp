@@ -83,17 +83,22 @@ Status precheckJson(const std::string& path, const json& root) {
     // A required extension changes what the data means (compressed geometry,
     // quantised positions, ...). Drawing the file without it would be wrong.
     if (auto it = root.find("extensionsRequired"); it != root.end()) {
+        // Every missing one named at once, so one re-export can drop them all.
+        std::string missing;
+        size_t first = 0;
         for (size_t i = 0; i < it->size(); ++i) {
             const json& name = (*it)[i];
             if (!name.is_string())
                 return Error{path + ": " + indexed("extensionsRequired", i), "must be a string", ""};
-            if (!kSupportedRequiredExtensions.count(name.get<std::string>()))
-                return Error{path + ": " + indexed("extensionsRequired", i),
-                             "the file requires the extension " + name.get<std::string>() +
-                                 ", which pipelens does not implement",
-                             "re-export the model without " + name.get<std::string>() +
-                                 "; only KHR_lights_punctual is supported"};
+            if (kSupportedRequiredExtensions.count(name.get<std::string>())) continue;
+            if (missing.empty()) first = i;
+            missing += (missing.empty() ? "" : ", ") + name.get<std::string>();
         }
+        if (!missing.empty())
+            return Error{path + ": " + indexed("extensionsRequired", first),
+                         "not drawn: the file requires " + missing +
+                             ", which pipelens does not implement (a required extension changes what the data means)",
+                         "re-export the model without " + missing + "; only KHR_lights_punctual is supported"};
     }
 
     for (const char* collection : {"buffers", "images"}) {

@@ -24,7 +24,8 @@
 //   - the first perspective camera met in the hierarchy;
 //   - KHR_lights_punctual point lights (spot lights as point lights);
 //   - pbrMetallicRoughness factors, mapped onto C_d, C_s, α (see mapMaterial).
-// Textures, skins and animations are not drawn; a note says so.
+// Skins, animations, other extensions and textures are not drawn; one note a
+// feature says so (gltf_unsupported.cpp).
 #include "scene/gltf_loader.h"
 
 #include <algorithm>
@@ -98,7 +99,7 @@ Status SceneBuilder::build() {
                                ") left out of the bounds, the framing and the default lights; the " +
                                std::to_string(droppedTriangles_) + " triangles using them are not drawn");
 
-    if (!model_.animations.empty()) noteOnce("animations: ignored; the static pose is drawn");
+    noteUnsupported();
     if (haveCamera_) {
         finishCamera();
     } else {

@@ -71,10 +71,6 @@ Expected<Material> SceneBuilder::mapMaterial(int materialIndex, const std::strin
         material.baseColorTexture = *texture;
         if (*texture >= 0) noteOnce("materials: C_d = baseColorFactor · baseColorTexture (sRGB) · COLOR_0");
     }
-    if (source->normalTexture.index >= 0 || source->emissiveTexture.index >= 0 ||
-        source->occlusionTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0)
-        noteOnce("materials: only baseColorTexture is drawn (normal, emissive, occlusion and "
-                 "metallic-roughness textures are ignored)");
     return material;
 }
 

@@ -203,7 +203,6 @@ Status SceneBuilder::visitNodes(const std::vector<int>& roots, const std::string
             if (size_t(node.mesh) >= model_.meshes.size())
                 return errorAt(field + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist (the file has " +
                                                     std::to_string(model_.meshes.size()) + " meshes)");
-            if (node.skin >= 0) noteOnce("skins: ignored; skinned meshes are drawn in their bind pose");
             for (size_t p = 0; p < model_.meshes[size_t(node.mesh)].primitives.size(); ++p) {
                 Status added = addPrimitive(size_t(node.mesh), p, nodeIndex, worldFromNode);
                 if (!added) return added;
@@ -437,7 +436,6 @@ Status SceneBuilder::applyMorphTargets(const tinygltf::Primitive& primitive, con
                 out[i] += w * glm::vec3(delta->value(i, 0), delta->value(i, 1), delta->value(i, 2));
         }
     }
-    noteOnce(field + ": morph targets applied at their default weights (no animation)");
     return Status::success();
 }
 

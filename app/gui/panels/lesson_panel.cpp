@@ -151,8 +151,13 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
         }
     }
     if (in.sceneNotes && !in.sceneNotes->empty()) {
+        // What the loader decided and what it does not draw (skins, animations,
+        // other extensions, …): wrapped, since a note is a sentence, not a label.
         ImGui::Separator();
-        for (const std::string& n : *in.sceneNotes) ImGui::TextDisabled("scene: %s", n.c_str());
+        ImGui::TextUnformatted("Scene notes");
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        for (const std::string& n : *in.sceneNotes) ImGui::TextWrapped("%s", n.c_str());
+        ImGui::PopStyleColor();
     }
     return action;
 }
