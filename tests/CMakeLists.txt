@@ -53,6 +53,7 @@ add_executable(test_scene
   scene_gltf_test.cpp
   scene_gltf_limits_test.cpp
   scene_gltf_texture_test.cpp
+  scene_gltf_unsupported_test.cpp
   util_text_test.cpp
 )
 # The model engine draws the non-finite-position files (scene_gltf_limits_test).

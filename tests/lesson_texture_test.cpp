@@ -132,7 +132,7 @@ TEST(LessonTextureEquations, TheTracesNumbersFollowFromTheQuad) {
     auto lesson = loadLesson(kLesson, lessonDir());
     ASSERT_TRUE(lesson.ok()) << lesson.error().message();
     ASSERT_TRUE(lesson->pick);
-    RenderResult keep;
+    RenderResult keep, keepNearest, keepOff;
     const TextureRecord* t = pickedTexture(lesson->scene, lesson->settings, *lesson->pick, keep);
     ASSERT_TRUE(t && t->sampled);
     // [eq:quad-derivative]: the differences of the quad's uv.
@@ -163,7 +163,7 @@ TEST(LessonTextureEquations, TheTracesNumbersFollowFromTheQuad) {
     Scene s = lesson->scene;
     RenderSettings r = lesson->settings;
     ASSERT_TRUE(applyParameter(s, r, "texture.minFilter", "LINEAR_MIPMAP_NEAREST").ok());
-    const TextureRecord* n = pickedTexture(s, r, *lesson->pick, keep);
+    const TextureRecord* n = pickedTexture(s, r, *lesson->pick, keepNearest);
     ASSERT_TRUE(n && n->sampled);
     int e = 0;
     std::frexp(double(n->rhoSquared), &e);  // ρ² = m · 2^e, m in [0.5, 1): ⌊log2 ρ²⌋ = e − 1
@@ -174,7 +174,7 @@ TEST(LessonTextureEquations, TheTracesNumbersFollowFromTheQuad) {
     // Mipmaps off: λ is the same, but level 0 is all there is (clamped to the chain, §8.14.3).
     ASSERT_TRUE(applyParameter(s, r, "texture.mipmaps", "off").ok());
     ASSERT_TRUE(applyParameter(s, r, "texture.minFilter", "LINEAR_MIPMAP_LINEAR").ok());
-    const TextureRecord* off = pickedTexture(s, r, *lesson->pick, keep);
+    const TextureRecord* off = pickedTexture(s, r, *lesson->pick, keepOff);
     ASSERT_TRUE(off && off->sampled);
     EXPECT_FLOAT_EQ(off->lambda, t->lambda);
     EXPECT_EQ(off->level0, 0u);

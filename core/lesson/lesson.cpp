@@ -947,7 +947,16 @@ Expected<Lesson> loadLesson(const std::string& idOrPath, const std::string& less
         addDefaultLightRig(lesson.scene);
     }
     if (made) frameCameraOnBounds(lesson.scene);
-    if (j.contains("camera")) if (Status s = applyCamera(j["camera"], lesson.scene, w); !s) return *s.error;
+    if (j.contains("camera")) {
+        if (Status s = applyCamera(j["camera"], lesson.scene, w); !s) return *s.error;
+        // The lesson placed the eye itself: the framing's note (its eye, near, far) no longer holds.
+        if (j["camera"].contains("eye") && j["camera"].contains("target")) {
+            auto& notes = lesson.scene.notes;
+            notes.erase(std::remove_if(notes.begin(), notes.end(),
+                                       [](const std::string& n) { return n.rfind("camera: framed on the bounds", 0) == 0; }),
+                        notes.end());
+        }
+    }
 
     if (j.contains("settings")) if (Status s = applySettings(j["settings"], lesson.settings, w); !s) return *s.error;
 
