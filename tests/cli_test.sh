@@ -376,5 +376,15 @@ assert len(b) == len(f["shading"]["lights"]) and b[0]["file"] == "shaders/shadin
 for rec, term in zip(b, f["shading"]["lights"]):
     assert all(abs(x - y) <= 1e-6 * abs(y) for x, y in zip(rec["values"], term["beta"])), (rec, term["beta"])
 PY
+# Issue 12 item 4: what a glTF file holds and pipelens does not draw, once per
+# feature, on render/inspect/compare (stderr, and inspect's JSON scene_notes).
+anim="$(dirname "$0")/data/gltf/AnimatedTriangle.gltf"
+check "render says animations are not played" 0 "$bin" render "$anim" --size 64x48 --out "$tmp/anim.png"
+contains "the animation note, once" "animations: not supported; 1 animation"
+[ "$(grep -c 'animations:' "$tmp/out")" = 1 ] && echo "ok   one animation note" || { echo "FAIL animation note count"; fails=$((fails+1)); }
+check "inspect carries the note in its JSON" 0 "$bin" inspect "$anim" --size 64x48 --pixel 32,24
+contains "inspect's scene_notes" '"animations: not supported'
+check "compare says it too" 0 "$bin" compare "$anim" --size 64x48
+contains "compare's note" "animations: not supported"
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "data_paths.h"
 #include "lesson/lesson.h"
@@ -180,6 +181,20 @@ TEST(LessonTextureEquations, TheTracesNumbersFollowFromTheQuad) {
     EXPECT_EQ(off->level0, 0u);
     for (const TexelRecord& texel : off->texels)
         if (texel.weight > 0.0f) EXPECT_EQ(texel.level, 0u);
+}
+
+// The texture equations are quoted by the lesson, verbatim (loadLesson checks the text).
+TEST(LessonTextureEquations, TheLessonQuotesEachOne) {
+    auto lesson = loadLesson(kLesson, lessonDir());
+    ASSERT_TRUE(lesson.ok()) << lesson.error().message();
+    auto tags = textTags(lesson->textMarkdown, lesson->textFile);
+    ASSERT_TRUE(tags.ok());
+    std::set<std::string> used;
+    for (const TextTag& t : *tags)
+        if (t.kind == "eq") used.insert(t.name);
+    for (const char* name : {"texel-coords", "quad-derivative", "rho", "lambda", "lambda-llvmpipe", "magnify",
+                             "mip-linear", "mip-nearest", "smooth", "noperspective"})
+        EXPECT_TRUE(used.count(name)) << "lesson 11 does not show [eq:" << name << "]";
 }
 
 TEST(LessonTextureChecks, AWrongExpectationFails) {
