@@ -4,6 +4,7 @@ add_library(pipelens_lesson STATIC
   lesson.cpp
   lesson_vocabulary.cpp
   predict.cpp
+  lesson_texture_paths.cpp
 )
 target_link_libraries(pipelens_lesson PUBLIC pipelens_scene nlohmann_json::nlohmann_json)
 
