@@ -26,6 +26,9 @@ add_library(pipelens_gui STATIC
   gui/headless_ui.cpp
   gui/export.cpp
   gui/recent_files.cpp
+  gui/line_view.cpp
+  gui/line_record.cpp
+  gui/panels/line_view_panel.cpp
   gui/panels/panel_common.cpp
   gui/panels/scene_view_panel.cpp
   gui/panels/stepper_panel.cpp
@@ -47,7 +50,7 @@ set_source_files_properties(${PIPELENS_IMGUI_OPENGL3} PROPERTIES
 target_include_directories(pipelens_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE /usr/include/imgui/backends)
 target_compile_definitions(pipelens_gui PUBLIC PIPELENS_HAVE_LESSON)
 target_link_libraries(pipelens_gui
-  PUBLIC pipelens_model pipelens_gl pipelens_lesson pipelens_lesson_check pipelens_study PkgConfig::IMGUI
+  PUBLIC pipelens_model pipelens_model_shaders pipelens_gl pipelens_lesson pipelens_lesson_check pipelens_study PkgConfig::IMGUI
   PRIVATE pipelens_glad glfw PkgConfig::OSMESA)
 target_sources(pipelens PRIVATE gui/gui_run.cpp)
 target_link_libraries(pipelens PRIVATE pipelens_gui)

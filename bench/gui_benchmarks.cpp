@@ -15,6 +15,8 @@
 #include "data_paths.h"
 #include "gl/gl_engine.h"
 #include "gui/headless_ui.h"
+#include "gui/line_record.h"
+#include "shader/interpreter.h"
 #include "model/model_engine.h"
 #include "scene/builtin_scenes.h"
 #include "study/study.h"
@@ -231,8 +233,37 @@ void BM_ModelOnePixel(benchmark::State& state, int mode) {
     }
 }
 
+// The Line by line tab's record (issue 14 item 2) at lesson 05's pick, 1280x720,
+// the lit pair compiled once: recordLineAt (only the pick's tile drawn, every
+// fragment there and its triangle's vertices recorded) against the same pair
+// drawing the whole frame with the pick recorded, and the twin's untraced frame.
+void BM_LineRecord(benchmark::State& state, int mode) {
+    auto lesson = loadLesson("05-point-lights", lessonDir());
+    if (!lesson || !lesson->pick) return state.SkipWithError("could not open lesson 05");
+    RenderSettings s = lesson->settings;
+    s.width = 1280;
+    s.height = 720;
+    const int x = lesson->pick->first * s.width / lesson->settings.width;
+    const int y = s.height - 1 - lesson->pick->second * s.height / lesson->settings.height;
+    LineShaderCache cache;
+    if (!recordLineAt(lesson->scene, s, x, y, std::nullopt, cache).error.empty()) return state.SkipWithError("no record");
+    for (auto _ : state) {
+        if (mode == 0) {
+            benchmark::DoNotOptimize(recordLineAt(lesson->scene, s, x, y, std::nullopt, cache));
+        } else if (mode == 1) {
+            std::vector<RecordedFragment> picked;
+            benchmark::DoNotOptimize(drawSceneWithInterpreter(lesson->scene, s, *cache.shaders, x, y, &picked));
+        } else {
+            benchmark::DoNotOptimize(renderModel(lesson->scene, s, TraceRequest::off()));
+        }
+    }
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_LineRecord, lesson05_line_record_tile, 0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LineRecord, lesson05_interpreter_frame_with_pick, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LineRecord, lesson05_twin_frame_off, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_frame_off, 0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_frame_pixel_trace, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_pixel_only, 2)->Unit(benchmark::kMillisecond)->UseRealTime();

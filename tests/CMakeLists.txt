@@ -226,3 +226,10 @@ add_executable(test_shader_builtins_gl
 )
 target_link_libraries(test_shader_builtins_gl PRIVATE pipelens_shader_builtins pipelens_gl pipelens_glad GTest::gtest_main)
 gtest_discover_tests(test_shader_builtins_gl PROPERTIES LABELS "shader;gl")
+
+# The Line by line view (issue 14 item 2): the pick recorded on the interpreter,
+# rows by hand for tests/data/shaders/loop_nan.*, the lit pair's β and GL's probe.
+add_executable(test_gui_line_view gui_line_view_test.cpp)
+target_link_libraries(test_gui_line_view PRIVATE pipelens_gui GTest::gtest_main)
+target_compile_definitions(test_gui_line_view PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_gui_line_view PROPERTIES LABELS gui)

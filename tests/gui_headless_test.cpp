@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <cfloat>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -359,9 +360,10 @@ TEST(GuiHeadless, EveryLessonCharacterHasAGlyph) {
     for (unsigned c : missing) ADD_FAILURE() << "no glyph for U+" << std::hex << c;
 }
 
-const Tab kTabs[] = {Tab::Fragment, Tab::Vertices, Tab::Raster, Tab::Interpolation, Tab::Parameters, Tab::Chart, Tab::Lesson};
+const Tab kTabs[] = {Tab::Fragment, Tab::Vertices, Tab::Raster, Tab::Interpolation, Tab::Parameters, Tab::Chart,
+                     Tab::Lesson, Tab::LineByLine};
 const char* tabName(Tab t) {
-    const char* names[] = {"fragment", "vertices", "raster", "interpolation", "parameters", "chart", "lesson"};
+    const char* names[] = {"fragment", "vertices", "raster", "interpolation", "parameters", "chart", "lesson", "lines"};
     return names[int(t)];
 }
 
@@ -405,8 +407,63 @@ TEST_P(GuiClipping, NothingClippedInAnyPanel) {
                 }
         }
     }
-    EXPECT_EQ(looked, 2 * 2 * 3 * 7);
+    EXPECT_EQ(looked, 2 * 2 * 3 * int(std::size(kTabs)));
     for (const std::string& p : problems) ADD_FAILURE() << GetParam() << " " << p;
+}
+
+// Issue 14 item 2: the Line by line tab records the pick on the interpreter
+// when it opens; ] and [ step the cursor through the statements as executed;
+// a loop's iteration chosen shows that iteration's values, GL's probe beside
+// them (the course's pair); nothing is cut off.
+TEST(GuiHeadless, LineByLineStepsAndSelectsAnIteration) {
+    GuiStart start;
+    start.tab = Tab::LineByLine;
+    auto ui = makeUi("05-point-lights", 1280, 720, start);
+    ASSERT_TRUE(ui);
+    for (int i = 0; i < 3; ++i) ui->frame();
+    GuiApp& app = ui->app();
+    ASSERT_EQ(app.tab(), Tab::LineByLine);
+    const LineRecord* record = ui->session().lineRecord();
+    ASSERT_NE(record, nullptr) << "the open tab asks for the record";
+    ASSERT_TRUE(record->error.empty()) << record->error;
+    ASSERT_FALSE(record->fragments.empty());
+    EXPECT_TRUE(record->litPair);
+    auto press = [&](char c) {
+        ui->frame([c](ImGuiIO& io) {
+            io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+            io.AddInputCharacter(ImWchar(c));
+        });
+    };
+    EXPECT_EQ(app.lineViewState().cursor, -1);
+    for (int i = 0; i < 3; ++i) press(']');
+    EXPECT_EQ(app.lineViewState().cursor, 2);
+    LineView view = app.lineView();
+    int current = 0;
+    for (const LineSection& s : view.sections)
+        for (const LineRow& r : s.rows) current += r.current;
+    EXPECT_EQ(current, 1) << "one line is the cursor's";
+    EXPECT_EQ(view.cursorText.rfind("step 3 of", 0), 0u) << view.cursorText;
+    press('[');
+    EXPECT_EQ(app.lineViewState().cursor, 1);
+
+    // The light loop (shadePoint's, in shading.glsl): show iteration 1.
+    const LineLoop* lights = nullptr;
+    for (const LineLoop& l : view.loops)
+        if (l.where.find("shading.glsl") != std::string::npos) lights = &l;
+    ASSERT_NE(lights, nullptr);
+    ASSERT_GE(lights->iterations, 2) << "lesson 05 has two lights";
+    app.lineViewState().iterations[lights->site] = 1;
+    ui->frame();
+    view = app.lineView();
+    const LineValue* beta = nullptr;
+    for (const LineSection& s : view.sections)
+        for (const LineRow& r : s.rows)
+            for (const LineValue& v : r.values)
+                if (v.name == "b") beta = &v;
+    ASSERT_NE(beta, nullptr);
+    EXPECT_EQ(beta->loopIterations, std::vector<int>{1});
+    EXPECT_TRUE(beta->haveGl) << "GL's probe value of light 1's β beside the model's";
+    for (const std::string& p : clippedText()) ADD_FAILURE() << p;
 }
 
 std::vector<std::string> lessonIds() {

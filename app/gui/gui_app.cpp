@@ -7,6 +7,7 @@
 
 #include "data_paths.h"
 #include "gui/export.h"
+#include "gui/panels/line_view_panel.h"
 #include "gui/panels/panels.h"
 #include "lesson/lesson.h"
 #include "study/chart.h"
@@ -78,6 +79,7 @@ std::optional<Tab> parseTab(const std::string& t) {
     if (t == "parameters") return Tab::Parameters;
     if (t == "chart") return Tab::Chart;
     if (t == "lesson") return Tab::Lesson;
+    if (t == "lines" || t == "line-by-line") return Tab::LineByLine;
     return std::nullopt;
 }
 
@@ -234,6 +236,11 @@ void GuiApp::handleKeys() {
             case '2': sel_.view = SceneView::Gl; break;
             case '3': sel_.view = SceneView::Model; break;
             case '4': sel_.view = SceneView::Difference; break;
+            case '[': case ']':  // the Line by line tab's step cursor
+                if (tab_ == Tab::LineByLine && session_.lineRecord())
+                    if (const shader::ShaderRecord* run = selectedRecord(*session_.lineRecord(), lineState_))
+                        stepLineView(lineState_, *run, c == ']' ? 1 : -1);
+                break;
             default: break;
         }
     }
@@ -334,6 +341,7 @@ void GuiApp::frame(float dt) {
     }
     session_.setWantInterpolation(tab_ == Tab::Interpolation);
     session_.setWantQuotedValues(tab_ == Tab::Lesson);
+    session_.setWantLineRecord(tab_ == Tab::LineByLine);
     session_.update(sel_);
     if (studyRequested_) {
         // Pressed last frame (or --run-study): the study blocks this one frame.
@@ -402,11 +410,13 @@ void GuiApp::drawTabs(bool presentation) {
     // Every tab's whole label shows: shorter labels when the full ones do not fit,
     // and smaller type for the tab row if even those do not.
     static const char* const kFull[] = {"Fragment inspector", "Vertices", "Rasterizer", "Interpolation", "Parameters",
-                                        "Chart", "Lesson"};
-    static const char* const kShort[] = {"Fragment", "Vertices", "Raster", "Interp.", "Params", "Chart", "Lesson"};
+                                        "Chart", "Lesson", "Line by line"};
+    static const char* const kShort[] = {"Fragment", "Vertices", "Raster", "Interp.", "Params", "Chart", "Lesson",
+                                         "Lines"};
+    constexpr int kTabCount = int(sizeof kFull / sizeof kFull[0]);
     auto rowWidth = [](const char* const* labels) {
         float w = 0;
-        for (int i = 0; i < 7; ++i) w += buttonWidth(labels[i]) + ImGui::GetStyle().ItemInnerSpacing.x;
+        for (int i = 0; i < kTabCount; ++i) w += buttonWidth(labels[i]) + ImGui::GetStyle().ItemInnerSpacing.x;
         return w;
     };
     const float avail = ImGui::GetContentRegionAvail().x - 4;
@@ -534,8 +544,28 @@ void GuiApp::drawTabs(bool presentation) {
         endPanelChild();
         ImGui::EndTabItem();
     }
+    if (tab(Tab::LineByLine, "Line by line")) {
+        beginPanelChild("lines");
+        const LineView view = lineView();
+        drawLineViewPanel({&view, session_.lineRecord(), sel_.pick.has_value(), session_.busy(), style}, lineState_);
+        endPanelChild();
+        ImGui::EndTabItem();
+    }
     if (forceTab_ > 0) --forceTab_;
     ImGui::EndTabBar();
+}
+
+LineView GuiApp::lineView() const {
+    LineViewInputs in;
+    in.record = session_.lineRecord();
+    // GL's probe values are of the same pick (and, for the course's pair, of the same shaders).
+    if (session_.gl() && session_.glMatchesPick()) in.glTrace = &session_.gl()->trace;
+    in.state = lineState_;
+    if (in.record && (in.record->x != lineState_.recordX || in.record->y != lineState_.recordY)) {
+        in.state = LineViewState{};  // the panel resets its choices for a new pick
+        in.state.vertexStage = lineState_.vertexStage;
+    }
+    return buildLineView(in);
 }
 
 void GuiApp::drawLayout() {

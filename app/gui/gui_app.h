@@ -12,6 +12,7 @@
 #include "gui/backend/fonts.h"
 #include "gui/backend/gui_gl.h"
 #include "gui/inspector_view.h"
+#include "gui/line_view.h"
 #include "gui/recent_files.h"
 #include "gui/session.h"
 #include "trace/trace_steps.h"
@@ -21,7 +22,7 @@ namespace pl::gui {
 // The UI scale's range (1 = 16 px type); --scale and the sliders are held to it.
 constexpr float kMinUiScale = 0.75f, kMaxUiScale = 2.0f;
 
-enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson };
+enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson, LineByLine };
 std::optional<Tab> parseTab(const std::string& text);
 
 struct GuiStart {
@@ -119,6 +120,9 @@ public:
     Status exportFrameTrace(const std::string& path);
     const std::vector<std::string>& recentFiles() const { return recent_.paths(); }
     const std::string& lessonTitle() const { return start_.lessonTitle; }  // what the Lesson tab heads
+    // The Line by line tab: its choices (fragment, stage, step, iterations) and what it shows now.
+    LineViewState& lineViewState() { return lineState_; }
+    LineView lineView() const;
 
 private:
     void handleKeys();
@@ -191,6 +195,8 @@ private:
     uint64_t inspectorGeneration_ = ~uint64_t(0);
     std::optional<Pick> inspectorPick_;
     bool inspectorRuns_ = false;
+
+    LineViewState lineState_;
 
     FrameTimes times_;
     std::vector<double> uiHistory_, renderHistory_;

@@ -326,6 +326,11 @@ Session::Output Session::render(const Job& job) {
         }
         out.quoted = std::move(values);
     }
+    if (job.lineRecord && job.pick) {
+        auto t0 = std::chrono::steady_clock::now();
+        out.lineRecord = recordLineAt(scene, job.settings, job.pick->x, job.pick->y, job.linePair, lineShaders_);
+        out.timings.lineRecordMs = msSince(t0);
+    }
     if (job.interpolation) {
         auto t0 = std::chrono::steady_clock::now();
         RenderSettings linear = job.settings, perspective = job.settings;
@@ -372,12 +377,17 @@ void Session::takeOutput() {
         interpolation_ = std::move(*out.interpolation);
         haveInterpolation_ = true;
     }
+    if (out.lineRecord) {
+        lineRecord_ = std::move(*out.lineRecord);
+        haveLineRecord_ = true;
+    }
     if (out.quoted && out.quoted->size() == quotedQuantities_.size()) quotedValues_ = std::move(*out.quoted);
     error_ = out.error;
     if (job_.model) timings_.modelMs = out.timings.modelMs;
     if (job_.gl) timings_.glMs = out.timings.glMs;
     if (job_.qualifierRuns) timings_.qualifierMs = out.timings.qualifierMs;
     if (job_.interpolation) timings_.interpolationMs = out.timings.interpolationMs;
+    if (job_.lineRecord) timings_.lineRecordMs = out.timings.lineRecordMs;
     timings_.latencyMs = msSince(jobStart_);
     ++generation_;
     output_ = Output{};
@@ -430,10 +440,12 @@ bool Session::update(Selection& sel) {
     if (inputs || pickChanged) requestedQualifierRuns_ = false;
     if (inputs) requestedInterpolation_ = false;
     if (inputs || pickChanged) requestedQuoted_ = false;
+    if (inputs || pickChanged) requestedLineRecord_ = false;
+    job.lineRecord = wantLineRecord_ && sel.pick && !requestedLineRecord_;
     if (wantQuoted_ && !requestedQuoted_ && !quotedQuantities_.empty()) job.quoted = quotedQuantities_;
     job.qualifierRuns = sel.pick && !requestedQualifierRuns_;
     job.interpolation = wantInterpolation_ && !requestedInterpolation_;
-    if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty()) {
+    if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty() && !job.lineRecord) {
         if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
         return took;
     }
@@ -445,6 +457,7 @@ bool Session::update(Selection& sel) {
     } else if (pickChanged) {
         haveQualifierRuns_ = false;
     }
+    if (inputs || pickChanged) haveLineRecord_ = false;  // a record is of its pick and inputs
     if (inputs || !sceneSnapshot_) sceneSnapshot_ = std::make_shared<const Scene>(scene_);
     job.scene = sceneSnapshot_;
     job.settings = settings_;
@@ -458,6 +471,10 @@ bool Session::update(Selection& sel) {
     if (job.qualifierRuns) requestedQualifierRuns_ = true;
     if (job.interpolation) requestedInterpolation_ = true;
     if (!job.quoted.empty()) requestedQuoted_ = true;
+    if (job.lineRecord) {
+        requestedLineRecord_ = true;
+        job.linePair = shaderPair_;
+    }
 
     job_ = job;
     jobRunning_ = true;

@@ -25,6 +25,7 @@
 
 #include "compare/frame_compare.h"
 #include "engine.h"
+#include "gui/line_record.h"
 #include "render_settings.h"
 #include "scene/scene.h"
 #include "shader_pair.h"
@@ -90,7 +91,7 @@ struct StudyRun {
 constexpr int kStudyWidth = 320, kStudyHeight = 240, kStudyRuns = 3;
 
 struct Timings {
-    double modelMs = 0, glMs = 0, qualifierMs = 0, interpolationMs = 0;
+    double modelMs = 0, glMs = 0, qualifierMs = 0, interpolationMs = 0, lineRecordMs = 0;
     double latencyMs = 0;  // the last result: from the input change to the result in hand (UI thread)
 };
 
@@ -159,6 +160,11 @@ public:
     const std::vector<std::vector<double>>& quotedValues() const { return quotedValues_; }
     // Whether the interpolation comparison is on screen (it costs two renders).
     void setWantInterpolation(bool want) { wantInterpolation_ = want; }
+    // Whether the line-by-line view is on screen: the pick is then recorded on
+    // the interpreter with the pair drawn (gui/line_record.h), on the worker.
+    void setWantLineRecord(bool want) { wantLineRecord_ = want; }
+    // The last such record (null: none for the current inputs and pick yet).
+    const LineRecord* lineRecord() const { return haveLineRecord_ ? &lineRecord_ : nullptr; }
 
     // Run the study for the scene and settings as they are now (blocks for a few
     // seconds: 320x240, three timed runs per method, the GL engine as one more point).
@@ -202,6 +208,8 @@ private:
         std::optional<Pick> pick;
         bool stepping = false;
         bool model = false, gl = false, qualifierRuns = false, interpolation = false;
+        bool lineRecord = false;
+        std::optional<ShaderPairFiles> linePair;  // the pair the line record runs (nullopt: the lit pair)
         // Only the pick moved: the model's images stand, its pick's records come
         // from a pixel-only run (renderModelPixel) merged into the last trace.
         bool modelPixelOnly = false;
@@ -212,6 +220,7 @@ private:
         std::optional<FrameComparison> difference;
         std::optional<std::array<QualifierRun, 3>> qualifierRuns;
         std::optional<InterpolationComparison> interpolation;
+        std::optional<LineRecord> lineRecord;
         std::optional<std::vector<std::vector<double>>> quoted;
         std::string error;
         Timings timings;
@@ -224,6 +233,7 @@ private:
     std::shared_ptr<const Scene> warmScene_;  // worker: the last job's scene and settings
     RenderSettings warmSettings_;
     std::set<std::string> warmed_;            // worker: variants built
+    LineShaderCache lineShaders_;             // worker: the pair the line record last compiled
     // Hand a task to the worker (it must be idle) / wait until it is idle.
     void post(std::function<void()> task);
     void waitIdle();
@@ -265,6 +275,8 @@ private:
     std::vector<std::string> quotedQuantities_;
     std::vector<std::vector<double>> quotedValues_;
     bool haveQualifierRuns_ = false, haveInterpolation_ = false;
+    bool wantLineRecord_ = false, requestedLineRecord_ = false, haveLineRecord_ = false;
+    LineRecord lineRecord_;
 
     RenderResult model_, glResult_;
     FrameComparison difference_;

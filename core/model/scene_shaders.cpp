@@ -37,7 +37,7 @@ static void bindBaseColorTexture(shader::GlslInterpreter& shaders, const Scene& 
 
 Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSettings& settings,
                                          shader::GlslInterpreter& shaders, int pickX, int pickY,
-                                         std::vector<RecordedFragment>* picked) {
+                                         std::vector<RecordedFragment>* picked, bool pickedTileOnly) {
     Frame frame = clearedFrame(scene, settings);
     const FrameUniforms frameUniforms = makeFrameUniforms(scene, settings);
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -50,6 +50,7 @@ Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSetting
         if (picked) {
             state.pickedX = pickX;
             state.pickedY = pickY;
+            state.pickedTileOnly = pickedTileOnly;
             state.pickedRun = [&shaders, picked, m](const ShaderFragmentInput& in, ShaderFragmentOutput& out, int lane,
                                                     const std::array<uint32_t, 3>& sourceVertices) {
                 RecordedFragment f;
@@ -59,6 +60,7 @@ Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSetting
                 f.x = in.x[lane];
                 f.y = in.y[lane];
                 f.fragCoordZ = in.fragCoordZ[lane];
+                f.fragCoordW = in.fragCoordW[lane];
                 f.frontFacing = in.frontFacing[lane] != 0;
                 f.failedEarlyDepth = in.covered[lane] == 0;
                 f.discarded = out.discarded[lane] != 0;

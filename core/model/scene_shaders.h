@@ -27,6 +27,7 @@ struct RecordedFragment {
     size_t mesh = 0;
     int x = 0, y = 0;              // GL window coordinates
     float fragCoordZ = 0.0f;       // gl_FragCoord.z
+    float fragCoordW = 0.0f;       // gl_FragCoord.w = 1/w_c
     bool frontFacing = true;
     bool discarded = false;
     bool failedEarlyDepth = false;  // the early depth test rejected it before the shader ran (run as a helper)
@@ -44,9 +45,11 @@ Expected<shader::ShaderRecord> recordVertex(const Scene& scene, const RenderSett
 // cleared to the scene's clear colour and depth 1. With `picked`, every
 // fragment that reaches window pixel (pickX, pickY) — depth-test losers too —
 // is run recorded and listed in draw order; the rest of the frame runs
-// unrecorded.
+// unrecorded. With `pickedTileOnly` only the pick's tile is drawn
+// (ShaderDrawState::pickedTileOnly): the records without the frame.
 Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSettings& settings,
                                          shader::GlslInterpreter& shaders, int pickX = -1, int pickY = -1,
-                                         std::vector<RecordedFragment>* picked = nullptr);
+                                         std::vector<RecordedFragment>* picked = nullptr,
+                                         bool pickedTileOnly = false);
 
 }  // namespace pl

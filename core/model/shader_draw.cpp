@@ -350,7 +350,11 @@ void drawWithShaders(const ShaderDrawCall& call, ShaderExecutor& shaders, const 
     const TileGrid grid(target.width, target.height);
     const std::vector<std::vector<uint32_t>> bins = binByTile(bounds, grid);
     parallelFor(grid.count(), threads, [&](int tile, int) {
-        if (!bins[size_t(tile)].empty()) rasterizeTile(st, triangles, bins[size_t(tile)], grid.rect(tile));
+        const PixelRect rect = grid.rect(tile);
+        if (state.pickedTileOnly && !(state.pickedX >= rect.xMin && state.pickedX <= rect.xMax &&
+                                      state.pickedY >= rect.yMin && state.pickedY <= rect.yMax))
+            return;
+        if (!bins[size_t(tile)].empty()) rasterizeTile(st, triangles, bins[size_t(tile)], rect);
     });
 }
 

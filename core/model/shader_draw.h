@@ -34,6 +34,11 @@ struct ShaderDrawState {
     std::function<void(const ShaderFragmentInput&, ShaderFragmentOutput&, int lane,
                        const std::array<uint32_t, 3>& sourceVertices)>
         pickedRun;
+    // Only the tile that holds the picked pixel is rasterized and shaded (the
+    // target's other pixels keep what they held): what the pixel's records
+    // need — its fragments and their depth tests see no other pixel — for the
+    // vertex stage and setup, not a frame of fragment shading.
+    bool pickedTileOnly = false;
 };
 
 struct ShaderDrawCall {

@@ -140,6 +140,8 @@ void record(const Program& program, const RecordPoint& point, const ComponentLan
     r.line = point.line;
     r.piece = point.piece;
     for (int counter : point.loopCounters) r.loopIterations.push_back(regs[counter].i[sink.lane]);
+    r.loopLines = point.loopLines;
+    r.loopPieces = point.loopPieces;
     for (int c = 0; c < point.components; ++c) {
         const ComponentLanes& v = regs[point.firstRegister + c];
         switch (point.shape.type) {

@@ -5,6 +5,7 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include "shader/lowering_internal.h"
+#include "shader/shader_record.h"
 
 namespace pl::shader {
 
@@ -275,11 +276,29 @@ void Lowerer::record(const LValue& lv, const TSourceLoc& loc) {
                          uint8_t(type.isMatrix() ? type.getMatrixRows() : type.getVectorSize())};
     p.firstRegister = symbolRegisters(lv.root);
     p.components = componentCount(type);
+    addRecordPoint(std::move(p), loc);
+}
+
+void Lowerer::recordDiscard(const TSourceLoc& loc) {
+    if (!recordable_) return;
+    RecordPoint p;
+    p.name = kDiscardRecordName;
+    p.shape = ValueShape{BasicType::Bool, 1, 1};
+    p.firstRegister = kDiscard;
+    p.components = 1;
+    addRecordPoint(std::move(p), loc);
+}
+
+void Lowerer::addRecordPoint(RecordPoint p, const TSourceLoc& loc) {
     p.line = loc.line;
     p.piece = loc.string;
     for (const FunctionContext& f : functions)
-        for (const LoopContext& l : f.loops) p.loopCounters.push_back(l.counter);
-    program_.records.push_back(p);
+        for (const LoopContext& l : f.loops) {
+            p.loopCounters.push_back(l.counter);
+            p.loopLines.push_back(l.line);
+            p.loopPieces.push_back(l.piece);
+        }
+    program_.records.push_back(std::move(p));
     emit(Base::Record, BasicType::Bool, 0, int(program_.records.size()) - 1);
 }
 

@@ -56,6 +56,8 @@ void Lowerer::loop(TIntermLoop* node) {
     emit(Base::MaskAndNot, BasicType::Bool, lc.cont, kExec, kExec);
     lc.counter = temp();
     emit(Base::Mov, BasicType::Int, lc.counter, constant(BasicType::Int, 0));
+    lc.line = node->getLoc().line;
+    lc.piece = node->getLoc().string;
     f.loops.push_back(lc);
     auto savedSwitches = f.switchBreaks;
     f.switchBreaks.clear();  // a break inside the loop leaves the loop, not an outer switch
@@ -93,6 +95,7 @@ void Lowerer::branch(TIntermBranch* node) {
         case EOpTerminateInvocation:
             program_.usesDiscard = true;
             emit(Base::MaskOr, BasicType::Bool, kDiscard, kDiscard, kExec);
+            recordDiscard(node->getLoc());
             break;
         case EOpReturn:
             if (node->getExpression()) {

@@ -48,6 +48,7 @@ struct LoopContext {
     int active = 0;   // lanes still looping (break removes them)
     int cont = 0;     // lanes that continued this iteration
     int counter = 0;  // iteration counter (recording)
+    int line = 0, piece = 0;  // where the loop statement is (recording: which loop an iteration is of)
 };
 struct FunctionContext {
     int returned = 0;       // lanes that returned
@@ -107,6 +108,10 @@ public:
     Value call(glslang::TIntermAggregate* node);
     void restoreExec(int entry);  // exec = entry minus lanes that left (return, discard, break, continue)
     void record(const LValue& lv, const glslang::TSourceLoc& loc);
+    // A Record of the pseudo-variable "discard" (bool, 1) where a lane discards:
+    // the line view marks the statement itself, not only the fragment's fate.
+    void recordDiscard(const glslang::TSourceLoc& loc);
+    void addRecordPoint(RecordPoint p, const glslang::TSourceLoc& loc);
 
     glslang::TIntermediate& stage_;
     bool recordable_;

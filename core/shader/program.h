@@ -84,6 +84,7 @@ struct RecordPoint {
     int piece = 0;         // which SourcePiece the line is in
     int loopDepth = 0;     // how many loop counters precede (their registers below)
     std::vector<int> loopCounters;  // registers of the enclosing loops' counters, outermost first
+    std::vector<int> loopLines, loopPieces;  // where each of those loops' statements is
 };
 
 struct Program {

@@ -14,8 +14,13 @@ struct ShaderValueRecord {
     int line = 0;                     // source line of the assignment (in its piece)
     int piece = 0;                    // the SourcePiece (index in the stage's list) holding that line
     std::vector<int> loopIterations;  // iteration (0-based) of each enclosing loop, outermost first
+    std::vector<int> loopLines;       // the line of each of those loops' statements (for/while/do) …
+    std::vector<int> loopPieces;      // … and its piece: which loop an iteration belongs to
     std::vector<double> values;       // every component, column-major; ints/bools exactly
 };
+// `discard` executed by the recorded lane is a record too: name kDiscardRecordName,
+// type "bool", value 1, at the discard statement's line.
+constexpr const char* kDiscardRecordName = "discard";
 
 struct ShaderRecord {
     std::vector<ShaderValueRecord> values;  // in execution order

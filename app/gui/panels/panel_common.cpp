@@ -101,6 +101,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"S", "start or stop stepping (records the whole frame)"},
         {"1 2 3 4", "scene view: side by side, GL, model, difference"},
         {"P", "presentation mode (large type, high contrast, fewer panels)"},
+        {"[ / ]", "Line by line: previous / next statement"},
         {"Esc", "clear the pick"},
         {"F1 or ?", "this help"},
         {"click", "pick a pixel in the scene view"},
