@@ -278,8 +278,9 @@ TEST(LineView, LitPairBetaPerLightIsTheEquationAndGlsProbe) {
         ASSERT_NE(lights, nullptr);
         EXPECT_EQ(lights->iterations, int(scene.lights.size()));
         EXPECT_NE(lights->where.find("shaders/shading.glsl"), std::string::npos);
+        const LoopSite lightLoop = lights->site;
         for (size_t i = 0; i < scene.lights.size(); ++i) {
-            in.state.iterations[lights->site] = int(i);
+            in.state.iterations[lightLoop] = int(i);
             view = buildLineView(in);
             const PointLight& light = scene.lights[i];
             const glm::dvec3 d = glm::dvec3(light.positionWorld) - X;

@@ -164,3 +164,60 @@ void main() {
     g.run(*s);
     for (int l = 0; l < kLanes; ++l) EXPECT_EQ(g.color(0, l), f.color(0, l));
 }
+
+// Issue 14 item 2 (the line view): a struct member assigned is recorded as
+// "s.a" (a member of a whole variable only), each record names its enclosing
+// loops by their statement's line, and a discard the lane executes is a record
+// of its own at the discard's line. By hand for lane 2 (a = 2): s.a = 2 on
+// line 7; s.b = (i, j) on line 10, inside the loops of lines 8 and 9, four
+// times; a < 3, so the discard on line 12 runs.
+TEST(ShaderFront, RecordingStructMembersLoopSitesAndDiscard) {
+    auto s = build(R"(#version 130
+in float a;
+out vec4 c;
+struct S { float a; vec2 b; };
+void main() {
+    S s;
+    s.a = a;
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+            s.b = vec2(float(i), float(j));
+    c = vec4(s.a, s.b, 1.0);
+    if (a < 3.0) discard;
+}
+)");
+    ASSERT_TRUE(s);
+    Fragments f(1);
+    for (int l = 0; l < kLanes; ++l) f.slots[0][l] = float(l);
+    ShaderRecord record;
+    s->runFragmentsRecorded(f.in, f.out, 2, record);
+    std::vector<std::vector<double>> b;
+    bool sawA = false, sawDiscard = false;
+    for (const ShaderValueRecord& r : record.values) {
+        if (r.name == "s.a") {
+            sawA = true;
+            EXPECT_EQ(r.line, 7);
+            EXPECT_EQ(r.type, "float");
+            EXPECT_EQ(r.values, std::vector<double>{2.0});
+        }
+        if (r.name == "s.b") {
+            EXPECT_EQ(r.line, 10);
+            EXPECT_EQ(r.type, "vec2");
+            EXPECT_EQ(r.loopLines, (std::vector<int>{8, 9}));
+            EXPECT_EQ(r.loopPieces.size(), 2u);
+            b.push_back(r.values);
+        }
+        if (r.name == kDiscardRecordName) {
+            sawDiscard = true;
+            EXPECT_EQ(r.line, 12);
+            EXPECT_EQ(r.values, std::vector<double>{1.0});
+        }
+    }
+    EXPECT_TRUE(sawA);
+    EXPECT_TRUE(sawDiscard);
+    EXPECT_EQ(b, (std::vector<std::vector<double>>{{0, 0}, {0, 1}, {1, 0}, {1, 1}}));
+    EXPECT_TRUE(f.out.discarded[2] != 0);
+    ShaderRecord lane5;  // a = 5: no discard, so no such record
+    s->runFragmentsRecorded(f.in, f.out, 5, lane5);
+    for (const ShaderValueRecord& r : lane5.values) EXPECT_NE(r.name, kDiscardRecordName);
+}

@@ -267,14 +267,20 @@ void Lowerer::store(const LValue& lv, const Value& v, const TSourceLoc& loc, boo
 
 void Lowerer::record(const LValue& lv, const TSourceLoc& loc) {
     if (!recordable_ || !lv.root) return;
-    const TType& type = lv.root->getType();
     std::string name = lv.root->getName().c_str();
+    int offset = 0;
+    if (lv.memberType) {
+        // A struct's member as "s.a"; an anonymous block's (gl_PerVertex) by its own name.
+        name = name.find('@') != std::string::npos ? lv.memberName : name + "." + lv.memberName;
+        offset = lv.memberOffset;
+    }
+    const TType& type = lv.memberType ? *lv.memberType : lv.root->getType();
     if (type.isStruct() || name.find('@') != std::string::npos) return;
     RecordPoint p;
     p.name = name;
     p.shape = ValueShape{basicTypeOf(type), uint8_t(type.isMatrix() ? type.getMatrixCols() : 1),
                          uint8_t(type.isMatrix() ? type.getMatrixRows() : type.getVectorSize())};
-    p.firstRegister = symbolRegisters(lv.root);
+    p.firstRegister = symbolRegisters(lv.root) + offset;
     p.components = componentCount(type);
     addRecordPoint(std::move(p), loc);
 }

@@ -77,6 +77,9 @@ LValue Lowerer::indexed(TIntermBinary* node) {
     }
     LValue out;
     out.root = base.root;
+    out.memberType = base.memberType;
+    out.memberName = base.memberName;
+    out.memberOffset = base.memberOffset;
     auto take = [&](int from, int count) {
         for (int i = from; i < from + count; ++i) {
             out.locs.push_back(base.locs.at(size_t(i)));
@@ -106,6 +109,13 @@ LValue Lowerer::indexed(TIntermBinary* node) {
             const TTypeList& members = *baseType.getStruct();
             for (int m = 0; m < k; ++m) offset += componentCount(*members[size_t(m)].type);
             take(offset, componentCount(*members[size_t(k)].type));
+            // Only a member of the whole variable (not of an array element): its offset is then the root's.
+            if (base.root && !base.memberType && !base.root->getType().isArray() &&
+                componentCount(base.root->getType()) == componentCount(baseType)) {
+                out.memberType = members[size_t(k)].type;  // root.member: recorded by its own name
+                out.memberName = members[size_t(k)].type->getFieldName().c_str();
+                out.memberOffset = offset;
+            }
             return out;
         }
         case EOpVectorSwizzle: {

@@ -42,6 +42,11 @@ struct LValue {
     std::vector<Location> locs;
     std::vector<BasicType> types;
     const glslang::TIntermSymbol* root = nullptr;  // the variable assigned (for the recording)
+    // A member of root (a struct or block, gl_Position of gl_PerVertex): what is
+    // recorded instead of the whole variable (recording only).
+    const glslang::TType* memberType = nullptr;
+    std::string memberName;
+    int memberOffset = 0;  // its first component within root
 };
 
 struct LoopContext {
