@@ -464,6 +464,22 @@ TEST(GuiHeadless, LineByLineStepsAndSelectsAnIteration) {
     EXPECT_EQ(beta->loopIterations, std::vector<int>{1});
     EXPECT_TRUE(beta->haveGl) << "GL's probe value of light 1's β beside the model's";
     for (const std::string& p : clippedText()) ADD_FAILURE() << p;
+
+    // A user's pair (as the Shader tab sets it): recorded with it, and GL's side said plainly.
+    const std::string shaders = std::string(PIPELENS_TEST_DATA) + "/shaders/";
+    auto pair = readShaderPair(shaders + "loop_nan.vert", shaders + "loop_nan.frag");
+    ASSERT_TRUE(pair.ok()) << pair.error().message();
+    ui->session().setShaderPair(*pair);
+    for (int i = 0; i < 3; ++i) ui->frame();
+    record = ui->session().lineRecord();
+    ASSERT_NE(record, nullptr);
+    EXPECT_FALSE(record->litPair);
+    view = app.lineView();
+    ASSERT_TRUE(view.haveRecord);
+    EXPECT_NE(view.glNote.find("no per-line values"), std::string::npos) << view.glNote;
+    ASSERT_EQ(view.sections.size(), 1u);
+    EXPECT_EQ(view.sections[0].name, shaders + "loop_nan.frag");
+    for (const std::string& p : clippedText()) ADD_FAILURE() << p;
 }
 
 std::vector<std::string> lessonIds() {

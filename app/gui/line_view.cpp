@@ -289,7 +289,7 @@ LineView buildLineView(const LineViewInputs& in) {
     const std::vector<bool> last = lastInScope(*record);
     std::map<std::pair<int, int>, std::vector<LineValue>> byLine;
     std::set<std::pair<int, int>> executed;
-    std::set<int> recordedPieces;
+    std::vector<int> recordedPieces;  // in the order they first ran (lit.frag before shading.glsl)
     for (size_t k = 0; k < record->values.size(); ++k) {
         const ShaderValueRecord& v = record->values[k];
         const bool nonFinite = anyNonFinite(v.values);
@@ -297,7 +297,8 @@ LineView buildLineView(const LineViewInputs& in) {
         const bool discard = v.name == shader::kDiscardRecordName;
         if (discard && !view.discardStep) view.discardStep = k;
         executed.insert({v.piece, v.line});
-        recordedPieces.insert(v.piece);
+        if (std::find(recordedPieces.begin(), recordedPieces.end(), v.piece) == recordedPieces.end())
+            recordedPieces.push_back(v.piece);
         if (!matches(v, v.loopIterations.size())) continue;
         LineValue lv;
         lv.step = k;

@@ -48,6 +48,7 @@ struct LineViewState {
     std::map<LoopSite, int> iterations;  // the iteration shown for each loop (absent: 0)
     bool ranOnly = false;     // list only the lines that ran
     int recordX = -1, recordY = -1;  // the pick the choices above were made for (a new pick resets them)
+    int scrolledTo = -1;      // the panel: the cursor whose line it last scrolled to
 };
 
 struct LineValue {
@@ -90,7 +91,7 @@ struct LineSection {
 struct LineView {
     bool haveRecord = false;
     std::vector<std::pair<std::string, std::string>> header;  // label, value: output, gl_FragCoord, gl_FrontFacing, …
-    std::vector<LineSection> sections;  // pieces with a recorded value, in piece order
+    std::vector<LineSection> sections;  // pieces with a recorded value, in the order they first ran
     std::vector<LineLoop> loops;
     size_t stepCount = 0;               // records in the run
     int cursor = -1;                    // clamped

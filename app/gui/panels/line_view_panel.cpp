@@ -129,22 +129,21 @@ void drawLineViewPanel(const LineViewPanelInputs& in, LineViewState& state) {
     // The step cursor over the statements as executed.
     const shader::ShaderRecord* run = selectedRecord(record, state);
     const int steps = int(view.stepCount);
-    bool moved = false;
-    if (smallButton("|<##lvfirst", steps > 0)) setLineViewCursor(state, *run, 0), moved = true;
+    if (smallButton("|<##lvfirst", steps > 0)) setLineViewCursor(state, *run, 0);
     sameLineIfFits(buttonWidth("< back"));
-    if (smallButton("< back##lvback", steps > 0 && view.cursor != 0)) stepLineView(state, *run, -1), moved = true;
+    if (smallButton("< back##lvback", steps > 0 && view.cursor != 0)) stepLineView(state, *run, -1);
     sameLineIfFits(buttonWidth("forward >"));
     if (smallButton("forward >##lvfwd", steps > 0 && view.cursor < steps - 1))
-        stepLineView(state, *run, +1), moved = true;
+        stepLineView(state, *run, +1);
     sameLineIfFits(buttonWidth(">|"));
-    if (smallButton(">|##lvlast", steps > 0)) setLineViewCursor(state, *run, steps - 1), moved = true;
+    if (smallButton(">|##lvlast", steps > 0)) setLineViewCursor(state, *run, steps - 1);
     if (view.firstNonFiniteStep) {
         sameLineIfFits(buttonWidth("first NaN/Inf"));
-        if (smallButton("first NaN/Inf##lvnan", true)) setLineViewCursor(state, *run, int(*view.firstNonFiniteStep)), moved = true;
+        if (smallButton("first NaN/Inf##lvnan", true)) setLineViewCursor(state, *run, int(*view.firstNonFiniteStep));
     }
     if (view.discardStep) {
         sameLineIfFits(buttonWidth("discard"));
-        if (smallButton("discard##lvdiscard", true)) setLineViewCursor(state, *run, int(*view.discardStep)), moved = true;
+        if (smallButton("discard##lvdiscard", true)) setLineViewCursor(state, *run, int(*view.discardStep));
     }
     textAtSpaces(view.cursor >= 0 ? view.cursorText
                                   : std::to_string(steps) + " assignments recorded; step forward to follow them in order.");
@@ -165,8 +164,16 @@ void drawLineViewPanel(const LineViewPanelInputs& in, LineViewState& state) {
         }
     }
     ImGui::Checkbox("only the lines that ran##lvran", &state.ranOnly);
+    // A new cursor (buttons, or the [ and ] keys) scrolls its line into view.
+    // (The view is the state as this frame began: a button pressed above shows next frame.)
+    const bool scroll = view.cursor != state.scrolledTo;
+    state.scrolledTo = view.cursor;
 
-    // The source, each line with what it assigned.
+    // The source, each line with what it assigned, in a scrolling region of its
+    // own so that the controls above stay in view.
+    const float sourceH = std::max(ImGui::GetContentRegionAvail().y, 12.0f * ImGui::GetTextLineHeightWithSpacing());
+    ImGui::BeginChild("lvsource", ImVec2(0, sourceH));
+    ImGui::PushTextWrapPos(0.0f);
     const bool narrow = ImGui::GetContentRegionAvail().x < 36.0f * ImGui::GetFontSize();
     const float numberW = ImGui::CalcTextSize("0000").x;
     for (const LineSection& section : view.sections) {
@@ -182,7 +189,7 @@ void drawLineViewPanel(const LineViewPanelInputs& in, LineViewState& state) {
             ImGui::TableNextRow();
             if (row.current) {
                 ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(90, 70, 20, 255));
-                if (moved) ImGui::SetScrollHereY(0.4f);
+                if (scroll) ImGui::SetScrollHereY(0.4f);
             }
             ImGui::TableSetColumnIndex(0);
             const ImVec4 number = row.executed ? ImGui::GetStyle().Colors[ImGuiCol_Text]
@@ -195,6 +202,8 @@ void drawLineViewPanel(const LineViewPanelInputs& in, LineViewState& state) {
         }
         ImGui::EndTable();
     }
+    ImGui::PopTextWrapPos();
+    ImGui::EndChild();
 }
 
 }  // namespace pl::gui
