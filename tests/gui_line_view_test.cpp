@@ -311,6 +311,34 @@ TEST(LineView, LitPairBetaPerLightIsTheEquationAndGlsProbe) {
         }
     }
     EXPECT_GE(checked, int(scene.lights.size())) << "the front fragment at least";
+
+    // The vertex stage: lit.vert's gl_Position on each corner of the first
+    // fragment's triangle = clipFromView · viewFromWorld · worldFromObject · p
+    // (in double, from the trace's matrices and the mesh), and GL's transform
+    // feedback value beside it.
+    const RecordedFragment& f = rec.fragments[0];
+    const Mesh& mesh = scene.meshes[f.mesh];
+    const glm::dmat4 clipFromObject = glm::dmat4(twin->trace.clipFromView) * glm::dmat4(twin->trace.viewFromWorld) *
+                                      glm::dmat4(mesh.worldFromObject);
+    for (int c = 0; c < 3; ++c) {
+        LineViewInputs in;
+        in.record = &rec;
+        in.state.vertexStage = true;
+        in.state.corner = c;
+        if (glResult) in.glTrace = &glResult->trace;
+        const LineView view = buildLineView(in);
+        const LineRow* row = rowWith(view, "gl_Position = clipFromView");
+        ASSERT_NE(row, nullptr);
+        ASSERT_EQ(row->values.size(), 1u);
+        const LineValue& v = row->values[0];
+        ASSERT_EQ(v.name, "gl_Position");
+        const glm::dvec4 posClip = clipFromObject * glm::dvec4(glm::dvec3(mesh.posObject[f.vertices[size_t(c)]]), 1.0);
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(v.values[size_t(k)], posClip[k], 1e-5 * (1.0 + std::abs(posClip[k])));
+        if (glResult) {
+            ASSERT_TRUE(v.haveGl);
+            for (int k = 0; k < 4; ++k) EXPECT_NEAR(v.glValues[size_t(k)], posClip[k], 1e-5 * (1.0 + std::abs(posClip[k])));
+        }
+    }
 }
 
 }  // namespace
