@@ -13,6 +13,7 @@
 #include "gui/backend/fonts.h"
 #include "gui/backend/gui_gl.h"
 #include "gui/inspector_view.h"
+#include "gui/line_view.h"
 #include "gui/recent_files.h"
 #include "gui/session.h"
 #include "gui/student_work.h"
@@ -23,7 +24,7 @@ namespace pl::gui {
 // The UI scale's range (1 = 16 px type); --scale and the sliders are held to it.
 constexpr float kMinUiScale = 0.75f, kMaxUiScale = 2.0f;
 
-enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson };
+enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson, LineByLine };
 std::optional<Tab> parseTab(const std::string& text);
 
 struct GuiStart {
@@ -121,6 +122,9 @@ public:
     Status exportFrameTrace(const std::string& path);
     const std::vector<std::string>& recentFiles() const { return recent_.paths(); }
     const std::string& lessonTitle() const { return start_.lessonTitle; }  // what the Lesson tab heads
+    // The Line by line tab: its choices (fragment, stage, step, iterations) and what it shows now.
+    LineViewState& lineViewState() { return lineState_; }
+    LineView lineView() const;
 
     // The learner's work (issue 14; gui_app_student.cpp). A shader task's check:
     // Session::shaderPair() (the Shader tab's), else the lesson's own pair,
@@ -214,6 +218,7 @@ private:
     PredictSession predict_;
     const Lesson* predictLesson_ = nullptr;
     std::vector<std::array<char, 96>> predictInputs_;
+    LineViewState lineState_;
 
     FrameTimes times_;
     std::vector<double> uiHistory_, renderHistory_;

@@ -5,6 +5,7 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include "shader/lowering_internal.h"
+#include "shader/shader_record.h"
 
 namespace pl::shader {
 
@@ -266,20 +267,44 @@ void Lowerer::store(const LValue& lv, const Value& v, const TSourceLoc& loc, boo
 
 void Lowerer::record(const LValue& lv, const TSourceLoc& loc) {
     if (!recordable_ || !lv.root) return;
-    const TType& type = lv.root->getType();
     std::string name = lv.root->getName().c_str();
+    int offset = 0;
+    if (lv.memberType) {
+        // A struct's member as "s.a"; an anonymous block's (gl_PerVertex) by its own name.
+        name = name.find('@') != std::string::npos ? lv.memberName : name + "." + lv.memberName;
+        offset = lv.memberOffset;
+    }
+    const TType& type = lv.memberType ? *lv.memberType : lv.root->getType();
     if (type.isStruct() || name.find('@') != std::string::npos) return;
     RecordPoint p;
     p.name = name;
     p.shape = ValueShape{basicTypeOf(type), uint8_t(type.isMatrix() ? type.getMatrixCols() : 1),
                          uint8_t(type.isMatrix() ? type.getMatrixRows() : type.getVectorSize())};
-    p.firstRegister = symbolRegisters(lv.root);
+    p.firstRegister = symbolRegisters(lv.root) + offset;
     p.components = componentCount(type);
+    addRecordPoint(std::move(p), loc);
+}
+
+void Lowerer::recordDiscard(const TSourceLoc& loc) {
+    if (!recordable_) return;
+    RecordPoint p;
+    p.name = kDiscardRecordName;
+    p.shape = ValueShape{BasicType::Bool, 1, 1};
+    p.firstRegister = kDiscard;
+    p.components = 1;
+    addRecordPoint(std::move(p), loc);
+}
+
+void Lowerer::addRecordPoint(RecordPoint p, const TSourceLoc& loc) {
     p.line = loc.line;
     p.piece = loc.string;
     for (const FunctionContext& f : functions)
-        for (const LoopContext& l : f.loops) p.loopCounters.push_back(l.counter);
-    program_.records.push_back(p);
+        for (const LoopContext& l : f.loops) {
+            p.loopCounters.push_back(l.counter);
+            p.loopLines.push_back(l.line);
+            p.loopPieces.push_back(l.piece);
+        }
+    program_.records.push_back(std::move(p));
     emit(Base::Record, BasicType::Bool, 0, int(program_.records.size()) - 1);
 }
 

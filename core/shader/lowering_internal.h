@@ -42,12 +42,18 @@ struct LValue {
     std::vector<Location> locs;
     std::vector<BasicType> types;
     const glslang::TIntermSymbol* root = nullptr;  // the variable assigned (for the recording)
+    // A member of root (a struct or block, gl_Position of gl_PerVertex): what is
+    // recorded instead of the whole variable (recording only).
+    const glslang::TType* memberType = nullptr;
+    std::string memberName;
+    int memberOffset = 0;  // its first component within root
 };
 
 struct LoopContext {
     int active = 0;   // lanes still looping (break removes them)
     int cont = 0;     // lanes that continued this iteration
     int counter = 0;  // iteration counter (recording)
+    int line = 0, piece = 0;  // where the loop statement is (recording: which loop an iteration is of)
 };
 struct FunctionContext {
     int returned = 0;       // lanes that returned
@@ -107,6 +113,10 @@ public:
     Value call(glslang::TIntermAggregate* node);
     void restoreExec(int entry);  // exec = entry minus lanes that left (return, discard, break, continue)
     void record(const LValue& lv, const glslang::TSourceLoc& loc);
+    // A Record of the pseudo-variable "discard" (bool, 1) where a lane discards:
+    // the line view marks the statement itself, not only the fragment's fate.
+    void recordDiscard(const glslang::TSourceLoc& loc);
+    void addRecordPoint(RecordPoint p, const glslang::TSourceLoc& loc);
 
     glslang::TIntermediate& stage_;
     bool recordable_;
