@@ -58,6 +58,7 @@ const char* kMethodHelp =
     "  --cull C                none | back | front\n"
     "  --provoking P           last (GL default) | first\n"
     "  --threads N             model-engine threads, 0 = all cores\n"
+    "  --exposure E            fragColor.rgb = E · L_o, 1e-6..1e6 (1; a glTF file with candela lights: its own)\n"
     "  --method M              model only: perspective (default) | affine | span\n"
     "  --span N                model only: pixels between perspective divides with --method span (16)\n"
     "  --precision P           model only: double (default) | float arithmetic in raster/interpolation\n"
@@ -278,6 +279,7 @@ std::string reproducingCommand(const Options& o) {
     c += std::string(" --method ") + interpolationMethodName(s.interpolation) + " --span " +
          std::to_string(s.spanLength) + " --precision " + precisionName(s.precision) + " --subpixel-bits " +
          std::to_string(s.subpixelBits);
+    if (s.exposure != 1.0f) c += " --exposure " + std::to_string(s.exposure);
     return c;
 }
 

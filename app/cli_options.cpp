@@ -52,7 +52,7 @@ Expected<double> parseFiniteNumber(const std::string& text, const std::string& o
 bool isMethodFlag(const std::string& a) {
     return a == "--size" || a == "--interpolation" || a == "--qualifier" || a == "--brdf" || a == "--shading" ||
            a == "--cull" || a == "--provoking" || a == "--threads" || a == "--method" || a == "--span" ||
-           a == "--precision" || a == "--subpixel-bits";
+           a == "--precision" || a == "--subpixel-bits" || a == "--exposure";
 }
 
 Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<std::string, std::string>>& flags) {
@@ -113,6 +113,11 @@ Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<st
             if (s == "double") settings.precision = Precision::Double;
             else if (s == "float") settings.precision = Precision::Float;
             else return Error{"--precision", "unknown precision '" + s + "'", "use double or float"};
+        } else if (a == "--exposure") {
+            // The colour's last step in the fragment shader (RenderSettings::exposure).
+            auto e = parseFiniteNumber(s, a, kMinExposure, kMaxExposure);
+            if (!e) return e.error();
+            settings.exposure = float(*e);
         } else if (a == "--threads") {
             auto n = parseWholeNumber(s, a, 0, 256);  // 0: all cores
             if (!n) return n.error();

@@ -39,7 +39,9 @@ Expected<ResolvedScene> resolveSceneOnly(const std::string& sceneArg, const Opti
     }
     auto scene = loadScene(sceneArg);
     if (!scene) return scene.error();
-    ResolvedScene r{std::move(*scene), RenderSettings{}, std::nullopt, std::nullopt};
+    RenderSettings settings;
+    settings.exposure = scene->exposure;  // a glTF file's own (candela lights); --exposure goes on top
+    ResolvedScene r{std::move(*scene), settings, std::nullopt, std::nullopt};
     if (Status s = applyMethodFlags(r.settings, o.methodFlags); !s) return *s.error;
     return r;
 }

@@ -63,6 +63,10 @@ inline const char* interpolationMethodName(InterpolationMethod m) {
 }
 inline const char* precisionName(Precision p) { return p == Precision::Float ? "float" : "double"; }
 
+// The range of RenderSettings::exposure (the CLI, lessons and the GUI check it).
+constexpr float kMinExposure = 1e-6f;
+constexpr float kMaxExposure = 1e6f;
+
 struct RenderSettings {
     int width = 640;
     int height = 480;
@@ -75,6 +79,10 @@ struct RenderSettings {
     bool depthTest = true;
     float depthRangeNear = 0.0f;  // glDepthRange(n, f), §13.8
     float depthRangeFar = 1.0f;
+    // The last step of the fragment shader's colour: fragColor.rgb = exposure · L_o
+    // (the scene's radiance mapped to the screen; lessons and built-ins keep 1,
+    // a glTF file with candela lights starts from Scene::exposure). 1e-6 … 1e6.
+    float exposure = 1.0f;
 
     // Model-engine worker threads; 0 = one per core. Output never depends on it.
     int threads = 0;

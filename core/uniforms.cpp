@@ -1,6 +1,7 @@
 #include "uniforms.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pl {
 
@@ -13,8 +14,20 @@ FrameUniforms makeFrameUniforms(const Scene& scene, const RenderSettings& settin
     u.lightCount = std::min<int>(int(scene.lights.size()), kMaxLights);
     for (int i = 0; i < u.lightCount; ++i) {
         u.lightPositionWorld[i] = scene.lights[i].positionWorld;
-        u.lightPhi[i] = scene.lights[i].color * scene.lights[i].intensity;
+        const Light& light = scene.lights[i];
+        // Candela: φ = 4π·I (the solid angle of the sphere), so β = φ/(4π d²) = I/d².
+        const float toPower = light.unit == Light::Unit::Candela ? 4.0f * 3.14159265358979f : 1.0f;
+        u.lightPhi[i] = light.color * (light.intensity * toPower);
+        u.lightType[i] = int(light.type);
+        u.lightDirectionWorld[i] = light.directionWorld;
+        u.lightRange[i] = light.range;
+        if (light.type == Light::Type::Spot) {
+            const float cosOuter = std::cos(light.outerConeAngle);
+            u.lightSpotScale[i] = 1.0f / std::max(0.001f, std::cos(light.innerConeAngle) - cosOuter);
+            u.lightSpotOffset[i] = -cosOuter * u.lightSpotScale[i];
+        }
     }
+    u.exposure = settings.exposure;
     u.brdf = settings.brdf;
     return u;
 }

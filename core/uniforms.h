@@ -27,7 +27,20 @@ struct FrameUniforms {
     glm::vec3 ambient{0.0f};  // A
     int lightCount = 0;
     std::array<glm::vec3, kMaxLights> lightPositionWorld{};
-    std::array<glm::vec3, kMaxLights> lightPhi{};  // φ = colour · intensity
+    // φ of a point or spot light (colour · intensity, or 4π · colour · I for
+    // candela); the irradiance E = colour · intensity of a directional light.
+    std::array<glm::vec3, kMaxLights> lightPhi{};
+    // The rest of KHR_lights_punctual (scene.h's Light): LIGHT_POINT/SPOT/DIRECTIONAL
+    // of shading.glsl = Light::Type's values; the spot's axis or the directional
+    // light's direction of travel; range (0 = none); the spot's falloff as the
+    // spec's scale and offset, worked out once here:
+    //   scale = 1 / max(0.001, cos(inner) − cos(outer)), offset = −cos(outer) · scale.
+    std::array<int, kMaxLights> lightType{};
+    std::array<glm::vec3, kMaxLights> lightDirectionWorld{};
+    std::array<float, kMaxLights> lightRange{};
+    std::array<float, kMaxLights> lightSpotScale{};
+    std::array<float, kMaxLights> lightSpotOffset{};
+    float exposure = 1.0f;  // RenderSettings::exposure: fragColor.rgb = exposure · L_o
     Brdf brdf = Brdf::BlinnPhong;
 };
 

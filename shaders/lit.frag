@@ -19,6 +19,11 @@ layout(location = 0) out vec4 fragColor;
 uniform bool hasBaseColorTexture;
 layout(binding = 0) uniform sampler2D baseColorTexture;
 
+// glTF's emission (emissiveFactor · KHR_materials_emissive_strength), added to
+// L_o; then the exposure maps L_o to the screen, the colour's last step here.
+uniform vec3 emissive;
+uniform float exposure;
+
 void main() {
     PROBE_BEGIN();
 #ifdef GOURAUD
@@ -32,6 +37,8 @@ void main() {
     PROBE_SURFACE(posWorld, n, v, albedo);
     vec3 radiance = shadePoint(posWorld, n, v, albedo);
 #endif
-    fragColor = vec4(radiance, 1.0);
+    radiance += emissive;
+    PROBE_OUTPUT(emissive, exposure);
+    fragColor = vec4(radiance * exposure, 1.0);
     PROBE_END(fragColor);
 }

@@ -8,7 +8,8 @@
 //   PROBE_VERTEX()        vertex stage: barycentric helper outputs
 //   PROBE_BEGIN()         fragment stage: claim a slot; gl_FragCoord, ids, varyings
 //   PROBE_SURFACE(X, n, v, albedo)
-//   PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular)
+//   PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window)
+//   PROBE_OUTPUT(emissive, exposure)
 //   PROBE_END(color)      the final colour, before conversion to unorm
 //
 // Layout: std430 with every value in a vec4 slot, so that no vec3 alignment
@@ -34,6 +35,7 @@ void probeVertex() {
 #define PROBE_VERTEX() probeVertex()
 #define PROBE_BEGIN()
 #define PROBE_SURFACE(X, n, v, albedo)
+#define PROBE_OUTPUT(emissive, exposure)
 #define PROBE_END(color)
 #endif  // STAGE_VERTEX
 
@@ -53,6 +55,7 @@ struct ProbeLight {
     vec4 scalars;   // (d, n·l, specular cosine, 0)
     vec4 diffuse;
     vec4 specular;
+    vec4 factors;   // (spot factor, range window, lightType, 0)
 };
 
 struct ProbeFragment {
@@ -65,6 +68,7 @@ struct ProbeFragment {
     vec4 surface[5];     // X, n, v, albedo, ambient
     vec4 color;          // final colour
     ProbeLight lights[PROBE_MAX_LIGHTS];
+    vec4 emission;       // (emissive, exposure)
 };
 
 layout(std430, binding = 0) buffer ProbeFragments {
@@ -120,7 +124,7 @@ void probeSurface(vec3 X, vec3 n, vec3 v, vec3 albedo, int lightCount_, vec3 amb
 }
 
 void probeLight(int i, vec3 Y, vec3 phi, vec3 l, float dist, vec3 b, float nDotL, vec3 h, vec3 r,
-                float cosine, vec3 diffuse, vec3 specular) {
+                float cosine, vec3 diffuse, vec3 specular, float spot, float window, int type) {
     if (probeSlot < 0 || i >= PROBE_MAX_LIGHTS) return;
     probe.fragments[probeSlot].lights[i].Y = vec4(Y, 0.0);
     probe.fragments[probeSlot].lights[i].phi = vec4(phi, 0.0);
@@ -131,6 +135,12 @@ void probeLight(int i, vec3 Y, vec3 phi, vec3 l, float dist, vec3 b, float nDotL
     probe.fragments[probeSlot].lights[i].scalars = vec4(dist, nDotL, cosine, 0.0);
     probe.fragments[probeSlot].lights[i].diffuse = vec4(diffuse, 0.0);
     probe.fragments[probeSlot].lights[i].specular = vec4(specular, 0.0);
+    probe.fragments[probeSlot].lights[i].factors = vec4(spot, window, float(type), 0.0);
+}
+
+void probeOutput(vec3 emissive_, float exposure_) {
+    if (probeSlot < 0) return;
+    probe.fragments[probeSlot].emission = vec4(emissive_, exposure_);
 }
 
 void probeEnd(vec4 color_) {
@@ -141,8 +151,9 @@ void probeEnd(vec4 color_) {
 #define PROBE_VERTEX()
 #define PROBE_BEGIN() probeBegin(posWorld, normalWorld, color, uv, shadedColor)
 #define PROBE_SURFACE(X, n, v, albedo) probeSurface(X, n, v, albedo, lightCount, ambient)
-#define PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular) \
-    probeLight(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular)
+#define PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window) \
+    probeLight(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window, lightType[i])
+#define PROBE_OUTPUT(emissive, exposure) probeOutput(emissive, exposure)
 #define PROBE_END(color) probeEnd(color)
 #endif  // STAGE_FRAGMENT
 
@@ -151,6 +162,7 @@ void probeEnd(vec4 color_) {
 #define PROBE_VERTEX()
 #define PROBE_BEGIN()
 #define PROBE_SURFACE(X, n, v, albedo)
+#define PROBE_OUTPUT(emissive, exposure)
 #define PROBE_END(color)
 
 #endif  // PROBE

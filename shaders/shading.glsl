@@ -3,7 +3,10 @@
 // the same functions under the same names; keep the two line for line alike.
 //
 //   L_o(X, v) = A + Σ_{Y ∈ lights} β(Y, X) · (l·n) · f(v, l)
-//   β(Y, X)   = φ / (4π |Y − X|²),  φ = lightColor · lightIntensity
+//   β(Y, X)   = φ / (4π |Y − X|²) · spot · window,  φ = lightColor · lightIntensity
+//               (KHR_lights_punctual: spot = the cone's smooth falloff, window =
+//               the range's; both 1 for a point light without range), or
+//             = E, the irradiance of a directional light (no falloff)
 //   f         = C_d ρ/π + C_s · cos^k     (the specular lobe by BRDF)
 // Both terms are 0 where l·n ≤ 0 or v·n ≤ 0 (light or eye behind the surface).
 
@@ -20,7 +23,18 @@ const int BRDF_BLINN_PHONG_NOTES = 3;  // (h·v)^(4α), as the course notes writ
 const int MAX_LIGHTS = 8;
 uniform int lightCount;
 uniform vec3 lightPositionWorld[MAX_LIGHTS];
-uniform vec3 lightPhi[MAX_LIGHTS];
+uniform vec3 lightPhi[MAX_LIGHTS];  // φ; E for a directional light
+// KHR_lights_punctual (core/uniforms.h): LIGHT_* below; the spot's axis or the
+// directional light's direction of travel; range (0 = none); the cone's falloff
+// as the spec's scale and offset.
+const int LIGHT_POINT = 0;
+const int LIGHT_SPOT = 1;
+const int LIGHT_DIRECTIONAL = 2;
+uniform int lightType[MAX_LIGHTS];
+uniform vec3 lightDirectionWorld[MAX_LIGHTS];
+uniform float lightRange[MAX_LIGHTS];
+uniform float lightSpotScale[MAX_LIGHTS];
+uniform float lightSpotOffset[MAX_LIGHTS];
 uniform vec3 ambient;  // A
 uniform vec3 eyeWorld;
 uniform int brdf;
@@ -34,6 +48,23 @@ uniform vec3 checkerCd2;
 // β(Y, X) = φ / (4π |Y − X|²)
 vec3 beta(vec3 phi, float distance2) {
     return phi / (4.0 * PI * max(distance2, MIN_DISTANCE2));
+}
+
+// KHR_lights_punctual's recommended range window, clamp(1 − (d/range)⁴, 0, 1):
+// β falls smoothly to 0 at d = range. No range (0): 1.
+float rangeWindow(float dist, float range) {
+    if (range <= 0.0) return 1.0;
+    float q = dist / range;
+    q = q * q;
+    return clamp(1.0 - q * q, 0.0, 1.0);
+}
+
+// KHR_lights_punctual's smooth angular falloff: t = clamp(cos θ · scale + offset,
+// 0, 1) with cos θ = axis · (−l), squared; 1 inside the inner cone, 0 outside the outer.
+float spotFactor(vec3 l, vec3 axis, float scale, float offset) {
+    float cd = dot(axis, -l);
+    float t = clamp(cd * scale + offset, 0.0, 1.0);
+    return t * t;
 }
 
 // Lambert: f = ρ/π
@@ -88,7 +119,7 @@ vec3 safeNormalize(vec3 x, vec3 fallback) {
 }
 
 #ifndef PROBE_LIGHT
-#define PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular)
+#define PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window)
 #endif
 
 // L_o(X, v) for a point X with unit normal n, unit view vector v and albedo C_d.
@@ -100,6 +131,18 @@ vec3 shadePoint(vec3 X, vec3 n, vec3 v, vec3 albedo) {
         float dist = sqrt(distance2);
         vec3 l = safeNormalize(toLight, n);
         vec3 b = beta(lightPhi[i], distance2);
+        float spot = 1.0;
+        float window = 1.0;
+        if (lightType[i] == LIGHT_DIRECTIONAL) {
+            // From infinitely far: l against the direction of travel, β = E.
+            l = -lightDirectionWorld[i];
+            b = lightPhi[i];
+        } else {
+            window = rangeWindow(dist, lightRange[i]);
+            if (lightType[i] == LIGHT_SPOT)
+                spot = spotFactor(l, lightDirectionWorld[i], lightSpotScale[i], lightSpotOffset[i]);
+            b = b * (spot * window);
+        }
         float nDotL = dot(n, l);
         float nDotV = dot(n, v);
         // h is undefined where l = −v; n stands in for it there.
@@ -113,7 +156,8 @@ vec3 shadePoint(vec3 X, vec3 n, vec3 v, vec3 albedo) {
             if (brdf != BRDF_LAMBERT)
                 specular = b * Cs * specularPower(cosine, specularExponent(brdf, alpha)) * nDotL;
         }
-        PROBE_LIGHT(i, lightPositionWorld[i], lightPhi[i], l, dist, b, nDotL, h, r, cosine, diffuse, specular);
+        PROBE_LIGHT(i, lightPositionWorld[i], lightPhi[i], l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot,
+                    window);
         radiance += diffuse + specular;
     }
     return radiance;

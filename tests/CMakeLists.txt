@@ -8,6 +8,7 @@ add_executable(test_model
   model_raster_test.cpp
   model_interpolate_test.cpp
   model_shading_test.cpp
+  model_lights_test.cpp
   model_output_test.cpp
   model_lanes_test.cpp
   model_engine_test.cpp

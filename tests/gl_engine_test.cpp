@@ -188,7 +188,7 @@ TEST(GlEngine, PreparedDrawDrawsWhatRenderDraws) {
     scene.camera = squareCamera();
     scene.ambient = {0.1f, 0.1f, 0.1f};
     scene.clearColor = {0.25f, 0.0f, 0.5f, 1.0f};
-    PointLight light;
+    Light light;
     light.positionWorld = {1.0f, 2.0f, 4.0f};
     light.intensity = 30.0f;
     scene.lights.push_back(light);
@@ -269,7 +269,7 @@ TEST(GlEngine, ProbeRecordsVaryingsAndLightTerms) {
     scene.meshes.push_back(quadMesh(4.0f, 0.0f));
     scene.meshes[0].material.Cd = {0.9f, 0.5f, 0.2f};
     scene.meshes[0].material.rho = 0.8f;
-    PointLight a, b;
+    Light a, b;
     a.positionWorld = {0.5f, 0.3f, 2.0f};
     a.color = {1.0f, 0.9f, 0.8f};
     a.intensity = 20.0f;
@@ -307,7 +307,7 @@ TEST(GlEngine, ProbeRecordsVaryingsAndLightTerms) {
     glm::dvec3 expectedColor(scene.ambient);
     for (uint32_t i = 0; i < 2; ++i) {
         const LightTermRecord& lt = t.lightTerms[f.shading.lightBegin + i];
-        const PointLight& light = scene.lights[i];
+        const Light& light = scene.lights[i];
         const glm::dvec3 X(posWorld[0], posWorld[1], posWorld[2]);
         const glm::dvec3 toLight = glm::dvec3(light.positionWorld) - X;
         const double d2 = glm::dot(toLight, toLight);

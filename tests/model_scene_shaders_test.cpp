@@ -132,7 +132,7 @@ TEST(InterpreterRecording, BetaAtPixelEqualsTwinAndHandFormula) {
                 EXPECT_EQ(float(b.values[c]), term.beta[c]) << "fragment " << k << " light " << i << " component " << c;
 
             // β = φ / (4π |Y − X|²) in double, from the scene's light and the fragment's position.
-            const PointLight& light = scene->lights[i];
+            const Light& light = scene->lights[i];
             const glm::dvec3 phi = glm::dvec3(light.color) * double(light.intensity);
             const glm::dvec3 d = glm::dvec3(light.positionWorld) - glm::dvec3(f.shading.positionWorld);
             const double distance2 = glm::dot(d, d);

@@ -453,7 +453,7 @@ TEST_F(GltfHostile, NonFinitePositionsAreLeftOutAndTheRestIsDrawn) {
     Bounds bounds = worldBounds(scene);
     EXPECT_EQ(bounds.min, glm::vec3(0.0f));
     EXPECT_EQ(bounds.max, glm::vec3(4.0f, 4.0f, 0.0f));
-    for (const PointLight& light : scene.lights)
+    for (const Light& light : scene.lights)
         for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(light.positionWorld[k])) << light.name;
     for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(scene.camera.eyeWorld[k]));
 

@@ -203,7 +203,7 @@ TEST(GltfGood, PunctualLightsAndAnInfiniteFarCamera) {
     Scene scene = loadOk(sample("good/TriangleLit.gltf"));
     // The point light: 10 cd at (0, 0, 2) → φ = 4π · 10; the directional one is skipped.
     ASSERT_EQ(scene.lights.size(), 1u);
-    const PointLight& light = scene.lights[0];
+    const Light& light = scene.lights[0];
     EXPECT_EQ(light.name, "bulb");
     expectNear(light.positionWorld, {0, 0, 2});
     expectNear(light.color, {1.0f, 0.5f, 0.25f});

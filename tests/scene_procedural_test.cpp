@@ -254,11 +254,11 @@ TEST(SceneLights, DefaultRigIsWarmAndCoolWithBetaOfOrderOne) {
     scene.meshes.push_back(makeUvSphere(1.0f, 16));
     addDefaultLightRig(scene);
     ASSERT_EQ(scene.lights.size(), 2u);
-    const PointLight& warm = scene.lights[0];
-    const PointLight& cool = scene.lights[1];
+    const Light& warm = scene.lights[0];
+    const Light& cool = scene.lights[1];
     EXPECT_GT(warm.color.r, warm.color.b);
     EXPECT_GT(cool.color.b, cool.color.r);
-    for (const PointLight& light : scene.lights) {
+    for (const Light& light : scene.lights) {
         // β = φ/(4π d²) at the centre, with φ the brightest channel.
         float d = glm::length(light.positionWorld);
         float phi = light.intensity * std::max({light.color.r, light.color.g, light.color.b});
@@ -326,7 +326,7 @@ TEST(BuiltinScenes, SphereIsTwoColouredLightsOnA64SegmentSphere) {
 
     ASSERT_EQ(scene.lights.size(), 2u);
     int warm = 0, cool = 0;
-    for (const PointLight& light : scene.lights) {
+    for (const Light& light : scene.lights) {
         warm += light.color.r > light.color.b;
         cool += light.color.b > light.color.r;
         // β at the nearest surface point, d = |Y| − 1: of order 1.

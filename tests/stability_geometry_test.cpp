@@ -37,7 +37,7 @@ Scene sceneOf(std::vector<Mesh> meshes, float zNear = 0.1f, float zFar = 100.0f)
     s.camera.fovYRadians = kPi / 2;  // 64×64: x_window = 32 + 32·x/w
     s.camera.zNear = zNear;
     s.camera.zFar = zFar;
-    PointLight l;
+    Light l;
     l.positionWorld = {0, 0, 0};
     l.intensity = 200.0f;
     s.lights.push_back(l);

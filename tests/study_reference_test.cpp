@@ -96,7 +96,7 @@ Scene litScene(glm::vec3 lightPos) {
     scene.meshes[0].material.rho = 1.0f;
     scene.meshes[0].material.alpha = 16.0f;
     scene.ambient = glm::vec3(0.03f);
-    PointLight light;
+    Light light;
     light.positionWorld = lightPos;
     light.color = glm::vec3(1.0f);
     light.intensity = float(16.0 * kPi);

@@ -185,14 +185,46 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
         const Brdf brdf = trace.settings.brdf;
         for (uint32_t i = 0; i < s.lightCount && s.lightBegin + i < trace.lightTerms.size(); ++i) {
             const LightTermRecord& l = trace.lightTerms[s.lightBegin + i];
-            const std::string sec = "light " + std::to_string(i);
             const std::string key = "shading.lights[" + std::to_string(i) + "].";
-            row(sec, "Y", "uniform", key + "position", vals(l.positionWorld), "light position");
-            row(sec, "φ", "uniform", key + "phi", vals(l.phi), "φ = colour · intensity");
-            row(sec, "|Y − X|", "shader", key + "distance", {l.distance});
-            row(sec, "β", "shader", key + "beta", vals(l.beta),
-                "β = φ / (4π |Y − X|²) = " + formatValues(vals(l.phi), 3) + " / (4π · " + fmt(l.distance, 4) + "²)");
-            row(sec, "l", "shader", key + "l", vals(l.l), "normalize(Y − X)");
+            // The scene's light, for its unit, cone and range (the record has what the shader computed).
+            const Light* light = in.scene && i < in.scene->lights.size() ? &in.scene->lights[i] : nullptr;
+            const bool directional = l.type == int(Light::Type::Directional);
+            const std::string sec = "light " + std::to_string(i) + " (" + lightTypeName(Light::Type(l.type)) + ")";
+            if (!directional) row(sec, "Y", "uniform", key + "position", vals(l.positionWorld), "light position");
+            if (directional) {
+                row(sec, "E", "uniform", key + "phi", vals(l.phi),
+                    "E = colour · intensity" + (light ? " = colour · " + fmt(light->intensity, 4) + " lux" : std::string()) +
+                        ": the irradiance of a directional light");
+            } else if (light && light->unit == Light::Unit::Candela) {
+                row(sec, "φ", "uniform", key + "phi", vals(l.phi),
+                    "φ = 4π · I · colour, I = " + fmt(light->intensity, 4) + " cd (KHR_lights_punctual), so β = I/d²");
+            } else {
+                row(sec, "φ", "uniform", key + "phi", vals(l.phi), "φ = colour · intensity");
+            }
+            if (!directional) row(sec, "|Y − X|", "shader", key + "distance", {l.distance});
+            if (l.type == int(Light::Type::Spot)) {
+                std::string cone = "clamp(cos θ · scale + offset, 0, 1)², cos θ = axis · (−l)";
+                if (light)
+                    cone += " = " + fmt(glm::dot(light->directionWorld, -l.l), 4) + "; full inside " +
+                            fmt(light->innerConeAngle * 180.0f / 3.14159265f, 3) + "°, 0 beyond " +
+                            fmt(light->outerConeAngle * 180.0f / 3.14159265f, 3) + "°";
+                row(sec, "spot factor", "shader", key + "spot_factor", {l.spotFactor}, cone);
+            }
+            if (light && light->range > 0.0f && !directional)
+                row(sec, "range window", "shader", key + "range_window", {l.rangeWindow},
+                    "clamp(1 − (d/range)⁴, 0, 1) = clamp(1 − (" + fmt(l.distance, 4) + " / " + fmt(light->range, 4) +
+                        ")⁴, 0, 1)");
+            if (directional) {
+                row(sec, "β", "shader", key + "beta", vals(l.beta), "β = E: no distance falloff from infinitely far");
+                row(sec, "l", "shader", key + "l", vals(l.l), "−direction: towards the light");
+            } else {
+                std::string factors = l.type == int(Light::Type::Spot) ? " · " + fmt(l.spotFactor, 4) : std::string();
+                if (l.rangeWindow != 1.0f) factors += " · " + fmt(l.rangeWindow, 4);
+                row(sec, "β", "shader", key + "beta", vals(l.beta),
+                    std::string("β = φ / (4π |Y − X|²)") + (factors.empty() ? "" : " · spot · window") + " = " +
+                        formatValues(vals(l.phi), 3) + " / (4π · " + fmt(l.distance, 4) + "²)" + factors);
+                row(sec, "l", "shader", key + "l", vals(l.l), "normalize(Y − X)");
+            }
             row(sec, "h", "shader", key + "h", vals(l.h), "normalize(l + v)");
             // The BRDF is zero where the light is behind the surface (n·l ≤ 0) or the
             // eye is (n·v ≤ 0; the record does not keep n·v, but then both terms are 0
@@ -225,7 +257,15 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
             const LightTermRecord& l = trace.lightTerms[s.lightBegin + i];
             sum += " + " + formatValues(vals(l.diffuse), 4) + " + " + formatValues(vals(l.specular), 4);
         }
-        sum += ", before unorm8";
+        const bool emits = s.emissive != glm::vec3(0.0f);
+        if (emits) {
+            sum += " + emissive " + formatValues(vals(s.emissive), 4);
+            row("result", "emissive", "uniform", "shading.emissive", vals(s.emissive),
+                "the material's emission (emissiveFactor · emissive_strength), added to L_o");
+        }
+        row("result", "exposure", "uniform", "shading.exposure", {s.exposure},
+            "settings.exposure: the colour's last step, fragColor.rgb = exposure · L_o");
+        sum = "exposure · (" + sum + ") = " + fmt(s.exposure, 4) + " · L_o, before unorm8";
         row("result", "L_o", "result", "shading.color", vals(s.color), sum);
         row("result", "colour (unorm8)", "result", "rgba8",
             {double(f.rgba8[0]), double(f.rgba8[1]), double(f.rgba8[2]), double(f.rgba8[3])},

@@ -190,6 +190,7 @@ Status Session::loadSceneFile(const std::string& path) {
     std::string label = loaded->id;
     scene_ = std::move(*loaded);
     settings_ = RenderSettings{};  // a file's scene starts from the defaults, not the last lesson's
+    settings_.exposure = scene_.exposure;  // its own exposure (a glTF file with candela lights)
     label_ = std::move(label);
     setLesson(nullptr);
     inputsChanged_ = true;

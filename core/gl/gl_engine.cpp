@@ -139,7 +139,13 @@ void setFrameUniforms(Program& p, const FrameUniforms& u) {
     if (u.lightCount > 0) {
         glUniform3fv(p.uniform("lightPositionWorld"), u.lightCount, glm::value_ptr(u.lightPositionWorld[0]));
         glUniform3fv(p.uniform("lightPhi"), u.lightCount, glm::value_ptr(u.lightPhi[0]));
+        glUniform1iv(p.uniform("lightType"), u.lightCount, u.lightType.data());
+        glUniform3fv(p.uniform("lightDirectionWorld"), u.lightCount, glm::value_ptr(u.lightDirectionWorld[0]));
+        glUniform1fv(p.uniform("lightRange"), u.lightCount, u.lightRange.data());
+        glUniform1fv(p.uniform("lightSpotScale"), u.lightCount, u.lightSpotScale.data());
+        glUniform1fv(p.uniform("lightSpotOffset"), u.lightCount, u.lightSpotOffset.data());
     }
+    glUniform1f(p.uniform("exposure"), u.exposure);
     // The BRDF_* constants of shading.glsl are the Brdf enum's values.
     glUniform1i(p.uniform("brdf"), int(u.brdf));
 }
@@ -153,6 +159,7 @@ void setMeshUniforms(Program& p, const MeshUniforms& u) {
     glUniform1f(p.uniform("alpha"), u.material.alpha);
     glUniform1f(p.uniform("checkerCount"), u.material.checkerCount);
     glUniform3fv(p.uniform("checkerCd2"), 1, glm::value_ptr(u.material.checkerCd2));
+    glUniform3fv(p.uniform("emissive"), 1, glm::value_ptr(u.material.emissive));
 }
 
 // The fixed-function state both engines share (RenderSettings).

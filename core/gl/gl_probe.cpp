@@ -166,12 +166,17 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
                 t.specularCosine = in.scalars.z;
                 t.diffuse = xyz(in.diffuse);
                 t.specular = xyz(in.specular);
+                t.spotFactor = in.factors.x;
+                t.rangeWindow = in.factors.y;
+                t.type = int(in.factors.z);
                 trace.lightTerms.push_back(t);
             }
         } else {
             s.lightBegin = uint32_t(trace.lightTerms.size());
         }
         s.color = f->color;
+        s.emissive = xyz(f->emission);
+        s.exposure = f->emission.w;
         for (int c = 0; c < 4; ++c) r.rgba8[c] = unorm8FromFloat(f->color[c]);
         trace.fragments.push_back(r);
         if (r.depthTest != DepthResult::Failed) lastPassed = trace.fragments.size() - 1;

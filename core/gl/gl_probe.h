@@ -17,6 +17,7 @@ namespace pl::gl {
 // ivec4, so std430 lays them out back to back with no padding.
 struct ProbeLightRaw {
     glm::vec4 Y, phi, l, beta, h, r, scalars, diffuse, specular;
+    glm::vec4 factors;  // (spot factor, range window, lightType, 0)
 };
 struct ProbeFragmentRaw {
     glm::vec4 fragCoord;
@@ -27,9 +28,10 @@ struct ProbeFragmentRaw {
     glm::vec4 surface[5];  // X, n, v, albedo, ambient
     glm::vec4 color;
     ProbeLightRaw lights[8];
+    glm::vec4 emission;  // (emissive, exposure)
 };
-static_assert(sizeof(ProbeLightRaw) == 9 * 16, "std430 mirror of ProbeLight");
-static_assert(sizeof(ProbeFragmentRaw) == 16 * 16 + 8 * 9 * 16, "std430 mirror of ProbeFragment");
+static_assert(sizeof(ProbeLightRaw) == 10 * 16, "std430 mirror of ProbeLight");
+static_assert(sizeof(ProbeFragmentRaw) == 16 * 16 + 8 * 10 * 16 + 16, "std430 mirror of ProbeFragment");
 
 struct ProbeReadback {
     uint32_t reached = 0;  // fragments that reached the pixel (may exceed the slots)

@@ -193,6 +193,7 @@ std::optional<PathInfo> pathInfo(const std::string& path) {
         else return std::nullopt;
         return p;
     }
+    if (path == "settings.exposure") return PathInfo{"float", kMinExposure, kMaxExposure, {}, -1, "exposure", "settings"};
     if (p.group == "settings") {
         p.kind = "choice";
         if (p.field == "brdf") p.choices = kBrdfChoices;
@@ -215,7 +216,7 @@ std::optional<PathInfo> pathInfo(const std::string& path) {
 
 const char* kPathHint =
     "paths: ambient, lights[i].intensity|position|color, material.Cd|Cs|rho|alpha|checkerCount|checkerCd2, "
-    "camera.eye|target|fovYDegrees|near|far, settings.brdf|shading|cull|provoking|interpolation, "
+    "camera.eye|target|fovYDegrees|near|far, settings.brdf|shading|cull|provoking|interpolation|exposure, "
     "settings.qualifiers.<varying>, scene.segments (uv-sphere), scene.cells (plane)";
 
 // Check a value against a path's kind and range; `min`/`max` narrow the range.
@@ -291,7 +292,7 @@ Status setPath(Scene& scene, RenderSettings& settings, const std::string& path, 
     auto v3 = [&]() { return glm::vec3(value[0].get<float>(), value[1].get<float>(), value[2].get<float>()); };
     if (info->group == "ambient") scene.ambient = v3();
     else if (info->group == "lights") {
-        PointLight& l = scene.lights[size_t(info->light)];
+        Light& l = scene.lights[size_t(info->light)];
         if (info->field == "intensity") l.intensity = value.get<float>();
         else if (info->field == "position") l.positionWorld = v3();
         else l.color = v3();
@@ -313,6 +314,8 @@ Status setPath(Scene& scene, RenderSettings& settings, const std::string& path, 
     } else if (info->group == "qualifiers") {
         for (int i = 0; i < kVaryingCount; ++i)
             if (info->field == varyingName(Varying(i))) settings.qualifiers[i] = *parseQualifier(value.get<std::string>());
+    } else if (info->field == "exposure") {
+        settings.exposure = value.get<float>();
     } else {
         const std::string s = value.get<std::string>();
         if (info->field == "brdf") settings.brdf = *parseBrdf(s);
@@ -479,13 +482,13 @@ Status applyCamera(const json& j, Scene& scene, const Where& w) {
 Status applyLights(const json& j, Scene& scene, const Where& w) {
     if (!j.is_array()) return w.at("lights", "must be an array of point lights");
     if (j.size() > size_t(kMaxLights)) return w.at("lights", "at most " + std::to_string(kMaxLights) + " lights", "shading.glsl's MAX_LIGHTS");
-    std::vector<PointLight> lights;
+    std::vector<Light> lights;
     for (size_t i = 0; i < j.size(); ++i) {
         const std::string f = "lights[" + std::to_string(i) + "]";
         const json& l = j[i];
         if (!l.is_object()) return w.at(f, "must be an object {name, position, color, intensity}");
         if (Status s = onlyKeys(l, {"name", "position", "color", "intensity"}, w, f); !s) return s;
-        PointLight light;
+        Light light;
         light.name = "light " + std::to_string(i);
         if (l.contains("name")) { auto n = text(l["name"], f + ".name", w); if (!n) return n.error(); light.name = escapeForMessage(*n, 256); }
         if (!l.contains("position")) return w.at(f + ".position", "missing", "where the light is, [x, y, z] in world space");
@@ -526,9 +529,15 @@ Status applyMaterial(const json& j, Scene& scene, const Where& w) {
 
 Status applySettings(const json& j, RenderSettings& s, const Where& w) {
     if (!j.is_object()) return w.at("settings", "must be an object");
-    if (Status st = onlyKeys(j, {"size", "brdf", "shading", "interpolation", "qualifiers", "cull", "provoking", "depthTest"},
+    if (Status st = onlyKeys(j, {"size", "brdf", "shading", "interpolation", "qualifiers", "cull", "provoking", "depthTest",
+                                 "exposure"},
                              w, "settings"); !st)
         return st;
+    if (j.contains("exposure")) {
+        auto e = number(j["exposure"], "settings.exposure", w, kMinExposure, kMaxExposure, "from 1e-6 to 1e6");
+        if (!e) return e.error();
+        s.exposure = float(*e);
+    }
     if (j.contains("size")) {
         const json& z = j["size"];
         if (!z.is_array() || z.size() != 2) return w.at("settings.size", "must be [width, height]", "e.g. [640, 480]");
@@ -699,7 +708,7 @@ json parameterValue(const Scene& scene, const RenderSettings& settings, const st
     if (info->group == "ambient") return arr(scene.ambient);
     if (info->group == "lights") {
         if (info->light >= int(scene.lights.size())) return nullptr;
-        const PointLight& l = scene.lights[size_t(info->light)];
+        const Light& l = scene.lights[size_t(info->light)];
         if (info->field == "intensity") return l.intensity;
         return arr(info->field == "position" ? l.positionWorld : l.color);
     }
@@ -739,6 +748,7 @@ json parameterValue(const Scene& scene, const RenderSettings& settings, const st
         return nullptr;
     }
     if (info->field == "brdf") return brdfName(settings.brdf);
+    if (info->field == "exposure") return settings.exposure;
     if (info->field == "shading") return shadingRateName(settings.shadingRate);
     if (info->field == "cull") return cullModeName(settings.cull);
     if (info->field == "provoking") return settings.provoking == ProvokingVertex::First ? "first" : "last";

@@ -30,6 +30,8 @@ Status validateSettings(const RenderSettings& s) {
         return Error{"--subpixel-bits", std::to_string(s.subpixelBits) + " subpixel bits is out of range",
                      "use " + std::to_string(kMinSubpixelBits) + ".." + std::to_string(kMaxSubpixelBits)};
     if (s.threads < 0 || s.threads > 256) return Error{"--threads", "thread count out of range", "use 0 (all cores) to 256"};
+    if (!(s.exposure >= kMinExposure && s.exposure <= kMaxExposure))
+        return Error{"--exposure", "exposure " + std::to_string(s.exposure) + " is out of range", "use 1e-6 to 1e6"};
     return Status::success();
 }
 

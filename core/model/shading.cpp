@@ -21,6 +21,12 @@ float specularPower(float cosine, float k) { return specularPower<float>(cosine,
 
 float fract(float x) { return fract<float>(x); }
 
+float rangeWindow(float dist, float range) { return rangeWindow<float>(dist, range); }
+
+float spotFactor(glm::vec3 l, glm::vec3 axis, float scale, float offset) {
+    return spotFactor<float>(in(l), axis, scale, offset);
+}
+
 glm::vec3 reflect(glm::vec3 i, glm::vec3 n) { return out(reflect(in(i), in(n))); }
 
 float checkerSign(const Material& material, float s) { return checkerSign<float>(material, s); }

@@ -2,7 +2,9 @@
 // for function and name for name.
 //
 //   L_o(X, v) = A + Σ_{Y ∈ lights} β(Y, X) · (l·n) · f(v, l)
-//   β(Y, X)   = φ / (4π |Y − X|²),  φ = lightColor · lightIntensity
+//   β(Y, X)   = φ / (4π |Y − X|²) · spot · window,  φ = lightColor · lightIntensity
+//               (KHR_lights_punctual's cone falloff and range window), or E for
+//               a directional light
 //   f         = C_d ρ/π + C_s · cos^k
 //   Lambert:      cos^k = 0
 //   Phong:        cos = r·v,  k = α,   r = reflect(−l, n)
@@ -32,6 +34,25 @@ constexpr float MIN_DISTANCE2 = 1.0e-8f;  // as in shading.glsl: β stays finite
 template <class F>
 Vec3<F> beta(glm::vec3 phi, F distance2) {
     return splat3<F>(phi) / (4.0f * PI * maxOf(distance2, splat<F>(MIN_DISTANCE2)));
+}
+
+// KHR_lights_punctual's recommended range window, clamp(1 − (d/range)⁴, 0, 1);
+// 1 without a range (range 0).
+template <class F>
+F rangeWindow(F dist, float range) {
+    if (range <= 0.0f) return splat<F>(1.0f);
+    F q = dist / range;
+    q = q * q;
+    return minOf(maxOf(1.0f - q * q, splat<F>(0.0f)), splat<F>(1.0f));
+}
+
+// KHR_lights_punctual's smooth angular falloff: t = clamp(cos θ · scale + offset,
+// 0, 1), cos θ = axis · (−l), squared.
+template <class F>
+F spotFactor(Vec3<F> l, glm::vec3 axis, float scale, float offset) {
+    F cd = dot(splat3<F>(axis), -l);
+    F t = minOf(maxOf(cd * scale + offset, splat<F>(0.0f)), splat<F>(1.0f));
+    return t * t;
 }
 
 // Lambert: f = ρ/π (ρ is a uniform).
@@ -117,6 +138,19 @@ Vec3<F> shadePoint(const FrameUniforms& frame, const Material& material, Vec3<F>
         F distance2 = dot(toLight, toLight);
         Vec3<F> l = safeNormalize(toLight, n);
         Vec3<F> b = beta(frame.lightPhi[i], distance2);
+        // KHR_lights_punctual: a directional light comes from infinitely far (l
+        // against its travel, β = E); a spot's cone and a range window scale β
+        // (both exactly 1 for a point light without range, so β is unchanged).
+        F spot = splat<F>(1.0f), window = splat<F>(1.0f);
+        if (frame.lightType[i] == int(Light::Type::Directional)) {
+            l = splat3<F>(-frame.lightDirectionWorld[i]);
+            b = splat3<F>(frame.lightPhi[i]);
+        } else {
+            window = rangeWindow(sqrtOf(distance2), frame.lightRange[i]);
+            if (frame.lightType[i] == int(Light::Type::Spot))
+                spot = spotFactor(l, frame.lightDirectionWorld[i], frame.lightSpotScale[i], frame.lightSpotOffset[i]);
+            b = b * (spot * window);
+        }
         F nDotL = dot(n, l);
         F nDotV = dot(n, v);
         // h is undefined where l = −v; n stands in for it there. h and r are only
@@ -141,7 +175,8 @@ Vec3<F> shadePoint(const FrameUniforms& frame, const Material& material, Vec3<F>
             if (lights) {
                 auto g = [](Vec3<float> a) { return glm::vec3(a.x, a.y, a.z); };
                 lights[i] = LightTermRecord{frame.lightPositionWorld[i], frame.lightPhi[i], g(l), std::sqrt(distance2),
-                                            g(b), nDotL, g(h), g(r), cosine, g(diffuse), g(specular)};
+                                            g(b), nDotL, g(h), g(r), cosine, g(diffuse), g(specular),
+                                            frame.lightType[i], spot, window};
             }
         }
         radiance = radiance + (diffuse + specular);
@@ -158,6 +193,8 @@ glm::vec3 albedoAt(const Material& material, glm::vec2 uv, glm::vec3 vertexColor
 glm::vec3 safeNormalize(glm::vec3 x, glm::vec3 fallback);
 glm::vec3 reflect(glm::vec3 i, glm::vec3 n);
 float fract(float x);
+float rangeWindow(float dist, float range);
+float spotFactor(glm::vec3 l, glm::vec3 axis, float scale, float offset);
 glm::vec3 shadePoint(const FrameUniforms& frame, const Material& material, glm::vec3 X, glm::vec3 n,
                      glm::vec3 v, glm::vec3 albedo, LightTermRecord* lights);
 

@@ -13,9 +13,9 @@ Vec3<F> varying3(const std::array<F, kVaryingFloats>& in, Varying v) {
     return {in[k], in[k + 1], in[k + 2]};
 }
 
-// lit.frag's main(), for one fragment (F = float) or eight (F = FloatLanes).
+// lit.frag's main() up to the emission, for one fragment (F = float) or eight (F = FloatLanes).
 template <class F>
-Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniforms& frame, const Material& material,
+Vec3<F> fragmentRadiance(const std::array<F, kVaryingFloats>& in, const FrameUniforms& frame, const Material& material,
                      const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
                      MaskOf<F> wanted, const Vec3<F>* baseColorSample) {
     if (settings.shadingRate == ShadingRate::PerVertex) return varying3(in, Varying::ShadedColor);
@@ -45,6 +45,23 @@ Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniform
         }
     }
     return radiance;
+}
+
+// The end of lit.frag's main(): radiance += emissive; fragColor.rgb = radiance · exposure.
+template <class F>
+Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniforms& frame, const Material& material,
+                     const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
+                     MaskOf<F> wanted, const Vec3<F>* baseColorSample) {
+    Vec3<F> radiance =
+        fragmentRadiance(in, frame, material, settings, record, lights, wanted, baseColorSample);
+    radiance = radiance + splat3<F>(material.emissive);
+    if constexpr (!isLanes<F>) {
+        if (record) {
+            record->emissive = material.emissive;
+            record->exposure = frame.exposure;
+        }
+    }
+    return radiance * splat<F>(frame.exposure);
 }
 
 }  // namespace

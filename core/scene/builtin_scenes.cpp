@@ -22,8 +22,8 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
-PointLight light(const char* name, glm::vec3 positionWorld, glm::vec3 color, float intensity) {
-    PointLight result;
+Light light(const char* name, glm::vec3 positionWorld, glm::vec3 color, float intensity) {
+    Light result;
     result.name = name;
     result.positionWorld = positionWorld;
     result.color = color;
@@ -264,6 +264,56 @@ Scene depthStressScene() {
     return scene;
 }
 
+// KHR_lights_punctual's three kinds (docs/lights.md) on a floor and a ball: a
+// warm spot whose cone edge crosses the floor, a cool directional light from
+// above-left (no falloff), and a point light whose range window ends its pool.
+Scene spotLightsScene() {
+    Scene scene = startScene("spot-lights");
+    Mesh floor = makePlane(4.0f, 16);  // 512 triangles in the xz-plane, normal +y
+    floor.name = "floor";
+    floor.material.Cd = glm::vec3(0.8f);
+    floor.material.Cs = glm::vec3(0.1f);
+    floor.material.alpha = 8.0f;
+    scene.meshes.push_back(std::move(floor));
+    Mesh ball = makeUvSphere(0.6f, 32);
+    ball.name = "ball";
+    ball.worldFromObject = glm::translate(glm::mat4(1.0f), glm::vec3(0.8f, 0.6f, -0.3f));
+    ball.material.Cd = glm::vec3(0.7f, 0.3f, 0.25f);
+    ball.material.Cs = glm::vec3(0.4f);
+    ball.material.alpha = 16.0f;
+    scene.meshes.push_back(std::move(ball));
+
+    // The spot 3 above the floor aimed at (−0.5, 0, 0): full inside 15°, none beyond
+    // 25°, so its pool on the floor has a soft rim about 0.6 wide. φ = 340 gives
+    // β = 340 / (4π · 9) ≈ 3 at the pool's centre.
+    Light spot = light("warm spot", {-0.8f, 3.0f, 0.5f}, {1.0f, 0.85f, 0.6f}, 340.0f);
+    spot.type = Light::Type::Spot;
+    spot.directionWorld = glm::normalize(glm::vec3(0.3f, -3.0f, -0.5f));
+    spot.innerConeAngle = 15.0f * kPi / 180.0f;
+    spot.outerConeAngle = 25.0f * kPi / 180.0f;
+    scene.lights.push_back(spot);
+    // Sunlight from above-left: E = 0.5 (times the cool colour) on a surface facing it.
+    Light sun = light("cool sun", {0.0f, 0.0f, 0.0f}, {0.5f, 0.6f, 1.0f}, 0.5f);
+    sun.type = Light::Type::Directional;
+    sun.unit = Light::Unit::Lux;
+    sun.directionWorld = glm::normalize(glm::vec3(0.4f, -1.0f, -0.3f));
+    scene.lights.push_back(sun);
+    // A point light 0.8 above the floor with range 2.5: β = 40 / (4π d²) · clamp(1 − (d/2.5)⁴, 0, 1),
+    // about 4 below it and 0 from 2.5 on.
+    Light lamp = light("green lamp, range 2.5", {1.8f, 0.8f, 1.2f}, {0.6f, 1.0f, 0.6f}, 40.0f);
+    lamp.range = 2.5f;
+    scene.lights.push_back(lamp);
+
+    // From 7.3 away and 27° above: the floor's nearest corners are 0.36 of the way
+    // to the frame's side (tan 25° · 4/3 = 0.62 is the edge), so all of it is in view.
+    scene.camera.eyeWorld = {0.0f, 3.5f, 6.5f};
+    scene.camera.targetWorld = {0.0f, 0.2f, 0.0f};
+    scene.camera.fovYRadians = 50.0f * kPi / 180.0f;
+    scene.camera.zNear = 0.5f;
+    scene.camera.zFar = 20.0f;
+    return scene;
+}
+
 struct BuiltinEntry {
     BuiltinSceneInfo info;
     std::function<Scene()> make;
@@ -282,6 +332,8 @@ const std::vector<BuiltinEntry>& registry() {
         {{"triangle", "one triangle with red, green and blue vertices"}, triangleScene},
         {{"depth-stress", "four nearly coplanar plates 1e-4 apart, far/near 10^6: the depth test at its limit"},
          depthStressScene},
+        {{"spot-lights", "a floor and a ball under a spot, a directional and a point light with a range"},
+         spotLightsScene},
     };
     return entries;
 }

@@ -201,6 +201,7 @@ private:
 
     // gltf_materials.cpp
     Expected<Material> mapMaterial(int materialIndex, const std::string& referrer);
+    Expected<glm::vec3> mapEmissive(const tinygltf::Material& source, int materialIndex);
     // The TEXCOORD_n set a material's baseColorTexture reads (0 if none).
     int baseColorTexCoord(int materialIndex) const;
 
@@ -213,6 +214,7 @@ private:
     void addLight(size_t nodeIndex, const glm::mat4& worldFromNode);
     Status takeCamera(size_t nodeIndex, const glm::mat4& worldFromNode);
     void finishCamera();
+    void chooseExposure();
 
     const std::string& path_;
     const tinygltf::Model& model_;

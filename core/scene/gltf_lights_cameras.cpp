@@ -1,4 +1,4 @@
-// Pass 3 of the glTF loader: KHR_lights_punctual point lights and the first
+// Pass 3 of the glTF loader: KHR_lights_punctual lights and the first
 // perspective camera (glTF 2.0 §3.10), with its target and infinite far plane
 // settled once the meshes are known.
 #include <algorithm>
@@ -7,16 +7,19 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "render_settings.h"
 #include "scene/gltf_internal.h"
 
 namespace pl::gltf {
 
 // KHR_lights_punctual: nodes[i].extensions.KHR_lights_punctual.light names a light
-// of the file's light list. Its intensity is in candela (lm/sr). An isotropic point
-// source of intensity I emits the power φ = 4π·I (the solid angle of the sphere),
-// and then our β = φ/(4π d²) = I/d², exactly the irradiance the glTF light gives
-// at distance d. Spot lights are drawn as point lights (no cone); directional
-// lights, having no position, are skipped.
+// of the file's light list. A point or spot light's intensity is in candela
+// (lm/sr): an isotropic source of intensity I emits φ = 4π·I (the solid angle of
+// the sphere), so our β = φ/(4π d²) = I/d², the irradiance the glTF light gives
+// at distance d (Light::Unit::Candela; uniforms.cpp multiplies by 4π). A
+// directional light's intensity is in lux, the irradiance E itself
+// (Light::Unit::Lux). Spot and directional lights point down the node's −Z; a
+// spot's cone and a range are kept as the spec defines them (scene.h).
 void SceneBuilder::addLight(size_t nodeIndex, const glm::mat4& worldFromNode) {
     const tinygltf::Node& node = model_.nodes[nodeIndex];
     auto ext = node.extensions.find("KHR_lights_punctual");
@@ -32,23 +35,60 @@ void SceneBuilder::addLight(size_t nodeIndex, const glm::mat4& worldFromNode) {
         return;
     }
     const tinygltf::Light& source = model_.lights[size_t(lightIndex)];
-    if (source.type == "directional") {
-        scene_.notes.push_back(field + ": directional light skipped (only point lights are modelled)");
+    const std::string lightField = "extensions.KHR_lights_punctual." + indexed("lights", size_t(lightIndex));
+    if (source.type != "point" && source.type != "spot" && source.type != "directional") {
+        scene_.notes.push_back(lightField + ".type: '" + source.type +
+                               "' is not point, spot or directional; light skipped");
         return;
     }
-    if (source.type == "spot") noteOnce("lights: spot lights drawn as point lights (cone ignored)");
     if (scene_.lights.size() >= kMaxLights) {
         scene_.notes.push_back(field + ": more than " + std::to_string(kMaxLights) + " lights; skipped");
         return;
     }
-    PointLight light;
-    const std::string lightField = "extensions.KHR_lights_punctual." + indexed("lights", size_t(lightIndex));
+    Light light;
     light.name = source.name.empty() ? indexed("lights", size_t(lightIndex)) : nameOf(source.name, lightField + ".name");
     light.positionWorld = glm::vec3(worldFromNode * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     if (source.color.size() >= 3)
         light.color = glm::vec3(toStoredFloat(source.color[0]), toStoredFloat(source.color[1]),
                                 toStoredFloat(source.color[2]));
-    light.intensity = 4.0f * kPi * toStoredFloat(source.intensity);
+    light.type = source.type == "spot"          ? Light::Type::Spot
+                 : source.type == "directional" ? Light::Type::Directional
+                                                : Light::Type::Point;
+    light.unit = light.type == Light::Type::Directional ? Light::Unit::Lux : Light::Unit::Candela;
+    light.intensity = toStoredFloat(source.intensity);
+    // The node's −Z in world space: the spot's axis, the directional light's travel.
+    const glm::vec3 minusZ = glm::vec3(worldFromNode * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f));
+    if (light.type != Light::Type::Point) {
+        if (!(glm::length(minusZ) > 0.0f) || !std::isfinite(glm::length(minusZ))) {
+            scene_.notes.push_back(field + ": the node's transform gives the light no direction (−Z); light skipped");
+            return;
+        }
+        light.directionWorld = glm::normalize(minusZ);
+    }
+    if (source.range != 0.0) {
+        light.range = toStoredFloat(source.range);
+        if (!(std::isfinite(light.range) && light.range > 0.0f)) {
+            scene_.notes.push_back(lightField + ".range: " + number(source.range) +
+                                   " is not a finite float > 0; light skipped");
+            return;
+        }
+        if (light.type == Light::Type::Directional) {
+            noteOnce(lightField + ".range: ignored for a directional light (the spec: it has none)");
+            light.range = 0.0f;
+        }
+    }
+    if (light.type == Light::Type::Spot) {
+        // The spec: 0 ≤ inner < outer ≤ π/2.
+        light.innerConeAngle = toStoredFloat(source.spot.innerConeAngle);
+        light.outerConeAngle = toStoredFloat(source.spot.outerConeAngle);
+        if (!(light.innerConeAngle >= 0.0f && light.innerConeAngle < light.outerConeAngle &&
+              light.outerConeAngle <= 0.5f * kPi + 1e-6f)) {
+            scene_.notes.push_back(lightField + ".spot: innerConeAngle " + number(source.spot.innerConeAngle) +
+                                   " and outerConeAngle " + number(source.spot.outerConeAngle) +
+                                   " are not 0 ≤ inner < outer ≤ π/2; light skipped");
+            return;
+        }
+    }
     // Checked as the floats they are stored in (1e39 is Inf as a float).
     if (!isFramable(light.positionWorld)) {
         scene_.notes.push_back(field + ": the light's position is not finite (or beyond ±1e18); light skipped");
@@ -59,13 +99,47 @@ void SceneBuilder::addLight(size_t nodeIndex, const glm::mat4& worldFromNode) {
         scene_.notes.push_back(lightField + ".color: not three finite floats ≥ 0; light skipped");
         return;
     }
-    if (!(std::isfinite(light.intensity) && light.intensity >= 0.0f)) {
+    // 4π·I must stay finite too (uniforms.cpp).
+    if (!(std::isfinite(light.intensity) && light.intensity >= 0.0f && std::isfinite(4.0f * kPi * light.intensity))) {
         scene_.notes.push_back(lightField + ".intensity: " + number(source.intensity) +
                                " is not a finite float ≥ 0 (times 4π); light skipped");
         return;
     }
     scene_.lights.push_back(light);
-    noteOnce("lights: KHR_lights_punctual intensity I (candela) taken as power φ = 4π·I, so β = I/d²");
+    if (light.type == Light::Type::Directional)
+        noteOnce("lights: KHR_lights_punctual directional intensity (lux) is the irradiance E, β = E · colour");
+    else
+        noteOnce("lights: KHR_lights_punctual intensity I (candela) taken as power φ = 4π·I, so β = I/d²");
+}
+
+// The exposure a file with candela or lux lights starts with (Scene::exposure,
+// docs/lights.md): such lights are physical (a 100 W bulb is ~135 cd) and the
+// shader has no tone mapping, so at exposure 1 a lamp at 1 m gives β = 135, far
+// beyond white. The exposure is chosen so that the file's lights together give
+// β = 3 at the centre of the scene's bounds — what the default rig's key (β = 2)
+// and fill (β = 1) give there: exposure = 3 / Σ β_i(centre), with β_i = I·max(colour)
+// · window / d² for point and spot lights (the cone left out: a spot aimed away
+// still lights something) and E·max(colour) for directional ones.
+void SceneBuilder::chooseExposure() {
+    if (scene_.lights.empty()) return;
+    Bounds bounds = worldBounds(scene_);
+    glm::vec3 centre = bounds.empty ? glm::vec3(0.0f) : 0.5f * (bounds.min + bounds.max);
+    double sum = 0.0;
+    for (const Light& light : scene_.lights) {
+        const double colour = std::max({light.color.r, light.color.g, light.color.b});
+        if (light.type == Light::Type::Directional) {
+            sum += double(light.intensity) * colour;
+            continue;
+        }
+        const double d = std::max(double(glm::length(light.positionWorld - centre)), 1e-3);
+        const double window = light.range > 0.0f ? std::clamp(1.0 - std::pow(d / light.range, 4.0), 0.0, 1.0) : 1.0;
+        sum += double(light.intensity) * colour * window / (d * d);
+    }
+    if (!(sum > 0.0) || !std::isfinite(sum)) return;  // dark lights: exposure 1, nothing to scale
+    scene_.exposure = float(std::clamp(3.0 / sum, double(kMinExposure), double(kMaxExposure)));
+    scene_.notes.push_back("exposure: " + number(scene_.exposure) + ", so the file's lights give β = 3 at the "
+                           "scene's centre as the default rig does (lights in candela/lux are physical; "
+                           "--exposure or settings.exposure changes it)");
 }
 
 // A glTF camera looks down its node's −z with +y up (§3.10). We keep the first

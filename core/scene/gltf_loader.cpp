@@ -106,8 +106,10 @@ Status SceneBuilder::build() {
         frameCameraOnBounds(scene_);
     }
     if (scene_.lights.empty()) {
-        scene_.notes.push_back("lights: the file has no KHR_lights_punctual point lights");
+        scene_.notes.push_back("lights: the file has no KHR_lights_punctual lights");
         addDefaultLightRig(scene_);
+    } else {
+        chooseExposure();
     }
     return Status::success();
 }

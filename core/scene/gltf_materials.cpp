@@ -71,11 +71,59 @@ Expected<Material> SceneBuilder::mapMaterial(int materialIndex, const std::strin
         material.baseColorTexture = *texture;
         if (*texture >= 0) noteOnce("materials: C_d = baseColorFactor · baseColorTexture (sRGB) · COLOR_0");
     }
+    Expected<glm::vec3> emissive = mapEmissive(*source, materialIndex);
+    if (!emissive) return emissive.error();
+    material.emissive = *emissive;
     if (source->normalTexture.index >= 0 || source->emissiveTexture.index >= 0 ||
         source->occlusionTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0)
         noteOnce("materials: only baseColorTexture is drawn (normal, emissive, occlusion and "
                  "metallic-roughness textures are ignored)");
     return material;
+}
+
+// glTF 2.0 §3.9.2 and KHR_materials_emissive_strength: the emission added to L_o
+// is emissiveFactor (each in [0, 1]) · emissiveStrength (≥ 0, default 1). An
+// emissiveTexture is not drawn (only baseColorTexture is sampled); the factor
+// alone would light the whole surface where the texture lights a part (a lamp's
+// bulb), so such a material emits nothing, and a note says so.
+Expected<glm::vec3> SceneBuilder::mapEmissive(const tinygltf::Material& source, int materialIndex) {
+    const std::string field =
+        materialIndex >= 0 ? indexed("materials", size_t(materialIndex)) : std::string("default material");
+    glm::vec3 factor(0.0f);
+    if (source.emissiveFactor.size() >= 3) {
+        for (size_t c = 0; c < 3; ++c) {
+            const float x = toStoredFloat(source.emissiveFactor[c]);
+            if (!std::isfinite(x))
+                return errorAt(field + "." + indexed("emissiveFactor", c),
+                               "is " + number(source.emissiveFactor[c]) + ", not a finite 32-bit float",
+                               "factors are numbers from 0 to 1");
+            if (x < 0.0f || x > 1.0f)
+                noteOnce(field + "." + indexed("emissiveFactor", c) + ": " + number(source.emissiveFactor[c]) +
+                         " clamped to [0, 1]");
+            factor[int(c)] = std::clamp(x, 0.0f, 1.0f);
+        }
+    }
+    float strength = 1.0f;
+    auto ext = source.extensions.find("KHR_materials_emissive_strength");
+    if (ext != source.extensions.end() && ext->second.IsObject() && ext->second.Has("emissiveStrength")) {
+        const tinygltf::Value& v = ext->second.Get("emissiveStrength");
+        const std::string strengthField = field + ".extensions.KHR_materials_emissive_strength.emissiveStrength";
+        if (!v.IsNumber())
+            return errorAt(strengthField, "is not a number", "a number ≥ 0 (1 if absent)");
+        strength = toStoredFloat(v.GetNumberAsDouble());
+        if (!(std::isfinite(strength) && strength >= 0.0f) || !std::isfinite(strength * factor.r) ||
+            !std::isfinite(strength * factor.g) || !std::isfinite(strength * factor.b))
+            return errorAt(strengthField, "is " + number(v.GetNumberAsDouble()) + ", not a finite float ≥ 0",
+                           "a number ≥ 0 (1 if absent)");
+    }
+    if (factor == glm::vec3(0.0f)) return factor;
+    if (source.emissiveTexture.index >= 0) {
+        noteOnce("materials: emissiveTexture is not drawn, so a material with one emits nothing "
+                 "(emissiveFactor alone would light the whole surface)");
+        return glm::vec3(0.0f);
+    }
+    noteOnce("materials: emission = emissiveFactor · KHR_materials_emissive_strength, added to L_o");
+    return factor * strength;
 }
 
 int SceneBuilder::baseColorTexCoord(int materialIndex) const {

@@ -50,6 +50,24 @@ glm::mat4 Camera::clipFromView(float aspect) const {
     return glm::perspectiveRH_NO(fovYRadians, aspect, zNear, zFar);
 }
 
+const char* lightTypeName(Light::Type type) {
+    switch (type) {
+        case Light::Type::Point: return "point";
+        case Light::Type::Spot: return "spot";
+        case Light::Type::Directional: return "directional";
+    }
+    return "?";
+}
+
+const char* lightUnitName(Light::Unit unit) {
+    switch (unit) {
+        case Light::Unit::Power: return "power";
+        case Light::Unit::Candela: return "candela";
+        case Light::Unit::Lux: return "lux";
+    }
+    return "?";
+}
+
 size_t Scene::triangleCount() const {
     size_t total = 0;
     for (const Mesh& mesh : meshes) total += mesh.triangleCount();
@@ -125,22 +143,37 @@ void addDefaultLightRig(Scene& scene) {
     if (!bounds.empty) boundingSphere(bounds, centre, radius);
 
     // A warm key light above-right-front and a cool, weaker fill light left-front,
-    // both 3 radii from the centre (2 radii from the nearest surface).
+    // both 3 radii from the centre (2 radii from the nearest surface). "Front" is
+    // the camera's side: the directions are in the camera's frame (right, up,
+    // back = towards the eye), so a file camera looking from −z lights the side it
+    // sees. The default camera looks down −z with y up: that frame is the world's
+    // axes exactly, and the rig is where it was before it followed the camera.
     // Choose the power φ from the β wanted at the centre: β = φ/(4π d²), so
     // φ = β · 4π d², with β = 2 for the key and 1 for the fill — with ρ = 1 the
     // diffuse term β·C_d·ρ/π is then about 0.5 and 0.25 of C_d, a well-lit object.
     const float distance = 3.0f * radius;
     const float fourPiD2 = 4.0f * 3.14159265f * distance * distance;
+    const Camera& camera = scene.camera;
+    glm::vec3 forward = camera.targetWorld - camera.eyeWorld;
+    glm::vec3 right = glm::cross(forward, camera.upWorld);
+    if (!(glm::length(forward) > 0.0f) || !(glm::length(right) > 0.0f)) {
+        forward = glm::vec3(0.0f, 0.0f, -1.0f);  // a degenerate camera: the default one's frame
+        right = glm::vec3(1.0f, 0.0f, 0.0f);
+    }
+    forward = glm::normalize(forward);
+    right = glm::normalize(right);
+    const glm::vec3 up = glm::cross(right, forward);
+    auto inCameraFrame = [&](glm::vec3 d) { return glm::normalize(d.x * right + d.y * up - d.z * forward); };
 
-    PointLight key;
+    Light key;
     key.name = "key (default rig)";
-    key.positionWorld = centre + distance * glm::normalize(glm::vec3(1.0f, 1.0f, 1.2f));
+    key.positionWorld = centre + distance * inCameraFrame(glm::vec3(1.0f, 1.0f, 1.2f));
     key.color = glm::vec3(1.0f, 0.85f, 0.7f);
     key.intensity = 2.0f * fourPiD2;
 
-    PointLight fill;
+    Light fill;
     fill.name = "fill (default rig)";
-    fill.positionWorld = centre + distance * glm::normalize(glm::vec3(-1.2f, 0.4f, 1.0f));
+    fill.positionWorld = centre + distance * inCameraFrame(glm::vec3(-1.2f, 0.4f, 1.0f));
     fill.color = glm::vec3(0.6f, 0.75f, 1.0f);
     fill.intensity = 1.0f * fourPiD2;
 
@@ -148,14 +181,14 @@ void addDefaultLightRig(Scene& scene) {
     scene.lights.push_back(fill);
     scene.notes.push_back("lights: default rig added — a warm key at " + formatVec3(key.positionWorld) +
                           " and a cool fill at " + formatVec3(fill.positionWorld) +
-                          ", powers chosen for β ≈ 2 and 1 at the centre");
+                          ", powers chosen for β ≈ 2 and 1 at the centre, on the camera's side");
 }
 
 void translateScene(Scene& scene, glm::vec3 offset) {
     for (Mesh& mesh : scene.meshes) mesh.worldFromObject = glm::translate(glm::mat4(1.0f), offset) * mesh.worldFromObject;
     scene.camera.eyeWorld += offset;
     scene.camera.targetWorld += offset;
-    for (PointLight& light : scene.lights) light.positionWorld += offset;
+    for (Light& light : scene.lights) light.positionWorld += offset;
 }
 
 }  // namespace pl

@@ -45,13 +45,35 @@ struct Material {
     bool doubleSided = false;
 };
 
-// A point light Y with power φ = colour · intensity (DESIGN.md: β = φ/(4π|Y−X|²)).
-struct PointLight {
+// A light of the shading equation (docs/lights.md). `type` says where its light
+// comes from, `unit` how `intensity` is read:
+//   Point:        from positionWorld in every direction;
+//   Spot:         from positionWorld inside a cone about directionWorld, with
+//                 KHR_lights_punctual's smooth falloff from innerConeAngle to outerConeAngle;
+//   Directional:  along directionWorld from infinitely far (no position, no falloff).
+//   Unit::Power   (lessons, built-ins, the default rig): φ = colour · intensity;
+//   Unit::Candela (glTF point and spot): intensity I in cd = lm/sr, φ = 4π · I · colour,
+//                 so β = φ/(4π d²) = I · colour / d², the spec's irradiance;
+//   Unit::Lux     (glTF directional): the irradiance E = colour · intensity on a
+//                 surface facing the light, whatever its distance.
+// range (point and spot): 0 = none; else β is windowed by the spec's recommended
+// clamp(1 − (d/range)⁴, 0, 1).
+struct Light {
+    enum class Type : uint8_t { Point, Spot, Directional };
+    enum class Unit : uint8_t { Power, Candela, Lux };
     std::string name;
+    Type type = Type::Point;
+    Unit unit = Unit::Power;
     glm::vec3 positionWorld{0.0f};
+    glm::vec3 directionWorld{0.0f, 0.0f, -1.0f};  // unit; the way the light travels (a glTF node's −Z)
     glm::vec3 color{1.0f};
     float intensity = 10.0f;
+    float range = 0.0f;
+    float innerConeAngle = 0.0f;                   // radians, 0 ≤ inner < outer ≤ π/2
+    float outerConeAngle = 0.7853981634f;          // π/4, the spec's default
 };
+const char* lightTypeName(Light::Type type);  // "point", "spot", "directional"
+const char* lightUnitName(Light::Unit unit);  // "power", "candela", "lux"
 
 // A triangle mesh in object space with the transform that places it in the world.
 // Every attribute array has one entry per vertex; indices are triangles.
@@ -86,13 +108,17 @@ struct Scene {
     std::string id;      // "sphere", "lessons/05-...", or the file path
     std::string source;  // where it came from, for messages
     std::vector<Mesh> meshes;
-    std::vector<PointLight> lights;
+    std::vector<Light> lights;
     // Textures the materials refer to (Material::baseColorTexture), shared and
     // never changed once loaded: copying a scene does not copy texels.
     std::vector<std::shared_ptr<const Texture>> textures;
     glm::vec3 ambient{0.03f};  // A
     Camera camera;
     glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+    // What RenderSettings::exposure starts at for this scene: 1, except for a glTF
+    // file with lights in candela or lux (gltf_lights_cameras.cpp: chosen so its
+    // lights give the default rig's β at the scene's centre).
+    float exposure = 1.0f;
     // What the loader decided on the user's behalf ("no lights: default rig added").
     std::vector<std::string> notes;
 
@@ -118,7 +144,9 @@ Bounds worldBounds(const Scene& scene);
 // Place the camera so the whole scene is in view, looking from +z and a little above.
 void frameCameraOnBounds(Scene& scene);
 
-// Two white-ish lights above and to the sides of the bounds, so an unlit glTF shows.
+// Two white-ish lights above and to the sides of the bounds, so an unlit glTF
+// shows: placed in the camera's frame (right, up, towards the eye), so whichever
+// side the camera looks from is the lit side.
 void addDefaultLightRig(Scene& scene);
 
 // The whole scene moved by `offset` in world space: every mesh, the camera (eye

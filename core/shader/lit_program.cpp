@@ -56,7 +56,13 @@ Status setLitUniforms(GlslInterpreter& s, const FrameUniforms& f, const MeshUnif
                       set("Cd", glm::value_ptr(m.material.Cd), 3), set("Cs", glm::value_ptr(m.material.Cs), 3),
                       set("rho", &m.material.rho, 1), set("alpha", &m.material.alpha, 1),
                       set("checkerCount", &m.material.checkerCount, 1),
-                      set("checkerCd2", glm::value_ptr(m.material.checkerCd2), 3)})
+                      set("checkerCd2", glm::value_ptr(m.material.checkerCd2), 3),
+                      set("lightType", f.lightType.data(), kMaxLights),
+                      set("lightDirectionWorld", glm::value_ptr(f.lightDirectionWorld[0]), 3 * kMaxLights),
+                      set("lightRange", f.lightRange.data(), kMaxLights),
+                      set("lightSpotScale", f.lightSpotScale.data(), kMaxLights),
+                      set("lightSpotOffset", f.lightSpotOffset.data(), kMaxLights),
+                      set("exposure", &f.exposure, 1), set("emissive", glm::value_ptr(m.material.emissive), 3)})
         if (!st) return st;
     return Status::success();
 }

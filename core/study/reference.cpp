@@ -71,7 +71,7 @@ glm::dvec3 shadeExact(const Scene& scene, const Material& material, Brdf brdf, c
                       const glm::dvec3& n) {
     glm::dvec3 radiance(scene.ambient);
     glm::dvec3 v = glm::normalize(glm::dvec3(scene.camera.eyeWorld) - X);
-    for (const PointLight& light : scene.lights) {
+    for (const Light& light : scene.lights) {
         glm::dvec3 toLight = glm::dvec3(light.positionWorld) - X;
         double distance2 = glm::dot(toLight, toLight);
         glm::dvec3 l = toLight / std::sqrt(distance2);

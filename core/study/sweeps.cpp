@@ -65,7 +65,7 @@ Scene zFightingScene(double d, double g, double zNear, double zFar) {
     // One light at the eye: both squares face it, each shows its own albedo (the
     // ambient A is added uncoloured, so it cannot tell them apart).
     s.ambient = glm::vec3(0.0f);
-    PointLight l;
+    Light l;
     l.positionWorld = {0, 0, 0};
     l.intensity = 200.0f;
     s.lights.push_back(l);
@@ -190,7 +190,7 @@ Scene gouraudScene(double hx, double hy) {
     auto world = [](double windowCoord) { return float((windowCoord - 32.0) / 32.0); };
     s.meshes.push_back(flatMesh({{world(8.5), world(8.5), -1}, {world(56.5), world(8.5), -1}, {world(8.5), world(56.5), -1}},
                                 {0, 1, 2}, m));
-    PointLight l;
+    Light l;
     l.positionWorld = glm::vec3(float(2 * hx), float(2 * hy), 0.0f);
     l.intensity = float(4 * kPi);
     s.lights.push_back(l);

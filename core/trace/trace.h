@@ -103,16 +103,19 @@ const char* depthResultName(DepthResult result);  // "passed", "failed", "disabl
 // Stage 6, fragment shader: the shading equation's terms for one light.
 struct LightTermRecord {
     glm::vec3 positionWorld{0.0f};  // Y
-    glm::vec3 phi{0.0f};            // φ = colour · intensity
-    glm::vec3 l{0.0f};              // unit vector from X towards Y
+    glm::vec3 phi{0.0f};            // φ = colour · intensity (4π·colour·I for candela); E if directional
+    glm::vec3 l{0.0f};              // unit vector from X towards Y (against a directional light's travel)
     float distance = 0.0f;          // |Y − X|
-    glm::vec3 beta{0.0f};           // β = φ / (4π |Y − X|²)
+    glm::vec3 beta{0.0f};           // β = φ / (4π |Y − X|²) · spot · window; E if directional
     float nDotL = 0.0f;
     glm::vec3 h{0.0f};              // normalize(l + v)
     glm::vec3 r{0.0f};              // reflect(−l, n)
     float specularCosine = 0.0f;    // r·v, n·h or h·v by BRDF, clamped at 0
     glm::vec3 diffuse{0.0f};        // β · C_d ρ/π · (n·l)
     glm::vec3 specular{0.0f};       // β · C_s · cos^k · (n·l)
+    int type = 0;                   // Light::Type: 0 point, 1 spot, 2 directional
+    float spotFactor = 1.0f;        // KHR's cone falloff (1 unless a spot)
+    float rangeWindow = 1.0f;       // KHR's clamp(1 − (d/range)⁴, 0, 1) (1 without a range)
 };
 
 struct ShadingRecord {
@@ -123,7 +126,9 @@ struct ShadingRecord {
     glm::vec3 ambient{0.0f};        // A
     uint32_t lightBegin = 0;        // into Trace::lightTerms
     uint32_t lightCount = 0;
-    glm::vec4 color{0.0f};          // L_o before conversion to unorm8
+    glm::vec4 color{0.0f};          // exposure · (L_o + emissive), before conversion to unorm8
+    glm::vec3 emissive{0.0f};       // the material's emission, added to L_o
+    float exposure = 1.0f;          // the colour's last step in the shader
 };
 
 // Stage 6, texture(baseColorTexture, uv) at the picked fragment (model engine;

@@ -145,9 +145,13 @@ json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int
             lights.push_back({{"position", vec(l.positionWorld)}, {"phi", vec(l.phi)}, {"l", vec(l.l)},
                               {"distance", l.distance}, {"beta", vec(l.beta)}, {"n_dot_l", l.nDotL},
                               {"h", vec(l.h)}, {"r", vec(l.r)}, {"specular_cosine", l.specularCosine},
-                              {"diffuse", vec(l.diffuse)}, {"specular", vec(l.specular)}});
+                              {"diffuse", vec(l.diffuse)}, {"specular", vec(l.specular)},
+                              {"type", l.type == 1 ? "spot" : l.type == 2 ? "directional" : "point"},
+                              {"spot_factor", l.spotFactor}, {"range_window", l.rangeWindow}});
         }
         shading["lights"] = lights;
+        shading["emissive"] = vec(s.emissive);
+        shading["exposure"] = s.exposure;
         shading["color"] = vec(s.color);
         j["shading"] = shading;
         if (f->texture.sampled) addTextureStory(j, scene, f->texture);
@@ -173,7 +177,8 @@ json settingsJson(const RenderSettings& s) {
             {"method", interpolationMethodName(s.interpolation)},
             {"span", s.spanLength},
             {"precision", precisionName(s.precision)},
-            {"subpixel_bits", s.subpixelBits}};
+            {"subpixel_bits", s.subpixelBits},
+            {"exposure", s.exposure}};
 }
 
 namespace {

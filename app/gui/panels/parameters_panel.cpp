@@ -114,9 +114,21 @@ bool drawParametersPanel(const ParameterInputs& in) {
 
     if (ImGui::CollapsingHeader("lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (size_t i = 0; i < scene.lights.size(); ++i) {
-            PointLight& l = scene.lights[i];
+            Light& l = scene.lights[i];
             ImGui::PushID(int(i));
             ImGui::Text("light %zu %s (uniforms)", i, l.name.c_str());
+            // What kind of light and how its intensity is read (scene.h, docs/lights.md).
+            const char* unit = l.unit == Light::Unit::Candela ? "candela: φ = 4π · I · colour"
+                               : l.unit == Light::Unit::Lux   ? "lux: E = I · colour"
+                                                              : "φ = colour · intensity";
+            ImGui::TextWrapped("%s; %s", lightTypeName(l.type), unit);
+            if (l.type != Light::Type::Point)
+                ImGui::TextWrapped("direction (%.3g, %.3g, %.3g)", l.directionWorld.x, l.directionWorld.y,
+                                   l.directionWorld.z);
+            if (l.type == Light::Type::Spot)
+                ImGui::TextWrapped("cone: full inside %.1f°, none beyond %.1f°", l.innerConeAngle * 57.29578f,
+                                   l.outerConeAngle * 57.29578f);
+            if (l.range > 0.0f) ImGui::TextWrapped("range %.3g: β · clamp(1 − (d/range)⁴, 0, 1)", l.range);
             const float extent = std::max({std::abs(l.positionWorld.x), std::abs(l.positionWorld.y), std::abs(l.positionWorld.z)});
             changed |= ImGui::DragFloat3(label("position Y").c_str(), &l.positionWorld.x, dragSpeed(extent, 1.0f));
             changed |= ImGui::ColorEdit3(label("colour").c_str(), &l.color.x);
@@ -149,6 +161,9 @@ bool drawParametersPanel(const ParameterInputs& in) {
     if (ImGui::CollapsingHeader("shading and interpolation", ImGuiTreeNodeFlags_DefaultOpen)) {
         changed |= enumCombo(label("BRDF").c_str(), s.brdf, {Brdf::Lambert, Brdf::Phong, Brdf::BlinnPhong, Brdf::BlinnPhongNotes}, &brdfName);
         changed |= enumCombo(label("shading rate").c_str(), s.shadingRate, {ShadingRate::PerFragment, ShadingRate::PerVertex}, &shadingRateName);
+        // fragColor.rgb = exposure · L_o, the colour's last step (RenderSettings::exposure).
+        changed |= ImGui::SliderFloat(label("exposure").c_str(), &s.exposure, kMinExposure, kMaxExposure, "%.4g",
+                                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
         Qualifier all = s.qualifiers[0];
         if (enumCombo(label("all qualifiers").c_str(), all, {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}, &qualifierName)) {
             s.setAllQualifiers(all);
