@@ -129,20 +129,16 @@ vec3 shadePoint(vec3 X, vec3 n, vec3 v, vec3 albedo) {
         vec3 toLight = lightPositionWorld[i] - X;
         float distance2 = dot(toLight, toLight);
         float dist = sqrt(distance2);
-        vec3 l = safeNormalize(toLight, n);
-        vec3 b = beta(lightPhi[i], distance2);
-        float spot = 1.0;
-        float window = 1.0;
-        if (lightType[i] == LIGHT_DIRECTIONAL) {
-            // From infinitely far: l against the direction of travel, β = E.
-            l = -lightDirectionWorld[i];
-            b = lightPhi[i];
-        } else {
-            window = rangeWindow(dist, lightRange[i]);
-            if (lightType[i] == LIGHT_SPOT)
-                spot = spotFactor(l, lightDirectionWorld[i], lightSpotScale[i], lightSpotOffset[i]);
-            b = b * (spot * window);
-        }
+        // A directional light comes from infinitely far: l against its direction
+        // of travel, β = E. A spot's cone and a range window scale β; for a point
+        // light without range both are exactly 1. (Each value assigned once.)
+        bool directional = lightType[i] == LIGHT_DIRECTIONAL;
+        vec3 l = directional ? -lightDirectionWorld[i] : safeNormalize(toLight, n);
+        float window = directional ? 1.0 : rangeWindow(dist, lightRange[i]);
+        float spot = lightType[i] == LIGHT_SPOT
+                         ? spotFactor(l, lightDirectionWorld[i], lightSpotScale[i], lightSpotOffset[i])
+                         : 1.0;
+        vec3 b = directional ? lightPhi[i] : beta(lightPhi[i], distance2) * (spot * window);
         float nDotL = dot(n, l);
         float nDotV = dot(n, v);
         // h is undefined where l = −v; n stands in for it there.

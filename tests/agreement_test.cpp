@@ -69,6 +69,18 @@ std::vector<Case> cases() {
     clippedNoPersp.name = "sphere_clipped_noperspective";
     clippedNoPersp.settings.setAllQualifiers(Qualifier::NoPerspective);
     out.push_back(clippedNoPersp);
+    // KHR_lights_punctual's spot (cone falloff), directional and ranged point light,
+    // and the exposure (docs/lights.md): per fragment, per vertex, and scaled.
+    Case lights{"spot_lights", "spot-lights", RenderSettings{}};
+    out.push_back(lights);
+    lights.name = "spot_lights_gouraud";
+    lights.settings.shadingRate = ShadingRate::PerVertex;
+    out.push_back(lights);
+    lights.name = "spot_lights_phong_exposure";
+    lights.settings = RenderSettings{};
+    lights.settings.brdf = Brdf::Phong;
+    lights.settings.exposure = 0.37f;
+    out.push_back(lights);
     return out;
 }
 
@@ -148,6 +160,8 @@ TEST_P(Agreement, ProbedValuesMatch) {
                     EXPECT_TRUE(close(a.varyings[k], b.varyings[k]))
                         << "varying float " << k << " at " << x << "," << y << ": " << a.varyings[k] << " vs " << b.varyings[k];
                 for (int k = 0; k < 4; ++k) EXPECT_TRUE(close(a.shading.color[k], b.shading.color[k])) << x << "," << y;
+                EXPECT_EQ(a.shading.exposure, b.shading.exposure);
+                EXPECT_EQ(a.shading.emissive, b.shading.emissive);
                 ASSERT_EQ(a.shading.lightCount, b.shading.lightCount);
                 for (uint32_t l = 0; l < a.shading.lightCount; ++l) {
                     const LightTermRecord& la = m->trace.lightTerms[a.shading.lightBegin + l];
@@ -160,6 +174,9 @@ TEST_P(Agreement, ProbedValuesMatch) {
                     }
                     EXPECT_TRUE(close(la.distance, lb.distance));
                     EXPECT_TRUE(close(la.nDotL, lb.nDotL));
+                    EXPECT_EQ(la.type, lb.type);
+                    EXPECT_TRUE(close(la.spotFactor, lb.spotFactor)) << la.spotFactor << " vs " << lb.spotFactor;
+                    EXPECT_TRUE(close(la.rangeWindow, lb.rangeWindow)) << la.rangeWindow << " vs " << lb.rangeWindow;
                 }
                 ++probed;
             }

@@ -68,6 +68,11 @@ check "span not a number" 2 "$bin" render sphere --span 12abc --out "$tmp/x.png"
 check "budget nan" 2 "$bin" bench sphere --budget nan
 check "budget inf" 2 "$bin" bench sphere --budget inf
 check "subpixel bits at the top of the range" 0 "$bin" render sphere --subpixel-bits 16 --size 64x48 --out "$tmp/s16.png"
+check "exposure zero refused" 2 "$bin" render sphere --exposure 0 --out "$tmp/x.png"
+contains "exposure range named" "\-\-exposure: '0' is out of range"
+check "exposure nan refused" 2 "$bin" render sphere --exposure nan --out "$tmp/x.png"
+contains "exposure nan named" "\-\-exposure: 'nan' is not a finite number"
+check "exposure in range" 0 "$bin" render sphere --exposure 0.5 --size 64x48 --out "$tmp/e.png"
 
 # One frame-size cap (8192 a side) for both engines, refused before drawing.
 check "gl size past the cap" 1 timeout 20 "$bin" render sphere --engine gl --size 16384x16384 --out "$tmp/big.png"

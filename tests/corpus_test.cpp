@@ -144,6 +144,7 @@ TEST_P(Corpus, EnginesAgreeOnCoverageDepthAndColour) {
         auto loaded = loadScene(c.gltfPath.empty() ? c.builtin : c.gltfPath);
         ASSERT_TRUE(loaded.ok()) << loaded.error().message();
         scene = *loaded;
+        settings.exposure = scene.exposure;  // as the CLI and the GUI start a file (a glTF file's own)
     }
     if (c.farOverNear > 0.0f) scene.camera.zNear = scene.camera.zFar / c.farOverNear;
 

@@ -118,6 +118,11 @@ TEST(LessonParameters, ApplyChangesOnlyWhatItNames) {
     ASSERT_TRUE(applyParameter(s, r, "camera.fovYDegrees", 90).ok());
     EXPECT_NEAR(s.camera.fovYRadians, 3.14159265 / 2, 1e-6);
     EXPECT_EQ(parameterValue(s, r, "settings.brdf"), "blinn-phong");
+    // The exposure: 1 in every lesson unless it says otherwise, a float path.
+    EXPECT_EQ(lesson->settings.exposure, 1.0f);
+    ASSERT_TRUE(applyParameter(s, r, "settings.exposure", 0.25).ok());
+    EXPECT_EQ(r.exposure, 0.25f);
+    EXPECT_EQ(parameterValue(s, r, "settings.exposure"), 0.25);
 }
 
 TEST(LessonParameters, BadValuesChangeNothing) {
@@ -136,6 +141,8 @@ TEST(LessonParameters, BadValuesChangeNothing) {
         {"material.alpha", -3, "material.alpha"},
         {"scene.segments", 32, "no procedural uv-sphere"},  // the built-in sphere is not a lesson's procedural one
         {"camera.near", 20, "less than camera.far"},
+        {"settings.exposure", 0, "settings.exposure"},
+        {"settings.exposure", "bright", "must be a number"},
     };
     for (const Bad& b : bad) {
         Status st = applyParameter(s, r, b.path, b.value);
@@ -146,6 +153,7 @@ TEST(LessonParameters, BadValuesChangeNothing) {
     EXPECT_EQ(s.lights[0].intensity, lesson->scene.lights[0].intensity);
     EXPECT_EQ(s.camera.zNear, lesson->scene.camera.zNear);
     EXPECT_EQ(r.brdf, lesson->settings.brdf);
+    EXPECT_EQ(r.exposure, lesson->settings.exposure);
 }
 
 TEST(LessonParameters, TheLessonsRangeIsEnforced) {

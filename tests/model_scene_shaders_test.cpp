@@ -76,6 +76,23 @@ TEST(InterpreterScenes, SettingsSameFrameAsTwin) {
     }
 }
 
+// KHR lights (spot, directional, range), emission and exposure (docs/lights.md):
+// the branches shading.glsl takes on lightType and lit.frag's last step.
+TEST(InterpreterScenes, LightsEmissionExposureSameFrameAsTwin) {
+    std::optional<Scene> scene = makeBuiltinScene("spot-lights");
+    ASSERT_TRUE(scene);
+    ASSERT_GE(scene->meshes.size(), 2u);
+    scene->meshes[1].material.emissive = glm::vec3(0.1f, 0.05f, 0.0f);
+    for (int variant = 0; variant < 2; ++variant) {
+        RenderSettings s;
+        s.width = 160;
+        s.height = 120;
+        s.exposure = variant == 0 ? 0.37f : 2.0f;
+        if (variant == 1) s.shadingRate = ShadingRate::PerVertex, s.brdf = Brdf::Phong;
+        expectInterpreterEqualsTwin("spot-lights variant " + std::to_string(variant), *scene, s);
+    }
+}
+
 // Item 3: the recording at a pixel of the sphere lit by its lights.
 TEST(InterpreterRecording, BetaAtPixelEqualsTwinAndHandFormula) {
     std::optional<Scene> scene = makeBuiltinScene("sphere");

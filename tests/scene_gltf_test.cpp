@@ -201,16 +201,27 @@ TEST(GltfGood, ExternalBufferInsideTheFolderLoads) {
 
 TEST(GltfGood, PunctualLightsAndAnInfiniteFarCamera) {
     Scene scene = loadOk(sample("good/TriangleLit.gltf"));
-    // The point light: 10 cd at (0, 0, 2) → φ = 4π · 10; the directional one is skipped.
-    ASSERT_EQ(scene.lights.size(), 1u);
+    // The point light: 10 cd at (0, 0, 2), kept in candela (φ = 4π · 10 is the
+    // uniforms' business); the directional one: 3 lux down the node's −Z.
+    ASSERT_EQ(scene.lights.size(), 2u);
     const Light& light = scene.lights[0];
     EXPECT_EQ(light.name, "bulb");
+    EXPECT_EQ(light.type, Light::Type::Point);
+    EXPECT_EQ(light.unit, Light::Unit::Candela);
     expectNear(light.positionWorld, {0, 0, 2});
     expectNear(light.color, {1.0f, 0.5f, 0.25f});
-    EXPECT_NEAR(light.intensity, 4.0f * kPi * 10.0f, 1e-3f);
-    // β = φ/(4π d²) = I/d²: 10/4 at the triangle's origin, 2 away.
-    EXPECT_NEAR(light.intensity / (4.0f * kPi * 4.0f), 2.5f, 1e-5f);
-    EXPECT_TRUE(hasNote(scene, "directional light skipped"));
+    EXPECT_FLOAT_EQ(light.intensity, 10.0f);
+    EXPECT_EQ(light.range, 0.0f);
+    const Light& sun = scene.lights[1];
+    EXPECT_EQ(sun.type, Light::Type::Directional);
+    EXPECT_EQ(sun.unit, Light::Unit::Lux);
+    EXPECT_FLOAT_EQ(sun.intensity, 3.0f);
+    expectNear(sun.directionWorld, {0, 0, -1});
+    EXPECT_FALSE(hasNote(scene, "skipped"));
+    // Exposure (docs/lights.md): β at the bounds' centre (0.5, 0.5, 0) is 10/4.5 from
+    // the bulb (d² = 0.25 + 0.25 + 4) plus E = 3 from the sun: exposure = 3 / (10/4.5 + 3).
+    EXPECT_NEAR(scene.exposure, 3.0 / (10.0 / 4.5 + 3.0), 1e-5);
+    EXPECT_TRUE(hasNote(scene, "exposure"));
 
     // Camera at (0.5, 0.5, 4), yfov 0.6, znear 0.05, zfar absent → finite, beyond the scene.
     expectNear(scene.camera.eyeWorld, {0.5f, 0.5f, 4.0f});
@@ -219,6 +230,29 @@ TEST(GltfGood, PunctualLightsAndAnInfiniteFarCamera) {
     EXPECT_TRUE(std::isfinite(scene.camera.zFar));
     EXPECT_GT(scene.camera.zFar, 5.0f);  // the farthest vertex is ≈ 4.1 away
     EXPECT_TRUE(hasNote(scene, "infinite"));
+}
+
+TEST(GltfGood, SpotDirectionalRangeAndEmissiveStrength) {
+    Scene scene = loadOk(sample("good/TriangleSpot.gltf"));
+    ASSERT_EQ(scene.lights.size(), 2u) << "the spot with inner ≥ outer is skipped";
+    EXPECT_TRUE(hasNote(scene, "inner < outer"));
+    const Light& spot = scene.lights[0];
+    EXPECT_EQ(spot.type, Light::Type::Spot);
+    EXPECT_EQ(spot.unit, Light::Unit::Candela);
+    EXPECT_FLOAT_EQ(spot.intensity, 4.0f);
+    EXPECT_FLOAT_EQ(spot.range, 5.0f);
+    EXPECT_FLOAT_EQ(spot.innerConeAngle, 0.2f);
+    EXPECT_FLOAT_EQ(spot.outerConeAngle, 0.6f);
+    expectNear(spot.positionWorld, {0.5f, 0.5f, 2.0f});
+    expectNear(spot.directionWorld, {0, 0, -1});  // an unturned node's −Z
+    // 90° about x turns −Z into +y (y' = y cos θ − z sin θ = 1).
+    const Light& sun = scene.lights[1];
+    EXPECT_EQ(sun.type, Light::Type::Directional);
+    expectNear(sun.directionWorld, {0, 1, 0});
+    expectNear(sun.color, {0.5f, 1.0f, 1.0f});
+    // emissiveFactor (0.5, 0.25, 0) · emissiveStrength 4.
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    expectNear(scene.meshes[0].material.emissive, {2.0f, 1.0f, 0.0f});
 }
 
 TEST(GltfGood, StripsAndFansBecomeCcwTriangleLists) {

@@ -272,6 +272,34 @@ TEST(SceneLights, DefaultRigIsWarmAndCoolWithBetaOfOrderOne) {
     EXPECT_FALSE(scene.notes.empty());
 }
 
+// Issue 12: a file camera looking from −z must not see the model lit from behind.
+// The rig is placed in the camera's frame: both lights on the camera's side of
+// the centre (towards the eye), the key to the camera's right.
+TEST(SceneLights, DefaultRigFollowsTheCamera) {
+    Scene scene;
+    scene.meshes.push_back(makeUvSphere(1.0f, 16));
+    scene.camera.eyeWorld = {0.0f, 0.0f, -5.0f};  // looking from −z towards +z
+    scene.camera.targetWorld = {0.0f, 0.0f, 0.0f};
+    addDefaultLightRig(scene);
+    ASSERT_EQ(scene.lights.size(), 2u);
+    for (const Light& light : scene.lights) EXPECT_LT(light.positionWorld.z, -1.5f) << light.name;
+    // The camera's right, seen from −z with y up, is world −x; the key is to the right.
+    EXPECT_LT(scene.lights[0].positionWorld.x, 0.0f);
+    EXPECT_GT(scene.lights[1].positionWorld.x, 0.0f);
+    // Above, as from the default camera.
+    EXPECT_GT(scene.lights[0].positionWorld.y, 0.0f);
+    // The default camera (from +z, y up) gives the world-axis rig: the key at
+    // 3 · normalize(1, 1, 1.2) from the centre.
+    Scene front;
+    front.meshes.push_back(makeUvSphere(1.0f, 16));
+    addDefaultLightRig(front);
+    const Bounds bounds = worldBounds(front);
+    const float radius = 0.5f * glm::length(bounds.max - bounds.min);  // the bounding sphere's, as the rig takes it
+    const glm::vec3 expected = 3.0f * radius * glm::vec3(1.0f, 1.0f, 1.2f) / std::sqrt(1.0f + 1.0f + 1.44f);
+    const glm::vec3 centre = 0.5f * (bounds.min + bounds.max);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(front.lights[0].positionWorld[k], centre[k] + expected[k], 1e-5f);
+}
+
 // ---------------------------------------------------------------- built-ins
 
 TEST(BuiltinScenes, EveryListedIdMakesADrawableLitScene) {

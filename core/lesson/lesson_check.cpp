@@ -39,6 +39,8 @@ std::vector<double> fragmentField(const QuantitySpec& q, const Trace& trace, con
         else if (n == "position") push(&l.positionWorld.x, 3);
         else if (n == "distance") out.push_back(l.distance);
         else if (n == "nDotL") out.push_back(l.nDotL);
+        else if (n == "spotFactor") out.push_back(l.spotFactor);
+        else if (n == "rangeWindow") out.push_back(l.rangeWindow);
         else out.push_back(l.specularCosine);
     } else if (q.field.rfind("varying.", 0) == 0) {
         const std::string n = q.field.substr(8);
@@ -55,6 +57,8 @@ std::vector<double> fragmentField(const QuantitySpec& q, const Trace& trace, con
     else if (q.field == "fragCoord") push(&f.fragCoord.x, 4);
     else if (q.field == "baryScreen") push(&f.baryScreen.x, 3);
     else if (q.field == "baryPerspective") push(&f.baryPerspective.x, 3);
+    else if (q.field == "emissive") push(&s.emissive.x, 3);
+    else if (q.field == "exposure") out.push_back(s.exposure);
     if (q.component >= 0 && size_t(q.component) < out.size()) return {out[size_t(q.component)]};
     return out;
 }

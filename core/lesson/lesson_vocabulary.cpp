@@ -21,10 +21,10 @@ struct FieldInfo {
 };
 const FieldInfo kLightFields[] = {{"beta", 3}, {"phi", 3}, {"l", 3}, {"h", 3}, {"r", 3}, {"diffuse", 3},
                                   {"specular", 3}, {"position", 3}, {"distance", 1}, {"nDotL", 1},
-                                  {"specularCosine", 1}};
+                                  {"specularCosine", 1}, {"spotFactor", 1}, {"rangeWindow", 1}};
 const FieldInfo kFragmentFields[] = {{"color", 4}, {"albedo", 3}, {"normal", 3}, {"view", 3}, {"position", 3},
                                      {"ambient", 3}, {"rgba8", 4}, {"depth24", 1}, {"fragCoord", 4},
-                                     {"baryScreen", 3}, {"baryPerspective", 3}};
+                                     {"baryScreen", 3}, {"baryPerspective", 3}, {"emissive", 3}, {"exposure", 1}};
 const char* const kPixelFields[] = {"fragments", "covered"};
 const char* const kFrameFields[] = {"covered", "trianglesSubmitted", "trianglesRasterized", "clippedAway",
                                     "zeroArea", "culled", "fragmentsShaded", "fragmentsPassedDepth", "meanLuminance", "overdraw"};
@@ -235,6 +235,12 @@ const std::vector<EquationInfo>& equations() {
         // The shading equation (shading.cpp, shading.glsl).
         {"shading", "L_o(X, v) = A + Σ_Y β(Y, X) · (l·n) · f(v, l)", true, "shading.cpp shadePoint"},
         {"beta", "β(Y, X) = φ / (4π |Y − X|²),   φ = lightColor · lightIntensity", true, "shading.cpp beta"},
+        {"spot", "β = φ/(4π |Y − X|²) · clamp(cos θ · scale + offset, 0, 1)²,   cos θ = axis · (−l)", true,
+         "shading.cpp spotFactor (KHR_lights_punctual)"},
+        {"range", "β · clamp(1 − (|Y − X| / range)⁴, 0, 1)", true, "shading.cpp rangeWindow (KHR_lights_punctual)"},
+        {"directional", "β = E,   l = −direction   (no falloff)", true, "shading.cpp shadePoint (KHR_lights_punctual)"},
+        {"candela", "φ = 4π · I · colour,   so β = I/d²", true, "uniforms.cpp makeFrameUniforms"},
+        {"exposure", "fragColor.rgb = exposure · (L_o + emissive)", true, "stage6_fragment.cpp fragmentMain, lit.frag"},
         {"lambert", "f_d = C_d · ρ/π", true, "shading.cpp lambertBrdf, albedoAt"},
         {"cut", "f = 0 where l·n ≤ 0 or v·n ≤ 0", true, "shading.cpp shadePoint"},
         {"phong", "f_s = C_s (r·v)^α,   r = reflect(−l, n) = 2(n·l) n − l", true, "shading.cpp specularCosine (Phong)"},

@@ -136,21 +136,17 @@ Vec3<F> shadePoint(const FrameUniforms& frame, const Material& material, Vec3<F>
         // Y − X, and |Y − X|² for the inverse-square law.
         Vec3<F> toLight = splat3<F>(frame.lightPositionWorld[i]) - X;
         F distance2 = dot(toLight, toLight);
-        Vec3<F> l = safeNormalize(toLight, n);
-        Vec3<F> b = beta(frame.lightPhi[i], distance2);
         // KHR_lights_punctual: a directional light comes from infinitely far (l
         // against its travel, β = E); a spot's cone and a range window scale β
         // (both exactly 1 for a point light without range, so β is unchanged).
-        F spot = splat<F>(1.0f), window = splat<F>(1.0f);
-        if (frame.lightType[i] == int(Light::Type::Directional)) {
-            l = splat3<F>(-frame.lightDirectionWorld[i]);
-            b = splat3<F>(frame.lightPhi[i]);
-        } else {
-            window = rangeWindow(sqrtOf(distance2), frame.lightRange[i]);
-            if (frame.lightType[i] == int(Light::Type::Spot))
-                spot = spotFactor(l, frame.lightDirectionWorld[i], frame.lightSpotScale[i], frame.lightSpotOffset[i]);
-            b = b * (spot * window);
-        }
+        // The type is a uniform: the GLSL's ?: is a branch here.
+        const bool directional = frame.lightType[i] == int(Light::Type::Directional);
+        Vec3<F> l = directional ? splat3<F>(-frame.lightDirectionWorld[i]) : safeNormalize(toLight, n);
+        F window = directional ? splat<F>(1.0f) : rangeWindow(sqrtOf(distance2), frame.lightRange[i]);
+        F spot = frame.lightType[i] == int(Light::Type::Spot)
+                     ? spotFactor(l, frame.lightDirectionWorld[i], frame.lightSpotScale[i], frame.lightSpotOffset[i])
+                     : splat<F>(1.0f);
+        Vec3<F> b = directional ? splat3<F>(frame.lightPhi[i]) : beta(frame.lightPhi[i], distance2) * (spot * window);
         F nDotL = dot(n, l);
         F nDotV = dot(n, v);
         // h is undefined where l = −v; n stands in for it there. h and r are only

@@ -90,6 +90,28 @@ doc["nodes"] += [
 doc["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.6, "znear": 0.05}}]
 write_json("good/TriangleLit.gltf", doc)
 
+# KHR_lights_punctual's spot (cone, range) and a directional light turned by its
+# node (90° about x: its −Z becomes +y), a spot whose cones are the wrong way
+# round (skipped), and an emissive material with KHR_materials_emissive_strength.
+doc = triangle()
+doc["extensionsUsed"] = ["KHR_lights_punctual", "KHR_materials_emissive_strength"]
+doc["extensions"] = {"KHR_lights_punctual": {"lights": [
+    {"type": "spot", "name": "spot", "intensity": 4.0, "range": 5.0,
+     "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.6}},
+    {"type": "directional", "name": "sun", "color": [0.5, 1.0, 1.0], "intensity": 2.0},
+    {"type": "spot", "name": "inverted", "intensity": 1.0, "spot": {"innerConeAngle": 0.7, "outerConeAngle": 0.5}},
+]}}
+doc["materials"] = [{"emissiveFactor": [0.5, 0.25, 0.0],
+                     "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4.0}}}]
+doc["meshes"][0]["primitives"][0]["material"] = 0
+doc["scenes"][0]["nodes"] = [0, 1, 2, 3]
+doc["nodes"] += [
+    {"translation": [0.5, 0.5, 2], "extensions": {"KHR_lights_punctual": {"light": 0}}},
+    {"rotation": [0.7071067811865476, 0, 0, 0.7071067811865476], "extensions": {"KHR_lights_punctual": {"light": 1}}},
+    {"extensions": {"KHR_lights_punctual": {"light": 2}}},
+]
+write_json("good/TriangleSpot.gltf", doc)
+
 # A unit quad as a TRIANGLE_STRIP (mode 5) and as a TRIANGLE_FAN (mode 6), no
 # indices; both must become 2 triangles, CCW seen from +z.
 for name, mode, corners in (("QuadStrip", 5, [(0, 0), (1, 0), (0, 1), (1, 1)]),
