@@ -218,9 +218,10 @@ TEST(GltfGood, PunctualLightsAndAnInfiniteFarCamera) {
     EXPECT_FLOAT_EQ(sun.intensity, 3.0f);
     expectNear(sun.directionWorld, {0, 0, -1});
     EXPECT_FALSE(hasNote(scene, "skipped"));
-    // Exposure (docs/lights.md): β at the bounds' centre (0.5, 0.5, 0) is 10/4.5 from
-    // the bulb (d² = 0.25 + 0.25 + 4) plus E = 3 from the sun: exposure = 3 / (10/4.5 + 3).
-    EXPECT_NEAR(scene.exposure, 3.0 / (10.0 / 4.5 + 3.0), 1e-5);
+    // Exposure (docs/lights.md): 1 / the median over the vertices of Σ β·|n·l| / π.
+    // n = +z (the face normal); at (1, 0, 0) and (0, 1, 0): the bulb gives 10/5 · 2/√5,
+    // the sun 3 · 1; at the origin 10/4 + 3 = 5.5. Median: 2 · 2/√5 + 3 = 4.788854.
+    EXPECT_NEAR(scene.exposure, kPi / (4.0 / std::sqrt(5.0) + 3.0), 1e-5);
     EXPECT_TRUE(hasNote(scene, "exposure"));
 
     // Camera at (0.5, 0.5, 4), yfov 0.6, znear 0.05, zfar absent → finite, beyond the scene.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -113,33 +114,63 @@ void SceneBuilder::addLight(size_t nodeIndex, const glm::mat4& worldFromNode) {
 }
 
 // The exposure a file with candela or lux lights starts with (Scene::exposure,
-// docs/lights.md): such lights are physical (a 100 W bulb is ~135 cd) and the
-// shader has no tone mapping, so at exposure 1 a lamp at 1 m gives β = 135, far
-// beyond white. The exposure is chosen so that the file's lights together give
-// β = 3 at the centre of the scene's bounds — what the default rig's key (β = 2)
-// and fill (β = 1) give there: exposure = 3 / Σ β_i(centre), with β_i = I·max(colour)
-// · window / d² for point and spot lights (the cone left out: a spot aimed away
-// still lights something) and E·max(colour) for directional ones.
+// docs/lights.md). Such lights are physical (a 100 W bulb is ~135 cd: β = 135 at
+// 1 m) and the shader has no tone mapping, so at exposure 1 most of the model is
+// far beyond white. The exposure makes a white Lambertian surface (C_d = ρ = 1)
+// come out white at a typically lit vertex: for every vertex X with normal n
+// (a sample of at most ~64k), L(X) = Σ_i β_i(X) · |n·l_i| / π (β with the cone
+// and the range window, the brightest colour channel), and the median of L over
+// the vertices maps to 1. The median, not the maximum: a light inside the model
+// (a bulb in its shade) lights some vertices from a few centimetres. Surfaces
+// darker than white then stay below 1, and half the white ones go over.
 void SceneBuilder::chooseExposure() {
     if (scene_.lights.empty()) return;
-    Bounds bounds = worldBounds(scene_);
-    glm::vec3 centre = bounds.empty ? glm::vec3(0.0f) : 0.5f * (bounds.min + bounds.max);
-    double sum = 0.0;
-    for (const Light& light : scene_.lights) {
-        const double colour = std::max({light.color.r, light.color.g, light.color.b});
-        if (light.type == Light::Type::Directional) {
-            sum += double(light.intensity) * colour;
-            continue;
+    size_t total = 0;
+    for (const Mesh& mesh : scene_.meshes) total += mesh.vertexCount();
+    const size_t stride = std::max<size_t>(1, total / 65536);
+    std::vector<double> lit;
+    for (const Mesh& mesh : scene_.meshes) {
+        const glm::mat3 normalWorldFromObject = glm::transpose(glm::inverse(glm::mat3(mesh.worldFromObject)));
+        for (size_t v = 0; v < mesh.vertexCount(); v += stride) {
+            const glm::dvec3 X = glm::vec3(mesh.worldFromObject * glm::vec4(mesh.posObject[v], 1.0f));
+            if (!isFramable(glm::vec3(X))) continue;
+            glm::dvec3 n = v < mesh.normalObject.size() ? glm::dvec3(normalWorldFromObject * mesh.normalObject[v])
+                                                        : glm::dvec3(0.0);
+            const bool hasNormal = glm::length(n) > 0.0 && std::isfinite(glm::length(n));
+            if (hasNormal) n = glm::normalize(n);
+            double E = 0.0;
+            for (const Light& light : scene_.lights) {
+                const double colour = std::max({light.color.r, light.color.g, light.color.b});
+                glm::dvec3 l = -glm::dvec3(light.directionWorld);
+                double beta = double(light.intensity) * colour;  // E of a directional light
+                if (light.type != Light::Type::Directional) {
+                    const glm::dvec3 toLight = glm::dvec3(light.positionWorld) - X;
+                    const double d = std::max(glm::length(toLight), 1e-4);
+                    l = toLight / d;
+                    beta /= d * d;  // candela: I/d²
+                    if (light.range > 0.0f) beta *= std::clamp(1.0 - std::pow(d / light.range, 4.0), 0.0, 1.0);
+                    if (light.type == Light::Type::Spot) {
+                        const double cosOuter = std::cos(double(light.outerConeAngle));
+                        const double scale = 1.0 / std::max(0.001, std::cos(double(light.innerConeAngle)) - cosOuter);
+                        const double t = std::clamp(glm::dot(glm::dvec3(light.directionWorld), -l) * scale -
+                                                        cosOuter * scale, 0.0, 1.0);
+                        beta *= t * t;
+                    }
+                }
+                E += beta * (hasNormal ? std::abs(glm::dot(n, l)) : 1.0);
+            }
+            lit.push_back(E / 3.14159265358979);
         }
-        const double d = std::max(double(glm::length(light.positionWorld - centre)), 1e-3);
-        const double window = light.range > 0.0f ? std::clamp(1.0 - std::pow(d / light.range, 4.0), 0.0, 1.0) : 1.0;
-        sum += double(light.intensity) * colour * window / (d * d);
     }
-    if (!(sum > 0.0) || !std::isfinite(sum)) return;  // dark lights: exposure 1, nothing to scale
-    scene_.exposure = float(std::clamp(3.0 / sum, double(kMinExposure), double(kMaxExposure)));
-    scene_.notes.push_back("exposure: " + number(scene_.exposure) + ", so the file's lights give β = 3 at the "
-                           "scene's centre as the default rig does (lights in candela/lux are physical; "
-                           "--exposure or settings.exposure changes it)");
+    if (lit.empty()) return;
+    const size_t at = std::min(lit.size() - 1, size_t(0.5 * double(lit.size())));
+    std::nth_element(lit.begin(), lit.begin() + std::ptrdiff_t(at), lit.end());
+    const double bright = lit[at];
+    if (!(bright > 0.0) || !std::isfinite(bright)) return;  // the lights reach nothing: exposure 1
+    scene_.exposure = float(std::clamp(1.0 / bright, double(kMinExposure), double(kMaxExposure)));
+    scene_.notes.push_back("exposure: " + number(scene_.exposure) +
+                           ", so a white surface at the median-lit vertex is white (the file's lights are "
+                           "physical, in candela/lux); --exposure or settings.exposure changes it");
 }
 
 // A glTF camera looks down its node's −z with +y up (§3.10). We keep the first
