@@ -130,7 +130,8 @@ bool drawParametersPanel(const ParameterInputs& in) {
                                    l.outerConeAngle * 57.29578f);
             if (l.range > 0.0f) ImGui::TextWrapped("range %.3g: β · clamp(1 − (d/range)⁴, 0, 1)", l.range);
             const float extent = std::max({std::abs(l.positionWorld.x), std::abs(l.positionWorld.y), std::abs(l.positionWorld.z)});
-            changed |= ImGui::DragFloat3(label("position Y").c_str(), &l.positionWorld.x, dragSpeed(extent, 1.0f));
+            if (l.type != Light::Type::Directional)  // from infinitely far: no position
+                changed |= ImGui::DragFloat3(label("position Y").c_str(), &l.positionWorld.x, dragSpeed(extent, 1.0f));
             changed |= ImGui::ColorEdit3(label("colour").c_str(), &l.color.x);
             changed |= ImGui::DragFloat(label("intensity").c_str(), &l.intensity, dragSpeed(l.intensity, 1000.0f), 0.0f, 1000.0f);
             ImGui::PopID();
