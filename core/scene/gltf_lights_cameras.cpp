@@ -1,22 +1,26 @@
-// Pass 3 of the glTF loader: KHR_lights_punctual point lights and the first
+// Pass 3 of the glTF loader: KHR_lights_punctual lights and the first
 // perspective camera (glTF 2.0 §3.10), with its target and infinite far plane
 // settled once the meshes are known.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "render_settings.h"
 #include "scene/gltf_internal.h"
 
 namespace pl::gltf {
 
 // KHR_lights_punctual: nodes[i].extensions.KHR_lights_punctual.light names a light
-// of the file's light list. Its intensity is in candela (lm/sr). An isotropic point
-// source of intensity I emits the power φ = 4π·I (the solid angle of the sphere),
-// and then our β = φ/(4π d²) = I/d², exactly the irradiance the glTF light gives
-// at distance d. Spot lights are drawn as point lights (no cone); directional
-// lights, having no position, are skipped.
+// of the file's light list. A point or spot light's intensity is in candela
+// (lm/sr): an isotropic source of intensity I emits φ = 4π·I (the solid angle of
+// the sphere), so our β = φ/(4π d²) = I/d², the irradiance the glTF light gives
+// at distance d (Light::Unit::Candela; uniforms.cpp multiplies by 4π). A
+// directional light's intensity is in lux, the irradiance E itself
+// (Light::Unit::Lux). Spot and directional lights point down the node's −Z; a
+// spot's cone and a range are kept as the spec defines them (scene.h).
 void SceneBuilder::addLight(size_t nodeIndex, const glm::mat4& worldFromNode) {
     const tinygltf::Node& node = model_.nodes[nodeIndex];
     auto ext = node.extensions.find("KHR_lights_punctual");
@@ -32,23 +36,60 @@ void SceneBuilder::addLight(size_t nodeIndex, const glm::mat4& worldFromNode) {
         return;
     }
     const tinygltf::Light& source = model_.lights[size_t(lightIndex)];
-    if (source.type == "directional") {
-        scene_.notes.push_back(field + ": directional light skipped (only point lights are modelled)");
+    const std::string lightField = "extensions.KHR_lights_punctual." + indexed("lights", size_t(lightIndex));
+    if (source.type != "point" && source.type != "spot" && source.type != "directional") {
+        scene_.notes.push_back(lightField + ".type: '" + source.type +
+                               "' is not point, spot or directional; light skipped");
         return;
     }
-    if (source.type == "spot") noteOnce("lights: spot lights drawn as point lights (cone ignored)");
     if (scene_.lights.size() >= kMaxLights) {
         scene_.notes.push_back(field + ": more than " + std::to_string(kMaxLights) + " lights; skipped");
         return;
     }
-    PointLight light;
-    const std::string lightField = "extensions.KHR_lights_punctual." + indexed("lights", size_t(lightIndex));
+    Light light;
     light.name = source.name.empty() ? indexed("lights", size_t(lightIndex)) : nameOf(source.name, lightField + ".name");
     light.positionWorld = glm::vec3(worldFromNode * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     if (source.color.size() >= 3)
         light.color = glm::vec3(toStoredFloat(source.color[0]), toStoredFloat(source.color[1]),
                                 toStoredFloat(source.color[2]));
-    light.intensity = 4.0f * kPi * toStoredFloat(source.intensity);
+    light.type = source.type == "spot"          ? Light::Type::Spot
+                 : source.type == "directional" ? Light::Type::Directional
+                                                : Light::Type::Point;
+    light.unit = light.type == Light::Type::Directional ? Light::Unit::Lux : Light::Unit::Candela;
+    light.intensity = toStoredFloat(source.intensity);
+    // The node's −Z in world space: the spot's axis, the directional light's travel.
+    const glm::vec3 minusZ = glm::vec3(worldFromNode * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f));
+    if (light.type != Light::Type::Point) {
+        if (!(glm::length(minusZ) > 0.0f) || !std::isfinite(glm::length(minusZ))) {
+            scene_.notes.push_back(field + ": the node's transform gives the light no direction (−Z); light skipped");
+            return;
+        }
+        light.directionWorld = glm::normalize(minusZ);
+    }
+    if (source.range != 0.0) {
+        light.range = toStoredFloat(source.range);
+        if (!(std::isfinite(light.range) && light.range > 0.0f)) {
+            scene_.notes.push_back(lightField + ".range: " + number(source.range) +
+                                   " is not a finite float > 0; light skipped");
+            return;
+        }
+        if (light.type == Light::Type::Directional) {
+            noteOnce(lightField + ".range: ignored for a directional light (the spec: it has none)");
+            light.range = 0.0f;
+        }
+    }
+    if (light.type == Light::Type::Spot) {
+        // The spec: 0 ≤ inner < outer ≤ π/2.
+        light.innerConeAngle = toStoredFloat(source.spot.innerConeAngle);
+        light.outerConeAngle = toStoredFloat(source.spot.outerConeAngle);
+        if (!(light.innerConeAngle >= 0.0f && light.innerConeAngle < light.outerConeAngle &&
+              light.outerConeAngle <= 0.5f * kPi + 1e-6f)) {
+            scene_.notes.push_back(lightField + ".spot: innerConeAngle " + number(source.spot.innerConeAngle) +
+                                   " and outerConeAngle " + number(source.spot.outerConeAngle) +
+                                   " are not 0 ≤ inner < outer ≤ π/2; light skipped");
+            return;
+        }
+    }
     // Checked as the floats they are stored in (1e39 is Inf as a float).
     if (!isFramable(light.positionWorld)) {
         scene_.notes.push_back(field + ": the light's position is not finite (or beyond ±1e18); light skipped");
@@ -59,13 +100,77 @@ void SceneBuilder::addLight(size_t nodeIndex, const glm::mat4& worldFromNode) {
         scene_.notes.push_back(lightField + ".color: not three finite floats ≥ 0; light skipped");
         return;
     }
-    if (!(std::isfinite(light.intensity) && light.intensity >= 0.0f)) {
+    // 4π·I must stay finite too (uniforms.cpp).
+    if (!(std::isfinite(light.intensity) && light.intensity >= 0.0f && std::isfinite(4.0f * kPi * light.intensity))) {
         scene_.notes.push_back(lightField + ".intensity: " + number(source.intensity) +
                                " is not a finite float ≥ 0 (times 4π); light skipped");
         return;
     }
     scene_.lights.push_back(light);
-    noteOnce("lights: KHR_lights_punctual intensity I (candela) taken as power φ = 4π·I, so β = I/d²");
+    if (light.type == Light::Type::Directional)
+        noteOnce("lights: KHR_lights_punctual directional intensity (lux) is the irradiance E, β = E · colour");
+    else
+        noteOnce("lights: KHR_lights_punctual intensity I (candela) taken as power φ = 4π·I, so β = I/d²");
+}
+
+// The exposure a file with candela or lux lights starts with (Scene::exposure,
+// docs/lights.md). Such lights are physical (a 100 W bulb is ~135 cd: β = 135 at
+// 1 m) and the shader has no tone mapping, so at exposure 1 most of the model is
+// far beyond white. The exposure makes a white Lambertian surface (C_d = ρ = 1)
+// come out white at a typically lit vertex: for every vertex X with normal n
+// (a sample of at most ~64k), L(X) = Σ_i β_i(X) · |n·l_i| / π (β with the cone
+// and the range window, the brightest colour channel), and the median of L over
+// the vertices maps to 1. The median, not the maximum: a light inside the model
+// (a bulb in its shade) lights some vertices from a few centimetres. Surfaces
+// darker than white then stay below 1, and half the white ones go over.
+void SceneBuilder::chooseExposure() {
+    if (scene_.lights.empty()) return;
+    size_t total = 0;
+    for (const Mesh& mesh : scene_.meshes) total += mesh.vertexCount();
+    const size_t stride = std::max<size_t>(1, total / 65536);
+    std::vector<double> lit;
+    for (const Mesh& mesh : scene_.meshes) {
+        const glm::mat3 normalWorldFromObject = glm::transpose(glm::inverse(glm::mat3(mesh.worldFromObject)));
+        for (size_t v = 0; v < mesh.vertexCount(); v += stride) {
+            const glm::dvec3 X = glm::vec3(mesh.worldFromObject * glm::vec4(mesh.posObject[v], 1.0f));
+            if (!isFramable(glm::vec3(X))) continue;
+            glm::dvec3 n = v < mesh.normalObject.size() ? glm::dvec3(normalWorldFromObject * mesh.normalObject[v])
+                                                        : glm::dvec3(0.0);
+            const bool hasNormal = glm::length(n) > 0.0 && std::isfinite(glm::length(n));
+            if (hasNormal) n = glm::normalize(n);
+            double E = 0.0;
+            for (const Light& light : scene_.lights) {
+                const double colour = std::max({light.color.r, light.color.g, light.color.b});
+                glm::dvec3 l = -glm::dvec3(light.directionWorld);
+                double beta = double(light.intensity) * colour;  // E of a directional light
+                if (light.type != Light::Type::Directional) {
+                    const glm::dvec3 toLight = glm::dvec3(light.positionWorld) - X;
+                    const double d = std::max(glm::length(toLight), 1e-4);
+                    l = toLight / d;
+                    beta /= d * d;  // candela: I/d²
+                    if (light.range > 0.0f) beta *= std::clamp(1.0 - std::pow(d / light.range, 4.0), 0.0, 1.0);
+                    if (light.type == Light::Type::Spot) {
+                        const double cosOuter = std::cos(double(light.outerConeAngle));
+                        const double scale = 1.0 / std::max(0.001, std::cos(double(light.innerConeAngle)) - cosOuter);
+                        const double t = std::clamp(glm::dot(glm::dvec3(light.directionWorld), -l) * scale -
+                                                        cosOuter * scale, 0.0, 1.0);
+                        beta *= t * t;
+                    }
+                }
+                E += beta * (hasNormal ? std::abs(glm::dot(n, l)) : 1.0);
+            }
+            lit.push_back(E / 3.14159265358979);
+        }
+    }
+    if (lit.empty()) return;
+    const size_t at = std::min(lit.size() - 1, size_t(0.5 * double(lit.size())));
+    std::nth_element(lit.begin(), lit.begin() + std::ptrdiff_t(at), lit.end());
+    const double bright = lit[at];
+    if (!(bright > 0.0) || !std::isfinite(bright)) return;  // the lights reach nothing: exposure 1
+    scene_.exposure = float(std::clamp(1.0 / bright, double(kMinExposure), double(kMaxExposure)));
+    scene_.notes.push_back("exposure: " + number(scene_.exposure) +
+                           ", so a white surface at the median-lit vertex is white (the file's lights are "
+                           "physical, in candela/lux); --exposure or settings.exposure changes it");
 }
 
 // A glTF camera looks down its node's −z with +y up (§3.10). We keep the first
