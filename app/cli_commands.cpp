@@ -61,7 +61,8 @@ const char* kMethodHelp =
     "  --method M              model only: perspective (default) | affine | span\n"
     "  --span N                model only: pixels between perspective divides with --method span (16)\n"
     "  --precision P           model only: double (default) | float arithmetic in raster/interpolation\n"
-    "  --subpixel-bits B       model only: coverage grid 1/2^B px, 4..16 (8 = llvmpipe)\n";
+    "  --subpixel-bits B       model only: coverage grid 1/2^B px, 4..16 (8 = llvmpipe)\n"
+    "  --srgb on|off           sRGB output encoding in the output stage (on for .gltf/.glb files)\n";
 
 const char* kShaderHelp =
     "  --vertex FILE --fragment FILE  your own shader pair on both engines instead of lit.vert/lit.frag:\n"

@@ -52,7 +52,7 @@ Expected<double> parseFiniteNumber(const std::string& text, const std::string& o
 bool isMethodFlag(const std::string& a) {
     return a == "--size" || a == "--interpolation" || a == "--qualifier" || a == "--brdf" || a == "--shading" ||
            a == "--cull" || a == "--provoking" || a == "--threads" || a == "--method" || a == "--span" ||
-           a == "--precision" || a == "--subpixel-bits";
+           a == "--precision" || a == "--subpixel-bits" || a == "--srgb";
 }
 
 Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<std::string, std::string>>& flags) {
@@ -113,6 +113,11 @@ Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<st
             if (s == "double") settings.precision = Precision::Double;
             else if (s == "float") settings.precision = Precision::Float;
             else return Error{"--precision", "unknown precision '" + s + "'", "use double or float"};
+        } else if (a == "--srgb") {
+            // Stage 7's sRGB output encoding (on by default for .gltf/.glb files).
+            if (s == "on") settings.srgbOutput = true;
+            else if (s == "off") settings.srgbOutput = false;
+            else return Error{"--srgb", "'" + s + "' is not on or off", "use --srgb on or --srgb off"};
         } else if (a == "--threads") {
             auto n = parseWholeNumber(s, a, 0, 256);  // 0: all cores
             if (!n) return n.error();

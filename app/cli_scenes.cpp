@@ -39,7 +39,7 @@ Expected<ResolvedScene> resolveSceneOnly(const std::string& sceneArg, const Opti
     }
     auto scene = loadScene(sceneArg);
     if (!scene) return scene.error();
-    ResolvedScene r{std::move(*scene), RenderSettings{}, std::nullopt, std::nullopt};
+    ResolvedScene r{std::move(*scene), defaultSettingsFor(sceneArg), std::nullopt, std::nullopt};
     if (Status s = applyMethodFlags(r.settings, o.methodFlags); !s) return *s.error;
     return r;
 }

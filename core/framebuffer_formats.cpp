@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 namespace pl {
 
 uint32_t depth24FromWindowZ(float zWindow) {
@@ -19,6 +23,68 @@ uint8_t unorm8FromFloat(float c) {
 
 std::array<uint8_t, 4> unorm8FromColor(const glm::vec4& color) {
     return {unorm8FromFloat(color.r), unorm8FromFloat(color.g), unorm8FromFloat(color.b), unorm8FromFloat(color.a)};
+}
+
+namespace {
+
+// 1/√x by the CPU's approximation (rsqrtss: about 12 bits, the same table as
+// the rsqrtps llvmpipe's lp_build_fast_rsqrt emits). Without SSE, exact.
+float fastRsqrt(float x) {
+#if defined(__SSE__)
+    return _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(x)));
+#else
+    return 1.0f / std::sqrt(x);
+#endif
+}
+
+}  // namespace
+
+uint8_t srgb8FromLinear(float c) {
+    // lp_build_clamp: max(min(c, 1), 0); NaN becomes 0 here.
+    const float x = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+    // Constants as Mesa builds them: a double expression rounded to float.
+    const float a = float(double(0.675f) * 1.0622 * 255.0);
+    const float b = float(double(0.325f) * 1.0622 * 255.0);
+    const float k = float(double(-0.0620f) * 255.0);
+    const float linearScale = 12.92f * 255.0f;
+    float encoded;
+    if (x <= 0.0031308f) {
+        encoded = x * linearScale;
+    } else {
+        const float x05 = x * fastRsqrt(x);
+        const float x0375 = fastRsqrt(fastRsqrt(x05 * x));
+        encoded = a * x0375 + std::fma(b, x05, k);  // lp_build_mad: llvm.fmuladd, fused with FMA
+    }
+    // lp_build_iround: cvtps2dq, half to even.
+    return uint8_t(std::nearbyint(encoded > 0.0f ? (encoded < 255.0f ? encoded : 255.0f) : 0.0f));
+}
+
+double srgbFromLinearExact(double c) {
+    c = c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
+    return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+float linearFromSrgb8(uint8_t s) {
+    const float cs = float(s) / 255.0f;
+    return cs <= 0.04045f ? cs / 12.92f : std::pow((cs + 0.055f) / 1.055f, 2.4f);
+}
+
+std::array<uint8_t, 4> clearRgba8(const glm::vec4& color, bool srgb) {
+    std::array<uint8_t, 4> out = unorm8FromColor(color);
+    if (srgb)
+        for (int c = 0; c < 3; ++c) out[c] = uint8_t(std::nearbyint(255.0 * srgbFromLinearExact(color[c])));
+    return out;
+}
+
+uint8_t mulUnorm8(uint8_t x, uint8_t y) {
+    // x·y/255 rounded: t = x·y + 128, (t + t/256)/256 (exact for 8 bits).
+    const uint32_t t = uint32_t(x) * uint32_t(y) + 128u;
+    return uint8_t((t + (t >> 8)) >> 8);
+}
+
+uint8_t blendUnorm8(uint8_t src, uint8_t srcAlpha, uint8_t dst) {
+    const uint32_t sum = uint32_t(mulUnorm8(src, srcAlpha)) + mulUnorm8(dst, uint8_t(255 - srcAlpha));
+    return uint8_t(sum > 255 ? 255 : sum);
 }
 
 }  // namespace pl

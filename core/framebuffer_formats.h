@@ -21,4 +21,34 @@ uint32_t depth24FromWindowZ(float zWindow);
 uint8_t unorm8FromFloat(float c);
 std::array<uint8_t, 4> unorm8FromColor(const glm::vec4& color);
 
+// sRGB output encoding (GL_FRAMEBUFFER_SRGB into GL_SRGB8_ALPHA8, GL 4.6
+// §17.3.7 eq. 17.1), as llvmpipe computes it (Mesa, gallivm/lp_bld_format_srgb.c,
+// lp_build_linear_to_srgb; docs/materials.md): c clamped to [0, 1], then
+//   c ≤ 0.0031308:  c · (12.92·255)
+//   otherwise:      a·c^0.375 + fma(b, c^0.5, k),  a = 0.675·1.0622·255,
+//                   b = 0.325·1.0622·255, k = −0.062·255  (a rational fit to
+//                   1.055·c^(1/2.4) − 0.055, scaled to 255)
+// with c^0.5 = c·rsqrt(c), c^0.375 = rsqrt(rsqrt(c^0.5·c)) by the CPU's
+// approximate rsqrt instruction (rsqrtps, as lp_build_fast_rsqrt), rounded
+// half to even. Alpha is not encoded (unorm8FromFloat).
+uint8_t srgb8FromLinear(float c);
+// The exact curve (eq. 17.1) in double, for tests and comparison.
+double srgbFromLinearExact(double c);
+// sRGB decode of a stored byte (eq. 8.14) for blending (§17.3.6.1: the
+// destination is linearised before blending).
+float linearFromSrgb8(uint8_t s);
+
+// glClear's colour as stored: with sRGB output the rgb is encoded too (GL 4.6
+// §17.4.3 clears through §17.3.7); Mesa's clear packs it with the exact curve
+// rounded (util_format_linear_to_srgb_8unorm), which black and white — the
+// clear colours pipelens uses — give exactly.
+std::array<uint8_t, 4> clearRgba8(const glm::vec4& color, bool srgb);
+
+// Blending glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) into an RGBA8
+// unorm framebuffer as llvmpipe does it (lp_bld_blend.c in 8-bit unorm
+// arithmetic): source and alpha converted to unorm8 first, each product
+// rounded as x·y/255 (lp_build_mul_norm), the sum saturated.
+uint8_t mulUnorm8(uint8_t x, uint8_t y);
+uint8_t blendUnorm8(uint8_t src, uint8_t srcAlpha, uint8_t dst);
+
 }  // namespace pl

@@ -76,6 +76,11 @@ struct RenderSettings {
     float depthRangeNear = 0.0f;  // glDepthRange(n, f), §13.8
     float depthRangeFar = 1.0f;
 
+    // Stage 7, output: encode rgb to sRGB on the way into the colour buffer
+    // (GL_FRAMEBUFFER_SRGB with a GL_SRGB8_ALPHA8 buffer; GL 4.6 §17.3.7). On
+    // for glTF files, off for built-in scenes and lessons unless they ask.
+    bool srgbOutput = false;
+
     // Model-engine worker threads; 0 = one per core. Output never depends on it.
     int threads = 0;
 

@@ -19,19 +19,42 @@ layout(location = 0) out vec4 fragColor;
 uniform bool hasBaseColorTexture;
 layout(binding = 0) uniform sampler2D baseColorTexture;
 
+// glTF's material alpha (core/scene/scene.h, Material): the glTF 2.0 §3.9.4
+// modes, the Material::AlphaMode values. doubleSided: a back face is lit with
+// its normal flipped (§3.9.5).
+const int ALPHA_OPAQUE = 0;
+const int ALPHA_MASK = 1;
+const int ALPHA_BLEND = 2;
+uniform int alphaMode;
+uniform float alphaCutoff;
+uniform float baseAlpha;  // baseColorFactor.a
+uniform bool doubleSided;
+
 void main() {
     PROBE_BEGIN();
+    // alpha = baseColorFactor.a · vertex colour a (· texture a, below).
+    float alphaValue = baseAlpha * color.a;
 #ifdef GOURAUD
     vec3 radiance = shadedColor;
 #else
     vec3 v0 = eyeWorld - posWorld;
-    vec3 n = safeNormalize(normalWorld, safeNormalize(v0, vec3(0.0, 0.0, 1.0)));
+    vec3 normal = doubleSided && !gl_FrontFacing ? -normalWorld : normalWorld;
+    vec3 n = safeNormalize(normal, safeNormalize(v0, vec3(0.0, 0.0, 1.0)));
     vec3 v = safeNormalize(v0, n);
     vec3 albedo = albedoAt(uv, color.rgb);
-    if (hasBaseColorTexture) albedo *= texture(baseColorTexture, uv).rgb;
+    if (hasBaseColorTexture) {
+        vec4 texel = texture(baseColorTexture, uv);
+        albedo *= texel.rgb;
+        alphaValue *= texel.a;
+    }
     PROBE_SURFACE(posWorld, n, v, albedo);
     vec3 radiance = shadePoint(posWorld, n, v, albedo);
 #endif
-    fragColor = vec4(radiance, 1.0);
-    PROBE_END(fragColor);
+    // The probe sees the alpha before the mask test, so a discarded fragment
+    // is still recorded (its alpha says why).
+    PROBE_END(vec4(radiance, alphaValue));
+    // MASK: the fragment is discarded and never reaches the depth test (§15.2).
+    if (alphaMode == ALPHA_MASK && alphaValue < alphaCutoff) discard;
+    // Only BLEND carries alpha to the output stage's blending; the rest write 1.
+    fragColor = vec4(radiance, alphaMode == ALPHA_BLEND ? alphaValue : 1.0);
 }

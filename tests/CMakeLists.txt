@@ -226,3 +226,13 @@ add_executable(test_shader_builtins_gl
 )
 target_link_libraries(test_shader_builtins_gl PRIVATE pipelens_shader_builtins pipelens_gl pipelens_glad GTest::gtest_main)
 gtest_discover_tests(test_shader_builtins_gl PROPERTIES LABELS "shader;gl")
+
+# glTF materials and the output stage (issue 12 item 3): alpha MASK/BLEND,
+# doubleSided, mirrored winding, EXT_mesh_gpu_instancing, sRGB output — by hand,
+# against llvmpipe value by value, and whole scenes on both engines.
+add_executable(test_materials
+  materials_test.cpp
+)
+target_link_libraries(test_materials PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
+target_compile_definitions(test_materials PRIVATE PIPELENS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+gtest_discover_tests(test_materials PROPERTIES LABELS "gl;scene" DISCOVERY_TIMEOUT 60)

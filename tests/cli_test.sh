@@ -376,5 +376,15 @@ assert len(b) == len(f["shading"]["lights"]) and b[0]["file"] == "shaders/shadin
 for rec, term in zip(b, f["shading"]["lights"]):
     assert all(abs(x - y) <= 1e-6 * abs(y) for x, y in zip(rec["values"], term["beta"])), (rec, term["beta"])
 PY
+# sRGB output (issue 12): on for a glTF file by default, --srgb off turns it off; a bad value is refused.
+gltf_file="$(dirname "$0")/data/gltf/Triangle.gltf"
+check "inspect a glTF file: sRGB output on" 0 "$bin" inspect "$gltf_file" --pixel 80,60 --size 160x120 --engine both --json --out "$tmp/s.json"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["settings"]["srgb_output"] is True and j["agree"]' "$tmp/s.json" \
+    && echo "ok   srgb_output true for a glTF file" || { echo "FAIL srgb_output default"; fails=$((fails+1)); }
+check "inspect --srgb off" 0 "$bin" inspect "$gltf_file" --pixel 80,60 --size 160x120 --engine both --json --srgb off --out "$tmp/s.json"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["settings"]["srgb_output"] is False' "$tmp/s.json" \
+    && echo "ok   --srgb off" || { echo "FAIL --srgb off"; fails=$((fails+1)); }
+check "--srgb bad value" 2 "$bin" render sphere --srgb maybe --out "$tmp/x.png"
+contains "--srgb named" "--srgb"
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -167,7 +167,7 @@ void GuiApp::applyStart() {
             uint32_t shown = *fi;
             for (uint32_t i = *fi; i < t.frameFragments.size(); ++i)
                 if (t.frameFragments[i].x == sel_.pick->x && t.frameFragments[i].y == sel_.pick->y &&
-                    t.frameFragments[i].depthTest != DepthResult::Failed)
+                    reachedColorBuffer(t.frameFragments[i].depthTest))
                     shown = i;
             const FragmentSummary& f = t.frameFragments[shown];
             switch (stepElementOf(st)) {

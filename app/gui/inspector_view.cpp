@@ -107,7 +107,8 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
         row("fragment", "depth test (GL_LESS)", "test", "", {},
             std::string(depthResultName(f.depthTest)) + ": " + std::to_string(f.depth24) +
                 (f.depthTest == DepthResult::Passed ? " < " : f.depthTest == DepthResult::Failed ? " ≥ " : " ? ") +
-                std::to_string(f.depth24Before));
+                std::to_string(f.depth24Before) +
+                (f.depthTest == DepthResult::Discarded ? " (alpha < alphaCutoff: discarded, never depth-tested)" : ""));
 
         // Barycentrics: window-space a,b,c, and the weights eq. 14.9 gives.
         row("barycentrics", "screen (a, b, c)", "built-in", "barycentric.screen", vals(f.baryScreen),
@@ -227,9 +228,24 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
         }
         sum += ", before unorm8";
         row("result", "L_o", "result", "shading.color", vals(s.color), sum);
+        // Stage 7: alpha, blending, then the encoding as the colour's last step.
+        const OutputRecord& o = f.output;
+        static const char* const kAlphaModes[3] = {"OPAQUE (written as 1)", "MASK", "BLEND"};
+        row("output", "alpha", "shader", "output.alpha", {o.alpha},
+            std::string("baseColorFactor.a · vertex a · texture a; ") + kAlphaModes[o.alphaMode % 3] +
+                (o.alphaMode == 1 ? (o.discarded ? ": < alphaCutoff " : ": ≥ alphaCutoff ") + fmt(o.alphaCutoff, 3) +
+                                        (o.discarded ? ", discarded" : ", kept")
+                                  : ""));
+        if (o.blended) {
+            row("output", "dst (stored)", "result", "output.dst", {double(o.dst[0]), double(o.dst[1]), double(o.dst[2]), double(o.dst[3])},
+                o.srgb ? "sRGB-decoded before blending (§17.3.6.1)" : "the colour buffer before this fragment");
+            row("output", "blended", "result", "output.result", {o.result.r, o.result.g, o.result.b, o.result.a},
+                "src · α + dst · (1 − α)" + std::string(o.srgb ? " in float, linear" : " in unorm8, as llvmpipe"));
+        }
         row("result", "colour (unorm8)", "result", "rgba8",
             {double(f.rgba8[0]), double(f.rgba8[1]), double(f.rgba8[2]), double(f.rgba8[3])},
-            "round(clamp(L_o) · 255)");
+            o.srgb ? "rgb sRGB-encoded (GL_FRAMEBUFFER_SRGB, llvmpipe's curve), alpha round(clamp(a) · 255)"
+                   : "round(clamp(L_o) · 255)");
         if (k < glFragments.size()) {
             const FragmentRecord& g = *glFragments[k];
             row("result", "GL: L_o", "gl", "gl.shading.color", vals(g.shading.color), "the real GLSL, same pixel");

@@ -189,7 +189,7 @@ Status Session::loadSceneFile(const std::string& path) {
     if (!loaded) return loaded.error();
     std::string label = loaded->id;
     scene_ = std::move(*loaded);
-    settings_ = RenderSettings{};  // a file's scene starts from the defaults, not the last lesson's
+    settings_ = defaultSettingsFor(path);  // a file's scene starts from the defaults, not the last lesson's
     label_ = std::move(label);
     setLesson(nullptr);
     inputsChanged_ = true;

@@ -37,7 +37,7 @@ uint64_t countFlips(const Trace& trace, const Frame& a, std::vector<int32_t>& sl
         const size_t i = size_t(f.y) * a.width + f.x;
         if (slotOfPixel[i] < 0) continue;
         DepthWitness& w = witnesses[size_t(slotOfPixel[i])];
-        if (f.depthTest != DepthResult::Failed) w.keptByA = f.primitive;
+        if (reachedColorBuffer(f.depthTest)) w.keptByA = f.primitive;
         const uint32_t steps = f.depth24 > w.depthB ? f.depth24 - w.depthB : w.depthB - f.depth24;
         if (steps < w.nearestSteps) {  // strictly nearer: the earliest wins a tie, as GL_LESS keeps it
             w.nearestSteps = steps;

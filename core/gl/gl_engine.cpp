@@ -153,7 +153,36 @@ void setMeshUniforms(Program& p, const MeshUniforms& u) {
     glUniform1f(p.uniform("alpha"), u.material.alpha);
     glUniform1f(p.uniform("checkerCount"), u.material.checkerCount);
     glUniform3fv(p.uniform("checkerCd2"), 1, glm::value_ptr(u.material.checkerCd2));
+    glUniform1i(p.uniform("alphaMode"), int(u.material.alphaMode));
+    glUniform1f(p.uniform("alphaCutoff"), u.material.alphaCutoff);
+    glUniform1f(p.uniform("baseAlpha"), u.material.baseAlpha);
+    glUniform1i(p.uniform("doubleSided"), u.material.doubleSided ? 1 : 0);
 }
+
+// A mesh's own state: faces (Mesh::cull, Mesh::frontFaceClockwise: a glTF
+// file's doubleSided and mirrored nodes; else the settings' cull mode and
+// GL_CCW) and blending for a BLEND material (§17.3.6).
+void setMeshFaceState(const Mesh& mesh, const RenderSettings& settings) {
+    if (mesh.material.alphaMode == Material::AlphaMode::Blend) {
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+        glDisable(GL_BLEND);
+    }
+    const CullMode cull = mesh.cull.value_or(settings.cull);
+    if (cull == CullMode::None) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(cull == CullMode::Back ? GL_BACK : GL_FRONT);
+    }
+    glFrontFace(mesh.frontFaceClockwise ? GL_CW : GL_CCW);  // §14.6.1
+}
+
+// The colour buffer: sRGB-encoded when the output stage encodes (its bytes are
+// then what GL_FRAMEBUFFER_SRGB wrote), else plain unorm8.
+GLenum colorFormatOf(const RenderSettings& settings) { return settings.srgbOutput ? GL_SRGB8_ALPHA8 : GL_RGBA8; }
 
 // The fixed-function state both engines share (RenderSettings).
 void setPipelineState(const Scene& scene, const RenderSettings& settings) {
@@ -172,6 +201,8 @@ void setPipelineState(const Scene& scene, const RenderSettings& settings) {
     glProvokingVertex(settings.provoking == ProvokingVertex::Last ? GL_LAST_VERTEX_CONVENTION
                                                                   : GL_FIRST_VERTEX_CONVENTION);
     glDisable(GL_BLEND);
+    // Stage 7's sRGB encoding (§17.3.7): only into an sRGB colour buffer.
+    if (settings.srgbOutput) glEnable(GL_FRAMEBUFFER_SRGB); else glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_RASTERIZER_DISCARD);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -289,7 +320,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     trace.counts.trianglesSubmitted = triangleTotal;
 
     // 1. Draw.
-    if (!impl.framebuffer.bind(settings.width, settings.height, GL_RGBA8))
+    if (!impl.framebuffer.bind(settings.width, settings.height, colorFormatOf(settings)))
         return Error{"GL", "the off-screen framebuffer (RGBA8 + DEPTH24_STENCIL8) is incomplete", ""};
     setPipelineState(scene, settings);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -306,6 +337,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     impl.textures.useScene(scene);
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         setMeshUniforms(program, makeMeshUniforms(scene.meshes[m]));
+        setMeshFaceState(scene.meshes[m], settings);
         impl.textures.bindForMesh(scene, scene.meshes[m], program.uniform("hasBaseColorTexture"));
         if (probing) {
             glUniform1i(program.uniform("probeMesh"), int(m));
@@ -321,6 +353,8 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     glGetQueryObjectui64v(samplesPassed, GL_QUERY_RESULT, &passed);
     glDeleteQueries(1, &samplesPassed);
     trace.counts.fragmentsPassedDepth = passed;  // one sample a pixel: fragments
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_BLEND);
     readFrame(result.frame, settings.width, settings.height);
 
     // 2. Transform feedback: every vertex of every mesh once, as points, with
@@ -422,7 +456,7 @@ public:
 
     Status draw(Frame* readBack) override {
         if (Status s = impl_.context->makeCurrent(); !s) return s;
-        if (!impl_.framebuffer.bind(settings_.width, settings_.height, GL_RGBA8))
+        if (!impl_.framebuffer.bind(settings_.width, settings_.height, colorFormatOf(settings_)))
             return Error{"GL", "the off-screen framebuffer (RGBA8 + DEPTH24_STENCIL8) is incomplete", ""};
         setPipelineState(scene_, settings_);
         glDisable(GL_STENCIL_TEST);  // no coverage count
@@ -434,6 +468,7 @@ public:
         impl_.textures.useScene(scene_);
         for (size_t m = 0; m < arrays_.size(); ++m) {
             setMeshUniforms(program_, meshUniforms_[m]);
+            setMeshFaceState(scene_.meshes[m], settings_);
             impl_.textures.bindForMesh(scene_, scene_.meshes[m], program_.uniform("hasBaseColorTexture"));
             const MeshArrays& a = *arrays_[m];
             glBindVertexArray(a.vao.id);
@@ -441,6 +476,8 @@ public:
             else glDrawArrays(GL_TRIANGLES, 0, a.count);
         }
         glFinish();
+        glDisable(GL_FRAMEBUFFER_SRGB);  // read the stored bytes; leave the context as found
+        glDisable(GL_BLEND);
         if (readBack) readFrame(*readBack, settings_.width, settings_.height);
         glBindVertexArray(0);
         glUseProgram(0);

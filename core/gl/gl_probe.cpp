@@ -12,6 +12,7 @@
 
 #include "framebuffer_formats.h"
 #include "model/stage2_clip.h"
+#include "model/stage7_output.h"
 
 namespace pl::gl {
 
@@ -120,6 +121,8 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
     // from the cleared value, 1.0 → 2^24 − 1.
     uint32_t depthBuffer = 0xFFFFFFu;
     size_t lastPassed = SIZE_MAX;  // index into trace.fragments
+    // The colour the pixel holds as the replay goes (blending reads it): the clear colour first.
+    std::array<uint8_t, 4> colorBuffer = clearRgba8(context.scene->clearColor, settings.srgbOutput);
     const size_t firstFragment = trace.fragments.size();
     for (const ProbeFragmentRaw* f : ordered) {
         FragmentRecord r;
@@ -134,7 +137,15 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
                 r.varyings[kVaryingOffset[v] + c] = f->varyings[v][c];
         r.depth24 = depth24FromWindowZ(f->fragCoord.z);
         r.depth24Before = depthBuffer;
-        if (!settings.depthTest) {
+        // lit.frag hands the probe its alpha before the MASK test (probe.glsl).
+        const Material& material = context.scene->meshes[size_t(f->ids.z)].material;
+        r.output.alpha = f->color.a;
+        r.output.alphaMode = uint8_t(material.alphaMode);
+        r.output.alphaCutoff = material.alphaCutoff;
+        r.output.discarded = material.alphaMode == Material::AlphaMode::Mask && f->color.a < material.alphaCutoff;
+        if (r.output.discarded) {
+            r.depthTest = DepthResult::Discarded;
+        } else if (!settings.depthTest) {
             r.depthTest = DepthResult::Disabled;
         } else if (r.depth24 < depthBuffer) {
             r.depthTest = DepthResult::Passed;
@@ -171,10 +182,17 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
         } else {
             s.lightBegin = uint32_t(trace.lightTerms.size());
         }
-        s.color = f->color;
-        for (int c = 0; c < 4; ++c) r.rgba8[c] = unorm8FromFloat(f->color[c]);
+        // fragColor as lit.frag writes it (alpha 1 but for BLEND), and the
+        // output stage over the colour the replay says the pixel held.
+        const bool blend = material.alphaMode == Material::AlphaMode::Blend;
+        const glm::vec4 fragColor(glm::vec3(f->color), blend ? f->color.a : 1.0f);
+        s.color = fragColor;
+        r.rgba8 = outputColor(fragColor, blend, settings.srgbOutput, colorBuffer.data(), &r.output);
         trace.fragments.push_back(r);
-        if (r.depthTest != DepthResult::Failed) lastPassed = trace.fragments.size() - 1;
+        if (r.depthTest == DepthResult::Passed || r.depthTest == DepthResult::Disabled) {
+            lastPassed = trace.fragments.size() - 1;
+            colorBuffer = r.rgba8;
+        }
     }
     const bool anyFragment = trace.fragments.size() > firstFragment;
 

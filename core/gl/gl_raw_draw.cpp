@@ -83,7 +83,9 @@ Expected<RawImage> GlRawDrawer::draw(const RawTriangles& triangles, const RawDra
         program = std::make_unique<gl::Program>(*id);
     }
 
-    const GLenum format = options.target == RawTarget::Rgba8 ? GL_RGBA8 : GL_RGBA32F;
+    const GLenum format = options.target == RawTarget::Rgba8   ? GL_RGBA8
+                          : options.target == RawTarget::Srgb8 ? GL_SRGB8_ALPHA8
+                                                               : GL_RGBA32F;
     if (!impl.framebuffer.bind(options.width, options.height, format))
         return Error{"raw draw", "the off-screen framebuffer is incomplete", ""};
 
@@ -109,10 +111,11 @@ Expected<RawImage> GlRawDrawer::draw(const RawTriangles& triangles, const RawDra
     }
     glProvokingVertex(options.provoking == ProvokingVertex::Last ? GL_LAST_VERTEX_CONVENTION
                                                                  : GL_FIRST_VERTEX_CONVENTION);
-    if (options.additiveBlend) {
+    if (options.additiveBlend || options.alphaBlend) {
         glEnable(GL_BLEND);
         glBlendEquation(GL_FUNC_ADD);
-        glBlendFunc(GL_ONE, GL_ONE);
+        if (options.additiveBlend) glBlendFunc(GL_ONE, GL_ONE);
+        else glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     } else {
         glDisable(GL_BLEND);
     }
@@ -124,7 +127,10 @@ Expected<RawImage> GlRawDrawer::draw(const RawTriangles& triangles, const RawDra
     glClearColor(options.clearColor.r, options.clearColor.g, options.clearColor.b, options.clearColor.a);
     glClearDepth(1.0);
     glClearStencil(0);
+    // The clear is linear too: with the encoding off, glClear stores the bytes as given.
+    glDisable(GL_FRAMEBUFFER_SRGB);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    if (options.target == RawTarget::Srgb8) glEnable(GL_FRAMEBUFFER_SRGB);
 
     gl::VertexArray vao;
     gl::Buffer positions, colors;
@@ -155,7 +161,8 @@ Expected<RawImage> GlRawDrawer::draw(const RawTriangles& triangles, const RawDra
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     // A float target is read as GL_FLOAT (STACK.md: as bytes it is 30× slower).
-    if (options.target == RawTarget::Rgba8) {
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    if (options.target != RawTarget::Rgba32F) {
         image.rgba8.resize(pixels * 4);
         glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba8.data());
     } else {

@@ -40,6 +40,7 @@ struct RawTriangles {
 enum class RawTarget : uint8_t {
     Rgba8,    // GL_RGBA8: colour after unorm conversion (§2.3.5.2)
     Rgba32F,  // GL_RGBA32F: the interpolated colour as the shader wrote it
+    Srgb8,    // GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB: rgb sRGB-encoded (§17.3.7), read as bytes
 };
 
 struct RawDrawOptions {
@@ -50,6 +51,8 @@ struct RawDrawOptions {
     // glBlendFunc(GL_ONE, GL_ONE): overlapping fragments add up (CTS-style
     // overlap checks). Off: the last fragment wins.
     bool additiveBlend = false;
+    // glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA): src over what is there.
+    bool alphaBlend = false;
     CullMode cull = CullMode::None;
     ProvokingVertex provoking = ProvokingVertex::Last;
     bool depthTest = false;  // GL_LESS against a buffer cleared to 1.0
@@ -67,7 +70,7 @@ struct RawImage {
     int width = 0, height = 0;
     RawTarget target = RawTarget::Rgba32F;
     std::vector<float> rgba32f;   // Rgba32F target: width·height·4
-    std::vector<uint8_t> rgba8;   // Rgba8 target: width·height·4
+    std::vector<uint8_t> rgba8;   // Rgba8 and Srgb8 targets: width·height·4
     // Fragments that reached each pixel (and passed the depth test, if on),
     // counted by the stencil buffer: exact up to its saturation at 255.
     std::vector<uint8_t> fragments;

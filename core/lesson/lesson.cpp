@@ -526,7 +526,8 @@ Status applyMaterial(const json& j, Scene& scene, const Where& w) {
 
 Status applySettings(const json& j, RenderSettings& s, const Where& w) {
     if (!j.is_object()) return w.at("settings", "must be an object");
-    if (Status st = onlyKeys(j, {"size", "brdf", "shading", "interpolation", "qualifiers", "cull", "provoking", "depthTest"},
+    if (Status st = onlyKeys(j, {"size", "brdf", "shading", "interpolation", "qualifiers", "cull", "provoking", "depthTest",
+                                 "srgbOutput"},
                              w, "settings"); !st)
         return st;
     if (j.contains("size")) {
@@ -550,6 +551,10 @@ Status applySettings(const json& j, RenderSettings& s, const Where& w) {
     if (j.contains("depthTest")) {
         if (!j["depthTest"].is_boolean()) return w.at("settings.depthTest", "must be true or false");
         s.depthTest = j["depthTest"].get<bool>();
+    }
+    if (j.contains("srgbOutput")) {
+        if (!j["srgbOutput"].is_boolean()) return w.at("settings.srgbOutput", "must be true or false");
+        s.srgbOutput = j["srgbOutput"].get<bool>();
     }
     if (j.contains("interpolation")) {
         auto q = oneOf(j["interpolation"], "settings.interpolation", w, kQualifierChoices);

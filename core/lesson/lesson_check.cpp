@@ -63,7 +63,7 @@ std::vector<double> fragmentField(const QuantitySpec& q, const Trace& trace, con
 const FragmentRecord* visibleFragment(const Trace& trace, int x, int y) {
     const FragmentRecord* seen = nullptr;
     for (const FragmentRecord* f : trace.fragmentsAt(x, y))
-        if (f->depthTest != DepthResult::Failed) seen = f;
+        if (reachedColorBuffer(f->depthTest)) seen = f;
     return seen;
 }
 
@@ -165,7 +165,7 @@ Expected<std::vector<double>> measureQuantity(const std::string& quantity, const
         std::vector<double> lo, hi, sum;
         size_t n = 0;
         for (const FragmentRecord& f : r->trace.fragments) {
-            if (f.depthTest == DepthResult::Failed) continue;
+            if (!reachedColorBuffer(f.depthTest)) continue;
             std::vector<double> v = fragmentField(q, r->trace, f);
             if (v.empty()) continue;
             if (lo.empty()) { lo = hi = v; sum.assign(v.size(), 0.0); }

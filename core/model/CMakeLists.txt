@@ -9,6 +9,7 @@ add_library(pipelens_model STATIC
   stage5_slots.cpp
   stage6_fragment.cpp
   stage6_texture.cpp
+  stage7_output.cpp
   parallel.cpp
   model_engine.cpp
   shader_draw.cpp

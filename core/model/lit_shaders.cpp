@@ -39,19 +39,27 @@ void LitShaders::runFragments(const ShaderFragmentInput& in, ShaderFragmentOutpu
     // (2, 6), helper lanes included — stage6_texture's rule, here read straight
     // from the quads drawWithShaders hands over.
     Vec3<FloatLanes> sampled;
+    FloatLanes sampledAlpha = splat<FloatLanes>(1.0f);
     if (texture_) {
         const int u = kVaryingOffset[int(Varying::Uv)];
         auto uvAt = [&](int lane) { return glm::vec2(in.varyings[u][lane], in.varyings[u + 1][lane]); };
         for (int lane = 0; lane < kLanes; ++lane) {
             const glm::vec4 c = sampleTexture(*texture_, uvAt(lane), quadUvOfLane(uvAt, lane));
             sampled.x[lane] = c.r, sampled.y[lane] = c.g, sampled.z[lane] = c.b;
+            sampledAlpha[lane] = c.a;
         }
     }
     // Only covered lanes are lit (shadePoint's `wanted`): lit.frag's only
-    // derivatives are the texture's, taken above.
-    runFragmentShaderLanes(varyings, frame_, mesh_.material, settings_, radiance, in.covered,
-                           texture_ ? &sampled : nullptr);
-    out.color[0] = {radiance.x, radiance.y, radiance.z, splat<FloatLanes>(1.0f)};
+    // derivatives are the texture's, taken above. One triangle per call: its
+    // facing is every lane's.
+    const Material& material = mesh_.material;
+    runFragmentShaderLanes(varyings, frame_, material, settings_, radiance, in.covered, texture_ ? &sampled : nullptr,
+                           in.frontFacing[0] != 0);
+    const FloatLanes alpha = fragmentAlpha(material, varyings[kVaryingOffset[int(Varying::Color)] + 3],
+                                           texture_ ? &sampledAlpha : nullptr);
+    if (material.alphaMode == Material::AlphaMode::Mask) out.discarded = alpha < material.alphaCutoff;
+    const bool blend = material.alphaMode == Material::AlphaMode::Blend;
+    out.color[0] = {radiance.x, radiance.y, radiance.z, blend ? alpha : splat<FloatLanes>(1.0f)};
 }
 
 ShaderDrawCall litDrawCallOf(const Mesh& mesh) {
@@ -75,7 +83,7 @@ ShaderDrawCall litDrawCallOf(const Mesh& mesh) {
 Frame clearedFrame(const Scene& scene, const RenderSettings& settings) {
     Frame frame;
     frame.resize(settings.width, settings.height);
-    const std::array<uint8_t, 4> clear = unorm8FromColor(scene.clearColor);
+    const std::array<uint8_t, 4> clear = clearRgba8(scene.clearColor, settings.srgbOutput);
     // glClear's colour: the first row pixel by pixel, then row by row.
     const size_t row = size_t(settings.width) * 4;
     for (size_t x = 0; x < row; x += 4) std::memcpy(&frame.rgba8[x], clear.data(), 4);
@@ -88,7 +96,11 @@ Frame drawSceneWithLitShaders(const Scene& scene, const RenderSettings& settings
     LitShaders lit(settings, makeFrameUniforms(scene, settings));
     for (const Mesh& mesh : scene.meshes) {
         lit.setMesh(makeMeshUniforms(mesh), baseColorTextureOf(scene, mesh, settings));
-        drawWithShaders(litDrawCallOf(mesh), lit, ShaderDrawState{}, settings, frame);
+        ShaderDrawState state;
+        state.frontFaceCcw = !mesh.frontFaceClockwise;
+        state.cull = mesh.cull;
+        state.blend = mesh.material.alphaMode == Material::AlphaMode::Blend;
+        drawWithShaders(litDrawCallOf(mesh), lit, state, settings, frame);
     }
     return frame;
 }

@@ -25,7 +25,8 @@ public:
     uint32_t attributesRead() const override { return 0xFu; }
     uint32_t colorOutputsWritten() const override { return 1u; }
     bool writesFragDepth() const override { return false; }
-    bool usesDiscard() const override { return false; }
+    // lit.frag discards only for a MASK material (its alpha test).
+    bool usesDiscard() const override { return mesh_.material.alphaMode == Material::AlphaMode::Mask; }
     void runVertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out) override;
     void runFragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out) override;
 

@@ -98,6 +98,8 @@ struct FrameState {
     // Each mesh's base colour texture (lit.frag's hasBaseColorTexture), or null;
     // null for all with Gouraud shading (lit.vert samples no texture).
     std::vector<const Texture*> baseColorTextures{};
+    // The scene's meshes (their own cull mode and front face: Mesh::cull).
+    std::vector<const Mesh*> meshes{};
 };
 
 // How many triangles ahead a tile fetches the records it will read.
@@ -134,7 +136,8 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     // away from the picked pixel on one side cannot hold its centre (snapping
     // moves a vertex by at most half a subpixel): skip its setup.
     if (st.pixelOnly && farFromPixel(posWindow, st.request.pixelX, st.request.pixelY)) return;
-    const TriangleSetup setup = setupTriangle(posWindow, st.settings);
+    const Mesh& mesh = *st.meshes[base.mesh];
+    const TriangleSetup setup = setupTriangle(posWindow, st.settings, !mesh.frontFaceClockwise, mesh.cull);
     ++out.counts.trianglesRasterized;
     if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
     if (setup.fate == PrimitiveFate::CulledBack || setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
@@ -258,15 +261,28 @@ void recordFragment(const FrameState& st, const RasterTriangle& rt, int x, int y
     FragmentRecord rec;
     std::array<LightTermRecord, kMaxLights> lights;
     const Texture* texture = st.baseColorTextures[rt.mesh];
+    const Material& material = st.meshUniforms[rt.mesh].material;
     glm::vec3 sample(0.0f);
+    float sampleAlpha = 1.0f;
     if (texture) {
         rec.texture = traceTextureLookup(*texture, rt.v, rt.setup, x, y, getVarying<2>(in.varyings, Varying::Uv),
                                          settings);
-        rec.texture.texture = uint32_t(st.meshUniforms[rt.mesh].material.baseColorTexture);
+        rec.texture.texture = uint32_t(material.baseColorTexture);
         sample = glm::vec3(rec.texture.result);
+        sampleAlpha = rec.texture.result.a;
     }
-    glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings,
-                                        &rec.shading, lights.data(), texture ? &sample : nullptr);
+    glm::vec4 color = runFragmentShader(in.varyings, st.frameUniforms, material, settings, &rec.shading, lights.data(),
+                                        texture ? &sample : nullptr, rt.setup.frontFacing, sampleAlpha);
+    // Stage 7: the alpha test's input, blending over what the pixel holds now
+    // (this fragment has not been written yet), the encoding.
+    const float colorAlpha = in.varyings[kVaryingOffset[int(Varying::Color)] + 3];
+    rec.output.alpha = fragmentAlpha(material, colorAlpha, texture ? &sampleAlpha : nullptr);
+    rec.output.alphaMode = uint8_t(material.alphaMode);
+    rec.output.alphaCutoff = material.alphaCutoff;
+    rec.output.discarded = depthResult == DepthResult::Discarded;
+    const uint8_t* dst = &st.frame.rgba8[(size_t(y) * st.frame.width + x) * 4];
+    const std::array<uint8_t, 4> written =
+        outputColor(color, material.alphaMode == Material::AlphaMode::Blend, settings.srgbOutput, dst, &rec.output);
     rec.primitive = uint32_t(rt.primitiveRecord);
     rec.x = x;
     rec.y = y;
@@ -277,7 +293,7 @@ void recordFragment(const FrameState& st, const RasterTriangle& rt, int x, int y
     rec.depth24 = depth24;
     rec.depth24Before = stored;
     rec.depthTest = depthResult;
-    rec.rgba8 = unorm8FromColor(color);
+    rec.rgba8 = written;
     rec.shading.lightBegin = uint32_t(sink.lightTerms.size());
     rec.shading.lightCount = settings.shadingRate == ShadingRate::PerFragment ? uint32_t(st.frameUniforms.lightCount) : 0;
     for (uint32_t i = 0; i < rec.shading.lightCount; ++i) sink.lightTerms.push_back(lights[i]);
@@ -296,6 +312,22 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // effects): only z is interpolated until a lane has passed.
     interpolateDepthLanes(rt.setup, f);
     const IntLanes fragmentDepth24 = depth24Lanes(f.zWindow);
+    const Material& material = st.meshUniforms[rt.mesh].material;
+    const Texture* texture = st.baseColorTextures[rt.mesh];
+    Vec3<FloatLanes> sample;
+    FloatLanes sampleAlpha = splat<FloatLanes>(1.0f);
+    // A MASK material's fragment shader discards where alpha < alphaCutoff, so
+    // the alpha is worked out before the depth test (the early test of §14.9
+    // is not allowed with discard); a discarded lane is never depth-tested.
+    const bool masked = material.alphaMode == Material::AlphaMode::Mask;
+    std::array<bool, kLanes> discarded{};
+    if (masked) {
+        interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
+        if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha);
+        const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
+                                               texture ? &sampleAlpha : nullptr);
+        for (int i = 0; i < f.count; ++i) discarded[i] = alpha[i] < material.alphaCutoff;
+    }
     std::array<bool, kLanes> passed{};
     std::array<size_t, kLanes> summary{};
     int passedCount = 0;
@@ -304,9 +336,10 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         const size_t pixel = size_t(y) * frame.width + x;
         const uint32_t depth24 = uint32_t(fragmentDepth24[i]);
         const uint32_t stored = frame.depth24[pixel];
-        passed[i] = !settings.depthTest || depthTestLess(depth24, stored);
+        passed[i] = !discarded[i] && (!settings.depthTest || depthTestLess(depth24, stored));
         passedCount += passed[i];
-        const DepthResult depthResult = !settings.depthTest ? DepthResult::Disabled
+        const DepthResult depthResult = discarded[i]        ? DepthResult::Discarded
+                                        : !settings.depthTest ? DepthResult::Disabled
                                         : passed[i]         ? DepthResult::Passed
                                                             : DepthResult::Failed;
         if (picking && st.request.wantsPixel(x, y))
@@ -321,22 +354,37 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     }
     if (passedCount == 0) return;
 
-    // Only the varyings the fragment shader reads.
-    interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
+    // Only the varyings the fragment shader reads (a masked triangle's are in already).
+    if (!masked) {
+        interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
+        if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha);
+    }
     // Only lanes that hold a covered pixel and passed are lit.
     FloatMask wanted{};
     for (int i = 0; i < f.count; ++i) wanted[i] = passed[i] ? -1 : 0;
     Vec3<FloatLanes> radiance;
-    const Texture* texture = st.baseColorTextures[rt.mesh];
-    Vec3<FloatLanes> sample;
-    if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample);
-    runFragmentShaderLanes(f.varyings, st.frameUniforms, st.meshUniforms[rt.mesh].material, settings, radiance,
-                           wanted, texture ? &sample : nullptr);
-    // The four unorm8 codes of each lane packed as the bytes r, g, b, a in memory
-    // (little-endian); fragColor.a is 1: unorm8 255.
+    runFragmentShaderLanes(f.varyings, st.frameUniforms, material, settings, radiance, wanted,
+                           texture ? &sample : nullptr, rt.setup.frontFacing);
+    // Stage 7. The four unorm8 codes of each lane packed as the bytes r, g, b, a
+    // in memory (little-endian); fragColor.a is 1 (unorm8 255) but for BLEND.
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "rgba8 packing assumes little-endian lanes");
-    const IntLanes rgba = unorm8Lanes(radiance.x) | (unorm8Lanes(radiance.y) << 8) | (unorm8Lanes(radiance.z) << 16) |
-                          int32_t(0xFF000000u);
+    const bool blend = material.alphaMode == Material::AlphaMode::Blend;
+    IntLanes rgba = unorm8Lanes(radiance.x) | (unorm8Lanes(radiance.y) << 8) | (unorm8Lanes(radiance.z) << 16) |
+                    int32_t(0xFF000000u);
+    if (blend || settings.srgbOutput) {
+        // Blending and sRGB encoding, lane by lane (outputColor).
+        const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
+                                               texture ? &sampleAlpha : nullptr);
+        for (int i = 0; i < f.count; ++i) {
+            if (!passed[i]) continue;
+            const glm::vec4 fragColor(radiance.x[i], radiance.y[i], radiance.z[i], blend ? alpha[i] : 1.0f);
+            const std::array<uint8_t, 4> out = outputColor(
+                fragColor, blend, settings.srgbOutput, &frame.rgba8[(size_t(f.y[i]) * frame.width + f.x[i]) * 4]);
+            uint32_t code;
+            std::memcpy(&code, out.data(), 4);
+            rgba[i] = int32_t(code);
+        }
+    }
     for (int i = 0; i < f.count; ++i) {
         if (!passed[i]) continue;
         const size_t pixel = size_t(f.y[i]) * frame.width + f.x[i];
@@ -570,10 +618,11 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
     trace.width = settings.width;
     trace.height = settings.height;
     FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame,
-                  varyingsReadByFragmentShader(settings), unorm8FromColor(scene.clearColor), pixelOnly};
+                  varyingsReadByFragmentShader(settings), clearRgba8(scene.clearColor, settings.srgbOutput), pixelOnly};
     for (const Mesh& mesh : scene.meshes) {
         st.meshUniforms.push_back(makeMeshUniforms(mesh));
         st.baseColorTextures.push_back(baseColorTextureOf(scene, mesh, settings));
+        st.meshes.push_back(&mesh);
     }
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;

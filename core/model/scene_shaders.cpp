@@ -47,6 +47,9 @@ Expected<Frame> drawSceneWithInterpreter(const Scene& scene, const RenderSetting
         if (Status s = shader::setLitUniforms(shaders, frameUniforms, makeMeshUniforms(mesh)); !s) return *s.error;
         bindBaseColorTexture(shaders, scene, mesh, settings);
         ShaderDrawState state;
+        state.frontFaceCcw = !mesh.frontFaceClockwise;
+        state.cull = mesh.cull;
+        state.blend = mesh.material.alphaMode == Material::AlphaMode::Blend;
         if (picked) {
             state.pickedX = pickX;
             state.pickedY = pickY;

@@ -58,7 +58,7 @@ float lerp(float t, float out, float in) { return out + t * (in - out); }
 void emitTriangle(const DrawState& st, const std::array<glm::vec3, 3>& posWindow, const VertexInvW& invW,
                   const std::array<int64_t, 3>& ref, const std::array<uint32_t, 3>& source, AssemblyJob& out) {
     ShaderTriangle t;
-    t.setup = setupTriangle(posWindow, st.settings, st.state.frontFaceCcw);
+    t.setup = setupTriangle(posWindow, st.settings, st.state.frontFaceCcw, st.state.cull);
     if (t.setup.fate != PrimitiveFate::Rasterized || t.setup.xMin > t.setup.xMax || t.setup.yMin > t.setup.yMax) return;
     t.invW = invW;
     t.ref = ref;
@@ -229,7 +229,14 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
             if (!depthTestLess(uint32_t(lateDepth24[i]), frame.depth24[pixel])) continue;
             if (depthWrite) frame.depth24[pixel] = uint32_t(lateDepth24[i]);
         }
-        const uint32_t code = rgba[i];
+        uint32_t code = rgba[i];
+        // Blending and sRGB encoding, lane by lane (stage7_output.h).
+        if (st.state.blend || settings.srgbOutput) {
+            const glm::vec4 fragColor(out.color[0][0][i], out.color[0][1][i], out.color[0][2][i], out.color[0][3][i]);
+            const std::array<uint8_t, 4> stored =
+                outputColor(fragColor, st.state.blend, settings.srgbOutput, &frame.rgba8[pixel * 4]);
+            std::memcpy(&code, stored.data(), 4);
+        }
         std::memcpy(&frame.rgba8[pixel * 4], &code, 4);
         frame.coverage[pixel] = 1;
     }

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "render_settings.h"
@@ -22,6 +23,8 @@ namespace pl {
 struct ShaderDrawState {
     bool depthWrite = true;          // glDepthMask
     bool frontFaceCcw = true;        // glFrontFace(GL_CCW)
+    std::optional<CullMode> cull;    // a mesh's own cull mode (Mesh::cull), else RenderSettings::cull
+    bool blend = false;              // glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) (stage7_output.h)
     // A picked pixel (GL window coordinates, issue 11 item 3): the calls of the
     // fragment shader whose lanes hold it go to `pickedRun` instead of
     // runFragments, with the lane (in.covered 0 there if it failed the early

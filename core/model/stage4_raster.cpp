@@ -35,8 +35,9 @@ std::array<int, 3> llvmpipeSetupOrder(bool counterClockwise, ProvokingVertex pro
 }
 
 TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
-                            bool frontFaceCcw) {
+                            bool frontFaceCcw, std::optional<CullMode> meshCull) {
     TriangleSetup s;
+    const CullMode cull = meshCull.value_or(settings.cull);
     s.subpixelBits = std::clamp(settings.subpixelBits, kMinSubpixelBits, kMaxSubpixelBits);
     for (int i = 0; i < 3; ++i) {
         s.posWindowXY[i] = glm::dvec2(posWindow[i].x, posWindow[i].y);
@@ -54,8 +55,8 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
     // glFrontFace(GL_CCW) is the default: counter-clockwise is front.
     const bool counterClockwise = s.doubleArea > 0;
     s.frontFacing = counterClockwise == frontFaceCcw;
-    if (settings.cull == CullMode::Back && !s.frontFacing) s.fate = PrimitiveFate::CulledBack;
-    if (settings.cull == CullMode::Front && s.frontFacing) s.fate = PrimitiveFate::CulledFront;
+    if (cull == CullMode::Back && !s.frontFacing) s.fate = PrimitiveFate::CulledBack;
+    if (cull == CullMode::Front && s.frontFacing) s.fate = PrimitiveFate::CulledFront;
     if (s.fate != PrimitiveFate::Rasterized) return s;
 
     // Walk the edges counter-clockwise whatever the winding: coverage does not

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -79,9 +80,10 @@ struct TriangleSetup {
 // Snap, measure, decide facing and culling; fills the bounds clamped to the frame.
 // frontFaceCcw is glFrontFace: GL_CCW (the default) or GL_CW. It decides which
 // side is front (culling, gl_FrontFacing) and nothing else: coverage and the
-// depth plane's vertex order follow the winding alone.
+// depth plane's vertex order follow the winding alone. meshCull is a mesh's own
+// cull mode (Mesh::cull, a glTF material's doubleSided), else settings.cull.
 TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
-                            bool frontFaceCcw = true);
+                            bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
 
 // Window-space (screen) barycentrics of a point p: the a, b, c of eq. 14.9/14.10,
 // from the unsnapped positions. Each weight is the area of the sub-triangle

@@ -72,7 +72,9 @@ void varyingLanes(const TriangleVertices& v, const TriangleSetup& setup, const R
 
 uint32_t varyingsReadByFragmentShader(const RenderSettings& settings) {
     const uint32_t shaded = 1u << int(Varying::ShadedColor);
-    return settings.shadingRate == ShadingRate::PerVertex ? shaded : kAllVaryings & ~shaded;
+    // With Gouraud shading lit.frag still reads color.a (the material's alpha).
+    const uint32_t color = 1u << int(Varying::Color);
+    return settings.shadingRate == ShadingRate::PerVertex ? shaded | color : kAllVaryings & ~shaded;
 }
 
 TriangleVertices interpolationVertices(const ClippedVertex& a, const ClippedVertex& b, const ClippedVertex& c) {

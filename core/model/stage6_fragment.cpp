@@ -17,10 +17,12 @@ Vec3<F> varying3(const std::array<F, kVaryingFloats>& in, Varying v) {
 template <class F>
 Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniforms& frame, const Material& material,
                      const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
-                     MaskOf<F> wanted, const Vec3<F>* baseColorSample) {
+                     MaskOf<F> wanted, const Vec3<F>* baseColorSample, bool frontFacing) {
     if (settings.shadingRate == ShadingRate::PerVertex) return varying3(in, Varying::ShadedColor);
     Vec3<F> posWorld = varying3(in, Varying::PosWorld);
+    // vec3 normal = doubleSided && !gl_FrontFacing ? -normalWorld : normalWorld;
     Vec3<F> normalWorld = varying3(in, Varying::NormalWorld);
+    if (material.doubleSided && !frontFacing) normalWorld = -normalWorld;
     Vec3<F> color = varying3(in, Varying::Color);  // .rgb
     const int uv = kVaryingOffset[int(Varying::Uv)];
 
@@ -49,22 +51,35 @@ Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniform
 
 }  // namespace
 
+template <class F>
+F fragmentAlpha(const Material& material, F colorAlpha, const F* baseColorAlpha) {
+    F a = material.baseAlpha * colorAlpha;
+    if (baseColorAlpha) a = a * *baseColorAlpha;
+    return a;
+}
+template float fragmentAlpha<float>(const Material&, float, const float*);
+template FloatLanes fragmentAlpha<FloatLanes>(const Material&, FloatLanes, const FloatLanes*);
+
 glm::vec4 runFragmentShader(const VaryingValues& in, const FrameUniforms& frame, const Material& material,
                             const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
-                            const glm::vec3* baseColorSample) {
+                            const glm::vec3* baseColorSample, bool frontFacing, float baseColorAlpha) {
     Vec3<float> sample{};
     if (baseColorSample) sample = {baseColorSample->x, baseColorSample->y, baseColorSample->z};
     Vec3<float> radiance = fragmentMain<float>(in, frame, material, settings, record, record ? lights : nullptr, true,
-                                               baseColorSample ? &sample : nullptr);
-    glm::vec4 fragColor(radiance.x, radiance.y, radiance.z, 1.0f);
+                                               baseColorSample ? &sample : nullptr, frontFacing);
+    const float alpha = fragmentAlpha(material, in[kVaryingOffset[int(Varying::Color)] + 3],
+                                      baseColorSample ? &baseColorAlpha : nullptr);
+    glm::vec4 fragColor(radiance.x, radiance.y, radiance.z,
+                        material.alphaMode == Material::AlphaMode::Blend ? alpha : 1.0f);
     if (record) record->color = fragColor;
     return fragColor;
 }
 
 void runFragmentShaderLanes(const VaryingLanes& in, const FrameUniforms& frame, const Material& material,
                             const RenderSettings& settings, Vec3<FloatLanes>& radiance, FloatMask wanted,
-                            const Vec3<FloatLanes>* baseColorSample) {
-    radiance = fragmentMain<FloatLanes>(in, frame, material, settings, nullptr, nullptr, wanted, baseColorSample);
+                            const Vec3<FloatLanes>* baseColorSample, bool frontFacing) {
+    radiance = fragmentMain<FloatLanes>(in, frame, material, settings, nullptr, nullptr, wanted, baseColorSample,
+                                        frontFacing);
 }
 
 }  // namespace pl

@@ -58,7 +58,8 @@ const Texture* baseColorTextureOf(const Scene& scene, const Mesh& mesh, const Re
 }
 
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
-                        const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb) {
+                        const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb,
+                        FloatLanes* alpha) {
     // The three quad pixels of every lane, interpolated eight at a time by the
     // frame's own code (the same bits as one at a time).
     FragmentLanes origin, right, above;
@@ -77,6 +78,7 @@ void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const
     for (int i = 0; i < kLanes; ++i) {
         if (i >= f.count) {
             rgb.x[i] = rgb.y[i] = rgb.z[i] = 0.0f;
+            if (alpha) (*alpha)[i] = 0.0f;
             continue;
         }
         QuadUv quad{{origin.varyings[u][i], origin.varyings[u + 1][i]},
@@ -84,6 +86,7 @@ void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const
                     {above.varyings[u][i], above.varyings[u + 1][i]}};
         const glm::vec4 c = sampleTexture(texture, {f.varyings[u][i], f.varyings[u + 1][i]}, quad);
         rgb.x[i] = c.r, rgb.y[i] = c.g, rgb.z[i] = c.b;
+        if (alpha) (*alpha)[i] = c.a;
     }
 }
 

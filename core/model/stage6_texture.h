@@ -36,9 +36,10 @@ FragmentQuad fragmentQuadAt(const TriangleVertices& v, const TriangleSetup& setu
 TextureRecord traceTextureLookup(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup, int x,
                                  int y, glm::vec2 uv, const RenderSettings& settings);
 
-// The sampled rgb (linear) in every lane of `f` (after its varyings are
+// The sampled rgb (linear), and alpha when asked, in every lane of `f` (after its varyings are
 // interpolated), lane i bit for bit what sampleTexture gives for pixel i.
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
-                        const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb);
+                        const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb,
+                        FloatLanes* alpha = nullptr);
 
 }  // namespace pl

@@ -8,6 +8,7 @@
 
 #include "framebuffer_formats.h"
 #include "model/lanes.h"
+#include "trace/trace.h"
 
 namespace pl {
 
@@ -33,5 +34,17 @@ inline IntLanes unorm8Lanes(FloatLanes c) {
     IntLanes scaled = roundHalfEven(c * 255.0f);
     return select(c > 0.0f, select(c >= 1.0f, IntLanes{} + 255, scaled), IntLanes{});
 }
+
+// The colour one fragment leaves in the colour buffer (GL 4.6 §17.3.6–17.3.7),
+// as llvmpipe computes it:
+//   not blended: rgb by unorm8FromFloat, or srgb8FromLinear with sRGB output;
+//                alpha by unorm8FromFloat;
+//   blended, RGBA8: glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) in 8-bit
+//                unorm arithmetic (blendUnorm8), alpha blended likewise;
+//   blended, sRGB: in float, dst decoded first (§17.3.6.1),
+//                result = src·α + dst·(1 − α), then encoded.
+// `dst` is the pixel's stored rgba8. With a record, every step is written to it.
+std::array<uint8_t, 4> outputColor(const glm::vec4& fragColor, bool blend, bool srgb, const uint8_t* dst,
+                                   OutputRecord* record = nullptr);
 
 }  // namespace pl

@@ -317,4 +317,10 @@ Expected<Scene> loadScene(const std::string& idOrPath) {
                  "built-in scenes: " + ids + "; or give the path of a .gltf or .glb file"};
 }
 
+RenderSettings defaultSettingsFor(const std::string& idOrPath) {
+    RenderSettings settings;
+    settings.srgbOutput = endsWithNoCase(idOrPath, ".gltf") || endsWithNoCase(idOrPath, ".glb");
+    return settings;
+}
+
 }  // namespace pl

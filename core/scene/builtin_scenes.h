@@ -19,4 +19,9 @@ std::optional<Scene> makeBuiltinScene(const std::string& id);
 // An id from builtinScenes(), or a path to a .gltf/.glb file.
 Expected<Scene> loadScene(const std::string& idOrPath);
 
+// The settings a scene opened by id or path starts from: the defaults, with
+// sRGB output encoding on for a .gltf/.glb file (glTF's colours are linear and
+// its viewers encode for the screen); built-in scenes keep linear output.
+RenderSettings defaultSettingsFor(const std::string& idOrPath);
+
 }  // namespace pl

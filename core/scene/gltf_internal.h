@@ -194,6 +194,11 @@ private:
                           bool& hasNormals);
     Status applyMorphTargets(const tinygltf::Primitive& primitive, const std::vector<double>& weights,
                              const std::string& weightsField, const std::string& field, bool hasNormals, Mesh& mesh);
+    // EXT_mesh_gpu_instancing (gltf_nodes.cpp): how many times a node draws its
+    // mesh, counted from the accessors (1 without the extension), and each
+    // instance's transform T · R · S read from them, checked.
+    uint64_t instanceCountOf(const tinygltf::Node& node) const;
+    Expected<std::vector<glm::mat4>> instanceTransforms(size_t nodeIndex);
     Expected<std::vector<uint32_t>> vertexOrder(const tinygltf::Primitive& primitive, const std::string& field,
                                                 size_t vertexCount) const;
     Status toTriangleList(int mode, std::vector<uint32_t> order, const tinygltf::Primitive& primitive,

@@ -10,7 +10,7 @@ namespace pl::gltf {
 namespace {
 // The extensions whose absence from this loader would make the file render wrong
 // if ignored. Only KHR_lights_punctual is implemented (point lights).
-const std::set<std::string> kSupportedRequiredExtensions = {"KHR_lights_punctual"};
+const std::set<std::string> kSupportedRequiredExtensions = {"KHR_lights_punctual", "EXT_mesh_gpu_instancing"};
 }  // namespace
 
 Status precheckJson(const std::string& path, const json& root) {
@@ -92,7 +92,7 @@ Status precheckJson(const std::string& path, const json& root) {
                              "the file requires the extension " + name.get<std::string>() +
                                  ", which pipelens does not implement",
                              "re-export the model without " + name.get<std::string>() +
-                                 "; only KHR_lights_punctual is supported"};
+                                 "; only KHR_lights_punctual and EXT_mesh_gpu_instancing are supported"};
         }
     }
 

@@ -98,6 +98,12 @@ Status SceneBuilder::build() {
                                ") left out of the bounds, the framing and the default lights; the " +
                                std::to_string(droppedTriangles_) + " triangles using them are not drawn");
 
+    // glTF 2.0 §3.9.4 / viewers' practice: blended meshes are drawn after the
+    // opaque and masked ones, each group in file order (no depth sort).
+    std::stable_partition(scene_.meshes.begin(), scene_.meshes.end(), [](const Mesh& mesh) {
+        return mesh.material.alphaMode != Material::AlphaMode::Blend;
+    });
+
     if (!model_.animations.empty()) noteOnce("animations: ignored; the static pose is drawn");
     if (haveCamera_) {
         finishCamera();

@@ -63,6 +63,30 @@ Expected<Material> SceneBuilder::mapMaterial(int materialIndex, const std::strin
     material.alpha = std::clamp((2.0f / (r * r * r * r) - 2.0f) / 4.0f, 1.0f, 128.0f);
     material.rho = 1.0f;
 
+    // glTF 2.0 §3.9.4 (alpha coverage) and §3.9.5 (double sided).
+    if (pbr.baseColorFactor.size() >= 4) {
+        if (Status s = unitFloat(pbr.baseColorFactor[3], indexed("baseColorFactor", 3)); !s) return *s.error;
+        material.baseAlpha = std::clamp(float(pbr.baseColorFactor[3]), 0.0f, 1.0f);
+    }
+    const std::string materialField = materialIndex >= 0 ? indexed("materials", size_t(materialIndex)) : field;
+    if (source->alphaMode == "MASK") {
+        material.alphaMode = Material::AlphaMode::Mask;
+        const float cutoff = toStoredFloat(source->alphaCutoff);
+        if (!std::isfinite(cutoff) || cutoff < 0.0f)
+            return errorAt(materialField + ".alphaCutoff", "is " + number(source->alphaCutoff) + ", not a finite number ≥ 0",
+                           "alphaCutoff is an alpha value, 0.5 by default");
+        material.alphaCutoff = cutoff;
+        noteOnce("materials: alphaMode MASK: a fragment whose alpha < alphaCutoff is discarded before the depth test");
+    } else if (source->alphaMode == "BLEND") {
+        material.alphaMode = Material::AlphaMode::Blend;
+        noteOnce("materials: alphaMode BLEND: blended (src alpha, 1 − src alpha) in the output stage, drawn after "
+                 "the opaque meshes in file order; not sorted by depth");
+    } else if (source->alphaMode != "OPAQUE" && !source->alphaMode.empty()) {
+        return errorAt(materialField + ".alphaMode", "is \"" + source->alphaMode + "\"",
+                       "alphaMode is OPAQUE, MASK or BLEND");
+    }
+    material.doubleSided = source->doubleSided;
+
     noteOnce("materials: C_d = baseColorFactor, C_s = mix(0.04, base, metallic)·(1 − roughness), "
              "α from roughness (n = 2/r⁴ − 2 = 4α)");
     if (pbr.baseColorTexture.index >= 0) {

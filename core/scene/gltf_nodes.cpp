@@ -3,6 +3,7 @@
 // with its world transform baked in.
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstdint>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -80,6 +81,8 @@ bool allFinite(const glm::mat4& m) {
 
 // a + b, saturating: counts from a file may be anything up to 2⁶⁴ − 1.
 uint64_t addSaturating(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+// a · b, saturating.
+uint64_t times(uint64_t a, uint64_t b) { return b != 0 && a > UINT64_MAX / b ? UINT64_MAX : a * b; }
 
 std::string withCommas(uint64_t n) {
     std::string digits = std::to_string(n), out;
@@ -116,6 +119,8 @@ Status SceneBuilder::checkTotals(const std::vector<int>& roots) const {
         for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) stack.push_back(*c);
         if (node.mesh < 0 || size_t(node.mesh) >= model_.meshes.size()) continue;
         const tinygltf::Mesh& mesh = model_.meshes[size_t(node.mesh)];
+        // EXT_mesh_gpu_instancing draws the mesh once per instance.
+        const uint64_t copies = instanceCountOf(node);
         for (size_t p = 0; p < mesh.primitives.size(); ++p) {
             const tinygltf::Primitive& primitive = mesh.primitives[p];
             int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
@@ -130,12 +135,12 @@ Status SceneBuilder::checkTotals(const std::vector<int>& roots) const {
             // with a weight costs a full read of n elements.
             const std::vector<double>& weights = !node.weights.empty() ? node.weights : mesh.weights;
             const uint64_t targets = std::min(primitive.targets.size(), weights.size());
-            morphElements = addSaturating(morphElements, targets > 0 && n > UINT64_MAX / (2 * targets)
-                                                             ? UINT64_MAX : 2 * targets * n);
-            instances = addSaturating(instances, 1);
-            vertices = addSaturating(vertices, n);
-            indices = addSaturating(indices, order);
-            triangles = addSaturating(triangles, made);
+            morphElements = addSaturating(morphElements, times(copies, targets > 0 && n > UINT64_MAX / (2 * targets)
+                                                                           ? UINT64_MAX : 2 * targets * n));
+            instances = addSaturating(instances, copies);
+            vertices = addSaturating(vertices, times(copies, n));
+            indices = addSaturating(indices, times(copies, order));
+            triangles = addSaturating(triangles, times(copies, made));
             const std::string field = indexed("meshes", size_t(node.mesh)) + "." + indexed("primitives", p);
             const std::string on = " (drawn by " + indexed("nodes", size_t(nodeIndex)) + ")";
             auto over = [&](const std::string& at, const char* what, uint64_t total, size_t limit) {
@@ -204,10 +209,15 @@ Status SceneBuilder::visitNodes(const std::vector<int>& roots, const std::string
                 return errorAt(field + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist (the file has " +
                                                     std::to_string(model_.meshes.size()) + " meshes)");
             if (node.skin >= 0) noteOnce("skins: ignored; skinned meshes are drawn in their bind pose");
-            for (size_t p = 0; p < model_.meshes[size_t(node.mesh)].primitives.size(); ++p) {
-                Status added = addPrimitive(size_t(node.mesh), p, nodeIndex, worldFromNode);
-                if (!added) return added;
-            }
+            // EXT_mesh_gpu_instancing: the mesh once per instance transform, each
+            // placed by worldFromNode · instance (the extension's T · R · S).
+            Expected<std::vector<glm::mat4>> instances = instanceTransforms(nodeIndex);
+            if (!instances) return instances.error();
+            for (const glm::mat4& instance : *instances)
+                for (size_t p = 0; p < model_.meshes[size_t(node.mesh)].primitives.size(); ++p) {
+                    Status added = addPrimitive(size_t(node.mesh), p, nodeIndex, worldFromNode * instance);
+                    if (!added) return added;
+                }
         } else if (node.mesh < -1) {
             return errorAt(field + ".mesh", "is negative");
         }
@@ -223,6 +233,85 @@ Status SceneBuilder::visitNodes(const std::vector<int>& roots, const std::string
     return Status::success();
 }
 
+
+namespace {
+const char* const kInstanceAttributes[3] = {"TRANSLATION", "ROTATION", "SCALE"};
+const AccessorRule kFloatVec4{{TINYGLTF_TYPE_VEC4}, {TINYGLTF_COMPONENT_TYPE_FLOAT}};
+
+// The accessor index of nodes[i].extensions.EXT_mesh_gpu_instancing.attributes.NAME, or −1.
+int instanceAccessor(const tinygltf::Value& extension, const char* name) {
+    if (!extension.IsObject() || !extension.Has("attributes")) return -1;
+    const tinygltf::Value& attributes = extension.Get("attributes");
+    if (!attributes.IsObject() || !attributes.Has(name) || !attributes.Get(name).IsNumber()) return -1;
+    return attributes.Get(name).GetNumberAsInt();
+}
+}  // namespace
+
+uint64_t SceneBuilder::instanceCountOf(const tinygltf::Node& node) const {
+    auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+    if (ext == node.extensions.end()) return 1;
+    for (const char* name : kInstanceAttributes) {
+        int accessor = instanceAccessor(ext->second, name);
+        if (accessor >= 0 && size_t(accessor) < model_.accessors.size()) return model_.accessors[size_t(accessor)].count;
+    }
+    return 1;  // no usable attribute: instanceTransforms says why
+}
+
+// EXT_mesh_gpu_instancing: attributes TRANSLATION (vec3), ROTATION (unit
+// quaternion x, y, z, w) and SCALE (vec3), all with one element per instance;
+// an absent one is the identity. Each instance is T · R · S, applied before
+// the node's own world transform.
+Expected<std::vector<glm::mat4>> SceneBuilder::instanceTransforms(size_t nodeIndex) {
+    const tinygltf::Node& node = model_.nodes[nodeIndex];
+    auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+    if (ext == node.extensions.end()) return std::vector<glm::mat4>{glm::mat4(1.0f)};
+    const std::string field = indexed("nodes", nodeIndex) + ".extensions.EXT_mesh_gpu_instancing.attributes";
+    std::array<AccessorData, 3> data;
+    std::array<bool, 3> present{};
+    size_t count = 0;
+    bool first = true;
+    for (int k = 0; k < 3; ++k) {
+        const int accessor = instanceAccessor(ext->second, kInstanceAttributes[k]);
+        if (accessor < 0) continue;
+        Expected<AccessorData> read =
+            readAccessor(accessor, field + "." + kInstanceAttributes[k], k == 1 ? kFloatVec4 : kFloatVec3);
+        if (!read) return read.error();
+        if (!first && read->count != count)
+            return errorAt(field + "." + kInstanceAttributes[k],
+                           "has " + std::to_string(read->count) + " elements, the other attributes " +
+                               std::to_string(count),
+                           "every instancing attribute has one element per instance");
+        count = read->count;
+        first = false;
+        data[size_t(k)] = std::move(*read);
+        present[size_t(k)] = true;
+    }
+    if (first)
+        return errorAt(field, "names none of TRANSLATION, ROTATION, SCALE",
+                       "give at least one accessor, one element per instance");
+    std::vector<glm::mat4> instances;
+    instances.reserve(count);
+    for (size_t i = 0; i < count; ++i) {
+        auto component = [&](int k, int c) { return data[size_t(k)].value(i, c); };
+        glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+        if (present[0]) t = glm::translate(glm::mat4(1.0f), glm::vec3(component(0, 0), component(0, 1), component(0, 2)));
+        if (present[1]) {
+            glm::quat q(component(1, 3), component(1, 0), component(1, 1), component(1, 2));  // (w, x, y, z)
+            float length = glm::length(q);
+            if (!(length > 0.0f) || !std::isfinite(length))
+                return errorAt(field + ".ROTATION", "element " + std::to_string(i) + " is not a rotation (zero or non-finite)");
+            r = glm::mat4_cast(q / length);
+        }
+        if (present[2]) s = glm::scale(glm::mat4(1.0f), glm::vec3(component(2, 0), component(2, 1), component(2, 2)));
+        const glm::mat4 instance = t * r * s;
+        if (!allFinite(instance))
+            return errorAt(field, "instance " + std::to_string(i) + " has a transform that is not finite in float");
+        instances.push_back(instance);
+    }
+    scene_.notes.push_back(indexed("nodes", nodeIndex) + ": EXT_mesh_gpu_instancing: " + std::to_string(count) +
+                           " instances, each drawn as a mesh of its own");
+    return instances;
+}
 
 // One primitive of one node: a Mesh of its own (the world transform is per mesh).
 Status SceneBuilder::addPrimitive(size_t meshIndex, size_t primitiveIndex, size_t nodeIndex,
@@ -290,6 +379,15 @@ Status SceneBuilder::addPrimitive(size_t meshIndex, size_t primitiveIndex, size_
     Expected<Material> material = mapMaterial(primitive.material, field + ".material");
     if (!material) return material.error();
     mesh.material = *material;
+    // glTF 2.0 §3.9.5: a single-sided material's back faces are not drawn.
+    mesh.cull = mesh.material.doubleSided ? CullMode::None : CullMode::Back;
+    // §3.7.4: a transform with a negative determinant mirrors the mesh, which
+    // turns its counter-clockwise triangles clockwise on screen; the winding
+    // that faces out is then clockwise (glFrontFace(GL_CW) for this mesh).
+    if (glm::determinant(glm::mat3(worldFromObject)) < 0.0f) {
+        mesh.frontFaceClockwise = true;
+        noteOnce("winding: a mesh under a mirroring node (negative determinant) is drawn with glFrontFace(GL_CW)");
+    }
     scene_.meshes.push_back(std::move(mesh));
     return Status::success();
 }

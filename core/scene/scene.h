@@ -3,11 +3,13 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "render_settings.h"
 #include "texture/texture.h"
 
 namespace pl {
@@ -64,6 +66,12 @@ struct Mesh {
     std::vector<uint32_t> indices;
     glm::mat4 worldFromObject{1.0f};
     Material material;
+    // The GL state a glTF file decides per mesh (both engines): its own culling
+    // (single-sided: Back, doubleSided: None) in place of RenderSettings::cull,
+    // and glFrontFace(GL_CW) under a mirroring transform (det < 0), so that the
+    // outer surface stays front-facing. Built-in scenes leave both unset.
+    std::optional<CullMode> cull;
+    bool frontFaceClockwise = false;
 
     size_t vertexCount() const { return posObject.size(); }
     size_t triangleCount() const { return indices.size() / 3; }

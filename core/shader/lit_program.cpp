@@ -45,6 +45,7 @@ Status setLitUniforms(GlslInterpreter& s, const FrameUniforms& f, const MeshUnif
         return s.setUniform(name, values, count);
     };
     int32_t lightCount = f.lightCount, brdf = int32_t(f.brdf);
+    int32_t alphaMode = int32_t(m.material.alphaMode), doubleSided = m.material.doubleSided ? 1 : 0;
     for (Status st : {set("viewFromWorld", glm::value_ptr(f.viewFromWorld), 16),
                       set("clipFromView", glm::value_ptr(f.clipFromView), 16),
                       set("eyeWorld", glm::value_ptr(f.eyeWorld), 3), set("ambient", glm::value_ptr(f.ambient), 3),
@@ -56,7 +57,9 @@ Status setLitUniforms(GlslInterpreter& s, const FrameUniforms& f, const MeshUnif
                       set("Cd", glm::value_ptr(m.material.Cd), 3), set("Cs", glm::value_ptr(m.material.Cs), 3),
                       set("rho", &m.material.rho, 1), set("alpha", &m.material.alpha, 1),
                       set("checkerCount", &m.material.checkerCount, 1),
-                      set("checkerCd2", glm::value_ptr(m.material.checkerCd2), 3)})
+                      set("checkerCd2", glm::value_ptr(m.material.checkerCd2), 3),
+                      set("alphaMode", &alphaMode, 1), set("alphaCutoff", &m.material.alphaCutoff, 1),
+                      set("baseAlpha", &m.material.baseAlpha, 1), set("doubleSided", &doubleSided, 1)})
         if (!st) return st;
     return Status::success();
 }

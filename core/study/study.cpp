@@ -121,7 +121,7 @@ Expected<ErrorStats> planeErrorGl(const Renderer& gl, const Scene& scene, const 
             if (!probed) return probed.error();
             const FragmentRecord* last = nullptr;
             for (const FragmentRecord& f : probed->trace.fragments)
-                if (f.x == x && f.y == y && f.depthTest != DepthResult::Failed) last = &f;
+                if (f.x == x && f.y == y && reachedColorBuffer(f.depthTest)) last = &f;
             if (!last) continue;
             glm::vec2 uv = getVarying<2>(last->varyings, Varying::Uv);
             e.add(glm::length(glm::dvec2(uv) - glm::dvec2(ref.at(x, y))) * kTexelsPerUv);

@@ -26,6 +26,7 @@ const char* depthResultName(DepthResult result) {
         case DepthResult::Passed: return "passed";
         case DepthResult::Failed: return "failed";
         case DepthResult::Disabled: return "disabled";
+        case DepthResult::Discarded: return "discarded";
     }
     return "?";
 }

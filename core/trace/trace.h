@@ -97,8 +97,14 @@ struct PrimitiveRecord {
     uint32_t fragmentCount = 0;     // fragments it produced: in the frame (Frame), at the pixel (Pixel)
 };
 
-enum class DepthResult : uint8_t { Passed, Failed, Disabled };
-const char* depthResultName(DepthResult result);  // "passed", "failed", "disabled"
+// Discarded: the fragment shader discarded it (a MASK material's alpha below
+// alphaCutoff), so it never reached the depth test.
+enum class DepthResult : uint8_t { Passed, Failed, Disabled, Discarded };
+const char* depthResultName(DepthResult result);  // "passed", "failed", "disabled", "discarded"
+// Whether the fragment went on to the colour buffer (passed, or no depth test).
+inline bool reachedColorBuffer(DepthResult result) {
+    return result == DepthResult::Passed || result == DepthResult::Disabled;
+}
 
 // Stage 6, fragment shader: the shading equation's terms for one light.
 struct LightTermRecord {
@@ -155,6 +161,22 @@ struct TextureRecord {
 };
 
 // Stages 5–7: one record per fragment, in the order they were produced.
+// Stage 7, the output of one fragment, step by step (GL 4.6 §17.3): the alpha
+// test's input, blending (§17.3.6) of src over dst, and the sRGB encoding
+// (§17.3.7) as the colour's last step.
+struct OutputRecord {
+    float alpha = 1.0f;            // baseColorFactor.a · vertex a · texture a
+    uint8_t alphaMode = 0;         // Material::AlphaMode: 0 opaque, 1 mask, 2 blend
+    float alphaCutoff = 0.5f;      // MASK only
+    bool discarded = false;        // MASK: alpha < alphaCutoff
+    bool blended = false;          // BLEND: src·α + dst·(1 − α), glBlendFunc(SRC_ALPHA, ONE_MINUS_SRC_ALPHA)
+    bool srgb = false;             // GL_FRAMEBUFFER_SRGB: rgb encoded on the way in
+    glm::vec4 src{0.0f};           // fragColor
+    std::array<uint8_t, 4> dst{};  // what the colour buffer held before (blending reads it)
+    glm::vec4 dstLinear{0.0f};     // dst as blending reads it (sRGB-decoded when srgb)
+    glm::vec4 result{0.0f};        // after blending, before encoding (linear)
+};
+
 struct FragmentRecord {
     uint32_t primitive = 0;     // index into Trace::primitives
     int x = 0, y = 0;           // pixel, GL window coordinates (origin bottom-left)
@@ -167,7 +189,8 @@ struct FragmentRecord {
     DepthResult depthTest = DepthResult::Passed;
     ShadingRecord shading;
     TextureRecord texture;
-    std::array<uint8_t, 4> rgba8{};   // colour after unorm conversion (§2.3.5.2)
+    OutputRecord output;
+    std::array<uint8_t, 4> rgba8{};   // colour stored: after blending and the unorm (or sRGB) conversion
 };
 
 // Frame granularity: one per fragment of the frame, small enough to keep them

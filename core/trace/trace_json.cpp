@@ -151,6 +151,19 @@ json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int
         shading["color"] = vec(s.color);
         j["shading"] = shading;
         if (f->texture.sampled) addTextureStory(j, scene, f->texture);
+        // Stage 7 in order: alpha (and the MASK test), blending, the encoding.
+        const OutputRecord& o = f->output;
+        static const char* const kAlphaModes[3] = {"opaque", "mask", "blend"};
+        json output{{"alpha", o.alpha}, {"alpha_mode", kAlphaModes[o.alphaMode % 3]}, {"discarded", o.discarded},
+                    {"blended", o.blended}, {"srgb", o.srgb}, {"src", vec(o.src)}};
+        if (o.alphaMode == 1) output["alpha_cutoff"] = o.alphaCutoff;
+        if (o.blended) {
+            output["dst"] = {o.dst[0], o.dst[1], o.dst[2], o.dst[3]};
+            output["dst_linear"] = vec(o.dstLinear);
+            output["result"] = vec(o.result);
+        }
+        output["encoding"] = o.srgb ? "srgb" : "unorm8";
+        j["output"] = output;
         j["rgba8"] = {f->rgba8[0], f->rgba8[1], f->rgba8[2], f->rgba8[3]};
         fragments.push_back(j);
     }
@@ -173,7 +186,8 @@ json settingsJson(const RenderSettings& s) {
             {"method", interpolationMethodName(s.interpolation)},
             {"span", s.spanLength},
             {"precision", precisionName(s.precision)},
-            {"subpixel_bits", s.subpixelBits}};
+            {"subpixel_bits", s.subpixelBits},
+            {"srgb_output", s.srgbOutput}};
 }
 
 namespace {

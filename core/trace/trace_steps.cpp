@@ -189,7 +189,7 @@ Frame partialFrame(const Trace& trace, Step step, std::array<uint8_t, 4> clear) 
         case PipelineStage::Output:
             for (int i = 0; i <= step.element; ++i) {
                 const FragmentSummary& f = trace.frameFragments[size_t(i)];
-                if (step.stage == PipelineStage::Fragment ? f.shaded : f.depthTest != DepthResult::Failed)
+                if (step.stage == PipelineStage::Fragment ? f.shaded : reachedColorBuffer(f.depthTest))
                     write(f, f.rgba8);
             }
             break;

@@ -65,7 +65,7 @@ void drawInterpolationPanel(const InterpolationInputs& in, Selection& sel) {
     // The fragment that won the depth test (the one the pixel shows), else the first.
     size_t k = 0;
     for (size_t i = 0; i < fs.size(); ++i)
-        if (fs[i]->depthTest != DepthResult::Failed) k = i;
+        if (reachedColorBuffer(fs[i]->depthTest)) k = i;
     if (k >= fl.size()) k = 0;
     ImGui::Text("the picked fragment (fragment %zu at the pixel) under both:", k);
     if (ImGui::BeginTable("both", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {

@@ -169,6 +169,8 @@ bool drawParametersPanel(const ParameterInputs& in) {
             changed = true;
         }
         changed |= ImGui::Checkbox("depth test", &s.depthTest);
+        // Stage 7's last step: rgb encoded to sRGB (GL_FRAMEBUFFER_SRGB); on for glTF files.
+        changed |= ImGui::Checkbox("sRGB output", &s.srgbOutput);
         changed |= ImGui::SliderFloat(label("depth range near").c_str(), &s.depthRangeNear, 0.0f, 1.0f);
         changed |= ImGui::SliderFloat(label("depth range far").c_str(), &s.depthRangeFar, 0.0f, 1.0f);
         changed |= ImGui::SliderInt(label("threads (0 = all)").c_str(), &s.threads, 0, 8);

@@ -53,7 +53,7 @@ void describeStep(const Trace& t, Step s) {
         }
         case StepElement::Fragment: {
             const FragmentSummary& f = t.frameFragments[size_t(s.element)];
-            const char* depth = f.depthTest == DepthResult::Passed ? "passed" : f.depthTest == DepthResult::Failed ? "failed" : "off";
+            const char* depth = f.depthTest == DepthResult::Disabled ? "off" : depthResultName(f.depthTest);
             ImGui::Text("fragment %d: pixel (%d, %d) from the top-left, primitive %u, depth24 %u: depth test %s%s",
                         s.element, f.x, t.height - 1 - f.y, f.primitive, f.depth24, depth,
                         f.shaded ? "" : " (early, so not shaded)");
