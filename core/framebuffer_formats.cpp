@@ -65,8 +65,17 @@ double srgbFromLinearExact(double c) {
 }
 
 float linearFromSrgb8(uint8_t s) {
-    const float cs = float(s) / 255.0f;
-    return cs <= 0.04045f ? cs / 12.92f : std::pow((cs + 0.055f) / 1.055f, 2.4f);
+    // Mesa's lp_build_srgb_to_linear: s ≤ 15 is linear, s/(12.6·255); above, a
+    // cubic in s (coefficients already divided by 255^k) evaluated as
+    // lp_build_polynomial does, even and odd terms apart, each step a fused mad.
+    const float x = float(s);
+    if (x <= 15.0f) return x * (1.0f / (12.6f * 255.0f));
+    const float c0 = 0.0023f, c1 = 0.0030f / 255.0f, c2 = 0.6935f / (255.0f * 255.0f),
+                c3 = 0.3012f / (255.0f * 255.0f * 255.0f);
+    const float x2 = x * x;
+    const float odd = std::fma(x2, c3, c1);
+    const float even = std::fma(x2, c2, c0);
+    return std::fma(odd, x, even);
 }
 
 std::array<uint8_t, 4> clearRgba8(const glm::vec4& color, bool srgb) {
@@ -76,14 +85,17 @@ std::array<uint8_t, 4> clearRgba8(const glm::vec4& color, bool srgb) {
     return out;
 }
 
-uint8_t mulUnorm8(uint8_t x, uint8_t y) {
-    // x·y/255 rounded: t = x·y + 128, (t + t/256)/256 (exact for 8 bits).
-    const uint32_t t = uint32_t(x) * uint32_t(y) + 128u;
-    return uint8_t((t + (t >> 8)) >> 8);
-}
-
 uint8_t blendUnorm8(uint8_t src, uint8_t srcAlpha, uint8_t dst) {
-    const uint32_t sum = uint32_t(mulUnorm8(src, srcAlpha)) + mulUnorm8(dst, uint8_t(255 - srcAlpha));
+    // llvmpipe blends an 8-bit unorm buffer in 8-bit unorm arithmetic
+    // (lp_bld_blend_aos.c): src·α + dst·(1 − α), each product x·y/255 by Jim
+    // Blinn's geometric series with rounding, (t + (t >> 8) + 0x80) >> 8 with
+    // t = x·y (lp_build_mul_norm), the sum saturated at 255. Measured: equal
+    // to llvmpipe on a 256 × 64 grid (tests/materials_test.cpp).
+    auto mul = [](uint32_t x, uint32_t y) {
+        const uint32_t t = x * y;
+        return (t + (t >> 8) + 0x80u) >> 8;
+    };
+    const uint32_t sum = mul(src, srcAlpha) + mul(dst, 255u - srcAlpha);
     return uint8_t(sum > 255 ? 255 : sum);
 }
 

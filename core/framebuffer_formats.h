@@ -35,7 +35,8 @@ uint8_t srgb8FromLinear(float c);
 // The exact curve (eq. 17.1) in double, for tests and comparison.
 double srgbFromLinearExact(double c);
 // sRGB decode of a stored byte (eq. 8.14) for blending (§17.3.6.1: the
-// destination is linearised before blending).
+// destination is linearised before blending), by llvmpipe's approximation
+// (lp_build_srgb_to_linear: linear up to 15, a cubic above).
 float linearFromSrgb8(uint8_t s);
 
 // glClear's colour as stored: with sRGB output the rgb is encoded too (GL 4.6
@@ -45,10 +46,9 @@ float linearFromSrgb8(uint8_t s);
 std::array<uint8_t, 4> clearRgba8(const glm::vec4& color, bool srgb);
 
 // Blending glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) into an RGBA8
-// unorm framebuffer as llvmpipe does it (lp_bld_blend.c in 8-bit unorm
-// arithmetic): source and alpha converted to unorm8 first, each product
-// rounded as x·y/255 (lp_build_mul_norm), the sum saturated.
-uint8_t mulUnorm8(uint8_t x, uint8_t y);
+// unorm framebuffer as llvmpipe does it, in 8-bit unorm arithmetic: src and α
+// converted to unorm8 first, then src·α/255 + dst·(255 − α)/255, each product
+// divided as (t + (t >> 8) + 128) >> 8 (lp_build_mul_norm), the sum saturated.
 uint8_t blendUnorm8(uint8_t src, uint8_t srcAlpha, uint8_t dst);
 
 }  // namespace pl

@@ -46,30 +46,33 @@ TEST(OutputStage, SrgbEncodeByHand) {
     // 0.5: 0.7354 · 255 = 187.5 — the exact curve is on the tie; any of 187/188.
     EXPECT_GE(srgb8FromLinear(0.5f), 187);
     EXPECT_LE(srgb8FromLinear(0.5f), 188);
-    // Over the whole range the fit stays within ±0.6 of 255 · the exact curve
-    // (the d3d10 bound Mesa's comment quotes), 4097 points.
+    // Over the whole range the fit stays within 0.17 of 255 · the exact curve
+    // (Mesa's comment), so the rounded byte within 0.5 + 0.17 (4097 points).
     double worst = 0.0;
     for (int i = 0; i <= 4096; ++i) {
         const float c = float(i) / 4096.0f;
         worst = std::max(worst, std::fabs(double(srgb8FromLinear(c)) - 255.0 * srgbFromLinearExact(c)));
     }
-    EXPECT_LE(worst, 0.6);
+    EXPECT_LE(worst, 0.67);
 }
 
 TEST(OutputStage, BlendsByHand) {
-    // x·y/255, rounded.
-    EXPECT_EQ(mulUnorm8(255, 128), 128);
-    EXPECT_EQ(mulUnorm8(200, 100), 78);    // 78.43
-    EXPECT_EQ(mulUnorm8(255, 255), 255);
-    EXPECT_EQ(mulUnorm8(0, 255), 0);
+    // src·α/255 + dst·(255 − α)/255 with llvmpipe's divide (t + t/256 + 128)/256,
+    // which is x·y/255 rounded to nearest in the cases below (docs/materials.md).
     // 200·64/255 = 50.2 → 50, 100·191/255 = 74.9 → 75: 125.
     EXPECT_EQ(blendUnorm8(200, 64, 100), 125);
-    // Saturates: 255·255/255 + 255·0 = 255.
-    EXPECT_EQ(blendUnorm8(255, 255, 255), 255);
+    // α = 255: the source itself; α = 0: the destination.
+    EXPECT_EQ(blendUnorm8(17, 255, 200), 17);
+    EXPECT_EQ(blendUnorm8(17, 0, 200), 200);
+    // 10·128/255 = 5.02 → 5, 200·127/255 = 99.6 → 100: 105.
+    EXPECT_EQ(blendUnorm8(10, 128, 200), 105);
+    // 253·191/255 = 189.50 → 190, 255·64/255 = 64: 254 — but llvmpipe gives
+    // 253 (measured): its divide is not exact at 189.502; (t + t/256 + 128)/256 = 189.
+    EXPECT_EQ(blendUnorm8(253, 191, 255), 253);
 
     // Through outputColor: (1, 0, 0.5, α = 0.25) over (0, 255, 0, 255), unorm8:
     // src → (255, 0, 128, 64); r = 255·64/255 = 64; g = 255·191/255 = 191;
-    // b = 128·64/255 = 32.1 → 32; a = 64·64/255 = 16.1 → 16, + 255·191/255 = 191 → 207.
+    // b = 128·64/255 = 32.1 → 32; a = 64·64/255 = 16.1 → 16, + 191 = 207.
     const uint8_t dst[4] = {0, 255, 0, 255};
     OutputRecord record;
     std::array<uint8_t, 4> out = outputColor({1.0f, 0.0f, 0.5f, 0.25f}, true, false, dst, &record);
@@ -191,7 +194,7 @@ void main() {
         const int pixels = o.width * o.height;
         std::printf("blend %s: %d of %d pixels exact, worst |delta| %d/255\n", srgb ? "sRGB" : "RGBA8", exact, pixels,
                     worst);
-        if (!srgb) EXPECT_EQ(exact, pixels) << "llvmpipe blends RGBA8 in unorm8 arithmetic";
+        EXPECT_EQ(exact, pixels) << (srgb ? "sRGB: float lerp over the decoded dst" : "RGBA8: unorm8 arithmetic");
         EXPECT_LE(worst, 1);
     }
 }
@@ -342,24 +345,29 @@ TEST(GltfMaterials, MirroredNodesFlipTheWinding) {
         mirrored += negative;
     }
     EXPECT_GT(mirrored, 0);
-    // Its outer surfaces all face the camera: no fragment of the frame is
-    // back-facing (the reference image shows every surface front).
+    // Its outer surfaces all face the camera: at every covered pixel the
+    // fragment that was kept comes from a front-facing triangle (the reference
+    // image shows every surface front). Back faces of the double-sided spheres
+    // are rasterized but lie behind their front halves.
     RenderSettings settings = defaultSettingsFor(path);
     settings.width = 320;
     settings.height = 240;
     auto model = renderModel(*scene, settings, TraceRequest::frame());
     ASSERT_TRUE(model.ok());
-    uint64_t back = 0, rasterized = 0;
-    for (const PrimitiveRecord& p : model->trace.primitives) {
-        if (p.fate == PrimitiveFate::CulledBack) ++back;
-        if (p.fate == PrimitiveFate::Rasterized && p.fragmentCount > 0) {
-            ++rasterized;
-            EXPECT_TRUE(p.frontFacing) << "mesh " << p.mesh << " triangle " << p.triangle;
-        }
+    const Trace& t = model->trace;
+    std::vector<int> kept(size_t(settings.width) * settings.height, -1);
+    for (const FragmentSummary& f : t.frameFragments)
+        if (reachedColorBuffer(f.depthTest)) kept[size_t(f.y) * settings.width + f.x] = int(f.primitive);
+    uint64_t pixels = 0, back = 0;
+    for (int p : kept) {
+        if (p < 0) continue;
+        ++pixels;
+        back += t.primitives[size_t(p)].frontFacing ? 0 : 1;
     }
-    EXPECT_GT(rasterized, 0u);
-    std::printf("NegativeScaleTest: %llu front-facing triangles drawn, %llu back faces culled\n",
-                (unsigned long long)rasterized, (unsigned long long)back);
+    EXPECT_GT(pixels, 1000u);
+    EXPECT_EQ(back, 0u) << "pixels showing a back face";
+    std::printf("NegativeScaleTest: %llu pixels, %llu show a back face\n", (unsigned long long)pixels,
+                (unsigned long long)back);
 }
 
 // ---- whole scenes, both engines --------------------------------------------
@@ -432,9 +440,11 @@ TEST(MaterialTrace, MaskedFragmentNeverReachesTheDepthTest) {
     auto frame = renderModel(*scene, settings, TraceRequest::frame());
     ASSERT_TRUE(frame.ok());
     // Find a pixel with a discarded fragment of the front quad followed by the back quad's.
+    std::vector<int> count(size_t(settings.width) * settings.height, 0);
+    for (const FragmentSummary& f : frame->trace.frameFragments) ++count[size_t(f.y) * settings.width + f.x];
     int found = 0;
     for (const FragmentSummary& f : frame->trace.frameFragments)
-        if (f.depthTest == DepthResult::Discarded) {
+        if (f.depthTest == DepthResult::Discarded && count[size_t(f.y) * settings.width + f.x] == 2) {
             auto pixel = renderModel(*scene, settings, TraceRequest::pixel(f.x, f.y));
             ASSERT_TRUE(pixel.ok());
             const auto fs = pixel->trace.fragmentsAt(f.x, f.y);
@@ -484,10 +494,10 @@ TEST(MaterialTrace, BlendedFragmentShowsDstSrcAndResult) {
     EXPECT_TRUE(std::fabs(blended.output.src.a - 0.5f) < 1e-6f || std::fabs(blended.output.src.a - 0.25f) < 1e-6f);
     // The stored colour is llvmpipe's unorm8 blend of the two, computed here by hand.
     const std::array<uint8_t, 4> s = unorm8FromColor(blended.output.src);
+    auto divide = [](uint32_t t) { return (t + (t >> 8) + 128) >> 8; };
     for (int c = 0; c < 4; ++c) {
-        const uint32_t t1 = uint32_t(s[c]) * s[3] + 128, t2 = uint32_t(opaque.rgba8[c]) * (255 - s[3]) + 128;
-        const uint32_t sum = ((t1 + (t1 >> 8)) >> 8) + ((t2 + (t2 >> 8)) >> 8);
-        EXPECT_EQ(blended.rgba8[c], std::min<uint32_t>(sum, 255)) << "channel " << c;
+        const uint32_t sum = divide(uint32_t(s[c]) * s[3]) + divide(uint32_t(opaque.rgba8[c]) * (255u - s[3]));
+        EXPECT_EQ(uint32_t(blended.rgba8[c]), std::min<uint32_t>(sum, 255)) << "channel " << c;
     }
 }
 

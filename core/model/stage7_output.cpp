@@ -3,6 +3,8 @@
 // inline in the header, eight lanes at a time.
 #include "model/stage7_output.h"
 
+#include <cmath>
+
 namespace pl {
 
 std::array<uint8_t, 4> outputColor(const glm::vec4& fragColor, bool blend, bool srgb, const uint8_t* dst,
@@ -32,7 +34,9 @@ std::array<uint8_t, 4> outputColor(const glm::vec4& fragColor, bool blend, bool 
         // are clamped to [0, 1] before the blend equation.
         const glm::vec4 src = glm::clamp(fragColor, 0.0f, 1.0f);
         const float a = src.a;
-        result = src * a + dstLinear * (1.0f - a);
+        // As llvmpipe: lerp(dst, src, α) = fma(α, src − dst, dst) for the
+        // complementary factors (lp_build_blend → lp_build_lerp).
+        for (int c = 0; c < 4; ++c) result[c] = std::fma(a, src[c] - dstLinear[c], dstLinear[c]);
         out = encode(result);
     }
     if (record) {

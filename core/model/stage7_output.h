@@ -40,9 +40,10 @@ inline IntLanes unorm8Lanes(FloatLanes c) {
 //   not blended: rgb by unorm8FromFloat, or srgb8FromLinear with sRGB output;
 //                alpha by unorm8FromFloat;
 //   blended, RGBA8: glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) in 8-bit
-//                unorm arithmetic (blendUnorm8), alpha blended likewise;
-//   blended, sRGB: in float, dst decoded first (§17.3.6.1),
-//                result = src·α + dst·(1 − α), then encoded.
+//                unorm arithmetic (blendUnorm8), alpha likewise;
+//   blended, sRGB: in float, dst decoded first (§17.3.6.1, llvmpipe's
+//                decode), result = src·α + dst·(1 − α) as fma(α, src − dst, dst),
+//                then encoded.
 // `dst` is the pixel's stored rgba8. With a record, every step is written to it.
 std::array<uint8_t, 4> outputColor(const glm::vec4& fragColor, bool blend, bool srgb, const uint8_t* dst,
                                    OutputRecord* record = nullptr);
