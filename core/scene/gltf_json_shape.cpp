@@ -9,7 +9,7 @@ namespace pl::gltf {
 
 namespace {
 // The extensions whose absence from this loader would make the file render wrong
-// if ignored. Only KHR_lights_punctual is implemented (point lights).
+// if ignored. Implemented: KHR_lights_punctual (point lights) and EXT_mesh_gpu_instancing.
 const std::set<std::string> kSupportedRequiredExtensions = {"KHR_lights_punctual", "EXT_mesh_gpu_instancing"};
 }  // namespace
 
