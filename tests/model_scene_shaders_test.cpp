@@ -107,7 +107,10 @@ TEST(InterpreterRecording, BetaAtPixelEqualsTwinAndHandFormula) {
         const FragmentRecord& f = twin->trace.fragments[k];
         EXPECT_EQ(recorded[k].x, px);
         EXPECT_EQ(recorded[k].y, py);
-        EXPECT_EQ(recorded[k].failedEarlyDepth, f.depthTest != DepthResult::Passed) << "fragment " << k;
+        // lit.frag can discard (a MASK material), so the early depth test is not
+        // allowed (§14.9): every fragment runs as a covered lane and is tested after.
+        ASSERT_TRUE((*lit)->usesDiscard());
+        EXPECT_FALSE(recorded[k].failedEarlyDepth) << "fragment " << k;
         if (f.shading.lightCount == 0) continue;  // the twin did not light a loser
         ASSERT_EQ(f.shading.lightCount, lights);
 

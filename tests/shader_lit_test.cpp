@@ -146,7 +146,7 @@ TEST(LitProgram, ReflectsTheDocumentedNamesAndLocations) {
     EXPECT_EQ(lit.attributeLocation("inUv"), 3);
     EXPECT_EQ(lit.attributesRead(), 0xfu);
     EXPECT_EQ(lit.colorOutputsWritten(), 1u);
-    EXPECT_FALSE(lit.usesDiscard());
+    EXPECT_TRUE(lit.usesDiscard());  // a MASK material's alpha test (docs/materials.md)
     EXPECT_FALSE(lit.writesFragDepth());
     EXPECT_TRUE(lit.hasUniform("lightPositionWorld"));
     EXPECT_TRUE(lit.hasUniform("lightPositionWorld[7]"));
