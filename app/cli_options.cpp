@@ -52,7 +52,8 @@ Expected<double> parseFiniteNumber(const std::string& text, const std::string& o
 bool isMethodFlag(const std::string& a) {
     return a == "--size" || a == "--interpolation" || a == "--qualifier" || a == "--brdf" || a == "--shading" ||
            a == "--cull" || a == "--provoking" || a == "--threads" || a == "--method" || a == "--span" ||
-           a == "--precision" || a == "--subpixel-bits" || a == "--exposure";
+           a == "--precision" || a == "--subpixel-bits" || a == "--exposure" ||
+           a == "--srgb";
 }
 
 Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<std::string, std::string>>& flags) {
@@ -118,6 +119,11 @@ Status applyMethodFlags(RenderSettings& settings, const std::vector<std::pair<st
             auto e = parseFiniteNumber(s, a, kMinExposure, kMaxExposure);
             if (!e) return e.error();
             settings.exposure = float(*e);
+        } else if (a == "--srgb") {
+            // Stage 7's sRGB output encoding (on by default for .gltf/.glb files).
+            if (s == "on") settings.srgbOutput = true;
+            else if (s == "off") settings.srgbOutput = false;
+            else return Error{"--srgb", "'" + s + "' is not on or off", "use --srgb on or --srgb off"};
         } else if (a == "--threads") {
             auto n = parseWholeNumber(s, a, 0, 256);  // 0: all cores
             if (!n) return n.error();

@@ -41,7 +41,7 @@ Expected<ResolvedScene> resolveSceneOnly(const std::string& sceneArg, const Opti
     }
     auto scene = loadScene(sceneArg);
     if (!scene) return scene.error();
-    RenderSettings settings;
+    RenderSettings settings = defaultSettingsFor(sceneArg);
     settings.exposure = scene->exposure;  // a glTF file's own (candela lights); --exposure goes on top
     ResolvedScene r{std::move(*scene), settings, std::nullopt, std::nullopt};
     if (Status s = applyMethodFlags(r.settings, o.methodFlags); !s) return *s.error;

@@ -248,3 +248,12 @@ add_executable(test_gui_line_view gui_line_view_test.cpp)
 target_link_libraries(test_gui_line_view PRIVATE pipelens_gui GTest::gtest_main)
 target_compile_definitions(test_gui_line_view PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_gui_line_view PROPERTIES LABELS gui)
+# glTF materials and the output stage (issue 12 item 3): alpha MASK/BLEND,
+# doubleSided, mirrored winding, EXT_mesh_gpu_instancing, sRGB output — by hand,
+# against llvmpipe value by value, and whole scenes on both engines.
+add_executable(test_materials
+  materials_test.cpp
+)
+target_link_libraries(test_materials PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
+target_compile_definitions(test_materials PRIVATE PIPELENS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+gtest_discover_tests(test_materials PROPERTIES LABELS "gl;scene" DISCOVERY_TIMEOUT 60)

@@ -400,5 +400,16 @@ check "inspect carries the note in its JSON" 0 "$bin" inspect "$anim" --size 64x
 contains "inspect's scene_notes" '"animations: not supported'
 check "compare says it too" 0 "$bin" compare "$anim" --size 64x48
 contains "compare's note" "animations: not supported"
+
+# sRGB output (issue 12): on for a glTF file by default, --srgb off turns it off; a bad value is refused.
+gltf_file="$(dirname "$0")/data/gltf/Triangle.gltf"
+check "inspect a glTF file: sRGB output on" 0 "$bin" inspect "$gltf_file" --pixel 80,60 --size 160x120 --engine both --json --out "$tmp/s.json"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["settings"]["srgb_output"] is True and j["agree"]' "$tmp/s.json" \
+    && echo "ok   srgb_output true for a glTF file" || { echo "FAIL srgb_output default"; fails=$((fails+1)); }
+check "inspect --srgb off" 0 "$bin" inspect "$gltf_file" --pixel 80,60 --size 160x120 --engine both --json --srgb off --out "$tmp/s.json"
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["settings"]["srgb_output"] is False' "$tmp/s.json" \
+    && echo "ok   --srgb off" || { echo "FAIL --srgb off"; fails=$((fails+1)); }
+check "--srgb bad value" 2 "$bin" render sphere --srgb maybe --out "$tmp/x.png"
+contains "--srgb named" "--srgb"
 if [ "$fails" -ne 0 ]; then echo "$fails CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -45,6 +45,7 @@ Status setLitUniforms(GlslInterpreter& s, const FrameUniforms& f, const MeshUnif
         return s.setUniform(name, values, count);
     };
     int32_t lightCount = f.lightCount, brdf = int32_t(f.brdf);
+    int32_t alphaMode = int32_t(m.material.alphaMode), doubleSided = m.material.doubleSided ? 1 : 0;
     for (Status st : {set("viewFromWorld", glm::value_ptr(f.viewFromWorld), 16),
                       set("clipFromView", glm::value_ptr(f.clipFromView), 16),
                       set("eyeWorld", glm::value_ptr(f.eyeWorld), 3), set("ambient", glm::value_ptr(f.ambient), 3),
@@ -62,7 +63,9 @@ Status setLitUniforms(GlslInterpreter& s, const FrameUniforms& f, const MeshUnif
                       set("lightRange", f.lightRange.data(), kMaxLights),
                       set("lightSpotScale", f.lightSpotScale.data(), kMaxLights),
                       set("lightSpotOffset", f.lightSpotOffset.data(), kMaxLights),
-                      set("exposure", &f.exposure, 1), set("emissive", glm::value_ptr(m.material.emissive), 3)})
+                      set("exposure", &f.exposure, 1), set("emissive", glm::value_ptr(m.material.emissive), 3),
+                      set("alphaMode", &alphaMode, 1), set("alphaCutoff", &m.material.alphaCutoff, 1),
+                      set("baseAlpha", &m.material.baseAlpha, 1), set("doubleSided", &doubleSided, 1)})
         if (!st) return st;
     return Status::success();
 }
