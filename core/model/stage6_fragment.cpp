@@ -53,9 +53,9 @@ Vec3<F> fragmentRadiance(const std::array<F, kVaryingFloats>& in, const FrameUni
 template <class F>
 Vec3<F> fragmentMain(const std::array<F, kVaryingFloats>& in, const FrameUniforms& frame, const Material& material,
                      const RenderSettings& settings, ShadingRecord* record, LightTermRecord* lights,
-                     MaskOf<F> wanted, const Vec3<F>* baseColorSample) {
+                     MaskOf<F> wanted, const Vec3<F>* baseColorSample, bool frontFacing) {
     Vec3<F> radiance =
-        fragmentRadiance(in, frame, material, settings, record, lights, wanted, baseColorSample);
+        fragmentRadiance(in, frame, material, settings, record, lights, wanted, baseColorSample, frontFacing);
     radiance = radiance + splat3<F>(material.emissive);
     if constexpr (!isLanes<F>) {
         if (record) {
