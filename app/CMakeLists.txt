@@ -19,6 +19,9 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(PIPELENS_IMGUI_OPENGL3 /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
 add_library(pipelens_gui STATIC
   gui/session.cpp
+  gui/session_shaders.cpp
+  gui/shader_editor.cpp
+  gui/panels/shader_panel.cpp
   gui/inspector_view.cpp
   gui/gui_app.cpp
   gui/gui_app_commands.cpp
@@ -47,7 +50,7 @@ set_source_files_properties(${PIPELENS_IMGUI_OPENGL3} PROPERTIES
 target_include_directories(pipelens_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE /usr/include/imgui/backends)
 target_compile_definitions(pipelens_gui PUBLIC PIPELENS_HAVE_LESSON)
 target_link_libraries(pipelens_gui
-  PUBLIC pipelens_model pipelens_gl pipelens_lesson pipelens_lesson_check pipelens_study PkgConfig::IMGUI
+  PUBLIC pipelens_model pipelens_model_shaders pipelens_gl pipelens_lesson pipelens_lesson_check pipelens_study PkgConfig::IMGUI
   PRIVATE pipelens_glad glfw PkgConfig::OSMESA)
 target_sources(pipelens PRIVATE gui/gui_run.cpp)
 target_link_libraries(pipelens PRIVATE pipelens_gui)

@@ -155,6 +155,55 @@ void BM_NewPick(benchmark::State& state, const char* lesson, bool stepping) {
     reportEngineTimes(state, *ui);
 }
 
+// An edit in the Shader tab (issue 14, item 5): the starter's fragment shader
+// with a new constant each time (a real compile on both engines: no cache hit),
+// from the keystroke to the first frame showing both views drawn with it — the
+// ~150 ms debounce, both compiles and both renders included, the window waking
+// when the debounce is due as gui_window.cpp does.
+void BM_ShaderEdit(benchmark::State& state, const char* lesson) {
+    auto ui = openLesson(lesson);
+    if (!ui) return state.SkipWithError("could not open the lesson");
+    ui->app().showTab(Tab::Shader);
+    settle(*ui);
+    ShaderEditor& editor = ui->app().shaderEditor();
+    const std::string base = editor.fragmentText;
+    const std::string line = "fragColor = vec4(radiance, 1.0);";
+    if (base.find(line) == std::string::npos) return state.SkipWithError("not the starter's fragment shader");
+    double maxFrame = 0, frames = 0, compile = 0, debounce = 0;
+    int n = 0;
+    for (auto _ : state) {
+        std::string text = base;
+        text.replace(text.find(line), line.size(),
+                     "fragColor = vec4(radiance * " + std::to_string(0.5 + 0.001 * (n++ % 400)) + ", 1.0);");
+        const uint64_t before = ui->session().generation();
+        auto t0 = Clock::now();
+        editor.fragmentText = text;
+        editor.edited(t0);
+        int f = 0;
+        double m = 0, sent = -1;
+        do {
+            m = std::max(m, ui->frame());
+            ++f;
+            if (sent < 0 && !editor.pending()) sent = msSince(t0);
+            if (editor.pending()) std::this_thread::sleep_for(std::chrono::duration<double>(editor.secondsUntilDue(Clock::now())));
+            else ui->session().waitForResult();
+        } while ((editor.pending() || ui->session().generation() == before || ui->session().busy() ||
+                  ui->session().shaderStatus().serial != ui->session().shaderPairSerial()) && f < 1000);
+        if (!ui->session().drawsUserPair() || !ui->session().shaderStatus().glError.empty())
+            return state.SkipWithError("the edit did not compile");
+        state.SetIterationTime(msSince(t0) / 1000.0);
+        maxFrame = std::max(maxFrame, m);
+        frames += f;
+        compile += ui->session().timings().shaderCompileMs;
+        debounce += sent;
+    }
+    state.counters["debounce_ms"] = debounce / double(state.iterations());
+    state.counters["compile_both_ms"] = compile / double(state.iterations());
+    state.counters["ui_frame_max_ms"] = maxFrame;
+    state.counters["frames"] = frames / double(state.iterations());
+    reportEngineTimes(state, *ui);
+}
+
 // One step of the stepper (→): the partial frame and the overlay change in that frame.
 void BM_Step(benchmark::State& state, const char* lesson) {
     GuiStart start;
@@ -249,5 +298,8 @@ BENCHMARK_CAPTURE(BM_NewPick, lesson05_stepping, "05-point-lights", true)->UseMa
 BENCHMARK_CAPTURE(BM_NewPick, lesson05_not_stepping, "05-point-lights", false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK_CAPTURE(BM_NewPick, lesson09_not_stepping, "09-perspective-correct", false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK_CAPTURE(BM_Step, lesson05, "05-point-lights")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+
+BENCHMARK_CAPTURE(BM_ShaderEdit, lesson05, "05-point-lights")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK_CAPTURE(BM_ShaderEdit, lesson09, "09-perspective-correct")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 
 BENCHMARK_MAIN();

@@ -29,4 +29,15 @@ MeshUniforms makeMeshUniforms(const Mesh& mesh) {
     return u;
 }
 
+bool isDocumentedUniform(const std::string& leafName) {
+    static const char* const kNames[] = {"viewFromWorld", "clipFromView", "eyeWorld", "ambient", "lightCount",
+                                         "lightPositionWorld", "lightPhi", "brdf", "worldFromObject",
+                                         "normalWorldFromObject", "Cd", "Cs", "rho", "alpha", "checkerCount",
+                                         "checkerCd2", "hasBaseColorTexture", "baseColorTexture"};
+    const std::string base = leafName.substr(0, leafName.find_first_of("[."));
+    for (const char* name : kNames)
+        if (base == name) return true;
+    return false;
+}
+
 }  // namespace pl

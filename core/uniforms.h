@@ -3,6 +3,7 @@
 // Names match the uniform names in shaders/*.glsl.
 #pragma once
 #include <array>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -36,6 +37,11 @@ struct MeshUniforms {
     glm::mat3 normalWorldFromObject{1.0f};  // inverse-transpose of the upper 3×3
     Material material;
 };
+
+// Whether the program sets this uniform from the scene (docs/shader-uniforms.md:
+// the names above, per frame and per mesh, and baseColorTexture /
+// hasBaseColorTexture). `leafName` is reflection's: "lightPhi[3]" counts.
+bool isDocumentedUniform(const std::string& leafName);
 
 FrameUniforms makeFrameUniforms(const Scene& scene, const RenderSettings& settings);
 MeshUniforms makeMeshUniforms(const Mesh& mesh);

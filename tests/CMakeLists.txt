@@ -152,6 +152,13 @@ target_include_directories(test_gui_headless PRIVATE /usr/include/imgui)
 target_compile_definitions(test_gui_headless PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_gui_headless PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
+# The Shader tab (issue 14): typed errors at their line on both engines, pairs from files, reflected uniforms.
+add_executable(test_gui_shader_editor gui_shader_editor_test.cpp)
+target_link_libraries(test_gui_shader_editor PRIVATE pipelens_gui GTest::gtest_main)
+target_include_directories(test_gui_shader_editor PRIVATE /usr/include/imgui)
+target_compile_definitions(test_gui_shader_editor PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_gui_shader_editor PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+
 # Stability sweeps (issue 5): degenerate and extreme inputs, fixed seeds, bounded counts.
 add_executable(test_stability
   stability_geometry_test.cpp

@@ -78,6 +78,7 @@ std::optional<Tab> parseTab(const std::string& t) {
     if (t == "parameters") return Tab::Parameters;
     if (t == "chart") return Tab::Chart;
     if (t == "lesson") return Tab::Lesson;
+    if (t == "shader") return Tab::Shader;
     return std::nullopt;
 }
 
@@ -106,6 +107,7 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     : session_(session), fonts_(std::move(fonts)), start_(std::move(start)) {
     recent_ = RecentFiles(start_.recentFilesPath);
     if (start_.lesson) session_.setLesson(start_.lesson);
+    if (start_.lesson && start_.lesson->shaders) session_.setShaderPair(start_.lesson->shaders);  // its own pair
     presentation_ = presentationWanted_ = start_.presentation;
     requestScale(start_.scale);
     scale_ = scaleWanted_;
@@ -334,6 +336,7 @@ void GuiApp::frame(float dt) {
     }
     session_.setWantInterpolation(tab_ == Tab::Interpolation);
     session_.setWantQuotedValues(tab_ == Tab::Lesson);
+    shaderEditor_.update(session_, std::chrono::steady_clock::now());
     session_.update(sel_);
     if (studyRequested_) {
         // Pressed last frame (or --run-study): the study blocks this one frame.
@@ -402,11 +405,12 @@ void GuiApp::drawTabs(bool presentation) {
     // Every tab's whole label shows: shorter labels when the full ones do not fit,
     // and smaller type for the tab row if even those do not.
     static const char* const kFull[] = {"Fragment inspector", "Vertices", "Rasterizer", "Interpolation", "Parameters",
-                                        "Chart", "Lesson"};
-    static const char* const kShort[] = {"Fragment", "Vertices", "Raster", "Interp.", "Params", "Chart", "Lesson"};
+                                        "Chart", "Lesson", "Shader"};
+    static const char* const kShort[] = {"Fragment", "Vertices", "Raster", "Interp.", "Params", "Chart", "Lesson",
+                                         "Shader"};
     auto rowWidth = [](const char* const* labels) {
         float w = 0;
-        for (int i = 0; i < 7; ++i) w += buttonWidth(labels[i]) + ImGui::GetStyle().ItemInnerSpacing.x;
+        for (int i = 0; i < 8; ++i) w += buttonWidth(labels[i]) + ImGui::GetStyle().ItemInnerSpacing.x;
         return w;
     };
     const float avail = ImGui::GetContentRegionAvail().x - 4;
@@ -435,7 +439,8 @@ void GuiApp::drawTabs(bool presentation) {
     }
     if (tab(Tab::Fragment, "Fragment inspector")) {
         beginPanelChild("frag");
-        drawFragmentInspectorPanel({&view, sel_.pick.has_value(), style}, sel_);
+        if (session_.drawsUserPair()) ShaderEditor::drawPickWithUserPair(session_, sel_.pick, style);
+        else drawFragmentInspectorPanel({&view, sel_.pick.has_value(), style}, sel_);
         endPanelChild();
         ImGui::EndTabItem();
     }
@@ -497,6 +502,7 @@ void GuiApp::drawTabs(bool presentation) {
             session_.editSettings() = settings;
             modified_ = true;
         }
+        shaderEditor_.drawUniforms(session_, style);
         endPanelChild();
         ImGui::EndTabItem();
     }
@@ -532,6 +538,12 @@ void GuiApp::drawTabs(bool presentation) {
         if (action.applyTask >= 0)
             if (Status s = applyTask(action.applyTask); !s) message_ = s.error->message();
         endPanelChild();
+        ImGui::EndTabItem();
+    }
+    if (tab(Tab::Shader, "Shader")) {
+        ImGui::PushTextWrapPos(0.0f);
+        shaderEditor_.drawTab(session_, style);
+        ImGui::PopTextWrapPos();
         ImGui::EndTabItem();
     }
     if (forceTab_ > 0) --forceTab_;

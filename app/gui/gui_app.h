@@ -14,6 +14,7 @@
 #include "gui/inspector_view.h"
 #include "gui/recent_files.h"
 #include "gui/session.h"
+#include "gui/shader_editor.h"
 #include "trace/trace_steps.h"
 
 namespace pl::gui {
@@ -21,7 +22,7 @@ namespace pl::gui {
 // The UI scale's range (1 = 16 px type); --scale and the sliders are held to it.
 constexpr float kMinUiScale = 0.75f, kMaxUiScale = 2.0f;
 
-enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson };
+enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson, Shader };
 std::optional<Tab> parseTab(const std::string& text);
 
 struct GuiStart {
@@ -119,6 +120,7 @@ public:
     Status exportFrameTrace(const std::string& path);
     const std::vector<std::string>& recentFiles() const { return recent_.paths(); }
     const std::string& lessonTitle() const { return start_.lessonTitle; }  // what the Lesson tab heads
+    ShaderEditor& shaderEditor() { return shaderEditor_; }  // the Shader tab's texts and uniform values
 
 private:
     void handleKeys();
@@ -186,6 +188,8 @@ private:
     GuiTexture glTex_, modelTex_, partialTex_, diffTex_, linearTex_, perspectiveTex_, heatTex_;
     uint64_t uploadedGeneration_ = ~uint64_t(0);
     std::optional<Step> uploadedStep_;
+
+    ShaderEditor shaderEditor_;  // the Shader tab (issue 14)
 
     InspectorView inspector_;
     uint64_t inspectorGeneration_ = ~uint64_t(0);

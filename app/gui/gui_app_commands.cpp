@@ -76,6 +76,7 @@ Status GuiApp::openLesson(const std::string& id) {
     startWithLesson(start, std::make_shared<const Lesson>(std::move(*lesson)));
     session_.setScene(std::move(scene), settings, id);
     session_.setLesson(start.lesson);
+    session_.setShaderPair(start.lesson->shaders);  // its own pair, or the lit shaders
     start_ = start;
     startApplied_ = false;
     sel_ = Selection{};

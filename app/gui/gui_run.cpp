@@ -204,6 +204,19 @@ void writeLatencies(HeadlessUi& ui) {
         });
         std::cout << " new pick → inspector " << ms << " ms;";
     }
+    {
+        // A Shader tab edit (a comment appended to the fragment shader): debounce, both compiles, both renders.
+        ShaderEditor& editor = ui.app().shaderEditor();
+        const uint64_t before = session.generation();
+        editor.fragmentText += "// an edit\n";
+        editor.edited(Clock::now());
+        const double ms = shown([&] {
+            return !editor.pending() && session.shaderStatus().serial == session.shaderPairSerial() &&
+                   session.generation() != before;
+        });
+        std::cout << " shader edit → both views " << ms << " ms (" << kShaderDebounceMs << " debounce, compile "
+                  << session.timings().shaderCompileMs << ");";
+    }
     std::cout << " (engines on the worker thread; one UI frame before and one after)\n";
 }
 

@@ -116,6 +116,8 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 // Idle or rendering on the worker: sleep until input arrives or the
                 // worker's result does (it posts an empty event); no redraws in between.
                 if (app.selection().playing || frame < 3) glfwPollEvents();
+                else if (app.shaderEditor().pending())  // an edit's debounce ends: wake for it
+                    glfwWaitEventsTimeout(app.shaderEditor().secondsUntilDue(std::chrono::steady_clock::now()));
                 else glfwWaitEventsTimeout(0.25);
                 if (!gDropped.empty()) {
                     app.dropFiles(gDropped);

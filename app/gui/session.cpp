@@ -8,6 +8,7 @@
 #include "lesson/lesson.h"
 #include "lesson/lesson_check.h"
 #include "model/model_engine.h"
+#include "shader/interpreter.h"
 #include "scene/builtin_scenes.h"
 
 namespace pl::gui {
@@ -104,7 +105,7 @@ std::string variantKey(const RenderSettings& s) {
 }  // namespace
 
 void Session::warmVariants() {
-    if (!glEngine_ || !warmScene_ || synchronous_) return;
+    if (!glEngine_ || !warmScene_ || synchronous_ || goodPair_) return;  // (a user pair has no variants)
     const RenderSettings& base = warmSettings_;
     std::vector<RenderSettings> variants{base};
     for (int v = 0; v < kVaryingCount; ++v)
@@ -272,6 +273,11 @@ InterpolationComparison compareInterpolation(Frame linear, Frame perspective) {
 Session::Output Session::render(const Job& job) {
     Output out;
     const Scene& scene = *job.scene;
+    if (job.pairSerial != triedPairSerial_) {
+        auto t0 = std::chrono::steady_clock::now();
+        out.shaderStatus = usePair(job, out.shaderUniforms);
+        out.timings.shaderCompileMs = msSince(t0);
+    }
     auto pixelRequest = [&] {
         return job.pick ? TraceRequest::pixel(job.pick->x, job.pick->y) : TraceRequest::off();
     };
@@ -281,8 +287,9 @@ Session::Output Session::render(const Job& job) {
         TraceRequest request = !job.stepping ? pixelRequest()
                                : job.pick    ? TraceRequest::frame(job.pick->x, job.pick->y)
                                              : TraceRequest::frame();
-        auto r = job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
-                                    : renderModel(scene, job.settings, request);
+        auto r = interpreter_         ? renderModelWithPair(job, out.picked)
+                 : job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
+                                      : renderModel(scene, job.settings, request);
         out.timings.modelMs = msSince(t0);
         if (r) out.model = std::move(*r);
         else out.error = "model engine: " + r.error().message();
@@ -292,6 +299,7 @@ Session::Output Session::render(const Job& job) {
         warmSettings_ = job.settings;
         warmed_.insert(variantKey(job.settings));
         auto t0 = std::chrono::steady_clock::now();
+        glEngine_->setUserUniforms(job.userUniforms);
         auto r = glEngine_->render(scene, job.settings, pixelRequest());
         out.timings.glMs = msSince(t0);
         if (r) out.gl = std::move(*r);
@@ -373,6 +381,12 @@ void Session::takeOutput() {
         haveInterpolation_ = true;
     }
     if (out.quoted && out.quoted->size() == quotedQuantities_.size()) quotedValues_ = std::move(*out.quoted);
+    if (out.shaderStatus) {
+        shaderStatus_ = std::move(*out.shaderStatus);
+        shaderUniforms_ = std::move(out.shaderUniforms);
+        timings_.shaderCompileMs = out.timings.shaderCompileMs;
+    }
+    if (job_.model) pickedShaderFragments_ = std::move(out.picked);
     error_ = out.error;
     if (job_.model) timings_.modelMs = out.timings.modelMs;
     if (job_.gl) timings_.glMs = out.timings.glMs;
@@ -423,7 +437,8 @@ bool Session::update(Selection& sel) {
     job.gl = inputs || !requestedRender_ || glPickChanged;
     // A new pick alone (not stepping, window runs): the model's pixel first, on
     // its own, so the inspector fills at once; the GL probe is the next job.
-    if (job.model && !inputs && requestedRender_ && !steppingChanged && !sel.stepping && sel.pick && !synchronous_) {
+    if (job.model && !inputs && requestedRender_ && !steppingChanged && !sel.stepping && sel.pick && !synchronous_ &&
+        !shaderPair_) {
         job.modelPixelOnly = true;
         job.gl = false;
     }
@@ -431,8 +446,11 @@ bool Session::update(Selection& sel) {
     if (inputs) requestedInterpolation_ = false;
     if (inputs || pickChanged) requestedQuoted_ = false;
     if (wantQuoted_ && !requestedQuoted_ && !quotedQuantities_.empty()) job.quoted = quotedQuantities_;
-    job.qualifierRuns = sel.pick && !requestedQualifierRuns_;
-    job.interpolation = wantInterpolation_ && !requestedInterpolation_;
+    // The what-ifs and quoted values are the lit shaders' (renderModelPixel): none for a user's pair.
+    const bool lit = !shaderPair_;
+    if (!lit) job.quoted.clear();
+    job.qualifierRuns = lit && sel.pick && !requestedQualifierRuns_;
+    job.interpolation = lit && wantInterpolation_ && !requestedInterpolation_;
     if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty()) {
         if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
         return took;
@@ -447,6 +465,10 @@ bool Session::update(Selection& sel) {
     }
     if (inputs || !sceneSnapshot_) sceneSnapshot_ = std::make_shared<const Scene>(scene_);
     job.scene = sceneSnapshot_;
+    if (inputs) pairSnapshot_ = shaderPair_ ? std::make_shared<const ShaderPairFiles>(*shaderPair_) : nullptr;
+    job.pair = pairSnapshot_;
+    job.pairSerial = shaderPairSerial_;
+    job.userUniforms = userUniforms_;
     job.settings = settings_;
     job.pick = sel.pick;
     job.stepping = sel.stepping;

@@ -35,6 +35,9 @@
 namespace pl {
 class GlEngine;
 struct Lesson;
+namespace shader {
+class GlslInterpreter;
+}
 }
 
 namespace pl::gui {
@@ -89,8 +92,33 @@ struct StudyRun {
 };
 constexpr int kStudyWidth = 320, kStudyHeight = 240, kStudyRuns = 3;
 
+// A uniform the user's pair declares, as the model's interpreter reflects it
+// (issue 14): what the Parameters panel offers a widget for.
+struct ShaderUniformInfo {
+    std::string name;          // GL's leaf name ("tint", "lightPhi[2]")
+    bool integer = false;      // int/uint/bool (and sampler: its unit); else float
+    int components = 1;        // per column
+    int columns = 1;           // > 1: a matrix (listed, not edited)
+    bool documented = false;   // set by the program from the scene (docs/shader-uniforms.md): read-only
+};
+// The user's pair in the engines: the last setShaderPair compiled (or not) on both.
+struct ShaderPairStatus {
+    uint64_t serial = 0;              // the setShaderPair call this answers (0: none yet)
+    std::string modelError, glError;  // empty: compiled; else the engine's file:line messages
+    bool active = false;              // a user pair is drawn: the last one that built on both engines
+};
+// One fragment shader run at the pick with the user's pair (model, interpreter):
+// what the inspector shows plainly when there is no twin trace.
+struct PickedShaderFragment {
+    size_t mesh = 0;
+    float fragCoordZ = 0;
+    bool frontFacing = true, discarded = false, failedEarlyDepth = false;
+    std::array<float, 4> color{};     // output 0 as written (before unorm8)
+};
+
 struct Timings {
     double modelMs = 0, glMs = 0, qualifierMs = 0, interpolationMs = 0;
+    double shaderCompileMs = 0;  // the user pair's last compile on both engines (worker)
     double latencyMs = 0;  // the last result: from the input change to the result in hand (UI thread)
 };
 
@@ -147,9 +175,26 @@ public:
     // Shader tab sets it; the line-by-line view records the pick with it.
     void setShaderPair(std::optional<ShaderPairFiles> pair) {
         shaderPair_ = std::move(pair);
+        ++shaderPairSerial_;
         inputsChanged_ = true;
     }
     const std::optional<ShaderPairFiles>& shaderPair() const { return shaderPair_; }
+    // Bumped by every setShaderPair; shaderStatus().serial catches up when the
+    // worker has compiled that pair on both engines (off the UI thread). A pair
+    // that fails on either engine leaves the last good one drawn on both.
+    uint64_t shaderPairSerial() const { return shaderPairSerial_; }
+    const ShaderPairStatus& shaderStatus() const { return shaderStatus_; }
+    bool drawsUserPair() const { return shaderStatus_.active; }
+    // The drawn pair's uniforms (the interpreter's reflection), both stages, in order.
+    const std::vector<ShaderUniformInfo>& shaderUniforms() const { return shaderUniforms_; }
+    // The user's values for the pair's own uniforms, to both engines at every render.
+    void setUserUniforms(std::vector<UserUniformValue> values) {
+        userUniforms_ = std::move(values);
+        inputsChanged_ = true;
+    }
+    const std::vector<UserUniformValue>& userUniforms() const { return userUniforms_; }
+    // With a user pair drawn: the model's fragment shader runs at the pick, in draw order.
+    const std::vector<PickedShaderFragment>& pickedShaderFragments() const { return pickedShaderFragments_; }
     // Whether the lesson text is on screen: its quoted values (<!-- value Q = … -->)
     // are then measured at the current pick (core's measureQuantity, on the worker).
     void setWantQuotedValues(bool want) { wantQuoted_ = want; }
@@ -206,6 +251,9 @@ private:
         // from a pixel-only run (renderModelPixel) merged into the last trace.
         bool modelPixelOnly = false;
         std::vector<std::string> quoted;  // quantities to measure at the pick
+        std::shared_ptr<const ShaderPairFiles> pair;  // null: the lit shaders
+        uint64_t pairSerial = 0;
+        std::vector<UserUniformValue> userUniforms;
     };
     struct Output {
         std::optional<RenderResult> model, gl;
@@ -215,6 +263,9 @@ private:
         std::optional<std::vector<std::vector<double>>> quoted;
         std::string error;
         Timings timings;
+        std::optional<ShaderPairStatus> shaderStatus;  // set when the job compiled a pair
+        std::vector<ShaderUniformInfo> shaderUniforms;
+        std::vector<PickedShaderFragment> picked;
     };
     void workerMain(GlWorkerContext gl);
     // Idle time on the worker: build the GL program variants a click may ask for
@@ -232,6 +283,13 @@ private:
     void takeOutput();
     void runStudyOnWorker();
     Output render(const Job& job);
+    // Worker, session_shaders.cpp: compile the job's pair on both engines (the
+    // last good pair stays on failure), and draw the model's side with it.
+    ShaderPairStatus usePair(const Job& job, std::vector<ShaderUniformInfo>& uniforms);
+    Expected<RenderResult> renderModelWithPair(const Job& job, std::vector<PickedShaderFragment>& picked);
+    std::unique_ptr<shader::GlslInterpreter> interpreter_;  // worker: the good pair on the model, or null
+    std::shared_ptr<const ShaderPairFiles> goodPair_;       // worker: the pair GL draws, or null
+    uint64_t triedPairSerial_ = 0;                           // worker
 
     std::thread worker_;
     std::mutex mutex_;
@@ -250,6 +308,12 @@ private:
     std::shared_ptr<const Scene> sceneSnapshot_;
     std::shared_ptr<const Lesson> lesson_;
     std::optional<ShaderPairFiles> shaderPair_;
+    uint64_t shaderPairSerial_ = 0;
+    std::shared_ptr<const ShaderPairFiles> pairSnapshot_;
+    ShaderPairStatus shaderStatus_;
+    std::vector<ShaderUniformInfo> shaderUniforms_;
+    std::vector<UserUniformValue> userUniforms_;
+    std::vector<PickedShaderFragment> pickedShaderFragments_;
     Scene scene_;
     RenderSettings settings_;
     std::string label_;

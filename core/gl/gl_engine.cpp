@@ -34,6 +34,7 @@ struct GlEngine::Impl {
     gl::TextureCache textures;
     std::unique_ptr<gl::ProbeBuffers> probe;
     std::unique_ptr<Program> userProgram;  // useShaderPair's, drawn instead of the lit program
+    std::vector<UserUniformValue> userUniforms;  // setUserUniforms'
 
     Impl(std::unique_ptr<GlContext> c, const std::string& shaderDir)
         : context(std::move(c)), programs(shaderDir) {}
@@ -238,13 +239,34 @@ void GlEngine::reloadShaders() {
 
 Status GlEngine::useShaderPair(const ShaderPairFiles* pair) {
     if (Status s = impl_->context->makeCurrent(); !s) return s;
-    impl_->userProgram.reset();
-    if (!pair) return Status::success();
+    if (!pair) {
+        impl_->userProgram.reset();
+        return Status::success();
+    }
+    // Built before the old one goes: a failed edit keeps the last good program (the GUI's editor).
     Expected<GLuint> id = gl::buildUserProgram(*pair);
     if (!id) return id.error();
     impl_->userProgram = std::make_unique<Program>(*id);
     return Status::success();
 }
+
+void GlEngine::setUserUniforms(std::vector<UserUniformValue> values) { impl_->userUniforms = std::move(values); }
+
+namespace {
+void setUserUniformValues(Program& p, const std::vector<UserUniformValue>& values) {
+    for (const UserUniformValue& v : values) {
+        const GLint at = p.uniform(v.name);
+        if (at < 0) continue;
+        if (v.integer) {
+            void (*const set[4])(GLint, GLsizei, const GLint*) = {glUniform1iv, glUniform2iv, glUniform3iv, glUniform4iv};
+            if (v.components >= 1 && v.components <= 4) set[v.components - 1](at, 1, v.i.data());
+        } else {
+            void (*const set[4])(GLint, GLsizei, const GLfloat*) = {glUniform1fv, glUniform2fv, glUniform3fv, glUniform4fv};
+            if (v.components >= 1 && v.components <= 4) set[v.components - 1](at, 1, v.f.data());
+        }
+    }
+}
+}  // namespace
 
 Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings& settings,
                                         const TraceRequest& request) {
@@ -295,6 +317,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glUseProgram(program.id());
     setFrameUniforms(program, frameUniforms);
+    if (userProgram) setUserUniformValues(program, impl.userUniforms);
     if (probing) {
         if (!impl.probe) impl.probe = std::make_unique<gl::ProbeBuffers>();
         impl.probe->reset(triangleTotal);

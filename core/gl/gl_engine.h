@@ -6,6 +6,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine.h"
 #include "gl/gl_context.h"
@@ -47,7 +48,11 @@ public:
     // uniforms and attribute locations 0–3. nullptr: back to the lit shaders.
     // With a pair, render() records no probe and no transform feedback (a note
     // says so): the model's interpreter records the pair's values.
+    // An Error (compile or link) leaves the program drawn before in place.
     Status useShaderPair(const ShaderPairFiles* pair);
+    // Values for the user pair's own uniforms, set after the scene's at every
+    // render (a name the program lacks is skipped, as glUniform on −1).
+    void setUserUniforms(std::vector<UserUniformValue> values);
 
     std::string rendererName() const;  // GL_RENDERER
     std::string versionName() const;   // GL_VERSION
