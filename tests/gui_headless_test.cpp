@@ -359,7 +359,8 @@ TEST(GuiHeadless, EveryLessonCharacterHasAGlyph) {
     for (unsigned c : missing) ADD_FAILURE() << "no glyph for U+" << std::hex << c;
 }
 
-const Tab kTabs[] = {Tab::Fragment, Tab::Vertices, Tab::Raster, Tab::Interpolation, Tab::Parameters, Tab::Chart, Tab::Lesson};
+const Tab kTabs[] = {Tab::Fragment, Tab::Vertices, Tab::Raster, Tab::Interpolation, Tab::Parameters, Tab::Chart, Tab::Lesson,
+                      Tab::Shader};
 const char* tabName(Tab t) {
     const char* names[] = {"fragment", "vertices", "raster", "interpolation", "parameters", "chart", "lesson"};
     return names[int(t)];

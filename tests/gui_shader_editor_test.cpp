@@ -38,7 +38,7 @@ std::unique_ptr<HeadlessUi> makeUi(const std::string& lessonId, const std::strin
     Scene scene = lesson->scene;
     RenderSettings settings = lesson->settings;
     GuiStart start;
-    start.tab = Tab::Shader;
+    if (lesson->pick) start.pickImage = lesson->pick;
     startWithLesson(start, std::make_shared<const Lesson>(std::move(*lesson)));
     start.tab = Tab::Shader;
     auto ui = HeadlessUi::create(1280, 720, std::move(scene), settings, lessonId, std::move(start));

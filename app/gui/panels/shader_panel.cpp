@@ -12,6 +12,7 @@
 
 #include "gui/panels/panels.h"
 #include "gui/shader_editor.h"
+#include "lesson/lesson.h"
 
 namespace pl::gui {
 
