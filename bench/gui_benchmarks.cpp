@@ -169,7 +169,7 @@ void BM_ShaderEdit(benchmark::State& state, const char* lesson) {
     const std::string base = editor.fragmentText;
     const std::string line = "fragColor = vec4(radiance, 1.0);";
     if (base.find(line) == std::string::npos) return state.SkipWithError("not the starter's fragment shader");
-    double maxFrame = 0, frames = 0, compile = 0, debounce = 0;
+    double maxFrame = 0, frames = 0, compile = 0, debounce = 0, glFirst = 0;
     int n = 0;
     for (auto _ : state) {
         std::string text = base;
@@ -180,11 +180,15 @@ void BM_ShaderEdit(benchmark::State& state, const char* lesson) {
         editor.fragmentText = text;
         editor.edited(t0);
         int f = 0;
-        double m = 0, sent = -1;
+        double m = 0, sent = -1, glShown = -1;
         do {
             m = std::max(m, ui->frame());
             ++f;
             if (sent < 0 && !editor.pending()) sent = msSince(t0);
+            // The GL view comes first (its job compiles both), the model's frame follows.
+            if (glShown < 0 && ui->session().generation() != before &&
+                ui->session().shaderStatus().serial == ui->session().shaderPairSerial())
+                glShown = msSince(t0);
             if (editor.pending()) std::this_thread::sleep_for(std::chrono::duration<double>(editor.secondsUntilDue(Clock::now())));
             else ui->session().waitForResult();
         } while ((editor.pending() || ui->session().generation() == before || ui->session().busy() ||
@@ -196,7 +200,9 @@ void BM_ShaderEdit(benchmark::State& state, const char* lesson) {
         frames += f;
         compile += ui->session().timings().shaderCompileMs;
         debounce += sent;
+        glFirst += glShown;
     }
+    state.counters["gl_view_ms"] = glFirst / double(state.iterations());
     state.counters["debounce_ms"] = debounce / double(state.iterations());
     state.counters["compile_both_ms"] = compile / double(state.iterations());
     state.counters["ui_frame_max_ms"] = maxFrame;

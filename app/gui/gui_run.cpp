@@ -322,7 +322,7 @@ void printGuiHelp() {
                  "  --pick X,Y              pick a pixel of the 640x480 frame (x from the left, y from the top)\n"
                  "  --stage S               start stepping at vertex|clip|viewport|raster|interpolate|fragment|output\n"
                  "  --element N             the element of that stage (default: the pick's)\n"
-                 "  --tab T                 fragment|vertices|raster|interpolation|parameters|chart|lesson\n"
+                 "  --tab T                 fragment|vertices|raster|interpolation|parameters|chart|lesson|shader\n"
                  "  --apply-task N          apply the lesson's task N (1 = the first in the Lesson tab) on top of the lesson\n"
                  "  --run-study             run the chart's speed/accuracy study on the first frame\n"
                  "  --budget E              the chart's error budget (default 4)\n"

@@ -433,8 +433,9 @@ bool Session::update(Selection& sel) {
     Job job;
     const bool glPickChanged = sel.pick.has_value() != requestedGlPick_.has_value() ||
                                (sel.pick && *sel.pick != *requestedGlPick_);
-    job.model = inputs || !requestedRender_ || steppingChanged || pickChanged;
-    job.gl = inputs || !requestedRender_ || glPickChanged;
+    const bool owed = modelOwed_;  // the last job drew a new pair on GL only: both now
+    job.model = inputs || owed || !requestedRender_ || steppingChanged || pickChanged;
+    job.gl = inputs || owed || !requestedRender_ || glPickChanged;
     // A new pick alone (not stepping, window runs): the model's pixel first, on
     // its own, so the inspector fills at once; the GL probe is the next job.
     if (job.model && !inputs && requestedRender_ && !steppingChanged && !sel.stepping && sel.pick && !synchronous_ &&
@@ -474,6 +475,16 @@ bool Session::update(Selection& sel) {
     job.stepping = sel.stepping;
     inputsChanged_ = false;
     requestedRender_ = true;
+    // A new pair from the Shader tab (window runs): both compiles and GL's frame
+    // in this job, the model's frame (the interpreter is the slower) with GL's
+    // again in the next, so an edit reaches the GL view first and the model follows.
+    modelOwed_ = false;
+    if (inputs && shaderPairSerial_ != requestedPairSerial_ && shaderPair_ && haveGlEngine_ && !synchronous_) {
+        job.model = false;
+        job.gl = true;
+        modelOwed_ = true;
+    }
+    requestedPairSerial_ = shaderPairSerial_;
     requestedPick_ = sel.pick;
     if (job.gl) requestedGlPick_ = sel.pick;
     requestedStepping_ = sel.stepping;

@@ -308,7 +308,8 @@ private:
     std::shared_ptr<const Scene> sceneSnapshot_;
     std::shared_ptr<const Lesson> lesson_;
     std::optional<ShaderPairFiles> shaderPair_;
-    uint64_t shaderPairSerial_ = 0;
+    uint64_t shaderPairSerial_ = 0, requestedPairSerial_ = 0;
+    bool modelOwed_ = false;  // a new pair's job drew GL only; the next draws both
     std::shared_ptr<const ShaderPairFiles> pairSnapshot_;
     ShaderPairStatus shaderStatus_;
     std::vector<ShaderUniformInfo> shaderUniforms_;
