@@ -143,6 +143,9 @@ std::vector<std::string> clippedText() {
     for (ImGuiWindow* w : g.Windows) {
         if (!w->WasActive || w->Hidden || (w->Flags & (ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_Popup))) continue;
         if (w->ScrollbarX) continue;
+        // The Shader tab's code editors (InputTextMultiline's own child): long lines
+        // scroll sideways with the caret, as in any code editor, rather than wrap.
+        if (std::string(w->Name).find("/##text_") != std::string::npos) continue;
         // The main menu bar lays out in its bar, not its (empty) inner rectangle.
         const float right = (w->Flags & ImGuiWindowFlags_MenuBar) ? w->Pos.x + w->Size.x : w->InnerClipRect.Max.x;
         if (w->DC.CursorMaxPos.x > right + slack) {
@@ -362,7 +365,7 @@ TEST(GuiHeadless, EveryLessonCharacterHasAGlyph) {
 const Tab kTabs[] = {Tab::Fragment, Tab::Vertices, Tab::Raster, Tab::Interpolation, Tab::Parameters, Tab::Chart, Tab::Lesson,
                       Tab::Shader};
 const char* tabName(Tab t) {
-    const char* names[] = {"fragment", "vertices", "raster", "interpolation", "parameters", "chart", "lesson"};
+    const char* names[] = {"fragment", "vertices", "raster", "interpolation", "parameters", "chart", "lesson", "shader"};
     return names[int(t)];
 }
 
@@ -406,7 +409,7 @@ TEST_P(GuiClipping, NothingClippedInAnyPanel) {
                 }
         }
     }
-    EXPECT_EQ(looked, 2 * 2 * 3 * 7);
+    EXPECT_EQ(looked, 2 * 2 * 3 * int(std::size(kTabs)));
     for (const std::string& p : problems) ADD_FAILURE() << GetParam() << " " << p;
 }
 

@@ -496,13 +496,13 @@ void GuiApp::drawTabs(bool presentation) {
         in.style = style;
         in.loadedScene = &loadedScene_;
         in.loadedSettings = &loadedSettings_;
+        shaderEditor_.drawUniforms(session_, style);  // a user pair's own uniforms first, if any
         if (drawParametersPanel(in)) {
             rememberForUndo();
             session_.editScene() = std::move(scene);
             session_.editSettings() = settings;
             modified_ = true;
         }
-        shaderEditor_.drawUniforms(session_, style);
         endPanelChild();
         ImGui::EndTabItem();
     }
@@ -605,7 +605,10 @@ void GuiApp::drawLayout() {
     ImGui::SetNextWindowSize(ImVec2(leftW, H - sceneH));
     if (ImGui::Begin("Pipeline stepper", nullptr, fixed)) {
         beginWindowContent(windowFontScale_);
-        drawStepperPanel({&session_.model().trace, session_.modelHasFrameTrace(), style}, sel_);
+        if (session_.drawsUserPair())  // no stage records on the interpreter's path (session_shaders.cpp)
+            textAtSpaces("The stepper walks the course's lit shaders stage by stage; your shader pair is drawn "
+                         "without stage records. Reset to the lit shaders (Shader tab) to step.");
+        else drawStepperPanel({&session_.model().trace, session_.modelHasFrameTrace(), style}, sel_);
         ImGui::PopTextWrapPos();
     }
     ImGui::End();

@@ -73,6 +73,7 @@ private:
     UserUniformValue& valueOf(const ShaderUniformInfo& u);
     ShaderPairFiles startingPair(const Session& session, std::string& why) const;
     int textsGeneration_ = 0;
+    int vertexCaretLine_ = -1, fragmentCaretLine_ = -1;  // where each editor last kept its caret in view
     uint64_t followedSerial_ = ~uint64_t(0);   // the session's pair serial the texts follow
     uint64_t uniformsForStatus_ = ~uint64_t(0);
     bool pending_ = false;

@@ -27,6 +27,22 @@ int resizeString(ImGuiInputTextCallbackData* data) {
     return 0;
 }
 
+// The editor's text and the line its caret is on (CallbackAlways, each frame while active).
+struct EditorBuffer {
+    std::string* text;
+    int caretLine = -1;
+};
+int editorCallback(ImGuiInputTextCallbackData* data) {
+    auto* buffer = static_cast<EditorBuffer*>(data->UserData);
+    if (data->EventFlag == ImGuiInputTextFlags_CallbackResize) {
+        buffer->text->resize(size_t(data->BufTextLen));
+        data->Buf = buffer->text->data();
+    } else if (data->EventFlag == ImGuiInputTextFlags_CallbackAlways) {
+        buffer->caretLine = int(std::count(data->Buf, data->Buf + data->CursorPos, '\n'));
+    }
+    return 0;
+}
+
 bool inputString(const char* label, std::string& text, float width) {
     ImGui::SetNextItemWidth(width);
     return ImGui::InputText(label, text.data(), text.capacity() + 1, ImGuiInputTextFlags_CallbackResize, resizeString,
@@ -37,7 +53,7 @@ bool inputString(const char* label, std::string& text, float width) {
 // washed red) beside a multiline input as tall as its text, in a scrolling
 // child, so gutter and text scroll together. Returns true when the text changed.
 bool codeEditor(const char* id, std::string& text, const std::vector<ShaderErrorLine>& errors, float height,
-                const PanelStyle& style) {
+                int& lastCaretLine, const PanelStyle& style) {
     const ImGuiStyle& st = ImGui::GetStyle();
     const float lineH = ImGui::GetFontSize();
     const int lines = 1 + int(std::count(text.begin(), text.end(), '\n'));
@@ -48,9 +64,20 @@ bool codeEditor(const char* id, std::string& text, const std::vector<ShaderError
     ImGui::SetCursorScreenPos(ImVec2(origin.x + gutterW, origin.y));
     const float textH = float(lines + 1) * lineH + 2 * st.FramePadding.y;
     const float textW = std::max(ImGui::GetContentRegionAvail().x, 10.0f);
+    EditorBuffer buffer{&text};
     changed = ImGui::InputTextMultiline("##text", text.data(), text.capacity() + 1, ImVec2(textW, textH),
-                                        ImGuiInputTextFlags_CallbackResize | ImGuiInputTextFlags_AllowTabInput,
-                                        resizeString, &text);
+                                        ImGuiInputTextFlags_CallbackResize | ImGuiInputTextFlags_CallbackAlways |
+                                            ImGuiInputTextFlags_AllowTabInput,
+                                        editorCallback, &buffer);
+    // The text never scrolls inside itself (it is as tall as its lines); this
+    // child does: when the caret moves to another line, keep that line in view.
+    if (ImGui::IsItemActive() && buffer.caretLine >= 0 && buffer.caretLine != lastCaretLine) {
+        const float caretY = st.FramePadding.y + float(buffer.caretLine) * lineH;
+        const float viewH = ImGui::GetWindowHeight() - 2 * st.WindowPadding.y;
+        if (caretY < ImGui::GetScrollY()) ImGui::SetScrollY(caretY);
+        else if (caretY + lineH > ImGui::GetScrollY() + viewH) ImGui::SetScrollY(caretY + lineH - viewH);
+    }
+    if (ImGui::IsItemActive()) lastCaretLine = buffer.caretLine;
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec4 red = style.highContrast ? ImVec4(1, 0.35f, 0.35f, 1) : ImVec4(1, 0.4f, 0.4f, 1);
     const float top = ImGui::GetWindowPos().y, bottom = top + ImGui::GetWindowHeight();
@@ -103,10 +130,10 @@ void ShaderEditor::drawTab(Session& session, const PanelStyle& style) {
     const float editorH = std::max(6 * line, (avail - 9 * line) * 0.5f);
     ImGui::PushID(textsGeneration_);
     ImGui::TextUnformatted(vertexName.empty() ? "vertex shader" : vertexName.c_str());
-    if (codeEditor("vertex", vertexText, vsErrors, editorH, style)) edited(now);
+    if (codeEditor("vertex", vertexText, vsErrors, editorH, vertexCaretLine_, style)) edited(now);
     errorList(vsErrors, style);
     ImGui::TextUnformatted(fragmentName.empty() ? "fragment shader" : fragmentName.c_str());
-    if (codeEditor("fragment", fragmentText, fsErrors, editorH, style)) edited(now);
+    if (codeEditor("fragment", fragmentText, fsErrors, editorH, fragmentCaretLine_, style)) edited(now);
     errorList(fsErrors, style);
     ImGui::PopID();
     // A message that names neither file (a link error, an engine's other complaint): shown whole.
