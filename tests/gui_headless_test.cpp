@@ -145,6 +145,9 @@ std::vector<std::string> clippedText() {
     for (ImGuiWindow* w : g.Windows) {
         if (!w->WasActive || w->Hidden || (w->Flags & (ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_Popup))) continue;
         if (w->ScrollbarX) continue;
+        // The Shader tab's code editors (InputTextMultiline's own child): long lines
+        // scroll sideways with the caret, as in any code editor, rather than wrap.
+        if (std::string(w->Name).find("/##text_") != std::string::npos) continue;
         // The main menu bar lays out in its bar, not its (empty) inner rectangle.
         const float right = (w->Flags & ImGuiWindowFlags_MenuBar) ? w->Pos.x + w->Size.x : w->InnerClipRect.Max.x;
         if (w->DC.CursorMaxPos.x > right + slack) {
@@ -362,9 +365,10 @@ TEST(GuiHeadless, EveryLessonCharacterHasAGlyph) {
 }
 
 const Tab kTabs[] = {Tab::Fragment, Tab::Vertices, Tab::Raster, Tab::Interpolation, Tab::Parameters, Tab::Chart,
-                     Tab::Lesson, Tab::LineByLine};
+                     Tab::Lesson, Tab::Shader, Tab::LineByLine};
 const char* tabName(Tab t) {
-    const char* names[] = {"fragment", "vertices", "raster", "interpolation", "parameters", "chart", "lesson", "lines"};
+    const char* names[] = {"fragment", "vertices", "raster", "interpolation", "parameters", "chart", "lesson", "shader",
+                           "lines"};
     return names[int(t)];
 }
 

@@ -80,6 +80,7 @@ std::optional<Tab> parseTab(const std::string& t) {
     if (t == "chart") return Tab::Chart;
     if (t == "lesson") return Tab::Lesson;
     if (t == "lines" || t == "line-by-line") return Tab::LineByLine;
+    if (t == "shader") return Tab::Shader;
     return std::nullopt;
 }
 
@@ -108,6 +109,7 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     : session_(session), fonts_(std::move(fonts)), start_(std::move(start)) {
     recent_ = RecentFiles(start_.recentFilesPath);
     if (start_.lesson) session_.setLesson(start_.lesson);
+    if (start_.lesson && start_.lesson->shaders) session_.setShaderPair(start_.lesson->shaders);  // its own pair
     presentation_ = presentationWanted_ = start_.presentation;
     requestScale(start_.scale);
     scale_ = scaleWanted_;
@@ -342,6 +344,7 @@ void GuiApp::frame(float dt) {
     }
     session_.setWantInterpolation(tab_ == Tab::Interpolation);
     session_.setWantQuotedValues(tab_ == Tab::Lesson);
+    shaderEditor_.update(session_, std::chrono::steady_clock::now());
     session_.setWantLineRecord(tab_ == Tab::LineByLine);
     session_.update(sel_);
     if (studyRequested_) {
@@ -411,9 +414,9 @@ void GuiApp::drawTabs(bool presentation) {
     // Every tab's whole label shows: shorter labels when the full ones do not fit,
     // and smaller type for the tab row if even those do not.
     static const char* const kFull[] = {"Fragment inspector", "Vertices", "Rasterizer", "Interpolation", "Parameters",
-                                        "Chart", "Lesson", "Line by line"};
+                                        "Chart", "Lesson", "Shader", "Line by line"};
     static const char* const kShort[] = {"Fragment", "Vertices", "Raster", "Interp.", "Params", "Chart", "Lesson",
-                                         "Lines"};
+                                         "Shader", "Lines"};
     constexpr int kTabCount = int(sizeof kFull / sizeof kFull[0]);
     auto rowWidth = [](const char* const* labels) {
         float w = 0;
@@ -446,13 +449,17 @@ void GuiApp::drawTabs(bool presentation) {
     }
     if (tab(Tab::Fragment, "Fragment inspector")) {
         beginPanelChild("frag");
-        // Predict, then reveal (issue 14): the lesson's questions first, and the
-        // rows that would answer them without values until answered.
-        const PredictAction predicted = drawPredictSection({&predict_, &predictInputs_, sel_.pick.has_value(), style});
-        if (predicted.submit >= 0) submitGuess(predicted.submit, predictInputs_[size_t(predicted.submit)].data());
-        if (predicted.reveal >= 0) revealPrediction(predicted.reveal);
-        const InspectorView masked = predict_.entries().empty() ? InspectorView{} : maskPredicted(view, predict_);
-        drawFragmentInspectorPanel({predict_.entries().empty() ? &view : &masked, sel_.pick.has_value(), style}, sel_);
+        if (session_.drawsUserPair()) {
+            ShaderEditor::drawPickWithUserPair(session_, sel_.pick, style);
+        } else {
+            // Predict, then reveal (issue 14): the lesson's questions first, and the
+            // rows that would answer them without values until answered.
+            const PredictAction predicted = drawPredictSection({&predict_, &predictInputs_, sel_.pick.has_value(), style});
+            if (predicted.submit >= 0) submitGuess(predicted.submit, predictInputs_[size_t(predicted.submit)].data());
+            if (predicted.reveal >= 0) revealPrediction(predicted.reveal);
+            const InspectorView masked = predict_.entries().empty() ? InspectorView{} : maskPredicted(view, predict_);
+            drawFragmentInspectorPanel({predict_.entries().empty() ? &view : &masked, sel_.pick.has_value(), style}, sel_);
+        }
         endPanelChild();
         ImGui::EndTabItem();
     }
@@ -508,6 +515,7 @@ void GuiApp::drawTabs(bool presentation) {
         in.style = style;
         in.loadedScene = &loadedScene_;
         in.loadedSettings = &loadedSettings_;
+        shaderEditor_.drawUniforms(session_, style);  // a user pair's own uniforms first, if any
         if (drawParametersPanel(in)) {
             rememberForUndo();
             session_.editScene() = std::move(scene);
@@ -554,6 +562,12 @@ void GuiApp::drawTabs(bool presentation) {
         if (action.applyTask >= 0)
             if (Status s = applyTask(action.applyTask); !s) message_ = s.error->message();
         endPanelChild();
+        ImGui::EndTabItem();
+    }
+    if (tab(Tab::Shader, "Shader")) {
+        ImGui::PushTextWrapPos(0.0f);
+        shaderEditor_.drawTab(session_, style);
+        ImGui::PopTextWrapPos();
         ImGui::EndTabItem();
     }
     if (tab(Tab::LineByLine, "Line by line")) {
@@ -635,7 +649,10 @@ void GuiApp::drawLayout() {
     ImGui::SetNextWindowSize(ImVec2(leftW, H - sceneH));
     if (ImGui::Begin("Pipeline stepper", nullptr, fixed)) {
         beginWindowContent(windowFontScale_);
-        drawStepperPanel({&session_.model().trace, session_.modelHasFrameTrace(), style}, sel_);
+        if (session_.drawsUserPair())  // no stage records on the interpreter's path (session_shaders.cpp)
+            textAtSpaces("The stepper walks the course's lit shaders stage by stage; your shader pair is drawn "
+                         "without stage records. Reset to the lit shaders (Shader tab) to step.");
+        else drawStepperPanel({&session_.model().trace, session_.modelHasFrameTrace(), style}, sel_);
         ImGui::PopTextWrapPos();
     }
     ImGui::End();

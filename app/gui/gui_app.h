@@ -17,6 +17,7 @@
 #include "gui/recent_files.h"
 #include "gui/session.h"
 #include "gui/student_work.h"
+#include "gui/shader_editor.h"
 #include "trace/trace_steps.h"
 
 namespace pl::gui {
@@ -24,7 +25,7 @@ namespace pl::gui {
 // The UI scale's range (1 = 16 px type); --scale and the sliders are held to it.
 constexpr float kMinUiScale = 0.75f, kMaxUiScale = 2.0f;
 
-enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson, LineByLine };
+enum class Tab : int { Fragment, Vertices, Raster, Interpolation, Parameters, Chart, Lesson, Shader, LineByLine };
 std::optional<Tab> parseTab(const std::string& text);
 
 struct GuiStart {
@@ -139,6 +140,7 @@ public:
     void revealPrediction(int index);
     // What the inspector panel shows: inspectorView() with predicted values hidden.
     InspectorView shownInspectorView();
+    ShaderEditor& shaderEditor() { return shaderEditor_; }  // the Shader tab's texts and uniform values
 
 private:
     void handleKeys();
@@ -206,6 +208,8 @@ private:
     GuiTexture glTex_, modelTex_, partialTex_, diffTex_, linearTex_, perspectiveTex_, heatTex_;
     uint64_t uploadedGeneration_ = ~uint64_t(0);
     std::optional<Step> uploadedStep_;
+
+    ShaderEditor shaderEditor_;  // the Shader tab (issue 14)
 
     InspectorView inspector_;
     uint64_t inspectorGeneration_ = ~uint64_t(0);

@@ -204,6 +204,19 @@ void writeLatencies(HeadlessUi& ui) {
         });
         std::cout << " new pick → inspector " << ms << " ms;";
     }
+    {
+        // A Shader tab edit (a comment appended to the fragment shader): debounce, both compiles, both renders.
+        ShaderEditor& editor = ui.app().shaderEditor();
+        const uint64_t before = session.generation();
+        editor.fragmentText += "// an edit\n";
+        editor.edited(Clock::now());
+        const double ms = shown([&] {
+            return !editor.pending() && session.shaderStatus().serial == session.shaderPairSerial() &&
+                   session.generation() != before;
+        });
+        std::cout << " shader edit → both views " << ms << " ms (" << kShaderDebounceMs << " debounce, compile "
+                  << session.timings().shaderCompileMs << ");";
+    }
     std::cout << " (engines on the worker thread; one UI frame before and one after)\n";
 }
 
@@ -309,7 +322,7 @@ void printGuiHelp() {
                  "  --pick X,Y              pick a pixel of the 640x480 frame (x from the left, y from the top)\n"
                  "  --stage S               start stepping at vertex|clip|viewport|raster|interpolate|fragment|output\n"
                  "  --element N             the element of that stage (default: the pick's)\n"
-                 "  --tab T                 fragment|vertices|raster|interpolation|parameters|chart|lesson|lines\n"
+                 "  --tab T                 fragment|vertices|raster|interpolation|parameters|chart|lesson|shader|lines\n"
                  "  --apply-task N          apply the lesson's task N (1 = the first in the Lesson tab) on top of the lesson\n"
                  "  --run-study             run the chart's speed/accuracy study on the first frame\n"
                  "  --budget E              the chart's error budget (default 4)\n"

@@ -8,6 +8,7 @@
 #include "lesson/lesson.h"
 #include "lesson/lesson_check.h"
 #include "model/model_engine.h"
+#include "shader/interpreter.h"
 #include "scene/builtin_scenes.h"
 
 namespace pl::gui {
@@ -104,7 +105,7 @@ std::string variantKey(const RenderSettings& s) {
 }  // namespace
 
 void Session::warmVariants() {
-    if (!glEngine_ || !warmScene_ || synchronous_) return;
+    if (!glEngine_ || !warmScene_ || synchronous_ || goodPair_) return;  // (a user pair has no variants)
     const RenderSettings& base = warmSettings_;
     std::vector<RenderSettings> variants{base};
     for (int v = 0; v < kVaryingCount; ++v)
@@ -273,6 +274,11 @@ InterpolationComparison compareInterpolation(Frame linear, Frame perspective) {
 Session::Output Session::render(const Job& job) {
     Output out;
     const Scene& scene = *job.scene;
+    if (job.pairSerial != triedPairSerial_) {
+        auto t0 = std::chrono::steady_clock::now();
+        out.shaderStatus = usePair(job, out.shaderUniforms);
+        out.timings.shaderCompileMs = msSince(t0);
+    }
     auto pixelRequest = [&] {
         return job.pick ? TraceRequest::pixel(job.pick->x, job.pick->y) : TraceRequest::off();
     };
@@ -282,8 +288,9 @@ Session::Output Session::render(const Job& job) {
         TraceRequest request = !job.stepping ? pixelRequest()
                                : job.pick    ? TraceRequest::frame(job.pick->x, job.pick->y)
                                              : TraceRequest::frame();
-        auto r = job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
-                                    : renderModel(scene, job.settings, request);
+        auto r = interpreter_         ? renderModelWithPair(job, out.picked)
+                 : job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
+                                      : renderModel(scene, job.settings, request);
         out.timings.modelMs = msSince(t0);
         if (r) out.model = std::move(*r);
         else out.error = "model engine: " + r.error().message();
@@ -293,6 +300,7 @@ Session::Output Session::render(const Job& job) {
         warmSettings_ = job.settings;
         warmed_.insert(variantKey(job.settings));
         auto t0 = std::chrono::steady_clock::now();
+        glEngine_->setUserUniforms(job.userUniforms);
         auto r = glEngine_->render(scene, job.settings, pixelRequest());
         out.timings.glMs = msSince(t0);
         if (r) out.gl = std::move(*r);
@@ -383,6 +391,12 @@ void Session::takeOutput() {
         haveLineRecord_ = true;
     }
     if (out.quoted && out.quoted->size() == quotedQuantities_.size()) quotedValues_ = std::move(*out.quoted);
+    if (out.shaderStatus) {
+        shaderStatus_ = std::move(*out.shaderStatus);
+        shaderUniforms_ = std::move(out.shaderUniforms);
+        timings_.shaderCompileMs = out.timings.shaderCompileMs;
+    }
+    if (job_.model) pickedShaderFragments_ = std::move(out.picked);
     error_ = out.error;
     if (job_.model) timings_.modelMs = out.timings.modelMs;
     if (job_.gl) timings_.glMs = out.timings.glMs;
@@ -430,11 +444,13 @@ bool Session::update(Selection& sel) {
     Job job;
     const bool glPickChanged = sel.pick.has_value() != requestedGlPick_.has_value() ||
                                (sel.pick && *sel.pick != *requestedGlPick_);
-    job.model = inputs || !requestedRender_ || steppingChanged || pickChanged;
-    job.gl = inputs || !requestedRender_ || glPickChanged;
+    const bool owed = modelOwed_;  // the last job drew a new pair on GL only: both now
+    job.model = inputs || owed || !requestedRender_ || steppingChanged || pickChanged;
+    job.gl = inputs || owed || !requestedRender_ || glPickChanged;
     // A new pick alone (not stepping, window runs): the model's pixel first, on
     // its own, so the inspector fills at once; the GL probe is the next job.
-    if (job.model && !inputs && requestedRender_ && !steppingChanged && !sel.stepping && sel.pick && !synchronous_) {
+    if (job.model && !inputs && requestedRender_ && !steppingChanged && !sel.stepping && sel.pick && !synchronous_ &&
+        !shaderPair_) {
         job.modelPixelOnly = true;
         job.gl = false;
     }
@@ -444,8 +460,11 @@ bool Session::update(Selection& sel) {
     if (inputs || pickChanged) requestedLineRecord_ = false;
     job.lineRecord = wantLineRecord_ && sel.pick && !requestedLineRecord_;
     if (wantQuoted_ && !requestedQuoted_ && !quotedQuantities_.empty()) job.quoted = quotedQuantities_;
-    job.qualifierRuns = sel.pick && !requestedQualifierRuns_;
-    job.interpolation = wantInterpolation_ && !requestedInterpolation_;
+    // The what-ifs and quoted values are the lit shaders' (renderModelPixel): none for a user's pair.
+    const bool lit = !shaderPair_;
+    if (!lit) job.quoted.clear();
+    job.qualifierRuns = lit && sel.pick && !requestedQualifierRuns_;
+    job.interpolation = lit && wantInterpolation_ && !requestedInterpolation_;
     if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty() && !job.lineRecord) {
         if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
         return took;
@@ -461,11 +480,25 @@ bool Session::update(Selection& sel) {
     if (inputs || pickChanged) haveLineRecord_ = false;  // a record is of its pick and inputs
     if (inputs || !sceneSnapshot_) sceneSnapshot_ = std::make_shared<const Scene>(scene_);
     job.scene = sceneSnapshot_;
+    if (inputs) pairSnapshot_ = shaderPair_ ? std::make_shared<const ShaderPairFiles>(*shaderPair_) : nullptr;
+    job.pair = pairSnapshot_;
+    job.pairSerial = shaderPairSerial_;
+    job.userUniforms = userUniforms_;
     job.settings = settings_;
     job.pick = sel.pick;
     job.stepping = sel.stepping;
     inputsChanged_ = false;
     requestedRender_ = true;
+    // A new pair from the Shader tab (window runs): both compiles and GL's frame
+    // in this job, the model's frame (the interpreter is the slower) with GL's
+    // again in the next, so an edit reaches the GL view first and the model follows.
+    modelOwed_ = false;
+    if (inputs && shaderPairSerial_ != requestedPairSerial_ && shaderPair_ && haveGlEngine_ && !synchronous_) {
+        job.model = false;
+        job.gl = true;
+        modelOwed_ = true;
+    }
+    requestedPairSerial_ = shaderPairSerial_;
     requestedPick_ = sel.pick;
     if (job.gl) requestedGlPick_ = sel.pick;
     requestedStepping_ = sel.stepping;
