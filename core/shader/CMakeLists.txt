@@ -6,6 +6,8 @@ add_library(pipelens_shader STATIC
   lowering.cpp
   lowering_expressions.cpp
   lowering_control.cpp
+  lowering_inline.cpp
+  lowering_scope.cpp
   reflection.cpp
   execute.cpp
   compact.cpp

@@ -23,8 +23,9 @@ std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
     std::vector<int> newIndex(code.size() + 1);
     for (size_t i = 0; i < code.size(); ++i) {
         const Instr& x = code[i];
-        bool fusable = baseOf(x) < Base::JumpIfNone;
-        bool select = baseOf(x) == Base::Select;
+        bool fusable = baseOf(x) < Base::JumpIfNone && x.n == 1;  // (run again after foldMoves)
+        const Base xb = baseOf(x);
+        bool select = xb == Base::Select || xb == Base::Clamp || xb == Base::Mix;  // three operands
         if (!out.empty() && fusable && !target[i]) {
             Instr& f = out.back();
             auto step = [&](int first, int next, uint8_t& stride) {
@@ -50,6 +51,121 @@ std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
         Instr y = x;
         if (!select) y.sc = 0;
         out.push_back(y);
+    }
+    newIndex[code.size()] = int(out.size());
+    for (Instr& in : out)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) in.c = newIndex[size_t(in.c)];
+    return out;
+}
+
+// The registers an instruction may read, and those it writes in every lane
+// (a masked or partial write is no write here): what foldMoves needs to know
+// whether a temporary is read again.
+bool threeOperands(Base b) { return b == Base::Select || b == Base::Clamp || b == Base::Mix; }
+bool componentWise(Base b) { return b < Base::JumpIfNone; }
+template <class Fn>
+void eachRead(const Program& p, const Instr& in, Fn fn) {
+    const Base b = baseOf(in);
+    auto span = [&](int first, int count) {
+        for (int r = first; r < first + count; ++r) fn(r);
+    };
+    if (componentWise(b)) {
+        for (int k = 0; k < in.n; ++k) {
+            fn(in.a + k * in.sa);
+            fn(in.b + k * in.sb);
+            if (threeOperands(b)) fn(in.c + k * in.sc);
+            if (b == Base::MovMasked) fn(in.d + k);
+        }
+        return;
+    }
+    switch (b) {
+        case Base::JumpIfNone: case Base::Ddx: case Base::Ddy: case Base::Fwidth: fn(in.a); break;
+        case Base::Gather: fn(in.a); span(in.b, in.c); break;
+        case Base::Scatter: fn(in.a); fn(in.b); span(in.d, in.c); break;
+        case Base::Dot: span(in.a, in.n); span(in.b, in.n); break;
+        case Base::LoopIteration: fn(in.d); break;
+        case Base::Builtin: {
+            const BuiltinCall& c = p.builtinCalls[size_t(in.a)];
+            for (size_t k = 0; k < c.argFirstRegister.size(); ++k) span(c.argFirstRegister[k], c.argShapes[k].components());
+            span(c.resultFirstRegister, c.resultShape.components());
+            break;
+        }
+        case Base::Record: span(0, p.registerCount); break;
+        default: break;
+    }
+}
+// The first register and count written in every lane.
+std::pair<int, int> fullWrite(const Instr& in) {
+    const Base b = baseOf(in);
+    if (componentWise(b) && b != Base::MovMasked) return {in.d, in.n};
+    if (b == Base::Gather || b == Base::Dot || b == Base::Ddx || b == Base::Ddy || b == Base::Fwidth) return {in.d, 1};
+    return {0, 0};
+}
+
+// Whether registers [first, first + count) may be read on some path from
+// instruction `from` before all are written again (the end of the program
+// reads no temporary).
+bool readAfter(const Program& p, const std::vector<Instr>& code, size_t from, int first, int count) {
+    std::vector<char> seen(code.size(), 0);
+    std::vector<size_t> todo{from};
+    while (!todo.empty()) {
+        size_t i = todo.back();
+        todo.pop_back();
+        if (i >= code.size() || seen[i]) continue;
+        seen[i] = 1;
+        const Instr& in = code[i];
+        bool read = false;
+        eachRead(p, in, [&](int r) { read |= r >= first && r < first + count; });
+        if (read) return true;
+        auto [w, n] = fullWrite(in);
+        if (w <= first && w + n >= first + count) continue;  // all rewritten: dead on this path
+        const Base b = baseOf(in);
+        if (b == Base::Jump || b == Base::JumpIfNone) todo.push_back(size_t(in.c));
+        if (b != Base::Jump) todo.push_back(i + 1);
+    }
+    return false;
+}
+
+// `t = a op b; v = t` with t a temporary read nowhere else becomes `v = a op b`:
+// the lowering computes every expression into temporaries and then stores,
+// and a store needs no mask where lowering_scope.cpp says so, which leaves
+// these moves (one dispatch each).
+std::vector<Instr> foldMoves(const Program& p, std::vector<Instr> code) {
+    std::vector<char> target(code.size() + 1, 0), drop(code.size(), 0);
+    for (const Instr& in : code)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+    for (size_t i = 1; i < code.size(); ++i) {
+        const Instr& m = code[i];
+        Instr& producer = code[i - 1];
+        if (baseOf(m) != Base::Mov || target[i] || drop[i - 1] || (m.n > 1 && m.sa != 1)) continue;
+        if (m.op % 5 == int(BasicType::Double) || producer.op % 5 == int(BasicType::Double)) continue;
+        auto [w, n] = fullWrite(producer);
+        if (w != m.a || n != m.n || m.a < p.firstTemporary) continue;
+        if (m.d < m.a + m.n && m.a < m.d + m.n) continue;  // v and t overlap
+        // A component-wise producer writes component k after reading its
+        // operands' component k: an operand may be v itself, component for component.
+        bool clash = false;
+        if (componentWise(baseOf(producer))) {
+            auto check = [&](int first, uint8_t stride) {
+                for (int k = 0; k < producer.n; ++k) {
+                    int r = first + k * stride;
+                    bool inV = r >= m.d && r < m.d + m.n;
+                    if (inV && !(stride == 1 && first == m.d)) clash = true;
+                }
+            };
+            check(producer.a, producer.sa);
+            check(producer.b, producer.sb);
+            if (threeOperands(baseOf(producer))) check(producer.c, producer.sc);
+        }
+        if (clash || readAfter(p, code, i + 1, m.a, m.n)) continue;
+        producer.d = m.d;
+        drop[i] = 1;
+    }
+    std::vector<int> newIndex(code.size() + 1);
+    std::vector<Instr> out;
+    for (size_t i = 0; i < code.size(); ++i) {
+        newIndex[i] = int(out.size());
+        if (!drop[i]) out.push_back(code[i]);
     }
     newIndex[code.size()] = int(out.size());
     for (Instr& in : out)
@@ -117,6 +233,7 @@ void compactProgram(Program& p, bool keepRecording) {
         out.push_back(in);
     }
     p.code = fuseRuns(out);
+    if (!keepRecording) p.code = fuseRuns(foldMoves(p, p.code));
 }
 
 }  // namespace pl::shader

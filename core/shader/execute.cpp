@@ -1,5 +1,6 @@
 #include "shader/execute.h"
 
+#include "shader/builtins/builtin_lanes.h"
 #include "texture/sampler.h"
 
 #include <cmath>
@@ -199,7 +200,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     // one shared jump of a switch. d, a, b are the instruction's registers; a
     // fused instruction (compact.cpp) applies to in.n consecutive destinations,
     // each operand advancing by its stride (0: the same scalar).
-    static_assert(uint16_t(Base::Count) * 5 == 180, "one table entry per opcode");
+    static_assert(uint16_t(Base::Count) * 5 == 230, "one table entry per opcode");
     // One row per Base, one column per BasicType (Float, Double, Int, Uint, Bool).
     static const void* const kTable[] = {
         &&op_Mov_kF, &&op_Mov_kD, &&op_Mov_kI, &&op_Mov_kU, &&op_Mov_kB,
@@ -228,6 +229,15 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_MaskAnd_kB,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_MaskAndNot_kB,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_MaskOr_kB,
+        &&op_Max_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Min_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Clamp_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Mix_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Abs_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Sqrt_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_InverseSqrt_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Floor_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Pow_kF, &&op_default, &&op_default, &&op_default, &&op_default,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_JumpIfNone_kB,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_Jump_kB,
         &&op_Gather_kF, &&op_Gather_kD, &&op_Gather_kI, &&op_Gather_kU, &&op_Gather_kB,
@@ -238,6 +248,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
         &&op_Fwidth_kF, &&op_default, &&op_default, &&op_default, &&op_default,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_Record_kB,
         &&op_default, &&op_default, &&op_LoopIteration_kI, &&op_default, &&op_default,
+        &&op_Dot_kF, &&op_default, &&op_default, &&op_default, &&op_default,
     };
     const Instr* ip = code;
     ComponentLanes* D;
@@ -340,6 +351,22 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             op_MaskAnd_kB: EACH(D->i = A->i & B->i;);
             op_MaskAndNot_kB: EACH(D->i = A->i & ~B->i;);
             op_MaskOr_kB: EACH(D->i = A->i | B->i;);
+            // The built-ins run inline (program.h), with the table's lane functions.
+            op_Max_kF: EACH(D->f = detail::maxLanes<float>(A->f, B->f););
+            op_Min_kF: EACH(D->f = detail::minLanes<float>(A->f, B->f););
+            op_Clamp_kF: EACH(D->f = detail::minLanes<float>(detail::maxLanes<float>(A->f, B->f), C->f););
+            op_Mix_kF: EACH(D->f = A->f * (1.0f - C->f) + B->f * C->f;);  // x·(1 − a) + y·a, as the table
+            op_Abs_kF: EACH(D->u = A->u & 0x7fffffffu;);  // fabs: the sign bit cleared
+            op_Sqrt_kF: EACH(D->f = detail::sqrtLanes<float>(A->f););
+            op_InverseSqrt_kF: EACH(D->f = 1.0f / detail::sqrtLanes<float>(A->f););
+            op_Floor_kF: EACH(D->f = detail::floorLanes<float>(A->f););
+            op_Pow_kF: EACH(D->f = detail::powLanes(A->f, B->f););
+            op_Dot_kF: {
+                F sum = A->f * B->f;
+                for (int k = 1; k < ip->n; ++k) sum = sum + A[k].f * B[k].f;
+                D->f = sum;
+                NEXT();
+            }
             op_JumpIfNone_kB:
                 if (!anyOf(A->i)) {
                     ip = code + in.target();
@@ -353,6 +380,11 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
 
             op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
             op_Gather_kD: {
+                // An index the same in every lane (a loop counter, a uniform) reads one register whole.
+                if (!anyOf(A->i != A->i[0])) {
+                    *D = regs[bOf(ip) + std::min(std::max(A->i[0], 0), cOf(ip) - 1)];
+                    NEXT();
+                }
                 ComponentLanes r;
                 for (int l = 0; l < kLanes; ++l) {
                     int k = std::min(std::max(A->i[l], 0), cOf(ip) - 1);

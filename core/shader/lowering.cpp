@@ -386,8 +386,12 @@ Value Lowerer::call(TIntermAggregate* node) {
         store(p, ins[i], node->getLoc(), false);
     }
     FunctionContext fc;
-    fc.returned = temp();
-    emit(Base::MaskAndNot, BasicType::Bool, fc.returned, kExec, kExec);
+    if (returnsOnlyAtEnd_.count(body)) {
+        fc.returned = neverSet_;  // always empty: compact.cpp drops what reads it
+    } else {
+        fc.returned = temp();
+        emit(Base::MaskAndNot, BasicType::Bool, fc.returned, kExec, kExec);
+    }
     if (def->getType().getBasicType() != EbtVoid) fc.result = valueOfType(def->getType(), false);
     int entry = copyExec(*this);
     functions.push_back(fc);
@@ -454,7 +458,11 @@ void Lowerer::run() {
     std::vector<TIntermNode*> globalCode;
     for (TIntermNode* child : root->getSequence()) {
         TIntermAggregate* a = child->getAsAggregate();
-        if (a && a->getOp() == EOpFunction) functions_[a->getName().c_str()] = a;
+        if (a && a->getOp() == EOpFunction) {
+            functions_[a->getName().c_str()] = a;
+            if (a->getSequence().size() > 1 && !unmaskedStores(a->getSequence()[1], unmasked_))
+                returnsOnlyAtEnd_.insert(a->getSequence()[1]);
+        }
         else if (a && a->getOp() == EOpLinkerObjects) {
             for (TIntermNode* o : a->getSequence())
                 if (auto* s = o->getAsSymbolNode()) symbolRegisters(s);
@@ -464,6 +472,8 @@ void Lowerer::run() {
     }
     auto main = functions_.find("main(");
     if (main == functions_.end()) throw Unsupported("no main()", TSourceLoc{});
+    neverSet_ = permanent();
+    emit(Base::MaskAndNot, BasicType::Bool, neverSet_, kExec, kExec);
     FunctionContext mainContext;
     mainContext.returned = permanent();
     emit(Base::MaskAndNot, BasicType::Bool, mainContext.returned, kExec, kExec);
@@ -486,7 +496,8 @@ LoweredStage Lowerer::take() {
             case Base::Builtin: case Base::Record: break;
             case Base::Gather: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
             case Base::Scatter: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
-            case Base::Select: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); in.c = R(in.c); break;
+            case Base::Select: case Base::Clamp: case Base::Mix:
+                in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); in.c = R(in.c); break;
             default: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
         }
     }
@@ -496,6 +507,7 @@ LoweredStage Lowerer::take() {
     }
     for (RecordPoint& p : program_.records)
         for (int& r : p.loopCounters) r = R(r);
+    program_.firstTemporary = base;
     program_.registerCount = base + tempMax_;
     LoweredStage out;
     out.program = std::move(program_);

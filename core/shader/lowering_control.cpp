@@ -100,8 +100,11 @@ void Lowerer::branch(TIntermBranch* node) {
                 LValue result;
                 result.types = f.result.types;
                 for (int r : f.result.regs) result.locs.push_back(Location{r});
-                store(result, v, node->getLoc(), true);
+                store(result, v, node->getLoc(), unmasked_.count(node) == 0);
             }
+            // A function's only return, its last statement (lowering_scope.cpp):
+            // no lane has returned before it, and none runs after it.
+            if (unmasked_.count(node)) return;
             emit(Base::MaskOr, BasicType::Bool, f.returned, f.returned, kExec);
             break;
         case EOpBreak:

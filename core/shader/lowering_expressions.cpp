@@ -1,6 +1,8 @@
 // Lowering, part 2: operators (§5), constructors (§5.4), indexing and
 // swizzles (§5.5–5.7), built-in function calls (§8, evaluated by
 // core/shader/builtins) and derivatives (§8.14, on the 2×2 quads).
+#include <optional>
+
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include "shader/lowering_internal.h"
@@ -283,25 +285,35 @@ Value Lowerer::logical(TOperator op, TIntermBinary* node) {
 }
 
 Value Lowerer::ternary(TIntermSelection* node) {
-    // ?: (§5.8) evaluates only the chosen side, lane by lane.
+    auto select = [&](const Value& c, const Value& x, const Value& y) {
+        Value r;
+        for (int i = 0; i < x.size(); ++i) {
+            int d = temp();
+            emit(Base::Select, x.types[size_t(i)], d, c.regs[0], x.regs[size_t(i)], y.regs[size_t(i)]);
+            r.regs.push_back(d);
+            r.types.push_back(x.types[size_t(i)]);
+        }
+        return r;
+    };
+    // ?: (§5.8) evaluates only the chosen side, lane by lane. Sides without
+    // effects are computed in every lane, as temporaries are, and selected.
+    TIntermTyped* sides[] = {node->getTrueBlock()->getAsTyped(), node->getFalseBlock()->getAsTyped()};
+    if (!hasEffects(sides[0]) && !hasEffects(sides[1])) {
+        Value c = rvalue(node->getCondition());
+        Value x = rvalue(sides[0]);
+        return select(c, x, rvalue(sides[1]));
+    }
     Value c = toTemps(rvalue(node->getCondition()));
     int entry = temp();
     emit(Base::Mov, BasicType::Int, entry, kExec);
     int m = temp();
     emit(Base::MaskFromBool, BasicType::Bool, m, c.regs[0]);
     emit(Base::MaskAnd, BasicType::Bool, kExec, entry, m);
-    Value x = toTemps(rvalue(node->getTrueBlock()->getAsTyped()));
+    Value x = toTemps(rvalue(sides[0]));
     emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, m);
-    Value y = rvalue(node->getFalseBlock()->getAsTyped());
+    Value y = rvalue(sides[1]);
     emit(Base::Mov, BasicType::Int, kExec, entry);
-    Value r;
-    for (int i = 0; i < x.size(); ++i) {
-        int d = temp();
-        emit(Base::Select, x.types[size_t(i)], d, c.regs[0], x.regs[size_t(i)], y.regs[size_t(i)]);
-        r.regs.push_back(d);
-        r.types.push_back(x.types[size_t(i)]);
-    }
-    return r;
+    return select(c, x, y);
 }
 
 Value Lowerer::binary(TIntermBinary* node) {
@@ -310,7 +322,7 @@ Value Lowerer::binary(TIntermBinary* node) {
         case EOpAssign: {
             LValue lv = lvalue(node->getLeft());
             Value v = rvalue(node->getRight());
-            store(lv, v, node->getLoc());
+            store(lv, v, node->getLoc(), unmasked_.count(node) == 0);
             return v;
         }
         case EOpIndexDirect: case EOpIndexIndirect: case EOpIndexDirectStruct: case EOpVectorSwizzle:
@@ -328,7 +340,7 @@ Value Lowerer::binary(TIntermBinary* node) {
         Value right = rvalue(node->getRight());
         Value result = arithmetic(arith, current, right, node->getLeft()->getType(), node->getLeft()->getType(),
                                   node->getRight()->getType(), node->getLoc());
-        store(lv, result, node->getLoc());
+        store(lv, result, node->getLoc(), unmasked_.count(node) == 0);
         return result;
     }
     Value a = rvalue(node->getLeft());
@@ -463,6 +475,10 @@ Value Lowerer::builtin(TOperator op, std::vector<TIntermTyped*> args, const TTyp
         callInfo.argFirstRegister.push_back(v.regs.empty() ? 0 : v.regs[0]);
         argValues.push_back(v);
     }
+    bool anyOut = false;
+    for (const LValue& o : outs) anyOut |= !o.locs.empty();
+    if (!anyOut)
+        if (std::optional<Value> inlined = inlineBuiltin(op, argValues, resultType)) return *inlined;
     Value result;
     if (resultType.getBasicType() != EbtVoid) {
         result = valueOfType(resultType, false);

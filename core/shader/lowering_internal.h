@@ -3,6 +3,7 @@
 #pragma once
 #include <climits>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -57,6 +58,14 @@ struct FunctionContext {
     std::vector<bool> breakTargetIsSwitch;  // innermost break target: switch (true) or loop
 };
 
+// lowering_scope.cpp: the assignments and returns in a function body that
+// may store to all lanes (no execution mask), added to `out`; returns whether
+// the body may return before its end (a return that is not its last statement).
+bool unmaskedStores(TIntermNode* body, std::set<const TIntermNode*>& out);
+// Whether an expression assigns, calls a user function or writes an out
+// argument: if not, computing it in lanes outside kExec changes nothing.
+bool hasEffects(TIntermNode* expression);
+
 class Lowerer {
 public:
     Lowerer(glslang::TIntermediate& stage, bool recordable) : stage_(stage), recordable_(recordable) {}
@@ -94,6 +103,9 @@ public:
     Value construct(glslang::TIntermAggregate* node, const std::vector<Value>& args);
     Value builtin(glslang::TOperator op, std::vector<glslang::TIntermTyped*> args, const glslang::TType& resultType,
                   const glslang::TSourceLoc& loc, const glslang::TQualifierList* qualifiers);
+    // lowering_inline.cpp: the common float built-ins as instructions (none: a table call)
+    std::optional<Value> inlineBuiltin(glslang::TOperator op, const std::vector<Value>& args,
+                                       const glslang::TType& resultType);
     LValue indexed(glslang::TIntermBinary* node);
     Value ternary(glslang::TIntermSelection* node);
     Value logical(glslang::TOperator op, glslang::TIntermBinary* node);
@@ -117,6 +129,9 @@ public:
     // registers for the call (no copy-in); symbol id → one register per component.
     std::map<long long, std::vector<int>> aliases_;
     std::set<long long> written_;          // symbols assigned anywhere (an l-value somewhere)
+    std::set<const TIntermNode*> unmasked_;  // stores that need no mask (lowering_scope.cpp)
+    std::set<const TIntermNode*> returnsOnlyAtEnd_;  // function bodies no lane leaves early
+    int neverSet_ = 0;  // a mask register that is only ever cleared (their `returned`)
     std::vector<char> writtenGlobalRegister_;  // by register: belongs to a global that is assigned
     std::map<std::string, TIntermNode*> functions_;  // mangled name → EOpFunction aggregate
     std::map<std::pair<int, uint64_t>, int> constants_;  // (type, bits) → register

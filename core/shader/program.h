@@ -38,6 +38,11 @@ enum class Base : uint16_t {
     Select,                                // d = a (bool) ? b : c
     MaskFromBool,                          // d.i = a.u ? −1 : 0
     MaskAnd, MaskAndNot, MaskOr,           // d.i = a.i & b.i, a.i & ~b.i, a.i | b.i
+    // Built-in functions of float operands run inline (lowering_inline.cpp)
+    // instead of through Program::builtinCalls, with the table's own lane
+    // functions (builtins/builtin_lanes.h), so the bits are the table's:
+    Max, Min, Clamp, Mix,                  // max(a, b), min(a, b), clamp(a, b, c), mix(a, b, c)
+    Abs, Sqrt, InverseSqrt, Floor, Pow,    // abs(a), sqrt(a), 1/sqrt(a), floor(a), pow(a, b)
     JumpIfNone,                            // if no lane of a.i is set, go to `target`
     Jump,                                  // go to `target`
     Gather,                                // d = regs[b + clamp(a.i, 0, c − 1)] lane by lane
@@ -46,6 +51,7 @@ enum class Base : uint16_t {
     Ddx, Ddy, Fwidth,                      // float: differences across the 2×2 quad; |ddx| + |ddy|
     Record,                                // Program::records[a]: the chosen lane's value
     LoopIteration,                         // a.i: the loop's iteration counter for the recording
+    Dot,                                   // d = dot(a…a+n−1, b…b+n−1), summed left to right (one register)
     Count
 };
 constexpr uint16_t opcode(Base b, BasicType t) { return uint16_t(uint16_t(b) * 5 + uint16_t(t)); }
@@ -93,6 +99,7 @@ struct Program {
     std::array<const Texture*, 16> textureUnits{};
     bool quadLanes = false;  // the fragment stage: lanes are two 2×2 quads (shader_executor.h)
     int registerCount = kFirstFreeRegister;
+    int firstTemporary = kFirstFreeRegister;  // registers from here on hold statement temporaries
     struct Constant {
         int reg;
         ComponentLanes value;

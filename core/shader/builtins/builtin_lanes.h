@@ -120,4 +120,39 @@ inline auto isNanMask(const V& x) {
     return x != x;
 }
 
+// The functions the interpreter's loop (execute.cpp) also runs inline, as
+// instructions of their own, so that both give the same bits.
+//
+// max(a, b) = a < b ? b : a, and min(a, b) = b < a ? b : a — the order of
+// core/model/lanes.h's maxOf/minOf (std::max/std::min), so the interpreter
+// gives the C++ twin's bits on lit.frag. A NaN operand gives the other
+// operand (llvmpipe's GALLIVM_NAN_RETURN_OTHER for fmin/fmax).
+template <class T>
+inline Lanes<T> maxLanes(Lanes<T> a, Lanes<T> b) {
+    if constexpr (std::is_floating_point_v<T>) return isNanMask(a) ? b : (a < b ? b : a);
+    else return a < b ? b : a;
+}
+template <class T>
+inline Lanes<T> minLanes(Lanes<T> a, Lanes<T> b) {
+    if constexpr (std::is_floating_point_v<T>) return isNanMask(a) ? b : (b < a ? b : a);
+    else return b < a ? b : a;
+}
+
+template <class T>
+inline Lanes<T> floorLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::floor(e); }); }
+
+// sqrt: IEEE's correctly rounded square root (one instruction, in llvmpipe too).
+template <class T>
+inline Lanes<T> sqrtLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::sqrt(e); }); }
+
+// pow(x, y): powf where x > 0 (the twin's cos^k). Where the spec leaves it
+// undefined, llvmpipe's results (measured): x < 0 → NaN (even for a whole y:
+// pow(−1, −1) is NaN), x = ±0 → 0 (pow(0, 0) too), x NaN → 0.
+inline FloatLanes powLanes(const FloatLanes& x, const FloatLanes& y) {
+    return perLane<float>(x, y, [](float a, float b) {
+        if (a > 0.0f) return std::pow(a, b);
+        return a < 0.0f ? NAN : 0.0f;
+    });
+}
+
 }  // namespace pl::shader::detail

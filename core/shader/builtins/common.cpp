@@ -12,27 +12,10 @@
 namespace pl::shader::detail {
 namespace {
 
-// max(a, b) = a < b ? b : a, and min(a, b) = b < a ? b : a — the order of
-// core/model/lanes.h's maxOf/minOf (std::max/std::min), so the interpreter
-// gives the C++ twin's bits on lit.frag. A NaN operand gives the other
-// operand (llvmpipe's GALLIVM_NAN_RETURN_OTHER for fmin/fmax).
-template <class T>
-Lanes<T> maxLanes(Lanes<T> a, Lanes<T> b) {
-    if constexpr (std::is_floating_point_v<T>) return isNanMask(a) ? b : (a < b ? b : a);
-    else return a < b ? b : a;
-}
-template <class T>
-Lanes<T> minLanes(Lanes<T> a, Lanes<T> b) {
-    if constexpr (std::is_floating_point_v<T>) return isNanMask(a) ? b : (b < a ? b : a);
-    else return b < a ? b : a;
-}
-
-// floor, ceil, trunc: exact; roundEven: ties to even (the default rounding
+// floor (builtin_lanes.h), ceil, trunc: exact; roundEven: ties to even (the default rounding
 // mode, as SSE4.1's roundps with mode 0). round is roundEven: the spec lets a
 // tie go "in a direction chosen by the implementation"; Mesa compiles round()
 // to round_even.
-template <class T>
-Lanes<T> floorLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::floor(e); }); }
 // A double that ceil, trunc or roundEven takes to zero comes out as +0 in
 // llvmpipe, whatever its sign (measured: ceil(−0.5), trunc(−0.5),
 // roundEven(−0.3) give +0, so do ceil(−0.0) and roundEven(−0.0), but

@@ -23,7 +23,7 @@ bool evaluateExponential(TOperator op, const BuiltinArgument* args, int argCount
             using T = decltype(tag);
             const bool inverse = op == glslang::EOpInverseSqrt;
             map1<T, T>(args, result, [inverse](Lanes<T> x) {
-                Lanes<T> root = perLane<T>(x, [](T e) { return std::sqrt(e); });
+                Lanes<T> root = sqrtLanes<T>(x);
                 return inverse ? splatLanes<T>(1) / root : root;
             });
         });
@@ -32,17 +32,10 @@ bool evaluateExponential(TOperator op, const BuiltinArgument* args, int argCount
     using L = FloatLanes;
     auto unary = [&](float (*fn)(float)) { map1<float, float>(args, result, [fn](L x) { return perLane<float>(x, fn); }); };
     switch (op) {
-        // pow(x, y): powf where x > 0 (the twin's cos^k). Where the spec leaves
-        // it undefined, llvmpipe's results (measured): x < 0 → NaN (even for a
-        // whole y: pow(−1, −1) is NaN), x = ±0 → 0 (pow(0, 0) too), x NaN → 0.
+        // pow(x, y): powf where x > 0, llvmpipe's results elsewhere (builtin_lanes.h).
         case glslang::EOpPow:
             if (argCount != 2) return false;
-            map2<float, float, float>(args, result, [](L x, L y) {
-                return perLane<float>(x, y, [](float a, float b) {
-                    if (a > 0.0f) return std::pow(a, b);
-                    return a < 0.0f ? NAN : 0.0f;
-                });
-            });
+            map2<float, float, float>(args, result, powLanes);
             return true;
         case glslang::EOpExp: unary([](float x) { return std::exp(x); }); return true;
         // log(0) = −inf, log(x < 0) = NaN (undefined by the spec).

@@ -25,9 +25,6 @@ Lanes<T> dotLanes(const BuiltinArgument& a, const BuiltinArgument& b) {
     return sum;
 }
 
-template <class T>
-Lanes<T> sqrtLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { return std::sqrt(e); }); }
-
 // A scalar argument (refract's eta) as lanes of T, whichever float type it has.
 template <class T>
 Lanes<T> scalarAs(const BuiltinArgument& a) {

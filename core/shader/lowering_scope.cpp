@@ -1,0 +1,151 @@
+// Lowering, part 5: which stores need no execution mask.
+//
+// A store to a variable is masked by kExec (program.h) so that lanes that do
+// not execute it keep their value. A lane can only ever see that value again
+// if it reads the variable later, so a store may write all eight lanes when
+// every lane it would wrongly overwrite is one that never reads the variable
+// again. That holds for a local variable at the level of the innermost block
+// S that holds all its uses, once S has given it a whole value:
+//   - Within one run of S, kExec only loses lanes: `return`, `discard`,
+//     `break` and `continue` remove lanes, and the end of an `if` or a loop
+//     inside S restores kExec to its entry minus those (lowering_control.cpp).
+//     A lane that left never comes back during this run of S; the variable's
+//     uses are all in S, so it never reads the value again.
+//   - A lane outside kExec when S starts reads nothing in S.
+//   - The first use in S is `x = e;` as a statement of S (or of a plain
+//     block or declaration in S), e not
+//     reading x: every run of S (each loop iteration, each inlined call)
+//     gives x a new whole value before reading it; what a lane left in x in an
+//     earlier run is never read.
+// A switch body is excluded: its case labels add lanes back (fall-through).
+// The same holds for a function's only `return e;` as its last statement:
+// the result is a temporary that the caller reads in its active lanes only.
+// (GLSL 4.60 §4.2.2: a variable's scope is its block; glslang's AST keeps no
+// declaration node without an initializer, hence the block of all uses.)
+#include <map>
+
+#include <glslang/MachineIndependent/localintermediate.h>
+
+#include "shader/lowering_internal.h"
+
+namespace pl::shader::lowering {
+
+using namespace glslang;
+
+namespace {
+
+// Every use of each local variable with the nodes above it (outermost first),
+// in the order of the tree, which is the order of execution of statements.
+class LocalUses : public TIntermTraverser {
+public:
+    std::map<long long, std::vector<std::vector<TIntermNode*>>> paths;
+    int returns = 0;
+    void visitSymbol(TIntermSymbol* s) override {
+        if (s->getQualifier().storage != EvqTemporary) return;
+        paths[s->getId()].emplace_back(path.begin(), path.end());
+    }
+    bool visitBranch(TVisit, TIntermBranch* b) override {
+        returns += b->getFlowOp() == EOpReturn;
+        return true;
+    }
+};
+
+bool isSequence(const TIntermNode* n) {
+    const TIntermAggregate* a = const_cast<TIntermNode*>(n)->getAsAggregate();
+    return a && a->getOp() == EOpSequence;
+}
+
+// `x = e` or `x op= e` with x the whole variable `id`.
+bool assignsWhole(TIntermNode* n, long long id, bool compoundToo) {
+    TIntermBinary* b = n->getAsBinaryNode();
+    if (!b || !(b->getOp() == EOpAssign || (compoundToo && b->modifiesState()))) return false;
+    TIntermSymbol* s = b->getLeft()->getAsSymbolNode();
+    return s && s->getId() == id;
+}
+
+// Whether the use's parent (path.back()) is a statement of the block at
+// path[block] or of blocks nested in it without control flow: a declaration
+// `vec3 a = e;` is a sequence of its own in glslang's AST, and a `{ … }` runs
+// with the kExec of its enclosing block.
+bool statementOf(const std::vector<TIntermNode*>& path, size_t block) {
+    if (path.size() < block + 2) return false;
+    for (size_t k = block + 1; k + 1 < path.size(); ++k)
+        if (!isSequence(path[k])) return false;
+    return true;
+}
+
+}  // namespace
+
+bool unmaskedStores(TIntermNode* body, std::set<const TIntermNode*>& out) {
+    if (!body) return false;
+    LocalUses uses;
+    body->traverse(&uses);
+    for (const auto& [id, paths] : uses.paths) {
+        const std::vector<TIntermNode*>& first = paths.front();
+        size_t common = first.size();
+        for (const auto& p : paths) {
+            size_t k = 0;
+            while (k < common && k < p.size() && p[k] == first[k]) ++k;
+            common = k;
+        }
+        // S: the innermost block above every use; the first use must be a statement of S.
+        size_t s = common;
+        while (s > 0 && !isSequence(first[s - 1])) --s;
+        if (s == 0) continue;
+        const size_t block = s - 1;
+        if (block > 0 && first[block - 1]->getAsSwitchNode()) continue;
+        if (!statementOf(first, block) || !assignsWhole(first.back(), id, false)) continue;
+        TIntermNode* init = first.back();
+        bool readsItself = false;
+        for (size_t k = 1; k < paths.size(); ++k)
+            for (TIntermNode* n : paths[k]) readsItself |= n == init;
+        if (readsItself) continue;
+        out.insert(init);
+        for (const auto& p : paths)  // later whole assignments that are statements of S
+            if (statementOf(p, block) && assignsWhole(p.back(), id, true)) out.insert(p.back());
+    }
+    // A function's only return, its last statement.
+    if (uses.returns == 0) return false;
+    TIntermAggregate* seq = body->getAsAggregate();
+    if (uses.returns == 1 && seq && seq->getOp() == EOpSequence && !seq->getSequence().empty())
+        if (TIntermBranch* b = seq->getSequence().back()->getAsBranchNode(); b && b->getFlowOp() == EOpReturn) {
+            out.insert(b);
+            return false;
+        }
+    return true;
+}
+
+namespace {
+// Anything in an expression that a lane outside kExec must not do: assign,
+// ++/--, call a user function (it may write globals or discard), pass an
+// out/inout argument to a built-in.
+class Effects : public TIntermTraverser {
+public:
+    bool found = false;
+    bool visitBinary(TVisit, TIntermBinary* node) override {
+        found |= node->modifiesState();
+        return !found;
+    }
+    bool visitUnary(TVisit, TIntermUnary* node) override {
+        found |= node->modifiesState();
+        return !found;
+    }
+    bool visitAggregate(TVisit, TIntermAggregate* node) override {
+        found |= node->getOp() == EOpFunctionCall;
+        for (TStorageQualifier q : node->getQualifierList()) found |= q == EvqOut || q == EvqInOut;
+        return !found;
+    }
+    bool visitSelection(TVisit, TIntermSelection*) override { return true; }
+    bool visitBranch(TVisit, TIntermBranch*) override { return !(found = true); }
+    bool visitLoop(TVisit, TIntermLoop*) override { return !(found = true); }
+    bool visitSwitch(TVisit, TIntermSwitch*) override { return !(found = true); }
+};
+}  // namespace
+
+bool hasEffects(TIntermNode* expression) {
+    Effects e;
+    expression->traverse(&e);
+    return e.found;
+}
+
+}  // namespace pl::shader::lowering
