@@ -129,36 +129,59 @@ bool readAfter(const Program& p, const std::vector<Instr>& code, size_t from, in
 // `t = a op b; v = t` with t a temporary read nowhere else becomes `v = a op b`:
 // the lowering computes every expression into temporaries and then stores,
 // and a store needs no mask where lowering_scope.cpp says so, which leaves
-// these moves (one dispatch each).
+// these moves (one dispatch each). t may come from several instructions in a
+// row (a vec3 built from a Select of two components and one of one).
 std::vector<Instr> foldMoves(const Program& p, std::vector<Instr> code) {
     std::vector<char> target(code.size() + 1, 0), drop(code.size(), 0);
     for (const Instr& in : code)
         if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+    auto reads = [&](const Instr& in, int first, int count) {
+        bool r = false;
+        eachRead(p, in, [&](int x) { r |= x >= first && x < first + count; });
+        return r;
+    };
     for (size_t i = 1; i < code.size(); ++i) {
         const Instr& m = code[i];
-        Instr& producer = code[i - 1];
-        if (baseOf(m) != Base::Mov || target[i] || drop[i - 1] || (m.n > 1 && m.sa != 1)) continue;
-        if (m.op % 5 == int(BasicType::Double) || producer.op % 5 == int(BasicType::Double)) continue;
-        auto [w, n] = fullWrite(producer);
-        if (w != m.a || n != m.n || m.a < p.firstTemporary) continue;
+        if (baseOf(m) != Base::Mov || target[i] || (m.n > 1 && m.sa != 1)) continue;
+        if (m.op % 5 == int(BasicType::Double) || m.a < p.firstTemporary) continue;
         if (m.d < m.a + m.n && m.a < m.d + m.n) continue;  // v and t overlap
-        // A component-wise producer writes component k after reading its
-        // operands' component k: an operand may be v itself, component for component.
-        bool clash = false;
-        if (componentWise(baseOf(producer))) {
-            auto check = [&](int first, uint8_t stride) {
-                for (int k = 0; k < producer.n; ++k) {
-                    int r = first + k * stride;
-                    bool inV = r >= m.d && r < m.d + m.n;
-                    if (inV && !(stride == 1 && first == m.d)) clash = true;
-                }
-            };
-            check(producer.a, producer.sa);
-            check(producer.b, producer.sb);
-            if (threeOperands(baseOf(producer))) check(producer.c, producer.sc);
+        // The producers: the instructions just before, writing t's registers
+        // from the last one down.
+        std::vector<size_t> producers;
+        int covered = 0;
+        for (size_t j = i; j-- > 0 && covered < m.n;) {
+            const Instr& q = code[j];
+            auto [w, n] = fullWrite(q);
+            if (drop[j] || n == 0 || q.op % 5 == int(BasicType::Double) || w + n != m.a + m.n - covered ||
+                w < m.a)
+                break;
+            producers.push_back(j);
+            covered += n;
+            if (covered < m.n && target[j]) break;  // entered from elsewhere: not all producers ran
         }
-        if (clash || readAfter(p, code, i + 1, m.a, m.n)) continue;
-        producer.d = m.d;
+        if (covered != m.n) continue;
+        bool clash = false;
+        for (size_t j : producers) {
+            const Instr& q = code[j];
+            // Several producers: none may read t or v (one writes what another reads).
+            if (producers.size() > 1) clash |= reads(q, m.a, m.n) || reads(q, m.d, m.n);
+            // One component-wise producer writes component k after reading its
+            // operands' component k: an operand may be v itself, component for component.
+            else if (componentWise(baseOf(q))) {
+                auto check = [&](int first, uint8_t stride) {
+                    for (int k = 0; k < q.n; ++k) {
+                        int r = first + k * stride;
+                        if (r >= m.d && r < m.d + m.n && !(stride == 1 && first == m.d)) clash = true;
+                    }
+                };
+                check(q.a, q.sa);
+                check(q.b, q.sb);
+                if (threeOperands(baseOf(q))) check(q.c, q.sc);
+            }
+        }
+        for (int k = 0; k < m.n && !clash; ++k) clash = readAfter(p, code, i + 1, m.a + k, 1);  // each register
+        if (clash) continue;
+        for (size_t j : producers) code[j].d += m.d - m.a;
         drop[i] = 1;
     }
     std::vector<int> newIndex(code.size() + 1);
@@ -233,7 +256,13 @@ void compactProgram(Program& p, bool keepRecording) {
         out.push_back(in);
     }
     p.code = fuseRuns(out);
-    if (!keepRecording) p.code = fuseRuns(foldMoves(p, p.code));
+    if (!keepRecording)
+        for (int pass = 0; pass < 4; ++pass) {  // a fold can make the move after it foldable
+            const size_t before = p.code.size();
+            p.code = fuseRuns(foldMoves(p, p.code));
+            if (p.code.size() == before) break;
+        }
+    p.code.push_back(Instr{opcode(Base::End, BasicType::Bool)});  // execute() stops there
 }
 
 }  // namespace pl::shader

@@ -126,10 +126,11 @@ inline int aOf(const Instr* p) { return p->a; }
 inline int bOf(const Instr* p) { return p->b; }
 inline int cOf(const Instr* p) { return p->c; }
 
+// Any lane set: the mask's 32 bytes or-ed as four words (one vector test, not eight branches).
 bool anyOf(I mask) {
-    for (int l = 0; l < kLanes; ++l)
-        if (mask[l]) return true;
-    return false;
+    uint64_t w[4];
+    std::memcpy(w, &mask, sizeof w);
+    return (w[0] | w[1] | w[2] | w[3]) != 0;
 }
 
 void record(const Program& program, const RecordPoint& point, const ComponentLanes* regs, const RecordSink& sink) {
@@ -194,13 +195,15 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     regs[kExec].i = I{} - 1;
     regs[kDiscard].i = I{};
     const Instr* code = program.code.data();
-    const Instr* const end = code + program.code.size();
+    // The last instruction is End (compactProgram), so the loop needs no test
+    // of its own for the end of the code.
+    if (program.code.empty() || program.code.back().op != K(Base::End, kB)) return false;
     // Direct threading (GCC's labels as values): each handler ends with its own
     // indirect jump to the next one, which the CPU predicts far better than the
     // one shared jump of a switch. d, a, b are the instruction's registers; a
     // fused instruction (compact.cpp) applies to in.n consecutive destinations,
     // each operand advancing by its stride (0: the same scalar).
-    static_assert(uint16_t(Base::Count) * 5 == 230, "one table entry per opcode");
+    static_assert(uint16_t(Base::Count) * 5 == 235, "one table entry per opcode");
     // One row per Base, one column per BasicType (Float, Double, Int, Uint, Bool).
     static const void* const kTable[] = {
         &&op_Mov_kF, &&op_Mov_kD, &&op_Mov_kI, &&op_Mov_kU, &&op_Mov_kB,
@@ -249,6 +252,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_Record_kB,
         &&op_default, &&op_default, &&op_LoopIteration_kI, &&op_default, &&op_default,
         &&op_Dot_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_default, &&op_default, &&op_default, &&op_default, &&op_End_kB,
     };
     const Instr* ip = code;
     ComponentLanes* D;
@@ -256,7 +260,6 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
 #define in (*ip)
 #define DISPATCH()                          \
     do {                                    \
-        if (ip == end) return true;         \
         D = regs + dOf(ip);                   \
         A = regs + aOf(ip);                   \
         B = regs + bOf(ip);                   \
@@ -431,6 +434,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                     record(program, program.records[size_t(aOf(ip))], regs, *sink);
                 NEXT();
             op_LoopIteration_kI: D->i = D->i + (regs[kExec].i & 1); NEXT();
+            op_End_kB: return true;
             op_default: NEXT();  // the lowering emits no other combination
 #undef EACH
 #undef NEXT

@@ -393,13 +393,17 @@ Value Lowerer::call(TIntermAggregate* node) {
         emit(Base::MaskAndNot, BasicType::Bool, fc.returned, kExec, kExec);
     }
     if (def->getType().getBasicType() != EbtVoid) fc.result = valueOfType(def->getType(), false);
-    int entry = copyExec(*this);
+    // A body that no lane leaves early, in a shader without discard, ends with
+    // kExec as it began (each if, loop and switch in it restores its entry):
+    // nothing to save and restore.
+    const bool keepsExec = returnsOnlyAtEnd_.count(body) && !discards_;
+    int entry = keepsExec ? kExec : copyExec(*this);
     functions.push_back(fc);
     statement(body);
     Value result = functions.back().result;
     functions.pop_back();
     for (long long id : aliased) aliases_.erase(id);
-    emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, kDiscard);
+    if (!keepsExec) emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, kDiscard);
     for (size_t i = 0; i < args.size(); ++i)
         if (!outs[i].locs.empty()) {
             LValue p = symbolLValue(params[i]->getAsSymbolNode());
@@ -414,6 +418,11 @@ namespace {
 class WrittenSymbols : public TIntermTraverser {
 public:
     std::set<long long> ids;
+    bool discards = false;  // the shader has a `discard` somewhere
+    bool visitBranch(TVisit, TIntermBranch* node) override {
+        discards |= node->getFlowOp() == EOpKill || node->getFlowOp() == EOpTerminateInvocation;
+        return true;
+    }
     void mark(TIntermTyped* n) {
         while (n) {
             if (auto* s = n->getAsSymbolNode()) {
@@ -455,6 +464,7 @@ void Lowerer::run() {
     WrittenSymbols written;
     root->traverse(&written);
     written_ = std::move(written.ids);
+    discards_ = written.discards;
     std::vector<TIntermNode*> globalCode;
     for (TIntermNode* child : root->getSequence()) {
         TIntermAggregate* a = child->getAsAggregate();

@@ -131,6 +131,7 @@ public:
     std::set<long long> written_;          // symbols assigned anywhere (an l-value somewhere)
     std::set<const TIntermNode*> unmasked_;  // stores that need no mask (lowering_scope.cpp)
     std::set<const TIntermNode*> returnsOnlyAtEnd_;  // function bodies no lane leaves early
+    bool discards_ = false;  // a discard anywhere in the stage
     int neverSet_ = 0;  // a mask register that is only ever cleared (their `returned`)
     std::vector<char> writtenGlobalRegister_;  // by register: belongs to a global that is assigned
     std::map<std::string, TIntermNode*> functions_;  // mangled name → EOpFunction aggregate

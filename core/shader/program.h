@@ -52,6 +52,7 @@ enum class Base : uint16_t {
     Record,                                // Program::records[a]: the chosen lane's value
     LoopIteration,                         // a.i: the loop's iteration counter for the recording
     Dot,                                   // d = dot(a…a+n−1, b…b+n−1), summed left to right (one register)
+    End,                                   // the run is over (compact.cpp ends every program with it)
     Count
 };
 constexpr uint16_t opcode(Base b, BasicType t) { return uint16_t(uint16_t(b) * 5 + uint16_t(t)); }
