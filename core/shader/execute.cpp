@@ -258,26 +258,32 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     ComponentLanes* D;
     const ComponentLanes *A, *B, *C;
 #define in (*ip)
-#define DISPATCH()                          \
-    do {                                    \
-        D = regs + dOf(ip);                   \
-        A = regs + aOf(ip);                   \
-        B = regs + bOf(ip);                   \
-        goto *kTable[ip->op];               \
-    } while (0)
+#define DISPATCH() goto *kTable[ip->op]
 #define NEXT() \
     do {       \
         ++ip;  \
         DISPATCH(); \
     } while (0)
-#define EACH(...)                                   \
-    for (int k = 0; k < ip->n; ++k) {               \
-        D = regs + dOf(ip) + k;                       \
-        A = regs + aOf(ip) + k * ip->sa;              \
-        B = regs + bOf(ip) + k * ip->sb;              \
-        C = regs + cOf(ip) + k * ip->sc;              \
-        __VA_ARGS__;                                \
-    }                                               \
+#define OPERANDS()            \
+    do {                      \
+        D = regs + dOf(ip);   \
+        A = regs + aOf(ip);   \
+        B = regs + bOf(ip);   \
+    } while (0)
+#define EACH(...)                                                                        \
+    do {                                                                                 \
+        ComponentLanes* const d0 = regs + dOf(ip);                                       \
+        const ComponentLanes *const a0 = regs + aOf(ip), *const b0 = regs + bOf(ip),     \
+                             *const c0 = regs + cOf(ip);                                 \
+        const int n = ip->n, sa = ip->sa, sb = ip->sb, sc = ip->sc;                      \
+        for (int k = 0; k < n; ++k) {                                                    \
+            D = d0 + k;                                                                  \
+            A = a0 + k * sa;                                                             \
+            B = b0 + k * sb;                                                             \
+            C = c0 + k * sc;                                                             \
+            __VA_ARGS__;                                                                 \
+        }                                                                                \
+    } while (0);                                                                         \
     NEXT()
     DISPATCH();
             // Moves: 32-bit types copy their 32 bytes, double all 64.
@@ -364,14 +370,14 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             op_InverseSqrt_kF: EACH(D->f = 1.0f / detail::sqrtLanes<float>(A->f););
             op_Floor_kF: EACH(D->f = detail::floorLanes<float>(A->f););
             op_Pow_kF: EACH(D->f = detail::powLanes(A->f, B->f););
-            op_Dot_kF: {
+            op_Dot_kF: { OPERANDS();
                 F sum = A->f * B->f;
                 for (int k = 1; k < ip->n; ++k) sum = sum + A[k].f * B[k].f;
                 D->f = sum;
                 NEXT();
             }
             op_JumpIfNone_kB:
-                if (!anyOf(A->i)) {
+                if (!anyOf(regs[aOf(ip)].i)) {
                     ip = code + in.target();
                     DISPATCH();
                 }
@@ -383,6 +389,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
 
             op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
             op_Gather_kD: {
+                OPERANDS();
                 // An index the same in every lane (a loop counter, a uniform) reads one register whole.
                 if (!anyOf(A->i != A->i[0])) {
                     *D = regs[bOf(ip) + std::min(std::max(A->i[0], 0), cOf(ip) - 1)];
@@ -399,6 +406,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             }
             op_Scatter_kF: op_Scatter_kI: op_Scatter_kU:
             op_Scatter_kB: op_Scatter_kD: {
+                OPERANDS();
                 const I exec = regs[kExec].i;
                 for (int l = 0; l < kLanes; ++l) {
                     if (!exec[l]) continue;
@@ -422,9 +430,9 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 else evaluateBuiltin(call.op, args, int(count), result, regs[kExec].i);
                 NEXT();
             }
-            op_Ddx_kF: D->f = ddx(A->f); NEXT();
-            op_Ddy_kF: D->f = ddy(A->f); NEXT();
-            op_Fwidth_kF: {
+            op_Ddx_kF: OPERANDS(); D->f = ddx(A->f); NEXT();
+            op_Ddy_kF: OPERANDS(); D->f = ddy(A->f); NEXT();
+            op_Fwidth_kF: { OPERANDS();
                 F x = ddx(A->f), y = ddy(A->f);
                 D->f = (x < 0 ? -x : x) + (y < 0 ? -y : y);
                 NEXT();
@@ -433,12 +441,13 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 if (sink && regs[kExec].i[sink->lane])
                     record(program, program.records[size_t(aOf(ip))], regs, *sink);
                 NEXT();
-            op_LoopIteration_kI: D->i = D->i + (regs[kExec].i & 1); NEXT();
+            op_LoopIteration_kI: OPERANDS(); D->i = D->i + (regs[kExec].i & 1); NEXT();
             op_End_kB: return true;
             op_default: NEXT();  // the lowering emits no other combination
 #undef EACH
 #undef NEXT
 #undef DISPATCH
+#undef OPERANDS
 #undef in
 }
 
