@@ -196,7 +196,152 @@ std::vector<Instr> foldMoves(const Program& p, std::vector<Instr> code) {
     return out;
 }
 
+bool unary(Base b) {
+    switch (b) {
+        case Base::Mov: case Base::Neg: case Base::BitNot: case Base::ConvertFrom: case Base::MaskFromBool:
+        case Base::Abs: case Base::Sqrt: case Base::InverseSqrt: case Base::Floor:
+            return true;
+        default: return false;
+    }
+}
+
+// Every register an instruction may write (masked or partly too).
+template <class Fn>
+void eachWrite(const Program& p, const Instr& in, Fn fn) {
+    const Base b = baseOf(in);
+    auto span = [&](int first, int count) {
+        for (int r = first; r < first + count; ++r) fn(r);
+    };
+    if (componentWise(b)) return span(in.d, in.n);
+    switch (b) {
+        case Base::Gather: case Base::Dot: case Base::Ddx: case Base::Ddy: case Base::Fwidth:
+        case Base::LoopIteration: fn(in.d); break;
+        case Base::Scatter: span(in.d, in.c); break;
+        case Base::Builtin: {
+            const BuiltinCall& c = p.builtinCalls[size_t(in.a)];
+            for (size_t k = 0; k < c.argFirstRegister.size(); ++k) span(c.argFirstRegister[k], c.argShapes[k].components());
+            span(c.resultFirstRegister, c.resultShape.components());
+            break;
+        }
+        default: break;
+    }
+}
+
 }  // namespace
+
+std::vector<Instr> hoistInvariant(Program& p, std::vector<char> invariant, std::vector<char> fixed) {
+    std::vector<Instr>& code = p.code;
+    std::vector<char> target(code.size() + 1, 0), drop(code.size(), 0);
+    std::vector<int> writers(size_t(p.registerCount), 0);
+    for (const Instr& in : code) eachWrite(p, in, [&](int r) { ++writers[size_t(r)]; });
+    for (const Instr& in : code)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+    auto inRange = [](int x, int first, int count) { return x >= first && x < first + count; };
+    std::vector<Instr> prologue;
+    for (size_t i = 0; i < code.size(); ++i) {
+        Instr& in = code[i];
+        const Base b = baseOf(in);
+        bool hoist = (componentWise(b) && b != Base::MovMasked) || b == Base::Dot;
+        if (hoist) {
+            // eachRead counts b of a one-operand instruction too (where it is 0, kExec).
+            const int operands = b == Base::Dot ? 2 : unary(b) ? 1 : threeOperands(b) ? 3 : 2;
+            const int span = in.n;
+            for (int o = 0; o < operands; ++o) {
+                const int at = o == 0 ? in.a : o == 1 ? in.b : in.c;
+                const int stride = b == Base::Dot ? 1 : o == 0 ? in.sa : o == 1 ? in.sb : in.sc;
+                for (int k = 0; k < span; ++k) hoist &= invariant[size_t(at + k * stride)] != 0;
+            }
+        }
+        const int first = in.d, count = b == Base::Dot ? 1 : in.n;
+        // A fixed register (an output) is computed in place when this is its only writer.
+        bool inPlace = hoist && fixed[size_t(first)];
+        for (int r = first; r < first + count && hoist; ++r)
+            hoist = r >= kFirstFreeRegister && !invariant[size_t(r)] &&
+                    (inPlace ? fixed[size_t(r)] && writers[size_t(r)] == 1 : !fixed[size_t(r)]);
+        if (!hoist) continue;
+        if (inPlace) {
+            for (int r = first; r < first + count; ++r) invariant[size_t(r)] = 1;
+            prologue.push_back(in);
+            drop[i] = 1;
+            continue;
+        }
+        // The value moves to fresh registers, so that the temporaries the
+        // lowering reuses statement after statement stay free: every read of
+        // [first, first + count) up to its next full write, in this straight
+        // run of code, is renamed; past the run's end it must be dead.
+        struct Use {
+            size_t at;
+            int operand;  // 0 a, 1 b, 2 c
+        };
+        std::vector<Use> uses;
+        bool ok = true, closed = false;
+        size_t j = i + 1;
+        for (; j < code.size() && ok; ++j) {
+            if (target[j]) break;
+            const Instr& u = code[j];
+            const Base ub = baseOf(u);
+            bool reads = false;
+            eachRead(p, u, [&](int r) { reads |= inRange(r, first, count); });
+            if (reads) {
+                // (MovMasked also reads its destination: that must lie outside.)
+                const bool masked = ub == Base::MovMasked;
+                if (!(componentWise(ub) || ub == Base::Dot || ub == Base::JumpIfNone)) ok = false;
+                if (masked && !(u.d + u.n <= first || u.d >= first + count)) ok = false;
+                const int span = ub == Base::JumpIfNone ? 1 : u.n;
+                const int operands = ub == Base::JumpIfNone ? 1 : threeOperands(ub) ? 3 : 2;
+                for (int o = 0; o < operands && ok; ++o) {
+                    const int at = o == 0 ? u.a : o == 1 ? u.b : u.c;
+                    const int stride = ub == Base::Dot ? 1 : o == 0 ? u.sa : o == 1 ? u.sb : u.sc;
+                    const int last = at + (span - 1) * stride;
+                    const bool inside = inRange(at, first, count) && inRange(last, first, count);
+                    const bool outside = last < first || at >= first + count;
+                    if (inside) uses.push_back({j, o});
+                    else if (!outside) ok = false;
+                }
+            }
+            bool writes = false;
+            eachWrite(p, u, [&](int r) { writes |= inRange(r, first, count); });
+            auto [w, n] = fullWrite(u);
+            if (w <= first && w + n >= first + count) {
+                closed = true;
+                break;
+            }
+            if (writes) ok = false;
+            if (ub == Base::Jump || ub == Base::JumpIfNone || ub == Base::End) {
+                if (ub != Base::End && readAfter(p, code, size_t(u.c), first, count)) ok = false;
+                if (ub != Base::Jump && ub != Base::End && readAfter(p, code, j + 1, first, count)) ok = false;
+                closed = true;
+                break;
+            }
+        }
+        if (!closed && ok && readAfter(p, code, j, first, count)) ok = false;
+        if (!ok) continue;
+        const int fresh = p.registerCount;
+        p.registerCount += count;
+        invariant.resize(size_t(p.registerCount), 1);
+        fixed.resize(size_t(p.registerCount), 0);
+        for (const Use& u : uses) {
+            Instr& x = code[u.at];
+            int& at = u.operand == 0 ? x.a : u.operand == 1 ? x.b : x.c;
+            at += fresh - first;
+        }
+        in.d = fresh;
+        prologue.push_back(in);
+        drop[i] = 1;
+    }
+    std::vector<int> newIndex(code.size() + 1);
+    std::vector<Instr> rest;
+    for (size_t i = 0; i < code.size(); ++i) {
+        newIndex[i] = int(rest.size());  // a jump to a moved instruction goes to the next one kept
+        if (!drop[i]) rest.push_back(code[i]);
+    }
+    newIndex[code.size()] = int(rest.size());
+    for (Instr& in : rest)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) in.c = newIndex[size_t(in.c)];
+    p.code = fuseRuns(rest);
+    prologue.push_back(Instr{opcode(Base::End, BasicType::Bool)});
+    return prologue;
+}
 
 void compactProgram(Program& p, bool keepRecording) {
     // Registers written only by "x & ~x" (how the lowering clears a mask) are always empty.

@@ -12,4 +12,16 @@ namespace pl::shader {
 //  - moves of a register onto itself.
 void compactProgram(Program& program, bool keepRecording);
 
+// Per-draw work out of the per-batch loop: moves every instruction whose
+// operands are all `invariant` (uniforms, constants, and what earlier moved
+// instructions computed) into a prologue, its result renamed to fresh
+// registers (Program::registerCount grows) where every read can be; a `fixed`
+// destination (a global the interpreter sets or reads per batch) only when the
+// instruction is its one writer (an output written once, unmasked), in place;
+// returned ending in End, that runs once on the register image whenever a
+// uniform changes. Such a value is the same in every lane and every batch of a
+// draw, wherever the instruction stood (inside a loop or a branch: temporaries
+// are computed in all lanes anyway); the jumps around it are retargeted.
+std::vector<Instr> hoistInvariant(Program& program, std::vector<char> invariant, std::vector<char> fixed);
+
 }  // namespace pl::shader

@@ -73,6 +73,11 @@ Expected<std::unique_ptr<GlslInterpreter>> GlslInterpreter::create(std::vector<S
     return self;
 }
 
+void GlslInterpreter::runPrologues() {
+    if (vsPrologue_.code.size() > 1) execute(vsPrologue_, vsImage_.data(), nullptr);
+    if (fsPrologue_.code.size() > 1) execute(fsPrologue_, fsImage_.data(), nullptr);
+}
+
 Status GlslInterpreter::setup() {
     auto image = [](const Program& p) {
         std::vector<ComponentLanes> regs(size_t(p.registerCount));
@@ -216,6 +221,24 @@ Status GlslInterpreter::setup() {
             layout_.floatCount += slot.components;
         }
     }
+    // Uniforms and constants are the same in every lane of a draw; globals
+    // other than uniforms are set or read per batch and stay in the loop.
+    auto hoist = [](LoweredStage& stage, Program& prologue) {
+        Program& p = stage.program;
+        std::vector<char> invariant(size_t(p.registerCount), 0), fixed(size_t(p.registerCount), 0);
+        for (const Program::Constant& c : p.constants) invariant[size_t(c.reg)] = 1;
+        for (const GlobalSymbol& g : stage.globals) {
+            const bool uniform = g.type->getQualifier().storage == EvqUniform;
+            for (int r = g.firstRegister; r < g.firstRegister + g.components; ++r) (uniform ? invariant : fixed)[size_t(r)] = 1;
+        }
+        prologue.code = hoistInvariant(p, std::move(invariant), std::move(fixed));
+        prologue.registerCount = p.registerCount;
+    };
+    hoist(vs_, vsPrologue_);
+    hoist(fs_, fsPrologue_);
+    vsImage_.resize(size_t(vs_.program.registerCount));  // the hoisted values' fresh registers
+    fsImage_.resize(size_t(fs_.program.registerCount));
+    runPrologues();
     generation_ = ++gGenerations;
     return Status::success();
 }
@@ -301,6 +324,7 @@ Status GlslInterpreter::setUniformValues(const std::string& name, const T* value
         used += n;
         if (leaf.name == name && name == array) break;  // a plain (non-array) leaf
     }
+    runPrologues();
     generation_ = ++gGenerations;
     return Status::success();
 }
@@ -312,7 +336,7 @@ Status GlslInterpreter::setUniform(const std::string& n, const uint32_t* v, int 
 
 // Each thread keeps its own register files (the model shades tiles on several
 // threads), refreshed from the images when the uniforms changed.
-ComponentLanes* GlslInterpreter::registersFor(int stage) {
+ComponentLanes* GlslInterpreter::registersFor(int stage, bool recorded) {
     struct Cache {
         uint64_t generation = 0;
         int stage = -1;
@@ -320,19 +344,22 @@ ComponentLanes* GlslInterpreter::registersFor(int stage) {
     };
     thread_local Cache caches[4];
     thread_local int next = 0;
+    // The recorded program (not hoisted, its moves not folded) may write what
+    // the unrecorded one keeps from its prologue: the two get separate files.
+    const int key = stage + (recorded ? 2 : 0);
     for (Cache& c : caches)
-        if (c.generation == generation_ && c.stage == stage) return c.regs.data();
+        if (c.generation == generation_ && c.stage == key) return c.regs.data();
     Cache& c = caches[next];
     next = (next + 1) % 4;
     c.generation = generation_;
-    c.stage = stage;
+    c.stage = key;
     c.regs = stage == kVertexStage ? vsImage_ : fsImage_;
     return c.regs.data();
 }
 
 void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out,
                                const RecordSink* sink) {
-    ComponentLanes* regs = registersFor(kVertexStage);
+    ComponentLanes* regs = registersFor(kVertexStage, sink != nullptr);
     for (size_t base = 0; base < count; base += kLanes) {
         int n = int(std::min<size_t>(kLanes, count - base));
         for (const ReflectedVariable& a : attributes_) {
@@ -374,7 +401,7 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
 }
 
 void GlslInterpreter::fragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out, const RecordSink* sink) {
-    ComponentLanes* regs = registersFor(kFragmentStage);
+    ComponentLanes* regs = registersFor(kFragmentStage, sink != nullptr);
     for (const VaryingCopy& v : varyingCopies_)
         for (int c = 0; c < v.components; ++c) regs[v.fsRegister + c].f = in.varyings[v.slot + c];
     if (fragCoordRegister_ >= 0) {

@@ -75,7 +75,7 @@ private:
     std::map<std::string, int> boundLocations_;  // glBindAttribLocation's, by name
     template <class T>
     Status setUniformValues(const std::string& name, const T* values, int count);
-    ComponentLanes* registersFor(int stage);  // this thread's register file for a stage
+    ComponentLanes* registersFor(int stage, bool recorded);  // this thread's register file for a stage
     void vertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out, const struct RecordSink* sink);
     void fragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out, const struct RecordSink* sink);
 
@@ -85,6 +85,10 @@ private:
     // The registers that hold constants and uniforms, copied into each
     // thread's register file when it first runs or after a uniform changed.
     std::vector<ComponentLanes> vsImage_, fsImage_;
+    // What depends on uniforms and constants only (compact.h hoistInvariant),
+    // run on the images once after the uniforms change instead of in every batch.
+    Program vsPrologue_, fsPrologue_;
+    void runPrologues();
     uint64_t generation_ = 0;
     std::atomic<uint64_t> stoppedRuns_{0};
 
