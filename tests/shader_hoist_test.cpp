@@ -1,4 +1,5 @@
-// Per-draw values out of the per-batch loop (compact.cpp hoistInvariant): what
+// Per-draw values out of the per-batch loop (compact.cpp hoistInvariant), and
+// the fused head of an if (fuseIfHeads) at the end. Hoisting: what
 // depends on uniforms and constants only runs once when a uniform is set, into
 // fresh registers. Lane l has a = l; every expected value is worked by hand
 // from the GLSL, for two settings of the uniforms (set between two draws).
@@ -104,5 +105,38 @@ TEST(ShaderHoist, RecordedRunBetweenUnrecordedRuns) {
     for (int l = 0; l < kLanes; ++l) {
         EXPECT_EQ(f.color(0, l), 6.0f * float(l)) << l;
         EXPECT_EQ(f.color(2, l), l > 3 ? 1.5f : -0.5f) << l;
+    }
+}
+
+// An if's head fused into one IfBegin (compact.h fuseIfHeads): a divergent if
+// with an else, one nested in it, and one no lane takes (its side skipped).
+TEST(ShaderFusedIf, DivergentNestedAndSkippedIfs) {
+    auto s = build(R"(#version 130
+in float a;
+out vec4 c;
+void main() {
+    float x = 0.0, y = 0.0;
+    if (a < 5.0) {
+        x = a + 1.0;
+        if (a > 1.0) y = 2.0 * a;
+    } else {
+        x = -a;
+    }
+    if (a > 100.0) y = 1000.0;
+    c = vec4(x, y, 0.0, 0.0);
+}
+)");
+    ASSERT_TRUE(s);
+    int heads = 0;
+    for (const pl::shader::Instr& in : s->fragmentProgram().code)
+        heads += in.op == pl::shader::opcode(pl::shader::Base::IfBegin, pl::shader::BasicType::Bool);
+    EXPECT_GE(heads, 2);  // at least the divergent ones take the fused head
+    Fragments f = laneNumbers(*s);
+    f.run(*s);
+    for (int l = 0; l < kLanes; ++l) {
+        const float a = float(l);
+        // a < 5: x = a + 1, y = 2a if a > 1 else 0; a ≥ 5: x = −a, y = 0; no lane has a > 100.
+        EXPECT_EQ(f.color(0, l), l < 5 ? a + 1.0f : -a) << l;
+        EXPECT_EQ(f.color(1, l), l < 5 && l > 1 ? 2.0f * a : 0.0f) << l;
     }
 }

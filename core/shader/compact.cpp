@@ -410,4 +410,40 @@ void compactProgram(Program& p, bool keepRecording) {
     p.code.push_back(Instr{opcode(Base::End, BasicType::Bool)});  // execute() stops there
 }
 
+void fuseIfHeads(Program& p) {
+    std::vector<Instr>& code = p.code;
+    std::vector<char> target(code.size() + 1, 0), drop(code.size(), 0);
+    for (const Instr& in : code)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+    for (size_t i = 0; i + 2 < code.size(); ++i) {
+        const Instr &save = code[i], &narrow = code[i + 1], &test = code[i + 2];
+        if (baseOf(save) != Base::Mov || save.n != 1 || save.a != kExec || save.d == kExec ||
+            save.op % 5 == int(BasicType::Double))
+            continue;
+        if (narrow.op != opcode(Base::MaskAnd, BasicType::Bool) || narrow.n != 1 || narrow.d != kExec ||
+            narrow.a != save.d || narrow.b == kExec || narrow.b == save.d)
+            continue;
+        if (baseOf(test) != Base::JumpIfNone || test.a != kExec || target[i + 1] || target[i + 2]) continue;
+        Instr head{opcode(Base::IfBegin, BasicType::Bool)};
+        head.d = save.d;
+        head.b = narrow.b;
+        head.c = test.c;
+        code[i] = head;
+        drop[i + 1] = drop[i + 2] = 1;
+        i += 2;
+    }
+    std::vector<int> newIndex(code.size() + 1);
+    std::vector<Instr> out;
+    for (size_t i = 0; i < code.size(); ++i) {
+        newIndex[i] = int(out.size());
+        if (!drop[i]) out.push_back(code[i]);
+    }
+    newIndex[code.size()] = int(out.size());
+    for (Instr& in : out) {
+        const Base b = baseOf(in);
+        if (b == Base::Jump || b == Base::JumpIfNone || b == Base::IfBegin) in.c = newIndex[size_t(in.c)];
+    }
+    code = std::move(out);
+}
+
 }  // namespace pl::shader

@@ -24,4 +24,11 @@ void compactProgram(Program& program, bool keepRecording);
 // are computed in all lanes anyway); the jumps around it are retargeted.
 std::vector<Instr> hoistInvariant(Program& program, std::vector<char> invariant, std::vector<char> fixed);
 
+// The head of an `if` as the lowering emits it — save kExec (Mov s, kExec),
+// narrow it (MaskAnd kExec, s, cond), skip the side if no lane is left
+// (JumpIfNone kExec) — as one IfBegin: one dispatch instead of three. The last
+// pass (nothing after it knows IfBegin); neither of the two later instructions
+// may be a jump target.
+void fuseIfHeads(Program& program);
+
 }  // namespace pl::shader

@@ -203,7 +203,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     // one shared jump of a switch. d, a, b are the instruction's registers; a
     // fused instruction (compact.cpp) applies to in.n consecutive destinations,
     // each operand advancing by its stride (0: the same scalar).
-    static_assert(uint16_t(Base::Count) * 5 == 235, "one table entry per opcode");
+    static_assert(uint16_t(Base::Count) * 5 == 240, "one table entry per opcode");
     // One row per Base, one column per BasicType (Float, Double, Int, Uint, Bool).
     static const void* const kTable[] = {
         &&op_Mov_kF, &&op_Mov_kD, &&op_Mov_kI, &&op_Mov_kU, &&op_Mov_kB,
@@ -252,6 +252,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_Record_kB,
         &&op_default, &&op_default, &&op_LoopIteration_kI, &&op_default, &&op_default,
         &&op_Dot_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_default, &&op_default, &&op_default, &&op_default, &&op_IfBegin_kB,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_End_kB,
     };
     const Instr* ip = code;
@@ -382,6 +383,16 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                     DISPATCH();
                 }
                 NEXT();
+            op_IfBegin_kB: {  // the three instructions of an if's head (compact.h fuseIfHeads)
+                const I saved = regs[kExec].i;
+                regs[dOf(ip)].i = saved;
+                regs[kExec].i = saved & regs[bOf(ip)].i;
+                if (!anyOf(regs[kExec].i)) {
+                    ip = code + in.target();
+                    DISPATCH();
+                }
+                NEXT();
+            }
             op_Jump_kB:
                 if (in.target() <= ip - code && ++backwardJumps > kMaxLoopIterations) return false;
                 ip = code + in.target();

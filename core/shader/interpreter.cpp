@@ -236,6 +236,8 @@ Status GlslInterpreter::setup() {
     };
     hoist(vs_, vsPrologue_);
     hoist(fs_, fsPrologue_);
+    fuseIfHeads(vs_.program);
+    fuseIfHeads(fs_.program);
     vsImage_.resize(size_t(vs_.program.registerCount));  // the hoisted values' fresh registers
     fsImage_.resize(size_t(fs_.program.registerCount));
     runPrologues();

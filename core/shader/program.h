@@ -52,6 +52,7 @@ enum class Base : uint16_t {
     Record,                                // Program::records[a]: the chosen lane's value
     LoopIteration,                         // a.i: the loop's iteration counter for the recording
     Dot,                                   // d = dot(a…a+n−1, b…b+n−1), summed left to right (one register)
+    IfBegin,                               // d.i = kExec; kExec &= b.i; if no lane is left, go to `target` (an if's head)
     End,                                   // the run is over (compact.cpp ends every program with it)
     Count
 };
