@@ -1,5 +1,6 @@
 #include "shader/execute.h"
 
+#include "shader/builtins/builtin_lanes.h"
 #include "texture/sampler.h"
 
 #include <cmath>
@@ -125,10 +126,11 @@ inline int aOf(const Instr* p) { return p->a; }
 inline int bOf(const Instr* p) { return p->b; }
 inline int cOf(const Instr* p) { return p->c; }
 
+// Any lane set: the mask's 32 bytes or-ed as four words (one vector test, not eight branches).
 bool anyOf(I mask) {
-    for (int l = 0; l < kLanes; ++l)
-        if (mask[l]) return true;
-    return false;
+    uint64_t w[4];
+    std::memcpy(w, &mask, sizeof w);
+    return (w[0] | w[1] | w[2] | w[3]) != 0;
 }
 
 void record(const Program& program, const RecordPoint& point, const ComponentLanes* regs, const RecordSink& sink) {
@@ -195,13 +197,15 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     regs[kExec].i = I{} - 1;
     regs[kDiscard].i = I{};
     const Instr* code = program.code.data();
-    const Instr* const end = code + program.code.size();
+    // The last instruction is End (compactProgram), so the loop needs no test
+    // of its own for the end of the code.
+    if (program.code.empty() || program.code.back().op != K(Base::End, kB)) return false;
     // Direct threading (GCC's labels as values): each handler ends with its own
     // indirect jump to the next one, which the CPU predicts far better than the
     // one shared jump of a switch. d, a, b are the instruction's registers; a
     // fused instruction (compact.cpp) applies to in.n consecutive destinations,
     // each operand advancing by its stride (0: the same scalar).
-    static_assert(uint16_t(Base::Count) * 5 == 180, "one table entry per opcode");
+    static_assert(uint16_t(Base::Count) * 5 == 240, "one table entry per opcode");
     // One row per Base, one column per BasicType (Float, Double, Int, Uint, Bool).
     static const void* const kTable[] = {
         &&op_Mov_kF, &&op_Mov_kD, &&op_Mov_kI, &&op_Mov_kU, &&op_Mov_kB,
@@ -230,6 +234,15 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_MaskAnd_kB,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_MaskAndNot_kB,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_MaskOr_kB,
+        &&op_Max_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Min_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Clamp_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Mix_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Abs_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Sqrt_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_InverseSqrt_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Floor_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_Pow_kF, &&op_default, &&op_default, &&op_default, &&op_default,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_JumpIfNone_kB,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_Jump_kB,
         &&op_Gather_kF, &&op_Gather_kD, &&op_Gather_kI, &&op_Gather_kU, &&op_Gather_kB,
@@ -240,32 +253,40 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
         &&op_Fwidth_kF, &&op_default, &&op_default, &&op_default, &&op_default,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_Record_kB,
         &&op_default, &&op_default, &&op_LoopIteration_kI, &&op_default, &&op_default,
+        &&op_Dot_kF, &&op_default, &&op_default, &&op_default, &&op_default,
+        &&op_default, &&op_default, &&op_default, &&op_default, &&op_IfBegin_kB,
+        &&op_default, &&op_default, &&op_default, &&op_default, &&op_End_kB,
     };
     const Instr* ip = code;
     ComponentLanes* D;
     const ComponentLanes *A, *B, *C;
 #define in (*ip)
-#define DISPATCH()                          \
-    do {                                    \
-        if (ip == end) return true;         \
-        D = regs + dOf(ip);                   \
-        A = regs + aOf(ip);                   \
-        B = regs + bOf(ip);                   \
-        goto *kTable[ip->op];               \
-    } while (0)
+#define DISPATCH() goto *kTable[ip->op]
 #define NEXT() \
     do {       \
         ++ip;  \
         DISPATCH(); \
     } while (0)
-#define EACH(...)                                   \
-    for (int k = 0; k < ip->n; ++k) {               \
-        D = regs + dOf(ip) + k;                       \
-        A = regs + aOf(ip) + k * ip->sa;              \
-        B = regs + bOf(ip) + k * ip->sb;              \
-        C = regs + cOf(ip) + k * ip->sc;              \
-        __VA_ARGS__;                                \
-    }                                               \
+#define OPERANDS()            \
+    do {                      \
+        D = regs + dOf(ip);   \
+        A = regs + aOf(ip);   \
+        B = regs + bOf(ip);   \
+    } while (0)
+#define EACH(...)                                                                        \
+    do {                                                                                 \
+        ComponentLanes* const d0 = regs + dOf(ip);                                       \
+        const ComponentLanes *const a0 = regs + aOf(ip), *const b0 = regs + bOf(ip),     \
+                             *const c0 = regs + cOf(ip);                                 \
+        const int n = ip->n, sa = ip->sa, sb = ip->sb, sc = ip->sc;                      \
+        for (int k = 0; k < n; ++k) {                                                    \
+            D = d0 + k;                                                                  \
+            A = a0 + k * sa;                                                             \
+            B = b0 + k * sb;                                                             \
+            C = c0 + k * sc;                                                             \
+            __VA_ARGS__;                                                                 \
+        }                                                                                \
+    } while (0);                                                                         \
     NEXT()
     DISPATCH();
             // Moves: 32-bit types copy their 32 bytes, double all 64.
@@ -342,12 +363,38 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             op_MaskAnd_kB: EACH(D->i = A->i & B->i;);
             op_MaskAndNot_kB: EACH(D->i = A->i & ~B->i;);
             op_MaskOr_kB: EACH(D->i = A->i | B->i;);
+            // The built-ins run inline (program.h), with the table's lane functions.
+            op_Max_kF: EACH(D->f = detail::maxLanes<float>(A->f, B->f););
+            op_Min_kF: EACH(D->f = detail::minLanes<float>(A->f, B->f););
+            op_Clamp_kF: EACH(D->f = detail::minLanes<float>(detail::maxLanes<float>(A->f, B->f), C->f););
+            op_Mix_kF: EACH(D->f = A->f * (1.0f - C->f) + B->f * C->f;);  // x·(1 − a) + y·a, as the table
+            op_Abs_kF: EACH(D->u = A->u & 0x7fffffffu;);  // fabs: the sign bit cleared
+            op_Sqrt_kF: EACH(D->f = detail::sqrtLanes<float>(A->f););
+            op_InverseSqrt_kF: EACH(D->f = 1.0f / detail::sqrtLanes<float>(A->f););
+            op_Floor_kF: EACH(D->f = detail::floorLanes<float>(A->f););
+            op_Pow_kF: EACH(D->f = detail::powLanes(A->f, B->f););
+            op_Dot_kF: { OPERANDS();
+                F sum = A->f * B->f;
+                for (int k = 1; k < ip->n; ++k) sum = sum + A[k].f * B[k].f;
+                D->f = sum;
+                NEXT();
+            }
             op_JumpIfNone_kB:
-                if (!anyOf(A->i)) {
+                if (!anyOf(regs[aOf(ip)].i)) {
                     ip = code + in.target();
                     DISPATCH();
                 }
                 NEXT();
+            op_IfBegin_kB: {  // the three instructions of an if's head (compact.h fuseIfHeads)
+                const I saved = regs[kExec].i;
+                regs[dOf(ip)].i = saved;
+                regs[kExec].i = saved & regs[bOf(ip)].i;
+                if (!anyOf(regs[kExec].i)) {
+                    ip = code + in.target();
+                    DISPATCH();
+                }
+                NEXT();
+            }
             op_Jump_kB:
                 if (in.target() <= ip - code && ++backwardJumps > kMaxLoopIterations) return false;
                 ip = code + in.target();
@@ -355,6 +402,12 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
 
             op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
             op_Gather_kD: {
+                OPERANDS();
+                // An index the same in every lane (a loop counter, a uniform) reads one register whole.
+                if (!anyOf(A->i != A->i[0])) {
+                    *D = regs[bOf(ip) + std::min(std::max(A->i[0], 0), cOf(ip) - 1)];
+                    NEXT();
+                }
                 ComponentLanes r;
                 for (int l = 0; l < kLanes; ++l) {
                     int k = std::min(std::max(A->i[l], 0), cOf(ip) - 1);
@@ -366,6 +419,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             }
             op_Scatter_kF: op_Scatter_kI: op_Scatter_kU:
             op_Scatter_kB: op_Scatter_kD: {
+                OPERANDS();
                 const I exec = regs[kExec].i;
                 for (int l = 0; l < kLanes; ++l) {
                     if (!exec[l]) continue;
@@ -389,9 +443,9 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 else evaluateBuiltin(call.op, args, int(count), result, regs[kExec].i);
                 NEXT();
             }
-            op_Ddx_kF: D->f = ddx(A->f); NEXT();
-            op_Ddy_kF: D->f = ddy(A->f); NEXT();
-            op_Fwidth_kF: {
+            op_Ddx_kF: OPERANDS(); D->f = ddx(A->f); NEXT();
+            op_Ddy_kF: OPERANDS(); D->f = ddy(A->f); NEXT();
+            op_Fwidth_kF: { OPERANDS();
                 F x = ddx(A->f), y = ddy(A->f);
                 D->f = (x < 0 ? -x : x) + (y < 0 ? -y : y);
                 NEXT();
@@ -400,11 +454,13 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 if (sink && regs[kExec].i[sink->lane])
                     record(program, program.records[size_t(aOf(ip))], regs, *sink);
                 NEXT();
-            op_LoopIteration_kI: D->i = D->i + (regs[kExec].i & 1); NEXT();
+            op_LoopIteration_kI: OPERANDS(); D->i = D->i + (regs[kExec].i & 1); NEXT();
+            op_End_kB: return true;
             op_default: NEXT();  // the lowering emits no other combination
 #undef EACH
 #undef NEXT
 #undef DISPATCH
+#undef OPERANDS
 #undef in
 }
 

@@ -411,16 +411,24 @@ Value Lowerer::call(TIntermAggregate* node) {
         store(p, ins[i], node->getLoc(), false);
     }
     FunctionContext fc;
-    fc.returned = temp();
-    emit(Base::MaskAndNot, BasicType::Bool, fc.returned, kExec, kExec);
+    if (returnsOnlyAtEnd_.count(body)) {
+        fc.returned = neverSet_;  // always empty: compact.cpp drops what reads it
+    } else {
+        fc.returned = temp();
+        emit(Base::MaskAndNot, BasicType::Bool, fc.returned, kExec, kExec);
+    }
     if (def->getType().getBasicType() != EbtVoid) fc.result = valueOfType(def->getType(), false);
-    int entry = copyExec(*this);
+    // A body that no lane leaves early, in a shader without discard, ends with
+    // kExec as it began (each if, loop and switch in it restores its entry):
+    // nothing to save and restore.
+    const bool keepsExec = returnsOnlyAtEnd_.count(body) && !discards_;
+    int entry = keepsExec ? kExec : copyExec(*this);
     functions.push_back(fc);
     statement(body);
     Value result = functions.back().result;
     functions.pop_back();
     for (long long id : aliased) aliases_.erase(id);
-    emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, kDiscard);
+    if (!keepsExec) emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, kDiscard);
     for (size_t i = 0; i < args.size(); ++i)
         if (!outs[i].locs.empty()) {
             LValue p = symbolLValue(params[i]->getAsSymbolNode());
@@ -435,6 +443,11 @@ namespace {
 class WrittenSymbols : public TIntermTraverser {
 public:
     std::set<long long> ids;
+    bool discards = false;  // the shader has a `discard` somewhere
+    bool visitBranch(TVisit, TIntermBranch* node) override {
+        discards |= node->getFlowOp() == EOpKill || node->getFlowOp() == EOpTerminateInvocation;
+        return true;
+    }
     void mark(TIntermTyped* n) {
         while (n) {
             if (auto* s = n->getAsSymbolNode()) {
@@ -476,10 +489,15 @@ void Lowerer::run() {
     WrittenSymbols written;
     root->traverse(&written);
     written_ = std::move(written.ids);
+    discards_ = written.discards;
     std::vector<TIntermNode*> globalCode;
     for (TIntermNode* child : root->getSequence()) {
         TIntermAggregate* a = child->getAsAggregate();
-        if (a && a->getOp() == EOpFunction) functions_[a->getName().c_str()] = a;
+        if (a && a->getOp() == EOpFunction) {
+            functions_[a->getName().c_str()] = a;
+            if (a->getSequence().size() > 1 && !unmaskedStores(a->getSequence()[1], unmasked_))
+                returnsOnlyAtEnd_.insert(a->getSequence()[1]);
+        }
         else if (a && a->getOp() == EOpLinkerObjects) {
             for (TIntermNode* o : a->getSequence())
                 if (auto* s = o->getAsSymbolNode()) symbolRegisters(s);
@@ -489,6 +507,8 @@ void Lowerer::run() {
     }
     auto main = functions_.find("main(");
     if (main == functions_.end()) throw Unsupported("no main()", TSourceLoc{});
+    neverSet_ = permanent();
+    emit(Base::MaskAndNot, BasicType::Bool, neverSet_, kExec, kExec);
     FunctionContext mainContext;
     mainContext.returned = permanent();
     emit(Base::MaskAndNot, BasicType::Bool, mainContext.returned, kExec, kExec);
@@ -511,7 +531,8 @@ LoweredStage Lowerer::take() {
             case Base::Builtin: case Base::Record: break;
             case Base::Gather: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
             case Base::Scatter: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
-            case Base::Select: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); in.c = R(in.c); break;
+            case Base::Select: case Base::Clamp: case Base::Mix:
+                in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); in.c = R(in.c); break;
             default: in.d = R(in.d); in.a = R(in.a); in.b = R(in.b); break;
         }
     }
@@ -521,6 +542,7 @@ LoweredStage Lowerer::take() {
     }
     for (RecordPoint& p : program_.records)
         for (int& r : p.loopCounters) r = R(r);
+    program_.firstTemporary = base;
     program_.registerCount = base + tempMax_;
     LoweredStage out;
     out.program = std::move(program_);
