@@ -282,7 +282,7 @@ TEST(LineView, LitPairBetaPerLightIsTheEquationAndGlsProbe) {
         for (size_t i = 0; i < scene.lights.size(); ++i) {
             in.state.iterations[lightLoop] = int(i);
             view = buildLineView(in);
-            const PointLight& light = scene.lights[i];
+            const Light& light = scene.lights[i];
             const glm::dvec3 d = glm::dvec3(light.positionWorld) - X;
             const glm::dvec3 phi = glm::dvec3(light.color) * double(light.intensity);
             const glm::dvec3 beta = phi / (4.0 * M_PI * glm::dot(d, d));
