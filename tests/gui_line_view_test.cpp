@@ -286,7 +286,7 @@ TEST(LineView, LitPairBetaPerLightIsTheEquationAndGlsProbe) {
             const glm::dvec3 d = glm::dvec3(light.positionWorld) - X;
             const glm::dvec3 phi = glm::dvec3(light.color) * double(light.intensity);
             const glm::dvec3 beta = phi / (4.0 * M_PI * glm::dot(d, d));
-            const LineRow* row = rowWith(view, "vec3 b = beta(");
+            const LineRow* row = rowWith(view, "vec3 b = directional ? lightPhi[i] : beta(");
             ASSERT_NE(row, nullptr);
             const LineValue* b = nullptr;
             for (const LineValue& v : row->values)
@@ -304,7 +304,7 @@ TEST(LineView, LitPairBetaPerLightIsTheEquationAndGlsProbe) {
         }
         if (glResult) {
             EXPECT_NE(view.glNote.find("probe"), std::string::npos);
-            const LineRow* n = rowWith(view, "vec3 n = safeNormalize(normalWorld");
+            const LineRow* n = rowWith(view, "vec3 n = safeNormalize(normal, ");
             ASSERT_NE(n, nullptr);
             ASSERT_FALSE(n->values.empty());
             EXPECT_TRUE(n->values.back().haveGl);

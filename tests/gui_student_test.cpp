@@ -47,6 +47,11 @@ TEST(GuiStudent, PredictThenReveal) {
     ASSERT_TRUE(ui);
     for (int i = 0; i < 3; ++i) ui->frame();
     GuiApp& app = ui->app();
+    // The lesson opens with its own (starter) pair, which has no stage records;
+    // the hidden inspector rows are the course shaders' inspector's, so this
+    // test draws those (a learner's pair is scored by a one-pixel lit run, below).
+    ui->session().setShaderPair(std::nullopt);
+    for (int i = 0; i < 3; ++i) ui->frame();
     ASSERT_EQ(app.predictions().entries().size(), 1u);
     EXPECT_TRUE(app.predictions().hidden(0));
     const std::string key = "shading.lights[0].n_dot_l";

@@ -3,6 +3,7 @@
 // The numbers come from core (runShaderTaskCheck, fragmentQuantityAt,
 // scoreGuess); this wires them to the session's pick and trace.
 #include "gui/gui_app.h"
+#include "model/model_engine.h"
 #include "lesson/lesson_check.h"
 
 namespace pl::gui {
@@ -43,7 +44,14 @@ void GuiApp::submitGuess(int index, const std::string& text) {
     const std::string& quantity = predict_.entries()[size_t(index)].prediction.quantity;
     Expected<std::vector<double>> actual = Error{quantity, "pick a pixel first", ""};
     const std::optional<Pick>& rendered = session_.renderedPick();
-    if (sel_.pick && rendered && *rendered == *sel_.pick)
+    if (sel_.pick && session_.drawsUserPair()) {
+        // A learner's pair has no stage records: the lesson's quantities are the
+        // course's (the lit shaders' twin), so they are measured with a one-pixel
+        // run of it at the pick (renderModelPixel: only the triangles there).
+        Expected<RenderResult> lit = renderModelPixel(session_.scene(), session_.settings(), sel_.pick->x, sel_.pick->y);
+        actual = lit ? fragmentQuantityAt(quantity, lit->trace, sel_.pick->x, sel_.pick->y)
+                     : Expected<std::vector<double>>(lit.error());
+    } else if (sel_.pick && rendered && *rendered == *sel_.pick)
         actual = fragmentQuantityAt(quantity, session_.model().trace, sel_.pick->x, sel_.pick->y);
     else if (sel_.pick)
         actual = Error{quantity, "the picked fragment is still being rendered", "guess again in a moment"};

@@ -42,7 +42,9 @@ void ShaderCheckJob::wait() {
 
 const ShaderPairFiles* pairToCheck(const std::optional<ShaderPairFiles>& editorPair, const Lesson& lesson, std::string* name) {
     if (editorPair) {
-        if (name) *name = "the Shader tab's pair";
+        const bool starter = lesson.shaders && editorPair->vertexText == lesson.shaders->vertexText &&
+                             editorPair->fragmentText == lesson.shaders->fragmentText;
+        if (name) *name = starter ? "the lesson's starter pair" : "the Shader tab's pair";
         return &*editorPair;
     }
     if (lesson.shaders) {
