@@ -11,6 +11,23 @@ bool writesRegister(Base b) {
         default: return true;
     }
 }
+// The instructions not dropped, every jump target moved to its new place (a
+// jump to a dropped instruction goes to the next one kept). Shared by the
+// passes that remove instructions: foldMoves, hoistInvariant, fuseIfHeads.
+std::vector<Instr> withoutDropped(const std::vector<Instr>& code, const std::vector<char>& drop) {
+    std::vector<int> newIndex(code.size() + 1);
+    std::vector<Instr> out;
+    for (size_t i = 0; i < code.size(); ++i) {
+        newIndex[i] = int(out.size());
+        if (!drop[i]) out.push_back(code[i]);
+    }
+    newIndex[code.size()] = int(out.size());
+    for (Instr& in : out) {
+        const Base b = baseOf(in);
+        if (b == Base::Jump || b == Base::JumpIfNone || b == Base::IfBegin) in.c = newIndex[size_t(in.c)];
+    }
+    return out;
+}
 // Fuses runs of one component-wise operation on consecutive registers (a vec3
 // add is three Adds with d, a, b each one register on) into one instruction of
 // n components: one dispatch instead of n. Operands step by 1, or by 0 for a
@@ -184,16 +201,7 @@ std::vector<Instr> foldMoves(const Program& p, std::vector<Instr> code) {
         for (size_t j : producers) code[j].d += m.d - m.a;
         drop[i] = 1;
     }
-    std::vector<int> newIndex(code.size() + 1);
-    std::vector<Instr> out;
-    for (size_t i = 0; i < code.size(); ++i) {
-        newIndex[i] = int(out.size());
-        if (!drop[i]) out.push_back(code[i]);
-    }
-    newIndex[code.size()] = int(out.size());
-    for (Instr& in : out)
-        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) in.c = newIndex[size_t(in.c)];
-    return out;
+    return withoutDropped(code, drop);
 }
 
 bool unary(Base b) {
@@ -329,16 +337,8 @@ std::vector<Instr> hoistInvariant(Program& p, std::vector<char> invariant, std::
         prologue.push_back(in);
         drop[i] = 1;
     }
-    std::vector<int> newIndex(code.size() + 1);
-    std::vector<Instr> rest;
-    for (size_t i = 0; i < code.size(); ++i) {
-        newIndex[i] = int(rest.size());  // a jump to a moved instruction goes to the next one kept
-        if (!drop[i]) rest.push_back(code[i]);
-    }
-    newIndex[code.size()] = int(rest.size());
-    for (Instr& in : rest)
-        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) in.c = newIndex[size_t(in.c)];
-    p.code = fuseRuns(rest);
+    // A jump to a moved instruction goes to the next one kept.
+    p.code = fuseRuns(withoutDropped(code, drop));
     prologue.push_back(Instr{opcode(Base::End, BasicType::Bool)});
     return prologue;
 }
@@ -432,18 +432,7 @@ void fuseIfHeads(Program& p) {
         drop[i + 1] = drop[i + 2] = 1;
         i += 2;
     }
-    std::vector<int> newIndex(code.size() + 1);
-    std::vector<Instr> out;
-    for (size_t i = 0; i < code.size(); ++i) {
-        newIndex[i] = int(out.size());
-        if (!drop[i]) out.push_back(code[i]);
-    }
-    newIndex[code.size()] = int(out.size());
-    for (Instr& in : out) {
-        const Base b = baseOf(in);
-        if (b == Base::Jump || b == Base::JumpIfNone || b == Base::IfBegin) in.c = newIndex[size_t(in.c)];
-    }
-    code = std::move(out);
+    code = withoutDropped(code, drop);
 }
 
 }  // namespace pl::shader
