@@ -60,34 +60,22 @@ const Texture* baseColorTextureOf(const Scene& scene, const Mesh& mesh, const Re
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
                         const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb,
                         FloatLanes* alpha) {
-    // The three quad pixels of every lane, interpolated eight at a time by the
-    // frame's own code (the same bits as one at a time).
+    // The three quad pixels of every lane, their uv interpolated eight at a
+    // time by the frame's own code (the same bits as one at a time; no depth:
+    // the derivatives need uv alone). f's lanes past its count repeat its last
+    // pixel (interpolateDepthLanes), so every lane is a real quad.
+    const IntLanes x0 = f.x & ~1, y0 = f.y & ~1;
     FragmentLanes origin, right, above;
-    origin.count = right.count = above.count = f.count;
-    for (int i = 0; i < kLanes; ++i) {
-        const int x0 = f.x[i] & ~1, y0 = f.y[i] & ~1;
-        origin.x[i] = x0, origin.y[i] = y0;
-        right.x[i] = x0 + 1, right.y[i] = y0;
-        above.x[i] = x0, above.y[i] = y0 + 1;
-    }
-    for (FragmentLanes* q : {&origin, &right, &above}) {
-        interpolateDepthLanes(setup, *q);
-        interpolateVaryingsLanes(v, setup, settings, kUvMask, *q);
-    }
+    origin.count = right.count = above.count = kLanes;
+    origin.x = x0, origin.y = y0;
+    right.x = x0 + 1, right.y = y0;
+    above.x = x0, above.y = y0 + 1;
+    for (FragmentLanes* q : {&origin, &right, &above}) interpolateVaryingsLanes(v, setup, settings, kUvMask, *q);
     const int u = kVaryingOffset[int(Varying::Uv)];
-    for (int i = 0; i < kLanes; ++i) {
-        if (i >= f.count) {
-            rgb.x[i] = rgb.y[i] = rgb.z[i] = 0.0f;
-            if (alpha) (*alpha)[i] = 0.0f;
-            continue;
-        }
-        QuadUv quad{{origin.varyings[u][i], origin.varyings[u + 1][i]},
-                    {right.varyings[u][i], right.varyings[u + 1][i]},
-                    {above.varyings[u][i], above.varyings[u + 1][i]}};
-        const glm::vec4 c = sampleTexture(texture, {f.varyings[u][i], f.varyings[u + 1][i]}, quad);
-        rgb.x[i] = c.r, rgb.y[i] = c.g, rgb.z[i] = c.b;
-        if (alpha) (*alpha)[i] = c.a;
-    }
+    auto uvOfLanes = [u](const FragmentLanes& q) { return UvLanes{q.varyings[u], q.varyings[u + 1]}; };
+    const RgbaLanes c = sampleTexture(texture, uvOfLanes(f), QuadUvLanes{uvOfLanes(origin), uvOfLanes(right), uvOfLanes(above)});
+    rgb = {c.r, c.g, c.b};
+    if (alpha) *alpha = c.a;
 }
 
 }  // namespace pl

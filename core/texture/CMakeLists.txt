@@ -6,3 +6,6 @@ add_library(pipelens_texture STATIC
 )
 target_include_directories(pipelens_texture PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(pipelens_texture PUBLIC pipelens_base PRIVATE PkgConfig::STB)
+# The sampler runs for every textured fragment of a frame: built as the model's
+# per-fragment stages are (core/model/CMakeLists.txt; numerics unchanged).
+target_compile_options(pipelens_texture PRIVATE -O3 -fno-math-errno)

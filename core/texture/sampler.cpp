@@ -3,8 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace pl {
+
+// The sampler is written once, as templates on its number type F (as stages
+// 5–7 are, core/model/lanes.h): float for one lookup (the trace, the shader
+// interpreter, tests), FloatLanes for eight fragments of the frame at once.
+// Per-lane choices (magnified or not, nearest or linear, which level) are lane
+// masks and selects; every operation is the same IEEE float operation in each
+// lane, so lane i is bit for bit the one-lookup result (tests/texture_lanes_test.cpp).
 
 float linearFromSrgbLlvmpipe(uint8_t code) {
     // gallivm's lp_build_srgb_to_linear: a linear piece for the first 16 codes,
@@ -28,8 +37,60 @@ float fastLog2(float x) {
 
 namespace {
 
-// The two decodes for every code, made once from the functions above (the same
-// values; a lookup instead of a cubic per channel per texel).
+// ---- the number types: one lookup (float, int, bool) or eight (lanes) ----
+
+template <class F>
+using IntOf = std::conditional_t<isLanes<F>, IntLanes, int>;
+using ::pl::select;  // lanes.h's, beside the one for indices
+inline int select(bool mask, int a, int b) { return mask ? a : b; }
+inline float toFloatOf(int i) { return float(i); }
+inline FloatLanes toFloatOf(IntLanes i) { return __builtin_convertvector(i, FloatLanes); }
+// int(x), truncating (cvttss2si / cvttps2dq: out of range gives INT_MIN in both).
+inline int toIntOf(float x) { return int(x); }
+inline IntLanes toIntOf(FloatLanes x) { return __builtin_convertvector(x, IntLanes); }
+inline int bitsOf(float x) {
+    int32_t bits;
+    std::memcpy(&bits, &x, 4);
+    return bits;
+}
+inline IntLanes bitsOf(FloatLanes x) { return __builtin_bit_cast(IntLanes, x); }
+inline float floatFromBits(int bits) {
+    float x;
+    std::memcpy(&x, &bits, 4);
+    return x;
+}
+inline FloatLanes floatFromBits(IntLanes bits) { return __builtin_bit_cast(FloatLanes, bits); }
+// A uniform choice as a mask (bool for one lookup).
+template <class F>
+MaskOf<F> maskOf(bool b) {
+    return b ? allLanes<F>() : !allLanes<F>();
+}
+// fn(i) for each lane: per-lane work with no lane form (integer modulo, loads).
+template <class I, class Fn>
+I eachIndex(I i, Fn fn) {
+    if constexpr (std::is_same_v<I, int>) {
+        return fn(0, i);
+    } else {
+        for (int lane = 0; lane < kLanes; ++lane) i[lane] = fn(lane, i[lane]);
+        return i;
+    }
+}
+inline int laneOf(int x, int) { return x; }
+inline int laneOf(IntLanes x, int lane) { return x[lane]; }
+// std::clamp and std::min on indices (lanes.h's clampOf and minOf are for float types).
+template <class I>
+I clampIndex(I i, I lo, I hi) {
+    return select(i < lo, lo, select(hi < i, hi, i));
+}
+template <class I>
+I minIndex(I a, I b) {
+    return select(b < a, b, a);
+}
+
+// ---- sRGB and unorm8 decode ----
+
+// The two decodes for every code, made once from the functions above (a lookup
+// instead of a cubic per channel per texel, for one lookup at a time).
 struct DecodeTables {
     std::array<float, 256> srgb{}, unorm{};
     DecodeTables() {
@@ -44,18 +105,51 @@ const DecodeTables& decodeTables() {
     return tables;
 }
 
-glm::vec4 decodeTexel(const Texture& texture, const TextureImage& image, int x, int y) {
-    const uint8_t* t = image.texel(x, y);
-    const DecodeTables& d = decodeTables();
-    const std::array<float, 256>& rgb = texture.srgb ? d.srgb : d.unorm;
-    return {rgb[t[0]], rgb[t[1]], rgb[t[2]], d.unorm[t[3]]};
+// linearFromSrgbLlvmpipe on eight codes: the same float operations (a lane
+// form is cheaper than eight table reads, which a vector cannot do at once).
+FloatLanes srgbLanes(IntLanes code) {
+    const FloatLanes c = toFloatOf(code);
+    const FloatLanes x = c * (1.0f / 255.0f);
+    const FloatLanes cubic = ((0.3012f * x + 0.6935f) * x + 0.0030f) * x + 0.0023f;
+    return select(c <= 15.0f, c * (1.0f / (12.6f * 255.0f)), cubic);
+}
+FloatLanes unormLanes(IntLanes code) { return toFloatOf(code) * (1.0f / 255.0f); }
+
+template <class F>
+struct Rgba {
+    F r, g, b, a;
+};
+
+// Texel (i, j) of `level` (lane by lane), decoded: rgb through the sRGB
+// polynomial when the texture is sRGB, alpha always c/255.
+template <class F>
+Rgba<F> fetchTexel(const Texture& texture, IntOf<F> level, IntOf<F> i, IntOf<F> j) {
+    // One 32-bit load a lane: the texel's four bytes r, g, b, a (little-endian: r lowest).
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "texel words assume little-endian bytes");
+    const IntOf<F> word = eachIndex(i, [&](int lane, int x) {
+        const TextureImage& image = texture.levels[size_t(laneOf(level, lane))];
+        int32_t w;
+        std::memcpy(&w, image.texel(x, laneOf(j, lane)), 4);
+        return w;
+    });
+    const IntOf<F> r = word & 0xFF, g = (word >> 8) & 0xFF, b = (word >> 16) & 0xFF;
+    const IntOf<F> a = (word >> 24) & 0xFF;
+    if constexpr (isLanes<F>) {
+        if (texture.srgb) return {srgbLanes(r), srgbLanes(g), srgbLanes(b), unormLanes(a)};
+        return {unormLanes(r), unormLanes(g), unormLanes(b), unormLanes(a)};
+    } else {
+        const DecodeTables& d = decodeTables();
+        const std::array<float, 256>& rgb = texture.srgb ? d.srgb : d.unorm;
+        return {rgb[size_t(r)], rgb[size_t(g)], rgb[size_t(b)], d.unorm[size_t(a)]};
+    }
 }
 
-// mirror(a) of §8.14.2, Table 8.20.
+// ---- wrap modes (§8.14.2, Table 8.20) ----
+
+// mirror(a) of Table 8.20.
 int mirror(int a) { return a >= 0 ? a : -(1 + a); }
 
-// A texel index i (possibly outside [0, size)) wrapped by the mode (§8.14.2, Table 8.20).
-int wrapIndex(TextureWrap wrap, int i, int size) {
+int wrapOne(TextureWrap wrap, int i, int size) {
     switch (wrap) {
     case TextureWrap::Repeat: {
         int m = i % size;
@@ -72,46 +166,81 @@ int wrapIndex(TextureWrap wrap, int i, int size) {
     }
 }
 
-// ⌊x⌋ as an int, for the coordinates of one level (bounded: the sampler's uv is
-// held to ±2^20 first so the int cannot overflow).
-int floorToInt(float x) { return int(std::floor(x)); }
-
-constexpr float kMaxCoordinate = 1048576.0f;  // 2^20
-float boundedCoordinate(float u) {
-    if (!(u == u)) return 0.0f;  // NaN: llvmpipe's conversions give texel 0 as well (not measured)
-    return std::clamp(u, -kMaxCoordinate, kMaxCoordinate);
+// A texel index i (possibly outside [0, size)) wrapped by the mode. With a
+// power-of-two size REPEAT is i & (size − 1), the same number as i mod size
+// (two's complement) without a division; CLAMP_TO_EDGE is a lane min/max.
+template <class I>
+I wrapIndex(TextureWrap wrap, I i, I size, bool powerOfTwo) {
+    if (wrap == TextureWrap::Repeat && powerOfTwo) return i & (size - 1);
+    if (wrap == TextureWrap::ClampToEdge) return clampIndex(i, I{} + 0, size - 1);
+    return eachIndex(i, [&](int lane, int x) { return wrapOne(wrap, x, laneOf(size, lane)); });
 }
 
-// One level, nearest or linear (§8.14.2 eq. 8.10–8.11): u' = u·w, v' = v·h.
-glm::vec4 filterLevel(const Texture& texture, int level, bool linear, glm::vec2 uv, float levelWeight,
-                      std::vector<TexelRead>* texels) {
-    const TextureImage& image = texture.levels[size_t(level)];
-    const float u = boundedCoordinate(uv.x) * float(image.width);
-    const float v = boundedCoordinate(uv.y) * float(image.height);
+// ---- one level, nearest or linear (§8.14.2 eq. 8.10–8.11) ----
+
+// The sampler's uv held to ±2^20 (NaN to 0: llvmpipe's conversions give texel 0
+// as well, not measured) before it is scaled to texels.
+constexpr float kMaxCoordinate = 1048576.0f;  // 2^20
+template <class F>
+F boundedCoordinate(F u) {
+    return select(u == u, clampOf(u, splat<F>(-kMaxCoordinate), splat<F>(kMaxCoordinate)), splat<F>(0.0f));
+}
+
+template <class F>
+Rgba<F> lerp(F w, const Rgba<F>& v0, const Rgba<F>& v1) {
+    // v0 + w·(v1 − v0), as gallivm's lp_build_lerp.
+    return {v0.r + w * (v1.r - v0.r), v0.g + w * (v1.g - v0.g), v0.b + w * (v1.b - v0.b), v0.a + w * (v1.a - v0.a)};
+}
+template <class M, class F>
+Rgba<F> select(M mask, const Rgba<F>& a, const Rgba<F>& b) {
+    return {select(mask, a.r, b.r), select(mask, a.g, b.g), select(mask, a.b, b.b), select(mask, a.a, b.a)};
+}
+glm::vec4 vec4Of(const Rgba<float>& c) { return {c.r, c.g, c.b, c.a}; }
+
+// `levelWeight` is this level's share of the result, for the texels' weights in the trace.
+template <class F>
+Rgba<F> filterLevel(const Texture& texture, IntOf<F> level, MaskOf<F> linear, UvOf<F> uv, float levelWeight,
+                    std::vector<TexelRead>* texels) {
+    const IntOf<F> width = eachIndex(level, [&](int, int l) { return texture.levels[size_t(l)].width; });
+    const IntOf<F> height = eachIndex(level, [&](int, int l) { return texture.levels[size_t(l)].height; });
+    const F u = boundedCoordinate(uv.u) * toFloatOf(width);
+    const F v = boundedCoordinate(uv.v) * toFloatOf(height);
     const SamplerState& s = texture.sampler;
-    if (!linear) {
-        const int i = wrapIndex(s.wrapS, floorToInt(u), image.width);
-        const int j = wrapIndex(s.wrapT, floorToInt(v), image.height);
-        glm::vec4 value = decodeTexel(texture, image, i, j);
-        if (texels) texels->push_back({level, i, j, levelWeight, value});
-        return value;
+    // Every level of a power-of-two texture is a power of two (the chain halves it).
+    const TextureImage& base = texture.levels[0];
+    const bool pot = (base.width & (base.width - 1)) == 0 && (base.height & (base.height - 1)) == 0;
+    Rgba<F> nearest{}, bilinear{};
+    if (anyLane(!linear)) {
+        // ⌊u'⌋, ⌊v'⌋.
+        const IntOf<F> i = wrapIndex(s.wrapS, toIntOf(floorOf(u)), width, pot);
+        const IntOf<F> j = wrapIndex(s.wrapT, toIntOf(floorOf(v)), height, pot);
+        nearest = fetchTexel<F>(texture, level, i, j);
+        if constexpr (!isLanes<F>)
+            if (texels) texels->push_back({level, i, j, levelWeight, vec4Of(nearest)});
     }
-    const float us = u - 0.5f, vs = v - 0.5f;
-    const float i0f = std::floor(us), j0f = std::floor(vs);
-    const float a = us - i0f, b = vs - j0f;  // the weights of i1 and j1
-    const int i0 = wrapIndex(s.wrapS, int(i0f), image.width), i1 = wrapIndex(s.wrapS, int(i0f) + 1, image.width);
-    const int j0 = wrapIndex(s.wrapT, int(j0f), image.height), j1 = wrapIndex(s.wrapT, int(j0f) + 1, image.height);
-    const glm::vec4 t00 = decodeTexel(texture, image, i0, j0), t10 = decodeTexel(texture, image, i1, j0);
-    const glm::vec4 t01 = decodeTexel(texture, image, i0, j1), t11 = decodeTexel(texture, image, i1, j1);
-    // lerp(w, v0, v1) = v0 + w·(v1 − v0), as gallivm's lp_build_lerp; s first.
-    auto lerp = [](float w, glm::vec4 v0, glm::vec4 v1) { return v0 + w * (v1 - v0); };
-    if (texels) {
-        texels->push_back({level, i0, j0, levelWeight * (1.0f - a) * (1.0f - b), t00});
-        texels->push_back({level, i1, j0, levelWeight * a * (1.0f - b), t10});
-        texels->push_back({level, i0, j1, levelWeight * (1.0f - a) * b, t01});
-        texels->push_back({level, i1, j1, levelWeight * a * b, t11});
+    if (anyLane(linear)) {
+        // The four texels around (u' − ½, v' − ½); a, b are the weights of i1 and j1.
+        const F us = u - 0.5f, vs = v - 0.5f;
+        const F i0f = floorOf(us), j0f = floorOf(vs);
+        const F a = us - i0f, b = vs - j0f;
+        const IntOf<F> i0 = wrapIndex(s.wrapS, toIntOf(i0f), width, pot);
+        const IntOf<F> i1 = wrapIndex(s.wrapS, toIntOf(i0f) + 1, width, pot);
+        const IntOf<F> j0 = wrapIndex(s.wrapT, toIntOf(j0f), height, pot);
+        const IntOf<F> j1 = wrapIndex(s.wrapT, toIntOf(j0f) + 1, height, pot);
+        const Rgba<F> t00 = fetchTexel<F>(texture, level, i0, j0), t10 = fetchTexel<F>(texture, level, i1, j0);
+        const Rgba<F> t01 = fetchTexel<F>(texture, level, i0, j1), t11 = fetchTexel<F>(texture, level, i1, j1);
+        if constexpr (!isLanes<F>) {
+            if (texels) {
+                texels->push_back({level, i0, j0, levelWeight * (1.0f - a) * (1.0f - b), vec4Of(t00)});
+                texels->push_back({level, i1, j0, levelWeight * a * (1.0f - b), vec4Of(t10)});
+                texels->push_back({level, i0, j1, levelWeight * (1.0f - a) * b, vec4Of(t01)});
+                texels->push_back({level, i1, j1, levelWeight * a * b, vec4Of(t11)});
+            }
+        }
+        // s first, then t.
+        bilinear = lerp(b, lerp(a, t00, t10), lerp(a, t01, t11));
     }
-    return lerp(b, lerp(a, t00, t10), lerp(a, t01, t11));
+    return select(linear, bilinear, nearest);
 }
 
 bool minLinear(TextureFilter f) {
@@ -119,64 +248,124 @@ bool minLinear(TextureFilter f) {
            f == TextureFilter::LinearMipmapLinear;
 }
 
-glm::vec4 sample(const Texture& texture, glm::vec2 uv, const TextureLod& lod, std::vector<TexelRead>* texels) {
+// ---- level of detail (§8.14.1, §8.14.3) ----
+
+template <class F>
+struct Lod {
+    F rhoSquared, lambda;
+    MaskOf<F> magnified;
+    IntOf<F> level0, level1;
+    F levelWeight;
+};
+
+// fastLog2 of a positive finite x: ⌊log2 x⌋ and x/2^⌊log2 x⌋ from the float's
+// bits (what frexp gives, a denormal scaled by 2^24 first), the same sum.
+template <class F>
+F fastLog2Positive(F x) {
+    const MaskOf<F> denormal = x < std::numeric_limits<float>::min();
+    const F scaled = select(denormal, x * 16777216.0f, x);  // 2^24: exact
+    const IntOf<F> bits = bitsOf(scaled);
+    const IntOf<F> e = ((bits >> 23) & 0xFF) - 127 - select(denormal, IntOf<F>{} + 24, IntOf<F>{});
+    const F mantissa = floatFromBits((bits & 0x007FFFFF) | 0x3F800000);  // in [1, 2)
+    return toFloatOf(e) - 1.0f + mantissa;
+}
+
+template <class F>
+Lod<F> textureLodOf(const Texture& texture, const QuadOf<F>& quad) {
+    Lod<F> lod;
+    const F w = splat<F>(float(texture.levels[0].width)), h = splat<F>(float(texture.levels[0].height));
+    const F dsdx = (quad.atRight.u - quad.atOrigin.u) * w, dtdx = (quad.atRight.v - quad.atOrigin.v) * h;
+    const F dsdy = (quad.atAbove.u - quad.atOrigin.u) * w, dtdy = (quad.atAbove.v - quad.atOrigin.v) * h;
+    const F rho2 = maxOf(dsdx * dsdx + dtdx * dtdx, dsdy * dsdy + dtdy * dtdy);
+    lod.rhoSquared = rho2;
+    // A quad with no derivatives (ρ = 0) or NaN ones is magnified (not measured for NaN).
+    const F inf = splat<F>(std::numeric_limits<float>::infinity());
+    const MaskOf<F> finite = rho2 > 0.0f && rho2 < inf;
+    lod.lambda = select(finite, 0.5f * fastLog2Positive(select(finite, rho2, splat<F>(1.0f))),
+                        select(rho2 == inf, splat<F>(1000.0f), splat<F>(-1000.0f)));
+    lod.magnified = !(rho2 > 1.0f);  // λ > 0 ⇔ ρ² > 1
+    lod.level0 = lod.level1 = IntOf<F>{};
+    lod.levelWeight = splat<F>(0.0f);
+    const int lastLevel = int(texture.levels.size()) - 1;
+    const IntOf<F> last = IntOf<F>{} + lastLevel;
+    const TextureFilter minFilter = texture.sampler.minFilter;
+    if (!isMipmapped(minFilter) || !anyLane(!lod.magnified)) return lod;
+    const IntOf<F> zero = IntOf<F>{};
+    if (minFilter == TextureFilter::NearestMipmapNearest || minFilter == TextureFilter::LinearMipmapNearest) {
+        // e = ⌊log2 ρ²⌋, the binary exponent (ρ² > 1 here: a normal number, or ∞
+        // whose exponent 128 is past any chain).
+        const IntOf<F> e = ((bitsOf(rho2) >> 23) & 0xFF) - 127;
+        const IntOf<F> level = select(lod.magnified, zero, clampIndex((e + 1) >> 1, zero, last));
+        lod.level0 = lod.level1 = level;
+        return lod;
+    }
+    // Levels ⌊λ⌋ and ⌊λ⌋ + 1, weight λ − ⌊λ⌋, clamped to the chain with the weight zeroed at the ends.
+    const F ipart = floorOf(lod.lambda);
+    F fpart = lod.lambda - ipart;
+    IntOf<F> level = toIntOf(clampOf(ipart, splat<F>(-1.0f), splat<F>(float(lastLevel) + 1.0f)));
+    const MaskOf<F> below = level < 0;
+    level = select(below, zero, level);
+    fpart = select(below, splat<F>(0.0f), fpart);
+    const MaskOf<F> beyond = level >= lastLevel;
+    level = select(beyond, last, level);
+    fpart = select(beyond, splat<F>(0.0f), fpart);
+    lod.level0 = select(lod.magnified, zero, level);
+    lod.level1 = select(lod.magnified, zero, minIndex(level + 1, last));
+    lod.levelWeight = select(lod.magnified, splat<F>(0.0f), fpart);
+    return lod;
+}
+
+// The filter(s) at the level(s) the quad chose: magnified lanes read level 0
+// with the magnification filter, the others their level(s) with the
+// minification filter, blended c0 + w·(c1 − c0) between two levels.
+template <class F>
+Rgba<F> sampleWith(const Texture& texture, UvOf<F> uv, const Lod<F>& lod, std::vector<TexelRead>* texels) {
     const SamplerState& s = texture.sampler;
-    if (lod.magnified) return filterLevel(texture, 0, s.magFilter == TextureFilter::Linear, uv, 1.0f, texels);
-    const bool linear = minLinear(s.minFilter);
-    if (lod.levelWeight == 0.0f) return filterLevel(texture, lod.level0, linear, uv, 1.0f, texels);
-    const glm::vec4 c0 = filterLevel(texture, lod.level0, linear, uv, 1.0f - lod.levelWeight, texels);
-    const glm::vec4 c1 = filterLevel(texture, lod.level1, linear, uv, lod.levelWeight, texels);
-    return c0 + lod.levelWeight * (c1 - c0);
+    const MaskOf<F> magLinear = maskOf<F>(s.magFilter == TextureFilter::Linear);
+    const MaskOf<F> minLinearMask = maskOf<F>(minLinear(s.minFilter));
+    const MaskOf<F> linear = (lod.magnified && magLinear) || (!lod.magnified && minLinearMask);
+    const MaskOf<F> twoLevels = lod.levelWeight != 0.0f;  // never magnified: the weight is 0 there
+    // Each level's share of the result, for the trace's texel weights (one lookup).
+    float w0 = 1.0f, w1 = 0.0f;
+    if constexpr (!isLanes<F>)
+        if (twoLevels) w0 = 1.0f - lod.levelWeight, w1 = lod.levelWeight;
+    const Rgba<F> c0 = filterLevel<F>(texture, lod.level0, linear, uv, w0, texels);
+    if (!anyLane(twoLevels)) return c0;
+    const Rgba<F> c1 = filterLevel<F>(texture, lod.level1, linear, uv, w1, texels);
+    return select(twoLevels, lerp(lod.levelWeight, c0, c1), c0);
 }
 
 }  // namespace
 
 TextureLod textureLod(const Texture& texture, const QuadUv& quad) {
+    const Lod<float> l = textureLodOf<float>(texture, quadOf(quad));
     TextureLod lod;
     lod.dUvDx = quad.atRight - quad.atOrigin;
     lod.dUvDy = quad.atAbove - quad.atOrigin;
-    const float w = float(texture.levels[0].width), h = float(texture.levels[0].height);
-    const float dsdx = lod.dUvDx.x * w, dtdx = lod.dUvDx.y * h;
-    const float dsdy = lod.dUvDy.x * w, dtdy = lod.dUvDy.y * h;
-    lod.rhoSquared = std::max(dsdx * dsdx + dtdx * dtdx, dsdy * dsdy + dtdy * dtdy);
-    const float rho2 = lod.rhoSquared;
-    // A quad with no derivatives (ρ = 0) or NaN ones is magnified (not measured for NaN).
-    const bool finite = std::isfinite(rho2) && rho2 > 0.0f;
-    lod.lambda = finite ? 0.5f * fastLog2(rho2) : (std::isinf(rho2) ? 1000.0f : -1000.0f);
-    lod.magnified = !(rho2 > 1.0f);  // λ > 0 ⇔ ρ² > 1
-    const int lastLevel = int(texture.levels.size()) - 1;
-    const TextureFilter minFilter = texture.sampler.minFilter;
-    if (lod.magnified || !isMipmapped(minFilter)) return lod;
-    if (minFilter == TextureFilter::NearestMipmapNearest || minFilter == TextureFilter::LinearMipmapNearest) {
-        // e = ⌊log2 ρ²⌋, the binary exponent (frexp's mantissa is in [0.5, 1)).
-        int e = 1000;
-        if (!std::isinf(rho2)) {
-            std::frexp(rho2, &e);
-            e -= 1;
-        }
-        lod.level0 = lod.level1 = std::clamp((e + 1) >> 1, 0, lastLevel);
-        return lod;
-    }
-    const float ipart = std::floor(lod.lambda);
-    float fpart = lod.lambda - ipart;
-    int level = int(std::clamp(ipart, -1.0f, float(lastLevel) + 1.0f));
-    if (level < 0) level = 0, fpart = 0.0f;
-    if (level >= lastLevel) level = lastLevel, fpart = 0.0f;
-    lod.level0 = level;
-    lod.level1 = std::min(level + 1, lastLevel);
-    lod.levelWeight = fpart;
+    lod.rhoSquared = l.rhoSquared;
+    lod.lambda = l.lambda;
+    lod.magnified = l.magnified;
+    lod.level0 = l.level0;
+    lod.level1 = l.level1;
+    lod.levelWeight = l.levelWeight;
     return lod;
 }
 
 glm::vec4 sampleTexture(const Texture& texture, glm::vec2 uv, const QuadUv& quad) {
-    return sample(texture, uv, textureLod(texture, quad), nullptr);
+    return vec4Of(sampleWith<float>(texture, {uv.x, uv.y}, textureLodOf<float>(texture, quadOf(quad)), nullptr));
 }
 
 TextureSample sampleTextureTraced(const Texture& texture, glm::vec2 uv, const QuadUv& quad) {
     TextureSample out;
     out.lod = textureLod(texture, quad);
-    out.color = sample(texture, uv, out.lod, &out.texels);
+    const Lod<float> lod = textureLodOf<float>(texture, quadOf(quad));
+    out.color = vec4Of(sampleWith<float>(texture, {uv.x, uv.y}, lod, &out.texels));
     return out;
+}
+
+RgbaLanes sampleTexture(const Texture& texture, const UvLanes& uv, const QuadUvLanes& quad) {
+    const Rgba<FloatLanes> c = sampleWith<FloatLanes>(texture, uv, textureLodOf<FloatLanes>(texture, quad), nullptr);
+    return {c.r, c.g, c.b, c.a};
 }
 
 }  // namespace pl

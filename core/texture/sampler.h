@@ -22,9 +22,26 @@
 
 #include <glm/glm.hpp>
 
+#include "model/lanes.h"
 #include "texture/texture.h"
 
 namespace pl {
+
+// A uv pair, the three uv of a quad and an rgba of any number type: float for
+// one lookup, FloatLanes for eight fragments (one lane each, core/model/lanes.h).
+template <class F>
+struct UvOf {
+    F u, v;
+};
+template <class F>
+struct QuadOf {
+    UvOf<F> atOrigin, atRight, atAbove;  // as QuadUv below
+};
+using UvLanes = UvOf<FloatLanes>;
+using QuadUvLanes = QuadOf<FloatLanes>;
+struct RgbaLanes {
+    FloatLanes r, g, b, a;
+};
 
 // uv at the three pixels of a 2×2 quad that its derivatives come from.
 struct QuadUv {
@@ -32,6 +49,10 @@ struct QuadUv {
     glm::vec2 atRight{0.0f};   // (x0 + 1, y0)
     glm::vec2 atAbove{0.0f};   // (x0, y0 + 1)
 };
+
+inline QuadOf<float> quadOf(const QuadUv& q) {
+    return {{q.atOrigin.x, q.atOrigin.y}, {q.atRight.x, q.atRight.y}, {q.atAbove.x, q.atAbove.y}};
+}
 
 // The quad of fragment lane `lane` when eight lanes are two 2×2 quads (lanes
 // 0–3 and 4–7, core/shader/shader_executor.h): uv at the quad's origin lane,
@@ -69,6 +90,9 @@ struct TextureSample {
 glm::vec4 sampleTexture(const Texture& texture, glm::vec2 uv, const QuadUv& quad);
 // The same, with the story: λ, levels, every texel and weight.
 TextureSample sampleTextureTraced(const Texture& texture, glm::vec2 uv, const QuadUv& quad);
+// Eight lookups at once, each lane with its own quad (λ, level and filter per
+// lane): lane i is bit for bit sampleTexture of lane i's uv and quad.
+RgbaLanes sampleTexture(const Texture& texture, const UvLanes& uv, const QuadUvLanes& quad);
 
 // The decode llvmpipe applies to an sRGB-encoded 8-bit channel (see above), and
 // to a linear one (c/255).
