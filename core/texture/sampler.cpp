@@ -120,16 +120,42 @@ struct Rgba {
     F r, g, b, a;
 };
 
-// Texel (i, j) of `level` (lane by lane), decoded: rgb through the sRGB
-// polynomial when the texture is sRGB, alpha always c/255.
+// The level each lane reads, with its size. Eight lanes mostly read one level
+// (λ changes slowly across a triangle): then its size and texels are looked up
+// once, not lane by lane.
 template <class F>
-Rgba<F> fetchTexel(const Texture& texture, IntOf<F> level, IntOf<F> i, IntOf<F> j) {
+struct LevelOf {
+    IntOf<F> index, width, height;
+    const uint8_t* sharedTexels = nullptr;  // the level's texels when every lane reads it
+};
+template <class F>
+LevelOf<F> levelOf(const Texture& texture, IntOf<F> index) {
+    LevelOf<F> l;
+    l.index = index;
+    const TextureImage& first = texture.levels[size_t(laneOf(index, 0))];
+    if (!anyLane(index != laneOf(index, 0))) {
+        l.width = IntOf<F>{} + first.width;
+        l.height = IntOf<F>{} + first.height;
+        l.sharedTexels = first.rgba8.data();
+        return l;
+    }
+    l.width = eachIndex(index, [&](int, int k) { return texture.levels[size_t(k)].width; });
+    l.height = eachIndex(index, [&](int, int k) { return texture.levels[size_t(k)].height; });
+    return l;
+}
+
+// Texel (i, j) of each lane's level, decoded: rgb through the sRGB polynomial
+// when the texture is sRGB, alpha always c/255.
+template <class F>
+Rgba<F> fetchTexel(const Texture& texture, const LevelOf<F>& level, IntOf<F> i, IntOf<F> j) {
     // One 32-bit load a lane: the texel's four bytes r, g, b, a (little-endian: r lowest).
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "texel words assume little-endian bytes");
-    const IntOf<F> word = eachIndex(i, [&](int lane, int x) {
-        const TextureImage& image = texture.levels[size_t(laneOf(level, lane))];
+    const IntOf<F> offset = (j * level.width + i) * 4;  // < 2^28: 8192 × 8192 texels at most
+    const IntOf<F> word = eachIndex(offset, [&](int lane, int at) {
+        const uint8_t* texels = level.sharedTexels;
+        if (!texels) texels = texture.levels[size_t(laneOf(level.index, lane))].rgba8.data();
         int32_t w;
-        std::memcpy(&w, image.texel(x, laneOf(j, lane)), 4);
+        std::memcpy(&w, texels + at, 4);
         return w;
     });
     const IntOf<F> r = word & 0xFF, g = (word >> 8) & 0xFF, b = (word >> 16) & 0xFF;
@@ -199,10 +225,10 @@ glm::vec4 vec4Of(const Rgba<float>& c) { return {c.r, c.g, c.b, c.a}; }
 
 // `levelWeight` is this level's share of the result, for the texels' weights in the trace.
 template <class F>
-Rgba<F> filterLevel(const Texture& texture, IntOf<F> level, MaskOf<F> linear, UvOf<F> uv, float levelWeight,
+Rgba<F> filterLevel(const Texture& texture, IntOf<F> levelIndex, MaskOf<F> linear, UvOf<F> uv, float levelWeight,
                     std::vector<TexelRead>* texels) {
-    const IntOf<F> width = eachIndex(level, [&](int, int l) { return texture.levels[size_t(l)].width; });
-    const IntOf<F> height = eachIndex(level, [&](int, int l) { return texture.levels[size_t(l)].height; });
+    const LevelOf<F> level = levelOf<F>(texture, levelIndex);
+    const IntOf<F> width = level.width, height = level.height;
     const F u = boundedCoordinate(uv.u) * toFloatOf(width);
     const F v = boundedCoordinate(uv.v) * toFloatOf(height);
     const SamplerState& s = texture.sampler;
@@ -216,7 +242,7 @@ Rgba<F> filterLevel(const Texture& texture, IntOf<F> level, MaskOf<F> linear, Uv
         const IntOf<F> j = wrapIndex(s.wrapT, toIntOf(floorOf(v)), height, pot);
         nearest = fetchTexel<F>(texture, level, i, j);
         if constexpr (!isLanes<F>)
-            if (texels) texels->push_back({level, i, j, levelWeight, vec4Of(nearest)});
+            if (texels) texels->push_back({levelIndex, i, j, levelWeight, vec4Of(nearest)});
     }
     if (anyLane(linear)) {
         // The four texels around (u' − ½, v' − ½); a, b are the weights of i1 and j1.
@@ -231,10 +257,10 @@ Rgba<F> filterLevel(const Texture& texture, IntOf<F> level, MaskOf<F> linear, Uv
         const Rgba<F> t01 = fetchTexel<F>(texture, level, i0, j1), t11 = fetchTexel<F>(texture, level, i1, j1);
         if constexpr (!isLanes<F>) {
             if (texels) {
-                texels->push_back({level, i0, j0, levelWeight * (1.0f - a) * (1.0f - b), vec4Of(t00)});
-                texels->push_back({level, i1, j0, levelWeight * a * (1.0f - b), vec4Of(t10)});
-                texels->push_back({level, i0, j1, levelWeight * (1.0f - a) * b, vec4Of(t01)});
-                texels->push_back({level, i1, j1, levelWeight * a * b, vec4Of(t11)});
+                texels->push_back({levelIndex, i0, j0, levelWeight * (1.0f - a) * (1.0f - b), vec4Of(t00)});
+                texels->push_back({levelIndex, i1, j0, levelWeight * a * (1.0f - b), vec4Of(t10)});
+                texels->push_back({levelIndex, i0, j1, levelWeight * (1.0f - a) * b, vec4Of(t01)});
+                texels->push_back({levelIndex, i1, j1, levelWeight * a * b, vec4Of(t11)});
             }
         }
         // s first, then t.
