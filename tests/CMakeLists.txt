@@ -229,7 +229,7 @@ set_source_files_properties(shader_builtins_glslang_test.cpp PROPERTIES COMPILE_
 gtest_discover_tests(test_shader_builtins PROPERTIES LABELS shader)
 
 # core/texture alone: decoding, mip chains, the sampler's rules.
-add_executable(test_texture texture_sampler_test.cpp)
+add_executable(test_texture texture_sampler_test.cpp texture_lanes_test.cpp)
 target_link_libraries(test_texture PRIVATE pipelens_texture PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(test_texture PROPERTIES LABELS model)
 
