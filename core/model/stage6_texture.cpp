@@ -57,40 +57,21 @@ const Texture* baseColorTextureOf(const Scene& scene, const Mesh& mesh, const Re
     return textured ? scene.textures[size_t(t)].get() : nullptr;
 }
 
-namespace {
-
-// uv's two slots under their qualifier, for interpolateSlotsLanes (made once).
-const SlotsByQualifier& uvSlots(Qualifier q) {
-    auto listed = [](Qualifier of) {
-        const int u = kVaryingOffset[int(Varying::Uv)];
-        SlotsByQualifier s;
-        std::vector<int>& list = of == Qualifier::Smooth ? s.smooth : of == Qualifier::NoPerspective ? s.noPerspective : s.flat;
-        list = {u, u + 1};
-        return s;
-    };
-    static const SlotsByQualifier smooth = listed(Qualifier::Smooth), noPerspective = listed(Qualifier::NoPerspective),
-                                  flat = listed(Qualifier::Flat);
-    return q == Qualifier::Smooth ? smooth : q == Qualifier::NoPerspective ? noPerspective : flat;
-}
-
-}  // namespace
-
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
                         const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb,
                         FloatLanes* alpha) {
     // The three quad pixels of every lane, their uv interpolated eight at a
-    // time with the frame's weights and blend (the same bits as one at a time;
-    // uv alone: no depth, no other varying). f's lanes past its count repeat
-    // its last pixel (interpolateDepthLanes), so every lane is a real quad.
-    const SlotsByQualifier& slots = uvSlots(settings.qualifiers[int(Varying::Uv)]);
-    const VertexInvW invW{v[0].invW, v[1].invW, v[2].invW};
-    const std::array<const float*, 3> vertexSlots{v[0].varyings.data(), v[1].varyings.data(), v[2].varyings.data()};
+    // time by the frame's own code (the same bits as one at a time; uv alone,
+    // no depth). f's lanes past its count repeat its last pixel
+    // (interpolateDepthLanes), so every lane is a real quad. One FragmentLanes
+    // (768 bytes, zeroed when made) serves the three.
     const int u = kVaryingOffset[int(Varying::Uv)];
+    FragmentLanes pixels;
+    pixels.count = kLanes;
     auto uvAt = [&](IntLanes x, IntLanes y) {
-        FloatLanes out[kVaryingFloats];  // only uv's two are written
-        FloatLanes invWHere;
-        interpolateSlotsLanes(invW, vertexSlots, slots, setup, settings, x, y, out, invWHere);
-        return UvLanes{out[u], out[u + 1]};
+        pixels.x = x, pixels.y = y;
+        interpolateVaryingsLanes(v, setup, settings, kUvMask, pixels);
+        return UvLanes{pixels.varyings[u], pixels.varyings[u + 1]};
     };
     const IntLanes x0 = f.x & ~1, y0 = f.y & ~1;
     const QuadUvLanes quad{uvAt(x0, y0), uvAt(x0 + 1, y0), uvAt(x0, y0 + 1)};
