@@ -4,9 +4,16 @@
 // read back from the sampler.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "model/model_engine.h"
+#include "model/stage1_vertex.h"
+#include "model/stage4_raster.h"
+#include "model/stage6_texture.h"
+#include "texture/mipmap.h"
 #include "scene/builtin_scenes.h"
 #include "trace/trace_json.h"
 
@@ -17,6 +24,12 @@ namespace {
 double exactLinearFromSrgb(uint8_t code) {
     const double c = code / 255.0;
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+uint32_t bitsOf(float x) {
+    uint32_t b;
+    std::memcpy(&b, &x, 4);
+    return b;
 }
 
 }  // namespace
@@ -103,4 +116,69 @@ TEST(TextureTrace, AQuadAtATriangleEdgeHasHelpers) {
     }
     // A column crosses the plane's diagonal triangle edges: some quad there has a helper.
     EXPECT_GT(helpers, 0);
+}
+
+// The frame samples eight fragments at once (stage6_texture's sampleTextureLanes,
+// each lane's quad uv interpolated by the lane code); the picked fragment's
+// record is made one lookup at a time (traceTextureLookup). The two agree bit
+// for bit on random triangles, qualifiers and precisions, with the lanes
+// holding runs of a row (as the tile loop gathers them), a partly filled
+// group, or pixels scattered over the triangle.
+TEST(TextureTrace, FrameLanesSampleWhatThePickedRecordSays) {
+    std::mt19937 rng(16);
+    std::uniform_real_distribution<float> coord(-8.0f, 56.0f), w(0.2f, 5.0f), uv(-3.0f, 3.0f);
+    Texture texture;
+    TextureImage image;
+    image.width = 64;
+    image.height = 32;
+    for (int i = 0; i < 64 * 32 * 4; ++i) image.rgba8.push_back(uint8_t(rng()));
+    texture.levels = buildMipChain(image, true);
+    const Qualifier qualifiers[] = {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat};
+    const TextureFilter filters[] = {TextureFilter::LinearMipmapLinear, TextureFilter::NearestMipmapNearest,
+                                     TextureFilter::Linear};
+    int compared = 0;
+    for (int t = 0; t < 120; ++t) {
+        RenderSettings settings;
+        settings.width = settings.height = 48;
+        settings.precision = t % 4 == 0 ? Precision::Float : Precision::Double;
+        settings.qualifiers[int(Varying::Uv)] = qualifiers[t % 3];
+        texture.sampler.minFilter = filters[(t / 3) % 3];
+        texture.sampler.wrapS = t % 2 ? TextureWrap::Repeat : TextureWrap::MirroredRepeat;
+        std::array<ClippedVertex, 3> v;
+        std::array<glm::vec3, 3> win;
+        for (int i = 0; i < 3; ++i) {
+            win[i] = {coord(rng), coord(rng), 0.5f};
+            v[i].posWindow = win[i];
+            v[i].invW = 1.0f / w(rng);
+            setVarying<2>(v[i].varyings, Varying::Uv, glm::vec2(uv(rng), uv(rng)));
+        }
+        const TriangleSetup setup = setupTriangle(win, settings);
+        if (setup.fate != PrimitiveFate::Rasterized) continue;
+        std::vector<std::pair<int, int>> pixels;
+        rasterizeTriangle(setup, [&](int x, int y) { pixels.push_back({x, y}); });
+        if (t % 2) std::shuffle(pixels.begin(), pixels.end(), rng);  // lanes from anywhere in the triangle
+        const TriangleVertices compact = interpolationVertices(v);
+        for (size_t first = 0; first < pixels.size(); first += kLanes) {
+            FragmentLanes f;
+            f.count = int(std::min<size_t>(kLanes, pixels.size() - first));
+            for (int i = 0; i < f.count; ++i) f.x[i] = pixels[first + i].first, f.y[i] = pixels[first + i].second;
+            interpolateDepthLanes(setup, f);
+            interpolateVaryingsLanes(compact, setup, settings, kAllVaryings, f);
+            Vec3<FloatLanes> rgb;
+            FloatLanes alpha;
+            sampleTextureLanes(texture, compact, setup, settings, f, rgb, &alpha);
+            for (int i = 0; i < f.count; ++i) {
+                const int x = f.x[i], y = f.y[i];
+                const InterpolatedFragment one = interpolateFragment(compact, setup, x, y, settings, kAllVaryings);
+                const TextureRecord r =
+                    traceTextureLookup(texture, compact, setup, x, y, getVarying<2>(one.varyings, Varying::Uv), settings);
+                const float lane[4] = {rgb.x[i], rgb.y[i], rgb.z[i], alpha[i]};
+                for (int c = 0; c < 4; ++c)
+                    ASSERT_EQ(bitsOf(lane[c]), bitsOf(r.result[c]))
+                        << "triangle " << t << " pixel " << x << "," << y << " channel " << c;
+                ++compared;
+            }
+        }
+    }
+    EXPECT_GT(compared, 10000);
 }
