@@ -60,22 +60,68 @@ const Texture* baseColorTextureOf(const Scene& scene, const Mesh& mesh, const Re
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
                         const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb,
                         FloatLanes* alpha) {
-    // The three quad pixels of every lane, their uv interpolated eight at a
-    // time by the frame's own code (the same bits as one at a time; uv alone,
-    // no depth). f's lanes past its count repeat its last pixel
-    // (interpolateDepthLanes), so every lane is a real quad. One FragmentLanes
-    // (768 bytes, zeroed when made) serves the three.
+    // uv is a function of the pixel alone (stage 5's plane equations), so the
+    // quad's other pixels may come from wherever that pixel's uv is at hand.
+    // For the fragment at (x, y) they are its row partner (x^1, y), and (x, y^1)
+    // and (x^1, y^1) on the quad's other row. The other row is interpolated
+    // eight at a time by the frame's own code (the same bits as one at a time;
+    // uv alone, no depth). The row partner is mostly a lane of f itself — the
+    // tile loop gathers runs of a row — whose other-row pixel is then the same
+    // lane's; the few partners not in f (a run's ends, scattered lanes) are
+    // interpolated, packed into one group when they fit. f's lanes past its
+    // count repeat its last pixel (interpolateDepthLanes): every lane is a real pixel.
     const int u = kVaryingOffset[int(Varying::Uv)];
-    FragmentLanes pixels;
+    FragmentLanes pixels;  // 768 bytes zeroed once, reused for each interpolation
     pixels.count = kLanes;
     auto uvAt = [&](IntLanes x, IntLanes y) {
         pixels.x = x, pixels.y = y;
         interpolateVaryingsLanes(v, setup, settings, kUvMask, pixels);
         return UvLanes{pixels.varyings[u], pixels.varyings[u + 1]};
     };
-    const IntLanes x0 = f.x & ~1, y0 = f.y & ~1;
-    const QuadUvLanes quad{uvAt(x0, y0), uvAt(x0 + 1, y0), uvAt(x0, y0 + 1)};
-    const RgbaLanes c = sampleTexture(texture, UvLanes{f.varyings[u], f.varyings[u + 1]}, quad);
+    const IntLanes partnerX = f.x ^ 1, otherY = f.y ^ 1;
+    const UvLanes own{f.varyings[u], f.varyings[u + 1]};
+    const UvLanes column = uvAt(f.x, otherY);  // (x, y^1)
+    // The lane that would hold the partner in a run: the next one for even x, the previous for odd
+    // (an index past the ends wraps, and is used only if it does hold the partner pixel).
+    IntLanes lane;
+    for (int l = 0; l < kLanes; ++l) lane[l] = l;
+    const IntLanes from = lane + 1 - 2 * (f.x & 1);
+    const FloatMask found = (__builtin_shuffle(f.x, from) == partnerX) & (__builtin_shuffle(f.y, from) == f.y);
+    UvLanes partner{__builtin_shuffle(own.u, from), __builtin_shuffle(own.v, from)};           // (x^1, y)
+    UvLanes diagonal{__builtin_shuffle(column.u, from), __builtin_shuffle(column.v, from)};  // (x^1, y^1)
+    int missing[kLanes], n = 0;
+    for (int l = 0; l < kLanes; ++l)
+        if (!found[l]) missing[n++] = l;
+    if (n > 0 && n <= kLanes / 2) {
+        // Both pixels of each missing lane in one group: partner in lane k, diagonal in lane k + 4.
+        IntLanes x = f.x, y = f.y;
+        for (int k = 0; k < n; ++k) {
+            const int l = missing[k];
+            x[k] = x[k + 4] = partnerX[l];
+            y[k] = f.y[l], y[k + 4] = otherY[l];
+        }
+        const UvLanes both = uvAt(x, y);
+        for (int k = 0; k < n; ++k) {
+            const int l = missing[k];
+            partner.u[l] = both.u[k], partner.v[l] = both.v[k];
+            diagonal.u[l] = both.u[k + 4], diagonal.v[l] = both.v[k + 4];
+        }
+    } else if (n > 0) {
+        const UvLanes p = uvAt(partnerX, f.y), d = uvAt(partnerX, otherY);
+        partner = {select(found, partner.u, p.u), select(found, partner.v, p.v)};
+        diagonal = {select(found, diagonal.u, d.u), select(found, diagonal.v, d.v)};
+    }
+    // The quad's four pixels by the fragment's place in it: (x0, y) and (x0 + 1, y) on its
+    // own row, (x0, y^1) and (x0 + 1, y^1) on the other; the origin's row is the even one.
+    const FloatMask xEven = (f.x & 1) == 0, yEven = (f.y & 1) == 0;
+    auto pick = [](FloatMask m, const UvLanes& a, const UvLanes& b) {
+        return UvLanes{select(m, a.u, b.u), select(m, a.v, b.v)};
+    };
+    const UvLanes rowLeft = pick(xEven, own, partner), rowRight = pick(xEven, partner, own);
+    const UvLanes otherLeft = pick(xEven, column, diagonal), otherRight = pick(xEven, diagonal, column);
+    const QuadUvLanes quad{pick(yEven, rowLeft, otherLeft), pick(yEven, rowRight, otherRight),
+                           pick(yEven, otherLeft, rowLeft)};
+    const RgbaLanes c = sampleTexture(texture, own, quad);
     rgb = {c.r, c.g, c.b};
     if (alpha) *alpha = c.a;
 }
