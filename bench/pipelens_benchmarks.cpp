@@ -117,6 +117,39 @@ void glFrame(benchmark::State& state, GlEngine* gl, const Scene& scene, Size siz
 
 std::string sizeName(Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
+// The model on one thread (settings.threads = 1): the frame to profile
+// (perf record … --benchmark_filter=model-1thread/sphere-1m), per-stage times
+// without the pool's scheduling in them.
+void modelFrameOneThread(benchmark::State& state, const Scene& scene, Size size) {
+    RenderSettings settings = settingsFor(size);
+    settings.threads = 1;
+    for (auto _ : state) {
+        auto r = renderModel(scene, settings, TraceRequest::off());
+        if (!r) {
+            state.SkipWithError(r.error().message().c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(r->frame.rgba8.data());
+    }
+    state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
+}
+
+// llvmpipe's draw alone (issue 16's peer): uploaded once, then draw + glFinish,
+// no stencil pass, no read-back — `bench --perf`'s "draw ms".
+void glDrawFrame(benchmark::State& state, GlEngine* gl, const Scene& scene, Size size) {
+    auto prepared = gl->prepareDraw(scene, settingsFor(size));
+    if (!prepared) {
+        state.SkipWithError(prepared.error().message().c_str());
+        return;
+    }
+    for (auto _ : state)
+        if (!(*prepared)->draw()) {
+            state.SkipWithError("draw failed");
+            break;
+        }
+    state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -163,24 +196,36 @@ int main(int argc, char** argv) {
         }
     }
     // The triangle-count end of `bench --perf --scaling`: the sphere scene
-    // re-tessellated to about 100k and 1M triangles, recording off, 1280×720.
+    // re-tessellated to about 100k and 1M triangles, recording off, 1280×720 and
+    // 1920×1080; gl-draw/: llvmpipe's draw alone, the peer issue 16 is judged by.
     if (auto sphere = loadScene("sphere")) {
         for (auto [name, segments] : {std::pair<const char*, int>{"sphere-100k", 316}, {"sphere-1m", 1000}}) {
             const Scene scene = study::withSphereSegments(*sphere, segments);
-            const Size size{1280, 720};
-            benchmark::RegisterBenchmark(("model/" + std::string(name) + "/1280x720/off").c_str(),
-                                         [scene, size](benchmark::State& st) { modelFrame(st, scene, size, kRecordings[0]); })
-                ->Unit(benchmark::kMillisecond)
-                ->UseRealTime();
-            benchmark::RegisterBenchmark(("shaders/" + std::string(name) + "/1280x720/off").c_str(),
-                                         [scene, size](benchmark::State& st) { shaderDrawFrame(st, scene, size); })
-                ->Unit(benchmark::kMillisecond)
-                ->UseRealTime();
-            if (gl)
-                benchmark::RegisterBenchmark(("gl/" + std::string(name) + "/1280x720/off").c_str(),
-                                             [g = gl.get(), scene, size](benchmark::State& st) { glFrame(st, g, scene, size); })
+            for (Size size : {Size{1280, 720}, Size{1920, 1080}}) {
+                const std::string at = "/" + sizeName(size) + "/off";
+                benchmark::RegisterBenchmark(("model/" + std::string(name) + at).c_str(),
+                                             [scene, size](benchmark::State& st) { modelFrame(st, scene, size, kRecordings[0]); })
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
+                benchmark::RegisterBenchmark(("shaders/" + std::string(name) + at).c_str(),
+                                             [scene, size](benchmark::State& st) { shaderDrawFrame(st, scene, size); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+                if (gl)
+                    benchmark::RegisterBenchmark(("gl/" + std::string(name) + at).c_str(),
+                                                 [g = gl.get(), scene, size](benchmark::State& st) { glFrame(st, g, scene, size); })
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+                if (gl)
+                    benchmark::RegisterBenchmark(("gl-draw/" + std::string(name) + at).c_str(),
+                                                 [g = gl.get(), scene, size](benchmark::State& st) { glDrawFrame(st, g, scene, size); })
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+                benchmark::RegisterBenchmark(("model-1thread/" + std::string(name) + at).c_str(),
+                                             [scene, size](benchmark::State& st) { modelFrameOneThread(st, scene, size); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+            }
         }
     }
     benchmark::RunSpecifiedBenchmarks();

@@ -139,7 +139,7 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     // moves a vertex by at most half a subpixel): skip its setup.
     if (st.pixelOnly && farFromPixel(posWindow, st.request.pixelX, st.request.pixelY)) return;
     const Mesh& mesh = *st.meshes[base.mesh];
-    const TriangleSetup setup = setupTriangle(posWindow, st.settings, !mesh.frontFaceClockwise, mesh.cull);
+    TriangleSetup setup = setupCoverage(posWindow, st.settings, !mesh.frontFaceClockwise, mesh.cull);
     ++out.counts.trianglesRasterized;
     if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
     if (setup.fate == PrimitiveFate::CulledBack || setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
@@ -164,7 +164,10 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     // Only a triangle whose bounds hold a pixel centre can cover one: the
     // rest (slivers between pixel centres, triangles off screen) are not kept.
     if (st.pixelOnly && !boundsContain(setup, st.request.pixelX, st.request.pixelY)) return;
-    if (setup.fate == PrimitiveFate::Rasterized && setup.xMin <= setup.xMax && setup.yMin <= setup.yMax) {
+    // Nor is one that covers no pixel centre (most of a million-triangle mesh's
+    // kept triangles before this test): the tiles would only walk its edges.
+    if (coversAnyPixel(setup)) {
+        setupInterpolation(setup, posWindow, st.settings);
         out.triangles.push_back({base.mesh, primitiveRecord, vertices, setup});
         out.bounds.push_back(pixelBoundsOf(setup));
     }

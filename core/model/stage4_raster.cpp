@@ -34,7 +34,7 @@ std::array<int, 3> llvmpipeSetupOrder(bool counterClockwise, ProvokingVertex pro
     return provoking == ProvokingVertex::First ? std::array<int, 3>{0, 2, 1} : std::array<int, 3>{1, 0, 2};
 }
 
-TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
+TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
                             bool frontFaceCcw, std::optional<CullMode> meshCull) {
     TriangleSetup s;
     const CullMode cull = meshCull.value_or(settings.cull);
@@ -59,6 +59,19 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
     if (cull == CullMode::Front && s.frontFacing) s.fate = PrimitiveFate::CulledFront;
     if (s.fate != PrimitiveFate::Rasterized) return s;
 
+    // Pixels whose centre (i·2^bits in snapped units) can lie inside, clamped to the frame.
+    const int64_t step = int64_t(1) << s.subpixelBits;
+    int64_t minX = std::min({p0[0], p1[0], p2[0]}), maxX = std::max({p0[0], p1[0], p2[0]});
+    int64_t minY = std::min({p0[1], p1[1], p2[1]}), maxY = std::max({p0[1], p1[1], p2[1]});
+    auto ceilDiv = [step](int64_t v) { return v >= 0 ? (v + step - 1) / step : -((-v) / step); };
+    auto floorDiv = [step](int64_t v) { return v >= 0 ? v / step : -((-v + step - 1) / step); };
+    s.xMin = int(std::max<int64_t>(ceilDiv(minX), 0));
+    s.xMax = int(std::min<int64_t>(floorDiv(maxX), settings.width - 1));
+    s.yMin = int(std::max<int64_t>(ceilDiv(minY), 0));
+    s.yMax = int(std::min<int64_t>(floorDiv(maxY), settings.height - 1));
+    // No pixel centre can be covered: nothing a rasterizer reads is needed.
+    if (s.xMin > s.xMax || s.yMin > s.yMax) return s;
+
     // Walk the edges counter-clockwise whatever the winding: coverage does not
     // depend on it (measured on llvmpipe: both windings behave the same).
     s.ccw = counterClockwise ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, 2, 1};
@@ -71,18 +84,12 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
         bool inclusive = dy < 0 || (dy == 0 && dx > 0);
         s.edgeBias[k] = inclusive ? 1 : 0;
     }
+    return s;
+}
 
-    // Pixels whose centre (i·2^bits in snapped units) can lie inside, clamped to the frame.
+void setupInterpolation(TriangleSetup& s, const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings) {
+    if (s.fate != PrimitiveFate::Rasterized || s.xMin > s.xMax || s.yMin > s.yMax) return;
     const int64_t step = int64_t(1) << s.subpixelBits;
-    int64_t minX = std::min({p0[0], p1[0], p2[0]}), maxX = std::max({p0[0], p1[0], p2[0]});
-    int64_t minY = std::min({p0[1], p1[1], p2[1]}), maxY = std::max({p0[1], p1[1], p2[1]});
-    auto ceilDiv = [step](int64_t v) { return v >= 0 ? (v + step - 1) / step : -((-v) / step); };
-    auto floorDiv = [step](int64_t v) { return v >= 0 ? v / step : -((-v + step - 1) / step); };
-    s.xMin = int(std::max<int64_t>(ceilDiv(minX), 0));
-    s.xMax = int(std::min<int64_t>(floorDiv(maxX), settings.width - 1));
-    s.yMin = int(std::max<int64_t>(ceilDiv(minY), 0));
-    s.yMax = int(std::min<int64_t>(floorDiv(maxY), settings.height - 1));
-
     const glm::dvec2& w0 = s.posWindowXY[0];
     const glm::dvec2& w1 = s.posWindowXY[1];
     const glm::dvec2& w2 = s.posWindowXY[2];
@@ -96,8 +103,14 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
     s.invDoubleAreaWindow = 1.0 / areaWindow;
 
     // The winding llvmpipe orders by is the snapped area's, as here.
-    const std::array<int, 3> o = llvmpipeSetupOrder(counterClockwise, settings.provoking);
+    const std::array<int, 3> o = llvmpipeSetupOrder(s.doubleArea > 0, settings.provoking);
     s.depthPlane = llvmpipeDepthPlane(posWindow[o[0]], posWindow[o[1]], posWindow[o[2]]);
+}
+
+TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
+                            bool frontFaceCcw, std::optional<CullMode> meshCull) {
+    TriangleSetup s = setupCoverage(posWindow, settings, frontFaceCcw, meshCull);
+    setupInterpolation(s, posWindow, settings);
     return s;
 }
 

@@ -84,6 +84,14 @@ struct TriangleSetup {
 // cull mode (Mesh::cull, a glTF material's doubleSided), else settings.cull.
 TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
                             bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
+// setupTriangle in its two halves, for a caller that drops a triangle covering
+// no pixel centre (coversAnyPixel) before paying for the second:
+//   setupCoverage: snapping, area, facing, culling, bounds, the edges' fill-rule bias;
+//   setupInterpolation: the barycentrics' 1/(2·area) and the depth plane (of a
+//   triangle with pixels in its bounds; nothing for any other).
+TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
+                            bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
+void setupInterpolation(TriangleSetup& setup, const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings);
 
 // Window-space (screen) barycentrics of a point p: the a, b, c of eq. 14.9/14.10,
 // from the unsnapped positions. Each weight is the area of the sub-triangle
@@ -123,6 +131,40 @@ struct PixelRect {
     int xMin, yMin, xMax, yMax;
 };
 
+// The three edge functions at the centre of pixel (x0, y0), and how they step:
+// +stepX per pixel right, +stepY per row up. Edge k runs from vertex ccw[k] to
+// ccw[(k+1)%3]; E includes the fill rule's bias, so "covered" is E > 0 on all three.
+struct EdgeWalk {
+    int64_t rowStart[3], stepX[3], stepY[3];
+
+    EdgeWalk(const TriangleSetup& setup, int x0, int y0) {
+        const int64_t step = int64_t(1) << setup.subpixelBits;  // one pixel in subpixels
+        for (int k = 0; k < 3; ++k) {
+            const auto& a = setup.snapped[setup.ccw[k]];
+            const auto& b = setup.snapped[setup.ccw[(k + 1) % 3]];
+            int64_t dx = b[0] - a[0], dy = b[1] - a[1];
+            int64_t px = int64_t(x0) * step, py = int64_t(y0) * step;
+            rowStart[k] = dx * (py - a[1]) - dy * (px - a[0]) + setup.edgeBias[k];
+            stepX[k] = -dy * step;
+            stepY[k] = dx * step;
+        }
+    }
+    // A triangle is convex, so a row's covered pixels are one run. An edge
+    // whose value grows to the right (stepX > 0) says where the run can
+    // start: E(x0 + n) = rowStart + n·stepX > 0 first at n = ⌊−rowStart/stepX⌋ + 1.
+    // From there every such edge stays positive; the run ends at the first
+    // pixel another edge excludes. At most `pixels` (the row's width).
+    int64_t runStart(int64_t pixels) const {
+        int64_t skip = 0;
+        for (int k = 0; k < 3; ++k)
+            if (stepX[k] > 0 && rowStart[k] <= 0) skip = std::max(skip, -rowStart[k] / stepX[k] + 1);
+        return std::min(skip, pixels);
+    }
+    void nextRow() {
+        for (int k = 0; k < 3; ++k) rowStart[k] += stepY[k];
+    }
+};
+
 // Visit every covered pixel inside `rect`, rows bottom to top, left to right:
 // visit(x, y) for each pixel whose centre the fill rule gives this triangle.
 // The edge functions are exact integers, so a pixel's coverage does not depend
@@ -132,38 +174,36 @@ void rasterizeTriangle(const TriangleSetup& setup, const PixelRect& rect, Visit&
     const int x0 = std::max(setup.xMin, rect.xMin), x1 = std::min(setup.xMax, rect.xMax);
     const int y0 = std::max(setup.yMin, rect.yMin), y1 = std::min(setup.yMax, rect.yMax);
     if (setup.fate != PrimitiveFate::Rasterized || x0 > x1 || y0 > y1) return;
-    const int64_t step = int64_t(1) << setup.subpixelBits;  // one pixel in subpixels
-    // Edge k runs from vertex ccw[k] to ccw[(k+1)%3]. E(p) at the first pixel
-    // centre of the rectangle, then stepped: +dE/dx per pixel right, +dE/dy per row up.
-    int64_t rowStart[3], stepX[3], stepY[3];
-    for (int k = 0; k < 3; ++k) {
-        const auto& a = setup.snapped[setup.ccw[k]];
-        const auto& b = setup.snapped[setup.ccw[(k + 1) % 3]];
-        int64_t dx = b[0] - a[0], dy = b[1] - a[1];
-        int64_t px = int64_t(x0) * step, py = int64_t(y0) * step;
-        rowStart[k] = dx * (py - a[1]) - dy * (px - a[0]) + setup.edgeBias[k];
-        stepX[k] = -dy * step;
-        stepY[k] = dx * step;
-    }
-    for (int y = y0; y <= y1; ++y) {
-        // A triangle is convex, so a row's covered pixels are one run. An edge
-        // whose value grows to the right (stepX > 0) says where the run can
-        // start: E(x0 + n) = rowStart + n·stepX > 0 first at n = ⌊−rowStart/stepX⌋ + 1.
-        int64_t skip = 0;
-        for (int k = 0; k < 3; ++k)
-            if (stepX[k] > 0 && rowStart[k] <= 0) skip = std::max(skip, -rowStart[k] / stepX[k] + 1);
-        skip = std::min<int64_t>(skip, int64_t(x1 - x0) + 1);
-        int64_t e0 = rowStart[0] + skip * stepX[0], e1 = rowStart[1] + skip * stepX[1], e2 = rowStart[2] + skip * stepX[2];
-        // From there every such edge stays positive; the run ends at the first
-        // pixel another edge excludes, and nothing further right can be covered.
+    EdgeWalk edges(setup, x0, y0);
+    for (int y = y0; y <= y1; ++y, edges.nextRow()) {
+        const int64_t skip = edges.runStart(int64_t(x1 - x0) + 1);
+        int64_t e0 = edges.rowStart[0] + skip * edges.stepX[0], e1 = edges.rowStart[1] + skip * edges.stepX[1],
+                e2 = edges.rowStart[2] + skip * edges.stepX[2];
+        // Nothing right of the run's end can be covered.
         for (int x = x0 + int(skip); x <= x1; ++x) {
             // Covered iff every biased edge value is positive.
             if (!((e0 > 0) & (e1 > 0) & (e2 > 0))) break;
             visit(x, y);
-            e0 += stepX[0]; e1 += stepX[1]; e2 += stepX[2];
+            e0 += edges.stepX[0]; e1 += edges.stepX[1]; e2 += edges.stepX[2];
         }
-        rowStart[0] += stepY[0]; rowStart[1] += stepY[1]; rowStart[2] += stepY[2];
     }
+}
+
+// Whether the fill rule gives the triangle any pixel centre at all: a row's run
+// is covered iff its first pixel is, so one pixel per row decides. A triangle
+// smaller than a pixel usually covers none (1M triangles at 1280×720: most of
+// those whose bounds hold a centre), and is not worth keeping for the tiles.
+inline bool coversAnyPixel(const TriangleSetup& setup) {
+    if (setup.fate != PrimitiveFate::Rasterized || setup.xMin > setup.xMax || setup.yMin > setup.yMax) return false;
+    EdgeWalk edges(setup, setup.xMin, setup.yMin);
+    const int64_t width = int64_t(setup.xMax - setup.xMin) + 1;
+    for (int y = setup.yMin; y <= setup.yMax; ++y, edges.nextRow()) {
+        const int64_t skip = edges.runStart(width);
+        if (skip < width && edges.rowStart[0] + skip * edges.stepX[0] > 0 &&
+            edges.rowStart[1] + skip * edges.stepX[1] > 0 && edges.rowStart[2] + skip * edges.stepX[2] > 0)
+            return true;
+    }
+    return false;
 }
 
 // Every covered pixel of the triangle (its bounds are already clamped to the frame).
