@@ -67,6 +67,29 @@ struct TriangleOrigin {
     }
 };
 
+// What stages 2 and 3 need of a vertex, worked out once per vertex in stage 1's
+// jobs (as llvmpipe's draw module does after its vertex shader) rather than once
+// per triangle: a mesh's vertex is shared by about six triangles, and most
+// triangles of a fine mesh are dropped (culled, or covering no pixel centre)
+// having read only this much of their vertices.
+struct VertexInWindow {
+    glm::vec3 posWindow{};   // windowFromClip(gl_Position): meaningful only when inside
+    float invW = 0.0f;
+    bool inside = false;     // gl_Position finite, inside every clip plane, its window position finite
+};
+
+VertexInWindow vertexInWindow(const glm::vec4& posClip, const Viewport& viewport) {
+    VertexInWindow v;
+    uint32_t planes = 0;
+    // classifyTriangle of the vertex with itself: NonFinite, Inside or Outside/Clipped.
+    if (classifyTriangle(posClip, posClip, posClip, planes) != ClipOutcome::Inside) return v;
+    const WindowPosition w = windowFromClip(posClip, viewport);
+    v.posWindow = w.posWindow;
+    v.invW = w.invW;
+    v.inside = isFinite(w);
+    return v;
+}
+
 // What one clip/setup job produced, in submission order.
 struct AssemblyOutput {
     std::vector<RasterTriangle> triangles;
@@ -128,11 +151,12 @@ bool boundsContain(const TriangleSetup& s, int x, int y) {
 
 // Stage 4, setup, for one triangle (of a clipped polygon's fan, or a whole
 // unclipped triangle): counts, its PrimitiveRecord when the trace wants it, and
-// a RasterTriangle when it can cover a pixel. `clippedVertices()` gives the three
-// vertices as the trace records them; it is only called for a record.
-template <class ClippedVertices>
+// a RasterTriangle when it can cover a pixel. `vertices()` gives what
+// interpolation reads of the three vertices, only for a triangle that is kept;
+// `clippedVertices()` the vertices as the trace records them, only for a record.
+template <class Vertices, class ClippedVertices>
 void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int fanCount,
-                  const std::array<glm::vec3, 3>& posWindow, const TriangleVertices& vertices,
+                  const std::array<glm::vec3, 3>& posWindow, Vertices&& vertices,
                   ClippedVertices&& clippedVertices, AssemblyOutput& out) {
     // renderModelPixel: a triangle whose window positions lie more than a pixel
     // away from the picked pixel on one side cannot hold its centre (snapping
@@ -168,7 +192,7 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     // kept triangles before this test): the tiles would only walk its edges.
     if (coversAnyPixel(setup)) {
         setupInterpolation(setup, posWindow, st.settings);
-        out.triangles.push_back({base.mesh, primitiveRecord, vertices, setup});
+        out.triangles.push_back({base.mesh, primitiveRecord, vertices(), setup});
         out.bounds.push_back(pixelBoundsOf(setup));
     }
 }
@@ -177,7 +201,7 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
 // triangle setup of each triangle of the clipped polygon's fan.
 void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangle,
                       const std::array<uint32_t, 3>& vertexRecords, const std::array<const VertexOutput*, 3>& vs,
-                      AssemblyOutput& out) {
+                      const std::array<const VertexInWindow*, 3>& ws, AssemblyOutput& out) {
     const RenderSettings& settings = st.settings;
     const bool recordAll = st.request.granularity == Granularity::Frame;
     ++out.counts.trianglesSubmitted;
@@ -190,33 +214,28 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     auto sourceVertex = [&](int i) { return sourceVertexOf(vs[i]->gl_Position, vs[i]->varyings, i); };
 
     // Most triangles lie inside every clip plane, and stage 2 passes those on
-    // unchanged: their vertex outputs go straight to the divide and viewport
-    // (stage 3) and to setup, without being copied into a polygon first.
-    if (classifyTriangle(vs[0]->gl_Position, vs[1]->gl_Position, vs[2]->gl_Position, base.clipPlanesCrossed) ==
-        ClipOutcome::Inside) {
-        std::array<WindowPosition, 3> w;
-        bool finite = true;
-        for (int i = 0; i < 3; ++i) {
-            w[i] = windowFromClip(vs[i]->gl_Position, st.viewport);
-            finite &= isFinite(w[i]);
-        }
-        // (A vertex at w = 0 inside every plane is (0,0,0,0); the general path below drops it.)
-        if (finite) {
-            TriangleVertices vertices;
-            for (int i = 0; i < 3; ++i) vertices[i] = {w[i].invW, vs[i]->varyings};
-            emitTriangle(st, base, 0, 1, {w[0].posWindow, w[1].posWindow, w[2].posWindow}, vertices,
-                         [&] {
-                             std::array<ClippedVertex, 3> v;
-                             for (int i = 0; i < 3; ++i) {
-                                 v[i] = sourceVertex(i);
-                                 v[i].posWindow = w[i].posWindow;
-                                 v[i].invW = w[i].invW;
-                             }
-                             return v;
-                         },
-                         out);
-            return;
-        }
+    // unchanged: their vertices' window positions (stage 3, done per vertex:
+    // VertexInWindow) go straight to setup, without a polygon. (A vertex at
+    // w = 0 inside every plane is (0,0,0,0); the general path below drops it.)
+    if (ws[0]->inside && ws[1]->inside && ws[2]->inside) {
+        const std::array<glm::vec3, 3> posWindow{ws[0]->posWindow, ws[1]->posWindow, ws[2]->posWindow};
+        emitTriangle(st, base, 0, 1, posWindow,
+                     [&] {
+                         TriangleVertices vertices;
+                         for (int i = 0; i < 3; ++i) vertices[i] = {ws[i]->invW, vs[i]->varyings};
+                         return vertices;
+                     },
+                     [&] {
+                         std::array<ClippedVertex, 3> v;
+                         for (int i = 0; i < 3; ++i) {
+                             v[i] = sourceVertex(i);
+                             v[i].posWindow = ws[i]->posWindow;
+                             v[i].invW = ws[i]->invW;
+                         }
+                         return v;
+                     },
+                     out);
+        return;
     }
 
     // Stage 2: clip in homogeneous space. The polygon is the job's scratch space:
@@ -252,7 +271,8 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         std::array<int, 3> corner = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
                                                                     : fanTriangle(k, settings.provoking);
         const ClippedVertex &a = polygon.v[corner[0]], &b = polygon.v[corner[1]], &c = polygon.v[corner[2]];
-        emitTriangle(st, base, k, fanCount, {a.posWindow, b.posWindow, c.posWindow}, interpolationVertices(a, b, c),
+        emitTriangle(st, base, k, fanCount, {a.posWindow, b.posWindow, c.posWindow},
+                     [&] { return interpolationVertices(a, b, c); },
                      [&] { return std::array<ClippedVertex, 3>{a, b, c}; }, out);
     }
 }
@@ -405,13 +425,21 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
 // Stage 1 for every mesh; the vertex records when the trace wants them (made in
 // the same jobs: a picked pixel's trace holds every vertex, and building 10k
 // records on one thread cost more than the 5% a one-pixel trace may add).
-std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const FrameState& st, int threads,
-                                                      Trace& trace) {
-    std::vector<std::vector<VertexOutput>> outputs(scene.meshes.size());
+struct VertexStageOutput {
+    std::vector<std::vector<VertexOutput>> outputs;       // per mesh, per vertex
+    std::vector<std::vector<VertexInWindow>> inWindow;    // the same vertices' clip test, divide and viewport
+};
+
+VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int threads, Trace& trace) {
+    VertexStageOutput stage;
+    std::vector<std::vector<VertexOutput>>& outputs = stage.outputs;
+    outputs.resize(scene.meshes.size());
+    stage.inWindow.resize(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
         const size_t n = mesh.vertexCount();
         outputs[m].resize(n);
+        stage.inWindow[m].resize(n);
         trace.worldFromObject.push_back(mesh.worldFromObject);
         const size_t recordBase = trace.vertices.size();
         trace.meshVertexBase.push_back(uint32_t(recordBase));
@@ -424,6 +452,7 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
             for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
                 const VertexOutput& out = outputs[m][i] =
                     runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings);
+                stage.inWindow[m][i] = vertexInWindow(out.gl_Position, st.viewport);
                 if (!records) continue;
                 VertexRecord& rec = trace.vertices[recordBase + i];
                 rec.mesh = uint32_t(m);
@@ -439,7 +468,7 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
             }
         });
     }
-    return outputs;
+    return stage;
 }
 
 // The triangles to rasterize, in submission order, with their bounds.
@@ -452,7 +481,7 @@ struct KeptTriangles {
 // own the triangles) and returns the triangles to rasterize in submission order;
 // appends records and counts to the trace.
 KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
-                                               const std::vector<std::vector<VertexOutput>>& vertexOutputs,
+                                               const VertexStageOutput& vertexStage,
                                                std::vector<AssemblyOutput>& outputs, Trace& trace) {
     struct Job {
         uint32_t mesh, firstTriangle, endTriangle;
@@ -465,7 +494,8 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
     parallelFor(int(jobs.size()), threads, [&](int j, int) {
         const Job& job = jobs[j];
         const Mesh& mesh = scene.meshes[job.mesh];
-        const std::vector<VertexOutput>& vs = vertexOutputs[job.mesh];
+        const std::vector<VertexOutput>& vs = vertexStage.outputs[job.mesh];
+        const std::vector<VertexInWindow>& ws = vertexStage.inWindow[job.mesh];
         const uint32_t base = trace.meshVertexBase[job.mesh];
         outputs[j].triangles.reserve(job.endTriangle - job.firstTriangle);
         outputs[j].bounds.reserve(job.endTriangle - job.firstTriangle);
@@ -477,7 +507,8 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
                 continue;
             }
             assembleTriangle(st, job.mesh, t, {base + idx[0], base + idx[1], base + idx[2]},
-                             {&vs[idx[0]], &vs[idx[1]], &vs[idx[2]]}, outputs[j]);
+                             {&vs[idx[0]], &vs[idx[1]], &vs[idx[2]]}, {&ws[idx[0]], &ws[idx[1]], &ws[idx[2]]},
+                             outputs[j]);
         }
     });
     // Merge in order; primitive record indices become global. The triangles stay
@@ -635,7 +666,7 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
         trace.notes.push_back("only the first " + std::to_string(kMaxLights) + " lights are used");
 
     // Stage 1: the vertex shader, once per vertex.
-    std::vector<std::vector<VertexOutput>> vertexOutputs = runVertexStage(scene, st, threads, trace);
+    const VertexStageOutput vertexOutputs = runVertexStage(scene, st, threads, trace);
     // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
     std::vector<AssemblyOutput> assembled;
     KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
