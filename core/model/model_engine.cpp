@@ -75,10 +75,13 @@ struct TriangleOrigin {
 struct VertexInWindow {
     glm::vec3 posWindow{};   // windowFromClip(gl_Position): meaningful only when inside
     float invW = 0.0f;
+    // snapToSubpixel of posWindow.x, .y (stage 4): inside the viewport (≤ 8192 px),
+    // at most 2^29 on the finest grid (16 bits), so int32 holds it.
+    std::array<int32_t, 2> snapped{};
     bool inside = false;     // gl_Position finite, inside every clip plane, its window position finite
 };
 
-VertexInWindow vertexInWindow(const glm::vec4& posClip, const Viewport& viewport) {
+VertexInWindow vertexInWindow(const glm::vec4& posClip, const Viewport& viewport, int subpixelBits) {
     VertexInWindow v;
     uint32_t planes = 0;
     // classifyTriangle of the vertex with itself: NonFinite, Inside or Outside/Clipped.
@@ -87,6 +90,8 @@ VertexInWindow vertexInWindow(const glm::vec4& posClip, const Viewport& viewport
     v.posWindow = w.posWindow;
     v.invW = w.invW;
     v.inside = isFinite(w);
+    if (v.inside)
+        v.snapped = {int32_t(snapToSubpixel(w.posWindow.x, subpixelBits)), int32_t(snapToSubpixel(w.posWindow.y, subpixelBits))};
     return v;
 }
 
@@ -154,16 +159,18 @@ bool boundsContain(const TriangleSetup& s, int x, int y) {
 // a RasterTriangle when it can cover a pixel. `vertices()` gives what
 // interpolation reads of the three vertices, only for a triangle that is kept;
 // `clippedVertices()` the vertices as the trace records them, only for a record.
+// `snapped` is posWindow snapped (stage 1's, per vertex), or null to snap here.
 template <class Vertices, class ClippedVertices>
 void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int fanCount,
-                  const std::array<glm::vec3, 3>& posWindow, Vertices&& vertices,
-                  ClippedVertices&& clippedVertices, AssemblyOutput& out) {
+                  const std::array<glm::vec3, 3>& posWindow, const std::array<std::array<int64_t, 2>, 3>* snapped,
+                  Vertices&& vertices, ClippedVertices&& clippedVertices, AssemblyOutput& out) {
     // renderModelPixel: a triangle whose window positions lie more than a pixel
     // away from the picked pixel on one side cannot hold its centre (snapping
     // moves a vertex by at most half a subpixel): skip its setup.
     if (st.pixelOnly && farFromPixel(posWindow, st.request.pixelX, st.request.pixelY)) return;
     const Mesh& mesh = *st.meshes[base.mesh];
-    TriangleSetup setup = setupCoverage(posWindow, st.settings, !mesh.frontFaceClockwise, mesh.cull);
+    TriangleSetup setup = snapped ? setupCoverage(posWindow, *snapped, st.settings, !mesh.frontFaceClockwise, mesh.cull)
+                                  : setupCoverage(posWindow, st.settings, !mesh.frontFaceClockwise, mesh.cull);
     ++out.counts.trianglesRasterized;
     if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
     if (setup.fate == PrimitiveFate::CulledBack || setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
@@ -219,7 +226,9 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     // w = 0 inside every plane is (0,0,0,0); the general path below drops it.)
     if (ws[0]->inside && ws[1]->inside && ws[2]->inside) {
         const std::array<glm::vec3, 3> posWindow{ws[0]->posWindow, ws[1]->posWindow, ws[2]->posWindow};
-        emitTriangle(st, base, 0, 1, posWindow,
+        std::array<std::array<int64_t, 2>, 3> snapped;
+        for (int i = 0; i < 3; ++i) snapped[i] = {ws[i]->snapped[0], ws[i]->snapped[1]};
+        emitTriangle(st, base, 0, 1, posWindow, &snapped,
                      [&] {
                          TriangleVertices vertices;
                          for (int i = 0; i < 3; ++i) vertices[i] = {ws[i]->invW, vs[i]->varyings};
@@ -271,7 +280,7 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
         std::array<int, 3> corner = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
                                                                     : fanTriangle(k, settings.provoking);
         const ClippedVertex &a = polygon.v[corner[0]], &b = polygon.v[corner[1]], &c = polygon.v[corner[2]];
-        emitTriangle(st, base, k, fanCount, {a.posWindow, b.posWindow, c.posWindow},
+        emitTriangle(st, base, k, fanCount, {a.posWindow, b.posWindow, c.posWindow}, nullptr,
                      [&] { return interpolationVertices(a, b, c); },
                      [&] { return std::array<ClippedVertex, 3>{a, b, c}; }, out);
     }
@@ -440,6 +449,7 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
         const size_t n = mesh.vertexCount();
         outputs[m].resize(n);
         stage.inWindow[m].resize(n);
+        const int subpixelBits = subpixelBitsOf(st.settings);
         trace.worldFromObject.push_back(mesh.worldFromObject);
         const size_t recordBase = trace.vertices.size();
         trace.meshVertexBase.push_back(uint32_t(recordBase));
@@ -452,7 +462,7 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
             for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
                 const VertexOutput& out = outputs[m][i] =
                     runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings);
-                stage.inWindow[m][i] = vertexInWindow(out.gl_Position, st.viewport);
+                stage.inWindow[m][i] = vertexInWindow(out.gl_Position, st.viewport, subpixelBits);
                 if (!records) continue;
                 VertexRecord& rec = trace.vertices[recordBase + i];
                 rec.mesh = uint32_t(m);

@@ -34,15 +34,27 @@ std::array<int, 3> llvmpipeSetupOrder(bool counterClockwise, ProvokingVertex pro
     return provoking == ProvokingVertex::First ? std::array<int, 3>{0, 2, 1} : std::array<int, 3>{1, 0, 2};
 }
 
+int subpixelBitsOf(const RenderSettings& settings) {
+    return std::clamp(settings.subpixelBits, kMinSubpixelBits, kMaxSubpixelBits);
+}
+
 TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
+                            bool frontFaceCcw, std::optional<CullMode> meshCull) {
+    const int bits = subpixelBitsOf(settings);
+    std::array<std::array<int64_t, 2>, 3> snapped;
+    for (int i = 0; i < 3; ++i)
+        snapped[i] = {snapToSubpixel(posWindow[i].x, bits), snapToSubpixel(posWindow[i].y, bits)};
+    return setupCoverage(posWindow, snapped, settings, frontFaceCcw, meshCull);
+}
+
+TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow,
+                            const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
                             bool frontFaceCcw, std::optional<CullMode> meshCull) {
     TriangleSetup s;
     const CullMode cull = meshCull.value_or(settings.cull);
-    s.subpixelBits = std::clamp(settings.subpixelBits, kMinSubpixelBits, kMaxSubpixelBits);
-    for (int i = 0; i < 3; ++i) {
-        s.posWindowXY[i] = glm::dvec2(posWindow[i].x, posWindow[i].y);
-        s.snapped[i] = {snapToSubpixel(posWindow[i].x, s.subpixelBits), snapToSubpixel(posWindow[i].y, s.subpixelBits)};
-    }
+    s.subpixelBits = subpixelBitsOf(settings);
+    s.snapped = snapped;
+    for (int i = 0; i < 3; ++i) s.posWindowXY[i] = glm::dvec2(posWindow[i].x, posWindow[i].y);
     // 2·area = (v1 − v0) × (v2 − v0), positive for counter-clockwise (eq. 14.8).
     const auto& p0 = s.snapped[0];
     const auto& p1 = s.snapped[1];

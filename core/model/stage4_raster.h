@@ -92,6 +92,14 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
 TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
                             bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
 void setupInterpolation(TriangleSetup& setup, const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings);
+// setupCoverage with the positions already snapped (snapToSubpixel of each
+// posWindow coordinate with subpixelBitsOf(settings)): a mesh's vertex is
+// shared by several triangles and need be snapped once.
+TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow,
+                            const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
+                            bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
+// The grid setup snaps to: settings.subpixelBits within GL's and the int64 edge products' limits.
+int subpixelBitsOf(const RenderSettings& settings);
 
 // Window-space (screen) barycentrics of a point p: the a, b, c of eq. 14.9/14.10,
 // from the unsnapped positions. Each weight is the area of the sub-triangle
