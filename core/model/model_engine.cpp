@@ -169,7 +169,7 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     // moves a vertex by at most half a subpixel): skip its setup.
     if (st.pixelOnly && farFromPixel(posWindow, st.request.pixelX, st.request.pixelY)) return;
     const Mesh& mesh = *st.meshes[base.mesh];
-    TriangleSetup setup = snapped ? setupCoverage(posWindow, *snapped, st.settings, !mesh.frontFaceClockwise, mesh.cull)
+    TriangleSetup setup = snapped ? setupCoverage(*snapped, st.settings, !mesh.frontFaceClockwise, mesh.cull)
                                   : setupCoverage(posWindow, st.settings, !mesh.frontFaceClockwise, mesh.cull);
     ++out.counts.trianglesRasterized;
     if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;

@@ -44,17 +44,15 @@ TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow, const Ren
     std::array<std::array<int64_t, 2>, 3> snapped;
     for (int i = 0; i < 3; ++i)
         snapped[i] = {snapToSubpixel(posWindow[i].x, bits), snapToSubpixel(posWindow[i].y, bits)};
-    return setupCoverage(posWindow, snapped, settings, frontFaceCcw, meshCull);
+    return setupCoverage(snapped, settings, frontFaceCcw, meshCull);
 }
 
-TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow,
-                            const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
+TriangleSetup setupCoverage(const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
                             bool frontFaceCcw, std::optional<CullMode> meshCull) {
     TriangleSetup s;
     const CullMode cull = meshCull.value_or(settings.cull);
     s.subpixelBits = subpixelBitsOf(settings);
     s.snapped = snapped;
-    for (int i = 0; i < 3; ++i) s.posWindowXY[i] = glm::dvec2(posWindow[i].x, posWindow[i].y);
     // 2·area = (v1 − v0) × (v2 − v0), positive for counter-clockwise (eq. 14.8).
     const auto& p0 = s.snapped[0];
     const auto& p1 = s.snapped[1];
@@ -102,6 +100,7 @@ TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow,
 void setupInterpolation(TriangleSetup& s, const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings) {
     if (s.fate != PrimitiveFate::Rasterized || s.xMin > s.xMax || s.yMin > s.yMax) return;
     const int64_t step = int64_t(1) << s.subpixelBits;
+    for (int i = 0; i < 3; ++i) s.posWindowXY[i] = glm::dvec2(posWindow[i].x, posWindow[i].y);
     const glm::dvec2& w0 = s.posWindowXY[0];
     const glm::dvec2& w1 = s.posWindowXY[1];
     const glm::dvec2& w2 = s.posWindowXY[2];

@@ -87,16 +87,15 @@ TriangleSetup setupTriangle(const std::array<glm::vec3, 3>& posWindow, const Ren
 // setupTriangle in its two halves, for a caller that drops a triangle covering
 // no pixel centre (coversAnyPixel) before paying for the second:
 //   setupCoverage: snapping, area, facing, culling, bounds, the edges' fill-rule bias;
-//   setupInterpolation: the barycentrics' 1/(2·area) and the depth plane (of a
+//   setupInterpolation: the barycentrics' positions and 1/(2·area), the depth plane (of a
 //   triangle with pixels in its bounds; nothing for any other).
 TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings,
                             bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
 void setupInterpolation(TriangleSetup& setup, const std::array<glm::vec3, 3>& posWindow, const RenderSettings& settings);
-// setupCoverage with the positions already snapped (snapToSubpixel of each
-// posWindow coordinate with subpixelBitsOf(settings)): a mesh's vertex is
-// shared by several triangles and need be snapped once.
-TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow,
-                            const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
+// setupCoverage from positions already snapped (snapToSubpixel of each window
+// coordinate with subpixelBitsOf(settings)): coverage needs nothing else, and a
+// mesh's vertex, shared by several triangles, need be snapped once.
+TriangleSetup setupCoverage(const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
                             bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
 // The grid setup snaps to: settings.subpixelBits within GL's and the int64 edge products' limits.
 int subpixelBitsOf(const RenderSettings& settings);
