@@ -74,9 +74,46 @@ TEST(Lanes, CoverageRunIsEveryPixelInsideTheThreeEdges) {
                     EXPECT_TRUE(got.insert({x, y}).second) << "pixel visited twice";
                 });
         ASSERT_EQ(got, expected) << "triangle " << t;
+        // The engine drops a triangle for which coversAnyPixel is false.
+        ASSERT_EQ(coversAnyPixel(s), !expected.empty()) << "triangle " << t;
         covered += int(got.size());
     }
     EXPECT_GT(covered, 100000);  // the cases are not all empty
+}
+
+// Triangles smaller than a pixel, most of them between pixel centres: whether
+// one covers a centre, from the edge functions at the few centres near it.
+TEST(Lanes, CoversAnyPixelOnlyWhenACentreIsInside) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> corner(4.0f, 12.0f), offset(-0.9f, 0.9f);
+    RenderSettings settings;
+    settings.width = settings.height = 16;
+    settings.cull = CullMode::None;
+    int coveringOne = 0, coveringNone = 0;
+    for (int t = 0; t < 20000; ++t) {
+        const float x = corner(rng), y = corner(rng);
+        std::array<glm::vec3, 3> win{glm::vec3(x, y, 0.5f), glm::vec3(x + offset(rng), y + offset(rng), 0.5f),
+                                     glm::vec3(x + offset(rng), y + offset(rng), 0.5f)};
+        TriangleSetup s = setupTriangle(win, settings);
+        if (s.fate != PrimitiveFate::Rasterized) continue;
+        const int64_t step = int64_t(1) << s.subpixelBits;
+        bool any = false;
+        for (int py = 0; py < 16; ++py)
+            for (int px = 0; px < 16; ++px) {
+                bool inside = true;
+                for (int k = 0; k < 3; ++k) {
+                    const auto& a = s.snapped[s.ccw[k]];
+                    const auto& b = s.snapped[s.ccw[(k + 1) % 3]];
+                    int64_t e = (b[0] - a[0]) * (py * step - a[1]) - (b[1] - a[1]) * (px * step - a[0]);
+                    inside &= e + s.edgeBias[k] > 0;
+                }
+                any |= inside;
+            }
+        ASSERT_EQ(coversAnyPixel(s), any) << "triangle " << t;
+        (any ? coveringOne : coveringNone) += 1;
+    }
+    EXPECT_GT(coveringOne, 1000);   // both answers occur
+    EXPECT_GT(coveringNone, 1000);
 }
 
 TEST(Lanes, Conversions) {
