@@ -1,12 +1,14 @@
 // probe.glsl — the fragment probe: for one picked pixel, every fragment that
 // reaches it writes what the fragment shader received and computed into a
-// buffer the GL engine reads back (core/gl/gl_probe.cpp). Without PROBE every
+// buffer the GL engine reads back (core/gl/gl_probe.cpp), in a pass of its own
+// after the frame is drawn without it. Without PROBE every
 // hook below is an empty macro, so the shaders compile exactly as if it were
 // not there.
 //
 // The hooks, in the order lit.vert / lit.frag / shading.glsl call them:
 //   PROBE_VERTEX()        vertex stage: barycentric helper outputs
-//   PROBE_BEGIN()         fragment stage: claim a slot; gl_FragCoord, ids, varyings
+//   PROBE_BEGIN()         fragment stage: count the fragment; at the pixel claim a slot
+//                         (gl_FragCoord, ids, varyings); outside its quad, return
 //   PROBE_SURFACE(X, n, v, albedo)
 //   PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window)
 //   PROBE_OUTPUT(emissive, exposure)
@@ -148,8 +150,16 @@ void probeEnd(vec4 color_) {
     probe.fragments[probeSlot].color = color_;
 }
 
+// The probe pass draws the frame's triangles again with nothing written but
+// these buffers (gl_engine.cpp): after counting itself, a fragment outside the
+// probed pixel's 2×2 quad ends there. The whole quad goes on, so the pixel's
+// derivatives (texture()'s λ) come from the same neighbours as in the frame's draw.
+bool probeOutsideQuad() { return (ivec2(gl_FragCoord.xy) >> 1) != (probePixel >> 1); }
+
 #define PROBE_VERTEX()
-#define PROBE_BEGIN() probeBegin(posWorld, normalWorld, color, uv, shadedColor)
+#define PROBE_BEGIN()                                                   \
+    probeBegin(posWorld, normalWorld, color, uv, shadedColor);          \
+    if (probeOutsideQuad()) return
 #define PROBE_SURFACE(X, n, v, albedo) probeSurface(X, n, v, albedo, lightCount, ambient)
 #define PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window) \
     probeLight(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window, lightType[i])

@@ -75,6 +75,7 @@ add_executable(test_gl
   gl_fill_rule_test.cpp
   gl_model_raster_test.cpp
   gl_depth_test.cpp
+  gl_probe_pass_test.cpp
 )
 target_link_libraries(test_gl PRIVATE pipelens_gl pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_gl PROPERTIES LABELS gl)

@@ -22,6 +22,7 @@ add_library(pipelens_gl STATIC
   gl_objects.cpp
   gl_program.cpp
   gl_engine.cpp
+  gl_meshes.cpp
   gl_probe.cpp
   gl_raw_draw.cpp
   gl_textures.cpp

@@ -1,6 +1,7 @@
 // GlEngine::render: one frame of the lit shaders on GL, in this order —
-//   1. draw every mesh into the off-screen framebuffer (with the fragment probe
-//      compiled in when a pixel is traced) and read colour, depth, stencil back;
+//   1. draw every mesh into the off-screen framebuffer and read colour, depth,
+//      stencil back; when a pixel is traced, draw them again with the fragment
+//      probe compiled in, writing nothing but the probe's buffers (1b);
 //   2. when tracing, a transform-feedback pass over every vertex (rasterizer
 //      discarded) for the vertex records;
 //   3. when probing, turn the probe buffer into fragment records (gl_probe.cpp).
@@ -11,6 +12,7 @@
 
 #include <cmath>
 
+#include "gl/gl_meshes.h"
 #include "gl/gl_objects.h"
 #include "gl/gl_probe.h"
 #include "gl/gl_program.h"
@@ -22,6 +24,8 @@
 namespace pl {
 
 using gl::Buffer;
+using gl::MeshArrays;
+using gl::uploadMesh;
 using gl::Program;
 using gl::VertexArray;
 
@@ -32,6 +36,7 @@ struct GlEngine::Impl {
     gl::LitProgramCache programs;
     gl::Framebuffer framebuffer;
     gl::TextureCache textures;
+    gl::MeshCache meshes;  // the scene's vertex arrays, kept while its geometry is unchanged
     std::unique_ptr<gl::ProbeBuffers> probe;
     std::unique_ptr<Program> userProgram;  // useShaderPair's, drawn instead of the lit program
     std::vector<UserUniformValue> userUniforms;  // setUserUniforms'
@@ -42,59 +47,6 @@ struct GlEngine::Impl {
 };
 
 namespace {
-
-// The vertex arrays of one mesh, at attribute locations 0–3 of lit.vert.
-struct MeshArrays {
-    VertexArray vao;
-    Buffer position, normal, color, uv, elements;
-    GLsizei count = 0;     // indices, or vertices when not indexed
-    bool indexed = false;
-};
-
-template <class T>
-void uploadAttribute(GLuint location, const Buffer& buffer, const std::vector<T>& values, int components) {
-    if (values.empty()) {
-        // A mesh without this attribute: the array stays disabled and the
-        // shader reads GL's current generic value, (0, 0, 0, 1) (§10.2).
-        glDisableVertexAttribArray(location);
-        return;
-    }
-    glBindBuffer(GL_ARRAY_BUFFER, buffer.id);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(T)), values.data(), GL_STATIC_DRAW);
-    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, sizeof(T), nullptr);
-    glEnableVertexAttribArray(location);
-}
-
-// `order` empty: the mesh's own vertices plus its index buffer. Otherwise the
-// vertices listed in `order`, one after the other (de-indexed triangles).
-template <class T>
-std::vector<T> gather(const std::vector<T>& values, const std::vector<uint32_t>* order) {
-    if (!order || values.empty()) return values;
-    std::vector<T> out;
-    out.reserve(order->size());
-    for (uint32_t i : *order) out.push_back(values[i]);
-    return out;
-}
-
-void uploadMesh(MeshArrays& arrays, const Mesh& mesh, bool deIndex) {
-    glBindVertexArray(arrays.vao.id);
-    const std::vector<uint32_t>* order = deIndex ? &mesh.indices : nullptr;
-    uploadAttribute(0, arrays.position, gather(mesh.posObject, order), 3);
-    uploadAttribute(1, arrays.normal, gather(mesh.normalObject, order), 3);
-    uploadAttribute(2, arrays.color, gather(mesh.color, order), 4);
-    uploadAttribute(3, arrays.uv, gather(mesh.uv, order), 2);
-    if (deIndex) {
-        arrays.count = GLsizei(mesh.indices.size());
-        arrays.indexed = false;
-    } else {
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, arrays.elements.id);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * 4), mesh.indices.data(),
-                     GL_STATIC_DRAW);
-        arrays.count = GLsizei(mesh.indices.size());
-        arrays.indexed = true;
-    }
-    glBindVertexArray(0);
-}
 
 // Bad input is an Error, not undefined behaviour in the driver.
 Status validateScene(const Scene& scene, const RenderSettings& settings) {
@@ -268,6 +220,7 @@ Expected<std::unique_ptr<GlEngine>> GlEngine::createInCurrentContext(GlProcLoade
     return std::unique_ptr<GlEngine>(new GlEngine(std::make_unique<Impl>(std::move(*context), shaderDir)));
 }
 
+uint64_t GlEngine::meshUploads() const { return impl_->meshes.uploads(); }
 std::string GlEngine::rendererName() const { return impl_->context->renderer(); }
 std::string GlEngine::versionName() const { return impl_->context->version(); }
 
@@ -315,9 +268,14 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     Program* userProgram = impl.userProgram.get();
     const bool probing = !userProgram && (request.granularity == Granularity::Pixel ||
                          (request.granularity == Granularity::Frame && request.pixelX >= 0 && request.pixelY >= 0));
-    Expected<Program*> built = userProgram ? Expected<Program*>(userProgram) : impl.programs.get(settings, probing);
+    // The frame is drawn with the program without the probe, whatever is
+    // traced: the probe's side effects would turn llvmpipe's early depth test
+    // off for every fragment. The probe has a pass of its own (1b).
+    Expected<Program*> built = userProgram ? Expected<Program*>(userProgram) : impl.programs.get(settings, false);
     if (!built) return built.error();
     Program& program = **built;
+    Expected<Program*> probeBuilt = probing ? impl.programs.get(settings, true) : Expected<Program*>(nullptr);
+    if (!probeBuilt) return probeBuilt.error();
 
     RenderResult result;
     Trace& trace = result.trace;
@@ -330,16 +288,12 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     trace.viewFromWorld = frameUniforms.viewFromWorld;
     trace.clipFromView = frameUniforms.clipFromView;
 
-    // Mesh vertex arrays, and the running vertex / triangle bases.
-    std::vector<std::unique_ptr<MeshArrays>> arrays;
+    // Mesh vertex arrays (kept from the last render where the geometry is the
+    // same), and the running vertex / triangle bases.
+    impl.meshes.useScene(scene);
     std::vector<uint32_t> primitiveBase;
     uint32_t vertexTotal = 0, triangleTotal = 0;
     for (const Mesh& mesh : scene.meshes) {
-        arrays.push_back(std::make_unique<MeshArrays>());
-        // The probe needs gl_VertexID % 3 to name a triangle's corner
-        // (probe.glsl), so it draws the triangles de-indexed: the same vertices
-        // in the same order, hence the same rasterization and gl_PrimitiveID.
-        uploadMesh(*arrays.back(), mesh, probing);
         trace.meshVertexBase.push_back(vertexTotal);
         trace.worldFromObject.push_back(mesh.worldFromObject);
         primitiveBase.push_back(triangleTotal);
@@ -356,11 +310,6 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     glUseProgram(program.id());
     setFrameUniforms(program, frameUniforms);
     if (userProgram) setUserUniformValues(program, impl.userUniforms);
-    if (probing) {
-        if (!impl.probe) impl.probe = std::make_unique<gl::ProbeBuffers>();
-        impl.probe->reset(triangleTotal);
-        glUniform2i(program.uniform("probePixel"), request.pixelX, request.pixelY);
-    }
     GLuint samplesPassed = 0;
     glGenQueries(1, &samplesPassed);
     glBeginQuery(GL_SAMPLES_PASSED, samplesPassed);
@@ -369,14 +318,9 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
         setMeshUniforms(program, makeMeshUniforms(scene.meshes[m]));
         setMeshFaceState(scene.meshes[m], settings);
         impl.textures.bindForMesh(scene, scene.meshes[m], program.uniform("hasBaseColorTexture"));
-        if (probing) {
-            glUniform1i(program.uniform("probeMesh"), int(m));
-            glUniform1ui(program.uniform("probePrimitiveBase"), primitiveBase[m]);
-        }
-        const MeshArrays& a = *arrays[m];
+        const MeshArrays& a = impl.meshes.indexed(m);
         glBindVertexArray(a.vao.id);
-        if (a.indexed) glDrawElements(GL_TRIANGLES, a.count, GL_UNSIGNED_INT, nullptr);
-        else glDrawArrays(GL_TRIANGLES, 0, a.count);
+        glDrawElements(GL_TRIANGLES, a.count, GL_UNSIGNED_INT, nullptr);
     }
     glEndQuery(GL_SAMPLES_PASSED);
     GLuint64 passed = 0;
@@ -386,6 +330,43 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_BLEND);
     readFrame(result.frame, settings.width, settings.height);
+
+    // 1b. The probe: the same triangles again with the probe compiled in, after
+    // the frame was read, with colour, depth and stencil writes off and no depth
+    // test. Every fragment counts itself (fragments per primitive, over the
+    // frame) and only the probed pixel's 2×2 quad goes on to shade and record
+    // (probe.glsl): the fragments the frame's draw ran at the pixel, depth-test
+    // losers included, with the same inputs. The probe needs gl_VertexID % 3 to
+    // name a triangle's corner, so it draws the triangles de-indexed: the same
+    // vertices in the same order, hence the same rasterization and gl_PrimitiveID.
+    const bool pixelInFrame = request.pixelX >= 0 && request.pixelY >= 0 && request.pixelX < settings.width &&
+                              request.pixelY < settings.height;
+    if (probing && pixelInFrame) {
+        Program& probe = **probeBuilt;
+        if (!impl.probe) impl.probe = std::make_unique<gl::ProbeBuffers>();
+        impl.probe->reset(triangleTotal);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_STENCIL_TEST);
+        glDepthMask(GL_FALSE);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glUseProgram(probe.id());
+        setFrameUniforms(probe, frameUniforms);
+        glUniform2i(probe.uniform("probePixel"), request.pixelX, request.pixelY);
+        for (size_t m = 0; m < scene.meshes.size(); ++m) {
+            setMeshUniforms(probe, makeMeshUniforms(scene.meshes[m]));
+            setMeshFaceState(scene.meshes[m], settings);
+            impl.textures.bindForMesh(scene, scene.meshes[m], probe.uniform("hasBaseColorTexture"));
+            glUniform1i(probe.uniform("probeMesh"), int(m));
+            glUniform1ui(probe.uniform("probePrimitiveBase"), primitiveBase[m]);
+            const MeshArrays& a = impl.meshes.deIndexed(m, scene.meshes[m]);
+            glBindVertexArray(a.vao.id);
+            glDrawArrays(GL_TRIANGLES, 0, a.count);
+        }
+        glDisable(GL_BLEND);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_TRUE);
+        glUseProgram(program.id());
+    }
 
     // 2. Transform feedback: every vertex of every mesh once, as points, with
     // the rasterizer off; the program captures gl_Position and the varyings.
@@ -402,12 +383,10 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
             const Mesh& mesh = scene.meshes[m];
             if (mesh.vertexCount() == 0) continue;
             // The mesh's own vertex arrays (not the probe's de-indexed copy).
-            MeshArrays own;
-            uploadMesh(own, mesh, false);
             setMeshUniforms(program, makeMeshUniforms(mesh));
             glBindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, captured.id, stride * trace.meshVertexBase[m],
                               stride * GLsizeiptr(mesh.vertexCount()));
-            glBindVertexArray(own.vao.id);
+            glBindVertexArray(impl.meshes.indexed(m).vao.id);
             glBeginTransformFeedback(GL_POINTS);
             glDrawArrays(GL_POINTS, 0, GLsizei(mesh.vertexCount()));
             glEndTransformFeedback();
@@ -449,8 +428,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
         context.primitiveBase = primitiveBase;
         context.pixelX = request.pixelX;
         context.pixelY = request.pixelY;
-        if (request.pixelX >= 0 && request.pixelY >= 0 && request.pixelX < settings.width &&
-            request.pixelY < settings.height)
+        if (pixelInFrame)
             gl::addProbeRecords(impl.probe->read(), context, trace);
         else
             trace.notes.push_back("GL probe: pixel (" + std::to_string(request.pixelX) + ", " +

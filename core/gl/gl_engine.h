@@ -54,6 +54,10 @@ public:
     // render (a name the program lacks is skipped, as glUniform on −1).
     void setUserUniforms(std::vector<UserUniformValue> values);
 
+    // Meshes uploaded to GL buffers since the engine was made: render() keeps
+    // a mesh's buffers while its vertices and indices are the ones uploaded.
+    uint64_t meshUploads() const;
+
     std::string rendererName() const;  // GL_RENDERER
     std::string versionName() const;   // GL_VERSION
 
