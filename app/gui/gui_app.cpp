@@ -370,6 +370,10 @@ void GuiApp::frame(float dt) {
     drawLayout();
     drawHelpOverlay(&help_, PanelStyle{presentation_, scale_});
     if (pushedFont) ImGui::PopFont();
+    // What this frame's widgets changed (a drag step, a click in a view) goes to
+    // the worker now rather than at the next frame's start: the window may sleep
+    // until the next input, and the result shows one frame sooner.
+    session_.update(sel_);
     times_.lastUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times_.averageUiMs = average(uiHistory_, times_.lastUiMs);
     ++times_.frames;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <tuple>
 
 #include "gl/gl_engine.h"
 #include "lesson/lesson.h"
@@ -270,45 +272,58 @@ InterpolationComparison compareInterpolation(Frame linear, Frame perspective) {
 }
 }  // namespace
 
-// On the worker: what the job asks for, nothing more.
+// On the worker: what the job asks for, nothing more. The model's side runs on
+// a thread of its own while the GL engine draws here (its context is current on
+// this thread only): the two engines are independent, and each leaves the
+// other's idle moments (llvmpipe's setup and read-back, the model's serial
+// stages) to the other, so both views are ready after the slower of the two.
 Session::Output Session::render(const Job& job) {
     Output out;
-    const Scene& scene = *job.scene;
     if (job.pairSerial != triedPairSerial_) {
         auto t0 = std::chrono::steady_clock::now();
         out.shaderStatus = usePair(job, out.shaderUniforms);
         out.timings.shaderCompileMs = msSince(t0);
     }
-    auto pixelRequest = [&] {
-        return job.pick ? TraceRequest::pixel(job.pick->x, job.pick->y) : TraceRequest::off();
-    };
-    if (job.model) {
-        auto t0 = std::chrono::steady_clock::now();
-        // Stepping: a summary of every fragment, and the picked pixel's full records.
-        TraceRequest request = !job.stepping ? pixelRequest()
-                               : job.pick    ? TraceRequest::frame(job.pick->x, job.pick->y)
-                                             : TraceRequest::frame();
-        auto r = interpreter_         ? renderModelWithPair(job, out.picked)
-                 : job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
-                                      : renderModel(scene, job.settings, request);
-        out.timings.modelMs = msSince(t0);
-        if (r) out.model = std::move(*r);
-        else out.error = "model engine: " + r.error().message();
-    }
+    std::string modelError, glError;
+    std::thread modelSide([&] { renderModelSide(job, out, modelError); });
     if (job.gl && glEngine_) {
         warmScene_ = job.scene;
         warmSettings_ = job.settings;
         warmed_.insert(variantKey(job.settings));
         auto t0 = std::chrono::steady_clock::now();
         glEngine_->setUserUniforms(job.userUniforms);
-        auto r = glEngine_->render(scene, job.settings, pixelRequest());
+        const TraceRequest request = job.pick ? TraceRequest::pixel(job.pick->x, job.pick->y) : TraceRequest::off();
+        auto r = glEngine_->render(*job.scene, job.settings, request);
         out.timings.glMs = msSince(t0);
         if (r) out.gl = std::move(*r);
-        else out.error += (out.error.empty() ? "" : "; ") + std::string("GL engine: ") + r.error().message();
+        else glError = "GL engine: " + r.error().message();
     }
+    modelSide.join();
+    out.error = modelError.empty() || glError.empty() ? modelError + glError : modelError + "; " + glError;
     if (out.model && out.gl && out.gl->frame.width == out.model->frame.width &&
         out.gl->frame.height == out.model->frame.height)
         out.difference = compareFrames(out.model->frame, out.gl->frame);
+    return out;
+}
+
+// On the model's thread of a job (render above): every model result the job
+// asks for. It writes only the model's fields of `out` (not out.gl, out.error).
+void Session::renderModelSide(const Job& job, Output& out, std::string& error) {
+    const Scene& scene = *job.scene;
+    if (job.model) {
+        auto t0 = std::chrono::steady_clock::now();
+        // Stepping: a summary of every fragment, and the picked pixel's full records.
+        const TraceRequest request = !job.stepping ? (job.pick ? TraceRequest::pixel(job.pick->x, job.pick->y)
+                                                               : TraceRequest::off())
+                                     : job.pick    ? TraceRequest::frame(job.pick->x, job.pick->y)
+                                                   : TraceRequest::frame();
+        auto r = interpreter_         ? renderModelWithPair(job, out.picked)
+                 : job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
+                                      : renderModel(scene, job.settings, request);
+        out.timings.modelMs = msSince(t0);
+        if (r) out.model = std::move(*r);
+        else error = "model engine: " + r.error().message();
+    }
     // The picked pixel with every varying smooth, noperspective, then flat: pixel-only runs.
     if (job.qualifierRuns && job.pick) {
         auto t0 = std::chrono::steady_clock::now();
@@ -350,14 +365,48 @@ Session::Output Session::render(const Job& job) {
         if (a && b) out.interpolation = compareInterpolation(std::move(a->frame), std::move(b->frame));
         out.timings.interpolationMs = msSince(t0);
     }
-    return out;
 }
+
+
+namespace {
+// The stepper's frame trace with a new pick's records from a pixel-only run
+// (renderModelPixel: the same records as the frame trace's at that pixel). The
+// frame's summaries, primitives, vertices and counts do not depend on the pick;
+// its full fragment records and their light terms do. The pixel run lists only
+// the primitives at the pixel, so each of its fragments is pointed at the same
+// primitive (mesh, triangle, fan piece) in the frame's list. False if one is
+// not there (the frame trace is then left as it was).
+bool replacePickRecords(Trace& frame, Trace&& pixel, const Pick& pick) {
+    using Key = std::tuple<uint32_t, uint32_t, uint8_t>;
+    auto keyOf = [](const PrimitiveRecord& p) { return Key{p.mesh, p.triangle, p.fanIndex}; };
+    std::map<Key, uint32_t> inFrame;
+    for (const FragmentRecord& f : pixel.fragments) inFrame.emplace(keyOf(pixel.primitives[f.primitive]), UINT32_MAX);
+    size_t found = 0;
+    for (size_t i = 0; i < frame.primitives.size() && found < inFrame.size(); ++i) {
+        auto it = inFrame.find(keyOf(frame.primitives[i]));
+        if (it != inFrame.end() && it->second == UINT32_MAX) {
+            it->second = uint32_t(i);
+            ++found;
+        }
+    }
+    if (found < inFrame.size()) return false;
+    for (FragmentRecord& f : pixel.fragments) f.primitive = inFrame.at(keyOf(pixel.primitives[f.primitive]));
+    frame.fragments = std::move(pixel.fragments);
+    frame.lightTerms = std::move(pixel.lightTerms);
+    frame.request = TraceRequest::frame(pick.x, pick.y);
+    return true;
+}
+}  // namespace
 
 // UI thread, worker idle: the job's results become the ones shown.
 void Session::takeOutput() {
     jobRunning_ = false;
     Output& out = output_;
-    if (out.model && job_.modelPixelOnly) {
+    if (out.model && job_.modelPixelOnly && modelHasFrameTrace()) {
+        // Stepping: the frame trace stays, with the new pick's records in it.
+        if (!replacePickRecords(model_.trace, std::move(out.model->trace), *job_.pick))
+            requestedRender_ = false;  // (not expected) the next update renders the frame trace again
+    } else if (out.model && job_.modelPixelOnly) {
         // The new pick's records with the frame, its vertex records and counts as
         // they were: the inputs did not change, so neither did they.
         RenderResult& r = *out.model;
@@ -447,10 +496,13 @@ bool Session::update(Selection& sel) {
     const bool owed = modelOwed_;  // the last job drew a new pair on GL only: both now
     job.model = inputs || owed || !requestedRender_ || steppingChanged || pickChanged;
     job.gl = inputs || owed || !requestedRender_ || glPickChanged;
-    // A new pick alone (not stepping, window runs): the model's pixel first, on
-    // its own, so the inspector fills at once; the GL probe is the next job.
-    if (job.model && !inputs && requestedRender_ && !steppingChanged && !sel.stepping && sel.pick && !synchronous_ &&
-        !shaderPair_) {
+    // A new pick alone (window runs): the model's pixel first, on its own, so
+    // the inspector fills at once; the GL probe and the what-ifs are the next
+    // job. Stepping, the frame trace in hand stays (it does not depend on the
+    // pick): only the pick's records are new.
+    const bool frameTraceInHand = renderedStepping_ && modelHasFrameTrace();
+    if (job.model && !inputs && requestedRender_ && !steppingChanged && (!sel.stepping || frameTraceInHand) &&
+        sel.pick && !synchronous_ && !shaderPair_) {
         job.modelPixelOnly = true;
         job.gl = false;
     }
@@ -465,6 +517,10 @@ bool Session::update(Selection& sel) {
     if (!lit) job.quoted.clear();
     job.qualifierRuns = lit && sel.pick && !requestedQualifierRuns_;
     job.interpolation = lit && wantInterpolation_ && !requestedInterpolation_;
+    if (job.modelPixelOnly) {  // these follow with the GL probe
+        job.qualifierRuns = job.lineRecord = job.interpolation = false;
+        job.quoted.clear();
+    }
     if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty() && !job.lineRecord) {
         if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
         return took;

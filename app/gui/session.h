@@ -293,6 +293,7 @@ private:
     void takeOutput();
     void runStudyOnWorker();
     Output render(const Job& job);
+    void renderModelSide(const Job& job, Output& out, std::string& error);  // render's model thread
     // Worker, session_shaders.cpp: compile the job's pair on both engines (the
     // last good pair stays on failure), and draw the model's side with it.
     ShaderPairStatus usePair(const Job& job, std::vector<ShaderUniformInfo>& uniforms);

@@ -1,0 +1,129 @@
+// The session as the window runs it (engines on the worker, results taken when
+// ready), for issue 13's latency work: what a new pick while stepping renders,
+// and a parameter change reaching both views from one job that runs the model
+// on a thread of its own beside the GL engine.
+#include <gtest/gtest.h>
+
+#include <imgui.h>
+
+#include "data_paths.h"
+#include "gui/headless_ui.h"
+#include "lesson/lesson.h"
+#include "model/model_engine.h"
+
+namespace pl::gui {
+namespace {
+
+std::unique_ptr<HeadlessUi> openLesson(const std::string& id) {
+    auto lesson = loadLesson(id, lessonDir());
+    if (!lesson) {
+        ADD_FAILURE() << lesson.error().message();
+        return nullptr;
+    }
+    Scene scene = lesson->scene;
+    RenderSettings settings = lesson->settings;
+    GuiStart start;
+    if (lesson->pick) start.pickImage = lesson->pick;
+    startWithLesson(start, std::make_shared<const Lesson>(std::move(*lesson)));
+    auto ui = HeadlessUi::create(1280, 720, std::move(scene), settings, id, std::move(start));
+    if (!ui) {
+        ADD_FAILURE() << ui.error().message();
+        return nullptr;
+    }
+    return std::move(*ui);
+}
+
+// Frames until the worker is idle and every result is taken (at most 100).
+void settle(HeadlessUi& ui) {
+    for (int i = 0; i < 100; ++i) {
+        ui.frame();
+        if (!ui.session().busy()) {
+            ui.frame();
+            if (!ui.session().busy()) return;
+        }
+        ui.session().waitForResult();
+    }
+}
+
+// Stepping keeps the whole frame's trace; a new pick changes only which pixel's
+// full records it holds. They come from a pixel-only run: the frame trace in
+// hand stays (the same summaries, not a new render of them) and the new pick's
+// fragments are those a whole-frame trace at that pick holds.
+TEST(GuiSession, NewPickWhileSteppingKeepsTheFrameTrace) {
+    auto ui = openLesson("05-point-lights");
+    ASSERT_TRUE(ui);
+    settle(*ui);
+    if (!ui->app().selection().stepping) ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
+    settle(*ui);
+    Session& session = ui->session();
+    ASSERT_TRUE(ui->app().selection().stepping);
+    ASSERT_TRUE(session.modelHasFrameTrace());
+    session.setSynchronous(false);
+    const FragmentSummary* summariesBefore = session.model().trace.frameFragments.data();
+    const Pick next{ui->app().selection().pick->x + 9, ui->app().selection().pick->y - 4};
+    ui->app().pick(next);
+    for (int i = 0; i < 100 && (session.busy() || !session.glMatchesPick() || session.renderedPick() != next); ++i) {
+        ui->frame();
+        session.waitForResult();
+    }
+    ASSERT_EQ(session.renderedPick(), next);
+    ASSERT_TRUE(session.modelHasFrameTrace());
+    const Trace& shown = session.model().trace;
+    EXPECT_EQ(shown.frameFragments.data(), summariesBefore) << "the whole-frame trace was rendered again";
+
+    auto whole = renderModel(session.scene(), session.settings(), TraceRequest::frame(next.x, next.y));
+    ASSERT_TRUE(whole.ok());
+    const Trace& expected = whole->trace;
+    EXPECT_EQ(shown.frameFragments.size(), expected.frameFragments.size());
+    EXPECT_EQ(shown.primitives.size(), expected.primitives.size());
+    auto a = shown.fragmentsAt(next.x, next.y), b = expected.fragmentsAt(next.x, next.y);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(a.empty()) << "pick a pixel on the sphere";
+    for (size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i]->primitive, b[i]->primitive);  // the same entry of the frame's primitive list
+        EXPECT_EQ(a[i]->depth24, b[i]->depth24);
+        EXPECT_EQ(a[i]->rgba8, b[i]->rgba8);
+        EXPECT_EQ(a[i]->shading.color, b[i]->shading.color);
+        ASSERT_EQ(a[i]->shading.lightCount, b[i]->shading.lightCount);
+        for (uint32_t l = 0; l < a[i]->shading.lightCount; ++l)
+            EXPECT_EQ(shown.lightTerms[a[i]->shading.lightBegin + l].beta,
+                      expected.lightTerms[b[i]->shading.lightBegin + l].beta);
+    }
+    // The inspector follows the new pick, GL's probe included.
+    EXPECT_TRUE(ui->app().inspectorView().havePixel);
+    EXPECT_TRUE(ui->app().inspectorView().haveGl);
+}
+
+// A light's intensity changes: one result brings both engines' new frames (the
+// model's on its own thread beside GL's) and their difference.
+TEST(GuiSession, ParameterChangeReachesBothViewsInOneResult) {
+    auto ui = openLesson("10-per-vertex-shading");
+    ASSERT_TRUE(ui);
+    settle(*ui);
+    Session& session = ui->session();
+    session.setSynchronous(false);
+    ASSERT_FALSE(session.scene().lights.empty());
+    ASSERT_NE(session.gl(), nullptr);
+    const std::vector<uint8_t> glBefore = session.gl()->frame.rgba8;
+    const uint64_t generation = session.generation();
+    session.editScene().lights[0].intensity *= 1.5f;
+    for (int i = 0; i < 100 && (session.generation() == generation || session.busy()); ++i) {
+        ui->frame();
+        session.waitForResult();
+    }
+    ASSERT_NE(session.generation(), generation);
+    EXPECT_EQ(session.generation(), generation + 1) << "both views should come in one result";
+    EXPECT_TRUE(session.error().empty()) << session.error();
+    const Pick pick = *session.renderedPick();
+    auto model = renderModel(session.scene(), session.settings(), TraceRequest::pixel(pick.x, pick.y));
+    ASSERT_TRUE(model.ok());
+    EXPECT_EQ(session.model().frame.rgba8, model->frame.rgba8);
+    ASSERT_NE(session.gl(), nullptr);
+    EXPECT_NE(session.gl()->frame.rgba8, glBefore) << "GL's view did not change";
+    EXPECT_TRUE(session.glMatchesPick());
+    EXPECT_EQ(session.difference().width, session.settings().width);
+    EXPECT_EQ(session.difference().coveredOnlyA + session.difference().coveredOnlyB, 0u);
+}
+
+}  // namespace
+}  // namespace pl::gui
