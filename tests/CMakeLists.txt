@@ -11,6 +11,7 @@ add_executable(test_model
   model_lights_test.cpp
   model_output_test.cpp
   model_lanes_test.cpp
+  model_powf_lanes_test.cpp
   model_engine_test.cpp
   texture_trace_test.cpp
 )

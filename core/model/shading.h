@@ -21,6 +21,7 @@
 #include <glm/glm.hpp>
 
 #include "model/lanes.h"
+#include "model/powf_lanes.h"
 #include "render_settings.h"
 #include "trace/trace.h"
 #include "uniforms.h"
@@ -74,11 +75,26 @@ F specularCosine(Brdf brdf, Vec3<F> n, Vec3<F> h, Vec3<F> v, Vec3<F> r) {
 inline float specularExponent(Brdf brdf, float alpha) { return brdf == Brdf::Phong ? alpha : 4.0f * alpha; }
 
 // cos^k with 0^0 = 1 and 0^k = 0 spelled out (GLSL leaves pow(0, y) undefined).
-// pow has no vector instruction: lanes call it one at a time, only where cos > 0.
+// Eight lanes take the C library's powf algorithm in vector form (powf_lanes.h:
+// the same bits); a lane it does not cover, or a C library it does not match,
+// calls std::pow, only where cos > 0.
 template <class F>
 F specularPower(F cosine, float k) {
     if (k == 0.0f) return splat<F>(1.0f);
-    return eachLane(cosine, [k](float c) { return c > 0.0f ? std::pow(c, k) : 0.0f; });
+    auto one = [k](float c) { return c > 0.0f ? std::pow(c, k) : 0.0f; };
+    if constexpr (isLanes<F>) {
+        if (std::isfinite(k) && powfLanesMatchLibrary()) {
+            IntLanes slow;
+            const F fast = powfLanesFast(cosine, k, slow);
+            const auto positive = cosine > 0.0f;
+            F power = select(positive, fast, splat<F>(0.0f));
+            if (anyLane(slow & positive))
+                for (int i = 0; i < kLanes; ++i)
+                    if (slow[i] && positive[i]) power[i] = one(cosine[i]);
+            return power;
+        }
+    }
+    return eachLane(cosine, one);
 }
 
 template <class F>
