@@ -333,7 +333,27 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     std::array<bool, kLanes> passed{};
     std::array<size_t, kLanes> summary{};
     int passedCount = 0;
-    for (int i = 0; i < f.count; ++i) {
+    // Only lanes that hold a covered pixel and passed are lit.
+    FloatMask wanted{};
+    const bool plain = !masked && !summarize && !picking;
+    if (plain) {
+        // The frame without a record (nothing discarded, no record to make):
+        // the depth test in all lanes at once, then the passing lanes' writes.
+        // Depths are below 2^24, so the signed comparison is depthTestLess's.
+        const IntLanes laneIndex{0, 1, 2, 3, 4, 5, 6, 7};
+        const IntLanes pixel = f.y * frame.width + f.x;  // below 8192² < 2^31
+        IntLanes stored;
+        for (int i = 0; i < kLanes; ++i) stored[i] = int32_t(frame.depth24[size_t(pixel[i])]);
+        IntLanes pass = laneIndex < f.count;
+        if (settings.depthTest) pass &= fragmentDepth24 < stored;
+        for (int i = 0; i < f.count; ++i) {
+            passed[i] = pass[i] != 0;
+            passedCount += passed[i];
+            if (passed[i] && settings.depthTest) frame.depth24[size_t(pixel[i])] = uint32_t(fragmentDepth24[i]);
+        }
+        wanted = pass;
+    }
+    for (int i = 0; i < f.count && !plain; ++i) {
         const int x = f.x[i], y = f.y[i];
         const size_t pixel = size_t(y) * frame.width + x;
         const uint32_t depth24 = uint32_t(fragmentDepth24[i]);
@@ -361,9 +381,8 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
         if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha);
     }
-    // Only lanes that hold a covered pixel and passed are lit.
-    FloatMask wanted{};
-    for (int i = 0; i < f.count; ++i) wanted[i] = passed[i] ? -1 : 0;
+    if (!plain)
+        for (int i = 0; i < f.count; ++i) wanted[i] = passed[i] ? -1 : 0;
     Vec3<FloatLanes> radiance;
     runFragmentShaderLanes(f.varyings, st.frameUniforms, material, settings, radiance, wanted,
                            texture ? &sample : nullptr, rt.setup.frontFacing);
