@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 
 #include "model/powf_lanes.h"
 #include "model/shading.h"
@@ -14,16 +13,8 @@ using namespace pl;
 
 namespace {
 
-uint32_t bits(float x) {
-    uint32_t b;
-    std::memcpy(&b, &x, 4);
-    return b;
-}
-float fromBits(uint32_t b) {
-    float x;
-    std::memcpy(&x, &b, 4);
-    return x;
-}
+uint32_t bits(float x) { return powf_detail::bitsAs<uint32_t>(x); }
+float fromBits(uint32_t b) { return powf_detail::bitsAs<float>(b); }
 
 // Every `stride`th float from the smallest normal to 1.125 (cosines, and a
 // little past 1 where a dot of unit vectors rounds up), eight per call.

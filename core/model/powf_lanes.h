@@ -98,6 +98,7 @@ inline FloatLanes powfLanesFast(FloatLanes x, float y, IntLanes& slow) {
     const IntLanes k = IntLanes(top) >> 23;  // arithmetic shift: k is negative below 1
     FloatLanes result;
     // In double, four lanes at a time (one AVX register each).
+#pragma GCC unroll 2
     for (int half = 0; half < kLanes; half += 4) {
         D4 z, invc, logc, kd;
         for (int i = 0; i < 4; ++i) {
