@@ -235,6 +235,37 @@ void eachWrite(const Program& p, const Instr& in, Fn fn) {
     }
 }
 
+// Drops what nothing reads: an instruction whose only effect is to write
+// temporaries that no path reads before they are written again (the mask a
+// recorded `?:` side guards its records with, in the unrecorded program; a
+// copy whose reader was folded away), and a write of kExec that the next
+// instruction overwrites whole without reading it (clearing kExec after a
+// `return` right before the enclosing if's end restores it).
+std::vector<Instr> dropDead(const Program& p, const std::vector<Instr>& code) {
+    std::vector<char> target(code.size() + 1, 0), drop(code.size(), 0);
+    for (const Instr& in : code)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+    for (size_t i = 0; i + 1 < code.size(); ++i) {
+        const Instr& in = code[i];
+        const Base b = baseOf(in);
+        if (!componentWise(b) && b != Base::Dot && b != Base::Gather) continue;
+        const int count = componentWise(b) ? in.n : 1;
+        if (in.d >= p.firstTemporary) {
+            if (!readAfter(p, code, i + 1, in.d, count)) drop[i] = 1;
+            continue;
+        }
+        const Instr& next = code[i + 1];
+        const Base nb = baseOf(next);
+        if (in.d != kExec || count != 1 || target[i + 1] || !componentWise(nb) || nb == Base::MovMasked ||
+            next.d != kExec)
+            continue;
+        bool reads = false;
+        eachRead(p, next, [&](int r) { reads |= r == kExec; });
+        if (!reads) drop[i] = 1;
+    }
+    return withoutDropped(code, drop);
+}
+
 }  // namespace
 
 std::vector<Instr> hoistInvariant(Program& p, std::vector<char> invariant, std::vector<char> fixed) {
@@ -404,7 +435,7 @@ void compactProgram(Program& p, bool keepRecording) {
     if (!keepRecording)
         for (int pass = 0; pass < 4; ++pass) {  // a fold can make the move after it foldable
             const size_t before = p.code.size();
-            p.code = fuseRuns(foldMoves(p, p.code));
+            p.code = fuseRuns(dropDead(p, foldMoves(p, p.code)));
             if (p.code.size() == before) break;
         }
     p.code.push_back(Instr{opcode(Base::End, BasicType::Bool)});  // execute() stops there

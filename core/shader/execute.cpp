@@ -451,7 +451,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 NEXT();
             }
             op_Record_kB:
-                if (sink && regs[kExec].i[sink->lane])
+                if (sink && regs[kExec].i[sink->lane] && regs[program.records[size_t(aOf(ip))].guard].i[sink->lane])
                     record(program, program.records[size_t(aOf(ip))], regs, *sink);
                 NEXT();
             op_LoopIteration_kI: OPERANDS(); D->i = D->i + (regs[kExec].i & 1); NEXT();

@@ -298,6 +298,7 @@ void Lowerer::recordDiscard(const TSourceLoc& loc) {
 void Lowerer::addRecordPoint(RecordPoint p, const TSourceLoc& loc) {
     p.line = loc.line;
     p.piece = loc.string;
+    p.guard = recordGuard_;
     for (const FunctionContext& f : functions)
         for (const LoopContext& l : f.loops) {
             p.loopCounters.push_back(l.counter);
@@ -418,10 +419,11 @@ Value Lowerer::call(TIntermAggregate* node) {
         emit(Base::MaskAndNot, BasicType::Bool, fc.returned, kExec, kExec);
     }
     if (def->getType().getBasicType() != EbtVoid) fc.result = valueOfType(def->getType(), false);
-    // A body that no lane leaves early, in a shader without discard, ends with
-    // kExec as it began (each if, loop and switch in it restores its entry):
+    // A body that no lane leaves early and that cannot discard (nor any
+    // function it calls) ends with kExec as it began (each if, loop and switch
+    // in it restores its entry, and kExec never holds a discarded lane):
     // nothing to save and restore.
-    const bool keepsExec = returnsOnlyAtEnd_.count(body) && !discards_;
+    const bool keepsExec = returnsOnlyAtEnd_.count(body) && !discardingFunctions_.count(name);
     int entry = keepsExec ? kExec : copyExec(*this);
     functions.push_back(fc);
     statement(body);
@@ -505,6 +507,7 @@ void Lowerer::run() {
             globalCode.push_back(child);  // global initialisers, run before main (§4.3)
         }
     }
+    functionFacts(functions_, discardingFunctions_, pureFunctions_);
     auto main = functions_.find("main(");
     if (main == functions_.end()) throw Unsupported("no main()", TSourceLoc{});
     neverSet_ = permanent();
@@ -540,8 +543,10 @@ LoweredStage Lowerer::take() {
         for (int& r : c.argFirstRegister) r = R(r);
         c.resultFirstRegister = R(c.resultFirstRegister);
     }
-    for (RecordPoint& p : program_.records)
+    for (RecordPoint& p : program_.records) {
         for (int& r : p.loopCounters) r = R(r);
+        p.guard = R(p.guard);
+    }
     program_.firstTemporary = base;
     program_.registerCount = base + tempMax_;
     LoweredStage out;

@@ -308,10 +308,26 @@ Value Lowerer::ternary(TIntermSelection* node) {
     // ?: (§5.8) evaluates only the chosen side, lane by lane. Sides without
     // effects are computed in every lane, as temporaries are, and selected.
     TIntermTyped* sides[] = {node->getTrueBlock()->getAsTyped(), node->getFalseBlock()->getAsTyped()};
-    if (!hasEffects(sides[0]) && !hasEffects(sides[1])) {
+    // A pure function's call (lowering_scope.cpp functionFacts) counts as no
+    // effect; its assignments record only in the lanes that chose its side.
+    if (!hasEffects(sides[0], &pureFunctions_) && !hasEffects(sides[1], &pureFunctions_)) {
         Value c = rvalue(node->getCondition());
+        const bool guarded = recordable_ && (hasEffects(sides[0]) || hasEffects(sides[1]));
+        const int outerGuard = recordGuard_;
+        int chosen[2] = {outerGuard, outerGuard};
+        if (guarded) {
+            const int m = maskOf(*this, c);
+            chosen[0] = temp();
+            chosen[1] = temp();
+            emit(Base::MaskAnd, BasicType::Bool, chosen[0], outerGuard, m);
+            emit(Base::MaskAndNot, BasicType::Bool, chosen[1], outerGuard, m);
+        }
+        recordGuard_ = chosen[0];
         Value x = rvalue(sides[0]);
-        return select(c, x, rvalue(sides[1]));
+        recordGuard_ = chosen[1];
+        Value y = rvalue(sides[1]);
+        recordGuard_ = outerGuard;
+        return select(c, x, y);
     }
     Value c = toTemps(rvalue(node->getCondition()));
     int entry = temp();

@@ -68,9 +68,16 @@ struct FunctionContext {
 // may store to all lanes (no execution mask), added to `out`; returns whether
 // the body may return before its end (a return that is not its last statement).
 bool unmaskedStores(TIntermNode* body, std::set<const TIntermNode*>& out);
-// Whether an expression assigns, calls a user function or writes an out
-// argument: if not, computing it in lanes outside kExec changes nothing.
-bool hasEffects(TIntermNode* expression);
+// Whether an expression assigns, calls a user function that is not in
+// `pureFunctions` or writes an out argument: if not, computing it in lanes
+// outside kExec changes nothing.
+bool hasEffects(TIntermNode* expression, const std::set<std::string>* pureFunctions = nullptr);
+// Of the user functions (mangled name → EOpFunction): those that may discard
+// (themselves or through a call), and the pure ones — no discard, no loop (a
+// loop run for lanes whose values were never meant for it need not end), no
+// write to anything but their locals and `in` parameters, calling only pure functions.
+void functionFacts(const std::map<std::string, TIntermNode*>& functions, std::set<std::string>& discarding,
+                   std::set<std::string>& pure);
 
 class Lowerer {
 public:
@@ -142,6 +149,8 @@ public:
     std::set<const TIntermNode*> unmasked_;  // stores that need no mask (lowering_scope.cpp)
     std::set<const TIntermNode*> returnsOnlyAtEnd_;  // function bodies no lane leaves early
     bool discards_ = false;  // a discard anywhere in the stage
+    std::set<std::string> discardingFunctions_, pureFunctions_;  // functionFacts (lowering_scope.cpp)
+    int recordGuard_ = kExec;  // RecordPoint::guard of the records emitted now
     int neverSet_ = 0;  // a mask register that is only ever cleared (their `returned`)
     std::vector<char> writtenGlobalRegister_;  // by register: belongs to a global that is assigned
     std::map<std::string, TIntermNode*> functions_;  // mangled name → EOpFunction aggregate

@@ -117,10 +117,12 @@ bool unmaskedStores(TIntermNode* body, std::set<const TIntermNode*>& out) {
 
 namespace {
 // Anything in an expression that a lane outside kExec must not do: assign,
-// ++/--, call a user function (it may write globals or discard), pass an
-// out/inout argument to a built-in.
+// ++/--, call a user function that is not pure (it may write globals or
+// discard, or loop), pass an out/inout argument to a built-in.
 class Effects : public TIntermTraverser {
 public:
+    explicit Effects(const std::set<std::string>* pure) : pure_(pure) {}
+    const std::set<std::string>* pure_;
     bool found = false;
     bool visitBinary(TVisit, TIntermBinary* node) override {
         found |= node->modifiesState();
@@ -131,7 +133,7 @@ public:
         return !found;
     }
     bool visitAggregate(TVisit, TIntermAggregate* node) override {
-        found |= node->getOp() == EOpFunctionCall;
+        found |= node->getOp() == EOpFunctionCall && !(pure_ && pure_->count(node->getName().c_str()));
         for (TStorageQualifier q : node->getQualifierList()) found |= q == EvqOut || q == EvqInOut;
         return !found;
     }
@@ -142,10 +144,84 @@ public:
 };
 }  // namespace
 
-bool hasEffects(TIntermNode* expression) {
-    Effects e;
+bool hasEffects(TIntermNode* expression, const std::set<std::string>* pureFunctions) {
+    Effects e(pureFunctions);
     expression->traverse(&e);
     return e.found;
+}
+
+namespace {
+// What one function body does by itself: the functions it calls, whether it
+// discards, loops, or writes anything but its own locals and `in` parameters.
+class BodyFacts : public TIntermTraverser {
+public:
+    std::set<std::string> callees;
+    bool discards = false, loops = false, writesOutside = false;
+    void mark(TIntermTyped* n) {
+        while (n) {
+            if (auto* s = n->getAsSymbolNode()) {
+                const TStorageQualifier q = s->getQualifier().storage;
+                writesOutside |= !(q == EvqTemporary || q == EvqIn || q == EvqConstReadOnly);
+                return;
+            }
+            auto* b = n->getAsBinaryNode();
+            n = b ? b->getLeft() : nullptr;
+        }
+        writesOutside = true;  // an l-value of a form not followed here
+    }
+    bool visitBranch(TVisit, TIntermBranch* b) override {
+        discards |= b->getFlowOp() == EOpKill || b->getFlowOp() == EOpTerminateInvocation ||
+                    b->getFlowOp() == EOpDemote;
+        return true;
+    }
+    bool visitLoop(TVisit, TIntermLoop*) override { return loops = true; }
+    bool visitBinary(TVisit, TIntermBinary* node) override {
+        if (node->modifiesState()) mark(node->getLeft());
+        return true;
+    }
+    bool visitUnary(TVisit, TIntermUnary* node) override {
+        if (node->modifiesState()) mark(node->getOperand());
+        return true;
+    }
+    bool visitAggregate(TVisit, TIntermAggregate* node) override {
+        if (node->getOp() == EOpFunctionCall) callees.insert(node->getName().c_str());
+        const TQualifierList& q = node->getQualifierList();
+        TIntermSequence& args = node->getSequence();
+        for (size_t i = 0; i < q.size() && i < args.size(); ++i)
+            if (q[i] == EvqOut || q[i] == EvqInOut) mark(args[i]->getAsTyped());
+        return true;
+    }
+};
+}  // namespace
+
+void functionFacts(const std::map<std::string, TIntermNode*>& functions, std::set<std::string>& discarding,
+                   std::set<std::string>& pure) {
+    std::map<std::string, BodyFacts> facts;
+    for (const auto& [name, node] : functions) {
+        TIntermAggregate* def = node->getAsAggregate();
+        BodyFacts& f = facts[name];
+        if (def->getSequence().size() > 1 && def->getSequence()[1]) def->getSequence()[1]->traverse(&f);
+        if (TIntermAggregate* params = def->getSequence()[0]->getAsAggregate())
+            for (TIntermNode* p : params->getSequence()) {
+                const TStorageQualifier q = p->getAsSymbolNode() ? p->getAsSymbolNode()->getQualifier().storage : EvqOut;
+                f.writesOutside |= q == EvqOut || q == EvqInOut;
+            }
+        if (f.discards) discarding.insert(name);
+        if (!f.discards && !f.loops && !f.writesOutside) pure.insert(name);
+    }
+    // Through the calls (GLSL has no recursion, so this settles within as many
+    // rounds as the call graph is deep); a call of a function without a body is not pure.
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& [name, f] : facts)
+            for (const std::string& callee : f.callees) {
+                if (discarding.count(callee) && discarding.insert(name).second) changed = true;
+                if (pure.count(name) && !pure.count(callee)) {
+                    pure.erase(name);
+                    changed = true;
+                }
+            }
+    }
 }
 
 }  // namespace pl::shader::lowering

@@ -91,6 +91,9 @@ struct RecordPoint {
     int line = 0;
     int piece = 0;         // which SourcePiece the line is in
     int loopDepth = 0;     // how many loop counters precede (their registers below)
+    // A mask register the lane must be in besides kExec: the side of a `?:`
+    // that is computed in every lane (its calls pure) records only where chosen.
+    int guard = kExec;
     std::vector<int> loopCounters;  // registers of the enclosing loops' counters, outermost first
     std::vector<int> loopLines, loopPieces;  // where each of those loops' statements is
 };
