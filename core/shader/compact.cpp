@@ -242,9 +242,7 @@ void eachWrite(const Program& p, const Instr& in, Fn fn) {
 // instruction overwrites whole without reading it (clearing kExec after a
 // `return` right before the enclosing if's end restores it).
 std::vector<Instr> dropDead(const Program& p, const std::vector<Instr>& code) {
-    std::vector<char> target(code.size() + 1, 0), drop(code.size(), 0);
-    for (const Instr& in : code)
-        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+    std::vector<char> drop(code.size(), 0);
     for (size_t i = 0; i + 1 < code.size(); ++i) {
         const Instr& in = code[i];
         const Base b = baseOf(in);
@@ -256,7 +254,7 @@ std::vector<Instr> dropDead(const Program& p, const std::vector<Instr>& code) {
         }
         const Instr& next = code[i + 1];
         const Base nb = baseOf(next);
-        if (in.d != kExec || count != 1 || target[i + 1] || !componentWise(nb) || nb == Base::MovMasked ||
+        if (in.d != kExec || count != 1 || !componentWise(nb) || nb == Base::MovMasked ||
             next.d != kExec)
             continue;
         bool reads = false;

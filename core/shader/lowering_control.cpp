@@ -14,9 +14,11 @@ void Lowerer::restoreExec(int entry) {
     emit(Base::MaskAndNot, BasicType::Bool, kExec, entry, kDiscard);
     emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, f.returned);
     for (int broken : f.switchBreaks) emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, broken);
+    // Only a break takes lanes out of `active` while kExec holds them, only a
+    // continue puts lanes into `cont`: without them both are no-ops.
     if (!f.loops.empty()) {
-        emit(Base::MaskAnd, BasicType::Bool, kExec, kExec, f.loops.back().active);
-        emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, f.loops.back().cont);
+        if (f.loops.back().exits.breaks) emit(Base::MaskAnd, BasicType::Bool, kExec, kExec, f.loops.back().active);
+        if (f.loops.back().exits.continues) emit(Base::MaskAndNot, BasicType::Bool, kExec, kExec, f.loops.back().cont);
     }
 }
 
@@ -51,8 +53,9 @@ void Lowerer::loop(TIntermLoop* node) {
     FunctionContext& f = functions.back();
     int entry = copyExec(*this);
     LoopContext lc;
+    lc.exits = loopExits(node->getBody(), discardingFunctions_);
     lc.active = copyExec(*this);
-    lc.cont = temp();
+    lc.cont = lc.exits.continues ? temp() : neverSet_;  // neverSet_: compact.cpp drops what reads it
     emit(Base::MaskAndNot, BasicType::Bool, lc.cont, kExec, kExec);
     lc.counter = temp();
     emit(Base::Mov, BasicType::Int, lc.counter, constant(BasicType::Int, 0));
@@ -75,7 +78,7 @@ void Lowerer::loop(TIntermLoop* node) {
     statement(node->getBody());
     // The continue point: lanes that continued rejoin; returned or discarded ones leave.
     emit(Base::MaskAndNot, BasicType::Bool, lc.active, lc.active, f.returned);
-    emit(Base::MaskAndNot, BasicType::Bool, lc.active, lc.active, kDiscard);
+    if (lc.exits.discards) emit(Base::MaskAndNot, BasicType::Bool, lc.active, lc.active, kDiscard);
     emit(Base::Mov, BasicType::Int, kExec, lc.active);
     emit(Base::MaskAndNot, BasicType::Bool, lc.cont, kExec, kExec);
     emit(Base::LoopIteration, BasicType::Int, lc.counter);

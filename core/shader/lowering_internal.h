@@ -50,11 +50,17 @@ struct LValue {
     int memberOffset = 0;  // its first component within root
 };
 
+// What a loop's body can do to the loop's lanes: break out of it, continue
+// (not counting nested loops' own), or discard (itself or through a call).
+struct LoopExits {
+    bool breaks = false, continues = false, discards = false;
+};
 struct LoopContext {
     int active = 0;   // lanes still looping (break removes them)
     int cont = 0;     // lanes that continued this iteration
     int counter = 0;  // iteration counter (recording)
     int line = 0, piece = 0;  // where the loop statement is (recording: which loop an iteration is of)
+    LoopExits exits;          // without break (continue), kExec never holds a lane not in active (in cont)
 };
 struct FunctionContext {
     int returned = 0;       // lanes that returned
@@ -76,6 +82,7 @@ bool hasEffects(TIntermNode* expression, const std::set<std::string>* pureFuncti
 // (themselves or through a call), and the pure ones — no discard, no loop (a
 // loop run for lanes whose values were never meant for it need not end), no
 // write to anything but their locals and `in` parameters, calling only pure functions.
+LoopExits loopExits(TIntermNode* body, const std::set<std::string>& discardingFunctions);
 void functionFacts(const std::map<std::string, TIntermNode*>& functions, std::set<std::string>& discarding,
                    std::set<std::string>& pure);
 

@@ -194,6 +194,46 @@ public:
 };
 }  // namespace
 
+namespace {
+class LoopBranches : public TIntermTraverser {
+public:
+    bool breaks = false, continues = false;
+    bool visitLoop(TVisit, TIntermLoop*) override { return false; }  // its own break/continue
+    bool visitBranch(TVisit, TIntermBranch* b) override {
+        breaks |= b->getFlowOp() == EOpBreak;  // (one of a switch in the body too: counted, harmlessly)
+        continues |= b->getFlowOp() == EOpContinue;
+        return true;
+    }
+};
+class Discards : public TIntermTraverser {
+public:
+    explicit Discards(const std::set<std::string>& discarding) : discarding_(discarding) {}
+    const std::set<std::string>& discarding_;
+    bool found = false;
+    bool visitBranch(TVisit, TIntermBranch* b) override {
+        found |= b->getFlowOp() == EOpKill || b->getFlowOp() == EOpTerminateInvocation || b->getFlowOp() == EOpDemote;
+        return true;
+    }
+    bool visitAggregate(TVisit, TIntermAggregate* node) override {
+        found |= node->getOp() == EOpFunctionCall && discarding_.count(node->getName().c_str());
+        return true;
+    }
+};
+}  // namespace
+
+LoopExits loopExits(TIntermNode* body, const std::set<std::string>& discardingFunctions) {
+    LoopExits e;
+    if (!body) return e;
+    LoopBranches b;
+    body->traverse(&b);
+    Discards d(discardingFunctions);
+    body->traverse(&d);
+    e.breaks = b.breaks;
+    e.continues = b.continues;
+    e.discards = d.found;
+    return e;
+}
+
 void functionFacts(const std::map<std::string, TIntermNode*>& functions, std::set<std::string>& discarding,
                    std::set<std::string>& pure) {
     std::map<std::string, BodyFacts> facts;
