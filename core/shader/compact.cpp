@@ -43,6 +43,20 @@ std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
         bool fusable = baseOf(x) < Base::JumpIfNone && x.n == 1;  // (run again after foldMoves)
         const Base xb = baseOf(x);
         bool select = xb == Base::Select || xb == Base::Clamp || xb == Base::Mix;  // three operands
+        // Gathers of a vector's components with one index (a[i].xyz): register
+        // k of the destination from element k of each of the array's elements,
+        // the clamp's bound shrinking by one per component (c − k).
+        if (!out.empty() && xb == Base::Gather && !target[i]) {
+            Instr& f = out.back();
+            const bool outside = x.a < f.d || x.a > f.d + f.n;  // the index is not one of the results
+            const bool apart = f.d + f.n + 1 <= f.b || f.d >= f.b + f.c;  // nor are the results in the array
+            if (f.op == x.op && f.n < 255 && x.a == f.a && x.d == f.d + f.n && x.b == f.b + f.n &&
+                x.c == f.c - f.n && outside && apart) {
+                ++f.n;
+                newIndex[i] = int(out.size()) - 1;
+                continue;
+            }
+        }
         if (!out.empty() && fusable && !target[i]) {
             Instr& f = out.back();
             auto step = [&](int first, int next, uint8_t& stride) {
@@ -97,7 +111,7 @@ void eachRead(const Program& p, const Instr& in, Fn fn) {
     }
     switch (b) {
         case Base::JumpIfNone: case Base::Ddx: case Base::Ddy: case Base::Fwidth: fn(in.a); break;
-        case Base::Gather: fn(in.a); span(in.b, in.c); break;
+        case Base::Gather: fn(in.a); span(in.b, in.c); break;  // (n components: within the same span)
         case Base::Scatter: fn(in.a); fn(in.b); span(in.d, in.c); break;
         case Base::Dot: span(in.a, in.n); span(in.b, in.n); break;
         case Base::LoopIteration: fn(in.d); break;
@@ -115,7 +129,8 @@ void eachRead(const Program& p, const Instr& in, Fn fn) {
 std::pair<int, int> fullWrite(const Instr& in) {
     const Base b = baseOf(in);
     if (componentWise(b) && b != Base::MovMasked) return {in.d, in.n};
-    if (b == Base::Gather || b == Base::Dot || b == Base::Ddx || b == Base::Ddy || b == Base::Fwidth) return {in.d, 1};
+    if (b == Base::Gather) return {in.d, in.n};
+    if (b == Base::Dot || b == Base::Ddx || b == Base::Ddy || b == Base::Fwidth) return {in.d, 1};
     return {0, 0};
 }
 
@@ -222,7 +237,8 @@ void eachWrite(const Program& p, const Instr& in, Fn fn) {
     };
     if (componentWise(b)) return span(in.d, in.n);
     switch (b) {
-        case Base::Gather: case Base::Dot: case Base::Ddx: case Base::Ddy: case Base::Fwidth:
+        case Base::Gather: span(in.d, in.n); break;
+        case Base::Dot: case Base::Ddx: case Base::Ddy: case Base::Fwidth:
         case Base::LoopIteration: fn(in.d); break;
         case Base::Scatter: span(in.d, in.c); break;
         case Base::Builtin: {
@@ -247,7 +263,7 @@ std::vector<Instr> dropDead(const Program& p, const std::vector<Instr>& code) {
         const Instr& in = code[i];
         const Base b = baseOf(in);
         if (!componentWise(b) && b != Base::Dot && b != Base::Gather) continue;
-        const int count = componentWise(b) ? in.n : 1;
+        const int count = componentWise(b) || b == Base::Gather ? in.n : 1;
         if (in.d >= p.firstTemporary) {
             if (!readAfter(p, code, i + 1, in.d, count)) drop[i] = 1;
             continue;

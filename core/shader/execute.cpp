@@ -403,18 +403,24 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
             op_Gather_kD: {
                 OPERANDS();
+                // n components (compact.cpp fuseRuns): component j from b + j, clamped below c − j.
+                const I index = A->i;
+                const int n = ip->n;
                 // An index the same in every lane (a loop counter, a uniform) reads one register whole.
-                if (!anyOf(A->i != A->i[0])) {
-                    *D = regs[bOf(ip) + std::min(std::max(A->i[0], 0), cOf(ip) - 1)];
+                if (!anyOf(index != index[0])) {
+                    const int at = std::max(index[0], 0);
+                    for (int j = 0; j < n; ++j) D[j] = regs[bOf(ip) + j + std::min(at, cOf(ip) - j - 1)];
                     NEXT();
                 }
-                ComponentLanes r;
-                for (int l = 0; l < kLanes; ++l) {
-                    int k = std::min(std::max(A->i[l], 0), cOf(ip) - 1);
-                    if (in.op == K(Base::Gather, kD)) r.d[l] = regs[bOf(ip) + k].d[l];
-                    else r.i[l] = regs[bOf(ip) + k].i[l];
+                for (int j = 0; j < n; ++j) {
+                    ComponentLanes r;
+                    for (int l = 0; l < kLanes; ++l) {
+                        int k = std::min(std::max(index[l], 0), cOf(ip) - j - 1);
+                        if (in.op == K(Base::Gather, kD)) r.d[l] = regs[bOf(ip) + j + k].d[l];
+                        else r.i[l] = regs[bOf(ip) + j + k].i[l];
+                    }
+                    D[j] = r;
                 }
-                *D = r;
                 NEXT();
             }
             op_Scatter_kF: op_Scatter_kI: op_Scatter_kU:
