@@ -412,6 +412,41 @@ Value Lowerer::call(TIntermAggregate* node) {
         store(p, ins[i], node->getLoc(), false);
     }
     FunctionContext fc;
+    if (const ReturnChain chain = pureFunctions_.count(name) ? returnChain(def, pureFunctions_) : ReturnChain{}; chain.ok) {
+        // (lowering_internal.h ReturnChain) kExec stays as it is: no lane returns early.
+        // The records after a head are guarded by the lanes that have not returned.
+        fc.returned = neverSet_;
+        functions.push_back(fc);
+        const int outerGuard = recordGuard_;
+        std::vector<Value> conditions, values;
+        for (const ReturnChain::Head& h : chain.heads) {
+            conditions.push_back(toTemps(rvalue(h.condition)));
+            values.push_back(toTemps(rvalue(h.value)));
+            if (recordable_) {
+                const int m = maskOf(*this, conditions.back());
+                const int g = temp();
+                emit(Base::MaskAndNot, BasicType::Bool, g, recordGuard_, m);
+                recordGuard_ = g;
+            }
+        }
+        for (TIntermNode* n : chain.rest) statement(n);
+        Value result = rvalue(chain.last);
+        recordGuard_ = outerGuard;
+        for (size_t j = chain.heads.size(); j-- > 0;) {
+            Value r;
+            for (int k = 0; k < result.size(); ++k) {
+                const int d = temp();
+                emit(Base::Select, values[j].types[size_t(k)], d, conditions[j].regs[0], values[j].regs[size_t(k)],
+                     result.regs[size_t(k)]);
+                r.regs.push_back(d);
+                r.types.push_back(values[j].types[size_t(k)]);
+            }
+            result = r;
+        }
+        functions.pop_back();
+        for (long long id : aliased) aliases_.erase(id);
+        return result;
+    }
     if (returnsOnlyAtEnd_.count(body)) {
         fc.returned = neverSet_;  // always empty: compact.cpp drops what reads it
     } else {

@@ -83,6 +83,21 @@ bool hasEffects(TIntermNode* expression, const std::set<std::string>* pureFuncti
 // loop run for lanes whose values were never meant for it need not end), no
 // write to anything but their locals and `in` parameters, calling only pure functions.
 LoopExits loopExits(TIntermNode* body, const std::set<std::string>& discardingFunctions);
+// A pure function (functionFacts) whose body is `if (c0) return e0; if (c1)
+// return e1; … rest; return e;` with effect-free conditions and values and no
+// other return: it is c0 ? e0 : c1 ? e1 : … (rest; e), computed in every lane
+// and selected, instead of a `returned` mask and masked stores.
+struct ReturnChain {
+    bool ok = false;
+    struct Head {
+        glslang::TIntermTyped* condition;
+        glslang::TIntermTyped* value;
+    };
+    std::vector<Head> heads;
+    std::vector<TIntermNode*> rest;
+    glslang::TIntermTyped* last = nullptr;
+};
+ReturnChain returnChain(glslang::TIntermAggregate* def, const std::set<std::string>& pureFunctions);
 void functionFacts(const std::map<std::string, TIntermNode*>& functions, std::set<std::string>& discarding,
                    std::set<std::string>& pure);
 

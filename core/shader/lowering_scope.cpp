@@ -221,6 +221,50 @@ public:
 };
 }  // namespace
 
+namespace {
+// `return e;` alone, or as the only statement of a block.
+TIntermBranch* returnOf(TIntermNode* n) {
+    if (!n) return nullptr;
+    if (TIntermAggregate* a = n->getAsAggregate(); a && a->getOp() == EOpSequence && a->getSequence().size() == 1)
+        n = a->getSequence()[0];
+    TIntermBranch* b = n->getAsBranchNode();
+    return b && b->getFlowOp() == EOpReturn && b->getExpression() ? b : nullptr;
+}
+bool sameShape(const TType& a, const TType& b) {
+    return a.getBasicType() == b.getBasicType() && !a.isStruct() && !b.isStruct() && !a.isArray() && !b.isArray() &&
+           a.computeNumComponents() == b.computeNumComponents();
+}
+}  // namespace
+
+ReturnChain returnChain(TIntermAggregate* def, const std::set<std::string>& pureFunctions) {
+    ReturnChain r;
+    TIntermAggregate* seq = def->getSequence().size() > 1 && def->getSequence()[1] ? def->getSequence()[1]->getAsAggregate() : nullptr;
+    if (!seq || seq->getOp() != EOpSequence || seq->getSequence().size() < 2) return r;
+    const TIntermSequence& s = seq->getSequence();
+    size_t k = 0;
+    for (; k + 1 < s.size(); ++k) {
+        TIntermSelection* sel = s[k]->getAsSelectionNode();
+        TIntermBranch* ret = sel && !sel->getFalseBlock() ? returnOf(sel->getTrueBlock()) : nullptr;
+        if (!ret || hasEffects(sel->getCondition(), &pureFunctions) ||
+            hasEffects(ret->getExpression(), &pureFunctions) || !sameShape(ret->getExpression()->getType(), def->getType()))
+            break;
+        r.heads.push_back({sel->getCondition(), ret->getExpression()});
+    }
+    TIntermBranch* last = s.back()->getAsBranchNode();
+    if (r.heads.empty() || !last || last->getFlowOp() != EOpReturn || !last->getExpression() ||
+        !sameShape(last->getExpression()->getType(), def->getType()))
+        return r;
+    LocalUses uses;  // no other return in what follows the heads
+    for (size_t j = k; j + 1 < s.size(); ++j) {
+        s[j]->traverse(&uses);
+        r.rest.push_back(s[j]);
+    }
+    if (uses.returns != 0) return r;
+    r.last = last->getExpression();
+    r.ok = true;
+    return r;
+}
+
 LoopExits loopExits(TIntermNode* body, const std::set<std::string>& discardingFunctions) {
     LoopExits e;
     if (!body) return e;
