@@ -280,7 +280,16 @@ Value Lowerer::arithmetic(TOperator op, const Value& aIn, const Value& bIn, cons
 
 Value Lowerer::logical(TOperator op, TIntermBinary* node) {
     // && and || evaluate their right side only where the left one leaves it
-    // undecided (§5.9), lane by lane.
+    // undecided (§5.9), lane by lane. A right side without effects (nor any
+    // call: its records would need a guard) is computed in every lane, as any
+    // temporary: the same value, no mask.
+    if (!hasEffects(node->getRight())) {
+        Value a = rvalue(node->getLeft());
+        Value b = rvalue(node->getRight());
+        int d = temp();
+        emit(op == EOpLogicalAnd ? Base::BitAnd : Base::BitOr, BasicType::Bool, d, a.regs[0], b.regs[0]);
+        return Value{{d}, {BasicType::Bool}};
+    }
     Value a = toTemps(rvalue(node->getLeft()));
     int entry = temp();
     emit(Base::Mov, BasicType::Int, entry, kExec);
