@@ -205,9 +205,61 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     // one shared jump of a switch. d, a, b are the instruction's registers; a
     // fused instruction (compact.cpp) applies to in.n consecutive destinations,
     // each operand advancing by its stride (0: the same scalar).
-    static_assert(uint16_t(Base::Count) * 5 == 240, "one table entry per opcode");
+    static_assert(uint16_t(Base::Count) * 5 == 240, "one table entry per opcode (twice: n = 1, n > 1)");
     // One row per Base, one column per BasicType (Float, Double, Int, Uint, Bool).
+    // The first 240 entries run an instruction of one component (no loop), the
+    // next 240 one of n > 1 (compact.cpp fuseRuns): a handler's loop over
+    // components would otherwise branch by n, which varies from one
+    // instruction of an opcode to the next and is mispredicted.
     static const void* const kTable[] = {
+        &&op1_Mov_kF, &&op1_Mov_kD, &&op1_Mov_kI, &&op1_Mov_kU, &&op1_Mov_kB,
+        &&op1_MovMasked_kF, &&op1_MovMasked_kD, &&op1_MovMasked_kI, &&op1_MovMasked_kU, &&op1_MovMasked_kB,
+        &&op1_Add_kF, &&op1_Add_kD, &&op1_Add_kI, &&op1_Add_kU, &&op1_default,
+        &&op1_Sub_kF, &&op1_Sub_kD, &&op1_Sub_kI, &&op1_Sub_kU, &&op1_default,
+        &&op1_Mul_kF, &&op1_Mul_kD, &&op1_Mul_kI, &&op1_Mul_kU, &&op1_default,
+        &&op1_Div_kF, &&op1_Div_kD, &&op1_Div_kI, &&op1_Div_kU, &&op1_default,
+        &&op1_default, &&op1_default, &&op1_Mod_kI, &&op1_Mod_kU, &&op1_default,
+        &&op1_Neg_kF, &&op1_Neg_kD, &&op1_Neg_kI, &&op1_Neg_kU, &&op1_default,
+        &&op1_Lt_kF, &&op1_Lt_kD, &&op1_Lt_kI, &&op1_Lt_kU, &&op1_default,
+        &&op1_Le_kF, &&op1_Le_kD, &&op1_Le_kI, &&op1_Le_kU, &&op1_default,
+        &&op1_Gt_kF, &&op1_Gt_kD, &&op1_Gt_kI, &&op1_Gt_kU, &&op1_default,
+        &&op1_Ge_kF, &&op1_Ge_kD, &&op1_Ge_kI, &&op1_Ge_kU, &&op1_default,
+        &&op1_Eq_kF, &&op1_Eq_kD, &&op1_Eq_kI, &&op1_Eq_kU, &&op1_Eq_kB,
+        &&op1_Ne_kF, &&op1_Ne_kD, &&op1_Ne_kI, &&op1_Ne_kU, &&op1_Ne_kB,
+        &&op1_default, &&op1_default, &&op1_BitAnd_kI, &&op1_BitAnd_kU, &&op1_BitAnd_kB,
+        &&op1_default, &&op1_default, &&op1_BitOr_kI, &&op1_BitOr_kU, &&op1_BitOr_kB,
+        &&op1_default, &&op1_default, &&op1_BitXor_kI, &&op1_BitXor_kU, &&op1_BitXor_kB,
+        &&op1_default, &&op1_default, &&op1_BitNot_kI, &&op1_BitNot_kU, &&op1_BitNot_kB,
+        &&op1_default, &&op1_default, &&op1_Shl_kI, &&op1_Shl_kU, &&op1_default,
+        &&op1_default, &&op1_default, &&op1_Shr_kI, &&op1_Shr_kU, &&op1_default,
+        &&op1_ConvertFrom_kF, &&op1_ConvertFrom_kD, &&op1_ConvertFrom_kI, &&op1_ConvertFrom_kU, &&op1_ConvertFrom_kB,
+        &&op1_Select_kF, &&op1_Select_kD, &&op1_Select_kI, &&op1_Select_kU, &&op1_Select_kB,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_MaskFromBool_kB,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_MaskAnd_kB,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_MaskAndNot_kB,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_MaskOr_kB,
+        &&op1_Max_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Min_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Clamp_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Mix_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Abs_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Sqrt_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_InverseSqrt_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Floor_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Pow_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_JumpIfNone_kB,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_Jump_kB,
+        &&op1_Gather_kF, &&op1_Gather_kD, &&op1_Gather_kI, &&op1_Gather_kU, &&op1_Gather_kB,
+        &&op1_Scatter_kF, &&op1_Scatter_kD, &&op1_Scatter_kI, &&op1_Scatter_kU, &&op1_Scatter_kB,
+        &&op1_Builtin_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Ddx_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Ddy_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_Fwidth_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_Record_kB,
+        &&op1_default, &&op1_default, &&op1_LoopIteration_kI, &&op1_default, &&op1_default,
+        &&op1_Dot_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_IfBegin_kB,
+        &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_End_kB,
         &&op_Mov_kF, &&op_Mov_kD, &&op_Mov_kI, &&op_Mov_kU, &&op_Mov_kB,
         &&op_MovMasked_kF, &&op_MovMasked_kD, &&op_MovMasked_kI, &&op_MovMasked_kU, &&op_MovMasked_kB,
         &&op_Add_kF, &&op_Add_kD, &&op_Add_kI, &&op_Add_kU, &&op_default,
@@ -261,7 +313,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     ComponentLanes* D;
     const ComponentLanes *A, *B, *C;
 #define in (*ip)
-#define DISPATCH() goto *kTable[ip->op]
+#define DISPATCH() goto *kTable[ip->op + (ip->n > 1 ? 240 : 0)]
 #define NEXT() \
     do {       \
         ++ip;  \
@@ -273,6 +325,15 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
         A = regs + aOf(ip);   \
         B = regs + bOf(ip);   \
     } while (0)
+#define ONE(...)                                                                         \
+    do {                                                                                 \
+        D = regs + dOf(ip);                                                              \
+        A = regs + aOf(ip);                                                              \
+        B = regs + bOf(ip);                                                              \
+        C = regs + cOf(ip);                                                              \
+        __VA_ARGS__;                                                                     \
+    } while (0);                                                                         \
+    NEXT()
 #define EACH(...)                                                                        \
     do {                                                                                 \
         ComponentLanes* const d0 = regs + dOf(ip);                                       \
@@ -290,102 +351,171 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
     NEXT()
     DISPATCH();
             // Moves: 32-bit types copy their 32 bytes, double all 64.
+            op1_Mov_kF: op1_Mov_kI: op1_Mov_kU: op1_Mov_kB: ONE(D->i = A->i;);
             op_Mov_kF: op_Mov_kI: op_Mov_kU: op_Mov_kB:
                 EACH(D->i = A->i;);
+            op1_Mov_kD: ONE(D->d = A->d;);
             op_Mov_kD: EACH(D->d = A->d;);
+            op1_MovMasked_kF: op1_MovMasked_kI: op1_MovMasked_kU: op1_MovMasked_kB: ONE(D->i = regs[kExec].i ? A->i : D->i;);
             op_MovMasked_kF: op_MovMasked_kI: op_MovMasked_kU:
             op_MovMasked_kB:
                 EACH(D->i = regs[kExec].i ? A->i : D->i;);
+            op1_MovMasked_kD: ONE(D->d = wide(regs[kExec].i) ? A->d : D->d;);
             op_MovMasked_kD: EACH(D->d = wide(regs[kExec].i) ? A->d : D->d;);
 
+            op1_Add_kF: ONE(D->f = A->f + B->f;);
             op_Add_kF: EACH(D->f = A->f + B->f;);
+            op1_Add_kD: ONE(D->d = A->d + B->d;);
             op_Add_kD: EACH(D->d = A->d + B->d;);
+            op1_Add_kI: ONE(D->u = A->u + B->u;);
             op_Add_kI: EACH(D->u = A->u + B->u;);  // wraps (§4.1.3: modulo 2^32)
+            op1_Add_kU: ONE(D->u = A->u + B->u;);
             op_Add_kU: EACH(D->u = A->u + B->u;);
+            op1_Sub_kF: ONE(D->f = A->f - B->f;);
             op_Sub_kF: EACH(D->f = A->f - B->f;);
+            op1_Sub_kD: ONE(D->d = A->d - B->d;);
             op_Sub_kD: EACH(D->d = A->d - B->d;);
+            op1_Sub_kI: op1_Sub_kU: ONE(D->u = A->u - B->u;);
             op_Sub_kI: op_Sub_kU: EACH(D->u = A->u - B->u;);
+            op1_Mul_kF: ONE(D->f = A->f * B->f;);
             op_Mul_kF: EACH(D->f = A->f * B->f;);
+            op1_Mul_kD: ONE(D->d = A->d * B->d;);
             op_Mul_kD: EACH(D->d = A->d * B->d;);
+            op1_Mul_kI: op1_Mul_kU: ONE(D->u = A->u * B->u;);
             op_Mul_kI: op_Mul_kU: EACH(D->u = A->u * B->u;);
+            op1_Div_kF: ONE(D->f = A->f / B->f;);
             op_Div_kF: EACH(D->f = A->f / B->f;);
+            op1_Div_kD: ONE(D->d = A->d / B->d;);
             op_Div_kD: EACH(D->d = A->d / B->d;);
+            op1_Div_kI: ONE(D->i = divInt(A->i, B->i););
             op_Div_kI: EACH(D->i = divInt(A->i, B->i););
+            op1_Div_kU: ONE(D->u = divUint(A->u, B->u););
             op_Div_kU: EACH(D->u = divUint(A->u, B->u););
+            op1_Mod_kI: ONE(D->u = modUint(A->u, B->u););
             op_Mod_kI: EACH(D->u = modUint(A->u, B->u););  // signed too: umod, as Mesa
+            op1_Mod_kU: ONE(D->u = modUint(A->u, B->u););
             op_Mod_kU: EACH(D->u = modUint(A->u, B->u););
+            op1_Neg_kF: ONE(D->f = -A->f;);
             op_Neg_kF: EACH(D->f = -A->f;);
+            op1_Neg_kD: ONE(D->d = -A->d;);
             op_Neg_kD: EACH(D->d = -A->d;);
+            op1_Neg_kI: op1_Neg_kU: ONE(D->u = 0u - A->u;);
             op_Neg_kI: op_Neg_kU: EACH(D->u = 0u - A->u;);
 
+            op1_Lt_kF: ONE(D->u = boolOf(A->f < B->f););
             op_Lt_kF: EACH(D->u = boolOf(A->f < B->f););
+            op1_Lt_kD: ONE(D->u = boolOf(A->d < B->d););
             op_Lt_kD: EACH(D->u = boolOf(A->d < B->d););
+            op1_Lt_kI: ONE(D->u = boolOf(A->i < B->i););
             op_Lt_kI: EACH(D->u = boolOf(A->i < B->i););
+            op1_Lt_kU: ONE(D->u = boolOf(I(A->u < B->u)););
             op_Lt_kU: EACH(D->u = boolOf(I(A->u < B->u)););
+            op1_Le_kF: ONE(D->u = boolOf(A->f <= B->f););
             op_Le_kF: EACH(D->u = boolOf(A->f <= B->f););
+            op1_Le_kD: ONE(D->u = boolOf(A->d <= B->d););
             op_Le_kD: EACH(D->u = boolOf(A->d <= B->d););
+            op1_Le_kI: ONE(D->u = boolOf(A->i <= B->i););
             op_Le_kI: EACH(D->u = boolOf(A->i <= B->i););
+            op1_Le_kU: ONE(D->u = boolOf(I(A->u <= B->u)););
             op_Le_kU: EACH(D->u = boolOf(I(A->u <= B->u)););
+            op1_Gt_kF: ONE(D->u = boolOf(A->f > B->f););
             op_Gt_kF: EACH(D->u = boolOf(A->f > B->f););
+            op1_Gt_kD: ONE(D->u = boolOf(A->d > B->d););
             op_Gt_kD: EACH(D->u = boolOf(A->d > B->d););
+            op1_Gt_kI: ONE(D->u = boolOf(A->i > B->i););
             op_Gt_kI: EACH(D->u = boolOf(A->i > B->i););
+            op1_Gt_kU: ONE(D->u = boolOf(I(A->u > B->u)););
             op_Gt_kU: EACH(D->u = boolOf(I(A->u > B->u)););
+            op1_Ge_kF: ONE(D->u = boolOf(A->f >= B->f););
             op_Ge_kF: EACH(D->u = boolOf(A->f >= B->f););
+            op1_Ge_kD: ONE(D->u = boolOf(A->d >= B->d););
             op_Ge_kD: EACH(D->u = boolOf(A->d >= B->d););
+            op1_Ge_kI: ONE(D->u = boolOf(A->i >= B->i););
             op_Ge_kI: EACH(D->u = boolOf(A->i >= B->i););
+            op1_Ge_kU: ONE(D->u = boolOf(I(A->u >= B->u)););
             op_Ge_kU: EACH(D->u = boolOf(I(A->u >= B->u)););
+            op1_Eq_kF: ONE(D->u = boolOf(A->f == B->f););
             op_Eq_kF: EACH(D->u = boolOf(A->f == B->f););
+            op1_Eq_kD: ONE(D->u = boolOf(A->d == B->d););
             op_Eq_kD: EACH(D->u = boolOf(A->d == B->d););
+            op1_Eq_kI: op1_Eq_kU: op1_Eq_kB: ONE(D->u = boolOf(A->i == B->i););
             op_Eq_kI: op_Eq_kU: op_Eq_kB: EACH(D->u = boolOf(A->i == B->i););
+            op1_Ne_kF: ONE(D->u = boolOf(A->f != B->f););
             op_Ne_kF: EACH(D->u = boolOf(A->f != B->f););
+            op1_Ne_kD: ONE(D->u = boolOf(A->d != B->d););
             op_Ne_kD: EACH(D->u = boolOf(A->d != B->d););
+            op1_Ne_kI: op1_Ne_kU: op1_Ne_kB: ONE(D->u = boolOf(A->i != B->i););
             op_Ne_kI: op_Ne_kU: op_Ne_kB: EACH(D->u = boolOf(A->i != B->i););
 
+            op1_BitAnd_kI: op1_BitAnd_kU: op1_BitAnd_kB: ONE(D->u = A->u & B->u;);
             op_BitAnd_kI: op_BitAnd_kU: op_BitAnd_kB: EACH(D->u = A->u & B->u;);
+            op1_BitOr_kI: op1_BitOr_kU: op1_BitOr_kB: ONE(D->u = A->u | B->u;);
             op_BitOr_kI: op_BitOr_kU: op_BitOr_kB: EACH(D->u = A->u | B->u;);
+            op1_BitXor_kI: op1_BitXor_kU: op1_BitXor_kB: ONE(D->u = A->u ^ B->u;);
             op_BitXor_kI: op_BitXor_kU: op_BitXor_kB: EACH(D->u = A->u ^ B->u;);
+            op1_BitNot_kI: op1_BitNot_kU: ONE(D->u = ~A->u;);
             op_BitNot_kI: op_BitNot_kU: EACH(D->u = ~A->u;);
+            op1_BitNot_kB: ONE(D->u = A->u ^ 1u;);
             op_BitNot_kB: EACH(D->u = A->u ^ 1u;);
             // Shift counts are taken modulo 32, as gallivm masks them (GLSL: undefined past 31).
+            op1_Shl_kI: op1_Shl_kU: ONE(D->u = A->u << (B->u & 31u););
             op_Shl_kI: op_Shl_kU: EACH(D->u = A->u << (B->u & 31u););
+            op1_Shr_kI: ONE(D->i = A->i >> I(B->u & 31u););
             op_Shr_kI: EACH(D->i = A->i >> I(B->u & 31u););  // arithmetic for int (§5.9)
+            op1_Shr_kU: ONE(D->u = A->u >> (B->u & 31u););
             op_Shr_kU: EACH(D->u = A->u >> (B->u & 31u););
 
+            op1_ConvertFrom_kF: op1_ConvertFrom_kD: op1_ConvertFrom_kI: op1_ConvertFrom_kU: op1_ConvertFrom_kB: ONE(convert(*D, BasicType(in.op % 5), *A, in.from););
             op_ConvertFrom_kF: op_ConvertFrom_kD: op_ConvertFrom_kI:
             op_ConvertFrom_kU: op_ConvertFrom_kB:
                 EACH(convert(*D, BasicType(in.op % 5), *A, in.from););
 
+            op1_Select_kF: op1_Select_kI: op1_Select_kU: op1_Select_kB: ONE(D->i = (A->u != 0u) ? B->i : C->i;);
             op_Select_kF: op_Select_kI: op_Select_kU: op_Select_kB:
                 EACH(D->i = (A->u != 0u) ? B->i : C->i;);
+            op1_Select_kD: ONE(D->d = wide(I(A->u != 0u)) ? B->d : C->d;);
             op_Select_kD: EACH(D->d = wide(I(A->u != 0u)) ? B->d : C->d;);
 
+            op1_MaskFromBool_kB: ONE(D->i = 0 - A->i;);
             op_MaskFromBool_kB: EACH(D->i = 0 - A->i;);
+            op1_MaskAnd_kB: ONE(D->i = A->i & B->i;);
             op_MaskAnd_kB: EACH(D->i = A->i & B->i;);
+            op1_MaskAndNot_kB: ONE(D->i = A->i & ~B->i;);
             op_MaskAndNot_kB: EACH(D->i = A->i & ~B->i;);
+            op1_MaskOr_kB: ONE(D->i = A->i | B->i;);
             op_MaskOr_kB: EACH(D->i = A->i | B->i;);
             // The built-ins run inline (program.h), with the table's lane functions.
+            op1_Max_kF: ONE(D->f = detail::maxLanes<float>(A->f, B->f););
             op_Max_kF: EACH(D->f = detail::maxLanes<float>(A->f, B->f););
+            op1_Min_kF: ONE(D->f = detail::minLanes<float>(A->f, B->f););
             op_Min_kF: EACH(D->f = detail::minLanes<float>(A->f, B->f););
+            op1_Clamp_kF: ONE(D->f = detail::minLanes<float>(detail::maxLanes<float>(A->f, B->f), C->f););
             op_Clamp_kF: EACH(D->f = detail::minLanes<float>(detail::maxLanes<float>(A->f, B->f), C->f););
+            op1_Mix_kF: ONE(D->f = A->f * (1.0f - C->f) + B->f * C->f;);
             op_Mix_kF: EACH(D->f = A->f * (1.0f - C->f) + B->f * C->f;);  // x·(1 − a) + y·a, as the table
+            op1_Abs_kF: ONE(D->u = A->u & 0x7fffffffu;);
             op_Abs_kF: EACH(D->u = A->u & 0x7fffffffu;);  // fabs: the sign bit cleared
+            op1_Sqrt_kF: ONE(D->f = detail::sqrtLanes<float>(A->f););
             op_Sqrt_kF: EACH(D->f = detail::sqrtLanes<float>(A->f););
+            op1_InverseSqrt_kF: ONE(D->f = 1.0f / detail::sqrtLanes<float>(A->f););
             op_InverseSqrt_kF: EACH(D->f = 1.0f / detail::sqrtLanes<float>(A->f););
+            op1_Floor_kF: ONE(D->f = detail::floorLanes<float>(A->f););
             op_Floor_kF: EACH(D->f = detail::floorLanes<float>(A->f););
+            op1_Pow_kF: ONE(D->f = detail::powLanes(A->f, B->f););
             op_Pow_kF: EACH(D->f = detail::powLanes(A->f, B->f););
-            op_Dot_kF: { OPERANDS();
+            op1_Dot_kF: op_Dot_kF: { OPERANDS();
                 F sum = A->f * B->f;
                 for (int k = 1; k < ip->n; ++k) sum = sum + A[k].f * B[k].f;
                 D->f = sum;
                 NEXT();
             }
-            op_JumpIfNone_kB:
+            op1_JumpIfNone_kB: op_JumpIfNone_kB:
                 if (!anyOf(regs[aOf(ip)].i)) {
                     ip = code + in.target();
                     DISPATCH();
                 }
                 NEXT();
-            op_IfBegin_kB: {  // the three instructions of an if's head (compact.h fuseIfHeads)
+            op1_IfBegin_kB: op_IfBegin_kB: {  // the three instructions of an if's head (compact.h fuseIfHeads)
                 const I saved = regs[kExec].i;
                 regs[dOf(ip)].i = saved;
                 regs[kExec].i = saved & regs[bOf(ip)].i;
@@ -395,12 +525,12 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 }
                 NEXT();
             }
-            op_Jump_kB:
+            op1_Jump_kB: op_Jump_kB:
                 if (in.target() <= ip - code && ++backwardJumps > kMaxLoopIterations) return false;
                 ip = code + in.target();
                 DISPATCH();
 
-            op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
+            op1_Gather_kF: op1_Gather_kI: op1_Gather_kU: op1_Gather_kB: op1_Gather_kD: op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
             op_Gather_kD: {
                 OPERANDS();
                 // n components (compact.cpp fuseRuns): component j from b + j, clamped below c − j.
@@ -423,7 +553,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 }
                 NEXT();
             }
-            op_Scatter_kF: op_Scatter_kI: op_Scatter_kU:
+            op1_Scatter_kF: op1_Scatter_kI: op1_Scatter_kU: op1_Scatter_kB: op1_Scatter_kD: op_Scatter_kF: op_Scatter_kI: op_Scatter_kU:
             op_Scatter_kB: op_Scatter_kD: {
                 OPERANDS();
                 const I exec = regs[kExec].i;
@@ -435,7 +565,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 }
                 NEXT();
             }
-            op_Builtin_kF: {
+            op1_Builtin_kF: op_Builtin_kF: {
                 const BuiltinCall& call = program.builtinCalls[size_t(aOf(ip))];
                 BuiltinArgument args[8];
                 const size_t count = std::min<size_t>(call.argTemplates.size(), 8);
@@ -449,21 +579,22 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
                 else evaluateBuiltin(call.op, args, int(count), result, regs[kExec].i);
                 NEXT();
             }
-            op_Ddx_kF: OPERANDS(); D->f = ddx(A->f); NEXT();
-            op_Ddy_kF: OPERANDS(); D->f = ddy(A->f); NEXT();
-            op_Fwidth_kF: { OPERANDS();
+            op1_Ddx_kF: op_Ddx_kF: OPERANDS(); D->f = ddx(A->f); NEXT();
+            op1_Ddy_kF: op_Ddy_kF: OPERANDS(); D->f = ddy(A->f); NEXT();
+            op1_Fwidth_kF: op_Fwidth_kF: { OPERANDS();
                 F x = ddx(A->f), y = ddy(A->f);
                 D->f = (x < 0 ? -x : x) + (y < 0 ? -y : y);
                 NEXT();
             }
-            op_Record_kB:
+            op1_Record_kB: op_Record_kB:
                 if (sink && regs[kExec].i[sink->lane] && regs[program.records[size_t(aOf(ip))].guard].i[sink->lane])
                     record(program, program.records[size_t(aOf(ip))], regs, *sink);
                 NEXT();
-            op_LoopIteration_kI: OPERANDS(); D->i = D->i + (regs[kExec].i & 1); NEXT();
-            op_End_kB: return true;
-            op_default: NEXT();  // the lowering emits no other combination
+            op1_LoopIteration_kI: op_LoopIteration_kI: OPERANDS(); D->i = D->i + (regs[kExec].i & 1); NEXT();
+            op1_End_kB: op_End_kB: return true;
+            op1_default: op_default: NEXT();  // the lowering emits no other combination
 #undef EACH
+#undef ONE
 #undef NEXT
 #undef DISPATCH
 #undef OPERANDS
