@@ -50,7 +50,7 @@ std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
             Instr& f = out.back();
             const bool outside = x.a < f.d || x.a > f.d + f.n;  // the index is not one of the results
             const bool apart = f.d + f.n + 1 <= f.b || f.d >= f.b + f.c;  // nor are the results in the array
-            if (f.op == x.op && f.n < 255 && x.a == f.a && x.d == f.d + f.n && x.b == f.b + f.n &&
+            if (f.op == x.op && f.n < 255 && x.a == f.a && x.sa == f.sa && x.d == f.d + f.n && x.b == f.b + f.n &&
                 x.c == f.c - f.n && outside && apart) {
                 ++f.n;
                 newIndex[i] = int(out.size()) - 1;
@@ -280,6 +280,37 @@ std::vector<Instr> dropDead(const Program& p, const std::vector<Instr>& code) {
     return withoutDropped(code, drop);
 }
 
+// `t = i * K; d = a[t]` (K a constant int of 1–255: an array of vec3 or mat4
+// indexed by i) becomes one Gather that scales its index by K itself
+// (Instr::sa), when t is read nowhere else: the same wrapping product, one
+// dispatch less.
+std::vector<Instr> scaleGatherIndices(const Program& p, std::vector<Instr> code) {
+    std::vector<char> drop(code.size(), 0);
+    auto constantInt = [&](int reg, int& value) {
+        for (const Program::Constant& c : p.constants)
+            if (c.reg == reg) {
+                for (int l = 1; l < kLanes; ++l)
+                    if (c.value.i[l] != c.value.i[0]) return false;
+                value = c.value.i[0];
+                return true;
+            }
+        return false;
+    };
+    for (size_t j = 1; j < code.size(); ++j) {
+        Instr& g = code[j];
+        const Instr& m = code[j - 1];
+        int k = 0;
+        if (baseOf(g) != Base::Gather || g.sa != 1 || m.op != opcode(Base::Mul, BasicType::Int) || m.n != 1 ||
+            m.d != g.a || m.d < p.firstTemporary || m.a == m.d || !constantInt(m.b, k) || k < 1 || k > 255)
+            continue;
+        if (readAfter(p, code, j + 1, m.d, 1)) continue;
+        g.a = m.a;
+        g.sa = uint8_t(k);
+        drop[j - 1] = 1;
+    }
+    return withoutDropped(code, drop);
+}
+
 }  // namespace
 
 std::vector<Instr> hoistInvariant(Program& p, std::vector<char> invariant, std::vector<char> fixed) {
@@ -449,7 +480,7 @@ void compactProgram(Program& p, bool keepRecording) {
     if (!keepRecording)
         for (int pass = 0; pass < 4; ++pass) {  // a fold can make the move after it foldable
             const size_t before = p.code.size();
-            p.code = fuseRuns(dropDead(p, foldMoves(p, p.code)));
+            p.code = fuseRuns(scaleGatherIndices(p, dropDead(p, foldMoves(p, p.code))));
             if (p.code.size() == before) break;
         }
     p.code.push_back(Instr{opcode(Base::End, BasicType::Bool)});  // execute() stops there

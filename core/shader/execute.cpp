@@ -534,7 +534,7 @@ bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sin
             op_Gather_kD: {
                 OPERANDS();
                 // n components (compact.cpp fuseRuns): component j from b + j, clamped below c − j.
-                const I index = A->i;
+                const I index = I(U(A->i) * uint32_t(ip->sa));  // sa: compact.cpp scaleGatherIndices
                 const int n = ip->n;
                 // An index the same in every lane (a loop counter, a uniform) reads one register whole.
                 if (!anyOf(index != index[0])) {

@@ -45,7 +45,7 @@ enum class Base : uint16_t {
     Abs, Sqrt, InverseSqrt, Floor, Pow,    // abs(a), sqrt(a), 1/sqrt(a), floor(a), pow(a, b)
     JumpIfNone,                            // if no lane of a.i is set, go to `target`
     Jump,                                  // go to `target`
-    Gather,                                // d+j = regs[b + j + clamp(a.i, 0, c − j − 1)] lane by lane, j < n
+    Gather,                                // d+j = regs[b + j + clamp(a.i · sa, 0, c − j − 1)] lane by lane, j < n
     Scatter,                               // regs[d + clamp(a.i, 0, c − 1)] = b where exec
     Builtin,                               // Program::builtinCalls[a]
     Ddx, Ddy, Fwidth,                      // float: differences across the 2×2 quad; |ddx| + |ddy|
