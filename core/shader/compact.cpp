@@ -43,6 +43,20 @@ std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
         bool fusable = baseOf(x) < Base::JumpIfNone && x.n == 1;  // (run again after foldMoves)
         const Base xb = baseOf(x);
         bool select = xb == Base::Select || xb == Base::Clamp || xb == Base::Mix;  // three operands
+        // Gathers of a vector's components with one index (a[i].xyz): register
+        // k of the destination from element k of each of the array's elements,
+        // the clamp's bound shrinking by one per component (c − k).
+        if (!out.empty() && xb == Base::Gather && !target[i]) {
+            Instr& f = out.back();
+            const bool outside = x.a < f.d || x.a > f.d + f.n;  // the index is not one of the results
+            const bool apart = f.d + f.n + 1 <= f.b || f.d >= f.b + f.c;  // nor are the results in the array
+            if (f.op == x.op && f.n < 255 && x.a == f.a && x.sa == f.sa && x.d == f.d + f.n && x.b == f.b + f.n &&
+                x.c == f.c - f.n && outside && apart) {
+                ++f.n;
+                newIndex[i] = int(out.size()) - 1;
+                continue;
+            }
+        }
         if (!out.empty() && fusable && !target[i]) {
             Instr& f = out.back();
             auto step = [&](int first, int next, uint8_t& stride) {
@@ -97,7 +111,7 @@ void eachRead(const Program& p, const Instr& in, Fn fn) {
     }
     switch (b) {
         case Base::JumpIfNone: case Base::Ddx: case Base::Ddy: case Base::Fwidth: fn(in.a); break;
-        case Base::Gather: fn(in.a); span(in.b, in.c); break;
+        case Base::Gather: fn(in.a); span(in.b, in.c); break;  // (n components: within the same span)
         case Base::Scatter: fn(in.a); fn(in.b); span(in.d, in.c); break;
         case Base::Dot: span(in.a, in.n); span(in.b, in.n); break;
         case Base::LoopIteration: fn(in.d); break;
@@ -115,7 +129,8 @@ void eachRead(const Program& p, const Instr& in, Fn fn) {
 std::pair<int, int> fullWrite(const Instr& in) {
     const Base b = baseOf(in);
     if (componentWise(b) && b != Base::MovMasked) return {in.d, in.n};
-    if (b == Base::Gather || b == Base::Dot || b == Base::Ddx || b == Base::Ddy || b == Base::Fwidth) return {in.d, 1};
+    if (b == Base::Gather) return {in.d, in.n};
+    if (b == Base::Dot || b == Base::Ddx || b == Base::Ddy || b == Base::Fwidth) return {in.d, 1};
     return {0, 0};
 }
 
@@ -222,7 +237,8 @@ void eachWrite(const Program& p, const Instr& in, Fn fn) {
     };
     if (componentWise(b)) return span(in.d, in.n);
     switch (b) {
-        case Base::Gather: case Base::Dot: case Base::Ddx: case Base::Ddy: case Base::Fwidth:
+        case Base::Gather: span(in.d, in.n); break;
+        case Base::Dot: case Base::Ddx: case Base::Ddy: case Base::Fwidth:
         case Base::LoopIteration: fn(in.d); break;
         case Base::Scatter: span(in.d, in.c); break;
         case Base::Builtin: {
@@ -233,6 +249,66 @@ void eachWrite(const Program& p, const Instr& in, Fn fn) {
         }
         default: break;
     }
+}
+
+// Drops what nothing reads: an instruction whose only effect is to write
+// temporaries that no path reads before they are written again (the mask a
+// recorded `?:` side guards its records with, in the unrecorded program; a
+// copy whose reader was folded away), and a write of kExec that the next
+// instruction overwrites whole without reading it (clearing kExec after a
+// `return` right before the enclosing if's end restores it).
+std::vector<Instr> dropDead(const Program& p, const std::vector<Instr>& code) {
+    std::vector<char> drop(code.size(), 0);
+    for (size_t i = 0; i + 1 < code.size(); ++i) {
+        const Instr& in = code[i];
+        const Base b = baseOf(in);
+        if (!componentWise(b) && b != Base::Dot && b != Base::Gather) continue;
+        const int count = componentWise(b) || b == Base::Gather ? in.n : 1;
+        if (in.d >= p.firstTemporary) {
+            if (!readAfter(p, code, i + 1, in.d, count)) drop[i] = 1;
+            continue;
+        }
+        const Instr& next = code[i + 1];
+        const Base nb = baseOf(next);
+        if (in.d != kExec || count != 1 || !componentWise(nb) || nb == Base::MovMasked ||
+            next.d != kExec)
+            continue;
+        bool reads = false;
+        eachRead(p, next, [&](int r) { reads |= r == kExec; });
+        if (!reads) drop[i] = 1;
+    }
+    return withoutDropped(code, drop);
+}
+
+// `t = i * K; d = a[t]` (K a constant int of 1–255: an array of vec3 or mat4
+// indexed by i) becomes one Gather that scales its index by K itself
+// (Instr::sa), when t is read nowhere else: the same wrapping product, one
+// dispatch less.
+std::vector<Instr> scaleGatherIndices(const Program& p, std::vector<Instr> code) {
+    std::vector<char> drop(code.size(), 0);
+    auto constantInt = [&](int reg, int& value) {
+        for (const Program::Constant& c : p.constants)
+            if (c.reg == reg) {
+                for (int l = 1; l < kLanes; ++l)
+                    if (c.value.i[l] != c.value.i[0]) return false;
+                value = c.value.i[0];
+                return true;
+            }
+        return false;
+    };
+    for (size_t j = 1; j < code.size(); ++j) {
+        Instr& g = code[j];
+        const Instr& m = code[j - 1];
+        int k = 0;
+        if (baseOf(g) != Base::Gather || g.sa != 1 || m.op != opcode(Base::Mul, BasicType::Int) || m.n != 1 ||
+            m.d != g.a || m.d < p.firstTemporary || m.a == m.d || !constantInt(m.b, k) || k < 1 || k > 255)
+            continue;
+        if (readAfter(p, code, j + 1, m.d, 1)) continue;
+        g.a = m.a;
+        g.sa = uint8_t(k);
+        drop[j - 1] = 1;
+    }
+    return withoutDropped(code, drop);
 }
 
 }  // namespace
@@ -404,7 +480,7 @@ void compactProgram(Program& p, bool keepRecording) {
     if (!keepRecording)
         for (int pass = 0; pass < 4; ++pass) {  // a fold can make the move after it foldable
             const size_t before = p.code.size();
-            p.code = fuseRuns(foldMoves(p, p.code));
+            p.code = fuseRuns(scaleGatherIndices(p, dropDead(p, foldMoves(p, p.code))));
             if (p.code.size() == before) break;
         }
     p.code.push_back(Instr{opcode(Base::End, BasicType::Bool)});  // execute() stops there

@@ -298,6 +298,7 @@ void Lowerer::recordDiscard(const TSourceLoc& loc) {
 void Lowerer::addRecordPoint(RecordPoint p, const TSourceLoc& loc) {
     p.line = loc.line;
     p.piece = loc.string;
+    p.guard = recordGuard_;
     for (const FunctionContext& f : functions)
         for (const LoopContext& l : f.loops) {
             p.loopCounters.push_back(l.counter);
@@ -411,6 +412,41 @@ Value Lowerer::call(TIntermAggregate* node) {
         store(p, ins[i], node->getLoc(), false);
     }
     FunctionContext fc;
+    if (const ReturnChain chain = pureFunctions_.count(name) ? returnChain(def, pureFunctions_) : ReturnChain{}; chain.ok) {
+        // (lowering_internal.h ReturnChain) kExec stays as it is: no lane returns early.
+        // The records after a head are guarded by the lanes that have not returned.
+        fc.returned = neverSet_;
+        functions.push_back(fc);
+        const int outerGuard = recordGuard_;
+        std::vector<Value> conditions, values;
+        for (const ReturnChain::Head& h : chain.heads) {
+            conditions.push_back(toTemps(rvalue(h.condition)));
+            values.push_back(toTemps(rvalue(h.value)));
+            if (recordable_) {
+                const int m = maskOf(*this, conditions.back());
+                const int g = temp();
+                emit(Base::MaskAndNot, BasicType::Bool, g, recordGuard_, m);
+                recordGuard_ = g;
+            }
+        }
+        for (TIntermNode* n : chain.rest) statement(n);
+        Value result = rvalue(chain.last);
+        recordGuard_ = outerGuard;
+        for (size_t j = chain.heads.size(); j-- > 0;) {
+            Value r;
+            for (int k = 0; k < result.size(); ++k) {
+                const int d = temp();
+                emit(Base::Select, values[j].types[size_t(k)], d, conditions[j].regs[0], values[j].regs[size_t(k)],
+                     result.regs[size_t(k)]);
+                r.regs.push_back(d);
+                r.types.push_back(values[j].types[size_t(k)]);
+            }
+            result = r;
+        }
+        functions.pop_back();
+        for (long long id : aliased) aliases_.erase(id);
+        return result;
+    }
     if (returnsOnlyAtEnd_.count(body)) {
         fc.returned = neverSet_;  // always empty: compact.cpp drops what reads it
     } else {
@@ -418,10 +454,11 @@ Value Lowerer::call(TIntermAggregate* node) {
         emit(Base::MaskAndNot, BasicType::Bool, fc.returned, kExec, kExec);
     }
     if (def->getType().getBasicType() != EbtVoid) fc.result = valueOfType(def->getType(), false);
-    // A body that no lane leaves early, in a shader without discard, ends with
-    // kExec as it began (each if, loop and switch in it restores its entry):
+    // A body that no lane leaves early and that cannot discard (nor any
+    // function it calls) ends with kExec as it began (each if, loop and switch
+    // in it restores its entry, and kExec never holds a discarded lane):
     // nothing to save and restore.
-    const bool keepsExec = returnsOnlyAtEnd_.count(body) && !discards_;
+    const bool keepsExec = returnsOnlyAtEnd_.count(body) && !discardingFunctions_.count(name);
     int entry = keepsExec ? kExec : copyExec(*this);
     functions.push_back(fc);
     statement(body);
@@ -505,6 +542,7 @@ void Lowerer::run() {
             globalCode.push_back(child);  // global initialisers, run before main (§4.3)
         }
     }
+    functionFacts(functions_, discardingFunctions_, pureFunctions_);
     auto main = functions_.find("main(");
     if (main == functions_.end()) throw Unsupported("no main()", TSourceLoc{});
     neverSet_ = permanent();
@@ -540,8 +578,10 @@ LoweredStage Lowerer::take() {
         for (int& r : c.argFirstRegister) r = R(r);
         c.resultFirstRegister = R(c.resultFirstRegister);
     }
-    for (RecordPoint& p : program_.records)
+    for (RecordPoint& p : program_.records) {
         for (int& r : p.loopCounters) r = R(r);
+        p.guard = R(p.guard);
+    }
     program_.firstTemporary = base;
     program_.registerCount = base + tempMax_;
     LoweredStage out;

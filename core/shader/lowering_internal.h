@@ -50,11 +50,17 @@ struct LValue {
     int memberOffset = 0;  // its first component within root
 };
 
+// What a loop's body can do to the loop's lanes: break out of it, continue
+// (not counting nested loops' own), or discard (itself or through a call).
+struct LoopExits {
+    bool breaks = false, continues = false, discards = false;
+};
 struct LoopContext {
     int active = 0;   // lanes still looping (break removes them)
     int cont = 0;     // lanes that continued this iteration
     int counter = 0;  // iteration counter (recording)
     int line = 0, piece = 0;  // where the loop statement is (recording: which loop an iteration is of)
+    LoopExits exits;          // without break (continue), kExec never holds a lane not in active (in cont)
 };
 struct FunctionContext {
     int returned = 0;       // lanes that returned
@@ -68,9 +74,32 @@ struct FunctionContext {
 // may store to all lanes (no execution mask), added to `out`; returns whether
 // the body may return before its end (a return that is not its last statement).
 bool unmaskedStores(TIntermNode* body, std::set<const TIntermNode*>& out);
-// Whether an expression assigns, calls a user function or writes an out
-// argument: if not, computing it in lanes outside kExec changes nothing.
-bool hasEffects(TIntermNode* expression);
+// Whether an expression assigns, calls a user function that is not in
+// `pureFunctions` or writes an out argument: if not, computing it in lanes
+// outside kExec changes nothing.
+bool hasEffects(TIntermNode* expression, const std::set<std::string>* pureFunctions = nullptr);
+// Of the user functions (mangled name → EOpFunction): those that may discard
+// (themselves or through a call), and the pure ones — no discard, no loop (a
+// loop run for lanes whose values were never meant for it need not end), no
+// write to anything but their locals and `in` parameters, calling only pure functions.
+LoopExits loopExits(TIntermNode* body, const std::set<std::string>& discardingFunctions);
+// A pure function (functionFacts) whose body is `if (c0) return e0; if (c1)
+// return e1; … rest; return e;` with effect-free conditions and values and no
+// other return: it is c0 ? e0 : c1 ? e1 : … (rest; e), computed in every lane
+// and selected, instead of a `returned` mask and masked stores.
+struct ReturnChain {
+    bool ok = false;
+    struct Head {
+        glslang::TIntermTyped* condition;
+        glslang::TIntermTyped* value;
+    };
+    std::vector<Head> heads;
+    std::vector<TIntermNode*> rest;
+    glslang::TIntermTyped* last = nullptr;
+};
+ReturnChain returnChain(glslang::TIntermAggregate* def, const std::set<std::string>& pureFunctions);
+void functionFacts(const std::map<std::string, TIntermNode*>& functions, std::set<std::string>& discarding,
+                   std::set<std::string>& pure);
 
 class Lowerer {
 public:
@@ -142,6 +171,8 @@ public:
     std::set<const TIntermNode*> unmasked_;  // stores that need no mask (lowering_scope.cpp)
     std::set<const TIntermNode*> returnsOnlyAtEnd_;  // function bodies no lane leaves early
     bool discards_ = false;  // a discard anywhere in the stage
+    std::set<std::string> discardingFunctions_, pureFunctions_;  // functionFacts (lowering_scope.cpp)
+    int recordGuard_ = kExec;  // RecordPoint::guard of the records emitted now
     int neverSet_ = 0;  // a mask register that is only ever cleared (their `returned`)
     std::vector<char> writtenGlobalRegister_;  // by register: belongs to a global that is assigned
     std::map<std::string, TIntermNode*> functions_;  // mangled name → EOpFunction aggregate

@@ -45,7 +45,7 @@ enum class Base : uint16_t {
     Abs, Sqrt, InverseSqrt, Floor, Pow,    // abs(a), sqrt(a), 1/sqrt(a), floor(a), pow(a, b)
     JumpIfNone,                            // if no lane of a.i is set, go to `target`
     Jump,                                  // go to `target`
-    Gather,                                // d = regs[b + clamp(a.i, 0, c − 1)] lane by lane
+    Gather,                                // d+j = regs[b + j + clamp(a.i · sa, 0, c − j − 1)] lane by lane, j < n
     Scatter,                               // regs[d + clamp(a.i, 0, c − 1)] = b where exec
     Builtin,                               // Program::builtinCalls[a]
     Ddx, Ddy, Fwidth,                      // float: differences across the 2×2 quad; |ddx| + |ddy|
@@ -91,6 +91,9 @@ struct RecordPoint {
     int line = 0;
     int piece = 0;         // which SourcePiece the line is in
     int loopDepth = 0;     // how many loop counters precede (their registers below)
+    // A mask register the lane must be in besides kExec: the side of a `?:`
+    // that is computed in every lane (its calls pure) records only where chosen.
+    int guard = kExec;
     std::vector<int> loopCounters;  // registers of the enclosing loops' counters, outermost first
     std::vector<int> loopLines, loopPieces;  // where each of those loops' statements is
 };
