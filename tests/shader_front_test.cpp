@@ -221,3 +221,106 @@ void main() {
     s->runFragmentsRecorded(f.in, f.out, 5, lane5);
     for (const ShaderValueRecord& r : lane5.values) EXPECT_NE(r.name, kDiscardRecordName);
 }
+
+// A vertex shader's outputs fed to the fragment shader as drawWithShaders
+// would for a flat varying: every lane gets the provoking vertex's slots.
+static void feedFlat(const pl::ShaderVertexOutput& v, Fragments& f) {
+    for (size_t k = 0; k < v.varyings.size(); ++k)
+        for (int l = 0; l < kLanes; ++l) f.slots[k][l] = v.varyings[k];
+}
+
+TEST(ShaderFront, DoubleVaryingsTravelAsTheirBits) {
+    // 1 + 2^-40 is a double but no float (24-bit significand): sent through a
+    // float it would arrive as 1 and d.y − 1 would be 0. GLSL 4.00 §4.3.4:
+    // double inputs of a fragment shader are flat.
+    auto s = build(R"(#version 400
+flat in dvec3 d;
+flat in double e[2];
+out vec4 c;
+void main() { c = vec4(float((d.y - 1.0LF) * 1099511627776.0LF), float(d.x), float(e[1]), float(d.z + e[0])); }
+)",
+                   R"(#version 400
+in vec4 p;
+flat out dvec3 d;
+flat out double e[2];
+void main() { gl_Position = p; d = dvec3(-0.1LF, 1.0LF + 1.0LF / 1099511627776.0LF, 3.0LF); e[0] = 4.0LF; e[1] = 0.5LF; }
+)");
+    ASSERT_TRUE(s);
+    const pl::VaryingLayout& layout = s->varyingLayout();
+    ASSERT_EQ(layout.slots.size(), 3u);
+    EXPECT_EQ(layout.slots[0].components, 6);  // three doubles, two 32-bit slots each
+    EXPECT_TRUE(layout.slots[0].isInteger);    // copied, never interpolated
+    EXPECT_EQ(layout.slots[1].name, "e[0]");
+    EXPECT_EQ(layout.floatCount, 10);
+    pl::ShaderVertexInput in;
+    pl::ShaderVertexOutput out;
+    s->runVertices(&in, 1, &out);
+    ASSERT_EQ(out.varyings.size(), 10u);
+    // −0.1 is 0xBFB999999999999A (IEEE 754 binary64), low word first.
+    uint32_t words[2];
+    std::memcpy(words, &out.varyings[0], 8);
+    EXPECT_EQ(words[0], 0x9999999Au);
+    EXPECT_EQ(words[1], 0xBFB99999u);
+    Fragments f(layout.floatCount);
+    feedFlat(out, f);
+    f.run(*s);
+    for (int l = 0; l < kLanes; ++l) {
+        EXPECT_EQ(f.color(0, l), 1.0f);
+        EXPECT_EQ(f.color(1, l), -0.1f);  // float(−0.1 as a double) rounds to the float nearest 0.1, negated
+        EXPECT_EQ(f.color(2, l), 0.5f);
+        EXPECT_EQ(f.color(3, l), 7.0f);
+    }
+}
+
+TEST(ShaderFront, VaryingsMatchByLocationWhenNamesDiffer) {
+    // GL 4.6 §7.4.1: with layout(location) on both sides the interface matches
+    // by location (piglit's SSO tests use it inside one linked program).
+    auto s = build(R"(#version 410
+layout(location = 2) in vec2 there;
+layout(location = 0) in float first;
+out vec4 c;
+void main() { c = vec4(there, first, 1.0); }
+)",
+                   R"(#version 410
+in vec4 p;
+layout(location = 0) out float one;
+layout(location = 2) out vec2 here;
+void main() { gl_Position = p; one = 0.75; here = vec2(0.25, 0.5); }
+)");
+    ASSERT_TRUE(s);
+    pl::ShaderVertexInput in;
+    pl::ShaderVertexOutput out;
+    s->runVertices(&in, 1, &out);
+    ASSERT_EQ(out.varyings.size(), 3u);  // fragment inputs in declaration order: there.xy, first
+    EXPECT_EQ(out.varyings[0], 0.25f);
+    EXPECT_EQ(out.varyings[1], 0.5f);
+    EXPECT_EQ(out.varyings[2], 0.75f);
+}
+
+TEST(ShaderFront, ArraysOfArraysByTheExtensionBelow430) {
+    // glslang knows arrays of arrays only from #version 430; a 4.00 shader that
+    // enables GL_ARB_arrays_of_arrays is compiled as 4.30 (glsl_front_end.cpp).
+    auto s = build(R"(#version 400
+#extension GL_ARB_arrays_of_arrays: require
+flat in int k;
+out vec4 c;
+void main() {
+    float a[2][3] = float[2][3](float[3](1.0, 2.0, 3.0), float[3](4.0, 5.0, 6.0));
+    c = vec4(a[1][k], a[0][2], 0.0, 1.0);
+}
+)",
+                   "#version 400\nin vec4 p;\nflat out int k;\nvoid main() { gl_Position = p; k = 1; }\n");
+    ASSERT_TRUE(s);
+    Fragments f(s->varyingLayout().floatCount);
+    for (int l = 0; l < kLanes; ++l) f.setInt(0, l, l % 3);
+    f.run(*s);
+    for (int l = 0; l < kLanes; ++l) {
+        EXPECT_EQ(f.color(0, l), 4.0f + float(l % 3));
+        EXPECT_EQ(f.color(1, l), 3.0f);
+    }
+    // Without the extension a 4.00 shader keeps glslang's error, as GL gives one.
+    std::string error;
+    EXPECT_FALSE(build("#version 400\nout vec4 c;\nvoid main() { float a[2][2]; a[0][0] = 1.0; c = vec4(a[0][0]); }\n",
+                       kPassVertex, &error));
+    EXPECT_NE(error.find("arrays of arrays"), std::string::npos) << error;
+}

@@ -43,6 +43,21 @@ std::string joinPieces(const std::vector<SourcePiece>& pieces) {
     return text;
 }
 
+// GL_ARB_arrays_of_arrays makes arrays of arrays legal from GLSL 1.20 on; glslang
+// (12.0) knows no such extension — it rejects `#extension … : require` and
+// allows arrays of arrays only from #version 430, where they are core. A
+// shader of version 400–420 that enables the extension is handed to glslang
+// as version 430 with the #extension line commented out (same line numbers).
+// Nothing else between 4.00 and 4.30 changes what a valid shader means.
+// Older versions keep glslang's error (piglit has no such test in the selection).
+std::string withArraysOfArrays(std::string text) {
+    static const std::regex kExtension(R"(#[ \t]*extension[ \t]+GL_ARB_arrays_of_arrays\b)");
+    static const std::regex kVersion4(R"(((?:^|\n)[ \t]*#[ \t]*version[ \t]+)4[012]0\b)");
+    if (!std::regex_search(text, kExtension) || !std::regex_search(text, kVersion4)) return text;
+    text = std::regex_replace(text, kVersion4, "$01430", std::regex_constants::format_first_only);
+    return std::regex_replace(text, kExtension, "// $&");
+}
+
 }  // namespace
 
 std::string mapGlslangLog(const std::string& log, const std::vector<SourcePiece>& pieces,
@@ -86,7 +101,7 @@ Expected<std::unique_ptr<LinkedShaders>> compileAndLink(std::vector<SourcePiece>
     auto compile = [&](EShLanguage stage, const std::vector<SourcePiece>& pieces,
                        std::unique_ptr<glslang::TShader>& shader) -> std::optional<Error> {
         shader = std::make_unique<glslang::TShader>(stage);
-        std::string text = joinPieces(pieces);
+        std::string text = withArraysOfArrays(joinPieces(pieces));
         const char* strings[] = {text.c_str()};
         shader->setStrings(strings, 1);
         // No setEnvClient/setEnvTarget: plain OpenGL GLSL as a GL driver compiles it

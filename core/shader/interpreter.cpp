@@ -197,26 +197,34 @@ Status GlslInterpreter::setup() {
                              "redeclare them with the same interpolation qualifier (GLSL 1.30 §4.3.7)"};
     }
 
-    // Varyings: the fragment inputs in declaration order, one slot per vector or matrix column.
+    // Varyings: the fragment inputs in declaration order, one slot per vector or
+    // matrix column. A double (flat by GLSL 4.00 §4.3.4) travels as its bits in
+    // two slots, low word first, as a double attribute does (shader_executor.h).
     for (const ReflectedVariable& in : fsInputs_) {
         const ReflectedVariable* from = nullptr;
         for (const ReflectedVariable& out : vsOutputs_)
             if (out.name == vertexNameOf(in.name)) from = &out;
+        // Else by layout(location) (GL 4.6 §7.4.1: an interface matches by
+        // location where both declare one), the same type at the same location.
+        for (const ReflectedVariable& out : vsOutputs_)
+            if (!from && in.location >= 0 && out.location == in.location && out.shape.type == in.shape.type &&
+                out.shape.rows == in.shape.rows && out.shape.columns == in.shape.columns)
+                from = &out;
+        const bool isDouble = in.shape.type == BasicType::Double;
         for (int c = 0; c < in.shape.columns; ++c) {
             VaryingSlot slot;
             slot.name = in.shape.columns > 1 ? in.name + "[" + std::to_string(c) + "]" : in.name;
             slot.offset = layout_.floatCount;
-            slot.components = in.shape.rows;
+            slot.components = in.shape.rows * (isDouble ? 2 : 1);
             slot.qualifier = in.interpolation;
             slot.isInteger = in.shape.type != BasicType::Float;
-            if (in.shape.type == BasicType::Double)
-                return Error{in.name, "double varyings are not supported by the model", "use float varyings"};
             layout_.slots.push_back(slot);
             VaryingCopy copy;
             copy.vsRegister = from ? from->firstRegister + c * in.shape.rows : -1;
             copy.fsRegister = in.firstRegister + c * in.shape.rows;
             copy.components = in.shape.rows;
             copy.slot = slot.offset;
+            copy.isDouble = isDouble;
             varyingCopies_.push_back(copy);
             layout_.floatCount += slot.components;
         }
@@ -395,7 +403,10 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
             if (pointSizeRegister_ >= 0) o.pointSize = regs[pointSizeRegister_].f[l];
             o.varyings.assign(size_t(layout_.floatCount), 0.0f);
             for (const VaryingCopy& v : varyingCopies_)
-                if (v.vsRegister >= 0)
+                if (v.vsRegister >= 0 && v.isDouble)
+                    for (int c = 0; c < v.components; ++c)
+                        std::memcpy(&o.varyings[size_t(v.slot + 2 * c)], &regs[v.vsRegister + c].d[l], 8);
+                else if (v.vsRegister >= 0)
                     for (int c = 0; c < v.components; ++c)
                         std::memcpy(&o.varyings[size_t(v.slot + c)], &regs[v.vsRegister + c].i[l], 4);
         }
@@ -405,7 +416,17 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
 void GlslInterpreter::fragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out, const RecordSink* sink) {
     ComponentLanes* regs = registersFor(kFragmentStage, sink != nullptr);
     for (const VaryingCopy& v : varyingCopies_)
-        for (int c = 0; c < v.components; ++c) regs[v.fsRegister + c].f = in.varyings[v.slot + c];
+        for (int c = 0; c < v.components; ++c) {
+            if (!v.isDouble) {
+                regs[v.fsRegister + c].f = in.varyings[v.slot + c];
+                continue;
+            }
+            const FloatLanes &low = in.varyings[v.slot + 2 * c], &high = in.varyings[v.slot + 2 * c + 1];
+            for (int l = 0; l < kLanes; ++l) {
+                const float words[2] = {low[l], high[l]};
+                std::memcpy(&regs[v.fsRegister + c].d[l], words, 8);
+            }
+        }
     if (fragCoordRegister_ >= 0) {
         // gl_FragCoord.xy is the pixel centre (GL 4.6 §15.2.2: no pixel_center_integer).
         regs[fragCoordRegister_].f = __builtin_convertvector(in.x, FloatLanes) + 0.5f;

@@ -102,6 +102,7 @@ private:
     std::vector<ReflectedVariable> vsOutputs_, fsInputs_;
     struct VaryingCopy {
         int vsRegister = -1, fsRegister = 0, components = 1, slot = 0;
+        bool isDouble = false;  // two slots a component
     };
     std::vector<VaryingCopy> varyingCopies_;
     VaryingLayout layout_;

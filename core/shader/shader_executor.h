@@ -13,7 +13,8 @@
 // order the fragment shader's inputs are declared (GL 4.6 §11.1.2.1: outputs
 // match inputs by name or location). Integer and bool varyings (which GLSL
 // requires to be flat, §4.5) travel as their bits in a float slot and are
-// copied, never interpolated.
+// copied, never interpolated; a double varying (flat too) as its bits in two
+// slots, low word first.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -35,9 +36,9 @@ constexpr int kMaxColorOutputs = 8;
 struct VaryingSlot {
     std::string name;          // the GLSL name (an array element or struct member: "v[2]", "s.a")
     int offset = 0;            // first float slot
-    int components = 1;        // 1..4 (a matrix column, an array element: one slot each)
+    int components = 1;        // 1..4 (a matrix column, an array element: one slot each); 2..8 for doubles
     Qualifier qualifier = Qualifier::Smooth;
-    bool isInteger = false;    // int/uint/bool: bits in the slot, flat
+    bool isInteger = false;    // int/uint/bool/double: bits in the slot, flat
     // False when the fragment shader never reads it (an inactive input): stage 5
     // skips it and the fragment shader sees 0 there.
     bool readByFragmentShader = true;

@@ -105,6 +105,11 @@ EngineCapabilities modelCapabilities() {
     // glslang parses arrays of arrays (GLSL 4.30 core) and the interpreter runs
     // them (tests/shader_control_test.cpp).
     caps.extensions.insert("GL_ARB_arrays_of_arrays");
+    // Its layout(location) on varyings, in one linked program (the interpreter
+    // matches varyings by name, then by location); program pipelines are commands
+    // the runner does not cover (shader_test.cpp).
+    caps.extensions.insert("GL_ARB_separate_shader_objects");
+    caps.extensions.insert("GL_ARB_explicit_attrib_location");  // layout(location), core in 3.30
     return caps;
 }
 
