@@ -3,6 +3,8 @@
 #include <atomic>
 #include <array>
 #include <cstring>
+#include <regex>
+#include <set>
 
 #include <glslang/Include/Types.h>
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -26,6 +28,22 @@ std::string vertexNameOf(const std::string& fragmentInput) {
     if (fragmentInput == "gl_Color") return "gl_FrontColor";
     if (fragmentInput == "gl_SecondaryColor") return "gl_FrontSecondaryColor";
     return fragmentInput;
+}
+
+// The built-ins a stage redeclares with `smooth` written out. glslang (12.0)
+// marks the colour built-ins smooth with or without a redeclaration, and the
+// linker rule below tells `smooth` from no qualifier, so it is read from the
+// text (comments removed first).
+std::set<std::string> smoothRedeclaredBuiltIns(const std::vector<SourcePiece>& pieces) {
+    static const std::regex kComment(R"(//[^\n]*|/\*[\s\S]*?\*/)");
+    static const std::regex kSmooth(
+        R"(\bsmooth\s+(?:centroid\s+)?(?:in|out|varying)\s+(?:(?:highp|mediump|lowp)\s+)?vec4\s+(gl_\w+)\s*;)");
+    std::set<std::string> names;
+    for (const SourcePiece& p : pieces) {
+        const std::string code = std::regex_replace(p.text, kComment, " ");
+        for (std::sregex_iterator m(code.begin(), code.end(), kSmooth), end; m != end; ++m) names.insert((*m)[1]);
+    }
+    return names;
 }
 
 void writeComponent(ComponentLanes& r, BasicType t, double v) {
@@ -174,28 +192,35 @@ Status GlslInterpreter::setup() {
     // GLSL 1.30 §4.3.7 (unchanged in 4.x): gl_Color redeclared with an
     // interpolation qualifier needs gl_FrontColor and gl_BackColor, where the
     // vertex shader writes them, redeclared with the same one, and vice versa;
-    // likewise the secondary colours. glslang's linker does not check it; a GL
-    // linker must (piglit's linker/interpolation-qualifiers tests).
+    // likewise the secondary colours; "only required for variables that are
+    // statically used". glslang's linker does not check it; a GL linker must
+    // (piglit's linker/interpolation-qualifiers tests). As Mesa's linker
+    // (cross_validate_front_and_back_color): when the fragment shader uses
+    // gl_Color, each of gl_FrontColor and gl_BackColor the vertex shader writes
+    // is held to it, and no qualifier is not the same as `smooth` written out.
     const std::pair<TBuiltInVariable, std::array<TBuiltInVariable, 2>> kColorPairs[] = {
         {EbvColor, {EbvFrontColor, EbvBackColor}},
         {EbvSecondaryColor, {EbvFrontSecondaryColor, EbvBackSecondaryColor}}};
-    // As Mesa's linker: no qualifier is not the same as `smooth` written out.
-    auto qualifierText = [](const ReflectedVariable& v) -> std::string {
-        return v.interpolationDeclared ? qualifierName(v.interpolation) : "unqualified";
+    const std::set<std::string> vsSmooth = smoothRedeclaredBuiltIns(linked_->vertexPieces());
+    const std::set<std::string> fsSmooth = smoothRedeclaredBuiltIns(linked_->fragmentPieces());
+    // (glslang marks these built-ins smooth whether or not the text says so.)
+    auto qualifierText = [](const ReflectedVariable& v, const std::set<std::string>& smooth) -> std::string {
+        if (v.interpolation != Qualifier::Smooth) return qualifierName(v.interpolation);
+        return smooth.count(v.name) ? "smooth" : "unqualified";
     };
-    for (const auto& [fsColor, vsColors] : kColorPairs) {
-        std::vector<const ReflectedVariable*> used;  // every statically used one of the three
-        for (const ReflectedVariable& in : fsInputs_)
-            if (in.builtIn == fsColor) used.push_back(&in);
-        for (const ReflectedVariable& out : vsOutputs_)
-            if (out.builtIn == vsColors[0] || out.builtIn == vsColors[1]) used.push_back(&out);
-        for (const ReflectedVariable* v : used)
-            if (qualifierText(*v) != qualifierText(*used[0]))
-                return Error{used[0]->name + " / " + v->name,
-                             "link failed: " + v->name + " is " + qualifierText(*v) + " but " + used[0]->name +
-                                 " is " + qualifierText(*used[0]),
-                             "redeclare them with the same interpolation qualifier (GLSL 1.30 §4.3.7)"};
-    }
+    for (const auto& [fsColor, vsColors] : kColorPairs)
+        for (const ReflectedVariable& in : fsInputs_) {
+            if (in.builtIn != fsColor || !in.staticallyUsed) continue;
+            const std::string inText = qualifierText(in, fsSmooth);
+            for (const ReflectedVariable& out : vsOutputs_) {
+                if ((out.builtIn != vsColors[0] && out.builtIn != vsColors[1]) || !out.written) continue;
+                const std::string outText = qualifierText(out, vsSmooth);
+                if (outText != inText)
+                    return Error{in.name + " / " + out.name,
+                                 "link failed: " + out.name + " is " + outText + " but " + in.name + " is " + inText,
+                                 "redeclare them with the same interpolation qualifier (GLSL 1.30 §4.3.7)"};
+            }
+        }
 
     // Varyings: the fragment inputs in declaration order, one slot per vector or
     // matrix column. A double (flat by GLSL 4.00 §4.3.4) travels as its bits in

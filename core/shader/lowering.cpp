@@ -193,6 +193,8 @@ int Lowerer::symbolRegisters(const TIntermSymbol* s) {
         g.firstRegister = first;
         g.components = n;
         if (!s->getConstArray().empty()) g.initializer = &s->getConstArray();
+        g.staticallyUsed = used_.count(s->getId()) > 0;
+        g.written = written_.count(s->getId()) > 0;
         globals_.push_back(g);
     }
     return first;
@@ -443,7 +445,9 @@ namespace {
 class WrittenSymbols : public TIntermTraverser {
 public:
     std::set<long long> ids;
+    std::set<long long> used;  // every symbol named in code, outside the linker objects
     bool discards = false;  // the shader has a `discard` somewhere
+    void visitSymbol(TIntermSymbol* s) override { used.insert(s->getId()); }
     bool visitBranch(TVisit, TIntermBranch* node) override {
         discards |= node->getFlowOp() == EOpKill || node->getFlowOp() == EOpTerminateInvocation;
         return true;
@@ -472,6 +476,7 @@ public:
         return true;
     }
     bool visitAggregate(TVisit, TIntermAggregate* node) override {
+        if (node->getOp() == EOpLinkerObjects) return false;  // declarations, not uses
         const TQualifierList& q = node->getQualifierList();
         TIntermSequence& args = node->getSequence();
         for (size_t i = 0; i < q.size() && i < args.size(); ++i)
@@ -489,6 +494,7 @@ void Lowerer::run() {
     WrittenSymbols written;
     root->traverse(&written);
     written_ = std::move(written.ids);
+    used_ = std::move(written.used);
     discards_ = written.discards;
     std::vector<TIntermNode*> globalCode;
     for (TIntermNode* child : root->getSequence()) {

@@ -29,6 +29,9 @@ struct GlobalSymbol {
     int firstRegister = 0;
     int components = 0;
     const glslang::TConstUnionArray* initializer = nullptr;  // `uniform float x = 1.0;`
+    // Static use (GLSL 4.50 §4.3.4: named in code, reached or not) and assignment
+    // anywhere, for the linker's gl_Color / gl_FrontColor rule (interpreter.cpp).
+    bool staticallyUsed = false, written = false;
 };
 
 struct LoweredStage {

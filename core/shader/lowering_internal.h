@@ -139,6 +139,7 @@ public:
     // registers for the call (no copy-in); symbol id → one register per component.
     std::map<long long, std::vector<int>> aliases_;
     std::set<long long> written_;          // symbols assigned anywhere (an l-value somewhere)
+    std::set<long long> used_;             // symbols named anywhere in code (static use)
     std::set<const TIntermNode*> unmasked_;  // stores that need no mask (lowering_scope.cpp)
     std::set<const TIntermNode*> returnsOnlyAtEnd_;  // function bodies no lane leaves early
     bool discards_ = false;  // a discard anywhere in the stage

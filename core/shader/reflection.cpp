@@ -75,6 +75,10 @@ std::vector<ReflectedVariable> leavesOf(const GlobalSymbol& symbol) {
     int reg = symbol.firstRegister;
     const TQualifier& q = symbol.type->getQualifier();
     flatten(*symbol.type, symbol.name, reg, q.hasLocation() ? int(q.layoutLocation) : -1, q, q.builtIn, out);
+    for (ReflectedVariable& v : out) {
+        v.staticallyUsed = symbol.staticallyUsed;
+        v.written = symbol.written;
+    }
     return out;
 }
 

@@ -25,6 +25,7 @@ struct ReflectedVariable {
     Qualifier interpolation = Qualifier::Smooth;
     bool interpolationDeclared = false;  // written out (smooth/flat/noperspective), not the default
     glslang::TBuiltInVariable builtIn = glslang::EbvNone;
+    bool staticallyUsed = true, written = true;  // the global's (GlobalSymbol)
 };
 
 // Every leaf of a global, in declaration order.
