@@ -324,3 +324,22 @@ void main() {
                        kPassVertex, &error));
     EXPECT_NE(error.find("arrays of arrays"), std::string::npos) << error;
 }
+
+TEST(ShaderFront, ColorQualifierRuleOnlyForStaticallyUsedColours) {
+    // GLSL 1.30 §4.3.7: gl_Color redeclared `smooth` needs the gl_FrontColor the
+    // vertex shader writes redeclared `smooth` too — no qualifier is not the
+    // same — but only for variables statically used in the program.
+    const std::string writesFront = "#version 130\nvoid main() { gl_Position = vec4(0); gl_FrontColor = vec4(1); }\n";
+    const std::string smoothFront =
+        "#version 130\nsmooth out vec4 gl_FrontColor;\nvoid main() { gl_Position = vec4(0); gl_FrontColor = vec4(1); }\n";
+    const std::string readsSmooth = "#version 130\nsmooth in vec4 gl_Color;\nout vec4 c;\nvoid main() { c = gl_Color; }\n";
+    const std::string unusedFlat = "#version 130\nflat in vec4 gl_Color;\nout vec4 c;\nvoid main() { c = vec4(0); }\n";
+    std::string error;
+    EXPECT_FALSE(build(readsSmooth, writesFront, &error));
+    EXPECT_NE(error.find("gl_FrontColor is unqualified but gl_Color is smooth"), std::string::npos) << error;
+    EXPECT_TRUE(build(readsSmooth, smoothFront));
+    // gl_Color not used: no requirement, whatever the qualifiers say.
+    EXPECT_TRUE(build(unusedFlat, smoothFront));
+    // A smooth in a comment is no redeclaration.
+    EXPECT_FALSE(build(readsSmooth, "#version 130\n// smooth out vec4 gl_FrontColor;\n" + writesFront.substr(13), &error));
+}
