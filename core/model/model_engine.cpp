@@ -5,6 +5,7 @@
 #include <string>
 
 #include "model/parallel.h"
+#include "model/pixel_candidates.h"
 #include "model/stage1_vertex.h"
 #include "model/stage2_clip.h"
 #include "model/stage3_viewport.h"
@@ -112,14 +113,6 @@ template <class Record>
 void prefetchRecord(const Record* record) {
     const char* p = reinterpret_cast<const char*>(record);
     for (size_t offset = 0; offset < sizeof(Record); offset += 64) __builtin_prefetch(p + offset);
-}
-
-// All three corners more than a pixel left, right, below or above pixel (x, y).
-bool farFromPixel(const std::array<glm::vec3, 3>& p, int x, int y) {
-    auto all = [&](auto&& test) { return test(p[0]) && test(p[1]) && test(p[2]); };
-    const float x0 = float(x) - 1.0f, x1 = float(x) + 2.0f, y0 = float(y) - 1.0f, y1 = float(y) + 2.0f;
-    return all([&](const glm::vec3& v) { return v.x < x0; }) || all([&](const glm::vec3& v) { return v.x > x1; }) ||
-           all([&](const glm::vec3& v) { return v.y < y0; }) || all([&](const glm::vec3& v) { return v.y > y1; });
 }
 
 bool boundsContain(const TriangleSetup& s, int x, int y) {
@@ -412,8 +405,7 @@ std::vector<std::vector<VertexOutput>> runVertexStage(const Scene& scene, const 
         trace.worldFromObject.push_back(mesh.worldFromObject);
         const size_t recordBase = trace.vertices.size();
         trace.meshVertexBase.push_back(uint32_t(recordBase));
-        // renderModelPixel keeps no vertex records: its fragments and primitives are what it is for.
-        const bool records = st.request.any() && !st.pixelOnly;
+        const bool records = st.request.any();
         if (records) trace.vertices.resize(recordBase + n);
         const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
         parallelFor(jobs, threads, [&](int job, int) {
@@ -602,6 +594,46 @@ void runRasterPixel(const FrameState& st, const std::vector<const RasterTriangle
     }
 }
 
+// renderModelPixel: the whole vertex shader only for the vertices of triangles
+// that can hold the pixel (pixel_candidates.h: gl_Position alone for the rest),
+// then stages 2–4 for those triangles as the frame runs them and 4–7 at the
+// pixel. Records are numbered as the frame's trace numbers them (vertex records
+// from each mesh's base, though none are kept).
+void runPixelOnly(const Scene& scene, const FrameState& st, int threads, Trace& trace) {
+    const PixelCandidates candidates = findPixelCandidates(scene, st.frameUniforms, st.meshUniforms, st.viewport,
+                                                           st.request.pixelX, st.request.pixelY, threads);
+    std::vector<std::vector<VertexOutput>> outputs(scene.meshes.size());
+    uint32_t vertexBase = 0;
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        trace.worldFromObject.push_back(mesh.worldFromObject);
+        trace.meshVertexBase.push_back(vertexBase);
+        vertexBase += uint32_t(mesh.vertexCount());
+        for (uint32_t i : candidates.vertices[m])
+            outputs[m].push_back(runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings));
+    }
+    AssemblyOutput out;
+    for (const PixelCandidates::Triangle& c : candidates.triangles) {
+        const Mesh& mesh = scene.meshes[c.mesh];
+        const std::vector<uint32_t>& used = candidates.vertices[c.mesh];
+        std::array<uint32_t, 3> records;
+        std::array<const VertexOutput*, 3> vs;
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t index = mesh.indices[3 * c.triangle + k];
+            records[k] = trace.meshVertexBase[c.mesh] + index;
+            vs[k] = &outputs[c.mesh][size_t(std::lower_bound(used.begin(), used.end(), index) - used.begin())];
+        }
+        assembleTriangle(st, c.mesh, c.triangle, records, vs, out);
+    }
+    out.counts.trianglesSubmitted = candidates.trianglesSubmitted;
+    trace.counts = out.counts;
+    trace.primitives = std::move(out.primitives);
+    trace.notes.insert(trace.notes.end(), candidates.notes.begin(), candidates.notes.end());
+    std::vector<const RasterTriangle*> kept;
+    for (const RasterTriangle& rt : out.triangles) kept.push_back(&rt);
+    runRasterPixel(st, kept, trace);
+}
+
 }  // namespace
 
 namespace {
@@ -631,14 +663,17 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
     if (int(scene.lights.size()) > kMaxLights)
         trace.notes.push_back("only the first " + std::to_string(kMaxLights) + " lights are used");
 
-    // Stage 1: the vertex shader, once per vertex.
-    std::vector<std::vector<VertexOutput>> vertexOutputs = runVertexStage(scene, st, threads, trace);
-    // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
-    std::vector<AssemblyOutput> assembled;
-    KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
-    // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
-    if (pixelOnly) runRasterPixel(st, triangles.triangles, trace);
-    else runRasterStage(st, threads, triangles, trace);
+    if (pixelOnly) {
+        runPixelOnly(scene, st, threads, trace);
+    } else {
+        // Stage 1: the vertex shader, once per vertex.
+        std::vector<std::vector<VertexOutput>> vertexOutputs = runVertexStage(scene, st, threads, trace);
+        // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
+        std::vector<AssemblyOutput> assembled;
+        KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
+        // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
+        runRasterStage(st, threads, triangles, trace);
+    }
     if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
         trace.notes.push_back(std::to_string(n) + " clipped triangle(s) have NaN noperspective varyings at new vertices: "
                               "an edge along an x clip plane makes Mesa's screen-space t 0/0 (stage2_clip.cpp); "

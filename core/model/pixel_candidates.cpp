@@ -1,0 +1,87 @@
+#include "model/pixel_candidates.h"
+
+#include <algorithm>
+
+#include "model/parallel.h"
+#include "model/stage1_vertex.h"
+#include "model/stage2_clip.h"
+
+namespace pl {
+
+namespace {
+// Jobs of the two passes (ordered chunks, merged in order).
+constexpr size_t kVerticesPerJob = 4096;
+constexpr uint32_t kTrianglesPerJob = 4096;
+}  // namespace
+
+bool farFromPixel(const std::array<glm::vec3, 3>& p, int x, int y) {
+    auto all = [&](auto&& test) { return test(p[0]) && test(p[1]) && test(p[2]); };
+    const float x0 = float(x) - 1.0f, x1 = float(x) + 2.0f, y0 = float(y) - 1.0f, y1 = float(y) + 2.0f;
+    return all([&](const glm::vec3& v) { return v.x < x0; }) || all([&](const glm::vec3& v) { return v.x > x1; }) ||
+           all([&](const glm::vec3& v) { return v.y < y0; }) || all([&](const glm::vec3& v) { return v.y > y1; });
+}
+
+PixelCandidates findPixelCandidates(const Scene& scene, const FrameUniforms& frame,
+                                    const std::vector<MeshUniforms>& meshes, const Viewport& viewport, int x, int y,
+                                    int threads) {
+    PixelCandidates out;
+    out.vertices.resize(scene.meshes.size());
+    std::vector<glm::vec4> posClip;  // reused from mesh to mesh
+    for (uint32_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        // gl_Position of every vertex: lit.vert's first three lines (stage1_vertex.cpp,
+        // the same products in the same order), none of its shading.
+        const size_t n = mesh.vertexCount();
+        posClip.resize(n);
+        parallelFor(int((n + kVerticesPerJob - 1) / kVerticesPerJob), threads, [&](int job, int) {
+            const size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
+            for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
+                const glm::vec4 posWorld = mulColumns(meshes[m].worldFromObject, glm::vec4(mesh.posObject[i], 1.0f));
+                posClip[i] = mulColumns(frame.clipFromView, mulColumns(frame.viewFromWorld, posWorld));
+            }
+        });
+        // The bounds test per triangle, in ordered chunks.
+        const uint32_t count = uint32_t(mesh.triangleCount());
+        out.trianglesSubmitted += count;
+        const int jobs = int((count + kTrianglesPerJob - 1) / kTrianglesPerJob);
+        std::vector<std::vector<uint32_t>> kept(static_cast<size_t>(jobs));
+        std::vector<std::vector<std::string>> notes(static_cast<size_t>(jobs));
+        parallelFor(jobs, threads, [&](int job, int) {
+            const uint32_t end = std::min(count, uint32_t(job + 1) * kTrianglesPerJob);
+            for (uint32_t t = uint32_t(job) * kTrianglesPerJob; t < end; ++t) {
+                const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+                if (i0 >= n || i1 >= n || i2 >= n) {
+                    notes[size_t(job)].push_back("mesh " + std::to_string(m) + " triangle " + std::to_string(t) +
+                                                 ": index out of range, skipped");
+                    continue;
+                }
+                uint32_t planes = 0;
+                const ClipOutcome outcome = classifyTriangle(posClip[i0], posClip[i1], posClip[i2], planes);
+                if (outcome == ClipOutcome::NonFinite || outcome == ClipOutcome::Outside) continue;
+                if (outcome == ClipOutcome::Inside) {
+                    const WindowPosition w0 = windowFromClip(posClip[i0], viewport),
+                                         w1 = windowFromClip(posClip[i1], viewport),
+                                         w2 = windowFromClip(posClip[i2], viewport);
+                    // (A non-finite divide goes to the frame's general path: kept.)
+                    if (isFinite(w0) && isFinite(w1) && isFinite(w2) &&
+                        farFromPixel({w0.posWindow, w1.posWindow, w2.posWindow}, x, y))
+                        continue;
+                }
+                kept[size_t(job)].push_back(t);
+            }
+        });
+        std::vector<uint32_t>& used = out.vertices[m];
+        for (int j = 0; j < jobs; ++j) {
+            for (uint32_t t : kept[size_t(j)]) {
+                out.triangles.push_back({m, t});
+                for (int k = 0; k < 3; ++k) used.push_back(mesh.indices[3 * t + k]);
+            }
+            out.notes.insert(out.notes.end(), notes[size_t(j)].begin(), notes[size_t(j)].end());
+        }
+        std::sort(used.begin(), used.end());
+        used.erase(std::unique(used.begin(), used.end()), used.end());
+    }
+    return out;
+}
+
+}  // namespace pl
