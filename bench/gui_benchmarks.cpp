@@ -6,8 +6,10 @@
 // block), and frames, how many frames that took.
 //   build/bench/pipelens_gui_benchmarks [--benchmark_filter=…]
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <memory>
 #include <thread>
@@ -269,23 +271,59 @@ void BM_GlVariantSwitch(benchmark::State& state, bool warmed) {
     }
 }
 
-// The what-if runs: one pixel's fragments (renderModelPixel) against the untraced
-// frame and the frame's Pixel trace, on the sphere re-tessellated to ~1M triangles
-// at 1280x720 (issue 13's target: a one-pixel trace ≤ 0.1× an untraced frame).
-void BM_ModelOnePixel(benchmark::State& state, int mode) {
-    static const Scene scene = [] {
-        auto sphere = loadScene("sphere");
-        return sphere ? study::withSphereSegments(*sphere, 1000) : Scene{};
-    }();
+// The recording paths on the sphere re-tessellated (1000 segments: ~1M
+// triangles; 316: ~100k) at 1280x720, against an untraced frame (issue 13): a
+// one-pixel run (renderModelPixel, the what-ifs; target <= 0.1x), the frame's
+// Pixel trace (<= 1.05x) and a whole-frame trace (<= 3x, <= 64 bytes per
+// fragment). One warm-up render of each first (the first frame at 1M pays for
+// fresh pages and the workers' start); then every iteration renders the four in
+// turn, so the ratios are medians from one run at one load. The benchmark's own
+// time is the untraced frame's.
+void BM_ModelRecording(benchmark::State& state, int segments) {
+    // Freed frame buffers kept, as main.cpp sets malloc for the program itself
+    // (otherwise every render here pays fresh-page faults the program does not).
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    auto sphere = loadScene("sphere");
+    if (!sphere) return state.SkipWithError("no sphere scene");
+    const Scene scene = study::withSphereSegments(*sphere, segments);
     RenderSettings s;
     s.width = 1280;
     s.height = 720;
-    for (auto _ : state) {
+    const int x = 640, y = 360;
+    double bytesPerFragment = 0.0;
+    auto run = [&](int mode) {
         auto r = mode == 0   ? renderModel(scene, s, TraceRequest::off())
-                 : mode == 1 ? renderModel(scene, s, TraceRequest::pixel(640, 360))
-                             : renderModelPixel(scene, s, 640, 360);
+                 : mode == 1 ? renderModelPixel(scene, s, x, y)
+                 : mode == 2 ? renderModel(scene, s, TraceRequest::pixel(x, y))
+                             : renderModel(scene, s, TraceRequest::frame(x, y));
+        if (r && mode == 3 && !r->trace.frameFragments.empty())
+            bytesPerFragment = double(r->trace.recordBytes()) / double(r->trace.frameFragments.size());
         benchmark::DoNotOptimize(r);
+    };
+    std::array<std::vector<double>, 4> ms;
+    for (int mode = 0; mode < 4; ++mode) run(mode);
+    for (auto _ : state) {
+        for (int mode = 0; mode < 4; ++mode) {
+            const auto t0 = Clock::now();
+            run(mode);
+            ms[size_t(mode)].push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        }
+        state.SetIterationTime(ms[0].back() / 1000.0);
     }
+    std::array<double, 4> median{};
+    for (int mode = 0; mode < 4; ++mode) {
+        std::vector<double> v = ms[size_t(mode)];
+        std::sort(v.begin(), v.end());
+        median[size_t(mode)] = v.empty() ? 0.0 : v[v.size() / 2];
+    }
+    state.counters["triangles"] = double(scene.triangleCount());
+    state.counters["off_ms"] = median[0];
+    state.counters["pixel_only_ms"] = median[1];
+    state.counters["pixel_only_over_off"] = median[1] / median[0];
+    state.counters["pixel_trace_over_off"] = median[2] / median[0];
+    state.counters["frame_trace_over_off"] = median[3] / median[0];
+    state.counters["frame_bytes_per_fragment"] = bytesPerFragment;
 }
 
 // The Line by line tab's record (issue 14 item 2) at lesson 05's pick, 1280x720,
@@ -319,9 +357,8 @@ void BM_LineRecord(benchmark::State& state, int mode) {
 BENCHMARK_CAPTURE(BM_LineRecord, lesson05_line_record_tile, 0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LineRecord, lesson05_interpreter_frame_with_pick, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LineRecord, lesson05_twin_frame_off, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_frame_off, 0)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_frame_pixel_trace, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ModelOnePixel, sphere1m_pixel_only, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ModelRecording, sphere1m, 1000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK_CAPTURE(BM_ModelRecording, sphere100k, 316)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(9);
 BENCHMARK_CAPTURE(BM_GlVariantSwitch, first, false)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_GlVariantSwitch, second, true)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_GlRender, lesson05_off, "05-point-lights", false)->Unit(benchmark::kMillisecond);

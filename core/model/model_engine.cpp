@@ -458,6 +458,7 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
         const uint32_t base = trace.meshVertexBase[job.mesh];
         outputs[j].triangles.reserve(job.endTriangle - job.firstTriangle);
         outputs[j].bounds.reserve(job.endTriangle - job.firstTriangle);
+        if (st.request.wantsFrame()) outputs[j].primitives.reserve(job.endTriangle - job.firstTriangle);
         for (uint32_t t = job.firstTriangle; t < job.endTriangle; ++t) {
             std::array<uint32_t, 3> idx{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
             if (idx[0] >= vs.size() || idx[1] >= vs.size() || idx[2] >= vs.size()) {
@@ -473,9 +474,16 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
     // where the jobs made them (copying ~0.5 KB a triangle costs more than it saves).
     KeptTriangles kept;
     size_t total = 0;
-    for (const AssemblyOutput& out : outputs) total += out.triangles.size();
+    size_t records = 0;
+    for (const AssemblyOutput& out : outputs) {
+        total += out.triangles.size();
+        records += out.primitives.size();
+    }
     kept.triangles.reserve(total);
     kept.bounds.reserve(total);
+    // One allocation for a frame's records (~420 bytes a triangle): grown job by
+    // job, a 1M-triangle frame trace spent most of its time moving them (profile).
+    trace.primitives.reserve(trace.primitives.size() + records);
     for (AssemblyOutput& out : outputs) {
         const int offset = int(trace.primitives.size());
         // Only a recording frame has indices to shift (and reads the records).

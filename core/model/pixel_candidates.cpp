@@ -1,17 +1,39 @@
 #include "model/pixel_candidates.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "model/parallel.h"
 #include "model/stage1_vertex.h"
 #include "model/stage2_clip.h"
+#include "model/stage3_viewport.h"
 
 namespace pl {
 
 namespace {
 // Jobs of the two passes (ordered chunks, merged in order).
 constexpr size_t kVerticesPerJob = 4096;
-constexpr uint32_t kTrianglesPerJob = 4096;
+constexpr uint32_t kTrianglesPerJob = 8192;
+
+// What the triangle test needs of a vertex, in 16 bits: clipMask's six planes
+// (bits 0–5); farFromPixel's four sides of the pixel (bits 6–9: the window
+// position more than a pixel left, right, below, above it); a NaN or Inf clip
+// coordinate (bit 10; stage 2 drops the triangle); a non-finite window position
+// (bit 11; w = 0, which the frame sends down its general path).
+constexpr uint16_t kPlaneBits = 0x3F, kSideBits = 0xF << 6, kClipNonFinite = 1 << 10, kWindowNonFinite = 1 << 11;
+
+uint16_t vertexCode(const glm::vec4& posClip, const Viewport& viewport, int x, int y) {
+    if (!(std::isfinite(posClip.x) && std::isfinite(posClip.y) && std::isfinite(posClip.z) && std::isfinite(posClip.w)))
+        return kClipNonFinite;
+    uint16_t code = uint16_t(clipMask(posClip));
+    const WindowPosition w = windowFromClip(posClip, viewport);
+    if (!isFinite(w)) return code | kWindowNonFinite;
+    // The same comparisons as farFromPixel, one vertex at a time.
+    const float x0 = float(x) - 1.0f, x1 = float(x) + 2.0f, y0 = float(y) - 1.0f, y1 = float(y) + 2.0f;
+    const glm::vec3& p = w.posWindow;
+    code |= uint16_t((p.x < x0) << 6 | (p.x > x1) << 7 | (p.y < y0) << 8 | (p.y > y1) << 9);
+    return code;
+}
 }  // namespace
 
 bool farFromPixel(const std::array<glm::vec3, 3>& p, int x, int y) {
@@ -26,21 +48,23 @@ PixelCandidates findPixelCandidates(const Scene& scene, const FrameUniforms& fra
                                     int threads) {
     PixelCandidates out;
     out.vertices.resize(scene.meshes.size());
-    std::vector<glm::vec4> posClip;  // reused from mesh to mesh
+    std::vector<uint16_t> codes;  // reused from mesh to mesh
     for (uint32_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
         // gl_Position of every vertex: lit.vert's first three lines (stage1_vertex.cpp,
-        // the same products in the same order), none of its shading.
+        // the same products in the same order), none of its shading; kept as its code.
         const size_t n = mesh.vertexCount();
-        posClip.resize(n);
+        codes.resize(n);
         parallelFor(int((n + kVerticesPerJob - 1) / kVerticesPerJob), threads, [&](int job, int) {
             const size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
             for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
                 const glm::vec4 posWorld = mulColumns(meshes[m].worldFromObject, glm::vec4(mesh.posObject[i], 1.0f));
-                posClip[i] = mulColumns(frame.clipFromView, mulColumns(frame.viewFromWorld, posWorld));
+                codes[i] = vertexCode(mulColumns(frame.clipFromView, mulColumns(frame.viewFromWorld, posWorld)),
+                                      viewport, x, y);
             }
         });
-        // The bounds test per triangle, in ordered chunks.
+        // The test per triangle, in ordered chunks: classifyTriangle's outcome,
+        // then farFromPixel for a triangle inside every plane, from the codes alone.
         const uint32_t count = uint32_t(mesh.triangleCount());
         out.trianglesSubmitted += count;
         const int jobs = int((count + kTrianglesPerJob - 1) / kTrianglesPerJob);
@@ -55,18 +79,11 @@ PixelCandidates findPixelCandidates(const Scene& scene, const FrameUniforms& fra
                                                  ": index out of range, skipped");
                     continue;
                 }
-                uint32_t planes = 0;
-                const ClipOutcome outcome = classifyTriangle(posClip[i0], posClip[i1], posClip[i2], planes);
-                if (outcome == ClipOutcome::NonFinite || outcome == ClipOutcome::Outside) continue;
-                if (outcome == ClipOutcome::Inside) {
-                    const WindowPosition w0 = windowFromClip(posClip[i0], viewport),
-                                         w1 = windowFromClip(posClip[i1], viewport),
-                                         w2 = windowFromClip(posClip[i2], viewport);
-                    // (A non-finite divide goes to the frame's general path: kept.)
-                    if (isFinite(w0) && isFinite(w1) && isFinite(w2) &&
-                        farFromPixel({w0.posWindow, w1.posWindow, w2.posWindow}, x, y))
-                        continue;
-                }
+                const uint16_t any = codes[i0] | codes[i1] | codes[i2], all = codes[i0] & codes[i1] & codes[i2];
+                if (any & kClipNonFinite) continue;  // ClipOutcome::NonFinite
+                if (all & kPlaneBits) continue;      // ClipOutcome::Outside
+                // Inside every plane, every divide finite, and all three corners on one far side.
+                if (!(any & (kPlaneBits | kWindowNonFinite)) && (all & kSideBits)) continue;
                 kept[size_t(job)].push_back(t);
             }
         });

@@ -21,6 +21,12 @@ std::vector<const FragmentRecord*> Trace::fragmentsAt(int x, int y) const {
     return out;
 }
 
+size_t Trace::recordBytes() const {
+    return vertices.size() * sizeof(VertexRecord) + primitives.size() * sizeof(PrimitiveRecord) +
+           fragments.size() * sizeof(FragmentRecord) + frameFragments.size() * sizeof(FragmentSummary) +
+           lightTerms.size() * sizeof(LightTermRecord);
+}
+
 const char* depthResultName(DepthResult result) {
     switch (result) {
         case DepthResult::Passed: return "passed";

@@ -245,6 +245,10 @@ struct Trace {
 
     void clear() { *this = Trace{}; }
     std::vector<const FragmentRecord*> fragmentsAt(int x, int y) const;
+    // The bytes its records take (vertex, primitive, fragment and light-term
+    // records; strings and the texture records' texel lists left out): what a
+    // whole-frame trace costs per fragment is this over frameFragments.size().
+    size_t recordBytes() const;
 };
 
 // The finished image: RGBA8 and the 24-bit depth buffer, row 0 at the bottom (GL order).
