@@ -11,6 +11,8 @@
 #include "data_paths.h"
 #include "lesson/lesson.h"
 #include "model/model_engine.h"
+#include "model/pixel_candidates.h"
+#include "model/stage1_vertex.h"
 #include "scene/builtin_scenes.h"
 
 using namespace pl;
@@ -145,6 +147,33 @@ TEST(PixelTrace, PixelRunEqualsTheFramesPixelTraceOnClippedTriangles) {
     }
     EXPECT_GT(seen.clippedPrimitives, 10);
     EXPECT_GT(seen.fragments, 10);
+}
+
+// The one-pixel run's first pass computes gl_Position eight vertices at a time:
+// it must be runVertexShader's to the bit, or its pixel-bounds test could drop a
+// triangle the frame keeps (the test has a pixel of margin: the record comparison
+// above would not notice a last-bit difference).
+TEST(PixelTrace, ClipPositionsInLanesEqualTheVertexShadersBitForBit) {
+    size_t compared = 0;
+    for (const char* id : {"sphere-10k", "textured-plane", "cube"}) {
+        auto scene = makeBuiltinScene(id);
+        ASSERT_TRUE(scene) << id;
+        RenderSettings s;
+        const FrameUniforms frame = makeFrameUniforms(*scene, s);
+        for (const Mesh& mesh : scene->meshes) {
+            const MeshUniforms uniforms = makeMeshUniforms(mesh);
+            // From vertex 3: lanes that start off the multiple of eight, and a partial last group.
+            const size_t begin = std::min<size_t>(3, mesh.vertexCount());
+            std::vector<glm::vec4> lanes(mesh.vertexCount() - begin);
+            clipPositionsOf(mesh, frame, uniforms, begin, mesh.vertexCount(), lanes.data());
+            for (size_t i = begin; i < mesh.vertexCount(); ++i) {
+                const VertexOutput out = runVertexShader(vertexInputOf(mesh, i), frame, uniforms, s);
+                ASSERT_TRUE(same(out.gl_Position, lanes[i - begin])) << id << " vertex " << i;
+                ++compared;
+            }
+        }
+    }
+    EXPECT_GT(compared, 5000u);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/lanes.h"
 #include "model/parallel.h"
 #include "model/stage1_vertex.h"
 #include "model/stage2_clip.h"
@@ -12,7 +13,7 @@ namespace pl {
 
 namespace {
 // Jobs of the two passes (ordered chunks, merged in order).
-constexpr size_t kVerticesPerJob = 4096;
+constexpr size_t kVerticesPerJob = 2048;
 constexpr uint32_t kTrianglesPerJob = 8192;
 
 // What the triangle test needs of a vertex, in 16 bits: clipMask's six planes
@@ -34,7 +35,31 @@ uint16_t vertexCode(const glm::vec4& posClip, const Viewport& viewport, int x, i
     code |= uint16_t((p.x < x0) << 6 | (p.x > x1) << 7 | (p.y < y0) << 8 | (p.y > y1) << 9);
     return code;
 }
+// mulColumns (stage1_vertex.cpp) on eight vectors at once: column by column,
+// products summed left to right, each rounded to float, in every lane.
+void mulColumnsLanes(const glm::mat4& m, const std::array<FloatLanes, 4>& v, std::array<FloatLanes, 4>& out) {
+    for (int r = 0; r < 4; ++r)
+        out[size_t(r)] = ((splat<FloatLanes>(m[0][r]) * v[0] + splat<FloatLanes>(m[1][r]) * v[1]) +
+                          splat<FloatLanes>(m[2][r]) * v[2]) +
+                         splat<FloatLanes>(m[3][r]) * v[3];
+}
 }  // namespace
+
+void clipPositionsOf(const Mesh& mesh, const FrameUniforms& frame, const MeshUniforms& uniforms, size_t begin,
+                     size_t end, glm::vec4* posClip) {
+    for (size_t first = begin; first < end; first += kLanes) {
+        const int count = int(std::min<size_t>(kLanes, end - first));
+        std::array<FloatLanes, 4> object{}, world, view, clip;
+        object[3] = splat<FloatLanes>(1.0f);
+        for (int i = 0; i < count; ++i)
+            for (int c = 0; c < 3; ++c) object[size_t(c)][i] = mesh.posObject[first + size_t(i)][c];
+        mulColumnsLanes(uniforms.worldFromObject, object, world);
+        mulColumnsLanes(frame.viewFromWorld, world, view);
+        mulColumnsLanes(frame.clipFromView, view, clip);
+        for (int i = 0; i < count; ++i) posClip[i] = {clip[0][i], clip[1][i], clip[2][i], clip[3][i]};
+        posClip += count;
+    }
+}
 
 bool farFromPixel(const std::array<glm::vec3, 3>& p, int x, int y) {
     auto all = [&](auto&& test) { return test(p[0]) && test(p[1]) && test(p[2]); };
@@ -56,12 +81,10 @@ PixelCandidates findPixelCandidates(const Scene& scene, const FrameUniforms& fra
         const size_t n = mesh.vertexCount();
         codes.resize(n);
         parallelFor(int((n + kVerticesPerJob - 1) / kVerticesPerJob), threads, [&](int job, int) {
-            const size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
-            for (size_t i = size_t(job) * kVerticesPerJob; i < end; ++i) {
-                const glm::vec4 posWorld = mulColumns(meshes[m].worldFromObject, glm::vec4(mesh.posObject[i], 1.0f));
-                codes[i] = vertexCode(mulColumns(frame.clipFromView, mulColumns(frame.viewFromWorld, posWorld)),
-                                      viewport, x, y);
-            }
+            const size_t begin = size_t(job) * kVerticesPerJob, end = std::min(n, begin + kVerticesPerJob);
+            std::array<glm::vec4, kVerticesPerJob> posClip;
+            clipPositionsOf(mesh, frame, meshes[m], begin, end, posClip.data());
+            for (size_t i = begin; i < end; ++i) codes[i] = vertexCode(posClip[i - begin], viewport, x, y);
         });
         // The test per triangle, in ordered chunks: classifyTriangle's outcome,
         // then farFromPixel for a triangle inside every plane, from the codes alone.

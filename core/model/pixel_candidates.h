@@ -21,6 +21,12 @@ namespace pl {
 // grid moves a vertex by at most half a subpixel).
 bool farFromPixel(const std::array<glm::vec3, 3>& posWindow, int x, int y);
 
+// gl_Position of vertices [begin, end) of the mesh, eight at a time: bit for bit
+// lit.vert's twin (runVertexShader's mulColumns, the same products in the same
+// order, in each lane), none of its shading.
+void clipPositionsOf(const Mesh& mesh, const FrameUniforms& frame, const MeshUniforms& uniforms, size_t begin,
+                     size_t end, glm::vec4* posClip);
+
 struct PixelCandidates {
     struct Triangle {
         uint32_t mesh, triangle;
