@@ -258,6 +258,7 @@ int runBenchPerf(const Options& given) {
     std::printf("%-26s %7s %9s %9s %9s %7s %7s %9s %7s %9s %7s\n", "scene", "tris", "gl ms", "draw ms", "model ms",
                 "m/gl", "m/draw", "pixel ms", "px/off", "frame ms", "fr/off");
     int scenes = 0, offWithin = 0, offWithinDraw = 0, pixelWithin = 0, frameWithin = 0;
+    double maxBytes = 0.0;
     for (const std::string& id : sceneIds(o)) {
         auto resolved = resolveScene(id, o);
         if (!resolved) {
@@ -271,13 +272,16 @@ int runBenchPerf(const Options& given) {
         }
         const Scene& scene = resolved->scene;
         const int px = settings.width / 2, py = settings.height / 2;
-        size_t fragments = 0;
+        size_t fragments = 0, recordBytes = 0;
         bool failed = false;
         auto model = [&](TraceRequest request) {
             return [&, request] {
                 auto r = renderModel(scene, settings, request);
                 if (!r) failed = true;
-                else if (request.wantsFrame()) fragments = r->trace.frameFragments.size();
+                else if (request.wantsFrame()) {
+                    fragments = r->trace.frameFragments.size();
+                    recordBytes = r->trace.recordBytes();
+                }
             };
         };
         std::unique_ptr<GlEngine::PreparedDraw> prepared;
@@ -298,7 +302,9 @@ int runBenchPerf(const Options& given) {
             std::cerr << "pipelens: " << id << ": a render failed\n";
             return 1;
         }
-        const double bytes = sizeof(FragmentSummary);
+        // Every record of the whole-frame trace (vertices and primitives too) per fragment.
+        const double bytes = fragments > 0 ? double(recordBytes) / double(fragments) : 0.0;
+        maxBytes = std::max(maxBytes, bytes);
         char row[512];
         std::snprintf(row, sizeof row,
                       "%s,%zu,%d,%d,%d,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
@@ -327,8 +333,9 @@ int runBenchPerf(const Options& given) {
                 runs);
     // Issues 6 and 16's targets, counted over the scenes above.
     std::printf("within the targets: m/draw <= 1.0 on %d of %d scenes, m/gl <= 1.0 on %d, px/off <= 1.05 on %d, "
-                "fr/off <= 3 on %d (%zu bytes per recorded fragment)\n",
-                offWithinDraw, scenes, offWithin, pixelWithin, frameWithin, sizeof(FragmentSummary));
+                "fr/off <= 3 on %d (a frame trace's records: up to %.0f bytes per fragment, %zu of them its "
+                "FragmentSummary)\n",
+                offWithinDraw, scenes, offWithin, pixelWithin, frameWithin, maxBytes, sizeof(FragmentSummary));
     if (!o.csv.empty()) {
         if (Status s = writeWholeFile(o.csv, csv); !s) {
             std::cerr << "pipelens: " << s.error->message() << "\n";
