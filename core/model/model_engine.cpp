@@ -5,6 +5,7 @@
 #include <string>
 
 #include "model/parallel.h"
+#include "model/pixel_candidates.h"
 #include "model/stage1_vertex.h"
 #include "model/stage2_clip.h"
 #include "model/stage3_viewport.h"
@@ -140,14 +141,6 @@ template <class Record>
 void prefetchRecord(const Record* record) {
     const char* p = reinterpret_cast<const char*>(record);
     for (size_t offset = 0; offset < sizeof(Record); offset += 64) __builtin_prefetch(p + offset);
-}
-
-// All three corners more than a pixel left, right, below or above pixel (x, y).
-bool farFromPixel(const std::array<glm::vec3, 3>& p, int x, int y) {
-    auto all = [&](auto&& test) { return test(p[0]) && test(p[1]) && test(p[2]); };
-    const float x0 = float(x) - 1.0f, x1 = float(x) + 2.0f, y0 = float(y) - 1.0f, y1 = float(y) + 2.0f;
-    return all([&](const glm::vec3& v) { return v.x < x0; }) || all([&](const glm::vec3& v) { return v.x > x1; }) ||
-           all([&](const glm::vec3& v) { return v.y < y0; }) || all([&](const glm::vec3& v) { return v.y > y1; });
 }
 
 bool boundsContain(const TriangleSetup& s, int x, int y) {
@@ -472,8 +465,7 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
         trace.worldFromObject.push_back(mesh.worldFromObject);
         const size_t recordBase = trace.vertices.size();
         trace.meshVertexBase.push_back(uint32_t(recordBase));
-        // renderModelPixel keeps no vertex records: its fragments and primitives are what it is for.
-        const bool records = st.request.any() && !st.pixelOnly;
+        const bool records = st.request.any();
         if (records) trace.vertices.resize(recordBase + n);
         const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
         parallelFor(jobs, threads, [&](int job, int) {
@@ -528,6 +520,7 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
         const uint32_t base = trace.meshVertexBase[job.mesh];
         outputs[j].triangles.reserve(job.endTriangle - job.firstTriangle);
         outputs[j].bounds.reserve(job.endTriangle - job.firstTriangle);
+        if (st.request.wantsFrame()) outputs[j].primitives.reserve(job.endTriangle - job.firstTriangle);
         for (uint32_t t = job.firstTriangle; t < job.endTriangle; ++t) {
             std::array<uint32_t, 3> idx{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
             if (idx[0] >= vs.size() || idx[1] >= vs.size() || idx[2] >= vs.size()) {
@@ -544,9 +537,16 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
     // where the jobs made them (copying ~0.5 KB a triangle costs more than it saves).
     KeptTriangles kept;
     size_t total = 0;
-    for (const AssemblyOutput& out : outputs) total += out.triangles.size();
+    size_t records = 0;
+    for (const AssemblyOutput& out : outputs) {
+        total += out.triangles.size();
+        records += out.primitives.size();
+    }
     kept.triangles.reserve(total);
     kept.bounds.reserve(total);
+    // One allocation for a frame's records (~420 bytes a triangle): grown job by
+    // job, a 1M-triangle frame trace spent most of its time moving them (profile).
+    trace.primitives.reserve(trace.primitives.size() + records);
     for (AssemblyOutput& out : outputs) {
         const int offset = int(trace.primitives.size());
         // Only a recording frame has indices to shift (and reads the records).
@@ -665,6 +665,53 @@ void runRasterPixel(const FrameState& st, const std::vector<const RasterTriangle
     }
 }
 
+// renderModelPixel: the whole vertex shader only for the vertices of triangles
+// that can hold the pixel (pixel_candidates.h: gl_Position alone for the rest),
+// then stages 2–4 for those triangles as the frame runs them and 4–7 at the
+// pixel. Records are numbered as the frame's trace numbers them (vertex records
+// from each mesh's base, though none are kept).
+void runPixelOnly(const Scene& scene, const FrameState& st, int threads, Trace& trace) {
+    const PixelCandidates candidates = findPixelCandidates(scene, st.frameUniforms, st.meshUniforms, st.viewport,
+                                                           st.request.pixelX, st.request.pixelY, threads);
+    std::vector<std::vector<VertexOutput>> outputs(scene.meshes.size());
+    std::vector<std::vector<VertexInWindow>> inWindow(scene.meshes.size());
+    const int subpixelBits = subpixelBitsOf(st.settings);
+    uint32_t vertexBase = 0;
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const Mesh& mesh = scene.meshes[m];
+        trace.worldFromObject.push_back(mesh.worldFromObject);
+        trace.meshVertexBase.push_back(vertexBase);
+        vertexBase += uint32_t(mesh.vertexCount());
+        for (uint32_t i : candidates.vertices[m]) {
+            outputs[m].push_back(runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings));
+            inWindow[m].push_back(vertexInWindow(outputs[m].back().gl_Position, st.viewport, subpixelBits));
+        }
+    }
+    AssemblyOutput out;
+    for (const PixelCandidates::Triangle& c : candidates.triangles) {
+        const Mesh& mesh = scene.meshes[c.mesh];
+        const std::vector<uint32_t>& used = candidates.vertices[c.mesh];
+        std::array<uint32_t, 3> records;
+        std::array<const VertexOutput*, 3> vs;
+        std::array<const VertexInWindow*, 3> ws;
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t index = mesh.indices[3 * c.triangle + k];
+            records[k] = trace.meshVertexBase[c.mesh] + index;
+            const size_t slot = size_t(std::lower_bound(used.begin(), used.end(), index) - used.begin());
+            vs[k] = &outputs[c.mesh][slot];
+            ws[k] = &inWindow[c.mesh][slot];
+        }
+        assembleTriangle(st, c.mesh, c.triangle, records, vs, ws, out);
+    }
+    out.counts.trianglesSubmitted = candidates.trianglesSubmitted;
+    trace.counts = out.counts;
+    trace.primitives = std::move(out.primitives);
+    trace.notes.insert(trace.notes.end(), candidates.notes.begin(), candidates.notes.end());
+    std::vector<const RasterTriangle*> kept;
+    for (const RasterTriangle& rt : out.triangles) kept.push_back(&rt);
+    runRasterPixel(st, kept, trace);
+}
+
 }  // namespace
 
 namespace {
@@ -694,14 +741,17 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
     if (int(scene.lights.size()) > kMaxLights)
         trace.notes.push_back("only the first " + std::to_string(kMaxLights) + " lights are used");
 
-    // Stage 1: the vertex shader, once per vertex.
-    const VertexStageOutput vertexOutputs = runVertexStage(scene, st, threads, trace);
-    // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
-    std::vector<AssemblyOutput> assembled;
-    KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
-    // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
-    if (pixelOnly) runRasterPixel(st, triangles.triangles, trace);
-    else runRasterStage(st, threads, triangles, trace);
+    if (pixelOnly) {
+        runPixelOnly(scene, st, threads, trace);
+    } else {
+        // Stage 1: the vertex shader, once per vertex.
+        const VertexStageOutput vertexOutputs = runVertexStage(scene, st, threads, trace);
+        // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
+        std::vector<AssemblyOutput> assembled;
+        KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
+        // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
+        runRasterStage(st, threads, triangles, trace);
+    }
     if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
         trace.notes.push_back(std::to_string(n) + " clipped triangle(s) have NaN noperspective varyings at new vertices: "
                               "an edge along an x clip plane makes Mesa's screen-space t 0/0 (stage2_clip.cpp); "
