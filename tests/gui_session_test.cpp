@@ -4,6 +4,7 @@
 // on a thread of its own beside the GL engine.
 #include <gtest/gtest.h>
 
+#include <GLFW/glfw3.h>  // key codes, as imgui_impl_glfw fills io.KeysDown
 #include <imgui.h>
 
 #include "data_paths.h"
@@ -100,6 +101,11 @@ TEST(GuiSession, ParameterChangeReachesBothViewsInOneResult) {
     auto ui = openLesson("10-per-vertex-shading");
     ASSERT_TRUE(ui);
     settle(*ui);
+    // Lesson 10 opens stepping; with the finished frame shown a change's frame
+    // trace follows as a result of its own (the next test): stop stepping here.
+    if (ui->app().selection().stepping) ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
+    settle(*ui);
+    ASSERT_FALSE(ui->app().selection().stepping);
     Session& session = ui->session();
     session.setSynchronous(false);
     ASSERT_FALSE(session.scene().lights.empty());
@@ -123,6 +129,53 @@ TEST(GuiSession, ParameterChangeReachesBothViewsInOneResult) {
     EXPECT_TRUE(session.glMatchesPick());
     EXPECT_EQ(session.difference().width, session.settings().width);
     EXPECT_EQ(session.difference().coveredOnlyA + session.difference().coveredOnlyB, 0u);
+}
+
+
+// Lesson 05 opens stepping with the finished frame on screen: a parameter change
+// there brings both views from a pixel trace first (no whole-frame trace in that
+// job), and the frame trace for the first step follows in the next. Once the step
+// has moved the partial frame is on screen, and a change brings its frame trace
+// in the same result.
+TEST(GuiSession, ParameterChangeWhileSteppingShowsTheViewsFirst) {
+    auto ui = openLesson("05-point-lights");
+    ASSERT_TRUE(ui);
+    settle(*ui);
+    if (!ui->app().selection().stepping) ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
+    settle(*ui);
+    Session& session = ui->session();
+    ASSERT_TRUE(ui->app().selection().stepping);
+    ASSERT_TRUE(session.modelHasFrameTrace());
+    session.setSynchronous(false);
+    auto change = [&] {
+        const uint64_t generation = session.generation();
+        session.editScene().lights[0].intensity *= 1.5f;
+        // One update at a time (a UI frame runs two), so the first result is seen
+        // before the next job's: each update takes at most the result in hand.
+        for (int i = 0; i < 100 && session.generation() == generation; ++i) {
+            Selection sel = ui->app().selection();
+            session.update(sel);
+            if (session.generation() == generation) session.waitForResult();
+        }
+        ASSERT_EQ(session.generation(), generation + 1);
+    };
+    change();
+    EXPECT_FALSE(session.modelHasFrameTrace()) << "the views waited for the whole-frame trace";
+    const Pick pick = *session.renderedPick();
+    auto expected = renderModel(session.scene(), session.settings(), TraceRequest::pixel(pick.x, pick.y));
+    ASSERT_TRUE(expected.ok());
+    EXPECT_EQ(session.model().frame.rgba8, expected->frame.rgba8);
+    ASSERT_NE(session.gl(), nullptr);
+    settle(*ui);
+    ASSERT_TRUE(session.modelHasFrameTrace()) << "the frame trace for the first step did not follow";
+
+    // Step once: the partial frame is on screen from now on.
+    ui->frame([](ImGuiIO& io) { io.KeysDown[GLFW_KEY_RIGHT] = true; });
+    ui->frame([](ImGuiIO& io) { io.KeysDown[GLFW_KEY_RIGHT] = false; });
+    ui->frame();
+    ASSERT_TRUE(ui->app().selection().partialShown);
+    change();
+    EXPECT_TRUE(session.modelHasFrameTrace()) << "the partial frame lost its trace";
 }
 
 }  // namespace

@@ -346,6 +346,7 @@ void GuiApp::frame(float dt) {
     session_.setWantQuotedValues(tab_ == Tab::Lesson);
     shaderEditor_.update(session_, std::chrono::steady_clock::now());
     session_.setWantLineRecord(tab_ == Tab::LineByLine);
+    sel_.partialShown = stepTouched_;
     session_.update(sel_);
     if (studyRequested_) {
         // Pressed last frame (or --run-study): the study blocks this one frame.
@@ -373,6 +374,7 @@ void GuiApp::frame(float dt) {
     // What this frame's widgets changed (a drag step, a click in a view) goes to
     // the worker now rather than at the next frame's start: the window may sleep
     // until the next input, and the result shows one frame sooner.
+    sel_.partialShown = stepTouched_;
     session_.update(sel_);
     times_.lastUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times_.averageUiMs = average(uiHistory_, times_.lastUiMs);

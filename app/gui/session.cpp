@@ -543,6 +543,10 @@ bool Session::update(Selection& sel) {
     job.settings = settings_;
     job.pick = sel.pick;
     job.stepping = sel.stepping;
+    // Stepping with the finished frame on screen: the views first, the frame trace
+    // (for the first step) in the next job — `requestedStepping_` stays false, so
+    // the next update sees the stepping it owes.
+    if (inputs && sel.stepping && !sel.partialShown && !synchronous_ && !shaderPair_) job.stepping = false;
     inputsChanged_ = false;
     requestedRender_ = true;
     // A new pair from the Shader tab (window runs): both compiles and GL's frame
@@ -557,7 +561,7 @@ bool Session::update(Selection& sel) {
     requestedPairSerial_ = shaderPairSerial_;
     requestedPick_ = sel.pick;
     if (job.gl) requestedGlPick_ = sel.pick;
-    requestedStepping_ = sel.stepping;
+    requestedStepping_ = job.stepping;
     if (job.qualifierRuns) requestedQualifierRuns_ = true;
     if (job.interpolation) requestedInterpolation_ = true;
     if (!job.quoted.empty()) requestedQuoted_ = true;

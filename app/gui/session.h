@@ -56,6 +56,11 @@ enum class SceneView : int { SideBySide, Gl, Model, Difference };
 struct Selection {
     std::optional<Pick> pick;
     bool stepping = false;   // the stepper is walking a recorded frame
+    // The model view shows the stepper's partial frame (the step has moved): a
+    // new input then needs the whole-frame trace in the same job. Until then the
+    // finished frame is shown, so an input's views come first from a pixel trace
+    // and the frame trace follows in the next job (issue 13: lesson 05 opens stepping).
+    bool partialShown = false;
     Step step;
     bool playing = false;
     float stepsPerSecond = 60.0f;
