@@ -46,20 +46,30 @@ void settle(HeadlessUi& ui) {
     }
 }
 
+// Lesson 05 stepping, its whole-frame trace in hand, the session then run as the
+// window runs it (results taken when ready).
+std::unique_ptr<HeadlessUi> openLesson05Stepping() {
+    auto ui = openLesson("05-point-lights");
+    if (!ui) return nullptr;
+    settle(*ui);
+    if (!ui->app().selection().stepping) ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
+    settle(*ui);
+    if (!ui->app().selection().stepping || !ui->session().modelHasFrameTrace()) {
+        ADD_FAILURE() << "lesson 05 is not stepping with a frame trace";
+        return nullptr;
+    }
+    ui->session().setSynchronous(false);
+    return ui;
+}
+
 // Stepping keeps the whole frame's trace; a new pick changes only which pixel's
 // full records it holds. They come from a pixel-only run: the frame trace in
 // hand stays (the same summaries, not a new render of them) and the new pick's
 // fragments are those a whole-frame trace at that pick holds.
 TEST(GuiSession, NewPickWhileSteppingKeepsTheFrameTrace) {
-    auto ui = openLesson("05-point-lights");
+    auto ui = openLesson05Stepping();
     ASSERT_TRUE(ui);
-    settle(*ui);
-    if (!ui->app().selection().stepping) ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
-    settle(*ui);
     Session& session = ui->session();
-    ASSERT_TRUE(ui->app().selection().stepping);
-    ASSERT_TRUE(session.modelHasFrameTrace());
-    session.setSynchronous(false);
     const FragmentSummary* summariesBefore = session.model().trace.frameFragments.data();
     const Pick next{ui->app().selection().pick->x + 9, ui->app().selection().pick->y - 4};
     ui->app().pick(next);
@@ -138,15 +148,9 @@ TEST(GuiSession, ParameterChangeReachesBothViewsInOneResult) {
 // has moved the partial frame is on screen, and a change brings its frame trace
 // in the same result.
 TEST(GuiSession, ParameterChangeWhileSteppingShowsTheViewsFirst) {
-    auto ui = openLesson("05-point-lights");
+    auto ui = openLesson05Stepping();
     ASSERT_TRUE(ui);
-    settle(*ui);
-    if (!ui->app().selection().stepping) ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
-    settle(*ui);
     Session& session = ui->session();
-    ASSERT_TRUE(ui->app().selection().stepping);
-    ASSERT_TRUE(session.modelHasFrameTrace());
-    session.setSynchronous(false);
     auto change = [&] {
         const uint64_t generation = session.generation();
         session.editScene().lights[0].intensity *= 1.5f;
