@@ -48,14 +48,16 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 // As the window does: a frame for the input (it starts the render and shows the
 // last picture marked "updating…"), no frames while the worker renders (the
 // window sleeps until the worker wakes it), a frame when the result is ready.
-void framesUntilShown(HeadlessUi& ui, uint64_t generationBefore, int& frames, double& maxFrameMs) {
+// UI frames from an input until its first result is shown, and with
+// `followUps` until the worker is idle too (a stepper's frame trace, the what-ifs).
+void framesUntilShown(HeadlessUi& ui, uint64_t generationBefore, int& frames, double& maxFrameMs, bool followUps = true) {
     frames = 0;
     maxFrameMs = 0;
     do {
         maxFrameMs = std::max(maxFrameMs, ui.frame());
         ++frames;
-        ui.session().waitForResult();
-    } while ((ui.session().generation() == generationBefore || ui.session().busy()) && frames < 1000);
+        if (followUps || ui.session().generation() == generationBefore) ui.session().waitForResult();
+    } while ((ui.session().generation() == generationBefore || (followUps && ui.session().busy())) && frames < 1000);
 }
 
 // The last result's engine times (worker thread), for where the time goes.
@@ -90,11 +92,7 @@ void BM_ParameterChange(benchmark::State& state, const char* lesson, Tab tab) {
         // Both views change with the first result of the new inputs (the frame
         // that takes it draws it); GL's probe for the inspector's GL rows and a
         // stepper's frame trace may follow: `all_ms` waits for those too.
-        do {
-            m = std::max(m, ui->frame());
-            ++f;
-            if (ui->session().generation() == before) ui->session().waitForResult();
-        } while (ui->session().generation() == before && f < 1000);
+        framesUntilShown(*ui, before, f, m, false);
         const double viewsMs = msSince(t0);
         int g = 0;
         double mAll = 0;
