@@ -15,7 +15,7 @@ bool drawChartPanel(const ChartInputs& in) {
     ImGui::TextDisabled("%dx%d, %d timed runs per method after a warm-up: a few seconds", kStudyWidth, kStudyHeight,
                         kStudyRuns);
     if (!in.run) {
-        ImGui::TextWrapped(
+        textAtSpacesf(
             "Every method (a setting of the model engine, a tessellation, and the GL engine) renders the scene; "
             "each is timed and measured against an exact reference computed in double precision. The chart puts "
             "error (log) against time per frame: the ringed points are the Pareto front, the methods no other "
@@ -29,7 +29,7 @@ bool drawChartPanel(const ChartInputs& in) {
     }
     if (in.stale)
         ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "the scene or settings changed since this study ran: run it again");
-    ImGui::Text("study took %.1f s (reference: %s)", r.seconds, r.kind.c_str());
+    textAtSpacesf("study took %.1f s (reference: %s)", r.seconds, r.kind.c_str());
     if (r.results.empty()) return run;
     int& index = *in.studyIndex;
     if (r.results.size() > 1) {
@@ -53,11 +53,14 @@ bool drawChartPanel(const ChartInputs& in) {
     sameLineIfFits(ImGui::CalcTextSize(("(" + result.errorName + ")").c_str()).x);
     ImGui::TextDisabled("(%s)", result.errorName.c_str());
     const study::BudgetChoice& c = *in.choice;
-    if (c.choice)
-        ImGui::TextColored(roleColor("result", in.style), "cheapest within %.2f: %s — %.2f ms, error %.3g", c.budget,
-                           c.choice->method.name.c_str(), c.choice->time.medianMs, c.choice->error);
-    else
+    if (c.choice) {
+        ImGui::PushStyleColor(ImGuiCol_Text, roleColor("result", in.style));
+        textAtSpacesf("cheapest within %.2f: %s — %.2f ms, error %.3g", c.budget, c.choice->method.name.c_str(),
+                      c.choice->time.medianMs, c.choice->error);
+        ImGui::PopStyleColor();
+    } else {
         ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "no model method keeps the error within %.2f", c.budget);
+    }
 
     // Columns share the width; a long method name wraps in its cell.
     const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
@@ -88,7 +91,7 @@ bool drawChartPanel(const ChartInputs& in) {
         }
         ImGui::EndTable();
     }
-    for (const std::string& n : result.notes) ImGui::TextWrapped("note: %s", n.c_str());
+    for (const std::string& n : result.notes) textAtSpacesf("note: %s", n.c_str());
     return run;
 }
 

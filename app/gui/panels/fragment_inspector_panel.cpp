@@ -19,7 +19,7 @@ void colorSwatch(const char* id, const std::array<int, 4>& c) {
 
 void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
     if (!in.havePick || !in.view || !in.view->havePixel) {
-        ImGui::TextWrapped("Click a pixel in the scene view: every fragment that reached it is listed here, with "
+        textAtSpacesf("Click a pixel in the scene view: every fragment that reached it is listed here, with "
                            "the shading equation written out with its values.");
         return;
     }
@@ -44,7 +44,7 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
                     v.glColor[1] - v.modelColor[1], v.glColor[2] - v.modelColor[2]);
     }
     if (v.fragments.empty()) {
-        ImGui::TextWrapped("No fragment reached this pixel: it shows the clear colour.");
+        textAtSpacesf("No fragment reached this pixel: it shows the clear colour.");
         return;
     }
     ImGui::Text("%zu fragment(s) reached it, in arrival order.", v.fragments.size());

@@ -48,7 +48,7 @@ void drawInterpolationPanel(const InterpolationInputs& in, Selection& sel) {
     ImGui::Text("%d", scaleMax / 2);
     ImGui::SameLine(barW - 10);
     ImGui::Text("%d steps", scaleMax);
-    ImGui::Text("max %d steps, mean %.3f steps over covered pixels, %llu pixels differ", c.maxSteps, c.meanSteps,
+    textAtSpacesf("max %d steps, mean %.3f steps over covered pixels, %llu pixels differ", c.maxSteps, c.meanSteps,
                 (unsigned long long)c.pixelsDiffering);
 
     if (!in.pick || !in.haveRuns || !in.runs) {

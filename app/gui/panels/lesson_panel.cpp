@@ -56,7 +56,7 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
     LessonAction action;
     if (!in.title.empty()) {
         if (in.headingFont) ImGui::PushFont(in.headingFont);
-        ImGui::TextWrapped("%s", in.title.c_str());
+        textAtSpaces(in.title);
         if (in.headingFont) ImGui::PopFont();
         ImGui::Separator();
     }
@@ -112,7 +112,10 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
                 open += s.size() - before;
             }
             size_t close = s.find("-->", open);
-            s.erase(open, close == std::string::npos ? std::string::npos : close + 3 - open);
+            // The space before a tag goes with it: "4.287 away <!-- … -->, and" reads "away, and".
+            size_t from = open;
+            while (from > 0 && s[from - 1] == ' ') --from;
+            s.erase(from, close == std::string::npos ? std::string::npos : close + 3 - from);
         }
         for (const char* mark : {"**", "`"})
             for (size_t at; (at = s.find(mark)) != std::string::npos;) s.erase(at, std::string(mark).size());
@@ -124,7 +127,7 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
                 ImGui::Bullet();
                 ImGui::SameLine();
             }
-            ImGui::TextWrapped("%s", plain(paragraph).c_str());
+            textAtSpaces(plain(paragraph));
         }
         paragraph.clear();
         bullet = false;
@@ -138,7 +141,9 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
         if (block) {
             // Equations and code keep their lines, set off in colour.
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.85f, 1.0f, 1));
-            ImGui::TextWrapped("    %s", plain(line).c_str());
+            ImGui::Indent();
+            textAtSpaces(plain(line));
+            ImGui::Unindent();
             ImGui::PopStyleColor();
             continue;
         }
@@ -149,7 +154,8 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
             std::string text = n == std::string::npos ? "" : line.substr(n);
             if (!text.empty() && text[0] == ' ') text.erase(0, 1);
             ImGui::Spacing();
-            ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%s", plain(text).c_str());
+            const ImVec4 heading(1, 0.8f, 0.4f, 1);
+            textAtSpaces(plain(text), &heading);
             continue;
         }
         if (line.rfind("- ", 0) == 0 || line.rfind("* ", 0) == 0) {
@@ -160,7 +166,10 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
         }
         if (line.rfind("    ", 0) == 0 && !bullet) {
             flush();
-            ImGui::TextColored(ImVec4(0.6f, 0.85f, 1.0f, 1), "%s", plain(line).c_str());
+            const ImVec4 equation(0.6f, 0.85f, 1.0f, 1);
+            ImGui::Indent();
+            textAtSpaces(plain(line), &equation);
+            ImGui::Unindent();
             continue;
         }
         size_t first = line.find_first_not_of(' ');
@@ -172,8 +181,8 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
         if (in.headingFont) ImGui::PushFont(in.headingFont);
         ImGui::TextUnformatted("Tasks");
         if (in.headingFont) ImGui::PopFont();
-        ImGui::TextWrapped("Each task sets its values on top of the lesson as loaded; the engines re-render and "
-                           "the pick stays. Reset goes back to the lesson.");
+        textAtSpaces("Each task sets its values on top of the lesson as loaded; the engines re-render and "
+                     "the pick stays. Reset goes back to the lesson.");
         ImGui::BeginDisabled(!in.modified);
         if (ImGui::Button("reset to the lesson")) action.reset = true;
         ImGui::EndDisabled();
@@ -182,11 +191,10 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
             ImGui::PushID(int(i));
             ImGui::Spacing();
             const bool applied = int(i) == in.appliedTask;
-            ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%zu. %s%s", i + 1, t.title.c_str(), applied ? "  (applied)" : "");
-            ImGui::TextWrapped("%s", plain(t.instruction).c_str());
-            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.85f, 1.0f, 1));
-            ImGui::TextWrapped("expect: %s", plain(t.expectation).c_str());
-            ImGui::PopStyleColor();
+            const ImVec4 heading(1, 0.8f, 0.4f, 1), expectation(0.6f, 0.85f, 1.0f, 1);
+            textAtSpaces(std::to_string(i + 1) + ". " + t.title + (applied ? "  (applied)" : ""), &heading);
+            textAtSpaces(plain(t.instruction));
+            textAtSpaces("expect: " + plain(t.expectation), &expectation);
             if (t.reference) {
                 drawShaderCheck(in, int(i), action);
             } else {
@@ -202,7 +210,7 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
         ImGui::Separator();
         ImGui::TextUnformatted("Scene notes");
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        for (const std::string& n : *in.sceneNotes) ImGui::TextWrapped("%s", n.c_str());
+        for (const std::string& n : *in.sceneNotes) textAtSpaces(n);
         ImGui::PopStyleColor();
     }
     return action;

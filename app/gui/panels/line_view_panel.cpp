@@ -58,12 +58,12 @@ bool smallButton(const char* label, bool enabled) {
 
 void drawLineViewPanel(const LineViewPanelInputs& in, LineViewState& state) {
     if (!in.havePick) {
-        ImGui::TextWrapped("Click a pixel in the scene view: the shader that coloured it is shown here line by line, "
+        textAtSpacesf("Click a pixel in the scene view: the shader that coloured it is shown here line by line, "
                            "run on the model's GLSL interpreter, with every value each line assigned.");
         return;
     }
     if (!in.record || !in.view) {
-        ImGui::TextWrapped("Recording the pick on the interpreter …");
+        textAtSpacesf("Recording the pick on the interpreter …");
         return;
     }
     const LineRecord& record = *in.record;

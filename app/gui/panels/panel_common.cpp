@@ -1,6 +1,8 @@
 #include "gui/panels/panels.h"
 
 #include <algorithm>
+#include <cstdarg>
+#include <cstdio>
 
 namespace pl::gui {
 
@@ -49,6 +51,15 @@ void textAtSpaces(const std::string& text, const ImVec4* color) {
     if (first) ImGui::TextUnformatted("");
     ImGui::EndGroup();
     if (color) ImGui::PopStyleColor();
+}
+
+void textAtSpacesf(const char* format, ...) {
+    char text[1024];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(text, sizeof text, format, args);
+    va_end(args);
+    textAtSpaces(text);
 }
 
 ImagePlacement drawFrameImage(const GuiTexture& texture, int width, int height, ImVec2 size) {

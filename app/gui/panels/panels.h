@@ -44,6 +44,8 @@ float checkboxWidth(const char* label);
 // Text wrapped at its spaces only: ImGui's own wrapping also breaks after '.' and
 // ',', which splits a number ("-2." / "0629"). Null colour: the text colour.
 void textAtSpaces(const std::string& text, const ImVec4* color = nullptr);
+// The same for printf-style text (ImGui::Text's arguments).
+void textAtSpacesf(const char* format, ...) IM_FMTARGS(1);
 
 // Where a Frame-sized image sits on screen, for picking and overlays.
 struct ImagePlacement {

@@ -121,14 +121,14 @@ bool drawParametersPanel(const ParameterInputs& in) {
             const char* unit = l.unit == Light::Unit::Candela ? "candela: φ = 4π · I · colour"
                                : l.unit == Light::Unit::Lux   ? "lux: E = I · colour"
                                                               : "φ = colour · intensity";
-            ImGui::TextWrapped("%s; %s", lightTypeName(l.type), unit);
+            textAtSpacesf("%s; %s", lightTypeName(l.type), unit);
             if (l.type != Light::Type::Point)
-                ImGui::TextWrapped("direction (%.3g, %.3g, %.3g)", l.directionWorld.x, l.directionWorld.y,
+                textAtSpacesf("direction (%.3g, %.3g, %.3g)", l.directionWorld.x, l.directionWorld.y,
                                    l.directionWorld.z);
             if (l.type == Light::Type::Spot)
-                ImGui::TextWrapped("cone: full inside %.1f°, none beyond %.1f°", l.innerConeAngle * 57.29578f,
+                textAtSpacesf("cone: full inside %.1f°, none beyond %.1f°", l.innerConeAngle * 57.29578f,
                                    l.outerConeAngle * 57.29578f);
-            if (l.range > 0.0f) ImGui::TextWrapped("range %.3g: β · clamp(1 − (d/range)⁴, 0, 1)", l.range);
+            if (l.range > 0.0f) textAtSpacesf("range %.3g: β · clamp(1 − (d/range)⁴, 0, 1)", l.range);
             const float extent = std::max({std::abs(l.positionWorld.x), std::abs(l.positionWorld.y), std::abs(l.positionWorld.z)});
             if (l.type != Light::Type::Directional)  // from infinitely far: no position
                 changed |= ImGui::DragFloat3(label("position Y").c_str(), &l.positionWorld.x, dragSpeed(extent, 1.0f));

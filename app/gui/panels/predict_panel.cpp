@@ -14,7 +14,7 @@ PredictAction drawPredictSection(const PredictInputs& in) {
     if (!in.predictions || in.predictions->entries().empty() || !in.inputs) return action;
     ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "Predict, then reveal");
     if (!in.havePick) {
-        ImGui::TextWrapped("Pick a pixel: the lesson asks you to predict values of its fragment.");
+        textAtSpacesf("Pick a pixel: the lesson asks you to predict values of its fragment.");
         ImGui::Separator();
         return action;
     }

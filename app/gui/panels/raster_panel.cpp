@@ -10,7 +10,7 @@ namespace pl::gui {
 
 void drawRasterPanel(const RasterInputs& in) {
     if (!in.trace || !in.primitive || *in.primitive >= in.trace->primitives.size()) {
-        ImGui::TextWrapped("Pick a pixel (or step to a primitive) to see how the rasterizer decided its coverage.");
+        textAtSpacesf("Pick a pixel (or step to a primitive) to see how the rasterizer decided its coverage.");
         return;
     }
     const Trace& t = *in.trace;
@@ -83,17 +83,17 @@ void drawRasterPanel(const RasterInputs& in) {
     ImGui::SameLine();
     ImGui::BeginGroup();
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::Text("pixel (%d, %d) from the top-left, centre (%.1f, %.1f) in GL window coordinates", centre.x,
+    textAtSpacesf("pixel (%d, %d) from the top-left, centre (%.1f, %.1f) in GL window coordinates", centre.x,
                 t.height - 1 - centre.y, centre.x + 0.5, centre.y + 0.5);
     if (!test) {
-        ImGui::TextWrapped("not rasterized: %s", primitiveFateName(prim.fate));
+        textAtSpacesf("not rasterized: %s", primitiveFateName(prim.fate));
     } else {
-        ImGui::TextWrapped("E_k(p) = (X_b − X_a)(Y_p − Y_a) − (Y_b − Y_a)(X_p − X_a), exact integers on the "
+        textAtSpacesf("E_k(p) = (X_b − X_a)(Y_p − Y_a) − (Y_b − Y_a)(X_p − X_a), exact integers on the "
                            "1/%d-pixel grid (%d subpixel bits); edges counter-clockwise.",
                            1 << prim.subpixelBits, prim.subpixelBits);
         ImGui::TextColored(test->covered ? ImVec4(0.5f, 1, 0.5f, 1) : ImVec4(1, 0.5f, 0.5f, 1), "%s",
                            test->covered ? "COVERED" : "NOT COVERED");
-        ImGui::TextWrapped("%s", test->reason.c_str());
+        textAtSpaces(test->reason);
         ImGui::TextDisabled("snapped vertices (subpixels): (%lld, %lld) (%lld, %lld) (%lld, %lld); 2·area %lld",
                             (long long)prim.snapped[0][0], (long long)prim.snapped[0][1], (long long)prim.snapped[1][0],
                             (long long)prim.snapped[1][1], (long long)prim.snapped[2][0], (long long)prim.snapped[2][1],
@@ -119,7 +119,7 @@ void drawRasterPanel(const RasterInputs& in) {
     }
     // Every recorded primitive whose snapped bounds hold this pixel centre: which got it, which did not, and why.
     ImGui::Separator();
-    ImGui::TextWrapped("Triangles around this pixel centre (the fill rule gives it to exactly one of two that share an edge):");
+    textAtSpacesf("Triangles around this pixel centre (the fill rule gives it to exactly one of two that share an edge):");
     int listed = 0;
     for (size_t i = 0; i < t.primitives.size() && listed < 12; ++i) {
         const PrimitiveRecord& p = t.primitives[i];
@@ -134,7 +134,7 @@ void drawRasterPanel(const RasterInputs& in) {
         if (!touches) continue;
         ++listed;
         ImGui::Bullet();
-        ImGui::TextWrapped("primitive %zu (triangle %u): %s", i, p.triangle, e->reason.c_str());
+        textAtSpacesf("primitive %zu (triangle %u): %s", i, p.triangle, e->reason.c_str());
     }
     if (listed == 0) ImGui::TextDisabled("(none recorded covers or touches it)");
 }

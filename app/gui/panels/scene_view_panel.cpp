@@ -143,7 +143,7 @@ void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
     }
     if (in.comparison && in.comparison->width > 0) {
         const FrameComparison& c = *in.comparison;
-        ImGui::Text("model vs GL: %llu px covered by both, %llu only model, %llu only GL; max |Δ| %d/255, mean %.3f",
+        textAtSpacesf("model vs GL: %llu px covered by both, %llu only model, %llu only GL; max |Δ| %d/255, mean %.3f",
                     (unsigned long long)c.coveredBoth, (unsigned long long)c.coveredOnlyA,
                     (unsigned long long)c.coveredOnlyB, c.maxDelta, c.meanDelta);
     }

@@ -31,23 +31,23 @@ void describeStep(const Trace& t, Step s) {
     switch (stepElementOf(s.stage)) {
         case StepElement::Vertex: {
             const VertexRecord& v = t.vertices[size_t(s.element)];
-            ImGui::Text("vertex %d (mesh %u, index %u):  object (%.3f, %.3f, %.3f) → clip (%.3f, %.3f, %.3f, %.3f)",
+            textAtSpacesf("vertex %d (mesh %u, index %u):  object (%.3f, %.3f, %.3f) → clip (%.3f, %.3f, %.3f, %.3f)",
                         s.element, v.mesh, v.index, v.posObject.x, v.posObject.y, v.posObject.z, v.posClip.x,
                         v.posClip.y, v.posClip.z, v.posClip.w);
             break;
         }
         case StepElement::Primitive: {
             const PrimitiveRecord& p = t.primitives[size_t(s.element)];
-            ImGui::Text("primitive %d (mesh %u, triangle %u, fan %u/%u): %s, %u fragments", s.element, p.mesh,
+            textAtSpacesf("primitive %d (mesh %u, triangle %u, fan %u/%u): %s, %u fragments", s.element, p.mesh,
                         p.triangle, unsigned(p.fanIndex) + 1, unsigned(p.fanCount), primitiveFateName(p.fate),
                         p.fragmentCount);
             if (s.stage == PipelineStage::Clip)
                 ImGui::Text("clip planes crossed: %s", p.clipPlanesCrossed ? "yes (a new polygon, cut into a fan)" : "none");
             else if (s.stage == PipelineStage::Viewport)
-                ImGui::Text("window: (%.2f, %.2f)  (%.2f, %.2f)  (%.2f, %.2f)", p.v[0].posWindow.x, p.v[0].posWindow.y,
+                textAtSpacesf("window: (%.2f, %.2f)  (%.2f, %.2f)  (%.2f, %.2f)", p.v[0].posWindow.x, p.v[0].posWindow.y,
                             p.v[1].posWindow.x, p.v[1].posWindow.y, p.v[2].posWindow.x, p.v[2].posWindow.y);
             else
-                ImGui::Text("2·area %lld subpixel², %s", (long long)p.doubleAreaSnapped,
+                textAtSpacesf("2·area %lld subpixel², %s", (long long)p.doubleAreaSnapped,
                             p.frontFacing ? "front-facing" : "back-facing");
             break;
         }
@@ -67,7 +67,7 @@ void describeStep(const Trace& t, Step s) {
 void drawStepperPanel(const StepperInputs& in, Selection& sel) {
     if (!sel.stepping) {
         if (ImGui::Button("Step through this frame (S)")) sel.stepping = true;
-        ImGui::TextWrapped("records every vertex, primitive and fragment of the model's frame; the scene view then "
+        textAtSpacesf("records every vertex, primitive and fragment of the model's frame; the scene view then "
                            "shows the frame as it stood after each step.");
         ImGui::TextDisabled("vertex → clip → divide + viewport → rasterize → interpolate → fragment → depth test + output");
         return;

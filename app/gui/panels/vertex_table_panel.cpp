@@ -20,7 +20,7 @@ void matrixText(const char* name, const glm::mat4& m) {
 
 void drawVertexTablePanel(const VertexTableInputs& in) {
     if (!in.trace || in.trace->vertices.empty()) {
-        ImGui::TextWrapped("No vertices recorded: pick a pixel, or start stepping, to record the frame's vertices.");
+        textAtSpacesf("No vertices recorded: pick a pixel, or start stepping, to record the frame's vertices.");
         return;
     }
     const Trace& t = *in.trace;
