@@ -40,7 +40,19 @@ Expected<ResolvedScene> resolveSceneOnly(const std::string& sceneArg, const Opti
         return r;
     }
     auto scene = loadScene(sceneArg);
-    if (!scene) return scene.error();
+    if (!scene) {
+        // A mistyped lesson id lands here too ("05-lighting"): name the lessons as well.
+        Error e = scene.error();
+        if (!makeBuiltinScene(sceneArg) && e.what.rfind("unknown scene", 0) == 0) {
+            std::string lessons;
+            for (const LessonInfo& l : listLessons(lessonDir())) lessons += (lessons.empty() ? "" : ", ") + l.id;
+            if (!lessons.empty()) {
+                e.what = "unknown scene or lesson: neither a built-in scene id, a lesson nor a .gltf/.glb file";
+                e.hint += "; lessons: " + lessons + " (`pipelens list` lists both)";
+            }
+        }
+        return e;
+    }
     RenderSettings settings = defaultSettingsFor(sceneArg);
     settings.exposure = scene->exposure;  // a glTF file's own (candela lights); --exposure goes on top
     ResolvedScene r{std::move(*scene), settings, std::nullopt, std::nullopt};

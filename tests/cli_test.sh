@@ -90,6 +90,8 @@ contains "compare json has depth mismatches" '"depth24_mismatches"'
 contains "compare json has flips" '"depth_flips": 0'
 check "bad scene" 1 "$bin" render no-such-scene --out "$tmp/x.png"
 contains "bad scene names it" "no-such-scene"
+check "mistyped lesson" 1 "$bin" render 05-lighting --out "$tmp/x.png"
+contains "mistyped lesson lists the lessons" "05-point-lights"
 check "bad size" 2 "$bin" render sphere --size 64 --out "$tmp/x.png"
 contains "bad size names the option" "\-\-size"
 check "absurd size" 1 "$bin" render sphere --size 100000x3 --out "$tmp/x.png"
