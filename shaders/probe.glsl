@@ -7,7 +7,7 @@
 //
 // The hooks, in the order lit.vert / lit.frag / shading.glsl call them:
 //   PROBE_VERTEX()        vertex stage: barycentric helper outputs
-//   PROBE_BEGIN()         fragment stage: count the fragment; at the pixel claim a slot
+//   PROBE_BEGIN()         fragment stage: in a count draw count the fragment; at the pixel claim a slot
 //                         (gl_FragCoord, ids, varyings); outside its quad, return
 //   PROBE_SURFACE(X, n, v, albedo)
 //   PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window)
@@ -78,21 +78,24 @@ layout(std430, binding = 0) buffer ProbeFragments {
     ProbeFragment fragments[PROBE_CAPACITY];
 } probe;
 
-// Fragments each primitive produced over the whole frame: with side effects in
-// the shader every rasterized fragment runs it (no early depth test unless the
-// shader asks for one), so this counts what the rasterizer produced.
+// Fragments each primitive at the pixel produced over the whole frame, counted
+// by the engine's count draws (gl_engine.cpp): each such triangle drawn alone,
+// with probeCounting on. With side effects in the shader every rasterized
+// fragment runs it (no early depth test unless the shader asks for one), so
+// this counts what the rasterizer produced.
 layout(std430, binding = 1) buffer ProbePrimitiveCounts {
     uint fragmentsPerPrimitive[];
 } probeCounts;
 
 uniform ivec2 probePixel;        // GL window coordinates
 uniform int probeMesh;           // index of the mesh being drawn
-uniform uint probePrimitiveBase; // its first triangle in fragmentsPerPrimitive
+uniform uint probePrimitiveBase; // the counter of the draw's first triangle
+uniform bool probeCounting;      // a count draw: count the fragment (the pixel's pass: do not)
 
 int probeSlot = -1;  // this invocation's slot, −1 when not at the probed pixel
 
 void probeBegin(vec3 posWorld_, vec3 normalWorld_, vec4 color_, vec2 uv_, vec3 shadedColor_) {
-    atomicAdd(probeCounts.fragmentsPerPrimitive[probePrimitiveBase + uint(gl_PrimitiveID)], 1u);
+    if (probeCounting) atomicAdd(probeCounts.fragmentsPerPrimitive[probePrimitiveBase + uint(gl_PrimitiveID)], 1u);
     // gl_FragCoord.xy is the pixel centre (i + 0.5, j + 0.5), §15.2.2.
     if (ivec2(gl_FragCoord.xy) != probePixel) return;
     // Fragments of one pixel may run in any order: an atomic counter gives
@@ -151,9 +154,10 @@ void probeEnd(vec4 color_) {
 }
 
 // The probe pass draws the frame's triangles again with nothing written but
-// these buffers (gl_engine.cpp): after counting itself, a fragment outside the
-// probed pixel's 2×2 quad ends there. The whole quad goes on, so the pixel's
-// derivatives (texture()'s λ) come from the same neighbours as in the frame's draw.
+// these buffers, scissored to the probed pixel's 2×2 quad (gl_engine.cpp); a
+// fragment outside the quad (a count draw's, whose probePixel is off the frame)
+// ends here. The whole quad goes on, so the pixel's derivatives (texture()'s λ)
+// come from the same neighbours as in the frame's draw.
 bool probeOutsideQuad() { return (ivec2(gl_FragCoord.xy) >> 1) != (probePixel >> 1); }
 
 #define PROBE_VERTEX()

@@ -64,6 +64,41 @@ TEST(GlProbePass, CountsEveryFragmentOfTheFrameAndRecordsThePixelsOwn) {
     }
 }
 
+// The frame's fragment total (an occlusion query over the probe's pass, no depth
+// test) and each picked triangle's count (a draw of that triangle alone) on every
+// built-in scene, with culling on and off: the model's rasterizer counts, the
+// independent number (issue 13: the probe no longer counts per triangle of the scene).
+TEST(GlProbePass, FrameTotalAndPickedTriangleCountsOnEveryBuiltinScene) {
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no GL context";
+    for (const BuiltinSceneInfo& info : builtinScenes()) {
+        auto scene = loadScene(info.id);
+        ASSERT_TRUE(scene) << info.id;
+        for (CullMode cull : {CullMode::Back, CullMode::None}) {
+            RenderSettings settings = smallSettings();
+            settings.cull = cull;
+            for (auto [x, y] : {std::pair{80, 60}, std::pair{33, 47}}) {
+                auto model = renderModel(*scene, settings, TraceRequest::frame(x, y));
+                auto probed = gl->render(*scene, settings, TraceRequest::pixel(x, y));
+                ASSERT_TRUE(model && probed) << info.id;
+                EXPECT_EQ(probed->trace.counts.fragmentsShaded, model->trace.frameFragments.size()) << info.id;
+                const auto perTriangle = modelFragmentsPerTriangle(model->trace);
+                std::map<std::pair<uint32_t, uint32_t>, int> trianglesAtPixel;
+                for (const FragmentRecord* f : model->trace.fragmentsAt(x, y)) {
+                    const PrimitiveRecord& p = model->trace.primitives[f->primitive];
+                    trianglesAtPixel[{p.mesh, p.triangle}] = 1;
+                }
+                EXPECT_EQ(probed->trace.primitives.size(), trianglesAtPixel.size()) << info.id << " at " << x << "," << y;
+                for (const PrimitiveRecord& p : probed->trace.primitives) {
+                    auto it = perTriangle.find({p.mesh, p.triangle});
+                    ASSERT_NE(it, perTriangle.end()) << info.id;
+                    EXPECT_EQ(uint64_t(p.fragmentCount), it->second) << info.id << " triangle " << p.triangle;
+                }
+            }
+        }
+    }
+}
+
 // The probe's pass writes nothing the frame holds: a probed render's image,
 // depth and coverage are the untraced render's, byte for byte.
 TEST(GlProbePass, ProbedFrameIsTheUntracedFrame) {

@@ -1,7 +1,8 @@
 // GlEngine::render: one frame of the lit shaders on GL, in this order —
 //   1. draw every mesh into the off-screen framebuffer and read colour, depth,
 //      stencil back; when a pixel is traced, draw them again with the fragment
-//      probe compiled in, writing nothing but the probe's buffers (1b);
+//      probe compiled in, writing nothing but the probe's buffers (1b), then
+//      each triangle seen at the pixel alone to count its fragments (1c);
 //   2. when tracing, a transform-feedback pass over every vertex (rasterizer
 //      discarded) for the vertex records;
 //   3. when probing, turn the probe buffer into fragment records (gl_probe.cpp).
@@ -291,12 +292,10 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     // Mesh vertex arrays (kept from the last render where the geometry is the
     // same), and the running vertex / triangle bases.
     impl.meshes.useScene(scene);
-    std::vector<uint32_t> primitiveBase;
     uint32_t vertexTotal = 0, triangleTotal = 0;
     for (const Mesh& mesh : scene.meshes) {
         trace.meshVertexBase.push_back(vertexTotal);
         trace.worldFromObject.push_back(mesh.worldFromObject);
-        primitiveBase.push_back(triangleTotal);
         vertexTotal += uint32_t(mesh.vertexCount());
         triangleTotal += uint32_t(mesh.triangleCount());
     }
@@ -333,18 +332,25 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
 
     // 1b. The probe: the same triangles again with the probe compiled in, after
     // the frame was read, with colour, depth and stencil writes off and no depth
-    // test. Every fragment counts itself (fragments per primitive, over the
-    // frame) and only the probed pixel's 2×2 quad goes on to shade and record
-    // (probe.glsl): the fragments the frame's draw ran at the pixel, depth-test
-    // losers included, with the same inputs. The probe needs gl_VertexID % 3 to
-    // name a triangle's corner, so it draws the triangles de-indexed: the same
-    // vertices in the same order, hence the same rasterization and gl_PrimitiveID.
+    // test. Only the probed pixel's 2×2 quad shades and records (probe.glsl):
+    // the fragments the frame's draw ran at the pixel, depth-test losers
+    // included, with the same inputs. Every other fragment returns at once, and
+    // the occlusion query counts them all — no depth test, so every fragment the
+    // rasterizer produced: the frame's fragmentsShaded. The probe needs
+    // gl_VertexID % 3 to name a triangle's corner, so it draws the triangles
+    // de-indexed: the same vertices in the same order, hence the same
+    // rasterization and gl_PrimitiveID.
+    // 1c. Count draws: each triangle seen at the pixel drawn alone (first = 3 ×
+    // its index) with probeCounting on and the pixel off the frame, so each of
+    // its fragments adds one to its counter and ends: its fragments over the
+    // frame, without a counter per triangle of the scene (issue 13).
     const bool pixelInFrame = request.pixelX >= 0 && request.pixelY >= 0 && request.pixelX < settings.width &&
                               request.pixelY < settings.height;
+    gl::ProbeReadback probed;
     if (probing && pixelInFrame) {
         Program& probe = **probeBuilt;
         if (!impl.probe) impl.probe = std::make_unique<gl::ProbeBuffers>();
-        impl.probe->reset(triangleTotal);
+        impl.probe->resetSlots();
         glDisable(GL_DEPTH_TEST);
         glDisable(GL_STENCIL_TEST);
         glDepthMask(GL_FALSE);
@@ -352,16 +358,46 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
         glUseProgram(probe.id());
         setFrameUniforms(probe, frameUniforms);
         glUniform2i(probe.uniform("probePixel"), request.pixelX, request.pixelY);
+        glUniform1i(probe.uniform("probeCounting"), 0);
+        GLuint rasterized = 0;
+        glGenQueries(1, &rasterized);
+        glBeginQuery(GL_SAMPLES_PASSED, rasterized);
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
             setMeshUniforms(probe, makeMeshUniforms(scene.meshes[m]));
             setMeshFaceState(scene.meshes[m], settings);
             impl.textures.bindForMesh(scene, scene.meshes[m], probe.uniform("hasBaseColorTexture"));
             glUniform1i(probe.uniform("probeMesh"), int(m));
-            glUniform1ui(probe.uniform("probePrimitiveBase"), primitiveBase[m]);
             const MeshArrays& a = impl.meshes.deIndexed(m, scene.meshes[m]);
             glBindVertexArray(a.vao.id);
             glDrawArrays(GL_TRIANGLES, 0, a.count);
         }
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint64 fragments = 0;
+        glGetQueryObjectui64v(rasterized, GL_QUERY_RESULT, &fragments);
+        glDeleteQueries(1, &rasterized);
+        probed.fragmentsShaded = fragments;
+        impl.probe->readSlots(probed);
+
+        probed.primitives = gl::primitivesAt(probed.fragments);
+        impl.probe->resetCounts(probed.primitives.size());
+        glUniform2i(probe.uniform("probePixel"), -2, -2);  // no fragment's quad: count and end
+        glUniform1i(probe.uniform("probeCounting"), 1);
+        int boundMesh = -1;
+        for (size_t k = 0; k < probed.primitives.size(); ++k) {
+            const gl::ProbePrimitive& p = probed.primitives[k];
+            const size_t m = size_t(p.mesh);
+            if (p.mesh != boundMesh) {
+                setMeshUniforms(probe, makeMeshUniforms(scene.meshes[m]));
+                setMeshFaceState(scene.meshes[m], settings);
+                impl.textures.bindForMesh(scene, scene.meshes[m], probe.uniform("hasBaseColorTexture"));
+                glUniform1i(probe.uniform("probeMesh"), p.mesh);
+                glBindVertexArray(impl.meshes.deIndexed(m, scene.meshes[m]).vao.id);
+                boundMesh = p.mesh;
+            }
+            glUniform1ui(probe.uniform("probePrimitiveBase"), GLuint(k));  // gl_PrimitiveID is 0 in a one-triangle draw
+            glDrawArrays(GL_TRIANGLES, GLint(3 * p.triangle), 3);
+        }
+        probed.fragmentsPerPrimitive = impl.probe->readCounts();
         glDisable(GL_BLEND);
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_TRUE);
@@ -425,11 +461,10 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
         context.scene = &scene;
         context.settings = &settings;
         context.frame = &result.frame;
-        context.primitiveBase = primitiveBase;
         context.pixelX = request.pixelX;
         context.pixelY = request.pixelY;
         if (pixelInFrame)
-            gl::addProbeRecords(impl.probe->read(), context, trace);
+            gl::addProbeRecords(probed, context, trace);
         else
             trace.notes.push_back("GL probe: pixel (" + std::to_string(request.pixelX) + ", " +
                                   std::to_string(request.pixelY) + ") is outside the frame");

@@ -33,35 +33,53 @@ ProbeBuffers::~ProbeBuffers() {
     glDeleteBuffers(1, &counts_);
 }
 
-void ProbeBuffers::reset(size_t triangles) {
-    triangles_ = triangles;
-    const std::vector<uint8_t> zeros(std::max(kSlotsBytes, std::max<size_t>(triangles, 1) * 4), 0);
+void ProbeBuffers::resetSlots() {
+    const std::vector<uint8_t> zeros(kSlotsBytes, 0);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, fragments_);
     glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(kSlotsBytes), zeros.data(), GL_DYNAMIC_READ);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(std::max<size_t>(triangles, 1) * 4), zeros.data(),
-                 GL_DYNAMIC_READ);
+    if (counters_ == 0) resetCounts(1);  // binding 1 must hold a buffer, even one not written
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, fragments_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, counts_);
 }
 
-ProbeReadback ProbeBuffers::read() const {
+void ProbeBuffers::resetCounts(size_t primitives) {
+    counters_ = std::max<size_t>(primitives, 1);
+    const std::vector<uint32_t> zeros(counters_, 0);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(counters_ * 4), zeros.data(), GL_DYNAMIC_READ);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, counts_);
+}
+
+void ProbeBuffers::readSlots(ProbeReadback& out) const {
     // Shader writes to buffers are only visible to later reads after a barrier.
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    ProbeReadback out;
     std::vector<uint8_t> bytes(kSlotsBytes);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, fragments_);
     glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(kSlotsBytes), bytes.data());
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     std::memcpy(&out.reached, bytes.data(), sizeof(uint32_t));
     const size_t used = std::min<size_t>(out.reached, kProbeCapacity);
     out.fragments.resize(used);
     if (used) std::memcpy(out.fragments.data(), bytes.data() + kHeaderBytes, used * sizeof(ProbeFragmentRaw));
-    out.fragmentsPerPrimitive.assign(triangles_, 0);
+}
+
+std::vector<uint32_t> ProbeBuffers::readCounts() const {
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<uint32_t> counts(counters_, 0);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, counts_);
-    if (triangles_)
-        glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(triangles_ * 4), out.fragmentsPerPrimitive.data());
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(counters_ * 4), counts.data());
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    return counts;
+}
+
+std::vector<ProbePrimitive> primitivesAt(const std::vector<ProbeFragmentRaw>& fragments) {
+    // Meshes are drawn in order, and within a draw gl_PrimitiveID counts the triangles.
+    std::vector<ProbePrimitive> out;
+    for (const ProbeFragmentRaw& f : fragments) out.push_back({f.ids.z, f.ids.x});
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
 }
 
@@ -69,9 +87,7 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
     const Scene& scene = *context.scene;
     const RenderSettings& settings = *context.settings;
 
-    uint64_t shaded = 0;
-    for (uint32_t n : probe.fragmentsPerPrimitive) shaded += n;
-    trace.counts.fragmentsShaded = shaded;
+    trace.counts.fragmentsShaded = probe.fragmentsShaded;
 
     if (probe.reached > probe.fragments.size())
         trace.notes.push_back("GL probe: " + std::to_string(probe.reached) + " fragments reached pixel (" +
@@ -111,7 +127,9 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
         }
         p.frontFacing = f->ids.y != 0;
         p.fate = PrimitiveFate::Rasterized;  // it produced a fragment here
-        p.fragmentCount = probe.fragmentsPerPrimitive[context.primitiveBase[mesh] + triangle];
+        const size_t k = size_t(std::lower_bound(probe.primitives.begin(), probe.primitives.end(),
+                                                 ProbePrimitive{int(mesh), int(triangle)}) - probe.primitives.begin());
+        p.fragmentCount = k < probe.fragmentsPerPrimitive.size() ? probe.fragmentsPerPrimitive[k] : 0;
         primitiveIndex[key] = uint32_t(trace.primitives.size());
         trace.primitives.push_back(p);
     }

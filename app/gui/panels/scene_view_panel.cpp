@@ -58,6 +58,21 @@ void drawStepOverlay(const ImagePlacement& image, const Trace& trace, Step step)
     }
 }
 
+// "updating…" over the image's top-left corner, drawn rather than laid out:
+// as a line item it wrapped the pick line at 1280×720 and moved the images
+// down while the worker ran (issue 13). The image under it is the last good frame.
+void drawUpdatingBadge(const ImagePlacement& image) {
+    const char* text = "updating…";
+    const ImVec2 pad = ImGui::GetStyle().FramePadding;
+    const ImVec2 textSize = ImGui::CalcTextSize(text);
+    const ImVec2 a(image.topLeft.x + pad.x, image.topLeft.y + pad.y);
+    const ImVec2 b(a.x + textSize.x + 2 * pad.x, a.y + textSize.y + 2 * pad.y);
+    if (b.x > image.topLeft.x + image.size.x || b.y > image.topLeft.y + image.size.y) return;  // image too small
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(a, b, IM_COL32(0, 0, 0, 200), ImGui::GetStyle().FrameRounding);
+    dl->AddText(ImVec2(a.x + pad.x, a.y + pad.y), IM_COL32(255, 217, 77, 255), text);
+}
+
 }  // namespace
 
 void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
@@ -74,10 +89,6 @@ void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
         ImGui::SetNextItemWidth(ImGui::CalcTextSize("GL | model").x + ImGui::GetFrameHeight() * 2);
         int view = int(sel.view);
         if (ImGui::Combo("##view", &view, views, 4)) sel.view = SceneView(view);
-    }
-    if (in.updating) {
-        sameLineIfFits(ImGui::CalcTextSize("updating…").x);
-        ImGui::TextColored(ImVec4(1, 0.85f, 0.3f, 1), "updating…");
     }
     char pickText[64];
     if (sel.pick) std::snprintf(pickText, sizeof pickText, "pick (%d, %d) from the top-left", sel.pick->x, in.height - 1 - sel.pick->y);
@@ -110,6 +121,7 @@ void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
         ImGui::TextUnformatted(caption);
         ImGui::PopTextWrapPos();
         ImagePlacement p = tex ? drawFrameImage(*tex, in.width, in.height, size) : ImagePlacement{};
+        if (tex && in.updating) drawUpdatingBadge(p);
         if (tex) {
             if (auto pick = clickedPixel(p)) {
                 sel.pick = pick;
