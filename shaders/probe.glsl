@@ -7,8 +7,10 @@
 //
 // The hooks, in the order lit.vert / lit.frag / shading.glsl call them:
 //   PROBE_VERTEX()        vertex stage: barycentric helper outputs
-//   PROBE_BEGIN()         fragment stage: in a count draw count the fragment; at the pixel claim a slot
-//                         (gl_FragCoord, ids, varyings); outside its quad, return
+//   PROBE_BEGIN()         fragment stage: at the pixel claim a slot (gl_FragCoord, ids,
+//                         varyings); in a count draw count the fragment and return
+// With PROBE_COUNT_ONLY instead of PROBE, PROBE_BEGIN() ends every fragment: the
+// engine counts the frame's fragments with an occlusion query over that program.
 //   PROBE_SURFACE(X, n, v, albedo)
 //   PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window)
 //   PROBE_OUTPUT(emissive, exposure)
@@ -90,12 +92,15 @@ layout(std430, binding = 1) buffer ProbePrimitiveCounts {
 uniform ivec2 probePixel;        // GL window coordinates
 uniform int probeMesh;           // index of the mesh being drawn
 uniform uint probePrimitiveBase; // the counter of the draw's first triangle
-uniform bool probeCounting;      // a count draw: count the fragment (the pixel's pass: do not)
+uniform bool probeCounting;      // a count draw: count the fragment and end (the pixel's pass: record)
 
 int probeSlot = -1;  // this invocation's slot, −1 when not at the probed pixel
 
 void probeBegin(vec3 posWorld_, vec3 normalWorld_, vec4 color_, vec2 uv_, vec3 shadedColor_) {
-    if (probeCounting) atomicAdd(probeCounts.fragmentsPerPrimitive[probePrimitiveBase + uint(gl_PrimitiveID)], 1u);
+    if (probeCounting) {
+        atomicAdd(probeCounts.fragmentsPerPrimitive[probePrimitiveBase + uint(gl_PrimitiveID)], 1u);
+        return;
+    }
     // gl_FragCoord.xy is the pixel centre (i + 0.5, j + 0.5), §15.2.2.
     if (ivec2(gl_FragCoord.xy) != probePixel) return;
     // Fragments of one pixel may run in any order: an atomic counter gives
@@ -153,23 +158,33 @@ void probeEnd(vec4 color_) {
     probe.fragments[probeSlot].color = color_;
 }
 
-// The probe pass draws the frame's triangles again with nothing written but
-// these buffers, scissored to the probed pixel's 2×2 quad (gl_engine.cpp); a
-// fragment outside the quad (a count draw's, whose probePixel is off the frame)
-// ends here. The whole quad goes on, so the pixel's derivatives (texture()'s λ)
-// come from the same neighbours as in the frame's draw.
-bool probeOutsideQuad() { return (ivec2(gl_FragCoord.xy) >> 1) != (probePixel >> 1); }
+// The pixel's pass draws the frame's triangles again with nothing written but
+// these buffers, scissored to the probed pixel's 2×2 quad (gl_engine.cpp): the
+// whole quad shades, so the pixel's derivatives (texture()'s λ) come from the
+// same neighbours as in the frame's draw. The count draws end after counting.
 
 #define PROBE_VERTEX()
 #define PROBE_BEGIN()                                                   \
     probeBegin(posWorld, normalWorld, color, uv, shadedColor);          \
-    if (probeOutsideQuad()) return
+    if (probeCounting) return
 #define PROBE_SURFACE(X, n, v, albedo) probeSurface(X, n, v, albedo, lightCount, ambient)
 #define PROBE_LIGHT(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window) \
     probeLight(i, Y, phi, l, dist, b, nDotL, h, r, cosine, diffuse, specular, spot, window, lightType[i])
 #define PROBE_OUTPUT(emissive, exposure) probeOutput(emissive, exposure)
 #define PROBE_END(color) probeEnd(color)
 #endif  // STAGE_FRAGMENT
+
+#elif defined(PROBE_COUNT_ONLY)  // the engine's fragment count: every fragment ends at once
+
+#define PROBE_VERTEX()
+#ifdef STAGE_FRAGMENT
+#define PROBE_BEGIN() return
+#else
+#define PROBE_BEGIN()
+#endif
+#define PROBE_SURFACE(X, n, v, albedo)
+#define PROBE_OUTPUT(emissive, exposure)
+#define PROBE_END(color)
 
 #else  // no probe: every hook compiles to nothing
 

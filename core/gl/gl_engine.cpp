@@ -1,8 +1,9 @@
 // GlEngine::render: one frame of the lit shaders on GL, in this order —
 //   1. draw every mesh into the off-screen framebuffer and read colour, depth,
 //      stencil back; when a pixel is traced, draw them again with the fragment
-//      probe compiled in, writing nothing but the probe's buffers (1b), then
-//      each triangle seen at the pixel alone to count its fragments (1c);
+//      probe compiled in, writing nothing but the probe's buffers: the frame's
+//      fragment count (1b), the pixel's quad (1c), the fragments of each
+//      triangle seen at the pixel (1d);
 //   2. when tracing, a transform-feedback pass over every vertex (rasterizer
 //      discarded) for the vertex records;
 //   3. when probing, turn the probe buffer into fragment records (gl_probe.cpp).
@@ -272,11 +273,13 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     // The frame is drawn with the program without the probe, whatever is
     // traced: the probe's side effects would turn llvmpipe's early depth test
     // off for every fragment. The probe has a pass of its own (1b).
-    Expected<Program*> built = userProgram ? Expected<Program*>(userProgram) : impl.programs.get(settings, false);
+    Expected<Program*> built = userProgram ? Expected<Program*>(userProgram) : impl.programs.get(settings, gl::LitVariant::Frame);
     if (!built) return built.error();
     Program& program = **built;
-    Expected<Program*> probeBuilt = probing ? impl.programs.get(settings, true) : Expected<Program*>(nullptr);
+    Expected<Program*> probeBuilt = probing ? impl.programs.get(settings, gl::LitVariant::Probe) : Expected<Program*>(nullptr);
     if (!probeBuilt) return probeBuilt.error();
+    Expected<Program*> countBuilt = probing ? impl.programs.get(settings, gl::LitVariant::CountOnly) : Expected<Program*>(nullptr);
+    if (!countBuilt) return countBuilt.error();
 
     RenderResult result;
     Trace& trace = result.trace;
@@ -330,48 +333,62 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
     glDisable(GL_BLEND);
     readFrame(result.frame, settings.width, settings.height);
 
-    // 1b. The probe: the same triangles again with the probe compiled in, after
-    // the frame was read, with colour, depth and stencil writes off and no depth
-    // test. Only the probed pixel's 2×2 quad shades and records (probe.glsl):
-    // the fragments the frame's draw ran at the pixel, depth-test losers
-    // included, with the same inputs. Every other fragment returns at once, and
-    // the occlusion query counts them all — no depth test, so every fragment the
-    // rasterizer produced: the frame's fragmentsShaded. The probe needs
-    // gl_VertexID % 3 to name a triangle's corner, so it draws the triangles
-    // de-indexed: the same vertices in the same order, hence the same
-    // rasterization and gl_PrimitiveID.
-    // 1c. Count draws: each triangle seen at the pixel drawn alone (first = 3 ×
-    // its index) with probeCounting on and the pixel off the frame, so each of
-    // its fragments adds one to its counter and ends: its fragments over the
-    // frame, without a counter per triangle of the scene (issue 13).
+    // 1b–1d. The probe: the frame's triangles again after the frame was read,
+    // with colour, depth and stencil writes off and no depth test, in three
+    // draws that each do little (issue 13: one pass that ran every fragment
+    // through the probe's shader cost more than the frame's own draw):
+    // 1b. every mesh with the count-only program (its fragments end at once), an
+    //     occlusion query counting them: with no depth test, every fragment the
+    //     rasterizer produced — the frame's fragmentsShaded;
+    // 1c. every mesh with the probe, scissored to the probed pixel's 2×2 quad:
+    //     the fragments the frame's draw ran at the pixel, depth-test losers
+    //     included, with the same inputs, recorded in the probe's slots;
+    // 1d. each triangle seen at the pixel alone (first = 3 × its index) with
+    //     probeCounting on: its fragments over the frame, a counter for each.
+    // 1c and 1d need gl_VertexID % 3 to name a triangle's corner, so they draw
+    // the triangles de-indexed: the same vertices in the same order, hence the
+    // same rasterization and gl_PrimitiveID.
     const bool pixelInFrame = request.pixelX >= 0 && request.pixelY >= 0 && request.pixelX < settings.width &&
                               request.pixelY < settings.height;
     gl::ProbeReadback probed;
     if (probing && pixelInFrame) {
-        Program& probe = **probeBuilt;
-        if (!impl.probe) impl.probe = std::make_unique<gl::ProbeBuffers>();
-        impl.probe->resetSlots();
         glDisable(GL_DEPTH_TEST);
         glDisable(GL_STENCIL_TEST);
         glDepthMask(GL_FALSE);
         glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        auto drawMeshes = [&](Program& p, bool deIndexed) {
+            for (size_t m = 0; m < scene.meshes.size(); ++m) {
+                setMeshUniforms(p, makeMeshUniforms(scene.meshes[m]));
+                setMeshFaceState(scene.meshes[m], settings);
+                impl.textures.bindForMesh(scene, scene.meshes[m], p.uniform("hasBaseColorTexture"));
+                glUniform1i(p.uniform("probeMesh"), int(m));
+                const MeshArrays& a = deIndexed ? impl.meshes.deIndexed(m, scene.meshes[m]) : impl.meshes.indexed(m);
+                glBindVertexArray(a.vao.id);
+                if (deIndexed) glDrawArrays(GL_TRIANGLES, 0, a.count);
+                else glDrawElements(GL_TRIANGLES, a.count, GL_UNSIGNED_INT, nullptr);
+            }
+        };
+
+        Program& count = **countBuilt;
+        glUseProgram(count.id());
+        setFrameUniforms(count, frameUniforms);
+        GLuint rasterized = 0;
+        glGenQueries(1, &rasterized);
+        glBeginQuery(GL_SAMPLES_PASSED, rasterized);
+        drawMeshes(count, false);
+        glEndQuery(GL_SAMPLES_PASSED);
+
+        Program& probe = **probeBuilt;
+        if (!impl.probe) impl.probe = std::make_unique<gl::ProbeBuffers>();
+        impl.probe->resetSlots();
         glUseProgram(probe.id());
         setFrameUniforms(probe, frameUniforms);
         glUniform2i(probe.uniform("probePixel"), request.pixelX, request.pixelY);
         glUniform1i(probe.uniform("probeCounting"), 0);
-        GLuint rasterized = 0;
-        glGenQueries(1, &rasterized);
-        glBeginQuery(GL_SAMPLES_PASSED, rasterized);
-        for (size_t m = 0; m < scene.meshes.size(); ++m) {
-            setMeshUniforms(probe, makeMeshUniforms(scene.meshes[m]));
-            setMeshFaceState(scene.meshes[m], settings);
-            impl.textures.bindForMesh(scene, scene.meshes[m], probe.uniform("hasBaseColorTexture"));
-            glUniform1i(probe.uniform("probeMesh"), int(m));
-            const MeshArrays& a = impl.meshes.deIndexed(m, scene.meshes[m]);
-            glBindVertexArray(a.vao.id);
-            glDrawArrays(GL_TRIANGLES, 0, a.count);
-        }
-        glEndQuery(GL_SAMPLES_PASSED);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(request.pixelX & ~1, request.pixelY & ~1, 2, 2);  // the quad: x and y rounded down to even
+        drawMeshes(probe, true);
+        glDisable(GL_SCISSOR_TEST);
         GLuint64 fragments = 0;
         glGetQueryObjectui64v(rasterized, GL_QUERY_RESULT, &fragments);
         glDeleteQueries(1, &rasterized);
@@ -380,7 +397,6 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
 
         probed.primitives = gl::primitivesAt(probed.fragments);
         impl.probe->resetCounts(probed.primitives.size());
-        glUniform2i(probe.uniform("probePixel"), -2, -2);  // no fragment's quad: count and end
         glUniform1i(probe.uniform("probeCounting"), 1);
         int boundMesh = -1;
         for (size_t k = 0; k < probed.primitives.size(); ++k) {
@@ -389,7 +405,6 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
             if (p.mesh != boundMesh) {
                 setMeshUniforms(probe, makeMeshUniforms(scene.meshes[m]));
                 setMeshFaceState(scene.meshes[m], settings);
-                impl.textures.bindForMesh(scene, scene.meshes[m], probe.uniform("hasBaseColorTexture"));
                 glUniform1i(probe.uniform("probeMesh"), p.mesh);
                 glBindVertexArray(impl.meshes.deIndexed(m, scene.meshes[m]).vao.id);
                 boundMesh = p.mesh;
@@ -545,7 +560,7 @@ Expected<std::unique_ptr<GlEngine::PreparedDraw>> GlEngine::prepareDraw(const Sc
     Impl& impl = *impl_;
     if (Status s = impl.context->makeCurrent(); !s) return *s.error;
     if (Status s = validateScene(scene, settings); !s) return *s.error;
-    Expected<Program*> built = impl.programs.get(settings, false);
+    Expected<Program*> built = impl.programs.get(settings, gl::LitVariant::Frame);
     if (!built) return built.error();
     std::unique_ptr<PreparedDraw> draw = std::make_unique<PreparedDrawOnGl>(impl, scene, settings, **built);
     return draw;

@@ -163,14 +163,16 @@ const std::vector<std::string>& litXfbVaryings() {
 LitProgramCache::LitProgramCache(std::string shaderDir)
     : shaderDir_(std::move(shaderDir)), displayDir_(lastComponent(shaderDir_)) {}
 
-Expected<Program*> LitProgramCache::get(const RenderSettings& settings, bool probe) {
+Expected<Program*> LitProgramCache::get(const RenderSettings& settings, LitVariant variant) {
     // The define set, shared by both stages; it is also the cache key.
     std::string defines;
     for (int v = 0; v < kVaryingCount; ++v)
         defines += std::string("#define QUALIFIER_") + varyingName(Varying(v)) + " " +
                    qualifierName(settings.qualifier(Varying(v))) + "\n";
     if (settings.shadingRate == ShadingRate::PerVertex) defines += "#define GOURAUD\n";
-    if (probe) defines += "#define PROBE\n#define PROBE_CAPACITY " + std::to_string(kProbeCapacity) + "\n";
+    if (variant == LitVariant::Probe)
+        defines += "#define PROBE\n#define PROBE_CAPACITY " + std::to_string(kProbeCapacity) + "\n";
+    if (variant == LitVariant::CountOnly) defines += "#define PROBE_COUNT_ONLY\n";
 
     if (auto it = programs_.find(defines); it != programs_.end()) return it->second.get();
 

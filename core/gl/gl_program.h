@@ -61,13 +61,18 @@ private:
 constexpr int kXfbFloatsPerVertex = 4 + kVaryingFloats;
 const std::vector<std::string>& litXfbVaryings();
 
+// Which lit program: the frame's, with the fragment probe compiled in, or one
+// whose fragments end at once (PROBE_COUNT_ONLY in probe.glsl: the same vertex
+// stage, for counting the fragments the rasterizer makes with a query).
+enum class LitVariant { Frame, Probe, CountOnly };
+
 // The lit programs (shaders/lit.vert + lit.frag with shading.glsl and
 // probe.glsl), one per define set, built on first use.
 class LitProgramCache {
 public:
     explicit LitProgramCache(std::string shaderDir);
-    // The program for these settings, with the fragment probe compiled in or not.
-    Expected<Program*> get(const RenderSettings& settings, bool probe);
+    // The program for these settings, in the variant asked for.
+    Expected<Program*> get(const RenderSettings& settings, LitVariant variant);
     // Forget every program, so edited shader files are read again.
     void clear() { programs_.clear(); }
     const std::string& shaderDir() const { return shaderDir_; }
