@@ -1,0 +1,130 @@
+// Input → changed picture in a real window (issue 13 item 1, "measured from
+// input to the changed picture on screen"): sends one input to the X server with
+// XTest, then polls a small screen rectangle with XGetImage until its pixels
+// differ from before the input. Built and run by bench/window_latency.sh under
+// Xvfb; not part of the CMake build (it needs only Xlib and libXtst).
+//
+//   window_latency drag X Y DX  WATCH_X WATCH_Y   press at (X, Y), move DX pixels right in
+//                                                 10 steps 16 ms apart, release
+//   window_latency click X Y    WATCH_X WATCH_Y   click (left button) at (X, Y)
+//   window_latency key KEYSYM   WATCH_X WATCH_Y   press and release a key (e.g. bracketright)
+//
+// Prints: first_change_ms (from the first event to the first changed poll) and
+// last_change_ms (from the last event — the release, the key — to the last change
+// seen before the rectangle stays still for 1 s), each to the nearest poll (~1 ms).
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+// libXtst's entry points (its header, X11/extensions/XTest.h, is not installed here).
+extern "C" int XTestFakeMotionEvent(Display*, int screen, int x, int y, unsigned long delay);
+extern "C" int XTestFakeButtonEvent(Display*, unsigned int button, Bool isPress, unsigned long delay);
+extern "C" int XTestFakeKeyEvent(Display*, unsigned int keycode, Bool isPress, unsigned long delay);
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+constexpr int kWatch = 8;  // the watched rectangle: 8×8 pixels from (WATCH_X, WATCH_Y)
+
+std::vector<unsigned long> grab(Display* d, int x, int y) {
+    XImage* image = XGetImage(d, DefaultRootWindow(d), x, y, kWatch, kWatch, AllPlanes, ZPixmap);
+    std::vector<unsigned long> pixels;
+    if (!image) return pixels;
+    for (int j = 0; j < kWatch; ++j)
+        for (int i = 0; i < kWatch; ++i) pixels.push_back(XGetPixel(image, i, j));
+    XDestroyImage(image);
+    return pixels;
+}
+
+int usage() {
+    std::fprintf(stderr, "usage: window_latency drag X Y DX WX WY | click X Y WX WY | key KEYSYM WX WY\n");
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) return usage();
+    const std::string what = argv[1];
+    const int need = what == "drag" ? 7 : what == "click" ? 6 : what == "key" ? 5 : 0;
+    if (need == 0 || argc != need) return usage();
+    Display* d = XOpenDisplay(nullptr);
+    if (!d) {
+        std::fprintf(stderr, "window_latency: cannot open display %s\n", std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "(unset)");
+        return 1;
+    }
+    const int wx = std::atoi(argv[argc - 2]), wy = std::atoi(argv[argc - 1]);
+    const int screen = DefaultScreen(d);
+
+    if (what != "key") {  // the pointer goes to the start first, and the window settles
+        XTestFakeMotionEvent(d, screen, std::atoi(argv[2]), std::atoi(argv[3]), 0);
+        XSync(d, False);
+        std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    }
+    const std::vector<unsigned long> before = grab(d, wx, wy);
+
+    Clock::time_point first, last;
+    if (what == "drag") {
+        const int x = std::atoi(argv[2]), y = std::atoi(argv[3]), dx = std::atoi(argv[4]);
+        XTestFakeButtonEvent(d, 1, True, 0);
+        XSync(d, False);
+        first = Clock::now();
+        for (int k = 1; k <= 10; ++k) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(16));
+            XTestFakeMotionEvent(d, screen, x + dx * k / 10, y, 0);
+            XSync(d, False);
+        }
+        XTestFakeButtonEvent(d, 1, False, 0);
+        XSync(d, False);
+        last = Clock::now();
+    } else if (what == "click") {
+        XTestFakeButtonEvent(d, 1, True, 0);
+        XSync(d, False);
+        first = Clock::now();
+        XTestFakeButtonEvent(d, 1, False, 0);
+        XSync(d, False);
+        last = Clock::now();
+    } else {
+        const KeySym sym = XStringToKeysym(argv[2]);
+        const unsigned code = sym == NoSymbol ? 0 : XKeysymToKeycode(d, sym);
+        if (code == 0) {
+            std::fprintf(stderr, "window_latency: no key %s\n", argv[2]);
+            return 1;
+        }
+        XTestFakeKeyEvent(d, code, True, 0);
+        XSync(d, False);
+        first = Clock::now();
+        XTestFakeKeyEvent(d, code, False, 0);
+        XSync(d, False);
+        last = Clock::now();
+    }
+
+    // Poll until the rectangle has been still for 1 s (or 10 s in all).
+    double firstChange = -1, lastChange = -1;
+    std::vector<unsigned long> previous = before;
+    Clock::time_point lastSeen = Clock::now();
+    while (msBetween(lastSeen, Clock::now()) < 1000 && msBetween(first, Clock::now()) < 10000) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        const std::vector<unsigned long> now = grab(d, wx, wy);
+        const Clock::time_point t = Clock::now();
+        if (firstChange < 0 && now != before) firstChange = msBetween(first, t);
+        if (now != previous) {
+            lastChange = msBetween(last, t);
+            lastSeen = t;
+            previous = now;
+        }
+    }
+    std::printf("%s first_change_ms=%.1f last_change_ms=%.1f%s\n", what.c_str(), firstChange, lastChange,
+                firstChange < 0 ? " (no change seen)" : "");
+    XCloseDisplay(d);
+    return firstChange < 0 ? 3 : 0;
+}

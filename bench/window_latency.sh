@@ -1,0 +1,42 @@
+#!/bin/bash
+# Input → changed picture in the real window under Xvfb (issue 13 item 4), with
+# bench/window_latency.cpp sending the input (XTest) and polling the screen:
+#   drag   lesson 05's key light intensity slider 30 px (the GL view's lit sphere watched,
+#          then the model view's), alternately right and left
+#   click  a new pick in the GL view (the inspector's "pixel (x, y)" line watched)
+#   step   Right arrow while stepping (the stepper's "fragment N of" label watched)
+# The screen positions are the layout of `pipelens gui 05-point-lights --window
+# 1280x720` at UI scale 1 (Params tab for the drag, Fragment tab for the others).
+#   xvfb-run -a -s "-screen 0 1280x720x24" bench/window_latency.sh [BUILD_DIR] [REPEATS]
+set -u
+build="${1:-build}"
+repeats="${2:-5}"
+here="$(cd "$(dirname "$0")/.." && pwd)"
+tool=/tmp/pipelens-window-latency
+g++ -O2 -std=c++17 "$here/bench/window_latency.cpp" -o "$tool" -lX11 /usr/lib/x86_64-linux-gnu/libXtst.so.6 || exit 1
+
+start_gui() {  # TAB: the window up with both views drawn
+    "$here/$build/app/pipelens" gui 05-point-lights --window 1280x720 --tab "$1" >/tmp/pipelens-window-latency.log 2>&1 &
+    gui=$!
+    sleep 40  # opening lesson 05 records its frame trace (seconds on a loaded machine)
+}
+
+echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
+start_gui parameters
+for ((i = 0; i < repeats; ++i)); do
+    dx=$(( i % 2 ? -30 : 30 ))
+    x=$(( i % 2 ? 766 : 736 ))
+    echo -n "gl view:    "; "$tool" drag "$x" 113 "$dx" 200 235
+    echo -n "model view: "; "$tool" drag "$(( x + dx ))" 113 "$(( -dx ))" 520 235
+done
+kill "$gui"; wait "$gui" 2>/dev/null
+
+start_gui fragment
+for ((i = 0; i < repeats; ++i)); do
+    echo -n "pick:       "; "$tool" click $(( 180 + 10 * i )) $(( 250 - 5 * i )) 690 58
+done
+for ((i = 0; i < repeats; ++i)); do
+    echo -n "step:       "; "$tool" key Right 300 552
+done
+kill "$gui"; wait "$gui" 2>/dev/null
+echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
