@@ -60,6 +60,12 @@ void framesUntilShown(HeadlessUi& ui, uint64_t generationBefore, int& frames, do
     } while ((ui.session().generation() == generationBefore || (followUps && ui.session().busy())) && frames < 1000);
 }
 
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
 // The last result's engine times (worker thread), for where the time goes.
 void reportEngineTimes(benchmark::State& state, HeadlessUi& ui) {
     const Timings& t = ui.session().timings();
@@ -81,7 +87,7 @@ void BM_ParameterChange(benchmark::State& state, const char* lesson, Tab tab) {
     settle(*ui);
     if (ui->session().scene().lights.empty()) return state.SkipWithError("the lesson has no light");
     double maxFrame = 0, frames = 0;
-    std::vector<double> allMs;
+    std::vector<double> allMs, viewsMsAll;
     int n = 0;
     for (auto _ : state) {
         const uint64_t before = ui->session().generation();
@@ -98,12 +104,14 @@ void BM_ParameterChange(benchmark::State& state, const char* lesson, Tab tab) {
         double mAll = 0;
         framesUntilShown(*ui, before, g, mAll);
         allMs.push_back(msSince(t0));
+        viewsMsAll.push_back(viewsMs);
         state.SetIterationTime(viewsMs / 1000.0);
         maxFrame = std::max({maxFrame, m, mAll});
         frames += f;
     }
     std::sort(allMs.begin(), allMs.end());
     state.counters["all_ms_median"] = allMs.empty() ? 0.0 : allMs[allMs.size() / 2];
+    state.counters["views_ms_median"] = median(viewsMsAll);  // the target is a median (issue 13)
     state.counters["ui_frame_max_ms"] = maxFrame;
     state.counters["frames"] = frames / double(state.iterations());
     reportEngineTimes(state, *ui);
@@ -144,6 +152,7 @@ void BM_NewPick(benchmark::State& state, const char* lesson, bool stepping) {
     }
     const Pick centre = ui->app().selection().pick.value_or(Pick{320, 240});
     double maxFrame = 0, frames = 0, withGl = 0;
+    std::vector<double> rowsMs;
     int n = 0;
     for (auto _ : state) {
         const Pick p{centre.x + (n % 2), centre.y + (n % 3)};
@@ -162,11 +171,13 @@ void BM_NewPick(benchmark::State& state, const char* lesson, bool stepping) {
         } while (f < 1000);
         // The manual time: the model's rows (the inspector filled); the counter: with GL's rows too.
         state.SetIterationTime(modelRows / 1000.0);
+        rowsMs.push_back(modelRows);
         withGl += msSince(t0);
         maxFrame = std::max(maxFrame, m);
         frames += f;
     }
     state.counters["with_gl_rows_ms"] = withGl / double(state.iterations());
+    state.counters["rows_ms_median"] = median(rowsMs);
     state.counters["ui_frame_max_ms"] = maxFrame;
     state.counters["frames"] = frames / double(state.iterations());
     reportEngineTimes(state, *ui);

@@ -66,7 +66,7 @@ TEST(GlProbePass, CountsEveryFragmentOfTheFrameAndRecordsThePixelsOwn) {
 
 // The frame's fragment total (an occlusion query over the probe's pass, no depth
 // test) and each picked triangle's count (a draw of that triangle alone) on every
-// built-in scene, with culling on and off: the model's rasterizer counts, the
+// built-in scene, with culling on and off and with Gouraud + flat: the model's rasterizer counts, the
 // independent number (issue 13: the probe no longer counts per triangle of the scene).
 TEST(GlProbePass, FrameTotalAndPickedTriangleCountsOnEveryBuiltinScene) {
     GlEngine* gl = sharedGl();
@@ -74,9 +74,15 @@ TEST(GlProbePass, FrameTotalAndPickedTriangleCountsOnEveryBuiltinScene) {
     for (const BuiltinSceneInfo& info : builtinScenes()) {
         auto scene = loadScene(info.id);
         ASSERT_TRUE(scene) << info.id;
-        for (CullMode cull : {CullMode::Back, CullMode::None}) {
+        for (int variant = 0; variant < 3; ++variant) {
+            // Culling on and off; Gouraud and flat varyings (the count-only
+            // program is one for every variant: its gl_Position must be theirs).
             RenderSettings settings = smallSettings();
-            settings.cull = cull;
+            settings.cull = variant == 1 ? CullMode::None : CullMode::Back;
+            if (variant == 2) {
+                settings.shadingRate = ShadingRate::PerVertex;
+                settings.setAllQualifiers(Qualifier::Flat);
+            }
             for (auto [x, y] : {std::pair{80, 60}, std::pair{33, 47}}) {
                 auto model = renderModel(*scene, settings, TraceRequest::frame(x, y));
                 auto probed = gl->render(*scene, settings, TraceRequest::pixel(x, y));

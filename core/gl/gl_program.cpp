@@ -165,15 +165,25 @@ LitProgramCache::LitProgramCache(std::string shaderDir)
 
 Expected<Program*> LitProgramCache::get(const RenderSettings& settings, LitVariant variant) {
     // The define set, shared by both stages; it is also the cache key.
-    std::string defines;
-    for (int v = 0; v < kVaryingCount; ++v)
-        defines += std::string("#define QUALIFIER_") + varyingName(Varying(v)) + " " +
-                   qualifierName(settings.qualifier(Varying(v))) + "\n";
+    auto qualifierDefines = [](const RenderSettings& s) {
+        std::string d;
+        for (int v = 0; v < kVaryingCount; ++v)
+            d += std::string("#define QUALIFIER_") + varyingName(Varying(v)) + " " +
+                 qualifierName(s.qualifier(Varying(v))) + "\n";
+        return d;
+    };
+    // The count-only program is one for all settings (the default qualifiers,
+    // no GOURAUD): they change what the vertex stage hands on, not gl_Position,
+    // and its fragments end at once — one compile, not one more per variant.
+    if (variant == LitVariant::CountOnly) return getDefines(qualifierDefines(RenderSettings{}) + "#define PROBE_COUNT_ONLY\n");
+    std::string defines = qualifierDefines(settings);
     if (settings.shadingRate == ShadingRate::PerVertex) defines += "#define GOURAUD\n";
     if (variant == LitVariant::Probe)
         defines += "#define PROBE\n#define PROBE_CAPACITY " + std::to_string(kProbeCapacity) + "\n";
-    if (variant == LitVariant::CountOnly) defines += "#define PROBE_COUNT_ONLY\n";
+    return getDefines(defines);
+}
 
+Expected<Program*> LitProgramCache::getDefines(const std::string& defines) {
     if (auto it = programs_.find(defines); it != programs_.end()) return it->second.get();
 
     auto file = [&](const std::string& name) -> Expected<SourcePiece> {

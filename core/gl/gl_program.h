@@ -78,6 +78,7 @@ public:
     const std::string& shaderDir() const { return shaderDir_; }
 
 private:
+    Expected<Program*> getDefines(const std::string& defines);  // built with this define set
     std::string shaderDir_;
     std::string displayDir_;  // last component of shaderDir, e.g. "shaders"
     std::map<std::string, std::unique_ptr<Program>> programs_;
