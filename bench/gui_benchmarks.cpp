@@ -73,6 +73,9 @@ void reportEngineTimes(benchmark::State& state, HeadlessUi& ui) {
     state.counters["gl_ms"] = t.glMs;
     state.counters["whatif_ms"] = t.qualifierMs;
     state.counters["ui_frame_avg_ms"] = ui.app().times().averageUiMs + ui.app().times().averageRenderMs;
+    // Where a UI frame goes: building it (ImGui, the inspector) and drawing it through OSMesa.
+    state.counters["ui_build_avg_ms"] = ui.app().times().averageUiMs;
+    state.counters["ui_draw_avg_ms"] = ui.app().times().averageRenderMs;
 }
 
 void settle(HeadlessUi& ui) {

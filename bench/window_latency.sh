@@ -7,16 +7,17 @@
 #   step   Right arrow while stepping (the stepper's "fragment N of" label watched)
 # The screen positions are the layout of `pipelens gui 05-point-lights --window
 # 1280x720` at UI scale 1 (Params tab for the drag, Fragment tab for the others).
-#   xvfb-run -a -s "-screen 0 1280x720x24" bench/window_latency.sh [BUILD_DIR] [REPEATS]
+#   xvfb-run -a -s "-screen 0 1280x720x24" bench/window_latency.sh [PIPELENS] [REPEATS]
+# (PIPELENS: the program to measure, build/app/pipelens by default.)
 set -u
-build="${1:-build}"
-repeats="${2:-5}"
 here="$(cd "$(dirname "$0")/.." && pwd)"
+program="${1:-$here/build/app/pipelens}"
+repeats="${2:-5}"
 tool=/tmp/pipelens-window-latency
 g++ -O2 -std=c++17 "$here/bench/window_latency.cpp" -o "$tool" -lX11 /usr/lib/x86_64-linux-gnu/libXtst.so.6 || exit 1
 
 start_gui() {  # TAB: the window up with both views drawn
-    "$here/$build/app/pipelens" gui 05-point-lights --window 1280x720 --tab "$1" >/tmp/pipelens-window-latency.log 2>&1 &
+    "$program" gui 05-point-lights --window 1280x720 --tab "$1" >/tmp/pipelens-window-latency.log 2>&1 &
     gui=$!
     sleep 40  # opening lesson 05 records its frame trace (seconds on a loaded machine)
 }
