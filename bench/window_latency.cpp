@@ -1,6 +1,6 @@
 // Input → changed picture in a real window (issue 13 item 1, "measured from
 // input to the changed picture on screen"): sends one input to the X server with
-// XTest, then polls a small screen rectangle with XGetImage until its pixels
+// XTest, then polls a 48×12 screen rectangle with XGetImage until its pixels
 // differ from before the input. Built and run by bench/window_latency.sh under
 // Xvfb; not part of the CMake build (it needs only Xlib and libXtst).
 //
@@ -33,14 +33,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
-constexpr int kWatch = 8;  // the watched rectangle: 8×8 pixels from (WATCH_X, WATCH_Y)
+constexpr int kWatchW = 48, kWatchH = 12;  // the watched rectangle from (WATCH_X, WATCH_Y)
 
 std::vector<unsigned long> grab(Display* d, int x, int y) {
-    XImage* image = XGetImage(d, DefaultRootWindow(d), x, y, kWatch, kWatch, AllPlanes, ZPixmap);
+    XImage* image = XGetImage(d, DefaultRootWindow(d), x, y, kWatchW, kWatchH, AllPlanes, ZPixmap);
     std::vector<unsigned long> pixels;
     if (!image) return pixels;
-    for (int j = 0; j < kWatch; ++j)
-        for (int i = 0; i < kWatch; ++i) pixels.push_back(XGetPixel(image, i, j));
+    for (int j = 0; j < kWatchH; ++j)
+        for (int i = 0; i < kWatchW; ++i) pixels.push_back(XGetPixel(image, i, j));
     XDestroyImage(image);
     return pixels;
 }

@@ -4,7 +4,8 @@
 #   drag   lesson 05's key light intensity slider 30 px (the GL view's lit sphere watched,
 #          then the model view's), alternately right and left
 #   click  a new pick in the GL view (the inspector's "pixel (x, y)" line watched)
-#   step   Right arrow while stepping (the stepper's "fragment N of" label watched)
+#   step   a click on the stepper's ▶ button (its "fragment N of" label watched; a key
+#          would need the keyboard focus, which Xvfb without a window manager does not give)
 # The screen positions are the layout of `pipelens gui 05-point-lights --window
 # 1280x720` at UI scale 1 (Params tab for the drag, Fragment tab for the others).
 #   xvfb-run -a -s "-screen 0 1280x720x24" bench/window_latency.sh [PIPELENS] [REPEATS]
@@ -17,9 +18,14 @@ tool=/tmp/pipelens-window-latency
 g++ -O2 -std=c++17 "$here/bench/window_latency.cpp" -o "$tool" -lX11 /usr/lib/x86_64-linux-gnu/libXtst.so.6 || exit 1
 
 start_gui() {  # TAB: the window up with both views drawn
-    "$program" gui 05-point-lights --window 1280x720 --tab "$1" >/tmp/pipelens-window-latency.log 2>&1 &
+    log="/tmp/pipelens-window-latency-$1.log"
+    "$program" gui 05-point-lights --window 1280x720 --tab "$1" >"$log" 2>&1 &
     gui=$!
     sleep 40  # opening lesson 05 records its frame trace (seconds on a loaded machine)
+}
+stop_gui() {  # says so if the window went away before it was closed
+    if kill -0 "$gui" 2>/dev/null; then kill "$gui"; wait "$gui" 2>/dev/null
+    else wait "$gui"; echo "the window exited early (status $?); its log: $log"; tail -5 "$log"; fi
 }
 
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -30,14 +36,14 @@ for ((i = 0; i < repeats; ++i)); do
     echo -n "gl view:    "; "$tool" drag "$x" 113 "$dx" 200 235
     echo -n "model view: "; "$tool" drag "$(( x + dx ))" 113 "$(( -dx ))" 520 235
 done
-kill "$gui"; wait "$gui" 2>/dev/null
+stop_gui
 
 start_gui fragment
 for ((i = 0; i < repeats; ++i)); do
-    echo -n "pick:       "; "$tool" click $(( 180 + 10 * i )) $(( 250 - 5 * i )) 690 58
+    echo -n "pick:       "; "$tool" click $(( 180 + 10 * i )) $(( 250 - 5 * i )) 686 58
 done
 for ((i = 0; i < repeats; ++i)); do
-    echo -n "step:       "; "$tool" key Right 300 552
+    echo -n "step:       "; "$tool" click 131 532 280 552
 done
-kill "$gui"; wait "$gui" 2>/dev/null
+stop_gui
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
