@@ -272,7 +272,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
                          (request.granularity == Granularity::Frame && request.pixelX >= 0 && request.pixelY >= 0));
     // The frame is drawn with the program without the probe, whatever is
     // traced: the probe's side effects would turn llvmpipe's early depth test
-    // off for every fragment. The probe has a pass of its own (1b).
+    // off for every fragment. The probe has draws of its own (1b–1d).
     Expected<Program*> built = userProgram ? Expected<Program*>(userProgram) : impl.programs.get(settings, gl::LitVariant::Frame);
     if (!built) return built.error();
     Program& program = **built;
