@@ -13,3 +13,8 @@ target_link_libraries(pipelens_gui_benchmarks PRIVATE pipelens_gui benchmark::be
 # The GLSL interpreter against the C++ twin on lit.frag / lit.vert, 8-lane batches.
 add_executable(pipelens_shader_benchmarks shader_benchmarks.cpp)
 target_link_libraries(pipelens_shader_benchmarks PRIVATE pipelens_shader pipelens_model benchmark::benchmark)
+
+# Hashes of the model's frames over scenes, lessons and settings: diff its output
+# before and after a change that must keep every frame to the bit.
+add_executable(pipelens_frame_hashes frame_hashes.cpp)
+target_link_libraries(pipelens_frame_hashes PRIVATE pipelens_model pipelens_scene pipelens_study pipelens_lesson)
