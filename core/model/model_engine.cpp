@@ -191,9 +191,15 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     // Nor is one that covers no pixel centre (most of a million-triangle mesh's
     // kept triangles before this test): the tiles would only walk its edges.
     if (coversAnyPixel(setup)) {
-        setupInterpolation(setup, posWindow, st.settings);
-        out.triangles.push_back({base.mesh, primitiveRecord, vertices(), setup});
-        out.bounds.push_back(pixelBoundsOf(setup));
+        // Made in place: a RasterTriangle is ~400 bytes, and a temporary's copy
+        // was most of what keeping a triangle cost (profile, 1M triangles).
+        RasterTriangle& rt = out.triangles.emplace_back();
+        rt.mesh = base.mesh;
+        rt.primitiveRecord = primitiveRecord;
+        rt.v = vertices();
+        rt.setup = setup;
+        setupInterpolation(rt.setup, posWindow, st.settings);
+        out.bounds.push_back(pixelBoundsOf(rt.setup));
     }
 }
 

@@ -6,18 +6,6 @@
 
 namespace pl {
 
-glm::vec4 mulColumns(const glm::mat4& m, const glm::vec4& v) {
-    glm::vec4 acc;
-    for (int r = 0; r < 4; ++r) acc[r] = ((m[0][r] * v.x + m[1][r] * v.y) + m[2][r] * v.z) + m[3][r] * v.w;
-    return acc;
-}
-
-glm::vec3 mulColumns(const glm::mat3& m, const glm::vec3& v) {
-    glm::vec3 acc;
-    for (int r = 0; r < 3; ++r) acc[r] = (m[0][r] * v.x + m[1][r] * v.y) + m[2][r] * v.z;
-    return acc;
-}
-
 VertexOutput runVertexShader(const VertexInput& in, const FrameUniforms& frame, const MeshUniforms& mesh,
                              const RenderSettings& settings) {
     VertexOutput out;

@@ -33,8 +33,15 @@ struct VertexOutput {
 // mat · vec as llvmpipe evaluates it: column by column, products summed left to
 // right, each operation rounded to float — no fused multiply-add. Measured:
 // this order gives transform feedback's gl_Position to the bit (agreement_test).
-glm::vec4 mulColumns(const glm::mat4& m, const glm::vec4& v);
-glm::vec3 mulColumns(const glm::mat3& m, const glm::vec3& v);
+// Written on whole columns (component r of the sum is ((m0r·x + m1r·y) + m2r·z) + m3r·w,
+// the same operations as row by row) and inline, so each vertex's four products
+// are a few vector instructions rather than calls (profile, 1M triangles).
+inline glm::vec4 mulColumns(const glm::mat4& m, const glm::vec4& v) {
+    return ((m[0] * v.x + m[1] * v.y) + m[2] * v.z) + m[3] * v.w;
+}
+inline glm::vec3 mulColumns(const glm::mat3& m, const glm::vec3& v) {
+    return (m[0] * v.x + m[1] * v.y) + m[2] * v.z;
+}
 
 VertexOutput runVertexShader(const VertexInput& in, const FrameUniforms& frame, const MeshUniforms& mesh,
                              const RenderSettings& settings);

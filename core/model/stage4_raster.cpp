@@ -70,11 +70,14 @@ TriangleSetup setupCoverage(const std::array<std::array<int64_t, 2>, 3>& snapped
     if (s.fate != PrimitiveFate::Rasterized) return s;
 
     // Pixels whose centre (i·2^bits in snapped units) can lie inside, clamped to the frame.
-    const int64_t step = int64_t(1) << s.subpixelBits;
     int64_t minX = std::min({p0[0], p1[0], p2[0]}), maxX = std::max({p0[0], p1[0], p2[0]});
     int64_t minY = std::min({p0[1], p1[1], p2[1]}), maxY = std::max({p0[1], p1[1], p2[1]});
-    auto ceilDiv = [step](int64_t v) { return v >= 0 ? (v + step - 1) / step : -((-v) / step); };
-    auto floorDiv = [step](int64_t v) { return v >= 0 ? v / step : -((-v + step - 1) / step); };
+    // ⌈v / 2^bits⌉ and ⌊v / 2^bits⌋ by arithmetic shifts (an arithmetic right
+    // shift rounds towards −∞): the same integers as dividing, without the four
+    // 64-bit divisions a triangle (profile, 1M triangles: most of setupCoverage).
+    const int bits = s.subpixelBits;
+    auto ceilDiv = [bits](int64_t v) { return -((-v) >> bits); };
+    auto floorDiv = [bits](int64_t v) { return v >> bits; };
     s.xMin = int(std::max<int64_t>(ceilDiv(minX), 0));
     s.xMax = int(std::min<int64_t>(floorDiv(maxX), settings.width - 1));
     s.yMin = int(std::max<int64_t>(ceilDiv(minY), 0));

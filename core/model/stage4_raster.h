@@ -172,6 +172,10 @@ struct EdgeWalk {
     }
 };
 
+// Spans up to this many pixels wide are walked pixel by pixel: a 64-bit
+// division for the run's start (EdgeWalk::runStart) costs more than testing them.
+constexpr int kNarrowSpan = 4;
+
 // Visit every covered pixel inside `rect`, rows bottom to top, left to right:
 // visit(x, y) for each pixel whose centre the fill rule gives this triangle.
 // The edge functions are exact integers, so a pixel's coverage does not depend
@@ -182,6 +186,22 @@ void rasterizeTriangle(const TriangleSetup& setup, const PixelRect& rect, Visit&
     const int y0 = std::max(setup.yMin, rect.yMin), y1 = std::min(setup.yMax, rect.yMax);
     if (setup.fate != PrimitiveFate::Rasterized || x0 > x1 || y0 > y1) return;
     EdgeWalk edges(setup, x0, y0);
+    if (x1 - x0 < kNarrowSpan) {
+        // A narrow span (most triangles of a fine mesh): test its few pixels in
+        // turn rather than divide for the run's start; the run is the same.
+        for (int y = y0; y <= y1; ++y, edges.nextRow()) {
+            int64_t e0 = edges.rowStart[0], e1 = edges.rowStart[1], e2 = edges.rowStart[2];
+            bool inRun = false;
+            for (int x = x0; x <= x1; ++x) {
+                const bool covered = (e0 > 0) & (e1 > 0) & (e2 > 0);
+                if (covered) visit(x, y);
+                else if (inRun) break;
+                inRun = covered;
+                e0 += edges.stepX[0]; e1 += edges.stepX[1]; e2 += edges.stepX[2];
+            }
+        }
+        return;
+    }
     for (int y = y0; y <= y1; ++y, edges.nextRow()) {
         const int64_t skip = edges.runStart(int64_t(x1 - x0) + 1);
         int64_t e0 = edges.rowStart[0] + skip * edges.stepX[0], e1 = edges.rowStart[1] + skip * edges.stepX[1],
@@ -204,6 +224,17 @@ inline bool coversAnyPixel(const TriangleSetup& setup) {
     if (setup.fate != PrimitiveFate::Rasterized || setup.xMin > setup.xMax || setup.yMin > setup.yMax) return false;
     EdgeWalk edges(setup, setup.xMin, setup.yMin);
     const int64_t width = int64_t(setup.xMax - setup.xMin) + 1;
+    if (width <= kNarrowSpan) {
+        // As rasterizeTriangle: a few pixels a row are tested in turn, not divided for.
+        for (int y = setup.yMin; y <= setup.yMax; ++y, edges.nextRow()) {
+            int64_t e0 = edges.rowStart[0], e1 = edges.rowStart[1], e2 = edges.rowStart[2];
+            for (int64_t n = 0; n < width; ++n) {
+                if ((e0 > 0) & (e1 > 0) & (e2 > 0)) return true;
+                e0 += edges.stepX[0]; e1 += edges.stepX[1]; e2 += edges.stepX[2];
+            }
+        }
+        return false;
+    }
     for (int y = setup.yMin; y <= setup.yMax; ++y, edges.nextRow()) {
         const int64_t skip = edges.runStart(width);
         if (skip < width && edges.rowStart[0] + skip * edges.stepX[0] > 0 &&
