@@ -6,6 +6,7 @@
 // Not a test (it asserts nothing by itself): a tool for proving "bit-identical".
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -96,7 +97,27 @@ void variants(const std::string& name, const Scene& scene, const RenderSettings&
 
 }  // namespace
 
+// --profile N SCENE|FILE|sphere-1m: N untraced frames at 1280x720 on one thread
+// and nothing else, for a profiler (valgrind --tool=callgrind
+// --toggle-collect='pl::renderModel*' counts the frames' instructions alone).
+int profileFrames(int frames, const std::string& id) {
+    auto scene = id == "sphere-1m" ? loadScene("sphere") : loadScene(id);
+    if (!scene) {
+        std::fprintf(stderr, "%s: %s\n", id.c_str(), scene.error().message().c_str());
+        return 1;
+    }
+    if (id == "sphere-1m") *scene = study::withSphereSegments(*scene, 1000);
+    RenderSettings s = defaultSettingsFor(id == "sphere-1m" ? "sphere" : id);
+    s.width = 1280;
+    s.height = 720;
+    s.threads = 1;
+    for (int i = 0; i < frames; ++i)
+        if (!renderModel(*scene, s, TraceRequest::off())) return 1;
+    return 0;
+}
+
 int main(int argc, char** argv) {
+    if (argc == 4 && std::string(argv[1]) == "--profile") return profileFrames(std::atoi(argv[2]), argv[3]);
     for (const BuiltinSceneInfo& info : builtinScenes()) {
         auto scene = loadScene(info.id);
         if (!scene) continue;

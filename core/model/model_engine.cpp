@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "model/parallel.h"
 #include "model/pixel_candidates.h"
@@ -84,9 +85,7 @@ struct VertexInWindow {
 
 VertexInWindow vertexInWindow(const glm::vec4& posClip, const Viewport& viewport, int subpixelBits) {
     VertexInWindow v;
-    uint32_t planes = 0;
-    // classifyTriangle of the vertex with itself: NonFinite, Inside or Outside/Clipped.
-    if (classifyTriangle(posClip, posClip, posClip, planes) != ClipOutcome::Inside) return v;
+    if (!insideClipVolume(posClip)) return v;
     const WindowPosition w = windowFromClip(posClip, viewport);
     v.posWindow = w.posWindow;
     v.invW = w.invW;
@@ -143,7 +142,8 @@ void prefetchRecord(const Record* record) {
     for (size_t offset = 0; offset < sizeof(Record); offset += 64) __builtin_prefetch(p + offset);
 }
 
-bool boundsContain(const TriangleSetup& s, int x, int y) {
+template <class Bounds>  // TriangleSetup or CoverageBounds
+bool boundsContain(const Bounds& s, int x, int y) {
     return x >= s.xMin && x <= s.xMax && y >= s.yMin && y <= s.yMax;
 }
 
@@ -162,16 +162,28 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
     // moves a vertex by at most half a subpixel): skip its setup.
     if (st.pixelOnly && farFromPixel(posWindow, st.request.pixelX, st.request.pixelY)) return;
     const Mesh& mesh = *st.meshes[base.mesh];
-    TriangleSetup setup = snapped ? setupCoverage(*snapped, st.settings, !mesh.frontFaceClockwise, mesh.cull)
-                                  : setupCoverage(posWindow, st.settings, !mesh.frontFaceClockwise, mesh.cull);
+    std::array<std::array<int64_t, 2>, 3> snappedHere;
+    if (!snapped) {
+        const int bits = subpixelBitsOf(st.settings);
+        for (int i = 0; i < 3; ++i) snappedHere[i] = {snapToSubpixel(posWindow[i].x, bits), snapToSubpixel(posWindow[i].y, bits)};
+        snapped = &snappedHere;
+    }
+    // Area, facing, culling and bounds first: most triangles of a fine mesh end
+    // there, before a TriangleSetup is made (profile, 1M triangles: clearing
+    // the ~190-byte setup was 40% of setupCoverage).
+    const CoverageBounds coverage = coverageBounds(*snapped, st.settings, !mesh.frontFaceClockwise, mesh.cull);
     ++out.counts.trianglesRasterized;
-    if (setup.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
-    if (setup.fate == PrimitiveFate::CulledBack || setup.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
+    if (coverage.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
+    if (coverage.fate == PrimitiveFate::CulledBack || coverage.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
+
+    const bool wanted = st.request.granularity == Granularity::Frame ||
+                        (st.request.granularity == Granularity::Pixel &&
+                         boundsContain(coverage, st.request.pixelX, st.request.pixelY));
+    // Neither recorded nor able to cover a pixel centre: done.
+    if (!wanted && coverage.holdsNoPixel()) return;
+    TriangleSetup setup = setupCoverage(coverage, *snapped, st.settings);
 
     int primitiveRecord = -1;
-    bool wanted = st.request.granularity == Granularity::Frame ||
-                  (st.request.granularity == Granularity::Pixel &&
-                   boundsContain(setup, st.request.pixelX, st.request.pixelY));
     if (wanted) {
         PrimitiveRecord rec = base.record();
         rec.fanIndex = uint8_t(k);
@@ -452,14 +464,35 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
 // Stage 1 for every mesh; the vertex records when the trace wants them (made in
 // the same jobs: a picked pixel's trace holds every vertex, and building 10k
 // records on one thread cost more than the 5% a one-pixel trace may add).
+// A vector whose resize leaves trivially constructible elements uninitialised:
+// stage 1 writes every vertex output, and clearing 88 bytes a vertex first was
+// a frame's largest memset (1M triangles: 44 MB).
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = DefaultInitAllocator<U>;
+    };
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+static_assert(std::is_trivially_default_constructible_v<VertexOutput>, "resize would clear VertexOutput anyway");
+using VertexOutputs = std::vector<VertexOutput, DefaultInitAllocator<VertexOutput>>;
+
 struct VertexStageOutput {
-    std::vector<std::vector<VertexOutput>> outputs;       // per mesh, per vertex
+    std::vector<VertexOutputs> outputs;                   // per mesh, per vertex
     std::vector<std::vector<VertexInWindow>> inWindow;    // the same vertices' clip test, divide and viewport
 };
 
 VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int threads, Trace& trace) {
     VertexStageOutput stage;
-    std::vector<std::vector<VertexOutput>>& outputs = stage.outputs;
+    std::vector<VertexOutputs>& outputs = stage.outputs;
     outputs.resize(scene.meshes.size());
     stage.inWindow.resize(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -521,7 +554,7 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
     parallelFor(int(jobs.size()), threads, [&](int j, int) {
         const Job& job = jobs[j];
         const Mesh& mesh = scene.meshes[job.mesh];
-        const std::vector<VertexOutput>& vs = vertexStage.outputs[job.mesh];
+        const VertexOutputs& vs = vertexStage.outputs[job.mesh];
         const std::vector<VertexInWindow>& ws = vertexStage.inWindow[job.mesh];
         const uint32_t base = trace.meshVertexBase[job.mesh];
         outputs[j].triangles.reserve(job.endTriangle - job.firstTriangle);

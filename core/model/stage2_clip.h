@@ -9,6 +9,7 @@
 // out bit for bit as llvmpipe makes them.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "render_settings.h"
@@ -93,6 +94,16 @@ inline float planeDistance(const glm::vec4& c, int plane) {
         case kClipFar: return -c.z + c.w;
     }
     return 0.0f;
+}
+
+// Whether one vertex is finite and inside every clip plane: a triangle of three
+// such vertices is classifyTriangle's Inside. Stage 1's jobs ask it once per
+// vertex (a mesh's vertex is shared by about six triangles).
+inline bool insideClipVolume(const glm::vec4& c) {
+    if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w))) return false;
+    for (int plane = 0; plane < 6; ++plane)
+        if (planeDistance(c, plane) < 0.0f) return false;
+    return true;
 }
 
 template <class PosClip, class MakeBetween>

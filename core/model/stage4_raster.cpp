@@ -47,44 +47,64 @@ TriangleSetup setupCoverage(const std::array<glm::vec3, 3>& posWindow, const Ren
     return setupCoverage(snapped, settings, frontFaceCcw, meshCull);
 }
 
-TriangleSetup setupCoverage(const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
-                            bool frontFaceCcw, std::optional<CullMode> meshCull) {
-    TriangleSetup s;
+CoverageBounds coverageBounds(const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
+                              bool frontFaceCcw, std::optional<CullMode> meshCull) {
+    CoverageBounds b;
     const CullMode cull = meshCull.value_or(settings.cull);
-    s.subpixelBits = subpixelBitsOf(settings);
-    s.snapped = snapped;
     // 2·area = (v1 − v0) × (v2 − v0), positive for counter-clockwise (eq. 14.8).
-    const auto& p0 = s.snapped[0];
-    const auto& p1 = s.snapped[1];
-    const auto& p2 = s.snapped[2];
-    s.doubleArea = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
-    if (s.doubleArea == 0) {
-        s.fate = PrimitiveFate::ZeroArea;
-        return s;
+    const auto& p0 = snapped[0];
+    const auto& p1 = snapped[1];
+    const auto& p2 = snapped[2];
+    b.doubleArea = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
+    if (b.doubleArea == 0) {
+        b.fate = PrimitiveFate::ZeroArea;
+        return b;
     }
     // glFrontFace(GL_CCW) is the default: counter-clockwise is front.
-    const bool counterClockwise = s.doubleArea > 0;
-    s.frontFacing = counterClockwise == frontFaceCcw;
-    if (cull == CullMode::Back && !s.frontFacing) s.fate = PrimitiveFate::CulledBack;
-    if (cull == CullMode::Front && s.frontFacing) s.fate = PrimitiveFate::CulledFront;
-    if (s.fate != PrimitiveFate::Rasterized) return s;
+    const bool counterClockwise = b.doubleArea > 0;
+    b.frontFacing = counterClockwise == frontFaceCcw;
+    if (cull == CullMode::Back && !b.frontFacing) b.fate = PrimitiveFate::CulledBack;
+    if (cull == CullMode::Front && b.frontFacing) b.fate = PrimitiveFate::CulledFront;
+    if (b.fate != PrimitiveFate::Rasterized) return b;
 
     // Pixels whose centre (i·2^bits in snapped units) can lie inside, clamped to the frame.
-    int64_t minX = std::min({p0[0], p1[0], p2[0]}), maxX = std::max({p0[0], p1[0], p2[0]});
-    int64_t minY = std::min({p0[1], p1[1], p2[1]}), maxY = std::max({p0[1], p1[1], p2[1]});
     // ⌈v / 2^bits⌉ and ⌊v / 2^bits⌋ by arithmetic shifts (an arithmetic right
     // shift rounds towards −∞): the same integers as dividing, without the four
-    // 64-bit divisions a triangle (profile, 1M triangles: most of setupCoverage).
-    const int bits = s.subpixelBits;
+    // 64-bit divisions a triangle.
+    const int bits = subpixelBitsOf(settings);
     auto ceilDiv = [bits](int64_t v) { return -((-v) >> bits); };
     auto floorDiv = [bits](int64_t v) { return v >> bits; };
-    s.xMin = int(std::max<int64_t>(ceilDiv(minX), 0));
-    s.xMax = int(std::min<int64_t>(floorDiv(maxX), settings.width - 1));
-    s.yMin = int(std::max<int64_t>(ceilDiv(minY), 0));
-    s.yMax = int(std::min<int64_t>(floorDiv(maxY), settings.height - 1));
+    int64_t minX = std::min({p0[0], p1[0], p2[0]}), maxX = std::max({p0[0], p1[0], p2[0]});
+    int64_t minY = std::min({p0[1], p1[1], p2[1]}), maxY = std::max({p0[1], p1[1], p2[1]});
+    b.xMin = int(std::max<int64_t>(ceilDiv(minX), 0));
+    b.xMax = int(std::min<int64_t>(floorDiv(maxX), settings.width - 1));
+    b.yMin = int(std::max<int64_t>(ceilDiv(minY), 0));
+    b.yMax = int(std::min<int64_t>(floorDiv(maxY), settings.height - 1));
+    return b;
+}
+
+TriangleSetup setupCoverage(const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
+                            bool frontFaceCcw, std::optional<CullMode> meshCull) {
+    return setupCoverage(coverageBounds(snapped, settings, frontFaceCcw, meshCull), snapped, settings);
+}
+
+TriangleSetup setupCoverage(const CoverageBounds& bounds, const std::array<std::array<int64_t, 2>, 3>& snapped,
+                            const RenderSettings& settings) {
+    TriangleSetup s;
+    s.subpixelBits = subpixelBitsOf(settings);
+    s.snapped = snapped;
+    s.doubleArea = bounds.doubleArea;
+    s.frontFacing = bounds.frontFacing;
+    s.fate = bounds.fate;
+    if (s.fate != PrimitiveFate::Rasterized) return s;
+    s.xMin = bounds.xMin;
+    s.xMax = bounds.xMax;
+    s.yMin = bounds.yMin;
+    s.yMax = bounds.yMax;
     // No pixel centre can be covered: nothing a rasterizer reads is needed.
     if (s.xMin > s.xMax || s.yMin > s.yMax) return s;
 
+    const bool counterClockwise = s.doubleArea > 0;
     // Walk the edges counter-clockwise whatever the winding: coverage does not
     // depend on it (measured on llvmpipe: both windings behave the same).
     s.ccw = counterClockwise ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, 2, 1};

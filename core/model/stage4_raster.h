@@ -97,6 +97,22 @@ void setupInterpolation(TriangleSetup& setup, const std::array<glm::vec3, 3>& po
 // mesh's vertex, shared by several triangles, need be snapped once.
 TriangleSetup setupCoverage(const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
                             bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
+// setupCoverage's first part on its own: the snapped area, facing, culling and
+// the pixel bounds, all that decides whether a triangle can cover a pixel. Most
+// triangles of a fine mesh stop here (culled, or no pixel centre in their
+// bounds), and need no TriangleSetup.
+struct CoverageBounds {
+    int64_t doubleArea = 0;
+    bool frontFacing = true;
+    PrimitiveFate fate = PrimitiveFate::Rasterized;
+    int xMin = 0, xMax = -1, yMin = 0, yMax = -1;  // inclusive, clamped to the frame (set when Rasterized)
+    bool holdsNoPixel() const { return fate != PrimitiveFate::Rasterized || xMin > xMax || yMin > yMax; }
+};
+CoverageBounds coverageBounds(const std::array<std::array<int64_t, 2>, 3>& snapped, const RenderSettings& settings,
+                              bool frontFaceCcw = true, std::optional<CullMode> meshCull = std::nullopt);
+// setupCoverage after coverageBounds: the rest (edge order and fill-rule bias).
+TriangleSetup setupCoverage(const CoverageBounds& bounds, const std::array<std::array<int64_t, 2>, 3>& snapped,
+                            const RenderSettings& settings);
 // The grid setup snaps to: settings.subpixelBits within GL's and the int64 edge products' limits.
 int subpixelBitsOf(const RenderSettings& settings);
 
