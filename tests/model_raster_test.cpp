@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <vector>
 
 #include "model/stage4_raster.h"
 
@@ -107,4 +108,63 @@ TEST(RasterStage, BoundsAreClampedToTheFrame) {
     RenderSettings s = frame(4, 4);
     auto got = covered({glm::vec3(-10, -10, 0), glm::vec3(30, -10, 0), glm::vec3(-10, 30, 0)}, s);
     EXPECT_EQ(got.size(), 16u);
+}
+
+// The covered set straight from the definition (eq. 14.8's edge functions at
+// each pixel centre in the bounds, a centre on an edge counted for a left or
+// bottom edge of the counter-clockwise order), against the rasterizer's runs:
+// narrow triangles (walked pixel by pixel) and wider ones (run start by
+// division), on the 1/256 grid, small enough that many cover nothing.
+TEST(RasterStage, RunsMatchTheEdgeFunctionsAtEveryCentre) {
+    const RenderSettings s = frame(64, 64);
+    uint32_t seed = 12345;
+    auto next = [&] { seed = seed * 1664525u + 1013904223u; return seed >> 8; };
+    int triangles = 0, coveringNone = 0, narrow = 0, wide = 0;
+    for (int n = 0; n < 4000; ++n) {
+        // Vertices within 0.3..8 px of a point: subpixel slivers up to 8-px triangles.
+        const float cx = 4.0f + float(next() % 5600) / 100.0f, cy = 4.0f + float(next() % 5600) / 100.0f;
+        const float spread = n % 2 ? 0.3f + float(next() % 100) / 100.0f : 1.0f + float(next() % 700) / 100.0f;
+        std::array<glm::vec3, 3> p;
+        for (auto& v : p)
+            v = glm::vec3(cx + spread * (float(next() % 2001) / 1000.0f - 1.0f),
+                          cy + spread * (float(next() % 2001) / 1000.0f - 1.0f), 0.0f);
+        const TriangleSetup setup = setupTriangle(p, s);
+        std::array<std::array<int64_t, 2>, 3> snapped;
+        for (int i = 0; i < 3; ++i) snapped[i] = {snapToSubpixel(p[i].x), snapToSubpixel(p[i].y)};
+        // coverageBounds gives what setupCoverage decides.
+        const CoverageBounds b = coverageBounds(snapped, s);
+        EXPECT_EQ(b.fate, setup.fate);
+        EXPECT_EQ(b.doubleArea, setup.doubleArea);
+        if (setup.fate != PrimitiveFate::Rasterized) continue;
+        EXPECT_EQ(b.xMin, setup.xMin); EXPECT_EQ(b.xMax, setup.xMax);
+        EXPECT_EQ(b.yMin, setup.yMin); EXPECT_EQ(b.yMax, setup.yMax);
+        ++triangles;
+        // Counter-clockwise order of the snapped vertices, and the definition's test.
+        std::array<std::array<int64_t, 2>, 3> v = snapped;
+        if (setup.doubleArea < 0) std::swap(v[1], v[2]);
+        std::vector<std::pair<int, int>> expected;
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                bool inside = true;
+                for (int k = 0; k < 3; ++k) {
+                    const auto &a = v[k], &c = v[(k + 1) % 3];
+                    const int64_t dx = c[0] - a[0], dy = c[1] - a[1];
+                    const int64_t e = dx * (int64_t(y) * 256 - a[1]) - dy * (int64_t(x) * 256 - a[0]);
+                    const bool leftOrBottom = dy < 0 || (dy == 0 && dx > 0);
+                    inside &= e > 0 || (e == 0 && leftOrBottom);
+                }
+                if (inside) expected.push_back({x, y});  // rows bottom to top, left to right
+            }
+        std::vector<std::pair<int, int>> got;
+        rasterizeTriangle(setup, [&](int x, int y) { got.push_back({x, y}); });
+        EXPECT_EQ(got, expected) << "triangle " << n;
+        EXPECT_EQ(coversAnyPixel(setup), !expected.empty()) << "triangle " << n;
+        coveringNone += expected.empty();
+        (setup.xMax - setup.xMin < kNarrowSpan ? narrow : wide) += !expected.empty();
+    }
+    // Both walks and the empty case were exercised.
+    EXPECT_GT(triangles, 2000);
+    EXPECT_GT(coveringNone, 200);
+    EXPECT_GT(narrow, 200);
+    EXPECT_GT(wide, 200);
 }
