@@ -1,5 +1,6 @@
 #include "shader/glsl_front_end.h"
 
+#include <algorithm>
 #include <mutex>
 #include <regex>
 #include <sstream>
@@ -19,26 +20,44 @@ void initializeGlslangOnce() {
     std::call_once(once, [] { glslang::InitializeProcess(); });
 }
 
-std::string joinPieces(const std::vector<SourcePiece>& pieces) {
-    // GLSL 4.50 §3.4 "#line L S": the next line is line L of source string S;
-    // before GLSL 3.30 it was line L + 1 (the 1.10–3.20 specs), and glslang
-    // follows the shader's version. So the first line of each piece is line 1
-    // either way, "#line 0" is written for versions below 330.
+int versionOf(const std::vector<SourcePiece>& pieces, size_t first, size_t end) {
     static const std::regex kVersion(R"((?:^|\n)[ \t]*#[ \t]*version[ \t]+(\d+))");
     std::smatch m;
-    int version = 110;
-    for (const SourcePiece& p : pieces)
-        if (std::regex_search(p.text, m, kVersion)) {
-            version = std::stoi(m[1]);
-            break;
-        }
-    const char* firstLine = version < 330 ? "0" : "1";
+    for (size_t i = first; i < end; ++i)
+        if (std::regex_search(pieces[i].text, m, kVersion)) return std::stoi(m[1]);
+    return 110;
+}
+
+// Pieces [first, end) (one compilation unit) as one string. GLSL 4.50 §3.4
+// "#line L S": the next line is line L of source string S; before GLSL 3.30 it
+// was line L + 1 (the 1.10–3.20 specs), and glslang follows the shader's
+// version. So every piece after the first starts with "#line 1 <its index>"
+// ("#line 0" below 330): a message's string number is the piece's index in the
+// stage's list. The unit's first piece holds #version, which must come first
+// (comments may precede it): there the #line goes after the #version line.
+std::string joinPieces(const std::vector<SourcePiece>& pieces, size_t first, size_t end) {
+    static const std::regex kVersionLine(R"((?:^|\n)[ \t]*#[ \t]*version[^\n]*\n)");
+    const bool before330 = versionOf(pieces, first, end) < 330;
+    auto lineDirective = [&](long nextLine, size_t piece) {
+        return "#line " + std::to_string(before330 ? nextLine - 1 : nextLine) + " " + std::to_string(piece) + "\n";
+    };
     std::string text;
-    for (size_t i = 0; i < pieces.size(); ++i) {
-        // Piece 0 holds #version, which must come first, so it gets no #line.
-        if (i > 0) text += std::string("#line ") + firstLine + " " + std::to_string(i) + "\n";
-        text += pieces[i].text;
-        if (!text.empty() && text.back() != '\n') text += '\n';
+    for (size_t i = first; i < end; ++i) {
+        std::string piece = pieces[i].text;
+        if (!piece.empty() && piece.back() != '\n') piece += '\n';
+        if (i > first) {
+            text += lineDirective(1, i);
+        } else if (i > 0) {
+            std::smatch m;
+            if (std::regex_search(piece, m, kVersionLine)) {
+                const size_t after = size_t(m.position(0) + m.length(0));
+                const long nextLine = 1 + long(std::count(piece.begin(), piece.begin() + long(after), '\n'));
+                piece.insert(after, lineDirective(nextLine, i));
+            } else {
+                piece = lineDirective(1, i) + piece;
+            }
+        }
+        text += piece;
     }
     return text;
 }
@@ -98,10 +117,10 @@ Expected<std::unique_ptr<LinkedShaders>> compileAndLink(std::vector<SourcePiece>
     linked->vertexPieces_ = std::move(vertex);
     linked->fragmentPieces_ = std::move(fragment);
     linked->program_ = std::make_unique<glslang::TProgram>();
-    auto compile = [&](EShLanguage stage, const std::vector<SourcePiece>& pieces,
-                       std::unique_ptr<glslang::TShader>& shader) -> std::optional<Error> {
-        shader = std::make_unique<glslang::TShader>(stage);
-        std::string text = withArraysOfArrays(joinPieces(pieces));
+    auto compileUnit = [&](EShLanguage stage, const std::vector<SourcePiece>& pieces, size_t first,
+                           size_t end) -> std::optional<Error> {
+        auto shader = std::make_unique<glslang::TShader>(stage);
+        std::string text = withArraysOfArrays(joinPieces(pieces, first, end));
         const char* strings[] = {text.c_str()};
         shader->setStrings(strings, 1);
         // No setEnvClient/setEnvTarget: plain OpenGL GLSL as a GL driver compiles it
@@ -111,16 +130,27 @@ Expected<std::unique_ptr<LinkedShaders>> compileAndLink(std::vector<SourcePiece>
         const EShMessages messages = EShMsgDefault;
         // Default #version 110 (GLSL 4.50 §3.3: a shader without #version is 1.10).
         if (!shader->parse(GetDefaultResources(), 110, ENoProfile, false, false, messages)) {
-            std::string where = pieces.empty() ? "" : pieces.back().name;
+            std::string where = pieces[end - 1].name;
             std::string what = mapGlslangLog(shader->getInfoLog(), pieces, &where);
             if (what.rfind(where + ": ", 0) == 0) what.erase(0, where.size() + 2);  // Error::message adds it
             return Error{where, what.empty() ? "shader failed to compile" : what, "fix the shader at that line"};
         }
         linked->program_->addShader(shader.get());
+        linked->units_.push_back(std::move(shader));
         return std::nullopt;
     };
-    if (auto e = compile(EShLangVertex, linked->vertexPieces_, linked->vs_)) return *e;
-    if (auto e = compile(EShLangFragment, linked->fragmentPieces_, linked->fs_)) return *e;
+    auto compile = [&](EShLanguage stage, const std::vector<SourcePiece>& pieces) -> std::optional<Error> {
+        if (pieces.empty()) return compileUnit(stage, {SourcePiece{}}, 0, 1);
+        size_t first = 0;
+        for (size_t i = 1; i <= pieces.size(); ++i)
+            if (i == pieces.size() || pieces[i].newUnit) {
+                if (auto e = compileUnit(stage, pieces, first, i)) return e;
+                first = i;
+            }
+        return std::nullopt;
+    };
+    if (auto e = compile(EShLangVertex, linked->vertexPieces_)) return *e;
+    if (auto e = compile(EShLangFragment, linked->fragmentPieces_)) return *e;
     if (!linked->program_->link(EShMsgDefault)) {
         std::string names = (linked->vertexPieces_.empty() ? "?" : linked->vertexPieces_.back().name) + " + " +
                             (linked->fragmentPieces_.empty() ? "?" : linked->fragmentPieces_.back().name);

@@ -19,9 +19,15 @@ namespace pl::shader {
 // One piece of a stage's source, as core/gl/gl_program's SourcePiece: pieces are
 // joined with "#line 1 <piece index>" between them, so a message's string number
 // names the piece and its line the line in that piece.
+// A stage may also hold several compilation units (GL: several shader objects
+// of one stage attached to a program, GLSL 4.50 §2.1.1 / GL 4.5 §7.3); a piece
+// with `newUnit` starts the next unit. Each unit is parsed on its own and the
+// units are linked (glslang merges them: one global of a name, calls across
+// units), as piglit's several [vertex shader] sections of one test are.
 struct SourcePiece {
     std::string name;  // shown in messages: "shaders/lit.frag"
     std::string text;
+    bool newUnit = false;  // ignored on pieces[0]
 };
 
 // A linked pair. Owns glslang's objects (the AST lives in their pool).
@@ -37,7 +43,7 @@ private:
     friend Expected<std::unique_ptr<LinkedShaders>> compileAndLink(std::vector<SourcePiece>,
                                                                    std::vector<SourcePiece>);
     LinkedShaders() = default;
-    std::unique_ptr<glslang::TShader> vs_, fs_;
+    std::vector<std::unique_ptr<glslang::TShader>> units_;  // every stage's units
     std::unique_ptr<glslang::TProgram> program_;
     std::vector<SourcePiece> vertexPieces_, fragmentPieces_;
 };

@@ -43,11 +43,11 @@ private:
 };
 
 // A stage's sources as the interpreter's pieces. Several sources of one stage
-// are separate compilation units in GL; the interpreter takes one unit a
-// stage, so they are joined (each after a #line naming its own piece).
+// are separate compilation units in GL (shader_runner attaches a shader object
+// per section), so each source starts a unit of its own.
 std::vector<shader::SourcePiece> piecesOf(const std::vector<ShaderSourceText>& sources) {
     std::vector<shader::SourcePiece> pieces;
-    for (const ShaderSourceText& s : sources) pieces.push_back({s.fileName, s.text});
+    for (const ShaderSourceText& s : sources) pieces.push_back({s.fileName, s.text, !pieces.empty()});
     return pieces;
 }
 
