@@ -68,9 +68,32 @@ Error atFileLine(Error e, const std::vector<ShaderSourceText>& vertex, const std
     return e;
 }
 
+// A compatibility program may leave out a stage; the fixed-function stage
+// takes its place (GL 4.6 compat §11.1 "vertex shaders are optional",
+// §15.1). Here with texturing, lighting and fog off, as shader_runner leaves
+// them: the vertex stage transforms gl_Vertex by the current matrices (GL 4.6
+// compat §12.1; ftransform() is that product, GLSL 1.10 §8.5) and passes the
+// colour on; the fragment stage writes the interpolated primary colour
+// (§14.9.1, the colour sum with no secondary colour enabled). The colour it
+// passes is gl_Color, the current colour when no colour array is set.
+const char* const kFixedFunctionVertexStage =
+    "#version 110\n"
+    "void main() {\n"
+    "    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n"
+    "    gl_FrontColor = gl_Color;\n"
+    "}\n";
+const char* const kFixedFunctionFragmentStage =
+    "#version 110\n"
+    "void main() { gl_FragColor = gl_Color; }\n";
+
 ModelCompileResult compileWithInterpreter(const ShaderPairSource& source) {
     ModelCompileResult result;
-    auto made = shader::GlslInterpreter::create(piecesOf(source.vertex), piecesOf(source.fragment), false);
+    std::vector<shader::SourcePiece> vertex = piecesOf(source.vertex), fragment = piecesOf(source.fragment);
+    if (source.compatibilityProfile && vertex.empty())
+        vertex.push_back({"<fixed-function vertex stage>", kFixedFunctionVertexStage});
+    if (source.compatibilityProfile && fragment.empty())
+        fragment.push_back({"<fixed-function fragment stage>", kFixedFunctionFragmentStage});
+    auto made = shader::GlslInterpreter::create(std::move(vertex), std::move(fragment), false);
     if (!made) {
         Error e = atFileLine(made.error(), source.vertex, source.fragment);
         // compileAndLink says "link failed" for the link step (glsl_front_end.cpp).

@@ -52,9 +52,13 @@ float bitsAsFloat(uint32_t bits) {
 }
 
 // A vertex with GL's current attribute value (0, 0, 0, 1) in every location.
-ShaderVertexInput defaultVertex(int index) {
+// A vertex with no array for an attribute: the generic attributes' current
+// value (0,0,0,1) and, for gl_Color, the current colour (1,1,1,1) (GL 4.6
+// compat §10.2.2 and its table 23.7 of initial state).
+ShaderVertexInput defaultVertex(int index, int colorLocation) {
     ShaderVertexInput v;
     v.attributes.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    if (colorLocation >= 0 && colorLocation < kMaxVertexAttributes) v.attributes[colorLocation] = glm::vec4(1.0f);
     v.vertexId = index;
     return v;
 }
@@ -127,7 +131,7 @@ std::string ModelShaderTestEngine::drawRect(const std::array<float, 4>& r) {
                                   {r[0] + r[2], r[1] + r[3], 0, 1}};
     ShaderDrawCall call;
     for (int i = 0; i < 4; ++i) {
-        ShaderVertexInput v = defaultVertex(i);
+        ShaderVertexInput v = defaultVertex(i, program_->attributeLocation("gl_Color"));
         if (location >= 0 && location < kMaxVertexAttributes) v.attributes[location] = corners[i];
         call.vertices.push_back(v);
     }
@@ -153,7 +157,7 @@ std::string ModelShaderTestEngine::drawArrays(DrawMode mode, int first, int coun
         locations.push_back(location);
     }
     for (int i = first; i < first + count; ++i) {
-        ShaderVertexInput v = defaultVertex(i);
+        ShaderVertexInput v = defaultVertex(i, program_->attributeLocation("gl_Color"));
         const std::vector<double>& row = data.values[size_t(i)];
         size_t k = 0;
         for (size_t col = 0; col < data.columns.size(); ++col) {
