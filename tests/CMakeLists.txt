@@ -213,8 +213,9 @@ add_executable(test_shader
   shader_unmasked_test.cpp
   shader_hoist_test.cpp
   shader_pure_calls_test.cpp
+  shader_units_test.cpp
 )
-target_link_libraries(test_shader PRIVATE pipelens_shader pipelens_model GTest::gtest_main)
+target_link_libraries(test_shader PRIVATE pipelens_shader pipelens_model pipelens_shader_test_model GTest::gtest_main)
 gtest_discover_tests(test_shader PROPERTIES LABELS shader)
 
 # The GLSL 4.50 §8 built-in functions on eight lanes (core/shader/builtins):
