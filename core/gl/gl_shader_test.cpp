@@ -96,12 +96,14 @@ struct GlShaderTestEngine::State {
     GLuint rectVao = 0, rectBuffer = 0;
     GLuint dataVao = 0;
     std::vector<GLuint> dataBuffers;
+    std::vector<GLuint> uniformBuffers;  // one per active uniform block, at binding = block index
     bool dataReady = false;
 
     ~State() {
         if (!context || !context->makeCurrent()) return;
         if (program) glDeleteProgram(program);
         if (!dataBuffers.empty()) glDeleteBuffers(GLsizei(dataBuffers.size()), dataBuffers.data());
+        if (!uniformBuffers.empty()) glDeleteBuffers(GLsizei(uniformBuffers.size()), uniformBuffers.data());
         for (GLuint* vao : {&rectVao, &dataVao})
             if (*vao) glDeleteVertexArrays(1, vao);
         if (rectBuffer) glDeleteBuffers(1, &rectBuffer);
@@ -217,7 +219,76 @@ ShaderTestEngine::Build GlShaderTestEngine::begin(const ShaderTest& test) {
         return {BuildOutcome::LinkFailed, "link failed: " + first.substr(0, first.find('\n'))};
     }
     glUseProgram(s.program);
+    // setup_ubos: a zero-filled buffer of GL_UNIFORM_BLOCK_DATA_SIZE per active
+    // block, block i bound to binding point i (GL 4.6 §7.6.2-7.6.3).
+    GLint blocks = 0;
+    glGetProgramiv(s.program, GL_ACTIVE_UNIFORM_BLOCKS, &blocks);
+    s.uniformBuffers.resize(size_t(std::max(blocks, 0)));
+    if (blocks > 0) glGenBuffers(blocks, s.uniformBuffers.data());
+    for (GLint i = 0; i < blocks; ++i) {
+        GLint size = 0;
+        glGetActiveUniformBlockiv(s.program, GLuint(i), GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+        const std::vector<uint8_t> zeros(size_t(std::max(size, 1)), 0);
+        glBindBuffer(GL_UNIFORM_BUFFER, s.uniformBuffers[size_t(i)]);
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(zeros.size()), zeros.data(), GL_STATIC_DRAW);
+        glUniformBlockBinding(s.program, GLuint(i), GLuint(i));
+        glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(i), s.uniformBuffers[size_t(i)]);
+    }
     return {BuildOutcome::Built, ""};
+}
+
+// set_ubo_uniform: a uniform-block member is written into its block's buffer
+// at the offset and strides GL reports for it (std140 or shared alike, GL 4.6
+// §7.3.1.1 GL_UNIFORM_OFFSET, _ARRAY_STRIDE, _MATRIX_STRIDE, _IS_ROW_MAJOR).
+// An element "a[n]" of an array of basic type is not an active name of its
+// own: it is a[0]'s offset plus n array strides (Mesa would match "a[n]" to
+// the array and report a[0]'s offset). "" when written, else why not.
+std::string GlShaderTestEngine::setBlockMember(const Command& c) {
+    const State& s = *state_;
+    std::string name = c.uniformName;
+    long element = 0;
+    GLuint index = GL_INVALID_INDEX;
+    if (!name.empty() && name.back() == ']') {
+        const size_t open = name.rfind('[');
+        const std::string first = name.substr(0, open) + "[0]";
+        const char* firstName = first.c_str();
+        glGetUniformIndices(s.program, 1, &firstName, &index);
+        if (index != GL_INVALID_INDEX) element = std::strtol(name.c_str() + open + 1, nullptr, 10);
+    }
+    if (index == GL_INVALID_INDEX) {
+        const char* asked = name.c_str();
+        glGetUniformIndices(s.program, 1, &asked, &index);
+    }
+    if (index == GL_INVALID_INDEX) return "cannot get location of uniform \"" + c.uniformName + "\"";
+    GLint block = -1, offset = 0, arrayStride = 0, matrixStride = 0, rowMajor = 0;
+    glGetActiveUniformsiv(s.program, 1, &index, GL_UNIFORM_BLOCK_INDEX, &block);
+    if (block < 0 || size_t(block) >= s.uniformBuffers.size())
+        return "cannot get location of uniform \"" + c.uniformName + "\"";
+    glGetActiveUniformsiv(s.program, 1, &index, GL_UNIFORM_OFFSET, &offset);
+    glGetActiveUniformsiv(s.program, 1, &index, GL_UNIFORM_ARRAY_STRIDE, &arrayStride);
+    glGetActiveUniformsiv(s.program, 1, &index, GL_UNIFORM_MATRIX_STRIDE, &matrixStride);
+    glGetActiveUniformsiv(s.program, 1, &index, GL_UNIFORM_IS_ROW_MAJOR, &rowMajor);
+    const UniformValue& v = c.uniform;
+    const size_t scalar = v.base == UniformBase::Double ? 8 : 4;
+    const size_t base = size_t(offset) + size_t(element) * size_t(arrayStride);
+    glBindBuffer(GL_UNIFORM_BUFFER, s.uniformBuffers[size_t(block)]);
+    for (int col = 0; col < v.columns; ++col)
+        for (int row = 0; row < v.rows; ++row) {
+            // Column-major: column col at col · matrix stride; row-major swaps the roles.
+            size_t at = base;
+            if (v.columns > 1)
+                at += rowMajor ? size_t(row) * size_t(matrixStride) + size_t(col) * scalar
+                               : size_t(col) * size_t(matrixStride) + size_t(row) * scalar;
+            else
+                at += size_t(row) * scalar;
+            const size_t k = size_t(col * v.rows + row);
+            const void* value = v.base == UniformBase::Float    ? static_cast<const void*>(&v.floats[k])
+                                : v.base == UniformBase::Double ? static_cast<const void*>(&v.doubles[k])
+                                : v.base == UniformBase::Int    ? static_cast<const void*>(&v.ints[k])
+                                                                : static_cast<const void*>(&v.uints[k]);
+            glBufferSubData(GL_UNIFORM_BUFFER, GLintptr(at), GLsizeiptr(scalar), value);
+        }
+    return "";
 }
 
 std::string GlShaderTestEngine::setUniform(const Command& c) {
@@ -228,22 +299,8 @@ std::string GlShaderTestEngine::setUniform(const Command& c) {
     } else {
         loc = glGetUniformLocation(s.program, c.uniformName.c_str());
         if (loc < 0) {
-            // set_ubo_uniform handles block members; this runner does not.
-            GLuint index = GL_INVALID_INDEX;
-            const char* name = c.uniformName.c_str();
-            std::string base = c.uniformName.substr(0, c.uniformName.find('['));
-            const char* baseName = base.c_str();
-            glGetUniformIndices(s.program, 1, &name, &index);
-            if (index == GL_INVALID_INDEX) glGetUniformIndices(s.program, 1, &baseName, &index);
-            if (index != GL_INVALID_INDEX) {
-                GLint block = -1;
-                glGetActiveUniformsiv(s.program, 1, &index, GL_UNIFORM_BLOCK_INDEX, &block);
-                if (block >= 0) {
-                    skipReason_ = "uniform '" + c.uniformName + "' is in a uniform block (not covered)";
-                    return "";
-                }
-            }
-            return "cannot get location of uniform \"" + c.uniformName + "\"";
+            // Not a default-block uniform: a uniform-block member (set_ubo_uniform).
+            return setBlockMember(c);
         }
     }
     const UniformValue& v = c.uniform;

@@ -34,6 +34,7 @@ public:
 private:
     struct State;  // the context and the GL objects of one test (gl_shader_test.cpp)
     std::unique_ptr<State> state_;
+    std::string setBlockMember(const Command& uniform);  // a uniform-block member, into its buffer
     EngineCapabilities caps_;
     std::string renderer_;
 };
