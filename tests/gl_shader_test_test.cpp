@@ -61,6 +61,14 @@ TEST(GlShaderTest, VertexDataUniformsAndCoreProfile) {
     EXPECT_EQ(r.verdict, Verdict::Pass) << r.reason;
 }
 
+TEST(GlShaderTest, UniformBlockMembersGoIntoTheirBuffers) {
+    // uniform_blocks.shader_test: values by hand in its header (the transposed
+    // matrix gives (m * (1,0)).y = 0.3 and fails the probe).
+    if (!haveGl()) GTEST_SKIP() << "no OSMesa context";
+    RunResult r = runGl("uniform_blocks.shader_test");
+    EXPECT_EQ(r.verdict, Verdict::Pass) << r.reason;
+}
+
 TEST(GlShaderTest, DepthBufferAndOrthoRects) {
     if (!haveGl()) GTEST_SKIP() << "no OSMesa context";
     RunResult r = runGl("depth_ortho.shader_test");
