@@ -44,27 +44,45 @@ private:
 
 // A stage's sources as the interpreter's pieces. Several sources of one stage
 // are separate compilation units in GL (shader_runner attaches a shader object
-// per section), so each source starts a unit of its own.
-std::vector<shader::SourcePiece> piecesOf(const std::vector<ShaderSourceText>& sources) {
+// per section), so each source starts a unit of its own. Sections of one file
+// share its name, so a piece is named "<file>@<k>" (k counts the vertex
+// sources, then the fragment ones) until atFileLine maps its lines back.
+std::vector<shader::SourcePiece> piecesOf(const std::vector<ShaderSourceText>& sources, size_t firstIndex) {
     std::vector<shader::SourcePiece> pieces;
-    for (const ShaderSourceText& s : sources) pieces.push_back({s.fileName, s.text, !pieces.empty()});
+    for (const ShaderSourceText& s : sources)
+        pieces.push_back({s.fileName + "@" + std::to_string(firstIndex + pieces.size()), s.text, !pieces.empty()});
     return pieces;
 }
 
-// "file:L: …" with L a line of the text handed to the compiler, rewritten to
-// the line of the .shader_test file (the section's first line, less the
-// #version line the runner put in front).
+// "<file>@<k>:L" with L a line of the text handed to the compiler, rewritten
+// to "<file>:<line of the .shader_test file>" (the section's first line, less
+// the #version line the runner put in front), in `where` and in the message.
 Error atFileLine(Error e, const std::vector<ShaderSourceText>& vertex, const std::vector<ShaderSourceText>& fragment) {
-    static const std::regex kWhere(R"(^(.*):(\d+)$)");
-    std::smatch m;
-    if (!std::regex_match(e.where, m, kWhere)) return e;
+    std::vector<const ShaderSourceText*> sources;
     for (const auto* stage : {&vertex, &fragment})
-        for (const ShaderSourceText& s : *stage)
-            if (s.fileName == m[1].str()) {
+        for (const ShaderSourceText& s : *stage) sources.push_back(&s);
+    auto mapped = [&](const std::string& text) {
+        static const std::regex kWhere(R"(@(\d+)(?::(\d+))?)");
+        std::string out;
+        auto at = text.cbegin();
+        for (std::sregex_iterator it(text.begin(), text.end(), kWhere), end; it != end; ++it) {
+            const std::smatch& m = *it;
+            out.append(at, m[0].first);
+            at = m[0].second;
+            const size_t k = std::stoul(m[1].str());
+            if (k >= sources.size()) {
+                out += m[0].str();
+            } else if (m[2].matched) {
+                const ShaderSourceText& s = *sources[k];
                 const long line = std::stol(m[2].str()) - s.prependedLines + s.firstLine - 1;
-                e.where = s.fileName + ":" + std::to_string(std::max(1L, line));
-                return e;
+                out += ":" + std::to_string(std::max(1L, line));
             }
+        }
+        out.append(at, text.cend());
+        return out;
+    };
+    e.where = mapped(e.where);
+    e.what = mapped(e.what);
     return e;
 }
 
@@ -88,7 +106,8 @@ const char* const kFixedFunctionFragmentStage =
 
 ModelCompileResult compileWithInterpreter(const ShaderPairSource& source) {
     ModelCompileResult result;
-    std::vector<shader::SourcePiece> vertex = piecesOf(source.vertex), fragment = piecesOf(source.fragment);
+    std::vector<shader::SourcePiece> vertex = piecesOf(source.vertex, 0),
+                                    fragment = piecesOf(source.fragment, source.vertex.size());
     if (source.compatibilityProfile && vertex.empty())
         vertex.push_back({"<fixed-function vertex stage>", kFixedFunctionVertexStage});
     if (source.compatibilityProfile && fragment.empty())
