@@ -107,3 +107,15 @@ TEST(ShaderUnits, FixedFunctionFragmentStageWritesTheColour) {
                             "[test]\ndraw rect -1 -1 2 2\nprobe all rgba 1.0 1.0 1.0 1.0\n");
     EXPECT_EQ(wrong.verdict, pl::shadertest::Verdict::Fail) << wrong.reason;
 }
+
+TEST(ShaderUnits, ACompileErrorNamesTheLineOfItsOwnSection) {
+    // Both vertex sections come from one file; the error is on file line 7, in
+    // the second section (the first would put it at line 5 or below).
+    auto r = runOnModel("[require]\nGLSL >= 1.10\n"
+                        "[vertex shader]\nvoid main() { gl_Position = gl_Vertex; }\n"
+                        "[vertex shader]\nfloat f() {\n    return undeclared;\n}\n"
+                        "[test]\ndraw rect -1 -1 2 2\n");
+    EXPECT_EQ(r.verdict, pl::shadertest::Verdict::Fail);
+    EXPECT_NE(r.reason.find("units.shader_test:7:"), std::string::npos) << r.reason;
+    EXPECT_EQ(r.reason.find('@'), std::string::npos) << r.reason;
+}
