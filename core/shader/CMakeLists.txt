@@ -11,6 +11,7 @@ add_library(pipelens_shader STATIC
   reflection.cpp
   execute.cpp
   compact.cpp
+  specialize.cpp
   interpreter.cpp
   lit_program.cpp
 )

@@ -35,7 +35,7 @@ std::vector<Instr> withoutDropped(const std::vector<Instr>& code, const std::vec
 std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
     std::vector<char> target(code.size() + 1, 0);
     for (const Instr& in : code)
-        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone || baseOf(in) == Base::IfBegin) target[size_t(in.c)] = 1;
     std::vector<Instr> out;
     std::vector<int> newIndex(code.size() + 1);
     for (size_t i = 0; i < code.size(); ++i) {
@@ -85,7 +85,7 @@ std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
     }
     newIndex[code.size()] = int(out.size());
     for (Instr& in : out)
-        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) in.c = newIndex[size_t(in.c)];
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone || baseOf(in) == Base::IfBegin) in.c = newIndex[size_t(in.c)];
     return out;
 }
 
@@ -111,6 +111,7 @@ void eachRead(const Program& p, const Instr& in, Fn fn) {
     }
     switch (b) {
         case Base::JumpIfNone: case Base::Ddx: case Base::Ddy: case Base::Fwidth: fn(in.a); break;
+        case Base::IfBegin: fn(kExec); fn(in.b); break;  // (only specialize.cpp runs passes after fuseIfHeads)
         case Base::Gather: fn(in.a); span(in.b, in.c); break;  // (n components: within the same span)
         case Base::Scatter: fn(in.a); fn(in.b); span(in.d, in.c); break;
         case Base::Dot: span(in.a, in.n); span(in.b, in.n); break;
@@ -152,7 +153,7 @@ bool readAfter(const Program& p, const std::vector<Instr>& code, size_t from, in
         auto [w, n] = fullWrite(in);
         if (w <= first && w + n >= first + count) continue;  // all rewritten: dead on this path
         const Base b = baseOf(in);
-        if (b == Base::Jump || b == Base::JumpIfNone) todo.push_back(size_t(in.c));
+        if (b == Base::Jump || b == Base::JumpIfNone || b == Base::IfBegin) todo.push_back(size_t(in.c));
         if (b != Base::Jump) todo.push_back(i + 1);
     }
     return false;
@@ -166,7 +167,7 @@ bool readAfter(const Program& p, const std::vector<Instr>& code, size_t from, in
 std::vector<Instr> foldMoves(const Program& p, std::vector<Instr> code) {
     std::vector<char> target(code.size() + 1, 0), drop(code.size(), 0);
     for (const Instr& in : code)
-        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone) target[size_t(in.c)] = 1;
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone || baseOf(in) == Base::IfBegin) target[size_t(in.c)] = 1;
     auto reads = [&](const Instr& in, int first, int count) {
         bool r = false;
         eachRead(p, in, [&](int x) { r |= x >= first && x < first + count; });
@@ -241,6 +242,7 @@ void eachWrite(const Program& p, const Instr& in, Fn fn) {
         case Base::Dot: case Base::Ddx: case Base::Ddy: case Base::Fwidth:
         case Base::LoopIteration: fn(in.d); break;
         case Base::Scatter: span(in.d, in.c); break;
+        case Base::IfBegin: fn(in.d); fn(kExec); break;
         case Base::Builtin: {
             const BuiltinCall& c = p.builtinCalls[size_t(in.a)];
             for (size_t k = 0; k < c.argFirstRegister.size(); ++k) span(c.argFirstRegister[k], c.argShapes[k].components());
@@ -509,6 +511,17 @@ void fuseIfHeads(Program& p) {
         i += 2;
     }
     code = withoutDropped(code, drop);
+}
+
+void forEachRead(const Program& p, const Instr& in, const std::function<void(int)>& fn) { eachRead(p, in, fn); }
+void forEachWrite(const Program& p, const Instr& in, const std::function<void(int)>& fn) { eachWrite(p, in, fn); }
+std::vector<Instr> cleanUpSpecialized(const Program& p, std::vector<Instr> code) {
+    // dropDead drops what nothing reads in one pass; what only the dropped read goes in the next.
+    for (size_t before = code.size() + 1; code.size() < before;) {
+        before = code.size();
+        code = dropDead(p, code);
+    }
+    return fuseRuns(dropDead(p, foldMoves(p, code)));
 }
 
 }  // namespace pl::shader

@@ -1,6 +1,8 @@
 // A clean-up pass over a lowered Program: what the straightforward lowering
 // emits but never needs at run time.
 #pragma once
+#include <functional>
+
 #include "shader/program.h"
 
 namespace pl::shader {
@@ -30,5 +32,12 @@ std::vector<Instr> hoistInvariant(Program& program, std::vector<char> invariant,
 // pass (nothing after it knows IfBegin); neither of the two later instructions
 // may be a jump target.
 void fuseIfHeads(Program& program);
+
+// For specialize.cpp: the registers an instruction may read / write (IfBegin
+// included), and a specialized program's clean-up: dropDead until nothing more
+// goes, foldMoves, fuseRuns (IfBegin's target counted as a jump's).
+void forEachRead(const Program& p, const Instr& in, const std::function<void(int)>& fn);
+void forEachWrite(const Program& p, const Instr& in, const std::function<void(int)>& fn);
+std::vector<Instr> cleanUpSpecialized(const Program& p, std::vector<Instr> code);
 
 }  // namespace pl::shader

@@ -193,9 +193,13 @@ static void sampleTexture2D(const Program& program, const BuiltinArgument* args,
 }
 
 bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
-    int64_t backwardJumps = 0;
     regs[kExec].i = I{} - 1;
     regs[kDiscard].i = I{};
+    return executeWithMasks(program, regs, sink);
+}
+
+bool executeWithMasks(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
+    int64_t backwardJumps = 0;
     const Instr* code = program.code.data();
     // The last instruction is End (compactProgram), so the loop needs no test
     // of its own for the end of the code.

@@ -23,6 +23,9 @@ constexpr int64_t kMaxLoopIterations = int64_t(1) << 22;
 // and inputs already in place). Starts with every lane in kExec set. Returns
 // false if the run was stopped at kMaxLoopIterations.
 bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sink);
+// The same with kExec and kDiscard as they are in `regs` (specialize.cpp
+// evaluates one instruction at a time so).
+bool executeWithMasks(const Program& program, ComponentLanes* regs, const RecordSink* sink);
 
 // "float", "vec3", "dmat2x3", "bool" … for the recording and messages.
 std::string shapeName(ValueShape shape);

@@ -264,11 +264,18 @@ Status GlslInterpreter::setup() {
             const bool uniform = g.type->getQualifier().storage == EvqUniform;
             for (int r = g.firstRegister; r < g.firstRegister + g.components; ++r) (uniform ? invariant : fixed)[size_t(r)] = 1;
         }
+        std::vector<char> known = invariant;
         prologue.code = hoistInvariant(p, std::move(invariant), std::move(fixed));
         prologue.registerCount = p.registerCount;
+        known.resize(size_t(p.registerCount), 0);
+        for (const Instr& in : prologue.code) forEachWrite(prologue, in, [&](int r) { known[size_t(r)] = 1; });
+        return known;
     };
     hoist(vs_, vsPrologue_);
-    hoist(fs_, fsPrologue_);
+    fsKnown_ = hoist(fs_, fsPrologue_);
+    fsPersistent_.assign(size_t(fs_.program.registerCount), 0);
+    for (const GlobalSymbol& g : fs_.globals)
+        for (int r = g.firstRegister; r < g.firstRegister + g.components; ++r) fsPersistent_[size_t(r)] = 1;
     fuseIfHeads(vs_.program);
     fuseIfHeads(fs_.program);
     vsImage_.resize(size_t(vs_.program.registerCount));  // the hoisted values' fresh registers
@@ -312,7 +319,8 @@ Status GlslInterpreter::assignAttributeLocations() {
 
 void GlslInterpreter::bindTexture(int unit, const Texture* texture) {
     if (unit < 0 || unit >= int(fs_.program.textureUnits.size())) return;
-    for (Program* p : {&vs_.program, &fs_.program, &vsRecorded_, &fsRecorded_}) p->textureUnits[size_t(unit)] = texture;
+    for (Program* p : {&vs_.program, &fs_.program, &vsRecorded_, &fsRecorded_, &fsSpecial_.program})
+        p->textureUnits[size_t(unit)] = texture;
 }
 
 bool GlslInterpreter::bindAttributeLocation(const std::string& name, int location) {
@@ -388,8 +396,20 @@ ComponentLanes* GlslInterpreter::registersFor(int stage, bool recorded) {
     next = (next + 1) % 4;
     c.generation = generation_;
     c.stage = key;
-    c.regs = stage == kVertexStage ? vsImage_ : fsImage_;
+    if (stage == kFragmentStage && !recorded && fsSpecialized_) c.regs = fsSpecial_.image;
+    else c.regs = stage == kVertexStage ? vsImage_ : fsImage_;
     return c.regs.data();
+}
+
+// Once per generation of uniforms, by whichever thread's batch comes first.
+void GlslInterpreter::specializeFragments() {
+    if (specializedGeneration_.load(std::memory_order_acquire) == generation_) return;
+    std::lock_guard<std::mutex> lock(specializeMutex_);
+    if (specializedGeneration_.load(std::memory_order_relaxed) == generation_) return;
+    const std::array<const Texture*, 16> units = fs_.program.textureUnits;
+    fsSpecialized_ = specializeProgram(fs_.program, fsImage_, fsKnown_, fsPersistent_, fsSpecial_);
+    fsSpecial_.program.textureUnits = units;
+    specializedGeneration_.store(generation_, std::memory_order_release);
 }
 
 void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, ShaderVertexOutput* out,
@@ -439,6 +459,7 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
 }
 
 void GlslInterpreter::fragments(const ShaderFragmentInput& in, ShaderFragmentOutput& out, const RecordSink* sink) {
+    if (!sink) specializeFragments();
     ComponentLanes* regs = registersFor(kFragmentStage, sink != nullptr);
     for (const VaryingCopy& v : varyingCopies_)
         for (int c = 0; c < v.components; ++c) {
@@ -460,7 +481,8 @@ void GlslInterpreter::fragments(const ShaderFragmentInput& in, ShaderFragmentOut
         regs[fragCoordRegister_ + 3].f = in.fragCoordW;
     }
     if (frontFacingRegister_ >= 0) regs[frontFacingRegister_].u = UintLanes(in.frontFacing) & 1u;
-    if (!execute(sink ? fsRecorded_ : fs_.program, regs, sink)) ++stoppedRuns_;
+    const Program& program = sink ? fsRecorded_ : fsSpecialized_ ? fsSpecial_.program : fs_.program;
+    if (!execute(program, regs, sink)) ++stoppedRuns_;
     for (const ReflectedVariable& o : outputs_) {
         if (o.location < 0 || o.location >= kMaxColorOutputs) continue;
         auto& color = out.color[size_t(o.location)];

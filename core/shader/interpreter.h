@@ -14,6 +14,8 @@
 #include "shader/reflection.h"
 #include "shader/shader_executor.h"
 #include "shader/shader_record.h"
+#include "shader/specialize.h"
+#include <mutex>
 
 namespace pl::shader {
 
@@ -67,6 +69,11 @@ public:
 
     const Program& vertexProgram() const { return vs_.program; }
     const Program& fragmentProgram() const { return fs_.program; }
+    // What the last unrecorded batch ran for these uniforms (specialize.h), or
+    // null if specializing gave up or no batch ran since they changed.
+    const Program* specializedFragmentProgram() const {
+        return specializedGeneration_.load() == generation_ && fsSpecialized_ ? &fsSpecial_.program : nullptr;
+    }
 
 private:
     GlslInterpreter() = default;
@@ -89,6 +96,16 @@ private:
     // run on the images once after the uniforms change instead of in every batch.
     Program vsPrologue_, fsPrologue_;
     void runPrologues();
+    // The fragment program specialized for the uniforms of generation_
+    // (specialize.h), made by the first unrecorded batch after a change;
+    // fsSpecialized_ false: specializing gave up, the batch runs fs_.program.
+    std::vector<char> fsKnown_;  // registers the prologue leaves the same for every batch
+    std::vector<char> fsPersistent_;  // globals: what outlives a run
+    void specializeFragments();
+    std::mutex specializeMutex_;
+    std::atomic<uint64_t> specializedGeneration_{0};
+    bool fsSpecialized_ = false;
+    SpecializedProgram fsSpecial_;
     uint64_t generation_ = 0;
     std::atomic<uint64_t> stoppedRuns_{0};
 
