@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "model/powf_lanes.h"
 #include "shader/builtins/builtin_functions.h"
 
 namespace pl::shader::detail {
@@ -148,11 +149,27 @@ inline Lanes<T> sqrtLanes(const Lanes<T>& x) { return perLane<T>(x, [](T e) { re
 // pow(x, y): powf where x > 0 (the twin's cos^k). Where the spec leaves it
 // undefined, llvmpipe's results (measured): x < 0 → NaN (even for a whole y:
 // pow(−1, −1) is NaN), x = ±0 → 0 (pow(0, 0) too), x NaN → 0.
+// An exponent the same in every lane (a uniform: lit.frag's shininess) takes
+// the C library's powf algorithm on eight lanes (model/powf_lanes.h, as the
+// twin's specularPower: the library's bits, checked against it at first use);
+// lanes it does not cover, and per-lane exponents, call std::pow.
 inline FloatLanes powLanes(const FloatLanes& x, const FloatLanes& y) {
-    return perLane<float>(x, y, [](float a, float b) {
+    auto one = [](float a, float b) {
         if (a > 0.0f) return std::pow(a, b);
         return a < 0.0f ? NAN : 0.0f;
-    });
+    };
+    const float y0 = y[0];
+    bool sameExponent = std::isfinite(y0) && y0 != 0.0f;  // (y = 0: the library's own special case)
+    for (int i = 1; i < kLanes; ++i) sameExponent &= y[i] == y0;  // (−0 and +0 give the same powers)
+    if (sameExponent && powfLanesMatchLibrary()) {
+        IntLanes slow;
+        const FloatLanes fast = powfLanesFast(x, y0, slow);
+        FloatLanes r = x > 0.0f ? fast : (x < 0.0f ? FloatLanes{} + NAN : FloatLanes{});
+        for (int i = 0; i < kLanes; ++i)
+            if (slow[i] && x[i] > 0.0f) r[i] = std::pow(x[i], y[i]);
+        return r;
+    }
+    return perLane<float>(x, y, one);
 }
 
 }  // namespace pl::shader::detail
