@@ -112,6 +112,13 @@ void eachRead(const Program& p, const Instr& in, Fn fn) {
     switch (b) {
         case Base::JumpIfNone: case Base::Ddx: case Base::Ddy: case Base::Fwidth: fn(in.a); break;
         case Base::IfBegin: fn(kExec); fn(in.b); break;  // (only specialize.cpp runs passes after fuseIfHeads)
+        case Base::SafeNormalize: {
+            const SafeNormalizeOperands& s = p.safeNormalizes[size_t(in.a)];
+            span(s.x, in.n);
+            fn(s.zero);
+            for (int k = 0; k < in.n; ++k) fn(s.fallback + k * s.fallbackStride);
+            break;
+        }
         case Base::Gather: fn(in.a); span(in.b, in.c); break;  // (n components: within the same span)
         case Base::Scatter: fn(in.a); fn(in.b); span(in.d, in.c); break;
         case Base::Dot: span(in.a, in.n); span(in.b, in.n); break;
@@ -243,6 +250,13 @@ void eachWrite(const Program& p, const Instr& in, Fn fn) {
         case Base::LoopIteration: fn(in.d); break;
         case Base::Scatter: span(in.d, in.c); break;
         case Base::IfBegin: fn(in.d); fn(kExec); break;
+        case Base::SafeNormalize: {
+            const SafeNormalizeOperands& s = p.safeNormalizes[size_t(in.a)];
+            fn(s.len2), fn(s.gt), fn(s.inv);
+            span(s.scaled, in.n);
+            span(s.result, in.n);
+            break;
+        }
         case Base::Builtin: {
             const BuiltinCall& c = p.builtinCalls[size_t(in.a)];
             for (size_t k = 0; k < c.argFirstRegister.size(); ++k) span(c.argFirstRegister[k], c.argShapes[k].components());
@@ -522,6 +536,39 @@ std::vector<Instr> cleanUpSpecialized(const Program& p, std::vector<Instr> code)
         code = dropDead(p, code);
     }
     return fuseRuns(dropDead(p, foldMoves(p, code)));
+}
+
+void fuseSafeNormalize(Program& p) {
+    std::vector<Instr>& code = p.code;
+    std::vector<char> target(code.size() + 1, 0), drop(code.size(), 0);
+    for (const Instr& in : code)
+        if (baseOf(in) == Base::Jump || baseOf(in) == Base::JumpIfNone || baseOf(in) == Base::IfBegin) target[size_t(in.c)] = 1;
+    constexpr BasicType kF = BasicType::Float;
+    for (size_t i = 0; i + 4 < code.size(); ++i) {
+        const Instr &dot = code[i], &gt = code[i + 1], &inv = code[i + 2], &mul = code[i + 3], &sel = code[i + 4];
+        const int n = dot.n;
+        if (dot.op != opcode(Base::Dot, kF) || dot.a != dot.b || n > 4) continue;
+        if (gt.op != opcode(Base::Gt, kF) || gt.n != 1 || gt.a != dot.d) continue;
+        if (inv.op != opcode(Base::InverseSqrt, kF) || inv.n != 1 || inv.a != dot.d) continue;
+        if (mul.op != opcode(Base::Mul, kF) || mul.n != n || mul.a != dot.a || mul.b != inv.d ||
+            (n > 1 && (mul.sa != 1 || mul.sb != 0)))
+            continue;
+        if (baseOf(sel) != Base::Select || sel.op % 5 == int(BasicType::Double) || sel.n != n || sel.a != gt.d ||
+            sel.b != mul.d || (n > 1 && (sel.sa != 0 || sel.sb != 1 || sel.sc > 1)))
+            continue;
+        if (target[i + 1] || target[i + 2] || target[i + 3] || target[i + 4]) continue;
+        SafeNormalizeOperands s;
+        s.x = dot.a, s.zero = gt.b, s.len2 = dot.d, s.gt = gt.d, s.inv = inv.d, s.scaled = mul.d, s.result = sel.d;
+        s.fallback = sel.c, s.fallbackStride = n > 1 ? sel.sc : 0;
+        Instr f{opcode(Base::SafeNormalize, kF)};
+        f.n = uint8_t(n);
+        f.a = int32_t(p.safeNormalizes.size());
+        p.safeNormalizes.push_back(s);
+        code[i] = f;
+        drop[i + 1] = drop[i + 2] = drop[i + 3] = drop[i + 4] = 1;
+        i += 4;
+    }
+    code = withoutDropped(code, drop);
 }
 
 }  // namespace pl::shader

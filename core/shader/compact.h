@@ -40,4 +40,10 @@ void forEachRead(const Program& p, const Instr& in, const std::function<void(int
 void forEachWrite(const Program& p, const Instr& in, const std::function<void(int)>& fn);
 std::vector<Instr> cleanUpSpecialized(const Program& p, std::vector<Instr> code);
 
+// safeNormalize's five instructions (Dot, Gt, InverseSqrt, Mul, Select on
+// one x, none of the last four a jump target) as one SafeNormalize: one
+// dispatch instead of five, every register written as before. After
+// fuseIfHeads; passes before it know no SafeNormalize.
+void fuseSafeNormalize(Program& program);
+
 }  // namespace pl::shader

@@ -209,9 +209,9 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
     // one shared jump of a switch. d, a, b are the instruction's registers; a
     // fused instruction (compact.cpp) applies to in.n consecutive destinations,
     // each operand advancing by its stride (0: the same scalar).
-    static_assert(uint16_t(Base::Count) * 5 == 240, "one table entry per opcode (twice: n = 1, n > 1)");
+    static_assert(uint16_t(Base::Count) * 5 == 245, "one table entry per opcode (twice: n = 1, n > 1)");
     // One row per Base, one column per BasicType (Float, Double, Int, Uint, Bool).
-    // The first 240 entries run an instruction of one component (no loop), the
+    // The first 245 entries run an instruction of one component (no loop), the
     // next 240 one of n > 1 (compact.cpp fuseRuns): a handler's loop over
     // components would otherwise branch by n, which varies from one
     // instruction of an opcode to the next and is mispredicted.
@@ -263,6 +263,7 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
         &&op1_default, &&op1_default, &&op1_LoopIteration_kI, &&op1_default, &&op1_default,
         &&op1_Dot_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
         &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_IfBegin_kB,
+        &&op1_SafeNormalize_kF, &&op1_default, &&op1_default, &&op1_default, &&op1_default,
         &&op1_default, &&op1_default, &&op1_default, &&op1_default, &&op1_End_kB,
         &&op_Mov_kF, &&op_Mov_kD, &&op_Mov_kI, &&op_Mov_kU, &&op_Mov_kB,
         &&op_MovMasked_kF, &&op_MovMasked_kD, &&op_MovMasked_kI, &&op_MovMasked_kU, &&op_MovMasked_kB,
@@ -311,13 +312,14 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
         &&op_default, &&op_default, &&op_LoopIteration_kI, &&op_default, &&op_default,
         &&op_Dot_kF, &&op_default, &&op_default, &&op_default, &&op_default,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_IfBegin_kB,
+        &&op_SafeNormalize_kF, &&op_default, &&op_default, &&op_default, &&op_default,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_End_kB,
     };
     const Instr* ip = code;
     ComponentLanes* D;
     const ComponentLanes *A, *B, *C;
 #define in (*ip)
-#define DISPATCH() goto *kTable[ip->op + (ip->n > 1 ? 240 : 0)]
+#define DISPATCH() goto *kTable[ip->op + (ip->n > 1 ? 245 : 0)]
 #define NEXT() \
     do {       \
         ++ip;  \
@@ -595,6 +597,19 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
                     record(program, program.records[size_t(aOf(ip))], regs, *sink);
                 NEXT();
             op1_LoopIteration_kI: op_LoopIteration_kI: OPERANDS(); D->i = D->i + (regs[kExec].i & 1); NEXT();
+            op1_SafeNormalize_kF: op_SafeNormalize_kF: {  // the five handlers' own steps, in their order
+                const SafeNormalizeOperands& s = program.safeNormalizes[size_t(aOf(ip))];
+                const int n = ip->n;
+                F sum = regs[s.x].f * regs[s.x].f;
+                for (int k = 1; k < n; ++k) sum = sum + regs[s.x + k].f * regs[s.x + k].f;
+                regs[s.len2].f = sum;
+                regs[s.gt].u = boolOf(regs[s.len2].f > regs[s.zero].f);
+                regs[s.inv].f = 1.0f / detail::sqrtLanes<float>(regs[s.len2].f);
+                for (int k = 0; k < n; ++k) regs[s.scaled + k].f = regs[s.x + k].f * regs[s.inv].f;
+                for (int k = 0; k < n; ++k)
+                    regs[s.result + k].i = (regs[s.gt].u != 0u) ? regs[s.scaled + k].i : regs[s.fallback + k * s.fallbackStride].i;
+                NEXT();
+            }
             op1_End_kB: op_End_kB: return true;
             op1_default: op_default: NEXT();  // the lowering emits no other combination
 #undef EACH

@@ -278,6 +278,9 @@ Status GlslInterpreter::setup() {
         for (int r = g.firstRegister; r < g.firstRegister + g.components; ++r) fsPersistent_[size_t(r)] = 1;
     fuseIfHeads(vs_.program);
     fuseIfHeads(fs_.program);
+    fsUnfused_ = fs_.program;  // what specializeFragments starts from (it knows no SafeNormalize)
+    fuseSafeNormalize(vs_.program);
+    fuseSafeNormalize(fs_.program);
     vsImage_.resize(size_t(vs_.program.registerCount));  // the hoisted values' fresh registers
     fsImage_.resize(size_t(fs_.program.registerCount));
     runPrologues();
@@ -319,7 +322,7 @@ Status GlslInterpreter::assignAttributeLocations() {
 
 void GlslInterpreter::bindTexture(int unit, const Texture* texture) {
     if (unit < 0 || unit >= int(fs_.program.textureUnits.size())) return;
-    for (Program* p : {&vs_.program, &fs_.program, &vsRecorded_, &fsRecorded_, &fsSpecial_.program})
+    for (Program* p : {&vs_.program, &fs_.program, &vsRecorded_, &fsRecorded_, &fsSpecial_.program, &fsUnfused_})
         p->textureUnits[size_t(unit)] = texture;
 }
 
@@ -407,7 +410,7 @@ void GlslInterpreter::specializeFragments() {
     std::lock_guard<std::mutex> lock(specializeMutex_);
     if (specializedGeneration_.load(std::memory_order_relaxed) == generation_) return;
     const std::array<const Texture*, 16> units = fs_.program.textureUnits;
-    fsSpecialized_ = specializeProgram(fs_.program, fsImage_, fsKnown_, fsPersistent_, fsSpecial_);
+    fsSpecialized_ = specializeProgram(fsUnfused_, fsImage_, fsKnown_, fsPersistent_, fsSpecial_);
     fsSpecial_.program.textureUnits = units;
     specializedGeneration_.store(generation_, std::memory_order_release);
 }

@@ -106,6 +106,7 @@ private:
     std::atomic<uint64_t> specializedGeneration_{0};
     bool fsSpecialized_ = false;
     SpecializedProgram fsSpecial_;
+    Program fsUnfused_;  // fs_.program before fuseSafeNormalize
     uint64_t generation_ = 0;
     std::atomic<uint64_t> stoppedRuns_{0};
 

@@ -53,6 +53,7 @@ enum class Base : uint16_t {
     LoopIteration,                         // a.i: the loop's iteration counter for the recording
     Dot,                                   // d = dot(a…a+n−1, b…b+n−1), summed left to right (one register)
     IfBegin,                               // d.i = kExec; kExec &= b.i; if no lane is left, go to `target` (an if's head)
+    SafeNormalize,                         // Program::safeNormalizes[a], n components (compact.h fuseSafeNormalize)
     End,                                   // the run is over (compact.cpp ends every program with it)
     Count
 };
@@ -98,6 +99,16 @@ struct RecordPoint {
     std::vector<int> loopLines, loopPieces;  // where each of those loops' statements is
 };
 
+// shading.glsl's safeNormalize(x, fallback) as the lowering leaves it, five
+// instructions run as one (compact.h fuseSafeNormalize), each step the same
+// operation on the same registers in the same order:
+//   len2 = dot(x, x); gt = len2 > zero; inv = 1 / sqrt(len2);
+//   scaled = x · inv; result = gt ? scaled : fallback
+struct SafeNormalizeOperands {
+    int32_t x = 0, zero = 0, len2 = 0, gt = 0, inv = 0, scaled = 0, result = 0, fallback = 0;
+    uint8_t fallbackStride = 1;
+};
+
 struct Program {
     std::vector<Instr> code;
     // The textures bound to units 0..15 for texture(sampler2D, P) (null: none
@@ -112,6 +123,7 @@ struct Program {
     };
     std::vector<Constant> constants;  // registers that hold a literal in every lane
     std::vector<BuiltinCall> builtinCalls;
+    std::vector<SafeNormalizeOperands> safeNormalizes;
     std::vector<RecordPoint> records;
     bool usesDiscard = false;
 };

@@ -284,6 +284,7 @@ bool Specializer::run(SpecializedProgram& result) {
                 sp.code = std::move(out_);
                 sp.registerCount = p_.registerCount + int(constants_.size());
                 sp.code = cleanUpSpecialized(sp, std::move(sp.code));
+                fuseSafeNormalize(sp);
                 // The image as it was: a register read before any write in a run
                 // (a global) starts as in the unspecialized run; what this walk
                 // knows but did not write is read from the constants only.
@@ -292,7 +293,7 @@ bool Specializer::run(SpecializedProgram& result) {
                 result.image.insert(result.image.end(), constants_.begin(), constants_.end());
                 return true;
             }
-            case Base::Record: case Base::LoopIteration: return false;
+            case Base::Record: case Base::LoopIteration: case Base::SafeNormalize: return false;
             case Base::Jump:
                 if (!jumpTo(ip, size_t(in.c))) return false;
                 continue;
