@@ -213,6 +213,7 @@ add_executable(test_shader
   shader_unmasked_test.cpp
   shader_hoist_test.cpp
   shader_pure_calls_test.cpp
+  shader_specialize_test.cpp
 )
 target_link_libraries(test_shader PRIVATE pipelens_shader pipelens_model GTest::gtest_main)
 gtest_discover_tests(test_shader PROPERTIES LABELS shader)
