@@ -13,5 +13,3 @@ target_link_libraries(pipelens_gui_benchmarks PRIVATE pipelens_gui benchmark::be
 # The GLSL interpreter against the C++ twin on lit.frag / lit.vert, 8-lane batches.
 add_executable(pipelens_shader_benchmarks shader_benchmarks.cpp)
 target_link_libraries(pipelens_shader_benchmarks PRIVATE pipelens_shader pipelens_model benchmark::benchmark)
-add_executable(ispeed_dump /tmp/ispeed-dump/dump.cpp)
-target_link_libraries(ispeed_dump PRIVATE pipelens_shader pipelens_model)
