@@ -9,6 +9,10 @@
 #include "shader/program.h"
 
 using namespace shadertest;
+using pl::shader::Base;
+using pl::shader::BasicType;
+using pl::shader::Program;
+using pl::shader::opcode;
 
 namespace {
 
