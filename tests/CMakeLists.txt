@@ -214,6 +214,7 @@ add_executable(test_shader
   shader_hoist_test.cpp
   shader_pure_calls_test.cpp
   shader_units_test.cpp
+  shader_specialize_test.cpp
 )
 target_link_libraries(test_shader PRIVATE pipelens_shader pipelens_model pipelens_shader_test_model GTest::gtest_main)
 gtest_discover_tests(test_shader PROPERTIES LABELS shader)
