@@ -120,7 +120,7 @@ TEST(GuiSession, ParameterChangeReachesBothViewsInOneResult) {
     session.setSynchronous(false);
     ASSERT_FALSE(session.scene().lights.empty());
     ASSERT_NE(session.gl(), nullptr);
-    const std::vector<uint8_t> glBefore = session.gl()->frame.rgba8;
+    const PixelBuffer<uint8_t> glBefore = session.gl()->frame.rgba8;
     const uint64_t generation = session.generation();
     session.editScene().lights[0].intensity *= 1.5f;
     for (int i = 0; i < 100 && (session.generation() == generation || session.busy()); ++i) {

@@ -88,7 +88,7 @@ TEST(ModelEngine, FrameSummariesAccountForEveryFragment) {
     const Trace& t = r->trace;
     // Replaying the summaries in order with GL_LESS must give the depth buffer,
     // and the last passing fragment's colour must be the pixel's colour.
-    std::vector<uint32_t> depth(size_t(s.width) * s.height, 0xFFFFFFu);
+    PixelBuffer<uint32_t> depth(size_t(s.width) * s.height, 0xFFFFFFu);
     std::vector<std::array<uint8_t, 4>> color(depth.size(), {0, 0, 0, 255});
     uint64_t passed = 0;
     for (const FragmentSummary& f : t.frameFragments) {
@@ -181,4 +181,35 @@ TEST(ModelEngine, RejectsAbsurdSizes) {
     Scene sc = scene("triangle");
     EXPECT_FALSE(renderModel(sc, sized(0, 10, 1), TraceRequest::off()).ok());
     EXPECT_FALSE(renderModel(sc, sized(100000, 10, 1), TraceRequest::off()).ok());
+}
+
+// The frame's buffers come uninitialised and the tile jobs write the clear
+// (issue 16): every pixel no fragment reached must still hold glClear's
+// values — the clear colour, depth 2^24 − 1, no coverage — at a size that is
+// no multiple of the tile, for one and two threads. A large frame drawn and
+// freed first leaves drawn bytes in the memory the next frame may reuse.
+TEST(ModelEngine, UncoveredPixelsHoldTheClear) {
+    for (int threads : {1, 2}) {
+        ASSERT_TRUE(renderModel(scene("checker-plane"), sized(1280, 720, threads), TraceRequest::off()).ok());
+        Scene sc = scene("triangle");
+        sc.clearColor = glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);  // unorm8 (255, 0, 0, 255)
+        auto r = renderModel(sc, sized(333, 211, threads), TraceRequest::off());
+        ASSERT_TRUE(r.ok());
+        const Frame& f = r->frame;
+        ASSERT_EQ(f.depth24.size(), size_t(333) * 211);
+        size_t covered = 0;
+        for (size_t p = 0; p < f.depth24.size(); ++p) {
+            if (f.coverage[p] == 1) {
+                ++covered;
+                ASSERT_LT(f.depth24[p], 0xFFFFFFu) << p;
+                continue;
+            }
+            ASSERT_EQ(f.coverage[p], 0) << p;
+            ASSERT_EQ(f.depth24[p], 0xFFFFFFu) << p;
+            const uint8_t red[4] = {255, 0, 0, 255};
+            ASSERT_EQ(std::memcmp(&f.rgba8[4 * p], red, 4), 0) << p;
+        }
+        EXPECT_GT(covered, 1000u);
+        EXPECT_LT(covered, f.depth24.size() / 2);
+    }
 }

@@ -580,11 +580,18 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
     parallelFor(int(bins.size()), threads, [&](int tile, int) {
         const PixelRect rect = grid.rect(tile);
         FragmentSink& sink = sinks[size_t(tile)];
-        // glClear, for this tile (llvmpipe also clears tile by tile).
+        // glClear of colour, depth (2^24 − 1) and coverage, for this tile: the
+        // frame's buffers come uninitialised (runModel), so the clear is written
+        // here, in parallel and while the tile is in cache (llvmpipe also clears
+        // tile by tile).
         const std::array<uint8_t, 4> clear = st.clearRgba8;
+        const size_t tileWidth = size_t(rect.xMax - rect.xMin + 1);
         for (int y = rect.yMin; y <= rect.yMax; ++y) {
-            uint8_t* row = &st.frame.rgba8[(size_t(y) * st.frame.width + rect.xMin) * 4];
-            for (int x = 0; x <= rect.xMax - rect.xMin; ++x) std::memcpy(row + 4 * x, clear.data(), 4);
+            const size_t rowStart = size_t(y) * st.frame.width + rect.xMin;
+            uint8_t* row = &st.frame.rgba8[rowStart * 4];
+            for (size_t x = 0; x < tileWidth; ++x) std::memcpy(row + 4 * x, clear.data(), 4);
+            std::fill_n(&st.frame.depth24[rowStart], tileWidth, 0xFFFFFFu);
+            std::memset(&st.frame.coverage[rowStart], 0, tileWidth);
         }
         FragmentLanes lanes;
         const std::vector<uint32_t>& bin = bins[size_t(tile)];
@@ -722,7 +729,10 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
     RenderResult result;
     Frame& frame = result.frame;
     Trace& trace = result.trace;
-    frame.resize(settings.width, settings.height);
+    // The whole frame's tile jobs write every pixel's clear (runRasterStage);
+    // the pixel-only run writes one pixel, so its frame is cleared here.
+    if (pixelOnly) frame.resize(settings.width, settings.height);
+    else frame.resizeUninitialised(settings.width, settings.height);
 
     trace.engine = "model";
     trace.request = request;

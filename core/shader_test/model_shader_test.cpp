@@ -201,7 +201,7 @@ ColorImage ModelShaderTestEngine::readColor() {
     ColorImage image;
     image.width = frame_.width;
     image.height = frame_.height;
-    image.rgba8 = frame_.rgba8;
+    image.rgba8.assign(frame_.rgba8.begin(), frame_.rgba8.end());
     return image;
 }
 

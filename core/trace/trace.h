@@ -7,7 +7,10 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -251,18 +254,48 @@ struct Trace {
     size_t recordBytes() const;
 };
 
+// std::allocator, except that resize() leaves new elements uninitialised
+// (default-initialised) instead of writing zeros: the model's tile jobs write
+// each pixel's clear themselves, in parallel, and a serial fill of the whole
+// frame first cost ~27 instructions a fragment on full-screen scenes (issue 16).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind { using other = UninitialisedAllocator<U>; };
+    UninitialisedAllocator() = default;
+    template <class U>
+    UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        if constexpr (sizeof...(Args) == 0) ::new (static_cast<void*>(p)) U;
+        else ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+// A frame's pixels: a vector whose resize() does not initialise.
+template <class T>
+using PixelBuffer = std::vector<T, UninitialisedAllocator<T>>;
+
 // The finished image: RGBA8 and the 24-bit depth buffer, row 0 at the bottom (GL order).
 struct Frame {
     int width = 0, height = 0;
-    std::vector<uint8_t> rgba8;     // width · height · 4
-    std::vector<uint32_t> depth24;  // width · height
-    std::vector<uint8_t> coverage;  // 1 where any fragment passed the depth test
+    PixelBuffer<uint8_t> rgba8;     // width · height · 4
+    PixelBuffer<uint32_t> depth24;  // width · height
+    PixelBuffer<uint8_t> coverage;  // 1 where any fragment passed the depth test
 
+    // Cleared: colour 0, depth 2^24 − 1, no coverage.
     void resize(int w, int h) {
         width = w; height = h;
         rgba8.assign(size_t(w) * h * 4, 0);
         depth24.assign(size_t(w) * h, 0xFFFFFFu);
         coverage.assign(size_t(w) * h, 0);
+    }
+    // Sized but not written: for a caller that writes every pixel of all three
+    // buffers itself (the model's tile jobs write the clear, runModel).
+    void resizeUninitialised(int w, int h) {
+        width = w; height = h;
+        rgba8.resize(size_t(w) * h * 4);
+        depth24.resize(size_t(w) * h);
+        coverage.resize(size_t(w) * h);
     }
     const uint8_t* pixel(int x, int y) const { return &rgba8[(size_t(y) * width + x) * 4]; }
 };

@@ -9,10 +9,10 @@
 
 namespace pl {
 
-Status writePngBottomUp(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba8) {
-    if (rgba8.size() != size_t(width) * height * 4) return Error{path, "image data has the wrong size", ""};
+Status writePngBottomUp(const std::string& path, int width, int height, const uint8_t* rgba8, size_t size) {
+    if (size != size_t(width) * height * 4) return Error{path, "image data has the wrong size", ""};
     const size_t stride = size_t(width) * 4;
-    std::vector<uint8_t> topDown(rgba8.size());
+    std::vector<uint8_t> topDown(size);
     for (int y = 0; y < height; ++y)
         std::memcpy(&topDown[size_t(height - 1 - y) * stride], &rgba8[size_t(y) * stride], stride);
     // Encoded in memory, then written through the checked writer: stbi_write_png

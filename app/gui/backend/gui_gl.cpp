@@ -8,8 +8,8 @@ GuiTexture::~GuiTexture() {
     // Textures are released explicitly while the context is current (release()).
 }
 
-void GuiTexture::upload(int width, int height, const std::vector<uint8_t>& rgba8) {
-    if (width <= 0 || height <= 0 || rgba8.size() < size_t(width) * height * 4) return;
+void GuiTexture::upload(int width, int height, const uint8_t* rgba8, size_t size) {
+    if (width <= 0 || height <= 0 || size < size_t(width) * height * 4) return;
     if (texture_ == 0) glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D, texture_);
     // Nearest: a zoomed frame shows its pixels as squares, as a pipeline teacher wants.
@@ -20,9 +20,9 @@ void GuiTexture::upload(int width, int height, const std::vector<uint8_t>& rgba8
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     if (width == width_ && height == height_) {
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba8.data());
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba8);
     } else {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba8.data());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba8);
         width_ = width;
         height_ = height;
     }

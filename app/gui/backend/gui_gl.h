@@ -18,7 +18,13 @@ public:
     GuiTexture(const GuiTexture&) = delete;
     GuiTexture& operator=(const GuiTexture&) = delete;
 
-    void upload(int width, int height, const std::vector<uint8_t>& rgba8);
+    // rgba8 holds `size` bytes; fewer than width · height · 4 and nothing is uploaded.
+    void upload(int width, int height, const uint8_t* rgba8, size_t size);
+    // Any vector of bytes: std::vector or a Frame's PixelBuffer (trace.h).
+    template <class Allocator>
+    void upload(int width, int height, const std::vector<uint8_t, Allocator>& rgba8) {
+        upload(width, height, rgba8.data(), rgba8.size());
+    }
     // Delete the GL texture (the context must be current).
     void release();
     ImTextureID id() const { return (ImTextureID)(intptr_t)texture_; }
