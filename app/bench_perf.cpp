@@ -271,12 +271,14 @@ int runBenchPerf(const Options& given) {
             settings.height = 720;
         }
         const Scene& scene = resolved->scene;
+        // Shared, as the GUI's jobs share their snapshot: a frame trace makes its records from it on demand.
+        const auto shared = std::make_shared<const Scene>(scene);
         const int px = settings.width / 2, py = settings.height / 2;
         size_t fragments = 0, recordBytes = 0;
         bool failed = false;
         auto model = [&](TraceRequest request) {
             return [&, request] {
-                auto r = renderModel(scene, settings, request);
+                auto r = request.wantsFrame() ? renderModel(shared, settings, request) : renderModel(scene, settings, request);
                 if (!r) failed = true;
                 else if (request.wantsFrame()) {
                     fragments = r->trace.frameFragments.size();

@@ -300,6 +300,8 @@ void BM_ModelRecording(benchmark::State& state, int segments) {
     auto sphere = loadScene("sphere");
     if (!sphere) return state.SkipWithError("no sphere scene");
     const Scene scene = study::withSphereSegments(*sphere, segments);
+    // The frame trace's records are made on demand from the scene, shared as the GUI's jobs share their snapshot.
+    const auto shared = std::make_shared<const Scene>(scene);
     RenderSettings s;
     s.width = 1280;
     s.height = 720;
@@ -309,7 +311,7 @@ void BM_ModelRecording(benchmark::State& state, int segments) {
         auto r = mode == 0   ? renderModel(scene, s, TraceRequest::off())
                  : mode == 1 ? renderModelPixel(scene, s, x, y)
                  : mode == 2 ? renderModel(scene, s, TraceRequest::pixel(x, y))
-                             : renderModel(scene, s, TraceRequest::frame(x, y));
+                             : renderModel(shared, s, TraceRequest::frame(x, y));
         if (r && mode == 3 && !r->trace.frameFragments.empty())
             bytesPerFragment = double(r->trace.recordBytes()) / double(r->trace.frameFragments.size());
         benchmark::DoNotOptimize(r);

@@ -125,6 +125,7 @@ add_executable(test_lesson
   lesson_lessons_test.cpp
   lesson_texture_test.cpp
   model_pixel_trace_test.cpp
+  model_frame_records_test.cpp
 )
 target_link_libraries(test_lesson PRIVATE pipelens_lesson_check pipelens_gl pipelens_model GTest::gtest_main)
 target_compile_definitions(test_lesson PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -204,18 +204,18 @@ TEST(AgreementVertices, ClipPositionsMatchTransformFeedback) {
         auto m = renderModel(*scene, settings, TraceRequest::frame());
         auto g = gl->render(*scene, settings, TraceRequest::frame());
         ASSERT_TRUE(m.ok() && g.ok());
-        ASSERT_EQ(m->trace.vertices.size(), g->trace.vertices.size());
+        ASSERT_EQ(m->trace.vertexCount(), g->trace.vertexCount());
         size_t bitExact = 0;
         double worst = 0.0;
-        for (size_t i = 0; i < m->trace.vertices.size(); ++i) {
-            glm::vec4 a = m->trace.vertices[i].posClip, b = g->trace.vertices[i].posClip;
+        for (size_t i = 0; i < m->trace.vertexCount(); ++i) {
+            glm::vec4 a = m->trace.vertex(i).posClip, b = g->trace.vertex(i).posClip;
             if (a == b) ++bitExact;
             for (int k = 0; k < 4; ++k) worst = std::max(worst, double(std::abs(a[k] - b[k])) / std::max(1.0f, std::abs(b[k])));
         }
         std::printf("%s: %zu of %zu clip positions bit-exact, worst relative difference %.3g\n", id, bitExact,
-                    m->trace.vertices.size(), worst);
+                    m->trace.vertexCount(), worst);
         // The snapped positions, hence coverage, depend on these bits.
-        EXPECT_EQ(bitExact, m->trace.vertices.size()) << "worst relative difference " << worst;
+        EXPECT_EQ(bitExact, m->trace.vertexCount()) << "worst relative difference " << worst;
     }
 }
 

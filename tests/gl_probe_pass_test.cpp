@@ -26,7 +26,10 @@ RenderSettings smallSettings() {
 // Fragments the model rasterized per source triangle (its fan pieces summed).
 std::map<std::pair<uint32_t, uint32_t>, uint64_t> modelFragmentsPerTriangle(const Trace& frame) {
     std::map<std::pair<uint32_t, uint32_t>, uint64_t> n;
-    for (const PrimitiveRecord& p : frame.primitives) n[{p.mesh, p.triangle}] += p.fragmentCount;
+    for (size_t i = 0; i < frame.primitiveCount(); ++i) {
+        const PrimitiveRecord p = frame.primitive(i);
+        n[{p.mesh, p.triangle}] += p.fragmentCount;
+    }
     return n;
 }
 
@@ -48,7 +51,8 @@ TEST(GlProbePass, CountsEveryFragmentOfTheFrameAndRecordsThePixelsOwn) {
             const Trace& g = probed->trace;
             EXPECT_EQ(g.counts.fragmentsShaded, m.frameFragments.size()) << id << " at " << x << "," << y;
             const auto perTriangle = modelFragmentsPerTriangle(m);
-            for (const PrimitiveRecord& p : g.primitives) {
+            for (size_t i_ = 0; i_ < g.primitiveCount(); ++i_) {
+                const PrimitiveRecord p = g.primitive(i_);
                 auto it = perTriangle.find({p.mesh, p.triangle});
                 ASSERT_NE(it, perTriangle.end()) << id << ": GL saw a triangle the model did not rasterize";
                 EXPECT_EQ(uint64_t(p.fragmentCount), it->second) << id << " mesh " << p.mesh << " triangle " << p.triangle;
@@ -58,7 +62,7 @@ TEST(GlProbePass, CountsEveryFragmentOfTheFrameAndRecordsThePixelsOwn) {
             for (size_t i = 0; i < modelAt.size(); ++i) {
                 EXPECT_EQ(g.fragments[i].depth24, modelAt[i]->depth24) << id << " fragment " << i;
                 EXPECT_EQ(g.fragments[i].depthTest, modelAt[i]->depthTest) << id << " fragment " << i;
-                EXPECT_EQ(g.primitives[g.fragments[i].primitive].triangle, m.primitives[modelAt[i]->primitive].triangle);
+                EXPECT_EQ(g.primitive(g.fragments[i].primitive).triangle, m.primitive(modelAt[i]->primitive).triangle);
             }
         }
     }

@@ -245,7 +245,7 @@ TEST(GuiHeadless, DesktopControls) {
     auto whole = renderModel(ui->session().scene(), ui->session().settings(), TraceRequest::frame());
     ASSERT_TRUE(whole.ok());
     EXPECT_EQ(trace["fragments"].size(), whole->trace.frameFragments.size());
-    EXPECT_EQ(trace["vertices"].size(), whole->trace.vertices.size());
+    EXPECT_EQ(trace["vertices"].size(), whole->trace.vertexCount());
     const nlohmann::json inspector = read(dir + "/pl-inspector.json");
     const auto pick = ui->app().selection().pick;
     ASSERT_TRUE(pick.has_value());
@@ -327,7 +327,7 @@ TEST(GuiHeadless, AsynchronousNewPickKeepsTheImage) {
     ASSERT_TRUE(whole.ok());
     const RenderResult& shown = session.model();
     EXPECT_EQ(shown.frame.rgba8, whole->frame.rgba8);  // the image, not the pixel-only run's blank frame
-    EXPECT_EQ(shown.trace.vertices.size(), whole->trace.vertices.size());
+    EXPECT_EQ(shown.trace.vertexCount(), whole->trace.vertexCount());
     auto a = shown.trace.fragmentsAt(next.x, next.y), b = whole->trace.fragmentsAt(next.x, next.y);
     ASSERT_EQ(a.size(), b.size());
     ASSERT_FALSE(a.empty());

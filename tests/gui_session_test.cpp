@@ -86,7 +86,7 @@ TEST(GuiSession, NewPickWhileSteppingKeepsTheFrameTrace) {
     ASSERT_TRUE(whole.ok());
     const Trace& expected = whole->trace;
     EXPECT_EQ(shown.frameFragments.size(), expected.frameFragments.size());
-    EXPECT_EQ(shown.primitives.size(), expected.primitives.size());
+    EXPECT_EQ(shown.primitiveCount(), expected.primitiveCount());
     auto a = shown.fragmentsAt(next.x, next.y), b = expected.fragmentsAt(next.x, next.y);
     ASSERT_EQ(a.size(), b.size());
     ASSERT_FALSE(a.empty()) << "pick a pixel on the sphere";

@@ -337,7 +337,7 @@ TEST(LessonEquations, InterpolationAndViewportGiveTheTracesNumbers) {
     auto frags = r->trace.fragmentsAt(x, y);
     ASSERT_FALSE(frags.empty());
     const FragmentRecord& f = *frags.back();
-    const PrimitiveRecord& p = r->trace.primitives[f.primitive];
+    const PrimitiveRecord& p = r->trace.primitive(f.primitive);
     const double a = f.baryScreen[0], b = f.baryScreen[1], c = f.baryScreen[2];
     const double wa = p.v[0].posClip.w, wb = p.v[1].posClip.w, wc = p.v[2].posClip.w;
     const int u = kVaryingOffset[int(Varying::Uv)];

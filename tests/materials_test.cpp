@@ -362,7 +362,7 @@ TEST(GltfMaterials, MirroredNodesFlipTheWinding) {
     for (int p : kept) {
         if (p < 0) continue;
         ++pixels;
-        back += t.primitives[size_t(p)].frontFacing ? 0 : 1;
+        back += t.primitive(size_t(p)).frontFacing ? 0 : 1;
     }
     EXPECT_GT(pixels, 1000u);
     EXPECT_EQ(back, 0u) << "pixels showing a back face";
@@ -476,7 +476,7 @@ TEST(MaterialTrace, BlendedFragmentShowsDstSrcAndResult) {
     ASSERT_TRUE(frame.ok());
     std::vector<std::vector<uint32_t>> meshesAt(size_t(settings.width) * settings.height);
     for (const FragmentSummary& f : frame->trace.frameFragments)
-        meshesAt[size_t(f.y) * settings.width + f.x].push_back(frame->trace.primitives[f.primitive].mesh);
+        meshesAt[size_t(f.y) * settings.width + f.x].push_back(frame->trace.primitive(f.primitive).mesh);
     int x = -1, y = -1;
     for (size_t p = 0; p < meshesAt.size() && x < 0; ++p)
         if (meshesAt[p] == std::vector<uint32_t>{0, 1}) x = int(p % settings.width), y = int(p / settings.width);

@@ -110,7 +110,10 @@ TEST(ModelEngine, FrameSummariesAccountForEveryFragment) {
     }
     // Per-primitive counts add up to the summaries.
     uint64_t sum = 0;
-    for (const PrimitiveRecord& prim : t.primitives) sum += prim.fragmentCount;
+    for (size_t i_ = 0; i_ < t.primitiveCount(); ++i_) {
+        const PrimitiveRecord prim = t.primitive(i_);
+        sum += prim.fragmentCount;
+    }
     EXPECT_EQ(sum, t.frameFragments.size());
     // A closed sphere seen from outside: about half its fragments lose the depth test.
     EXPECT_GT(t.frameFragments.size(), passed + passed / 2);
@@ -147,11 +150,11 @@ TEST(ModelEngine, PixelOnlyRunEqualsTheFramesPixelTrace) {
             auto only = renderModelPixel(sc, s, x, y);
             ASSERT_TRUE(full.ok() && only.ok()) << id;
             const Trace &a = full->trace, &b = only->trace;
-            EXPECT_TRUE(b.vertices.empty()) << id;  // no vertex records: not what it is for
-            ASSERT_EQ(a.primitives.size(), b.primitives.size()) << id << " " << x << "," << y;
-            for (size_t p = 0; p < a.primitives.size(); ++p) {
-                EXPECT_EQ(a.primitives[p].triangle, b.primitives[p].triangle);
-                EXPECT_EQ(a.primitives[p].fragmentCount, b.primitives[p].fragmentCount);
+            EXPECT_TRUE((b.vertexCount() == 0)) << id;  // no vertex records: not what it is for
+            ASSERT_EQ(a.primitiveCount(), b.primitiveCount()) << id << " " << x << "," << y;
+            for (size_t p = 0; p < a.primitiveCount(); ++p) {
+                EXPECT_EQ(a.primitive(p).triangle, b.primitive(p).triangle);
+                EXPECT_EQ(a.primitive(p).fragmentCount, b.primitive(p).fragmentCount);
             }
             ASSERT_EQ(a.fragments.size(), b.fragments.size()) << id << " " << x << "," << y;
             ASSERT_EQ(a.lightTerms.size(), b.lightTerms.size());

@@ -57,7 +57,8 @@ bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && st
 
 // Every recorded value of a rasterized primitive and every picked fragment is finite.
 void expectFiniteTrace(const Trace& t) {
-    for (const PrimitiveRecord& p : t.primitives) {
+    for (size_t i_ = 0; i_ < t.primitiveCount(); ++i_) {
+        const PrimitiveRecord p = t.primitive(i_);
         if (p.fate != PrimitiveFate::Rasterized) continue;
         for (const ClippedVertex& v : p.v) {
             ASSERT_TRUE(finite(v.posWindow) && std::isfinite(v.invW));
@@ -107,7 +108,10 @@ TEST(StabilityGeometry, NonFinitePositionsAreDroppedAndSaySo) {
     auto r = renderModel(scene, frame64(), TraceRequest::frame());
     ASSERT_TRUE(r);
     int nonFinite = 0;
-    for (const PrimitiveRecord& p : r->trace.primitives) nonFinite += p.fate == PrimitiveFate::NonFinite;
+    for (size_t i_ = 0; i_ < r->trace.primitiveCount(); ++i_) {
+        const PrimitiveRecord p = r->trace.primitive(i_);
+        nonFinite += p.fate == PrimitiveFate::NonFinite;
+    }
     EXPECT_EQ(nonFinite, 3);
     EXPECT_EQ(r->trace.counts.nonFinite, 3u);
     for (uint8_t c : r->frame.coverage) EXPECT_EQ(c, 0);
@@ -196,11 +200,11 @@ TEST(StabilityGeometry, ZeroAreaSliversHugeAndTiny) {
     auto r = renderModel(scene, frame64(), TraceRequest::frame(32, 32));
     ASSERT_TRUE(r);
     expectFiniteTrace(r->trace);
-    EXPECT_EQ(r->trace.primitives[0].fate, PrimitiveFate::ZeroArea);
+    EXPECT_EQ(r->trace.primitive(0).fate, PrimitiveFate::ZeroArea);
     // The huge triangle's plane is z = −3 everywhere: every pixel exactly once from it.
     std::vector<int> n(64 * 64, 0);
     for (const FragmentSummary& f : r->trace.frameFragments)
-        if (r->trace.primitives[f.primitive].triangle == 2) ++n[size_t(f.y) * 64 + f.x];
+        if (r->trace.primitive(f.primitive).triangle == 2) ++n[size_t(f.y) * 64 + f.x];
     for (int c : n) ASSERT_EQ(c, 1);
 }
 

@@ -27,11 +27,11 @@ RenderResult renderFrame(const std::string& id, int w, int h) {
 TEST(TraceSteps, StagesInOrderElementByElement) {
     RenderResult r = renderFrame("sphere", 160, 120);
     const Trace& t = r.trace;
-    ASSERT_GT(t.vertices.size(), 0u);
-    ASSERT_GT(t.primitives.size(), 0u);
+    ASSERT_GT(t.vertexCount(), 0u);
+    ASSERT_GT(t.primitiveCount(), 0u);
     ASSERT_GT(t.frameFragments.size(), 0u);
     // vertices once, primitives three times (clip, viewport, raster), fragments three times.
-    EXPECT_EQ(stepCount(t), t.vertices.size() + 3 * t.primitives.size() + 3 * t.frameFragments.size());
+    EXPECT_EQ(stepCount(t), t.vertexCount() + 3 * t.primitiveCount() + 3 * t.frameFragments.size());
     Step s = stepAt(t, 0);
     EXPECT_EQ(s.stage, PipelineStage::Vertex);
     EXPECT_EQ(s.element, 0);
@@ -41,10 +41,10 @@ TEST(TraceSteps, StagesInOrderElementByElement) {
     EXPECT_EQ(last.element, int(t.frameFragments.size()) - 1);
     EXPECT_EQ(nextStep(t, last), last);
     // Crossing a stage boundary: the last vertex is followed by clip's primitive 0.
-    Step v = Step{PipelineStage::Vertex, int(t.vertices.size()) - 1};
+    Step v = Step{PipelineStage::Vertex, int(t.vertexCount()) - 1};
     EXPECT_EQ(nextStep(t, v), (Step{PipelineStage::Clip, 0}));
     EXPECT_EQ(previousStep(t, Step{PipelineStage::Clip, 0}), v);
-    for (size_t i : {size_t(0), size_t(17), t.vertices.size(), stepCount(t) / 2, stepCount(t) - 1})
+    for (size_t i : {size_t(0), size_t(17), t.vertexCount(), stepCount(t) / 2, stepCount(t) - 1})
         EXPECT_EQ(stepIndex(t, stepAt(t, i)), i);
     EXPECT_EQ(parsePipelineStage("fragment"), PipelineStage::Fragment);
     EXPECT_EQ(parsePipelineStage("depth"), PipelineStage::Output);
@@ -73,8 +73,8 @@ TEST(TraceSteps, EdgeTestReproducesTheRasterizersCoverage) {
     std::set<std::tuple<uint32_t, int, int>> produced;
     for (const FragmentSummary& f : t.frameFragments) produced.insert({f.primitive, f.x, f.y});
     size_t checked = 0;
-    for (uint32_t i = 0; i < t.primitives.size(); ++i) {
-        const PrimitiveRecord& p = t.primitives[i];
+    for (uint32_t i = 0; i < t.primitiveCount(); ++i) {
+        const PrimitiveRecord& p = t.primitive(i);
         if (p.fate != PrimitiveFate::Rasterized) {
             EXPECT_FALSE(edgeTestAt(p, 0, 0).has_value());
             continue;

@@ -13,15 +13,20 @@ nlohmann::json frameTraceJson(const Trace& trace) {
     j["size"] = {trace.width, trace.height};
     j["granularity"] = trace.request.wantsFrame() ? "frame" : "pixel";
     j["vertices"] = nlohmann::json::array();
-    for (const VertexRecord& v : trace.vertices)
+    // Records made on demand (Trace::recordSource) are made here, one at a time.
+    for (size_t i = 0; i < trace.vertexCount(); ++i) {
+        const VertexRecord v = trace.vertex(i);
         j["vertices"].push_back({{"mesh", v.mesh}, {"index", v.index}, {"object", v3(v.posObject)},
                                  {"clip", {v.posClip.x, v.posClip.y, v.posClip.z, v.posClip.w}},
                                  {"ndc", v3(v.posNdc)}, {"window", v3(v.posWindow)}});
+    }
     j["primitives"] = nlohmann::json::array();
-    for (const PrimitiveRecord& p : trace.primitives)
+    for (size_t i = 0; i < trace.primitiveCount(); ++i) {
+        const PrimitiveRecord p = trace.primitive(i);
         j["primitives"].push_back({{"mesh", p.mesh}, {"triangle", p.triangle}, {"vertices", p.vertexRecords},
                                    {"fan", {p.fanIndex, p.fanCount}}, {"fate", primitiveFateName(p.fate)},
                                    {"front_facing", p.frontFacing}, {"fragments", p.fragmentCount}});
+    }
     j["fragments"] = nlohmann::json::array();
     for (const FragmentSummary& f : trace.frameFragments)
         j["fragments"].push_back({{"pixel", {f.x, f.y}}, {"primitive", f.primitive}, {"depth24", f.depth24},

@@ -177,7 +177,7 @@ void GuiApp::applyStart() {
             switch (stepElementOf(st)) {
                 case StepElement::Fragment: step.element = int(shown); break;
                 case StepElement::Primitive: step.element = int(f.primitive); break;
-                case StepElement::Vertex: step.element = int(t.primitives[f.primitive].vertexRecords[0]); break;
+                case StepElement::Vertex: step.element = int(t.primitive(f.primitive).vertexRecords[0]); break;
             }
         }
     }
@@ -476,8 +476,8 @@ void GuiApp::drawTabs(bool presentation) {
         if (sel_.stepping && session_.modelHasFrameTrace() && stepElementOf(sel_.step.stage) == StepElement::Vertex &&
             sel_.step.element >= 0)
             in.highlighted.push_back(uint32_t(sel_.step.element));
-        else if (primitive && *primitive < trace.primitives.size())
-            for (uint32_t r : trace.primitives[*primitive].vertexRecords) in.highlighted.push_back(r);
+        else if (primitive && *primitive < trace.primitiveCount())
+            for (uint32_t r : trace.primitive(*primitive).vertexRecords) in.highlighted.push_back(r);
         drawVertexTablePanel(in);
         ImGui::EndTabItem();
     }

@@ -84,7 +84,7 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
     std::vector<const FragmentRecord*> fragments = trace.fragmentsAt(in.windowX, in.windowY);
     for (size_t k = 0; k < fragments.size(); ++k) {
         const FragmentRecord& f = *fragments[k];
-        const PrimitiveRecord& prim = trace.primitives.at(f.primitive);
+        const PrimitiveRecord prim = trace.primitive(f.primitive);
         InspectorFragment out;
         out.order = int(k);
         out.traceIndex = uint32_t(&f - trace.fragments.data());

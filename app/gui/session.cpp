@@ -319,7 +319,7 @@ void Session::renderModelSide(const Job& job, Output& out, std::string& error) {
                                                    : TraceRequest::frame();
         auto r = interpreter_         ? renderModelWithPair(job, out.picked)
                  : job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
-                                      : renderModel(scene, job.settings, request);
+                                      : renderModel(job.scene, job.settings, request);
         out.timings.modelMs = msSince(t0);
         if (r) out.model = std::move(*r);
         else error = "model engine: " + r.error().message();
@@ -381,15 +381,11 @@ bool replacePickRecords(Trace& frame, Trace&& pixel, const Pick& pick) {
     auto keyOf = [](const PrimitiveRecord& p) { return Key{p.mesh, p.triangle, p.fanIndex}; };
     std::map<Key, uint32_t> inFrame;
     for (const FragmentRecord& f : pixel.fragments) inFrame.emplace(keyOf(pixel.primitives[f.primitive]), UINT32_MAX);
-    size_t found = 0;
-    for (size_t i = 0; i < frame.primitives.size() && found < inFrame.size(); ++i) {
-        auto it = inFrame.find(keyOf(frame.primitives[i]));
-        if (it != inFrame.end() && it->second == UINT32_MAX) {
-            it->second = uint32_t(i);
-            ++found;
-        }
+    for (auto& [key, index] : inFrame) {
+        std::optional<uint32_t> p = frame.findPrimitive({std::get<0>(key), std::get<1>(key), std::get<2>(key)});
+        if (!p) return false;
+        index = *p;
     }
-    if (found < inFrame.size()) return false;
     for (FragmentRecord& f : pixel.fragments) f.primitive = inFrame.at(keyOf(pixel.primitives[f.primitive]));
     frame.fragments = std::move(pixel.fragments);
     frame.lightTerms = std::move(pixel.lightTerms);

@@ -25,7 +25,7 @@ struct DepthWitness {
 };
 
 uint64_t sourceTriangleKey(const Trace& trace, int64_t primitive) {
-    const PrimitiveRecord& p = trace.primitives[size_t(primitive)];
+    const PrimitiveOrigin p = trace.primitiveOrigin(size_t(primitive));
     return (uint64_t(p.mesh) << 32) | p.triangle;
 }
 
@@ -33,7 +33,7 @@ uint64_t sourceTriangleKey(const Trace& trace, int64_t primitive) {
 uint64_t countFlips(const Trace& trace, const Frame& a, std::vector<int32_t>& slotOfPixel,
                     std::vector<DepthWitness>& witnesses, std::vector<uint8_t>& diffImage) {
     for (const FragmentSummary& f : trace.frameFragments) {
-        if (f.x >= a.width || f.y >= a.height || f.primitive >= trace.primitives.size()) continue;
+        if (f.x >= a.width || f.y >= a.height || f.primitive >= trace.primitiveCount()) continue;
         const size_t i = size_t(f.y) * a.width + f.x;
         if (slotOfPixel[i] < 0) continue;
         DepthWitness& w = witnesses[size_t(slotOfPixel[i])];

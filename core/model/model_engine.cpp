@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "model/parallel.h"
@@ -96,11 +99,25 @@ VertexInWindow vertexInWindow(const glm::vec4& posClip, const Viewport& viewport
     return v;
 }
 
+// A source triangle that made other than one primitive record (a clipped
+// polygon's fan of several, or none when its indices were out of range): what
+// numbers a frame's records when they are made on demand. Every other source
+// triangle is one record, so the primitives between two runs are numbered as
+// their source triangles are.
+struct FanRun {
+    uint32_t firstPrimitive = 0;
+    uint32_t sourceTriangle = 0;  // over all meshes: FrameState::meshTriangleBase[mesh] + triangle
+    uint32_t count = 0;
+};
+
 // What one clip/setup job produced, in submission order.
 struct AssemblyOutput {
     std::vector<RasterTriangle> triangles;
     std::vector<PixelBounds> bounds;  // bounds[i] of triangles[i]
     std::vector<PrimitiveRecord> primitives;  // RasterTriangle::primitiveRecord indexes these, locally
+    // Records numbered (made or, on demand, only counted) and the runs that are not one a triangle.
+    uint32_t recordCount = 0;
+    std::vector<FanRun> fanRuns;
     Trace::Counts counts;
     std::vector<std::string> notes;
     // Reused from triangle to triangle.
@@ -131,7 +148,18 @@ struct FrameState {
     std::vector<const Texture*> baseColorTextures{};
     // The scene's meshes (their own cull mode and front face: Mesh::cull).
     std::vector<const Mesh*> meshes{};
+    // A frame trace whose primitive and vertex records are numbered but not made
+    // (ModelRecordSource makes them when asked).
+    bool recordsOnDemand = false;
+    std::vector<uint32_t> meshTriangleBase{};  // first source triangle of each mesh, over all meshes
 };
+
+// A new primitive record's local number; the record itself is made only when kept.
+template <class MakeRecord>
+int numberRecord(const FrameState& st, AssemblyOutput& out, MakeRecord&& make) {
+    if (!st.recordsOnDemand) out.primitives.push_back(make());
+    return int(out.recordCount++);
+}
 
 // How many triangles ahead a tile fetches the records it will read.
 constexpr size_t kPrefetchAhead = 6;
@@ -173,17 +201,18 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
                   (st.request.granularity == Granularity::Pixel &&
                    boundsContain(setup, st.request.pixelX, st.request.pixelY));
     if (wanted) {
-        PrimitiveRecord rec = base.record();
-        rec.fanIndex = uint8_t(k);
-        rec.fanCount = uint8_t(fanCount);
-        rec.v = clippedVertices();
-        rec.snapped = setup.snapped;
-        rec.subpixelBits = setup.subpixelBits;
-        rec.doubleAreaSnapped = setup.doubleArea;
-        rec.frontFacing = setup.frontFacing;
-        rec.fate = setup.fate;
-        primitiveRecord = int(out.primitives.size());
-        out.primitives.push_back(rec);
+        primitiveRecord = numberRecord(st, out, [&] {
+            PrimitiveRecord rec = base.record();
+            rec.fanIndex = uint8_t(k);
+            rec.fanCount = uint8_t(fanCount);
+            rec.v = clippedVertices();
+            rec.snapped = setup.snapped;
+            rec.subpixelBits = setup.subpixelBits;
+            rec.doubleAreaSnapped = setup.doubleArea;
+            rec.frontFacing = setup.frontFacing;
+            rec.fate = setup.fate;
+            return rec;
+        });
     }
     // Only a triangle whose bounds hold a pixel centre can cover one: the
     // rest (slivers between pixel centres, triangles off screen) are not kept.
@@ -199,7 +228,7 @@ void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int f
 
 // Stages 2–4 (setup) for one source triangle: clip, divide + viewport, and
 // triangle setup of each triangle of the clipped polygon's fan.
-void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangle,
+void assembleSourceTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangle,
                       const std::array<uint32_t, 3>& vertexRecords, const std::array<const VertexOutput*, 3>& vs,
                       const std::array<const VertexInWindow*, 3>& ws, AssemblyOutput& out) {
     const RenderSettings& settings = st.settings;
@@ -251,13 +280,14 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
     auto recordDropped = [&](PrimitiveFate fate) {
         if (fate == PrimitiveFate::NonFinite) ++out.counts.nonFinite;
         if (fate == PrimitiveFate::ClippedAway) ++out.counts.clippedAway;
-        if (recordAll) {
-            PrimitiveRecord rec = base.record();
-            rec.fate = fate;
-            rec.fanCount = 0;
-            for (int i = 0; i < 3; ++i) rec.v[i] = source[i];
-            out.primitives.push_back(rec);
-        }
+        if (recordAll)
+            numberRecord(st, out, [&] {
+                PrimitiveRecord rec = base.record();
+                rec.fate = fate;
+                rec.fanCount = 0;
+                for (int i = 0; i < 3; ++i) rec.v[i] = source[i];
+                return rec;
+            });
     };
     if (outcome == ClipOutcome::NonFinite) return recordDropped(PrimitiveFate::NonFinite);
     if (outcome == ClipOutcome::Outside) return recordDropped(PrimitiveFate::ClippedAway);
@@ -277,6 +307,17 @@ void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangl
                      [&] { return interpolationVertices(a, b, c); },
                      [&] { return std::array<ClippedVertex, 3>{a, b, c}; }, out);
     }
+}
+
+// assembleSourceTriangle, noting a source triangle that made other than one
+// record of a frame trace whose records are made on demand.
+void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangle,
+                      const std::array<uint32_t, 3>& vertexRecords, const std::array<const VertexOutput*, 3>& vs,
+                      const std::array<const VertexInWindow*, 3>& ws, AssemblyOutput& out) {
+    const uint32_t first = out.recordCount;
+    assembleSourceTriangle(st, meshIndex, triangle, vertexRecords, vs, ws, out);
+    if (st.recordsOnDemand && out.recordCount - first != 1)
+        out.fanRuns.push_back({first, st.meshTriangleBase[meshIndex] + triangle, out.recordCount - first});
 }
 
 // The full record of one fragment at the picked pixel: every varying, every
@@ -451,6 +492,22 @@ struct VertexStageOutput {
     std::vector<std::vector<VertexInWindow>> inWindow;    // the same vertices' clip test, divide and viewport
 };
 
+// Stage 1's record of vertex i of mesh m, from its vertex shader outputs.
+VertexRecord makeVertexRecord(const Mesh& mesh, uint32_t m, size_t i, const VertexOutput& out, const Viewport& viewport) {
+    VertexRecord rec;
+    rec.mesh = m;
+    rec.index = uint32_t(i);
+    rec.posObject = mesh.posObject[i];
+    rec.posWorld = getVarying<3>(out.varyings, Varying::PosWorld);
+    rec.posView = out.posView;
+    rec.posClip = out.gl_Position;
+    WindowPosition w = windowFromClip(rec.posClip, viewport);
+    rec.posNdc = w.posNdc;
+    rec.posWindow = w.posWindow;
+    rec.varyings = out.varyings;
+    return rec;
+}
+
 VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int threads, Trace& trace) {
     VertexStageOutput stage;
     std::vector<std::vector<VertexOutput>>& outputs = stage.outputs;
@@ -465,7 +522,7 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
         trace.worldFromObject.push_back(mesh.worldFromObject);
         const size_t recordBase = trace.vertices.size();
         trace.meshVertexBase.push_back(uint32_t(recordBase));
-        const bool records = st.request.any();
+        const bool records = st.request.any() && !st.recordsOnDemand;
         if (records) trace.vertices.resize(recordBase + n);
         const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
         parallelFor(jobs, threads, [&](int job, int) {
@@ -474,18 +531,7 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
                 const VertexOutput& out = outputs[m][i] =
                     runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings);
                 stage.inWindow[m][i] = vertexInWindow(out.gl_Position, st.viewport, subpixelBits);
-                if (!records) continue;
-                VertexRecord& rec = trace.vertices[recordBase + i];
-                rec.mesh = uint32_t(m);
-                rec.index = uint32_t(i);
-                rec.posObject = mesh.posObject[i];
-                rec.posWorld = getVarying<3>(out.varyings, Varying::PosWorld);
-                rec.posView = out.posView;
-                rec.posClip = out.gl_Position;
-                WindowPosition w = windowFromClip(rec.posClip, st.viewport);
-                rec.posNdc = w.posNdc;
-                rec.posWindow = w.posWindow;
-                rec.varyings = out.varyings;
+                if (records) trace.vertices[recordBase + i] = makeVertexRecord(mesh, uint32_t(m), i, out, st.viewport);
             }
         });
     }
@@ -503,7 +549,8 @@ struct KeptTriangles {
 // appends records and counts to the trace.
 KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
                                                const VertexStageOutput& vertexStage,
-                                               std::vector<AssemblyOutput>& outputs, Trace& trace) {
+                                               std::vector<AssemblyOutput>& outputs, Trace& trace,
+                                               uint32_t& recordCount, std::vector<FanRun>& fanRuns) {
     struct Job {
         uint32_t mesh, firstTriangle, endTriangle;
     };
@@ -520,12 +567,15 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
         const uint32_t base = trace.meshVertexBase[job.mesh];
         outputs[j].triangles.reserve(job.endTriangle - job.firstTriangle);
         outputs[j].bounds.reserve(job.endTriangle - job.firstTriangle);
-        if (st.request.wantsFrame()) outputs[j].primitives.reserve(job.endTriangle - job.firstTriangle);
+        if (st.request.wantsFrame() && !st.recordsOnDemand)
+            outputs[j].primitives.reserve(job.endTriangle - job.firstTriangle);
         for (uint32_t t = job.firstTriangle; t < job.endTriangle; ++t) {
             std::array<uint32_t, 3> idx{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
             if (idx[0] >= vs.size() || idx[1] >= vs.size() || idx[2] >= vs.size()) {
                 outputs[j].notes.push_back("mesh " + std::to_string(job.mesh) + " triangle " + std::to_string(t) +
                                            ": index out of range, skipped");
+                if (st.recordsOnDemand)
+                    outputs[j].fanRuns.push_back({outputs[j].recordCount, st.meshTriangleBase[job.mesh] + t, 0});
                 continue;
             }
             assembleTriangle(st, job.mesh, t, {base + idx[0], base + idx[1], base + idx[2]},
@@ -547,12 +597,18 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
     // One allocation for a frame's records (~420 bytes a triangle): grown job by
     // job, a 1M-triangle frame trace spent most of its time moving them (profile).
     trace.primitives.reserve(trace.primitives.size() + records);
+    recordCount = 0;
     for (AssemblyOutput& out : outputs) {
-        const int offset = int(trace.primitives.size());
+        const int offset = int(recordCount);
+        recordCount += out.recordCount;
         // Only a recording frame has indices to shift (and reads the records).
-        if (!out.primitives.empty() && offset != 0)
+        if (out.recordCount != 0 && offset != 0)
             for (RasterTriangle& rt : out.triangles)
                 if (rt.primitiveRecord >= 0) rt.primitiveRecord += offset;
+        for (FanRun run : out.fanRuns) {
+            run.firstPrimitive += uint32_t(offset);
+            fanRuns.push_back(run);
+        }
         for (RasterTriangle& rt : out.triangles) kept.triangles.push_back(&rt);
         kept.bounds.insert(kept.bounds.end(), out.bounds.begin(), out.bounds.end());
         trace.primitives.insert(trace.primitives.end(), out.primitives.begin(), out.primitives.end());
@@ -571,7 +627,8 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
 
 // Stages 4–7 tile by tile. Each tile lists the triangles whose bounds touch it,
 // in submission order, and is shaded by one worker.
-void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept, Trace& trace) {
+void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept, uint32_t recordCount,
+                    Trace& trace) {
     const std::vector<const RasterTriangle*>& triangles = kept.triangles;
     const TileGrid grid(st.settings.width, st.settings.height);
     const std::vector<std::vector<uint32_t>> bins = binByTile(kept.bounds, grid);
@@ -617,10 +674,14 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         trace.counts.fragmentsPassedDepth += sink.passed;
     }
     if (st.request.wantsFrame()) {
+        // Fragments per primitive (kept in the records when they are kept).
+        std::vector<uint32_t> count(recordCount, 0);
         for (const FragmentSink& sink : sinks)
-            for (const FragmentSummary& f : sink.summaries) ++trace.primitives[f.primitive].fragmentCount;
-        std::vector<size_t> next(trace.primitives.size() + 1, 0);
-        for (size_t p = 0; p < trace.primitives.size(); ++p) next[p + 1] = next[p] + trace.primitives[p].fragmentCount;
+            for (const FragmentSummary& f : sink.summaries) ++count[f.primitive];
+        if (!st.recordsOnDemand)
+            for (size_t p = 0; p < trace.primitives.size(); ++p) trace.primitives[p].fragmentCount = count[p];
+        std::vector<size_t> next(size_t(recordCount) + 1, 0);
+        for (size_t p = 0; p < recordCount; ++p) next[p + 1] = next[p] + count[p];
         trace.frameFragments.resize(next.back());
         for (const FragmentSink& sink : sinks)
             for (const FragmentSummary& f : sink.summaries) trace.frameFragments[next[f.primitive]++] = f;
@@ -712,11 +773,139 @@ void runPixelOnly(const Scene& scene, const FrameState& st, int threads, Trace& 
     runRasterPixel(st, kept, trace);
 }
 
+// A frame trace's primitive and vertex records, made when asked for: stage 1
+// for the vertices asked about, and stages 2–4 (setup) for one source triangle,
+// with the frame's own code, settings and uniforms, on the scene the frame was
+// drawn from (shared, never changed: a snapshot). The record is then the one
+// the frame would have kept (tests/model_frame_records_test.cpp holds every
+// record of every scene and lesson against the kept ones).
+class ModelRecordSource final : public RecordSource {
+public:
+    ModelRecordSource(std::shared_ptr<const Scene> scene, const FrameState& from, uint32_t primitiveCount,
+                      std::vector<FanRun> fanRuns, std::vector<uint32_t> meshVertexBase)
+        : scene_(std::move(scene)), settings_(from.settings), request_(TraceRequest::frame()),
+          st_{settings_, request_, from.frameUniforms, from.viewport, from.meshUniforms, frame_, from.varyingMask,
+              from.clearRgba8, false},
+          primitiveCount_(primitiveCount), fanRuns_(std::move(fanRuns)), meshVertexBase_(std::move(meshVertexBase)) {
+        request_.keepAllRecords = true;
+        for (const Mesh& mesh : scene_->meshes) {
+            st_.baseColorTextures.push_back(baseColorTextureOf(*scene_, mesh, settings_));
+            st_.meshes.push_back(&mesh);
+        }
+        st_.meshTriangleBase = from.meshTriangleBase;
+        vertexCount_ = meshVertexBase_.empty() ? 0 : meshVertexBase_.back() + scene_->meshes.back().vertexCount();
+    }
+    size_t primitiveCount() const override { return primitiveCount_; }
+    size_t vertexCount() const override { return vertexCount_; }
+
+    PrimitiveOrigin origin(size_t index) const override {
+        const uint32_t p = uint32_t(index);
+        // The last run that starts at or before p (of several at p, the last: a
+        // run of none is followed by the triangle after it).
+        auto it = std::upper_bound(fanRuns_.begin(), fanRuns_.end(), p,
+                                   [](uint32_t v, const FanRun& r) { return v < r.firstPrimitive; });
+        uint32_t source = p, fan = 0;
+        if (it != fanRuns_.begin()) {
+            const FanRun& r = *(it - 1);
+            if (p < r.firstPrimitive + r.count) source = r.sourceTriangle, fan = p - r.firstPrimitive;
+            else source = r.sourceTriangle + 1 + (p - r.firstPrimitive - r.count);
+        }
+        const auto& base = st_.meshTriangleBase;
+        const size_t mesh = size_t(std::upper_bound(base.begin(), base.end(), source) - base.begin()) - 1;
+        return {uint32_t(mesh), source - base[mesh], uint8_t(fan)};
+    }
+
+    std::optional<uint32_t> find(const PrimitiveOrigin& o) const override {
+        if (o.mesh >= scene_->meshes.size() || o.triangle >= scene_->meshes[o.mesh].triangleCount()) return std::nullopt;
+        const uint32_t source = st_.meshTriangleBase[o.mesh] + o.triangle;
+        // The last run of a source triangle at or before this one.
+        auto it = std::upper_bound(fanRuns_.begin(), fanRuns_.end(), source,
+                                   [](uint32_t v, const FanRun& r) { return v < r.sourceTriangle; });
+        uint32_t p = source;
+        if (it != fanRuns_.begin()) {
+            const FanRun& r = *(it - 1);
+            if (r.sourceTriangle == source) {
+                if (o.fanIndex >= r.count) return std::nullopt;
+                return r.firstPrimitive + o.fanIndex;
+            }
+            p = r.firstPrimitive + r.count + (source - r.sourceTriangle - 1);
+        }
+        if (o.fanIndex != 0 || p >= primitiveCount_) return std::nullopt;
+        return p;
+    }
+
+    PrimitiveRecord primitive(size_t index) const override {
+        const PrimitiveOrigin o = origin(index);
+        const Mesh& mesh = scene_->meshes[o.mesh];
+        const int subpixelBits = subpixelBitsOf(settings_);
+        std::array<uint32_t, 3> records;
+        std::array<VertexOutput, 3> outputs;
+        std::array<VertexInWindow, 3> inWindow;
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t i = mesh.indices[3 * size_t(o.triangle) + k];
+            records[k] = meshVertexBase_[o.mesh] + i;
+            outputs[k] = runVertexShader(vertexInputOf(mesh, i), st_.frameUniforms, st_.meshUniforms[o.mesh], settings_);
+            inWindow[k] = vertexInWindow(outputs[k].gl_Position, st_.viewport, subpixelBits);
+        }
+        AssemblyOutput out;
+        assembleSourceTriangle(st_, o.mesh, o.triangle, records, {&outputs[0], &outputs[1], &outputs[2]},
+                               {&inWindow[0], &inWindow[1], &inWindow[2]}, out);
+        return out.primitives.at(o.fanIndex);
+    }
+
+    VertexRecord vertex(size_t index) const override {
+        const size_t m = size_t(std::upper_bound(meshVertexBase_.begin(), meshVertexBase_.end(), uint32_t(index)) -
+                                meshVertexBase_.begin()) - 1;
+        const Mesh& mesh = scene_->meshes[m];
+        const size_t i = index - meshVertexBase_[m];
+        const VertexOutput out = runVertexShader(vertexInputOf(mesh, i), st_.frameUniforms, st_.meshUniforms[m], settings_);
+        return makeVertexRecord(mesh, uint32_t(m), i, out, st_.viewport);
+    }
+
+    std::vector<uint32_t> primitivesNear(int x, int y) const override {
+        // The raster panel asks each UI frame for the same pixel: the last answer is kept.
+        std::lock_guard<std::mutex> lock(nearMutex_);
+        if (nearPixel_ != std::pair{x, y}) {
+            nearPixel_ = {x, y};
+            nearPrimitives_.clear();
+            const PixelCandidates c = findPixelCandidates(*scene_, st_.frameUniforms, st_.meshUniforms, st_.viewport, x,
+                                                          y, 1);
+            for (const PixelCandidates::Triangle& t : c.triangles)
+                for (uint32_t fan = 0; fan < 256; ++fan) {
+                    std::optional<uint32_t> p = find({t.mesh, t.triangle, uint8_t(fan)});
+                    if (!p) break;
+                    nearPrimitives_.push_back(*p);
+                }
+        }
+        return nearPrimitives_;
+    }
+
+    size_t bytes() const override {
+        return sizeof(*this) + fanRuns_.size() * sizeof(FanRun) +
+               (meshVertexBase_.size() + st_.meshTriangleBase.size()) * sizeof(uint32_t) +
+               st_.meshUniforms.size() * sizeof(MeshUniforms) + st_.meshes.size() * 2 * sizeof(void*);
+    }
+
+private:
+    std::shared_ptr<const Scene> scene_;
+    RenderSettings settings_;
+    TraceRequest request_;
+    Frame frame_;  // FrameState's; setup never reads it
+    FrameState st_;
+    uint32_t primitiveCount_ = 0;
+    size_t vertexCount_ = 0;
+    std::vector<FanRun> fanRuns_;           // in primitive (and source triangle) order
+    std::vector<uint32_t> meshVertexBase_;
+    mutable std::mutex nearMutex_;
+    mutable std::pair<int, int> nearPixel_{-1, -1};
+    mutable std::vector<uint32_t> nearPrimitives_;
+};
+
 }  // namespace
 
 namespace {
-Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request,
-                                bool pixelOnly) {
+Expected<RenderResult> runModel(const Scene& scene, std::shared_ptr<const Scene> shared, const RenderSettings& settings,
+                                const TraceRequest& request, bool pixelOnly) {
     if (Status s = validateSettings(settings); !s) return *s.error;
     const int threads = resolveThreadCount(settings.threads);
     RenderResult result;
@@ -732,10 +921,14 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
     FrameState st{settings, request, makeFrameUniforms(scene, settings), makeViewport(settings), {}, frame,
                   varyingsReadByFragmentShader(settings), clearRgba8(scene.clearColor, settings.srgbOutput), pixelOnly};
     for (const Mesh& mesh : scene.meshes) {
+        st.meshTriangleBase.push_back(0);
         st.meshUniforms.push_back(makeMeshUniforms(mesh));
         st.baseColorTextures.push_back(baseColorTextureOf(scene, mesh, settings));
         st.meshes.push_back(&mesh);
     }
+    st.recordsOnDemand = request.wantsFrame() && !request.keepAllRecords && !pixelOnly;
+    for (size_t m = 1; m < scene.meshes.size(); ++m)
+        st.meshTriangleBase[m] = st.meshTriangleBase[m - 1] + uint32_t(scene.meshes[m - 1].triangleCount());
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
     trace.clipFromView = st.frameUniforms.clipFromView;
     if (int(scene.lights.size()) > kMaxLights)
@@ -748,9 +941,17 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
         const VertexStageOutput vertexOutputs = runVertexStage(scene, st, threads, trace);
         // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
         std::vector<AssemblyOutput> assembled;
-        KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace);
+        uint32_t recordCount = 0;
+        std::vector<FanRun> fanRuns;
+        KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace, recordCount, fanRuns);
         // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
-        runRasterStage(st, threads, triangles, trace);
+        runRasterStage(st, threads, triangles, recordCount, trace);
+        if (st.recordsOnDemand) {
+            // The scene the records will be made from: the caller's snapshot, or a copy.
+            if (!shared) shared = std::make_shared<const Scene>(scene);
+            trace.recordSource = std::make_shared<const ModelRecordSource>(std::move(shared), st, recordCount,
+                                                                           std::move(fanRuns), trace.meshVertexBase);
+        }
     }
     if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
         trace.notes.push_back(std::to_string(n) + " clipped triangle(s) have NaN noperspective varyings at new vertices: "
@@ -762,14 +963,20 @@ Expected<RenderResult> runModel(const Scene& scene, const RenderSettings& settin
 }  // namespace
 
 Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request) {
-    return runModel(scene, settings, request, false);
+    return runModel(scene, nullptr, settings, request, false);
+}
+
+Expected<RenderResult> renderModel(std::shared_ptr<const Scene> scene, const RenderSettings& settings,
+                                   const TraceRequest& request) {
+    const Scene& s = *scene;
+    return runModel(s, std::move(scene), settings, request, false);
 }
 
 Expected<RenderResult> renderModelPixel(const Scene& scene, const RenderSettings& settings, int x, int y) {
     if (x < 0 || y < 0 || x >= settings.width || y >= settings.height)
         return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")", "outside the frame",
                      "pick a pixel of the " + std::to_string(settings.width) + "x" + std::to_string(settings.height) + " frame"};
-    return runModel(scene, settings, TraceRequest::pixel(x, y), true);
+    return runModel(scene, nullptr, settings, TraceRequest::pixel(x, y), true);
 }
 
 }  // namespace pl

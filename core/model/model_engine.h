@@ -4,6 +4,8 @@
 //   1 vertex → 2 clip → 3 divide + viewport → 4 raster → 5 interpolate
 //   → 6 fragment → 7 depth test + output.
 #pragma once
+#include <memory>
+
 #include "engine.h"
 #include "render_settings.h"
 #include "scene/scene.h"
@@ -17,6 +19,11 @@ constexpr int kMaxFrameSide = 8192;
 Status validateSettings(const RenderSettings& settings);
 
 Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request);
+// The same, with the scene shared: a frame trace (TraceRequest::frame) makes its
+// primitive and vertex records on demand from the scene it was drawn from
+// (Trace::recordSource), which the other form copies for it.
+Expected<RenderResult> renderModel(std::shared_ptr<const Scene> scene, const RenderSettings& settings,
+                                   const TraceRequest& request);
 
 // One pixel's fragments only (window coordinates, origin bottom-left): stages 1–3
 // for the whole scene, but stages 4–7 only for the triangles whose bounds hold

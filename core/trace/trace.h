@@ -7,6 +7,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,10 @@ struct TraceRequest {
     // The picked pixel in GL window coordinates (origin bottom-left); −1 for none.
     int pixelX = -1;
     int pixelY = -1;
+    // Frame: keep every PrimitiveRecord and VertexRecord (~420 and ~100 bytes) in
+    // Trace::primitives / ::vertices, as before session 7. Off (the default), the
+    // model makes them on demand (Trace::recordSource); tests compare the two.
+    bool keepAllRecords = false;
 
     static TraceRequest off() { return {}; }
     static TraceRequest frame() { return {Granularity::Frame, -1, -1}; }
@@ -210,6 +216,33 @@ struct FragmentSummary {
     bool shaded = true;
 };
 
+// Which source triangle a primitive is, and which piece of its clipped fan.
+struct PrimitiveOrigin {
+    uint32_t mesh = 0, triangle = 0;
+    uint8_t fanIndex = 0;
+};
+
+// A frame trace's per-primitive and per-vertex records made when asked for
+// rather than kept (a million triangles' records are ~0.5 GB): the engine that
+// drew the frame runs the stages again for one triangle or one vertex, with the
+// same code and inputs, so a record made here is the one it would have kept.
+// Records are numbered as the kept ones would be. Immutable once made.
+class RecordSource {
+public:
+    virtual ~RecordSource() = default;
+    virtual size_t primitiveCount() const = 0;
+    virtual size_t vertexCount() const = 0;
+    // fragmentCount is left 0 (Trace::primitive counts it from frameFragments).
+    virtual PrimitiveRecord primitive(size_t index) const = 0;
+    virtual VertexRecord vertex(size_t index) const = 0;
+    virtual PrimitiveOrigin origin(size_t index) const = 0;  // cheap: no stage is run
+    virtual std::optional<uint32_t> find(const PrimitiveOrigin& origin) const = 0;
+    // Every primitive that may hold pixel (x, y)'s centre, ascending (a superset:
+    // those whose bounds hold it are among them). O(triangles), no setup.
+    virtual std::vector<uint32_t> primitivesNear(int x, int y) const = 0;
+    virtual size_t bytes() const = 0;  // what it keeps per frame (not the scene it shares)
+};
+
 struct Trace {
     std::string engine;  // "model" or "gl"
     TraceRequest request;
@@ -243,11 +276,25 @@ struct Trace {
         uint64_t fragmentsPassedDepth = 0;
     } counts;
 
+    // Set: primitives and vertices are empty and made on demand from it. Read
+    // records through the accessors below, which serve both forms.
+    std::shared_ptr<const RecordSource> recordSource;
+    size_t primitiveCount() const { return recordSource ? recordSource->primitiveCount() : primitives.size(); }
+    size_t vertexCount() const { return recordSource ? recordSource->vertexCount() : vertices.size(); }
+    PrimitiveRecord primitive(size_t index) const;  // index < primitiveCount()
+    VertexRecord vertex(size_t index) const;        // index < vertexCount()
+    PrimitiveOrigin primitiveOrigin(size_t index) const;
+    // The primitive of that source triangle and fan piece, if the trace has it.
+    std::optional<uint32_t> findPrimitive(const PrimitiveOrigin& origin) const;
+    // RecordSource::primitivesNear; with the records kept, every primitive.
+    std::vector<uint32_t> primitivesNear(int x, int y) const;
+
     void clear() { *this = Trace{}; }
     std::vector<const FragmentRecord*> fragmentsAt(int x, int y) const;
     // The bytes its records take (vertex, primitive, fragment and light-term
-    // records; strings and the texture records' texel lists left out): what a
-    // whole-frame trace costs per fragment is this over frameFragments.size().
+    // records, and what a record source keeps; strings and the texture records'
+    // texel lists left out): what a whole-frame trace costs per fragment is this
+    // over frameFragments.size().
     size_t recordBytes() const;
 };
 

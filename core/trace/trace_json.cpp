@@ -32,7 +32,7 @@ glm::vec3 objectPosition(const Trace& trace, const PrimitiveRecord& prim, const 
     glm::vec3 p{0.0f};
     for (int i = 0; i < 3; ++i) {
         uint32_t r = prim.vertexRecords[i];
-        if (r < trace.vertices.size()) p += v.clipWeights[i] * trace.vertices[r].posObject;
+        if (r < trace.vertexCount()) p += v.clipWeights[i] * trace.vertex(r).posObject;
     }
     return p;
 }
@@ -100,7 +100,7 @@ json pixelHistoryJson(const Scene& scene, const RenderResult& result, int x, int
     json fragments = json::array();
     for (const FragmentRecord* f : trace.fragmentsAt(x, y)) {
         json j;
-        const PrimitiveRecord& prim = trace.primitives.at(f->primitive);
+        const PrimitiveRecord prim = trace.primitive(f->primitive);
         j["primitive"] = {{"mesh", prim.mesh}, {"triangle", prim.triangle}, {"front_facing", prim.frontFacing}};
         // What clipping and setup made of the triangle; null where the engine cannot see it.
         const bool setup = trace.setupObserved;

@@ -70,8 +70,8 @@ const char* stepElementName(StepElement element) {
 
 int elementCount(const Trace& trace, PipelineStage stage) {
     switch (stepElementOf(stage)) {
-        case StepElement::Vertex: return int(trace.vertices.size());
-        case StepElement::Primitive: return int(trace.primitives.size());
+        case StepElement::Vertex: return int(trace.vertexCount());
+        case StepElement::Primitive: return int(trace.primitiveCount());
         case StepElement::Fragment: return int(trace.frameFragments.size());
     }
     return 0;

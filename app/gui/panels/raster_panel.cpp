@@ -9,12 +9,12 @@
 namespace pl::gui {
 
 void drawRasterPanel(const RasterInputs& in) {
-    if (!in.trace || !in.primitive || *in.primitive >= in.trace->primitives.size()) {
+    if (!in.trace || !in.primitive || *in.primitive >= in.trace->primitiveCount()) {
         ImGui::TextWrapped("Pick a pixel (or step to a primitive) to see how the rasterizer decided its coverage.");
         return;
     }
     const Trace& t = *in.trace;
-    const PrimitiveRecord& prim = t.primitives[*in.primitive];
+    const PrimitiveRecord& prim = t.primitive(*in.primitive);
     Pick centre = in.pixel.value_or(Pick{0, 0});
     const double sub = double(int64_t(1) << prim.subpixelBits);
     if (!in.pixel) {
@@ -121,8 +121,9 @@ void drawRasterPanel(const RasterInputs& in) {
     ImGui::Separator();
     ImGui::TextWrapped("Triangles around this pixel centre (the fill rule gives it to exactly one of two that share an edge):");
     int listed = 0;
-    for (size_t i = 0; i < t.primitives.size() && listed < 12; ++i) {
-        const PrimitiveRecord& p = t.primitives[i];
+    for (uint32_t i : t.primitivesNear(centre.x, centre.y)) {
+        if (listed >= 12) break;
+        const PrimitiveRecord& p = t.primitive(i);
         if (p.fate != PrimitiveFate::Rasterized) continue;
         int64_t cx = int64_t(centre.x) << p.subpixelBits, cy = int64_t(centre.y) << p.subpixelBits;
         int64_t x0 = std::min({p.snapped[0][0], p.snapped[1][0], p.snapped[2][0]}), x1 = std::max({p.snapped[0][0], p.snapped[1][0], p.snapped[2][0]});
@@ -134,7 +135,7 @@ void drawRasterPanel(const RasterInputs& in) {
         if (!touches) continue;
         ++listed;
         ImGui::Bullet();
-        ImGui::TextWrapped("primitive %zu (triangle %u): %s", i, p.triangle, e->reason.c_str());
+        ImGui::TextWrapped("primitive %u (triangle %u): %s", i, p.triangle, e->reason.c_str());
     }
     if (listed == 0) ImGui::TextDisabled("(none recorded covers or touches it)");
 }

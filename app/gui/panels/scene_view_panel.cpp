@@ -23,14 +23,14 @@ void drawStepOverlay(const ImagePlacement& image, const Trace& trace, Step step)
             // Vertices done so far as dots (those in front of the eye), the current one ringed.
             const int from = std::max(0, step.element - 4000);
             for (int i = from; i <= step.element; ++i) {
-                const VertexRecord& v = trace.vertices[size_t(i)];
+                const VertexRecord& v = trace.vertex(size_t(i));
                 if (v.posClip.w <= 0.0f) continue;
                 dl->AddRectFilled(image.toScreen(v.posWindow.x, v.posWindow.y),
                                   ImVec2(image.toScreen(v.posWindow.x, v.posWindow.y).x + 2,
                                          image.toScreen(v.posWindow.x, v.posWindow.y).y + 2),
                                   IM_COL32(120, 200, 255, 200));
             }
-            const VertexRecord& v = trace.vertices[size_t(step.element)];
+            const VertexRecord& v = trace.vertex(size_t(step.element));
             if (v.posClip.w > 0.0f) {
                 ImVec2 c = image.toScreen(v.posWindow.x, v.posWindow.y);
                 dl->AddCircle(c, 8, black, 0, 4);
@@ -39,7 +39,7 @@ void drawStepOverlay(const ImagePlacement& image, const Trace& trace, Step step)
             break;
         }
         case StepElement::Primitive: {
-            const PrimitiveRecord& p = trace.primitives[size_t(step.element)];
+            const PrimitiveRecord& p = trace.primitive(size_t(step.element));
             ImVec2 pts[3];
             for (int i = 0; i < 3; ++i) pts[i] = image.toScreen(p.v[i].posWindow.x, p.v[i].posWindow.y);
             if (p.fate == PrimitiveFate::ClippedAway || p.fate == PrimitiveFate::NonFinite) break;

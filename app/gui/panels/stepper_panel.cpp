@@ -30,14 +30,14 @@ void describeStep(const Trace& t, Step s) {
     }
     switch (stepElementOf(s.stage)) {
         case StepElement::Vertex: {
-            const VertexRecord& v = t.vertices[size_t(s.element)];
+            const VertexRecord& v = t.vertex(size_t(s.element));
             ImGui::Text("vertex %d (mesh %u, index %u):  object (%.3f, %.3f, %.3f) → clip (%.3f, %.3f, %.3f, %.3f)",
                         s.element, v.mesh, v.index, v.posObject.x, v.posObject.y, v.posObject.z, v.posClip.x,
                         v.posClip.y, v.posClip.z, v.posClip.w);
             break;
         }
         case StepElement::Primitive: {
-            const PrimitiveRecord& p = t.primitives[size_t(s.element)];
+            const PrimitiveRecord& p = t.primitive(size_t(s.element));
             ImGui::Text("primitive %d (mesh %u, triangle %u, fan %u/%u): %s, %u fragments", s.element, p.mesh,
                         p.triangle, unsigned(p.fanIndex) + 1, unsigned(p.fanCount), primitiveFateName(p.fate),
                         p.fragmentCount);

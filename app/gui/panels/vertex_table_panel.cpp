@@ -19,14 +19,14 @@ void matrixText(const char* name, const glm::mat4& m) {
 }  // namespace
 
 void drawVertexTablePanel(const VertexTableInputs& in) {
-    if (!in.trace || in.trace->vertices.empty()) {
+    if (!in.trace || in.trace->vertexCount() == 0) {
         ImGui::TextWrapped("No vertices recorded: pick a pixel, or start stepping, to record the frame's vertices.");
         return;
     }
     const Trace& t = *in.trace;
     if (ImGui::CollapsingHeader("matrices", ImGuiTreeNodeFlags_DefaultOpen)) {
         uint32_t mesh = 0;
-        if (!in.highlighted.empty() && in.highlighted[0] < t.vertices.size()) mesh = t.vertices[in.highlighted[0]].mesh;
+        if (!in.highlighted.empty() && in.highlighted[0] < t.vertexCount()) mesh = t.vertex(in.highlighted[0)].mesh;
         // Side by side while they fit, else one under the other.
         const float matrixW = ImGui::CalcTextSize("-00.000 -00.000 -00.000 -00.000").x;
         if (mesh < t.worldFromObject.size()) matrixText("worldFromObject", t.worldFromObject[mesh]);
@@ -54,13 +54,13 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
     // The highlighted vertices first, then the rest in order (clipped to what is visible).
     std::vector<uint32_t> order(in.highlighted.begin(), in.highlighted.end());
     ImGuiListClipper clipper;
-    const int rest = int(t.vertices.size());
+    const int rest = int(t.vertexCount());
     clipper.Begin(int(order.size()) + rest);
     while (clipper.Step()) {
         for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
             size_t i = row < int(order.size()) ? order[size_t(row)] : size_t(row - int(order.size()));
-            if (i >= t.vertices.size()) continue;
-            const VertexRecord& v = t.vertices[i];
+            if (i >= t.vertexCount()) continue;
+            const VertexRecord& v = t.vertex(i);
             ImGui::TableNextRow();
             if (row < int(order.size()) || marked(i))
                 ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(120, 90, 10, 200));
