@@ -26,7 +26,7 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
     const Trace& t = *in.trace;
     if (ImGui::CollapsingHeader("matrices", ImGuiTreeNodeFlags_DefaultOpen)) {
         uint32_t mesh = 0;
-        if (!in.highlighted.empty() && in.highlighted[0] < t.vertexCount()) mesh = t.vertex(in.highlighted[0)].mesh;
+        if (!in.highlighted.empty() && in.highlighted[0] < t.vertexCount()) mesh = t.vertex(in.highlighted[0]).mesh;
         // Side by side while they fit, else one under the other.
         const float matrixW = ImGui::CalcTextSize("-00.000 -00.000 -00.000 -00.000").x;
         if (mesh < t.worldFromObject.size()) matrixText("worldFromObject", t.worldFromObject[mesh]);
