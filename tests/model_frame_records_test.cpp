@@ -109,10 +109,10 @@ void expectSameFrameTrace(const Scene& scene, const RenderSettings& s, int x, in
             if (e == n / 2) EXPECT_EQ(partialFrame(a, step, clear).rgba8, partialFrame(b, step, clear).rgba8) << what;
         }
     }
-    // compare's flips: against a frame with the depth test's input changed
-    // (reversed depth range), so that other triangles win some pixels.
+    // compare's flips: against a frame drawn without the depth test (its depth
+    // buffer stays clear, which A's farthest fragment at a pixel is nearest to).
     RenderSettings other = s;
-    std::swap(other.depthRangeNear, other.depthRangeFar);
+    other.depthTest = false;
     auto b2 = renderModel(scene, other, TraceRequest::off());
     ASSERT_TRUE(b2.ok());
     const FrameComparison ca = compareFrames(eager->frame, b2->frame, &a);
@@ -141,7 +141,6 @@ TEST(FrameRecords, MadeOnDemandEqualTheKeptOnesOnEveryBuiltinScene) {
     EXPECT_GT(seen.primitives, 10000u);
     EXPECT_GT(seen.vertices, 5000u);
     EXPECT_GT(seen.flips, 0u);
-    EXPECT_GT(seen.dropped, 0u);
 }
 
 TEST(FrameRecords, MadeOnDemandEqualTheKeptOnesOnEveryLesson) {

@@ -513,6 +513,7 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
     std::vector<std::vector<VertexOutput>>& outputs = stage.outputs;
     outputs.resize(scene.meshes.size());
     stage.inWindow.resize(scene.meshes.size());
+    size_t vertexBase = 0;
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
         const size_t n = mesh.vertexCount();
@@ -520,7 +521,9 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
         stage.inWindow[m].resize(n);
         const int subpixelBits = subpixelBitsOf(st.settings);
         trace.worldFromObject.push_back(mesh.worldFromObject);
-        const size_t recordBase = trace.vertices.size();
+        // Records made on demand are numbered as kept ones would be.
+        const size_t recordBase = st.recordsOnDemand ? vertexBase : trace.vertices.size();
+        vertexBase += n;
         trace.meshVertexBase.push_back(uint32_t(recordBase));
         const bool records = st.request.any() && !st.recordsOnDemand;
         if (records) trace.vertices.resize(recordBase + n);
