@@ -95,7 +95,7 @@ TEST(GlProbePass, FrameTotalAndPickedTriangleCountsOnEveryBuiltinScene) {
                 const auto perTriangle = modelFragmentsPerTriangle(model->trace);
                 std::map<std::pair<uint32_t, uint32_t>, int> trianglesAtPixel;
                 for (const FragmentRecord* f : model->trace.fragmentsAt(x, y)) {
-                    const PrimitiveRecord& p = model->trace.primitives[f->primitive];
+                    const PrimitiveOrigin p = model->trace.primitiveOrigin(f->primitive);
                     trianglesAtPixel[{p.mesh, p.triangle}] = 1;
                 }
                 EXPECT_EQ(probed->trace.primitives.size(), trianglesAtPixel.size()) << info.id << " at " << x << "," << y;
