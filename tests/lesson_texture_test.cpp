@@ -180,7 +180,9 @@ TEST(LessonTextureEquations, TheTracesNumbersFollowFromTheQuad) {
     EXPECT_FLOAT_EQ(off->lambda, t->lambda);
     EXPECT_EQ(off->level0, 0u);
     for (const TexelRecord& texel : off->texels)
-        if (texel.weight > 0.0f) EXPECT_EQ(texel.level, 0u);
+        if (texel.weight > 0.0f) {
+            EXPECT_EQ(texel.level, 0u);
+        }
 }
 
 // The texture equations are quoted by the lesson, verbatim (loadLesson checks the text).

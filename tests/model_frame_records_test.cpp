@@ -106,7 +106,9 @@ void expectSameFrameTrace(const Scene& scene, const RenderSettings& s, int x, in
         for (int e : {0, n / 2, n - 1}) {
             const Step step = clampStep(a, Step{st, e});
             EXPECT_EQ(stepPrimitive(a, step), stepPrimitive(b, step)) << what;
-            if (e == n / 2) EXPECT_EQ(partialFrame(a, step, clear).rgba8, partialFrame(b, step, clear).rgba8) << what;
+            if (e == n / 2) {
+                EXPECT_EQ(partialFrame(a, step, clear).rgba8, partialFrame(b, step, clear).rgba8) << what;
+            }
         }
     }
     // compare's flips: against a frame drawn without the depth test (its depth
