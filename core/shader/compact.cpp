@@ -3,7 +3,6 @@
 namespace pl::shader {
 
 namespace {
-Base baseOf(const Instr& in) { return Base(in.op / 5); }
 bool writesRegister(Base b) {
     switch (b) {
         case Base::Jump: case Base::JumpIfNone: case Base::Builtin: case Base::Record: case Base::Scatter:
@@ -92,8 +91,6 @@ std::vector<Instr> fuseRuns(const std::vector<Instr>& code) {
 // The registers an instruction may read, and those it writes in every lane
 // (a masked or partial write is no write here): what foldMoves needs to know
 // whether a temporary is read again.
-bool threeOperands(Base b) { return b == Base::Select || b == Base::Clamp || b == Base::Mix; }
-bool componentWise(Base b) { return b < Base::JumpIfNone; }
 template <class Fn>
 void eachRead(const Program& p, const Instr& in, Fn fn) {
     const Base b = baseOf(in);
@@ -225,15 +222,6 @@ std::vector<Instr> foldMoves(const Program& p, std::vector<Instr> code) {
         drop[i] = 1;
     }
     return withoutDropped(code, drop);
-}
-
-bool unary(Base b) {
-    switch (b) {
-        case Base::Mov: case Base::Neg: case Base::BitNot: case Base::ConvertFrom: case Base::MaskFromBool:
-        case Base::Abs: case Base::Sqrt: case Base::InverseSqrt: case Base::Floor:
-            return true;
-        default: return false;
-    }
 }
 
 // Every register an instruction may write (masked or partly too).

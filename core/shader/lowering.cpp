@@ -568,7 +568,7 @@ LoweredStage Lowerer::take() {
     const int base = program_.registerCount;
     auto R = [base](int r) { return r >= 0 ? r : base + (-r - 1); };
     for (Instr& in : program_.code) {
-        Base b = Base(in.op / 5);
+        Base b = baseOf(in);
         switch (b) {
             case Base::Jump: break;
             case Base::JumpIfNone: in.a = R(in.a); break;

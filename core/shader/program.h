@@ -68,6 +68,20 @@ struct Instr {
     int32_t target() const { return c; }  // Jump, JumpIfNone
 };
 
+// What the passes over code (compact.cpp, specialize.cpp) ask of an instruction.
+constexpr Base baseOf(const Instr& in) { return Base(in.op / 5); }
+// One operation per component, d+k from a+k·sa, b+k·sb (c+k·sc): every Base before JumpIfNone.
+constexpr bool componentWise(Base b) { return b < Base::JumpIfNone; }
+constexpr bool threeOperands(Base b) { return b == Base::Select || b == Base::Clamp || b == Base::Mix; }
+constexpr bool unary(Base b) {
+    switch (b) {
+        case Base::Mov: case Base::Neg: case Base::BitNot: case Base::ConvertFrom: case Base::MaskFromBool:
+        case Base::Abs: case Base::Sqrt: case Base::InverseSqrt: case Base::Floor:
+            return true;
+        default: return false;
+    }
+}
+
 struct BuiltinCall {
     glslang::TOperator op = glslang::EOpNull;
     std::vector<ValueShape> argShapes;

@@ -12,17 +12,6 @@ namespace pl::shader {
 
 namespace {
 
-Base baseOf(const Instr& in) { return Base(in.op / 5); }
-bool componentWise(Base b) { return b < Base::JumpIfNone; }
-bool unary(Base b) {
-    switch (b) {
-        case Base::Mov: case Base::Neg: case Base::BitNot: case Base::ConvertFrom: case Base::MaskFromBool:
-        case Base::Abs: case Base::Sqrt: case Base::InverseSqrt: case Base::Floor:
-            return true;
-        default: return false;
-    }
-}
-bool threeOperands(Base b) { return b == Base::Select || b == Base::Clamp || b == Base::Mix; }
 bool sameBits(const ComponentLanes& a, const ComponentLanes& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool noLane(const ComponentLanes& mask) {
     for (int l = 0; l < kLanes; ++l)
