@@ -8,7 +8,6 @@
 // stepper's steps and partial frames, and compare's depth-verdict flips.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <filesystem>
 
 #include "compare/frame_compare.h"
@@ -18,29 +17,14 @@
 #include "scene/builtin_scenes.h"
 #include "trace/trace_json.h"
 #include "trace/trace_steps.h"
+#include "trace_records_equal.h"
 
 using namespace pl;
 
 namespace {
 
-template <class T>
-bool same(const T& a, const T& b) {
-    return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
-
-bool sameVertex(const ClippedVertex& a, const ClippedVertex& b) {
-    return same(a.posClip, b.posClip) && same(a.posWindow, b.posWindow) && same(a.invW, b.invW) &&
-           same(a.clipWeights, b.clipWeights) && a.sourceVertex == b.sourceVertex && same(a.varyings, b.varyings);
-}
-
-bool samePrimitive(const PrimitiveRecord& f, const PrimitiveRecord& g) {
-    bool v = true;
-    for (int k = 0; k < 3; ++k) v = v && sameVertex(f.v[k], g.v[k]);
-    return v && f.mesh == g.mesh && f.triangle == g.triangle && f.vertexRecords == g.vertexRecords &&
-           f.clipPlanesCrossed == g.clipPlanesCrossed && f.fanIndex == g.fanIndex && f.fanCount == g.fanCount &&
-           f.snapped == g.snapped && f.subpixelBits == g.subpixelBits && f.doubleAreaSnapped == g.doubleAreaSnapped &&
-           f.frontFacing == g.frontFacing && f.fate == g.fate && f.fragmentCount == g.fragmentCount;
-}
+using test::same;
+using test::samePrimitive;
 
 bool sameVertexRecord(const VertexRecord& a, const VertexRecord& b) {
     return a.mesh == b.mesh && a.index == b.index && same(a.posObject, b.posObject) && same(a.posWorld, b.posWorld) &&

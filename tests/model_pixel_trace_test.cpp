@@ -14,21 +14,14 @@
 #include "model/pixel_candidates.h"
 #include "model/stage1_vertex.h"
 #include "scene/builtin_scenes.h"
+#include "trace_records_equal.h"
 
 using namespace pl;
 
 namespace {
 
-// Bitwise equality of one field (floats by their bits: -0 and NaN payloads count).
-template <class T>
-bool same(const T& a, const T& b) {
-    return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
-
-bool sameVertex(const ClippedVertex& a, const ClippedVertex& b) {
-    return same(a.posClip, b.posClip) && same(a.posWindow, b.posWindow) && same(a.invW, b.invW) &&
-           same(a.clipWeights, b.clipWeights) && a.sourceVertex == b.sourceVertex && same(a.varyings, b.varyings);
-}
+using test::same;
+using test::sameVertex;
 
 struct Seen {
     int fragments = 0, clippedPrimitives = 0, losers = 0, textured = 0;
@@ -46,12 +39,7 @@ void expectSameRecords(const Scene& scene, const RenderSettings& s, int x, int y
     ASSERT_EQ(a.primitives.size(), b.primitives.size()) << at;
     for (size_t p = 0; p < a.primitives.size(); ++p) {
         const PrimitiveRecord &f = a.primitives[p], &g = b.primitives[p];
-        EXPECT_TRUE(f.mesh == g.mesh && f.triangle == g.triangle && f.vertexRecords == g.vertexRecords &&
-                    f.clipPlanesCrossed == g.clipPlanesCrossed && f.fanIndex == g.fanIndex &&
-                    f.fanCount == g.fanCount && f.snapped == g.snapped && f.subpixelBits == g.subpixelBits &&
-                    f.doubleAreaSnapped == g.doubleAreaSnapped && f.frontFacing == g.frontFacing &&
-                    f.fate == g.fate && f.fragmentCount == g.fragmentCount)
-            << at << " primitive " << p;
+        EXPECT_TRUE(test::samePrimitiveFields(f, g)) << at << " primitive " << p;
         for (int k = 0; k < 3; ++k) EXPECT_TRUE(sameVertex(f.v[k], g.v[k])) << at << " primitive " << p << " v" << k;
         seen.clippedPrimitives += f.clipPlanesCrossed != 0;
     }
