@@ -18,3 +18,7 @@ target_link_libraries(pipelens_shader_benchmarks PRIVATE pipelens_shader pipelen
 # before and after a change that must keep every frame to the bit.
 add_executable(pipelens_frame_hashes frame_hashes.cpp)
 target_link_libraries(pipelens_frame_hashes PRIVATE pipelens_model pipelens_scene pipelens_study pipelens_lesson)
+
+# Issue 16's probe: the 1M-sphere model frame back to back, after a pause, after llvmpipe's draw.
+add_executable(pipelens_pause_probe pause_probe.cpp)
+target_link_libraries(pipelens_pause_probe PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_study)

@@ -122,6 +122,17 @@ struct AssemblyOutput {
     // Reused from triangle to triangle.
     std::array<ClippedVertex, 3> scratchSource;
     ClippedPolygon scratchPolygon;
+
+    // Empty for the next frame, keeping what the vectors hold room for (FrameScratch).
+    void reset() {
+        triangles.clear();
+        bounds.clear();
+        primitives.clear();
+        recordCount = 0;
+        fanRuns.clear();
+        counts = {};
+        notes.clear();
+    }
 };
 
 // What one tile recorded while it was shaded.
@@ -130,6 +141,13 @@ struct FragmentSink {
     std::vector<FragmentRecord> fragments;
     std::vector<LightTermRecord> lightTerms;
     uint64_t shaded = 0, passed = 0;
+
+    void reset() {  // as AssemblyOutput::reset
+        summaries.clear();
+        fragments.clear();
+        lightTerms.clear();
+        shaded = passed = 0;
+    }
 };
 
 struct FrameState {
@@ -547,8 +565,8 @@ VertexRecord makeVertexRecord(const Mesh& mesh, uint32_t m, size_t i, const Vert
     return rec;
 }
 
-VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int threads, Trace& trace) {
-    VertexStageOutput stage;
+// Into `stage`, whose vectors keep their room from the frame before (FrameScratch).
+void runVertexStage(const Scene& scene, const FrameState& st, int threads, Trace& trace, VertexStageOutput& stage) {
     std::vector<VertexOutputs>& outputs = stage.outputs;
     outputs.resize(scene.meshes.size());
     stage.inWindow.resize(scene.meshes.size());
@@ -577,7 +595,6 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
             }
         });
     }
-    return stage;
 }
 
 // The triangles to rasterize, in submission order, with their bounds.
@@ -587,12 +604,12 @@ struct KeptTriangles {
 };
 
 // Stages 2–4 (setup) for every triangle, in ordered chunks. Fills `outputs` (which
-// own the triangles) and returns the triangles to rasterize in submission order;
-// appends records and counts to the trace.
-KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
-                                               const VertexStageOutput& vertexStage,
-                                               std::vector<AssemblyOutput>& outputs, Trace& trace,
-                                               uint32_t& recordCount, std::vector<FanRun>& fanRuns) {
+// own the triangles) and `kept`, the triangles to rasterize in submission order
+// (both emptied first, keeping their room: FrameScratch); appends records and
+// counts to the trace.
+void runAssembly(const Scene& scene, const FrameState& st, int threads, const VertexStageOutput& vertexStage,
+                 std::vector<AssemblyOutput>& outputs, KeptTriangles& kept, Trace& trace, uint32_t& recordCount,
+                 std::vector<FanRun>& fanRuns) {
     struct Job {
         uint32_t mesh, firstTriangle, endTriangle;
     };
@@ -600,9 +617,10 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
     for (uint32_t m = 0; m < scene.meshes.size(); ++m)
         for (uint32_t t = 0; t < scene.meshes[m].triangleCount(); t += kTrianglesPerJob)
             jobs.push_back({m, t, std::min<uint32_t>(t + kTrianglesPerJob, uint32_t(scene.meshes[m].triangleCount()))});
-    outputs.assign(jobs.size(), AssemblyOutput{});
+    outputs.resize(jobs.size());
     parallelFor(int(jobs.size()), threads, [&](int j, int) {
         const Job& job = jobs[j];
+        outputs[j].reset();
         const Mesh& mesh = scene.meshes[job.mesh];
         const VertexOutputs& vs = vertexStage.outputs[job.mesh];
         const std::vector<VertexInWindow>& ws = vertexStage.inWindow[job.mesh];
@@ -627,7 +645,8 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
     });
     // Merge in order; primitive record indices become global. The triangles stay
     // where the jobs made them (copying ~0.5 KB a triangle costs more than it saves).
-    KeptTriangles kept;
+    kept.triangles.clear();
+    kept.bounds.clear();
     size_t total = 0;
     size_t records = 0;
     for (const AssemblyOutput& out : outputs) {
@@ -664,21 +683,22 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
         c.zeroArea += out.counts.zeroArea;
         c.culled += out.counts.culled;
     }
-    return kept;
 }
 
 // Stages 4–7 tile by tile. Each tile lists the triangles whose bounds touch it,
-// in submission order, and is shaded by one worker.
+// in submission order, and is shaded by one worker. `bins` and `sinks` are
+// FrameScratch's, refilled.
 void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept, uint32_t recordCount,
-                    Trace& trace) {
+                    std::vector<std::vector<uint32_t>>& bins, std::vector<FragmentSink>& sinks, Trace& trace) {
     const std::vector<const RasterTriangle*>& triangles = kept.triangles;
     const TileGrid grid(st.settings.width, st.settings.height);
-    const std::vector<std::vector<uint32_t>> bins = binByTile(kept.bounds, grid);
+    binByTile(kept.bounds, grid, bins);
     // One sink per tile: a tile's records come out in primitive order already.
-    std::vector<FragmentSink> sinks(bins.size());
+    sinks.resize(bins.size());
     parallelFor(int(bins.size()), threads, [&](int tile, int) {
         const PixelRect rect = grid.rect(tile);
         FragmentSink& sink = sinks[size_t(tile)];
+        sink.reset();
         // glClear of colour, depth (2^24 − 1) and coverage, for this tile: the
         // frame's buffers come uninitialised (runModel), so the clear is written
         // here, in parallel and while the tile is in cache (llvmpipe also clears
@@ -950,6 +970,67 @@ private:
     mutable std::vector<uint32_t> nearPrimitives_;
 };
 
+// Every buffer a frame's stages fill, kept from render to render: reused, its
+// pages stay mapped and resident. Made afresh each render, a 1M-triangle frame
+// at 1280×720 took 4 000–19 000 fresh-page faults (16–75 MB: the kept triangles
+// and the 44 MB of vertex outputs), which a worker thread's malloc arena hands
+// back to the kernel as soon as they are freed (glibc unmaps a per-thread heap
+// once it is empty, whatever M_TRIM_THRESHOLD says) — measured with
+// bench/pause_probe.cpp. llvmpipe keeps its scene bins the same way.
+struct FrameScratch {
+    VertexStageOutput vertex;
+    std::vector<AssemblyOutput> assembled;  // one per clip/setup job
+    KeptTriangles kept;
+    std::vector<std::vector<uint32_t>> bins;  // per tile
+    std::vector<FragmentSink> sinks;          // per tile
+    size_t sizedFor = 0;  // the most source triangles a frame drawn with it had
+};
+
+// Scratch not in use. A render takes one (or makes one) and gives it back, so
+// renders that run at once (the GUI's jobs) never share one, and as many are
+// kept as ever ran at once.
+class ScratchPool {
+public:
+    std::unique_ptr<FrameScratch> take() {
+        std::lock_guard<std::mutex> lock(m_);
+        if (free_.empty()) return std::make_unique<FrameScratch>();
+        std::unique_ptr<FrameScratch> s = std::move(free_.back());
+        free_.pop_back();
+        return s;
+    }
+    void give(std::unique_ptr<FrameScratch> s) {
+        std::lock_guard<std::mutex> lock(m_);
+        free_.push_back(std::move(s));
+    }
+
+private:
+    std::mutex m_;
+    std::vector<std::unique_ptr<FrameScratch>> free_;
+};
+
+// One render's scratch, sized to its scene: scratch grown by a scene more than
+// eight times this one's triangle count is let go and made anew (a small scene
+// after the 1M sphere does not keep ~200 MB).
+class ScratchLease {
+public:
+    explicit ScratchLease(const Scene& scene) : s_(pool().take()) {
+        const size_t triangles = scene.triangleCount();
+        if (s_->sizedFor > 8 * std::max<size_t>(triangles, 4096)) s_ = std::make_unique<FrameScratch>();
+        s_->sizedFor = std::max(s_->sizedFor, triangles);
+    }
+    ~ScratchLease() { pool().give(std::move(s_)); }
+    ScratchLease(const ScratchLease&) = delete;
+    ScratchLease& operator=(const ScratchLease&) = delete;
+    FrameScratch* operator->() { return s_.get(); }
+
+private:
+    static ScratchPool& pool() {
+        static ScratchPool p;
+        return p;
+    }
+    std::unique_ptr<FrameScratch> s_;
+};
+
 }  // namespace
 
 namespace {
@@ -990,14 +1071,14 @@ Expected<RenderResult> runModel(const Scene& scene, std::shared_ptr<const Scene>
         runPixelOnly(scene, st, threads, trace);
     } else {
         // Stage 1: the vertex shader, once per vertex.
-        const VertexStageOutput vertexOutputs = runVertexStage(scene, st, threads, trace);
+        ScratchLease scratch(scene);
+        runVertexStage(scene, st, threads, trace, scratch->vertex);
         // Stages 2–4 (setup): clip, divide + viewport, triangle setup, in submission order.
-        std::vector<AssemblyOutput> assembled;
         uint32_t recordCount = 0;
         std::vector<FanRun> fanRuns;
-        KeptTriangles triangles = runAssembly(scene, st, threads, vertexOutputs, assembled, trace, recordCount, fanRuns);
+        runAssembly(scene, st, threads, scratch->vertex, scratch->assembled, scratch->kept, trace, recordCount, fanRuns);
         // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
-        runRasterStage(st, threads, triangles, recordCount, trace);
+        runRasterStage(st, threads, scratch->kept, recordCount, scratch->bins, scratch->sinks, trace);
         if (st.recordsOnDemand) {
             // The scene the records will be made from: the caller's snapshot, or a copy.
             if (!shared) shared = std::make_shared<const Scene>(scene);

@@ -37,15 +37,23 @@ struct TileGrid {
     }
 };
 
-// For each tile, the triangles (indices into `bounds`) whose bounds touch it, in order.
-inline std::vector<std::vector<uint32_t>> binByTile(const std::vector<PixelBounds>& bounds, const TileGrid& grid) {
-    std::vector<std::vector<uint32_t>> bins(size_t(grid.count()));
+// For each tile, the triangles (indices into `bounds`) whose bounds touch it, in
+// order, into `bins`: emptied first, their capacity kept (the model engine keeps
+// its bins from frame to frame, FrameScratch in model_engine.cpp).
+inline void binByTile(const std::vector<PixelBounds>& bounds, const TileGrid& grid,
+                      std::vector<std::vector<uint32_t>>& bins) {
+    bins.resize(size_t(grid.count()));
+    for (std::vector<uint32_t>& bin : bins) bin.clear();
     for (uint32_t i = 0; i < bounds.size(); ++i) {
         const PixelBounds& s = bounds[i];
         for (int ty = s.yMin / kTileSize; ty <= s.yMax / kTileSize; ++ty)
             for (int tx = s.xMin / kTileSize; tx <= s.xMax / kTileSize; ++tx)
                 bins[size_t(ty) * grid.tilesX + tx].push_back(i);
     }
+}
+inline std::vector<std::vector<uint32_t>> binByTile(const std::vector<PixelBounds>& bounds, const TileGrid& grid) {
+    std::vector<std::vector<uint32_t>> bins;
+    binByTile(bounds, grid, bins);
     return bins;
 }
 
