@@ -10,6 +10,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <dirent.h>
+#include <fstream>
+#include <map>
 #include <string>
 #include <thread>
 
@@ -33,6 +36,32 @@ Usage usageNow() {
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c);
     return {std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(),
             c.tv_sec * 1e3 + c.tv_nsec / 1e6, r.ru_minflt, r.ru_nvcsw, r.ru_nivcsw};
+}
+// Nanoseconds each thread of this process has run (/proc/self/task/*/schedstat), by name and id.
+std::map<std::string, double> threadRunNs() {
+    std::map<std::string, double> out;
+    DIR* d = opendir("/proc/self/task");
+    if (!d) return out;
+    while (dirent* e = readdir(d)) {
+        if (e->d_name[0] == '.') continue;
+        const std::string dir = std::string("/proc/self/task/") + e->d_name;
+        std::string comm;
+        double ns = 0;
+        std::ifstream(dir + "/comm") >> comm;
+        std::ifstream(dir + "/schedstat") >> ns;
+        out[comm + "/" + e->d_name] = ns;
+    }
+    closedir(d);
+    return out;
+}
+// Which threads ran during a stretch, and for how long (ms).
+void printThreadsSince(const std::map<std::string, double>& a) {
+    for (const auto& [name, ns] : threadRunNs()) {
+        auto it = a.find(name);
+        const double ms = (ns - (it == a.end() ? 0.0 : it->second)) / 1e6;
+        if (ms > 0.05) std::printf("  %s %.2f", name.c_str(), ms);
+    }
+    std::printf("\n");
 }
 void printSince(const char* what, const Usage& a) {
     const Usage b = usageNow();
@@ -69,9 +98,11 @@ int main(int argc, char** argv) {
             printSince("gl   ", u);
         }
         if (mode != "b2b") std::this_thread::sleep_for(std::chrono::milliseconds(40));
+        const auto threads = threadRunNs();
         const Usage u = usageNow();
         auto r = renderModel(scene, settings, TraceRequest::off());
         printSince("model", u);
+        printThreadsSince(threads);
     }
     draw.reset();
     gl.reset();
