@@ -216,3 +216,47 @@ TEST(ModelEngine, UncoveredPixelsHoldTheClear) {
         EXPECT_LT(covered, f.depth24.size() / 2);
     }
 }
+
+// The engine keeps its stages' buffers from render to render (FrameScratch in
+// model_engine.cpp): a frame must not depend on what the one before left in
+// them. Each render below is drawn again after others that fill the buffers
+// differently (more meshes and triangles, another size and tile grid, a frame
+// trace's sinks, another thread count) and must come out the same, counts too.
+TEST(ModelEngine, FramesDoNotDependOnTheRendersBeforeThem) {
+    struct Case {
+        const char* id;
+        int w, h, threads;
+        TraceRequest request;
+    };
+    const Case cases[] = {{"cube", 333, 211, 2, TraceRequest::off()},
+                          {"sphere-10k", 640, 480, 5, TraceRequest::frame(320, 240)},
+                          {"checker-plane", 200, 150, 1, TraceRequest::pixel(100, 75)},
+                          {"sphere", 400, 300, 2, TraceRequest::frame(200, 150)}};
+    std::vector<RenderResult> first;
+    for (const Case& c : cases) {
+        auto r = renderModel(scene(c.id), sized(c.w, c.h, c.threads), c.request);
+        ASSERT_TRUE(r.ok()) << c.id;
+        first.push_back(std::move(*r));
+    }
+    // In the other order, so each follows a different render than the first time.
+    for (size_t k = std::size(cases); k-- > 0;) {
+        const Case& c = cases[k];
+        auto again = renderModel(scene(c.id), sized(c.w, c.h, c.threads), c.request);
+        ASSERT_TRUE(again.ok()) << c.id;
+        const RenderResult& a = first[k];
+        EXPECT_EQ(a.frame.rgba8, again->frame.rgba8) << c.id;
+        EXPECT_EQ(a.frame.depth24, again->frame.depth24) << c.id;
+        EXPECT_EQ(a.frame.coverage, again->frame.coverage) << c.id;
+        EXPECT_EQ(std::memcmp(&a.trace.counts, &again->trace.counts, sizeof(Trace::Counts)), 0) << c.id;
+        EXPECT_EQ(a.trace.primitiveCount(), again->trace.primitiveCount()) << c.id;
+        EXPECT_EQ(a.trace.fragments.size(), again->trace.fragments.size()) << c.id;
+        ASSERT_EQ(a.trace.frameFragments.size(), again->trace.frameFragments.size()) << c.id;
+        for (size_t i = 0; i < a.trace.frameFragments.size(); ++i) {
+            const FragmentSummary& x = a.trace.frameFragments[i];
+            const FragmentSummary& y = again->trace.frameFragments[i];
+            ASSERT_TRUE(x.primitive == y.primitive && x.x == y.x && x.y == y.y && x.depth24 == y.depth24 &&
+                        x.rgba8 == y.rgba8)
+                << c.id << " fragment " << i;
+        }
+    }
+}
