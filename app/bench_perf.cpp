@@ -118,8 +118,11 @@ constexpr int kScalingSegments[] = {32, 100, 316, 1000};
 constexpr std::pair<int, int> kScalingSizes[] = {{320, 240}, {640, 480}, {1280, 720}, {1920, 1080}};
 
 int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
-    // Few runs by default: the 1M-triangle frame takes the model most of a second.
-    const int runs = o.runs > 0 ? o.runs : 3;
+    // Fewer runs by default than a scene's 7: every point times three peers,
+    // llvmpipe's 1M-triangle frames take a good part of a second, and a median
+    // of 3 moved ±30% on a shared machine (the model's own 1M frame is ~60 ms
+    // since it keeps its buffers between renders, FrameScratch).
+    const int runs = o.runs > 0 ? o.runs : 5;
     auto resolved = resolveScene("sphere", o);
     if (!resolved) {
         std::cerr << "pipelens: " << resolved.error().message() << "\n";
