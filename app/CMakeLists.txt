@@ -43,6 +43,7 @@ add_library(pipelens_gui STATIC
   gui/panels/interpolation_panel.cpp
   gui/panels/parameters_panel.cpp
   gui/panels/lesson_panel.cpp
+  gui/panels/lesson_markdown.cpp
   gui/panels/chart_panel.cpp
   gui/panels/predict_panel.cpp
   gui/backend/gui_gl.cpp

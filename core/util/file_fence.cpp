@@ -94,7 +94,7 @@ Expected<FencedFile> openFenced(const std::string& path, const FileFence& fence)
                                 byteSizeText(fence.maxBytes) + " pipelens reads for a " + role,
                      "use a smaller file"};
     file.size = uint64_t(info.st_size);
-    return std::move(file);
+    return file;  // moved implicitly (a local returned as Expected)
 }
 
 Expected<std::string> readFenced(const std::string& path, const FileFence& fence) {

@@ -1,6 +1,7 @@
 // Lesson text: the lesson's markdown with its equations as written (the font
 // has the glyphs). Headings, paragraphs, bullet lists and code/equation blocks.
 #include "gui/panels/panels.h"
+#include "gui/panels/lesson_markdown.h"
 
 #include <cctype>
 #include <cstdio>
@@ -117,9 +118,7 @@ LessonAction drawLessonPanel(const LessonInputs& in) {
             while (from > 0 && s[from - 1] == ' ') --from;
             s.erase(from, close == std::string::npos ? std::string::npos : close + 3 - from);
         }
-        for (const char* mark : {"**", "`"})
-            for (size_t at; (at = s.find(mark)) != std::string::npos;) s.erase(at, std::string(mark).size());
-        return s;
+        return withoutEmphasisMarks(s);
     };
     auto flush = [&] {
         if (!paragraph.empty()) {

@@ -36,17 +36,23 @@ void textAtSpaces(const std::string& text, const ImVec4* color) {
     if (color) ImGui::PushStyleColor(ImGuiCol_Text, *color);
     ImGui::BeginGroup();
     bool first = true;
-    for (size_t at = 0; at < text.size();) {
+    // A run of spaces keeps its width on the line (an equation's wide gaps); at a wrap it goes.
+    for (size_t at = 0, spaces = 0; at < text.size();) {
+        if (text[at] == ' ') {
+            ++spaces;
+            ++at;
+            continue;
+        }
         size_t end = text.find(' ', at);
         if (end == std::string::npos) end = text.size();
-        if (end > at) {
-            const char* b = text.c_str() + at;
-            const char* e = text.c_str() + end;
-            if (!first && ImGui::GetItemRectMax().x + spaceW + ImGui::CalcTextSize(b, e).x <= right) ImGui::SameLine(0, spaceW);
-            ImGui::TextUnformatted(b, e);  // a word wider than the whole line still wraps (at its punctuation)
-            first = false;
-        }
-        at = end + 1;
+        const char* b = text.c_str() + at;
+        const char* e = text.c_str() + end;
+        const float gap = spaceW * float(spaces);
+        if (!first && ImGui::GetItemRectMax().x + gap + ImGui::CalcTextSize(b, e).x <= right) ImGui::SameLine(0, gap);
+        ImGui::TextUnformatted(b, e);  // a word wider than the whole line still wraps (at its punctuation)
+        first = false;
+        spaces = 0;
+        at = end;
     }
     if (first) ImGui::TextUnformatted("");
     ImGui::EndGroup();
