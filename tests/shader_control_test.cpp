@@ -205,6 +205,32 @@ void main() {
     }
 }
 
+// Three per-lane indices in one write (piglit's variable-indexing/*-index-col-row-wr):
+// m[i][c][r] = v lands in element i, column c, row r of that lane and nowhere else.
+TEST(ShaderControl, ThreeDynamicIndicesWriteInPlace) {
+    auto s = build(R"(#version 130
+in float a;
+out vec4 c;
+void main() {
+    mat2 m[3];
+    for (int k = 0; k < 3; ++k) m[k] = mat2(0.0);
+    int i = int(a) % 3, col = int(a) % 2, row = (int(a) / 2) % 2;
+    m[i][col][row] = a + 1.0;
+    float sum = 0.0;
+    for (int k = 0; k < 3; ++k) sum += m[k][0][0] + m[k][0][1] + m[k][1][0] + m[k][1][1];
+    c = vec4(m[i][col][row], sum, m[(i + 1) % 3][col][row], 0.0);
+}
+)");
+    ASSERT_TRUE(s);
+    Fragments f = laneNumbers(*s);
+    f.run(*s);
+    for (int l = 0; l < kLanes; ++l) {
+        EXPECT_EQ(f.color(0, l), float(l) + 1.0f) << l;  // written where it was aimed
+        EXPECT_EQ(f.color(1, l), float(l) + 1.0f) << l;  // and only there
+        EXPECT_EQ(f.color(2, l), 0.0f) << l;
+    }
+}
+
 TEST(ShaderControl, SwitchWithFallThroughAndDefault) {
     auto s = build(R"(#version 130
 in float a;

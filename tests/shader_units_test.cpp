@@ -119,3 +119,22 @@ TEST(ShaderUnits, ACompileErrorNamesTheLineOfItsOwnSection) {
     EXPECT_NE(r.reason.find("units.shader_test:7:"), std::string::npos) << r.reason;
     EXPECT_EQ(r.reason.find('@'), std::string::npos) << r.reason;
 }
+
+// A uniform belongs to the program: an initializer written in the vertex stage
+// sets the uniform the fragment stage declares without one (GLSL 4.50 §4.3.5;
+// piglit's uniform-initializer/fs-*-set-by-other-stage), whichever stage reads it.
+TEST(ShaderUnits, AUniformInitializerInOneStageSetsTheOther) {
+    const char* vertex = "#version 120\nuniform float uf = 5.75;\nuniform vec2 uv = vec2(-2.5, 0.125);\n"
+                         "void main() { gl_Position = gl_Vertex; }\n";
+    const char* fragment = "#version 120\nuniform float uf;\nuniform vec2 uv;\n"
+                           "void main() { gl_FragColor = vec4(uf, uv, 1.0); }\n";
+    auto made = GlslInterpreter::create({{"i.vert", vertex}}, {{"i.frag", fragment}});
+    ASSERT_TRUE(made) << made.error().message();
+    shadertest::Fragments f(1);
+    f.run(**made);
+    for (int l = 0; l < pl::kLanes; ++l) {
+        EXPECT_EQ(f.color(0, l), 5.75f) << l;
+        EXPECT_EQ(f.color(1, l), -2.5f) << l;
+        EXPECT_EQ(f.color(2, l), 0.125f) << l;
+    }
+}

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <array>
 #include <cstring>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -106,13 +107,22 @@ Status GlslInterpreter::setup() {
     vsImage_ = image(vs_.program);
     fsImage_ = image(fs_.program);
 
+    // A uniform is the program's, not a stage's: an initializer written in one
+    // stage sets the uniform that the other stage declares without one (GLSL 4.50
+    // §4.3.5; piglit's uniform-initializer/*-set-by-other-stage).
+    std::map<std::string, const glslang::TConstUnionArray*> initializers;
+    for (const std::vector<GlobalSymbol>* globals : {&vs_.globals, &fs_.globals})
+        for (const GlobalSymbol& g : *globals)
+            if (g.type->getQualifier().storage == EvqUniform && g.initializer) initializers.emplace(g.name, g.initializer);
     auto addUniform = [&](const GlobalSymbol& g, int stage) {
         std::vector<ComponentLanes>& img = stage == kVertexStage ? vsImage_ : fsImage_;
         std::vector<BasicType> types;
         componentTypes(*g.type, types);
-        if (g.initializer) {  // uniform float x = 1.0; (GLSL 4.50 §4.3.5)
-            for (int i = 0; i < g.components && i < g.initializer->size(); ++i) {
-                const TConstUnion& u = (*g.initializer)[i];
+        const auto initializer = initializers.find(g.name);
+        if (initializer != initializers.end()) {  // uniform float x = 1.0; (GLSL 4.50 §4.3.5)
+            const glslang::TConstUnionArray& values = *initializer->second;
+            for (int i = 0; i < g.components && i < values.size(); ++i) {
+                const TConstUnion& u = values[i];
                 double v = u.getType() == EbtInt ? u.getIConst() : u.getType() == EbtUint ? u.getUConst()
                            : u.getType() == EbtBool ? u.getBConst() : u.getDConst();
                 writeComponent(img[size_t(g.firstRegister + i)], types[size_t(i)], v);

@@ -151,6 +151,13 @@ LValue Lowerer::indexed(TIntermBinary* node) {
                 out.root = nullptr;
             }
             const Location& f = base.locs[0];
+            // a[i][j]: the indices add up in one span, once for the whole element, so that
+            // a third index (a[i][j][k] = …) still finds its base contiguous and writes in place.
+            int summed = kNoIndex;
+            if (f.index != kNoIndex) {
+                summed = temp();
+                emit(Base::Add, BasicType::Int, summed, f.index, scaled);
+            }
             for (int j = 0; j < elementSize; ++j) {
                 Location l;
                 if (f.index == kNoIndex) {
@@ -158,12 +165,11 @@ LValue Lowerer::indexed(TIntermBinary* node) {
                     l.reg = j;
                     l.span = elements * elementSize;
                     l.index = scaled;
-                } else {  // a[i][j]: the indices add up in one span
+                } else {
                     l.base = f.base;
                     l.reg = f.reg + j;
                     l.span = f.span;
-                    l.index = temp();
-                    emit(Base::Add, BasicType::Int, l.index, f.index, scaled);
+                    l.index = summed;
                 }
                 out.locs.push_back(l);
                 out.types.push_back(base.types.at(size_t(j)));
