@@ -35,8 +35,8 @@ using namespace pl;
 struct Size {
     int width, height;
 };
-constexpr Size kSizes[] = {{640, 480}, {1280, 720}};
-const char* const kScenes[] = {"sphere", "checker-plane", "sphere-10k"};
+constexpr Size kSizes[] = {{640, 480}, {1280, 720}, {1920, 1080}};
+const char* const kScenes[] = {"sphere", "checker-plane", "sphere-10k", "textured-plane", "triangle"};
 
 struct Recording {
     const char* name;

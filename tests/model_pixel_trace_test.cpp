@@ -117,6 +117,35 @@ TEST(PixelTrace, PixelRunEqualsTheFramesPixelTraceOnEveryLesson) {
     EXPECT_GT(seen.fragments, 50);
 }
 
+// The frame looks for the picked pixel group by group (eight covered pixels of a
+// triangle at a time, in raster order): every place a pixel can have in a group
+// — a run's first and last pixels, lanes 0–7, a group spanning two rows — must
+// still give its record. The triangle scene's one triangle covers long runs;
+// every pixel of a 41×3 block inside it is picked in turn, each giving exactly
+// one fragment record, equal to the one-pixel run's.
+TEST(PixelTrace, ThePickIsFoundInEveryLaneOfALargeTriangle) {
+    auto scene = makeBuiltinScene("triangle");
+    ASSERT_TRUE(scene);
+    RenderSettings s;
+    s.width = 200;
+    s.height = 150;
+    Seen seen;
+    int picks = 0, covered = 0;
+    auto off = renderModel(*scene, s, TraceRequest::off());
+    ASSERT_TRUE(off);
+    for (int y = 60; y < 63; ++y)
+        for (int x = 80; x < 121; ++x) {
+            const int before = seen.fragments;
+            expectSameRecords(*scene, s, x, y, "triangle", seen);
+            ++picks;
+            const bool isCovered = off->frame.coverage[size_t(y) * s.width + x] != 0;
+            covered += isCovered;
+            EXPECT_EQ(seen.fragments - before, isCovered ? 1 : 0) << x << "," << y;
+        }
+    EXPECT_EQ(picks, 123);
+    EXPECT_GT(covered, 100);  // the block lies inside the triangle, bar a few pixels
+}
+
 // Triangles the clipper cuts go through the frame's general path in both runs:
 // the plane scenes with the eye just above the plane, looking along it, so the
 // near plane and the sides cut the triangles around the eye.

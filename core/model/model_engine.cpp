@@ -392,8 +392,16 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     const RenderSettings& settings = st.settings;
     Frame& frame = st.frame;
     const bool summarize = st.request.wantsFrame();
-    // Whether this triangle can hold the picked pixel's record (checked once, not per lane).
-    const bool picking = rt.primitiveRecord >= 0 && st.request.granularity != Granularity::Off;
+    // Whether these lanes hold the picked pixel's record: checked per group of
+    // eight, not per triangle, or the whole of a large triangle under the pick
+    // (a screen-filling floor) took the lane-by-lane path below (1920×1080:
+    // a one-pixel trace cost 1.3–1.5× a frame without one). The lanes come in
+    // raster order (rows bottom to top), so a group whose rows miss the pick's
+    // is passed over before its lanes are compared.
+    const int pickX = st.request.pixelX, pickY = st.request.pixelY;
+    const bool picking = rt.primitiveRecord >= 0 && st.request.granularity != Granularity::Off &&
+                         f.y[0] <= pickY && pickY <= f.y[f.count - 1] &&
+                         anyLane((f.x == pickX) & (f.y == pickY) & (IntLanes{0, 1, 2, 3, 4, 5, 6, 7} < f.count));
     // Early depth test (§14.9 allows it: lit.frag writes no depth and has no side
     // effects): only z is interpolated until a lane has passed.
     interpolateDepthLanes(rt.setup, f);
