@@ -408,6 +408,10 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     const IntLanes fragmentDepth24 = depth24Lanes(f.zWindow);
     const Material& material = st.meshUniforms[rt.mesh].material;
     const Texture* texture = st.baseColorTextures[rt.mesh];
+    // lit.frag reads uv only for the texture and the procedural checker
+    // (albedoAt): without either, its two components are not interpolated.
+    uint32_t varyingMask = st.varyingMask;
+    if (!texture && !(material.checkerCount > 0.0f)) varyingMask &= ~(1u << int(Varying::Uv));
     Vec3<FloatLanes> sample;
     FloatLanes sampleAlpha = splat<FloatLanes>(1.0f);
     // A MASK material's fragment shader discards where alpha < alphaCutoff, so
@@ -416,7 +420,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     const bool masked = material.alphaMode == Material::AlphaMode::Mask;
     std::array<bool, kLanes> discarded{};
     if (masked) {
-        interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
+        interpolateVaryingsLanes(rt.v, rt.setup, settings, varyingMask, f);
         if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha);
         const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
                                                texture ? &sampleAlpha : nullptr);
@@ -428,6 +432,12 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // Only lanes that hold a covered pixel and passed are lit.
     FloatMask wanted{};
     const bool plain = !masked && !summarize && !picking;
+    // Eight pixels side by side on one row (most groups of a large triangle:
+    // the lanes come in raster order, so eight on a row spanning seven columns
+    // are consecutive): the depths, colours and coverage are read and written
+    // as whole vectors, not lane by lane (a third of shadeFragments' own
+    // instructions at 1920×1080 were those lane loops).
+    const bool run = plain && f.count == kLanes && f.y[0] == f.y[kLanes - 1] && f.x[kLanes - 1] - f.x[0] == kLanes - 1;
     if (plain) {
         // The frame without a record (nothing discarded, no record to make):
         // the depth test in all lanes at once, then the passing lanes' writes.
@@ -435,13 +445,24 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         const IntLanes laneIndex{0, 1, 2, 3, 4, 5, 6, 7};
         const IntLanes pixel = f.y * frame.width + f.x;  // below 8192² < 2^31
         IntLanes stored;
-        for (int i = 0; i < kLanes; ++i) stored[i] = int32_t(frame.depth24[size_t(pixel[i])]);
+        if (run) std::memcpy(&stored, &frame.depth24[size_t(pixel[0])], sizeof stored);
+        else for (int i = 0; i < kLanes; ++i) stored[i] = int32_t(frame.depth24[size_t(pixel[i])]);
         IntLanes pass = laneIndex < f.count;
         if (settings.depthTest) pass &= fragmentDepth24 < stored;
-        for (int i = 0; i < f.count; ++i) {
-            passed[i] = pass[i] != 0;
-            passedCount += passed[i];
-            if (passed[i] && settings.depthTest) frame.depth24[size_t(pixel[i])] = uint32_t(fragmentDepth24[i]);
+        if (run) {
+            // The failing lanes write back the depth they read: the same bytes.
+            const IntLanes depth = pass ? fragmentDepth24 : stored;
+            if (settings.depthTest) std::memcpy(&frame.depth24[size_t(pixel[0])], &depth, sizeof depth);
+            for (int i = 0; i < kLanes; ++i) {
+                passed[i] = pass[i] != 0;
+                passedCount += passed[i];
+            }
+        } else {
+            for (int i = 0; i < f.count; ++i) {
+                passed[i] = pass[i] != 0;
+                passedCount += passed[i];
+                if (passed[i] && settings.depthTest) frame.depth24[size_t(pixel[i])] = uint32_t(fragmentDepth24[i]);
+            }
         }
         wanted = pass;
     }
@@ -470,7 +491,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
 
     // Only the varyings the fragment shader reads (a masked triangle's are in already).
     if (!masked) {
-        interpolateVaryingsLanes(rt.v, rt.setup, settings, st.varyingMask, f);
+        interpolateVaryingsLanes(rt.v, rt.setup, settings, varyingMask, f);
         if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha);
     }
     if (!plain)
@@ -497,6 +518,22 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
             std::memcpy(&code, out.data(), 4);
             rgba[i] = int32_t(code);
         }
+    }
+    if (run && !blend && !settings.srgbOutput) {
+        // As the loop below, the lanes that failed writing back what they read.
+        const size_t first = size_t(f.y[0]) * frame.width + f.x[0];
+        IntLanes old;
+        std::memcpy(&old, &frame.rgba8[first * 4], sizeof old);
+        const IntLanes written = wanted ? rgba : old;
+        std::memcpy(&frame.rgba8[first * 4], &written, sizeof written);
+        using ByteLanes [[gnu::vector_size(kLanes)]] = uint8_t;
+        ByteLanes coverage;
+        std::memcpy(&coverage, &frame.coverage[first], sizeof coverage);
+        coverage |= __builtin_convertvector(wanted & 1, ByteLanes);
+        std::memcpy(&frame.coverage[first], &coverage, sizeof coverage);
+        sink.shaded += uint64_t(passedCount);
+        sink.passed += uint64_t(passedCount);
+        return;
     }
     for (int i = 0; i < f.count; ++i) {
         if (!passed[i]) continue;
