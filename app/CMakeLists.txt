@@ -19,6 +19,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(PIPELENS_IMGUI_OPENGL3 /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
 add_library(pipelens_gui STATIC
   gui/session.cpp
+  gui/latency_log.cpp
   gui/session_shaders.cpp
   gui/shader_editor.cpp
   gui/panels/shader_panel.cpp

@@ -15,6 +15,8 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -122,6 +124,15 @@ int main(int argc, char** argv) {
             lastSeen = t;
             previous = now;
         }
+    }
+    if (std::getenv("WINDOW_LATENCY_STAMPS")) {  // CLOCK_MONOTONIC ms, as pipelens' PIPELENS_LATENCY_LOG
+        auto stamp = [](Clock::time_point t) {
+            timespec now{};
+            clock_gettime(CLOCK_MONOTONIC, &now);
+            return double(now.tv_sec) * 1e3 + double(now.tv_nsec) / 1e6 - msBetween(t, Clock::now());
+        };
+        std::fprintf(stderr, "window_latency: input at %.3f, last input at %.3f, first change at %.3f, last change at %.3f\n",
+                     stamp(first), stamp(last), stamp(first) + firstChange, stamp(last) + lastChange);
     }
     std::printf("%s first_change_ms=%.1f last_change_ms=%.1f%s\n", what.c_str(), firstChange, lastChange,
                 firstChange < 0 ? " (no change seen)" : "");

@@ -7,6 +7,7 @@
 
 #include "data_paths.h"
 #include "gui/export.h"
+#include "gui/latency_log.h"
 #include "gui/panels/line_view_panel.h"
 #include "gui/panels/panels.h"
 #include "lesson/lesson.h"
@@ -282,11 +283,13 @@ void GuiApp::uploadTextures() {
         }
         uploadedGeneration_ = session_.generation();
         uploadedStep_.reset();
+        latencyMark("views uploaded");
     }
     if (sel_.stepping && session_.modelHasFrameTrace() && (!uploadedStep_ || *uploadedStep_ != sel_.step)) {
         Frame partial = partialFrame(session_.model().trace, sel_.step, clearRgba8(session_.scene()));
         partialTex_.upload(partial.width, partial.height, partial.rgba8);
         uploadedStep_ = sel_.step;
+        latencyMark("partial frame uploaded");
     }
 }
 
@@ -523,6 +526,7 @@ void GuiApp::drawTabs(bool presentation) {
         in.loadedSettings = &loadedSettings_;
         shaderEditor_.drawUniforms(session_, style);  // a user pair's own uniforms first, if any
         if (drawParametersPanel(in)) {
+            latencyMark("parameter changed");
             rememberForUndo();
             session_.editScene() = std::move(scene);
             session_.editSettings() = settings;

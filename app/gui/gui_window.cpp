@@ -14,6 +14,7 @@
 #include "gl/gl_engine.h"
 #include "gui/backend/fonts.h"
 #include "gui/backend/gui_gl.h"
+#include "gui/latency_log.h"
 #include "gui/session.h"
 
 namespace pl::gui {
@@ -33,6 +34,17 @@ void onGlfwError(int, const char*) {}
 void onKey(GLFWwindow*, int key, int, int action, int mods) {
     if (gApp && action == GLFW_PRESS && key >= 0 && key < 512)
         gApp->keyPressed(key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0);
+}
+
+// Installed before ImGui's backend, which chains them: the input's arrival, for
+// the latency log (latency_log.h) only.
+bool gButtonDown = false;
+void onMouseButton(GLFWwindow*, int button, int action, int) {
+    gButtonDown = action == GLFW_PRESS;
+    latencyMark("glfw button %d %s", button, action == GLFW_PRESS ? "press" : "release");
+}
+void onCursor(GLFWwindow*, double x, double y) {
+    if (gButtonDown) latencyMark("glfw motion %.0f %.0f", x, y);
 }
 
 GlProcLoader glfwLoader() { return reinterpret_cast<GlProcLoader>(&glfwGetProcAddress); }
@@ -67,6 +79,10 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
     glfwSwapInterval(1);
     glfwSetDropCallback(window, onDrop);
     glfwSetKeyCallback(window, onKey);
+    if (latencyLogOn()) {
+        glfwSetMouseButtonCallback(window, onMouseButton);
+        glfwSetCursorPosCallback(window, onCursor);
+    }
     if (!loadGl(glfwLoader())) {
         std::cerr << "pipelens gui: could not load GL entry points\n";
         glfwDestroyWindow(window);
@@ -123,6 +139,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                     app.dropFiles(gDropped);
                     gDropped.clear();
                 }
+                latencyMark("frame %d start", frame);
                 auto now = std::chrono::steady_clock::now();
                 float dt = std::chrono::duration<float>(now - last).count();
                 last = now;
@@ -131,12 +148,14 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 ImGui::NewFrame();
                 app.frame(dt);
                 ImGui::Render();
+                latencyMark("frame %d built", frame);
                 auto t0 = std::chrono::steady_clock::now();
                 int fw = 0, fh = 0;
                 glfwGetFramebufferSize(window, &fw, &fh);
                 clearDefaultFramebuffer(fw, fh, 0.08f, 0.08f, 0.1f);
                 ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
                 glfwSwapBuffers(window);
+                latencyMark("frame %d presented", frame);
                 app.recordRenderTime(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
                 if (o.frames > 0 && ++frame >= o.frames) break;
                 if (o.frames == 0) ++frame;

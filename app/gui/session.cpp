@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "gl/gl_engine.h"
+#include "gui/latency_log.h"
 #include "lesson/lesson.h"
 #include "lesson/lesson_check.h"
 #include "model/model_engine.h"
@@ -84,7 +85,9 @@ void Session::workerMain(GlWorkerContext gl) {
             task = std::move(task_);
             task_ = nullptr;
         }
+        latencyMark("worker task start");
         task();
+        latencyMark("worker task end");
         {
             std::lock_guard<std::mutex> lock(mutex_);
             taskRunning_ = false;
@@ -133,6 +136,7 @@ void Session::warmVariants() {
                 return;
             }
         }
+        latencyMark("warm variant %s", variantKey(s).c_str());
         // A 16x16 frame builds the program and llvmpipe's shader for this state
         // (with the probe and without: the front end draws both ways).
         s.width = s.height = 16;
@@ -293,8 +297,10 @@ Session::Output Session::render(const Job& job) {
         auto t0 = std::chrono::steady_clock::now();
         glEngine_->setUserUniforms(job.userUniforms);
         const TraceRequest request = job.pick ? TraceRequest::pixel(job.pick->x, job.pick->y) : TraceRequest::off();
+        latencyMark("gl start");
         auto r = glEngine_->render(*job.scene, job.settings, request);
         out.timings.glMs = msSince(t0);
+        latencyMark("gl end %.1f ms", out.timings.glMs);
         if (r) out.gl = std::move(*r);
         else glError = "GL engine: " + r.error().message();
     }
@@ -317,10 +323,12 @@ void Session::renderModelSide(const Job& job, Output& out, std::string& error) {
                                                                : TraceRequest::off())
                                      : job.pick    ? TraceRequest::frame(job.pick->x, job.pick->y)
                                                    : TraceRequest::frame();
+        latencyMark("model start (%s)", job.modelPixelOnly ? "pixel only" : job.stepping ? "frame trace" : "pixel trace");
         auto r = interpreter_         ? renderModelWithPair(job, out.picked)
                  : job.modelPixelOnly ? renderModelPixel(scene, job.settings, job.pick->x, job.pick->y)
                                       : renderModel(job.scene, job.settings, request);
         out.timings.modelMs = msSince(t0);
+        latencyMark("model end %.1f ms", out.timings.modelMs);
         if (r) out.model = std::move(*r);
         else error = "model engine: " + r.error().message();
     }
@@ -396,6 +404,7 @@ bool replacePickRecords(Trace& frame, Trace&& pixel, const Pick& pick) {
 
 // UI thread, worker idle: the job's results become the ones shown.
 void Session::takeOutput() {
+    latencyMark("result taken");
     jobRunning_ = false;
     Output& out = output_;
     if (out.model && job_.modelPixelOnly && modelHasFrameTrace()) {
@@ -569,6 +578,8 @@ bool Session::update(Selection& sel) {
     job_ = job;
     jobRunning_ = true;
     jobStart_ = std::chrono::steady_clock::now();
+    latencyMark("job posted: model %d%s gl %d what-ifs %d stepping %d", int(job.model),
+                job.modelPixelOnly ? " (pixel only)" : "", int(job.gl), int(job.qualifierRuns), int(job.stepping));
     post([this] { output_ = render(job_); });
     // A short wait (bounded, so input never waits long): a quick result — a new
     // pick's pixel-only records, the what-ifs — shows in this very frame.
