@@ -15,6 +15,8 @@ target_link_libraries(pipelens PRIVATE pipelens_model pipelens_model_shaders pip
 # (IMGUI_IMPL_OPENGL_LOADER_CUSTOM; STACK.md), taking the place of the copy in
 # libimgui.a, so the same backend draws under GLFW and under OSMesa.
 find_package(glfw3 3.3 REQUIRED)
+find_package(X11 REQUIRED)  # the GL engine's own display connection (gui/backend/glx_engine_context.h)
+find_package(OpenGL REQUIRED COMPONENTS GLX)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(PIPELENS_IMGUI_OPENGL3 /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
 add_library(pipelens_gui STATIC
@@ -49,6 +51,7 @@ add_library(pipelens_gui STATIC
   gui/backend/gui_gl.cpp
   gui/backend/fonts.cpp
   gui/backend/osmesa_surface.cpp
+  gui/backend/glx_engine_context.cpp
   ${PIPELENS_IMGUI_OPENGL3}
 )
 set_source_files_properties(${PIPELENS_IMGUI_OPENGL3} PROPERTIES
@@ -58,7 +61,7 @@ target_include_directories(pipelens_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVA
 target_compile_definitions(pipelens_gui PUBLIC PIPELENS_HAVE_LESSON)
 target_link_libraries(pipelens_gui
   PUBLIC pipelens_model pipelens_model_shaders pipelens_gl pipelens_lesson pipelens_lesson_check pipelens_study PkgConfig::IMGUI
-  PRIVATE pipelens_glad glfw PkgConfig::OSMESA)
+  PRIVATE pipelens_glad glfw PkgConfig::OSMESA X11::X11 OpenGL::GLX)
 target_sources(pipelens PRIVATE gui/gui_run.cpp)
 target_link_libraries(pipelens PRIVATE pipelens_gui)
 

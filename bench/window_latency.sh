@@ -28,22 +28,41 @@ stop_gui() {  # says so if the window went away before it was closed
     else wait "$gui"; echo "the window exited early (status $?); its log: $log"; tail -5 "$log"; fi
 }
 
+results=$(mktemp)
+measure() {  # LABEL ARGS…: one measurement, printed and kept for the medians
+    local label=$1; shift
+    local line
+    line=$("$tool" "$@")
+    echo "$label $line"
+    echo "$label $line" >>"$results"
+}
+median() {  # LABEL FIELD: the median of FIELD over LABEL's lines ("-" if none)
+    grep "^$1 " "$results" | sed -n "s/.*$2=\([-0-9.]*\).*/\1/p" | sort -g |
+        awk '{ v[NR] = $1 } END { if (NR == 0) print "-"; else if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
+
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
 start_gui parameters
 for ((i = 0; i < repeats; ++i)); do
     dx=$(( i % 2 ? -30 : 30 ))
     x=$(( i % 2 ? 766 : 736 ))
-    echo -n "gl view:    "; "$tool" drag "$x" 113 "$dx" 200 235
-    echo -n "model view: "; "$tool" drag "$(( x + dx ))" 113 "$(( -dx ))" 520 235
+    measure "gl view:   " drag "$x" 113 "$dx" 200 235
+    measure "model view:" drag "$(( x + dx ))" 113 "$(( -dx ))" 520 235
 done
 stop_gui
 
 start_gui fragment
 for ((i = 0; i < repeats; ++i)); do
-    echo -n "pick:       "; "$tool" click $(( 180 + 10 * i )) $(( 250 - 5 * i )) 686 58
+    measure "pick:      " click $(( 180 + 10 * i )) $(( 250 - 5 * i )) 686 58
 done
 for ((i = 0; i < repeats; ++i)); do
-    echo -n "step:       "; "$tool" click 131 532 280 552
+    measure "step:      " click 131 532 280 552
 done
 stop_gui
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
+# Medians over the repeats (the targets are medians): first_change from the first
+# input event, last_change from the last (the release).
+for label in "gl view:   " "model view:" "pick:      " "step:      "; do
+    echo "median $label first_change_ms=$(median "$label" first_change_ms) last_change_ms=$(median "$label" last_change_ms)"
+done
+rm -f "$results"

@@ -182,5 +182,56 @@ TEST(GuiSession, ParameterChangeWhileSteppingShowsTheViewsFirst) {
     EXPECT_TRUE(session.modelHasFrameTrace()) << "the partial frame lost its trace";
 }
 
+// A click in the GL view picks a pixel, and the inspector drawn in that very
+// frame is the new pick's: the pick's job goes as soon as the scene view has
+// seen the click, before the inspector is built (issue 13: a pick within 20 ms,
+// one frame). Synchronous here, so the job's end does not depend on a clock.
+TEST(GuiSession, ClickedPickFillsTheInspectorInItsFrame) {
+    auto ui = openLesson("05-point-lights");
+    ASSERT_TRUE(ui);
+    ui->app().showTab(Tab::Fragment);
+    settle(*ui);
+    const std::optional<Pick> before = ui->app().selection().pick;
+    ASSERT_EQ(ui->app().inspectedPick(), before);
+    const ImVec2 onGlImage(150, 200);  // the side-by-side view's left image at 1280x720, scale 1
+    ui->frame([&](ImGuiIO& io) { io.MousePos = onGlImage; });
+    ui->frame([&](ImGuiIO& io) {
+        io.MousePos = onGlImage;
+        io.MouseDown[0] = true;
+    });
+    const std::optional<Pick> picked = ui->app().selection().pick;
+    ASSERT_TRUE(picked);
+    ASSERT_NE(picked, before) << "the click did not pick a new pixel";
+    EXPECT_EQ(ui->app().inspectedPick(), picked) << "the inspector drawn with the click was the old pick's";
+    EXPECT_EQ(ui->session().renderedPick(), picked);
+}
+
+// The stepper's ▶ button steps, and the model view's partial frame shows that
+// step in the same frame (it used to be uploaded at the next frame's start).
+TEST(GuiSession, SteppedFrameShowsInItsFrame) {
+    auto ui = openLesson05Stepping();
+    ASSERT_TRUE(ui);
+    ui->session().setSynchronous(true);
+    // Step once by key first: the partial frame is on screen from then on.
+    ui->frame([](ImGuiIO& io) { io.KeysDown[GLFW_KEY_RIGHT] = true; });
+    ui->frame([](ImGuiIO& io) { io.KeysDown[GLFW_KEY_RIGHT] = false; });
+    settle(*ui);
+    const Step before = ui->app().selection().step;
+    ASSERT_EQ(ui->app().shownStep(), before);
+    const ImVec2 nextButton(131, 532);  // ▶ in the stepper at 1280x720, scale 1 (bench/window_latency.sh)
+    ui->frame([&](ImGuiIO& io) { io.MousePos = nextButton; });
+    ui->frame([&](ImGuiIO& io) {
+        io.MousePos = nextButton;
+        io.MouseDown[0] = true;
+    });
+    ui->frame([&](ImGuiIO& io) {  // released: the button fires
+        io.MousePos = nextButton;
+        io.MouseDown[0] = false;
+    });
+    const Step after = ui->app().selection().step;
+    ASSERT_NE(after, before) << "the click on the step button did not step";
+    EXPECT_EQ(ui->app().shownStep(), after) << "the partial frame shown is the step before";
+}
+
 }  // namespace
 }  // namespace pl::gui

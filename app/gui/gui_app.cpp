@@ -379,6 +379,9 @@ void GuiApp::frame(float dt) {
     // until the next input, and the result shows one frame sooner.
     sel_.partialShown = stepTouched_;
     session_.update(sel_);
+    // A step taken by this frame's widgets (the stepper's buttons, a key) is in
+    // this frame's picture too: ImGui draws the textures only at Render().
+    uploadTextures();
     times_.lastUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times_.averageUiMs = average(uiHistory_, times_.lastUiMs);
     ++times_.frames;
@@ -644,7 +647,12 @@ void GuiApp::drawLayout() {
         in.glUnavailable = session_.glError();
         in.updating = session_.busy();
         in.style = style;
+        const std::optional<Pick> pickBefore = sel_.pick;
         drawSceneViewPanel(in, sel_);
+        // A click picked a new pixel: its job (the model's pixel alone, ~1 ms)
+        // goes now, with a short bounded wait, so the inspector drawn below in
+        // this same frame has the new pick's rows (issue 13: a pick within 20 ms).
+        if (sel_.pick != pickBefore) session_.update(sel_);
         if (!session_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", session_.error().c_str());
         if (!message_.empty()) {
             ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s", message_.c_str());

@@ -79,6 +79,10 @@ public:
     const FrameTimes& times() const { return times_; }
     // What the fragment inspector shows now (the --dump-inspector text).
     const InspectorView& inspectorView();
+    // The pick the inspector drawn last is for, and the step the model view's
+    // partial frame holds (issue 13: both follow an input within its frame).
+    const std::optional<Pick>& inspectedPick() const { return inspectorPick_; }
+    const std::optional<Step>& shownStep() const { return uploadedStep_; }
     float uiScale() const { return scale_; }
     bool presentation() const { return presentation_; }
     // Ask for presentation mode on or off / another UI scale; applied when the next frame starts.

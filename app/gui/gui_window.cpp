@@ -1,6 +1,7 @@
 #include "gui/gui_window.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "data_paths.h"
 #include "gl/gl_engine.h"
 #include "gui/backend/fonts.h"
+#include "gui/backend/glx_engine_context.h"
 #include "gui/backend/gui_gl.h"
 #include "gui/latency_log.h"
 #include "gui/session.h"
@@ -46,6 +48,8 @@ void onMouseButton(GLFWwindow*, int button, int action, int) {
 void onCursor(GLFWwindow*, double x, double y) {
     if (gButtonDown) latencyMark("glfw motion %.0f %.0f", x, y);
 }
+
+constexpr std::chrono::milliseconds kBusyFrameGap{33};
 
 GlProcLoader glfwLoader() { return reinterpret_cast<GlProcLoader>(&glfwGetProcAddress); }
 }  // namespace
@@ -89,22 +93,29 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
         glfwTerminate();
         return 1;
     }
-    // The GL engine draws on the session's worker thread, in the context of a
-    // hidden window of its own: the UI never waits for it, and both contexts
-    // load the same (GLX) entry points into glad's one table.
+    // The GL engine draws on the session's worker thread, in a context of its
+    // own: the UI never waits for it. First choice: a context on a display
+    // connection of its own, whose llvmpipe rasterizer is not the UI's
+    // (glx_engine_context.h); else a hidden GLFW window's context beside the UI's.
+    // Both load the same (GLX) entry points into glad's one table.
     glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
     GLFWwindow* engineWindow = glfwCreateWindow(16, 16, "pipelens GL engine", nullptr, nullptr);
     glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+    const bool shareRasterizer = std::getenv("PIPELENS_GL_SHARED_RASTERIZER") != nullptr;  // (to measure the difference)
     GlWorkerContext gl;
-    if (engineWindow) {
-        gl.make = [engineWindow] {
-            glfwMakeContextCurrent(engineWindow);
-            return GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
-        };
-        gl.done = [] { glfwMakeContextCurrent(nullptr); };
-    } else {
-        gl.why = "could not open a second GL 4.5 context for the GL engine";
-    }
+    auto own = std::make_shared<std::unique_ptr<GlxEngineContext>>();  // made and ended on the worker
+    gl.make = [own, engineWindow, shareRasterizer]() -> Expected<std::unique_ptr<GlEngine>> {
+        std::string why;
+        if (!shareRasterizer) *own = GlxEngineContext::create(why);
+        if (*own) return GlEngine::createInCurrentContext(GlxEngineContext::loader(), shaderDir());
+        if (!engineWindow) return Error{"GL engine", "could not open a second GL 4.5 context for the GL engine", ""};
+        glfwMakeContextCurrent(engineWindow);
+        return GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
+    };
+    gl.done = [own] {
+        if (*own) own->reset();
+        else glfwMakeContextCurrent(nullptr);
+    };
 
     {
         Session session(std::move(gl));
@@ -125,6 +136,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
             GuiApp app(session, fonts, start);
             gApp = &app;
             auto last = std::chrono::steady_clock::now();
+            auto lastPresented = last;
             int frame = 0;
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
@@ -135,6 +147,14 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 else if (app.shaderEditor().pending())  // an edit's debounce ends: wake for it
                     glfwWaitEventsTimeout(app.shaderEditor().secondsUntilDue(std::chrono::steady_clock::now()));
                 else glfwWaitEventsTimeout(0.25);
+                // While the worker renders, input redraws at most every kBusyFrameGap:
+                // a drag moves the mouse every ~16 ms, and each UI frame (~14 ms of
+                // llvmpipe) takes the cores the render needs. The result itself wakes
+                // a frame at once (the worker posts an empty event).
+                while (session.busy() && !session.resultReady() && !app.selection().playing &&
+                       std::chrono::steady_clock::now() - lastPresented < kBusyFrameGap)
+                    glfwWaitEventsTimeout(
+                        std::chrono::duration<double>(kBusyFrameGap - (std::chrono::steady_clock::now() - lastPresented)).count());
                 if (!gDropped.empty()) {
                     app.dropFiles(gDropped);
                     gDropped.clear();
@@ -155,6 +175,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 clearDefaultFramebuffer(fw, fh, 0.08f, 0.08f, 0.1f);
                 ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
                 glfwSwapBuffers(window);
+                lastPresented = std::chrono::steady_clock::now();
                 latencyMark("frame %d presented", frame);
                 app.recordRenderTime(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
                 if (o.frames > 0 && ++frame >= o.frames) break;
