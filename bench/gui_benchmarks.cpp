@@ -141,7 +141,10 @@ void BM_QualifierSwitch(benchmark::State& state, int idleSeconds) {
     }
 }
 
-// A new pick (a click): the inspector shows the new pixel's fragments.
+// A new pick (a click in the GL view): the inspector shows the new pixel's
+// fragments. Timed from the click's frame to the end of the first frame whose
+// inspector is the new pick's (rows_ms_median; one frame when the pick's job ends
+// within the frame's bounded wait).
 void BM_NewPick(benchmark::State& state, const char* lesson, bool stepping) {
     auto ui = openLesson(lesson);
     if (!ui) return state.SkipWithError("could not open the lesson");
@@ -153,25 +156,37 @@ void BM_NewPick(benchmark::State& state, const char* lesson, bool stepping) {
         ui->frame([](ImGuiIO& io) { io.AddInputCharacter('s'); });
         settle(*ui);
     }
-    const Pick centre = ui->app().selection().pick.value_or(Pick{320, 240});
     double maxFrame = 0, frames = 0, withGl = 0;
     std::vector<double> rowsMs;
     int n = 0;
     for (auto _ : state) {
-        const Pick p{centre.x + (n % 2), centre.y + (n % 3)};
+        // A click in the GL view, as in the window: the frame that sees it picks
+        // the pixel under the mouse (the layout of 1280x720 at scale 1, as
+        // bench/window_latency.sh clicks), and the pick's job starts from there.
+        const ImVec2 at(150.0f + float(n % 2) * 4.0f, 200.0f + float(n % 3) * 4.0f);
         ++n;
+        ui->frame([&](ImGuiIO& io) { io.MousePos = at; });  // hovered first, as a real pointer is
         auto t0 = Clock::now();
-        ui->app().pick(p);
-        int f = 0;
-        double m = 0, modelRows = -1;
-        do {
-            m = std::max(m, ui->frame());
-            ++f;
-            const InspectorView& v = ui->app().inspectorView();
-            if (modelRows < 0 && v.havePixel && v.windowX == p.x && v.windowY == p.y) modelRows = msSince(t0);
-            if (modelRows >= 0 && v.haveGl && !ui->session().busy()) break;
+        double m = ui->frame([&](ImGuiIO& io) {
+            io.MousePos = at;
+            io.MouseDown[0] = true;
+        });
+        int f = 1;
+        if (!ui->app().selection().pick) return state.SkipWithError("the click picked nothing");
+        const Pick p = *ui->app().selection().pick;
+        double modelRows = -1;
+        for (;;) {
+            // The inspector drawn by the last frame (inspectedPick: before inspectorView() builds anew).
+            if (modelRows < 0 && ui->app().inspectedPick() == p && ui->app().inspectorView().havePixel)
+                modelRows = msSince(t0);
+            if ((modelRows >= 0 && ui->app().inspectorView().haveGl && !ui->session().busy()) || f >= 1000) break;
             ui->session().waitForResult();
-        } while (f < 1000);
+            m = std::max(m, ui->frame([&](ImGuiIO& io) {
+                io.MousePos = at;
+                io.MouseDown[0] = false;
+            }));
+            ++f;
+        }
         // The manual time: the model's rows (the inspector filled); the counter: with GL's rows too.
         state.SetIterationTime(modelRows / 1000.0);
         rowsMs.push_back(modelRows);

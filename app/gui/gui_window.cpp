@@ -49,7 +49,7 @@ void onCursor(GLFWwindow*, double x, double y) {
     if (gButtonDown) latencyMark("glfw motion %.0f %.0f", x, y);
 }
 
-constexpr std::chrono::milliseconds kBusyFrameGap{33};
+constexpr std::chrono::milliseconds kBusyFrameGap{50};
 
 GlProcLoader glfwLoader() { return reinterpret_cast<GlProcLoader>(&glfwGetProcAddress); }
 }  // namespace
@@ -147,7 +147,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 else if (app.shaderEditor().pending())  // an edit's debounce ends: wake for it
                     glfwWaitEventsTimeout(app.shaderEditor().secondsUntilDue(std::chrono::steady_clock::now()));
                 else glfwWaitEventsTimeout(0.25);
-                // While the worker renders, input redraws at most every kBusyFrameGap:
+                // While the worker renders, input redraws at most every kBusyFrameGap (50 ms):
                 // a drag moves the mouse every ~16 ms, and each UI frame (~14 ms of
                 // llvmpipe) takes the cores the render needs. The result itself wakes
                 // a frame at once (the worker posts an empty event).
