@@ -280,3 +280,15 @@ add_executable(test_gui_session gui_session_test.cpp)
 target_link_libraries(test_gui_session PRIVATE pipelens_gui GTest::gtest_main)
 target_include_directories(test_gui_session PRIVATE /usr/include/imgui)
 gtest_discover_tests(test_gui_session PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+
+# The window's GL engine context on an X connection of its own (issue 13), under
+# Xvfb when xvfb-run is there (skipped without a display otherwise).
+add_executable(test_gui_glx_engine gui_glx_engine_test.cpp)
+target_link_libraries(test_gui_glx_engine PRIVATE pipelens_gui GTest::gtest_main)
+find_program(PIPELENS_XVFB_RUN xvfb-run)
+if(PIPELENS_XVFB_RUN)
+  add_test(NAME gui_glx_engine COMMAND ${PIPELENS_XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:test_gui_glx_engine>)
+else()
+  add_test(NAME gui_glx_engine COMMAND test_gui_glx_engine)
+endif()
+set_tests_properties(gui_glx_engine PROPERTIES LABELS gui TIMEOUT 300)
