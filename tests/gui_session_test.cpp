@@ -233,5 +233,41 @@ TEST(GuiSession, SteppedFrameShowsInItsFrame) {
     EXPECT_EQ(ui->app().shownStep(), after) << "the partial frame shown is the step before";
 }
 
+// While a widget is held (a drag), a job goes only for new inputs: the stepper's
+// frame trace a change owes waits until the widget is let go, so the drag's next
+// value never waits behind it (issue 13: it ran between every two drag steps).
+TEST(GuiSession, HeldWidgetDefersTheFrameTrace) {
+    auto ui = openLesson05Stepping();
+    ASSERT_TRUE(ui);
+    Session& session = ui->session();
+    Selection sel = ui->app().selection();
+    ASSERT_FALSE(sel.partialShown);
+    session.setInteracting(true);
+    const uint64_t generation = session.generation();
+    session.editScene().lights[0].intensity *= 1.5f;
+    for (int i = 0; i < 100 && session.generation() == generation; ++i) {
+        session.update(sel);
+        if (session.generation() == generation) session.waitForResult();
+    }
+    ASSERT_EQ(session.generation(), generation + 1);
+    EXPECT_FALSE(session.modelHasFrameTrace()) << "the views came with the frame trace";
+    session.update(sel);  // no new input, the frame trace owed: held, nothing goes
+    EXPECT_FALSE(session.busy()) << "a follow-up job went while the widget was held";
+    // A new value while held goes at once.
+    session.editScene().lights[0].intensity *= 1.1f;
+    session.update(sel);
+    session.waitForResult();
+    session.update(sel);
+    EXPECT_EQ(session.generation(), generation + 2);
+    EXPECT_FALSE(session.modelHasFrameTrace());
+    // Let go: the frame trace follows.
+    session.setInteracting(false);
+    session.update(sel);
+    EXPECT_TRUE(session.busy()) << "the frame trace did not follow the release";
+    session.waitForResult();
+    session.update(sel);
+    EXPECT_TRUE(session.modelHasFrameTrace());
+}
+
 }  // namespace
 }  // namespace pl::gui

@@ -44,6 +44,10 @@ void beginWindowContent(float fontScale) {
     ImGui::PushTextWrapPos(0.0f);
 }
 
+// A slider or drag held with the mouse (a focused text field is active too, but
+// is not a drag: its follow-ups must not wait for it to lose focus).
+bool widgetHeld() { return ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left); }
+
 std::array<uint8_t, 4> clearRgba8(const Scene& scene) {
     std::array<uint8_t, 4> c{};
     for (int i = 0; i < 4; ++i) c[size_t(i)] = uint8_t(std::clamp(scene.clearColor[i], 0.0f, 1.0f) * 255.0f + 0.5f);
@@ -350,6 +354,7 @@ void GuiApp::frame(float dt) {
     shaderEditor_.update(session_, std::chrono::steady_clock::now());
     session_.setWantLineRecord(tab_ == Tab::LineByLine);
     sel_.partialShown = stepTouched_;
+    session_.setInteracting(widgetHeld());  // held in the last frame
     session_.update(sel_);
     if (studyRequested_) {
         // Pressed last frame (or --run-study): the study blocks this one frame.
@@ -378,6 +383,7 @@ void GuiApp::frame(float dt) {
     // the worker now rather than at the next frame's start: the window may sleep
     // until the next input, and the result shows one frame sooner.
     sel_.partialShown = stepTouched_;
+    session_.setInteracting(widgetHeld());  // let go in this frame: the follow-ups go now
     session_.update(sel_);
     // A step taken by this frame's widgets (the stepper's buttons, a key) is in
     // this frame's picture too: ImGui draws the textures only at Render().

@@ -526,7 +526,9 @@ bool Session::update(Selection& sel) {
         job.qualifierRuns = job.lineRecord = job.interpolation = false;
         job.quoted.clear();
     }
-    if (!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty() && !job.lineRecord) {
+    const bool followUpOnly = !inputs && !pickChanged;
+    if ((!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty() && !job.lineRecord) ||
+        (followUpOnly && interacting_ && !synchronous_)) {
         if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
         return took;
     }

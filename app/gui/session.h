@@ -208,6 +208,12 @@ public:
     // the current pick (empty: not measured, or it could not be).
     const std::vector<std::string>& quotedQuantities() const { return quotedQuantities_; }
     const std::vector<std::vector<double>>& quotedValues() const { return quotedValues_; }
+    // A widget is held (a drag in progress): jobs go only for what the inputs or
+    // the pick changed; what follows them (the stepper's frame trace, GL's probe
+    // after a new pick, the what-ifs) waits until it is let go. Otherwise a UI
+    // frame that starts before its widgets apply the next mouse move posts a
+    // follow-up, and the drag's next value waits behind it (issue 13).
+    void setInteracting(bool held) { interacting_ = held; }
     // Whether the interpolation comparison is on screen (it costs two renders).
     void setWantInterpolation(bool want) { wantInterpolation_ = want; }
     // Whether the line-by-line view is on screen: the pick is then recorded on
@@ -336,6 +342,7 @@ private:
     std::string label_;
     bool inputsChanged_ = true;
     bool wantInterpolation_ = false;
+    bool interacting_ = false;
 
     // What the current results were computed for (or are being, once posted).
     std::optional<Pick> renderedPick_, requestedPick_, glPick_, requestedGlPick_;
