@@ -4,6 +4,12 @@
 // input to the end of the first frame that shows its result (glFinish included).
 // Counters: ui_frame_max_ms, the longest UI frame while waiting (the UI must not
 // block), and frames, how many frames that took.
+// What it does not measure: the window draws frames for input while a job runs
+// (a drag's mouse moves, at most one per 50 ms), and each costs CPU the job
+// needs; here no frame is drawn until the result is ready. (Headless, the UI and
+// the engine also share OSMesa's one llvmpipe rasterizer, which the window no
+// longer does: glx_engine_context.h.) The window's figure is
+// bench/window_latency.sh, under Xvfb, from the X input event to the screen.
 //   build/bench/pipelens_gui_benchmarks [--benchmark_filter=…]
 #include <benchmark/benchmark.h>
 #include <malloc.h>
