@@ -143,7 +143,14 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 // playing: redraw continuously.
                 // Idle or rendering on the worker: sleep until input arrives or the
                 // worker's result does (it posts an empty event); no redraws in between.
-                if (app.selection().playing || frame < 3) glfwPollEvents();
+                // A press and its release seen in one frame: ImGui (1.86) sees the button
+                // down in that frame and up only in the next, where a button fires —
+                // so the next frame comes at once, not at the next event or timeout
+                // (a click on the stepper's ▶ showed its step 250 ms late).
+                bool releaseOwed = false;
+                for (int b = 0; b < 3; ++b)
+                    releaseOwed |= ImGui::GetIO().MouseDown[b] && glfwGetMouseButton(window, b) != GLFW_PRESS;
+                if (app.selection().playing || frame < 3 || releaseOwed) glfwPollEvents();
                 else if (app.shaderEditor().pending())  // an edit's debounce ends: wake for it
                     glfwWaitEventsTimeout(app.shaderEditor().secondsUntilDue(std::chrono::steady_clock::now()));
                 else glfwWaitEventsTimeout(0.25);
@@ -151,7 +158,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 // a drag moves the mouse every ~16 ms, and each UI frame (~14 ms of
                 // llvmpipe) takes the cores the render needs. The result itself wakes
                 // a frame at once (the worker posts an empty event).
-                while (session.busy() && !session.resultReady() && !app.selection().playing &&
+                while (!releaseOwed && session.busy() && !session.resultReady() && !app.selection().playing &&
                        std::chrono::steady_clock::now() - lastPresented < kBusyFrameGap)
                     glfwWaitEventsTimeout(
                         std::chrono::duration<double>(kBusyFrameGap - (std::chrono::steady_clock::now() - lastPresented)).count());
