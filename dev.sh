@@ -24,7 +24,7 @@ cd "$(dirname "$0")"
 
 packages=(
   build-essential cmake pkg-config python3
-  libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev
+  libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev libx11-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev python3-glad fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-dev glslang-tools # the GLSL front end of the model's shader interpreter (core/shader); glslang-dev's CMake config names /usr/bin/glslangValidator, which glslang-tools ships

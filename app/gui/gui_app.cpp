@@ -7,6 +7,7 @@
 
 #include "data_paths.h"
 #include "gui/export.h"
+#include "gui/latency_log.h"
 #include "gui/panels/line_view_panel.h"
 #include "gui/panels/panels.h"
 #include "lesson/lesson.h"
@@ -42,6 +43,10 @@ void beginWindowContent(float fontScale) {
     ImGui::SetWindowFontScale(fontScale);
     ImGui::PushTextWrapPos(0.0f);
 }
+
+// A slider or drag held with the mouse (a focused text field is active too, but
+// is not a drag: its follow-ups must not wait for it to lose focus).
+bool widgetHeld() { return ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left); }
 
 std::array<uint8_t, 4> clearRgba8(const Scene& scene) {
     std::array<uint8_t, 4> c{};
@@ -282,11 +287,13 @@ void GuiApp::uploadTextures() {
         }
         uploadedGeneration_ = session_.generation();
         uploadedStep_.reset();
+        latencyMark("views uploaded");
     }
     if (sel_.stepping && session_.modelHasFrameTrace() && (!uploadedStep_ || *uploadedStep_ != sel_.step)) {
         Frame partial = partialFrame(session_.model().trace, sel_.step, clearRgba8(session_.scene()));
         partialTex_.upload(partial.width, partial.height, partial.rgba8);
         uploadedStep_ = sel_.step;
+        latencyMark("partial frame uploaded");
     }
 }
 
@@ -347,6 +354,7 @@ void GuiApp::frame(float dt) {
     shaderEditor_.update(session_, std::chrono::steady_clock::now());
     session_.setWantLineRecord(tab_ == Tab::LineByLine);
     sel_.partialShown = stepTouched_;
+    session_.setInteracting(widgetHeld());  // held in the last frame
     session_.update(sel_);
     if (studyRequested_) {
         // Pressed last frame (or --run-study): the study blocks this one frame.
@@ -375,7 +383,11 @@ void GuiApp::frame(float dt) {
     // the worker now rather than at the next frame's start: the window may sleep
     // until the next input, and the result shows one frame sooner.
     sel_.partialShown = stepTouched_;
+    session_.setInteracting(widgetHeld());  // let go in this frame: the follow-ups go now
     session_.update(sel_);
+    // A step taken by this frame's widgets (the stepper's buttons, a key) is in
+    // this frame's picture too: ImGui draws the textures only at Render().
+    uploadTextures();
     times_.lastUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times_.averageUiMs = average(uiHistory_, times_.lastUiMs);
     ++times_.frames;
@@ -523,6 +535,7 @@ void GuiApp::drawTabs(bool presentation) {
         in.loadedSettings = &loadedSettings_;
         shaderEditor_.drawUniforms(session_, style);  // a user pair's own uniforms first, if any
         if (drawParametersPanel(in)) {
+            latencyMark("parameter changed");
             rememberForUndo();
             session_.editScene() = std::move(scene);
             session_.editSettings() = settings;
@@ -640,7 +653,12 @@ void GuiApp::drawLayout() {
         in.glUnavailable = session_.glError();
         in.updating = session_.busy();
         in.style = style;
+        const std::optional<Pick> pickBefore = sel_.pick;
         drawSceneViewPanel(in, sel_);
+        // A click picked a new pixel: its job (the model's pixel alone, ~1 ms)
+        // goes now, with a short bounded wait, so the inspector drawn below in
+        // this same frame has the new pick's rows (issue 13: a pick within 20 ms).
+        if (sel_.pick != pickBefore) session_.update(sel_);
         if (!session_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", session_.error().c_str());
         if (!message_.empty()) {
             ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s", message_.c_str());

@@ -1,6 +1,7 @@
 #include "gui/gui_window.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -13,7 +14,9 @@
 #include "data_paths.h"
 #include "gl/gl_engine.h"
 #include "gui/backend/fonts.h"
+#include "gui/backend/glx_engine_context.h"
 #include "gui/backend/gui_gl.h"
+#include "gui/latency_log.h"
 #include "gui/session.h"
 
 namespace pl::gui {
@@ -34,6 +37,19 @@ void onKey(GLFWwindow*, int key, int, int action, int mods) {
     if (gApp && action == GLFW_PRESS && key >= 0 && key < 512)
         gApp->keyPressed(key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0);
 }
+
+// Installed before ImGui's backend, which chains them: the input's arrival, for
+// the latency log (latency_log.h) only.
+bool gButtonDown = false;
+void onMouseButton(GLFWwindow*, int button, int action, int) {
+    gButtonDown = action == GLFW_PRESS;
+    latencyMark("glfw button %d %s", button, action == GLFW_PRESS ? "press" : "release");
+}
+void onCursor(GLFWwindow*, double x, double y) {
+    if (gButtonDown) latencyMark("glfw motion %.0f %.0f", x, y);
+}
+
+constexpr std::chrono::milliseconds kBusyFrameGap{50};
 
 GlProcLoader glfwLoader() { return reinterpret_cast<GlProcLoader>(&glfwGetProcAddress); }
 }  // namespace
@@ -67,28 +83,39 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
     glfwSwapInterval(1);
     glfwSetDropCallback(window, onDrop);
     glfwSetKeyCallback(window, onKey);
+    if (latencyLogOn()) {
+        glfwSetMouseButtonCallback(window, onMouseButton);
+        glfwSetCursorPosCallback(window, onCursor);
+    }
     if (!loadGl(glfwLoader())) {
         std::cerr << "pipelens gui: could not load GL entry points\n";
         glfwDestroyWindow(window);
         glfwTerminate();
         return 1;
     }
-    // The GL engine draws on the session's worker thread, in the context of a
-    // hidden window of its own: the UI never waits for it, and both contexts
-    // load the same (GLX) entry points into glad's one table.
+    // The GL engine draws on the session's worker thread, in a context of its
+    // own: the UI never waits for it. First choice: a context on a display
+    // connection of its own, whose llvmpipe rasterizer is not the UI's
+    // (glx_engine_context.h); else a hidden GLFW window's context beside the UI's.
+    // Both load the same (GLX) entry points into glad's one table.
     glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
     GLFWwindow* engineWindow = glfwCreateWindow(16, 16, "pipelens GL engine", nullptr, nullptr);
     glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+    const bool shareRasterizer = std::getenv("PIPELENS_GL_SHARED_RASTERIZER") != nullptr;  // (to measure the difference)
     GlWorkerContext gl;
-    if (engineWindow) {
-        gl.make = [engineWindow] {
-            glfwMakeContextCurrent(engineWindow);
-            return GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
-        };
-        gl.done = [] { glfwMakeContextCurrent(nullptr); };
-    } else {
-        gl.why = "could not open a second GL 4.5 context for the GL engine";
-    }
+    auto own = std::make_shared<std::unique_ptr<GlxEngineContext>>();  // made and ended on the worker
+    gl.make = [own, engineWindow, shareRasterizer]() -> Expected<std::unique_ptr<GlEngine>> {
+        std::string why;
+        if (!shareRasterizer) *own = GlxEngineContext::create(why);
+        if (*own) return GlEngine::createInCurrentContext(GlxEngineContext::loader(), shaderDir());
+        if (!engineWindow) return Error{"GL engine", "could not open a second GL 4.5 context for the GL engine", ""};
+        glfwMakeContextCurrent(engineWindow);
+        return GlEngine::createInCurrentContext(glfwLoader(), shaderDir());
+    };
+    gl.done = [own] {
+        if (*own) own->reset();
+        else glfwMakeContextCurrent(nullptr);
+    };
 
     {
         Session session(std::move(gl));
@@ -109,20 +136,37 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
             GuiApp app(session, fonts, start);
             gApp = &app;
             auto last = std::chrono::steady_clock::now();
+            auto lastPresented = last;
             int frame = 0;
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
                 // playing: redraw continuously.
                 // Idle or rendering on the worker: sleep until input arrives or the
                 // worker's result does (it posts an empty event); no redraws in between.
-                if (app.selection().playing || frame < 3) glfwPollEvents();
+                // A press and its release seen in one frame: ImGui (1.86) sees the button
+                // down in that frame and up only in the next, where a button fires —
+                // so the next frame comes at once, not at the next event or timeout
+                // (a click on the stepper's ▶ showed its step 250 ms late).
+                bool releaseOwed = false;
+                for (int b = 0; b < 3; ++b)
+                    releaseOwed |= ImGui::GetIO().MouseDown[b] && glfwGetMouseButton(window, b) != GLFW_PRESS;
+                if (app.selection().playing || frame < 3 || releaseOwed) glfwPollEvents();
                 else if (app.shaderEditor().pending())  // an edit's debounce ends: wake for it
                     glfwWaitEventsTimeout(app.shaderEditor().secondsUntilDue(std::chrono::steady_clock::now()));
                 else glfwWaitEventsTimeout(0.25);
+                // While the worker renders, input redraws at most every kBusyFrameGap (50 ms):
+                // a drag moves the mouse every ~16 ms, and each UI frame (~14 ms of
+                // llvmpipe) takes the cores the render needs. The result itself wakes
+                // a frame at once (the worker posts an empty event).
+                while (!releaseOwed && session.busy() && !session.resultReady() && !app.selection().playing &&
+                       std::chrono::steady_clock::now() - lastPresented < kBusyFrameGap)
+                    glfwWaitEventsTimeout(
+                        std::chrono::duration<double>(kBusyFrameGap - (std::chrono::steady_clock::now() - lastPresented)).count());
                 if (!gDropped.empty()) {
                     app.dropFiles(gDropped);
                     gDropped.clear();
                 }
+                latencyMark("frame %d start", frame);
                 auto now = std::chrono::steady_clock::now();
                 float dt = std::chrono::duration<float>(now - last).count();
                 last = now;
@@ -131,12 +175,15 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 ImGui::NewFrame();
                 app.frame(dt);
                 ImGui::Render();
+                latencyMark("frame %d built", frame);
                 auto t0 = std::chrono::steady_clock::now();
                 int fw = 0, fh = 0;
                 glfwGetFramebufferSize(window, &fw, &fh);
                 clearDefaultFramebuffer(fw, fh, 0.08f, 0.08f, 0.1f);
                 ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
                 glfwSwapBuffers(window);
+                lastPresented = std::chrono::steady_clock::now();
+                latencyMark("frame %d presented", frame);
                 app.recordRenderTime(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
                 if (o.frames > 0 && ++frame >= o.frames) break;
                 if (o.frames == 0) ++frame;
