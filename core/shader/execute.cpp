@@ -32,18 +32,22 @@ inline DM wide(I mask) { return __builtin_convertvector(mask, DM); }
 // 1 (get_signed_divisor) and gives INT_MIN. `%` on int is Mesa's umod of the
 // bits — −7 % 3 = 4294967289 % 3 = 0 — and x % 0 = 0xffffffff. GLSL leaves
 // negative operands and zero divisors undefined.
-inline I divInt(I a, I b) {
+// The handlers below that are long or call out are functions of their own
+// (noinline): inlined, their registers crowd the loop's, and GCC then keeps
+// ip in memory, a store and a load on every instruction's path.
+#define PL_COLD __attribute__((noinline))
+PL_COLD I divInt(I a, I b) {
     I zero = b == 0;
     I divisor = b | zero;
     I overflow = (a == INT32_MIN) & (divisor == -1);
     divisor = overflow ? I{} + 1 : divisor;
     return (a / divisor) & ~zero;
 }
-inline U divUint(U a, U b) {
+PL_COLD U divUint(U a, U b) {
     U zero = U(b == 0u);
     return (a / (b | zero)) | zero;
 }
-inline U modUint(U a, U b) {
+PL_COLD U modUint(U a, U b) {
     U zero = U(b == 0u);
     return (a % (b | zero)) | zero;
 }
@@ -67,7 +71,7 @@ inline void eachLaneOf(ComponentLanes& d, const ComponentLanes& a, Fn fn) {
     for (int l = 0; l < kLanes; ++l) fn(d, a, l);
 }
 
-void convert(ComponentLanes& d, BasicType to, const ComponentLanes& a, BasicType from) {
+PL_COLD void convert(ComponentLanes& d, BasicType to, const ComponentLanes& a, BasicType from) {
     ComponentLanes r;
     for (int l = 0; l < kLanes; ++l) {
         double x = 0;  // every 32-bit int and every float is exact in a double
@@ -133,7 +137,7 @@ bool anyOf(I mask) {
     return (w[0] | w[1] | w[2] | w[3]) != 0;
 }
 
-void record(const Program& program, const RecordPoint& point, const ComponentLanes* regs, const RecordSink& sink) {
+PL_COLD void record(const Program& program, const RecordPoint& point, const ComponentLanes* regs, const RecordSink& sink) {
     ShaderValueRecord r;
     r.name = point.name;
     r.type = shapeName(point.shape);
@@ -191,6 +195,75 @@ static void sampleTexture2D(const Program& program, const BuiltinArgument* args,
         for (int k = 0; k < 4 && k < result.shape.components(); ++k) result.components[k].f[lane] = c[k];
     }
 }
+
+namespace {
+
+// The handlers of Gather, Scatter, Builtin and SafeNormalize (see PL_COLD).
+PL_COLD void gather(const Instr& in, ComponentLanes* regs) {
+    ComponentLanes* D = regs + in.d;
+    const ComponentLanes* A = regs + in.a;
+    // n components (compact.cpp fuseRuns): component j from b + j, clamped below c − j.
+    const I index = I(U(A->i) * uint32_t(in.sa));  // sa: compact.cpp scaleGatherIndices
+    const int n = in.n;
+    // An index the same in every lane (a loop counter, a uniform) reads one register whole.
+    if (!anyOf(index != index[0])) {
+        const int at = std::max(index[0], 0);
+        for (int j = 0; j < n; ++j) D[j] = regs[in.b + j + std::min(at, in.c - j - 1)];
+        return;
+    }
+    for (int j = 0; j < n; ++j) {
+        ComponentLanes r;
+        for (int l = 0; l < kLanes; ++l) {
+            int k = std::min(std::max(index[l], 0), in.c - j - 1);
+            if (in.op == K(Base::Gather, kD)) r.d[l] = regs[in.b + j + k].d[l];
+            else r.i[l] = regs[in.b + j + k].i[l];
+        }
+        D[j] = r;
+    }
+}
+
+PL_COLD void scatter(const Instr& in, ComponentLanes* regs) {
+    const ComponentLanes *A = regs + in.a, *B = regs + in.b;
+    const I exec = regs[kExec].i;
+    for (int l = 0; l < kLanes; ++l) {
+        if (!exec[l]) continue;
+        int k = std::min(std::max(A->i[l], 0), in.c - 1);
+        if (in.op == K(Base::Scatter, kD)) regs[in.d + k].d[l] = B->d[l];
+        else regs[in.d + k].i[l] = B->i[l];
+    }
+}
+
+PL_COLD void builtin(const Program& program, const Instr& in, ComponentLanes* regs) {
+    const BuiltinCall& call = program.builtinCalls[size_t(in.a)];
+    BuiltinArgument args[8];
+    const size_t count = std::min<size_t>(call.argTemplates.size(), 8);
+    for (size_t k = 0; k < count; ++k) {
+        args[k] = call.argTemplates[k];
+        args[k].components = regs + call.argFirstRegister[k];
+    }
+    BuiltinArgument result = call.resultTemplate;
+    result.components = regs + call.resultFirstRegister;
+    if (call.op == glslang::EOpTexture && count == 2) sampleTexture2D(program, args, result);
+    else evaluateBuiltin(call.op, args, int(count), result, regs[kExec].i);
+}
+
+PL_COLD void safeNormalize(const Program& program, const Instr& in, ComponentLanes* regs) {
+    // the five handlers' own steps, in their order
+    const SafeNormalizeOperands& s = program.safeNormalizes[size_t(in.a)];
+    const int n = in.n;
+    F sum = regs[s.x].f * regs[s.x].f;
+    for (int k = 1; k < n; ++k) sum = sum + regs[s.x + k].f * regs[s.x + k].f;
+    regs[s.len2].f = sum;
+    regs[s.gt].u = boolOf(regs[s.len2].f > regs[s.zero].f);
+    regs[s.inv].f = 1.0f / detail::sqrtLanes<float>(regs[s.len2].f);
+    for (int k = 0; k < n; ++k) regs[s.scaled + k].f = regs[s.x + k].f * regs[s.inv].f;
+    for (int k = 0; k < n; ++k)
+        regs[s.result + k].i = (regs[s.gt].u != 0u) ? regs[s.scaled + k].i : regs[s.fallback + k * s.fallbackStride].i;
+}
+
+PL_COLD F pow(F x, F y) { return detail::powLanes(x, y); }
+
+}  // namespace
 
 bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
     regs[kExec].i = I{} - 1;
@@ -340,18 +413,29 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
         __VA_ARGS__;                                                                     \
     } while (0);                                                                         \
     NEXT()
+// n = 3 (a vec3, the commonest run) has its steps written out: the loop's
+// exit branch would otherwise be mispredicted whenever the n of one
+// instruction differs from the last one's at the same handler.
+#define EACH_STEP(k, ...)        \
+    do {                         \
+        D = d0 + (k);            \
+        A = a0 + (k) * sa;       \
+        B = b0 + (k) * sb;       \
+        C = c0 + (k) * sc;       \
+        __VA_ARGS__;             \
+    } while (0)
 #define EACH(...)                                                                        \
     do {                                                                                 \
         ComponentLanes* const d0 = regs + dOf(ip);                                       \
         const ComponentLanes *const a0 = regs + aOf(ip), *const b0 = regs + bOf(ip),     \
                              *const c0 = regs + cOf(ip);                                 \
         const int n = ip->n, sa = ip->sa, sb = ip->sb, sc = ip->sc;                      \
-        for (int k = 0; k < n; ++k) {                                                    \
-            D = d0 + k;                                                                  \
-            A = a0 + k * sa;                                                             \
-            B = b0 + k * sb;                                                             \
-            C = c0 + k * sc;                                                             \
-            __VA_ARGS__;                                                                 \
+        if (n == 3) {                                                                    \
+            EACH_STEP(0, __VA_ARGS__);                                                   \
+            EACH_STEP(1, __VA_ARGS__);                                                   \
+            EACH_STEP(2, __VA_ARGS__);                                                   \
+        } else {                                                                         \
+            for (int k = 0; k < n; ++k) EACH_STEP(k, __VA_ARGS__);                       \
         }                                                                                \
     } while (0);                                                                         \
     NEXT()
@@ -507,8 +591,8 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
             op_InverseSqrt_kF: EACH(D->f = 1.0f / detail::sqrtLanes<float>(A->f););
             op1_Floor_kF: ONE(D->f = detail::floorLanes<float>(A->f););
             op_Floor_kF: EACH(D->f = detail::floorLanes<float>(A->f););
-            op1_Pow_kF: ONE(D->f = detail::powLanes(A->f, B->f););
-            op_Pow_kF: EACH(D->f = detail::powLanes(A->f, B->f););
+            op1_Pow_kF: ONE(D->f = pow(A->f, B->f););
+            op_Pow_kF: EACH(D->f = pow(A->f, B->f););
             op1_Dot_kF: op_Dot_kF: { OPERANDS();
                 F sum = A->f * B->f;
                 for (int k = 1; k < ip->n; ++k) sum = sum + A[k].f * B[k].f;
@@ -537,54 +621,10 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
                 DISPATCH();
 
             op1_Gather_kF: op1_Gather_kI: op1_Gather_kU: op1_Gather_kB: op1_Gather_kD: op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
-            op_Gather_kD: {
-                OPERANDS();
-                // n components (compact.cpp fuseRuns): component j from b + j, clamped below c − j.
-                const I index = I(U(A->i) * uint32_t(ip->sa));  // sa: compact.cpp scaleGatherIndices
-                const int n = ip->n;
-                // An index the same in every lane (a loop counter, a uniform) reads one register whole.
-                if (!anyOf(index != index[0])) {
-                    const int at = std::max(index[0], 0);
-                    for (int j = 0; j < n; ++j) D[j] = regs[bOf(ip) + j + std::min(at, cOf(ip) - j - 1)];
-                    NEXT();
-                }
-                for (int j = 0; j < n; ++j) {
-                    ComponentLanes r;
-                    for (int l = 0; l < kLanes; ++l) {
-                        int k = std::min(std::max(index[l], 0), cOf(ip) - j - 1);
-                        if (in.op == K(Base::Gather, kD)) r.d[l] = regs[bOf(ip) + j + k].d[l];
-                        else r.i[l] = regs[bOf(ip) + j + k].i[l];
-                    }
-                    D[j] = r;
-                }
-                NEXT();
-            }
+            op_Gather_kD: gather(*ip, regs); NEXT();
             op1_Scatter_kF: op1_Scatter_kI: op1_Scatter_kU: op1_Scatter_kB: op1_Scatter_kD: op_Scatter_kF: op_Scatter_kI: op_Scatter_kU:
-            op_Scatter_kB: op_Scatter_kD: {
-                OPERANDS();
-                const I exec = regs[kExec].i;
-                for (int l = 0; l < kLanes; ++l) {
-                    if (!exec[l]) continue;
-                    int k = std::min(std::max(A->i[l], 0), cOf(ip) - 1);
-                    if (in.op == K(Base::Scatter, kD)) regs[dOf(ip) + k].d[l] = B->d[l];
-                    else regs[dOf(ip) + k].i[l] = B->i[l];
-                }
-                NEXT();
-            }
-            op1_Builtin_kF: op_Builtin_kF: {
-                const BuiltinCall& call = program.builtinCalls[size_t(aOf(ip))];
-                BuiltinArgument args[8];
-                const size_t count = std::min<size_t>(call.argTemplates.size(), 8);
-                for (size_t k = 0; k < count; ++k) {
-                    args[k] = call.argTemplates[k];
-                    args[k].components = regs + call.argFirstRegister[k];
-                }
-                BuiltinArgument result = call.resultTemplate;
-                result.components = regs + call.resultFirstRegister;
-                if (call.op == glslang::EOpTexture && count == 2) sampleTexture2D(program, args, result);
-                else evaluateBuiltin(call.op, args, int(count), result, regs[kExec].i);
-                NEXT();
-            }
+            op_Scatter_kB: op_Scatter_kD: scatter(*ip, regs); NEXT();
+            op1_Builtin_kF: op_Builtin_kF: builtin(program, *ip, regs); NEXT();
             op1_Ddx_kF: op_Ddx_kF: OPERANDS(); D->f = ddx(A->f); NEXT();
             op1_Ddy_kF: op_Ddy_kF: OPERANDS(); D->f = ddy(A->f); NEXT();
             op1_Fwidth_kF: op_Fwidth_kF: { OPERANDS();
@@ -597,27 +637,17 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
                     record(program, program.records[size_t(aOf(ip))], regs, *sink);
                 NEXT();
             op1_LoopIteration_kI: op_LoopIteration_kI: OPERANDS(); D->i = D->i + (regs[kExec].i & 1); NEXT();
-            op1_SafeNormalize_kF: op_SafeNormalize_kF: {  // the five handlers' own steps, in their order
-                const SafeNormalizeOperands& s = program.safeNormalizes[size_t(aOf(ip))];
-                const int n = ip->n;
-                F sum = regs[s.x].f * regs[s.x].f;
-                for (int k = 1; k < n; ++k) sum = sum + regs[s.x + k].f * regs[s.x + k].f;
-                regs[s.len2].f = sum;
-                regs[s.gt].u = boolOf(regs[s.len2].f > regs[s.zero].f);
-                regs[s.inv].f = 1.0f / detail::sqrtLanes<float>(regs[s.len2].f);
-                for (int k = 0; k < n; ++k) regs[s.scaled + k].f = regs[s.x + k].f * regs[s.inv].f;
-                for (int k = 0; k < n; ++k)
-                    regs[s.result + k].i = (regs[s.gt].u != 0u) ? regs[s.scaled + k].i : regs[s.fallback + k * s.fallbackStride].i;
-                NEXT();
-            }
+            op1_SafeNormalize_kF: op_SafeNormalize_kF: safeNormalize(program, *ip, regs); NEXT();
             op1_End_kB: op_End_kB: return true;
             op1_default: op_default: NEXT();  // the lowering emits no other combination
 #undef EACH
+#undef EACH_STEP
 #undef ONE
 #undef NEXT
 #undef DISPATCH
 #undef OPERANDS
 #undef in
+#undef PL_COLD
 }
 
 }  // namespace pl::shader
