@@ -84,8 +84,11 @@ void shaderDrawFrame(benchmark::State& state, const Scene& scene, Size size) {
 }
 
 // The lit shaders on the GLSL interpreter (compiled once, outside the loop).
-void interpreterFrame(benchmark::State& state, const Scene& scene, Size size) {
-    const RenderSettings settings = settingsFor(size);
+// threads 1: the frame to compare under load (interpreter-1thread/ against
+// model-1thread/: CPU time of the one thread that does all the work).
+void interpreterFrame(benchmark::State& state, const Scene& scene, Size size, int threads = 0) {
+    RenderSettings settings = settingsFor(size);
+    settings.threads = threads;
     auto lit = shader::makeLitInterpreter(shaderDir(), settings);
     if (!lit) {
         state.SkipWithError(lit.error().message().c_str());
@@ -194,6 +197,15 @@ int main(int argc, char** argv) {
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
         }
+        // Issue 11's ratio on one thread each: its CPU time holds up on a loaded machine.
+        const Size hd{1280, 720};
+        for (const char* engine : {"model-1thread/", "interpreter-1thread/"})
+            benchmark::RegisterBenchmark((engine + std::string(id) + "/" + sizeName(hd) + "/off").c_str(),
+                                         [scene, hd, engine](benchmark::State& st) {
+                                             if (engine[0] == 'm') modelFrameOneThread(st, scene, hd);
+                                             else interpreterFrame(st, scene, hd, 1);
+                                         })
+                ->Unit(benchmark::kMillisecond);
     }
     // The triangle-count end of `bench --perf --scaling`: the sphere scene
     // re-tessellated to about 100k and 1M triangles, recording off, 1280×720 and

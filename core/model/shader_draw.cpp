@@ -162,13 +162,18 @@ void shadeQuads(DrawState& st, const ShaderTriangle& t, const Quad* quads, int q
     Frame& frame = st.frame;
     ShaderExecutor& shaders = st.shaders;
     ShaderFragmentInput in;
-    for (int lane = 0; lane < kLanes; ++lane) {
-        const int q = lane / 4 < quadCount ? lane / 4 : 0;  // an absent second quad repeats the first, as helpers
-        const int corner = lane % 4;
-        in.x[lane] = quads[q].x + (corner & 1);
-        in.y[lane] = quads[q].y + (corner >> 1);
-        in.covered[lane] = lane / 4 < quadCount && ((quads[q].covered >> corner) & 1) ? -1 : 0;
-    }
+    // Lanes 0–3 the first quad, 4–7 the second; an absent second quad repeats
+    // the first, as helpers. Computed as whole vectors: eight stores of one
+    // lane each would stall the vector loads that read them next.
+    const IntLanes lane = {0, 1, 2, 3, 4, 5, 6, 7};
+    const IntLanes corner = lane & 3, second = lane >= 4;
+    const Quad& q0 = quads[0];
+    const Quad& q1 = quads[quadCount > 1 ? 1 : 0];
+    in.x = (second ? (IntLanes{} + q1.x) : (IntLanes{} + q0.x)) + (corner & 1);
+    in.y = (second ? (IntLanes{} + q1.y) : (IntLanes{} + q0.y)) + (corner >> 1);
+    const IntLanes bits = second ? (IntLanes{} + int(q1.covered)) : (IntLanes{} + int(q0.covered));
+    in.covered = ((bits >> corner) & 1) != 0;
+    if (quadCount < 2) in.covered &= ~second;
     const FloatLanes zWindow = windowDepthLanes(t.setup, in.x, in.y);
     const IntLanes depth24 = depth24Lanes(zWindow);
     // The early depth test (§14.9) is allowed when the shader neither discards

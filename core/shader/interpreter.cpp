@@ -281,6 +281,18 @@ Status GlslInterpreter::setup() {
     fsUnfused_ = fs_.program;  // what specializeFragments starts from (it knows no SafeNormalize)
     fuseSafeNormalize(vs_.program);
     fuseSafeNormalize(fs_.program);
+    // A varying whose registers the fragment program never reads (lit.frag's
+    // shadedColor without GOURAUD) is not interpolated: drawWithShaders skips
+    // the slot (VaryingSlot::readByFragmentShader), as the twin's stage 5 does.
+    std::vector<char> read(size_t(fs_.program.registerCount), 0);
+    for (const Program* p : {&fs_.program, &fsPrologue_})
+        for (const Instr& in : p->code) forEachRead(*p, in, [&](int r) { read[size_t(r)] = 1; });
+    for (size_t k = 0; k < varyingCopies_.size(); ++k) {
+        const VaryingCopy& v = varyingCopies_[k];
+        bool any = false;
+        for (int c = 0; c < v.components; ++c) any |= read[size_t(v.fsRegister + c)] != 0;
+        layout_.slots[k].readByFragmentShader = any;
+    }
     vsImage_.resize(size_t(vs_.program.registerCount));  // the hoisted values' fresh registers
     fsImage_.resize(size_t(fs_.program.registerCount));
     runPrologues();
