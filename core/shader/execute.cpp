@@ -125,10 +125,10 @@ inline F ddy(F v) {
 }
 
 // Operand fields, for the threaded loop (where d, a, b, c name registers).
-inline int dOf(const Instr* p) { return p->d; }
-inline int aOf(const Instr* p) { return p->a; }
-inline int bOf(const Instr* p) { return p->b; }
-inline int cOf(const Instr* p) { return p->c; }
+inline int dOf(const ExecInstr* p) { return p->in.d; }
+inline int aOf(const ExecInstr* p) { return p->in.a; }
+inline int bOf(const ExecInstr* p) { return p->in.b; }
+inline int cOf(const ExecInstr* p) { return p->in.c; }
 
 // Any lane set: the mask's 32 bytes or-ed as four words (one vector test, not eight branches).
 bool anyOf(I mask) {
@@ -263,20 +263,11 @@ PL_COLD void safeNormalize(const Program& program, const Instr& in, ComponentLan
 
 PL_COLD F pow(F x, F y) { return detail::powLanes(x, y); }
 
-}  // namespace
-
-bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
-    regs[kExec].i = I{} - 1;
-    regs[kDiscard].i = I{};
-    return executeWithMasks(program, regs, sink);
-}
-
-bool executeWithMasks(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
+// The loop itself. With `table` set it only hands out its table of handlers
+// (for prepareCode) and runs nothing.
+bool run(const Program& program, const ExecInstr* code, size_t size, ComponentLanes* regs, const RecordSink* sink,
+         const void* const** table) {
     int64_t backwardJumps = 0;
-    const Instr* code = program.code.data();
-    // The last instruction is End (compactProgram), so the loop needs no test
-    // of its own for the end of the code.
-    if (program.code.empty() || program.code.back().op != K(Base::End, kB)) return false;
     // Direct threading (GCC's labels as values): each handler ends with its own
     // indirect jump to the next one, which the CPU predicts far better than the
     // one shared jump of a switch. d, a, b are the instruction's registers; a
@@ -388,11 +379,18 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
         &&op_SafeNormalize_kF, &&op_default, &&op_default, &&op_default, &&op_default,
         &&op_default, &&op_default, &&op_default, &&op_default, &&op_End_kB,
     };
-    const Instr* ip = code;
+    if (table) {
+        *table = kTable;
+        return true;
+    }
+    // The last instruction is End (compactProgram), so the loop needs no test
+    // of its own for the end of the code.
+    if (size == 0 || code[size - 1].in.op != K(Base::End, kB)) return false;
+    const ExecInstr* ip = code;
     ComponentLanes* D;
     const ComponentLanes *A, *B, *C;
-#define in (*ip)
-#define DISPATCH() goto *kTable[ip->op + (ip->n > 1 ? 245 : 0)]
+#define in (ip->in)
+#define DISPATCH() goto *ip->handler  // prepareCode chose it: kTable[op], or kTable[245 + op] when n > 1
 #define NEXT() \
     do {       \
         ++ip;  \
@@ -429,7 +427,7 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
         ComponentLanes* const d0 = regs + dOf(ip);                                       \
         const ComponentLanes *const a0 = regs + aOf(ip), *const b0 = regs + bOf(ip),     \
                              *const c0 = regs + cOf(ip);                                 \
-        const int n = ip->n, sa = ip->sa, sb = ip->sb, sc = ip->sc;                      \
+        const int n = in.n, sa = in.sa, sb = in.sb, sc = in.sc;                         \
         if (n == 3) {                                                                    \
             EACH_STEP(0, __VA_ARGS__);                                                   \
             EACH_STEP(1, __VA_ARGS__);                                                   \
@@ -595,7 +593,7 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
             op_Pow_kF: EACH(D->f = pow(A->f, B->f););
             op1_Dot_kF: op_Dot_kF: { OPERANDS();
                 F sum = A->f * B->f;
-                for (int k = 1; k < ip->n; ++k) sum = sum + A[k].f * B[k].f;
+                for (int k = 1; k < in.n; ++k) sum = sum + A[k].f * B[k].f;
                 D->f = sum;
                 NEXT();
             }
@@ -621,10 +619,10 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
                 DISPATCH();
 
             op1_Gather_kF: op1_Gather_kI: op1_Gather_kU: op1_Gather_kB: op1_Gather_kD: op_Gather_kF: op_Gather_kI: op_Gather_kU: op_Gather_kB:
-            op_Gather_kD: gather(*ip, regs); NEXT();
+            op_Gather_kD: gather(in, regs); NEXT();
             op1_Scatter_kF: op1_Scatter_kI: op1_Scatter_kU: op1_Scatter_kB: op1_Scatter_kD: op_Scatter_kF: op_Scatter_kI: op_Scatter_kU:
-            op_Scatter_kB: op_Scatter_kD: scatter(*ip, regs); NEXT();
-            op1_Builtin_kF: op_Builtin_kF: builtin(program, *ip, regs); NEXT();
+            op_Scatter_kB: op_Scatter_kD: scatter(in, regs); NEXT();
+            op1_Builtin_kF: op_Builtin_kF: builtin(program, in, regs); NEXT();
             op1_Ddx_kF: op_Ddx_kF: OPERANDS(); D->f = ddx(A->f); NEXT();
             op1_Ddy_kF: op_Ddy_kF: OPERANDS(); D->f = ddy(A->f); NEXT();
             op1_Fwidth_kF: op_Fwidth_kF: { OPERANDS();
@@ -637,7 +635,7 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
                     record(program, program.records[size_t(aOf(ip))], regs, *sink);
                 NEXT();
             op1_LoopIteration_kI: op_LoopIteration_kI: OPERANDS(); D->i = D->i + (regs[kExec].i & 1); NEXT();
-            op1_SafeNormalize_kF: op_SafeNormalize_kF: safeNormalize(program, *ip, regs); NEXT();
+            op1_SafeNormalize_kF: op_SafeNormalize_kF: safeNormalize(program, in, regs); NEXT();
             op1_End_kB: op_End_kB: return true;
             op1_default: op_default: NEXT();  // the lowering emits no other combination
 #undef EACH
@@ -647,7 +645,46 @@ bool executeWithMasks(const Program& program, ComponentLanes* regs, const Record
 #undef DISPATCH
 #undef OPERANDS
 #undef in
-#undef PL_COLD
 }
+
+}  // namespace
+
+void prepareCode(const Program& program, PreparedCode& code) {
+    const void* const* table = nullptr;
+    run(program, nullptr, 0, nullptr, nullptr, &table);
+    code.resize(program.code.size());
+    for (size_t i = 0; i < code.size(); ++i) {
+        const Instr& in = program.code[i];
+        code[i] = {table[in.op + (in.n > 1 ? 245 : 0)], in};
+    }
+}
+
+PreparedCode prepareCode(const Program& program) {
+    PreparedCode code;
+    prepareCode(program, code);
+    return code;
+}
+
+bool execute(const Program& program, const PreparedCode& code, ComponentLanes* regs, const RecordSink* sink) {
+    regs[kExec].i = I{} - 1;
+    regs[kDiscard].i = I{};
+    return run(program, code.data(), code.size(), regs, sink, nullptr);
+}
+
+// A program not prepared in advance (the prologues, tests, specialize.cpp's
+// one instruction at a time) is prepared per run into this thread's scratch.
+bool executeWithMasks(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
+    thread_local PreparedCode scratch;
+    prepareCode(program, scratch);
+    return run(program, scratch.data(), scratch.size(), regs, sink, nullptr);
+}
+
+bool execute(const Program& program, ComponentLanes* regs, const RecordSink* sink) {
+    regs[kExec].i = I{} - 1;
+    regs[kDiscard].i = I{};
+    return executeWithMasks(program, regs, sink);
+}
+#undef PL_COLD
+
 
 }  // namespace pl::shader

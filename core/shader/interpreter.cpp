@@ -293,6 +293,10 @@ Status GlslInterpreter::setup() {
         for (int c = 0; c < v.components; ++c) any |= read[size_t(v.fsRegister + c)] != 0;
         layout_.slots[k].readByFragmentShader = any;
     }
+    prepareCode(vs_.program, vsCode_);
+    prepareCode(fs_.program, fsCode_);
+    prepareCode(vsRecorded_, vsRecordedCode_);
+    prepareCode(fsRecorded_, fsRecordedCode_);
     vsImage_.resize(size_t(vs_.program.registerCount));  // the hoisted values' fresh registers
     fsImage_.resize(size_t(fs_.program.registerCount));
     runPrologues();
@@ -424,6 +428,7 @@ void GlslInterpreter::specializeFragments() {
     const std::array<const Texture*, 16> units = fs_.program.textureUnits;
     fsSpecialized_ = specializeProgram(fsUnfused_, fsImage_, fsKnown_, fsPersistent_, fsSpecial_);
     fsSpecial_.program.textureUnits = units;
+    if (fsSpecialized_) prepareCode(fsSpecial_.program, fsSpecialCode_);
     specializedGeneration_.store(generation_, std::memory_order_release);
 }
 
@@ -455,7 +460,8 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
             if (vertexIdRegister_ >= 0) regs[vertexIdRegister_].i[l] = v.vertexId;
             if (instanceIdRegister_ >= 0) regs[instanceIdRegister_].i[l] = v.instanceId;
         }
-        if (!execute(sink ? vsRecorded_ : vs_.program, regs, sink)) ++stoppedRuns_;
+        if (!(sink ? execute(vsRecorded_, vsRecordedCode_, regs, sink) : execute(vs_.program, vsCode_, regs, sink)))
+            ++stoppedRuns_;
         for (int l = 0; l < n; ++l) {
             ShaderVertexOutput& o = out[base + size_t(l)];
             if (positionRegister_ >= 0)
@@ -496,8 +502,10 @@ void GlslInterpreter::fragments(const ShaderFragmentInput& in, ShaderFragmentOut
         regs[fragCoordRegister_ + 3].f = in.fragCoordW;
     }
     if (frontFacingRegister_ >= 0) regs[frontFacingRegister_].u = UintLanes(in.frontFacing) & 1u;
-    const Program& program = sink ? fsRecorded_ : fsSpecialized_ ? fsSpecial_.program : fs_.program;
-    if (!execute(program, regs, sink)) ++stoppedRuns_;
+    const bool ran = sink             ? execute(fsRecorded_, fsRecordedCode_, regs, sink)
+                     : fsSpecialized_ ? execute(fsSpecial_.program, fsSpecialCode_, regs, sink)
+                                      : execute(fs_.program, fsCode_, regs, sink);
+    if (!ran) ++stoppedRuns_;
     for (const ReflectedVariable& o : outputs_) {
         if (o.location < 0 || o.location >= kMaxColorOutputs) continue;
         auto& color = out.color[size_t(o.location)];

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "shader/execute.h"
 #include "shader/glsl_front_end.h"
 #include "shader/lowering.h"
 #include "shader/reflection.h"
@@ -89,6 +90,8 @@ private:
     std::unique_ptr<LinkedShaders> linked_;
     LoweredStage vs_, fs_;          // what runs unrecorded (no Record instructions)
     Program vsRecorded_, fsRecorded_;  // the same with the recording's instructions; same registers
+    // Each program's code with its handlers (execute.h prepareCode), made when the program is.
+    PreparedCode vsCode_, fsCode_, vsRecordedCode_, fsRecordedCode_, fsSpecialCode_;
     // The registers that hold constants and uniforms, copied into each
     // thread's register file when it first runs or after a uniform changed.
     std::vector<ComponentLanes> vsImage_, fsImage_;
