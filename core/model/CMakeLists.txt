@@ -12,6 +12,8 @@ add_library(pipelens_model STATIC
   stage7_output.cpp
   parallel.cpp
   model_engine.cpp
+  assembly.cpp
+  record_source.cpp
   pixel_candidates.cpp
   shader_draw.cpp
   lit_shaders.cpp

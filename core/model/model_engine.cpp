@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cstring>
 #include <memory>
-#include <mutex>
-#include <optional>
 #include <string>
-#include <type_traits>
 
+#include "model/assembly.h"
+#include "model/frame_state.h"
 #include "model/parallel.h"
 #include "model/pixel_candidates.h"
+#include "model/record_source.h"
 #include "model/stage1_vertex.h"
 #include "model/stage2_clip.h"
 #include "model/stage3_viewport.h"
@@ -42,87 +42,8 @@ Status validateSettings(const RenderSettings& s) {
 
 namespace {
 
-// The frame is rasterized tile by tile (tiles.h). Triangles per job of the clip/setup stages (ordered chunks, merged in order).
-constexpr int kTrianglesPerJob = 512;
+// The frame is rasterized tile by tile (tiles.h). Vertices per job of stage 1.
 constexpr int kVerticesPerJob = 1024;
-
-// A triangle after clipping and setup, ready for stages 4–7.
-struct RasterTriangle {
-    uint32_t mesh = 0;
-    int primitiveRecord = -1;  // into Trace::primitives, or −1 when not recorded
-    TriangleVertices v;  // what interpolation reads of the three vertices
-    TriangleSetup setup;
-};
-
-// Where a source triangle came from: what its PrimitiveRecords start from. Kept
-// apart from PrimitiveRecord (~420 bytes, cleared when made) so that a frame
-// without a trace does not build one per triangle.
-struct TriangleOrigin {
-    uint32_t mesh = 0, triangle = 0;
-    std::array<uint32_t, 3> vertexRecords{};
-    uint32_t clipPlanesCrossed = 0;
-
-    PrimitiveRecord record() const {
-        PrimitiveRecord rec;
-        rec.mesh = mesh;
-        rec.triangle = triangle;
-        rec.vertexRecords = vertexRecords;
-        rec.clipPlanesCrossed = clipPlanesCrossed;
-        return rec;
-    }
-};
-
-// What stages 2 and 3 need of a vertex, worked out once per vertex in stage 1's
-// jobs (as llvmpipe's draw module does after its vertex shader) rather than once
-// per triangle: a mesh's vertex is shared by about six triangles, and most
-// triangles of a fine mesh are dropped (culled, or covering no pixel centre)
-// having read only this much of their vertices.
-struct VertexInWindow {
-    glm::vec3 posWindow{};   // windowFromClip(gl_Position): meaningful only when inside
-    float invW = 0.0f;
-    // snapToSubpixel of posWindow.x, .y (stage 4): inside the viewport (≤ 8192 px),
-    // at most 2^29 on the finest grid (16 bits), so int32 holds it.
-    std::array<int32_t, 2> snapped{};
-    bool inside = false;     // gl_Position finite, inside every clip plane, its window position finite
-};
-
-VertexInWindow vertexInWindow(const glm::vec4& posClip, const Viewport& viewport, int subpixelBits) {
-    VertexInWindow v;
-    if (!insideClipVolume(posClip)) return v;
-    const WindowPosition w = windowFromClip(posClip, viewport);
-    v.posWindow = w.posWindow;
-    v.invW = w.invW;
-    v.inside = isFinite(w);
-    if (v.inside)
-        v.snapped = {int32_t(snapToSubpixel(w.posWindow.x, subpixelBits)), int32_t(snapToSubpixel(w.posWindow.y, subpixelBits))};
-    return v;
-}
-
-// A source triangle that made other than one primitive record (a clipped
-// polygon's fan of several, or none when its indices were out of range): what
-// numbers a frame's records when they are made on demand. Every other source
-// triangle is one record, so the primitives between two runs are numbered as
-// their source triangles are.
-struct FanRun {
-    uint32_t firstPrimitive = 0;
-    uint32_t sourceTriangle = 0;  // over all meshes: FrameState::meshTriangleBase[mesh] + triangle
-    uint32_t count = 0;
-};
-
-// What one clip/setup job produced, in submission order.
-struct AssemblyOutput {
-    std::vector<RasterTriangle> triangles;
-    std::vector<PixelBounds> bounds;  // bounds[i] of triangles[i]
-    std::vector<PrimitiveRecord> primitives;  // RasterTriangle::primitiveRecord indexes these, locally
-    // Records numbered (made or, on demand, only counted) and the runs that are not one a triangle.
-    uint32_t recordCount = 0;
-    std::vector<FanRun> fanRuns;
-    Trace::Counts counts;
-    std::vector<std::string> notes;
-    // Reused from triangle to triangle.
-    std::array<ClippedVertex, 3> scratchSource;
-    ClippedPolygon scratchPolygon;
-};
 
 // What one tile recorded while it was shaded.
 struct FragmentSink {
@@ -132,34 +53,6 @@ struct FragmentSink {
     uint64_t shaded = 0, passed = 0;
 };
 
-struct FrameState {
-    const RenderSettings& settings;
-    const TraceRequest& request;
-    FrameUniforms frameUniforms;
-    Viewport viewport;
-    std::vector<MeshUniforms> meshUniforms;
-    Frame& frame;
-    uint32_t varyingMask;  // the varyings the fragment shader reads
-    std::array<uint8_t, 4> clearRgba8;  // glClear's colour, written tile by tile
-    bool pixelOnly = false;  // renderModelPixel: keep only triangles whose bounds hold the picked pixel
-    // Each mesh's base colour texture (lit.frag's hasBaseColorTexture), or null;
-    // null for all with Gouraud shading (lit.vert samples no texture).
-    std::vector<const Texture*> baseColorTextures{};
-    // The scene's meshes (their own cull mode and front face: Mesh::cull).
-    std::vector<const Mesh*> meshes{};
-    // A frame trace whose primitive and vertex records are numbered but not made
-    // (ModelRecordSource makes them when asked).
-    bool recordsOnDemand = false;
-    std::vector<uint32_t> meshTriangleBase{};  // first source triangle of each mesh, over all meshes
-};
-
-// A new primitive record's local number; the record itself is made only when kept.
-template <class MakeRecord>
-int numberRecord(const FrameState& st, AssemblyOutput& out, MakeRecord&& make) {
-    if (!st.recordsOnDemand) out.primitives.push_back(make());
-    return int(out.recordCount++);
-}
-
 // How many triangles ahead a tile fetches the records it will read.
 constexpr size_t kPrefetchAhead = 6;
 
@@ -168,174 +61,6 @@ template <class Record>
 void prefetchRecord(const Record* record) {
     const char* p = reinterpret_cast<const char*>(record);
     for (size_t offset = 0; offset < sizeof(Record); offset += 64) __builtin_prefetch(p + offset);
-}
-
-template <class Bounds>  // TriangleSetup or CoverageBounds
-bool boundsContain(const Bounds& s, int x, int y) {
-    return x >= s.xMin && x <= s.xMax && y >= s.yMin && y <= s.yMax;
-}
-
-// Stage 4, setup, for one triangle (of a clipped polygon's fan, or a whole
-// unclipped triangle): counts, its PrimitiveRecord when the trace wants it, and
-// a RasterTriangle when it can cover a pixel. `vertices()` gives what
-// interpolation reads of the three vertices, only for a triangle that is kept;
-// `clippedVertices()` the vertices as the trace records them, only for a record.
-// `snapped` is posWindow snapped (stage 1's, per vertex), or null to snap here.
-template <class Vertices, class ClippedVertices>
-void emitTriangle(const FrameState& st, const TriangleOrigin& base, int k, int fanCount,
-                  const std::array<glm::vec3, 3>& posWindow, const std::array<std::array<int64_t, 2>, 3>* snapped,
-                  Vertices&& vertices, ClippedVertices&& clippedVertices, AssemblyOutput& out) {
-    // renderModelPixel: a triangle whose window positions lie more than a pixel
-    // away from the picked pixel on one side cannot hold its centre (snapping
-    // moves a vertex by at most half a subpixel): skip its setup.
-    if (st.pixelOnly && farFromPixel(posWindow, st.request.pixelX, st.request.pixelY)) return;
-    const Mesh& mesh = *st.meshes[base.mesh];
-    std::array<std::array<int64_t, 2>, 3> snappedHere;
-    if (!snapped) {
-        const int bits = subpixelBitsOf(st.settings);
-        for (int i = 0; i < 3; ++i) snappedHere[i] = {snapToSubpixel(posWindow[i].x, bits), snapToSubpixel(posWindow[i].y, bits)};
-        snapped = &snappedHere;
-    }
-    // Area, facing, culling and bounds first: most triangles of a fine mesh end
-    // there, before a TriangleSetup is made (profile, 1M triangles: clearing
-    // the ~190-byte setup was 40% of setupCoverage).
-    const CoverageBounds coverage = coverageBounds(*snapped, st.settings, !mesh.frontFaceClockwise, mesh.cull);
-    ++out.counts.trianglesRasterized;
-    if (coverage.fate == PrimitiveFate::ZeroArea) ++out.counts.zeroArea;
-    if (coverage.fate == PrimitiveFate::CulledBack || coverage.fate == PrimitiveFate::CulledFront) ++out.counts.culled;
-
-    const bool wanted = st.request.granularity == Granularity::Frame ||
-                        (st.request.granularity == Granularity::Pixel &&
-                         boundsContain(coverage, st.request.pixelX, st.request.pixelY));
-    // Neither recorded nor able to cover a pixel centre: done.
-    if (!wanted && coverage.holdsNoPixel()) return;
-    TriangleSetup setup = setupCoverage(coverage, *snapped, st.settings);
-
-    int primitiveRecord = -1;
-    if (wanted) {
-        primitiveRecord = numberRecord(st, out, [&] {
-            PrimitiveRecord rec = base.record();
-            rec.fanIndex = uint8_t(k);
-            rec.fanCount = uint8_t(fanCount);
-            rec.v = clippedVertices();
-            rec.snapped = setup.snapped;
-            rec.subpixelBits = setup.subpixelBits;
-            rec.doubleAreaSnapped = setup.doubleArea;
-            rec.frontFacing = setup.frontFacing;
-            rec.fate = setup.fate;
-            return rec;
-        });
-    }
-    // Only a triangle whose bounds hold a pixel centre can cover one: the
-    // rest (slivers between pixel centres, triangles off screen) are not kept.
-    if (st.pixelOnly && !boundsContain(setup, st.request.pixelX, st.request.pixelY)) return;
-    // Nor is one that covers no pixel centre (most of a million-triangle mesh's
-    // kept triangles before this test): the tiles would only walk its edges.
-    if (coversAnyPixel(setup)) {
-        // Made in place: a RasterTriangle is ~400 bytes, and a temporary's copy
-        // was most of what keeping a triangle cost (profile, 1M triangles).
-        RasterTriangle& rt = out.triangles.emplace_back();
-        rt.mesh = base.mesh;
-        rt.primitiveRecord = primitiveRecord;
-        rt.v = vertices();
-        rt.setup = setup;
-        setupInterpolation(rt.setup, posWindow, st.settings);
-        out.bounds.push_back(pixelBoundsOf(rt.setup));
-    }
-}
-
-// Stages 2–4 (setup) for one source triangle: clip, divide + viewport, and
-// triangle setup of each triangle of the clipped polygon's fan.
-void assembleSourceTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangle,
-                      const std::array<uint32_t, 3>& vertexRecords, const std::array<const VertexOutput*, 3>& vs,
-                      const std::array<const VertexInWindow*, 3>& ws, AssemblyOutput& out) {
-    const RenderSettings& settings = st.settings;
-    const bool recordAll = st.request.granularity == Granularity::Frame;
-    ++out.counts.trianglesSubmitted;
-    // What a PrimitiveRecord of this triangle starts from.
-    TriangleOrigin base;
-    base.mesh = meshIndex;
-    base.triangle = triangle;
-    base.vertexRecords = vertexRecords;
-
-    auto sourceVertex = [&](int i) { return sourceVertexOf(vs[i]->gl_Position, vs[i]->varyings, i); };
-
-    // Most triangles lie inside every clip plane, and stage 2 passes those on
-    // unchanged: their vertices' window positions (stage 3, done per vertex:
-    // VertexInWindow) go straight to setup, without a polygon. (A vertex at
-    // w = 0 inside every plane is (0,0,0,0); the general path below drops it.)
-    if (ws[0]->inside && ws[1]->inside && ws[2]->inside) {
-        const std::array<glm::vec3, 3> posWindow{ws[0]->posWindow, ws[1]->posWindow, ws[2]->posWindow};
-        std::array<std::array<int64_t, 2>, 3> snapped;
-        for (int i = 0; i < 3; ++i) snapped[i] = {ws[i]->snapped[0], ws[i]->snapped[1]};
-        emitTriangle(st, base, 0, 1, posWindow, &snapped,
-                     [&] {
-                         TriangleVertices vertices;
-                         for (int i = 0; i < 3; ++i) vertices[i] = {ws[i]->invW, vs[i]->varyings};
-                         return vertices;
-                     },
-                     [&] {
-                         std::array<ClippedVertex, 3> v;
-                         for (int i = 0; i < 3; ++i) {
-                             v[i] = sourceVertex(i);
-                             v[i].posWindow = ws[i]->posWindow;
-                             v[i].invW = ws[i]->invW;
-                         }
-                         return v;
-                     },
-                     out);
-        return;
-    }
-
-    // Stage 2: clip in homogeneous space. The polygon is the job's scratch space:
-    // a new one per triangle would be a kilobyte to clear each time.
-    std::array<ClippedVertex, 3>& source = out.scratchSource;
-    for (int i = 0; i < 3; ++i) source[i] = sourceVertex(i);
-    ClippedPolygon& polygon = out.scratchPolygon;
-    ClipOutcome outcome = clipTriangle(source, settings, polygon);
-    base.clipPlanesCrossed = polygon.planesCrossed;
-    if (polygon.noperspectiveDivideByZero) ++out.counts.noperspectiveClipDivideByZero;
-    auto recordDropped = [&](PrimitiveFate fate) {
-        if (fate == PrimitiveFate::NonFinite) ++out.counts.nonFinite;
-        if (fate == PrimitiveFate::ClippedAway) ++out.counts.clippedAway;
-        if (recordAll)
-            numberRecord(st, out, [&] {
-                PrimitiveRecord rec = base.record();
-                rec.fate = fate;
-                rec.fanCount = 0;
-                for (int i = 0; i < 3; ++i) rec.v[i] = source[i];
-                return rec;
-            });
-    };
-    if (outcome == ClipOutcome::NonFinite) return recordDropped(PrimitiveFate::NonFinite);
-    if (outcome == ClipOutcome::Outside) return recordDropped(PrimitiveFate::ClippedAway);
-
-    // Stage 3: divide and viewport, for every vertex of the (clipped) polygon.
-    for (int i = 0; i < polygon.count; ++i)
-        if (!placeInWindow(polygon.v[i], st.viewport)) return recordDropped(PrimitiveFate::NonFinite);
-
-    // Stage 4, setup: each triangle of the polygon's fan.
-    const int fanCount = polygon.count - 2;
-    for (int k = 0; k < fanCount; ++k) {
-        // An unclipped triangle keeps its vertex order; a clipped polygon is a fan.
-        std::array<int, 3> corner = outcome == ClipOutcome::Inside ? std::array<int, 3>{0, 1, 2}
-                                                                    : fanTriangle(k, settings.provoking);
-        const ClippedVertex &a = polygon.v[corner[0]], &b = polygon.v[corner[1]], &c = polygon.v[corner[2]];
-        emitTriangle(st, base, k, fanCount, {a.posWindow, b.posWindow, c.posWindow}, nullptr,
-                     [&] { return interpolationVertices(a, b, c); },
-                     [&] { return std::array<ClippedVertex, 3>{a, b, c}; }, out);
-    }
-}
-
-// assembleSourceTriangle, noting a source triangle that made other than one
-// record of a frame trace whose records are made on demand.
-void assembleTriangle(const FrameState& st, uint32_t meshIndex, uint32_t triangle,
-                      const std::array<uint32_t, 3>& vertexRecords, const std::array<const VertexOutput*, 3>& vs,
-                      const std::array<const VertexInWindow*, 3>& ws, AssemblyOutput& out) {
-    const uint32_t first = out.recordCount;
-    assembleSourceTriangle(st, meshIndex, triangle, vertexRecords, vs, ws, out);
-    if (st.recordsOnDemand && out.recordCount - first != 1)
-        out.fanRuns.push_back({first, st.meshTriangleBase[meshIndex] + triangle, out.recordCount - first});
 }
 
 // The full record of one fragment at the picked pixel: every varying, every
@@ -505,48 +230,6 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
 // Stage 1 for every mesh; the vertex records when the trace wants them (made in
 // the same jobs: a picked pixel's trace holds every vertex, and building 10k
 // records on one thread cost more than the 5% a one-pixel trace may add).
-// A vector whose resize leaves trivially constructible elements uninitialised:
-// stage 1 writes every vertex output, and clearing 88 bytes a vertex first was
-// a frame's largest memset (1M triangles: 44 MB).
-template <class T>
-struct DefaultInitAllocator : std::allocator<T> {
-    template <class U>
-    struct rebind {
-        using other = DefaultInitAllocator<U>;
-    };
-    template <class U>
-    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
-};
-static_assert(std::is_trivially_default_constructible_v<VertexOutput>, "resize would clear VertexOutput anyway");
-using VertexOutputs = std::vector<VertexOutput, DefaultInitAllocator<VertexOutput>>;
-
-struct VertexStageOutput {
-    std::vector<VertexOutputs> outputs;                   // per mesh, per vertex
-    std::vector<std::vector<VertexInWindow>> inWindow;    // the same vertices' clip test, divide and viewport
-};
-
-// Stage 1's record of vertex i of mesh m, from its vertex shader outputs.
-VertexRecord makeVertexRecord(const Mesh& mesh, uint32_t m, size_t i, const VertexOutput& out, const Viewport& viewport) {
-    VertexRecord rec;
-    rec.mesh = m;
-    rec.index = uint32_t(i);
-    rec.posObject = mesh.posObject[i];
-    rec.posWorld = getVarying<3>(out.varyings, Varying::PosWorld);
-    rec.posView = out.posView;
-    rec.posClip = out.gl_Position;
-    WindowPosition w = windowFromClip(rec.posClip, viewport);
-    rec.posNdc = w.posNdc;
-    rec.posWindow = w.posWindow;
-    rec.varyings = out.varyings;
-    return rec;
-}
-
 VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int threads, Trace& trace) {
     VertexStageOutput stage;
     std::vector<VertexOutputs>& outputs = stage.outputs;
@@ -578,93 +261,6 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
         });
     }
     return stage;
-}
-
-// The triangles to rasterize, in submission order, with their bounds.
-struct KeptTriangles {
-    std::vector<const RasterTriangle*> triangles;
-    std::vector<PixelBounds> bounds;
-};
-
-// Stages 2–4 (setup) for every triangle, in ordered chunks. Fills `outputs` (which
-// own the triangles) and returns the triangles to rasterize in submission order;
-// appends records and counts to the trace.
-KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
-                                               const VertexStageOutput& vertexStage,
-                                               std::vector<AssemblyOutput>& outputs, Trace& trace,
-                                               uint32_t& recordCount, std::vector<FanRun>& fanRuns) {
-    struct Job {
-        uint32_t mesh, firstTriangle, endTriangle;
-    };
-    std::vector<Job> jobs;
-    for (uint32_t m = 0; m < scene.meshes.size(); ++m)
-        for (uint32_t t = 0; t < scene.meshes[m].triangleCount(); t += kTrianglesPerJob)
-            jobs.push_back({m, t, std::min<uint32_t>(t + kTrianglesPerJob, uint32_t(scene.meshes[m].triangleCount()))});
-    outputs.assign(jobs.size(), AssemblyOutput{});
-    parallelFor(int(jobs.size()), threads, [&](int j, int) {
-        const Job& job = jobs[j];
-        const Mesh& mesh = scene.meshes[job.mesh];
-        const VertexOutputs& vs = vertexStage.outputs[job.mesh];
-        const std::vector<VertexInWindow>& ws = vertexStage.inWindow[job.mesh];
-        const uint32_t base = trace.meshVertexBase[job.mesh];
-        outputs[j].triangles.reserve(job.endTriangle - job.firstTriangle);
-        outputs[j].bounds.reserve(job.endTriangle - job.firstTriangle);
-        if (st.request.wantsFrame() && !st.recordsOnDemand)
-            outputs[j].primitives.reserve(job.endTriangle - job.firstTriangle);
-        for (uint32_t t = job.firstTriangle; t < job.endTriangle; ++t) {
-            std::array<uint32_t, 3> idx{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-            if (idx[0] >= vs.size() || idx[1] >= vs.size() || idx[2] >= vs.size()) {
-                outputs[j].notes.push_back("mesh " + std::to_string(job.mesh) + " triangle " + std::to_string(t) +
-                                           ": index out of range, skipped");
-                if (st.recordsOnDemand)
-                    outputs[j].fanRuns.push_back({outputs[j].recordCount, st.meshTriangleBase[job.mesh] + t, 0});
-                continue;
-            }
-            assembleTriangle(st, job.mesh, t, {base + idx[0], base + idx[1], base + idx[2]},
-                             {&vs[idx[0]], &vs[idx[1]], &vs[idx[2]]}, {&ws[idx[0]], &ws[idx[1]], &ws[idx[2]]},
-                             outputs[j]);
-        }
-    });
-    // Merge in order; primitive record indices become global. The triangles stay
-    // where the jobs made them (copying ~0.5 KB a triangle costs more than it saves).
-    KeptTriangles kept;
-    size_t total = 0;
-    size_t records = 0;
-    for (const AssemblyOutput& out : outputs) {
-        total += out.triangles.size();
-        records += out.primitives.size();
-    }
-    kept.triangles.reserve(total);
-    kept.bounds.reserve(total);
-    // One allocation for a frame's records (~420 bytes a triangle): grown job by
-    // job, a 1M-triangle frame trace spent most of its time moving them (profile).
-    trace.primitives.reserve(trace.primitives.size() + records);
-    recordCount = 0;
-    for (AssemblyOutput& out : outputs) {
-        const int offset = int(recordCount);
-        recordCount += out.recordCount;
-        // Only a recording frame has indices to shift (and reads the records).
-        if (out.recordCount != 0 && offset != 0)
-            for (RasterTriangle& rt : out.triangles)
-                if (rt.primitiveRecord >= 0) rt.primitiveRecord += offset;
-        for (FanRun run : out.fanRuns) {
-            run.firstPrimitive += uint32_t(offset);
-            fanRuns.push_back(run);
-        }
-        for (RasterTriangle& rt : out.triangles) kept.triangles.push_back(&rt);
-        kept.bounds.insert(kept.bounds.end(), out.bounds.begin(), out.bounds.end());
-        trace.primitives.insert(trace.primitives.end(), out.primitives.begin(), out.primitives.end());
-        trace.notes.insert(trace.notes.end(), out.notes.begin(), out.notes.end());
-        Trace::Counts& c = trace.counts;
-        c.trianglesSubmitted += out.counts.trianglesSubmitted;
-        c.trianglesRasterized += out.counts.trianglesRasterized;
-        c.clippedAway += out.counts.clippedAway;
-        c.noperspectiveClipDivideByZero += out.counts.noperspectiveClipDivideByZero;
-        c.nonFinite += out.counts.nonFinite;
-        c.zeroArea += out.counts.zeroArea;
-        c.culled += out.counts.culled;
-    }
-    return kept;
 }
 
 // Stages 4–7 tile by tile. Each tile lists the triangles whose bounds touch it,
@@ -822,134 +418,6 @@ void runPixelOnly(const Scene& scene, const FrameState& st, int threads, Trace& 
     runRasterPixel(st, kept, trace);
 }
 
-// A frame trace's primitive and vertex records, made when asked for: stage 1
-// for the vertices asked about, and stages 2–4 (setup) for one source triangle,
-// with the frame's own code, settings and uniforms, on the scene the frame was
-// drawn from (shared, never changed: a snapshot). The record is then the one
-// the frame would have kept (tests/model_frame_records_test.cpp holds every
-// record of every scene and lesson against the kept ones).
-class ModelRecordSource final : public RecordSource {
-public:
-    ModelRecordSource(std::shared_ptr<const Scene> scene, const FrameState& from, uint32_t primitiveCount,
-                      std::vector<FanRun> fanRuns, std::vector<uint32_t> meshVertexBase)
-        : scene_(std::move(scene)), settings_(from.settings), request_(TraceRequest::frame()),
-          st_{settings_, request_, from.frameUniforms, from.viewport, from.meshUniforms, frame_, from.varyingMask,
-              from.clearRgba8, false},
-          primitiveCount_(primitiveCount), fanRuns_(std::move(fanRuns)), meshVertexBase_(std::move(meshVertexBase)) {
-        request_.keepAllRecords = true;
-        for (const Mesh& mesh : scene_->meshes) {
-            st_.baseColorTextures.push_back(baseColorTextureOf(*scene_, mesh, settings_));
-            st_.meshes.push_back(&mesh);
-        }
-        st_.meshTriangleBase = from.meshTriangleBase;
-        vertexCount_ = meshVertexBase_.empty() ? 0 : meshVertexBase_.back() + scene_->meshes.back().vertexCount();
-    }
-    size_t primitiveCount() const override { return primitiveCount_; }
-    size_t vertexCount() const override { return vertexCount_; }
-
-    PrimitiveOrigin origin(size_t index) const override {
-        const uint32_t p = uint32_t(index);
-        // The last run that starts at or before p (of several at p, the last: a
-        // run of none is followed by the triangle after it).
-        auto it = std::upper_bound(fanRuns_.begin(), fanRuns_.end(), p,
-                                   [](uint32_t v, const FanRun& r) { return v < r.firstPrimitive; });
-        uint32_t source = p, fan = 0;
-        if (it != fanRuns_.begin()) {
-            const FanRun& r = *(it - 1);
-            if (p < r.firstPrimitive + r.count) source = r.sourceTriangle, fan = p - r.firstPrimitive;
-            else source = r.sourceTriangle + 1 + (p - r.firstPrimitive - r.count);
-        }
-        const auto& base = st_.meshTriangleBase;
-        const size_t mesh = size_t(std::upper_bound(base.begin(), base.end(), source) - base.begin()) - 1;
-        return {uint32_t(mesh), source - base[mesh], uint8_t(fan)};
-    }
-
-    std::optional<uint32_t> find(const PrimitiveOrigin& o) const override {
-        if (o.mesh >= scene_->meshes.size() || o.triangle >= scene_->meshes[o.mesh].triangleCount()) return std::nullopt;
-        const uint32_t source = st_.meshTriangleBase[o.mesh] + o.triangle;
-        // The last run of a source triangle at or before this one.
-        auto it = std::upper_bound(fanRuns_.begin(), fanRuns_.end(), source,
-                                   [](uint32_t v, const FanRun& r) { return v < r.sourceTriangle; });
-        uint32_t p = source;
-        if (it != fanRuns_.begin()) {
-            const FanRun& r = *(it - 1);
-            if (r.sourceTriangle == source) {
-                if (o.fanIndex >= r.count) return std::nullopt;
-                return r.firstPrimitive + o.fanIndex;
-            }
-            p = r.firstPrimitive + r.count + (source - r.sourceTriangle - 1);
-        }
-        if (o.fanIndex != 0 || p >= primitiveCount_) return std::nullopt;
-        return p;
-    }
-
-    PrimitiveRecord primitive(size_t index) const override {
-        const PrimitiveOrigin o = origin(index);
-        const Mesh& mesh = scene_->meshes[o.mesh];
-        const int subpixelBits = subpixelBitsOf(settings_);
-        std::array<uint32_t, 3> records;
-        std::array<VertexOutput, 3> outputs;
-        std::array<VertexInWindow, 3> inWindow;
-        for (int k = 0; k < 3; ++k) {
-            const uint32_t i = mesh.indices[3 * size_t(o.triangle) + k];
-            records[k] = meshVertexBase_[o.mesh] + i;
-            outputs[k] = runVertexShader(vertexInputOf(mesh, i), st_.frameUniforms, st_.meshUniforms[o.mesh], settings_);
-            inWindow[k] = vertexInWindow(outputs[k].gl_Position, st_.viewport, subpixelBits);
-        }
-        AssemblyOutput out;
-        assembleSourceTriangle(st_, o.mesh, o.triangle, records, {&outputs[0], &outputs[1], &outputs[2]},
-                               {&inWindow[0], &inWindow[1], &inWindow[2]}, out);
-        return out.primitives.at(o.fanIndex);
-    }
-
-    VertexRecord vertex(size_t index) const override {
-        const size_t m = size_t(std::upper_bound(meshVertexBase_.begin(), meshVertexBase_.end(), uint32_t(index)) -
-                                meshVertexBase_.begin()) - 1;
-        const Mesh& mesh = scene_->meshes[m];
-        const size_t i = index - meshVertexBase_[m];
-        const VertexOutput out = runVertexShader(vertexInputOf(mesh, i), st_.frameUniforms, st_.meshUniforms[m], settings_);
-        return makeVertexRecord(mesh, uint32_t(m), i, out, st_.viewport);
-    }
-
-    std::vector<uint32_t> primitivesNear(int x, int y) const override {
-        // The raster panel asks each UI frame for the same pixel: the last answer is kept.
-        std::lock_guard<std::mutex> lock(nearMutex_);
-        if (nearPixel_ != std::pair{x, y}) {
-            nearPixel_ = {x, y};
-            nearPrimitives_.clear();
-            const PixelCandidates c = findPixelCandidates(*scene_, st_.frameUniforms, st_.meshUniforms, st_.viewport, x,
-                                                          y, 1);
-            for (const PixelCandidates::Triangle& t : c.triangles)
-                for (uint32_t fan = 0; fan < 256; ++fan) {
-                    std::optional<uint32_t> p = find({t.mesh, t.triangle, uint8_t(fan)});
-                    if (!p) break;
-                    nearPrimitives_.push_back(*p);
-                }
-        }
-        return nearPrimitives_;
-    }
-
-    size_t bytes() const override {
-        return sizeof(*this) + fanRuns_.size() * sizeof(FanRun) +
-               (meshVertexBase_.size() + st_.meshTriangleBase.size()) * sizeof(uint32_t) +
-               st_.meshUniforms.size() * sizeof(MeshUniforms) + st_.meshes.size() * 2 * sizeof(void*);
-    }
-
-private:
-    std::shared_ptr<const Scene> scene_;
-    RenderSettings settings_;
-    TraceRequest request_;
-    Frame frame_;  // FrameState's; setup never reads it
-    FrameState st_;
-    uint32_t primitiveCount_ = 0;
-    size_t vertexCount_ = 0;
-    std::vector<FanRun> fanRuns_;           // in primitive (and source triangle) order
-    std::vector<uint32_t> meshVertexBase_;
-    mutable std::mutex nearMutex_;
-    mutable std::pair<int, int> nearPixel_{-1, -1};
-    mutable std::vector<uint32_t> nearPrimitives_;
-};
-
 }  // namespace
 
 namespace {
@@ -1001,8 +469,8 @@ Expected<RenderResult> runModel(const Scene& scene, std::shared_ptr<const Scene>
         if (st.recordsOnDemand) {
             // The scene the records will be made from: the caller's snapshot, or a copy.
             if (!shared) shared = std::make_shared<const Scene>(scene);
-            trace.recordSource = std::make_shared<const ModelRecordSource>(std::move(shared), st, recordCount,
-                                                                           std::move(fanRuns), trace.meshVertexBase);
+            trace.recordSource = makeModelRecordSource(std::move(shared), st, recordCount, std::move(fanRuns),
+                                                        trace.meshVertexBase);
         }
     }
     if (uint64_t n = trace.counts.noperspectiveClipDivideByZero)
