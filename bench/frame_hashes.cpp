@@ -47,7 +47,9 @@ void report(const std::string& name, const Scene& scene, const RenderSettings& s
                        uint64_t(c.nonFinite), uint64_t(c.zeroArea), uint64_t(c.culled), uint64_t(c.fragmentsShaded),
                        uint64_t(c.fragmentsPassedDepth)})
         records.value(v);
-    for (const PrimitiveRecord& p : r->trace.primitives) {
+    // Through the accessor: a frame trace makes its records on demand (Trace::recordSource).
+    for (size_t i = 0; i < r->trace.primitiveCount(); ++i) {
+        const PrimitiveRecord p = r->trace.primitive(i);
         records.value(p.snapped);
         records.value(uint8_t(p.fate));
         records.value(p.fragmentCount);

@@ -62,7 +62,7 @@ Trace twoSurfaceTrace() {
     PrimitiveRecord p0, p1;
     p0.mesh = 0; p0.triangle = 0;
     p1.mesh = 0; p1.triangle = 1;
-    t.primitives = {p0, p1};
+    t.keptPrimitives() = {p0, p1};
     FragmentSummary f0; f0.primitive = 0; f0.x = 1; f0.y = 0; f0.depth24 = 500; f0.depthTest = DepthResult::Passed;
     FragmentSummary f1; f1.primitive = 1; f1.x = 1; f1.y = 0; f1.depth24 = 501; f1.depthTest = DepthResult::Failed;
     t.frameFragments = {f0, f1};
@@ -92,8 +92,8 @@ TEST(CompareFrames, FanPiecesOfOneTriangleAreOneSurface) {
     a.depth24[1] = 500;
     b.depth24[1] = 502;
     Trace t = twoSurfaceTrace();
-    t.primitives[1].triangle = 0;  // both pieces come from source triangle 0
-    t.primitives[1].fanIndex = 1;
+    t.keptPrimitives()[1].triangle = 0;  // both pieces come from source triangle 0
+    t.keptPrimitives()[1].fanIndex = 1;
     EXPECT_EQ(compareFrames(a, b, &t).depthFlips, 0u);
 }
 

@@ -236,12 +236,13 @@ TEST(GlEngine, TransformFeedbackPositionsMatchTheMatrices) {
     ASSERT_TRUE(r) << r.error().message();
     const Trace& t = r->trace;
     EXPECT_EQ(t.engine, "gl");
-    ASSERT_EQ(t.vertices.size(), 8u);
+    ASSERT_EQ(t.vertexCount(), 8u);
     ASSERT_EQ(t.meshVertexBase, (std::vector<uint32_t>{0, 5}));
 
     const glm::dmat4 clipFromWorld =
         glm::dmat4(scene.camera.clipFromView(1.0f)) * glm::dmat4(scene.camera.viewFromWorld());
-    for (const VertexRecord& v : t.vertices) {
+    for (size_t i = 0; i < t.vertexCount(); ++i) {
+        const VertexRecord v = t.vertex(i);
         const Mesh& mesh = scene.meshes[v.mesh];
         const glm::dvec4 world = glm::dmat4(mesh.worldFromObject) * glm::dvec4(glm::dvec3(mesh.posObject[v.index]), 1.0);
         const glm::dvec4 clip = clipFromWorld * world;
@@ -336,14 +337,14 @@ TEST(GlEngine, ProbeRecordsVaryingsAndLightTerms) {
     EXPECT_EQ(f.depth24Before, 0xFFFFFFu);
 
     // Its primitive, and barycentrics that rebuild the interpolated position.
-    ASSERT_LT(f.primitive, t.primitives.size());
-    const PrimitiveRecord& p = t.primitives[f.primitive];
+    ASSERT_LT(f.primitive, t.primitiveCount());
+    const PrimitiveRecord p = t.primitive(f.primitive);
     EXPECT_EQ(p.mesh, 0u);
     EXPECT_TRUE(p.frontFacing);
     EXPECT_GT(p.fragmentCount, 0u);
     EXPECT_NEAR(f.baryScreen.x + f.baryScreen.y + f.baryScreen.z, 1.0, 1e-6);
     glm::dvec3 rebuilt(0.0);
-    for (int k = 0; k < 3; ++k) rebuilt += double(f.baryPerspective[k]) * glm::dvec3(t.vertices[p.vertexRecords[k]].posWorld);
+    for (int k = 0; k < 3; ++k) rebuilt += double(f.baryPerspective[k]) * glm::dvec3(t.vertex(p.vertexRecords[k]).posWorld);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(rebuilt[c], posWorld[c], 1e-5);
     // Across the whole frame, every fragment shaded is one the quad produced.
     EXPECT_EQ(t.counts.fragmentsShaded, t.counts.fragmentsPassedDepth);
@@ -365,8 +366,8 @@ TEST(GlEngine, ProbeSeesDepthTestLosersInDrawOrder) {
     ASSERT_TRUE(r) << r.error().message();
     const Trace& t = r->trace;
     ASSERT_EQ(t.fragments.size(), 2u);
-    EXPECT_EQ(t.primitives[t.fragments[0].primitive].mesh, 0u);
-    EXPECT_EQ(t.primitives[t.fragments[1].primitive].mesh, 1u);
+    EXPECT_EQ(t.primitive(t.fragments[0].primitive).mesh, 0u);
+    EXPECT_EQ(t.primitive(t.fragments[1].primitive).mesh, 1u);
     EXPECT_EQ(t.fragments[0].depthTest, DepthResult::Passed);
     EXPECT_EQ(t.fragments[1].depthTest, DepthResult::Failed);
     EXPECT_EQ(t.fragments[1].depth24Before, t.fragments[0].depth24);

@@ -229,6 +229,15 @@ TEST(LessonChecks, QuantityGrammar) {
     EXPECT_FALSE(parseQuantity("fragment.light[0].distance.x").ok()) << "a scalar has no components";
     EXPECT_FALSE(parseQuantity("fragment.varying.uv.z").ok()) << "uv has two components";
     EXPECT_FALSE(parseQuantity("frame.median:color").ok());
+    // A statistic of a fragment field over the frame is refused by name (a frame
+    // trace keeps the picked pixel's full records only), not taken as unknown.
+    for (const char* q : {"frame.max:color", "frame.mean:light[0].beta.x"}) {
+        auto refused = parseQuantity(q);
+        ASSERT_FALSE(refused.ok()) << q;
+        EXPECT_NE(refused.error().message().find("frame statistics of fragment fields are not available"),
+                  std::string::npos) << refused.error().message();
+        EXPECT_NE(refused.error().message().find(q), std::string::npos) << refused.error().message();
+    }
     EXPECT_TRUE(parseQuantity("study.segments").ok());
     EXPECT_FALSE(parseQuantity("study.time").ok());
 }

@@ -77,7 +77,7 @@ TEST(ModelEngine, RecordingDoesNotChangeTheImage) {
     EXPECT_EQ(off->frame.rgba8, pixel->frame.rgba8);
     EXPECT_EQ(off->frame.rgba8, frame->frame.rgba8);
     EXPECT_EQ(off->frame.depth24, frame->frame.depth24);
-    EXPECT_TRUE(off->trace.fragments.empty() && off->trace.frameFragments.empty() && off->trace.vertices.empty());
+    EXPECT_TRUE(off->trace.fragments.empty() && off->trace.frameFragments.empty() && off->trace.vertexCount() == 0);
 }
 
 TEST(ModelEngine, FrameSummariesAccountForEveryFragment) {

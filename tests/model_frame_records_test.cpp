@@ -51,7 +51,7 @@ void expectSameFrameTrace(const Scene& scene, const RenderSettings& s, int x, in
     const Trace &a = eager->trace, &b = lazy->trace;
     ASSERT_FALSE(a.recordSource) << what;
     ASSERT_TRUE(b.recordSource) << what;
-    EXPECT_TRUE(b.primitives.empty() && b.vertices.empty()) << what;  // nothing kept per triangle
+    EXPECT_TRUE(lazy->trace.keptPrimitives().empty() && lazy->trace.keptVertices().empty()) << what;  // nothing kept per triangle
     EXPECT_EQ(eager->frame.rgba8, lazy->frame.rgba8) << what;
     EXPECT_EQ(eager->frame.depth24, lazy->frame.depth24) << what;
     EXPECT_EQ(a.notes, b.notes) << what;
@@ -59,7 +59,7 @@ void expectSameFrameTrace(const Scene& scene, const RenderSettings& s, int x, in
     // Every primitive and vertex record, and the numbering both ways.
     ASSERT_EQ(a.primitiveCount(), b.primitiveCount()) << what;
     for (size_t p = 0; p < a.primitiveCount(); ++p) {
-        const PrimitiveRecord& f = a.primitives[p];
+        const PrimitiveRecord f = a.primitive(p);
         ASSERT_TRUE(samePrimitive(f, b.primitive(p))) << what << " primitive " << p;
         const PrimitiveOrigin o = b.primitiveOrigin(p);
         ASSERT_TRUE(o.mesh == f.mesh && o.triangle == f.triangle && o.fanIndex == f.fanIndex) << what << " " << p;
@@ -72,7 +72,7 @@ void expectSameFrameTrace(const Scene& scene, const RenderSettings& s, int x, in
     EXPECT_FALSE(b.findPrimitive({uint32_t(scene.meshes.size()), 0, 0})) << what;
     ASSERT_EQ(a.vertexCount(), b.vertexCount()) << what;
     for (size_t v = 0; v < a.vertexCount(); ++v)
-        ASSERT_TRUE(sameVertexRecord(a.vertices[v], b.vertex(v))) << what << " vertex " << v;
+        ASSERT_TRUE(sameVertexRecord(a.vertex(v), b.vertex(v))) << what << " vertex " << v;
     seen.vertices += a.vertexCount();
     // The frame's fragments and the picked pixel's full records (and so its JSON).
     ASSERT_EQ(a.frameFragments.size(), b.frameFragments.size()) << what;

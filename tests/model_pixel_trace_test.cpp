@@ -33,12 +33,12 @@ void expectSameRecords(const Scene& scene, const RenderSettings& s, int x, int y
     ASSERT_TRUE(full.ok() && only.ok()) << what;
     const Trace &a = full->trace, &b = only->trace;
     const std::string at = what + " at " + std::to_string(x) + "," + std::to_string(y);
-    EXPECT_TRUE(b.vertices.empty()) << at;
+    EXPECT_EQ(b.vertexCount(), 0u) << at;
     EXPECT_EQ(a.meshVertexBase, b.meshVertexBase) << at;
     EXPECT_EQ(a.notes, b.notes) << at;
-    ASSERT_EQ(a.primitives.size(), b.primitives.size()) << at;
-    for (size_t p = 0; p < a.primitives.size(); ++p) {
-        const PrimitiveRecord &f = a.primitives[p], &g = b.primitives[p];
+    ASSERT_EQ(a.primitiveCount(), b.primitiveCount()) << at;
+    for (size_t p = 0; p < a.primitiveCount(); ++p) {
+        const PrimitiveRecord f = a.primitive(p), g = b.primitive(p);
         EXPECT_TRUE(test::samePrimitiveFields(f, g)) << at << " primitive " << p;
         for (int k = 0; k < 3; ++k) EXPECT_TRUE(sameVertex(f.v[k], g.v[k])) << at << " primitive " << p << " v" << k;
         seen.clippedPrimitives += f.clipPlanesCrossed != 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -172,6 +173,7 @@ LineView buildLineView(const LineViewInputs& in) {
 
     // The GL side at the same pick: the k-th fragment there, if it is of the same mesh.
     const FragmentRecord* glFragment = nullptr;
+    std::optional<VertexRecord> glVertexRecord;  // (glVertex points at it)
     const VertexRecord* glVertex = nullptr;
     if (in.glTrace && rec.litPair) {
         const Trace& gl = *in.glTrace;
@@ -181,13 +183,15 @@ LineView buildLineView(const LineViewInputs& in) {
             std::array<uint32_t, 3> mine = f.vertices;
             std::sort(mine.begin(), mine.end());
             for (const FragmentRecord* g : gl.fragmentsAt(rec.x, rec.y)) {
-                if (g->primitive >= gl.primitives.size() || gl.primitives[g->primitive].mesh != f.mesh) continue;
+                if (g->primitive >= gl.primitiveCount()) continue;
+                const PrimitiveRecord p = gl.primitive(g->primitive);
+                if (p.mesh != f.mesh) continue;
                 std::array<uint32_t, 3> theirs{};
                 bool known = true;
                 for (int j = 0; j < 3; ++j) {
-                    const uint32_t r = gl.primitives[g->primitive].vertexRecords[size_t(j)];
-                    known = known && r < gl.vertices.size();
-                    if (known) theirs[size_t(j)] = gl.vertices[r].index;
+                    const uint32_t r = p.vertexRecords[size_t(j)];
+                    known = known && r < gl.vertexCount();
+                    if (known) theirs[size_t(j)] = gl.vertex(r).index;
                 }
                 std::sort(theirs.begin(), theirs.end());
                 if (known && theirs == mine) {
@@ -197,10 +201,11 @@ LineView buildLineView(const LineViewInputs& in) {
             }
         } else if (f.mesh < gl.meshVertexBase.size()) {
             const uint32_t vertex = f.vertices[size_t(in.state.corner)];
-            const size_t end = f.mesh + 1 < gl.meshVertexBase.size() ? gl.meshVertexBase[f.mesh + 1] : gl.vertices.size();
-            for (size_t i = gl.meshVertexBase[f.mesh]; i < end && i < gl.vertices.size(); ++i)
-                if (gl.vertices[i].index == vertex) {
-                    glVertex = &gl.vertices[i];
+            const size_t end = f.mesh + 1 < gl.meshVertexBase.size() ? gl.meshVertexBase[f.mesh + 1] : gl.vertexCount();
+            for (size_t i = gl.meshVertexBase[f.mesh]; i < end && i < gl.vertexCount(); ++i)
+                if (VertexRecord v = gl.vertex(i); v.index == vertex) {
+                    glVertexRecord = v;
+                    glVertex = &*glVertexRecord;
                     break;
                 }
         }

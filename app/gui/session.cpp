@@ -378,15 +378,18 @@ namespace {
 // not there (the frame trace is then left as it was).
 bool replacePickRecords(Trace& frame, Trace&& pixel, const Pick& pick) {
     using Key = std::tuple<uint32_t, uint32_t, uint8_t>;
-    auto keyOf = [](const PrimitiveRecord& p) { return Key{p.mesh, p.triangle, p.fanIndex}; };
+    auto keyOf = [&](uint32_t primitive) {
+        const PrimitiveOrigin o = pixel.primitiveOrigin(primitive);
+        return Key{o.mesh, o.triangle, o.fanIndex};
+    };
     std::map<Key, uint32_t> inFrame;
-    for (const FragmentRecord& f : pixel.fragments) inFrame.emplace(keyOf(pixel.primitives[f.primitive]), UINT32_MAX);
+    for (const FragmentRecord& f : pixel.fragments) inFrame.emplace(keyOf(f.primitive), UINT32_MAX);
     for (auto& [key, index] : inFrame) {
         std::optional<uint32_t> p = frame.findPrimitive({std::get<0>(key), std::get<1>(key), std::get<2>(key)});
         if (!p) return false;
         index = *p;
     }
-    for (FragmentRecord& f : pixel.fragments) f.primitive = inFrame.at(keyOf(pixel.primitives[f.primitive]));
+    for (FragmentRecord& f : pixel.fragments) f.primitive = inFrame.at(keyOf(f.primitive));
     frame.fragments = std::move(pixel.fragments);
     frame.lightTerms = std::move(pixel.lightTerms);
     frame.request = TraceRequest::frame(pick.x, pick.y);
@@ -407,7 +410,7 @@ void Session::takeOutput() {
         // they were: the inputs did not change, so neither did they.
         RenderResult& r = *out.model;
         r.frame = std::move(model_.frame);
-        r.trace.vertices = std::move(model_.trace.vertices);
+        r.trace.keptVertices() = std::move(model_.trace.keptVertices());
         r.trace.counts = model_.trace.counts;
         model_ = std::move(r);
     } else if (out.model) {

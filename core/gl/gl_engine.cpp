@@ -42,6 +42,7 @@ struct GlEngine::Impl {
     std::unique_ptr<gl::ProbeBuffers> probe;
     std::unique_ptr<Program> userProgram;  // useShaderPair's, drawn instead of the lit program
     std::vector<UserUniformValue> userUniforms;  // setUserUniforms'
+    bool probeWholeFrame = false;  // setProbeWholeFrame's (tests)
 
     Impl(std::unique_ptr<GlContext> c, const std::string& shaderDir)
         : context(std::move(c)), programs(shaderDir) {}
@@ -223,6 +224,8 @@ Expected<std::unique_ptr<GlEngine>> GlEngine::createInCurrentContext(GlProcLoade
 }
 
 uint64_t GlEngine::meshUploads() const { return impl_->meshes.uploads(); }
+
+void GlEngine::setProbeWholeFrame(bool wholeFrame) { impl_->probeWholeFrame = wholeFrame; }
 std::string GlEngine::rendererName() const { return impl_->context->renderer(); }
 std::string GlEngine::versionName() const { return impl_->context->version(); }
 
@@ -385,7 +388,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
         setFrameUniforms(probe, frameUniforms);
         glUniform2i(probe.uniform("probePixel"), request.pixelX, request.pixelY);
         glUniform1i(probe.uniform("probeCounting"), 0);
-        glEnable(GL_SCISSOR_TEST);
+        if (!impl.probeWholeFrame) glEnable(GL_SCISSOR_TEST);
         glScissor(request.pixelX & ~1, request.pixelY & ~1, 2, 2);  // the quad: x and y rounded down to even
         drawMeshes(probe, true);
         glDisable(GL_SCISSOR_TEST);
@@ -448,7 +451,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
         glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, stride * vertexTotal, values.data());
         glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
 
-        trace.vertices.reserve(vertexTotal);
+        trace.keptVertices().reserve(vertexTotal);
         const Viewport viewport = makeViewport(settings);
         for (size_t m = 0; m < scene.meshes.size(); ++m) {
             const Mesh& mesh = scene.meshes[m];
@@ -463,7 +466,7 @@ Expected<RenderResult> GlEngine::render(const Scene& scene, const RenderSettings
                 const int w = kVaryingOffset[int(Varying::PosWorld)];
                 v.posWorld = glm::vec3(x[4 + w], x[4 + w + 1], x[4 + w + 2]);
                 fillVertexSpaces(v, frameUniforms.viewFromWorld, viewport);
-                trace.vertices.push_back(v);
+                trace.keptVertices().push_back(v);
             }
         }
         trace.notes.push_back("GL: posView, posNdc and posWindow are computed on the CPU from the captured "

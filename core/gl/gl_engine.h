@@ -58,6 +58,11 @@ public:
     // a mesh's buffers while its vertices and indices are the ones uploaded.
     uint64_t meshUploads() const;
 
+    // For tests: the probe's record pass drawn over the whole frame instead of
+    // scissored to the picked pixel's 2×2 quad (as before session 7), so the
+    // scissor can be held to llvmpipe's own unscissored records.
+    void setProbeWholeFrame(bool wholeFrame);
+
     std::string rendererName() const;  // GL_RENDERER
     std::string versionName() const;   // GL_VERSION
 

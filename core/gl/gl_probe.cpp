@@ -119,7 +119,7 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
         for (int k = 0; k < 3; ++k) {
             const uint32_t vertex = m.indices[3 * size_t(triangle) + k];
             p.vertexRecords[k] = trace.meshVertexBase[mesh] + vertex;
-            const VertexRecord& v = trace.vertices[p.vertexRecords[k]];
+            const VertexRecord& v = trace.keptVertices()[p.vertexRecords[k]];
             ClippedVertex& c = p.v[k];
             c = sourceVertexOf(v.posClip, v.varyings, k);
             c.posWindow = v.posWindow;
@@ -130,8 +130,8 @@ void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Tr
         const size_t k = size_t(std::lower_bound(probe.primitives.begin(), probe.primitives.end(),
                                                  ProbePrimitive{int(mesh), int(triangle)}) - probe.primitives.begin());
         p.fragmentCount = k < probe.fragmentsPerPrimitive.size() ? probe.fragmentsPerPrimitive[k] : 0;
-        primitiveIndex[key] = uint32_t(trace.primitives.size());
-        trace.primitives.push_back(p);
+        primitiveIndex[key] = uint32_t(trace.keptPrimitives().size());
+        trace.keptPrimitives().push_back(p);
     }
 
     // The depth test cannot be observed per fragment: replay GL_LESS (the

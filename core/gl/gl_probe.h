@@ -85,7 +85,7 @@ struct ProbeContext {
 };
 
 // Adds the probed pixel's fragments (in draw order), their primitives and light
-// terms to `trace`; trace.vertices must already hold the transform-feedback
+// terms to `trace`; trace.keptVertices() must already hold the transform-feedback
 // vertices. Also sets counts.fragmentsShaded and per-primitive fragmentCount
 // from probe.fragmentsShaded and probe.fragmentsPerPrimitive.
 void addProbeRecords(const ProbeReadback& probe, const ProbeContext& context, Trace& trace);

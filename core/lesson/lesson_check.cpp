@@ -186,29 +186,6 @@ Expected<std::vector<double>> measureQuantity(const std::string& quantity, const
                                                       : double(c.fragmentsPassedDepth);
         return std::vector<double>{v};
     }
-    if (q.scope == Scope::FrameStat) {
-        auto r = renderModel(scene, settings, TraceRequest::frame());
-        if (!r) return r.error();
-        std::vector<double> lo, hi, sum;
-        size_t n = 0;
-        for (const FragmentRecord& f : r->trace.fragments) {
-            if (!reachedColorBuffer(f.depthTest)) continue;
-            std::vector<double> v = fragmentField(q, r->trace, f);
-            if (v.empty()) continue;
-            if (lo.empty()) { lo = hi = v; sum.assign(v.size(), 0.0); }
-            for (size_t k = 0; k < v.size(); ++k) {
-                lo[k] = std::min(lo[k], v[k]);
-                hi[k] = std::max(hi[k], v[k]);
-                sum[k] += v[k];
-            }
-            ++n;
-        }
-        if (n == 0) return Error{quantity, "no fragment in the frame has it", ""};
-        std::vector<double> out(lo.size());
-        for (size_t k = 0; k < lo.size(); ++k)
-            out[k] = q.stat == "min" ? lo[k] : q.stat == "max" ? hi[k] : q.stat == "mean" ? sum[k] / double(n) : hi[k] - lo[k];
-        return out;
-    }
     if (q.scope == Scope::LightCovered) {
         if (q.light >= int(scene.lights.size())) return Error{quantity, "the scene has no such light", ""};
         // Project the light's position as a vertex would be: clip, divide, viewport.

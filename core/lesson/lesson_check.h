@@ -29,13 +29,12 @@ namespace pl {
 
 // A quantity name, parsed (the grammar is in lessons/README.md).
 struct QuantitySpec {
-    enum class Scope { Fragment, Pixel, Frame, FrameStat, Difference, LightCovered, Study };
+    enum class Scope { Fragment, Pixel, Frame, Difference, LightCovered, Study };
     Scope scope = Scope::Fragment;
     std::string field;     // fragment: "light.beta", "color", "varying.uv" …; pixel/frame/difference: the name
     int light = -1;        // light[i]
     int component = -1;    // .x/.r … ; −1: every component
     int components = 1;    // how many the field has
-    std::string stat;      // FrameStat: min, max, mean, range
 };
 Expected<QuantitySpec> parseQuantity(const std::string& quantity);
 

@@ -35,7 +35,6 @@ const char* const kPixelFields[] = {"fragments", "covered"};
 const char* const kFrameFields[] = {"covered", "trianglesSubmitted", "trianglesRasterized", "clippedAway",
                                     "zeroArea", "culled", "fragmentsShaded", "fragmentsPassedDepth", "meanLuminance", "overdraw"};
 const char* const kDifferenceFields[] = {"max", "mean", "pixels"};
-const char* const kStats[] = {"min", "max", "mean", "range"};
 const char* const kVaryings[] = {"posWorld", "normalWorld", "color", "uv", "shadedColor"};
 const int kVaryingSizes[] = {3, 3, 4, 2, 3};
 
@@ -153,18 +152,15 @@ Expected<QuantitySpec> parseQuantity(const std::string& q) {
         return spec;
     }
     if (q.rfind("frame.", 0) == 0) {
-        std::string f = q.substr(6);
-        size_t colon = f.find(':');
-        if (colon != std::string::npos) {
-            // Needs full fragment records over the whole frame, which the model
-            // engine's Frame traces no longer carry (summaries only, issue 5).
-            return Error{q, "frame statistics of fragment fields are not available", "measure at a pixel: fragment.<field> with \"pixel\": [x, y]"};
-            spec.scope = QuantitySpec::Scope::FrameStat;
-            spec.stat = f.substr(0, colon);
-            if (!among(spec.stat, kStats)) return bad();
-            if (!parseFragmentField(f.substr(colon + 1), spec)) return bad();
-            return spec;
-        }
+        const std::string f = q.substr(6);
+        // frame.<stat>:<fragment field> (min, max, mean, range of a fragment
+        // quantity over the frame) would need every visible fragment's full
+        // record; a frame trace keeps 20-byte summaries (colour, depth) and the
+        // picked pixel's records only, so it is refused by name.
+        if (f.find(':') != std::string::npos)
+            return Error{q, "frame statistics of fragment fields are not available",
+                         "measure at a pixel: fragment.<field> with \"pixel\": [x, y]; frame.meanLuminance for the "
+                         "frame's colour"};
         spec.scope = QuantitySpec::Scope::Frame;
         spec.field = f;
         if (!among(f, kFrameFields)) return bad();

@@ -238,7 +238,7 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
     kept.bounds.reserve(total);
     // One allocation for a frame's records (~420 bytes a triangle): grown job by
     // job, a 1M-triangle frame trace spent most of its time moving them (profile).
-    trace.primitives.reserve(trace.primitives.size() + records);
+    trace.keptPrimitives().reserve(trace.keptPrimitives().size() + records);
     recordCount = 0;
     for (AssemblyOutput& out : outputs) {
         const int offset = int(recordCount);
@@ -253,7 +253,7 @@ KeptTriangles runAssembly(const Scene& scene, const FrameState& st, int threads,
         }
         for (RasterTriangle& rt : out.triangles) kept.triangles.push_back(&rt);
         kept.bounds.insert(kept.bounds.end(), out.bounds.begin(), out.bounds.end());
-        trace.primitives.insert(trace.primitives.end(), out.primitives.begin(), out.primitives.end());
+        trace.keptPrimitives().insert(trace.keptPrimitives().end(), out.primitives.begin(), out.primitives.end());
         trace.notes.insert(trace.notes.end(), out.notes.begin(), out.notes.end());
         Trace::Counts& c = trace.counts;
         c.trianglesSubmitted += out.counts.trianglesSubmitted;

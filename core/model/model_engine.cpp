@@ -244,11 +244,12 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
         const int subpixelBits = subpixelBitsOf(st.settings);
         trace.worldFromObject.push_back(mesh.worldFromObject);
         // Records made on demand are numbered as kept ones would be.
-        const size_t recordBase = st.recordsOnDemand ? vertexBase : trace.vertices.size();
+        const size_t recordBase = st.recordsOnDemand ? vertexBase : trace.keptVertices().size();
         vertexBase += n;
         trace.meshVertexBase.push_back(uint32_t(recordBase));
         const bool records = st.request.any() && !st.recordsOnDemand;
-        if (records) trace.vertices.resize(recordBase + n);
+        if (records) trace.keptVertices().resize(recordBase + n);
+        std::vector<VertexRecord>& kept = trace.keptVertices();
         const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
         parallelFor(jobs, threads, [&](int job, int) {
             size_t end = std::min(n, size_t(job + 1) * kVerticesPerJob);
@@ -256,7 +257,7 @@ VertexStageOutput runVertexStage(const Scene& scene, const FrameState& st, int t
                 const VertexOutput& out = outputs[m][i] =
                     runVertexShader(vertexInputOf(mesh, i), st.frameUniforms, st.meshUniforms[m], st.settings);
                 stage.inWindow[m][i] = vertexInWindow(out.gl_Position, st.viewport, subpixelBits);
-                if (records) trace.vertices[recordBase + i] = makeVertexRecord(mesh, uint32_t(m), i, out, st.viewport);
+                if (records) kept[recordBase + i] = makeVertexRecord(mesh, uint32_t(m), i, out, st.viewport);
             }
         });
     }
@@ -324,7 +325,7 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         for (const FragmentSink& sink : sinks)
             for (const FragmentSummary& f : sink.summaries) ++count[f.primitive];
         if (!st.recordsOnDemand)
-            for (size_t p = 0; p < trace.primitives.size(); ++p) trace.primitives[p].fragmentCount = count[p];
+            for (size_t p = 0; p < trace.keptPrimitives().size(); ++p) trace.keptPrimitives()[p].fragmentCount = count[p];
         std::vector<size_t> next(size_t(recordCount) + 1, 0);
         for (size_t p = 0; p < recordCount; ++p) next[p + 1] = next[p] + count[p];
         trace.frameFragments.resize(next.back());
@@ -338,7 +339,7 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
             f.shading.lightBegin = uint32_t(trace.lightTerms.size());
             trace.lightTerms.insert(trace.lightTerms.end(), lights, lights + f.shading.lightCount);
             trace.fragments.push_back(f);
-            if (!st.request.wantsFrame()) ++trace.primitives[f.primitive].fragmentCount;
+            if (!st.request.wantsFrame()) ++trace.keptPrimitives()[f.primitive].fragmentCount;
         }
 }
 
@@ -367,7 +368,7 @@ void runRasterPixel(const FrameState& st, const std::vector<const RasterTriangle
         f.shading.lightBegin = uint32_t(trace.lightTerms.size());
         trace.lightTerms.insert(trace.lightTerms.end(), lights, lights + f.shading.lightCount);
         trace.fragments.push_back(f);
-        ++trace.primitives[f.primitive].fragmentCount;
+        ++trace.keptPrimitives()[f.primitive].fragmentCount;
     }
 }
 
@@ -411,7 +412,7 @@ void runPixelOnly(const Scene& scene, const FrameState& st, int threads, Trace& 
     }
     out.counts.trianglesSubmitted = candidates.trianglesSubmitted;
     trace.counts = out.counts;
-    trace.primitives = std::move(out.primitives);
+    trace.keptPrimitives() = std::move(out.primitives);
     trace.notes.insert(trace.notes.end(), candidates.notes.begin(), candidates.notes.end());
     std::vector<const RasterTriangle*> kept;
     for (const RasterTriangle& rt : out.triangles) kept.push_back(&rt);

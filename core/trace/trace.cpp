@@ -24,7 +24,7 @@ std::vector<const FragmentRecord*> Trace::fragmentsAt(int x, int y) const {
 }
 
 PrimitiveRecord Trace::primitive(size_t index) const {
-    if (!recordSource) return primitives.at(index);
+    if (!recordSource) return primitives_.at(index);
     PrimitiveRecord p = recordSource->primitive(index);
     // frameFragments are in primitive order: this primitive's are one run.
     auto less = [](const FragmentSummary& f, uint32_t i) { return f.primitive < i; };
@@ -35,33 +35,33 @@ PrimitiveRecord Trace::primitive(size_t index) const {
 }
 
 VertexRecord Trace::vertex(size_t index) const {
-    return recordSource ? recordSource->vertex(index) : vertices.at(index);
+    return recordSource ? recordSource->vertex(index) : vertices_.at(index);
 }
 
 PrimitiveOrigin Trace::primitiveOrigin(size_t index) const {
     if (recordSource) return recordSource->origin(index);
-    const PrimitiveRecord& p = primitives.at(index);
+    const PrimitiveRecord& p = primitives_.at(index);
     return {p.mesh, p.triangle, p.fanIndex};
 }
 
 std::optional<uint32_t> Trace::findPrimitive(const PrimitiveOrigin& o) const {
     if (recordSource) return recordSource->find(o);
-    for (size_t i = 0; i < primitives.size(); ++i)
-        if (primitives[i].mesh == o.mesh && primitives[i].triangle == o.triangle && primitives[i].fanIndex == o.fanIndex)
+    for (size_t i = 0; i < primitives_.size(); ++i)
+        if (primitives_[i].mesh == o.mesh && primitives_[i].triangle == o.triangle && primitives_[i].fanIndex == o.fanIndex)
             return uint32_t(i);
     return std::nullopt;
 }
 
 std::vector<uint32_t> Trace::primitivesNear(int x, int y) const {
     if (recordSource) return recordSource->primitivesNear(x, y);
-    std::vector<uint32_t> all(primitives.size());
+    std::vector<uint32_t> all(primitives_.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = uint32_t(i);
     return all;
 }
 
 size_t Trace::recordBytes() const {
     return (recordSource ? recordSource->bytes() : 0) + meshVertexBase.size() * sizeof(uint32_t) +
-           vertices.size() * sizeof(VertexRecord) + primitives.size() * sizeof(PrimitiveRecord) +
+           vertices_.size() * sizeof(VertexRecord) + primitives_.size() * sizeof(PrimitiveRecord) +
            fragments.size() * sizeof(FragmentRecord) + frameFragments.size() * sizeof(FragmentSummary) +
            lightTerms.size() * sizeof(LightTermRecord);
 }

@@ -33,7 +33,7 @@ struct TraceRequest {
     int pixelX = -1;
     int pixelY = -1;
     // Frame: keep every PrimitiveRecord and VertexRecord (~420 and ~100 bytes) in
-    // Trace::primitives / ::vertices, as before session 7. Off (the default), the
+    // Trace::keptPrimitives / keptVertices, as before session 7. Off (the default), the
     // model makes them on demand (Trace::recordSource); tests compare the two.
     bool keepAllRecords = false;
 
@@ -90,7 +90,7 @@ struct ClippedVertex {
 struct PrimitiveRecord {
     uint32_t mesh = 0;
     uint32_t triangle = 0;          // index within the mesh: gl_PrimitiveID
-    std::array<uint32_t, 3> vertexRecords{};  // indices into Trace::vertices
+    std::array<uint32_t, 3> vertexRecords{};  // Trace::vertex(i)'s i
     uint32_t clipPlanesCrossed = 0; // bit i set when the triangle crossed plane i (see clip stage)
     uint8_t fanIndex = 0;           // which triangle of the clipped polygon's fan
     uint8_t fanCount = 1;
@@ -191,7 +191,7 @@ struct OutputRecord {
 };
 
 struct FragmentRecord {
-    uint32_t primitive = 0;     // index into Trace::primitives
+    uint32_t primitive = 0;     // Trace::primitive(i)'s i
     int x = 0, y = 0;           // pixel, GL window coordinates (origin bottom-left)
     glm::vec4 fragCoord{0.0f};  // gl_FragCoord = (x_w, y_w, z_w, 1/w_c), §15.2.2
     glm::vec3 baryScreen{0.0f};       // a, b, c of eq. 14.10 (window space)
@@ -210,7 +210,7 @@ struct FragmentRecord {
 // all (20 bytes; a full FragmentRecord with its light terms is ~450). Fragments
 // that failed an early depth test were not shaded: rgba8 is then 0 and shaded false.
 struct FragmentSummary {
-    uint32_t primitive = 0;       // index into Trace::primitives
+    uint32_t primitive = 0;       // Trace::primitive(i)'s i
     uint16_t x = 0, y = 0;        // pixel, GL window coordinates
     uint32_t depth24 = 0;
     std::array<uint8_t, 4> rgba8{};
@@ -254,8 +254,7 @@ struct Trace {
     glm::mat4 clipFromView{1.0f};
     std::vector<glm::mat4> worldFromObject;  // per mesh
     std::vector<uint32_t> meshVertexBase;    // first VertexRecord of each mesh
-    std::vector<VertexRecord> vertices;
-    std::vector<PrimitiveRecord> primitives;
+    // (Vertex and primitive records: private, read through primitive(i) and vertex(i) below.)
     std::vector<FragmentRecord> fragments;        // full records: the picked pixel's fragments, in draw order
     // Frame granularity: every fragment, in primitive order; within a primitive tile by
     // tile (64×64, in rows from the bottom), rows bottom to top within a tile.
@@ -278,11 +277,11 @@ struct Trace {
         uint64_t fragmentsPassedDepth = 0;
     } counts;
 
-    // Set: primitives and vertices are empty and made on demand from it. Read
-    // records through the accessors below, which serve both forms.
+    // Set: no vertex or primitive record is kept; they are made on demand from
+    // it. Read records through the accessors below, which serve both forms.
     std::shared_ptr<const RecordSource> recordSource;
-    size_t primitiveCount() const { return recordSource ? recordSource->primitiveCount() : primitives.size(); }
-    size_t vertexCount() const { return recordSource ? recordSource->vertexCount() : vertices.size(); }
+    size_t primitiveCount() const { return recordSource ? recordSource->primitiveCount() : primitives_.size(); }
+    size_t vertexCount() const { return recordSource ? recordSource->vertexCount() : vertices_.size(); }
     PrimitiveRecord primitive(size_t index) const;  // index < primitiveCount()
     VertexRecord vertex(size_t index) const;        // index < vertexCount()
     PrimitiveOrigin primitiveOrigin(size_t index) const;
@@ -298,6 +297,18 @@ struct Trace {
     // texel lists left out): what a whole-frame trace costs per fragment is this
     // over frameFragments.size().
     size_t recordBytes() const;
+
+    // The records an engine keeps, for that engine to fill: GL's probe, the
+    // model's Pixel trace and one-pixel run, a frame with keepAllRecords. Not
+    // for reading: a model frame trace keeps none (recordSource makes them), and
+    // indexing its empty lists was a crash; primitive(i) and vertex(i) serve
+    // both forms. Non-const only, so a reader holding a const Trace& cannot.
+    std::vector<VertexRecord>& keptVertices() { return vertices_; }
+    std::vector<PrimitiveRecord>& keptPrimitives() { return primitives_; }
+
+private:
+    std::vector<VertexRecord> vertices_;      // index = a PrimitiveRecord's vertexRecords[k]
+    std::vector<PrimitiveRecord> primitives_;  // index = a FragmentRecord's primitive
 };
 
 // std::allocator, except that resize() leaves new elements uninitialised
