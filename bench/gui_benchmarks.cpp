@@ -16,6 +16,7 @@
 
 #include "data_paths.h"
 #include "gl/gl_engine.h"
+#include "gui/export.h"
 #include "gui/headless_ui.h"
 #include "gui/line_record.h"
 #include "shader/interpreter.h"
@@ -355,6 +356,85 @@ void BM_ModelRecording(benchmark::State& state, int segments) {
     state.counters["frame_bytes_per_fragment"] = bytesPerFragment;
 }
 
+// Views that read many records of a model frame trace, whose records are made
+// on demand (Trace::recordSource reruns stage 1 for a vertex, stages 1-4 for a
+// primitive): Export > frame trace JSON (every vertex, primitive and fragment:
+// frameTraceJson, then the text written) and the scene view's vertex overlay
+// while stepping (drawStepOverlay: up to 4,000 vertex records a UI frame), on
+// the sphere at 1280x720, against the untraced frame in the same run.
+// records_ms: every vertex(i) and primitive(i) alone, as the export reads them;
+// json_ms + text_ms: the export as it was (the whole nlohmann tree, then its
+// text); streamed_ms: writeFrameTraceJson, the same text record by record.
+void BM_ManyRecords(benchmark::State& state, int segments) {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    auto sphere = loadScene("sphere");
+    if (!sphere) return state.SkipWithError("no sphere scene");
+    const auto shared = std::make_shared<const Scene>(study::withSphereSegments(*sphere, segments));
+    RenderSettings s;
+    s.width = 1280;
+    s.height = 720;
+    auto traced = renderModel(shared, s, TraceRequest::frame(640, 360));
+    if (!traced) return state.SkipWithError("no frame trace");
+    const Trace& trace = traced->trace;
+    std::array<std::vector<double>, 6> ms;  // off, records, json, text, overlay, streamed
+    size_t textBytes = 0;
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        auto off = renderModel(*shared, s, TraceRequest::off());
+        benchmark::DoNotOptimize(off);
+        ms[0].push_back(msSince(t0));
+
+        t0 = Clock::now();
+        uint64_t sum = 0;
+        for (size_t i = 0; i < trace.vertexCount(); ++i) sum += trace.vertex(i).index;
+        for (size_t i = 0; i < trace.primitiveCount(); ++i) sum += trace.primitive(i).fragmentCount;
+        benchmark::DoNotOptimize(sum);
+        ms[1].push_back(msSince(t0));
+
+        t0 = Clock::now();
+        nlohmann::json j = frameTraceJson(trace);
+        ms[2].push_back(msSince(t0));
+        t0 = Clock::now();
+        const std::string text = j.dump(2);
+        textBytes = text.size();
+        ms[3].push_back(msSince(t0));
+        // What File > export frame trace writes now: the same text, record by record.
+        t0 = Clock::now();
+        if (!writeFrameTraceJson("/dev/null", trace)) return state.SkipWithError("could not write /dev/null");
+        ms[5].push_back(msSince(t0));
+
+        // The overlay at the stepper's last vertex: the 4,001 records it draws.
+        t0 = Clock::now();
+        const size_t last = trace.vertexCount() - 1, first = last > 4000 ? last - 4000 : 0;
+        float x = 0.0f;
+        for (size_t i = first; i <= last; ++i) x += trace.vertex(i).posWindow.x;
+        benchmark::DoNotOptimize(x);
+        ms[4].push_back(msSince(t0));
+        state.SetIterationTime((ms[1].back() + ms[2].back() + ms[3].back()) / 1000.0);
+    }
+    std::array<double, 6> median{};
+    for (size_t k = 0; k < ms.size(); ++k) {
+        std::vector<double> v = ms[k];
+        std::sort(v.begin(), v.end());
+        median[k] = v.empty() ? 0.0 : v[v.size() / 2];
+    }
+    state.counters["triangles"] = double(shared->triangleCount());
+    state.counters["vertices"] = double(trace.vertexCount());
+    state.counters["fragments"] = double(trace.frameFragments.size());
+    state.counters["off_ms"] = median[0];
+    state.counters["records_ms"] = median[1];
+    state.counters["records_over_off"] = median[1] / median[0];
+    state.counters["json_ms"] = median[2];
+    state.counters["text_ms"] = median[3];
+    state.counters["export_over_off"] = (median[2] + median[3]) / median[0];
+    state.counters["text_MB"] = double(textBytes) / 1e6;
+    state.counters["streamed_ms"] = median[5];
+    state.counters["streamed_over_off"] = median[5] / median[0];
+    state.counters["overlay_ms"] = median[4];
+    state.counters["overlay_over_off"] = median[4] / median[0];
+}
+
 // The Line by line tab's record (issue 14 item 2) at lesson 05's pick, 1280x720,
 // the lit pair compiled once: recordLineAt (only the pick's tile drawn, every
 // fragment there and its triangle's vertices recorded) against the same pair
@@ -388,6 +468,8 @@ BENCHMARK_CAPTURE(BM_LineRecord, lesson05_interpreter_frame_with_pick, 1)->Unit(
 BENCHMARK_CAPTURE(BM_LineRecord, lesson05_twin_frame_off, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ModelRecording, sphere1m, 1000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK_CAPTURE(BM_ModelRecording, sphere100k, 316)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(9);
+BENCHMARK_CAPTURE(BM_ManyRecords, sphere1m, 1000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ManyRecords, sphere100k, 316)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_GlVariantSwitch, first, false)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_GlVariantSwitch, second, true)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_GlRender, lesson05_off, "05-point-lights", false)->Unit(benchmark::kMillisecond);

@@ -146,6 +146,7 @@ add_executable(test_gui
   trace_steps_test.cpp
   gui_inspector_test.cpp
   gui_recent_files_test.cpp
+  gui_export_test.cpp
 )
 target_link_libraries(test_gui PRIVATE pipelens_gui pipelens_model pipelens_scene GTest::gtest_main)
 gtest_discover_tests(test_gui PROPERTIES LABELS gui)

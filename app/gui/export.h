@@ -15,6 +15,9 @@ namespace pl::gui {
 // (fate, fragment count), every fragment's summary (pixel, primitive, depth24,
 // colour, depth test). Pixels in GL window coordinates (origin bottom-left).
 nlohmann::json frameTraceJson(const Trace& trace);
+// The same JSON written to `path` record by record, never held whole (the text
+// of writeJsonFile(path, frameTraceJson(trace)), byte for byte).
+Status writeFrameTraceJson(const std::string& path, const Trace& trace);
 // Write JSON / a frame as PNG; a failed write (full disk, no folder) is an Error.
 Status writeJsonFile(const std::string& path, const nlohmann::json& j);
 Status writeFramePng(const std::string& path, const Frame& frame);

@@ -107,10 +107,10 @@ Status GuiApp::exportInspector(const std::string& path) {
 }
 
 Status GuiApp::exportFrameTrace(const std::string& path) {
-    if (session_.modelHasFrameTrace()) return writeJsonFile(path, frameTraceJson(session_.model().trace));
+    if (session_.modelHasFrameTrace()) return writeFrameTraceJson(path, session_.model().trace);
     auto r = session_.frameTrace(sel_.pick);
     if (!r) return r.error();
-    return writeJsonFile(path, frameTraceJson(r->trace));
+    return writeFrameTraceJson(path, r->trace);
 }
 
 void GuiApp::dropFiles(const std::vector<std::string>& paths) {
