@@ -27,20 +27,29 @@ nlohmann::json fragmentJson(const FragmentSummary& f) {
             {"rgba8", f.rgba8}, {"depth_test", depthResultName(f.depthTest)}, {"shaded", f.shaded}};
 }
 
-// `j` as dump(2) writes it `depth` levels down: every line after its first
-// indented by two spaces a level.
-void writeAtDepth(std::ostream& out, const nlohmann::json& j, int depth) {
-    const std::string pad(size_t(2 * depth), ' ');
-    for (char c : j.dump(2)) {
-        out << c;
-        if (c == '\n') out << pad;
+// Writes JSON values as dump(2) writes them `depth` levels down a document,
+// through one nlohmann serializer (json::dump's own) kept for the whole file:
+// json::dump makes a new one, with its buffers, for every call, and per record
+// that cost more than the whole tree's text (bench/gui_benchmarks BM_ManyRecords).
+class IndentedWriter {
+public:
+    explicit IndentedWriter(std::ostream& out) : out_(out), serializer_(nlohmann::detail::output_adapter<char, std::string>(text_), ' ') {}
+    void write(const nlohmann::json& j, int depth) {
+        text_.clear();
+        serializer_.dump(j, true, false, 2, unsigned(2 * depth));
+        out_.write(text_.data(), std::streamsize(text_.size()));
     }
-}
+
+private:
+    std::ostream& out_;
+    std::string text_;
+    nlohmann::detail::serializer<nlohmann::json> serializer_;
+};
 
 // The member `key` of the document, an array of n elements made one at a time
 // by each(i) and written at once (never all held).
 template <class Each>
-void writeArrayMember(std::ostream& out, const char* key, size_t n, Each&& each) {
+void writeArrayMember(IndentedWriter& w, std::ostream& out, const char* key, size_t n, Each&& each) {
     out << "  \"" << key << "\": [";
     if (n == 0) {
         out << "]";
@@ -49,7 +58,7 @@ void writeArrayMember(std::ostream& out, const char* key, size_t n, Each&& each)
     out << "\n";
     for (size_t i = 0; i < n; ++i) {
         out << "    ";
-        writeAtDepth(out, each(i), 2);
+        w.write(each(i), 2);
         out << (i + 1 < n ? ",\n" : "\n");
     }
     out << "  ]";
@@ -74,24 +83,25 @@ nlohmann::json frameTraceJson(const Trace& trace) {
 }
 
 // The same text as writeJsonFile(path, frameTraceJson(trace)), written record by
-// record: the whole tree of a 1M-triangle frame was 3.4 GB and most of the
-// export's 46 s (bench/gui_benchmarks BM_ManyRecords). Members in the tree's
-// order (nlohmann's objects sort their keys).
+// record: the whole tree of a 1M-triangle frame held 3.4 GB at its peak
+// (bench/gui_benchmarks BM_ManyRecords; the time is the same either way, most
+// of it nlohmann's). Members in the tree's order (nlohmann's objects sort keys).
 Status writeFrameTraceJson(const std::string& path, const Trace& trace) {
     std::ofstream f(path);
     if (!f) return Error{path, "could not open the file for writing", "check the folder exists and is writable"};
+    IndentedWriter w(f);
     f << "{\n  \"engine\": " << nlohmann::json(trace.engine).dump() << ",\n";
-    writeArrayMember(f, "fragments", trace.frameFragments.size(),
+    writeArrayMember(w, f, "fragments", trace.frameFragments.size(),
                      [&](size_t i) { return fragmentJson(trace.frameFragments[i]); });
     f << ",\n  \"granularity\": " << nlohmann::json(trace.request.wantsFrame() ? "frame" : "pixel").dump() << ",\n";
     f << "  \"notes\": ";
-    writeAtDepth(f, nlohmann::json(trace.notes), 1);
+    w.write(nlohmann::json(trace.notes), 1);
     f << ",\n";
-    writeArrayMember(f, "primitives", trace.primitiveCount(), [&](size_t i) { return primitiveJson(trace.primitive(i)); });
+    writeArrayMember(w, f, "primitives", trace.primitiveCount(), [&](size_t i) { return primitiveJson(trace.primitive(i)); });
     f << ",\n  \"size\": ";
-    writeAtDepth(f, nlohmann::json{trace.width, trace.height}, 1);
+    w.write(nlohmann::json{trace.width, trace.height}, 1);
     f << ",\n";
-    writeArrayMember(f, "vertices", trace.vertexCount(), [&](size_t i) { return vertexJson(trace.vertex(i)); });
+    writeArrayMember(w, f, "vertices", trace.vertexCount(), [&](size_t i) { return vertexJson(trace.vertex(i)); });
     f << "\n}\n";
     f.flush();
     if (!f) return Error{path, "could not write the file", "check the disk has room"};
