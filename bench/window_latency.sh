@@ -3,6 +3,9 @@
 # bench/window_latency.cpp sending the input (XTest) and polling the screen:
 #   drag   lesson 05's key light intensity slider 30 px (the GL view's lit sphere watched,
 #          then the model view's), alternately right and left
+#   jump   the same slider moved 30 px in one event while held: one value change, timed
+#          from the move to the changed picture (a drag's 3-px steps may each change the
+#          watched pixels too little to see, so its first_change counts several steps)
 #   click  a new pick in the GL view (the inspector's "pixel (x, y)" line watched)
 #   step   a click on the stepper's ▶ button (its "fragment N of" label watched; a key
 #          would need the keyboard focus, which Xvfb without a window manager does not give)
@@ -49,6 +52,12 @@ for ((i = 0; i < repeats; ++i)); do
     measure "gl view:   " drag "$x" 113 "$dx" 200 235
     measure "model view:" drag "$(( x + dx ))" 113 "$(( -dx ))" 520 235
 done
+for ((i = 0; i < repeats; ++i)); do
+    dx=$(( i % 2 ? -30 : 30 ))
+    x=$(( i % 2 ? 766 : 736 ))
+    measure "jump gl:   " jump "$x" 113 "$dx" 200 235
+    measure "jump model:" jump "$(( x + dx ))" 113 "$(( -dx ))" 520 235
+done
 stop_gui
 
 start_gui fragment
@@ -62,7 +71,7 @@ stop_gui
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
 # Medians over the repeats (the targets are medians): first_change from the first
 # input event, last_change from the last (the release).
-for label in "gl view:   " "model view:" "pick:      " "step:      "; do
+for label in "gl view:   " "model view:" "jump gl:   " "jump model:" "pick:      " "step:      "; do
     echo "median $label first_change_ms=$(median "$label" first_change_ms) last_change_ms=$(median "$label" last_change_ms)"
 done
 rm -f "$results"
