@@ -172,6 +172,31 @@ void main() {
     EXPECT_EQ(f.color(3, 0), 1.0f);
 }
 
+// The right side is read whole before the left is written (GLSL 4.50 §5.8):
+// `v = v.wzyx` reverses v, and `v.xy = v.yx` swaps (piglit's glsl-fs-swizzle-1
+// once read the v.y it had just written).
+TEST(ShaderOperators, SelfSwizzleAssignmentReadsBeforeItWrites) {
+    auto s = build(R"(#version 130
+uniform vec4 u;
+out vec4 c;
+void main() {
+    vec4 v = u;
+    v = v.wzyx;     // (4, 3, 2, 1)
+    v.xy = v.yx;    // (3, 4, 2, 1)
+    c = v;
+}
+)");
+    ASSERT_TRUE(s);
+    float u[4] = {1, 2, 3, 4};
+    s->setUniform("u", u, 4);
+    Fragments f(0);
+    f.run(*s);
+    EXPECT_EQ(f.color(0, 0), 3.0f);
+    EXPECT_EQ(f.color(1, 0), 4.0f);
+    EXPECT_EQ(f.color(2, 0), 2.0f);
+    EXPECT_EQ(f.color(3, 0), 1.0f);
+}
+
 TEST(ShaderOperators, SwizzleWritesAndCompoundAssignment) {
     auto s = build(R"(#version 130
 uniform vec4 u;

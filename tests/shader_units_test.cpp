@@ -138,3 +138,21 @@ TEST(ShaderUnits, AUniformInitializerInOneStageSetsTheOther) {
         EXPECT_EQ(f.color(2, l), 0.125f) << l;
     }
 }
+
+// ftransform() is gl_ModelViewProjectionMatrix · gl_Vertex (GLSL 1.10 §8.5); glslang
+// declares it without a body, and the interpreter once gave (0, 0, 0, 0) for it.
+TEST(ShaderUnits, FtransformIsTheMatrixTimesTheVertex) {
+    auto made = GlslInterpreter::create({{"f.vert", "#version 110\nvoid main() { gl_Position = ftransform(); }\n"}},
+                                        {{"g.frag", kGreen}});
+    ASSERT_TRUE(made) << made.error().message();
+    // Column-major: x scaled by 2, y by 3, and a translation of (0.25, 0, 0).
+    const float mvp[16] = {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 1, 0, 0.25f, 0, 0, 1};
+    ASSERT_TRUE((*made)->setUniform("gl_ModelViewProjectionMatrix", mvp, 16));
+    const int at = (*made)->attributeLocation("gl_Vertex");
+    ASSERT_GE(at, 0);
+    pl::ShaderVertexInput in;
+    in.attributes[size_t(at)] = {0.5f, -0.25f, 0.0f, 1.0f};
+    pl::ShaderVertexOutput out;
+    (*made)->runVertices(&in, 1, &out);
+    EXPECT_EQ(out.position, glm::vec4(1.25f, -0.75f, 0.0f, 1.0f));
+}

@@ -123,6 +123,13 @@ Expected<std::unique_ptr<LinkedShaders>> compileAndLink(std::vector<SourcePiece>
         std::string text = withArraysOfArrays(joinPieces(pieces, first, end));
         const char* strings[] = {text.c_str()};
         shader->setStrings(strings, 1);
+        // ftransform() (GLSL 1.10 §8.5: the vertex transformed exactly as the fixed
+        // function does it, gl_ModelViewProjectionMatrix · gl_Vertex) is a call glslang
+        // declares but gives no body, so the interpreter would run nothing for it:
+        // here it is that product, as a macro before the text (a preamble keeps the
+        // shader's own line numbers). Where the compatibility built-ins do not exist
+        // the expansion fails to compile, as ftransform() itself must.
+        if (stage == EShLangVertex) shader->setPreamble("#define ftransform() (gl_ModelViewProjectionMatrix * gl_Vertex)\n");
         // No setEnvClient/setEnvTarget: plain OpenGL GLSL as a GL driver compiles it
         // (glslangValidator without -G/-V). Setting EShClientOpenGL would apply
         // ARB_gl_spirv's rules (explicit locations, no compatibility profile),

@@ -252,6 +252,23 @@ void Lowerer::store(const LValue& lv, const Value& v, const TSourceLoc& loc, boo
                               std::to_string(lv.locs.size()),
                           loc);
     Value src = v;
+    // `v = v.wzyx`: the value is read from registers the store writes. Written
+    // component by component in place, v.z would read the v.y just written, so
+    // a value that overlaps its destination is copied out first (GLSL 4.50 §5.8:
+    // the right side is evaluated before the assignment).
+    for (size_t i = 0; i < src.regs.size(); ++i) {
+        bool clobbered = false;  // by a component stored before this one is read
+        for (size_t k = 0; k < i && !clobbered; ++k) {
+            const Location& earlier = lv.locs[k];
+            clobbered = earlier.index == kNoIndex ? earlier.reg == src.regs[i]
+                                                  : src.regs[i] >= earlier.base && src.regs[i] < earlier.base + earlier.span;
+        }
+        if (clobbered) {
+            const int copy = temp();
+            emit(Base::Mov, src.types[i], copy, src.regs[i]);
+            src.regs[i] = copy;
+        }
+    }
     for (size_t i = 0; i < lv.locs.size(); ++i) {
         BasicType t = lv.types[i];
         int r = src.regs[i];
