@@ -27,6 +27,20 @@ const char* kUnitA = "// unit A: a comment before #version is allowed (GLSL 1.20
                      "void set_position() { gl_Position = vals[1] * 2.0; }\n";
 const char* kGreen = "#version 120\nvoid main() { gl_FragColor = vec4(0.0, 1.0, 0.0, 1.0); }\n";
 
+// gl_Position of one vertex whose gl_Vertex is `vertex`.
+glm::vec4 positionOf(GlslInterpreter& shader, const glm::vec4& vertex) {
+    const int at = shader.attributeLocation("gl_Vertex");
+    if (at < 0) {
+        ADD_FAILURE() << "gl_Vertex has no location";
+        return glm::vec4(0.0f);
+    }
+    pl::ShaderVertexInput in;
+    in.attributes[size_t(at)] = {vertex.x, vertex.y, vertex.z, vertex.w};
+    pl::ShaderVertexOutput out;
+    shader.runVertices(&in, 1, &out);
+    return out.position;
+}
+
 pl::shadertest::RunResult runOnModel(const std::string& text) {
     auto test = pl::shadertest::parseShaderTest(text, "units.shader_test");
     if (!test) return {pl::shadertest::Verdict::Error, test.error().message()};
@@ -43,14 +57,9 @@ TEST(ShaderUnits, TwoVertexUnitsShareAGlobalAndCallAcross) {
                                                  : std::vector<SourcePiece>{{"a.vert", kUnitA}, {"b.vert", kUnitB, true}};
         auto made = GlslInterpreter::create(vertex, {{"g.frag", kGreen}});
         ASSERT_TRUE(made) << made.error().message();
-        const int at = (*made)->attributeLocation("gl_Vertex");
-        ASSERT_GE(at, 0);
-        pl::ShaderVertexInput in;
-        in.attributes[size_t(at)] = {0.5f, -0.25f, 0.0f, 1.0f};
-        pl::ShaderVertexOutput out;
-        (*made)->runVertices(&in, 1, &out);
         // set_position (unit A) reads the vals[1] main (unit B) wrote: 2 · gl_Vertex.
-        EXPECT_EQ(out.position, glm::vec4(1.0f, -0.5f, 0.0f, 2.0f)) << "b first: " << bFirst;
+        EXPECT_EQ(positionOf(**made, {0.5f, -0.25f, 0.0f, 1.0f}), glm::vec4(1.0f, -0.5f, 0.0f, 2.0f))
+            << "b first: " << bFirst;
     }
 }
 
@@ -148,11 +157,5 @@ TEST(ShaderUnits, FtransformIsTheMatrixTimesTheVertex) {
     // Column-major: x scaled by 2, y by 3, and a translation of (0.25, 0, 0).
     const float mvp[16] = {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 1, 0, 0.25f, 0, 0, 1};
     ASSERT_TRUE((*made)->setUniform("gl_ModelViewProjectionMatrix", mvp, 16));
-    const int at = (*made)->attributeLocation("gl_Vertex");
-    ASSERT_GE(at, 0);
-    pl::ShaderVertexInput in;
-    in.attributes[size_t(at)] = {0.5f, -0.25f, 0.0f, 1.0f};
-    pl::ShaderVertexOutput out;
-    (*made)->runVertices(&in, 1, &out);
-    EXPECT_EQ(out.position, glm::vec4(1.25f, -0.75f, 0.0f, 1.0f));
+    EXPECT_EQ(positionOf(**made, {0.5f, -0.25f, 0.0f, 1.0f}), glm::vec4(1.25f, -0.75f, 0.0f, 1.0f));
 }
