@@ -197,6 +197,36 @@ void main() {
     EXPECT_EQ(f.color(3, 0), 1.0f);
 }
 
+// An assignment's value is its left side after the store (§5.8): in
+// `a = (v = v.wzyx)` a gets the reversed v, not the registers the store wrote over;
+// the same through a dynamic index, where the store may write any element.
+TEST(ShaderOperators, ChainedSelfSwizzleAssignmentYieldsTheStoredValue) {
+    auto s = build(R"(#version 130
+uniform vec4 u;
+uniform int k;
+out vec4 c;
+void main() {
+    vec4 v = u;
+    vec4 a = (v = v.wzyx);          // (4, 3, 2, 1)
+    vec4 arr[2];
+    arr[0] = u; arr[1] = u;
+    vec4 b = (arr[k] = arr[k].yxwz); // (2, 1, 4, 3)
+    c = a * 10.0 + b;               // (42, 31, 24, 13)
+}
+)");
+    ASSERT_TRUE(s);
+    float u[4] = {1, 2, 3, 4};
+    s->setUniform("u", u, 4);
+    int k = 1;
+    s->setUniform("k", &k, 1);
+    Fragments f(0);
+    f.run(*s);
+    EXPECT_EQ(f.color(0, 0), 42.0f);
+    EXPECT_EQ(f.color(1, 0), 31.0f);
+    EXPECT_EQ(f.color(2, 0), 24.0f);
+    EXPECT_EQ(f.color(3, 0), 13.0f);
+}
+
 TEST(ShaderOperators, SwizzleWritesAndCompoundAssignment) {
     auto s = build(R"(#version 130
 uniform vec4 u;

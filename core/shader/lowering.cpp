@@ -246,6 +246,14 @@ Value Lowerer::load(const LValue& lv) {
     return v;
 }
 
+bool mayWrite(const LValue& lv, int reg, size_t components) {
+    for (size_t k = 0; k < components && k < lv.locs.size(); ++k) {
+        const Location& l = lv.locs[k];
+        if (l.index == kNoIndex ? l.reg == reg : reg >= l.base && reg < l.base + l.span) return true;
+    }
+    return false;
+}
+
 void Lowerer::store(const LValue& lv, const Value& v, const TSourceLoc& loc, bool masked) {
     if (v.size() != int(lv.locs.size()))
         throw Unsupported("assignment of " + std::to_string(v.size()) + " components to " +
@@ -257,13 +265,7 @@ void Lowerer::store(const LValue& lv, const Value& v, const TSourceLoc& loc, boo
     // a value that overlaps its destination is copied out first (GLSL 4.50 §5.8:
     // the right side is evaluated before the assignment).
     for (size_t i = 0; i < src.regs.size(); ++i) {
-        bool clobbered = false;  // by a component stored before this one is read
-        for (size_t k = 0; k < i && !clobbered; ++k) {
-            const Location& earlier = lv.locs[k];
-            clobbered = earlier.index == kNoIndex ? earlier.reg == src.regs[i]
-                                                  : src.regs[i] >= earlier.base && src.regs[i] < earlier.base + earlier.span;
-        }
-        if (clobbered) {
+        if (mayWrite(lv, src.regs[i], i)) {  // a component stored before this one is read
             const int copy = temp();
             emit(Base::Mov, src.types[i], copy, src.regs[i]);
             src.regs[i] = copy;

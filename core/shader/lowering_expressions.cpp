@@ -364,6 +364,11 @@ Value Lowerer::binary(TIntermBinary* node) {
             LValue lv = lvalue(node->getLeft());
             Value v = rvalue(node->getRight());
             store(lv, v, node->getLoc(), unmasked_.count(node) == 0);
+            // The assignment's value is the left side after the store (§5.8). The
+            // right side's registers hold it unless the store wrote over them
+            // (`a = (v = v.wzyx)`): then it is read back from the left side.
+            for (int r : v.regs)
+                if (mayWrite(lv, r, lv.locs.size())) return load(lv);
             return v;
         }
         case EOpIndexDirect: case EOpIndexIndirect: case EOpIndexDirectStruct: case EOpVectorSwizzle:

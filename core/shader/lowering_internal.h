@@ -49,6 +49,9 @@ struct LValue {
     std::string memberName;
     int memberOffset = 0;  // its first component within root
 };
+// Whether storing lv's first `components` components may write register reg
+// (a location under a dynamic index may write anywhere in its span).
+bool mayWrite(const LValue& lv, int reg, size_t components);
 
 // What a loop's body can do to the loop's lanes: break out of it, continue
 // (not counting nested loops' own), or discard (itself or through a call).
