@@ -143,6 +143,41 @@ void main() {
     }
 }
 
+// An out argument's place is fixed before the call (§6.1.1): f(i, v[i]) copies
+// back into v[old i] although the body sets i to 0; an out int passed a float is
+// converted on the way back, and the call keeps its return value (glslang writes
+// such a call as a comma list: piglit's out-parameter-indexing and
+// qualifiers/vs-out-conversion-* once failed on the model).
+TEST(ShaderControl, OutArgumentsKeepTheirPlaceAndConvertOnTheWayBack) {
+    auto s = build(R"(#version 130
+in float a;
+out vec4 c;
+void zeroAndSet(inout int i, inout float x) { i = 0; x = 1.0; }
+float fourAndHalf(out int x) { x = 4; return 0.5; }
+void sevenAndZero(inout int i, out int x) { x = 7; i = 0; }
+void main() {
+    int i = int(a) % 4;
+    vec4 v = vec4(0.0);
+    zeroAndSet(i, v[i]);
+    float asFloat;
+    float returned = fourAndHalf(asFloat);
+    int j = int(a) % 4;
+    vec4 w = vec4(0.0);
+    sevenAndZero(j, w[j]);
+    c = vec4(v[int(a) % 4] + float(i) * 100.0, returned, asFloat, w[int(a) % 4] + dot(w, vec4(1.0)));
+}
+)");
+    ASSERT_TRUE(s);
+    Fragments f = laneNumbers(*s);
+    f.run(*s);
+    for (int l = 0; l < kLanes; ++l) {
+        EXPECT_EQ(f.color(0, l), 1.0f) << l;  // v[l % 4] = 1, and i is 0 after the call
+        EXPECT_EQ(f.color(1, l), 0.5f) << l;
+        EXPECT_EQ(f.color(2, l), 4.0f) << l;
+        EXPECT_EQ(f.color(3, l), 14.0f) << l;  // w[l % 4] = 7 and no other element written
+    }
+}
+
 TEST(ShaderControl, StructsArraysAndDynamicIndexing) {
     auto s = build(R"(#version 130
 in float a;

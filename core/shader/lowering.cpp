@@ -389,6 +389,22 @@ void Lowerer::statement(TIntermNode* node) {
     tempTop_ = mark;
 }
 
+// lv with each dynamic index copied to a register of its own, so that the place
+// stays where it was when taken, whatever later stores do to the index variable.
+LValue Lowerer::withIndexHeld(LValue lv) {
+    std::map<int, int> held;  // index register -> its copy
+    for (Location& l : lv.locs) {
+        if (l.index == kNoIndex) continue;
+        auto [at, fresh] = held.try_emplace(l.index, 0);
+        if (fresh) {
+            at->second = temp();
+            emit(Base::Mov, BasicType::Int, at->second, l.index);
+        }
+        l.index = at->second;
+    }
+    return lv;
+}
+
 // A user function call, inlined (§6.1.1): arguments are evaluated left to
 // right, `in`/`inout` values copied in, the body runs, `out`/`inout`
 // parameters are copied back in order.
@@ -405,7 +421,11 @@ Value Lowerer::call(TIntermAggregate* node) {
     std::vector<Value> ins(args.size());
     for (size_t i = 0; i < args.size(); ++i) {
         TStorageQualifier q = params[i]->getAsSymbolNode()->getQualifier().storage;
-        if (q == EvqOut || q == EvqInOut) outs[i] = lvalue(args[i]->getAsTyped());
+        if (q == EvqOut || q == EvqInOut) {
+            // The argument's place is fixed before the call: `f(i, v[i])` copies
+            // back into the v[i] of the old i, whatever the body does to i (§6.1.1).
+            outs[i] = withIndexHeld(lvalue(args[i]->getAsTyped()));
+        }
         if (q == EvqInOut) ins[i] = toTemps(load(outs[i]));
         else if (q != EvqOut) ins[i] = rvalue(args[i]->getAsTyped());
     }

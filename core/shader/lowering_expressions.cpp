@@ -547,6 +547,31 @@ Value Lowerer::aggregate(TIntermAggregate* node) {
         statement(node);
         return {};
     }
+    if (op == EOpComma) {
+        // glslang's form of a call whose out arguments need a conversion (§6.1.1):
+        // (tempReturn = f(tempArg), arg = float(tempArg), …, tempReturn), in order,
+        // worth its last operand.
+        // The copies back name the caller's arguments again (`value[i] = float(tempArg)`),
+        // but an argument's place is fixed before the call: their l-values are taken
+        // first, with any index held (the body may change i).
+        TIntermSequence& parts = node->getSequence();
+        std::vector<std::optional<LValue>> copyBackTo(parts.size());
+        for (size_t k = 1; k < parts.size(); ++k) {
+            TIntermBinary* copy = parts[k]->getAsBinaryNode();
+            if (copy && copy->getOp() == EOpAssign) copyBackTo[k] = withIndexHeld(lvalue(copy->getLeft()));
+        }
+        Value last;
+        for (size_t k = 0; k < parts.size(); ++k) {
+            if (!copyBackTo[k]) {
+                last = rvalue(parts[k]->getAsTyped());
+                continue;
+            }
+            TIntermBinary* copy = parts[k]->getAsBinaryNode();
+            last = rvalue(copy->getRight());
+            store(*copyBackTo[k], last, copy->getLoc(), unmasked_.count(copy) == 0);
+        }
+        return last;
+    }
     std::vector<TIntermTyped*> args;
     for (TIntermNode* n : node->getSequence()) args.push_back(n->getAsTyped());
     if (node->isConstructor()) {

@@ -128,6 +128,7 @@ public:
     Value convertTo(const Value& v, BasicType to);
     Value rvalue(glslang::TIntermTyped* node);
     LValue lvalue(glslang::TIntermTyped* node);
+    LValue withIndexHeld(LValue lv);  // its dynamic indices copied: the place as it is now
     Value fromLValueOfSymbol(const glslang::TIntermSymbol* s);
     LValue symbolLValue(const glslang::TIntermSymbol* s);
     Value valueOfType(const glslang::TType& type, bool permanentRegs);
