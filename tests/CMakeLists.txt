@@ -220,6 +220,7 @@ add_executable(test_shader
   shader_specialize_test.cpp
 )
 target_link_libraries(test_shader PRIVATE pipelens_shader pipelens_model pipelens_shader_test_model GTest::gtest_main)
+target_compile_definitions(test_shader PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_shader PROPERTIES LABELS shader)
 
 # The GLSL 4.50 §8 built-in functions on eight lanes (core/shader/builtins):

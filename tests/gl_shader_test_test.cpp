@@ -69,6 +69,13 @@ TEST(GlShaderTest, UniformBlockMembersGoIntoTheirBuffers) {
     EXPECT_EQ(r.verdict, Verdict::Pass) << r.reason;
 }
 
+TEST(GlShaderTest, CompatibilityStateStartsAsTheSpecSays) {
+    // compatibility_state.shader_test: the GL 2.1 initial state, worked out in its header.
+    if (!haveGl()) GTEST_SKIP() << "no OSMesa context";
+    RunResult r = runGl("compatibility_state.shader_test");
+    EXPECT_EQ(r.verdict, Verdict::Pass) << r.reason;
+}
+
 TEST(GlShaderTest, DepthBufferAndOrthoRects) {
     if (!haveGl()) GTEST_SKIP() << "no OSMesa context";
     RunResult r = runGl("depth_ortho.shader_test");

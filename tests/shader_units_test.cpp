@@ -159,3 +159,19 @@ TEST(ShaderUnits, FtransformIsTheMatrixTimesTheVertex) {
     ASSERT_TRUE((*made)->setUniform("gl_ModelViewProjectionMatrix", mvp, 16));
     EXPECT_EQ(positionOf(**made, {0.5f, -0.25f, 0.0f, 1.0f}), glm::vec4(1.25f, -0.75f, 0.0f, 1.0f));
 }
+
+// The compatibility state uniforms start as a GL context starts them (gl_LightSource,
+// gl_FrontMaterial, gl_Fog, gl_Point, gl_DepthRange …): the file's header works the
+// expected values out from the GL 2.1 spec's initial state; gl_shader_test_test runs
+// the same file on llvmpipe (piglit's glsl-fs-statevar-call, gl_lightsource_indirect
+// and gl_DepthRangeParameters read them).
+TEST(ShaderUnits, CompatibilityStateStartsAsAContextStartsIt) {
+    auto test = pl::shadertest::loadShaderTest(std::string(PIPELENS_TEST_DATA) +
+                                               "/shader_test/compatibility_state.shader_test");
+    ASSERT_TRUE(test.ok()) << test.error().message();
+    pl::shadertest::ModelShaderTestEngine model{pl::shadertest::linkedModelSeam(),
+                                                pl::shadertest::modelCapabilities()};
+    pl::shadertest::RunResult r = pl::shadertest::runShaderTest(*test, model);
+    EXPECT_EQ(r.verdict, pl::shadertest::Verdict::Pass) << r.reason;
+}
+

@@ -13,6 +13,7 @@ add_library(pipelens_shader STATIC
   compact.cpp
   specialize.cpp
   interpreter.cpp
+  compatibility_state.cpp
   lit_program.cpp
 )
 target_link_libraries(pipelens_shader PUBLIC pipelens_base pipelens_uniforms pipelens_texture pipelens_shader_builtins glslang::glslang

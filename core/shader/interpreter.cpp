@@ -11,6 +11,7 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include "shader/compact.h"
+#include "shader/compatibility_state.h"
 #include "shader/execute.h"
 
 namespace pl::shader {
@@ -133,6 +134,12 @@ Status GlslInterpreter::setup() {
             if (leaf.name.rfind("gl_", 0) == 0 && leaf.shape.columns > 1)
                 for (int c = 0; c < leaf.shape.columns; ++c)
                     writeComponent(img[size_t(leaf.firstRegister + c * leaf.shape.rows + c)], leaf.shape.type, 1.0);
+            // The other state (lights, material, fog, depth range) as a GL context starts it.
+            if (leaf.name.rfind("gl_", 0) == 0 && leaf.shape.columns == 1) {
+                const std::vector<double> initial = initialStateValue(leaf.name);
+                for (size_t i = 0; i < initial.size() && int(i) < leaf.shape.rows; ++i)
+                    writeComponent(img[size_t(leaf.firstRegister) + i], leaf.shape.type, initial[i]);
+            }
             uniformRegisters_.emplace(leaf.name, UniformTarget{stage, leaf.firstRegister});
             bool known = false;
             for (const ReflectedVariable& u : uniforms_) known |= u.name == leaf.name;
