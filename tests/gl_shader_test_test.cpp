@@ -74,6 +74,9 @@ TEST(GlShaderTest, CompatibilityStateStartsAsTheSpecSays) {
     if (!haveGl()) GTEST_SKIP() << "no OSMesa context";
     RunResult r = runGl("compatibility_state.shader_test");
     EXPECT_EQ(r.verdict, Verdict::Pass) << r.reason;
+    // vertex_color_clamp.shader_test: the vertex colours clamped to [0, 1], by hand in its header.
+    r = runGl("vertex_color_clamp.shader_test");
+    EXPECT_EQ(r.verdict, Verdict::Pass) << r.reason;
 }
 
 TEST(GlShaderTest, DepthBufferAndOrthoRects) {

@@ -165,13 +165,16 @@ TEST(ShaderUnits, FtransformIsTheMatrixTimesTheVertex) {
 // expected values out from the GL 2.1 spec's initial state; gl_shader_test_test runs
 // the same file on llvmpipe (piglit's glsl-fs-statevar-call, gl_lightsource_indirect
 // and gl_DepthRangeParameters read them).
+// (vertex_color_clamp.shader_test: the colours a vertex shader writes are clamped
+// before they are interpolated; piglit's glsl-clamp-vertex-color.)
 TEST(ShaderUnits, CompatibilityStateStartsAsAContextStartsIt) {
-    auto test = pl::shadertest::loadShaderTest(std::string(PIPELENS_TEST_DATA) +
-                                               "/shader_test/compatibility_state.shader_test");
-    ASSERT_TRUE(test.ok()) << test.error().message();
-    pl::shadertest::ModelShaderTestEngine model{pl::shadertest::linkedModelSeam(),
-                                                pl::shadertest::modelCapabilities()};
-    pl::shadertest::RunResult r = pl::shadertest::runShaderTest(*test, model);
-    EXPECT_EQ(r.verdict, pl::shadertest::Verdict::Pass) << r.reason;
+    for (const char* name : {"compatibility_state.shader_test", "vertex_color_clamp.shader_test"}) {
+        auto test = pl::shadertest::loadShaderTest(std::string(PIPELENS_TEST_DATA) + "/shader_test/" + name);
+        ASSERT_TRUE(test.ok()) << test.error().message();
+        pl::shadertest::ModelShaderTestEngine model{pl::shadertest::linkedModelSeam(),
+                                                    pl::shadertest::modelCapabilities()};
+        pl::shadertest::RunResult r = pl::shadertest::runShaderTest(*test, model);
+        EXPECT_EQ(r.verdict, pl::shadertest::Verdict::Pass) << name << ": " << r.reason;
+    }
 }
 

@@ -267,6 +267,9 @@ Status GlslInterpreter::setup() {
             copy.components = in.shape.rows;
             copy.slot = slot.offset;
             copy.isDouble = isDouble;
+            // CLAMP_VERTEX_COLOR starts TRUE (ARB_color_buffer_float, GL 3.0 glClampColor; compatibility profile):
+            // the colours a vertex shader writes are clamped to [0, 1] before they are interpolated.
+            copy.clampToUnit = in.builtIn == EbvColor || in.builtIn == EbvSecondaryColor;
             varyingCopies_.push_back(copy);
             layout_.floatCount += slot.components;
         }
@@ -490,8 +493,11 @@ void GlslInterpreter::vertices(const ShaderVertexInput* in, size_t count, Shader
                     for (int c = 0; c < v.components; ++c)
                         std::memcpy(&o.varyings[size_t(v.slot + 2 * c)], &regs[v.vsRegister + c].d[l], 8);
                 else if (v.vsRegister >= 0)
-                    for (int c = 0; c < v.components; ++c)
-                        std::memcpy(&o.varyings[size_t(v.slot + c)], &regs[v.vsRegister + c].i[l], 4);
+                    for (int c = 0; c < v.components; ++c) {
+                        float& slot = o.varyings[size_t(v.slot + c)];
+                        std::memcpy(&slot, &regs[v.vsRegister + c].i[l], 4);
+                        if (v.clampToUnit) slot = slot > 0.0f ? (slot < 1.0f ? slot : 1.0f) : 0.0f;
+                    }
         }
     }
 }

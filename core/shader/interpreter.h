@@ -124,6 +124,7 @@ private:
     struct VaryingCopy {
         int vsRegister = -1, fsRegister = 0, components = 1, slot = 0;
         bool isDouble = false;  // two slots a component
+        bool clampToUnit = false;  // gl_Front/BackColor: the compatibility profile's vertex colour clamp
     };
     std::vector<VaryingCopy> varyingCopies_;
     VaryingLayout layout_;
