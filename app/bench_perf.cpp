@@ -281,7 +281,9 @@ int runBenchPerf(const Options& given) {
         bool failed = false;
         auto model = [&](TraceRequest request) {
             return [&, request] {
-                auto r = request.wantsFrame() ? renderModel(shared, settings, request) : renderModel(scene, settings, request);
+                // A trace is drawn from the shared scene, as the window's jobs draw it
+                // (its records made on demand); recording off from the scene itself.
+                auto r = request.any() ? renderModel(shared, settings, request) : renderModel(scene, settings, request);
                 if (!r) failed = true;
                 else if (request.wantsFrame()) {
                     fragments = r->trace.frameFragments.size();

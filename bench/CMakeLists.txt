@@ -22,3 +22,7 @@ target_link_libraries(pipelens_frame_hashes PRIVATE pipelens_model pipelens_scen
 # Issue 16's probe: the 1M-sphere model frame back to back, after a pause, after llvmpipe's draw.
 add_executable(pipelens_pause_probe pause_probe.cpp)
 target_link_libraries(pipelens_pause_probe PRIVATE pipelens_model pipelens_gl pipelens_scene pipelens_study)
+
+# File ▸ export frame trace on a large scene, for time and peak memory (/usr/bin/time -v).
+add_executable(pipelens_export_trace export_trace.cpp)
+target_link_libraries(pipelens_export_trace PRIVATE pipelens_gui pipelens_study)

@@ -6,6 +6,7 @@
 // primitive and vertex record bit for bit, the numbering (origins, findPrimitive),
 // the frame's fragment summaries, the picked pixel's records and its JSON, the
 // stepper's steps and partial frames, and compare's depth-verdict flips.
+// Also a one-pixel trace whose vertex records are made on demand (Trace::vertexSource).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -165,4 +166,59 @@ TEST(FrameRecords, MadeOnDemandEqualTheKeptOnesWithFansAndSkippedTriangles) {
         expectSameFrameTrace(*scene, s, 80, 40, id, seen);
     }
     EXPECT_GT(seen.clipped, 0u);
+}
+
+// A one-pixel trace of a shared scene makes its vertex records on demand
+// (Trace::vertexSource: a 1M-triangle mesh's ~500k records were most of what the
+// trace cost) and keeps its primitives: against the same trace with every vertex
+// record kept (the const Scene& form), on every built-in scene and lesson, every
+// vertex record bit for bit, the primitives, fragments and the pixel's JSON.
+TEST(FrameRecords, PixelTraceVertexRecordsMadeOnDemandEqualTheKeptOnes) {
+    std::vector<std::pair<std::string, std::pair<Scene, RenderSettings>>> cases;
+    for (const BuiltinSceneInfo& info : builtinScenes()) {
+        auto scene = makeBuiltinScene(info.id);
+        ASSERT_TRUE(scene) << info.id;
+        RenderSettings s;
+        s.width = 160;
+        s.height = 120;
+        cases.push_back({info.id, {std::move(*scene), s}});
+    }
+    for (const std::string& folder : lessonFolders(lessonDir())) {
+        const std::string id = std::filesystem::path(folder).filename().string();
+        auto lesson = loadLesson(id, lessonDir());
+        ASSERT_TRUE(lesson) << id;
+        cases.push_back({id, {lesson->scene, lesson->settings}});
+    }
+    size_t vertices = 0, fragments = 0, primitives = 0;
+    for (const auto& [what, c] : cases) {
+        const Scene& scene = c.first;
+        const RenderSettings& s = c.second;
+        const int x = s.width / 2, y = s.height / 2;
+        auto kept = renderModel(scene, s, TraceRequest::pixel(x, y));
+        auto lazy = renderModel(std::make_shared<const Scene>(scene), s, TraceRequest::pixel(x, y));
+        ASSERT_TRUE(kept.ok() && lazy.ok()) << what;
+        Trace &a = kept->trace, &b = lazy->trace;
+        ASSERT_FALSE(a.vertexSource) << what;
+        ASSERT_TRUE(b.vertexSource && !b.recordSource) << what;
+        EXPECT_TRUE(b.keptVertices().empty()) << what;
+        EXPECT_EQ(kept->frame.rgba8, lazy->frame.rgba8) << what;
+        EXPECT_EQ(a.meshVertexBase, b.meshVertexBase) << what;
+        ASSERT_EQ(a.vertexCount(), b.vertexCount()) << what;
+        ASSERT_EQ(a.vertexCount(), a.keptVertices().size()) << what;
+        for (size_t v = 0; v < a.vertexCount(); ++v)
+            ASSERT_TRUE(sameVertexRecord(a.vertex(v), b.vertex(v))) << what << " vertex " << v;
+        ASSERT_EQ(a.primitiveCount(), b.primitiveCount()) << what;
+        for (size_t p = 0; p < a.primitiveCount(); ++p)
+            ASSERT_TRUE(samePrimitive(a.primitive(p), b.primitive(p))) << what << " primitive " << p;
+        EXPECT_EQ(a.fragments.size(), b.fragments.size()) << what;
+        EXPECT_EQ(pixelHistoryJson(scene, *kept, x, y).dump(), pixelHistoryJson(scene, *lazy, x, y).dump()) << what;
+        // What the records take: the kept ones ~140 bytes a vertex, the source a few kilobytes.
+        if (a.vertexCount() > 1000) EXPECT_LT(b.recordBytes(), a.recordBytes()) << what;
+        vertices += a.vertexCount();
+        fragments += a.fragments.size();
+        primitives += a.primitiveCount();
+    }
+    EXPECT_GT(vertices, 5000u);
+    EXPECT_GT(fragments, 10u);
+    EXPECT_GT(primitives, 10u);
 }

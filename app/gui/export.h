@@ -2,7 +2,11 @@
 // fragment inspector as JSON, the model's whole-frame trace as JSON. Plain data
 // out; no pipeline math.
 #pragma once
+#include <atomic>
+#include <functional>
+#include <optional>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -21,5 +25,27 @@ Status writeFrameTraceJson(const std::string& path, const Trace& trace);
 // Write JSON / a frame as PNG; a failed write (full disk, no folder) is an Error.
 Status writeJsonFile(const std::string& path, const nlohmann::json& j);
 Status writeFramePng(const std::string& path, const Frame& frame);
+
+// An export run off the UI thread (File ▸ export frame trace: a million-triangle
+// frame takes seconds to render and write, and the window must not freeze):
+// start() runs `work` on a thread of its own; the UI asks takeResult() each
+// frame and shows "exporting…" while running() holds.
+class BackgroundExport {
+public:
+    BackgroundExport() = default;
+    BackgroundExport(const BackgroundExport&) = delete;
+    BackgroundExport& operator=(const BackgroundExport&) = delete;
+    ~BackgroundExport();  // waits for an export still running
+    bool running() const { return thread_.joinable() && !done_; }
+    // False (nothing started) while another export runs.
+    bool start(std::function<Status()> work);
+    // The finished export's status, once; nullopt while it runs or when none ran.
+    std::optional<Status> takeResult();
+
+private:
+    std::thread thread_;
+    std::atomic<bool> done_{false};
+    Status result_;  // written by the thread before done_, read after
+};
 
 }  // namespace pl::gui

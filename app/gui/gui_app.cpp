@@ -660,6 +660,8 @@ void GuiApp::drawLayout() {
         // this same frame has the new pick's rows (issue 13: a pick within 20 ms).
         if (sel_.pick != pickBefore) session_.update(sel_);
         if (!session_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", session_.error().c_str());
+        if (std::optional<Status> s = traceExport_.takeResult())
+            message_ = *s ? "wrote " + traceExportPath_ : s->error->message();
         if (!message_.empty()) {
             ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s", message_.c_str());
             ImGui::SameLine();

@@ -12,6 +12,7 @@
 
 #include "gui/backend/fonts.h"
 #include "gui/backend/gui_gl.h"
+#include "gui/export.h"
 #include "gui/inspector_view.h"
 #include "gui/line_view.h"
 #include "gui/recent_files.h"
@@ -125,6 +126,9 @@ public:
     Status exportViews(const std::string& prefix);
     Status exportInspector(const std::string& path);
     Status exportFrameTrace(const std::string& path);
+    // The same off the UI thread (the File menu's): its result shows as the message when done.
+    void startFrameTraceExport(const std::string& path);
+    bool exportRunning() const { return traceExport_.running(); }
     const std::vector<std::string>& recentFiles() const { return recent_.paths(); }
     const std::string& lessonTitle() const { return start_.lessonTitle; }  // what the Lesson tab heads
     // The Line by line tab: its choices (fragment, stage, step, iterations) and what it shows now.
@@ -194,6 +198,8 @@ private:
     int forceTab_ = 2;  // frames left to force forcedTab_
     double playAccumulator_ = 0;
     std::string message_;  // a dropped file's error, a rejected parameter
+    BackgroundExport traceExport_;  // File ▸ export frame trace, off the UI thread
+    std::string traceExportPath_;
 
     // The scene and settings as loaded (the lesson's, with the command line's
     // flags), for the lesson panel's tasks and reset.

@@ -2,12 +2,14 @@
 // another lesson or a dropped / recent glTF file, and the exports of File ▸.
 // (gui_app.cpp lays out the frame; these change what it shows.)
 #include <algorithm>
+#include <functional>
 
 #include "data_paths.h"
 #include "gui/export.h"
 #include "gui/gui_app.h"
 #include "gui/panels/panels.h"
 #include "lesson/lesson.h"
+#include "model/model_engine.h"
 
 namespace pl::gui {
 
@@ -113,6 +115,26 @@ Status GuiApp::exportFrameTrace(const std::string& path) {
     return writeFrameTraceJson(path, r->trace);
 }
 
+void GuiApp::startFrameTraceExport(const std::string& path) {
+    std::function<Status()> work;
+    if (session_.modelHasFrameTrace()) {
+        // The trace in hand, copied (its records are made from the shared scene).
+        work = [trace = session_.model().trace, path] { return writeFrameTraceJson(path, trace); };
+    } else {
+        // Rendered on the export's thread from a snapshot of the scene as it is now.
+        const std::optional<Pick> pick = sel_.pick;
+        work = [scene = std::make_shared<const Scene>(session_.scene()), settings = session_.settings(),
+                request = pick ? TraceRequest::frame(pick->x, pick->y) : TraceRequest::frame(), path]() -> Status {
+            auto r = renderModel(scene, settings, request);
+            if (!r) return r.error();
+            return writeFrameTraceJson(path, r->trace);
+        };
+    }
+    if (!traceExport_.start(std::move(work))) return;
+    traceExportPath_ = path;
+    message_ = "exporting the frame trace to " + path + "…";
+}
+
 void GuiApp::dropFiles(const std::vector<std::string>& paths) {
     for (const std::string& p : paths) {
         std::string lower = p;
@@ -172,7 +194,8 @@ void GuiApp::drawFileMenu() {
     auto report = [&](const Status& s, const std::string& what) { message_ = s ? "wrote " + what : s.error->message(); };
     if (ImGui::MenuItem("export views (PNG)")) report(exportViews(base), base + "-gl.png and " + base + "-model.png");
     if (ImGui::MenuItem("export inspector (JSON)")) report(exportInspector(base + "-inspector.json"), base + "-inspector.json");
-    if (ImGui::MenuItem("export frame trace (JSON)")) report(exportFrameTrace(base + "-trace.json"), base + "-trace.json");
+    if (ImGui::MenuItem("export frame trace (JSON)", nullptr, false, !traceExport_.running()))
+        startFrameTraceExport(base + "-trace.json");
     ImGui::Separator();
     if (ImGui::MenuItem("quit")) quit_ = true;
     ImGui::EndMenu();

@@ -420,6 +420,7 @@ void Session::takeOutput() {
         RenderResult& r = *out.model;
         r.frame = std::move(model_.frame);
         r.trace.keptVertices() = std::move(model_.trace.keptVertices());
+        r.trace.vertexSource = std::move(model_.trace.vertexSource);
         r.trace.counts = model_.trace.counts;
         model_ = std::move(r);
     } else if (out.model) {

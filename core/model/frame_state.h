@@ -128,6 +128,9 @@ struct FrameState {
     // A frame trace whose primitive and vertex records are numbered but not made
     // (ModelRecordSource makes them when asked).
     bool recordsOnDemand = false;
+    // A one-pixel trace of a shared scene: its vertex records are made on demand
+    // (Trace::vertexSource), its few primitive records kept.
+    bool vertexRecordsOnDemand = false;
     std::vector<uint32_t> meshTriangleBase{};  // first source triangle of each mesh, over all meshes
 };
 

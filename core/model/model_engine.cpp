@@ -297,10 +297,11 @@ void runVertexStage(const Scene& scene, const FrameState& st, int threads, Trace
         const int subpixelBits = subpixelBitsOf(st.settings);
         trace.worldFromObject.push_back(mesh.worldFromObject);
         // Records made on demand are numbered as kept ones would be.
-        const size_t recordBase = st.recordsOnDemand ? vertexBase : trace.keptVertices().size();
+        const bool onDemand = st.recordsOnDemand || st.vertexRecordsOnDemand;
+        const size_t recordBase = onDemand ? vertexBase : trace.keptVertices().size();
         vertexBase += n;
         trace.meshVertexBase.push_back(uint32_t(recordBase));
-        const bool records = st.request.any() && !st.recordsOnDemand;
+        const bool records = st.request.any() && !onDemand;
         if (records) trace.keptVertices().resize(recordBase + n);
         std::vector<VertexRecord>& kept = trace.keptVertices();
         const int jobs = int((n + kVerticesPerJob - 1) / kVerticesPerJob);
@@ -563,6 +564,7 @@ Expected<RenderResult> runModel(const Scene& scene, std::shared_ptr<const Scene>
         st.meshes.push_back(&mesh);
     }
     st.recordsOnDemand = request.wantsFrame() && !request.keepAllRecords && !pixelOnly;
+    st.vertexRecordsOnDemand = request.granularity == Granularity::Pixel && shared && !pixelOnly;
     for (size_t m = 1; m < scene.meshes.size(); ++m)
         st.meshTriangleBase[m] = st.meshTriangleBase[m - 1] + uint32_t(scene.meshes[m - 1].triangleCount());
     trace.viewFromWorld = st.frameUniforms.viewFromWorld;
@@ -582,6 +584,8 @@ Expected<RenderResult> runModel(const Scene& scene, std::shared_ptr<const Scene>
         runAssembly(scene, st, threads, scratch->vertex, scratch->assembled, scratch->kept, trace, recordCount, fanRuns);
         // Stages 4–7: coverage, interpolation, fragment shader, depth test and output.
         runRasterStage(st, threads, scratch->kept, recordCount, scratch->bins, scratch->sinks, trace);
+        if (st.vertexRecordsOnDemand)
+            trace.vertexSource = makeModelRecordSource(shared, st, 0, {}, trace.meshVertexBase);
         if (st.recordsOnDemand) {
             // The scene the records will be made from: the caller's snapshot, or a copy.
             if (!shared) shared = std::make_shared<const Scene>(scene);

@@ -21,7 +21,9 @@ Status validateSettings(const RenderSettings& settings);
 Expected<RenderResult> renderModel(const Scene& scene, const RenderSettings& settings, const TraceRequest& request);
 // The same, with the scene shared: a frame trace (TraceRequest::frame) makes its
 // primitive and vertex records on demand from the scene it was drawn from
-// (Trace::recordSource), which the other form copies for it.
+// (Trace::recordSource), which the other form copies for it; a one-pixel trace
+// (TraceRequest::pixel) makes its vertex records on demand (Trace::vertexSource),
+// which the other form keeps.
 Expected<RenderResult> renderModel(std::shared_ptr<const Scene> scene, const RenderSettings& settings,
                                    const TraceRequest& request);
 

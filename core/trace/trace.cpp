@@ -35,7 +35,9 @@ PrimitiveRecord Trace::primitive(size_t index) const {
 }
 
 VertexRecord Trace::vertex(size_t index) const {
-    return recordSource ? recordSource->vertex(index) : vertices_.at(index);
+    if (recordSource) return recordSource->vertex(index);
+    if (vertexSource) return vertexSource->vertex(index);
+    return vertices_.at(index);
 }
 
 PrimitiveOrigin Trace::primitiveOrigin(size_t index) const {
@@ -60,7 +62,8 @@ std::vector<uint32_t> Trace::primitivesNear(int x, int y) const {
 }
 
 size_t Trace::recordBytes() const {
-    return (recordSource ? recordSource->bytes() : 0) + meshVertexBase.size() * sizeof(uint32_t) +
+    return (recordSource ? recordSource->bytes() : 0) + (vertexSource ? vertexSource->bytes() : 0) +
+           meshVertexBase.size() * sizeof(uint32_t) +
            vertices_.size() * sizeof(VertexRecord) + primitives_.size() * sizeof(PrimitiveRecord) +
            fragments.size() * sizeof(FragmentRecord) + frameFragments.size() * sizeof(FragmentSummary) +
            lightTerms.size() * sizeof(LightTermRecord);

@@ -280,8 +280,14 @@ struct Trace {
     // Set: no vertex or primitive record is kept; they are made on demand from
     // it. Read records through the accessors below, which serve both forms.
     std::shared_ptr<const RecordSource> recordSource;
+    // Set (a model one-pixel trace of a shared scene): the primitives are kept,
+    // the vertex records made on demand from it (its primitive side unused) —
+    // a million-triangle mesh's ~500k records were most of what the trace cost.
+    std::shared_ptr<const RecordSource> vertexSource;
     size_t primitiveCount() const { return recordSource ? recordSource->primitiveCount() : primitives_.size(); }
-    size_t vertexCount() const { return recordSource ? recordSource->vertexCount() : vertices_.size(); }
+    size_t vertexCount() const {
+        return recordSource ? recordSource->vertexCount() : vertexSource ? vertexSource->vertexCount() : vertices_.size();
+    }
     PrimitiveRecord primitive(size_t index) const;  // index < primitiveCount()
     VertexRecord vertex(size_t index) const;        // index < vertexCount()
     PrimitiveOrigin primitiveOrigin(size_t index) const;
