@@ -213,7 +213,9 @@ TEST(FrameRecords, PixelTraceVertexRecordsMadeOnDemandEqualTheKeptOnes) {
         EXPECT_EQ(a.fragments.size(), b.fragments.size()) << what;
         EXPECT_EQ(pixelHistoryJson(scene, *kept, x, y).dump(), pixelHistoryJson(scene, *lazy, x, y).dump()) << what;
         // What the records take: the kept ones ~140 bytes a vertex, the source a few kilobytes.
-        if (a.vertexCount() > 1000) EXPECT_LT(b.recordBytes(), a.recordBytes()) << what;
+        if (a.vertexCount() > 1000) {
+            EXPECT_LT(b.recordBytes(), a.recordBytes()) << what;
+        }
         vertices += a.vertexCount();
         fragments += a.fragments.size();
         primitives += a.primitiveCount();

@@ -107,7 +107,10 @@ public:
             outputs[k] = runVertexShader(vertexInputOf(mesh, i), st_.frameUniforms, st_.meshUniforms[o.mesh], settings_);
             inWindow[k] = vertexInWindow(outputs[k].gl_Position, st_.viewport, subpixelBits);
         }
-        AssemblyOutput out;
+        // One per thread, reused: made afresh, clearing its scratch polygon and
+        // growing its lists was a sixth of an export's time (1M triangles, perf).
+        thread_local AssemblyOutput out;
+        out.reset();
         assembleSourceTriangle(st_, o.mesh, o.triangle, records, {&outputs[0], &outputs[1], &outputs[2]},
                                {&inWindow[0], &inWindow[1], &inWindow[2]}, out);
         return out.primitives.at(o.fanIndex);
