@@ -336,7 +336,7 @@ void BM_ModelRecording(benchmark::State& state, int segments) {
     auto sphere = loadScene("sphere");
     if (!sphere) return state.SkipWithError("no sphere scene");
     const Scene scene = study::withSphereSegments(*sphere, segments);
-    // The frame trace's records are made on demand from the scene, shared as the GUI's jobs share their snapshot.
+    // The traces' records are made on demand from the scene, shared as the GUI's jobs share their snapshot.
     const auto shared = std::make_shared<const Scene>(scene);
     RenderSettings s;
     s.width = 1280;
@@ -346,7 +346,7 @@ void BM_ModelRecording(benchmark::State& state, int segments) {
     auto run = [&](int mode) {
         auto r = mode == 0   ? renderModel(scene, s, TraceRequest::off())
                  : mode == 1 ? renderModelPixel(scene, s, x, y)
-                 : mode == 2 ? renderModel(scene, s, TraceRequest::pixel(x, y))
+                 : mode == 2 ? renderModel(shared, s, TraceRequest::pixel(x, y))  // vertex records on demand
                              : renderModel(shared, s, TraceRequest::frame(x, y));
         if (r && mode == 3 && !r->trace.frameFragments.empty())
             bytesPerFragment = double(r->trace.recordBytes()) / double(r->trace.frameFragments.size());

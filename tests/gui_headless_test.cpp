@@ -5,6 +5,9 @@
 // the test finishing at all; the checks after each run say the UI still works.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <cctype>
 #include <cfloat>
 #include <iterator>
@@ -242,6 +245,17 @@ TEST(GuiHeadless, DesktopControls) {
         return nlohmann::json::parse(f);
     };
     const nlohmann::json trace = read(dir + "/pl-trace.json");
+    // The File menu's export runs off the UI thread: frames go on while it runs,
+    // then the message names the file, which holds the same text.
+    app.startFrameTraceExport(dir + "/pl-trace-background.json");
+    for (int i = 0; i < 2000 && app.exportRunning(); ++i) {
+        ui->frame();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ui->frame();  // the frame that takes the result
+    EXPECT_FALSE(app.exportRunning());
+    EXPECT_EQ(app.message(), "wrote " + dir + "/pl-trace-background.json");
+    EXPECT_EQ(read(dir + "/pl-trace-background.json"), trace);
     auto whole = renderModel(ui->session().scene(), ui->session().settings(), TraceRequest::frame());
     ASSERT_TRUE(whole.ok());
     EXPECT_EQ(trace["fragments"].size(), whole->trace.frameFragments.size());
