@@ -107,8 +107,8 @@ public:
             outputs[k] = runVertexShader(vertexInputOf(mesh, i), st_.frameUniforms, st_.meshUniforms[o.mesh], settings_);
             inWindow[k] = vertexInWindow(outputs[k].gl_Position, st_.viewport, subpixelBits);
         }
-        // One per thread, reused: made afresh, clearing its scratch polygon and
-        // growing its lists was a sixth of an export's time (1M triangles, perf).
+        // One per thread, reused: made afresh per primitive, clearing its scratch
+        // polygon and growing its lists showed in an export's profile (1M triangles).
         thread_local AssemblyOutput out;
         out.reset();
         assembleSourceTriangle(st_, o.mesh, o.triangle, records, {&outputs[0], &outputs[1], &outputs[2]},
