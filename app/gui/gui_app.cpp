@@ -275,6 +275,7 @@ void GuiApp::uploadTextures() {
         chartIndex_ = studyIndex_;
     }
     if (session_.generation() != uploadedGeneration_) {
+        const uint64_t uploadsBefore = GuiTexture::uploadCount();
         const RenderResult& m = session_.model();
         modelTex_.upload(m.frame.width, m.frame.height, m.frame.rgba8);
         if (const RenderResult* g = session_.gl()) glTex_.upload(g->frame.width, g->frame.height, g->frame.rgba8);
@@ -287,7 +288,7 @@ void GuiApp::uploadTextures() {
         }
         uploadedGeneration_ = session_.generation();
         uploadedStep_.reset();
-        latencyMark("views uploaded");
+        latencyMark("views uploaded (%d uploads since the last frame)", int(GuiTexture::uploadCount() - uploadsBefore));
     }
     if (sel_.stepping && session_.modelHasFrameTrace() && (!uploadedStep_ || *uploadedStep_ != sel_.step)) {
         Frame partial = partialFrame(session_.model().trace, sel_.step, clearRgba8(session_.scene()));
@@ -419,11 +420,18 @@ void GuiApp::drawMenuBar() {
     if (fits(buttonWidth(presLabel)) && ImGui::Button(presLabel)) presentationWanted_ = !presentation_;
     if (fits(buttonWidth("help (F1)")) && ImGui::Button("help (F1)")) help_ = !help_;
     if (fits(ImGui::CalcTextSize(session_.label().c_str()).x)) ImGui::TextDisabled("%s", session_.label().c_str());
-    const Timings& tm = session_.timings();
-    char timing[160];
-    std::snprintf(timing, sizeof timing, "UI %.1f ms (avg %.1f) · draw %.1f ms · model %.0f ms, GL %.0f ms · last change %.0f ms",
-                  times_.lastUiMs, times_.averageUiMs, times_.averageRenderMs, tm.modelMs, tm.glMs, tm.latencyMs);
-    if (fits(ImGui::CalcTextSize(timing).x)) ImGui::TextDisabled("%s", timing);
+    // Refreshed with each new result, not every frame: a line that changed every
+    // frame made every idle frame differ from the one on screen, and the window
+    // draws only frames that differ (frame_skip.h).
+    if (timingGeneration_ != session_.generation()) {
+        const Timings& tm = session_.timings();
+        char timing[160];
+        std::snprintf(timing, sizeof timing, "UI %.1f ms (avg %.1f) · draw %.1f ms · model %.0f ms, GL %.0f ms · last change %.0f ms",
+                      times_.lastUiMs, times_.averageUiMs, times_.averageRenderMs, tm.modelMs, tm.glMs, tm.latencyMs);
+        timingText_ = timing;
+        timingGeneration_ = session_.generation();
+    }
+    if (fits(ImGui::CalcTextSize(timingText_.c_str()).x)) ImGui::TextDisabled("%s", timingText_.c_str());
     ImGui::EndMainMenuBar();
 }
 

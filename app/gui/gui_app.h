@@ -211,6 +211,8 @@ private:
 
     GuiTexture glTex_, modelTex_, partialTex_, diffTex_, linearTex_, perspectiveTex_, heatTex_;
     uint64_t uploadedGeneration_ = ~uint64_t(0);
+    std::string timingText_;                      // the menu bar's timings, refreshed per result
+    uint64_t timingGeneration_ = ~uint64_t(0);
     std::optional<Step> uploadedStep_;
 
     ShaderEditor shaderEditor_;  // the Shader tab (issue 14)

@@ -16,6 +16,7 @@
 #include "gui/backend/fonts.h"
 #include "gui/backend/glx_engine_context.h"
 #include "gui/backend/gui_gl.h"
+#include "gui/frame_skip.h"
 #include "gui/latency_log.h"
 #include "gui/session.h"
 
@@ -51,6 +52,35 @@ void onCursor(GLFWwindow*, double x, double y) {
 
 constexpr std::chrono::milliseconds kBusyFrameGap{50};
 
+// The window's picture may be lost (uncovered, resized): the next frame is drawn
+// even if its draw data is the one on screen.
+FrameSkipper gSkipper;
+void onRefresh(GLFWwindow*) { gSkipper.forceNext(); }
+
+// ImGui (1.86) saw a button down in the last frame that GLFW already has up: the
+// press and its release came together, and the release is ImGui's next frame.
+bool mouseReleaseOwed(GLFWwindow* window) {
+    bool owed = false;
+    for (int b = 0; b < 3; ++b) owed |= ImGui::GetIO().MouseDown[b] && glfwGetMouseButton(window, b) != GLFW_PRESS;
+    return owed;
+}
+
+// The latency log names the windows whose draw lists differ from the last frame's
+// (what made a frame differ from the one on screen).
+void logChangedLists(const ImDrawData& data) {
+    static std::vector<uint64_t> last;
+    std::vector<uint64_t> now;
+    for (int l = 0; l < data.CmdListsCount; ++l) {
+        ImDrawData one = data;
+        one.CmdLists = data.CmdLists + l;
+        one.CmdListsCount = 1;
+        now.push_back(drawDigest(one, 0));
+        if (l >= int(last.size()) || last[size_t(l)] != now.back())
+            latencyMark("draw list %d (%s) changed", l, data.CmdLists[l]->_OwnerName);
+    }
+    last = std::move(now);
+}
+
 GlProcLoader glfwLoader() { return reinterpret_cast<GlProcLoader>(&glfwGetProcAddress); }
 }  // namespace
 
@@ -83,6 +113,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
     glfwSwapInterval(1);
     glfwSetDropCallback(window, onDrop);
     glfwSetKeyCallback(window, onKey);
+    glfwSetWindowRefreshCallback(window, onRefresh);
     if (latencyLogOn()) {
         glfwSetMouseButtonCallback(window, onMouseButton);
         glfwSetCursorPosCallback(window, onCursor);
@@ -138,6 +169,11 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
             auto last = std::chrono::steady_clock::now();
             auto lastPresented = last;
             int frame = 0;
+            // Measuring only: PIPELENS_FRAME_SPLIT (with the latency log) finishes GL before
+            // the swap; PIPELENS_NO_FRAME_SKIP draws every frame, as before frame_skip.h.
+            const bool splitFrames = latencyLogOn() && std::getenv("PIPELENS_FRAME_SPLIT") != nullptr;
+            const bool frameSkipOff = std::getenv("PIPELENS_NO_FRAME_SKIP") != nullptr;
+            bool lastSuperseded = false;
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
                 // playing: redraw continuously.
@@ -147,9 +183,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 // down in that frame and up only in the next, where a button fires —
                 // so the next frame comes at once, not at the next event or timeout
                 // (a click on the stepper's ▶ showed its step 250 ms late).
-                bool releaseOwed = false;
-                for (int b = 0; b < 3; ++b)
-                    releaseOwed |= ImGui::GetIO().MouseDown[b] && glfwGetMouseButton(window, b) != GLFW_PRESS;
+                const bool releaseOwed = mouseReleaseOwed(window);
                 if (app.selection().playing || frame < 3 || releaseOwed) glfwPollEvents();
                 else if (app.shaderEditor().pending())  // an edit's debounce ends: wake for it
                     glfwWaitEventsTimeout(app.shaderEditor().secondsUntilDue(std::chrono::steady_clock::now()));
@@ -176,15 +210,39 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 app.frame(dt);
                 ImGui::Render();
                 latencyMark("frame %d built", frame);
-                auto t0 = std::chrono::steady_clock::now();
-                int fw = 0, fh = 0;
-                glfwGetFramebufferSize(window, &fw, &fh);
-                clearDefaultFramebuffer(fw, fh, 0.08f, 0.08f, 0.1f);
-                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-                glfwSwapBuffers(window);
-                lastPresented = std::chrono::steady_clock::now();
-                latencyMark("frame %d presented", frame);
-                app.recordRenderTime(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                // A frame whose draw data and textures are those on screen is not drawn
+                // again (frame_skip.h): an idle window's 250 ms wake-ups and input that
+                // changes nothing cost the build alone, not ~11 ms of llvmpipe and the X copy.
+                ImDrawData* drawData = ImGui::GetDrawData();
+                // A frame whose release is owed is not drawn either: the next frame comes at
+                // once and is the click's (a button fires there; drawing the pressed look
+                // first put ~11 ms before a step's picture). Never two such frames in a row.
+                const bool supersededAtOnce = !frameSkipOff && !lastSuperseded && mouseReleaseOwed(window);
+                lastSuperseded = supersededAtOnce;
+                const bool draw = frameSkipOff ||
+                                  (!supersededAtOnce && gSkipper.shouldDraw(drawDigest(*drawData, GuiTexture::uploadCount())));
+                if (latencyLogOn()) logChangedLists(*drawData);
+                if (latencyLogOn()) {
+                    const DrawStats st = drawStatsOf(*drawData);
+                    latencyMark("frame %d %s: lists %d draw calls %d vertices %d indices %d texture changes %d "
+                                "clip changes %d pixels %.0f", frame, draw ? "drawn" : supersededAtOnce ? "skipped (release next)" : "skipped", st.lists, st.commands,
+                                st.vertices, st.indices, st.textureChanges, st.clipChanges, st.pixelsCovered);
+                }
+                if (draw) {
+                    auto t0 = std::chrono::steady_clock::now();
+                    int fw = 0, fh = 0;
+                    glfwGetFramebufferSize(window, &fw, &fh);
+                    clearDefaultFramebuffer(fw, fh, 0.08f, 0.08f, 0.1f);
+                    ImGui_ImplOpenGL3_RenderDrawData(drawData);
+                    if (splitFrames) {  // measuring: llvmpipe's drawing apart from the swap's copy
+                        finishGl();
+                        latencyMark("frame %d rasterized", frame);
+                    }
+                    glfwSwapBuffers(window);
+                    lastPresented = std::chrono::steady_clock::now();
+                    latencyMark("frame %d presented", frame);
+                    app.recordRenderTime(std::chrono::duration<double, std::milli>(lastPresented - t0).count());
+                }
                 if (o.frames > 0 && ++frame >= o.frames) break;
                 if (o.frames == 0) ++frame;
             }

@@ -2,7 +2,11 @@
 
 #include <glad/gl.h>
 
+#include <cstring>
+
 namespace pl::gui {
+
+uint64_t GuiTexture::uploads_ = 0;
 
 GuiTexture::~GuiTexture() {
     // Textures are released explicitly while the context is current (release()).
@@ -10,6 +14,10 @@ GuiTexture::~GuiTexture() {
 
 void GuiTexture::upload(int width, int height, const uint8_t* rgba8, size_t size) {
     if (width <= 0 || height <= 0 || size < size_t(width) * height * 4) return;
+    const size_t bytes = size_t(width) * height * 4;
+    if (texture_ != 0 && width == width_ && height == height_ && std::memcmp(uploaded_.data(), rgba8, bytes) == 0) return;
+    uploaded_.assign(rgba8, rgba8 + bytes);
+    ++uploads_;
     if (texture_ == 0) glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D, texture_);
     // Nearest: a zoomed frame shows its pixels as squares, as a pipeline teacher wants.
@@ -33,6 +41,7 @@ void GuiTexture::release() {
     if (texture_) glDeleteTextures(1, &texture_);
     texture_ = 0;
     width_ = height_ = 0;
+    uploaded_.clear();
 }
 
 bool loadGl(void* (*load)(const char*)) { return gladLoadGL(reinterpret_cast<GLADloadfunc>(load)) != 0; }
@@ -54,4 +63,8 @@ void clearDefaultFramebuffer(int width, int height, float r, float g, float b) {
     glClear(GL_COLOR_BUFFER_BIT);
 }
 
+}  // namespace pl::gui
+
+namespace pl::gui {
+void finishGl() { glFinish(); }
 }  // namespace pl::gui

@@ -19,6 +19,9 @@ public:
     GuiTexture& operator=(const GuiTexture&) = delete;
 
     // rgba8 holds `size` bytes; fewer than width · height · 4 and nothing is uploaded.
+    // The same size and bytes as the last upload: nothing is uploaded either (a
+    // new pick's result carries the views' frames unchanged, and uploading the
+    // three of them took ~6 ms of the click's frame; the bytes are compared, not hashed).
     void upload(int width, int height, const uint8_t* rgba8, size_t size);
     // Any vector of bytes: std::vector or a Frame's PixelBuffer (trace.h).
     template <class Allocator>
@@ -31,8 +34,13 @@ public:
     bool valid() const { return texture_ != 0 && width_ > 0; }
     int width() const { return width_; }
     int height() const { return height_; }
+    // Uploads made by every GuiTexture so far (the window's frame digest takes it:
+    // a frame whose draw data and textures are unchanged need not be drawn again).
+    static uint64_t uploadCount() { return uploads_; }
 
 private:
+    static uint64_t uploads_;
+    std::vector<uint8_t> uploaded_;  // what the texture holds
     unsigned texture_ = 0;
     int width_ = 0, height_ = 0;
 };
@@ -42,5 +50,7 @@ bool loadGl(void* (*load)(const char*));
 // glFinish + read the default framebuffer's pixels (RGBA8, row 0 at the bottom).
 std::vector<uint8_t> readDefaultFramebuffer(int width, int height);
 void clearDefaultFramebuffer(int width, int height, float r, float g, float b);
+// glFinish: the latency log's split of a frame into llvmpipe's drawing and the swap.
+void finishGl();
 
 }  // namespace pl::gui
