@@ -278,7 +278,7 @@ gtest_discover_tests(test_materials PROPERTIES LABELS "gl;scene" DISCOVERY_TIMEO
 
 # The session as the window runs it (issue 13's latency): a new pick while
 # stepping keeps the frame trace; a parameter change brings both views in one result.
-add_executable(test_gui_session gui_session_test.cpp)
+add_executable(test_gui_session gui_session_test.cpp gui_frame_skip_test.cpp)
 target_link_libraries(test_gui_session PRIVATE pipelens_gui GTest::gtest_main)
 target_include_directories(test_gui_session PRIVATE /usr/include/imgui)
 gtest_discover_tests(test_gui_session PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)

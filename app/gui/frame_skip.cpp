@@ -38,7 +38,7 @@ DrawStats drawStatsOf(const ImDrawData& data) {
         for (const ImDrawCmd& cmd : list->CmdBuffer) {
             if (cmd.UserCallback) continue;
             ++s.commands;
-            if (cmd.TextureId != lastTexture) ++s.textureChanges;
+            if (s.commands == 1 || cmd.TextureId != lastTexture) ++s.textureChanges;
             lastTexture = cmd.TextureId;
             const ImVec4& c = cmd.ClipRect;
             if (c.x != lastClip.x || c.y != lastClip.y || c.z != lastClip.z || c.w != lastClip.w) ++s.clipChanges;

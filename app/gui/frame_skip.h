@@ -32,11 +32,19 @@ uint64_t drawDigest(const ImDrawData& data, uint64_t textureUploads);
 
 // The window loop's choice: draw a frame only when its digest differs from the
 // one on screen, or when the screen's copy may be lost (forceNext: an expose,
-// a resize).
+// a resize) — and not when the next frame comes at once anyway (a press and its
+// release seen together: ImGui 1.86 fires a button in the release's frame, so
+// the press's frame would only put its ~11 ms of drawing before the click's
+// picture). Never two such frames in a row: something is always drawn.
 class FrameSkipper {
 public:
     // True: draw and present this frame (its digest becomes the one on screen).
-    bool shouldDraw(uint64_t digest) {
+    bool shouldDraw(uint64_t digest, bool nextFrameAtOnce = false) {
+        if (nextFrameAtOnce && !lastSuperseded_) {
+            lastSuperseded_ = true;
+            return false;
+        }
+        lastSuperseded_ = false;
         if (!force_ && haveShown_ && digest == shown_) return false;
         shown_ = digest;
         haveShown_ = true;
@@ -47,7 +55,7 @@ public:
 
 private:
     uint64_t shown_ = 0;
-    bool haveShown_ = false, force_ = false;
+    bool haveShown_ = false, force_ = false, lastSuperseded_ = false;
 };
 
 }  // namespace pl::gui

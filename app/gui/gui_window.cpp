@@ -173,7 +173,6 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
             // the swap; PIPELENS_NO_FRAME_SKIP draws every frame, as before frame_skip.h.
             const bool splitFrames = latencyLogOn() && std::getenv("PIPELENS_FRAME_SPLIT") != nullptr;
             const bool frameSkipOff = std::getenv("PIPELENS_NO_FRAME_SKIP") != nullptr;
-            bool lastSuperseded = false;
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
                 // playing: redraw continuously.
@@ -215,17 +214,15 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 // changes nothing cost the build alone, not ~11 ms of llvmpipe and the X copy.
                 ImDrawData* drawData = ImGui::GetDrawData();
                 // A frame whose release is owed is not drawn either: the next frame comes at
-                // once and is the click's (a button fires there; drawing the pressed look
-                // first put ~11 ms before a step's picture). Never two such frames in a row.
-                const bool supersededAtOnce = !frameSkipOff && !lastSuperseded && mouseReleaseOwed(window);
-                lastSuperseded = supersededAtOnce;
+                // once and is the click's (FrameSkipper).
+                const bool releaseNext = mouseReleaseOwed(window);
                 const bool draw = frameSkipOff ||
-                                  (!supersededAtOnce && gSkipper.shouldDraw(drawDigest(*drawData, GuiTexture::uploadCount())));
+                                  gSkipper.shouldDraw(drawDigest(*drawData, GuiTexture::uploadCount()), releaseNext);
                 if (latencyLogOn()) logChangedLists(*drawData);
                 if (latencyLogOn()) {
                     const DrawStats st = drawStatsOf(*drawData);
                     latencyMark("frame %d %s: lists %d draw calls %d vertices %d indices %d texture changes %d "
-                                "clip changes %d pixels %.0f", frame, draw ? "drawn" : supersededAtOnce ? "skipped (release next)" : "skipped", st.lists, st.commands,
+                                "clip changes %d pixels %.0f", frame, draw ? "drawn" : releaseNext ? "skipped (release next)" : "skipped", st.lists, st.commands,
                                 st.vertices, st.indices, st.textureChanges, st.clipChanges, st.pixelsCovered);
                 }
                 if (draw) {
