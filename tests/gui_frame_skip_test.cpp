@@ -159,5 +159,33 @@ TEST(GuiFrameSkip, IdleFramesDrawTheSameAndUploadNothing) {
         << "the click's frame was taken for the one on screen";
 }
 
+// A new pick's follow-up (GL's probe and the what-ifs) waits while a frame is
+// built and drawn (GuiApp holds it until framePresented): it is not in that
+// frame, and rendered beside the frame's drawing it took llvmpipe's cores.
+TEST(GuiFrameSkip, FollowUpsWaitUntilTheFrameIsPresented) {
+    auto ui = openLesson("05-point-lights");
+    ASSERT_TRUE(ui);
+    settle(*ui);
+    Session& session = ui->session();
+    session.setSynchronous(false);
+    Selection sel = ui->app().selection();
+    ASSERT_TRUE(sel.pick);
+    sel.pick = Pick{sel.pick->x + 7, sel.pick->y + 3};
+    session.update(sel);  // the model's pixel alone
+    ASSERT_TRUE(session.busy());
+    session.waitForResult();
+    session.setHoldFollowUps(true);
+    EXPECT_TRUE(session.update(sel)) << "the pixel job's result was not taken";
+    EXPECT_EQ(session.renderedPick(), sel.pick);
+    EXPECT_FALSE(session.glMatchesPick());
+    EXPECT_FALSE(session.busy()) << "a follow-up went while the frame was held";
+    session.setHoldFollowUps(false);
+    session.update(sel);
+    EXPECT_TRUE(session.busy()) << "the follow-up did not go once the frame was presented";
+    session.waitForResult();
+    session.update(sel);
+    EXPECT_TRUE(session.glMatchesPick()) << "GL's probe is not of the new pick";
+}
+
 }  // namespace
 }  // namespace pl::gui

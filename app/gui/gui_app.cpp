@@ -324,6 +324,7 @@ const InspectorView& GuiApp::inspectorView() {
 
 void GuiApp::frame(float dt) {
     auto t0 = std::chrono::steady_clock::now();
+    session_.setHoldFollowUps(true);  // until framePresented()
     // A frame boundary: mode and scale asked for during the last frame apply now,
     // before anything is pushed, and stay fixed until this frame ends.
     if (presentationWanted_ != presentation_ || scaleWanted_ != scale_) {
@@ -392,6 +393,12 @@ void GuiApp::frame(float dt) {
     times_.lastUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     times_.averageUiMs = average(uiHistory_, times_.lastUiMs);
     ++times_.frames;
+}
+
+bool GuiApp::framePresented() {
+    session_.setHoldFollowUps(false);
+    session_.setInteracting(widgetHeld());
+    return session_.update(sel_);
 }
 
 void GuiApp::drawMenuBar() {

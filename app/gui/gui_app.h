@@ -66,6 +66,10 @@ public:
     // Build this frame's UI (ImGui::NewFrame has been called). dt in seconds.
     void frame(float dt);
     void recordRenderTime(double ms);
+    // The frame is on screen (or was not drawn): the follow-up jobs held during it
+    // (Session::setHoldFollowUps) go now. The window and the headless runner call it.
+    // True: a result was taken meanwhile, and the next frame should come at once.
+    bool framePresented();
     // A key press seen by the window (GLFW key code and modifiers), for the
     // shortcuts: handled in the next frame even if released before it.
     void keyPressed(int keyIndex, bool ctrl, bool shift);

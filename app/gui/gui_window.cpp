@@ -173,6 +173,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
             // the swap; PIPELENS_NO_FRAME_SKIP draws every frame, as before frame_skip.h.
             const bool splitFrames = latencyLogOn() && std::getenv("PIPELENS_FRAME_SPLIT") != nullptr;
             const bool frameSkipOff = std::getenv("PIPELENS_NO_FRAME_SKIP") != nullptr;
+            bool resultNotShown = false;  // framePresented() took a result
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
                 // playing: redraw continuously.
@@ -182,8 +183,9 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 // down in that frame and up only in the next, where a button fires —
                 // so the next frame comes at once, not at the next event or timeout
                 // (a click on the stepper's ▶ showed its step 250 ms late).
-                const bool releaseOwed = mouseReleaseOwed(window);
-                if (app.selection().playing || frame < 3 || releaseOwed) glfwPollEvents();
+                const bool atOnce = mouseReleaseOwed(window) || resultNotShown;
+                resultNotShown = false;
+                if (app.selection().playing || frame < 3 || atOnce) glfwPollEvents();
                 else if (app.shaderEditor().pending())  // an edit's debounce ends: wake for it
                     glfwWaitEventsTimeout(app.shaderEditor().secondsUntilDue(std::chrono::steady_clock::now()));
                 else glfwWaitEventsTimeout(0.25);
@@ -191,7 +193,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 // a drag moves the mouse every ~16 ms, and each UI frame (~14 ms of
                 // llvmpipe) takes the cores the render needs. The result itself wakes
                 // a frame at once (the worker posts an empty event).
-                while (!releaseOwed && session.busy() && !session.resultReady() && !app.selection().playing &&
+                while (!atOnce && session.busy() && !session.resultReady() && !app.selection().playing &&
                        std::chrono::steady_clock::now() - lastPresented < kBusyFrameGap)
                     glfwWaitEventsTimeout(
                         std::chrono::duration<double>(kBusyFrameGap - (std::chrono::steady_clock::now() - lastPresented)).count());
@@ -240,6 +242,9 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                     latencyMark("frame %d presented", frame);
                     app.recordRenderTime(std::chrono::duration<double, std::milli>(lastPresented - t0).count());
                 }
+                // The follow-up jobs held while the frame was drawn go now; a result taken
+                // meanwhile is not on screen yet: the next frame comes at once.
+                resultNotShown = app.framePresented();
                 if (o.frames > 0 && ++frame >= o.frames) break;
                 if (o.frames == 0) ++frame;
             }

@@ -91,6 +91,7 @@ double HeadlessUi::frame(const std::function<void(ImGuiIO&)>& input, float dt) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     readDefaultFramebuffer(1, 1);  // glFinish: the picture is drawn
     auto t2 = std::chrono::steady_clock::now();
+    app_->framePresented();
     app_->recordRenderTime(std::chrono::duration<double, std::milli>(t2 - t1).count());
     return std::chrono::duration<double, std::milli>(t2 - t0).count();
 }

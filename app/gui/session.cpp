@@ -531,7 +531,7 @@ bool Session::update(Selection& sel) {
     }
     const bool followUpOnly = !inputs && !pickChanged;
     if ((!job.model && !job.gl && !job.qualifierRuns && !job.interpolation && job.quoted.empty() && !job.lineRecord) ||
-        (followUpOnly && interacting_ && !synchronous_)) {
+        (followUpOnly && (interacting_ || holdFollowUps_) && !synchronous_)) {
         if (sel.stepping && modelHasFrameTrace()) sel.step = clampStep(model_.trace, sel.step);
         return took;
     }

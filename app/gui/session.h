@@ -214,6 +214,11 @@ public:
     // frame that starts before its widgets apply the next mouse move posts a
     // follow-up, and the drag's next value waits behind it (issue 13).
     void setInteracting(bool held) { interacting_ = held; }
+    // While a UI frame is built and drawn, the follow-ups wait too: they are not
+    // in that frame, and a GL probe rendered beside the frame's drawing took the
+    // cores llvmpipe draws the UI with (a pick's frame drew in ~17 ms instead of ~11).
+    // GuiApp holds them from its frame's start until framePresented().
+    void setHoldFollowUps(bool hold) { holdFollowUps_ = hold; }
     // Whether the interpolation comparison is on screen (it costs two renders).
     void setWantInterpolation(bool want) { wantInterpolation_ = want; }
     // Whether the line-by-line view is on screen: the pick is then recorded on
@@ -343,6 +348,7 @@ private:
     bool inputsChanged_ = true;
     bool wantInterpolation_ = false;
     bool interacting_ = false;
+    bool holdFollowUps_ = false;
 
     // What the current results were computed for (or are being, once posted).
     std::optional<Pick> renderedPick_, requestedPick_, glPick_, requestedGlPick_;
