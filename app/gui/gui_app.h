@@ -67,6 +67,10 @@ public:
     // Build this frame's UI (ImGui::NewFrame has been called). dt in seconds.
     void frame(float dt);
     void recordRenderTime(double ms);
+    // The frame is on screen (or was not drawn): the follow-up jobs held during it
+    // (Session::setHoldFollowUps) go now. The window and the headless runner call it.
+    // True: a result was taken meanwhile, and the next frame should come at once.
+    bool framePresented();
     // A key press seen by the window (GLFW key code and modifiers), for the
     // shortcuts: handled in the next frame even if released before it.
     void keyPressed(int keyIndex, bool ctrl, bool shift);
@@ -217,6 +221,8 @@ private:
 
     GuiTexture glTex_, modelTex_, partialTex_, diffTex_, linearTex_, perspectiveTex_, heatTex_;
     uint64_t uploadedGeneration_ = ~uint64_t(0);
+    std::string timingText_;                      // the menu bar's timings, refreshed per result
+    uint64_t timingGeneration_ = ~uint64_t(0);
     std::optional<Step> uploadedStep_;
 
     ShaderEditor shaderEditor_;  // the Shader tab (issue 14)
