@@ -20,6 +20,7 @@
 #include <string>
 
 #include "data_paths.h"
+#include "lesson/lesson.h"
 #include "gl/gl_engine.h"
 #include "model/lit_shaders.h"
 #include "model/model_engine.h"
@@ -238,6 +239,41 @@ int main(int argc, char** argv) {
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime();
             }
+        }
+    }
+    // Issue 16's two slowest lessons against llvmpipe's draw alone, with the
+    // lesson's own settings (10 shades per vertex) at both sizes:
+    //   --benchmark_filter='^(model|gl-draw)/11-texture-mapping/' (model-1thread/ to profile).
+    for (const char* id : {"10-per-vertex-shading", "11-texture-mapping"}) {
+        auto lesson = loadLesson(id, lessonDir());
+        if (!lesson) {
+            std::fprintf(stderr, "%s: %s\n", id, lesson.error().message().c_str());
+            return 1;
+        }
+        const Scene scene = lesson->scene;
+        for (Size size : {Size{1280, 720}, Size{1920, 1080}}) {
+            RenderSettings settings = lesson->settings;
+            settings.width = size.width;
+            settings.height = size.height;
+            const std::string at = "/" + sizeName(size) + "/off";
+            benchmark::RegisterBenchmark(("model/" + std::string(id) + at).c_str(), [scene, settings](benchmark::State& st) {
+                for (auto _ : st) benchmark::DoNotOptimize(renderModel(scene, settings, TraceRequest::off()));
+            })->Unit(benchmark::kMillisecond)->UseRealTime();
+            benchmark::RegisterBenchmark(("model-1thread/" + std::string(id) + at).c_str(), [scene, settings](benchmark::State& st) {
+                RenderSettings one = settings;
+                one.threads = 1;
+                for (auto _ : st) benchmark::DoNotOptimize(renderModel(scene, one, TraceRequest::off()));
+            })->Unit(benchmark::kMillisecond)->UseRealTime();
+            if (gl)
+                benchmark::RegisterBenchmark(("gl-draw/" + std::string(id) + at).c_str(),
+                                             [g = gl.get(), scene, settings](benchmark::State& st) {
+                                                 auto prepared = g->prepareDraw(scene, settings);
+                                                 if (!prepared) return st.SkipWithError(prepared.error().message().c_str());
+                                                 for (auto _ : st)
+                                                     if (!(*prepared)->draw()) return st.SkipWithError("draw failed");
+                                             })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
         }
     }
     benchmark::RunSpecifiedBenchmarks();

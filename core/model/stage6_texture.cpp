@@ -71,7 +71,14 @@ void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const
     // interpolated, packed into one group when they fit. f's lanes past its
     // count repeat its last pixel (interpolateDepthLanes): every lane is a real pixel.
     const int u = kVaryingOffset[int(Varying::Uv)];
-    FragmentLanes pixels;  // 768 bytes zeroed once, reused for each interpolation
+    // The pixels to interpolate, reused for each interpolation and not zeroed
+    // (768 bytes a call were 13 instructions a fragment): stage 5 reads only x
+    // and y, which are set, and writes what is read back.
+    union Scratch {
+        FragmentLanes lanes;
+        Scratch() {}
+    } scratch;
+    FragmentLanes& pixels = scratch.lanes;
     pixels.count = kLanes;
     auto uvAt = [&](IntLanes x, IntLanes y) {
         pixels.x = x, pixels.y = y;

@@ -147,7 +147,7 @@ LevelOf<F> levelOf(const Texture& texture, IntOf<F> index) {
 // Texel (i, j) of each lane's level, decoded: rgb through the sRGB polynomial
 // when the texture is sRGB, alpha always c/255.
 template <class F>
-Rgba<F> fetchTexel(const Texture& texture, const LevelOf<F>& level, IntOf<F> i, IntOf<F> j) {
+[[gnu::always_inline]] inline Rgba<F> fetchTexel(const Texture& texture, const LevelOf<F>& level, IntOf<F> i, IntOf<F> j) {
     // One 32-bit load a lane: the texel's four bytes r, g, b, a (little-endian: r lowest).
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "texel words assume little-endian bytes");
     const IntOf<F> offset = (j * level.width + i) * 4;  // < 2^28: 8192 × 8192 texels at most
@@ -196,7 +196,7 @@ int wrapOne(TextureWrap wrap, int i, int size) {
 // power-of-two size REPEAT is i & (size − 1), the same number as i mod size
 // (two's complement) without a division; CLAMP_TO_EDGE is a lane min/max.
 template <class I>
-I wrapIndex(TextureWrap wrap, I i, I size, bool powerOfTwo) {
+[[gnu::always_inline]] inline I wrapIndex(TextureWrap wrap, I i, I size, bool powerOfTwo) {
     if (wrap == TextureWrap::Repeat && powerOfTwo) return i & (size - 1);
     if (wrap == TextureWrap::ClampToEdge) return clampIndex(i, I{} + 0, size - 1);
     return eachIndex(i, [&](int lane, int x) { return wrapOne(wrap, x, laneOf(size, lane)); });
@@ -253,7 +253,9 @@ Rgba<F> filterLevel(const Texture& texture, IntOf<F> levelIndex, MaskOf<F> linea
         const IntOf<F> i1 = wrapIndex(s.wrapS, toIntOf(i0f) + 1, width, pot);
         const IntOf<F> j0 = wrapIndex(s.wrapT, toIntOf(j0f), height, pot);
         const IntOf<F> j1 = wrapIndex(s.wrapT, toIntOf(j0f) + 1, height, pot);
+        // Row by row (s first, then t), so that eight lanes hold few texels at once.
         const Rgba<F> t00 = fetchTexel<F>(texture, level, i0, j0), t10 = fetchTexel<F>(texture, level, i1, j0);
+        const Rgba<F> row0 = lerp(a, t00, t10);
         const Rgba<F> t01 = fetchTexel<F>(texture, level, i0, j1), t11 = fetchTexel<F>(texture, level, i1, j1);
         if constexpr (!isLanes<F>) {
             if (texels) {
@@ -263,8 +265,7 @@ Rgba<F> filterLevel(const Texture& texture, IntOf<F> levelIndex, MaskOf<F> linea
                 texels->push_back({levelIndex, i1, j1, levelWeight * a * b, vec4Of(t11)});
             }
         }
-        // s first, then t.
-        bilinear = lerp(b, lerp(a, t00, t10), lerp(a, t01, t11));
+        bilinear = lerp(b, row0, lerp(a, t01, t11));
     }
     return select(linear, bilinear, nearest);
 }
