@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
                 RenderSettings one = settings;
                 one.threads = 1;
                 for (auto _ : st) benchmark::DoNotOptimize(renderModel(scene, one, TraceRequest::off()));
-            })->Unit(benchmark::kMillisecond)->UseRealTime();
+            })->Unit(benchmark::kMillisecond);  // CPU time, as model-1thread/ above
             if (gl)
                 benchmark::RegisterBenchmark(("gl-draw/" + std::string(id) + at).c_str(),
                                              [g = gl.get(), scene, settings](benchmark::State& st) {

@@ -56,6 +56,8 @@ TEST(TextureLanes, EachLaneIsTheOneLookupBitForBit) {
         texture.sampler.magFilter = pick(2) ? TextureFilter::Linear : TextureFilter::Nearest;
         texture.sampler.wrapS = kWraps[pick(3)];
         texture.sampler.wrapT = kWraps[pick(3)];
+        const std::shared_ptr<const DecodedTexels> decoded = decodedTexelsOf(texture);
+        ASSERT_TRUE(decoded);
         for (int group = 0; group < 25; ++group) {
             const bool oneQuadScale = pick(2) == 1;  // all lanes one quad's derivatives: one level
             glm::vec2 sharedDx{0.0f}, sharedDy{0.0f};
@@ -94,8 +96,15 @@ TEST(TextureLanes, EachLaneIsTheOneLookupBitForBit) {
                 quad.atAbove.u[l] = p.x + dy.x, quad.atAbove.v[l] = p.y + dy.y;
             }
             const RgbaLanes lanes = sampleTexture(texture, uv, quad);
+            // The same lookups from the decoded copy of the levels (the frame's path).
+            const RgbaLanes fromDecoded = sampleTexture(texture, uv, quad, decoded.get());
             for (int l = 0; l < kLanes; ++l) {
+                const float viaDecoded[4] = {fromDecoded.r[l], fromDecoded.g[l], fromDecoded.b[l], fromDecoded.a[l]};
                 const glm::vec4 one = sampleTexture(texture, uvs[size_t(l)], quads[size_t(l)]);
+                for (int k = 0; k < 4; ++k)
+                    if (!sameFloat(viaDecoded[k], one[k]) && ++mismatches <= 5)
+                        ADD_FAILURE() << "texture " << t << " group " << group << " lane " << l << " channel " << k
+                                      << ": from the decoded levels " << viaDecoded[k] << ", one lookup " << one[k];
                 const TextureLod lod = textureLod(texture, quads[size_t(l)]);
                 magnified += lod.magnified;
                 twoLevels += lod.levelWeight != 0.0f;
@@ -150,4 +159,47 @@ TEST(TextureLanes, SrgbDecodeIsLlvmpipesPolynomialOnAll256Codes) {
             EXPECT_TRUE(sameFloat(lanes.a[l], float(255 - c) * (1.0f / 255.0f))) << "code " << c;
         }
     }
+}
+
+// The decoded copy the frame samples from (decodedTexelsOf): made once and
+// reused while the texture is unchanged, made again when its levels or sRGB
+// flag change in place, not carried by a copy, and not made past the size limit.
+TEST(TextureLanes, DecodedCopyFollowsTheTexture) {
+    Texture texture;
+    TextureImage image;
+    image.width = 2;
+    image.height = 1;
+    image.rgba8 = {0, 15, 16, 255, 128, 200, 255, 0};
+    texture.levels = {image};
+    texture.srgb = true;
+    const std::shared_ptr<const DecodedTexels> first = decodedTexelsOf(texture);
+    ASSERT_TRUE(first);
+    EXPECT_EQ(decodedTexelsOf(texture), first);  // reused
+    ASSERT_EQ(first->levels.size(), 1u);
+    ASSERT_EQ(first->levels[0].size(), 8u);
+    for (size_t k = 0; k < 8; ++k) {
+        const bool alpha = k % 4 == 3;
+        const float expected = alpha ? float(image.rgba8[k]) / 255.0f : linearFromSrgbLlvmpipe(image.rgba8[k]);
+        EXPECT_EQ(bitsOf(first->levels[0][k]), bitsOf(expected)) << "channel " << k;
+    }
+    EXPECT_EQ(first->levels[0][0], 0.0f);
+    EXPECT_EQ(first->levels[0][3], 1.0f);  // alpha 255
+
+    texture.srgb = false;  // changed in place: made again, c/255
+    const std::shared_ptr<const DecodedTexels> linear = decodedTexelsOf(texture);
+    ASSERT_TRUE(linear);
+    EXPECT_NE(linear, first);
+    EXPECT_EQ(bitsOf(linear->levels[0][4]), bitsOf(128.0f / 255.0f));
+
+    texture.levels.push_back(TextureImage{1, 1, {1, 2, 3, 4}});  // another level: made again
+    const std::shared_ptr<const DecodedTexels> twoLevels = decodedTexelsOf(texture);
+    ASSERT_TRUE(twoLevels);
+    EXPECT_EQ(twoLevels->levels.size(), 2u);
+
+    const Texture copy = texture;
+    EXPECT_FALSE(copy.decodedSlot.decoded);
+
+    Texture large;
+    large.levels = {TextureImage{2049, 2048, std::vector<uint8_t>(size_t(2049) * 2048 * 4)}};
+    EXPECT_FALSE(decodedTexelsOf(large));  // 4,196,352 texels > 2^22
 }

@@ -123,6 +123,8 @@ struct FrameState {
     // Each mesh's base colour texture (lit.frag's hasBaseColorTexture), or null;
     // null for all with Gouraud shading (lit.vert samples no texture).
     std::vector<const Texture*> baseColorTextures{};
+    // Their decoded copies (sampler.h's decodedTexelsOf) by scene texture index, or null.
+    std::vector<std::shared_ptr<const DecodedTexels>> decodedTextures{};
     // The scene's meshes (their own cull mode and front face: Mesh::cull).
     std::vector<const Mesh*> meshes{};
     // A frame trace whose primitive and vertex records are numbered but not made

@@ -141,6 +141,9 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     const IntLanes fragmentDepth24 = depth24Lanes(f.zWindow);
     const Material& material = st.meshUniforms[rt.mesh].material;
     const Texture* texture = st.baseColorTextures[rt.mesh];
+    const size_t textureIndex = size_t(material.baseColorTexture);
+    const DecodedTexels* decoded =
+        texture && textureIndex < st.decodedTextures.size() ? st.decodedTextures[textureIndex].get() : nullptr;
     // lit.frag reads uv only for the texture and the procedural checker
     // (albedoAt): without either, its two components are not interpolated.
     uint32_t varyingMask = st.varyingMask;
@@ -154,7 +157,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     std::array<bool, kLanes> discarded{};
     if (masked) {
         interpolateVaryingsLanes(rt.v, rt.setup, settings, varyingMask, f);
-        if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha);
+        if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha, decoded);
         const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
                                                texture ? &sampleAlpha : nullptr);
         for (int i = 0; i < f.count; ++i) discarded[i] = alpha[i] < material.alphaCutoff;
@@ -225,7 +228,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // Only the varyings the fragment shader reads (a masked triangle's are in already).
     if (!masked) {
         interpolateVaryingsLanes(rt.v, rt.setup, settings, varyingMask, f);
-        if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha);
+        if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha, decoded);
     }
     if (!plain)
         for (int i = 0; i < f.count; ++i) wanted[i] = passed[i] ? -1 : 0;
@@ -561,6 +564,12 @@ Expected<RenderResult> runModel(const Scene& scene, std::shared_ptr<const Scene>
         st.meshUniforms.push_back(makeMeshUniforms(mesh));
         st.baseColorTextures.push_back(baseColorTextureOf(scene, mesh, settings));
         st.meshes.push_back(&mesh);
+        // The texture's decoded copy, looked up once a texture (instanced meshes share one).
+        if (const Texture* t = st.baseColorTextures.back()) {
+            st.decodedTextures.resize(scene.textures.size());
+            std::shared_ptr<const DecodedTexels>& d = st.decodedTextures[size_t(mesh.material.baseColorTexture)];
+            if (!d) d = decodedTexelsOf(*t);
+        }
     }
     st.recordsOnDemand = request.wantsFrame() && !request.keepAllRecords && !pixelOnly;
     for (size_t m = 1; m < scene.meshes.size(); ++m)

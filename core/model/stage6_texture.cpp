@@ -59,7 +59,7 @@ const Texture* baseColorTextureOf(const Scene& scene, const Mesh& mesh, const Re
 
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
                         const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb,
-                        FloatLanes* alpha) {
+                        FloatLanes* alpha, const DecodedTexels* decoded) {
     // uv is a function of the pixel alone (stage 5's plane equations), so the
     // quad's other pixels may come from wherever that pixel's uv is at hand.
     // For the fragment at (x, y) they are its row partner (x^1, y), and (x, y^1)
@@ -128,7 +128,7 @@ void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const
     const UvLanes otherLeft = pick(xEven, column, diagonal), otherRight = pick(xEven, diagonal, column);
     const QuadUvLanes quad{pick(yEven, rowLeft, otherLeft), pick(yEven, rowRight, otherRight),
                            pick(yEven, otherLeft, rowLeft)};
-    const RgbaLanes c = sampleTexture(texture, own, quad);
+    const RgbaLanes c = sampleTexture(texture, own, quad, decoded);
     rgb = {c.r, c.g, c.b};
     if (alpha) *alpha = c.a;
 }

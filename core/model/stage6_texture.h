@@ -37,9 +37,10 @@ TextureRecord traceTextureLookup(const Texture& texture, const TriangleVertices&
                                  int y, glm::vec2 uv, const RenderSettings& settings);
 
 // The sampled rgb (linear), and alpha when asked, in every lane of `f` (after its varyings are
-// interpolated), lane i bit for bit what sampleTexture gives for pixel i.
+// interpolated), lane i bit for bit what sampleTexture gives for pixel i; `decoded`
+// is decodedTexelsOf(texture) or null (the same bits either way).
 void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const TriangleSetup& setup,
                         const RenderSettings& settings, const FragmentLanes& f, Vec3<FloatLanes>& rgb,
-                        FloatLanes* alpha = nullptr);
+                        FloatLanes* alpha = nullptr, const DecodedTexels* decoded = nullptr);
 
 }  // namespace pl

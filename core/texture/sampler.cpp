@@ -6,6 +6,10 @@
 #include <cstring>
 #include <limits>
 
+#ifdef __AVX__
+#include <immintrin.h>
+#endif
+
 namespace pl {
 
 // The sampler is written once, as templates on its number type F (as stages
@@ -127,9 +131,10 @@ template <class F>
 struct LevelOf {
     IntOf<F> index, width, height;
     const uint8_t* sharedTexels = nullptr;  // the level's texels when every lane reads it
+    const float* sharedDecoded = nullptr;   // and their decoded copy, when there is one
 };
 template <class F>
-LevelOf<F> levelOf(const Texture& texture, IntOf<F> index) {
+LevelOf<F> levelOf(const Texture& texture, IntOf<F> index, const DecodedTexels* decoded) {
     LevelOf<F> l;
     l.index = index;
     const TextureImage& first = texture.levels[size_t(laneOf(index, 0))];
@@ -137,6 +142,7 @@ LevelOf<F> levelOf(const Texture& texture, IntOf<F> index) {
         l.width = IntOf<F>{} + first.width;
         l.height = IntOf<F>{} + first.height;
         l.sharedTexels = first.rgba8.data();
+        if (decoded) l.sharedDecoded = decoded->levels[size_t(laneOf(index, 0))].data();
         return l;
     }
     l.width = eachIndex(index, [&](int, int k) { return texture.levels[size_t(k)].width; });
@@ -144,10 +150,37 @@ LevelOf<F> levelOf(const Texture& texture, IntOf<F> index) {
     return l;
 }
 
+// Texel k of eight lanes from a decoded level (4 floats a texel): a lane's four
+// channels are one 16-byte load, and eight such rows become the four channel
+// vectors by a 4×4 transpose in each half.
+Rgba<FloatLanes> fetchDecoded(const float* level, IntLanes k) {
+#ifdef __AVX__
+    auto row = [&](int lane) { return _mm_loadu_ps(level + size_t(uint32_t(k[lane])) * 4); };
+    const __m256 t0 = _mm256_insertf128_ps(_mm256_castps128_ps256(row(0)), row(4), 1);  // lanes 0 | 4
+    const __m256 t1 = _mm256_insertf128_ps(_mm256_castps128_ps256(row(1)), row(5), 1);
+    const __m256 t2 = _mm256_insertf128_ps(_mm256_castps128_ps256(row(2)), row(6), 1);
+    const __m256 t3 = _mm256_insertf128_ps(_mm256_castps128_ps256(row(3)), row(7), 1);
+    const __m256 rg01 = _mm256_unpacklo_ps(t0, t1), ba01 = _mm256_unpackhi_ps(t0, t1);  // r0 r1 g0 g1 | r4 r5 g4 g5
+    const __m256 rg23 = _mm256_unpacklo_ps(t2, t3), ba23 = _mm256_unpackhi_ps(t2, t3);
+    auto lanes = [](__m256 x) { return __builtin_bit_cast(FloatLanes, x); };
+    return {lanes(_mm256_shuffle_ps(rg01, rg23, 0x44)), lanes(_mm256_shuffle_ps(rg01, rg23, 0xEE)),
+            lanes(_mm256_shuffle_ps(ba01, ba23, 0x44)), lanes(_mm256_shuffle_ps(ba01, ba23, 0xEE))};
+#else
+    Rgba<FloatLanes> c;
+    for (int lane = 0; lane < kLanes; ++lane) {
+        const float* t = level + size_t(uint32_t(k[lane])) * 4;
+        c.r[lane] = t[0], c.g[lane] = t[1], c.b[lane] = t[2], c.a[lane] = t[3];
+    }
+    return c;
+#endif
+}
+
 // Texel (i, j) of each lane's level, decoded: rgb through the sRGB polynomial
 // when the texture is sRGB, alpha always c/255.
 template <class F>
 [[gnu::always_inline]] inline Rgba<F> fetchTexel(const Texture& texture, const LevelOf<F>& level, IntOf<F> i, IntOf<F> j) {
+    if constexpr (isLanes<F>)
+        if (level.sharedDecoded) return fetchDecoded(level.sharedDecoded, j * level.width + i);
     // One 32-bit load a lane: the texel's four bytes r, g, b, a (little-endian: r lowest).
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "texel words assume little-endian bytes");
     const IntOf<F> offset = (j * level.width + i) * 4;  // < 2^28: 8192 × 8192 texels at most
@@ -225,9 +258,9 @@ glm::vec4 vec4Of(const Rgba<float>& c) { return {c.r, c.g, c.b, c.a}; }
 
 // `levelWeight` is this level's share of the result, for the texels' weights in the trace.
 template <class F>
-Rgba<F> filterLevel(const Texture& texture, IntOf<F> levelIndex, MaskOf<F> linear, UvOf<F> uv, float levelWeight,
-                    std::vector<TexelRead>* texels) {
-    const LevelOf<F> level = levelOf<F>(texture, levelIndex);
+Rgba<F> filterLevel(const Texture& texture, const DecodedTexels* decoded, IntOf<F> levelIndex, MaskOf<F> linear,
+                    UvOf<F> uv, float levelWeight, std::vector<TexelRead>* texels) {
+    const LevelOf<F> level = levelOf<F>(texture, levelIndex, decoded);
     const IntOf<F> width = level.width, height = level.height;
     const F u = boundedCoordinate(uv.u) * toFloatOf(width);
     const F v = boundedCoordinate(uv.v) * toFloatOf(height);
@@ -346,7 +379,8 @@ Lod<F> textureLodOf(const Texture& texture, const QuadOf<F>& quad) {
 // with the magnification filter, the others their level(s) with the
 // minification filter, blended c0 + w·(c1 − c0) between two levels.
 template <class F>
-Rgba<F> sampleWith(const Texture& texture, UvOf<F> uv, const Lod<F>& lod, std::vector<TexelRead>* texels) {
+Rgba<F> sampleWith(const Texture& texture, const DecodedTexels* decoded, UvOf<F> uv, const Lod<F>& lod,
+                   std::vector<TexelRead>* texels) {
     const SamplerState& s = texture.sampler;
     const MaskOf<F> magLinear = maskOf<F>(s.magFilter == TextureFilter::Linear);
     const MaskOf<F> minLinearMask = maskOf<F>(minLinear(s.minFilter));
@@ -356,9 +390,9 @@ Rgba<F> sampleWith(const Texture& texture, UvOf<F> uv, const Lod<F>& lod, std::v
     float w0 = 1.0f, w1 = 0.0f;
     if constexpr (!isLanes<F>)
         if (twoLevels) w0 = 1.0f - lod.levelWeight, w1 = lod.levelWeight;
-    const Rgba<F> c0 = filterLevel<F>(texture, lod.level0, linear, uv, w0, texels);
+    const Rgba<F> c0 = filterLevel<F>(texture, decoded, lod.level0, linear, uv, w0, texels);
     if (!anyLane(twoLevels)) return c0;
-    const Rgba<F> c1 = filterLevel<F>(texture, lod.level1, linear, uv, w1, texels);
+    const Rgba<F> c1 = filterLevel<F>(texture, decoded, lod.level1, linear, uv, w1, texels);
     return select(twoLevels, lerp(lod.levelWeight, c0, c1), c0);
 }
 
@@ -379,20 +413,59 @@ TextureLod textureLod(const Texture& texture, const QuadUv& quad) {
 }
 
 glm::vec4 sampleTexture(const Texture& texture, glm::vec2 uv, const QuadUv& quad) {
-    return vec4Of(sampleWith<float>(texture, {uv.x, uv.y}, textureLodOf<float>(texture, quadOf(quad)), nullptr));
+    return vec4Of(sampleWith<float>(texture, nullptr, {uv.x, uv.y}, textureLodOf<float>(texture, quadOf(quad)), nullptr));
 }
 
 TextureSample sampleTextureTraced(const Texture& texture, glm::vec2 uv, const QuadUv& quad) {
     TextureSample out;
     out.lod = textureLod(texture, quad);
     const Lod<float> lod = textureLodOf<float>(texture, quadOf(quad));
-    out.color = vec4Of(sampleWith<float>(texture, {uv.x, uv.y}, lod, &out.texels));
+    out.color = vec4Of(sampleWith<float>(texture, nullptr, {uv.x, uv.y}, lod, &out.texels));
     return out;
 }
 
-RgbaLanes sampleTexture(const Texture& texture, const UvLanes& uv, const QuadUvLanes& quad) {
-    const Rgba<FloatLanes> c = sampleWith<FloatLanes>(texture, uv, textureLodOf<FloatLanes>(texture, quad), nullptr);
+RgbaLanes sampleTexture(const Texture& texture, const UvLanes& uv, const QuadUvLanes& quad,
+                        const DecodedTexels* decoded) {
+    const Rgba<FloatLanes> c =
+        sampleWith<FloatLanes>(texture, decoded, uv, textureLodOf<FloatLanes>(texture, quad), nullptr);
     return {c.r, c.g, c.b, c.a};
+}
+
+namespace {
+bool madeFrom(const DecodedTexels& d, const Texture& texture) {
+    if (d.srgb != texture.srgb || d.sources.size() != texture.levels.size()) return false;
+    for (size_t l = 0; l < texture.levels.size(); ++l)
+        if (d.sources[l] != texture.levels[l].rgba8.data() || d.sizes[l] != texture.levels[l].rgba8.size()) return false;
+    return true;
+}
+}  // namespace
+
+std::shared_ptr<const DecodedTexels> decodedTexelsOf(const Texture& texture) {
+    size_t texels = 0;
+    for (const TextureImage& level : texture.levels) texels += level.rgba8.size() / 4;
+    if (texels > kMaxDecodedTexels) return nullptr;
+    DecodedTexelsSlot& slot = texture.decodedSlot;
+    const std::lock_guard<std::mutex> lock(slot.mutex);
+    if (slot.decoded && madeFrom(*slot.decoded, texture)) return slot.decoded;
+    // The one-lookup decode (the tables), which the lane decode equals bit for bit.
+    const DecodeTables& tables = decodeTables();
+    const std::array<float, 256>& rgb = texture.srgb ? tables.srgb : tables.unorm;
+    auto d = std::make_shared<DecodedTexels>();
+    d->srgb = texture.srgb;
+    for (const TextureImage& level : texture.levels) {
+        std::vector<float> out(level.rgba8.size());
+        for (size_t k = 0; k + 3 < level.rgba8.size(); k += 4) {
+            out[k] = rgb[level.rgba8[k]];
+            out[k + 1] = rgb[level.rgba8[k + 1]];
+            out[k + 2] = rgb[level.rgba8[k + 2]];
+            out[k + 3] = tables.unorm[level.rgba8[k + 3]];
+        }
+        d->levels.push_back(std::move(out));
+        d->sources.push_back(level.rgba8.data());
+        d->sizes.push_back(level.rgba8.size());
+    }
+    slot.decoded = d;
+    return d;
 }
 
 }  // namespace pl

@@ -18,6 +18,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -90,9 +91,29 @@ struct TextureSample {
 glm::vec4 sampleTexture(const Texture& texture, glm::vec2 uv, const QuadUv& quad);
 // The same, with the story: λ, levels, every texel and weight.
 TextureSample sampleTextureTraced(const Texture& texture, glm::vec2 uv, const QuadUv& quad);
+// Every level's texels decoded to linear float r, g, b, a (what fetching the
+// byte texel gives, sRGB or not: the same bits), for the frame's eight-lane
+// lookups: one 16-byte load a lane and a transpose instead of a byte load, the
+// unpacking and the sRGB polynomial per texel (−45 instructions a texel read).
+struct DecodedTexels {
+    std::vector<std::vector<float>> levels;  // level l: 4 floats a texel, rows as TextureImage
+    // What they were made from: a Texture changed in place after (levels or srgb) no longer matches.
+    bool srgb = false;
+    std::vector<const uint8_t*> sources;
+    std::vector<size_t> sizes;
+};
+// Up to this many texels over the chain (64 MiB of floats; 4× the bytes) a
+// texture gets a decoded copy; a larger one is sampled from its bytes.
+constexpr size_t kMaxDecodedTexels = size_t(1) << 22;
+// The texture's decoded copy, made once and kept in `texture.decodedSlot` (thread-safe);
+// null for a texture past kMaxDecodedTexels. Valid while `texture` is unchanged.
+std::shared_ptr<const DecodedTexels> decodedTexelsOf(const Texture& texture);
+
 // Eight lookups at once, each lane with its own quad (λ, level and filter per
-// lane): lane i is bit for bit sampleTexture of lane i's uv and quad.
-RgbaLanes sampleTexture(const Texture& texture, const UvLanes& uv, const QuadUvLanes& quad);
+// lane): lane i is bit for bit sampleTexture of lane i's uv and quad. With
+// `decoded` (decodedTexelsOf(texture)) texels are read from it: the same bits.
+RgbaLanes sampleTexture(const Texture& texture, const UvLanes& uv, const QuadUvLanes& quad,
+                        const DecodedTexels* decoded = nullptr);
 
 // The decode llvmpipe applies to an sRGB-encoded 8-bit channel (see above), and
 // to a linear one (c/255).

@@ -6,6 +6,8 @@
 // bytes (sampler.h), so the two read the same texels.
 #pragma once
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -67,11 +69,29 @@ struct SamplerState {
     TextureFilter minFilter = TextureFilter::LinearMipmapLinear;
 };
 
+// A slot for the sampler's decoded copy of a texture's levels (sampler.h's
+// DecodedTexels, made on a frame's first use): a copy of the Texture starts
+// with the slot empty, since the copy is usually made to change it.
+struct DecodedTexels;
+class DecodedTexelsSlot {
+public:
+    DecodedTexelsSlot() = default;
+    DecodedTexelsSlot(const DecodedTexelsSlot&) {}
+    DecodedTexelsSlot& operator=(const DecodedTexelsSlot&) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        decoded.reset();
+        return *this;
+    }
+    std::mutex mutex;
+    std::shared_ptr<const DecodedTexels> decoded;
+};
+
 struct Texture {
     std::string name;                 // for messages and the trace: "images[2] (brick.png)"
     std::vector<TextureImage> levels;  // level 0 first, down to 1×1 (buildMipChain)
     SamplerState sampler;
     bool srgb = true;  // texels are sRGB-encoded: decoded to linear before filtering (GL_SRGB8_ALPHA8)
+    mutable DecodedTexelsSlot decodedSlot;  // decodedTexelsOf's cache (sampler.h)
 };
 
 }  // namespace pl
