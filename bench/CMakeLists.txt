@@ -4,7 +4,7 @@
 # but it builds with everything else so that it cannot rot.
 find_package(benchmark REQUIRED)
 add_executable(pipelens_benchmarks pipelens_benchmarks.cpp)
-target_link_libraries(pipelens_benchmarks PRIVATE pipelens_model pipelens_model_shaders pipelens_gl pipelens_scene pipelens_study benchmark::benchmark)
+target_link_libraries(pipelens_benchmarks PRIVATE pipelens_model pipelens_model_shaders pipelens_gl pipelens_scene pipelens_study pipelens_lesson benchmark::benchmark)
 
 # The front end's update path (input → changed picture), headless at 1280x720.
 add_executable(pipelens_gui_benchmarks gui_benchmarks.cpp)

@@ -15,12 +15,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "data_paths.h"
 #include "gl/gl_engine.h"
+#include "lesson/lesson.h"
 #include "model/lit_shaders.h"
 #include "model/model_engine.h"
 #include "model/scene_shaders.h"
@@ -153,6 +155,72 @@ void glDrawFrame(benchmark::State& state, GlEngine* gl, const Scene& scene, Size
     state.SetItemsProcessed(state.iterations() * int64_t(size.width) * size.height);
 }
 
+// Issue 16's frames with a scene's or lesson's own settings (size replaced):
+// the model (all threads, recording off), llvmpipe's draw alone, and the model
+// on one thread (the frame to profile: callgrind/perf with
+// --benchmark_filter='model-1thread/14-flat-noperspective/1920x1080').
+void modelFrameWith(benchmark::State& state, const Scene& scene, RenderSettings settings) {
+    for (auto _ : state) {
+        auto r = renderModel(scene, settings, TraceRequest::off());
+        if (!r) {
+            state.SkipWithError(r.error().message().c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(r->frame.rgba8.data());
+    }
+    state.SetItemsProcessed(state.iterations() * int64_t(settings.width) * settings.height);
+}
+
+void glDrawFrameWith(benchmark::State& state, GlEngine* gl, const Scene& scene, const RenderSettings& settings) {
+    auto prepared = gl->prepareDraw(scene, settings);
+    if (!prepared) {
+        state.SkipWithError(prepared.error().message().c_str());
+        return;
+    }
+    for (auto _ : state)
+        if (!(*prepared)->draw()) {
+            state.SkipWithError("draw failed");
+            break;
+        }
+    state.SetItemsProcessed(state.iterations() * int64_t(settings.width) * settings.height);
+}
+
+// Every built-in scene and lesson `bench --perf` times, at 1280×720 and 1920×1080.
+void registerIssue16Frames(GlEngine* gl) {
+    std::vector<std::pair<std::string, std::pair<Scene, RenderSettings>>> frames;
+    for (const BuiltinSceneInfo& info : builtinScenes())
+        if (auto scene = loadScene(info.id)) frames.push_back({info.id, {std::move(*scene), RenderSettings{}}});
+    for (const LessonInfo& info : listLessons(lessonDir()))
+        if (auto lesson = loadLesson(info.id, lessonDir()))
+            frames.push_back({info.id, {std::move(lesson->scene), lesson->settings}});
+    for (const auto& [id, frame] : frames) {
+        const bool registered = std::find(std::begin(kScenes), std::end(kScenes), id) != std::end(kScenes);
+        for (Size size : {Size{1280, 720}, Size{1920, 1080}}) {
+            RenderSettings settings = frame.second;
+            settings.width = size.width;
+            settings.height = size.height;
+            settings.threads = 0;
+            const Scene& scene = frame.first;
+            const std::string at = "/" + id + "/" + sizeName(size) + "/off";
+            if (!registered)
+                benchmark::RegisterBenchmark(("model" + at).c_str(),
+                                             [scene, settings](benchmark::State& st) { modelFrameWith(st, scene, settings); })
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime();
+            if (gl)
+                benchmark::RegisterBenchmark(("gl-draw" + at).c_str(), [gl, scene, settings](benchmark::State& st) {
+                    glDrawFrameWith(st, gl, scene, settings);
+                })->Unit(benchmark::kMillisecond)->UseRealTime();
+            RenderSettings one = settings;
+            one.threads = 1;
+            if (!registered || size.width != 1280)
+                benchmark::RegisterBenchmark(("model-1thread" + at).c_str(),
+                                             [scene, one](benchmark::State& st) { modelFrameWith(st, scene, one); })
+                    ->Unit(benchmark::kMillisecond);
+        }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -240,6 +308,7 @@ int main(int argc, char** argv) {
             }
         }
     }
+    registerIssue16Frames(gl.get());
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     gl.reset();
