@@ -81,6 +81,54 @@ TEST(Lanes, CoverageRunIsEveryPixelInsideTheThreeEdges) {
     EXPECT_GT(covered, 100000);  // the cases are not all empty
 }
 
+// The runs rasterizeTriangleSpans hands out, over the whole 64-pixel-wide
+// frame (rows wider than the narrow span, where each run's ends are divided
+// for): each is a row's covered pixels, all of them, from the three edge
+// functions at every centre, and nothing next to a run is covered.
+TEST(Lanes, CoverageSpansAreEachRowsCoveredPixels) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> coord(-8.0f, 72.0f);
+    RenderSettings settings;
+    settings.width = settings.height = 64;
+    int spans = 0;
+    for (int t = 0; t < 2000; ++t) {
+        std::array<glm::vec3, 3> win;
+        for (auto& p : win) p = {coord(rng), coord(rng), 0.5f};
+        if (t % 3 == 0)
+            for (auto& p : win) p = {std::floor(p.x) + 0.5f, std::floor(p.y) + 0.5f, 0.5f};
+        if (t % 5 == 0) win[2].x = win[1].x;  // a vertical edge: stepX = 0
+        TriangleSetup s = setupTriangle(win, settings);
+        if (s.fate != PrimitiveFate::Rasterized) continue;
+        const int64_t step = int64_t(1) << s.subpixelBits;
+        auto inside = [&](int x, int y) {
+            bool in = true;
+            for (int k = 0; k < 3; ++k) {
+                const auto& a = s.snapped[s.ccw[k]];
+                const auto& b = s.snapped[s.ccw[(k + 1) % 3]];
+                int64_t e = (b[0] - a[0]) * (y * step - a[1]) - (b[1] - a[1]) * (x * step - a[0]);
+                in &= e + s.edgeBias[k] > 0;
+            }
+            return in;
+        };
+        std::set<std::pair<int, int>> expected, got;
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x)
+                if (inside(x, y)) expected.insert({x, y});
+        int lastRow = -1;
+        rasterizeTriangleSpans(s, PixelRect{0, 0, 63, 63}, [&](int y, int xBegin, int xEnd) {
+            ASSERT_LE(xBegin, xEnd);
+            EXPECT_GT(y, lastRow) << "one run a row, rows bottom to top";
+            lastRow = y;
+            EXPECT_FALSE(xBegin > 0 && inside(xBegin - 1, y)) << "the run starts later than its row's first pixel";
+            EXPECT_FALSE(xEnd < 63 && inside(xEnd + 1, y)) << "the run ends before its row's last pixel";
+            for (int x = xBegin; x <= xEnd; ++x) got.insert({x, y});
+            ++spans;
+        });
+        ASSERT_EQ(got, expected) << "triangle " << t;
+    }
+    EXPECT_GT(spans, 10000);  // the cases are not all empty
+}
+
 // Triangles smaller than a pixel, most of them between pixel centres: whether
 // one covers a centre, from the edge functions at the few centres near it.
 TEST(Lanes, CoversAnyPixelOnlyWhenACentreIsInside) {

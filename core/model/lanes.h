@@ -14,6 +14,7 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <utility>
 
@@ -86,6 +87,30 @@ inline bool anyLane(M mask) {
     for (int i = 0; i < kLanes; ++i)
         if (mask[i]) return true;
     return false;
+}
+
+// How many lanes of a mask hold (−1): 0..8.
+inline int countLanes(IntLanes mask) {
+    int n = 0;
+    for (int i = 0; i < kLanes; ++i) n -= mask[i];
+    return n;
+}
+
+// Eight bytes, one a lane (a pixel's coverage byte, say).
+using ByteLanes [[gnu::vector_size(kLanes)]] = uint8_t;
+// The low byte of each lane of eight ints (each 0..255): lane i's in byte i.
+// By one byte shuffle of each 16-byte half (vpshufb), as a compiler does not
+// on its own: __builtin_convertvector to bytes took ~40 instructions (GCC 12).
+inline ByteLanes lowBytes(IntLanes v) {
+    using Bytes16 [[gnu::vector_size(16)]] = uint8_t;
+    Bytes16 low, high;
+    std::memcpy(&low, &v, 16);
+    std::memcpy(&high, reinterpret_cast<const char*>(&v) + 16, 16);
+    // Bytes 0, 4, 8, 12 of each half, that is byte 0 of each of its four lanes.
+    const Bytes16 packed = __builtin_shuffle(low, high, Bytes16{0, 4, 8, 12, 16, 20, 24, 28, 0, 0, 0, 0, 0, 0, 0, 0});
+    ByteLanes out;
+    std::memcpy(&out, &packed, sizeof out);
+    return out;
 }
 
 // std::max and std::min exactly ((a < b) ? b : a and (b < a) ? b : a), NaN cases included.

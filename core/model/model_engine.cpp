@@ -186,17 +186,13 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
             // The failing lanes write back the depth they read: the same bytes.
             const IntLanes depth = pass ? fragmentDepth24 : stored;
             if (settings.depthTest) std::memcpy(&frame.depth24[size_t(pixel[0])], &depth, sizeof depth);
-            for (int i = 0; i < kLanes; ++i) {
-                passed[i] = pass[i] != 0;
-                passedCount += passed[i];
-            }
-        } else {
-            for (int i = 0; i < f.count; ++i) {
-                passed[i] = pass[i] != 0;
-                passedCount += passed[i];
-                if (passed[i] && settings.depthTest) frame.depth24[size_t(pixel[i])] = uint32_t(fragmentDepth24[i]);
-            }
+        } else if (settings.depthTest) {
+            for (int i = 0; i < f.count; ++i)
+                if (pass[i]) frame.depth24[size_t(pixel[i])] = uint32_t(fragmentDepth24[i]);
         }
+        // From here on the lanes that passed are `wanted` (passed[] is the
+        // recording path's): counted, not copied out lane by lane.
+        passedCount = countLanes(pass);
         wanted = pass;
     }
     for (int i = 0; i < f.count && !plain; ++i) {
@@ -243,7 +239,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
                                                texture ? &sampleAlpha : nullptr);
         for (int i = 0; i < f.count; ++i) {
-            if (!passed[i]) continue;
+            if (!wanted[i]) continue;
             const glm::vec4 fragColor(radiance.x[i], radiance.y[i], radiance.z[i], blend ? alpha[i] : 1.0f);
             const std::array<uint8_t, 4> out = outputColor(
                 fragColor, blend, settings.srgbOutput, &frame.rgba8[(size_t(f.y[i]) * frame.width + f.x[i]) * 4]);
@@ -259,17 +255,16 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         std::memcpy(&old, &frame.rgba8[first * 4], sizeof old);
         const IntLanes written = wanted ? rgba : old;
         std::memcpy(&frame.rgba8[first * 4], &written, sizeof written);
-        using ByteLanes [[gnu::vector_size(kLanes)]] = uint8_t;
         ByteLanes coverage;
         std::memcpy(&coverage, &frame.coverage[first], sizeof coverage);
-        coverage |= __builtin_convertvector(wanted & 1, ByteLanes);
+        coverage |= lowBytes(wanted & 1);
         std::memcpy(&frame.coverage[first], &coverage, sizeof coverage);
         sink.shaded += uint64_t(passedCount);
         sink.passed += uint64_t(passedCount);
         return;
     }
     for (int i = 0; i < f.count; ++i) {
-        if (!passed[i]) continue;
+        if (!wanted[i]) continue;
         const size_t pixel = size_t(f.y[i]) * frame.width + f.x[i];
         const int32_t code = rgba[i];
         std::memcpy(&frame.rgba8[pixel * 4], &code, 4);
@@ -351,13 +346,27 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
             // (profile, 1M triangles: half the tile loop stalled on its first read).
             if (k + kPrefetchAhead < bin.size()) prefetchRecord(triangles[bin[k + kPrefetchAhead]]);
             const RasterTriangle& rt = *triangles[bin[k]];
-            // Covered pixels are gathered eight at a time, in raster order.
-            rasterizeTriangle(rt.setup, rect, [&](int x, int y) {
-                lanes.x[lanes.count] = x;
-                lanes.y[lanes.count] = y;
-                if (++lanes.count == kLanes) {
-                    shadeFragments(st, rt, lanes, sink);
-                    lanes.count = 0;
+            // Covered pixels are gathered eight at a time, in raster order, a
+            // run at a time: eight of a run fill the lanes as one vector each
+            // for x and y (pixel by pixel, filling them cost a tenth of a large
+            // triangle's fragment, 1920×1080).
+            rasterizeTriangleSpans(rt.setup, rect, [&](int y, int xBegin, int xEnd) {
+                for (int x = xBegin; x <= xEnd;) {
+                    if (lanes.count == 0 && xEnd - x + 1 >= kLanes) {
+                        lanes.x = x + IntLanes{0, 1, 2, 3, 4, 5, 6, 7};
+                        lanes.y = IntLanes{} + y;  // y in every lane
+                        lanes.count = kLanes;
+                        x += kLanes;
+                    } else {
+                        lanes.x[lanes.count] = x;
+                        lanes.y[lanes.count] = y;
+                        ++lanes.count;
+                        ++x;
+                    }
+                    if (lanes.count == kLanes) {
+                        shadeFragments(st, rt, lanes, sink);
+                        lanes.count = 0;
+                    }
                 }
             });
             if (lanes.count > 0) shadeFragments(st, rt, lanes, sink);

@@ -183,6 +183,20 @@ struct EdgeWalk {
             if (stepX[k] > 0 && rowStart[k] <= 0) skip = std::max(skip, -rowStart[k] / stepX[k] + 1);
         return std::min(skip, pixels);
     }
+    // Where the run ends, one past its last pixel: an edge whose value falls to
+    // the right (stepX < 0) stays positive while n·(−stepX) < rowStart, that is
+    // up to n = ⌊(rowStart − 1)/(−stepX)⌋ (none if rowStart ≤ 0); an edge
+    // constant along the row (stepX = 0) leaves the whole row in or out.
+    // At most `pixels`; at or before runStart when the row holds no pixel.
+    int64_t runEnd(int64_t pixels) const {
+        int64_t end = pixels;
+        for (int k = 0; k < 3; ++k) {
+            if (stepX[k] > 0) continue;
+            if (rowStart[k] <= 0) return 0;
+            if (stepX[k] < 0) end = std::min(end, (rowStart[k] - 1) / -stepX[k] + 1);
+        }
+        return end;
+    }
     void nextRow() {
         for (int k = 0; k < 3; ++k) rowStart[k] += stepY[k];
     }
@@ -192,44 +206,51 @@ struct EdgeWalk {
 // division for the run's start (EdgeWalk::runStart) costs more than testing them.
 constexpr int kNarrowSpan = 4;
 
-// Visit every covered pixel inside `rect`, rows bottom to top, left to right:
-// visit(x, y) for each pixel whose centre the fill rule gives this triangle.
-// The edge functions are exact integers, so a pixel's coverage does not depend
-// on which rectangle (tile) it was visited from.
-template <class Visit>
-void rasterizeTriangle(const TriangleSetup& setup, const PixelRect& rect, Visit&& visit) {
+// Visit every covered run of pixels inside `rect`, rows bottom to top:
+// visitSpan(y, xBegin, xEnd) for the pixels xBegin..xEnd (inclusive, never
+// empty) of row y whose centres the fill rule gives this triangle. The edge
+// functions are exact integers, so a pixel's coverage does not depend on which
+// rectangle (tile) it was visited from. A caller that shades pixels in groups
+// (the engine's eight lanes) takes a run at a time rather than pixel by pixel.
+template <class VisitSpan>
+void rasterizeTriangleSpans(const TriangleSetup& setup, const PixelRect& rect, VisitSpan&& visitSpan) {
     const int x0 = std::max(setup.xMin, rect.xMin), x1 = std::min(setup.xMax, rect.xMax);
     const int y0 = std::max(setup.yMin, rect.yMin), y1 = std::min(setup.yMax, rect.yMax);
     if (setup.fate != PrimitiveFate::Rasterized || x0 > x1 || y0 > y1) return;
     EdgeWalk edges(setup, x0, y0);
-    if (x1 - x0 < kNarrowSpan) {
+    const int64_t width = int64_t(x1 - x0) + 1;
+    if (width <= kNarrowSpan) {
         // A narrow span (most triangles of a fine mesh): test its few pixels in
-        // turn rather than divide for the run's start; the run is the same.
+        // turn rather than divide for the run's ends; the run is the same.
         for (int y = y0; y <= y1; ++y, edges.nextRow()) {
             int64_t e0 = edges.rowStart[0], e1 = edges.rowStart[1], e2 = edges.rowStart[2];
-            bool inRun = false;
+            int first = -1, last = -1;
             for (int x = x0; x <= x1; ++x) {
-                const bool covered = (e0 > 0) & (e1 > 0) & (e2 > 0);
-                if (covered) visit(x, y);
-                else if (inRun) break;
-                inRun = covered;
+                if ((e0 > 0) & (e1 > 0) & (e2 > 0)) {
+                    if (first < 0) first = x;
+                    last = x;
+                } else if (first >= 0) {
+                    break;
+                }
                 e0 += edges.stepX[0]; e1 += edges.stepX[1]; e2 += edges.stepX[2];
             }
+            if (first >= 0) visitSpan(y, first, last);
         }
         return;
     }
     for (int y = y0; y <= y1; ++y, edges.nextRow()) {
-        const int64_t skip = edges.runStart(int64_t(x1 - x0) + 1);
-        int64_t e0 = edges.rowStart[0] + skip * edges.stepX[0], e1 = edges.rowStart[1] + skip * edges.stepX[1],
-                e2 = edges.rowStart[2] + skip * edges.stepX[2];
-        // Nothing right of the run's end can be covered.
-        for (int x = x0 + int(skip); x <= x1; ++x) {
-            // Covered iff every biased edge value is positive.
-            if (!((e0 > 0) & (e1 > 0) & (e2 > 0))) break;
-            visit(x, y);
-            e0 += edges.stepX[0]; e1 += edges.stepX[1]; e2 += edges.stepX[2];
-        }
+        const int64_t begin = edges.runStart(width), end = edges.runEnd(width);
+        if (begin < end) visitSpan(y, x0 + int(begin), x0 + int(end) - 1);
     }
+}
+
+// Visit every covered pixel inside `rect`, rows bottom to top, left to right:
+// visit(x, y) for each pixel whose centre the fill rule gives this triangle.
+template <class Visit>
+void rasterizeTriangle(const TriangleSetup& setup, const PixelRect& rect, Visit&& visit) {
+    rasterizeTriangleSpans(setup, rect, [&](int y, int xBegin, int xEnd) {
+        for (int x = xBegin; x <= xEnd; ++x) visit(x, y);
+    });
 }
 
 // Whether the fill rule gives the triangle any pixel centre at all: a row's run
