@@ -331,10 +331,15 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         // tile by tile).
         const std::array<uint8_t, 4> clear = st.clearRgba8;
         const size_t tileWidth = size_t(rect.xMax - rect.xMin + 1);
+        const uint8_t* firstRow = &st.frame.rgba8[(size_t(rect.yMin) * st.frame.width + rect.xMin) * 4];
         for (int y = rect.yMin; y <= rect.yMax; ++y) {
             const size_t rowStart = size_t(y) * st.frame.width + rect.xMin;
             uint8_t* row = &st.frame.rgba8[rowStart * 4];
-            for (size_t x = 0; x < tileWidth; ++x) std::memcpy(row + 4 * x, clear.data(), 4);
+            // The first row pixel by pixel, the others copied from it whole.
+            if (y == rect.yMin)
+                for (size_t x = 0; x < tileWidth; ++x) std::memcpy(row + 4 * x, clear.data(), 4);
+            else
+                std::memcpy(row, firstRow, 4 * tileWidth);
             std::fill_n(&st.frame.depth24[rowStart], tileWidth, 0xFFFFFFu);
             std::memset(&st.frame.coverage[rowStart], 0, tileWidth);
         }
