@@ -69,5 +69,14 @@ TEST(GuiExport, AFrameTraceThatCannotBeWrittenIsAnError) {
     }
 }
 
+// Issue 13: the window's "wrote …" message named a bare file name, so the files
+// could not be found from it; the prefix is the working folder's absolute path.
+TEST(GuiExport, ExportPrefixIsTheWorkingFoldersAbsolutePath) {
+    const std::string prefix = exportPrefix("lessons/05-point-lights");
+    EXPECT_TRUE(std::filesystem::path(prefix).is_absolute()) << prefix;
+    EXPECT_EQ(std::filesystem::path(prefix).parent_path(), std::filesystem::current_path());
+    EXPECT_EQ(std::filesystem::path(prefix).filename().string(), "pipelens-lessons_05-point-lights");
+}
+
 }  // namespace
 }  // namespace pl::gui

@@ -148,6 +148,11 @@ std::vector<std::string> clippedText() {
         // The Shader tab's code editors (InputTextMultiline's own child): long lines
         // scroll sideways with the caret, as in any code editor, rather than wrap.
         if (std::string(w->Name).find("/##text_") != std::string::npos) continue;
+        // One type size in a whole window: a child of a child drew presentation mode's
+        // large font unscaled (ImGui 1.86 multiplies a window's scale by its parent's only).
+        if (std::fabs(w->CalcFontSize() - w->RootWindow->CalcFontSize()) > 0.5f)
+            found.push_back(std::string("window '") + w->Name + "': type " + std::to_string(w->CalcFontSize()) +
+                            " px, its window's " + std::to_string(w->RootWindow->CalcFontSize()));
         // The main menu bar lays out in its bar, not its (empty) inner rectangle.
         const float right = (w->Flags & ImGuiWindowFlags_MenuBar) ? w->Pos.x + w->Size.x : w->InnerClipRect.Max.x;
         if (w->DC.CursorMaxPos.x > right + slack) {
@@ -174,6 +179,9 @@ std::vector<std::string> clippedText() {
             }
         }
     }
+    // A word wider than its line, which ImGui's wrap breaks inside ("gl_FragCoord." / "xyz").
+    for (const std::string& word : wordsSplitByWrap()) found.push_back("'" + word + "' is wider than its line: split inside");
+    wordsSplitByWrap().clear();
     for (int n = 0; n < g.TabBars.GetMapSize(); ++n) {
         ImGuiTabBar* bar = g.TabBars.TryGetMapData(n);
         if (!bar || bar->CurrFrameVisible != g.FrameCount - 1) continue;
@@ -265,6 +273,24 @@ TEST(GuiHeadless, DesktopControls) {
     EXPECT_NE(app.lessonTitle(), lesson09Title);
     ASSERT_FALSE(app.recentFiles().empty());
     EXPECT_NE(app.recentFiles()[0].find("Box.gltf"), std::string::npos);
+}
+
+// Issue 13, seen in the window: File > export's "wrote <path>-gl.png and <path>-model.png"
+// ran past the scene view's edge in presentation mode, its "ok" button cut off.
+// A long message (here a dropped file that is no glTF) wraps and keeps "ok" inside.
+TEST(GuiHeadless, ALongMessageWrapsWithItsOkButton) {
+    for (bool presentation : {false, true}) {
+        auto ui = makeUi("05-point-lights", 1280, 720);
+        ASSERT_TRUE(ui);
+        ui->app().requestPresentation(presentation);
+        ui->frame();
+        ui->app().dropFiles({"/work/a-rather-long-folder-name/with-another-long-folder/and-a-third-one/notes.txt"});
+        ASSERT_NE(ui->app().message().find("not a .gltf"), std::string::npos) << ui->app().message();
+        for (int i = 0; i < 2; ++i) ui->frame();
+        wordsSplitByWrap().clear();
+        ui->frame();
+        for (const std::string& p : clippedText()) ADD_FAILURE() << (presentation ? "presentation: " : "") << p;
+    }
 }
 
 // Issue 13: the lesson text's quoted values follow the pick. Lesson 05 quotes
@@ -399,7 +425,9 @@ TEST_P(GuiClipping, NothingClippedInAnyPanel) {
                     ui->app().requestPresentation(mode.presentation);
                     ui->app().showTab(tab);
                     // Layout settles over two frames (tables and tabs size from the last frame).
-                    for (int i = 0; i < 3; ++i) ui->frame();
+                    for (int i = 0; i < 2; ++i) ui->frame();
+                    wordsSplitByWrap().clear();
+                    ui->frame();
                     ASSERT_EQ(ui->app().tab(), tab);
                     ASSERT_EQ(ui->app().selection().stepping, stepping);
                     ++looked;

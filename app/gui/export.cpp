@@ -1,5 +1,6 @@
 #include "gui/export.h"
 
+#include <filesystem>
 #include <fstream>
 #include <ostream>
 
@@ -119,6 +120,15 @@ Status writeJsonFile(const std::string& path, const nlohmann::json& j) {
 
 Status writeFramePng(const std::string& path, const Frame& frame) {
     return writePngBottomUp(path, frame.width, frame.height, frame.rgba8);
+}
+
+std::string exportPrefix(const std::string& label) {
+    std::string name = "pipelens-" + label;
+    for (char& c : name)
+        if (c == '/' || c == '\\' || c == ' ') c = '_';
+    std::error_code noFolder;
+    const std::filesystem::path folder = std::filesystem::current_path(noFolder);
+    return noFolder ? name : (folder / name).string();
 }
 
 }  // namespace pl::gui

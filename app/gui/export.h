@@ -21,5 +21,9 @@ Status writeFrameTraceJson(const std::string& path, const Trace& trace);
 // Write JSON / a frame as PNG; a failed write (full disk, no folder) is an Error.
 Status writeJsonFile(const std::string& path, const nlohmann::json& j);
 Status writeFramePng(const std::string& path, const Frame& frame);
+// Where File ▸ export writes for a scene labelled `label`: the working folder's
+// absolute path + "pipelens-" + the label with '/', '\\' and ' ' as '_' (the
+// window's message names the whole path, so the files can be found).
+std::string exportPrefix(const std::string& label);
 
 }  // namespace pl::gui

@@ -661,8 +661,10 @@ void GuiApp::drawLayout() {
         if (sel_.pick != pickBefore) session_.update(sel_);
         if (!session_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", session_.error().c_str());
         if (!message_.empty()) {
-            ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s", message_.c_str());
-            ImGui::SameLine();
+            // Wrapped at spaces (a long path stays whole), "ok" after it only where it fits.
+            const ImVec4 messageColor(1, 0.75f, 0.3f, 1);
+            textAtSpaces(message_, &messageColor);
+            sameLineIfFits(ImGui::CalcTextSize("ok").x + 2 * ImGui::GetStyle().FramePadding.x);
             if (ImGui::SmallButton("ok")) message_.clear();
         }
         ImGui::PopTextWrapPos();

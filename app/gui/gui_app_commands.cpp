@@ -165,10 +165,8 @@ void GuiApp::drawFileMenu() {
     if (ImGui::MenuItem("undo", "Ctrl+Z", false, !undo_.empty())) undo();
     if (ImGui::MenuItem("redo", "Ctrl+Shift+Z", false, !redo_.empty())) redo();
     ImGui::Separator();
-    // Exports go to the working folder, named after the scene.
-    std::string base = "pipelens-" + session_.label();
-    for (char& c : base)
-        if (c == '/' || c == '\\' || c == ' ') c = '_';
+    // Exports go to the working folder, named after the scene; the message names the folder.
+    const std::string base = exportPrefix(session_.label());
     auto report = [&](const Status& s, const std::string& what) { message_ = s ? "wrote " + what : s.error->message(); };
     if (ImGui::MenuItem("export views (PNG)")) report(exportViews(base), base + "-gl.png and " + base + "-model.png");
     if (ImGui::MenuItem("export inspector (JSON)")) report(exportInspector(base + "-inspector.json"), base + "-inspector.json");

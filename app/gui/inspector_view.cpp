@@ -42,6 +42,8 @@ const char* specularForm(Brdf b) {
 
 }  // namespace
 
+std::string formatNumber(double v, int precision) { return fmt(v, precision); }
+
 std::string formatValues(const std::vector<double>& v, int precision) {
     // Codes (depth24, unorm8 colours) are integers: shown without decimals.
     bool codes = !v.empty();

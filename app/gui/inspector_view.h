@@ -56,5 +56,7 @@ nlohmann::json inspectorViewJson(const InspectorView& view, int imageX, int imag
 
 // Formatting shared by the panels: "(0.123, 0.456, 0.789)".
 std::string formatValues(const std::vector<double>& v, int precision = 4);
+// One number at fixed precision; one that rounds to zero is "0.000", never "-0.000".
+std::string formatNumber(double v, int precision);
 
 }  // namespace pl::gui

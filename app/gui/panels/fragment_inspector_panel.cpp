@@ -72,15 +72,17 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
         sel.fragmentAtPick = int(k);
         // The label and kind columns as wide as their longest entry (every section alike),
         // so "normalWorld (noperspective)  ✓" is never clipped; values and equations wrap.
-        float labelW = 0, roleW = ImGui::CalcTextSize("kind").x;
+        float labelW = 0, roleW = ImGui::CalcTextSize("kind").x, labelWordW = 0;
         for (const InspectorRow& r : f.rows) {
             labelW = std::max(labelW, ImGui::CalcTextSize((r.label + (r.marked ? "  ✓" : "")).c_str()).x);
+            labelWordW = std::max(labelWordW, widestWord(r.label));
             roleW = std::max(roleW, ImGui::CalcTextSize(r.role.c_str()).x);
         }
         // Narrow (large type): two columns, the value above its explanation; the
         // label's colour still says what kind of value it is.
         const bool narrow = ImGui::GetContentRegionAvail().x < 30.0f * ImGui::GetFontSize();
-        labelW = std::min(labelW, ImGui::GetContentRegionAvail().x * (narrow ? 0.3f : 0.4f));
+        // A label wraps at its spaces only, never inside a name ("gl_FragCoord." / "xyz").
+        labelW = std::max(std::min(labelW, ImGui::GetContentRegionAvail().x * (narrow ? 0.3f : 0.4f)), labelWordW);
         std::string section;
         bool open = false;
         for (size_t i = 0; i <= f.rows.size(); ++i) {
@@ -107,7 +109,8 @@ void drawFragmentInspectorPanel(const InspectorInputsUi& in, Selection& sel) {
             ImGui::TableNextRow();
             if (r.marked) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(40, 90, 40, 255));
             ImGui::TableSetColumnIndex(0);
-            ImGui::TextColored(roleColor(r.role, in.style), "%s%s", r.label.c_str(), r.marked ? "  ✓" : "");
+            const ImVec4 labelColor = roleColor(r.role, in.style);
+            textAtSpaces(r.label + (r.marked ? "  ✓" : ""), &labelColor);
             if (narrow) {
                 ImGui::TableSetColumnIndex(1);
                 if (!r.values.empty()) textAtSpaces(formatValues(r.values));

@@ -172,7 +172,7 @@ void drawLineViewPanel(const LineViewPanelInputs& in, LineViewState& state) {
     // The source, each line with what it assigned, in a scrolling region of its
     // own so that the controls above stay in view.
     const float sourceH = std::max(ImGui::GetContentRegionAvail().y, 12.0f * ImGui::GetTextLineHeightWithSpacing());
-    ImGui::BeginChild("lvsource", ImVec2(0, sourceH));
+    beginChildKeepingType("lvsource", ImVec2(0, sourceH));
     ImGui::PushTextWrapPos(0.0f);
     const bool narrow = ImGui::GetContentRegionAvail().x < 36.0f * ImGui::GetFontSize();
     const float numberW = ImGui::CalcTextSize("0000").x;

@@ -4,6 +4,8 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include <imgui_internal.h>
+
 namespace pl::gui {
 
 ImVec4 roleColor(const std::string& role, const PanelStyle& style) {
@@ -48,8 +50,12 @@ void textAtSpaces(const std::string& text, const ImVec4* color) {
         const char* b = text.c_str() + at;
         const char* e = text.c_str() + end;
         const float gap = spaceW * float(spaces);
-        if (!first && ImGui::GetItemRectMax().x + gap + ImGui::CalcTextSize(b, e).x <= right) ImGui::SameLine(0, gap);
-        ImGui::TextUnformatted(b, e);  // a word wider than the whole line still wraps (at its punctuation)
+        const float wordW = ImGui::CalcTextSize(b, e).x;
+        if (!first && ImGui::GetItemRectMax().x + gap + wordW <= right) ImGui::SameLine(0, gap);
+        // A word wider than the whole line still wraps (at its punctuation): counted, for the tests.
+        if (ImGui::GetCursorScreenPos().x + wordW > right + 1.0f && wordsSplitByWrap().size() < 16)
+            wordsSplitByWrap().emplace_back(b, e);
+        ImGui::TextUnformatted(b, e);
         first = false;
         spaces = 0;
         at = end;
@@ -57,6 +63,30 @@ void textAtSpaces(const std::string& text, const ImVec4* color) {
     if (first) ImGui::TextUnformatted("");
     ImGui::EndGroup();
     if (color) ImGui::PopStyleColor();
+}
+
+std::vector<std::string>& wordsSplitByWrap() {
+    static std::vector<std::string> words;
+    return words;
+}
+
+bool beginChildKeepingType(const char* id, ImVec2 size, bool border) {
+    const float typeOutside = ImGui::GetFontSize();
+    const bool visible = ImGui::BeginChild(id, size, border);
+    ImGuiWindow* child = ImGui::GetCurrentWindow();
+    ImGui::SetWindowFontScale(child->FontWindowScale * typeOutside / ImGui::GetFontSize());
+    return visible;
+}
+
+float widestWord(const std::string& text) {
+    float widest = 0;
+    for (size_t at = 0; at < text.size();) {
+        size_t end = text.find(' ', at);
+        if (end == std::string::npos) end = text.size();
+        if (end > at) widest = std::max(widest, ImGui::CalcTextSize(text.c_str() + at, text.c_str() + end).x);
+        at = end + 1;
+    }
+    return widest;
 }
 
 void textAtSpacesf(const char* format, ...) {

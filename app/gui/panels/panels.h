@@ -46,6 +46,15 @@ float checkboxWidth(const char* label);
 void textAtSpaces(const std::string& text, const ImVec4* color = nullptr);
 // The same for printf-style text (ImGui::Text's arguments).
 void textAtSpacesf(const char* format, ...) IM_FMTARGS(1);
+// The words textAtSpaces has drawn wider than their line (ImGui then breaks them
+// inside, at a '.' or ','), the first 16 since the last clear(): the clipping walk expects none.
+std::vector<std::string>& wordsSplitByWrap();
+// BeginChild with the type size of the window it is in: ImGui 1.86 scales a child's
+// type by its own and its parent's window scale only, so a child of a child showed
+// presentation mode's large font unscaled (the Line by line source, twice too big).
+bool beginChildKeepingType(const char* id, ImVec2 size = ImVec2(0, 0), bool border = false);
+// The width of the widest space-free word of `text` (a column must be at least that).
+float widestWord(const std::string& text);
 
 // Where a Frame-sized image sits on screen, for picking and overlays.
 struct ImagePlacement {

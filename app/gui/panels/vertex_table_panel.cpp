@@ -5,15 +5,29 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <initializer_list>
+#include <string>
 
 namespace pl::gui {
 
 namespace {
+// Numbers at 3 decimals, space-separated, no "-0.000" (a tiny negative rounds to 0).
+std::string numbers(std::initializer_list<float> values, int width = 0) {
+    std::string s;
+    for (float v : values) {
+        std::string n = formatNumber(v, 3);
+        if (!s.empty()) s += ' ';
+        if (int(n.size()) < width) s += std::string(size_t(width) - n.size(), ' ');  // right-aligned rows
+        s += n;
+    }
+    return s;
+}
+
 void matrixText(const char* name, const glm::mat4& m) {
     ImGui::BeginGroup();
     ImGui::TextColored(ImVec4(0.45f, 0.7f, 1.0f, 1), "%s (uniform)", name);
     for (int r = 0; r < 4; ++r)
-        ImGui::Text("%7.3f %7.3f %7.3f %7.3f", m[0][r], m[1][r], m[2][r], m[3][r]);  // GLM is column-major
+        ImGui::TextUnformatted(numbers({m[0][r], m[1][r], m[2][r], m[3][r]}, 7).c_str());  // GLM is column-major
     ImGui::EndGroup();
 }
 }  // namespace
@@ -34,7 +48,7 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
         matrixText("viewFromWorld", t.viewFromWorld);
         sameLineIfFits(matrixW);
         matrixText("clipFromView", t.clipFromView);
-        ImGui::Text("NDC = clip.xyz / clip.w;   window: x_w = (x_ndc + 1)·%d/2,  y_w = (y_ndc + 1)·%d/2,  "
+        textAtSpacesf("NDC = clip.xyz / clip.w;   window: x_w = (x_ndc + 1)·%d/2,  y_w = (y_ndc + 1)·%d/2,  "
                     "z_w = (f − n)/2 · z_ndc + (n + f)/2 with n = %.2f, f = %.2f (§13.8)",
                     t.width, t.height, t.settings.depthRangeNear, t.settings.depthRangeFar);
     }
@@ -49,7 +63,8 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
     const char* heads[] = {"object", "world", "view", "clip", "NDC", "window"};
     for (const char* h : heads) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthStretch, h[0] == 'c' ? 4.0f : 3.0f);
     ImGui::TableHeadersRow();
-    auto v3 = [](const glm::vec3& v) { ImGui::Text("%.3f %.3f %.3f", v.x, v.y, v.z); };
+    // A cell's numbers wrap between numbers, never inside one ("2.062 1." / "891").
+    auto v3 = [](const glm::vec3& v) { textAtSpaces(numbers({v.x, v.y, v.z})); };
     auto marked = [&](size_t i) { return std::find(in.highlighted.begin(), in.highlighted.end(), uint32_t(i)) != in.highlighted.end(); };
     // The highlighted vertices first, then the rest in order (clipped to what is visible).
     std::vector<uint32_t> order(in.highlighted.begin(), in.highlighted.end());
@@ -69,7 +84,7 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
             ImGui::TableSetColumnIndex(1); v3(v.posObject);
             ImGui::TableSetColumnIndex(2); v3(v.posWorld);
             ImGui::TableSetColumnIndex(3); v3(v.posView);
-            ImGui::TableSetColumnIndex(4); ImGui::Text("%.3f %.3f %.3f %.3f", v.posClip.x, v.posClip.y, v.posClip.z, v.posClip.w);
+            ImGui::TableSetColumnIndex(4); textAtSpaces(numbers({v.posClip.x, v.posClip.y, v.posClip.z, v.posClip.w}));
             ImGui::TableSetColumnIndex(5);
             if (v.posClip.w > 0.0f) v3(v.posNdc); else ImGui::TextDisabled("w ≤ 0: behind");
             ImGui::TableSetColumnIndex(6);
