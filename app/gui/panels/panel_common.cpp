@@ -52,8 +52,11 @@ void textAtSpaces(const std::string& text, const ImVec4* color) {
         const float gap = spaceW * float(spaces);
         const float wordW = ImGui::CalcTextSize(b, e).x;
         if (!first && ImGui::GetItemRectMax().x + gap + wordW <= right) ImGui::SameLine(0, gap);
-        // A word wider than the whole line still wraps (at its punctuation): counted, for the tests.
-        if (ImGui::GetCursorScreenPos().x + wordW > right + 1.0f && wordsSplitByWrap().size() < 16)
+        // A word wider than the whole line still wraps (at its punctuation): recorded for the
+        // tests when that splits a number or a dotted name ("0.319", "gl_FragCoord.xyz"); a
+        // call broken after its '(' ("normalize(" / "normalWorld)") reads as a formula's break.
+        const bool splitHurts = std::any_of(b, e, [](char c) { return c == '.' || (c >= '0' && c <= '9'); });
+        if (splitHurts && ImGui::GetCursorScreenPos().x + wordW > right + 1.0f && wordsSplitByWrap().size() < 16)
             wordsSplitByWrap().emplace_back(b, e);
         ImGui::TextUnformatted(b, e);
         first = false;

@@ -60,8 +60,12 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
     ImGui::PushTextWrapPos(0.0f);  // the scrolling table is a window of its own
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("00000 ◀").x);
+    // Each column's share of the width as wide as its widest number (window's "639.999"
+    // split at 1280x720 in presentation mode when it had object's share).
     const char* heads[] = {"object", "world", "view", "clip", "NDC", "window"};
-    for (const char* h : heads) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthStretch, h[0] == 'c' ? 4.0f : 3.0f);
+    const char* widest[] = {"-0.000", "-0.000", "-0.000", "-00.000", "-0.000", "000.000"};
+    for (int c = 0; c < 6; ++c)
+        ImGui::TableSetupColumn(heads[c], ImGuiTableColumnFlags_WidthStretch, ImGui::CalcTextSize(widest[c]).x);
     ImGui::TableHeadersRow();
     // A cell's numbers wrap between numbers, never inside one ("2.062 1." / "891").
     auto v3 = [](const glm::vec3& v) { textAtSpaces(numbers({v.x, v.y, v.z})); };
