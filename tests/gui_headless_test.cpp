@@ -275,6 +275,34 @@ TEST(GuiHeadless, DesktopControls) {
     EXPECT_NE(app.recentFiles()[0].find("Box.gltf"), std::string::npos);
 }
 
+// Issue 13: at 1280x720 in presentation mode the inspector's key column was 30% of
+// the panel and wrapped "gl_FragCoord.xyz" at its '.'. Every section's key column is
+// at least as wide as that name (measured in the panel's own type size, same font file).
+TEST(GuiHeadless, InspectorKeyColumnHoldsTheWidestName) {
+    for (bool presentation : {false, true}) {
+        auto ui = makeUi("05-point-lights", 1280, 720);
+        ASSERT_TRUE(ui);
+        ui->app().requestPresentation(presentation);
+        ui->app().showTab(Tab::Fragment);
+        for (int i = 0; i < 3; ++i) ui->frame();
+        ASSERT_FALSE(ui->app().inspectorView().fragments.empty());
+        ImGuiContext& g = *ImGui::GetCurrentContext();
+        int tables = 0;
+        for (int n = 0; n < g.Tables.GetMapSize(); ++n) {
+            ImGuiTable* t = g.Tables.TryGetMapData(n);
+            if (!t || t->LastFrameActive != g.FrameCount || !t->OuterWindow) continue;
+            if (std::string(t->OuterWindow->Name).find("/frag") == std::string::npos) continue;
+            ++tables;
+            const float type = t->OuterWindow->CalcFontSize();
+            const float need = g.IO.Fonts->Fonts[0]->CalcTextSizeA(type, FLT_MAX, 0, "gl_FragCoord.xyz").x;
+            const ImGuiTableColumn& key = t->Columns[0];
+            EXPECT_GE(key.WorkMaxX - key.WorkMinX + 1.0f, need)
+                << (presentation ? "presentation: " : "") << "key column " << (key.WorkMaxX - key.WorkMinX) << " px";
+        }
+        EXPECT_GT(tables, 0);
+    }
+}
+
 // Issue 13, seen in the window: File > export's "wrote <path>-gl.png and <path>-model.png"
 // ran past the scene view's edge in presentation mode, its "ok" button cut off.
 // A long message (here a dropped file that is no glTF) wraps and keeps "ok" inside.
