@@ -293,8 +293,11 @@ TEST(GuiHeadless, InspectorKeyColumnHoldsTheWidestName) {
             if (!t || t->LastFrameActive != g.FrameCount || !t->OuterWindow) continue;
             if (std::string(t->OuterWindow->Name).find("/frag") == std::string::npos) continue;
             ++tables;
-            const float type = t->OuterWindow->CalcFontSize();
-            const float need = g.IO.Fonts->Fonts[0]->CalcTextSizeA(type, FLT_MAX, 0, "gl_FragCoord.xyz").x;
+            // CalcFontSize counts the base font; presentation mode draws with the large one (Fonts[1]).
+            const ImVector<ImFont*>& fonts = g.IO.Fonts->Fonts;
+            const float type = t->OuterWindow->CalcFontSize() *
+                               (presentation && fonts.Size > 1 ? fonts[1]->FontSize / fonts[0]->FontSize : 1.0f);
+            const float need = fonts[0]->CalcTextSizeA(type, FLT_MAX, 0, "gl_FragCoord.xyz").x;
             const ImGuiTableColumn& key = t->Columns[0];
             EXPECT_GE(key.WorkMaxX - key.WorkMinX + 1.0f, need)
                 << (presentation ? "presentation: " : "") << "key column " << (key.WorkMaxX - key.WorkMinX) << " px";
