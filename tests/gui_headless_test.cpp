@@ -151,6 +151,11 @@ std::vector<std::string> clippedText() {
         // The Shader tab's code editors (InputTextMultiline's own child): long lines
         // scroll sideways with the caret, as in any code editor, rather than wrap.
         if (std::string(w->Name).find("/##text_") != std::string::npos) continue;
+        // One type size in a whole window: a child of a child drew presentation mode's
+        // large font unscaled (ImGui 1.86 multiplies a window's scale by its parent's only).
+        if (std::fabs(w->CalcFontSize() - w->RootWindow->CalcFontSize()) > 0.5f)
+            found.push_back(std::string("window '") + w->Name + "': type " + std::to_string(w->CalcFontSize()) +
+                            " px, its window's " + std::to_string(w->RootWindow->CalcFontSize()));
         // The main menu bar lays out in its bar, not its (empty) inner rectangle.
         const float right = (w->Flags & ImGuiWindowFlags_MenuBar) ? w->Pos.x + w->Size.x : w->InnerClipRect.Max.x;
         if (w->DC.CursorMaxPos.x > right + slack) {
@@ -177,6 +182,9 @@ std::vector<std::string> clippedText() {
             }
         }
     }
+    // A word wider than its line, which ImGui's wrap breaks inside ("gl_FragCoord." / "xyz").
+    for (const std::string& word : wordsSplitByWrap()) found.push_back("'" + word + "' is wider than its line: split inside");
+    wordsSplitByWrap().clear();
     for (int n = 0; n < g.TabBars.GetMapSize(); ++n) {
         ImGuiTabBar* bar = g.TabBars.TryGetMapData(n);
         if (!bar || bar->CurrFrameVisible != g.FrameCount - 1) continue;
@@ -279,6 +287,55 @@ TEST(GuiHeadless, DesktopControls) {
     EXPECT_NE(app.lessonTitle(), lesson09Title);
     ASSERT_FALSE(app.recentFiles().empty());
     EXPECT_NE(app.recentFiles()[0].find("Box.gltf"), std::string::npos);
+}
+
+// Issue 13: at 1280x720 in presentation mode the inspector's key column was 30% of
+// the panel and wrapped "gl_FragCoord.xyz" at its '.'. Every section's key column is
+// at least as wide as that name (measured in the panel's own type size, same font file).
+TEST(GuiHeadless, InspectorKeyColumnHoldsTheWidestName) {
+    for (bool presentation : {false, true}) {
+        auto ui = makeUi("05-point-lights", 1280, 720);
+        ASSERT_TRUE(ui);
+        ui->app().requestPresentation(presentation);
+        ui->app().showTab(Tab::Fragment);
+        for (int i = 0; i < 3; ++i) ui->frame();
+        ASSERT_FALSE(ui->app().inspectorView().fragments.empty());
+        ImGuiContext& g = *ImGui::GetCurrentContext();
+        int tables = 0;
+        for (int n = 0; n < g.Tables.GetMapSize(); ++n) {
+            ImGuiTable* t = g.Tables.TryGetMapData(n);
+            if (!t || t->LastFrameActive != g.FrameCount || !t->OuterWindow) continue;
+            if (std::string(t->OuterWindow->Name).find("/frag") == std::string::npos) continue;
+            ++tables;
+            // CalcFontSize counts the base font; presentation mode draws with the large one (Fonts[1]).
+            const ImVector<ImFont*>& fonts = g.IO.Fonts->Fonts;
+            const float type = t->OuterWindow->CalcFontSize() *
+                               (presentation && fonts.Size > 1 ? fonts[1]->FontSize / fonts[0]->FontSize : 1.0f);
+            const float need = fonts[0]->CalcTextSizeA(type, FLT_MAX, 0, "gl_FragCoord.xyz").x;
+            const ImGuiTableColumn& key = t->Columns[0];
+            EXPECT_GE(key.WorkMaxX - key.WorkMinX + 1.0f, need)
+                << (presentation ? "presentation: " : "") << "key column " << (key.WorkMaxX - key.WorkMinX) << " px";
+        }
+        EXPECT_GT(tables, 0);
+    }
+}
+
+// Issue 13, seen in the window: File > export's "wrote <path>-gl.png and <path>-model.png"
+// ran past the scene view's edge in presentation mode, its "ok" button cut off.
+// A long message (here a dropped file that is no glTF) wraps and keeps "ok" inside.
+TEST(GuiHeadless, ALongMessageWrapsWithItsOkButton) {
+    for (bool presentation : {false, true}) {
+        auto ui = makeUi("05-point-lights", 1280, 720);
+        ASSERT_TRUE(ui);
+        ui->app().requestPresentation(presentation);
+        ui->frame();
+        ui->app().dropFiles({"/work/a-rather-long-folder-name/with-another-long-folder/and-a-third-one/notes.txt"});
+        ASSERT_NE(ui->app().message().find("not a .gltf"), std::string::npos) << ui->app().message();
+        for (int i = 0; i < 2; ++i) ui->frame();
+        wordsSplitByWrap().clear();
+        ui->frame();
+        for (const std::string& p : clippedText()) ADD_FAILURE() << (presentation ? "presentation: " : "") << p;
+    }
 }
 
 // Issue 13: the lesson text's quoted values follow the pick. Lesson 05 quotes
@@ -413,7 +470,9 @@ TEST_P(GuiClipping, NothingClippedInAnyPanel) {
                     ui->app().requestPresentation(mode.presentation);
                     ui->app().showTab(tab);
                     // Layout settles over two frames (tables and tabs size from the last frame).
-                    for (int i = 0; i < 3; ++i) ui->frame();
+                    for (int i = 0; i < 2; ++i) ui->frame();
+                    wordsSplitByWrap().clear();
+                    ui->frame();
                     ASSERT_EQ(ui->app().tab(), tab);
                     ASSERT_EQ(ui->app().selection().stepping, stepping);
                     ++looked;

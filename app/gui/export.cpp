@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <ostream>
@@ -259,6 +260,15 @@ std::optional<Status> BackgroundExport::takeResult() {
     if (!thread_.joinable() || !done_) return std::nullopt;
     thread_.join();
     return std::move(result_);
+}
+
+std::string exportPrefix(const std::string& label) {
+    std::string name = "pipelens-" + label;
+    for (char& c : name)
+        if (c == '/' || c == '\\' || c == ' ') c = '_';
+    std::error_code noFolder;
+    const std::filesystem::path folder = std::filesystem::current_path(noFolder);
+    return noFolder ? name : (folder / name).string();
 }
 
 }  // namespace pl::gui

@@ -678,8 +678,10 @@ void GuiApp::drawLayout() {
         if (std::optional<Status> s = traceExport_.takeResult())
             message_ = *s ? "wrote " + traceExportPath_ : s->error->message();
         if (!message_.empty()) {
-            ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "%s", message_.c_str());
-            ImGui::SameLine();
+            // Wrapped at spaces (a long path stays whole), "ok" after it only where it fits.
+            const ImVec4 messageColor(1, 0.75f, 0.3f, 1);
+            textAtSpaces(message_, &messageColor);
+            sameLineIfFits(ImGui::CalcTextSize("ok").x + 2 * ImGui::GetStyle().FramePadding.x);
             if (ImGui::SmallButton("ok")) message_.clear();
         }
         ImGui::PopTextWrapPos();
