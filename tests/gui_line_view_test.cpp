@@ -277,7 +277,7 @@ TEST(LineView, LitPairBetaPerLightIsTheEquationAndGlsProbe) {
         const LineLoop* lights = loopAt(view, "for (int i = 0; i < lightCount");
         ASSERT_NE(lights, nullptr);
         EXPECT_EQ(lights->iterations, int(scene.lights.size()));
-        EXPECT_NE(lights->where.find("shaders/shading.glsl"), std::string::npos);
+        EXPECT_NE(lights->where.find("shading.glsl:"), std::string::npos);
         const LoopSite lightLoop = lights->site;
         for (size_t i = 0; i < scene.lights.size(); ++i) {
             in.state.iterations[lightLoop] = int(i);

@@ -54,6 +54,15 @@ std::string pieceName(const std::vector<LineSource>& pieces, int piece) {
     return piece >= 0 && size_t(piece) < pieces.size() ? pieces[size_t(piece)].name : "<piece " + std::to_string(piece) + ">";
 }
 
+// What the tab shows of a piece: its file name. A lesson's pair is named by its
+// absolute path, which a narrow panel would break mid-word; the stage and the
+// lesson are already on screen.
+std::string shownName(const std::vector<LineSource>& pieces, int piece) {
+    const std::string name = pieceName(pieces, piece);
+    const size_t slash = name.find_last_of('/');
+    return slash == std::string::npos ? name : name.substr(slash + 1);
+}
+
 // Where GL's probe (shaders/probe.glsl) reports a value of the course's pair:
 // its hooks take the variables by name — PROBE_SURFACE(X, n, v, albedo) in
 // lit.frag's main, PROBE_LIGHT(i, Y, phi, l, dist, b, …) in shading.glsl's
@@ -285,7 +294,7 @@ LineView buildLineView(const LineViewInputs& in) {
     std::map<LoopSite, int> loopIndex;
     for (const LoopSite& site : order) {
         loopIndex[site] = int(view.loops.size());
-        view.loops.push_back({site, count[site], shown[site], pieceName(pieces, site.first) + ":" + std::to_string(site.second)});
+        view.loops.push_back({site, count[site], shown[site], shownName(pieces, site.first) + ":" + std::to_string(site.second)});
     }
 
     // Values by line, the first NaN/Inf and the discard.
@@ -331,23 +340,23 @@ LineView buildLineView(const LineViewInputs& in) {
         view.cursorText = "step " + std::to_string(view.cursor + 1) + " of " + std::to_string(view.stepCount) + ": " +
                           (v.name == shader::kDiscardRecordName ? std::string("discard")
                                                                 : v.name + " = " + formatRecordValues(v.values, v.type)) +
-                          " at " + pieceName(pieces, v.piece) + ":" + std::to_string(v.line);
+                          " at " + shownName(pieces, v.piece) + ":" + std::to_string(v.line);
     }
     if (view.firstNonFiniteStep) {
         const ShaderValueRecord& v = record->values[*view.firstNonFiniteStep];
-        view.notes.push_back("first NaN/Inf: " + v.name + " at " + pieceName(pieces, v.piece) + ":" +
+        view.notes.push_back("first NaN/Inf: " + v.name + " at " + shownName(pieces, v.piece) + ":" +
                              std::to_string(v.line) + " (step " + std::to_string(*view.firstNonFiniteStep + 1) + ")");
     }
     if (view.discardStep) {
         const ShaderValueRecord& v = record->values[*view.discardStep];
-        view.notes.push_back("discard at " + pieceName(pieces, v.piece) + ":" + std::to_string(v.line) + " (step " +
+        view.notes.push_back("discard at " + shownName(pieces, v.piece) + ":" + std::to_string(v.line) + " (step " +
                              std::to_string(*view.discardStep + 1) + ")");
     }
 
     // Each piece that ran: every line of its source, with what was assigned there.
     for (int p : recordedPieces) {
         LineSection section;
-        section.name = pieceName(pieces, p);
+        section.name = shownName(pieces, p);
         const std::vector<std::string> lines =
             p >= 0 && size_t(p) < pieces.size() ? splitLines(pieces[size_t(p)].text) : std::vector<std::string>{};
         for (size_t i = 0; i < lines.size(); ++i) {

@@ -63,7 +63,9 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
     // Each column's share of the width as wide as its widest number (window's "639.999"
     // split at 1280x720 in presentation mode when it had object's share).
     const char* heads[] = {"object", "world", "view", "clip", "NDC", "window"};
-    const char* widest[] = {"-0.000", "-0.000", "-0.000", "-00.000", "-0.000", "000.000"};
+    // Object, world and view coordinates reach tens of units in the lessons (lesson 11's
+    // floor: "-37.911"); NDC stays in [-1, 1] for what is drawn.
+    const char* widest[] = {"-00.000", "-00.000", "-00.000", "-00.000", "-0.000", "000.000"};
     for (int c = 0; c < 6; ++c)
         ImGui::TableSetupColumn(heads[c], ImGuiTableColumnFlags_WidthStretch, ImGui::CalcTextSize(widest[c]).x);
     ImGui::TableHeadersRow();
