@@ -556,7 +556,7 @@ TEST(GuiHeadless, LineByLineStepsAndSelectsAnIteration) {
     ASSERT_TRUE(view.haveRecord);
     EXPECT_NE(view.glNote.find("no per-line values"), std::string::npos) << view.glNote;
     ASSERT_EQ(view.sections.size(), 1u);
-    EXPECT_EQ(view.sections[0].name, shaders + "loop_nan.frag");
+    EXPECT_EQ(view.sections[0].name, "loop_nan.frag");  // the tab shows the file name
     for (const std::string& p : clippedText()) ADD_FAILURE() << p;
 }
 

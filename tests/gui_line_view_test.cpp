@@ -92,7 +92,7 @@ TEST(LineView, LoopNanShaderAgainstAHandComputation) {
     LineView view = buildLineView(in);
     ASSERT_TRUE(view.haveRecord);
     ASSERT_EQ(view.sections.size(), 1u);
-    EXPECT_EQ(view.sections[0].name, kShaders + "loop_nan.frag");
+    EXPECT_EQ(view.sections[0].name, "loop_nan.frag");  // the tab shows the file name
     EXPECT_NE(view.glNote.find("no per-line values"), std::string::npos) << "a user's pair: GL reports none";
     bool sawFragCoord = false;
     for (const auto& [label, value] : view.header)

@@ -11,11 +11,11 @@
 namespace pl::gui {
 
 namespace {
-// Numbers at 3 decimals, space-separated, no "-0.000" (a tiny negative rounds to 0).
-std::string numbers(std::initializer_list<float> values, int width = 0) {
+// Numbers at 3 decimals (or `decimals`), space-separated, no "-0.000" (a tiny negative rounds to 0).
+std::string numbers(std::initializer_list<float> values, int width = 0, int decimals = 3) {
     std::string s;
     for (float v : values) {
-        std::string n = formatNumber(v, 3);
+        std::string n = formatNumber(v, decimals);
         if (!s.empty()) s += ' ';
         if (int(n.size()) < width) s += std::string(size_t(width) - n.size(), ' ');  // right-aligned rows
         s += n;
@@ -63,14 +63,24 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
     // Each column's share of the width as wide as its widest number (window's "639.999"
     // split at 1280x720 in presentation mode when it had object's share).
     const char* heads[] = {"object", "world", "view", "clip", "NDC", "window"};
-    // Object, world and view coordinates reach tens of units in the lessons (lesson 11's
-    // floor: "-37.911"); NDC stays in [-1, 1] for what is drawn.
-    const char* widest[] = {"-00.000", "-00.000", "-00.000", "-00.000", "-0.000", "000.000"};
+    const char* widest[] = {"-0.000", "-0.000", "-0.000", "-00.000", "-0.000", "000.000"};
     for (int c = 0; c < 6; ++c)
         ImGui::TableSetupColumn(heads[c], ImGuiTableColumnFlags_WidthStretch, ImGui::CalcTextSize(widest[c]).x);
     ImGui::TableHeadersRow();
-    // A cell's numbers wrap between numbers, never inside one ("2.062 1." / "891").
-    auto v3 = [](const glm::vec3& v) { textAtSpaces(numbers({v.x, v.y, v.z})); };
+    // A cell's numbers wrap between numbers, never inside one ("2.062 1." / "891"):
+    // where the column is narrower than its widest number (presentation mode's
+    // narrow table, lesson 11's "-37.911") they are shown with fewer decimals.
+    auto cell = [](std::initializer_list<float> values) {
+        const float columnWidth = ImGui::GetContentRegionAvail().x;
+        int decimals = 3;
+        for (; decimals > 0; --decimals) {
+            float widest = 0.0f;
+            for (float v : values) widest = std::max(widest, ImGui::CalcTextSize(formatNumber(v, decimals).c_str()).x);
+            if (widest <= columnWidth) break;
+        }
+        textAtSpaces(numbers(values, 0, decimals));
+    };
+    auto v3 = [&](const glm::vec3& v) { cell({v.x, v.y, v.z}); };
     auto marked = [&](size_t i) { return std::find(in.highlighted.begin(), in.highlighted.end(), uint32_t(i)) != in.highlighted.end(); };
     // The highlighted vertices first, then the rest in order (clipped to what is visible).
     std::vector<uint32_t> order(in.highlighted.begin(), in.highlighted.end());
@@ -90,7 +100,7 @@ void drawVertexTablePanel(const VertexTableInputs& in) {
             ImGui::TableSetColumnIndex(1); v3(v.posObject);
             ImGui::TableSetColumnIndex(2); v3(v.posWorld);
             ImGui::TableSetColumnIndex(3); v3(v.posView);
-            ImGui::TableSetColumnIndex(4); textAtSpaces(numbers({v.posClip.x, v.posClip.y, v.posClip.z, v.posClip.w}));
+            ImGui::TableSetColumnIndex(4); cell({v.posClip.x, v.posClip.y, v.posClip.z, v.posClip.w});
             ImGui::TableSetColumnIndex(5);
             if (v.posClip.w > 0.0f) v3(v.posNdc); else ImGui::TextDisabled("w ≤ 0: behind");
             ImGui::TableSetColumnIndex(6);
