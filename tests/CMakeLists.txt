@@ -295,10 +295,12 @@ else()
   add_test(NAME gui_glx_engine COMMAND test_gui_glx_engine)
 endif()
 set_tests_properties(gui_glx_engine PROPERTIES LABELS gui TIMEOUT 300)
-# Under AddressSanitizer this test failed in a clean-clone CI run (session 8) and
-# passed in the plain build; a bare GLX program doing the same context and pbuffer
-# calls showed no sanitizer report, so the cause is not found yet. It runs in the
-# plain build only until it is (docs/ARCHITECTURE.md, open work).
+# Under AddressSanitizer the test passes, but LeakSanitizer then reports 112 bytes
+# in two callocs whose stacks lie in "<unknown module>": a library of Mesa's GLX
+# driver, unloaded before the leak check runs at exit, so no suppression by library
+# name can match it (measured session 9). This test alone runs without the leak
+# check; every memory-error check stays on (the other options as ./dev.sh asan's).
 if(PIPELENS_SANITIZE)
-  set_tests_properties(gui_glx_engine PROPERTIES DISABLED TRUE)
+  set_tests_properties(gui_glx_engine PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:exitcode=86:detect_stack_use_after_return=0:strict_string_checks=1")
 endif()
