@@ -107,7 +107,9 @@ inline ByteLanes lowBytes(IntLanes v) {
     std::memcpy(&low, &v, 16);
     std::memcpy(&high, reinterpret_cast<const char*>(&v) + 16, 16);
     // Bytes 0, 4, 8, 12 of each half, that is byte 0 of each of its four lanes.
-    const Bytes16 packed = __builtin_shuffle(low, high, Bytes16{0, 4, 8, 12, 16, 20, 24, 28, 0, 0, 0, 0, 0, 0, 0, 0});
+    // (__builtin_shufflevector: GCC 12 and clang both have it; GCC's __builtin_shuffle
+    // is unknown to clang, which builds the fuzz targets.)
+    const Bytes16 packed = __builtin_shufflevector(low, high, 0, 4, 8, 12, 16, 20, 24, 28, 0, 0, 0, 0, 0, 0, 0, 0);
     ByteLanes out;
     std::memcpy(&out, &packed, sizeof out);
     return out;
