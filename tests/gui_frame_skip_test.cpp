@@ -13,6 +13,7 @@
 #include "gui/backend/gui_gl.h"
 #include "gui/frame_skip.h"
 #include "gui/headless_ui.h"
+#include "gui_lesson_ui.h"
 #include "lesson/lesson.h"
 
 namespace pl::gui {
@@ -75,25 +76,6 @@ TEST(GuiFrameSkip, SkipperDrawsOnlyWhatDiffersFromTheScreen) {
     EXPECT_TRUE(s.shouldDraw(2));
 }
 
-std::unique_ptr<HeadlessUi> openLesson(const std::string& id) {
-    auto lesson = loadLesson(id, lessonDir());
-    if (!lesson) {
-        ADD_FAILURE() << lesson.error().message();
-        return nullptr;
-    }
-    Scene scene = lesson->scene;
-    RenderSettings settings = lesson->settings;
-    GuiStart start;
-    if (lesson->pick) start.pickImage = lesson->pick;
-    startWithLesson(start, std::make_shared<const Lesson>(std::move(*lesson)));
-    auto ui = HeadlessUi::create(1280, 720, std::move(scene), settings, id, std::move(start));
-    if (!ui) {
-        ADD_FAILURE() << ui.error().message();
-        return nullptr;
-    }
-    return std::move(*ui);
-}
-
 TEST(GuiFrameSkip, SameBytesAreNotUploadedAgain) {
     auto ui = openLesson("01-vertex-shader");  // for its current GL context
     ASSERT_TRUE(ui);
@@ -115,18 +97,6 @@ TEST(GuiFrameSkip, SameBytesAreNotUploadedAgain) {
     t.upload(4, 1, wide);  // a released texture holds nothing: uploaded again
     EXPECT_EQ(GuiTexture::uploadCount(), start + 4);
     t.release();
-}
-
-// Frames until the worker is idle and every result is taken (at most 100).
-void settle(HeadlessUi& ui) {
-    for (int i = 0; i < 100; ++i) {
-        ui.frame();
-        if (!ui.session().busy()) {
-            ui.frame();
-            if (!ui.session().busy()) return;
-        }
-        ui.session().waitForResult();
-    }
 }
 
 // Lesson 05 open on its stepper, nothing happening: the next frames are the one

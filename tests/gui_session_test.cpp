@@ -9,42 +9,12 @@
 
 #include "data_paths.h"
 #include "gui/headless_ui.h"
+#include "gui_lesson_ui.h"
 #include "lesson/lesson.h"
 #include "model/model_engine.h"
 
 namespace pl::gui {
 namespace {
-
-std::unique_ptr<HeadlessUi> openLesson(const std::string& id) {
-    auto lesson = loadLesson(id, lessonDir());
-    if (!lesson) {
-        ADD_FAILURE() << lesson.error().message();
-        return nullptr;
-    }
-    Scene scene = lesson->scene;
-    RenderSettings settings = lesson->settings;
-    GuiStart start;
-    if (lesson->pick) start.pickImage = lesson->pick;
-    startWithLesson(start, std::make_shared<const Lesson>(std::move(*lesson)));
-    auto ui = HeadlessUi::create(1280, 720, std::move(scene), settings, id, std::move(start));
-    if (!ui) {
-        ADD_FAILURE() << ui.error().message();
-        return nullptr;
-    }
-    return std::move(*ui);
-}
-
-// Frames until the worker is idle and every result is taken (at most 100).
-void settle(HeadlessUi& ui) {
-    for (int i = 0; i < 100; ++i) {
-        ui.frame();
-        if (!ui.session().busy()) {
-            ui.frame();
-            if (!ui.session().busy()) return;
-        }
-        ui.session().waitForResult();
-    }
-}
 
 // Lesson 05 stepping, its whole-frame trace in hand, the session then run as the
 // window runs it (results taken when ready).
