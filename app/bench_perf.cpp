@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <functional>
@@ -44,29 +45,43 @@ Timing summarize(std::vector<double> ms) {
     return {ms[ms.size() / 2], ms.front(), ms.back()};
 }
 
+// A sample is the time per frame over a batch of back-to-back frames, after
+// llvmpipe's worker threads (which keep spinning for a while after a frame and on
+// two cores would be timed as part of whatever runs next) have settled.
+// One frame a sample read a few-millisecond scene's m/draw anywhere in ±30% from
+// run to run on a quiet machine (the frame right after the 40 ms pause pays for
+// cold caches and sleeping threads, and a single 5 ms reading is at the mercy of
+// one scheduler tick); a batch of at least kSampleMs holds it within a few percent.
+constexpr double kSampleMs = 40.0;
+constexpr int kMaxFramesPerSample = 64;
+
 template <class Render>
-double timeOnce(Render&& render) {
-    // llvmpipe's worker threads keep spinning for a while after a frame; on two
-    // cores they would be timed as part of whatever runs next. Let them settle.
+double timeBatch(Render&& render, int frames) {
     std::this_thread::sleep_for(std::chrono::milliseconds(40));
     auto start = std::chrono::steady_clock::now();
-    render();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    for (int f = 0; f < frames; ++f) render();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
 }
 
-// One warm-up of each, then `runs` rounds that time every variant once, in turn:
-// on a shared machine whose speed drifts, interleaving keeps the ratios honest.
-// Each round starts one variant later than the one before, so no variant is
-// always the one timed right after the GL engine (before this, recording one
-// pixel often came out 10–20% faster than recording none, which does less).
+// One untimed warm-up of each variant and one timed frame that sets its batch
+// size, then `runs` rounds that time every variant once, in turn: on a shared
+// machine whose speed drifts, interleaving keeps the ratios honest. Each round
+// starts one variant later than the one before, so no variant is always the one
+// timed right after the GL engine (before this, recording one pixel often came
+// out 10–20% faster than recording none, which does less).
 template <size_t N>
 std::array<Timing, N> timeInterleaved(int runs, const std::array<std::function<void()>, N>& variants) {
-    for (const auto& v : variants) v();
+    std::array<int, N> frames{};
+    for (size_t i = 0; i < N; ++i) {
+        variants[i]();
+        const double once = timeBatch(variants[i], 1);
+        frames[i] = std::clamp(int(std::ceil(kSampleMs / std::max(once, 1e-3))), 1, kMaxFramesPerSample);
+    }
     std::array<std::vector<double>, N> ms;
     for (int r = 0; r < runs; ++r)
         for (size_t k = 0; k < N; ++k) {
             const size_t i = (size_t(r) + k) % N;
-            ms[i].push_back(timeOnce(variants[i]));
+            ms[i].push_back(timeBatch(variants[i], frames[i]));
         }
     std::array<Timing, N> out;
     for (size_t i = 0; i < N; ++i) out[i] = summarize(ms[i]);
@@ -165,9 +180,10 @@ int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
         s.height = h;
         if (!measure("pixels", resolved->scene, s)) return 1;
     }
-    std::printf("medians of %d interleaved runs after a warm-up, recording off; draw = llvmpipe's draw alone "
+    std::printf("medians of %d interleaved runs after a warm-up (per frame over at least %.0f ms of back-to-back "
+                "frames), recording off; draw = llvmpipe's draw alone "
                 "(uploaded, draw + glFinish); triangles at %dx%d, pixels with the sphere scene's %zu triangles\n",
-                runs, base.width, base.height, resolved->scene.triangleCount());
+                runs, kSampleMs, base.width, base.height, resolved->scene.triangleCount());
 
     if (!o.csv.empty()) {
         std::ostringstream f;
@@ -333,11 +349,12 @@ int runBenchPerf(const Options& given) {
         pixelWithin += pixel.median <= 1.05 * off.median;
         frameWithin += frame.median <= 3.0 * off.median;
     }
-    std::printf("medians of %d interleaved runs after a warm-up; m/gl = model (recording off) over the GL engine "
+    std::printf("medians of %d interleaved runs after a warm-up, each the time per frame over back-to-back frames "
+                "(at least %.0f ms of them); m/gl = model (recording off) over the GL engine "
                 "(llvmpipe: upload, draw with the stencil count, read-backs), m/draw = over llvmpipe's draw alone "
                 "(uploaded beforehand, draw + glFinish), same process; px/off, fr/off = model recording one pixel / "
                 "the whole frame over recording off\n",
-                runs);
+                runs, kSampleMs);
     // Issues 6 and 16's targets, counted over the scenes above.
     std::printf("within the targets: m/draw <= 1.0 on %d of %d scenes, m/gl <= 1.0 on %d, px/off <= 1.05 on %d, "
                 "fr/off <= 3 on %d (a frame trace's records: up to %.0f bytes per fragment, %zu of them its "
