@@ -12,6 +12,7 @@
 #include "gui_lesson_ui.h"
 #include "lesson/lesson.h"
 #include "model/model_engine.h"
+#include "trace/trace_steps.h"
 
 namespace pl::gui {
 namespace {
@@ -176,8 +177,11 @@ TEST(GuiSession, ClickedPickFillsTheInspectorInItsFrame) {
     EXPECT_EQ(ui->session().renderedPick(), picked);
 }
 
-// The stepper's ▶ button steps, and the model view's partial frame shows that
-// step in the same frame (it used to be uploaded at the next frame's start).
+// The stepper's ▶ button steps on the press, and the model view's partial frame
+// shows that step in the press's own frame: a click's press and release reach
+// ImGui in two frames, and a button that fired on the release showed its step a
+// UI frame later (issue 13: a step within one frame). Held, it steps on at the
+// keyboard's repeat rate; the release adds no step.
 TEST(GuiSession, SteppedFrameShowsInItsFrame) {
     auto ui = openLesson05Stepping();
     ASSERT_TRUE(ui);
@@ -190,17 +194,36 @@ TEST(GuiSession, SteppedFrameShowsInItsFrame) {
     ASSERT_EQ(ui->app().shownStep(), before);
     const ImVec2 nextButton(131, 532);  // ▶ in the stepper at 1280x720, scale 1 (bench/window_latency.sh)
     ui->frame([&](ImGuiIO& io) { io.MousePos = nextButton; });
-    ui->frame([&](ImGuiIO& io) {
+    ui->frame([&](ImGuiIO& io) {  // pressed: the button fires
         io.MousePos = nextButton;
         io.MouseDown[0] = true;
     });
-    ui->frame([&](ImGuiIO& io) {  // released: the button fires
+    const Step after = ui->app().selection().step;
+    ASSERT_NE(after, before) << "the press on the step button did not step in its frame";
+    EXPECT_EQ(ui->app().shownStep(), after) << "the partial frame shown is the step before";
+    ui->frame([&](ImGuiIO& io) {
         io.MousePos = nextButton;
         io.MouseDown[0] = false;
     });
-    const Step after = ui->app().selection().step;
-    ASSERT_NE(after, before) << "the click on the step button did not step";
-    EXPECT_EQ(ui->app().shownStep(), after) << "the partial frame shown is the step before";
+    EXPECT_EQ(ui->app().selection().step, after) << "the release stepped again";
+
+    // Held for a second (60 frames of 1/60 s): the press steps, and past ImGui's
+    // repeat delay (io.KeyRepeatDelay, 0.275 s) it steps again every half of
+    // io.KeyRepeatRate (0.05 s: a held mouse button repeats twice as fast as a key,
+    // IsMouseClicked), at most once a frame: 1 + 0.725 / 0.025 = 30 steps.
+    const size_t heldFrom = stepIndex(ui->session().model().trace, ui->app().selection().step);
+    for (int f = 0; f < 60; ++f)
+        ui->frame([&](ImGuiIO& io) {
+            io.MousePos = nextButton;
+            io.MouseDown[0] = true;
+        });
+    ui->frame([&](ImGuiIO& io) {
+        io.MousePos = nextButton;
+        io.MouseDown[0] = false;
+    });
+    const size_t heldTo = stepIndex(ui->session().model().trace, ui->app().selection().step);
+    EXPECT_GE(heldTo, heldFrom + 28) << "holding the step button did not step on";
+    EXPECT_LE(heldTo, heldFrom + 32) << "held for 1 s, it stepped faster than the repeat rate";
 }
 
 // While a widget is held (a drag), a job goes only for new inputs: the stepper's

@@ -28,6 +28,16 @@ float buttonWidth(const char* label) {
     return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
 }
 
+bool pressButton(const char* label, bool repeat) {
+    return ImGui::ButtonEx(label, ImVec2(0, 0), ImGuiButtonFlags_PressedOnClick | (repeat ? ImGuiButtonFlags_Repeat : 0));
+}
+
+bool pressArrowButton(const char* id, ImGuiDir dir, bool repeat) {
+    const float side = ImGui::GetFrameHeight();
+    return ImGui::ArrowButtonEx(id, dir, ImVec2(side, side),
+                                ImGuiButtonFlags_PressedOnClick | (repeat ? ImGuiButtonFlags_Repeat : 0));
+}
+
 float checkboxWidth(const char* label) {
     return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }

@@ -41,6 +41,13 @@ void sameLineIfFits(float nextWidth);
 // The width of a button / a checkbox / a radio button with this label.
 float buttonWidth(const char* label);
 float checkboxWidth(const char* label);
+// Buttons that act on the press, as a media player's transport does, not on the
+// release (ImGui's default): a click's press and release reach ImGui in two
+// frames, so a release button shows its effect a whole UI frame later (issue 13:
+// a step within one frame). With `repeat` they fire again while held, at the
+// keyboard's repeat delay and rate: hold ▶ to step on.
+bool pressButton(const char* label, bool repeat = false);
+bool pressArrowButton(const char* id, ImGuiDir dir, bool repeat = false);
 // Text wrapped at its spaces only: ImGui's own wrapping also breaks after '.' and
 // ',', which splits a number ("-2." / "0629"). Null colour: the text colour.
 void textAtSpaces(const std::string& text, const ImVec4* color = nullptr);

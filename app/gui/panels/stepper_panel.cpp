@@ -91,20 +91,20 @@ void drawStepperPanel(const StepperInputs& in, Selection& sel) {
         if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.85f, 0.55f, 0.1f, 1));
         char label[64];
         std::snprintf(label, sizeof label, "%s##stage%d", pipelineStageName(st), i);
-        if (ImGui::Button(label)) sel.step = firstStep(t, st);
+        if (pressButton(label)) sel.step = firstStep(t, st);
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%d %s", elementCount(t, st), elementNoun(stepElementOf(st), elementCount(t, st)));
         if (current) ImGui::PopStyleColor();
     }
-    if (ImGui::Button("|<")) sel.step = stepAt(t, 0);
+    if (pressButton("|<")) sel.step = stepAt(t, 0);
     sameLineIfFits(ImGui::GetFrameHeight());
-    if (ImGui::ArrowButton("##back", ImGuiDir_Left)) sel.step = previousStep(t, sel.step);
+    if (pressArrowButton("##back", ImGuiDir_Left, true)) sel.step = previousStep(t, sel.step);
     sameLineIfFits(buttonWidth("pause"));
-    if (ImGui::Button(sel.playing ? "pause" : "play ")) sel.playing = !sel.playing;
+    if (pressButton(sel.playing ? "pause" : "play ")) sel.playing = !sel.playing;
     sameLineIfFits(ImGui::GetFrameHeight());
-    if (ImGui::ArrowButton("##fwd", ImGuiDir_Right)) sel.step = nextStep(t, sel.step);
+    if (pressArrowButton("##fwd", ImGuiDir_Right, true)) sel.step = nextStep(t, sel.step);
     sameLineIfFits(buttonWidth(">|"));
-    if (ImGui::Button(">|")) sel.step = lastStep(t);
+    if (pressButton(">|")) sel.step = lastStep(t);
     const float sliderW = 160 * in.style.scale;
     sameLineIfFits(sliderW + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("steps/s").x);
     ImGui::SetNextItemWidth(sliderW);
