@@ -628,6 +628,15 @@ LineView GuiApp::lineView() const {
     return buildLineView(in);
 }
 
+std::array<float, 3> GuiApp::clearColor() {
+    constexpr float under[3] = {0.08f, 0.08f, 0.1f};  // the clear colour before the windows lost their background
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    const float bgRgb[3] = {bg.x, bg.y, bg.z};
+    std::array<float, 3> rgb{};
+    for (int i = 0; i < 3; ++i) rgb[size_t(i)] = bgRgb[i] * bg.w + under[i] * (1.0f - bg.w);
+    return rgb;
+}
+
 void GuiApp::drawLayout() {
     ImGuiIO& io = ImGui::GetIO();
     const ImGuiStyle& st = ImGui::GetStyle();
@@ -647,8 +656,9 @@ void GuiApp::drawLayout() {
     const float stepperNeeds = 2 * st.WindowPadding.y + ImGui::GetFrameHeight() + 4 * ImGui::GetFrameHeightWithSpacing() +
                                3 * line;
     const float sceneH = std::floor(std::clamp(sceneNeeds, H * 0.6f, std::max(H * 0.6f, H - stepperNeeds)));
+    // No background: the window is cleared to it (clearColor).
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground;
     const PanelStyle style{pres, scale_};
 
     ImGui::SetNextWindowPos(ImVec2(0, top));

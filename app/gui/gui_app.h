@@ -80,6 +80,13 @@ public:
     void releaseGl();
 
     bool quitRequested() const { return quit_; }
+    // The colour to clear the window to before the UI is drawn (rgb, 0–1): the
+    // three tiled windows' background (WindowBg) as it would blend over the old
+    // clear colour. The tiled windows draw no background of their own
+    // (ImGuiWindowFlags_NoBackground): llvmpipe blended their ~0.9 M pixels at
+    // 1280×720 every frame, more than half of a UI frame's pixels (issue 13),
+    // where a clear costs next to nothing.
+    static std::array<float, 3> clearColor();
     const Selection& selection() const { return sel_; }
     const FrameTimes& times() const { return times_; }
     // What the fragment inspector shows now (the --dump-inspector text).

@@ -231,7 +231,8 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                     auto t0 = std::chrono::steady_clock::now();
                     int fw = 0, fh = 0;
                     glfwGetFramebufferSize(window, &fw, &fh);
-                    clearDefaultFramebuffer(fw, fh, 0.08f, 0.08f, 0.1f);
+                    const std::array<float, 3> clear = GuiApp::clearColor();
+                    clearDefaultFramebuffer(fw, fh, clear[0], clear[1], clear[2]);
                     ImGui_ImplOpenGL3_RenderDrawData(drawData);
                     if (splitFrames) {  // measuring: llvmpipe's drawing apart from the swap's copy
                         finishGl();

@@ -87,7 +87,8 @@ double HeadlessUi::frame(const std::function<void(ImGuiIO&)>& input, float dt) {
     app_->frame(dt);
     ImGui::Render();
     auto t1 = std::chrono::steady_clock::now();
-    clearDefaultFramebuffer(width_, height_, 0.08f, 0.08f, 0.1f);
+    const std::array<float, 3> clear = GuiApp::clearColor();
+    clearDefaultFramebuffer(width_, height_, clear[0], clear[1], clear[2]);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     readDefaultFramebuffer(1, 1);  // glFinish: the picture is drawn
     auto t2 = std::chrono::steady_clock::now();
