@@ -79,6 +79,17 @@ I eachIndex(I i, Fn fn) {
         return i;
     }
 }
+// ⌊x⌋: one roundps for eight lanes (lanes.h's floorOf goes lane by lane, and
+// GCC keeps it so: 8 extracts, roundss and inserts a floor, ~19 instructions a
+// fragment in the sampler's three floors). The same value: floor is exact.
+inline float floorLanes(float x) { return std::floor(x); }
+inline FloatLanes floorLanes(FloatLanes x) {
+#ifdef __AVX__
+    return __builtin_bit_cast(FloatLanes, _mm256_floor_ps(__builtin_bit_cast(__m256, x)));
+#else
+    return floorOf(x);
+#endif
+}
 inline int laneOf(int x, int) { return x; }
 inline int laneOf(IntLanes x, int lane) { return x[lane]; }
 // std::clamp and std::min on indices (lanes.h's clampOf and minOf are for float types).
@@ -175,6 +186,36 @@ Rgba<FloatLanes> fetchDecoded(const float* level, IntLanes k) {
 #endif
 }
 
+// Texels k and k + 1 of eight lanes from a decoded level: the two neighbours a
+// bilinear lookup reads on one row when no lane wraps between them (i1 = i0 + 1),
+// one 32-byte load a lane and an 8×8 transpose instead of two 16-byte loads and
+// two 4×4 transposes (half the loads and lane extracts). The same floats.
+struct TexelPair {
+    Rgba<FloatLanes> left, right;
+};
+[[gnu::always_inline]] inline TexelPair fetchDecodedPair(const float* level, IntLanes k) {
+#ifdef __AVX__
+    auto row = [&](int lane) { return _mm256_loadu_ps(level + size_t(uint32_t(k[lane])) * 4); };
+    // x_l = r g b a (texel k) | r g b a (texel k + 1) of lane l.
+    const __m256 x0 = row(0), x1 = row(1), x2 = row(2), x3 = row(3), x4 = row(4), x5 = row(5), x6 = row(6), x7 = row(7);
+    const __m256 rg01 = _mm256_unpacklo_ps(x0, x1), ba01 = _mm256_unpackhi_ps(x0, x1);  // r0 r1 g0 g1 | (k + 1)
+    const __m256 rg23 = _mm256_unpacklo_ps(x2, x3), ba23 = _mm256_unpackhi_ps(x2, x3);
+    const __m256 rg45 = _mm256_unpacklo_ps(x4, x5), ba45 = _mm256_unpackhi_ps(x4, x5);
+    const __m256 rg67 = _mm256_unpacklo_ps(x6, x7), ba67 = _mm256_unpackhi_ps(x6, x7);
+    // Lanes 0–3 of one channel for k in the low half, for k + 1 in the high half.
+    const __m256 r03 = _mm256_shuffle_ps(rg01, rg23, 0x44), g03 = _mm256_shuffle_ps(rg01, rg23, 0xEE);
+    const __m256 b03 = _mm256_shuffle_ps(ba01, ba23, 0x44), a03 = _mm256_shuffle_ps(ba01, ba23, 0xEE);
+    const __m256 r47 = _mm256_shuffle_ps(rg45, rg67, 0x44), g47 = _mm256_shuffle_ps(rg45, rg67, 0xEE);
+    const __m256 b47 = _mm256_shuffle_ps(ba45, ba67, 0x44), a47 = _mm256_shuffle_ps(ba45, ba67, 0xEE);
+    auto low = [](__m256 a, __m256 b) { return __builtin_bit_cast(FloatLanes, _mm256_permute2f128_ps(a, b, 0x20)); };
+    auto high = [](__m256 a, __m256 b) { return __builtin_bit_cast(FloatLanes, _mm256_permute2f128_ps(a, b, 0x31)); };
+    return {{low(r03, r47), low(g03, g47), low(b03, b47), low(a03, a47)},
+            {high(r03, r47), high(g03, g47), high(b03, b47), high(a03, a47)}};
+#else
+    return {fetchDecoded(level, k), fetchDecoded(level, k + 1)};
+#endif
+}
+
 // Texel (i, j) of each lane's level, decoded: rgb through the sRGB polynomial
 // when the texture is sRGB, alpha always c/255.
 template <class F>
@@ -232,6 +273,11 @@ template <class I>
 [[gnu::always_inline]] inline I wrapIndex(TextureWrap wrap, I i, I size, bool powerOfTwo) {
     if (wrap == TextureWrap::Repeat && powerOfTwo) return i & (size - 1);
     if (wrap == TextureWrap::ClampToEdge) return clampIndex(i, I{} + 0, size - 1);
+    if (wrap == TextureWrap::MirroredRepeat && powerOfTwo) {
+        // wrapOne's mirror with i mod 2·size as i & (2·size − 1), in every lane at once.
+        const I a = (i & (2 * size - 1)) - size;
+        return (size - 1) - select(a >= 0, a, -(1 + a));
+    }
     return eachIndex(i, [&](int lane, int x) { return wrapOne(wrap, x, laneOf(size, lane)); });
 }
 
@@ -271,8 +317,8 @@ Rgba<F> filterLevel(const Texture& texture, const DecodedTexels* decoded, IntOf<
     Rgba<F> nearest{}, bilinear{};
     if (anyLane(!linear)) {
         // ⌊u'⌋, ⌊v'⌋.
-        const IntOf<F> i = wrapIndex(s.wrapS, toIntOf(floorOf(u)), width, pot);
-        const IntOf<F> j = wrapIndex(s.wrapT, toIntOf(floorOf(v)), height, pot);
+        const IntOf<F> i = wrapIndex(s.wrapS, toIntOf(floorLanes(u)), width, pot);
+        const IntOf<F> j = wrapIndex(s.wrapT, toIntOf(floorLanes(v)), height, pot);
         nearest = fetchTexel<F>(texture, level, i, j);
         if constexpr (!isLanes<F>)
             if (texels) texels->push_back({levelIndex, i, j, levelWeight, vec4Of(nearest)});
@@ -280,12 +326,21 @@ Rgba<F> filterLevel(const Texture& texture, const DecodedTexels* decoded, IntOf<
     if (anyLane(linear)) {
         // The four texels around (u' − ½, v' − ½); a, b are the weights of i1 and j1.
         const F us = u - 0.5f, vs = v - 0.5f;
-        const F i0f = floorOf(us), j0f = floorOf(vs);
+        const F i0f = floorLanes(us), j0f = floorLanes(vs);
         const F a = us - i0f, b = vs - j0f;
         const IntOf<F> i0 = wrapIndex(s.wrapS, toIntOf(i0f), width, pot);
         const IntOf<F> i1 = wrapIndex(s.wrapS, toIntOf(i0f) + 1, width, pot);
         const IntOf<F> j0 = wrapIndex(s.wrapT, toIntOf(j0f), height, pot);
         const IntOf<F> j1 = wrapIndex(s.wrapT, toIntOf(j0f) + 1, height, pot);
+        if constexpr (isLanes<F>) {
+            if (level.sharedDecoded && !anyLane(i1 != i0 + 1)) {
+                // Each row's two texels side by side in the decoded copy: one load a lane a row.
+                const TexelPair p0 = fetchDecodedPair(level.sharedDecoded, j0 * width + i0);
+                const TexelPair p1 = fetchDecodedPair(level.sharedDecoded, j1 * width + i0);
+                bilinear = lerp(b, lerp(a, p0.left, p0.right), lerp(a, p1.left, p1.right));
+                return select(linear, bilinear, nearest);
+            }
+        }
         // Row by row (s first, then t), so that eight lanes hold few texels at once.
         const Rgba<F> t00 = fetchTexel<F>(texture, level, i0, j0), t10 = fetchTexel<F>(texture, level, i1, j0);
         const Rgba<F> row0 = lerp(a, t00, t10);
@@ -360,7 +415,7 @@ Lod<F> textureLodOf(const Texture& texture, const QuadOf<F>& quad) {
         return lod;
     }
     // Levels ⌊λ⌋ and ⌊λ⌋ + 1, weight λ − ⌊λ⌋, clamped to the chain with the weight zeroed at the ends.
-    const F ipart = floorOf(lod.lambda);
+    const F ipart = floorLanes(lod.lambda);
     F fpart = lod.lambda - ipart;
     IntOf<F> level = toIntOf(clampOf(ipart, splat<F>(-1.0f), splat<F>(float(lastLevel) + 1.0f)));
     const MaskOf<F> below = level < 0;
