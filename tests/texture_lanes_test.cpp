@@ -203,3 +203,97 @@ TEST(TextureLanes, DecodedCopyFollowsTheTexture) {
     large.levels = {TextureImage{2049, 2048, std::vector<uint8_t>(size_t(2049) * 2048 * 4)}};
     EXPECT_FALSE(decodedTexelsOf(large));  // 4,196,352 texels > 2^22
 }
+
+// Groups as the frame makes them: eight neighbouring pixels of one row, every
+// lane one quad's derivatives (one level), uv in and around [0, 1] so that most
+// groups read both texels of each bilinear row side by side in the decoded copy
+// (the sampler's paired load) and some wrap between them at an edge (the texel by
+// texel path): every filter, wrap mode and size, power of two and not, from the
+// decoded copy against the one-lookup sampler, bit for bit.
+TEST(TextureLanes, RowGroupsFromTheDecodedCopyAreTheOneLookupBitForBit) {
+    std::mt19937 rng(20261221);
+    auto uniform = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    auto pick = [&](int n) { return int(rng() % uint32_t(n)); };
+    const int sizes[] = {2, 16, 37, 64, 256};
+    int lookups = 0, mismatches = 0;
+    for (int t = 0; t < 300; ++t) {
+        Texture texture;
+        texture.srgb = pick(2) == 1;
+        TextureImage image;
+        image.width = sizes[pick(5)];
+        image.height = sizes[pick(5)];
+        image.rgba8.resize(size_t(image.width) * size_t(image.height) * 4);
+        for (uint8_t& b : image.rgba8) b = uint8_t(rng());
+        texture.levels = buildMipChain(image, texture.srgb);
+        texture.sampler.minFilter = kMinFilters[pick(6)];
+        texture.sampler.magFilter = pick(2) ? TextureFilter::Linear : TextureFilter::Nearest;
+        texture.sampler.wrapS = kWraps[pick(3)];
+        texture.sampler.wrapT = kWraps[pick(3)];
+        const std::shared_ptr<const DecodedTexels> decoded = decodedTexelsOf(texture);
+        ASSERT_TRUE(decoded);
+        for (int group = 0; group < 40; ++group) {
+            // A pixel's step in uv: magnified up to minified by 64 texels a pixel.
+            const float step = std::pow(2.0f, uniform(-8.0f, 6.0f)) / float(image.width);
+            const glm::vec2 dx(step, uniform(-0.2f, 0.2f) * step), dy(uniform(-0.2f, 0.2f) * step, step);
+            const glm::vec2 start(uniform(-1.5f, 2.5f), uniform(-1.5f, 2.5f));
+            UvLanes uv;
+            QuadUvLanes quad;
+            for (int l = 0; l < kLanes; ++l) {
+                const glm::vec2 p = start + float(l) * dx;
+                uv.u[l] = p.x, uv.v[l] = p.y;
+                quad.atOrigin.u[l] = p.x, quad.atOrigin.v[l] = p.y;
+                quad.atRight.u[l] = p.x + dx.x, quad.atRight.v[l] = p.y + dx.y;
+                quad.atAbove.u[l] = p.x + dy.x, quad.atAbove.v[l] = p.y + dy.y;
+            }
+            const RgbaLanes lanes = sampleTexture(texture, uv, quad, decoded.get());
+            for (int l = 0; l < kLanes; ++l) {
+                const QuadUv q{{quad.atOrigin.u[l], quad.atOrigin.v[l]},
+                               {quad.atRight.u[l], quad.atRight.v[l]},
+                               {quad.atAbove.u[l], quad.atAbove.v[l]}};
+                const glm::vec4 one = sampleTexture(texture, {uv.u[l], uv.v[l]}, q);
+                const float lane[4] = {lanes.r[l], lanes.g[l], lanes.b[l], lanes.a[l]};
+                ++lookups;
+                for (int k = 0; k < 4; ++k)
+                    if (!sameFloat(lane[k], one[k]) && ++mismatches <= 5)
+                        ADD_FAILURE() << "texture " << t << " group " << group << " lane " << l << " channel " << k
+                                      << ": lanes " << lane[k] << ", one lookup " << one[k];
+            }
+        }
+    }
+    EXPECT_EQ(mismatches, 0) << "of " << lookups;
+}
+
+// The paired load against bilinear filtering worked out by hand: a 4×2 linear
+// texture whose red channel is 10·x + 100·y (codes), LINEAR, no mip chain, REPEAT;
+// eight lanes at u' = 1.25 … 2.125 texels on row v' = 0.75 (no lane wraps). With
+// a = u' − ½ − ⌊u' − ½⌋ and b = 0.25, red = (10·(i0 + a) + 100·b)/255 by eq. 8.11
+// to within rounding, and bit for bit the three float lerps (s first, then t)
+// that llvmpipe does (docs/textures.md).
+TEST(TextureLanes, PairedBilinearRowMatchesEquation8_11) {
+    Texture texture;
+    texture.srgb = false;
+    texture.sampler.magFilter = texture.sampler.minFilter = TextureFilter::Linear;
+    TextureImage image;
+    image.width = 4;
+    image.height = 2;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) image.rgba8.insert(image.rgba8.end(), {uint8_t(10 * x + 100 * y), 0, 0, 255});
+    texture.levels = {image};
+    const std::shared_ptr<const DecodedTexels> decoded = decodedTexelsOf(texture);
+    UvLanes uv;
+    for (int l = 0; l < kLanes; ++l) uv.u[l] = (1.25f + 0.125f * float(l)) / 4.0f, uv.v[l] = 0.75f / 2.0f;
+    const QuadUvLanes quad{uv, uv, uv};  // no derivatives: magnified, level 0
+    const RgbaLanes lanes = sampleTexture(texture, uv, quad, decoded.get());
+    for (int l = 0; l < kLanes; ++l) {
+        const float us = 1.25f + 0.125f * float(l) - 0.5f;  // u' − ½ in [0.75, 1.625]
+        const int i0 = int(std::floor(us));
+        const float a = us - float(i0), b = 0.25f;
+        auto red = [](int x, int y) { return float(10 * x + 100 * y) * (1.0f / 255.0f); };  // unorm8: c·(1/255)
+        const float row0 = red(i0, 0) + a * (red(i0 + 1, 0) - red(i0, 0));
+        const float row1 = red(i0, 1) + a * (red(i0 + 1, 1) - red(i0, 1));
+        const float expected = row0 + b * (row1 - row0);
+        EXPECT_TRUE(sameFloat(lanes.r[l], expected)) << "lane " << l << ": " << lanes.r[l] << " vs " << expected;
+        EXPECT_NEAR(lanes.r[l], (10.0f * (float(i0) + a) + 100.0f * b) / 255.0f, 1e-6f) << "lane " << l;
+        EXPECT_EQ(lanes.a[l], 1.0f);
+    }
+}

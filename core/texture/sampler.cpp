@@ -90,6 +90,17 @@ inline FloatLanes floorLanes(FloatLanes x) {
     return floorOf(x);
 #endif
 }
+// Whether any lane of a mask holds: one vptest (lanes.h's anyLane tests lane by
+// lane; the sampler asks five to eight times a group).
+inline bool anyLaneOf(bool mask) { return mask; }
+inline bool anyLaneOf(IntLanes mask) {
+#ifdef __AVX__
+    const __m256i m = __builtin_bit_cast(__m256i, mask);
+    return !_mm256_testz_si256(m, m);
+#else
+    return anyLane(mask);
+#endif
+}
 inline int laneOf(int x, int) { return x; }
 inline int laneOf(IntLanes x, int lane) { return x[lane]; }
 // std::clamp and std::min on indices (lanes.h's clampOf and minOf are for float types).
@@ -149,7 +160,7 @@ LevelOf<F> levelOf(const Texture& texture, IntOf<F> index, const DecodedTexels* 
     LevelOf<F> l;
     l.index = index;
     const TextureImage& first = texture.levels[size_t(laneOf(index, 0))];
-    if (!anyLane(index != laneOf(index, 0))) {
+    if (!anyLaneOf(index != laneOf(index, 0))) {
         l.width = IntOf<F>{} + first.width;
         l.height = IntOf<F>{} + first.height;
         l.sharedTexels = first.rgba8.data();
@@ -315,7 +326,7 @@ Rgba<F> filterLevel(const Texture& texture, const DecodedTexels* decoded, IntOf<
     const TextureImage& base = texture.levels[0];
     const bool pot = (base.width & (base.width - 1)) == 0 && (base.height & (base.height - 1)) == 0;
     Rgba<F> nearest{}, bilinear{};
-    if (anyLane(!linear)) {
+    if (anyLaneOf(!linear)) {
         // ⌊u'⌋, ⌊v'⌋.
         const IntOf<F> i = wrapIndex(s.wrapS, toIntOf(floorLanes(u)), width, pot);
         const IntOf<F> j = wrapIndex(s.wrapT, toIntOf(floorLanes(v)), height, pot);
@@ -323,7 +334,7 @@ Rgba<F> filterLevel(const Texture& texture, const DecodedTexels* decoded, IntOf<
         if constexpr (!isLanes<F>)
             if (texels) texels->push_back({levelIndex, i, j, levelWeight, vec4Of(nearest)});
     }
-    if (anyLane(linear)) {
+    if (anyLaneOf(linear)) {
         // The four texels around (u' − ½, v' − ½); a, b are the weights of i1 and j1.
         const F us = u - 0.5f, vs = v - 0.5f;
         const F i0f = floorLanes(us), j0f = floorLanes(vs);
@@ -333,7 +344,7 @@ Rgba<F> filterLevel(const Texture& texture, const DecodedTexels* decoded, IntOf<
         const IntOf<F> j0 = wrapIndex(s.wrapT, toIntOf(j0f), height, pot);
         const IntOf<F> j1 = wrapIndex(s.wrapT, toIntOf(j0f) + 1, height, pot);
         if constexpr (isLanes<F>) {
-            if (level.sharedDecoded && !anyLane(i1 != i0 + 1)) {
+            if (level.sharedDecoded && !anyLaneOf(i1 != i0 + 1)) {
                 // Each row's two texels side by side in the decoded copy: one load a lane a row.
                 const TexelPair p0 = fetchDecodedPair(level.sharedDecoded, j0 * width + i0);
                 const TexelPair p1 = fetchDecodedPair(level.sharedDecoded, j1 * width + i0);
@@ -404,7 +415,7 @@ Lod<F> textureLodOf(const Texture& texture, const QuadOf<F>& quad) {
     const int lastLevel = int(texture.levels.size()) - 1;
     const IntOf<F> last = IntOf<F>{} + lastLevel;
     const TextureFilter minFilter = texture.sampler.minFilter;
-    if (!isMipmapped(minFilter) || !anyLane(!lod.magnified)) return lod;
+    if (!isMipmapped(minFilter) || !anyLaneOf(!lod.magnified)) return lod;
     const IntOf<F> zero = IntOf<F>{};
     if (minFilter == TextureFilter::NearestMipmapNearest || minFilter == TextureFilter::LinearMipmapNearest) {
         // e = ⌊log2 ρ²⌋, the binary exponent (ρ² > 1 here: a normal number, or ∞
@@ -446,7 +457,7 @@ Rgba<F> sampleWith(const Texture& texture, const DecodedTexels* decoded, UvOf<F>
     if constexpr (!isLanes<F>)
         if (twoLevels) w0 = 1.0f - lod.levelWeight, w1 = lod.levelWeight;
     const Rgba<F> c0 = filterLevel<F>(texture, decoded, lod.level0, linear, uv, w0, texels);
-    if (!anyLane(twoLevels)) return c0;
+    if (!anyLaneOf(twoLevels)) return c0;
     const Rgba<F> c1 = filterLevel<F>(texture, decoded, lod.level1, linear, uv, w1, texels);
     return select(twoLevels, lerp(lod.levelWeight, c0, c1), c0);
 }
