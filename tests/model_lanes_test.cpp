@@ -280,6 +280,28 @@ TEST(Lanes, InterpolationMatchesOneFragmentAtATime) {
                 for (int k = 0; k < kVaryingFloats; ++k)
                     ASSERT_EQ(bits(f.varyings[k][i]), bits(one.varyings[k])) << "triangle " << t << " component " << k;
             }
+            // uv alone (the texture's quad pixels, stage6_texture.cpp), at these pixels and at
+            // their quad neighbours on the other row, often outside the triangle (helper pixels),
+            // with this triangle's settings and with the defaults (double, perspective-correct,
+            // smooth uv: interpolateVec2Lanes' own four-lane path).
+            const int uv = kVaryingOffset[int(Varying::Uv)];
+            RenderSettings defaults = settings;
+            defaults.precision = Precision::Double;
+            defaults.interpolation = InterpolationMethod::PerspectiveCorrect;
+            defaults.qualifiers[int(Varying::Uv)] = Qualifier::Smooth;
+            for (const int dy : {0, 1, 2, 3}) {
+                const RenderSettings& s = dy < 2 ? defaults : settings;
+                const IntLanes y = dy % 2 ? f.y ^ 1 : f.y;
+                FragmentLanes scratch;
+                scratch.count = kLanes;
+                FloatLanes u, w;
+                interpolateVec2Lanes(compact, setup, s, uv, f.x, y, u, w, scratch);
+                for (int i = 0; i < kLanes; ++i) {
+                    InterpolatedFragment one = interpolateFragment(v, setup, f.x[i], y[i], s);
+                    ASSERT_EQ(bits(u[i]), bits(one.varyings[uv])) << "triangle " << t << " lane " << i;
+                    ASSERT_EQ(bits(w[i]), bits(one.varyings[uv + 1])) << "triangle " << t << " lane " << i;
+                }
+            }
         }
     }
 }

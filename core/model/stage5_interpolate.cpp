@@ -126,4 +126,47 @@ void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& se
     else varyingLanes<DoubleLanes>(v, setup, settings, varyingMask, f);
 }
 
+void interpolateVec2Lanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
+                          int component, IntLanes x, IntLanes y, FloatLanes& outU, FloatLanes& outV,
+                          FragmentLanes& scratch) {
+    int varying = 0;
+    while (varying + 1 < kVaryingCount && kVaryingOffset[varying + 1] <= component) ++varying;
+    if (settings.precision != Precision::Double || settings.interpolation != InterpolationMethod::PerspectiveCorrect ||
+        settings.qualifiers[varying] != Qualifier::Smooth) {
+        scratch.x = x, scratch.y = y;
+        interpolateVaryingsLanes(v, setup, settings, 1u << varying, scratch);
+        outU = scratch.varyings[component], outV = scratch.varyings[component + 1];
+        return;
+    }
+    // The same operations in the same order as screenBarycentricsAt, invWAt,
+    // perspectiveWeights and blendComponent in double (no FMA: -ffp-contract=off).
+    typedef double D4 __attribute__((vector_size(32)));
+    typedef int32_t I4 __attribute__((vector_size(16)));
+    typedef float F4 __attribute__((vector_size(16)));
+    auto d4 = [](double e) { return D4{e, e, e, e}; };
+    const D4 half = d4(0.5), inv = d4(setup.invDoubleAreaWindow);
+    const D4 iw0 = d4(v[0].invW), iw1 = d4(v[1].invW), iw2 = d4(v[2].invW);
+    auto blend = [&](const D4& w0, const D4& w1, const D4& w2, int k) {
+        return __builtin_convertvector(w0 * d4(v[0].varyings[k]) + w1 * d4(v[1].varyings[k]) + w2 * d4(v[2].varyings[k]),
+                                       F4);
+    };
+    F4 u[2], t[2];
+    for (int h = 0; h < 2; ++h) {
+        const I4 xi = h ? __builtin_shufflevector(x, x, 4, 5, 6, 7) : __builtin_shufflevector(x, x, 0, 1, 2, 3);
+        const I4 yi = h ? __builtin_shufflevector(y, y, 4, 5, 6, 7) : __builtin_shufflevector(y, y, 0, 1, 2, 3);
+        const D4 px = __builtin_convertvector(xi, D4) + half, py = __builtin_convertvector(yi, D4) + half;
+        D4 dx[3], dy[3];
+        for (int i = 0; i < 3; ++i) dx[i] = d4(setup.posWindowXY[i].x) - px, dy[i] = d4(setup.posWindowXY[i].y) - py;
+        const D4 b0 = (dx[1] * dy[2] - dy[1] * dx[2]) * inv;
+        const D4 b1 = (dx[2] * dy[0] - dy[2] * dx[0]) * inv;
+        const D4 b2 = (dx[0] * dy[1] - dy[0] * dx[1]) * inv;
+        const D4 invW = b0 * iw0 + b1 * iw1 + b2 * iw2;
+        const D4 w0 = b0 * iw0 / invW, w1 = b1 * iw1 / invW, w2 = b2 * iw2 / invW;
+        u[h] = blend(w0, w1, w2, component);
+        t[h] = blend(w0, w1, w2, component + 1);
+    }
+    outU = __builtin_shufflevector(u[0], u[1], 0, 1, 2, 3, 4, 5, 6, 7);
+    outV = __builtin_shufflevector(t[0], t[1], 0, 1, 2, 3, 4, 5, 6, 7);
+}
+
 }  // namespace pl

@@ -106,6 +106,17 @@ void interpolateDepthLanes(const TriangleSetup& setup, FragmentLanes& f);
 void interpolateVaryingsLanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
                               uint32_t varyingMask, FragmentLanes& f);
 
+// One smooth vec2 varying (uv, at component `component` of the vertices'
+// varyings) at eight pixels (x, y): bit for bit what interpolateVaryingsLanes
+// gives there, for the texture's quad pixels (stage6_texture.cpp). With double
+// precision and perspective-correct interpolation (the defaults) it is
+// eq. 14.9 on four lanes at a time, which fit in registers (the eight-lane
+// double form spills: 228 instructions a call against ~110); otherwise the
+// general code. `scratch` is the general code's, only read at x and y.
+void interpolateVec2Lanes(const TriangleVertices& v, const TriangleSetup& setup, const RenderSettings& settings,
+                          int component, IntLanes x, IntLanes y, FloatLanes& outU, FloatLanes& outV,
+                          FragmentLanes& scratch);
+
 // Any number of varying slots, for a shader draw (core/model/shader_draw.cpp),
 // whose varyings are a program's, not the lit shader's. Slots are listed by
 // qualifier (an integer slot is flat: its bits are copied); the lists are made

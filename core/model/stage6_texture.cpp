@@ -81,9 +81,9 @@ void sampleTextureLanes(const Texture& texture, const TriangleVertices& v, const
     FragmentLanes& pixels = scratch.lanes;
     pixels.count = kLanes;
     auto uvAt = [&](IntLanes x, IntLanes y) {
-        pixels.x = x, pixels.y = y;
-        interpolateVaryingsLanes(v, setup, settings, kUvMask, pixels);
-        return UvLanes{pixels.varyings[u], pixels.varyings[u + 1]};
+        UvLanes uv;
+        interpolateVec2Lanes(v, setup, settings, u, x, y, uv.u, uv.v, pixels);
+        return uv;
     };
     const IntLanes partnerX = f.x ^ 1, otherY = f.y ^ 1;
     const UvLanes own{f.varyings[u], f.varyings[u + 1]};
