@@ -304,3 +304,10 @@ if(PIPELENS_SANITIZE)
   set_tests_properties(gui_glx_engine PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:exitcode=86:detect_stack_use_after_return=0:strict_string_checks=1")
 endif()
+
+# Issue 13 point 4 as walked in a real window (session 10): each defect found there, replayed headless.
+add_executable(test_gui_desktop_walk gui_desktop_walk_test.cpp)
+target_link_libraries(test_gui_desktop_walk PRIVATE pipelens_gui GTest::gtest_main)
+target_include_directories(test_gui_desktop_walk PRIVATE /usr/include/imgui)
+target_compile_definitions(test_gui_desktop_walk PRIVATE PIPELENS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_gui_desktop_walk PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)

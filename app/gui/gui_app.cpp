@@ -668,6 +668,14 @@ void GuiApp::drawLayout() {
         in.glUnavailable = session_.glError();
         in.updating = session_.busy();
         in.style = style;
+        // The lines below the images (the session's error, the message) get their room first.
+        if (std::optional<Status> s = traceExport_.takeResult())
+            message_ = *s ? "wrote " + traceExportPath_ : s->error->message();
+        const float okW = ImGui::CalcTextSize("ok").x + 2 * ImGui::GetStyle().FramePadding.x;
+        if (!session_.error().empty())
+            in.reservedBelow += ImGui::CalcTextSize(session_.error().c_str(), nullptr, false, ImGui::GetContentRegionAvail().x).y +
+                                ImGui::GetStyle().ItemSpacing.y;
+        if (!message_.empty()) in.reservedBelow += textAtSpacesHeight(message_, okW);
         const std::optional<Pick> pickBefore = sel_.pick;
         drawSceneViewPanel(in, sel_);
         // A click picked a new pixel: its job (the model's pixel alone, ~1 ms)
@@ -675,13 +683,11 @@ void GuiApp::drawLayout() {
         // this same frame has the new pick's rows (issue 13: a pick within 20 ms).
         if (sel_.pick != pickBefore) session_.update(sel_);
         if (!session_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", session_.error().c_str());
-        if (std::optional<Status> s = traceExport_.takeResult())
-            message_ = *s ? "wrote " + traceExportPath_ : s->error->message();
         if (!message_.empty()) {
             // Wrapped at spaces (a long path stays whole), "ok" after it only where it fits.
             const ImVec4 messageColor(1, 0.75f, 0.3f, 1);
             textAtSpaces(message_, &messageColor);
-            sameLineIfFits(ImGui::CalcTextSize("ok").x + 2 * ImGui::GetStyle().FramePadding.x);
+            sameLineIfFits(okW);
             if (ImGui::SmallButton("ok")) message_.clear();
         }
         ImGui::PopTextWrapPos();

@@ -180,9 +180,15 @@ void GuiApp::drawFileMenu() {
         ImGui::EndMenu();
     }
     ImGui::SetNextItemWidth(280 * scale_);
-    ImGui::InputTextWithHint("##path", ".gltf / .glb path (or drop a file)", openPath_, sizeof openPath_);
+    // Enter in the field opens the file as the button does; either closes the menu
+    // (a menu left open over the views took the next click to close it).
+    const bool entered = ImGui::InputTextWithHint("##path", ".gltf / .glb path (or drop a file)", openPath_,
+                                                  sizeof openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if (ImGui::Button("open") && openPath_[0]) dropFiles({std::string(openPath_)});
+    if ((ImGui::Button("open") || entered) && openPath_[0]) {
+        dropFiles({std::string(openPath_)});
+        ImGui::CloseCurrentPopup();
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("undo", "Ctrl+Z", false, !undo_.empty())) undo();
     if (ImGui::MenuItem("redo", "Ctrl+Shift+Z", false, !redo_.empty())) redo();

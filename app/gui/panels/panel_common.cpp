@@ -1,6 +1,7 @@
 #include "gui/panels/panels.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 
@@ -66,6 +67,44 @@ void textAtSpaces(const std::string& text, const ImVec4* color) {
     if (first) ImGui::TextUnformatted("");
     ImGui::EndGroup();
     if (color) ImGui::PopStyleColor();
+}
+
+float textAtSpacesHeight(const std::string& text, float trailingWidth) {
+    // textAtSpaces' own line breaking, counted instead of drawn.
+    const float spaceW = ImGui::CalcTextSize(" ").x;
+    const float width = std::max(1.0f, ImGui::GetContentRegionAvail().x);
+    const float itemSpacing = ImGui::GetStyle().ItemSpacing.x;
+    int lines = 1;
+    float x = 0;       // where the line's last word ends
+    float widest = 0;  // the group's right edge: sameLineIfFits puts a button after that, not after the last line
+    bool first = true;
+    for (size_t at = 0, spaces = 0; at < text.size();) {
+        if (text[at] == ' ') {
+            ++spaces;
+            ++at;
+            continue;
+        }
+        size_t end = text.find(' ', at);
+        if (end == std::string::npos) end = text.size();
+        const float wordW = ImGui::CalcTextSize(text.c_str() + at, text.c_str() + end).x;
+        if (!first && x + spaceW * float(spaces) + wordW <= width) {
+            x += spaceW * float(spaces) + wordW;
+        } else {
+            if (!first) ++lines;
+            // A word wider than the line is wrapped inside by ImGui: as many lines as it needs.
+            const int inside = std::max(1, int(std::ceil(wordW / width)));
+            lines += inside - 1;
+            x = inside > 1 ? width : wordW;
+        }
+        widest = std::max(widest, x);
+        first = false;
+        spaces = 0;
+        at = end;
+    }
+    const float lineH = ImGui::GetTextLineHeightWithSpacing();
+    float h = float(lines) * lineH;
+    if (trailingWidth > 0 && widest + itemSpacing + trailingWidth > width) h += lineH;  // on a line of its own (a small button)
+    return h;
 }
 
 std::vector<std::string>& wordsSplitByWrap() {

@@ -44,6 +44,10 @@ float checkboxWidth(const char* label);
 // Text wrapped at its spaces only: ImGui's own wrapping also breaks after '.' and
 // ',', which splits a number ("-2." / "0629"). Null colour: the text colour.
 void textAtSpaces(const std::string& text, const ImVec4* color = nullptr);
+// The height textAtSpaces(text) takes at the current type and content width, with
+// `trailingWidth` more on its last line (an "ok" button put there by sameLineIfFits):
+// for a panel that must leave room for text drawn after it.
+float textAtSpacesHeight(const std::string& text, float trailingWidth = 0.0f);
 // The same for printf-style text (ImGui::Text's arguments).
 void textAtSpacesf(const char* format, ...) IM_FMTARGS(1);
 // The words textAtSpaces has drawn wider than their line (ImGui then breaks them
@@ -82,6 +86,7 @@ struct SceneViewInputs {
     const FrameComparison* comparison = nullptr;
     std::string glUnavailable;          // why there is no GL image, if not
     bool updating = false;              // newer images are being rendered; these are the last ones
+    float reservedBelow = 0;            // the height of what the caller draws below (its message line)
     PanelStyle style;
 };
 void drawSceneViewPanel(const SceneViewInputs& in, Selection& selection);

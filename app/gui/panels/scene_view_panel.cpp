@@ -104,8 +104,21 @@ void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
     if (in.width <= 0 || in.height <= 0) return;
 
     const float avail = ImGui::GetContentRegionAvail().x;
-    // Below the images: the comparison line (wrapped: up to two lines at large type).
-    const float availH = ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing() * 3.2f;
+    // Below the images: the comparison line (wrapped: up to two lines at large type),
+    // and whatever the caller draws below (a message): the images give way so both show
+    // without scrolling (a File ▸ error sat under the fold in presentation mode at 1280×720).
+    char comparisonText[256] = "";
+    if (in.comparison && in.comparison->width > 0) {
+        const FrameComparison& c = *in.comparison;
+        std::snprintf(comparisonText, sizeof comparisonText,
+                      "model vs GL: %llu px covered by both, %llu only model, %llu only GL; max |Δ| %d/255, mean %.3f",
+                      (unsigned long long)c.coveredBoth, (unsigned long long)c.coveredOnlyA,
+                      (unsigned long long)c.coveredOnlyB, c.maxDelta, c.meanDelta);
+    }
+    const float captionH = ImGui::GetTextLineHeightWithSpacing();
+    const float comparisonH = comparisonText[0] ? textAtSpacesHeight(comparisonText) : 0.0f;
+    const float availH = ImGui::GetContentRegionAvail().y - captionH - ImGui::GetStyle().ItemSpacing.y - comparisonH -
+                         in.reservedBelow;
     const float aspect = float(in.height) / float(in.width);
     const bool two = sel.view == SceneView::SideBySide;
     float w = two ? (avail - ImGui::GetStyle().ItemSpacing.x) * 0.5f : avail;
@@ -153,12 +166,7 @@ void drawSceneViewPanel(const SceneViewInputs& in, Selection& sel) {
         case SceneView::Model: one(in.model, modelCaption, true); break;
         case SceneView::Difference: one(in.difference, "difference: grey equal, yellow colour differs, red only model, blue only GL", false); break;
     }
-    if (in.comparison && in.comparison->width > 0) {
-        const FrameComparison& c = *in.comparison;
-        textAtSpacesf("model vs GL: %llu px covered by both, %llu only model, %llu only GL; max |Δ| %d/255, mean %.3f",
-                    (unsigned long long)c.coveredBoth, (unsigned long long)c.coveredOnlyA,
-                    (unsigned long long)c.coveredOnlyB, c.maxDelta, c.meanDelta);
-    }
+    if (comparisonText[0]) textAtSpaces(comparisonText);
 }
 
 }  // namespace pl::gui
