@@ -5,13 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <cfloat>
+#include <cmath>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <GLFW/glfw3.h>  // key codes, as imgui_impl_glfw fills io.KeysDown
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include "gui/inspector_view.h"
 #include "gui_lesson_ui.h"
+#include "model/model_engine.h"
 
 namespace pl::gui {
 namespace {
@@ -99,6 +104,58 @@ TEST(GuiDesktopWalk, TheMessageLineShowsWithoutScrolling) {
             << (presentation ? "presentation: " : "") << "content reaches y=" << scene->DC.CursorMaxPos.y
             << ", visible to y=" << scene->InnerClipRect.Max.y;
     }
+}
+
+// The numbers after the first " = " of a row's text, in order ("(0.53, 0.75, 1.07) · 0.8188^64" → 0.53 0.75 1.07 0.8188 64).
+std::vector<double> numbersAfterEquals(const std::string& text) {
+    std::vector<double> out;
+    const size_t eq = text.find(" = ");
+    if (eq == std::string::npos) return out;
+    const char* p = text.c_str() + eq + 3;
+    while (*p) {
+        if ((*p >= '0' && *p <= '9') || (*p == '-' && p[1] >= '0' && p[1] <= '9')) {
+            char* end = nullptr;
+            out.push_back(std::strtod(p, &end));
+            p = end;
+        } else {
+            ++p;
+        }
+    }
+    return out;
+}
+
+// Seen in the inspector (lesson 05, the fill light at image pixel (215, 300)): the
+// specular line read "β · C_s · (n·h)^(4α) · (n·l), cosine 0.8188" — one number of
+// four, where the diffuse line beside it gave them all. Now it gives β, C_s, the
+// cosine and its power k, n·l; multiplied out by hand here they are the row's value.
+TEST(GuiDesktopWalk, TheSpecularLineGivesEveryFactorWithItsNumber) {
+    auto lesson = loadLesson("05-point-lights", lessonDir());
+    ASSERT_TRUE(lesson) << lesson.error().message();
+    const int x = 215, y = lesson->settings.height - 1 - 300;
+    auto model = renderModel(lesson->scene, lesson->settings, TraceRequest::pixel(x, y));
+    ASSERT_TRUE(model.ok());
+    InspectorInputs in;
+    in.scene = &lesson->scene;
+    in.model = &*model;
+    in.windowX = x;
+    in.windowY = y;
+    const InspectorView view = buildInspectorView(in);
+    ASSERT_FALSE(view.fragments.empty());
+    int checked = 0;
+    for (const InspectorRow& r : view.fragments[0].rows) {
+        if (r.label != "specular" || r.text.rfind("0: not lit", 0) == 0) continue;
+        const std::vector<double> n = numbersAfterEquals(r.text);
+        ASSERT_EQ(n.size(), 9u) << "β (3), C_s (3), cosine, power, n·l in: " << r.text;
+        ASSERT_EQ(r.values.size(), 3u);
+        // Blinn-Phong: k = 4α, α = 16 in lesson 05's material.
+        EXPECT_EQ(n[7], 4.0 * double(lesson->scene.meshes[0].material.alpha)) << r.text;
+        for (int c = 0; c < 3; ++c) {
+            const double byHand = n[size_t(c)] * n[size_t(3 + c)] * std::pow(n[6], n[7]) * n[8];
+            EXPECT_NEAR(byHand, r.values[size_t(c)], 0.01 * std::fabs(r.values[size_t(c)]) + 1e-9) << r.text;
+        }
+        ++checked;
+    }
+    EXPECT_GT(checked, 0) << "no lit specular line at this pixel";
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "model/shading.h"  // specularExponent: the power the lobe is raised to
+
 namespace pl::gui {
 
 namespace {
@@ -28,6 +30,13 @@ std::string fmt(double v, int precision = 4) {
     std::string text = buf;
     if (text[0] == '-' && text.find_first_not_of("0.", 1) == std::string::npos) text.erase(0, 1);
     return text;
+}
+
+// An exponent as written ("128", "15.6"), not padded to four decimals.
+std::string shortNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return buf;
 }
 
 const char* specularForm(Brdf b) {
@@ -250,8 +259,18 @@ InspectorView buildInspectorView(const InspectorInputs& in) {
                         " · " + fmt(double(in.scene && prim.mesh < in.scene->meshes.size()
                                                ? in.scene->meshes[prim.mesh].material.rho : 0.0f), 3) +
                         "/π · " + fmt(l.nDotL, 4));
+                // Every factor with its number (issue 13: the line had only the cosine): β, C_s,
+                // the clamped cosine raised to k (α, or 4α for Blinn-Phong: core's specularExponent), n·l.
+                const Material* mat = in.scene && prim.mesh < in.scene->meshes.size() ? &in.scene->meshes[prim.mesh].material
+                                                                                      : nullptr;
+                std::string numbers = brdf == Brdf::Lambert
+                                          ? "0"
+                                          : fmt(l.specularCosine, 4) + "^" +
+                                                (mat ? shortNumber(shading::specularExponent(brdf, mat->alpha)) : std::string("k"));
                 row(sec, "specular", "shader", key + "specular", vals(l.specular),
-                    "β · C_s · " + std::string(specularForm(brdf)) + " · (n·l), cosine " + fmt(l.specularCosine, 4));
+                    "β · C_s · " + std::string(specularForm(brdf)) + " · (n·l) = " + formatValues(vals(l.beta), 4) + " · " +
+                        (mat ? formatValues(vals(mat->Cs), 3) : std::string("C_s")) + " · " + numbers + " · " +
+                        fmt(l.nDotL, 4));
             }
         }
         // L_o with every term's numbers, in the order the shader adds them.
