@@ -17,6 +17,7 @@
 #include "gui/inspector_view.h"
 #include "gui_lesson_ui.h"
 #include "model/model_engine.h"
+#include "scene/gltf_loader.h"
 
 namespace pl::gui {
 namespace {
@@ -156,6 +157,25 @@ TEST(GuiDesktopWalk, TheSpecularLineGivesEveryFactorWithItsNumber) {
         ++checked;
     }
     EXPECT_GT(checked, 0) << "no lit specular line at this pixel";
+}
+
+// Seen in the window: `pipelens gui FILE.glb` opened on a Lesson tab with no title and
+// no word of what it shows, where the same file dropped on the window says "No lesson
+// is open: this is the file …" above its notes. Started on a file, it says the same.
+TEST(GuiDesktopWalk, AWindowStartedOnAFileSaysNoLessonIsOpen) {
+    const std::string box = std::string(PIPELENS_TEST_DATA) + "/gltf/Box.gltf";
+    auto scene = loadGltf(box);
+    ASSERT_TRUE(scene.ok()) << scene.error().message();
+    GuiStart start;
+    start.tab = Tab::Lesson;
+    auto ui = HeadlessUi::create(1280, 720, *scene, RenderSettings{}, box, start);
+    ASSERT_TRUE(ui.ok()) << ui.error().message();
+    (*ui)->frame();
+    EXPECT_EQ((*ui)->app().lessonTitle(), box);
+    // The same words a dropped file gets.
+    (*ui)->app().dropFiles({box});
+    const std::string dropped = (*ui)->app().lessonTitle();
+    EXPECT_EQ(dropped, (*ui)->session().label());
 }
 
 }  // namespace

@@ -114,6 +114,7 @@ GuiApp::GuiApp(Session& session, UiFonts fonts, GuiStart start)
     : session_(session), fonts_(std::move(fonts)), start_(std::move(start)) {
     recent_ = RecentFiles(start_.recentFilesPath);
     if (start_.lesson) session_.setLesson(start_.lesson);
+    else if (start_.lessonTitle.empty() && start_.lessonText.empty()) showNoLesson();  // started on a file: say so, as a dropped one does
     if (start_.lesson && start_.lesson->shaders) session_.setShaderPair(start_.lesson->shaders);  // its own pair
     presentation_ = presentationWanted_ = start_.presentation;
     requestScale(start_.scale);

@@ -162,6 +162,8 @@ private:
     };
     std::vector<KeyPress> pressedKeys_;  // from the window, since the last frame
     void drawFileMenu();
+    // The Lesson tab's title and text when no lesson is open (a glTF file, a built-in scene).
+    void showNoLesson();
     // Before the scene or settings change: keep them for undo (once per drag).
     void rememberForUndo();
     struct Snapshot {

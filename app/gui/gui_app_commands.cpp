@@ -151,9 +151,7 @@ void GuiApp::dropFiles(const std::vector<std::string>& paths) {
             sel_.step = Step{};
             // The file is no lesson: the Lesson tab says so instead of showing the old one.
             start_.lesson.reset();
-            start_.lessonTitle = session_.label();
-            start_.lessonText = "No lesson is open: this is the file " + p +
-                                ". Its notes (what the loader used and ignored) are below. Open a lesson from the File menu.";
+            showNoLesson();
             loadedScene_ = session_.scene();
             loadedSettings_ = session_.settings();
             appliedTask_ = -1;
@@ -164,6 +162,17 @@ void GuiApp::dropFiles(const std::vector<std::string>& paths) {
         }
         return;
     }
+}
+
+void GuiApp::showNoLesson() {
+    const std::string& label = session_.label();
+    std::string lower = label;
+    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+    const bool file = lower.find(".gltf") != std::string::npos || lower.find(".glb") != std::string::npos;
+    start_.lessonTitle = label;
+    start_.lessonText = file ? "No lesson is open: this is the file " + label +
+                                   ". Its notes (what the loader used and ignored) are below. Open a lesson from the File menu."
+                             : "No lesson is open: this is the scene " + label + ". Open a lesson from the File menu.";
 }
 
 void GuiApp::drawFileMenu() {
