@@ -51,6 +51,7 @@ add_library(pipelens_gui STATIC
   gui/panels/predict_panel.cpp
   gui/backend/gui_gl.cpp
   gui/frame_skip.cpp
+  gui/key_taps.cpp
   gui/backend/fonts.cpp
   gui/backend/osmesa_surface.cpp
   gui/backend/glx_engine_context.cpp

@@ -15,6 +15,7 @@
 #include <imgui_internal.h>
 
 #include "gui/inspector_view.h"
+#include "gui/key_taps.h"
 #include "gui_lesson_ui.h"
 #include "model/model_engine.h"
 #include "scene/gltf_loader.h"
@@ -176,6 +177,66 @@ TEST(GuiDesktopWalk, AWindowStartedOnAFileSaysNoLessonIsOpen) {
     (*ui)->app().dropFiles({box});
     const std::string dropped = (*ui)->app().lessonTitle();
     EXPECT_EQ(dropped, (*ui)->session().label());
+}
+
+// Seen in the window: a value typed into a slider (Ctrl+click, "300") and xdotool's
+// `key Return` stayed in the field, as did Ctrl+A there: a key pressed and released
+// between two frames is down in neither, and ImGui 1.86 reads keys only at NewFrame.
+// The window now holds such a tap down for one frame (KeyTaps). Here: Enter in the
+// File menu's path field, once as a lost tap (nothing happens), once through KeyTaps.
+TEST(GuiDesktopWalk, AKeyTapBetweenTwoFramesReachesATextField) {
+    auto ui = openLesson("05-point-lights");
+    ASSERT_TRUE(ui);
+    settle(*ui);
+    ImGuiWindow* menu = openFileMenu(*ui);
+    ASSERT_NE(menu, nullptr) << "the File menu did not open";
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const ImVec2 field(menu->DC.CursorStartPos.x + 40,
+                       menu->DC.CursorStartPos.y + 2 * (ImGui::GetTextLineHeight() + st.ItemSpacing.y) +
+                           ImGui::GetFrameHeight() * 0.5f);
+    click(*ui, field);
+    ASSERT_TRUE(ImGui::GetIO().WantTextInput) << "the click did not reach the path field";
+    const std::string path = std::string(PIPELENS_TEST_DATA) + "/gltf/Box.gltf";
+    ui->frame([&](ImGuiIO& io) {
+        io.MousePos = field;
+        for (char c : path) io.AddInputCharacter(ImWchar(c));
+    });
+    auto notDown = [](int) { return false; };  // the key is up again when the frame starts
+    // The tap as ImGui alone sees it: pressed and released before the frame, so never down.
+    ui->frame();
+    ui->frame();
+    EXPECT_NE(ui->session().lesson(), nullptr) << "a lost tap opened the file: this test cannot tell taps apart";
+    KeyTaps taps;
+    taps.pressed(GLFW_KEY_ENTER);
+    bool owed = false;
+    ui->frame([&](ImGuiIO& io) { owed = taps.apply(io, notDown); });
+    EXPECT_TRUE(owed) << "the held tap's release is owed to the next frame";
+    ui->frame([&](ImGuiIO& io) { owed = taps.apply(io, notDown); });
+    EXPECT_FALSE(owed);
+    EXPECT_FALSE(ImGui::GetIO().KeysDown[GLFW_KEY_ENTER]) << "the tap was not let up";
+    settle(*ui);
+    EXPECT_EQ(ui->app().message(), "loaded " + path);
+    EXPECT_EQ(ui->session().lesson(), nullptr) << "Enter never reached the field";
+}
+
+// Ctrl+A as one tap: both keys are held in the same frame, so ImGui sees Ctrl with A;
+// a key the window still has down is left to it.
+TEST(GuiDesktopWalk, KeyTapsHoldModifiersWithTheirKey) {
+    ImGuiIO io{};
+    KeyTaps taps;
+    taps.pressed(GLFW_KEY_LEFT_CONTROL);
+    taps.pressed(GLFW_KEY_A);
+    taps.pressed(GLFW_KEY_B);
+    io.KeysDown[GLFW_KEY_B] = true;  // really held: not a tap
+    auto down = [](int k) { return k == GLFW_KEY_B; };
+    EXPECT_TRUE(taps.apply(io, down));
+    EXPECT_TRUE(io.KeysDown[GLFW_KEY_A]);
+    EXPECT_TRUE(io.KeyCtrl);
+    EXPECT_FALSE(io.KeyShift);
+    EXPECT_FALSE(taps.apply(io, down));
+    EXPECT_FALSE(io.KeysDown[GLFW_KEY_A]);
+    EXPECT_FALSE(io.KeyCtrl);
+    EXPECT_TRUE(io.KeysDown[GLFW_KEY_B]);
 }
 
 }  // namespace

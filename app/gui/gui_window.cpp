@@ -17,6 +17,7 @@
 #include "gui/backend/glx_engine_context.h"
 #include "gui/backend/gui_gl.h"
 #include "gui/frame_skip.h"
+#include "gui/key_taps.h"
 #include "gui/latency_log.h"
 #include "gui/session.h"
 
@@ -34,9 +35,11 @@ void onGlfwError(int, const char*) {}
 
 // Installed before ImGui's backend, which calls it after its own: presses reach
 // the app even when released before the next frame.
+KeyTaps gKeyTaps;  // presses released before the next frame, held for one (key_taps.h)
 void onKey(GLFWwindow*, int key, int, int action, int mods) {
     if (gApp && action == GLFW_PRESS && key >= 0 && key < 512)
         gApp->keyPressed(key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0);
+    if (action == GLFW_PRESS) gKeyTaps.pressed(key);
 }
 
 // Installed before ImGui's backend, which chains them: the input's arrival, for
@@ -174,6 +177,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
             const bool splitFrames = latencyLogOn() && std::getenv("PIPELENS_FRAME_SPLIT") != nullptr;
             const bool frameSkipOff = std::getenv("PIPELENS_NO_FRAME_SKIP") != nullptr;
             bool resultNotShown = false;  // framePresented() took a result
+            bool keyReleaseOwed = false;  // a key tap is held down for this frame (key_taps.h)
             while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
                 // Idle: wait for input (the UI redraws only when something happens);
                 // playing: redraw continuously.
@@ -183,7 +187,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 // down in that frame and up only in the next, where a button fires —
                 // so the next frame comes at once, not at the next event or timeout
                 // (a click on the stepper's ▶ showed its step 250 ms late).
-                const bool atOnce = mouseReleaseOwed(window) || resultNotShown;
+                const bool atOnce = mouseReleaseOwed(window) || resultNotShown || keyReleaseOwed;
                 resultNotShown = false;
                 if (app.selection().playing || frame < 3 || atOnce) glfwPollEvents();
                 else if (app.shaderEditor().pending())  // an edit's debounce ends: wake for it
@@ -207,6 +211,7 @@ int runWindow(const WindowOptions& o, Scene scene, RenderSettings settings, GuiS
                 last = now;
                 ImGui_ImplOpenGL3_NewFrame();
                 ImGui_ImplGlfw_NewFrame();
+                keyReleaseOwed = gKeyTaps.apply(ImGui::GetIO(), [window](int k) { return glfwGetKey(window, k) == GLFW_PRESS; });
                 ImGui::NewFrame();
                 app.frame(dt);
                 ImGui::Render();
