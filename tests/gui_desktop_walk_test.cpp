@@ -6,6 +6,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <optional>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -27,6 +28,23 @@ ImGuiWindow* findWindow(const std::string& prefix) {
     for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows)
         if (w->WasActive && std::string(w->Name).rfind(prefix, 0) == 0) return w;
     return nullptr;
+}
+
+// Where the widget `label` under PushID(pushed) of `window` is: the mouse moved down a
+// column of the window until ImGui reports it hovered (nullopt: not on screen).
+std::optional<ImVec2> findWidget(HeadlessUi& ui, ImGuiWindow* window, int pushed, const char* label) {
+    const ImGuiID id = ImHashStr(label, 0, ImHashData(&pushed, sizeof pushed, window->IDStack.back()));
+    const float x = window->Pos.x + window->Size.x * 0.3f;
+    // A page at a time from the top, when the window scrolls.
+    for (float scroll = 0; scroll <= window->ScrollMax.y + 1.0f; scroll += window->Size.y * 0.8f) {
+        ImGui::SetScrollY(window, scroll);
+        ui.frame();
+        for (float y = window->Pos.y; y < window->Pos.y + window->Size.y; y += 3.0f) {
+            ui.frame([&](ImGuiIO& io) { io.MousePos = ImVec2(x, y); });
+            if (ImGui::GetCurrentContext()->HoveredId == id) return ImVec2(x, y);
+        }
+    }
+    return std::nullopt;
 }
 
 // A click: the button down in one frame, up in the next (ImGui 1.86 fires on the release).
@@ -237,6 +255,74 @@ TEST(GuiDesktopWalk, KeyTapsHoldModifiersWithTheirKey) {
     EXPECT_FALSE(io.KeysDown[GLFW_KEY_A]);
     EXPECT_FALSE(io.KeyCtrl);
     EXPECT_TRUE(io.KeysDown[GLFW_KEY_B]);
+}
+
+// Seen in the window: only the lesson's own parameters could be reset one at a time;
+// the Parameters tab's other fields (the lights, the material, the camera, the BRDF,
+// the qualifiers — and everything of a glTF file, which has no lesson) had no way back
+// but undo. A right-click on a field now offers "reset to the value as loaded".
+TEST(GuiDesktopWalk, ARightClickResetsOneParameterToItsLoadedValue) {
+    auto lesson = loadLesson("05-point-lights", lessonDir());
+    ASSERT_TRUE(lesson) << lesson.error().message();
+    const float loaded = lesson->scene.lights[0].intensity;
+    auto ui = openLesson("05-point-lights");
+    ASSERT_TRUE(ui);
+    ui->app().showTab(Tab::Parameters);
+    settle(*ui);
+    ui->session().editScene().lights[0].intensity = loaded * 0.5f;
+    ui->session().editScene().lights[1].intensity = 7.0f;
+    settle(*ui);
+    ImGuiWindow* params = findWindow("Inspect/params");
+    ASSERT_NE(params, nullptr);
+    // Light 0's intensity field: "intensity" under PushID(0) in the panel's child window.
+    const std::optional<ImVec2> at = findWidget(*ui, params, 0, "intensity");
+    ASSERT_TRUE(at.has_value()) << "light 0's intensity field is not in the Parameters tab";
+    ui->frame([&](ImGuiIO& io) { io.MouseDown[1] = true; });
+    ui->frame([&](ImGuiIO& io) { io.MouseDown[1] = false; });
+    ImGuiContext& g = *ImGui::GetCurrentContext();
+    ASSERT_GT(g.OpenPopupStack.Size, 0) << "a right-click on the field opened no menu";
+    ImGuiWindow* popup = g.OpenPopupStack.back().Window;
+    ASSERT_NE(popup, nullptr);
+    click(*ui, ImVec2(popup->DC.CursorStartPos.x + 20, popup->DC.CursorStartPos.y + ImGui::GetTextLineHeight() * 0.5f));
+    settle(*ui);
+    EXPECT_EQ(ui->session().scene().lights[0].intensity, loaded);
+    EXPECT_EQ(ui->session().scene().lights[1].intensity, 7.0f) << "the other light's intensity was reset too";
+    // One undo step: the reset is undone like any change.
+    ui->app().undo();
+    EXPECT_EQ(ui->session().scene().lights[0].intensity, loaded * 0.5f);
+}
+
+// Seen in the window: lesson 11's fill light has intensity 4000 and the field's range
+// ended at 1000, so the first pixels of a drag to the left set it to ~1000 (a glTF's
+// default rig, ~10⁶, the same; the Fox's near 75.5 against a cap of 10). A drag of a
+// few pixels now moves it by a few of its drag steps: 0.5% of the value a pixel.
+TEST(GuiDesktopWalk, ADragFromAValueAboveTheOldCapMovesItALittle) {
+    auto lesson = loadLesson("11-texture-mapping", lessonDir());
+    ASSERT_TRUE(lesson) << lesson.error().message();
+    ASSERT_GE(lesson->scene.lights.size(), 2u);
+    const float loaded = lesson->scene.lights[1].intensity;
+    ASSERT_GT(loaded, 1000.0f) << "the lesson's fill light no longer tests a value above 1000";
+    auto ui = openLesson("11-texture-mapping");
+    ASSERT_TRUE(ui);
+    settle(*ui);
+    ui->app().showTab(Tab::Parameters);
+    for (int i = 0; i < 3; ++i) ui->frame();
+    ImGuiWindow* params = findWindow("Inspect/params");
+    ASSERT_NE(params, nullptr);
+    const std::optional<ImVec2> at = findWidget(*ui, params, 1, "intensity");
+    ASSERT_TRUE(at.has_value()) << "light 1's intensity field is not in the Parameters tab";
+    ui->frame([&](ImGuiIO& io) { io.MouseDown[0] = true; });
+    for (int i = 1; i <= 4; ++i)
+        ui->frame([&](ImGuiIO& io) {
+            io.MouseDown[0] = true;
+            io.MousePos = ImVec2(at->x - 2.0f * float(i), at->y);
+        });
+    ui->frame([&](ImGuiIO& io) { io.MouseDown[0] = false; });
+    settle(*ui);
+    const float now = ui->session().scene().lights[1].intensity;
+    // 8 pixels at 0.5% a pixel (ImGui's drag threshold takes a few): within 5% of the start, below it.
+    EXPECT_LT(now, loaded);
+    EXPECT_GT(now, loaded * 0.95f) << "the drag snapped " << loaded << " to " << now;
 }
 
 }  // namespace

@@ -24,6 +24,23 @@ float dragSpeed(float value, float range) {
     return speed;
 }
 
+// Right-click on a widget: "reset" puts its value back as loaded (the lesson's or
+// the file's), one parameter at a time; the lesson parameters above have a button.
+// `id` names the popup (a widget of three fields is a group, which has no ID of its own).
+template <class T>
+bool resetMenu(const char* id, T& value, const T* loaded) {
+    if (!loaded) return false;
+    bool reset = false;
+    if (ImGui::BeginPopupContextItem(id)) {
+        if (ImGui::MenuItem("reset to the value as loaded", nullptr, false, !(value == *loaded))) {
+            value = *loaded;
+            reset = true;
+        }
+        ImGui::EndPopup();
+    }
+    return reset;
+}
+
 template <class E>
 bool enumCombo(const char* label, E& value, std::initializer_list<E> options, const char* (*name)(E)) {
     bool changed = false;
@@ -115,6 +132,7 @@ bool drawParametersPanel(const ParameterInputs& in) {
     if (ImGui::CollapsingHeader("lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (size_t i = 0; i < scene.lights.size(); ++i) {
             Light& l = scene.lights[i];
+            const Light* loadedLight = in.loadedScene && i < in.loadedScene->lights.size() ? &in.loadedScene->lights[i] : nullptr;
             ImGui::PushID(int(i));
             ImGui::Text("light %zu %s (uniforms)", i, l.name.c_str());
             // What kind of light and how its intensity is read (scene.h, docs/lights.md).
@@ -132,39 +150,67 @@ bool drawParametersPanel(const ParameterInputs& in) {
             const float extent = std::max({std::abs(l.positionWorld.x), std::abs(l.positionWorld.y), std::abs(l.positionWorld.z)});
             if (l.type != Light::Type::Directional)  // from infinitely far: no position
                 changed |= ImGui::DragFloat3(label("position Y").c_str(), &l.positionWorld.x, dragSpeed(extent, 1.0f));
+            if (l.type != Light::Type::Directional)
+                changed |= resetMenu("reset position", l.positionWorld, loadedLight ? &loadedLight->positionWorld : nullptr);
             changed |= ImGui::ColorEdit3(label("colour").c_str(), &l.color.x);
-            changed |= ImGui::DragFloat(label("intensity").c_str(), &l.intensity, dragSpeed(l.intensity, 1000.0f), 0.0f, 1000.0f);
+            changed |= resetMenu("reset colour", l.color, loadedLight ? &loadedLight->color : nullptr);
+            // No upper bound: a glTF's default rig is ~10⁶ (lesson 11's fill light 4000), and a drag
+            // from above a bound snapped the value down to it at the first pixel.
+            changed |= ImGui::DragFloat(label("intensity").c_str(), &l.intensity, dragSpeed(l.intensity, 1000.0f), 0.0f, FLT_MAX);
+            changed |= resetMenu("reset intensity", l.intensity, loadedLight ? &loadedLight->intensity : nullptr);
             ImGui::PopID();
         }
         changed |= ImGui::ColorEdit3(label("ambient A").c_str(), &scene.ambient.x, ImGuiColorEditFlags_Float);
+        changed |= resetMenu("reset ambient", scene.ambient, in.loadedScene ? &in.loadedScene->ambient : nullptr);
     }
     if (!scene.meshes.empty() && ImGui::CollapsingHeader("material", ImGuiTreeNodeFlags_DefaultOpen)) {
         static int meshIndex = 0;
         if (meshIndex >= int(scene.meshes.size())) meshIndex = 0;
         if (scene.meshes.size() > 1) ImGui::SliderInt(label("mesh").c_str(), &meshIndex, 0, int(scene.meshes.size()) - 1);
         Material& m = scene.meshes[size_t(meshIndex)].material;
+        const Material* lm = in.loadedScene && size_t(meshIndex) < in.loadedScene->meshes.size()
+                                 ? &in.loadedScene->meshes[size_t(meshIndex)].material
+                                 : nullptr;
         changed |= ImGui::ColorEdit3(label("C_d diffuse").c_str(), &m.Cd.x, ImGuiColorEditFlags_Float);
+        changed |= resetMenu("reset Cd", m.Cd, lm ? &lm->Cd : nullptr);
         changed |= ImGui::ColorEdit3(label("C_s specular").c_str(), &m.Cs.x, ImGuiColorEditFlags_Float);
+        changed |= resetMenu("reset Cs", m.Cs, lm ? &lm->Cs : nullptr);
         changed |= ImGui::SliderFloat(label("ρ albedo").c_str(), &m.rho, 0.0f, 1.0f);
+        changed |= resetMenu("reset rho", m.rho, lm ? &lm->rho : nullptr);
         changed |= ImGui::SliderFloat(label("α shininess").c_str(), &m.alpha, 1.0f, 256.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+        changed |= resetMenu("reset alpha", m.alpha, lm ? &lm->alpha : nullptr);
         changed |= ImGui::SliderFloat(label("checker squares / uv").c_str(), &m.checkerCount, 0.0f, 32.0f);
+        changed |= resetMenu("reset checker", m.checkerCount, lm ? &lm->checkerCount : nullptr);
     }
     if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) {
         Camera& c = scene.camera;
         const float distance = glm::length(c.eyeWorld - c.targetWorld);
+        const Camera* lc = in.loadedScene ? &in.loadedScene->camera : nullptr;
         changed |= ImGui::DragFloat3(label("eye").c_str(), &c.eyeWorld.x, dragSpeed(distance, 1.0f));
+        changed |= resetMenu("reset eye", c.eyeWorld, lc ? &lc->eyeWorld : nullptr);
         changed |= ImGui::DragFloat3(label("target").c_str(), &c.targetWorld.x, dragSpeed(distance, 1.0f));
+        changed |= resetMenu("reset target", c.targetWorld, lc ? &lc->targetWorld : nullptr);
         float fov = glm::degrees(c.fovYRadians);
         if (ImGui::SliderFloat(label("fov y (°)").c_str(), &fov, 10.0f, 120.0f)) { c.fovYRadians = glm::radians(fov); changed = true; }
-        changed |= ImGui::DragFloat(label("near").c_str(), &c.zNear, dragSpeed(c.zNear, 0.01f), 0.001f, 10.0f);
-        changed |= ImGui::DragFloat(label("far").c_str(), &c.zFar, dragSpeed(c.zFar, 10.0f), 1.0f, 10000.0f);
+        changed |= resetMenu("reset fov", c.fovYRadians, lc ? &lc->fovYRadians : nullptr);
+        // near below far, far above near, neither with a fixed cap (the Fox's near is 75.5: a cap
+        // of 10 snapped it to 10 at the first pixel of a drag).
+        changed |= ImGui::DragFloat(label("near").c_str(), &c.zNear, dragSpeed(c.zNear, 0.01f), 0.0001f,
+                                    std::max(0.0001f, c.zFar * 0.999f));
+        changed |= resetMenu("reset near", c.zNear, lc ? &lc->zNear : nullptr);
+        changed |= ImGui::DragFloat(label("far").c_str(), &c.zFar, dragSpeed(c.zFar, 10.0f), c.zNear * 1.001f, FLT_MAX);
+        changed |= resetMenu("reset far", c.zFar, lc ? &lc->zFar : nullptr);
     }
     if (ImGui::CollapsingHeader("shading and interpolation", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const RenderSettings* ls = in.loadedSettings;
         changed |= enumCombo(label("BRDF").c_str(), s.brdf, {Brdf::Lambert, Brdf::Phong, Brdf::BlinnPhong, Brdf::BlinnPhongNotes}, &brdfName);
+        changed |= resetMenu("reset brdf", s.brdf, ls ? &ls->brdf : nullptr);
         changed |= enumCombo(label("shading rate").c_str(), s.shadingRate, {ShadingRate::PerFragment, ShadingRate::PerVertex}, &shadingRateName);
+        changed |= resetMenu("reset rate", s.shadingRate, ls ? &ls->shadingRate : nullptr);
         // fragColor.rgb = exposure · L_o, the colour's last step (RenderSettings::exposure).
         changed |= ImGui::SliderFloat(label("exposure").c_str(), &s.exposure, kMinExposure, kMaxExposure, "%.4g",
                                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+        changed |= resetMenu("reset exposure", s.exposure, ls ? &ls->exposure : nullptr);
         Qualifier all = s.qualifiers[0];
         if (enumCombo(label("all qualifiers").c_str(), all, {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}, &qualifierName)) {
             s.setAllQualifiers(all);
@@ -174,6 +220,7 @@ bool drawParametersPanel(const ParameterInputs& in) {
             ImGui::PushID(vi);
             changed |= enumCombo(label(varyingName(Varying(vi))).c_str(), s.qualifiers[size_t(vi)],
                                  {Qualifier::Smooth, Qualifier::NoPerspective, Qualifier::Flat}, &qualifierName);
+            changed |= resetMenu("reset qualifier", s.qualifiers[size_t(vi)], ls ? &ls->qualifiers[size_t(vi)] : nullptr);
             ImGui::PopID();
         }
     }
