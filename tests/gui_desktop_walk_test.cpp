@@ -325,5 +325,56 @@ TEST(GuiDesktopWalk, ADragFromAValueAboveTheOldCapMovesItALittle) {
     EXPECT_GT(now, loaded * 0.95f) << "the drag snapped " << loaded << " to " << now;
 }
 
+// Point 4's "Ctrl for fine" on a slider (lesson parameters, material, camera):
+// lesson 05's key light intensity, a slider over [0, 3000]. Dragged 40 px, it moves
+// by 40 px' share of the range; with Ctrl pressed during the drag the next 40 px
+// move it a tenth of that (the range narrowed ten times around the value).
+TEST(GuiDesktopWalk, CtrlDuringASliderDragMovesItTenTimesFiner) {
+    auto ui = openLesson("05-point-lights");
+    ASSERT_TRUE(ui);
+    ui->app().showTab(Tab::Parameters);
+    settle(*ui);
+    for (int i = 0; i < 3; ++i) ui->frame();
+    ImGuiWindow* params = findWindow("Inspect/params");
+    ASSERT_NE(params, nullptr);
+    // The slider's ID: its label under PushID(the parameter's path).
+    const char* path = "lights[0].intensity";
+    const ImGuiID pathId = ImHashStr(path, 0, params->IDStack.back());
+    const ImGuiID id = ImHashStr("key light intensity", 0, pathId);
+    std::optional<ImVec2> at;
+    for (float y = params->Pos.y; y < params->Pos.y + params->Size.y && !at; y += 3.0f)
+        for (float x = params->Pos.x + 10; x < params->Pos.x + params->Size.x * 0.6f && !at; x += 20.0f) {
+            ui->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(x, y); });
+            if (ImGui::GetCurrentContext()->HoveredId == id) at = ImVec2(x, y);
+        }
+    ASSERT_TRUE(at.has_value()) << "the key light intensity slider is not in the Parameters tab";
+    auto held = [&](float x, bool ctrl) {
+        ui->frame([&](ImGuiIO& io) {
+            io.MousePos = ImVec2(x, at->y);
+            io.MouseDown[0] = true;
+            io.KeyCtrl = ctrl;
+        });
+    };
+    held(at->x, false);  // the press sets the value under the mouse
+    held(at->x, false);
+    const float start = ui->session().scene().lights[0].intensity;
+    held(at->x + 40, false);
+    held(at->x + 40, false);
+    const float coarse = ui->session().scene().lights[0].intensity;
+    held(at->x + 40, true);  // Ctrl down: the range narrows around the value
+    held(at->x + 40, true);
+    const float atCtrl = ui->session().scene().lights[0].intensity;
+    held(at->x + 80, true);
+    held(at->x + 80, true);
+    const float fine = ui->session().scene().lights[0].intensity;
+    ui->frame([&](ImGuiIO& io) { io.MouseDown[0] = false; io.KeyCtrl = false; });
+    settle(*ui);
+    const float coarseStep = coarse - start;
+    ASSERT_GT(coarseStep, 10.0f) << "a 40 px drag moved the slider by " << coarseStep;
+    EXPECT_NEAR(atCtrl, coarse, coarseStep * 0.05f) << "pressing Ctrl moved the value";
+    EXPECT_NEAR(fine - atCtrl, coarseStep * 0.1f, coarseStep * 0.02f)
+        << "40 px with Ctrl moved it " << fine - atCtrl << ", 40 px without " << coarseStep;
+}
+
 }  // namespace
 }  // namespace pl::gui

@@ -39,6 +39,30 @@ bool pressArrowButton(const char* id, ImGuiDir dir, bool repeat) {
                                 ImGuiButtonFlags_PressedOnClick | (repeat ? ImGuiButtonFlags_Repeat : 0));
 }
 
+bool sliderFloatFine(const char* label, float* v, float min, float max, const char* format, ImGuiSliderFlags flags) {
+    // One slider is dragged at a time: the fine range is kept for it alone.
+    static ImGuiID fineId = 0;
+    static float fineMin = 0, fineMax = 0;
+    const ImGuiID id = ImGui::GetID(label);
+    const bool fineWanted = ImGui::GetActiveID() == id && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
+                            ImGui::GetIO().KeyCtrl && max > min;
+    if (!fineWanted) {
+        if (fineId == id) fineId = 0;
+    } else if (fineId != id) {
+        const float a = std::clamp(*v, min, max);
+        fineId = id;
+        if ((flags & ImGuiSliderFlags_Logarithmic) && min > 0.0f) {
+            fineMin = a * std::pow(min / a, 0.1f);
+            fineMax = a * std::pow(max / a, 0.1f);
+        } else {
+            fineMin = a - (a - min) * 0.1f;
+            fineMax = a + (max - a) * 0.1f;
+        }
+    }
+    const bool fine = fineId == id;
+    return ImGui::SliderFloat(label, v, fine ? fineMin : min, fine ? fineMax : max, format, flags);
+}
+
 float checkboxWidth(const char* label) {
     return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }

@@ -48,6 +48,13 @@ float checkboxWidth(const char* label);
 // keyboard's repeat delay and rate: hold ▶ to step on.
 bool pressButton(const char* label, bool repeat = false);
 bool pressArrowButton(const char* id, ImGuiDir dir, bool repeat = false);
+// ImGui::SliderFloat with a fine mode: Ctrl pressed while the slider is dragged
+// narrows its range ten times around the value it has then (in log space for a
+// logarithmic slider), the grab staying under the mouse, so the mouse moves the
+// value ten times more finely; Ctrl let go, the whole range is back. (Ctrl held
+// at the click is ImGui's own: type a value.)
+bool sliderFloatFine(const char* label, float* v, float min, float max, const char* format = "%.3f",
+                     ImGuiSliderFlags flags = 0);
 // Text wrapped at its spaces only: ImGui's own wrapping also breaks after '.' and
 // ',', which splits a number ("-2." / "0629"). Null colour: the text colour.
 void textAtSpaces(const std::string& text, const ImVec4* color = nullptr);

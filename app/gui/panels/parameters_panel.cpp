@@ -90,7 +90,7 @@ bool drawParametersPanel(const ParameterInputs& in) {
             bool edited = false;
             if (p.kind == "float") {
                 float f = current.is_number() ? current.get<float>() : float(p.min);
-                if (ImGui::SliderFloat(label(p.label).c_str(), &f, float(p.min), float(p.max))) { v = f; edited = true; }
+                if (sliderFloatFine(label(p.label).c_str(), &f, float(p.min), float(p.max))) { v = f; edited = true; }
             } else if (p.kind == "int") {
                 int i = current.is_number() ? current.get<int>() : int(p.min);
                 if (ImGui::SliderInt(label(p.label).c_str(), &i, int(p.min), int(p.max))) { v = i; edited = true; }
@@ -175,11 +175,11 @@ bool drawParametersPanel(const ParameterInputs& in) {
         changed |= resetMenu("reset Cd", m.Cd, lm ? &lm->Cd : nullptr);
         changed |= ImGui::ColorEdit3(label("C_s specular").c_str(), &m.Cs.x, ImGuiColorEditFlags_Float);
         changed |= resetMenu("reset Cs", m.Cs, lm ? &lm->Cs : nullptr);
-        changed |= ImGui::SliderFloat(label("ρ albedo").c_str(), &m.rho, 0.0f, 1.0f);
+        changed |= sliderFloatFine(label("ρ albedo").c_str(), &m.rho, 0.0f, 1.0f);
         changed |= resetMenu("reset rho", m.rho, lm ? &lm->rho : nullptr);
-        changed |= ImGui::SliderFloat(label("α shininess").c_str(), &m.alpha, 1.0f, 256.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+        changed |= sliderFloatFine(label("α shininess").c_str(), &m.alpha, 1.0f, 256.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
         changed |= resetMenu("reset alpha", m.alpha, lm ? &lm->alpha : nullptr);
-        changed |= ImGui::SliderFloat(label("checker squares / uv").c_str(), &m.checkerCount, 0.0f, 32.0f);
+        changed |= sliderFloatFine(label("checker squares / uv").c_str(), &m.checkerCount, 0.0f, 32.0f);
         changed |= resetMenu("reset checker", m.checkerCount, lm ? &lm->checkerCount : nullptr);
     }
     if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -191,7 +191,7 @@ bool drawParametersPanel(const ParameterInputs& in) {
         changed |= ImGui::DragFloat3(label("target").c_str(), &c.targetWorld.x, dragSpeed(distance, 1.0f));
         changed |= resetMenu("reset target", c.targetWorld, lc ? &lc->targetWorld : nullptr);
         float fov = glm::degrees(c.fovYRadians);
-        if (ImGui::SliderFloat(label("fov y (°)").c_str(), &fov, 10.0f, 120.0f)) { c.fovYRadians = glm::radians(fov); changed = true; }
+        if (sliderFloatFine(label("fov y (°)").c_str(), &fov, 10.0f, 120.0f)) { c.fovYRadians = glm::radians(fov); changed = true; }
         changed |= resetMenu("reset fov", c.fovYRadians, lc ? &lc->fovYRadians : nullptr);
         // near below far, far above near, neither with a fixed cap (the Fox's near is 75.5: a cap
         // of 10 snapped it to 10 at the first pixel of a drag).
@@ -208,7 +208,7 @@ bool drawParametersPanel(const ParameterInputs& in) {
         changed |= enumCombo(label("shading rate").c_str(), s.shadingRate, {ShadingRate::PerFragment, ShadingRate::PerVertex}, &shadingRateName);
         changed |= resetMenu("reset rate", s.shadingRate, ls ? &ls->shadingRate : nullptr);
         // fragColor.rgb = exposure · L_o, the colour's last step (RenderSettings::exposure).
-        changed |= ImGui::SliderFloat(label("exposure").c_str(), &s.exposure, kMinExposure, kMaxExposure, "%.4g",
+        changed |= sliderFloatFine(label("exposure").c_str(), &s.exposure, kMinExposure, kMaxExposure, "%.4g",
                                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
         changed |= resetMenu("reset exposure", s.exposure, ls ? &ls->exposure : nullptr);
         Qualifier all = s.qualifiers[0];
@@ -234,8 +234,8 @@ bool drawParametersPanel(const ParameterInputs& in) {
         changed |= ImGui::Checkbox("depth test", &s.depthTest);
         // Stage 7's last step: rgb encoded to sRGB (GL_FRAMEBUFFER_SRGB); on for glTF files.
         changed |= ImGui::Checkbox("sRGB output", &s.srgbOutput);
-        changed |= ImGui::SliderFloat(label("depth range near").c_str(), &s.depthRangeNear, 0.0f, 1.0f);
-        changed |= ImGui::SliderFloat(label("depth range far").c_str(), &s.depthRangeFar, 0.0f, 1.0f);
+        changed |= sliderFloatFine(label("depth range near").c_str(), &s.depthRangeNear, 0.0f, 1.0f);
+        changed |= sliderFloatFine(label("depth range far").c_str(), &s.depthRangeFar, 0.0f, 1.0f);
         changed |= ImGui::SliderInt(label("threads (0 = all)").c_str(), &s.threads, 0, 8);
     }
     ImGui::PopItemWidth();
