@@ -5,6 +5,8 @@
 find_package(benchmark REQUIRED)
 add_executable(pipelens_benchmarks pipelens_benchmarks.cpp)
 target_link_libraries(pipelens_benchmarks PRIVATE pipelens_model pipelens_model_shaders pipelens_gl pipelens_scene pipelens_study pipelens_lesson benchmark::benchmark)
+# Its gltf-<Name> cases read ../shared/gltf-real at run time (none when it is absent).
+target_compile_definitions(pipelens_benchmarks PRIVATE PIPELENS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 
 # The front end's update path (input → changed picture), headless at 1280x720.
 add_executable(pipelens_gui_benchmarks gui_benchmarks.cpp)

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,7 @@
 #include "model/scene_shaders.h"
 #include "shader/lit_program.h"
 #include "scene/builtin_scenes.h"
+#include "scene/gltf_loader.h"
 #include "study/study.h"
 
 namespace {
@@ -221,6 +223,49 @@ void registerIssue16Frames(GlEngine* gl) {
     }
 }
 
+// Issue 16 on real glTF files: every ../shared/gltf-real/<Name>/<Name>.gltf found
+// at run time (none when the folder is absent), with the settings `bench` gives a
+// .gltf (defaultSettingsFor: sRGB output on), as model/gltf-<Name>/WxH/off,
+// gl-draw/… and model-1thread/… (the frame to profile).
+void registerGltfRealFrames(GlEngine* gl) {
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::path(PIPELENS_SHARED_DIR) / "gltf-real";
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) return;
+    std::vector<fs::path> files;
+    for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+        const fs::path file = e.path() / (e.path().filename().string() + ".gltf");
+        if (fs::is_regular_file(file, ec)) files.push_back(file);
+    }
+    std::sort(files.begin(), files.end());
+    for (const fs::path& file : files) {
+        auto scene = loadGltf(file.string());
+        if (!scene) continue;  // `bench` reports a file that does not load; here it is left out
+        const std::string name = "gltf-" + file.stem().string();
+        for (Size size : {Size{1280, 720}, Size{1920, 1080}}) {
+            RenderSettings settings = defaultSettingsFor(file.string());
+            settings.width = size.width;
+            settings.height = size.height;
+            settings.threads = 0;
+            const std::string at = "/" + name + "/" + sizeName(size) + "/off";
+            const Scene& s = *scene;
+            benchmark::RegisterBenchmark(("model" + at).c_str(),
+                                         [s, settings](benchmark::State& st) { modelFrameWith(st, s, settings); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+            if (gl)
+                benchmark::RegisterBenchmark(("gl-draw" + at).c_str(), [gl, s, settings](benchmark::State& st) {
+                    glDrawFrameWith(st, gl, s, settings);
+                })->Unit(benchmark::kMillisecond)->UseRealTime();
+            RenderSettings one = settings;
+            one.threads = 1;
+            benchmark::RegisterBenchmark(("model-1thread" + at).c_str(),
+                                         [s, one](benchmark::State& st) { modelFrameWith(st, s, one); })
+                ->Unit(benchmark::kMillisecond);
+        }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -309,6 +354,7 @@ int main(int argc, char** argv) {
         }
     }
     registerIssue16Frames(gl.get());
+    registerGltfRealFrames(gl.get());
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     gl.reset();
