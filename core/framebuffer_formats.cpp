@@ -25,10 +25,6 @@ std::array<uint8_t, 4> unorm8FromColor(const glm::vec4& color) {
     return {unorm8FromFloat(color.r), unorm8FromFloat(color.g), unorm8FromFloat(color.b), unorm8FromFloat(color.a)};
 }
 
-namespace {
-
-// 1/√x by the CPU's approximation (rsqrtss: about 12 bits, the same table as
-// the rsqrtps llvmpipe's lp_build_fast_rsqrt emits). Without SSE, exact.
 float fastRsqrt(float x) {
 #if defined(__SSE__)
     return _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(x)));
@@ -37,23 +33,16 @@ float fastRsqrt(float x) {
 #endif
 }
 
-}  // namespace
-
 uint8_t srgb8FromLinear(float c) {
     // lp_build_clamp: max(min(c, 1), 0); NaN becomes 0 here.
     const float x = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
-    // Constants as Mesa builds them: a double expression rounded to float.
-    const float a = float(double(0.675f) * 1.0622 * 255.0);
-    const float b = float(double(0.325f) * 1.0622 * 255.0);
-    const float k = float(double(-0.0620f) * 255.0);
-    const float linearScale = 12.92f * 255.0f;
     float encoded;
-    if (x <= 0.0031308f) {
-        encoded = x * linearScale;
+    if (x <= kSrgbLinearEnd) {
+        encoded = x * kSrgbLinearScale;
     } else {
         const float x05 = x * fastRsqrt(x);
         const float x0375 = fastRsqrt(fastRsqrt(x05 * x));
-        encoded = a * x0375 + std::fma(b, x05, k);  // lp_build_mad: llvm.fmuladd, fused with FMA
+        encoded = kSrgbA * x0375 + std::fma(kSrgbB, x05, kSrgbK);  // lp_build_mad: llvm.fmuladd, fused with FMA
     }
     // lp_build_iround: cvtps2dq, half to even.
     return uint8_t(std::nearbyint(encoded > 0.0f ? (encoded < 255.0f ? encoded : 255.0f) : 0.0f));

@@ -32,6 +32,17 @@ std::array<uint8_t, 4> unorm8FromColor(const glm::vec4& color);
 // approximate rsqrt instruction (rsqrtps, as lp_build_fast_rsqrt), rounded
 // half to even. Alpha is not encoded (unorm8FromFloat).
 uint8_t srgb8FromLinear(float c);
+// Its constants, as Mesa builds them (a double expression rounded to float),
+// shared with the eight-lane form (stage7_output.h's srgb8Lanes).
+constexpr float kSrgbA = float(double(0.675f) * 1.0622 * 255.0);
+constexpr float kSrgbB = float(double(0.325f) * 1.0622 * 255.0);
+constexpr float kSrgbK = float(double(-0.0620f) * 255.0);
+constexpr float kSrgbLinearScale = 12.92f * 255.0f;
+constexpr float kSrgbLinearEnd = 0.0031308f;  // c ≤ this: the linear segment
+// 1/√x by the CPU's approximation (rsqrtss, about 12 bits: the table of the
+// rsqrtps llvmpipe's lp_build_fast_rsqrt emits; one CPU gives both the same
+// bits). Without SSE, exact.
+float fastRsqrt(float x);
 // The exact curve (eq. 17.1) in double, for tests and comparison.
 double srgbFromLinearExact(double c);
 // sRGB decode of a stored byte (eq. 8.14) for blending (§17.3.6.1: the

@@ -235,10 +235,11 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // in memory (little-endian); fragColor.a is 1 (unorm8 255) but for BLEND.
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "rgba8 packing assumes little-endian lanes");
     const bool blend = material.alphaMode == Material::AlphaMode::Blend;
-    IntLanes rgba = unorm8Lanes(radiance.x) | (unorm8Lanes(radiance.y) << 8) | (unorm8Lanes(radiance.z) << 16) |
-                    int32_t(0xFF000000u);
-    if (blend || settings.srgbOutput) {
-        // Blending and sRGB encoding, lane by lane (outputColor).
+    // Not blended, the encoding is lane-wise (outputColor's, rgb by srgb8Lanes with sRGB output).
+    auto encode = [&](FloatLanes c) { return settings.srgbOutput ? srgb8Lanes(c) : unorm8Lanes(c); };
+    IntLanes rgba = encode(radiance.x) | (encode(radiance.y) << 8) | (encode(radiance.z) << 16) | int32_t(0xFF000000u);
+    if (blend) {
+        // Blending, lane by lane (outputColor).
         const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
                                                texture ? &sampleAlpha : nullptr);
         for (int i = 0; i < f.count; ++i) {
@@ -251,7 +252,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
             rgba[i] = int32_t(code);
         }
     }
-    if (run && !blend && !settings.srgbOutput) {
+    if (run && !blend) {
         // As the loop below, the lanes that failed writing back what they read.
         const size_t first = size_t(f.y[0]) * frame.width + f.x[0];
         IntLanes old;

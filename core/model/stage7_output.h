@@ -5,6 +5,9 @@
 // forms below give, lane by lane, exactly what those give.
 #pragma once
 #include <cstdint>
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 
 #include "framebuffer_formats.h"
 #include "model/lanes.h"
@@ -33,6 +36,30 @@ inline IntLanes depth24Lanes(FloatLanes zWindow) {
 inline IntLanes unorm8Lanes(FloatLanes c) {
     IntLanes scaled = roundHalfEven(c * 255.0f);
     return select(c > 0.0f, select(c >= 1.0f, IntLanes{} + 255, scaled), IntLanes{});
+}
+
+// fastRsqrt, eight at once: one rsqrtps (AVX), whose table is rsqrtss's.
+inline FloatLanes fastRsqrtLanes(FloatLanes x) {
+#if defined(__AVX__)
+    return FloatLanes(_mm256_rsqrt_ps(__m256(x)));
+#else
+    return eachLane(x, [](float e) { return fastRsqrt(e); });
+#endif
+}
+
+// srgb8FromLinear, eight at once, lane for lane the same bits (tests/srgb_lanes_test.cpp
+// compares them on every float): both segments computed, the one c picks kept
+// (llvmpipe's lp_build_linear_to_srgb selects the same way).
+inline IntLanes srgb8Lanes(FloatLanes c) {
+    const FloatLanes one = splat<FloatLanes>(1.0f);
+    const FloatLanes x = select(c > 0.0f, select(c < 1.0f, c, one), FloatLanes{});  // NaN becomes 0
+    const FloatLanes x05 = x * fastRsqrtLanes(x);  // NaN at x = 0, which takes the linear segment
+    const FloatLanes x0375 = fastRsqrtLanes(fastRsqrtLanes(x05 * x));
+    const FloatLanes curve = kSrgbA * x0375 + fmaOf(splat<FloatLanes>(kSrgbB), x05, splat<FloatLanes>(kSrgbK));
+    const FloatLanes encoded = select(x <= kSrgbLinearEnd, x * kSrgbLinearScale, curve);
+    const FloatLanes clamped =
+        select(encoded > 0.0f, select(encoded < 255.0f, encoded, splat<FloatLanes>(255.0f)), FloatLanes{});
+    return roundHalfEven(clamped);
 }
 
 // The colour one fragment leaves in the colour buffer (GL 4.6 §17.3.6–17.3.7),
