@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/assembly.h"
+#include "model/frame_clear.h"
 #include "model/frame_state.h"
 #include "model/parallel.h"
 #include "model/pixel_candidates.h"
@@ -333,21 +334,8 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         // glClear of colour, depth (2^24 − 1) and coverage, for this tile: the
         // frame's buffers come uninitialised (runModel), so the clear is written
         // here, in parallel and while the tile is in cache (llvmpipe also clears
-        // tile by tile).
-        const std::array<uint8_t, 4> clear = st.clearRgba8;
-        const size_t tileWidth = size_t(rect.xMax - rect.xMin + 1);
-        const uint8_t* firstRow = &st.frame.rgba8[(size_t(rect.yMin) * st.frame.width + rect.xMin) * 4];
-        for (int y = rect.yMin; y <= rect.yMax; ++y) {
-            const size_t rowStart = size_t(y) * st.frame.width + rect.xMin;
-            uint8_t* row = &st.frame.rgba8[rowStart * 4];
-            // The first row pixel by pixel, the others copied from it whole.
-            if (y == rect.yMin)
-                for (size_t x = 0; x < tileWidth; ++x) std::memcpy(row + 4 * x, clear.data(), 4);
-            else
-                std::memcpy(row, firstRow, 4 * tileWidth);
-            std::fill_n(&st.frame.depth24[rowStart], tileWidth, 0xFFFFFFu);
-            std::memset(&st.frame.coverage[rowStart], 0, tileWidth);
-        }
+        // tile by tile); a tile no triangle touches by streaming stores (frame_clear.h).
+        clearTile(st.frame, rect, st.clearRgba8, bins[size_t(tile)].empty());
         FragmentLanes lanes;
         const std::vector<uint32_t>& bin = bins[size_t(tile)];
         for (size_t k = 0; k < bin.size(); ++k) {
