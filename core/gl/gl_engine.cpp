@@ -181,18 +181,21 @@ void setPipelineState(const Scene& scene, const RenderSettings& settings) {
 }
 
 void readFrame(Frame& frame, int width, int height) {
-    frame.resize(width, height);
+    // Every byte of the three buffers is read back (pack alignment 1, the whole
+    // frame), so they are sized without being cleared first, and depth and
+    // stencil are read into the frame's own buffers and converted in place:
+    // clearing 19 MB at 1920×1080 and two temporaries of the same size were a
+    // GL render's largest costs after the draw (perf, TwoSidedPlane).
+    frame.resizeUninitialised(width, height);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, frame.rgba8.data());
     // As GL_UNSIGNED_INT a 24-bit depth d reads as (d << 8) | (d >> 16)
     // (REFERENCE.md, measured), so d = value >> 8.
-    std::vector<uint32_t> depth(size_t(width) * height);
-    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
-    for (size_t i = 0; i < depth.size(); ++i) frame.depth24[i] = depth[i] >> 8;
-    std::vector<uint8_t> stencil(size_t(width) * height);
-    glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
-    for (size_t i = 0; i < stencil.size(); ++i) frame.coverage[i] = stencil[i] > 0 ? 1 : 0;
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, frame.depth24.data());
+    for (uint32_t& d : frame.depth24) d >>= 8;
+    glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, frame.coverage.data());
+    for (uint8_t& c : frame.coverage) c = c > 0 ? 1 : 0;
 }
 
 // posView from the captured posWorld; NDC and window positions by the model's

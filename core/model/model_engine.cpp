@@ -156,19 +156,21 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // is not allowed with discard); a discarded lane is never depth-tested.
     const bool masked = material.alphaMode == Material::AlphaMode::Mask;
     std::array<bool, kLanes> discarded{};
+    FloatMask discardedLanes{};  // the same, as a lane mask
     if (masked) {
         interpolateVaryingsLanes(rt.v, rt.setup, settings, varyingMask, f);
         if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha, decoded);
         const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
                                                texture ? &sampleAlpha : nullptr);
-        for (int i = 0; i < f.count; ++i) discarded[i] = alpha[i] < material.alphaCutoff;
+        discardedLanes = alpha < material.alphaCutoff;
+        for (int i = 0; i < f.count; ++i) discarded[i] = discardedLanes[i] != 0;
     }
     std::array<bool, kLanes> passed{};
     std::array<size_t, kLanes> summary{};
     int passedCount = 0;
     // Only lanes that hold a covered pixel and passed are lit.
     FloatMask wanted{};
-    const bool plain = !masked && !summarize && !picking;
+    const bool plain = !summarize && !picking;
     // Eight pixels side by side on one row (most groups of a large triangle:
     // the lanes come in raster order, so eight on a row spanning seven columns
     // are consecutive): the depths, colours and coverage are read and written
@@ -176,15 +178,16 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // instructions at 1920×1080 were those lane loops).
     const bool run = plain && f.count == kLanes && f.y[0] == f.y[kLanes - 1] && f.x[kLanes - 1] - f.x[0] == kLanes - 1;
     if (plain) {
-        // The frame without a record (nothing discarded, no record to make):
-        // the depth test in all lanes at once, then the passing lanes' writes.
+        // The frame without a record (no record to make): the depth test in all
+        // lanes at once (a MASK material's discarded lanes never take it), then
+        // the passing lanes' writes.
         // Depths are below 2^24, so the signed comparison is depthTestLess's.
         const IntLanes laneIndex{0, 1, 2, 3, 4, 5, 6, 7};
         const IntLanes pixel = f.y * frame.width + f.x;  // below 8192² < 2^31
         IntLanes stored;
         if (run) std::memcpy(&stored, &frame.depth24[size_t(pixel[0])], sizeof stored);
         else for (int i = 0; i < kLanes; ++i) stored[i] = int32_t(frame.depth24[size_t(pixel[i])]);
-        IntLanes pass = laneIndex < f.count;
+        IntLanes pass = (laneIndex < f.count) & ~discardedLanes;
         if (settings.depthTest) pass &= fragmentDepth24 < stored;
         if (run) {
             // The failing lanes write back the depth they read: the same bytes.
