@@ -25,22 +25,35 @@ namespace pl {
 // cleared a frame, about half the bytes of it reads nobody wanted). storeFence()
 // orders the stores before anything later.
 inline void streamFill32(uint8_t* dst, size_t n, uint32_t value) {
-    size_t i = 0;
 #if defined(__AVX__)
-    for (; i < n && (reinterpret_cast<uintptr_t>(dst + 4 * i) & 31) != 0; ++i) std::memcpy(dst + 4 * i, &value, 4);
-    const __m256i v = _mm256_set1_epi32(int32_t(value));
-    for (; i + 8 <= n; i += 8) _mm256_stream_si256(reinterpret_cast<__m256i*>(dst + 4 * i), v);
+    if (n >= 8) {
+        // An ordinary (unaligned) store for the first and the last 32 bytes, so
+        // the streamed ones between start on a 32-byte boundary; they overlap
+        // it with the same value.
+        const __m256i v = _mm256_set1_epi32(int32_t(value));
+        uint8_t* const end = dst + 4 * n;
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst), v);
+        uint8_t* p = dst + (32 - (reinterpret_cast<uintptr_t>(dst) & 31));
+        for (; p + 32 <= end; p += 32) _mm256_stream_si256(reinterpret_cast<__m256i*>(p), v);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(end - 32), v);
+        return;
+    }
 #endif
-    for (; i < n; ++i) std::memcpy(dst + 4 * i, &value, 4);
+    for (size_t i = 0; i < n; ++i) std::memcpy(dst + 4 * i, &value, 4);
 }
 inline void streamFill8(uint8_t* dst, size_t n, uint8_t value) {
-    size_t i = 0;
 #if defined(__AVX__)
-    for (; i < n && (reinterpret_cast<uintptr_t>(dst + i) & 31) != 0; ++i) dst[i] = value;
-    const __m256i v = _mm256_set1_epi8(char(value));
-    for (; i + 32 <= n; i += 32) _mm256_stream_si256(reinterpret_cast<__m256i*>(dst + i), v);
+    if (n >= 32) {  // as streamFill32
+        const __m256i v = _mm256_set1_epi8(char(value));
+        uint8_t* const end = dst + n;
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst), v);
+        uint8_t* p = dst + (32 - (reinterpret_cast<uintptr_t>(dst) & 31));
+        for (; p + 32 <= end; p += 32) _mm256_stream_si256(reinterpret_cast<__m256i*>(p), v);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(end - 32), v);
+        return;
+    }
 #endif
-    for (; i < n; ++i) dst[i] = value;
+    std::memset(dst, value, n);
 }
 inline void storeFence() {
 #if defined(__AVX__)
