@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/assembly.h"
+#include "model/frame_clear.h"
 #include "model/frame_state.h"
 #include "model/parallel.h"
 #include "model/pixel_candidates.h"
@@ -155,19 +156,21 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // is not allowed with discard); a discarded lane is never depth-tested.
     const bool masked = material.alphaMode == Material::AlphaMode::Mask;
     std::array<bool, kLanes> discarded{};
+    FloatMask discardedLanes{};  // the same, as a lane mask
     if (masked) {
         interpolateVaryingsLanes(rt.v, rt.setup, settings, varyingMask, f);
         if (texture) sampleTextureLanes(*texture, rt.v, rt.setup, settings, f, sample, &sampleAlpha, decoded);
         const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
                                                texture ? &sampleAlpha : nullptr);
-        for (int i = 0; i < f.count; ++i) discarded[i] = alpha[i] < material.alphaCutoff;
+        discardedLanes = alpha < material.alphaCutoff;
+        for (int i = 0; i < f.count; ++i) discarded[i] = discardedLanes[i] != 0;
     }
     std::array<bool, kLanes> passed{};
     std::array<size_t, kLanes> summary{};
     int passedCount = 0;
     // Only lanes that hold a covered pixel and passed are lit.
     FloatMask wanted{};
-    const bool plain = !masked && !summarize && !picking;
+    const bool plain = !summarize && !picking;
     // Eight pixels side by side on one row (most groups of a large triangle:
     // the lanes come in raster order, so eight on a row spanning seven columns
     // are consecutive): the depths, colours and coverage are read and written
@@ -175,15 +178,16 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // instructions at 1920×1080 were those lane loops).
     const bool run = plain && f.count == kLanes && f.y[0] == f.y[kLanes - 1] && f.x[kLanes - 1] - f.x[0] == kLanes - 1;
     if (plain) {
-        // The frame without a record (nothing discarded, no record to make):
-        // the depth test in all lanes at once, then the passing lanes' writes.
+        // The frame without a record (no record to make): the depth test in all
+        // lanes at once (a MASK material's discarded lanes never take it), then
+        // the passing lanes' writes.
         // Depths are below 2^24, so the signed comparison is depthTestLess's.
         const IntLanes laneIndex{0, 1, 2, 3, 4, 5, 6, 7};
         const IntLanes pixel = f.y * frame.width + f.x;  // below 8192² < 2^31
         IntLanes stored;
         if (run) std::memcpy(&stored, &frame.depth24[size_t(pixel[0])], sizeof stored);
         else for (int i = 0; i < kLanes; ++i) stored[i] = int32_t(frame.depth24[size_t(pixel[i])]);
-        IntLanes pass = laneIndex < f.count;
+        IntLanes pass = (laneIndex < f.count) & ~discardedLanes;
         if (settings.depthTest) pass &= fragmentDepth24 < stored;
         if (run) {
             // The failing lanes write back the depth they read: the same bytes.
@@ -235,10 +239,11 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // in memory (little-endian); fragColor.a is 1 (unorm8 255) but for BLEND.
     static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "rgba8 packing assumes little-endian lanes");
     const bool blend = material.alphaMode == Material::AlphaMode::Blend;
-    IntLanes rgba = unorm8Lanes(radiance.x) | (unorm8Lanes(radiance.y) << 8) | (unorm8Lanes(radiance.z) << 16) |
-                    int32_t(0xFF000000u);
-    if (blend || settings.srgbOutput) {
-        // Blending and sRGB encoding, lane by lane (outputColor).
+    // Not blended, the encoding is lane-wise (outputColor's, rgb by srgb8Lanes with sRGB output).
+    auto encode = [&](FloatLanes c) { return settings.srgbOutput ? srgb8Lanes(c) : unorm8Lanes(c); };
+    IntLanes rgba = encode(radiance.x) | (encode(radiance.y) << 8) | (encode(radiance.z) << 16) | int32_t(0xFF000000u);
+    if (blend) {
+        // Blending, lane by lane (outputColor).
         const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
                                                texture ? &sampleAlpha : nullptr);
         for (int i = 0; i < f.count; ++i) {
@@ -251,7 +256,7 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
             rgba[i] = int32_t(code);
         }
     }
-    if (run && !blend && !settings.srgbOutput) {
+    if (run && !blend) {
         // As the loop below, the lanes that failed writing back what they read.
         const size_t first = size_t(f.y[0]) * frame.width + f.x[0];
         IntLanes old;
@@ -332,21 +337,8 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         // glClear of colour, depth (2^24 − 1) and coverage, for this tile: the
         // frame's buffers come uninitialised (runModel), so the clear is written
         // here, in parallel and while the tile is in cache (llvmpipe also clears
-        // tile by tile).
-        const std::array<uint8_t, 4> clear = st.clearRgba8;
-        const size_t tileWidth = size_t(rect.xMax - rect.xMin + 1);
-        const uint8_t* firstRow = &st.frame.rgba8[(size_t(rect.yMin) * st.frame.width + rect.xMin) * 4];
-        for (int y = rect.yMin; y <= rect.yMax; ++y) {
-            const size_t rowStart = size_t(y) * st.frame.width + rect.xMin;
-            uint8_t* row = &st.frame.rgba8[rowStart * 4];
-            // The first row pixel by pixel, the others copied from it whole.
-            if (y == rect.yMin)
-                for (size_t x = 0; x < tileWidth; ++x) std::memcpy(row + 4 * x, clear.data(), 4);
-            else
-                std::memcpy(row, firstRow, 4 * tileWidth);
-            std::fill_n(&st.frame.depth24[rowStart], tileWidth, 0xFFFFFFu);
-            std::memset(&st.frame.coverage[rowStart], 0, tileWidth);
-        }
+        // tile by tile); a tile no triangle touches by streaming stores (frame_clear.h).
+        clearTile(st.frame, rect, st.clearRgba8, bins[size_t(tile)].empty());
         FragmentLanes lanes;
         const std::vector<uint32_t>& bin = bins[size_t(tile)];
         for (size_t k = 0; k < bin.size(); ++k) {
