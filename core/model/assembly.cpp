@@ -138,14 +138,6 @@ void assembleSourceTriangle(const FrameState& st, uint32_t meshIndex, uint32_t t
         return;
     }
 
-    // Stage 2: clip in homogeneous space. The polygon is the job's scratch space:
-    // a new one per triangle would be a kilobyte to clear each time.
-    std::array<ClippedVertex, 3>& source = out.scratchSource;
-    for (int i = 0; i < 3; ++i) source[i] = sourceVertex(i);
-    ClippedPolygon& polygon = out.scratchPolygon;
-    ClipOutcome outcome = clipTriangle(source, settings, polygon);
-    base.clipPlanesCrossed = polygon.planesCrossed;
-    if (polygon.noperspectiveDivideByZero) ++out.counts.noperspectiveClipDivideByZero;
     auto recordDropped = [&](PrimitiveFate fate) {
         if (fate == PrimitiveFate::NonFinite) ++out.counts.nonFinite;
         if (fate == PrimitiveFate::ClippedAway) ++out.counts.clippedAway;
@@ -154,10 +146,29 @@ void assembleSourceTriangle(const FrameState& st, uint32_t meshIndex, uint32_t t
                 PrimitiveRecord rec = base.record();
                 rec.fate = fate;
                 rec.fanCount = 0;
-                for (int i = 0; i < 3; ++i) rec.v[i] = source[i];
+                for (int i = 0; i < 3; ++i) rec.v[i] = sourceVertex(i);
                 return rec;
             });
     };
+    // Stage 2's trivial reject from the vertices' outcodes (classifyTriangle's
+    // Outside, without building the clipper's vertices): three vertices outside
+    // one same plane leave nothing inside it. Most triangles of a mesh around
+    // or behind the camera end here (1M triangles, most off screen: clipping
+    // them was a third of setup's instructions, callgrind).
+    const uint32_t anyOut = uint32_t(ws[0]->outcode | ws[1]->outcode | ws[2]->outcode);
+    if (!(anyOut & kOutcodeNonFinite) && (ws[0]->outcode & ws[1]->outcode & ws[2]->outcode) != 0) {
+        base.clipPlanesCrossed = anyOut;
+        return recordDropped(PrimitiveFate::ClippedAway);
+    }
+
+    // Stage 2: clip in homogeneous space. The polygon is the job's scratch space:
+    // a new one per triangle would be a kilobyte to clear each time.
+    std::array<ClippedVertex, 3>& source = out.scratchSource;
+    for (int i = 0; i < 3; ++i) source[i] = sourceVertex(i);
+    ClippedPolygon& polygon = out.scratchPolygon;
+    ClipOutcome outcome = clipTriangle(source, settings, polygon);
+    base.clipPlanesCrossed = polygon.planesCrossed;
+    if (polygon.noperspectiveDivideByZero) ++out.counts.noperspectiveClipDivideByZero;
     if (outcome == ClipOutcome::NonFinite) return recordDropped(PrimitiveFate::NonFinite);
     if (outcome == ClipOutcome::Outside) return recordDropped(PrimitiveFate::ClippedAway);
 

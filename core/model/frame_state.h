@@ -58,11 +58,15 @@ struct VertexInWindow {
     // at most 2^29 on the finest grid (16 bits), so int32 holds it.
     std::array<int32_t, 2> snapped{};
     bool inside = false;     // gl_Position finite, inside every clip plane, its window position finite
+    // clipOutcode(gl_Position) (stage 2): three outcodes sharing a plane bit make
+    // a triangle wholly outside that plane, dropped before any clipping.
+    uint8_t outcode = 0;
 };
 
 inline VertexInWindow vertexInWindow(const glm::vec4& posClip, const Viewport& viewport, int subpixelBits) {
     VertexInWindow v;
-    if (!insideClipVolume(posClip)) return v;
+    v.outcode = uint8_t(clipOutcode(posClip));
+    if (v.outcode != 0) return v;
     const WindowPosition w = windowFromClip(posClip, viewport);
     v.posWindow = w.posWindow;
     v.invW = w.invW;

@@ -96,14 +96,19 @@ inline float planeDistance(const glm::vec4& c, int plane) {
     return 0.0f;
 }
 
-// Whether one vertex is finite and inside every clip plane: a triangle of three
-// such vertices is classifyTriangle's Inside. Stage 1's jobs ask it once per
-// vertex (a mesh's vertex is shared by about six triangles).
-inline bool insideClipVolume(const glm::vec4& c) {
-    if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w))) return false;
-    for (int plane = 0; plane < 6; ++plane)
-        if (planeDistance(c, plane) < 0.0f) return false;
-    return true;
+// One vertex's outcode (Cohen–Sutherland's, as llvmpipe's draw module keeps
+// one per vertex): clipMask's bit per plane it lies outside, or
+// kOutcodeNonFinite for a NaN or Inf coordinate (classifyTriangle drops such a
+// triangle before it looks at planes). Stage 1's jobs ask it once per vertex (a
+// mesh's vertex is shared by about six triangles): a triangle whose three
+// outcodes are 0 is classifyTriangle's Inside, one whose outcodes share a plane
+// bit is its Outside.
+constexpr uint32_t kOutcodeNonFinite = 0x80;
+inline uint32_t clipOutcode(const glm::vec4& c) {
+    if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w))) return kOutcodeNonFinite;
+    uint32_t mask = 0;
+    for (int plane = 0; plane < 6; ++plane) mask |= uint32_t(planeDistance(c, plane) < 0.0f) << plane;
+    return mask;
 }
 
 template <class PosClip, class MakeBetween>
