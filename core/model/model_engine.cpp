@@ -119,9 +119,97 @@ void recordFragment(const FrameState& st, const RasterTriangle& rt, int x, int y
     sink.fragments.push_back(rec);
 }
 
+// Stages 6–7 for lanes whose varyings are in: the lit fragment shader on the
+// `wanted` lanes, then their colour (blended and encoded as the material and
+// settings ask) and coverage written. `run`: the eight lanes are one row's
+// consecutive pixels. `summary` (a frame trace): each lane's FragmentSummary.
+void shadeLanes(const FrameState& st, uint32_t mesh, bool frontFacing, const VaryingLanes& varyings, const IntLanes& x,
+                const IntLanes& y, int count, const Vec3<FloatLanes>* sample, FloatLanes sampleAlpha, FloatMask wanted,
+                int passedCount, bool run, const size_t* summary, FragmentSink& sink) {
+    const RenderSettings& settings = st.settings;
+    Frame& frame = st.frame;
+    const Material& material = st.meshUniforms[mesh].material;
+    const bool textured = sample != nullptr;
+    Vec3<FloatLanes> radiance;
+    runFragmentShaderLanes(varyings, st.frameUniforms, material, settings, radiance, wanted, sample, frontFacing);
+    // Stage 7. The four unorm8 codes of each lane packed as the bytes r, g, b, a
+    // in memory (little-endian); fragColor.a is 1 (unorm8 255) but for BLEND.
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "rgba8 packing assumes little-endian lanes");
+    const bool blend = material.alphaMode == Material::AlphaMode::Blend;
+    IntLanes rgba = unorm8Lanes(radiance.x) | (unorm8Lanes(radiance.y) << 8) | (unorm8Lanes(radiance.z) << 16) |
+                    int32_t(0xFF000000u);
+    if (blend || settings.srgbOutput) {
+        // Blending and sRGB encoding, lane by lane (outputColor).
+        const FloatLanes alpha = fragmentAlpha(material, varyings[kVaryingOffset[int(Varying::Color)] + 3],
+                                               textured ? &sampleAlpha : nullptr);
+        for (int i = 0; i < count; ++i) {
+            if (!wanted[i]) continue;
+            const glm::vec4 fragColor(radiance.x[i], radiance.y[i], radiance.z[i], blend ? alpha[i] : 1.0f);
+            const std::array<uint8_t, 4> out = outputColor(
+                fragColor, blend, settings.srgbOutput, &frame.rgba8[(size_t(y[i]) * frame.width + x[i]) * 4]);
+            uint32_t code;
+            std::memcpy(&code, out.data(), 4);
+            rgba[i] = int32_t(code);
+        }
+    }
+    if (run && !blend && !settings.srgbOutput) {
+        // As the loop below, the lanes that failed writing back what they read.
+        const size_t first = size_t(y[0]) * frame.width + x[0];
+        IntLanes old;
+        std::memcpy(&old, &frame.rgba8[first * 4], sizeof old);
+        const IntLanes written = wanted ? rgba : old;
+        std::memcpy(&frame.rgba8[first * 4], &written, sizeof written);
+        ByteLanes coverage;
+        std::memcpy(&coverage, &frame.coverage[first], sizeof coverage);
+        coverage |= lowBytes(wanted & 1);
+        std::memcpy(&frame.coverage[first], &coverage, sizeof coverage);
+        sink.shaded += uint64_t(passedCount);
+        sink.passed += uint64_t(passedCount);
+        return;
+    }
+    for (int i = 0; i < count; ++i) {
+        if (!wanted[i]) continue;
+        const size_t pixel = size_t(y[i]) * frame.width + x[i];
+        const int32_t code = rgba[i];
+        std::memcpy(&frame.rgba8[pixel * 4], &code, 4);
+        frame.coverage[pixel] = 1;
+        if (summary) std::memcpy(sink.summaries[summary[i]].rgba8.data(), &code, 4);
+    }
+    sink.shaded += uint64_t(passedCount);
+    sink.passed += uint64_t(passedCount);
+}
+
+// The passing lanes of small triangles, gathered until eight (or a triangle of
+// another mesh or facing) come: a mesh of a million triangles at 1920×1080
+// made one group per kept triangle, each shading all eight lanes for one or two
+// fragments (callgrind, torus.glb: 180,086 groups for 179,899 triangles). Each
+// lane is its own computation, so where it is shaded changes no bit; the depth
+// test has been made triangle by triangle in order, and the colours are
+// written lane by lane in the order they came (a later triangle's fragment at
+// the same pixel, having passed against the earlier one's depth, wins).
+struct PendingLanes {
+    int count = 0;
+    uint32_t mesh = 0;
+    bool frontFacing = true;
+    IntLanes x{}, y{};
+    VaryingLanes varyings{};
+    Vec3<FloatLanes> sample{};
+};
+
+void shadePending(const FrameState& st, PendingLanes& p, FragmentSink& sink) {
+    if (p.count == 0) return;
+    const bool textured = st.baseColorTextures[p.mesh] != nullptr;
+    const FloatMask wanted = IntLanes{0, 1, 2, 3, 4, 5, 6, 7} < p.count;
+    // The sample's alpha matters only to BLEND, which is never pending.
+    shadeLanes(st, p.mesh, p.frontFacing, p.varyings, p.x, p.y, p.count, textured ? &p.sample : nullptr,
+               splat<FloatLanes>(1.0f), wanted, p.count, false, nullptr, sink);
+    p.count = 0;
+}
+
 // Stages 5–7 for up to eight covered pixels of one triangle, one lane each
 // (core/model/lanes.h), the way a GPU shades a group of fragments.
-void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLanes& f, FragmentSink& sink) {
+void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLanes& f, FragmentSink& sink,
+                    PendingLanes& pending) {
     const RenderSettings& settings = st.settings;
     Frame& frame = st.frame;
     const bool summarize = st.request.wantsFrame();
@@ -174,6 +262,8 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     // as whole vectors, not lane by lane (a third of shadeFragments' own
     // instructions at 1920×1080 were those lane loops).
     const bool run = plain && f.count == kLanes && f.y[0] == f.y[kLanes - 1] && f.x[kLanes - 1] - f.x[0] == kLanes - 1;
+    // A record or a discard reads the frame as the triangles before left it.
+    if (!plain) shadePending(st, pending, sink);
     if (plain) {
         // The frame without a record (nothing discarded, no record to make):
         // the depth test in all lanes at once, then the passing lanes' writes.
@@ -228,54 +318,33 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     }
     if (!plain)
         for (int i = 0; i < f.count; ++i) wanted[i] = passed[i] ? -1 : 0;
-    Vec3<FloatLanes> radiance;
-    runFragmentShaderLanes(f.varyings, st.frameUniforms, material, settings, radiance, wanted,
-                           texture ? &sample : nullptr, rt.setup.frontFacing);
-    // Stage 7. The four unorm8 codes of each lane packed as the bytes r, g, b, a
-    // in memory (little-endian); fragColor.a is 1 (unorm8 255) but for BLEND.
-    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "rgba8 packing assumes little-endian lanes");
-    const bool blend = material.alphaMode == Material::AlphaMode::Blend;
-    IntLanes rgba = unorm8Lanes(radiance.x) | (unorm8Lanes(radiance.y) << 8) | (unorm8Lanes(radiance.z) << 16) |
-                    int32_t(0xFF000000u);
-    if (blend || settings.srgbOutput) {
-        // Blending and sRGB encoding, lane by lane (outputColor).
-        const FloatLanes alpha = fragmentAlpha(material, f.varyings[kVaryingOffset[int(Varying::Color)] + 3],
-                                               texture ? &sampleAlpha : nullptr);
+    // A plain group of a small triangle (some lanes empty or failed) waits to be
+    // shaded with the next triangles' passing lanes (PendingLanes).
+    if (plain && passedCount < kLanes && material.alphaMode != Material::AlphaMode::Blend) {
+        if (pending.count + passedCount > kLanes || pending.mesh != rt.mesh || pending.frontFacing != rt.setup.frontFacing)
+            shadePending(st, pending, sink);
+        pending.mesh = rt.mesh;
+        pending.frontFacing = rt.setup.frontFacing;
         for (int i = 0; i < f.count; ++i) {
             if (!wanted[i]) continue;
-            const glm::vec4 fragColor(radiance.x[i], radiance.y[i], radiance.z[i], blend ? alpha[i] : 1.0f);
-            const std::array<uint8_t, 4> out = outputColor(
-                fragColor, blend, settings.srgbOutput, &frame.rgba8[(size_t(f.y[i]) * frame.width + f.x[i]) * 4]);
-            uint32_t code;
-            std::memcpy(&code, out.data(), 4);
-            rgba[i] = int32_t(code);
+            const int j = pending.count++;
+            pending.x[j] = f.x[i];
+            pending.y[j] = f.y[i];
+            for (int k = 0; k < kVaryingFloats; ++k) pending.varyings[size_t(k)][j] = f.varyings[size_t(k)][i];
+            if (texture) {
+                pending.sample.x[j] = sample.x[i];
+                pending.sample.y[j] = sample.y[i];
+                pending.sample.z[j] = sample.z[i];
+            }
         }
-    }
-    if (run && !blend && !settings.srgbOutput) {
-        // As the loop below, the lanes that failed writing back what they read.
-        const size_t first = size_t(f.y[0]) * frame.width + f.x[0];
-        IntLanes old;
-        std::memcpy(&old, &frame.rgba8[first * 4], sizeof old);
-        const IntLanes written = wanted ? rgba : old;
-        std::memcpy(&frame.rgba8[first * 4], &written, sizeof written);
-        ByteLanes coverage;
-        std::memcpy(&coverage, &frame.coverage[first], sizeof coverage);
-        coverage |= lowBytes(wanted & 1);
-        std::memcpy(&frame.coverage[first], &coverage, sizeof coverage);
-        sink.shaded += uint64_t(passedCount);
-        sink.passed += uint64_t(passedCount);
+        if (pending.count == kLanes) shadePending(st, pending, sink);
         return;
     }
-    for (int i = 0; i < f.count; ++i) {
-        if (!wanted[i]) continue;
-        const size_t pixel = size_t(f.y[i]) * frame.width + f.x[i];
-        const int32_t code = rgba[i];
-        std::memcpy(&frame.rgba8[pixel * 4], &code, 4);
-        frame.coverage[pixel] = 1;
-        if (summarize) std::memcpy(sink.summaries[summary[i]].rgba8.data(), &code, 4);
-    }
-    sink.shaded += uint64_t(passedCount);
-    sink.passed += uint64_t(passedCount);
+    // Anything else is shaded now, after the lanes waiting (the frame's writes
+    // stay in submission order).
+    shadePending(st, pending, sink);
+    shadeLanes(st, rt.mesh, rt.setup.frontFacing, f.varyings, f.x, f.y, f.count, texture ? &sample : nullptr,
+               sampleAlpha, wanted, passedCount, run, summarize ? summary.data() : nullptr, sink);
 }
 
 // Stage 1 for every mesh; the vertex records when the trace wants them (made in
@@ -348,6 +417,7 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
             std::memset(&st.frame.coverage[rowStart], 0, tileWidth);
         }
         FragmentLanes lanes;
+        PendingLanes pending;
         const std::vector<uint32_t>& bin = bins[size_t(tile)];
         for (size_t k = 0; k < bin.size(); ++k) {
             // A tile's triangles lie apart in memory, one record each, ~390 bytes:
@@ -373,14 +443,15 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
                         ++x;
                     }
                     if (lanes.count == kLanes) {
-                        shadeFragments(st, rt, lanes, sink);
+                        shadeFragments(st, rt, lanes, sink, pending);
                         lanes.count = 0;
                     }
                 }
             });
-            if (lanes.count > 0) shadeFragments(st, rt, lanes, sink);
+            if (lanes.count > 0) shadeFragments(st, rt, lanes, sink, pending);
             lanes.count = 0;
         }
+        shadePending(st, pending, sink);
     });
 
     // Gather the records in primitive order; within a primitive, tile by tile
@@ -424,6 +495,7 @@ void runRasterPixel(const FrameState& st, const std::vector<const RasterTriangle
     std::memcpy(&st.frame.rgba8[(size_t(y) * st.frame.width + x) * 4], st.clearRgba8.data(), 4);
     FragmentSink sink;
     FragmentLanes lanes;
+    PendingLanes pending;
     for (const RasterTriangle* rt : triangles) {
         lanes.count = 0;
         rasterizeTriangle(rt->setup, rect, [&](int px, int py) {
@@ -431,8 +503,9 @@ void runRasterPixel(const FrameState& st, const std::vector<const RasterTriangle
             lanes.y[lanes.count] = py;
             ++lanes.count;
         });
-        if (lanes.count > 0) shadeFragments(st, *rt, lanes, sink);
+        if (lanes.count > 0) shadeFragments(st, *rt, lanes, sink, pending);
     }
+    shadePending(st, pending, sink);
     trace.counts.fragmentsShaded += sink.shaded;
     trace.counts.fragmentsPassedDepth += sink.passed;
     for (FragmentRecord f : sink.fragments) {
