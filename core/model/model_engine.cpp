@@ -123,7 +123,9 @@ void recordFragment(const FrameState& st, const RasterTriangle& rt, int x, int y
 // `wanted` lanes, then their colour (blended and encoded as the material and
 // settings ask) and coverage written. `run`: the eight lanes are one row's
 // consecutive pixels. `summary` (a frame trace): each lane's FragmentSummary.
-void shadeLanes(const FrameState& st, uint32_t mesh, bool frontFacing, const VaryingLanes& varyings, const IntLanes& x,
+// (Inlined: called for most groups, and its arguments cost ~30 instructions a call.)
+[[gnu::always_inline]] inline void shadeLanes(const FrameState& st, uint32_t mesh, bool frontFacing,
+                                              const VaryingLanes& varyings, const IntLanes& x,
                 const IntLanes& y, int count, const Vec3<FloatLanes>* sample, FloatLanes sampleAlpha, FloatMask wanted,
                 int passedCount, bool run, const size_t* summary, FragmentSink& sink) {
     const RenderSettings& settings = st.settings;
@@ -195,6 +197,14 @@ struct PendingLanes {
     VaryingLanes varyings{};
     Vec3<FloatLanes> sample{};
 };
+
+// Whether a waiting lane is at one of the first `count` pixels (x[i], y[i]).
+bool sharesPixel(const PendingLanes& p, const IntLanes& x, const IntLanes& y, int count) {
+    const IntLanes inGroup = IntLanes{0, 1, 2, 3, 4, 5, 6, 7} < count;
+    for (int j = 0; j < p.count; ++j)
+        if (anyLane((x == p.x[j]) & (y == p.y[j]) & inGroup)) return true;
+    return false;
+}
 
 void shadePending(const FrameState& st, PendingLanes& p, FragmentSink& sink) {
     if (p.count == 0) return;
@@ -318,9 +328,15 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
     }
     if (!plain)
         for (int i = 0; i < f.count; ++i) wanted[i] = passed[i] ? -1 : 0;
-    // A plain group of a small triangle (some lanes empty or failed) waits to be
-    // shaded with the next triangles' passing lanes (PendingLanes).
-    if (plain && passedCount < kLanes && material.alphaMode != Material::AlphaMode::Blend) {
+    // A small triangle's plain group with at most half its lanes passing waits
+    // to be shaded with the next ones' passing lanes (PendingLanes). A fuller
+    // group gains less than its copy costs, and a large triangle's partial
+    // groups (depth-stress: lanes behind the plate drawn before) seldom meet
+    // others that fit (callgrind: 36,989 shader runs became 36,350, and the
+    // frame cost 6% more instructions).
+    const TriangleSetup& s = rt.setup;
+    if (plain && passedCount <= kLanes / 2 && (s.xMax - s.xMin + 1) * (s.yMax - s.yMin + 1) <= 2 * kLanes &&
+        material.alphaMode != Material::AlphaMode::Blend) {
         if (pending.count + passedCount > kLanes || pending.mesh != rt.mesh || pending.frontFacing != rt.setup.frontFacing)
             shadePending(st, pending, sink);
         pending.mesh = rt.mesh;
@@ -340,9 +356,11 @@ void shadeFragments(const FrameState& st, const RasterTriangle& rt, FragmentLane
         if (pending.count == kLanes) shadePending(st, pending, sink);
         return;
     }
-    // Anything else is shaded now, after the lanes waiting (the frame's writes
-    // stay in submission order).
-    shadePending(st, pending, sink);
+    // Anything else is shaded now. It writes only its own pixels: the lanes
+    // waiting go first only if one of them is at one of those (so that a
+    // pixel's writes stay in submission order); else they wait on for lanes to
+    // join them (depth-stress: full groups between partial ones).
+    if (pending.count > 0 && sharesPixel(pending, f.x, f.y, f.count)) shadePending(st, pending, sink);
     shadeLanes(st, rt.mesh, rt.setup.frontFacing, f.varyings, f.x, f.y, f.count, texture ? &sample : nullptr,
                sampleAlpha, wanted, passedCount, run, summarize ? summary.data() : nullptr, sink);
 }
