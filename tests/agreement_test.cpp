@@ -16,6 +16,7 @@
 #include "model/model_engine.h"
 #include "model/stage1_vertex.h"
 #include "scene/builtin_scenes.h"
+#include "scene/procedural.h"
 #include "scene/gltf_loader.h"
 #include "gltf_writer.h"
 
@@ -220,3 +221,57 @@ TEST(AgreementVertices, ClipPositionsMatchTransformFeedback) {
 }
 
 }  // namespace
+
+// Tiny triangles in two layers, one mesh, interleaved in submission order: in
+// even cells the near (green) triangle comes first and the far (red) one must
+// fail the depth test; in odd cells the far comes first and the near must
+// overwrite it. The model shades small triangles' passing lanes together
+// (model_engine.cpp, PendingLanes), so a cell's two fragments at one pixel can
+// sit in one group: llvmpipe, drawing them in order, is the reference.
+TEST(AgreementSmallTriangles, OverlappingTinyTrianglesKeepSubmissionOrder) {
+    GlEngine* gl = sharedGl();
+    if (!gl) GTEST_SKIP() << "no OpenGL context (OSMesa) on this machine";
+    std::optional<Scene> scene = makeBuiltinScene("sphere");
+    ASSERT_TRUE(scene);
+    const int cells = 96;          // a cell is ~2 pixels wide at 320×240
+    const float side = 2.0f / cells;
+    std::vector<glm::vec3> pos;
+    std::vector<glm::vec4> colour;
+    std::vector<uint32_t> indices;
+    auto quad = [&](float x0, float y0, float z, glm::vec4 c) {
+        const uint32_t base = uint32_t(pos.size());
+        for (glm::vec2 corner : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)}) {
+            pos.push_back({x0 + corner.x * side, y0 + corner.y * side, z});
+            colour.push_back(c);
+        }
+        for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(base + k);
+    };
+    const glm::vec4 near(0.1f, 0.9f, 0.2f, 1.0f), far(0.9f, 0.1f, 0.1f, 1.0f);
+    for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i) {
+            const float x0 = -1.0f + side * float(i), y0 = -1.0f + side * float(j);
+            if ((i + j) % 2 == 0) {
+                quad(x0, y0, 0.05f, near);
+                quad(x0, y0, -0.05f, far);
+            } else {
+                quad(x0, y0, -0.05f, far);
+                quad(x0, y0, 0.05f, near);
+            }
+        }
+    Mesh grid = makeTriangles(pos, indices);
+    grid.color = colour;
+    scene->meshes = {grid};
+    scene->camera.eyeWorld = {0.0f, 0.0f, 3.0f};
+    scene->camera.targetWorld = {0.0f, 0.0f, 0.0f};
+    RenderSettings settings;
+    settings.width = 320;
+    settings.height = 240;
+    testing_support::expectFramesAgree("overlapping_tiny_triangles", *scene, settings, *gl);
+    // Not one red pixel: every far fragment lies under a near one.
+    auto model = renderModel(*scene, settings, TraceRequest::off());
+    ASSERT_TRUE(model.ok());
+    size_t red = 0;
+    for (size_t p = 0; p + 3 < model->frame.rgba8.size(); p += 4)
+        red += model->frame.rgba8[p] > 2 * model->frame.rgba8[p + 1] && model->frame.rgba8[p] > 40;
+    EXPECT_EQ(red, 0u);
+}
