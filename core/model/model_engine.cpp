@@ -424,8 +424,8 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         // glClear of colour, depth (2^24 − 1) and coverage, for this tile: the
         // frame's buffers come uninitialised (runModel), so the clear is written
         // here, in parallel and while the tile is in cache (llvmpipe also clears
-        // tile by tile); a tile no triangle touches by streaming stores (frame_clear.h).
-        clearTile(st.frame, rect, st.clearRgba8, bins[size_t(tile)].empty());
+        // tile by tile; frame_clear.h).
+        clearTile(st.frame, rect, st.clearRgba8);
         FragmentLanes lanes;
         PendingLanes pending;
         const std::vector<uint32_t>& bin = bins[size_t(tile)];
