@@ -67,13 +67,12 @@ float checkboxWidth(const char* label) {
     return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }
 
-void textAtSpaces(const std::string& text, const ImVec4* color) {
-    const float spaceW = ImGui::CalcTextSize(" ").x;
-    const float right = ImGui::GetWindowPos().x + ImGui::GetContentRegionMax().x;
-    if (color) ImGui::PushStyleColor(ImGuiCol_Text, *color);
-    ImGui::BeginGroup();
-    bool first = true;
-    // A run of spaces keeps its width on the line (an equation's wide gaps); at a wrap it goes.
+namespace {
+// The words of `text` (its runs without a space) in order, each with the number
+// of spaces before it: textAtSpaces draws them, textAtSpacesHeight counts the
+// lines they take, and both must break in the same places.
+template <class Word>
+void forEachWord(const std::string& text, Word&& word) {
     for (size_t at = 0, spaces = 0; at < text.size();) {
         if (text[at] == ' ') {
             ++spaces;
@@ -82,8 +81,21 @@ void textAtSpaces(const std::string& text, const ImVec4* color) {
         }
         size_t end = text.find(' ', at);
         if (end == std::string::npos) end = text.size();
-        const char* b = text.c_str() + at;
-        const char* e = text.c_str() + end;
+        word(text.c_str() + at, text.c_str() + end, spaces);
+        spaces = 0;
+        at = end;
+    }
+}
+}  // namespace
+
+void textAtSpaces(const std::string& text, const ImVec4* color) {
+    const float spaceW = ImGui::CalcTextSize(" ").x;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetContentRegionMax().x;
+    if (color) ImGui::PushStyleColor(ImGuiCol_Text, *color);
+    ImGui::BeginGroup();
+    bool first = true;
+    // A run of spaces keeps its width on the line (an equation's wide gaps); at a wrap it goes.
+    forEachWord(text, [&](const char* b, const char* e, size_t spaces) {
         const float gap = spaceW * float(spaces);
         const float wordW = ImGui::CalcTextSize(b, e).x;
         if (!first && ImGui::GetItemRectMax().x + gap + wordW <= right) ImGui::SameLine(0, gap);
@@ -95,9 +107,7 @@ void textAtSpaces(const std::string& text, const ImVec4* color) {
             wordsSplitByWrap().emplace_back(b, e);
         ImGui::TextUnformatted(b, e);
         first = false;
-        spaces = 0;
-        at = end;
-    }
+    });
     if (first) ImGui::TextUnformatted("");
     ImGui::EndGroup();
     if (color) ImGui::PopStyleColor();
@@ -112,15 +122,8 @@ float textAtSpacesHeight(const std::string& text, float trailingWidth) {
     float x = 0;       // where the line's last word ends
     float widest = 0;  // the group's right edge: sameLineIfFits puts a button after that, not after the last line
     bool first = true;
-    for (size_t at = 0, spaces = 0; at < text.size();) {
-        if (text[at] == ' ') {
-            ++spaces;
-            ++at;
-            continue;
-        }
-        size_t end = text.find(' ', at);
-        if (end == std::string::npos) end = text.size();
-        const float wordW = ImGui::CalcTextSize(text.c_str() + at, text.c_str() + end).x;
+    forEachWord(text, [&](const char* b, const char* e, size_t spaces) {
+        const float wordW = ImGui::CalcTextSize(b, e).x;
         if (!first && x + spaceW * float(spaces) + wordW <= width) {
             x += spaceW * float(spaces) + wordW;
         } else {
@@ -132,9 +135,7 @@ float textAtSpacesHeight(const std::string& text, float trailingWidth) {
         }
         widest = std::max(widest, x);
         first = false;
-        spaces = 0;
-        at = end;
-    }
+    });
     const float lineH = ImGui::GetTextLineHeightWithSpacing();
     float h = float(lines) * lineH;
     if (trailingWidth > 0 && widest + itemSpacing + trailingWidth > width) h += lineH;  // on a line of its own (a small button)
