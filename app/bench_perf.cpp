@@ -47,17 +47,25 @@ Timing summarize(std::vector<double> ms) {
 
 // A sample is the time per frame over a batch of back-to-back frames, after
 // llvmpipe's worker threads (which keep spinning for a while after a frame and on
-// two cores would be timed as part of whatever runs next) have settled.
+// two cores would be timed as part of whatever runs next) have settled, and
+// after untimed frames of the same variant, a quarter of the batch (at least one).
 // One frame a sample read a few-millisecond scene's m/draw anywhere in ±30% from
 // run to run on a quiet machine (the frame right after the 40 ms pause pays for
 // cold caches and sleeping threads, and a single 5 ms reading is at the mercy of
 // one scheduler tick); a batch of at least kSampleMs holds it within a few percent.
+// The untimed frames: whichever engine ran first after the other paid for the
+// switch over its next few frames (TextureCoordinateTest at 1280×720, medians of
+// five: the model 7.30 ms right after llvmpipe's draw against 5.64 after its own
+// frames; llvmpipe's draw 7.42 ms right after the model against 6.06 after the GL
+// engine), and the rounds' fixed order had the model always right after
+// llvmpipe's draw and llvmpipe's draw always right after the GL engine.
 constexpr double kSampleMs = 40.0;
 constexpr int kMaxFramesPerSample = 64;
 
 template <class Render>
 double timeBatch(Render&& render, int frames) {
     std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    for (int f = 0; f < std::max(1, frames / 4); ++f) render();
     auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) render();
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
@@ -66,9 +74,10 @@ double timeBatch(Render&& render, int frames) {
 // One untimed warm-up of each variant and one timed frame that sets its batch
 // size, then `runs` rounds that time every variant once, in turn: on a shared
 // machine whose speed drifts, interleaving keeps the ratios honest. Each round
-// starts one variant later than the one before, so no variant is always the one
-// timed right after the GL engine (before this, recording one pixel often came
-// out 10–20% faster than recording none, which does less).
+// starts one variant later than the one before, so no variant is always timed
+// first in a round (before this, recording one pixel often came out 10–20%
+// faster than recording none, which does less); the order within a round stays
+// the same, which timeBatch's untimed frames make harmless.
 template <size_t N>
 std::array<Timing, N> timeInterleaved(int runs, const std::array<std::function<void()>, N>& variants) {
     std::array<int, N> frames{};
@@ -181,7 +190,7 @@ int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
         if (!measure("pixels", resolved->scene, s)) return 1;
     }
     std::printf("medians of %d interleaved runs after a warm-up (per frame over at least %.0f ms of back-to-back "
-                "frames), recording off; draw = llvmpipe's draw alone "
+                "frames, after a quarter as many untimed), recording off; draw = llvmpipe's draw alone "
                 "(uploaded, draw + glFinish); triangles at %dx%d, pixels with the sphere scene's %zu triangles\n",
                 runs, kSampleMs, base.width, base.height, resolved->scene.triangleCount());
 
@@ -350,7 +359,7 @@ int runBenchPerf(const Options& given) {
         frameWithin += frame.median <= 3.0 * off.median;
     }
     std::printf("medians of %d interleaved runs after a warm-up, each the time per frame over back-to-back frames "
-                "(at least %.0f ms of them); m/gl = model (recording off) over the GL engine "
+                "(at least %.0f ms of them, after a quarter as many untimed); m/gl = model (recording off) over the GL engine "
                 "(llvmpipe: upload, draw with the stencil count, read-backs), m/draw = over llvmpipe's draw alone "
                 "(uploaded beforehand, draw + glFinish), same process; px/off, fr/off = model recording one pixel / "
                 "the whole frame over recording off\n",

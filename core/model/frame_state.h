@@ -88,7 +88,9 @@ struct FanRun {
 };
 
 // What one clip/setup job produced, in submission order.
-struct AssemblyOutput {
+// A cache line of its own: two threads fill neighbouring jobs' outputs at once
+// (each push_back writes the vector's end, each clipped triangle the scratch).
+struct alignas(64) AssemblyOutput {
     std::vector<RasterTriangle> triangles;
     std::vector<PixelBounds> bounds;  // bounds[i] of triangles[i]
     std::vector<PrimitiveRecord> primitives;  // RasterTriangle::primitiveRecord indexes these, locally

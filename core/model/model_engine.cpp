@@ -48,7 +48,9 @@ namespace {
 constexpr int kVerticesPerJob = 1024;
 
 // What one tile recorded while it was shaded.
-struct FragmentSink {
+// A cache line of its own: neighbouring tiles' sinks are counted into by two
+// threads at once.
+struct alignas(64) FragmentSink {
     std::vector<FragmentSummary> summaries;
     std::vector<FragmentRecord> fragments;
     std::vector<LightTermRecord> lightTerms;
@@ -417,7 +419,8 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
     binByTile(kept.bounds, grid, bins);
     // One sink per tile: a tile's records come out in primitive order already.
     sinks.resize(bins.size());
-    parallelFor(int(bins.size()), threads, [&](int tile, int) {
+    parallelFor(int(bins.size()), threads, [&](int job, int) {
+        const int tile = tileOfJob(job, int(bins.size()));
         const PixelRect rect = grid.rect(tile);
         FragmentSink& sink = sinks[size_t(tile)];
         sink.reset();

@@ -361,7 +361,8 @@ void drawWithShaders(const ShaderDrawCall& call, ShaderExecutor& shaders, const 
     // Stages 4–7, tile by tile, each tile's triangles in submission order.
     const TileGrid grid(target.width, target.height);
     const std::vector<std::vector<uint32_t>> bins = binByTile(bounds, grid);
-    parallelFor(grid.count(), threads, [&](int tile, int) {
+    parallelFor(grid.count(), threads, [&](int job, int) {
+        const int tile = tileOfJob(job, grid.count());
         const PixelRect rect = grid.rect(tile);
         if (state.pickedTileOnly && !(state.pickedX >= rect.xMin && state.pickedX <= rect.xMax &&
                                       state.pickedY >= rect.yMin && state.pickedY <= rect.yMax))

@@ -14,6 +14,16 @@ namespace pl {
 
 constexpr int kTileSize = 64;
 
+// The tile job `job` of `count` runs: even jobs walk the lower half of the
+// frame's tiles, odd jobs the upper half, so two threads taking jobs in turn
+// work far apart. Neighbouring tiles' rows can share a cache line (a frame
+// width that is not a multiple of 16), and two cores writing one line at once
+// pass it back and forth; a tile's result never depends on when it runs.
+inline int tileOfJob(int job, int count) {
+    const int lowerHalf = (count + 1) / 2;
+    return job % 2 == 0 ? job / 2 : lowerHalf + job / 2;
+}
+
 // A kept triangle's pixel bounds (inclusive; frame sides are at most 8192),
 // apart from its record: binning reads 8 bytes a triangle, in order, instead of
 // the first cache line of each record (profile, 1M triangles: 87% of the

@@ -317,7 +317,7 @@ private:
     std::vector<PrimitiveRecord> primitives_;  // index = a FragmentRecord's primitive
 };
 
-// std::allocator, except that resize() leaves new elements uninitialised
+// std::allocator, except that its memory starts a cache line and resize() leaves new elements uninitialised
 // (default-initialised) instead of writing zeros: the model's tile jobs write
 // each pixel's clear themselves, in parallel, and a serial fill of the whole
 // frame first cost ~27 instructions a fragment on full-screen scenes (issue 16).
@@ -328,6 +328,16 @@ struct UninitialisedAllocator : std::allocator<T> {
     UninitialisedAllocator() = default;
     template <class U>
     UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+    // Cache-line aligned: the tile jobs of two threads write neighbouring tiles'
+    // rows at once, and malloc's 16-byte alignment put the end of one tile's row
+    // and the start of the next in one cache line, which the two cores then
+    // passed back and forth (pipelens_benchmarks model/gltf-Fox/1920x1080, a
+    // mostly cleared frame: 4.60 ms on two threads against 3.68 on one; 2.64 ms
+    // on two aligned). With a frame width that is a multiple of 16 every tile
+    // row starts a line (runRasterStage also keeps the two threads apart).
+    static constexpr std::align_val_t kAlignment{64};
+    T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+    void deallocate(T* p, size_t n) { ::operator delete(p, n * sizeof(T), kAlignment); }
     template <class U, class... Args>
     void construct(U* p, Args&&... args) {
         if constexpr (sizeof...(Args) == 0) ::new (static_cast<void*>(p)) U;
