@@ -141,11 +141,16 @@ TEST(GuiFrameSkip, FollowUpsWaitUntilTheFrameIsPresented) {
     Selection sel = ui->app().selection();
     ASSERT_TRUE(sel.pick);
     sel.pick = Pick{sel.pick->x + 7, sel.pick->y + 3};
-    session.update(sel);  // the model's pixel alone
-    ASSERT_TRUE(session.busy());
-    session.waitForResult();
+    // The model's pixel alone. update() waits a few milliseconds for a quick
+    // result, and the pixel job can be done within them (it is on this machine
+    // since the tile jobs lost their false sharing): then it is taken at once.
+    if (!session.update(sel)) {
+        ASSERT_TRUE(session.busy());
+        session.waitForResult();
+        session.setHoldFollowUps(true);
+        EXPECT_TRUE(session.update(sel)) << "the pixel job's result was not taken";
+    }
     session.setHoldFollowUps(true);
-    EXPECT_TRUE(session.update(sel)) << "the pixel job's result was not taken";
     EXPECT_EQ(session.renderedPick(), sel.pick);
     EXPECT_FALSE(session.glMatchesPick());
     EXPECT_FALSE(session.busy()) << "a follow-up went while the frame was held";
