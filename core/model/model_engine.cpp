@@ -428,10 +428,11 @@ void runRasterStage(const FrameState& st, int threads, const KeptTriangles& kept
         // frame's buffers come uninitialised (runModel), so the clear is written
         // here, in parallel and while the tile is in cache (llvmpipe also clears
         // tile by tile; frame_clear.h).
-        clearTile(st.frame, rect, st.clearRgba8);
+        const std::vector<uint32_t>& bin = bins[size_t(tile)];
+        if (bin.empty()) clearUntouchedTile(st.frame, rect, st.clearRgba8);
+        else clearTile(st.frame, rect, st.clearRgba8);
         FragmentLanes lanes;
         PendingLanes pending;
-        const std::vector<uint32_t>& bin = bins[size_t(tile)];
         for (size_t k = 0; k < bin.size(); ++k) {
             // A tile's triangles lie apart in memory, one record each, ~390 bytes:
             // ask for a later one's now, or each small triangle waits on memory
