@@ -199,9 +199,18 @@ TEST(TextureLanes, DecodedCopyFollowsTheTexture) {
     const Texture copy = texture;
     EXPECT_FALSE(copy.decodedSlot.decoded);
 
+    // A level past 512² texels is left out of the copy (an empty level), and a
+    // texture with no level small enough gets none.
     Texture large;
-    large.levels = {TextureImage{2049, 2048, std::vector<uint8_t>(size_t(2049) * 2048 * 4)}};
-    EXPECT_FALSE(decodedTexelsOf(large));  // 4,196,352 texels > 2^22
+    large.levels = {TextureImage{513, 512, std::vector<uint8_t>(size_t(513) * 512 * 4)}};
+    EXPECT_FALSE(decodedTexelsOf(large));  // 262,656 texels > 512²
+    large.levels.push_back(TextureImage{256, 256, std::vector<uint8_t>(size_t(256) * 256 * 4, 255)});
+    const std::shared_ptr<const DecodedTexels> partly = decodedTexelsOf(large);
+    ASSERT_TRUE(partly);
+    ASSERT_EQ(partly->levels.size(), 2u);
+    EXPECT_TRUE(partly->levels[0].empty());
+    ASSERT_EQ(partly->levels[1].size(), size_t(256) * 256 * 4);
+    EXPECT_EQ(partly->levels[1][0], 1.0f);  // code 255, sRGB: the polynomial's 1
 }
 
 // Groups as the frame makes them: eight neighbouring pixels of one row, every
@@ -210,18 +219,19 @@ TEST(TextureLanes, DecodedCopyFollowsTheTexture) {
 // (the sampler's paired load) and some wrap between them at an edge (the texel by
 // texel path): every filter, wrap mode and size, power of two and not, from the
 // decoded copy against the one-lookup sampler, bit for bit.
-TEST(TextureLanes, RowGroupsFromTheDecodedCopyAreTheOneLookupBitForBit) {
-    std::mt19937 rng(20261221);
+// `sizes`: the sides textures are made with; `textures` of them.
+static void expectRowGroupsMatchOneLookup(const std::vector<int>& sizes, int textures, uint32_t seed) {
+    std::mt19937 rng(seed);
     auto uniform = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
     auto pick = [&](int n) { return int(rng() % uint32_t(n)); };
-    const int sizes[] = {2, 16, 37, 64, 256};
+    const int sizeCount = int(sizes.size());
     int lookups = 0, mismatches = 0;
-    for (int t = 0; t < 300; ++t) {
+    for (int t = 0; t < textures; ++t) {
         Texture texture;
         texture.srgb = pick(2) == 1;
         TextureImage image;
-        image.width = sizes[pick(5)];
-        image.height = sizes[pick(5)];
+        image.width = sizes[size_t(pick(sizeCount))];
+        image.height = sizes[size_t(pick(sizeCount))];
         image.rgba8.resize(size_t(image.width) * size_t(image.height) * 4);
         for (uint8_t& b : image.rgba8) b = uint8_t(rng());
         texture.levels = buildMipChain(image, texture.srgb);
@@ -261,6 +271,16 @@ TEST(TextureLanes, RowGroupsFromTheDecodedCopyAreTheOneLookupBitForBit) {
         }
     }
     EXPECT_EQ(mismatches, 0) << "of " << lookups;
+}
+
+TEST(TextureLanes, RowGroupsFromTheDecodedCopyAreTheOneLookupBitForBit) {
+    expectRowGroupsMatchOneLookup({2, 16, 37, 64, 256}, 300, 20261221);
+}
+
+// The same where level 0 is past kMaxDecodedLevelTexels: its rows are read from
+// the bytes two texels a load (fetchBytePair), the smaller levels from the copy.
+TEST(TextureLanes, RowGroupsFromALevelsBytesAreTheOneLookupBitForBit) {
+    expectRowGroupsMatchOneLookup({520, 1024}, 8, 20261222);
 }
 
 // The paired load against bilinear filtering worked out by hand: a 4×2 linear

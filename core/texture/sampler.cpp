@@ -164,7 +164,8 @@ LevelOf<F> levelOf(const Texture& texture, IntOf<F> index, const DecodedTexels* 
         l.width = IntOf<F>{} + first.width;
         l.height = IntOf<F>{} + first.height;
         l.sharedTexels = first.rgba8.data();
-        if (decoded) l.sharedDecoded = decoded->levels[size_t(laneOf(index, 0))].data();
+        const std::vector<float>* copy = decoded ? &decoded->levels[size_t(laneOf(index, 0))] : nullptr;
+        if (copy && !copy->empty()) l.sharedDecoded = copy->data();
         return l;
     }
     l.width = eachIndex(index, [&](int, int k) { return texture.levels[size_t(k)].width; });
@@ -225,6 +226,28 @@ struct TexelPair {
 #else
     return {fetchDecoded(level, k), fetchDecoded(level, k + 1)};
 #endif
+}
+
+// Texels k and k + 1 of eight lanes from a level's bytes, decoded as
+// fetchTexel decodes them: one 8-byte load a lane for the two neighbours a
+// bilinear row reads (no lane wrapping between them), for a level the decoded
+// copy leaves out (kMaxDecodedLevelTexels).
+[[gnu::always_inline]] inline TexelPair fetchBytePair(const uint8_t* texels, IntLanes k, bool srgb) {
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "texel words assume little-endian bytes");
+    IntLanes left, right;
+    for (int lane = 0; lane < kLanes; ++lane) {
+        uint64_t two;
+        std::memcpy(&two, texels + size_t(uint32_t(k[lane])) * 4, 8);
+        left[lane] = int32_t(uint32_t(two));
+        right[lane] = int32_t(uint32_t(two >> 32));
+    }
+    auto decode = [srgb](IntLanes word) -> Rgba<FloatLanes> {
+        const IntLanes r = word & 0xFF, g = (word >> 8) & 0xFF, b = (word >> 16) & 0xFF;
+        const IntLanes a = (word >> 24) & 0xFF;
+        if (srgb) return {srgbLanes(r), srgbLanes(g), srgbLanes(b), unormLanes(a)};
+        return {unormLanes(r), unormLanes(g), unormLanes(b), unormLanes(a)};
+    };
+    return {decode(left), decode(right)};
 }
 
 // Texel (i, j) of each lane's level, decoded: rgb through the sRGB polynomial
@@ -348,6 +371,13 @@ Rgba<F> filterLevel(const Texture& texture, const DecodedTexels* decoded, IntOf<
                 // Each row's two texels side by side in the decoded copy: one load a lane a row.
                 const TexelPair p0 = fetchDecodedPair(level.sharedDecoded, j0 * width + i0);
                 const TexelPair p1 = fetchDecodedPair(level.sharedDecoded, j1 * width + i0);
+                bilinear = lerp(b, lerp(a, p0.left, p0.right), lerp(a, p1.left, p1.right));
+                return select(linear, bilinear, nearest);
+            }
+            if (level.sharedTexels && !level.sharedDecoded && !anyLaneOf(i1 != i0 + 1)) {
+                // The same from the level's bytes (a level too large to decode).
+                const TexelPair p0 = fetchBytePair(level.sharedTexels, j0 * width + i0, texture.srgb);
+                const TexelPair p1 = fetchBytePair(level.sharedTexels, j1 * width + i0, texture.srgb);
                 bilinear = lerp(b, lerp(a, p0.left, p0.right), lerp(a, p1.left, p1.right));
                 return select(linear, bilinear, nearest);
             }
@@ -507,9 +537,8 @@ bool madeFrom(const DecodedTexels& d, const Texture& texture) {
 }  // namespace
 
 std::shared_ptr<const DecodedTexels> decodedTexelsOf(const Texture& texture) {
-    size_t texels = 0;
-    for (const TextureImage& level : texture.levels) texels += level.rgba8.size() / 4;
-    if (texels > kMaxDecodedTexels) return nullptr;
+    auto decodable = [](const TextureImage& level) { return level.rgba8.size() / 4 <= kMaxDecodedLevelTexels; };
+    if (std::none_of(texture.levels.begin(), texture.levels.end(), decodable)) return nullptr;
     DecodedTexelsSlot& slot = texture.decodedSlot;
     const std::lock_guard<std::mutex> lock(slot.mutex);
     if (slot.decoded && madeFrom(*slot.decoded, texture)) return slot.decoded;
@@ -519,12 +548,15 @@ std::shared_ptr<const DecodedTexels> decodedTexelsOf(const Texture& texture) {
     auto d = std::make_shared<DecodedTexels>();
     d->srgb = texture.srgb;
     for (const TextureImage& level : texture.levels) {
-        std::vector<float> out(level.rgba8.size());
-        for (size_t k = 0; k + 3 < level.rgba8.size(); k += 4) {
-            out[k] = rgb[level.rgba8[k]];
-            out[k + 1] = rgb[level.rgba8[k + 1]];
-            out[k + 2] = rgb[level.rgba8[k + 2]];
-            out[k + 3] = tables.unorm[level.rgba8[k + 3]];
+        std::vector<float> out;
+        if (decodable(level)) {
+            out.resize(level.rgba8.size());
+            for (size_t k = 0; k + 3 < level.rgba8.size(); k += 4) {
+                out[k] = rgb[level.rgba8[k]];
+                out[k + 1] = rgb[level.rgba8[k + 1]];
+                out[k + 2] = rgb[level.rgba8[k + 2]];
+                out[k + 3] = tables.unorm[level.rgba8[k + 3]];
+            }
         }
         d->levels.push_back(std::move(out));
         d->sources.push_back(level.rgba8.data());

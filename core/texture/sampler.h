@@ -96,17 +96,23 @@ TextureSample sampleTextureTraced(const Texture& texture, glm::vec2 uv, const Qu
 // lookups: one 16-byte load a lane and a transpose instead of a byte load, the
 // unpacking and the sRGB polynomial per texel (−45 instructions a texel read).
 struct DecodedTexels {
-    std::vector<std::vector<float>> levels;  // level l: 4 floats a texel, rows as TextureImage
+    // level l: 4 floats a texel, rows as TextureImage; empty for a level past
+    // kMaxDecodedLevelTexels, which is sampled from its bytes.
+    std::vector<std::vector<float>> levels;
     // What they were made from: a Texture changed in place after (levels or srgb) no longer matches.
     bool srgb = false;
     std::vector<const uint8_t*> sources;
     std::vector<size_t> sizes;
 };
-// Up to this many texels over the chain (64 MiB of floats; 4× the bytes) a
-// texture gets a decoded copy; a larger one is sampled from its bytes.
-constexpr size_t kMaxDecodedTexels = size_t(1) << 22;
+// A level of up to this many texels (4 MiB of floats) is decoded. A larger one
+// is read from its bytes, decoded as it is read: its floats, four times the
+// bytes, are more than the caches hold, and the frame waited on them
+// (pipelens_benchmarks model-1thread/gltf-MultiUVTest/1920x1080, a 1024² base
+// colour, alternated: 13.2 and 13.4 ms with its level 0 decoded, 11.3 and 11.8
+// from its bytes).
+constexpr size_t kMaxDecodedLevelTexels = size_t(512) * 512;
 // The texture's decoded copy, made once and kept in `texture.decodedSlot` (thread-safe);
-// null for a texture past kMaxDecodedTexels. Valid while `texture` is unchanged.
+// null when no level is small enough to decode. Valid while `texture` is unchanged.
 std::shared_ptr<const DecodedTexels> decodedTexelsOf(const Texture& texture);
 
 // Eight lookups at once, each lane with its own quad (λ, level and filter per
