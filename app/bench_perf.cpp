@@ -48,7 +48,7 @@ Timing summarize(std::vector<double> ms) {
 // A sample is the time per frame over a batch of back-to-back frames, after
 // llvmpipe's worker threads (which keep spinning for a while after a frame and on
 // two cores would be timed as part of whatever runs next) have settled, and
-// after untimed frames of the same variant, a quarter of the batch (at least one).
+// after as many untimed frames of the same variant.
 // One frame a sample read a few-millisecond scene's m/draw anywhere in ±30% from
 // run to run on a quiet machine (the frame right after the 40 ms pause pays for
 // cold caches and sleeping threads, and a single 5 ms reading is at the mercy of
@@ -58,14 +58,17 @@ Timing summarize(std::vector<double> ms) {
 // five: the model 7.30 ms right after llvmpipe's draw against 5.64 after its own
 // frames; llvmpipe's draw 7.42 ms right after the model against 6.06 after the GL
 // engine), and the rounds' fixed order had the model always right after
-// llvmpipe's draw and llvmpipe's draw always right after the GL engine.
+// llvmpipe's draw and llvmpipe's draw always right after the GL engine. A quarter
+// of a batch untimed still left TwoSidedPlane's model at 2.40 ms after the draw
+// against 2.09 after its own frames; a whole batch untimed, both engines read
+// faster (TwoSidedPlane at 1280×720: llvmpipe's draw 2.6–2.9 → 2.0–2.1 ms).
 constexpr double kSampleMs = 40.0;
 constexpr int kMaxFramesPerSample = 64;
 
 template <class Render>
 double timeBatch(Render&& render, int frames) {
     std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    for (int f = 0; f < std::max(1, frames / 4); ++f) render();
+    for (int f = 0; f < frames; ++f) render();
     auto start = std::chrono::steady_clock::now();
     for (int f = 0; f < frames; ++f) render();
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
@@ -190,7 +193,7 @@ int runScaling(const Options& o, GlEngine& gl, bool sizeGiven) {
         if (!measure("pixels", resolved->scene, s)) return 1;
     }
     std::printf("medians of %d interleaved runs after a warm-up (per frame over at least %.0f ms of back-to-back "
-                "frames, after a quarter as many untimed), recording off; draw = llvmpipe's draw alone "
+                "frames, after as many untimed), recording off; draw = llvmpipe's draw alone "
                 "(uploaded, draw + glFinish); triangles at %dx%d, pixels with the sphere scene's %zu triangles\n",
                 runs, kSampleMs, base.width, base.height, resolved->scene.triangleCount());
 
@@ -359,7 +362,7 @@ int runBenchPerf(const Options& given) {
         frameWithin += frame.median <= 3.0 * off.median;
     }
     std::printf("medians of %d interleaved runs after a warm-up, each the time per frame over back-to-back frames "
-                "(at least %.0f ms of them, after a quarter as many untimed); m/gl = model (recording off) over the GL engine "
+                "(at least %.0f ms of them, after as many untimed); m/gl = model (recording off) over the GL engine "
                 "(llvmpipe: upload, draw with the stencil count, read-backs), m/draw = over llvmpipe's draw alone "
                 "(uploaded beforehand, draw + glFinish), same process; px/off, fr/off = model recording one pixel / "
                 "the whole frame over recording off\n",
