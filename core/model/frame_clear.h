@@ -43,7 +43,11 @@ inline void clearTile(Frame& frame, const PixelRect& rect, const std::array<uint
 // binary, 1920×1080: model/gltf-Fox 2.42 and 2.75 ms → 2.02 and 2.00,
 // TwoSidedPlane 3.98 and 4.18 → 3.49 and 3.61, BoxTextured 9.58 → 9.28 and 9.24.
 // (Session 10 measured them slower, while the two threads' tiles still shared
-// cache lines: trace.h's UninitialisedAllocator.)
+// cache lines: trace.h's UninitialisedAllocator.) Only whole rows of whole
+// lines stream: streaming each row's aligned middle and storing its ends
+// ordinarily (a frame width not a multiple of 16) made the model slower than
+// ordinary stores everywhere (bench --perf at 1366×768, alternated: Fox m/draw
+// 0.87–0.94 → 1.35–1.47, MultiUVTest 0.97–1.05 → 1.19–1.20).
 inline void clearUntouchedTile(Frame& frame, const PixelRect& rect, const std::array<uint8_t, 4>& clear) {
 #ifdef __AVX2__
     uint32_t colour;
