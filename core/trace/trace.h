@@ -333,7 +333,8 @@ struct UninitialisedAllocator : std::allocator<T> {
     // and the start of the next in one cache line, which the two cores then
     // passed back and forth (pipelens_benchmarks model/gltf-Fox/1920x1080, a
     // mostly cleared frame: 4.60 ms on two threads against 3.68 on one; 2.64 ms
-    // on two aligned). With a frame width that is a multiple of 16 every tile
+    // on two with page-aligned buffers, the first try, and 2.9–3.5 ms in noisier
+    // runs with these). With a frame width that is a multiple of 16 every tile
     // row starts a line (runRasterStage also keeps the two threads apart).
     static constexpr std::align_val_t kAlignment{64};
     T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
