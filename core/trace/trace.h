@@ -338,7 +338,7 @@ struct UninitialisedAllocator : std::allocator<T> {
     // row starts a line (runRasterStage also keeps the two threads apart).
     static constexpr std::align_val_t kAlignment{64};
     T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
-    void deallocate(T* p, size_t n) { ::operator delete(p, n * sizeof(T), kAlignment); }
+    void deallocate(T* p, size_t) { ::operator delete(p, kAlignment); }  // unsized: clang (the fuzz build) declares no sized delete by default
     template <class U, class... Args>
     void construct(U* p, Args&&... args) {
         if constexpr (sizeof...(Args) == 0) ::new (static_cast<void*>(p)) U;
