@@ -155,10 +155,12 @@ TEST(GuiFrameSkip, FollowUpsWaitUntilTheFrameIsPresented) {
     EXPECT_FALSE(session.glMatchesPick());
     EXPECT_FALSE(session.busy()) << "a follow-up went while the frame was held";
     session.setHoldFollowUps(false);
-    session.update(sel);
-    EXPECT_TRUE(session.busy()) << "the follow-up did not go once the frame was presented";
-    session.waitForResult();
-    session.update(sel);
+    // It goes at this update, which waits a few milliseconds for a quick result.
+    if (!session.update(sel)) {
+        EXPECT_TRUE(session.busy()) << "the follow-up did not go once the frame was presented";
+        session.waitForResult();
+        session.update(sel);
+    }
     EXPECT_TRUE(session.glMatchesPick()) << "GL's probe is not of the new pick";
 }
 

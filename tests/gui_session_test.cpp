@@ -125,13 +125,17 @@ TEST(GuiSession, ParameterChangeWhileSteppingShowsTheViewsFirst) {
     auto change = [&] {
         const uint64_t generation = session.generation();
         session.editScene().lights[0].intensity *= 1.5f;
-        // One update at a time (a UI frame runs two), so the first result is seen
-        // before the next job's: each update takes at most the result in hand.
+        // Follow-ups held, as the window holds them until a frame is presented:
+        // an update that takes the views' result posts the frame trace's job and
+        // waits a few milliseconds for it, and a fast model finished it in them
+        // (the generation went up by two in one update).
+        session.setHoldFollowUps(true);
         for (int i = 0; i < 100 && session.generation() == generation; ++i) {
             Selection sel = ui->app().selection();
             session.update(sel);
             if (session.generation() == generation) session.waitForResult();
         }
+        session.setHoldFollowUps(false);
         ASSERT_EQ(session.generation(), generation + 1);
     };
     change();
@@ -255,10 +259,13 @@ TEST(GuiSession, HeldWidgetDefersTheFrameTrace) {
     EXPECT_FALSE(session.modelHasFrameTrace());
     // Let go: the frame trace follows.
     session.setInteracting(false);
-    session.update(sel);
-    EXPECT_TRUE(session.busy()) << "the frame trace did not follow the release";
-    session.waitForResult();
-    session.update(sel);
+    // Its job goes at this update, which waits a few milliseconds for a quick
+    // result: a fast model's frame trace can be taken in that same update.
+    if (!session.update(sel)) {
+        EXPECT_TRUE(session.busy()) << "the frame trace did not follow the release";
+        session.waitForResult();
+        session.update(sel);
+    }
     EXPECT_TRUE(session.modelHasFrameTrace());
 }
 
