@@ -141,26 +141,15 @@ TEST(GuiFrameSkip, FollowUpsWaitUntilTheFrameIsPresented) {
     Selection sel = ui->app().selection();
     ASSERT_TRUE(sel.pick);
     sel.pick = Pick{sel.pick->x + 7, sel.pick->y + 3};
-    // The model's pixel alone. update() waits a few milliseconds for a quick
-    // result, and the pixel job can be done within them (it is on this machine
-    // since the tile jobs lost their false sharing): then it is taken at once.
-    if (!session.update(sel)) {
-        ASSERT_TRUE(session.busy());
-        session.waitForResult();
-        session.setHoldFollowUps(true);
-        EXPECT_TRUE(session.update(sel)) << "the pixel job's result was not taken";
-    }
+    // Held from here: the new pick's job goes all the same, its follow-up must not.
     session.setHoldFollowUps(true);
+    ASSERT_TRUE(updateAndTakeJob(session, sel)) << "the model's pixel job did not go or was not taken";
     EXPECT_EQ(session.renderedPick(), sel.pick);
     EXPECT_FALSE(session.glMatchesPick());
+    session.update(sel);  // the follow-up owed, the frame held: nothing goes
     EXPECT_FALSE(session.busy()) << "a follow-up went while the frame was held";
     session.setHoldFollowUps(false);
-    // It goes at this update, which waits a few milliseconds for a quick result.
-    if (!session.update(sel)) {
-        EXPECT_TRUE(session.busy()) << "the follow-up did not go once the frame was presented";
-        session.waitForResult();
-        session.update(sel);
-    }
+    EXPECT_TRUE(updateAndTakeJob(session, sel)) << "the follow-up did not go once the frame was presented";
     EXPECT_TRUE(session.glMatchesPick()) << "GL's probe is not of the new pick";
 }
 

@@ -45,4 +45,15 @@ inline void settle(HeadlessUi& ui) {
     }
 }
 
+// One update() that should post a job, and that job's result taken: update()
+// waits a few milliseconds for a quick result and then takes it itself (a
+// fast model's pixel or frame trace), else the job is waited for and the next
+// update takes it. Whether a job went and its result was taken.
+inline bool updateAndTakeJob(Session& session, Selection& sel) {
+    if (session.update(sel)) return true;
+    if (!session.busy()) return false;
+    session.waitForResult();
+    return session.update(sel);
+}
+
 }  // namespace pl::gui

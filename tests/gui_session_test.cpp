@@ -259,13 +259,7 @@ TEST(GuiSession, HeldWidgetDefersTheFrameTrace) {
     EXPECT_FALSE(session.modelHasFrameTrace());
     // Let go: the frame trace follows.
     session.setInteracting(false);
-    // Its job goes at this update, which waits a few milliseconds for a quick
-    // result: a fast model's frame trace can be taken in that same update.
-    if (!session.update(sel)) {
-        EXPECT_TRUE(session.busy()) << "the frame trace did not follow the release";
-        session.waitForResult();
-        session.update(sel);
-    }
+    EXPECT_TRUE(updateAndTakeJob(session, sel)) << "the frame trace did not follow the release";
     EXPECT_TRUE(session.modelHasFrameTrace());
 }
 

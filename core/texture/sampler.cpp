@@ -228,6 +228,15 @@ struct TexelPair {
 #endif
 }
 
+// Eight texel words (bytes r, g, b, a, r lowest) decoded: rgb through the sRGB
+// polynomial when the texture is sRGB, alpha always c/255.
+Rgba<FloatLanes> decodeTexelWords(IntLanes word, bool srgb) {
+    const IntLanes r = word & 0xFF, g = (word >> 8) & 0xFF, b = (word >> 16) & 0xFF;
+    const IntLanes a = (word >> 24) & 0xFF;
+    if (srgb) return {srgbLanes(r), srgbLanes(g), srgbLanes(b), unormLanes(a)};
+    return {unormLanes(r), unormLanes(g), unormLanes(b), unormLanes(a)};
+}
+
 // Texels k and k + 1 of eight lanes from a level's bytes, decoded as
 // fetchTexel decodes them: one 8-byte load a lane for the two neighbours a
 // bilinear row reads (no lane wrapping between them), for a level the decoded
@@ -241,13 +250,7 @@ struct TexelPair {
         left[lane] = int32_t(uint32_t(two));
         right[lane] = int32_t(uint32_t(two >> 32));
     }
-    auto decode = [srgb](IntLanes word) -> Rgba<FloatLanes> {
-        const IntLanes r = word & 0xFF, g = (word >> 8) & 0xFF, b = (word >> 16) & 0xFF;
-        const IntLanes a = (word >> 24) & 0xFF;
-        if (srgb) return {srgbLanes(r), srgbLanes(g), srgbLanes(b), unormLanes(a)};
-        return {unormLanes(r), unormLanes(g), unormLanes(b), unormLanes(a)};
-    };
-    return {decode(left), decode(right)};
+    return {decodeTexelWords(left, srgb), decodeTexelWords(right, srgb)};
 }
 
 // Texel (i, j) of each lane's level, decoded: rgb through the sRGB polynomial
@@ -266,12 +269,10 @@ template <class F>
         std::memcpy(&w, texels + at, 4);
         return w;
     });
-    const IntOf<F> r = word & 0xFF, g = (word >> 8) & 0xFF, b = (word >> 16) & 0xFF;
-    const IntOf<F> a = (word >> 24) & 0xFF;
     if constexpr (isLanes<F>) {
-        if (texture.srgb) return {srgbLanes(r), srgbLanes(g), srgbLanes(b), unormLanes(a)};
-        return {unormLanes(r), unormLanes(g), unormLanes(b), unormLanes(a)};
+        return decodeTexelWords(word, texture.srgb);
     } else {
+        const int r = word & 0xFF, g = (word >> 8) & 0xFF, b = (word >> 16) & 0xFF, a = (word >> 24) & 0xFF;
         const DecodeTables& d = decodeTables();
         const std::array<float, 256>& rgb = texture.srgb ? d.srgb : d.unorm;
         return {rgb[size_t(r)], rgb[size_t(g)], rgb[size_t(b)], d.unorm[size_t(a)]};
